@@ -1,0 +1,10 @@
+//! EyeRAC: eye-tracking-driven control for assistive robotic arms.
+//!
+//! This crate holds everything the dora nodes and operators share: the
+//! message [`schema`], the Pupil Core protocol ([`pupil`]) and the counters
+//! every component reports ([`telemetry`]). Nodes stay thin adapters over it.
+
+pub mod monitor;
+pub mod pupil;
+pub mod schema;
+pub mod telemetry;

@@ -1,0 +1,138 @@
+//! Stream statistics for the monitor node: per input, how many messages,
+//! at what rate, how old on arrival (host clock), and how many were invalid.
+
+use std::collections::BTreeMap;
+
+use arrow_array::{Array, Float64Array, StructArray};
+
+use crate::schema::{Image, Message};
+
+#[derive(Debug, Default, Clone)]
+pub struct StreamStats {
+    pub count: u64,
+    pub invalid: u64,
+    pub first_arrival: Option<f64>,
+    pub last_arrival: Option<f64>,
+    /// Arrival − `host_timestamp`, milliseconds.
+    ages_ms: Vec<f64>,
+    pub last_error: Option<String>,
+}
+
+/// The host timestamp a message carries, top level or in its `frame`.
+pub fn host_timestamp(array: &dyn Array) -> Option<f64> {
+    let s = array.as_any().downcast_ref::<StructArray>()?;
+    let direct = s.column_by_name("host_timestamp");
+    let nested = || {
+        s.column_by_name("frame")?
+            .as_any()
+            .downcast_ref::<StructArray>()?
+            .column_by_name("host_timestamp")
+            .cloned()
+    };
+    let col = direct.cloned().or_else(nested)?;
+    let f = col.as_any().downcast_ref::<Float64Array>()?;
+    (f.len() == 1 && !f.is_null(0) && f.value(0).is_finite()).then(|| f.value(0))
+}
+
+fn looks_like_image(array: &dyn Array) -> bool {
+    array
+        .as_any()
+        .downcast_ref::<StructArray>()
+        .is_some_and(|s| ["width", "height", "encoding", "data"].iter().all(|n| s.column_by_name(n).is_some()))
+        && array.as_any().downcast_ref::<StructArray>().and_then(|s| s.column_by_name("depth_scale")).is_none()
+}
+
+fn percentile(sorted: &[f64], p: f64) -> Option<f64> {
+    if sorted.is_empty() {
+        return None;
+    }
+    let i = ((sorted.len() - 1) as f64 * p).round() as usize;
+    Some(sorted[i])
+}
+
+#[derive(Debug, Default)]
+pub struct Monitor {
+    pub streams: BTreeMap<String, StreamStats>,
+}
+
+impl Monitor {
+    pub fn observe(&mut self, input: &str, array: &dyn Array, arrival: f64) {
+        let st = self.streams.entry(input.to_string()).or_default();
+        st.count += 1;
+        st.first_arrival.get_or_insert(arrival);
+        st.last_arrival = Some(arrival);
+        if let Some(t) = host_timestamp(array) {
+            // Bounded: enough for percentiles over a long run.
+            if st.ages_ms.len() < 1_000_000 {
+                st.ages_ms.push((arrival - t) * 1000.0);
+            }
+        }
+        if looks_like_image(array) {
+            let check = Image::from_arrow(array).and_then(|img| img.validate());
+            if let Err(e) = check {
+                st.invalid += 1;
+                st.last_error = Some(e.to_string());
+            }
+        }
+    }
+
+    pub fn report(&self) -> serde_json::Value {
+        let streams: serde_json::Map<String, serde_json::Value> = self
+            .streams
+            .iter()
+            .map(|(k, s)| {
+                let mut ages = s.ages_ms.clone();
+                ages.sort_by(f64::total_cmp);
+                let span = match (s.first_arrival, s.last_arrival) {
+                    (Some(a), Some(b)) if b > a => b - a,
+                    _ => 0.0,
+                };
+                let rate = if span > 0.0 { (s.count.saturating_sub(1)) as f64 / span } else { 0.0 };
+                (
+                    k.clone(),
+                    serde_json::json!({
+                        "count": s.count,
+                        "invalid": s.invalid,
+                        "rate_hz": rate,
+                        "age_ms_p50": percentile(&ages, 0.5),
+                        "age_ms_p99": percentile(&ages, 0.99),
+                        "age_ms_max": ages.last(),
+                        "last_error": s.last_error,
+                    }),
+                )
+            })
+            .collect();
+        serde_json::Value::Object(streams)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::schema::{Fixation, FrameRef};
+    use arrow_buffer::Buffer;
+
+    #[test]
+    fn counts_ages_and_invalid_images() {
+        let mut m = Monitor::default();
+        let f = Fixation { host_timestamp: 100.0, ..Default::default() };
+        m.observe("fixation", f.to_arrow().as_ref(), 100.010);
+        m.observe("fixation", f.to_arrow().as_ref(), 100.030);
+        let good = Image {
+            width: 2,
+            height: 1,
+            encoding: "mono8".into(),
+            data: Buffer::from_vec(vec![1u8, 2]),
+            frame: FrameRef { host_timestamp: 50.0, ..Default::default() },
+        };
+        let bad = Image { data: Buffer::from_vec(vec![1u8]), ..good.clone() };
+        m.observe("world", good.to_arrow().as_ref(), 50.002);
+        m.observe("world", bad.to_arrow().as_ref(), 50.004);
+        let r = m.report();
+        assert_eq!(r["fixation"]["count"], 2);
+        assert!((r["fixation"]["rate_hz"].as_f64().unwrap() - 50.0).abs() < 1e-6);
+        assert!((r["fixation"]["age_ms_p99"].as_f64().unwrap() - 30.0).abs() < 1e-6);
+        assert_eq!(r["world"]["invalid"], 1);
+        assert!(r["world"]["last_error"].as_str().unwrap().contains("bytes"));
+    }
+}

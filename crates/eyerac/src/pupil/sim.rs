@@ -1,0 +1,809 @@
+//! A Pupil Capture stand-in that is exact on the wire: Pupil Remote's command
+//! table, the XSUB/XPUB backbone on random ports, frame publishing in all four
+//! formats, and fixations emitted like the online detector (same id re-sent
+//! every world frame while dwelling, duration ≈ min_duration, timestamp =
+//! window start). Driven by a world-frame source and a scripted gaze path.
+
+use std::collections::VecDeque;
+use std::path::{Path, PathBuf};
+use std::sync::Arc;
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::time::{Duration, Instant};
+
+use rand::SeedableRng;
+use rand_chacha::ChaCha8Rng;
+use rand_distr::{Distribution, Normal};
+use serde::Deserialize;
+
+use super::frames::{self, FrameFormat};
+use super::{BusMessage, FixationDatum, FrameHeader, GazeDatum, Notification, decode, encode_named};
+
+/// What `v` answers.
+pub const PUPIL_VERSION: &str = "3.5.1";
+
+/// The Pupil Remote command table, in Pupil Capture's order. Returns the reply
+/// (`None`: Pupil sends none) and the effect for the caller to apply.
+#[derive(Debug, Clone, PartialEq)]
+pub enum RemoteEffect {
+    None,
+    Forward(Vec<Vec<u8>>),
+    StartRecording(String),
+    StopRecording,
+    Calibration(bool),
+    SetTime(f64),
+}
+
+pub fn remote_reply(frames: &[Vec<u8>], sub_port: u16, pub_port: u16, pupil_now: f64) -> (Option<String>, RemoteEffect) {
+    if frames.len() > 1 {
+        return (Some("Message forwarded.".into()), RemoteEffect::Forward(frames.to_vec()));
+    }
+    let msg = frames.first().map(|f| String::from_utf8_lossy(f).into_owned()).unwrap_or_default();
+    if msg.is_empty() {
+        return (None, RemoteEffect::None);
+    }
+    let ok = || Some("OK".to_string());
+    if msg == "SUB_PORT" {
+        (Some(sub_port.to_string()), RemoteEffect::None)
+    } else if msg == "PUB_PORT" {
+        (Some(pub_port.to_string()), RemoteEffect::None)
+    } else if msg.starts_with('R') {
+        (ok(), RemoteEffect::StartRecording(msg.get(2..).unwrap_or("").trim().to_string()))
+    } else if msg.starts_with('r') {
+        (ok(), RemoteEffect::StopRecording)
+    } else if msg == "C" || msg == "c" {
+        (ok(), RemoteEffect::Calibration(msg == "C"))
+    } else if msg.starts_with('T') {
+        let arg = msg.get(2..).unwrap_or("");
+        match arg.trim().parse::<f64>() {
+            Ok(v) => (Some("Timesync successful.".into()), RemoteEffect::SetTime(v)),
+            Err(_) => (Some(format!("'{arg}' cannot be converted to float.")), RemoteEffect::None),
+        }
+    } else if msg.starts_with('t') {
+        (Some(python_float_repr(pupil_now)), RemoteEffect::None)
+    } else if msg.starts_with('v') {
+        (Some(PUPIL_VERSION.into()), RemoteEffect::None)
+    } else {
+        (Some("Unknown command.".into()), RemoteEffect::None)
+    }
+}
+
+/// Python's `repr(float)`: shortest round-trip digits, always with a point.
+pub fn python_float_repr(v: f64) -> String {
+    let s = format!("{v}");
+    if s.contains(['.', 'e', 'i', 'N']) { s } else { format!("{s}.0") }
+}
+
+/// The world camera's pinhole model, for turning gaze into visual angles.
+#[derive(Debug, Clone, Copy, Deserialize)]
+pub struct WorldCamera {
+    pub width: u32,
+    pub height: u32,
+    pub fx: f64,
+    pub fy: f64,
+}
+
+impl Default for WorldCamera {
+    /// Pupil Core's 1280×720 world camera (Pupil Capture's default intrinsics, rounded).
+    fn default() -> Self {
+        Self { width: 1280, height: 720, fx: 829.4, fy: 799.6 }
+    }
+}
+
+impl WorldCamera {
+    fn ray(&self, norm: [f64; 2]) -> [f64; 3] {
+        let px = (norm[0] - 0.5) * self.width as f64 / self.fx;
+        let py = (0.5 - norm[1]) * self.height as f64 / self.fy;
+        let n = (px * px + py * py + 1.0).sqrt();
+        [px / n, py / n, 1.0 / n]
+    }
+    /// Angle between two gaze points, degrees.
+    pub fn angle_deg(&self, a: [f64; 2], b: [f64; 2]) -> f64 {
+        let (ra, rb) = (self.ray(a), self.ray(b));
+        let dot = (ra[0] * rb[0] + ra[1] * rb[1] + ra[2] * rb[2]).clamp(-1.0, 1.0);
+        dot.acos().to_degrees()
+    }
+    /// Normalized offset of `deg` degrees, horizontally and vertically.
+    fn deg_to_norm(&self, deg: f64) -> [f64; 2] {
+        let t = deg.to_radians().tan();
+        [t * self.fx / self.width as f64, t * self.fy / self.height as f64]
+    }
+}
+
+/// One segment of a scripted gaze path: look at a point for a while.
+#[derive(Debug, Clone, Deserialize, PartialEq)]
+pub struct GazeSegment {
+    /// Normalized target, origin bottom-left (may be off-image).
+    pub x: f64,
+    pub y: f64,
+    pub hold_s: f64,
+}
+
+/// A scripted gaze path (YAML): segments in order, optionally looped.
+#[derive(Debug, Clone, Deserialize, PartialEq)]
+pub struct GazeScript {
+    pub segments: Vec<GazeSegment>,
+    #[serde(default = "yes")]
+    pub looped: bool,
+    /// Per-sample jitter (tracker precision), degrees.
+    #[serde(default = "default_jitter")]
+    pub jitter_deg: f64,
+    /// Per-segment offset (tracker accuracy), degrees.
+    #[serde(default = "default_bias")]
+    pub bias_deg: f64,
+    #[serde(default = "default_confidence")]
+    pub confidence: f64,
+}
+
+fn yes() -> bool {
+    true
+}
+fn default_jitter() -> f64 {
+    0.1
+}
+fn default_bias() -> f64 {
+    0.55
+}
+fn default_confidence() -> f64 {
+    0.95
+}
+
+impl GazeScript {
+    pub fn load(path: &Path) -> Result<Self, String> {
+        let text = std::fs::read_to_string(path).map_err(|e| format!("{}: {e}", path.display()))?;
+        let script: Self = serde_yaml::from_str(&text).map_err(|e| format!("{}: {e}", path.display()))?;
+        script.validate().map_err(|e| format!("{}: {e}", path.display()))?;
+        Ok(script)
+    }
+
+    pub fn validate(&self) -> Result<(), String> {
+        if self.segments.is_empty() {
+            return Err("gaze script has no segments".into());
+        }
+        for (i, s) in self.segments.iter().enumerate() {
+            if !(s.hold_s.is_finite() && s.hold_s > 0.0 && s.x.is_finite() && s.y.is_finite()) {
+                return Err(format!("segment {i}: needs finite x, y and hold_s > 0"));
+            }
+        }
+        Ok(())
+    }
+
+    /// A gaze that rests on the image centre.
+    pub fn centre() -> Self {
+        Self {
+            segments: vec![GazeSegment { x: 0.5, y: 0.5, hold_s: 1.0 }],
+            looped: true,
+            jitter_deg: default_jitter(),
+            bias_deg: default_bias(),
+            confidence: default_confidence(),
+        }
+    }
+
+    fn period(&self) -> f64 {
+        self.segments.iter().map(|s| s.hold_s).sum()
+    }
+
+    /// Segment index active at `t` seconds into the script (None: script over).
+    pub fn segment_at(&self, t: f64) -> Option<usize> {
+        let period = self.period();
+        let mut t = if self.looped { t.rem_euclid(period) } else { t };
+        for (i, s) in self.segments.iter().enumerate() {
+            if t < s.hold_s {
+                return Some(i);
+            }
+            t -= s.hold_s;
+        }
+        None
+    }
+
+    /// Number of whole segments started by `t` (counts loops), so each
+    /// visit of a segment gets its own accuracy offset.
+    fn visit_at(&self, t: f64) -> u64 {
+        let period = self.period();
+        let loops = if self.looped { (t / period).floor().max(0.0) } else { 0.0 };
+        loops as u64 * self.segments.len() as u64 + self.segment_at(t).unwrap_or(self.segments.len()) as u64
+    }
+}
+
+/// Deterministic gaze samples along a script.
+pub struct GazeGenerator {
+    script: GazeScript,
+    camera: WorldCamera,
+    seed: u64,
+    rng: ChaCha8Rng,
+    visit: Option<(u64, [f64; 2])>,
+}
+
+impl GazeGenerator {
+    pub fn new(script: GazeScript, camera: WorldCamera, seed: u64) -> Self {
+        Self { script, camera, seed, rng: ChaCha8Rng::seed_from_u64(seed), visit: None }
+    }
+
+    /// Gaze at `t` seconds into the script: (norm_pos, confidence), or None
+    /// when a non-looping script is over (eyes closed / no gaze).
+    pub fn sample(&mut self, t: f64) -> Option<([f64; 2], f64)> {
+        let seg = &self.script.segments[self.script.segment_at(t)?];
+        let visit = self.script.visit_at(t);
+        let bias = match self.visit {
+            Some((v, b)) if v == visit => b,
+            _ => {
+                // Accuracy offset: fixed per visit, from its own seeded stream.
+                let mut r = ChaCha8Rng::seed_from_u64(self.seed ^ visit.wrapping_mul(0x9E37_79B9_7F4A_7C15));
+                let angle = Normal::new(0.0, std::f64::consts::PI).expect("finite").sample(&mut r);
+                let d = self.camera.deg_to_norm(self.script.bias_deg);
+                let b = [d[0] * angle.cos(), d[1] * angle.sin()];
+                self.visit = Some((visit, b));
+                b
+            }
+        };
+        let jitter = self.camera.deg_to_norm(self.script.jitter_deg);
+        let n = Normal::new(0.0, 1.0).expect("finite");
+        let pos = [
+            seg.x + bias[0] + jitter[0] * n.sample(&mut self.rng),
+            seg.y + bias[1] + jitter[1] * n.sample(&mut self.rng),
+        ];
+        // Pupil clamps norm_pos to ±100.
+        Some(([pos[0].clamp(-100.0, 100.0), pos[1].clamp(-100.0, 100.0)], self.script.confidence))
+    }
+}
+
+/// Parameters of Pupil's online fixation detector.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct FixationParams {
+    pub max_dispersion_deg: f64,
+    pub min_duration_s: f64,
+}
+
+impl Default for FixationParams {
+    fn default() -> Self {
+        Self { max_dispersion_deg: 3.0, min_duration_s: 0.3 }
+    }
+}
+
+/// Emulates the online detector's output stream.
+pub struct OnlineFixationDetector {
+    pub params: FixationParams,
+    camera: WorldCamera,
+    gaze: VecDeque<(f64, [f64; 2], f64)>,
+    current: Option<(u64, [f64; 2])>,
+    next_id: u64,
+}
+
+impl OnlineFixationDetector {
+    pub fn new(params: FixationParams, camera: WorldCamera) -> Self {
+        Self { params, camera, gaze: VecDeque::new(), current: None, next_id: 1 }
+    }
+
+    pub fn push_gaze(&mut self, t: f64, pos: [f64; 2], confidence: f64) {
+        self.gaze.push_back((t, pos, confidence));
+    }
+
+    /// Called once per world frame: the fixation datum to publish, if any.
+    pub fn on_world_frame(&mut self, now: f64) -> Option<FixationDatum> {
+        let start = now - self.params.min_duration_s;
+        while self.gaze.front().is_some_and(|g| g.0 < start) {
+            self.gaze.pop_front();
+        }
+        let window: Vec<_> = self.gaze.iter().filter(|g| g.2 > 0.6).collect();
+        let (first, last) = (window.first()?, window.last()?);
+        let span = last.0 - first.0;
+        // Need (almost) the whole window covered by confident gaze.
+        if window.len() < 3 || span < 0.8 * self.params.min_duration_s {
+            self.current = None;
+            return None;
+        }
+        let mut dispersion: f64 = 0.0;
+        for (i, a) in window.iter().enumerate() {
+            for b in &window[i + 1..] {
+                dispersion = dispersion.max(self.camera.angle_deg(a.1, b.1));
+            }
+        }
+        if dispersion > self.params.max_dispersion_deg {
+            self.current = None;
+            return None;
+        }
+        let n = window.len() as f64;
+        let mean = [
+            window.iter().map(|g| g.1[0]).sum::<f64>() / n,
+            window.iter().map(|g| g.1[1]).sum::<f64>() / n,
+        ];
+        let id = match self.current {
+            Some((id, m)) if self.camera.angle_deg(m, mean) <= self.params.max_dispersion_deg => id,
+            _ => {
+                self.next_id += 1;
+                self.next_id - 1
+            }
+        };
+        self.current = Some((id, mean));
+        Some(FixationDatum {
+            topic: "fixations".into(),
+            norm_pos: mean,
+            dispersion,
+            method: "2d gaze".into(),
+            base_data: window.iter().map(|g| ("gaze.2d.01.".to_string(), g.0)).collect(),
+            timestamp: first.0,
+            duration: span * 1000.0,
+            confidence: window.iter().map(|g| g.2).sum::<f64>() / n,
+            id,
+            gaze_point_3d: None,
+        })
+    }
+}
+
+/// Where the simulated world camera's frames come from.
+pub enum WorldFrames {
+    /// The built-in test pattern (see [`pattern_pixel`]).
+    Pattern { width: u32, height: u32 },
+    /// One image, every frame.
+    Still { width: u32, height: u32, bgr: Vec<u8> },
+    /// Images of a folder in name order, looped.
+    Folder { paths: Vec<PathBuf> },
+}
+
+/// The test pattern's pixel (B, G, R): gradients in x and y, frame index in R.
+pub fn pattern_pixel(x: u32, y: u32, width: u32, height: u32, index: u64) -> [u8; 3] {
+    [
+        (x as u64 * 255 / width.saturating_sub(1).max(1) as u64) as u8,
+        (y as u64 * 255 / height.saturating_sub(1).max(1) as u64) as u8,
+        ((index * 8) % 256) as u8,
+    ]
+}
+
+fn read_bgr(path: &Path) -> Result<(u32, u32, Vec<u8>), String> {
+    use opencv::prelude::*;
+    let name = path.to_str().ok_or_else(|| format!("{}: not UTF-8", path.display()))?;
+    let m = opencv::imgcodecs::imread(name, opencv::imgcodecs::IMREAD_COLOR).map_err(|e| e.message)?;
+    if m.empty() {
+        return Err(format!("{}: cannot read image", path.display()));
+    }
+    let data = m.data_bytes().map_err(|e| e.message)?.to_vec();
+    Ok((m.cols() as u32, m.rows() as u32, data))
+}
+
+impl WorldFrames {
+    pub fn from_path(path: &Path) -> Result<Self, String> {
+        if path.is_dir() {
+            let mut paths: Vec<PathBuf> = std::fs::read_dir(path)
+                .map_err(|e| format!("{}: {e}", path.display()))?
+                .filter_map(|e| e.ok().map(|e| e.path()))
+                .filter(|p| {
+                    p.extension()
+                        .and_then(|e| e.to_str())
+                        .is_some_and(|e| matches!(e.to_ascii_lowercase().as_str(), "png" | "jpg" | "jpeg"))
+                })
+                .collect();
+            paths.sort();
+            if paths.is_empty() {
+                return Err(format!("{}: no png/jpg frames", path.display()));
+            }
+            Ok(Self::Folder { paths })
+        } else {
+            let (width, height, bgr) = read_bgr(path)?;
+            Ok(Self::Still { width, height, bgr })
+        }
+    }
+
+    /// BGR pixels of frame `index`.
+    pub fn frame(&self, index: u64) -> Result<(u32, u32, Vec<u8>), String> {
+        match self {
+            Self::Pattern { width, height } => {
+                let (w, h) = (*width, *height);
+                let mut out = Vec::with_capacity(w as usize * h as usize * 3);
+                for y in 0..h {
+                    for x in 0..w {
+                        out.extend_from_slice(&pattern_pixel(x, y, w, h, index));
+                    }
+                }
+                Ok((w, h, out))
+            }
+            Self::Still { width, height, bgr } => Ok((*width, *height, bgr.clone())),
+            Self::Folder { paths } => read_bgr(&paths[(index % paths.len() as u64) as usize]),
+        }
+    }
+}
+
+pub struct SimConfig {
+    pub host: String,
+    /// Pupil Remote port; 0 picks a free one (see [`SimServer::remote_port`]).
+    pub remote_port: u16,
+    pub fps: f64,
+    pub frames: WorldFrames,
+    pub gaze: GazeScript,
+    pub camera: WorldCamera,
+    pub fixation: FixationParams,
+    pub gaze_hz: f64,
+    pub publish_gaze: bool,
+    pub seed: u64,
+    pub jpeg_quality: i32,
+    /// Stop after this many world frames (None: run until stopped).
+    pub max_frames: Option<u64>,
+}
+
+impl Default for SimConfig {
+    fn default() -> Self {
+        Self {
+            host: "127.0.0.1".into(),
+            remote_port: 50020,
+            fps: 30.0,
+            frames: WorldFrames::Pattern { width: 1280, height: 720 },
+            gaze: GazeScript::centre(),
+            camera: WorldCamera::default(),
+            fixation: FixationParams::default(),
+            gaze_hz: 120.0,
+            publish_gaze: false,
+            seed: 1,
+            jpeg_quality: 90,
+            max_frames: None,
+        }
+    }
+}
+
+/// Counters the simulator reports when it stops.
+#[derive(Debug, Default, Clone, PartialEq)]
+pub struct SimStats {
+    pub frames: u64,
+    pub fixations: u64,
+    pub gaze: u64,
+    pub remote_requests: u64,
+    pub notifications: u64,
+}
+
+/// A running simulator: bound sockets and the backbone proxy thread.
+pub struct SimServer {
+    ctx: zmq::Context,
+    cfg: SimConfig,
+    rep: zmq::Socket,
+    publisher: zmq::Socket,
+    notify_sub: zmq::Socket,
+    proxy_control: zmq::Socket,
+    proxy: Option<std::thread::JoinHandle<()>>,
+    remote_port: u16,
+    sub_port: u16,
+    pub_port: u16,
+    epoch: Instant,
+    /// Pupil time = seconds since `epoch` + `time_base`.
+    time_base: f64,
+    format: FrameFormat,
+    stats: SimStats,
+}
+
+fn bound_port(s: &zmq::Socket) -> Result<u16, String> {
+    let ep = s.get_last_endpoint().map_err(|e| e.to_string())?.map_err(|_| "endpoint not UTF-8".to_string())?;
+    ep.rsplit(':').next().and_then(|p| p.parse().ok()).ok_or_else(|| format!("no port in {ep}"))
+}
+
+fn zerr(e: zmq::Error) -> String {
+    e.to_string()
+}
+
+impl SimServer {
+    pub fn bind(cfg: SimConfig) -> Result<Self, String> {
+        let ctx = zmq::Context::new();
+        let xsub = ctx.socket(zmq::XSUB).map_err(zerr)?;
+        let xpub = ctx.socket(zmq::XPUB).map_err(zerr)?;
+        // A slow subscriber must not make the backbone buffer gigabytes of frames.
+        xpub.set_sndhwm(64).map_err(zerr)?;
+        xsub.bind(&format!("tcp://{}:*", cfg.host)).map_err(zerr)?;
+        xpub.bind(&format!("tcp://{}:*", cfg.host)).map_err(zerr)?;
+        let (pub_port, sub_port) = (bound_port(&xsub)?, bound_port(&xpub)?);
+        let control_ep = format!("inproc://proxy-control-{}", std::process::id());
+        let proxy_control = ctx.socket(zmq::PAIR).map_err(zerr)?;
+        proxy_control.bind(&control_ep).map_err(zerr)?;
+        let ctx2 = ctx.clone();
+        let (mut xsub, mut xpub) = (xsub, xpub);
+        let proxy = std::thread::spawn(move || {
+            let Ok(mut control) = ctx2.socket(zmq::PAIR) else { return };
+            if control.connect(&control_ep).is_ok() {
+                let _ = zmq::proxy_steerable(&mut xsub, &mut xpub, &mut control);
+            }
+        });
+        let rep = Self::bind_rep(&ctx, &cfg.host, cfg.remote_port)?;
+        let remote_port = bound_port(&rep)?;
+        let publisher = ctx.socket(zmq::PUB).map_err(zerr)?;
+        publisher.set_sndhwm(64).map_err(zerr)?;
+        publisher.connect(&format!("tcp://{}:{pub_port}", cfg.host)).map_err(zerr)?;
+        let notify_sub = ctx.socket(zmq::SUB).map_err(zerr)?;
+        notify_sub.connect(&format!("tcp://{}:{sub_port}", cfg.host)).map_err(zerr)?;
+        notify_sub.set_subscribe(b"notify.").map_err(zerr)?;
+        Ok(Self {
+            ctx,
+            cfg,
+            rep,
+            publisher,
+            notify_sub,
+            proxy_control,
+            proxy: Some(proxy),
+            remote_port,
+            sub_port,
+            pub_port,
+            epoch: Instant::now(),
+            time_base: 1000.0,
+            format: FrameFormat::Jpeg, // Pupil's default since v2.1
+            stats: SimStats::default(),
+        })
+    }
+
+    fn bind_rep(ctx: &zmq::Context, host: &str, port: u16) -> Result<zmq::Socket, String> {
+        let rep = ctx.socket(zmq::REP).map_err(zerr)?;
+        rep.set_linger(0).map_err(zerr)?;
+        let ep = if port == 0 { format!("tcp://{host}:*") } else { format!("tcp://{host}:{port}") };
+        rep.bind(&ep).map_err(|e| format!("bind Pupil Remote on {ep}: {e}"))?;
+        Ok(rep)
+    }
+
+    pub fn remote_port(&self) -> u16 {
+        self.remote_port
+    }
+    pub fn sub_port(&self) -> u16 {
+        self.sub_port
+    }
+    pub fn pub_port(&self) -> u16 {
+        self.pub_port
+    }
+    pub fn stats(&self) -> &SimStats {
+        &self.stats
+    }
+
+    pub fn pupil_now(&self) -> f64 {
+        self.epoch.elapsed().as_secs_f64() + self.time_base
+    }
+
+    fn publish(&self, frames: &[&[u8]]) {
+        // PUB never blocks; a full queue drops, as on the real bus.
+        let _ = self.publisher.send_multipart(frames.iter().copied(), zmq::DONTWAIT);
+    }
+
+    fn notify(&self, n: &Notification) {
+        let [topic, payload] = n.to_frames();
+        self.publish(&[&topic, &payload]);
+    }
+
+    fn handle_remote(&mut self) -> Result<(), String> {
+        let frames = match self.rep.recv_multipart(zmq::DONTWAIT) {
+            Ok(f) => f,
+            Err(zmq::Error::EAGAIN) => return Ok(()),
+            Err(e) => return Err(e.to_string()),
+        };
+        self.stats.remote_requests += 1;
+        let (reply, effect) = remote_reply(&frames, self.sub_port, self.pub_port, self.pupil_now());
+        match effect {
+            RemoteEffect::Forward(f) => {
+                let refs: Vec<&[u8]> = f.iter().map(Vec::as_slice).collect();
+                self.publish(&refs);
+            }
+            RemoteEffect::SetTime(v) => {
+                self.time_base = v - self.epoch.elapsed().as_secs_f64();
+            }
+            RemoteEffect::StartRecording(_) | RemoteEffect::StopRecording | RemoteEffect::Calibration(_) | RemoteEffect::None => {}
+        }
+        match reply {
+            Some(r) => self.rep.send(r.as_bytes(), 0).map_err(zerr),
+            None => {
+                // Pupil raises and never answers; REP lockstep needs a fresh socket.
+                self.rep = Self::bind_rep(&self.ctx, &self.cfg.host, self.remote_port)?;
+                Ok(())
+            }
+        }
+    }
+
+    fn handle_notifications(&mut self) {
+        while let Ok(frames) = self.notify_sub.recv_multipart(zmq::DONTWAIT) {
+            let Ok(BusMessage::Notification(n)) = decode(&frames) else { continue };
+            self.stats.notifications += 1;
+            match n.subject.as_str() {
+                "frame_publishing.set_format" => {
+                    if let Some(f) = n.get("format").and_then(|v| v.as_str()).and_then(FrameFormat::parse) {
+                        self.format = f;
+                        self.notify(&Notification::new("frame_publishing.started").with("format", f.as_str()));
+                    }
+                }
+                "start_plugin" if n.get("name").and_then(|v| v.as_str()) == Some("Fixation_Detector") => {
+                    if let Some(rmpv::Value::Map(args)) = n.get("args") {
+                        for (k, v) in args {
+                            match (k.as_str(), v.as_f64().or_else(|| v.as_i64().map(|i| i as f64))) {
+                                (Some("max_dispersion"), Some(d)) if d > 0.0 => self.cfg.fixation.max_dispersion_deg = d,
+                                (Some("min_duration"), Some(ms)) if ms > 0.0 => self.cfg.fixation.min_duration_s = ms / 1000.0,
+                                _ => {}
+                            }
+                        }
+                    }
+                }
+                _ => {}
+            }
+        }
+    }
+
+    /// Serves until `stop` is set (or `max_frames` world frames were sent).
+    pub fn run(&mut self, stop: &AtomicBool) -> Result<SimStats, String> {
+        let mut gaze = GazeGenerator::new(self.cfg.gaze.clone(), self.cfg.camera, self.cfg.seed);
+        let mut detector = OnlineFixationDetector::new(self.cfg.fixation, self.cfg.camera);
+        let frame_period = Duration::from_secs_f64(1.0 / self.cfg.fps.max(0.1));
+        let gaze_period = 1.0 / self.cfg.gaze_hz.max(1.0);
+        let start = Instant::now();
+        let mut next_frame = start;
+        let mut gaze_t = 0.0; // script time of the next gaze sample
+        let mut index: u64 = 0;
+        let mut encoded: Option<(u64, FrameFormat, u32, u32, Arc<Vec<u8>>)> = None;
+        while !stop.load(Ordering::Relaxed) && self.cfg.max_frames.is_none_or(|m| index < m) {
+            let wait = next_frame.saturating_duration_since(Instant::now());
+            let mut items = [self.rep.as_poll_item(zmq::POLLIN), self.notify_sub.as_poll_item(zmq::POLLIN)];
+            zmq::poll(&mut items, (wait.as_millis() as i64).clamp(0, 50)).map_err(zerr)?;
+            let (remote_ready, notify_ready) = (items[0].is_readable(), items[1].is_readable());
+            if remote_ready {
+                self.handle_remote()?;
+            }
+            if notify_ready {
+                self.handle_notifications();
+            }
+            if Instant::now() < next_frame {
+                continue;
+            }
+            next_frame += frame_period;
+            let script_now = start.elapsed().as_secs_f64();
+            let pupil_offset = self.pupil_now() - script_now;
+            while gaze_t <= script_now {
+                if let Some((pos, conf)) = gaze.sample(gaze_t) {
+                    let ts = gaze_t + pupil_offset;
+                    detector.push_gaze(ts, pos, conf);
+                    if self.cfg.publish_gaze {
+                        let g = GazeDatum { topic: "gaze.2d.01.".into(), norm_pos: pos, confidence: conf, timestamp: ts };
+                        self.publish(&[b"gaze.2d.01.", &encode_named(&g)]);
+                        self.stats.gaze += 1;
+                    }
+                }
+                gaze_t += gaze_period;
+            }
+            let now = self.pupil_now();
+            if let Some(f) = detector.on_world_frame(now) {
+                self.publish(&[b"fixations", &encode_named(&f)]);
+                self.stats.fixations += 1;
+            }
+            // A still image is encoded once per format, not every frame.
+            let still = !matches!(self.cfg.frames, WorldFrames::Pattern { .. } | WorldFrames::Folder { .. });
+            let reuse = still && encoded.as_ref().is_some_and(|e| e.1 == self.format);
+            if !reuse {
+                let (w, h, bgr) = self.cfg.frames.frame(index)?;
+                let blob = frames::encode(self.format, w, h, &bgr, self.cfg.jpeg_quality).map_err(|e| e.to_string())?;
+                encoded = Some((index, self.format, w, h, Arc::new(blob)));
+            }
+            let (_, fmt, w, h, blob) = encoded.as_ref().expect("set above");
+            let header = FrameHeader {
+                topic: "frame.world".into(),
+                width: *w,
+                height: *h,
+                index,
+                timestamp: now,
+                format: fmt.as_str().into(),
+            };
+            self.publish(&[b"frame.world", &encode_named(&header), blob]);
+            self.stats.frames += 1;
+            index += 1;
+        }
+        Ok(self.stats.clone())
+    }
+}
+
+impl Drop for SimServer {
+    fn drop(&mut self) {
+        let _ = self.proxy_control.send("TERMINATE", 0);
+        if let Some(p) = self.proxy.take() {
+            let _ = p.join();
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn f(s: &str) -> Vec<Vec<u8>> {
+        vec![s.as_bytes().to_vec()]
+    }
+
+    #[test]
+    fn remote_table_matches_pupil_capture() {
+        let r = |s: &str| remote_reply(&f(s), 38593, 40001, 5123.456789);
+        assert_eq!(r("SUB_PORT").0.as_deref(), Some("38593"));
+        assert_eq!(r("PUB_PORT").0.as_deref(), Some("40001"));
+        assert_eq!(r("R my_session"), (Some("OK".into()), RemoteEffect::StartRecording("my_session".into())));
+        assert_eq!(r("R"), (Some("OK".into()), RemoteEffect::StartRecording(String::new())));
+        assert_eq!(r("r"), (Some("OK".into()), RemoteEffect::StopRecording));
+        assert_eq!(r("C"), (Some("OK".into()), RemoteEffect::Calibration(true)));
+        assert_eq!(r("c"), (Some("OK".into()), RemoteEffect::Calibration(false)));
+        assert_eq!(r("Cx").0.as_deref(), Some("Unknown command."));
+        assert_eq!(r("T 12.5"), (Some("Timesync successful.".into()), RemoteEffect::SetTime(12.5)));
+        assert_eq!(r("T abc").0.as_deref(), Some("'abc' cannot be converted to float."));
+        assert_eq!(r("t").0.as_deref(), Some("5123.456789"));
+        assert_eq!(r("v").0.as_deref(), Some(PUPIL_VERSION));
+        assert_eq!(r("hello").0.as_deref(), Some("Unknown command."));
+        assert_eq!(r(""), (None, RemoteEffect::None));
+        let multi = vec![b"notify.x".to_vec(), vec![0x80]];
+        assert_eq!(remote_reply(&multi, 1, 2, 0.0).0.as_deref(), Some("Message forwarded."));
+    }
+
+    #[test]
+    fn float_repr_like_python() {
+        assert_eq!(python_float_repr(5.0), "5.0");
+        assert_eq!(python_float_repr(0.1), "0.1");
+        assert_eq!(python_float_repr(1234.5), "1234.5");
+    }
+
+    #[test]
+    fn fixations_repeat_one_id_while_dwelling() {
+        let cam = WorldCamera::default();
+        let script = GazeScript {
+            segments: vec![
+                GazeSegment { x: 0.3, y: 0.3, hold_s: 1.0 },
+                GazeSegment { x: 0.8, y: 0.7, hold_s: 1.0 },
+            ],
+            looped: false,
+            jitter_deg: 0.1,
+            bias_deg: 0.55,
+            confidence: 0.95,
+        };
+        let mut g = GazeGenerator::new(script, cam, 7);
+        let mut d = OnlineFixationDetector::new(FixationParams::default(), cam);
+        let mut out = Vec::new();
+        let (mut t, mut next_frame) = (0.0, 0.0);
+        while t < 2.2 {
+            if let Some((p, c)) = g.sample(t) {
+                d.push_gaze(t, p, c);
+            }
+            if t >= next_frame {
+                if let Some(fx) = d.on_world_frame(t) {
+                    out.push(fx);
+                }
+                next_frame += 1.0 / 30.0;
+            }
+            t += 1.0 / 120.0;
+        }
+        let ids: Vec<u64> = out.iter().map(|f| f.id).collect();
+        let mut distinct = ids.clone();
+        distinct.dedup();
+        assert_eq!(distinct.len(), 2, "one id per dwell: {ids:?}");
+        let first_run: Vec<_> = out.iter().filter(|f| f.id == distinct[0]).collect();
+        assert!(first_run.len() > 15, "re-emitted each frame: {}", first_run.len());
+        for fx in &first_run {
+            assert!((fx.duration - 300.0).abs() < 40.0, "duration stays ≈ min_duration: {}", fx.duration);
+            assert!((fx.norm_pos[0] - 0.3).abs() < 0.05 && (fx.norm_pos[1] - 0.3).abs() < 0.05);
+        }
+        let last = first_run.last().unwrap();
+        let dwell = last.timestamp + last.duration / 1000.0 - first_run[0].timestamp;
+        assert!(dwell > 0.8 && dwell <= 1.0 + 1e-9, "dwell over the run ≈ hold: {dwell}");
+    }
+
+    #[test]
+    fn gaze_is_deterministic_from_the_seed() {
+        let run = |seed| {
+            let mut g = GazeGenerator::new(GazeScript::centre(), WorldCamera::default(), seed);
+            (0..50).map(|i| g.sample(i as f64 * 0.01).unwrap().0).collect::<Vec<_>>()
+        };
+        assert_eq!(run(3), run(3));
+        assert_ne!(run(3), run(4));
+    }
+
+    #[test]
+    fn bias_is_about_the_tracker_accuracy() {
+        let cam = WorldCamera::default();
+        let mut g = GazeGenerator::new(GazeScript { jitter_deg: 0.0, ..GazeScript::centre() }, cam, 11);
+        let (p, _) = g.sample(0.1).unwrap();
+        let err = cam.angle_deg(p, [0.5, 0.5]);
+        assert!(err > 0.3 && err < 0.8, "{err}");
+    }
+
+    #[test]
+    fn off_image_gaze_is_clamped_like_pupil() {
+        let script = GazeScript { segments: vec![GazeSegment { x: 250.0, y: -3.0, hold_s: 1.0 }], ..GazeScript::centre() };
+        let mut g = GazeGenerator::new(script, WorldCamera::default(), 1);
+        let (p, _) = g.sample(0.0).unwrap();
+        assert_eq!(p[0], 100.0);
+        assert!(p[1] < -2.9);
+    }
+
+    #[test]
+    fn scripts_are_validated() {
+        let bad: GazeScript = serde_yaml::from_str("segments: [{x: 0.5, y: 0.5, hold_s: 0}]").unwrap();
+        assert!(bad.validate().is_err());
+        let empty: GazeScript = serde_yaml::from_str("segments: []").unwrap();
+        assert!(empty.validate().is_err());
+    }
+}

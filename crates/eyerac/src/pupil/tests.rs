@@ -1,0 +1,203 @@
+use super::frames::{self, FrameFormat};
+use super::*;
+
+fn hex(s: &str) -> Vec<u8> {
+    (0..s.len()).step_by(2).map(|i| u8::from_str_radix(&s[i..i + 2], 16).unwrap()).collect()
+}
+
+// Golden bytes from msgpack 1.2.4 with use_bin_type=True (docs/pupil-core.md).
+const SET_FORMAT: &str = "82a77375626a656374bb6672616d655f7075626c697368696e672e7365745f666f726d6174a6666f726d6174a3626772";
+const FRAME_HEADER: &str = "86a5746f706963ab6672616d652e776f726c64a57769647468cd0500a6686569676874cd02d0a5696e6465782aa974696d657374616d70cb40934a0000000000a6666f726d6174a3626772";
+const FIXATION: &str = "89a5746f706963a96669786174696f6e73a86e6f726d5f706f7392cb3fe0000000000000cb3fd0000000000000aa64697370657273696f6ecb3ff3333333333333a66d6574686f64a732642067617a65a9626173655f646174619292ab67617a652e33642e30312ecb405900000000000092ab67617a652e33642e30312ecb4059004189374bc7a974696d657374616d70cb4059000000000000a86475726174696f6ecb4072c80000000000aa636f6e666964656e6365cb3fee666666666666a2696407";
+
+fn golden_fixation() -> FixationDatum {
+    FixationDatum {
+        topic: "fixations".into(),
+        norm_pos: [0.5, 0.25],
+        dispersion: 1.2,
+        method: "2d gaze".into(),
+        base_data: vec![("gaze.3d.01.".into(), 100.0), ("gaze.3d.01.".into(), 100.004)],
+        timestamp: 100.0,
+        duration: 300.5,
+        confidence: 0.95,
+        id: 7,
+        gaze_point_3d: None,
+    }
+}
+
+#[test]
+fn golden_vectors_encode_byte_exactly() {
+    let n = Notification::new("frame_publishing.set_format").with("format", "bgr");
+    assert_eq!(n.encode(), hex(SET_FORMAT));
+    let h = FrameHeader {
+        topic: "frame.world".into(),
+        width: 1280,
+        height: 720,
+        index: 42,
+        timestamp: 1234.5,
+        format: "bgr".into(),
+    };
+    assert_eq!(encode_named(&h), hex(FRAME_HEADER));
+    assert_eq!(encode_named(&golden_fixation()), hex(FIXATION));
+}
+
+#[test]
+fn golden_vectors_decode() {
+    let msg = decode(&[b"fixations".to_vec(), hex(FIXATION)]).unwrap();
+    assert_eq!(msg, BusMessage::Fixation(golden_fixation()));
+    let msg = decode(&[b"frame.world".to_vec(), hex(FRAME_HEADER), vec![0; 4]]).unwrap();
+    let BusMessage::Frame(h, blob) = msg else { panic!("{msg:?}") };
+    assert_eq!((h.width, h.height, h.index, h.timestamp, h.format.as_str()), (1280, 720, 42, 1234.5, "bgr"));
+    assert_eq!(blob.len(), 4);
+    let msg = decode(&[b"notify.frame_publishing.set_format".to_vec(), hex(SET_FORMAT)]).unwrap();
+    let BusMessage::Notification(n) = msg else { panic!() };
+    assert_eq!(n.subject, "frame_publishing.set_format");
+    assert_eq!(n.get("format").and_then(|v| v.as_str()), Some("bgr"));
+}
+
+#[test]
+fn integers_for_floats_and_unknown_fields_are_accepted() {
+    // A hand-written peer may send 0 for 0.0; Pupil adds fields freely.
+    let v = rmpv::Value::Map(vec![
+        ("topic".into(), "fixations".into()),
+        ("norm_pos".into(), rmpv::Value::Array(vec![0.into(), 1.into()])),
+        ("dispersion".into(), 1.into()),
+        ("timestamp".into(), 100.into()),
+        ("duration".into(), 300.into()),
+        ("confidence".into(), 1.into()),
+        ("id".into(), 3.into()),
+        ("something_new".into(), "x".into()),
+    ]);
+    let mut buf = Vec::new();
+    rmpv::encode::write_value(&mut buf, &v).unwrap();
+    let BusMessage::Fixation(f) = decode(&[b"fixations".to_vec(), buf]).unwrap() else { panic!() };
+    assert_eq!((f.norm_pos, f.duration, f.id), ([0.0, 1.0], 300.0, 3));
+}
+
+#[test]
+fn off_image_norm_pos_passes_through() {
+    let mut f = golden_fixation();
+    f.norm_pos = [-100.0, 37.5];
+    let BusMessage::Fixation(back) = decode(&[b"fixations".to_vec(), encode_named(&f)]).unwrap() else { panic!() };
+    assert_eq!(back.norm_pos, [-100.0, 37.5]);
+}
+
+#[test]
+fn malformed_messages_are_errors() {
+    let kind = |frames: &[Vec<u8>]| decode(frames).unwrap_err().kind();
+    assert_eq!(kind(&[]), "too-few-frames");
+    assert_eq!(kind(&[b"fixations".to_vec()]), "too-few-frames");
+    assert_eq!(kind(&[vec![0xff, 0xfe], vec![0x80]]), "topic-not-utf8");
+    assert_eq!(kind(&[b"fixations".to_vec(), vec![0xc1]]), "bad-payload");
+    let truncated = hex(FIXATION)[..40].to_vec();
+    assert_eq!(kind(&[b"fixations".to_vec(), truncated]), "bad-payload");
+    assert_eq!(kind(&[b"frame.world".to_vec(), hex(FRAME_HEADER)]), "missing-blob");
+    assert_eq!(kind(&[b"frame.eye.0".to_vec(), hex(FRAME_HEADER), vec![]]), "topic-mismatch");
+    let mut nan = golden_fixation();
+    nan.timestamp = f64::NAN;
+    assert_eq!(kind(&[b"fixations".to_vec(), encode_named(&nan)]), "bad-value");
+    assert_eq!(kind(&[b"notify.x".to_vec(), vec![0x92, 1, 2]]), "bad-payload");
+    assert!(matches!(decode(&[b"pupil.0.3d".to_vec(), vec![0x80]]), Ok(BusMessage::Other(_))));
+}
+
+mod fuzz {
+    use super::*;
+    use proptest::prelude::*;
+
+    fn mutate(base: Vec<u8>, cuts: &[(usize, u8)], truncate: usize) -> Vec<u8> {
+        let mut b = base;
+        for &(i, v) in cuts {
+            if !b.is_empty() {
+                let n = b.len();
+                b[i % n] = v;
+            }
+        }
+        b.truncate(truncate.min(b.len()));
+        b
+    }
+
+    proptest! {
+        #![proptest_config(ProptestConfig { cases: 10_000, failure_persistence: None, ..ProptestConfig::default() })]
+        /// 10 000 corrupted or random messages: the decoder never panics and
+        /// gives every one an outcome (decoded, or an error the node counts).
+        #[test]
+        fn decoder_never_panics(
+            which in 0usize..4,
+            cuts in proptest::collection::vec((any::<usize>(), any::<u8>()), 0..6),
+            truncate in any::<usize>(),
+            noise in proptest::collection::vec(any::<u8>(), 0..64),
+            nframes in 0usize..4,
+        ) {
+            let (topic, body): (&[u8], Vec<u8>) = match which {
+                0 => (b"fixations", hex(FIXATION)),
+                1 => (b"frame.world", hex(FRAME_HEADER)),
+                2 => (b"notify.frame_publishing.set_format", hex(SET_FORMAT)),
+                _ => (b"gaze.3d.01.", noise.clone()),
+            };
+            let body = mutate(body, &cuts, truncate);
+            let frames: Vec<Vec<u8>> = [topic.to_vec(), body, noise].into_iter().take(nframes).collect();
+            let outcome = match decode(&frames) {
+                Ok(_) => "ok",
+                Err(e) => e.kind(),
+            };
+            prop_assert!(!outcome.is_empty());
+            if let Ok(BusMessage::Frame(h, blob)) = decode(&frames) {
+                // Whatever the header claims, pixel decoding is checked too.
+                let _ = frames::decode(&h.format, h.width, h.height, blob);
+            }
+        }
+    }
+}
+
+fn pattern(w: u32, h: u32) -> Vec<u8> {
+    let f = sim::WorldFrames::Pattern { width: w, height: h };
+    f.frame(5).unwrap().2
+}
+
+fn mean_abs_diff(a: &[u8], b: &[u8]) -> f64 {
+    a.iter().zip(b).map(|(x, y)| (*x as f64 - *y as f64).abs()).sum::<f64>() / a.len() as f64
+}
+
+#[test]
+fn all_four_formats_round_trip() {
+    let (w, h) = (64, 48);
+    let bgr = pattern(w, h);
+    for fmt in FrameFormat::ALL {
+        let blob = frames::encode(fmt, w, h, &bgr, 95).unwrap();
+        let px = frames::decode(fmt.as_str(), w, h, blob).unwrap();
+        match fmt {
+            FrameFormat::Bgr => assert_eq!(px.data, bgr),
+            FrameFormat::Gray => {
+                assert_eq!(px.encoding, "mono8");
+                let expect: Vec<u8> = bgr
+                    .chunks(3)
+                    .map(|p| (0.114 * p[0] as f32 + 0.587 * p[1] as f32 + 0.299 * p[2] as f32).round() as u8)
+                    .collect();
+                assert_eq!(px.data, expect);
+            }
+            FrameFormat::Yuv => {
+                assert_eq!(px.encoding, "bgr8");
+                assert!(mean_abs_diff(&px.data, &bgr) < 2.0, "yuv {}", mean_abs_diff(&px.data, &bgr));
+            }
+            FrameFormat::Jpeg => {
+                assert_eq!(px.encoding, "bgr8");
+                assert!(mean_abs_diff(&px.data, &bgr) < 4.0, "jpeg {}", mean_abs_diff(&px.data, &bgr));
+            }
+        }
+    }
+}
+
+#[test]
+fn frame_sizes_are_checked() {
+    let e = |f: &str, w, h, n: usize| frames::decode(f, w, h, vec![0u8; n]).unwrap_err().kind();
+    assert_eq!(e("bgr", 4, 4, 47), "truncated-frame");
+    assert_eq!(e("gray", 4, 4, 17), "truncated-frame");
+    assert_eq!(e("yuv", 4, 4, 31), "truncated-frame");
+    assert_eq!(e("yuv", 5, 4, 40), "odd-width");
+    assert_eq!(e("bgr", 0, 4, 0), "bad-dimensions");
+    assert_eq!(e("bgr", 100_000, 100_000, 3), "bad-dimensions");
+    assert_eq!(e("png", 4, 4, 48), "unknown-format");
+    assert_eq!(e("jpeg", 4, 4, 48), "bad-jpeg");
+    let jpeg = frames::encode(FrameFormat::Jpeg, 8, 8, &pattern(8, 8), 90).unwrap();
+    assert_eq!(frames::decode("jpeg", 16, 8, jpeg).unwrap_err().kind(), "bad-jpeg");
+}

@@ -1,0 +1,268 @@
+use std::sync::Arc;
+
+use arrow_array::{Array, ArrayRef, Float64Array, StringArray, StructArray, UInt32Array};
+use arrow_schema::{DataType, Field, Fields};
+
+use super::*;
+
+fn frame(cam: &str, i: u64) -> FrameRef {
+    FrameRef { camera_id: cam.into(), frame_index: i, timestamp: 12.5 + i as f64, host_timestamp: 1.7e9 }
+}
+
+fn image(w: u32, h: u32) -> Image {
+    let data: Vec<u8> = (0..w * h * 3).map(|i| (i % 251) as u8).collect();
+    Image { width: w, height: h, encoding: "bgr8".into(), data: Buffer::from_vec(data), frame: frame("world", 3) }
+}
+
+fn bbox(label: &str) -> BoundingBox {
+    BoundingBox { x: 10.5, y: 20.0, width: 30.0, height: 40.25, confidence: 0.9, label: label.into() }
+}
+
+fn round_trip<T: Message + std::fmt::Debug + PartialEq>(msg: &T) {
+    let arrow = msg.to_arrow();
+    assert_eq!(arrow.data_type(), &T::data_type(), "{} type is stable", T::URN);
+    let back = T::from_arrow(arrow.as_ref()).expect("round trip");
+    assert_eq!(&back, msg);
+}
+
+#[test]
+fn every_message_round_trips() {
+    round_trip(&image(4, 3));
+    round_trip(&DepthImage {
+        width: 2,
+        height: 2,
+        encoding: "mono16".into(),
+        data: Buffer::from_vec(vec![1u8, 0, 2, 0, 0, 0, 255, 255]),
+        depth_scale: 0.001,
+        frame: frame("robot", 9),
+    });
+    let intr = Intrinsics {
+        width: 640,
+        height: 480,
+        fx: 380.0,
+        fy: 381.0,
+        ppx: 320.5,
+        ppy: 240.5,
+        model: "brown_conrady".into(),
+        coeffs: vec![0.1, -0.2, 0.0, 0.001, 0.0],
+    };
+    let pose = Pose {
+        position: Vector3 { x: 0.1, y: 0.2, z: 0.3 },
+        orientation: Quaternion { x: 0.0, y: 0.0, z: 0.7071, w: 0.7071 },
+    };
+    for base_to_camera in [None, Some(pose)] {
+        round_trip(&CameraInfo {
+            camera_id: "robot".into(),
+            color: intr.clone(),
+            depth: Intrinsics { model: "none".into(), coeffs: vec![], ..intr.clone() },
+            depth_to_color: Transform { translation: Vector3 { x: -0.059, y: 0.0, z: 0.0 }, ..Default::default() },
+            depth_scale: 0.001,
+            base_to_camera,
+            timestamp: 3.0,
+        });
+    }
+    for boxes in [vec![], vec![bbox("cup")], vec![bbox("cup"), bbox("bottle")]] {
+        let class_ids = (0..boxes.len() as u32).collect();
+        round_trip(&Detections {
+            boxes,
+            class_ids,
+            frame: frame("robot", 1),
+            image_width: 640,
+            image_height: 480,
+            model: "objects@1".into(),
+        });
+    }
+    round_trip(&Fixation {
+        id: 7,
+        timestamp: 100.0,
+        host_timestamp: 1.7e9,
+        norm_x: -3.5,
+        norm_y: 1.25,
+        duration_ms: 300.5,
+        dispersion_deg: 1.2,
+        confidence: 0.95,
+        method: "2d gaze".into(),
+    });
+    round_trip(&Gaze { topic: "gaze.3d.01.".into(), timestamp: 1.0, host_timestamp: 2.0, norm_x: 0.1, norm_y: 0.9, confidence: 0.8 });
+    for secondary_cutout in [None, Some(image(2, 2))] {
+        round_trip(&Selection {
+            selection_id: 4,
+            task: "fill-cup".into(),
+            allowed_classes: vec!["bottle".into()],
+            pictogram: bbox("fill-cup"),
+            cutout: image(5, 4),
+            cutout_x: 3,
+            cutout_y: 0,
+            fixation_id: 7,
+            dwell_ms: 812.0,
+            secondary_classes: vec!["cup".into(), "mug".into()],
+            secondary_cutout,
+        });
+    }
+    round_trip(&MatchResult {
+        selection_id: 4,
+        task: "drink".into(),
+        role: ObjectRole::Primary,
+        method: Some(MatchMethod::Comparative),
+        object: Ok((bbox("cup"), 41)),
+        good_matches: 23,
+        inliers: 17,
+        score: 17.0,
+        robot_frame: frame("robot", 8),
+    });
+    round_trip(&MatchResult {
+        role: ObjectRole::Secondary,
+        method: Some(MatchMethod::InTheWild),
+        object: Err("too few inliers (3 < 8)".into()),
+        ..Default::default()
+    });
+    round_trip(&MatchResult::default());
+    for secondary_target in [None, Some(pose)] {
+        round_trip(&TaskGoal {
+            goal_id: "g-4".into(),
+            selection_id: 4,
+            task: "drink".into(),
+            frame_id: "base".into(),
+            target: pose,
+            extent: Vector3 { x: 0.08, y: 0.08, z: 0.1 },
+            points: PointCloud::from_points(&[[0.1, 0.2, 0.3], [0.4, 0.5, 0.6]]),
+            secondary_target,
+            timestamp: 5.0,
+        });
+    }
+    for status in [GoalState::Accepted, GoalState::Executing, GoalState::Succeeded, GoalState::Aborted, GoalState::Canceled] {
+        round_trip(&GoalStatus { goal_id: "g-4".into(), status, message: "ok".into(), timestamp: 1.0 });
+    }
+}
+
+#[test]
+fn image_data_is_not_copied_on_read() {
+    let img = image(64, 48);
+    let arrow = img.to_arrow();
+    let back = Image::from_arrow(arrow.as_ref()).unwrap();
+    assert_eq!(back.data.as_ptr(), img.data.as_ptr(), "reader slices the sender's buffer");
+}
+
+#[test]
+fn image_superset_of_std_image() {
+    // std/media/v1/Image fields keep their std types at the top level.
+    let DataType::Struct(fields) = Image::data_type() else { panic!() };
+    let ty = |n: &str| fields.find(n).map(|(_, f)| f.data_type().clone());
+    assert_eq!(ty("width"), Some(DataType::UInt32));
+    assert_eq!(ty("height"), Some(DataType::UInt32));
+    assert_eq!(ty("encoding"), Some(DataType::Utf8));
+    assert_eq!(ty("data"), Some(DataType::LargeBinary));
+}
+
+#[test]
+fn validate_rejects_truncated_and_unknown_images() {
+    let mut img = image(4, 3);
+    img.validate().unwrap();
+    img.data = img.data.slice_with_length(0, 35);
+    assert!(matches!(img.validate(), Err(SchemaError::Invalid { field, .. }) if field == "data"));
+    let mut img = image(4, 3);
+    img.encoding = "yuv422".into();
+    assert!(img.validate().is_err());
+    let mut img = image(4, 3);
+    img.width = 0;
+    assert!(img.validate().is_err());
+}
+
+#[test]
+fn depth_lookup_is_bounds_checked() {
+    let d = DepthImage {
+        width: 2,
+        height: 1,
+        encoding: "mono16".into(),
+        data: Buffer::from_vec(vec![0x10u8, 0x27, 0, 0]),
+        depth_scale: 0.001,
+        frame: frame("robot", 0),
+    };
+    d.validate().unwrap();
+    assert_eq!(d.raw_at(0, 0), Some(10_000));
+    assert_eq!(d.raw_at(1, 0), Some(0));
+    assert_eq!(d.raw_at(2, 0), None);
+    assert_eq!(d.raw_at(0, 1), None);
+}
+
+#[test]
+fn foreign_arrays_are_errors_not_panics() {
+    let not_struct: ArrayRef = Arc::new(UInt32Array::from(vec![1, 2]));
+    assert!(matches!(Fixation::from_arrow(not_struct.as_ref()), Err(SchemaError::NotStruct(_))));
+
+    let two_rows = StructArray::new(
+        Fields::from(vec![Field::new("id", DataType::Float64, true)]),
+        vec![Arc::new(Float64Array::from(vec![1.0, 2.0])) as ArrayRef],
+        None,
+    );
+    assert_eq!(Fixation::from_arrow(&two_rows), Err(SchemaError::RowCount(2)));
+
+    let missing = StructArray::new(
+        Fields::from(vec![Field::new("id", DataType::UInt64, true)]),
+        vec![Arc::new(arrow_array::UInt64Array::from(vec![1])) as ArrayRef],
+        None,
+    );
+    assert_eq!(Fixation::from_arrow(&missing), Err(SchemaError::Missing("timestamp".into())));
+
+    let wrong = StructArray::new(
+        Fields::from(vec![Field::new("id", DataType::Utf8, true)]),
+        vec![Arc::new(StringArray::from(vec!["7"])) as ArrayRef],
+        None,
+    );
+    assert!(matches!(Fixation::from_arrow(&wrong), Err(SchemaError::WrongType { .. })));
+
+    let null = StructArray::new(
+        Fields::from(vec![Field::new("id", DataType::UInt64, true)]),
+        vec![Arc::new(arrow_array::UInt64Array::from(vec![None])) as ArrayRef],
+        None,
+    );
+    assert_eq!(Fixation::from_arrow(&null), Err(SchemaError::Null("id".into())));
+}
+
+#[test]
+fn nested_errors_name_the_path() {
+    let mut sel = Selection { cutout: image(2, 2), ..Default::default() };
+    sel.pictogram = bbox("drink");
+    let arrow = sel.to_arrow();
+    let s = arrow.as_any().downcast_ref::<StructArray>().unwrap();
+    // Replace the cutout's frame with a struct lacking `frame_index`.
+    let (fields, mut cols, _) = s.clone().into_parts();
+    let i = fields.find("cutout").unwrap().0;
+    let cutout = cols[i].as_any().downcast_ref::<StructArray>().unwrap().clone();
+    let (cf, mut ccols, _) = cutout.into_parts();
+    let j = cf.find("frame").unwrap().0;
+    let bad_frame = StructArray::new(
+        Fields::from(vec![Field::new("camera_id", DataType::Utf8, true)]),
+        vec![Arc::new(StringArray::from(vec!["world"])) as ArrayRef],
+        None,
+    );
+    let mut cf: Vec<Field> = cf.iter().map(|f| f.as_ref().clone()).collect();
+    cf[j] = Field::new("frame", bad_frame.data_type().clone(), true);
+    ccols[j] = Arc::new(bad_frame);
+    let cutout = StructArray::new(Fields::from(cf), ccols, None);
+    let mut fv: Vec<Field> = fields.iter().map(|f| f.as_ref().clone()).collect();
+    fv[i] = Field::new("cutout", cutout.data_type().clone(), true);
+    cols[i] = Arc::new(cutout);
+    let broken = StructArray::new(Fields::from(fv), cols, None);
+    assert_eq!(
+        Selection::from_arrow(&broken),
+        Err(SchemaError::Missing("cutout.frame.frame_index".into()))
+    );
+}
+
+#[test]
+fn detections_with_mismatched_class_ids_are_rejected() {
+    let d = Detections { boxes: vec![bbox("cup")], class_ids: vec![], ..Default::default() };
+    assert!(matches!(
+        Detections::from_arrow(d.to_arrow().as_ref()),
+        Err(SchemaError::Invalid { field, .. }) if field == "class_ids"
+    ));
+}
+
+#[test]
+fn point_cloud_checks_its_length() {
+    let pc = PointCloud { points: Buffer::from_vec(vec![0u8; 11]), width: 1, height: 1 };
+    assert!(pc.to_points().is_err());
+    let pc = PointCloud::from_points(&[[1.0, -2.0, 3.5]]);
+    assert_eq!(pc.to_points().unwrap(), vec![[1.0, -2.0, 3.5]]);
+}

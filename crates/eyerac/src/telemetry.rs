@@ -1,0 +1,104 @@
+//! Per-node counters of what was received, sent and dropped (and why).
+//!
+//! Every node and operator keeps one and prints it as a single
+//! `EYERAC_SUMMARY {json}` line when it stops, and a shorter progress line
+//! now and then: researchers see where data is lost, and the dataflow test
+//! checks from these lines that data crossed every edge.
+
+use std::collections::BTreeMap;
+use std::time::{Duration, Instant};
+
+pub const SUMMARY_PREFIX: &str = "EYERAC_SUMMARY ";
+
+#[derive(Debug, Clone)]
+pub struct Counters {
+    node: String,
+    pub received: BTreeMap<String, u64>,
+    pub sent: BTreeMap<String, u64>,
+    pub dropped: BTreeMap<String, u64>,
+    last_report: Instant,
+    every: Duration,
+}
+
+impl Counters {
+    pub fn new(node: &str) -> Self {
+        Self {
+            node: node.into(),
+            received: BTreeMap::new(),
+            sent: BTreeMap::new(),
+            dropped: BTreeMap::new(),
+            last_report: Instant::now(),
+            every: Duration::from_secs(5),
+        }
+    }
+
+    pub fn received(&mut self, input: &str) {
+        *self.received.entry(input.into()).or_default() += 1;
+    }
+    pub fn sent(&mut self, output: &str) {
+        *self.sent.entry(output.into()).or_default() += 1;
+    }
+    /// Counts a drop and logs it; the first few of each reason in full, then
+    /// every thousandth, so a flood of bad input cannot flood the log.
+    pub fn dropped(&mut self, reason: &str, detail: &dyn std::fmt::Display) {
+        let n = self.dropped.entry(reason.into()).or_default();
+        *n += 1;
+        if *n <= 5 || *n % 1000 == 0 {
+            eprintln!("[{}] dropped ({reason}, #{n}): {detail}", self.node);
+        }
+    }
+    pub fn dropped_total(&self) -> u64 {
+        self.dropped.values().sum()
+    }
+
+    pub fn json(&self) -> serde_json::Value {
+        serde_json::json!({
+            "node": self.node,
+            "received": self.received,
+            "sent": self.sent,
+            "dropped": self.dropped,
+        })
+    }
+
+    /// The stop-time line the dataflow test reads.
+    pub fn summary_line(&self) -> String {
+        format!("{SUMMARY_PREFIX}{}", self.json())
+    }
+
+    /// A progress line at most every few seconds (None otherwise).
+    pub fn progress(&mut self) -> Option<String> {
+        if self.last_report.elapsed() < self.every {
+            return None;
+        }
+        self.last_report = Instant::now();
+        Some(format!(
+            "[{}] received {:?} sent {:?} dropped {:?}",
+            self.node, self.received, self.sent, self.dropped
+        ))
+    }
+}
+
+/// Parses an `EYERAC_SUMMARY` line back (for tests and the evaluation tools).
+pub fn parse_summary(line: &str) -> Option<serde_json::Value> {
+    let at = line.find(SUMMARY_PREFIX)?;
+    serde_json::from_str(line[at + SUMMARY_PREFIX.len()..].trim()).ok()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn summary_round_trips() {
+        let mut c = Counters::new("pupil-source");
+        c.received("tick");
+        c.sent("fixation");
+        c.sent("fixation");
+        c.dropped("bad-payload", &"x");
+        let v = parse_summary(&format!("some log prefix {}", c.summary_line())).unwrap();
+        assert_eq!(v["node"], "pupil-source");
+        assert_eq!(v["sent"]["fixation"], 2);
+        assert_eq!(v["dropped"]["bad-payload"], 1);
+        assert_eq!(c.dropped_total(), 1);
+    }
+}

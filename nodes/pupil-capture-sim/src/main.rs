@@ -1,0 +1,102 @@
+//! Pupil Capture simulator. Runs standalone (`eyerac-pupil-capture-sim
+//! --help`) or as a node of the embedded-default dataflow, where it serves
+//! Pupil Remote on loopback and stops with the dataflow. It sends no dora
+//! outputs: like the real Capture, it is reached over ZMQ.
+
+use std::path::PathBuf;
+use std::sync::Arc;
+use std::sync::atomic::{AtomicBool, Ordering};
+
+use clap::Parser;
+use dora_node_api::{DoraNode, Event};
+use eyerac::pupil::sim::{FixationParams, GazeScript, SimConfig, SimServer, WorldFrames};
+use eyre::{bail, eyre};
+
+#[derive(Parser, Debug)]
+#[command(version, about = "Pupil Capture simulator (wire-exact Pupil Remote, frames, fixations)")]
+struct Args {
+    /// Address to bind (keep it on loopback unless you mean otherwise).
+    #[arg(long, env = "SIM_HOST", default_value = "127.0.0.1")]
+    host: String,
+    /// Pupil Remote port (0: any free port, printed at start).
+    #[arg(long, env = "SIM_PORT", default_value_t = 50020)]
+    port: u16,
+    /// World frames: an image file or a folder of png/jpg frames (default: test pattern).
+    #[arg(long, env = "SIM_WORLD")]
+    world: Option<PathBuf>,
+    /// Test-pattern size, when no --world is given.
+    #[arg(long, env = "SIM_WIDTH", default_value_t = 1280)]
+    width: u32,
+    #[arg(long, env = "SIM_HEIGHT", default_value_t = 720)]
+    height: u32,
+    /// Gaze script (YAML); default: a steady look at the centre.
+    #[arg(long, env = "SIM_GAZE")]
+    gaze: Option<PathBuf>,
+    #[arg(long, env = "SIM_FPS", default_value_t = 30.0)]
+    fps: f64,
+    #[arg(long, env = "SIM_SEED", default_value_t = 1)]
+    seed: u64,
+    /// Also publish gaze datums (gaze.2d.01.).
+    #[arg(long, env = "SIM_PUBLISH_GAZE", default_value_t = false)]
+    publish_gaze: bool,
+    /// Fixation detector max dispersion (deg) and min duration (ms), as Pupil's defaults.
+    #[arg(long, default_value_t = 3.0)]
+    max_dispersion: f64,
+    #[arg(long, default_value_t = 300.0)]
+    min_duration_ms: f64,
+    /// Stop after this many world frames.
+    #[arg(long)]
+    max_frames: Option<u64>,
+}
+
+fn main() -> eyre::Result<()> {
+    let args = Args::parse();
+    let frames = match &args.world {
+        Some(p) => WorldFrames::from_path(p).map_err(|e| eyre!(e))?,
+        None => WorldFrames::Pattern { width: args.width, height: args.height },
+    };
+    let gaze = match &args.gaze {
+        Some(p) => GazeScript::load(p).map_err(|e| eyre!(e))?,
+        None => GazeScript::centre(),
+    };
+    if !(args.fps > 0.0 && args.fps <= 240.0) {
+        bail!("--fps {} out of range (0, 240]", args.fps);
+    }
+    let cfg = SimConfig {
+        host: args.host,
+        remote_port: args.port,
+        fps: args.fps,
+        frames,
+        gaze,
+        fixation: FixationParams { max_dispersion_deg: args.max_dispersion, min_duration_s: args.min_duration_ms / 1000.0 },
+        publish_gaze: args.publish_gaze,
+        seed: args.seed,
+        max_frames: args.max_frames,
+        ..SimConfig::default()
+    };
+    let mut server = SimServer::bind(cfg).map_err(|e| eyre!(e))?;
+    println!(
+        "pupil-capture-sim: Pupil Remote on port {} (SUB_PORT {}, PUB_PORT {})",
+        server.remote_port(),
+        server.sub_port(),
+        server.pub_port()
+    );
+    let stop = Arc::new(AtomicBool::new(false));
+    if std::env::var_os("DORA_NODE_CONFIG").is_some() {
+        // Under dora: stop when the dataflow stops.
+        let (node, mut events) = DoraNode::init_from_env()?;
+        let stop = stop.clone();
+        std::thread::spawn(move || {
+            let _node = node; // dropping it would tell dora we are done
+            while let Some(event) = events.recv() {
+                if matches!(event, Event::Stop(_)) {
+                    break;
+                }
+            }
+            stop.store(true, Ordering::Relaxed);
+        });
+    }
+    let stats = server.run(&stop).map_err(|e| eyre!(e))?;
+    println!("pupil-capture-sim: stopped after {stats:?}");
+    Ok(())
+}
