@@ -116,35 +116,53 @@ mod fuzz {
         b
     }
 
-    proptest! {
-        #![proptest_config(ProptestConfig { cases: 10_000, failure_persistence: None, ..ProptestConfig::default() })]
-        /// 10 000 corrupted or random messages: the decoder never panics and
-        /// gives every one an outcome (decoded, or an error the node counts).
-        #[test]
-        fn decoder_never_panics(
-            which in 0usize..4,
-            cuts in proptest::collection::vec((any::<usize>(), any::<u8>()), 0..6),
-            truncate in any::<usize>(),
-            noise in proptest::collection::vec(any::<u8>(), 0..64),
-            nframes in 0usize..4,
-        ) {
-            let (topic, body): (&[u8], Vec<u8>) = match which {
-                0 => (b"fixations", hex(FIXATION)),
-                1 => (b"frame.world", hex(FRAME_HEADER)),
-                2 => (b"notify.frame_publishing.set_format", hex(SET_FORMAT)),
-                _ => (b"gaze.3d.01.", noise.clone()),
-            };
-            let body = mutate(body, &cuts, truncate);
-            let frames: Vec<Vec<u8>> = [topic.to_vec(), body, noise].into_iter().take(nframes).collect();
-            let outcome = match decode(&frames) {
-                Ok(_) => "ok",
-                Err(e) => e.kind(),
-            };
-            prop_assert!(!outcome.is_empty());
-            if let Ok(BusMessage::Frame(h, blob)) = decode(&frames) {
-                // Whatever the header claims, pixel decoding is checked too.
-                let _ = frames::decode(&h.format, h.width, h.height, blob);
-            }
+    /// 10 000 corrupted or random messages: the decoder never panics and
+    /// gives every one an outcome (decoded, or an error kind the node counts).
+    #[test]
+    fn decoder_never_panics_on_10k_malformed_messages() {
+        let strategy = (
+            0usize..4,
+            proptest::collection::vec((any::<usize>(), any::<u8>()), 1..6),
+            any::<usize>(),
+            proptest::collection::vec(any::<u8>(), 0..64),
+            0usize..4,
+        );
+        let mut runner = proptest::test_runner::TestRunner::new(ProptestConfig {
+            cases: 10_000,
+            failure_persistence: None,
+            ..ProptestConfig::default()
+        });
+        let outcomes = std::cell::RefCell::new(std::collections::BTreeMap::<&'static str, u32>::new());
+        runner
+            .run(&strategy, |(which, cuts, truncate, noise, nframes)| {
+                let (topic, body): (&[u8], Vec<u8>) = match which {
+                    0 => (b"fixations", hex(FIXATION)),
+                    1 => (b"frame.world", hex(FRAME_HEADER)),
+                    2 => (b"notify.frame_publishing.set_format", hex(SET_FORMAT)),
+                    _ => (b"gaze.3d.01.", noise.clone()),
+                };
+                let body = mutate(body, &cuts, truncate);
+                let frames: Vec<Vec<u8>> = [topic.to_vec(), body, noise].into_iter().take(nframes).collect();
+                let outcome = match decode(&frames) {
+                    Ok(BusMessage::Frame(h, blob)) => {
+                        // Whatever the header claims, pixel decoding is checked too.
+                        match frames::decode(&h.format, h.width, h.height, blob) {
+                            Ok(_) => "frame",
+                            Err(e) => e.kind(),
+                        }
+                    }
+                    Ok(_) => "decoded",
+                    Err(e) => e.kind(),
+                };
+                *outcomes.borrow_mut().entry(outcome).or_default() += 1;
+                Ok(())
+            })
+            .unwrap();
+        let outcomes = outcomes.into_inner();
+        assert_eq!(outcomes.values().sum::<u32>(), 10_000, "{outcomes:?}");
+        // Mostly rejections, with each kind of failure represented.
+        for kind in ["too-few-frames", "bad-payload"] {
+            assert!(outcomes.get(kind).copied().unwrap_or(0) > 100, "{outcomes:?}");
         }
     }
 }
