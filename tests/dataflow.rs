@@ -43,9 +43,7 @@ fn embedded_default_moves_data_across_every_edge() {
     assert!(world["rate_hz"].as_f64().unwrap() > 20.0, "{r}");
     assert!(world["age_ms_p50"].as_f64().unwrap() < 100.0, "{r}");
     assert!(r["fixation"]["count"].as_u64().unwrap() > 30, "{r}");
-    let dropped = &run.summaries["pupil-source"]["dropped"];
-    assert!(
-        dropped.as_object().unwrap().keys().all(|k| k == "disconnected"),
-        "only start-up connection retries may drop: {dropped}"
-    );
+    let source = &run.summaries["pupil-source"];
+    assert_eq!(source["dropped"], serde_json::json!({}), "no message lost: {source}");
+    assert!(source["events"]["connected"].as_u64().unwrap_or(0) >= 1, "{source}");
 }

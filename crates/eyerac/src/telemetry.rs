@@ -16,6 +16,8 @@ pub struct Counters {
     pub received: BTreeMap<String, u64>,
     pub sent: BTreeMap<String, u64>,
     pub dropped: BTreeMap<String, u64>,
+    /// Things that happened that are not messages (connects, disconnects).
+    pub events: BTreeMap<String, u64>,
     last_report: Instant,
     every: Duration,
 }
@@ -27,6 +29,7 @@ impl Counters {
             received: BTreeMap::new(),
             sent: BTreeMap::new(),
             dropped: BTreeMap::new(),
+            events: BTreeMap::new(),
             last_report: Instant::now(),
             every: Duration::from_secs(5),
         }
@@ -47,6 +50,9 @@ impl Counters {
             eprintln!("[{}] dropped ({reason}, #{n}): {detail}", self.node);
         }
     }
+    pub fn event(&mut self, name: &str) {
+        *self.events.entry(name.into()).or_default() += 1;
+    }
     pub fn dropped_total(&self) -> u64 {
         self.dropped.values().sum()
     }
@@ -57,6 +63,7 @@ impl Counters {
             "received": self.received,
             "sent": self.sent,
             "dropped": self.dropped,
+            "events": self.events,
         })
     }
 
@@ -95,10 +102,12 @@ mod tests {
         c.sent("fixation");
         c.sent("fixation");
         c.dropped("bad-payload", &"x");
+        c.event("connected");
         let v = parse_summary(&format!("some log prefix {}", c.summary_line())).unwrap();
         assert_eq!(v["node"], "pupil-source");
         assert_eq!(v["sent"]["fixation"], 2);
         assert_eq!(v["dropped"]["bad-payload"], 1);
+        assert_eq!(v["events"]["connected"], 1);
         assert_eq!(c.dropped_total(), 1);
     }
 }

@@ -46,6 +46,7 @@ fn main() -> eyre::Result<()> {
     let mut counters = Counters::new("pupil-source");
     let mut batch = Vec::new();
     let mut was_connected = false;
+    let mut down_logged = false;
     loop {
         match events.try_recv() {
             Ok(Event::Stop(_)) | Err(TryRecvError::Closed) => break,
@@ -59,15 +60,20 @@ fn main() -> eyre::Result<()> {
                 SourceEvent::Gaze(g) => ("gaze", g.to_arrow()),
                 SourceEvent::Connected { version, sub_port } => {
                     eprintln!("pupil-source: connected to Pupil Capture {version} (bus port {sub_port})");
+                    counters.event("connected");
                     was_connected = true;
+                    down_logged = false;
                     continue;
                 }
                 SourceEvent::Disconnected(why) => {
-                    // Log each loss once; retries while down are quiet.
-                    if was_connected {
-                        eprintln!("pupil-source: disconnected: {why}; reconnecting");
+                    // Log once per outage (also when Capture was never up);
+                    // retries while it stays down are quiet.
+                    if !down_logged {
+                        let state = if was_connected { "disconnected" } else { "cannot reach Pupil Capture" };
+                        eprintln!("pupil-source: {state}: {why}; retrying with backoff");
+                        down_logged = true;
                     }
-                    counters.dropped("disconnected", &why);
+                    counters.event("disconnected");
                     was_connected = false;
                     continue;
                 }

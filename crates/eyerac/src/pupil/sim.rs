@@ -666,12 +666,14 @@ impl SimServer {
                 encoded = Some((index, self.format, w, h, Arc::new(blob)));
             }
             let (_, fmt, w, h, blob) = encoded.as_ref().expect("set above");
+            // Stamped as it goes on the bus, so ages measured downstream are
+            // bus-to-consumer latency, not the simulator's rendering time.
             let header = FrameHeader {
                 topic: "frame.world".into(),
                 width: *w,
                 height: *h,
                 index,
-                timestamp: now,
+                timestamp: self.pupil_now(),
                 format: fmt.as_str().into(),
             };
             self.publish(&[b"frame.world", &encode_named(&header), blob]);
