@@ -622,7 +622,7 @@ impl SimServer {
         let mut next_frame = start;
         let mut gaze_t = 0.0; // script time of the next gaze sample
         let mut index: u64 = 0;
-        let mut encoded: Option<(u64, FrameFormat, u32, u32, Arc<Vec<u8>>)> = None;
+        let mut encoded: Option<(FrameFormat, u32, u32, Arc<Vec<u8>>)> = None;
         while !stop.load(Ordering::Relaxed) && self.cfg.max_frames.is_none_or(|m| index < m) {
             let wait = next_frame.saturating_duration_since(Instant::now());
             let mut items = [self.rep.as_poll_item(zmq::POLLIN), self.notify_sub.as_poll_item(zmq::POLLIN)];
@@ -659,13 +659,13 @@ impl SimServer {
             }
             // A still image is encoded once per format, not every frame.
             let still = !matches!(self.cfg.frames, WorldFrames::Pattern { .. } | WorldFrames::Folder { .. });
-            let reuse = still && encoded.as_ref().is_some_and(|e| e.1 == self.format);
+            let reuse = still && encoded.as_ref().is_some_and(|e| e.0 == self.format);
             if !reuse {
                 let (w, h, bgr) = self.cfg.frames.frame(index)?;
                 let blob = frames::encode(self.format, w, h, &bgr, self.cfg.jpeg_quality).map_err(|e| e.to_string())?;
-                encoded = Some((index, self.format, w, h, Arc::new(blob)));
+                encoded = Some((self.format, w, h, Arc::new(blob)));
             }
-            let (_, fmt, w, h, blob) = encoded.as_ref().expect("set above");
+            let (fmt, w, h, blob) = encoded.as_ref().expect("set above");
             // Stamped as it goes on the bus, so ages measured downstream are
             // bus-to-consumer latency, not the simulator's rendering time.
             let header = FrameHeader {

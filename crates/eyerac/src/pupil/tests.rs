@@ -160,7 +160,7 @@ mod fuzz {
             .unwrap();
         let outcomes = outcomes.into_inner();
         assert_eq!(outcomes.values().sum::<u32>(), 10_000, "{outcomes:?}");
-        // Mostly rejections, with each kind of failure represented.
+        // The corpus really exercises the rejection paths, not only valid input.
         for kind in ["too-few-frames", "bad-payload"] {
             assert!(outcomes.get(kind).copied().unwrap_or(0) > 100, "{outcomes:?}");
         }
