@@ -1,0 +1,54 @@
+# The task catalog: the one place that says which tasks exist, which
+# pictogram selects each, which object classes it acts on and what the user
+# hears. Adding a task is adding an entry here (and training the pictogram
+# detector with its new class: `scripts/train-models`).
+#
+# - The pictogram detector's class names are the task names, in this order
+#   (class id = position in `tasks`).
+# - `objects`: class names of the object detector the task accepts.
+# - `secondary`: a second object the user looks at next (fill cup: the cup
+#   to pour into); `timeout_s` bounds the wait.
+# - `action: cancel`: the stop pictogram, the one thing that acts while the
+#   robot is busy.
+# - `pictogram.icons`: SVG icons from assets/icons (licence recorded there),
+#   drawn inside the common frame; `frame`: black (task) or stop (red octagon).
+version: 1
+tasks:
+  - name: drink
+    pictogram: { icons: [mdi/coffee] }
+    objects: [cup]
+    cue: drink
+  - name: fill-cup
+    pictogram: { icons: [mdi/bottle-soda, mdi/cup-outline], layout: pour }
+    objects: [bottle]
+    secondary: { objects: [cup], timeout_s: 5.0, cue: look at the cup to fill }
+    cue: fill cup
+  - name: eat
+    pictogram: { icons: [mdi/silverware-fork-knife] }
+    objects: [fork, spoon, plate]
+    cue: eat
+  - name: scratch
+    pictogram: { icons: [mdi/hand-back-left] }
+    objects: [brush]
+    cue: scratch
+  - name: switch-light
+    pictogram: { icons: [mdi/lightbulb-on] }
+    objects: [lamp]
+    cue: switch the light
+  - name: brush
+    pictogram: { icons: [mdi/toothbrush] }
+    objects: [brush]
+    cue: brush
+  - name: pick
+    pictogram: { icons: [mdi/hand-extended] }
+    objects: [bottle, cup, fork, spoon, plate, box, book, brush]
+    cue: pick
+  - name: place
+    pictogram: { icons: [mdi/package-down] }
+    objects: [bottle, cup, fork, spoon, plate, box, book, brush]
+    cue: place
+  - name: stop
+    pictogram: { icons: [mdi/hand-back-right], frame: stop }
+    objects: []
+    action: cancel
+    cue: stop

@@ -1,0 +1,197 @@
+//! The task catalog (`config/tasks.yml`): tasks, their pictograms, the object
+//! classes each accepts, secondary objects and cue texts. The pictogram
+//! detector's class ids are the tasks' positions in the file.
+
+use std::path::Path;
+
+use serde::Deserialize;
+
+#[derive(Debug, Clone, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct PictogramArt {
+    /// Icon paths under `assets/icons`, without `.svg`.
+    pub icons: Vec<String>,
+    /// `single` (one icon) or `pour` (first icon tilted above the second).
+    #[serde(default)]
+    pub layout: Option<String>,
+    /// `task` (black square frame) or `stop` (red octagon).
+    #[serde(default)]
+    pub frame: Option<String>,
+}
+
+#[derive(Debug, Clone, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct Secondary {
+    pub objects: Vec<String>,
+    pub timeout_s: f64,
+    pub cue: String,
+}
+
+#[derive(Debug, Clone, Copy, Deserialize, PartialEq, Eq, Default)]
+#[serde(rename_all = "lowercase")]
+pub enum Action {
+    /// Send the task to the robot (default).
+    #[default]
+    Task,
+    /// Cancel what the robot is doing (the stop pictogram).
+    Cancel,
+}
+
+#[derive(Debug, Clone, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct Task {
+    pub name: String,
+    pub pictogram: PictogramArt,
+    pub objects: Vec<String>,
+    #[serde(default)]
+    pub secondary: Option<Secondary>,
+    #[serde(default)]
+    pub action: Action,
+    pub cue: String,
+}
+
+#[derive(Debug, Clone, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct Catalog {
+    pub version: u32,
+    pub tasks: Vec<Task>,
+}
+
+/// A catalog variant: another catalog with some tasks' object classes
+/// replaced (an experiment's deliberately changed mapping), so the tasks
+/// themselves stay defined in one file.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct Variant {
+    extends: std::path::PathBuf,
+    objects: std::collections::BTreeMap<String, Vec<String>>,
+}
+
+impl Catalog {
+    pub fn load(path: &Path) -> Result<Self, String> {
+        let text = std::fs::read_to_string(path).map_err(|e| format!("{}: {e}", path.display()))?;
+        let doc: serde_yaml::Value = serde_yaml::from_str(&text).map_err(|e| format!("{}: {e}", path.display()))?;
+        if doc.get("extends").is_none() {
+            return Self::parse(&text).map_err(|e| format!("{}: {e}", path.display()));
+        }
+        let v: Variant = serde_yaml::from_value(doc).map_err(|e| format!("{}: {e}", path.display()))?;
+        let base_path = path.parent().unwrap_or(Path::new(".")).join(&v.extends);
+        let mut c = Self::load(&base_path)?;
+        for (task, objects) in v.objects {
+            let t = c.tasks.iter_mut().find(|t| t.name == task).ok_or_else(|| format!("{}: no task {task:?} in {}", path.display(), base_path.display()))?;
+            t.objects = objects;
+        }
+        c.validate().map_err(|e| format!("{}: {e}", path.display()))?;
+        Ok(c)
+    }
+
+    pub fn parse(text: &str) -> Result<Self, String> {
+        let c: Self = serde_yaml::from_str(text).map_err(|e| e.to_string())?;
+        c.validate()?;
+        Ok(c)
+    }
+
+    fn validate(&self) -> Result<(), String> {
+        if self.version != 1 {
+            return Err(format!("catalog version {} (this build reads 1)", self.version));
+        }
+        if self.tasks.is_empty() {
+            return Err("catalog has no tasks".into());
+        }
+        for (i, t) in self.tasks.iter().enumerate() {
+            if t.name.is_empty() || t.name.chars().any(|c| !(c.is_ascii_lowercase() || c.is_ascii_digit() || c == '-')) {
+                return Err(format!("task {i}: name {:?} must be lowercase letters, digits and '-'", t.name));
+            }
+            if self.tasks[..i].iter().any(|o| o.name == t.name) {
+                return Err(format!("task {:?} appears twice", t.name));
+            }
+            if t.pictogram.icons.is_empty() {
+                return Err(format!("task {:?}: pictogram has no icon", t.name));
+            }
+            match (t.action, t.objects.is_empty()) {
+                (Action::Task, true) => return Err(format!("task {:?}: no object classes", t.name)),
+                (Action::Cancel, false) => return Err(format!("task {:?}: a cancel acts on no object", t.name)),
+                _ => {}
+            }
+            if let Some(s) = &t.secondary {
+                if s.objects.is_empty() || !(s.timeout_s.is_finite() && s.timeout_s > 0.0) {
+                    return Err(format!("task {:?}: secondary needs objects and timeout_s > 0", t.name));
+                }
+            }
+        }
+        Ok(())
+    }
+
+    /// The pictogram detector's class names, in class-id order.
+    pub fn pictogram_classes(&self) -> Vec<String> {
+        self.tasks.iter().map(|t| t.name.clone()).collect()
+    }
+
+    pub fn task(&self, name: &str) -> Option<&Task> {
+        self.tasks.iter().find(|t| t.name == name)
+    }
+
+    /// Every object class any task names (primary or secondary), sorted.
+    pub fn object_classes(&self) -> Vec<String> {
+        let mut v: Vec<String> = self
+            .tasks
+            .iter()
+            .flat_map(|t| t.objects.iter().chain(t.secondary.iter().flat_map(|s| s.objects.iter())))
+            .cloned()
+            .collect();
+        v.sort();
+        v.dedup();
+        v
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn shipped() -> Catalog {
+        Catalog::load(&Path::new(env!("CARGO_MANIFEST_DIR")).join("../../config/tasks.yml")).unwrap()
+    }
+
+    #[test]
+    fn shipped_catalog_has_the_papers_tasks_and_stop() {
+        let c = shipped();
+        assert_eq!(
+            c.pictogram_classes(),
+            ["drink", "fill-cup", "eat", "scratch", "switch-light", "brush", "pick", "place", "stop"]
+        );
+        let fill = c.task("fill-cup").unwrap();
+        assert_eq!(fill.objects, ["bottle"]);
+        assert_eq!(fill.secondary.as_ref().unwrap().objects, ["cup"]);
+        assert_eq!(c.task("stop").unwrap().action, Action::Cancel);
+    }
+
+    #[test]
+    fn a_variant_changes_only_the_mapping_it_names() {
+        let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("../..");
+        let v = Catalog::load(&root.join("scenarios/catalogs/su2-broken-mapping.yml")).unwrap();
+        let base = shipped();
+        assert_eq!(v.task("place").unwrap().objects, ["not-a-detector-class"]);
+        assert_eq!(v.pictogram_classes(), base.pictogram_classes());
+        for t in base.tasks.iter().filter(|t| t.name != "place") {
+            assert_eq!(v.task(&t.name), Some(t));
+        }
+    }
+
+    #[test]
+    fn bad_catalogs_are_refused_with_a_reason() {
+        let ok = "version: 1\ntasks:\n  - {name: drink, pictogram: {icons: [a]}, objects: [cup], cue: d}\n";
+        assert!(Catalog::parse(ok).is_ok());
+        for (bad, why) in [
+            (ok.replace("version: 1", "version: 2"), "version"),
+            (ok.replace("objects: [cup]", "objects: []"), "no object"),
+            (ok.replace("name: drink", "name: Drink"), "lowercase"),
+            (ok.replace("icons: [a]", "icons: []"), "icon"),
+            (format!("{ok}  - {{name: drink, pictogram: {{icons: [a]}}, objects: [cup], cue: d}}\n"), "twice"),
+            (ok.replace("cue: d", "cue: d, colour: red"), "unknown field"),
+        ] {
+            let e = Catalog::parse(&bad).unwrap_err();
+            assert!(e.contains(why), "{why}: {e}");
+        }
+    }
+}
