@@ -8,7 +8,7 @@ use std::thread::JoinHandle;
 use std::time::{Duration, Instant};
 
 use eyerac::pupil::frames::FrameFormat;
-use eyerac::pupil::sim::{GazeScript, SimConfig, SimServer, WorldFrames, pattern_pixel};
+use eyerac::pupil::sim::{GazeScript, ScriptedWorld, SimConfig, SimServer, WorldCamera, WorldFrames, pattern_pixel};
 use eyerac::pupil::source::{PupilSource, SourceConfig, SourceEvent};
 use eyerac::schema::Image;
 use eyerac_system_tests::repo_root;
@@ -26,8 +26,7 @@ impl Sim {
     fn start(port: u16) -> Sim {
         let cfg = || SimConfig {
             remote_port: port,
-            frames: WorldFrames::Pattern { width: W, height: H },
-            gaze: GazeScript::centre(),
+            world: Box::new(ScriptedWorld::new(WorldFrames::Pattern { width: W, height: H }, GazeScript::centre(), WorldCamera::default(), 1)),
             ..SimConfig::default()
         };
         // Binding can race the previous instance's teardown: retry briefly.

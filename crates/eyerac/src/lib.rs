@@ -1,10 +1,14 @@
 //! EyeRAC: eye-tracking-driven control for assistive robotic arms.
 //!
 //! This crate holds everything the dora nodes and operators share: the
-//! message [`schema`], the Pupil Core protocol ([`pupil`]) and the counters
-//! every component reports ([`telemetry`]). Nodes stay thin adapters over it.
+//! message [`schema`], the Pupil Core protocol ([`pupil`]), the task
+//! [`catalog`], the [`scene`] simulator and the counters every component
+//! reports ([`telemetry`]). Nodes stay thin adapters over it.
 
+pub mod catalog;
+pub mod gaze_cursor;
 pub mod monitor;
 pub mod pupil;
+pub mod scene;
 pub mod schema;
 pub mod telemetry;

@@ -5,7 +5,7 @@ use std::collections::BTreeMap;
 
 use arrow_array::{Array, Float64Array, StructArray};
 
-use crate::schema::{Image, Message};
+use crate::schema::{DepthImage, Image, Message};
 
 #[derive(Debug, Default, Clone)]
 pub struct StreamStats {
@@ -34,12 +34,19 @@ pub fn host_timestamp(array: &dyn Array) -> Option<f64> {
     (f.len() == 1 && !f.is_null(0) && f.value(0).is_finite()).then(|| f.value(0))
 }
 
-fn looks_like_image(array: &dyn Array) -> bool {
-    array
-        .as_any()
-        .downcast_ref::<StructArray>()
-        .is_some_and(|s| ["width", "height", "encoding", "data"].iter().all(|n| s.column_by_name(n).is_some()))
-        && array.as_any().downcast_ref::<StructArray>().and_then(|s| s.column_by_name("depth_scale")).is_none()
+/// Which image type a message is, by its fields (the monitor is wired to
+/// any stream).
+enum ImageKind {
+    Color,
+    Depth,
+}
+
+fn image_kind(array: &dyn Array) -> Option<ImageKind> {
+    let s = array.as_any().downcast_ref::<StructArray>()?;
+    if !["width", "height", "encoding", "data"].iter().all(|n| s.column_by_name(n).is_some()) {
+        return None;
+    }
+    Some(if s.column_by_name("depth_scale").is_some() { ImageKind::Depth } else { ImageKind::Color })
 }
 
 fn percentile(sorted: &[f64], p: f64) -> Option<f64> {
@@ -67,12 +74,14 @@ impl Monitor {
                 st.ages_ms.push((arrival - t) * 1000.0);
             }
         }
-        if looks_like_image(array) {
-            let check = Image::from_arrow(array).and_then(|img| img.validate());
-            if let Err(e) = check {
-                st.invalid += 1;
-                st.last_error = Some(e.to_string());
-            }
+        let check = match image_kind(array) {
+            Some(ImageKind::Color) => Image::from_arrow(array).and_then(|img| img.validate()),
+            Some(ImageKind::Depth) => DepthImage::from_arrow(array).and_then(|img| img.validate()),
+            None => Ok(()),
+        };
+        if let Err(e) = check {
+            st.invalid += 1;
+            st.last_error = Some(e.to_string());
         }
     }
 

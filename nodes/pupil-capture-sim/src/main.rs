@@ -9,7 +9,8 @@ use std::sync::atomic::{AtomicBool, Ordering};
 
 use clap::Parser;
 use dora_node_api::{DoraNode, Event};
-use eyerac::pupil::sim::{FixationParams, GazeScript, SimConfig, SimServer, WorldFrames};
+use eyerac::pupil::sim::{FixationParams, GazeScript, ScriptedWorld, SimConfig, SimServer, World, WorldCamera, WorldFrames};
+use eyerac::scene::scenario::{Scenario, UserView, repo_root_of};
 use eyre::{bail, eyre};
 
 #[derive(Parser, Debug)]
@@ -32,6 +33,14 @@ struct Args {
     /// Gaze script (YAML); default: a steady look at the centre.
     #[arg(long, env = "SIM_GAZE")]
     gaze: Option<PathBuf>,
+    /// A scene-simulator scenario (scenarios/*.yml): frames rendered from the
+    /// user's head and gaze from its looks; replaces --world and --gaze.
+    #[arg(long, env = "SIM_SCENARIO", conflicts_with_all = ["world", "gaze"])]
+    scenario: Option<PathBuf>,
+    /// Share of the world camera's resolution a scenario is ray-cast at
+    /// before scaling up (full-resolution frames cost ~160 ms on 2 cores).
+    #[arg(long, env = "SIM_RENDER_SCALE", default_value_t = 0.5)]
+    render_scale: f64,
     #[arg(long, env = "SIM_FPS", default_value_t = 30.0)]
     fps: f64,
     #[arg(long, env = "SIM_SEED", default_value_t = 1)]
@@ -51,13 +60,27 @@ struct Args {
 
 fn main() -> eyre::Result<()> {
     let args = Args::parse();
-    let frames = match &args.world {
-        Some(p) => WorldFrames::from_path(p).map_err(|e| eyre!(e))?,
-        None => WorldFrames::Pattern { width: args.width, height: args.height },
-    };
-    let gaze = match &args.gaze {
-        Some(p) => GazeScript::load(p).map_err(|e| eyre!(e))?,
-        None => GazeScript::centre(),
+    let world: Box<dyn World> = match &args.scenario {
+        Some(p) => {
+            let mut s = Scenario::load(p, &repo_root_of(p)).map_err(|e| eyre!(e))?;
+            if !(args.render_scale > 0.0 && args.render_scale <= 1.0) {
+                bail!("--render-scale {} out of range (0, 1]", args.render_scale);
+            }
+            s.render_scale = args.render_scale;
+            println!("pupil-capture-sim: scenario {} ({})", s.spec.name, s.spec.description);
+            Box::new(UserView(s))
+        }
+        None => {
+            let frames = match &args.world {
+                Some(p) => WorldFrames::from_path(p).map_err(|e| eyre!(e))?,
+                None => WorldFrames::Pattern { width: args.width, height: args.height },
+            };
+            let gaze = match &args.gaze {
+                Some(p) => GazeScript::load(p).map_err(|e| eyre!(e))?,
+                None => GazeScript::centre(),
+            };
+            Box::new(ScriptedWorld::new(frames, gaze, WorldCamera::default(), args.seed))
+        }
     };
     if !(args.fps > 0.0 && args.fps <= 240.0) {
         bail!("--fps {} out of range (0, 240]", args.fps);
@@ -66,11 +89,9 @@ fn main() -> eyre::Result<()> {
         host: args.host,
         remote_port: args.port,
         fps: args.fps,
-        frames,
-        gaze,
+        world,
         fixation: FixationParams { max_dispersion_deg: args.max_dispersion, min_duration_s: args.min_duration_ms / 1000.0 },
         publish_gaze: args.publish_gaze,
-        seed: args.seed,
         max_frames: args.max_frames,
         ..SimConfig::default()
     };

@@ -83,13 +83,17 @@ pub struct WorldCamera {
 }
 
 impl Default for WorldCamera {
-    /// Pupil Core's 1280×720 world camera (Pupil Capture's default intrinsics, rounded).
+    /// Pupil Core's 1280×720 world camera (the scene simulator's rig).
     fn default() -> Self {
-        Self { width: 1280, height: 720, fx: 829.4, fy: 799.6 }
+        Self::from_intrinsics(&crate::scene::rig::pupil_core_world())
     }
 }
 
 impl WorldCamera {
+    pub fn from_intrinsics(k: &crate::schema::Intrinsics) -> Self {
+        Self { width: k.width, height: k.height, fx: k.fx, fy: k.fy }
+    }
+
     fn ray(&self, norm: [f64; 2]) -> [f64; 3] {
         let px = (norm[0] - 0.5) * self.width as f64 / self.fx;
         let py = (0.5 - norm[1]) * self.height as f64 / self.fy;
@@ -401,18 +405,57 @@ impl WorldFrames {
     }
 }
 
+/// What the simulated world camera and the eyes see: the frames Capture
+/// publishes and the gaze its detectors are fed.
+pub trait World: Send {
+    /// BGR frame `index`, captured `t` seconds into the run.
+    fn frame(&mut self, index: u64, t: f64) -> Result<(u32, u32, Vec<u8>), String>;
+    /// Gaze sample `sample` at `t`: (norm_pos, confidence), None: no gaze.
+    fn gaze(&mut self, t: f64, sample: u64) -> Option<([f64; 2], f64)>;
+    /// Every frame is the same image (encode it once).
+    fn still(&self) -> bool {
+        false
+    }
+    fn camera(&self) -> WorldCamera;
+}
+
+/// Frames from a pattern, image or folder; gaze from a YAML script.
+pub struct ScriptedWorld {
+    pub frames: WorldFrames,
+    gaze: GazeGenerator,
+    camera: WorldCamera,
+}
+
+impl ScriptedWorld {
+    pub fn new(frames: WorldFrames, script: GazeScript, camera: WorldCamera, seed: u64) -> Self {
+        Self { frames, gaze: GazeGenerator::new(script, camera, seed), camera }
+    }
+}
+
+impl World for ScriptedWorld {
+    fn frame(&mut self, index: u64, _t: f64) -> Result<(u32, u32, Vec<u8>), String> {
+        self.frames.frame(index)
+    }
+    fn gaze(&mut self, t: f64, _sample: u64) -> Option<([f64; 2], f64)> {
+        self.gaze.sample(t)
+    }
+    fn still(&self) -> bool {
+        matches!(self.frames, WorldFrames::Still { .. })
+    }
+    fn camera(&self) -> WorldCamera {
+        self.camera
+    }
+}
+
 pub struct SimConfig {
     pub host: String,
     /// Pupil Remote port; 0 picks a free one (see [`SimServer::remote_port`]).
     pub remote_port: u16,
     pub fps: f64,
-    pub frames: WorldFrames,
-    pub gaze: GazeScript,
-    pub camera: WorldCamera,
+    pub world: Box<dyn World>,
     pub fixation: FixationParams,
     pub gaze_hz: f64,
     pub publish_gaze: bool,
-    pub seed: u64,
     pub jpeg_quality: i32,
     /// Stop after this many world frames (None: run until stopped).
     pub max_frames: Option<u64>,
@@ -424,13 +467,10 @@ impl Default for SimConfig {
             host: "127.0.0.1".into(),
             remote_port: 50020,
             fps: 30.0,
-            frames: WorldFrames::Pattern { width: 1280, height: 720 },
-            gaze: GazeScript::centre(),
-            camera: WorldCamera::default(),
+            world: Box::new(ScriptedWorld::new(WorldFrames::Pattern { width: 1280, height: 720 }, GazeScript::centre(), WorldCamera::default(), 1)),
             fixation: FixationParams::default(),
             gaze_hz: 120.0,
             publish_gaze: false,
-            seed: 1,
             jpeg_quality: 90,
             max_frames: None,
         }
@@ -614,8 +654,8 @@ impl SimServer {
 
     /// Serves until `stop` is set (or `max_frames` world frames were sent).
     pub fn run(&mut self, stop: &AtomicBool) -> Result<SimStats, String> {
-        let mut gaze = GazeGenerator::new(self.cfg.gaze.clone(), self.cfg.camera, self.cfg.seed);
-        let mut detector = OnlineFixationDetector::new(self.cfg.fixation, self.cfg.camera);
+        let mut detector = OnlineFixationDetector::new(self.cfg.fixation, self.cfg.world.camera());
+        let mut gaze_k: u64 = 0;
         let frame_period = Duration::from_secs_f64(1.0 / self.cfg.fps.max(0.1));
         let gaze_period = 1.0 / self.cfg.gaze_hz.max(1.0);
         let start = Instant::now();
@@ -641,7 +681,8 @@ impl SimServer {
             let script_now = start.elapsed().as_secs_f64();
             let pupil_offset = self.pupil_now() - script_now;
             while gaze_t <= script_now {
-                if let Some((pos, conf)) = gaze.sample(gaze_t) {
+                gaze_k += 1;
+                if let Some((pos, conf)) = self.cfg.world.gaze(gaze_t, gaze_k) {
                     let ts = gaze_t + pupil_offset;
                     detector.push_gaze(ts, pos, conf);
                     if self.cfg.publish_gaze {
@@ -658,22 +699,22 @@ impl SimServer {
                 self.stats.fixations += 1;
             }
             // A still image is encoded once per format, not every frame.
-            let still = !matches!(self.cfg.frames, WorldFrames::Pattern { .. } | WorldFrames::Folder { .. });
-            let reuse = still && encoded.as_ref().is_some_and(|e| e.0 == self.format);
+            let reuse = self.cfg.world.still() && encoded.as_ref().is_some_and(|e| e.0 == self.format);
+            // Stamped with the instant the frame shows (capture time, as
+            // Capture does), taken before rendering and encoding.
+            let captured = script_now + pupil_offset;
             if !reuse {
-                let (w, h, bgr) = self.cfg.frames.frame(index)?;
+                let (w, h, bgr) = self.cfg.world.frame(index, script_now)?;
                 let blob = frames::encode(self.format, w, h, &bgr, self.cfg.jpeg_quality).map_err(|e| e.to_string())?;
                 encoded = Some((self.format, w, h, Arc::new(blob)));
             }
             let (fmt, w, h, blob) = encoded.as_ref().expect("set above");
-            // Stamped as it goes on the bus, so ages measured downstream are
-            // bus-to-consumer latency, not the simulator's rendering time.
             let header = FrameHeader {
                 topic: "frame.world".into(),
                 width: *w,
                 height: *h,
                 index,
-                timestamp: self.pupil_now(),
+                timestamp: captured,
                 format: fmt.as_str().into(),
             };
             self.publish(&[b"frame.world", &encode_named(&header), blob]);

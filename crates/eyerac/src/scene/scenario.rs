@@ -1,0 +1,368 @@
+//! A set-up case in time: the user's head and eyes following the gaze
+//! script in the user's scene, and the robot's eye-in-hand RGB-D camera in
+//! the robot's scene. Everything is a deterministic function of (seed, t).
+
+use std::path::{Path, PathBuf};
+
+use nalgebra as na;
+use rand::{Rng, SeedableRng};
+use rand_chacha::ChaCha8Rng;
+use rand_distr::{Distribution, Normal};
+
+use super::camera::{Camera, Iso, P3, V3, look_at, pose_from, to_schema_pose, to_schema_transform};
+use super::render::{ColorEffects, Raster, depth_image, develop, raycast};
+use super::rig::{self, RgbdModel};
+use super::spec::{ArmSpec, ObjectLibrary, ScenarioSpec, SceneSpec};
+use super::truth::{FrameTruth, GazeTruth, frame_truth, owner_name};
+use super::world::{BuildOptions, Owner, World};
+use crate::catalog::Catalog;
+use arrow_buffer::Buffer;
+
+use crate::schema::{CameraInfo, DepthImage, FrameRef, Image, Intrinsics, encoding};
+
+/// Exposure of the head camera, seconds (indoor auto-exposure).
+const HEAD_EXPOSURE_S: f64 = 1.0 / 60.0;
+/// The head turns part of the way towards what the eyes look at.
+const HEAD_FOLLOW: f64 = 0.3;
+const HEAD_TURN_S: f64 = 0.35;
+/// Angle of an `away` glance from the head's straight-ahead, degrees.
+const AWAY_DEG: f64 = 16.0;
+
+pub struct Scenario {
+    pub spec: ScenarioSpec,
+    pub catalog: Catalog,
+    pub library: ObjectLibrary,
+    pub user_world: World,
+    pub robot_world: World,
+    pub head: Intrinsics,
+    pub rgbd: RgbdModel,
+    pub base_to_ee: Iso,
+    pub ee_to_camera: Iso,
+    robot_raster: Raster,
+    robot_depth_raster: Raster,
+    /// Head-camera frames are ray-cast at this share of the resolution and
+    /// scaled up (1.0 for data sets and checks; less for live simulation on
+    /// two cores, where a full-resolution frame costs ~160 ms).
+    pub render_scale: f64,
+}
+
+/// One robot-camera frame.
+pub struct RobotFrame {
+    pub color_bgr: Vec<u8>,
+    pub depth: Vec<u16>,
+    pub truth: FrameTruth,
+}
+
+impl Scenario {
+    pub fn load(path: &Path, repo_root: &Path) -> Result<Self, String> {
+        let spec = ScenarioSpec::load(path)?;
+        let catalog = Catalog::load(&spec.resolve(&spec.catalog))?;
+        let library = ObjectLibrary::load(&spec.resolve(&spec.objects))?;
+        let icons = repo_root.join("assets/icons");
+        for t in spec.pictogram_tasks.values() {
+            catalog.task(t).ok_or_else(|| format!("{}: pictogram_tasks: {t:?} is not in the catalog", path.display()))?;
+        }
+        let user_scene = SceneSpec::load(&spec.resolve(&spec.user.scene))?;
+        let robot_scene = SceneSpec::load(&spec.resolve(&spec.robot.scene))?;
+        let user_world = World::build(&user_scene, &library, &catalog, &icons, &BuildOptions { without_pictograms: false, pictogram_tasks: spec.pictogram_tasks.clone() })?;
+        let robot_world = World::build(
+            &robot_scene,
+            &library,
+            &catalog,
+            &icons,
+            &BuildOptions { without_pictograms: !spec.robot.pictograms, pictogram_tasks: spec.pictogram_tasks.clone() },
+        )?;
+        for l in &spec.gaze.looks {
+            resolve_target(&user_world, &l.target).map_err(|e| format!("{}: {e}", path.display()))?;
+        }
+        let head = rig::head_camera(&spec.user.camera)?;
+        let rgbd = rig::d455(&spec.robot.camera)?;
+        let he = &spec.robot.hand_eye;
+        let ee_to_camera = pose_from(he.translation, he.rpy_deg);
+        let base_to_ee = match &spec.robot.arm {
+            ArmSpec::BaseToEe(p) => pose_from(p.translation, p.rpy_deg),
+            ArmSpec::CameraLookAt { eye, target } => look_at(P3::from(*eye), P3::from(*target)) * ee_to_camera.inverse(),
+        };
+        let color_cam = Camera::new(rgbd.color.clone(), base_to_ee * ee_to_camera);
+        let depth_cam = Camera::new(rgbd.depth.clone(), color_cam.pose * rgbd.depth_to_color);
+        // The robot's scene is still while it looks: cast once, develop each frame.
+        let robot_raster = raycast(&robot_world, &color_cam, true);
+        let robot_depth_raster = raycast(&robot_world, &depth_cam, false);
+        Ok(Self { spec, catalog, library, user_world, robot_world, head, rgbd, base_to_ee, ee_to_camera, robot_raster, robot_depth_raster, render_scale: 1.0 })
+    }
+
+    pub fn seed(&self) -> u64 {
+        self.spec.seed
+    }
+
+    /// Robot colour camera (pose: colour camera → robot base).
+    pub fn robot_color_camera(&self) -> Camera {
+        Camera::new(self.rgbd.color.clone(), self.base_to_ee * self.ee_to_camera)
+    }
+
+    pub fn robot_depth_camera(&self) -> Camera {
+        let c = self.robot_color_camera();
+        Camera::new(self.rgbd.depth.clone(), c.pose * self.rgbd.depth_to_color)
+    }
+
+    /// What the RealSense node reports: intrinsics, extrinsics, depth scale
+    /// and the colour camera's pose in the base frame.
+    pub fn camera_info(&self, timestamp: f64) -> CameraInfo {
+        CameraInfo {
+            camera_id: "robot".into(),
+            color: self.rgbd.color.clone(),
+            depth: self.rgbd.depth.clone(),
+            depth_to_color: to_schema_transform(&self.rgbd.depth_to_color),
+            depth_scale: self.rgbd.depth_scale,
+            base_to_camera: Some(to_schema_pose(&self.robot_color_camera().pose)),
+            timestamp,
+        }
+    }
+
+    /// The look active at `t` and the number of looks begun before it (visits, counting loops).
+    pub fn look_at(&self, t: f64) -> Option<(usize, u64, f64)> {
+        let looks = &self.spec.gaze.looks;
+        let period: f64 = looks.iter().map(|l| l.hold_s).sum();
+        if t < 0.0 || (!self.spec.gaze.looped && t >= period) {
+            return None;
+        }
+        let loops = (t / period).floor();
+        let mut rest = t - loops * period;
+        for (i, l) in looks.iter().enumerate() {
+            if rest < l.hold_s {
+                return Some((i, loops as u64 * looks.len() as u64 + i as u64, t - rest));
+            }
+            rest -= l.hold_s;
+        }
+        Some((looks.len() - 1, loops as u64 * looks.len() as u64 + looks.len() as u64 - 1, t))
+    }
+
+    fn base_aim(&self) -> P3 {
+        P3::from(self.spec.user.head.look_at)
+    }
+
+    /// The world point the eyes aim at during visit `visit` of look `i` (None: eyes on nothing in particular).
+    fn eye_target(&self, i: usize, visit: u64) -> P3 {
+        match resolve_target(&self.user_world, &self.spec.gaze.looks[i].target).expect("checked at load") {
+            Some(p) => p,
+            None => {
+                // Away: a seeded direction AWAY_DEG off straight ahead.
+                let mut r = ChaCha8Rng::seed_from_u64(self.spec.seed ^ visit.wrapping_mul(0xA24B_AED4_963E_E407));
+                let ang: f64 = r.random_range(0.0..std::f64::consts::TAU);
+                let eye = P3::from(self.spec.user.head.eye);
+                let fwd = self.base_aim() - eye;
+                let rest = look_at(eye, self.base_aim());
+                let off = rest.rotation * V3::new(ang.cos(), ang.sin(), 0.0) * (fwd.norm() * AWAY_DEG.to_radians().tan());
+                self.base_aim() + off
+            }
+        }
+    }
+
+    /// Head pose (camera → world) at `t`: turns part way towards each new
+    /// target (min-jerk), plus a slow seeded sway.
+    pub fn head_pose(&self, t: f64) -> Iso {
+        let eye = P3::from(self.spec.user.head.eye);
+        let base = self.base_aim();
+        let aim_for = |i: usize, visit: u64| base + (self.eye_target(i, visit) - base) * HEAD_FOLLOW;
+        let aim = match self.look_at(t.max(0.0)) {
+            Some((i, visit, start)) => {
+                let cur = aim_for(i, visit);
+                let prev = if visit == 0 {
+                    base
+                } else {
+                    let n = self.spec.gaze.looks.len();
+                    aim_for((i + n - 1) % n, visit - 1)
+                };
+                let s = ((t - start) / HEAD_TURN_S).clamp(0.0, 1.0);
+                let e = s * s * s * (10.0 - 15.0 * s + 6.0 * s * s);
+                prev + (cur - prev) * e
+            }
+            None => base,
+        };
+        let h = &self.spec.user.head;
+        let mut r = ChaCha8Rng::seed_from_u64(self.spec.seed ^ 0x4EAD);
+        let (p1, p2): (f64, f64) = (r.random_range(0.0..6.3), r.random_range(0.0..6.3));
+        let w = std::f64::consts::TAU * h.sway_hz;
+        let yaw = (h.sway_deg * (w * t + p1).sin()).to_radians();
+        let pitch = (0.6 * h.sway_deg * (0.7 * w * t + p2).sin()).to_radians();
+        look_at(eye, aim) * na::UnitQuaternion::from_euler_angles(pitch, yaw, 0.0)
+    }
+
+    pub fn head_camera(&self, t: f64) -> Camera {
+        Camera::new(self.head.clone(), self.head_pose(t))
+    }
+
+    /// Gaze at `t`: normalized position (origin bottom-left; off-image
+    /// allowed), confidence, and what the scenario meant. Accuracy offset
+    /// fixed per visit, jitter per sample, both seeded.
+    pub fn gaze(&self, t: f64, sample: u64) -> Option<([f64; 2], f64, String)> {
+        let (i, visit, _) = self.look_at(t)?;
+        let g = &self.spec.gaze;
+        let cam = self.head_camera(t);
+        let target = self.eye_target(i, visit);
+        let px = cam.project(&target)?;
+        let mut r = ChaCha8Rng::seed_from_u64(self.spec.seed ^ visit.wrapping_mul(0x9E37_79B9_7F4A_7C15));
+        let ang: f64 = r.random_range(0.0..std::f64::consts::TAU);
+        let mag = g.bias_deg * r.random_range(0.7..1.3);
+        let mut j = ChaCha8Rng::seed_from_u64(self.spec.seed ^ 0x6A2E ^ sample.wrapping_mul(0xD6E8_FEB8_6659_FD93));
+        let n = Normal::new(0.0, g.jitter_deg.max(0.0)).expect("σ ≥ 0");
+        let (dx, dy) = (mag * ang.cos() + n.sample(&mut j), mag * ang.sin() + n.sample(&mut j));
+        let k = &cam.intrinsics;
+        let x = px[0] + dx.to_radians().tan() * k.fx;
+        let y = px[1] + dy.to_radians().tan() * k.fy;
+        Some(([x / k.width as f64, 1.0 - y / k.height as f64], g.confidence, g.looks[i].target.clone()))
+    }
+
+    /// The user's world-camera frame at `t`: BGR pixels and ground truth
+    /// (boxes in full-resolution pixels whatever the render scale).
+    pub fn render_user(&self, index: u64, t: f64) -> Result<(Vec<u8>, FrameTruth), String> {
+        self.render_user_inner(index, t, true).map(|(bgr, truth)| (bgr, truth.expect("asked for")))
+    }
+
+    /// Pixels only: what a live simulation needs (the truth costs ~18 ms).
+    pub fn render_user_pixels(&self, index: u64, t: f64) -> Result<Vec<u8>, String> {
+        self.render_user_inner(index, t, false).map(|(bgr, _)| bgr)
+    }
+
+    fn render_user_inner(&self, index: u64, t: f64, with_truth: bool) -> Result<(Vec<u8>, Option<FrameTruth>), String> {
+        let full = self.head_camera(t);
+        let k = self.render_scale.clamp(0.1, 1.0);
+        let mut cam = full.clone();
+        if k < 1.0 {
+            let i = &mut cam.intrinsics;
+            i.width = (i.width as f64 * k).round() as u32;
+            i.height = (i.height as f64 * k).round() as u32;
+            (i.fx, i.fy, i.ppx, i.ppy) = (i.fx * k, i.fy * k, i.ppx * k, i.ppy * k);
+        }
+        let r = raycast(&self.user_world, &cam, true);
+        // Motion blur: how far the aim point moves across the exposure.
+        let aim = self.base_aim();
+        let a = self.head_camera(t - HEAD_EXPOSURE_S / 2.0).project(&aim);
+        let b = self.head_camera(t + HEAD_EXPOSURE_S / 2.0).project(&aim);
+        let motion_px = match (a, b) {
+            (Some(a), Some(b)) => [(b[0] - a[0]) * k, (b[1] - a[1]) * k],
+            _ => [0.0, 0.0],
+        };
+        let fx = ColorEffects { optics_sigma: 0.7 * k, motion_px, noise: 3.0 };
+        let mut bgr = develop(&r, &fx, self.spec.seed ^ index.wrapping_mul(31) ^ 0x05E4)?;
+        if k < 1.0 {
+            bgr = upscale(&bgr, &cam.intrinsics, &full.intrinsics)?;
+        }
+        if !with_truth {
+            return Ok((bgr, None));
+        }
+        let mut truth = frame_truth(&self.user_world, &cam, &r, "world", index, t);
+        if k < 1.0 {
+            truth.scale_to(&full, &self.user_world, 1.0 / k);
+        }
+        truth.gaze = self.gaze(t, index).map(|(norm, _, intended)| {
+            let (x, y) = (norm[0] * r.width as f64, (1.0 - norm[1]) * r.height as f64);
+            let on = if x >= 0.0 && y >= 0.0 && x < r.width as f64 && y < r.height as f64 {
+                owner_name(&self.user_world, Owner::from_code(r.ids[y as usize * r.width + x as usize]))
+            } else {
+                None
+            };
+            GazeTruth { norm, intended, on }
+        });
+        Ok((bgr, Some(truth)))
+    }
+
+    /// Robot camera frame `index`: fresh sensor noise, same still scene.
+    pub fn render_robot(&self, index: u64, t: f64) -> Result<RobotFrame, String> {
+        let seed = self.spec.seed ^ index.wrapping_mul(0x2545_F491_4F6C_DD1D);
+        let fx = ColorEffects { optics_sigma: 0.5, motion_px: [0.0, 0.0], noise: 2.0 };
+        let color_bgr = develop(&self.robot_raster, &fx, seed)?;
+        let depth = depth_image(&self.robot_depth_raster, &self.rgbd, seed ^ 0xDE97);
+        let truth = frame_truth(&self.robot_world, &self.robot_color_camera(), &self.robot_raster, "robot", index, t);
+        Ok(RobotFrame { color_bgr, depth, truth })
+    }
+
+    /// Robot frame `index` as the RealSense source's messages: colour
+    /// (bgr8), depth (mono16, little-endian) and the camera model, all
+    /// tagged with one frame reference (device clock `t`, host clock `host_t`).
+    pub fn robot_messages(&self, index: u64, t: f64, host_t: f64) -> Result<(Image, DepthImage, CameraInfo), String> {
+        let f = self.render_robot(index, t)?;
+        let frame = FrameRef { camera_id: "robot".into(), frame_index: index, timestamp: t, host_timestamp: host_t };
+        let (c, d) = (&self.rgbd.color, &self.rgbd.depth);
+        let color = Image { width: c.width, height: c.height, encoding: encoding::BGR8.into(), data: Buffer::from_vec(f.color_bgr), frame: frame.clone() };
+        let bytes: Vec<u8> = f.depth.iter().flat_map(|v| v.to_le_bytes()).collect();
+        let depth = DepthImage {
+            width: d.width,
+            height: d.height,
+            encoding: encoding::MONO16.into(),
+            data: Buffer::from_vec(bytes),
+            depth_scale: self.rgbd.depth_scale,
+            frame,
+        };
+        Ok((color, depth, self.camera_info(t)))
+    }
+
+    /// The depth camera's noise-free z, metres (for checks).
+    pub fn robot_true_depth(&self) -> &Raster {
+        &self.robot_depth_raster
+    }
+}
+
+fn upscale(bgr: &[u8], from: &Intrinsics, to: &Intrinsics) -> Result<Vec<u8>, String> {
+    use opencv::core::{Mat, Size};
+    use opencv::prelude::*;
+    let src = Mat::new_rows_cols_with_data(from.height as i32, from.width as i32 * 3, bgr).map_err(|e| e.message)?;
+    let src = src.reshape(3, from.height as i32).map_err(|e| e.message)?;
+    let mut dst = Mat::default();
+    opencv::imgproc::resize(&src, &mut dst, Size::new(to.width as i32, to.height as i32), 0.0, 0.0, opencv::imgproc::INTER_LINEAR).map_err(|e| e.message)?;
+    Ok(dst.data_bytes().map_err(|e| e.message)?.to_vec())
+}
+
+/// The user's side of a scenario as the Pupil Capture simulator's world:
+/// frames rendered live from the head pose at the capture instant, gaze from
+/// the script.
+pub struct UserView(pub Scenario);
+
+impl crate::pupil::sim::World for UserView {
+    fn frame(&mut self, index: u64, t: f64) -> Result<(u32, u32, Vec<u8>), String> {
+        let bgr = self.0.render_user_pixels(index, t)?;
+        Ok((self.0.head.width, self.0.head.height, bgr))
+    }
+    fn gaze(&mut self, t: f64, sample: u64) -> Option<([f64; 2], f64)> {
+        self.0.gaze(t, sample).map(|(p, c, _)| (p, c))
+    }
+    fn camera(&self) -> crate::pupil::sim::WorldCamera {
+        crate::pupil::sim::WorldCamera::from_intrinsics(&self.0.head)
+    }
+}
+
+/// A look target's world point: `pictogram:<id>` (card centre),
+/// `object:<id>` (its centre), `point:x,y,z`; `away` → None.
+pub fn resolve_target(world: &World, target: &str) -> Result<Option<P3>, String> {
+    if target == "away" {
+        return Ok(None);
+    }
+    let (kind, arg) = target.split_once(':').ok_or_else(|| format!("look target {target:?}: expected kind:argument"))?;
+    match kind {
+        "pictogram" => {
+            let o = world.object_by_id(arg).ok_or_else(|| format!("look target {target:?}: no object {arg:?}"))?;
+            let p = world.pictogram_of(o).ok_or_else(|| format!("look target {target:?}: object has no pictogram"))?;
+            Ok(Some(world.pictograms[p].centre))
+        }
+        "object" => {
+            let o = world.object_by_id(arg).ok_or_else(|| format!("look target {target:?}: no object {arg:?}"))?;
+            Ok(Some(world.objects[o].centre))
+        }
+        "point" => {
+            let v: Vec<f64> = arg.split(',').map(|s| s.trim().parse::<f64>()).collect::<Result<_, _>>().map_err(|e| format!("look target {target:?}: {e}"))?;
+            match v.as_slice() {
+                [x, y, z] => Ok(Some(P3::new(*x, *y, *z))),
+                _ => Err(format!("look target {target:?}: needs x,y,z")),
+            }
+        }
+        _ => Err(format!("look target {target:?}: kind must be pictogram, object, point or away")),
+    }
+}
+
+/// The repository root as seen from a scenario path (for assets/icons).
+pub fn repo_root_of(path: &Path) -> PathBuf {
+    path.canonicalize()
+        .ok()
+        .and_then(|p| p.ancestors().find(|a| a.join("config/tasks.yml").is_file() && a.join("assets/icons").is_dir()).map(Path::to_path_buf))
+        .unwrap_or_else(|| PathBuf::from("."))
+}

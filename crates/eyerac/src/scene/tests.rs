@@ -1,0 +1,265 @@
+//! The two views agree with the 3D ground truth, deterministically.
+
+use std::path::{Path, PathBuf};
+
+use super::render::raycast;
+use super::scenario::Scenario;
+use super::world::Owner;
+
+fn repo() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("../..").canonicalize().unwrap()
+}
+
+fn su(name: &str) -> Scenario {
+    Scenario::load(&repo().join(format!("scenarios/{name}.yml")), &repo()).unwrap()
+}
+
+/// A pictogram's 3D corners project inside (within 1 px) its rendered box.
+fn corners_inside(truth: &super::truth::FrameTruth, camera: &str) -> usize {
+    let mut checked = 0;
+    for p in &truth.pictograms {
+        if !(p.fully_in_view && p.visible_fraction > 0.98) {
+            continue; // occluded or cut by the image edge: the box is rightly smaller
+        }
+        let b = p.bbox.unwrap();
+        for c in p.corners_px.unwrap() {
+            assert!(
+                c[0] >= b[0] as f64 - 1.0 && c[0] <= (b[0] + b[2]) as f64 + 1.0 && c[1] >= b[1] as f64 - 1.0 && c[1] <= (b[1] + b[3]) as f64 + 1.0,
+                "{camera}: {} corner {c:?} outside box {b:?}",
+                p.object_id
+            );
+        }
+        // And the box is no bigger than the corners' hull (1 px slack).
+        let xs = p.corners_px.unwrap().map(|c| c[0]);
+        let ys = p.corners_px.unwrap().map(|c| c[1]);
+        let min = |v: [f64; 4]| v.iter().cloned().fold(f64::INFINITY, f64::min);
+        let max = |v: [f64; 4]| v.iter().cloned().fold(f64::NEG_INFINITY, f64::max);
+        assert!(b[0] as f64 >= min(xs) - 1.0 && (b[0] + b[2]) as f64 <= max(xs) + 1.0, "{camera}: {} box wider than its card", p.object_id);
+        assert!(b[1] as f64 >= min(ys) - 1.0 && (b[1] + b[3]) as f64 <= max(ys) + 1.0, "{camera}: {} box taller than its card", p.object_id);
+        checked += 1;
+    }
+    checked
+}
+
+#[test]
+fn pictogram_corners_project_inside_their_boxes_in_both_cameras() {
+    let s = su("su1");
+    let (_, user) = s.render_user(0, 0.5).unwrap();
+    let robot = s.render_robot(0, 0.0).unwrap();
+    assert_eq!(corners_inside(&user, "world"), 3, "all three SU1 cards checked in the user's view");
+    assert_eq!(corners_inside(&robot.truth, "robot"), 3, "all three SU1 cards checked in the robot's view");
+    // Same objects, same 3D positions in both views (one scene).
+    for (a, b) in user.objects.iter().zip(&robot.truth.objects) {
+        assert_eq!((a.id.as_str(), a.position), (b.id.as_str(), b.position));
+    }
+}
+
+#[test]
+fn depth_at_object_pixels_is_its_distance_within_the_noise_model() {
+    let s = su("su1");
+    let f = s.render_robot(3, 0.2).unwrap();
+    let cam = s.robot_depth_camera();
+    let truth = s.robot_true_depth();
+    let w = s.rgbd.depth.width as usize;
+    let mut checked = 0;
+    let mut within_3sigma = 0;
+    let mut holes = 0;
+    for (k, &id) in truth.ids.iter().enumerate() {
+        if !matches!(Owner::from_code(id), Owner::Object(_)) {
+            continue;
+        }
+        let d = f.depth[k];
+        if d == 0 {
+            holes += 1;
+            continue;
+        }
+        // The ray through this pixel, at the measured depth, lands on the surface.
+        let z_true = truth.z[k] as f64;
+        let z = d as f64 * s.rgbd.depth_scale as f64;
+        let sigma = s.rgbd.sigma_z(z_true);
+        checked += 1;
+        if (z - z_true).abs() <= 3.0 * sigma + 0.0005 {
+            within_3sigma += 1;
+        }
+        assert!((z - z_true).abs() < 6.0 * sigma + 0.001, "pixel {k}: {z} vs {z_true}");
+    }
+    assert!(checked > 2000, "{checked} object pixels with depth");
+    assert!(within_3sigma as f64 >= 0.99 * checked as f64, "{within_3sigma}/{checked} within 3σ");
+    let hole_share = holes as f64 / (holes + checked) as f64;
+    assert!(hole_share > 0.003 && hole_share < 0.25, "holes on objects: {hole_share}");
+    // Independently: the depth camera's pixel at the cup's centre, deprojected
+    // from its noise-free depth, lies on the cup's wall (radius 40 mm).
+    let cup = s.robot_world.objects.iter().position(|o| o.id == "cup-1").unwrap();
+    let c = s.robot_world.objects[cup].centre;
+    let px = cam.project(&c).unwrap();
+    let k = px[1] as usize * w + px[0] as usize;
+    assert_eq!(Owner::from_code(truth.ids[k]), Owner::Object(cup));
+    let ray = cam.ray(px[0].floor() + 0.5, px[1].floor() + 0.5);
+    let p = cam.origin() + ray * truth.z[k] as f64;
+    let r = (p.x - c.x).hypot(p.y - c.y);
+    assert!((r - 0.040).abs() < 0.001, "deprojected point {r} m from the cup's axis");
+}
+
+#[test]
+fn depth_has_holes_where_a_stereo_camera_has_them() {
+    let s = su("su1");
+    let f = s.render_robot(0, 0.0).unwrap();
+    let r = s.robot_true_depth();
+    let w = r.width;
+    // Occlusion band: left of a foreground object's left edge, on the background.
+    let mut band = 0;
+    for y in 0..r.height {
+        for x in 1..w {
+            let (a, b) = (r.z[y * w + x - 1], r.z[y * w + x]);
+            if a.is_finite() && b.is_finite() && a - b > 0.15 && f.depth[y * w + x - 1] == 0 {
+                band += 1;
+            }
+        }
+    }
+    assert!(band > 20, "occlusion holes at {band} edges");
+}
+
+#[test]
+fn rendering_is_deterministic_from_the_seed() {
+    let s = su("su1");
+    let (a, ta) = s.render_user(7, 1.3).unwrap();
+    let (b, tb) = s.render_user(7, 1.3).unwrap();
+    assert!(a == b && ta == tb);
+    let r1 = s.render_robot(2, 0.1).unwrap();
+    let r2 = s.render_robot(2, 0.1).unwrap();
+    assert!(r1.color_bgr == r2.color_bgr && r1.depth == r2.depth);
+    let r3 = s.render_robot(3, 0.1).unwrap();
+    assert!(r1.depth != r3.depth, "each frame has its own sensor noise");
+}
+
+#[test]
+fn gaze_lands_on_the_intended_pictogram_within_tracker_accuracy() {
+    let s = su("su1");
+    let mut on_target = 0;
+    let mut looks = 0;
+    for i in 0..80u64 {
+        let t = i as f64 * 0.1;
+        let (_, truth) = s.render_user(i, t).unwrap();
+        let g = truth.gaze.unwrap();
+        if let Some(obj) = g.intended.strip_prefix("pictogram:") {
+            looks += 1;
+            let p = truth.pictograms.iter().find(|p| p.object_id == obj).unwrap();
+            let b = p.bbox.unwrap();
+            let (x, y) = (g.norm[0] * truth.width as f64, (1.0 - g.norm[1]) * truth.height as f64);
+            // 0.55° bias ≈ 8 px on this camera: inside the box or just next to it.
+            let margin = 15.0;
+            if x > b[0] as f64 - margin && x < (b[0] + b[2]) as f64 + margin && y > b[1] as f64 - margin && y < (b[1] + b[3]) as f64 + margin {
+                on_target += 1;
+            }
+        }
+    }
+    assert!(looks > 40, "{looks}");
+    assert_eq!(on_target, looks, "gaze near the intended card on every sample");
+}
+
+#[test]
+fn su_scenarios_differ_as_the_paper_says() {
+    let (s1, s2, s31, s32) = (su("su1"), su("su2"), su("su3-1"), su("su3-2"));
+    let tasks = |w: &super::world::World| w.pictograms.iter().map(|p| p.task.clone()).collect::<Vec<_>>();
+    assert_eq!(tasks(&s1.user_world), ["drink", "place", "pick"]);
+    assert_eq!(tasks(&s2.user_world), ["place", "place", "place"]);
+    assert_eq!(tasks(&s2.robot_world), ["place", "place", "place"]);
+    assert_eq!(s2.catalog.task("place").unwrap().objects, ["not-a-detector-class"]);
+    // SU3: nothing the user looks at exists in the robot's scene.
+    for s in [&s31, &s32] {
+        for l in &s.spec.gaze.looks {
+            if let Some(id) = l.target.split_once(':').map(|x| x.1) {
+                assert!(s.robot_world.object_by_id(id).is_none(), "{id} must not be in the robot's scene");
+            }
+        }
+    }
+    assert_eq!(s31.robot_world.pictograms.len(), 3);
+    assert!(s32.robot_world.pictograms.is_empty());
+    // Robot objects within the localizer's working range.
+    for s in [&s1, &s31] {
+        let r = s.render_robot(0, 0.0).unwrap();
+        for o in r.truth.objects.iter().filter(|o| o.bbox.is_some()) {
+            assert!(o.depth_m > 0.35 && o.depth_m < 1.25, "{} at {} m", o.id, o.depth_m);
+        }
+    }
+}
+
+#[test]
+fn a_pictogram_cut_by_the_image_edge_has_a_clamped_box() {
+    let s = su("su1");
+    let mut cam = s.head_camera(0.0);
+    // Turn the head until the cup's card straddles the left image edge.
+    let card = s.user_world.pictograms[0].centre;
+    for step in 0..400 {
+        let px = cam.project(&card).unwrap();
+        if px[0] < 2.0 {
+            break;
+        }
+        cam.pose = cam.pose * nalgebra::UnitQuaternion::from_euler_angles(0.0, 0.002, 0.0);
+        assert!(step < 399, "never reached the edge");
+    }
+    let r = raycast(&s.user_world, &cam, true);
+    let t = super::truth::frame_truth(&s.user_world, &cam, &r, "world", 0, 0.0);
+    let p = &t.pictograms[0];
+    assert!(!p.fully_in_view, "truncated by the edge");
+    let b = p.bbox.expect("half the card is visible");
+    assert_eq!(b[0], 0, "box starts at the edge");
+    let c = p.corners_px.unwrap();
+    let full_w = c.iter().map(|q| q[0]).fold(f64::NEG_INFINITY, f64::max) - c.iter().map(|q| q[0]).fold(f64::INFINITY, f64::min);
+    assert!((b[2] as f64) < 0.8 * full_w && b[2] > 3, "clamped box {b:?} of a card {full_w} px wide");
+    // Visibility counts occlusion only: the in-image part is unoccluded.
+    assert!(p.visible_fraction > 0.95, "{}", p.visible_fraction);
+}
+
+#[test]
+fn yolo_export_writes_valid_labels_for_both_detectors() {
+    use super::export::{DatasetKind, export_yolo};
+    use super::spec::{ObjectLibrary, SceneSpec};
+    let root = repo();
+    let lib = ObjectLibrary::load(&root.join("scenes/objects.yml")).unwrap();
+    let cat = crate::catalog::Catalog::load(&root.join("config/tasks.yml")).unwrap();
+    let templates = vec![SceneSpec::load(&root.join("scenes/kitchen-a.yml")).unwrap()];
+    for (kind, classes) in [(DatasetKind::Pictograms, cat.tasks.len()), (DatasetKind::Objects, lib.classes.len())] {
+        let out = std::env::temp_dir().join(format!("eyerac-yolo-{kind:?}-{}", std::process::id()));
+        let boxes = export_yolo(&out, kind, 4, 0.25, 5, &templates, &lib, &cat, &root.join("assets/icons")).unwrap();
+        assert!(boxes >= 4, "{kind:?}: {boxes} boxes in 4 images");
+        let mut lines = 0;
+        for split in ["train", "val"] {
+            for e in std::fs::read_dir(out.join("labels").join(split)).unwrap() {
+                let p = e.unwrap().path();
+                let img = out.join("images").join(split).join(p.with_extension("png").file_name().unwrap());
+                assert!(img.is_file(), "{} has its image", p.display());
+                for l in std::fs::read_to_string(&p).unwrap().lines() {
+                    let v: Vec<f64> = l.split(' ').map(|x| x.parse().unwrap()).collect();
+                    assert_eq!(v.len(), 5);
+                    assert!((v[0] as usize) < classes && v[0].fract() == 0.0);
+                    assert!(v[1..].iter().all(|x| (0.0..=1.0).contains(x)), "{l}");
+                    assert!(v[1] - v[3] / 2.0 >= -1e-6 && v[1] + v[3] / 2.0 <= 1.0 + 1e-6, "{l}");
+                    lines += 1;
+                }
+            }
+        }
+        assert_eq!(lines, boxes);
+        let yaml = std::fs::read_to_string(out.join("data.yaml")).unwrap();
+        assert!(yaml.contains(&format!("  {}: ", classes - 1)) && !yaml.contains(&format!("  {classes}: ")));
+        std::fs::remove_dir_all(&out).unwrap();
+    }
+}
+
+#[test]
+fn a_rendered_session_folder_has_frames_truth_and_camera_model() {
+    let s = su("su3-2");
+    let out = std::env::temp_dir().join(format!("eyerac-session-{}", std::process::id()));
+    let (w, r) = super::export::render_session(&s, &out, 0.2, 10.0, 10.0, 120.0).unwrap();
+    assert_eq!((w, r), (2, 2));
+    for f in ["world/000001.png", "robot/color/000001.png", "robot/depth/000001.png", "camera_info.json"] {
+        assert!(out.join(f).is_file(), "{f}");
+    }
+    let truth: Vec<super::truth::FrameTruth> =
+        std::fs::read_to_string(out.join("robot.jsonl")).unwrap().lines().map(|l| serde_json::from_str(l).unwrap()).collect();
+    assert!(truth[0].pictograms.is_empty(), "SU3.2: no cards in the robot's view");
+    assert_eq!(std::fs::read_to_string(out.join("gaze.jsonl")).unwrap().lines().count(), 24);
+    let depth = opencv::imgcodecs::imread(out.join("robot/depth/000000.png").to_str().unwrap(), opencv::imgcodecs::IMREAD_UNCHANGED).unwrap();
+    assert_eq!(opencv::prelude::MatTraitConst::typ(&depth), opencv::core::CV_16U);
+    std::fs::remove_dir_all(&out).unwrap();
+}

@@ -1,0 +1,31 @@
+# SU2 (paper, Table 4): the same table, but every pictogram is Place and the
+# catalog maps Place to a class the object detector never reports, so
+# comparative matching has no candidate and the matcher must go in the wild.
+# A correct send: the robot box on the object with the same id.
+name: SU2
+description: "all pictograms place, class mapping broken (forces in-the-wild)"
+seed: 102
+catalog: catalogs/su2-broken-mapping.yml
+pictogram_tasks: { "*": place }
+objects: ../scenes/objects.yml
+user:
+  scene: ../scenes/kitchen-a.yml
+  head: { eye: [0.02, 0.30, 0.46], look_at: [0.66, -0.02, 0.02], sway_deg: 1.0, sway_hz: 0.3 }
+robot:
+  scene: ../scenes/kitchen-a.yml
+  arm: { camera_look_at: { eye: [0.12, -0.10, 0.42], target: [0.68, 0.0, 0.0] } }
+  hand_eye: { translation: [0.0, 0.032, 0.058], rpy_deg: [0.0, 0.0, -90.0] }
+gaze:
+  bias_deg: 0.55
+  jitter_deg: 0.1
+  looks:
+    - { target: "pictogram:cup-1", hold_s: 2.0 }
+    - { target: away, hold_s: 0.6 }
+    - { target: "pictogram:fork-1", hold_s: 2.0 }
+    - { target: away, hold_s: 0.6 }
+    - { target: "pictogram:bottle-1", hold_s: 2.0 }
+    - { target: away, hold_s: 0.6 }
+    # An off-target glance: on an object, not its pictogram.
+    - { target: "object:plate-1", hold_s: 0.5 }
+    - { target: away, hold_s: 0.5 }
+selections: 100
