@@ -37,7 +37,7 @@ fn check<T: Nested>(r: &TypeRegistry, urn: &str) {
 
 const RUST_TYPES: &[&str] = &[
     "FrameRef", "Image", "DepthImage", "Intrinsics", "CameraInfo", "Detections", "Fixation", "Gaze",
-    "Selection", "MatchResult", "TaskGoal", "GoalStatus",
+    "Selection", "MatchResult", "TaskGoal", "GoalStatus", "Cue", "GoalCancel",
 ];
 
 #[test]
@@ -55,6 +55,8 @@ fn every_declared_type_matches_the_rust_schema() {
     check::<MatchResult>(&r, MatchResult::URN);
     check::<TaskGoal>(&r, TaskGoal::URN);
     check::<GoalStatus>(&r, GoalStatus::URN);
+    check::<Cue>(&r, Cue::URN);
+    check::<GoalCancel>(&r, GoalCancel::URN);
 }
 
 #[test]

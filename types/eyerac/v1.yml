@@ -139,3 +139,19 @@ types:
       - { name: status, type: Utf8 }
       - { name: message, type: Utf8 }
       - { name: timestamp, type: Float64 }
+  Cue:
+    arrow: Struct
+    description: "Gaze cursor feedback for the user: selected, secondary-selected, sent, rejected, cancelled, robot-done, timeout"
+    fields:
+      - { name: kind, type: Utf8 }
+      - { name: task, type: Utf8 }
+      - { name: text, type: Utf8 }
+      - { name: selection_id, type: UInt64 }
+      - { name: timestamp, type: Float64 }
+  GoalCancel:
+    arrow: Struct
+    description: "Request to cancel a running task goal (the stop pictogram)"
+    fields:
+      - { name: goal_id, type: Utf8 }
+      - { name: reason, type: Utf8 }
+      - { name: timestamp, type: Float64 }

@@ -1,0 +1,564 @@
+//! The gaze cursor: turns Pupil fixations and pictogram detections into
+//! task selections, by dwell time, with the cutout of the user's view that
+//! shows the object; follows the selection until the robot is done.
+//!
+//! Time: pairing uses the eye tracker's clock (fixations and world frames
+//! both carry Pupil time); staleness and timeouts use the host clock passed
+//! in as `now`. Nothing here blocks or reads a clock itself, so every
+//! behaviour is reproducible in tests.
+//!
+//! State machine: idle → (dwell on a pictogram) → [awaiting secondary] →
+//! pending (selection sent, waiting for the matcher and the robot) → busy
+//! (goal accepted; only the stop pictogram acts) → idle.
+
+use std::collections::{BTreeMap, BTreeSet, VecDeque};
+
+use crate::catalog::{Action, Catalog, Task};
+use crate::schema::{
+    BoundingBox, Cue, CueKind, Detections, Fixation, FrameRef, GoalCancel, GoalState, GoalStatus, Image, MatchResult, Selection,
+    encoding, goal_id_for, selection_of_goal,
+};
+
+#[derive(Debug, Clone, PartialEq)]
+pub struct CursorConfig {
+    /// Dwell needed on one pictogram over one fixation id, seconds.
+    pub dwell_s: f64,
+    /// Boxes are grown by this many pixels for the hit test (tracker accuracy
+    /// of 0.5–0.6° is ≈ 8 px on Pupil Core's world camera).
+    pub hit_tolerance_px: f64,
+    /// The cutout grows the pictogram box by `scale` × its width (height) on
+    /// each side (the paper: 2).
+    pub cutout_scale: f64,
+    /// Secondary object without a pictogram: a square cutout of this share
+    /// of the image height around the fixation.
+    pub secondary_cutout_share: f64,
+    /// A fixation pairs with the detection frame nearest its end, if within this, seconds.
+    pub max_pair_gap_s: f64,
+    /// A fixation whose end is older than this (host clock) never selects.
+    pub max_fixation_age_s: f64,
+    pub min_confidence: f64,
+    /// World frames (image + detections) kept for pairing.
+    pub frame_buffer: usize,
+    /// Waiting longer than this for the matcher or the robot abandons the selection.
+    pub answer_timeout_s: f64,
+    /// First selection id (the operator derives it from the host clock, so
+    /// ids stay unique across restarts and swaps).
+    pub first_selection_id: u64,
+}
+
+impl Default for CursorConfig {
+    fn default() -> Self {
+        Self {
+            dwell_s: 1.0,
+            hit_tolerance_px: 8.0,
+            cutout_scale: 2.0,
+            secondary_cutout_share: 0.3,
+            max_pair_gap_s: 0.12,
+            max_fixation_age_s: 1.0,
+            min_confidence: 0.6,
+            frame_buffer: 90,
+            answer_timeout_s: 15.0,
+            first_selection_id: 1,
+        }
+    }
+}
+
+#[derive(Debug, Clone, PartialEq)]
+pub enum Output {
+    Selection(Selection),
+    Cue(Cue),
+    Cancel(GoalCancel),
+}
+
+/// What the gaze rests on in one paired frame.
+#[derive(Debug, Clone, PartialEq)]
+enum Target {
+    Pictogram { task: String, bbox: BoundingBox },
+    Point { x: f64, y: f64 },
+}
+
+impl Target {
+    fn same_as(&self, other: &Target) -> bool {
+        match (self, other) {
+            (Target::Pictogram { task: a, .. }, Target::Pictogram { task: b, .. }) => a == b,
+            (Target::Point { .. }, Target::Point { .. }) => true,
+            _ => false,
+        }
+    }
+}
+
+/// Dwell over a run of one fixation id on one target.
+#[derive(Debug, Clone)]
+struct Run {
+    fixation_id: u64,
+    target: Target,
+    start: f64,
+    end: f64,
+    frame_index: u64,
+    fired: bool,
+}
+
+#[derive(Debug, Clone)]
+struct Draft {
+    task: Task,
+    selection: Selection,
+    /// The fixation that selected the primary: a secondary needs a newer one.
+    fixation_id: u64,
+}
+
+#[derive(Debug, Clone)]
+enum State {
+    Idle,
+    AwaitingSecondary { draft: Box<Draft>, deadline: f64 },
+    Pending { selection_id: u64, task: String, since: f64 },
+    Busy { selection_id: u64, task: String },
+}
+
+struct FrameEntry {
+    frame: FrameRef,
+    image: Option<Image>,
+    detections: Option<Detections>,
+}
+
+struct Waiting {
+    fixation: Fixation,
+    arrived: f64,
+}
+
+pub struct GazeCursor {
+    cfg: CursorConfig,
+    catalog: Catalog,
+    frames: VecDeque<FrameEntry>,
+    waiting: VecDeque<Waiting>,
+    run: Option<Run>,
+    /// Pictogram last selected; not selectable again until the gaze leaves it.
+    disarmed: Option<String>,
+    state: State,
+    next_id: u64,
+    /// Selections the user was told are over (cancelled, timed out): their
+    /// goals are cancelled if they turn up.
+    abandoned: BTreeSet<u64>,
+    /// Logged, counted drops by kind.
+    pub drops: BTreeMap<&'static str, u64>,
+    pub last_drop: Option<String>,
+}
+
+impl GazeCursor {
+    pub fn new(cfg: CursorConfig, catalog: Catalog) -> Result<Self, String> {
+        if !(cfg.dwell_s > 0.0 && cfg.cutout_scale >= 0.0 && cfg.hit_tolerance_px >= 0.0 && cfg.frame_buffer > 0) {
+            return Err(format!("invalid gaze-cursor configuration {cfg:?}"));
+        }
+        let next_id = cfg.first_selection_id.max(1);
+        Ok(Self {
+            cfg,
+            catalog,
+            frames: VecDeque::new(),
+            waiting: VecDeque::new(),
+            run: None,
+            disarmed: None,
+            state: State::Idle,
+            next_id,
+            abandoned: BTreeSet::new(),
+            drops: BTreeMap::new(),
+            last_drop: None,
+        })
+    }
+
+    pub fn config(&self) -> &CursorConfig {
+        &self.cfg
+    }
+
+    /// idle, awaiting-secondary, pending or busy (for the live view).
+    pub fn state_name(&self) -> &'static str {
+        match self.state {
+            State::Idle => "idle",
+            State::AwaitingSecondary { .. } => "awaiting-secondary",
+            State::Pending { .. } => "pending",
+            State::Busy { .. } => "busy",
+        }
+    }
+
+    fn drop(&mut self, kind: &'static str, detail: String) {
+        *self.drops.entry(kind).or_default() += 1;
+        self.last_drop = Some(format!("{kind}: {detail}"));
+    }
+
+    fn entry(&mut self, frame: &FrameRef) -> &mut FrameEntry {
+        let pos = self.frames.iter().position(|e| e.frame.camera_id == frame.camera_id && e.frame.frame_index == frame.frame_index);
+        match pos {
+            Some(i) => &mut self.frames[i],
+            None => {
+                if self.frames.len() >= self.cfg.frame_buffer {
+                    self.frames.pop_front();
+                }
+                self.frames.push_back(FrameEntry { frame: frame.clone(), image: None, detections: None });
+                self.frames.back_mut().expect("just pushed")
+            }
+        }
+    }
+
+    pub fn on_world_image(&mut self, image: Image, now: f64) -> Vec<Output> {
+        if let Err(e) = image.validate() {
+            self.drop("invalid-image", e.to_string());
+            return Vec::new();
+        }
+        let frame = image.frame.clone();
+        self.entry(&frame).image = Some(image);
+        self.process(now)
+    }
+
+    pub fn on_detections(&mut self, d: Detections, now: f64) -> Vec<Output> {
+        let finite = d.boxes.iter().all(|b| [b.x, b.y, b.width, b.height].iter().all(|v| v.is_finite()) && b.width >= 0.0 && b.height >= 0.0);
+        if !finite || d.image_width == 0 || d.image_height == 0 {
+            self.drop("invalid-detections", format!("frame {}: non-finite box or empty image size", d.frame.frame_index));
+            return Vec::new();
+        }
+        let frame = d.frame.clone();
+        let e = self.entry(&frame);
+        if let Some(img) = &e.image {
+            if (img.width, img.height) != (d.image_width, d.image_height) {
+                let detail = format!("detections for {}x{} on a {}x{} frame", d.image_width, d.image_height, img.width, img.height);
+                self.drop("detections-size-mismatch", detail);
+                return Vec::new();
+            }
+        }
+        e.detections = Some(d);
+        self.process(now)
+    }
+
+    pub fn on_fixation(&mut self, f: Fixation, now: f64) -> Vec<Output> {
+        let finite = [f.timestamp, f.host_timestamp, f.norm_x, f.norm_y, f.duration_ms, f.confidence].iter().all(|v| v.is_finite());
+        if !finite || f.duration_ms < 0.0 {
+            self.drop("invalid-fixation", format!("fixation {}: non-finite field", f.id));
+            return Vec::new();
+        }
+        if f.confidence < self.cfg.min_confidence {
+            self.drop("low-confidence", format!("fixation {}: {:.2}", f.id, f.confidence));
+            return Vec::new();
+        }
+        self.waiting.push_back(Waiting { fixation: f, arrived: now });
+        self.process(now)
+    }
+
+    /// Pairs waiting fixations with detection frames; each fixation waits
+    /// until a frame at or after its end has detections (the detector
+    /// lags the eye tracker), or until it is too old.
+    fn process(&mut self, now: f64) -> Vec<Output> {
+        let mut out = Vec::new();
+        while let Some(w) = self.waiting.front() {
+            let f = &w.fixation;
+            let end = f.timestamp + f.duration_ms / 1000.0;
+            let host_end = f.host_timestamp + f.duration_ms / 1000.0;
+            if now - host_end > self.cfg.max_fixation_age_s {
+                let w = self.waiting.pop_front().expect("front");
+                self.drop("stale-fixation", format!("fixation {} ended {:.2} s ago", w.fixation.id, now - host_end));
+                continue;
+            }
+            let newest = self.frames.iter().filter(|e| e.detections.is_some()).map(|e| e.frame.timestamp).fold(f64::NEG_INFINITY, f64::max);
+            if newest < end && now - w.arrived < self.cfg.max_fixation_age_s {
+                break; // its frame's detections are not here yet
+            }
+            let w = self.waiting.pop_front().expect("front");
+            let best = self
+                .frames
+                .iter()
+                .filter(|e| e.detections.is_some())
+                .min_by(|a, b| (a.frame.timestamp - end).abs().total_cmp(&(b.frame.timestamp - end).abs()))
+                .filter(|e| (e.frame.timestamp - end).abs() <= self.cfg.max_pair_gap_s)
+                .map(|e| (e.frame.frame_index, hit_test(e.detections.as_ref().expect("filtered"), &w.fixation, self.cfg.hit_tolerance_px)));
+            match best {
+                Some((frame_index, target)) => out.extend(self.observe(&w.fixation, frame_index, target, now)),
+                None => self.drop("no-frame-near-fixation", format!("fixation {} at {end:.3}", w.fixation.id)),
+            }
+        }
+        out
+    }
+
+    fn observe(&mut self, f: &Fixation, frame_index: u64, target: Target, now: f64) -> Vec<Output> {
+        // Leaving the last selected pictogram re-arms it.
+        if let Some(d) = &self.disarmed {
+            if !matches!(&target, Target::Pictogram { task, .. } if task == d) {
+                self.disarmed = None;
+            }
+        }
+        let end = f.timestamp + f.duration_ms / 1000.0;
+        match &mut self.run {
+            Some(r) if r.fixation_id == f.id && r.target.same_as(&target) => {
+                r.end = r.end.max(end);
+                r.target = target;
+                r.frame_index = frame_index;
+            }
+            _ => self.run = Some(Run { fixation_id: f.id, target, start: f.timestamp, end, frame_index, fired: false }),
+        }
+        let r = self.run.as_ref().expect("set above");
+        if r.fired || r.end - r.start < self.cfg.dwell_s {
+            return Vec::new();
+        }
+        if let Target::Pictogram { task, .. } = &r.target {
+            if self.disarmed.as_deref() == Some(task.as_str()) {
+                return Vec::new();
+            }
+        }
+        let r = r.clone();
+        self.run.as_mut().expect("set").fired = true;
+        self.fire(&r, f, now)
+    }
+
+    fn cue(&self, kind: CueKind, task: &str, text: &str, selection_id: u64, now: f64) -> Output {
+        Output::Cue(Cue { kind, task: task.into(), text: text.into(), selection_id, timestamp: now })
+    }
+
+    fn fire(&mut self, r: &Run, f: &Fixation, now: f64) -> Vec<Output> {
+        let task = match &r.target {
+            Target::Pictogram { task, .. } => match self.catalog.task(task) {
+                Some(t) => Some(t.clone()),
+                None => {
+                    self.drop("unknown-pictogram", format!("class {task:?} is not in the catalog"));
+                    return Vec::new();
+                }
+            },
+            Target::Point { .. } => None,
+        };
+        if let Some(t) = &task {
+            self.disarmed = Some(t.name.clone());
+        }
+        let is_stop = task.as_ref().is_some_and(|t| t.action == Action::Cancel);
+        match std::mem::replace(&mut self.state, State::Idle) {
+            State::Idle => match task {
+                Some(t) if t.action == Action::Task => self.select_primary(t, r, f, now),
+                _ => Vec::new(), // stop with nothing to stop; a plain look at a point
+            },
+            State::AwaitingSecondary { draft, deadline } => {
+                if is_stop {
+                    return vec![self.cue(CueKind::Cancelled, &draft.task.name, "cancelled", 0, now)];
+                }
+                if f.id == draft.fixation_id {
+                    self.state = State::AwaitingSecondary { draft, deadline };
+                    return Vec::new();
+                }
+                self.select_secondary(*draft, r, now)
+            }
+            State::Pending { selection_id, task: name, since } => {
+                if !is_stop {
+                    self.state = State::Pending { selection_id, task: name, since };
+                    return Vec::new();
+                }
+                self.abandoned.insert(selection_id);
+                vec![self.cancel(selection_id, now), self.cue(CueKind::Cancelled, &name, "cancelled", selection_id, now)]
+            }
+            State::Busy { selection_id, task: name } => {
+                let out = if is_stop {
+                    self.abandoned.insert(selection_id);
+                    vec![self.cancel(selection_id, now), self.cue(CueKind::Cancelled, &name, "cancelled", selection_id, now)]
+                } else {
+                    Vec::new()
+                };
+                // Busy until the robot says it is done, cancelled or not.
+                self.state = State::Busy { selection_id, task: name };
+                out
+            }
+        }
+    }
+
+    fn cancel(&self, selection_id: u64, now: f64) -> Output {
+        Output::Cancel(GoalCancel { goal_id: goal_id_for(selection_id), reason: "stop pictogram".into(), timestamp: now })
+    }
+
+    fn frame_entry(&self, frame_index: u64) -> Option<&FrameEntry> {
+        self.frames.iter().find(|e| e.frame.frame_index == frame_index)
+    }
+
+    fn select_primary(&mut self, task: Task, r: &Run, f: &Fixation, now: f64) -> Vec<Output> {
+        let Target::Pictogram { bbox, .. } = &r.target else { return Vec::new() };
+        let Some(image) = self.frame_entry(r.frame_index).and_then(|e| e.image.clone()) else {
+            self.drop("no-image-for-frame", format!("frame {} has detections but its image is gone", r.frame_index));
+            return Vec::new();
+        };
+        let (g, gy) = (self.cfg.cutout_scale as f32 * bbox.width, self.cfg.cutout_scale as f32 * bbox.height);
+        let Some((cutout, cx, cy)) = crop(&image, bbox.x - g, bbox.y - gy, bbox.x + bbox.width + g, bbox.y + bbox.height + gy) else {
+            self.drop("empty-cutout", format!("pictogram box {bbox:?} outside the frame"));
+            return Vec::new();
+        };
+        let id = self.next_id;
+        self.next_id += 1;
+        let selection = Selection {
+            selection_id: id,
+            task: task.name.clone(),
+            allowed_classes: task.objects.clone(),
+            pictogram: bbox.clone(),
+            cutout,
+            cutout_x: cx,
+            cutout_y: cy,
+            fixation_id: f.id,
+            dwell_ms: (r.end - r.start) * 1000.0,
+            secondary_classes: task.secondary.as_ref().map(|s| s.objects.clone()).unwrap_or_default(),
+            secondary_cutout: None,
+        };
+        match task.secondary.clone() {
+            Some(sec) => {
+                let cue = self.cue(CueKind::Selected, &task.name, &format!("{} — {}", task.cue, sec.cue), id, now);
+                let deadline = now + sec.timeout_s;
+                self.state = State::AwaitingSecondary { draft: Box::new(Draft { task, selection, fixation_id: f.id }), deadline };
+                vec![cue]
+            }
+            None => {
+                let cue = self.cue(CueKind::Selected, &task.name, &task.cue, id, now);
+                self.state = State::Pending { selection_id: id, task: task.name, since: now };
+                vec![cue, Output::Selection(selection)]
+            }
+        }
+    }
+
+    fn select_secondary(&mut self, draft: Draft, r: &Run, now: f64) -> Vec<Output> {
+        let Some(image) = self.frame_entry(r.frame_index).and_then(|e| e.image.clone()) else {
+            self.drop("no-image-for-frame", format!("frame {} has detections but its image is gone", r.frame_index));
+            self.state = State::Idle;
+            return vec![self.cue(CueKind::Rejected, &draft.task.name, "no view of the second object, look again", draft.selection.selection_id, now)];
+        };
+        let (x0, y0, x1, y1) = match &r.target {
+            Target::Pictogram { bbox, .. } => {
+                let (g, gy) = (self.cfg.cutout_scale as f32 * bbox.width, self.cfg.cutout_scale as f32 * bbox.height);
+                (bbox.x - g, bbox.y - gy, bbox.x + bbox.width + g, bbox.y + bbox.height + gy)
+            }
+            Target::Point { x, y } => {
+                let half = (self.cfg.secondary_cutout_share * image.height as f64 / 2.0) as f32;
+                (*x as f32 - half, *y as f32 - half, *x as f32 + half, *y as f32 + half)
+            }
+        };
+        let mut sel = draft.selection;
+        let id = sel.selection_id;
+        let Some((cutout, _, _)) = crop(&image, x0, y0, x1, y1) else {
+            self.state = State::Idle;
+            return vec![self.cue(CueKind::Rejected, &draft.task.name, "the second object is out of view, look again", id, now)];
+        };
+        sel.secondary_cutout = Some(cutout);
+        self.state = State::Pending { selection_id: id, task: draft.task.name.clone(), since: now };
+        vec![self.cue(CueKind::SecondarySelected, &draft.task.name, &draft.task.cue, id, now), Output::Selection(sel)]
+    }
+
+    pub fn on_match_result(&mut self, m: &MatchResult, now: f64) -> Vec<Output> {
+        match &self.state {
+            State::Pending { selection_id, task, .. } if *selection_id == m.selection_id => {
+                if let Err(reason) = &m.object {
+                    let (id, task) = (*selection_id, task.clone());
+                    self.state = State::Idle;
+                    return vec![self.cue(CueKind::Rejected, &task, &format!("no matching object, look again ({reason})"), id, now)];
+                }
+                Vec::new()
+            }
+            _ => Vec::new(),
+        }
+    }
+
+    pub fn on_goal_status(&mut self, g: &GoalStatus, now: f64) -> Vec<Output> {
+        let Some(sel) = selection_of_goal(&g.goal_id) else {
+            self.drop("foreign-goal", format!("goal id {:?}", g.goal_id));
+            return Vec::new();
+        };
+        if self.abandoned.contains(&sel) {
+            // The user was told this selection is over: never let it run.
+            if g.status.is_terminal() {
+                self.abandoned.remove(&sel);
+                if matches!(&self.state, State::Busy { selection_id, .. } if *selection_id == sel) {
+                    let task = match &self.state { State::Busy { task, .. } => task.clone(), _ => unreachable!() };
+                    self.state = State::Idle;
+                    return vec![self.cue(CueKind::RobotDone, &task, "stopped", sel, now)];
+                }
+                return Vec::new();
+            }
+            return vec![self.cancel(sel, now)];
+        }
+        match (&self.state, g.status) {
+            (State::Pending { selection_id, task, .. }, GoalState::Accepted | GoalState::Executing) if *selection_id == sel => {
+                let task = task.clone();
+                self.state = State::Busy { selection_id: sel, task: task.clone() };
+                vec![self.cue(CueKind::Sent, &task, &format!("{task} — sent"), sel, now)]
+            }
+            (State::Pending { selection_id, task, .. }, s) if *selection_id == sel && s.is_terminal() => {
+                let task = task.clone();
+                self.state = State::Idle;
+                vec![self.cue(CueKind::Rejected, &task, &format!("the robot cannot do it ({})", g.message), sel, now)]
+            }
+            (State::Busy { selection_id, task }, s) if *selection_id == sel && s.is_terminal() => {
+                let task = task.clone();
+                self.state = State::Idle;
+                vec![self.cue(CueKind::RobotDone, &task, s.as_str(), sel, now)]
+            }
+            _ => Vec::new(),
+        }
+    }
+
+    /// Timeouts; call regularly (the operator does on every event).
+    pub fn tick(&mut self, now: f64) -> Vec<Output> {
+        let mut out = self.process(now);
+        match &self.state {
+            State::AwaitingSecondary { draft, deadline } if now >= *deadline => {
+                let (task, id) = (draft.task.name.clone(), draft.selection.selection_id);
+                self.state = State::Idle;
+                out.push(self.cue(CueKind::Timeout, &task, "no second object, look again", id, now));
+            }
+            State::Pending { selection_id, task, since } if now - since >= self.cfg.answer_timeout_s => {
+                let (task, id) = (task.clone(), *selection_id);
+                self.abandoned.insert(id);
+                self.state = State::Idle;
+                out.push(self.cue(CueKind::Rejected, &task, "no answer, look again", id, now));
+            }
+            _ => {}
+        }
+        out
+    }
+}
+
+/// Normalized position (origin bottom-left) → pixels (origin top-left) in
+/// an image of `width`×`height`; the same for any resolution.
+pub fn norm_to_px(norm_x: f64, norm_y: f64, width: u32, height: u32) -> (f64, f64) {
+    (norm_x * width as f64, (1.0 - norm_y) * height as f64)
+}
+
+/// The pictogram the fixation is on (box grown by `tol` px; the nearest
+/// centre wins when boxes overlap), else the point itself.
+fn hit_test(d: &Detections, f: &Fixation, tol: f64) -> Target {
+    let (x, y) = norm_to_px(f.norm_x, f.norm_y, d.image_width, d.image_height);
+    d.boxes
+        .iter()
+        .filter(|b| {
+            let (x0, y0) = (b.x as f64 - tol, b.y as f64 - tol);
+            let (x1, y1) = (b.x as f64 + b.width as f64 + tol, b.y as f64 + b.height as f64 + tol);
+            x >= x0 && x < x1 && y >= y0 && y < y1
+        })
+        .min_by(|a, b| {
+            let da = (a.x as f64 + a.width as f64 / 2.0 - x).hypot(a.y as f64 + a.height as f64 / 2.0 - y);
+            let db = (b.x as f64 + b.width as f64 / 2.0 - x).hypot(b.y as f64 + b.height as f64 / 2.0 - y);
+            da.total_cmp(&db)
+        })
+        .map(|b| Target::Pictogram { task: b.label.clone(), bbox: b.clone() })
+        .unwrap_or(Target::Point { x, y })
+}
+
+/// Copies the part of `image` inside [x0, x1)×[y0, y1), clamped to the
+/// image; None when nothing is left.
+pub fn crop(image: &Image, x0: f32, y0: f32, x1: f32, y1: f32) -> Option<(Image, u32, u32)> {
+    let bpp = encoding::bytes_per_pixel(&image.encoding)?;
+    let cx0 = x0.floor().clamp(0.0, image.width as f32) as u32;
+    let cy0 = y0.floor().clamp(0.0, image.height as f32) as u32;
+    let cx1 = x1.ceil().clamp(0.0, image.width as f32) as u32;
+    let cy1 = y1.ceil().clamp(0.0, image.height as f32) as u32;
+    if cx1 <= cx0 || cy1 <= cy0 {
+        return None;
+    }
+    let (w, h) = (cx1 - cx0, cy1 - cy0);
+    let stride = image.width as usize * bpp;
+    let mut data = Vec::with_capacity(w as usize * h as usize * bpp);
+    for row in cy0..cy1 {
+        let start = row as usize * stride + cx0 as usize * bpp;
+        data.extend_from_slice(image.data.get(start..start + w as usize * bpp)?);
+    }
+    Some((
+        Image { width: w, height: h, encoding: image.encoding.clone(), data: arrow_buffer::Buffer::from_vec(data), frame: image.frame.clone() },
+        cx0,
+        cy0,
+    ))
+}
+
+#[cfg(test)]
+mod tests;

@@ -1,0 +1,338 @@
+//! Scripted fixation sequences against the gaze cursor, at Pupil's rates.
+
+use arrow_buffer::Buffer;
+use proptest::prelude::*;
+
+use super::*;
+use crate::schema::{BoundingBox, Detections, Fixation, FrameRef, GoalState, GoalStatus, Image, MatchResult};
+
+fn catalog() -> Catalog {
+    Catalog::load(&std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../config/tasks.yml")).unwrap()
+}
+
+/// A world frame with its pictogram detections, and the fixations a
+/// script produces: Pupil's online detector re-emits one id each frame
+/// (timestamp = window start moving on, duration ≈ its minimum).
+struct Sim {
+    cursor: GazeCursor,
+    w: u32,
+    h: u32,
+    frame: u64,
+    /// Pupil clock = host clock − 1000 (the source's offset).
+    t: f64,
+    boxes: Vec<BoundingBox>,
+    /// Detector lag, frames: detections arrive this many frames after the image.
+    lag: usize,
+    pending: VecDeque<Detections>,
+    out: Vec<Output>,
+}
+
+const FPS: f64 = 30.0;
+
+impl Sim {
+    fn new(w: u32, h: u32, boxes: Vec<(&str, [f32; 4])>) -> Self {
+        let boxes = boxes.into_iter().map(|(l, b)| BoundingBox { x: b[0], y: b[1], width: b[2], height: b[3], confidence: 0.9, label: l.into() }).collect();
+        Self { cursor: GazeCursor::new(CursorConfig::default(), catalog()).unwrap(), w, h, frame: 0, t: 100.0, boxes, lag: 2, pending: VecDeque::new(), out: Vec::new() }
+    }
+    fn now(&self) -> f64 {
+        self.t + 1000.0
+    }
+    fn image(&self) -> Image {
+        let n = (self.w * self.h * 3) as usize;
+        let data: Vec<u8> = (0..n).map(|i| (i % 251) as u8).collect();
+        Image { width: self.w, height: self.h, encoding: "bgr8".into(), data: Buffer::from_vec(data), frame: self.frame_ref() }
+    }
+    fn frame_ref(&self) -> FrameRef {
+        FrameRef { camera_id: "world".into(), frame_index: self.frame, timestamp: self.t, host_timestamp: self.now() }
+    }
+    /// One world frame: image, lagged detections, and the fixation datum (if any).
+    fn step(&mut self, fixation: Option<(u64, f64, f64, f64)>) {
+        let now = self.now();
+        let img = self.image();
+        let o = self.cursor.on_world_image(img, now);
+        self.out.extend(o);
+        self.pending.push_back(Detections {
+            boxes: self.boxes.clone(),
+            class_ids: (0..self.boxes.len() as u32).collect(),
+            frame: self.frame_ref(),
+            image_width: self.w,
+            image_height: self.h,
+            model: "test".into(),
+        });
+        if self.pending.len() > self.lag {
+            let d = self.pending.pop_front().unwrap();
+            let o = self.cursor.on_detections(d, now);
+            self.out.extend(o);
+        }
+        if let Some((id, x, y, start)) = fixation {
+            let f = Fixation {
+                id,
+                timestamp: (self.t - 0.3).max(start),
+                host_timestamp: (self.t - 0.3).max(start) + 1000.0,
+                norm_x: x,
+                norm_y: y,
+                duration_ms: 300.0,
+                dispersion_deg: 0.8,
+                confidence: 0.95,
+                method: "2d gaze".into(),
+            };
+            let o = self.cursor.on_fixation(f, now);
+            self.out.extend(o);
+        }
+        let o = self.cursor.tick(now);
+        self.out.extend(o);
+        self.frame += 1;
+        self.t += 1.0 / FPS;
+    }
+    /// Look at (x, y) normalized for `secs` with fixation id `id`.
+    fn look(&mut self, id: u64, x: f64, y: f64, secs: f64) {
+        let start = self.t;
+        for _ in 0..(secs * FPS).round() as usize {
+            self.step(Some((id, x, y, start)));
+        }
+    }
+    fn selections(&self) -> Vec<&Selection> {
+        self.out.iter().filter_map(|o| if let Output::Selection(s) = o { Some(s) } else { None }).collect()
+    }
+    fn cues(&self) -> Vec<CueKind> {
+        self.out.iter().filter_map(|o| if let Output::Cue(c) = o { Some(c.kind) } else { None }).collect()
+    }
+    fn cancels(&self) -> usize {
+        self.out.iter().filter(|o| matches!(o, Output::Cancel(_))).count()
+    }
+    fn status(&mut self, sel: u64, s: GoalState) {
+        let now = self.now();
+        let o = self.cursor.on_goal_status(&GoalStatus { goal_id: goal_id_for(sel), status: s, message: String::new(), timestamp: now }, now);
+        self.out.extend(o);
+    }
+}
+
+/// Normalized centre of a pixel box.
+fn centre(w: u32, h: u32, b: [f32; 4]) -> (f64, f64) {
+    ((b[0] + b[2] / 2.0) as f64 / w as f64, 1.0 - (b[1] + b[3] / 2.0) as f64 / h as f64)
+}
+
+const DRINK: [f32; 4] = [600.0, 300.0, 60.0, 60.0];
+const STOP: [f32; 4] = [100.0, 100.0, 60.0, 60.0];
+
+#[test]
+fn exactly_one_selection_per_look() {
+    let mut s = Sim::new(1280, 720, vec![("drink", DRINK)]);
+    let (x, y) = centre(1280, 720, DRINK);
+    s.look(1, x, y, 3.0); // three times the dwell: still one selection
+    assert_eq!(s.selections().len(), 1);
+    let sel = s.selections()[0].clone();
+    assert_eq!((sel.task.as_str(), sel.allowed_classes.clone()), ("drink", vec!["cup".to_string()]));
+    assert!(sel.dwell_ms >= 1000.0 && sel.dwell_ms < 1100.0, "{}", sel.dwell_ms);
+    // Cutout: 2× the box on each side → 5× its size, from the same frame.
+    assert_eq!((sel.cutout.width, sel.cutout.height, sel.cutout_x, sel.cutout_y), (300, 300, 480, 180));
+    assert!(sel.cutout.frame.frame_index < s.frame);
+    assert_eq!(s.cues(), [CueKind::Selected]);
+    // The robot runs it and finishes; looking again selects again only after leaving.
+    s.status(sel.selection_id, GoalState::Accepted);
+    s.status(sel.selection_id, GoalState::Succeeded);
+    s.look(2, x, y, 2.0);
+    assert_eq!(s.selections().len(), 1, "same pictogram, gaze never left it");
+    s.look(3, 0.1, 0.1, 0.5);
+    s.look(4, x, y, 1.5);
+    assert_eq!(s.selections().len(), 2, "after leaving, a new look selects");
+    assert_eq!(s.cues(), [CueKind::Selected, CueKind::Sent, CueKind::RobotDone, CueKind::Selected]);
+}
+
+#[test]
+fn a_short_look_does_not_select() {
+    let mut s = Sim::new(1280, 720, vec![("drink", DRINK)]);
+    let (x, y) = centre(1280, 720, DRINK);
+    s.look(1, x, y, 0.8);
+    s.look(2, 0.1, 0.1, 0.5);
+    s.look(3, x, y, 0.8);
+    assert!(s.selections().is_empty());
+}
+
+#[test]
+fn stale_fixations_never_select() {
+    let mut s = Sim::new(1280, 720, vec![("drink", DRINK)]);
+    let (x, y) = centre(1280, 720, DRINK);
+    // Frames and detections flow; the fixations arrive 2 s late (a stalled link).
+    for i in 0..60 {
+        let now = s.now();
+        s.step(None);
+        let f = Fixation {
+            id: 9,
+            timestamp: s.t - 2.0 - 0.3,
+            host_timestamp: now - 2.0 - 0.3,
+            norm_x: x,
+            norm_y: y,
+            duration_ms: 300.0 + i as f64,
+            dispersion_deg: 0.5,
+            confidence: 0.95,
+            method: "2d gaze".into(),
+        };
+        let o = s.cursor.on_fixation(f, now);
+        s.out.extend(o);
+    }
+    assert!(s.selections().is_empty());
+    assert_eq!(s.cursor.drops["stale-fixation"], 60);
+}
+
+#[test]
+fn fixations_pair_with_their_own_frame_not_the_latest() {
+    // The pictogram is visible on early frames only (it left the view): a
+    // fixation from those frames still pairs with them, and a fixation after
+    // it left never hits the ghost.
+    let mut s = Sim::new(1280, 720, vec![("drink", DRINK)]);
+    let (x, y) = centre(1280, 720, DRINK);
+    s.look(1, x, y, 0.5);
+    s.boxes.clear();
+    s.look(1, x, y, 2.0);
+    assert!(s.selections().is_empty(), "no selection once the pictogram is gone");
+}
+
+#[test]
+fn pictogram_at_the_image_edge_gives_a_clamped_cutout() {
+    let edge = [0.0, 690.0, 40.0, 30.0];
+    let mut s = Sim::new(1280, 720, vec![("drink", edge)]);
+    let (x, y) = centre(1280, 720, edge);
+    s.look(1, x, y, 1.5);
+    let sel = s.selections()[0];
+    assert_eq!((sel.cutout_x, sel.cutout_y), (0, 630));
+    assert_eq!((sel.cutout.width, sel.cutout.height), (120, 90));
+    sel.cutout.validate().unwrap();
+}
+
+#[test]
+fn fill_cup_takes_the_next_look_as_the_secondary_object() {
+    let fill = [300.0, 300.0, 60.0, 60.0];
+    let mut s = Sim::new(1280, 720, vec![("fill-cup", fill)]);
+    let (x, y) = centre(1280, 720, fill);
+    s.look(1, x, y, 1.5);
+    assert!(s.selections().is_empty(), "waits for the cup");
+    assert_eq!(s.cues(), [CueKind::Selected]);
+    // The cup, without a pictogram, at 900×200 px.
+    s.look(2, 900.0 / 1280.0, 1.0 - 200.0 / 720.0, 1.5);
+    let sel = s.selections();
+    assert_eq!(sel.len(), 1);
+    let sec = sel[0].secondary_cutout.as_ref().expect("secondary cutout");
+    assert_eq!(sel[0].secondary_classes, ["cup"]);
+    assert_eq!((sec.width, sec.height), (216, 216), "0.3 of the height, square");
+    assert_eq!(s.cues(), [CueKind::Selected, CueKind::SecondarySelected]);
+}
+
+#[test]
+fn secondary_wait_times_out() {
+    let fill = [300.0, 300.0, 60.0, 60.0];
+    let mut s = Sim::new(1280, 720, vec![("fill-cup", fill)]);
+    let (x, y) = centre(1280, 720, fill);
+    s.look(1, x, y, 1.5);
+    for _ in 0..(6.0 * FPS) as usize {
+        s.step(None); // eyes closed / no fixation for longer than the 5 s timeout
+    }
+    assert_eq!(s.cues(), [CueKind::Selected, CueKind::Timeout]);
+    assert!(s.selections().is_empty());
+    assert_eq!(s.cursor.state_name(), "idle");
+}
+
+#[test]
+fn robot_busy_only_stop_acts_and_it_cancels() {
+    let mut s = Sim::new(1280, 720, vec![("drink", DRINK), ("stop", STOP)]);
+    let (x, y) = centre(1280, 720, DRINK);
+    let (sx, sy) = centre(1280, 720, STOP);
+    s.look(1, x, y, 1.5);
+    let id = s.selections()[0].selection_id;
+    s.status(id, GoalState::Executing);
+    s.look(2, 0.1, 0.9, 0.4);
+    s.look(3, x, y, 1.5); // while busy: ignored
+    assert_eq!(s.selections().len(), 1);
+    s.look(4, sx, sy, 1.5);
+    assert_eq!(s.cancels(), 1);
+    assert_eq!(s.cues(), [CueKind::Selected, CueKind::Sent, CueKind::Cancelled]);
+    assert_eq!(s.cursor.state_name(), "busy", "until the robot reports the cancel");
+    s.status(id, GoalState::Canceled);
+    assert_eq!(s.cursor.state_name(), "idle");
+    assert_eq!(*s.cues().last().unwrap(), CueKind::RobotDone);
+}
+
+#[test]
+fn rejection_and_silence_return_to_idle_and_late_goals_are_cancelled() {
+    let mut s = Sim::new(1280, 720, vec![("drink", DRINK)]);
+    let (x, y) = centre(1280, 720, DRINK);
+    s.look(1, x, y, 1.5);
+    let id = s.selections()[0].selection_id;
+    let now = s.now();
+    let m = MatchResult { selection_id: id, object: Err("no cup matched".into()), ..MatchResult::default() };
+    let o = s.cursor.on_match_result(&m, now);
+    s.out.extend(o);
+    assert_eq!(s.cues(), [CueKind::Selected, CueKind::Rejected]);
+    // Next selection gets no answer at all: abandoned after the timeout...
+    s.look(2, 0.1, 0.1, 0.5);
+    s.look(3, x, y, 1.5);
+    let id2 = s.selections()[1].selection_id;
+    for _ in 0..(16.0 * FPS) as usize {
+        s.step(None);
+    }
+    assert_eq!(*s.cues().last().unwrap(), CueKind::Rejected);
+    // ...and if its goal shows up later, it is cancelled, not run.
+    s.status(id2, GoalState::Accepted);
+    assert_eq!(s.cancels(), 1);
+    assert_eq!(s.cursor.state_name(), "idle");
+}
+
+#[test]
+fn bad_input_is_dropped_and_counted() {
+    let mut s = Sim::new(640, 480, vec![("drink", [10.0, 10.0, 30.0, 30.0])]);
+    let now = s.now();
+    let f = Fixation { norm_x: f64::NAN, confidence: 0.9, ..Fixation::default() };
+    assert!(s.cursor.on_fixation(f, now).is_empty());
+    let low = Fixation { confidence: 0.1, timestamp: 100.0, host_timestamp: now, ..Fixation::default() };
+    assert!(s.cursor.on_fixation(low, now).is_empty());
+    let d = Detections { image_width: 0, ..Detections::default() };
+    assert!(s.cursor.on_detections(d, now).is_empty());
+    let mut img = s.image();
+    img.data = Buffer::from_vec(vec![0u8; 10]);
+    assert!(s.cursor.on_world_image(img, now).is_empty());
+    for k in ["invalid-fixation", "low-confidence", "invalid-detections", "invalid-image"] {
+        assert_eq!(s.cursor.drops.get(k), Some(&1), "{k}: {:?}", s.cursor.drops);
+    }
+    // Detections sized for another resolution than their frame.
+    s.step(None);
+    let wrong = Detections { image_width: 1280, image_height: 720, frame: FrameRef { frame_index: 0, ..s.frame_ref() }, ..Detections::default() };
+    assert!(s.cursor.on_detections(wrong, now).is_empty());
+    assert_eq!(s.cursor.drops.get("detections-size-mismatch"), Some(&1));
+}
+
+proptest! {
+    #[test]
+    fn normalized_to_pixels_round_trips_at_any_resolution(nx in 0.0f64..1.0, ny in 0.0f64..1.0, w in 1u32..4000, h in 1u32..3000) {
+        let (x, y) = norm_to_px(nx, ny, w, h);
+        prop_assert!((0.0..=w as f64).contains(&x) && (0.0..=h as f64).contains(&y));
+        prop_assert!((x / w as f64 - nx).abs() < 1e-12);
+        prop_assert!((1.0 - y / h as f64 - ny).abs() < 1e-12);
+        // Bottom-left origin: a larger norm_y is higher up the image.
+        let (_, y2) = norm_to_px(nx, (ny + 0.1).min(1.0), w, h);
+        prop_assert!(y2 <= y);
+    }
+
+    #[test]
+    fn hit_test_agrees_with_the_box_at_any_resolution(
+        w in 64u32..3000, h in 64u32..2000,
+        bx in 0.0f64..0.9, by in 0.0f64..0.9, bw in 0.01f64..0.1, bh in 0.01f64..0.1,
+        px in 0.0f64..1.0, py in 0.0f64..1.0, tol in 0.0f64..20.0,
+    ) {
+        let b = BoundingBox { x: (bx * w as f64) as f32, y: (by * h as f64) as f32, width: (bw * w as f64) as f32, height: (bh * h as f64) as f32, confidence: 1.0, label: "drink".into() };
+        let d = Detections { boxes: vec![b.clone()], class_ids: vec![0], image_width: w, image_height: h, ..Detections::default() };
+        let f = Fixation { norm_x: px, norm_y: py, ..Fixation::default() };
+        let (x, y) = norm_to_px(px, py, w, h);
+        let inside = x >= b.x as f64 - tol && x < (b.x + b.width) as f64 + tol && y >= b.y as f64 - tol && y < (b.y + b.height) as f64 + tol;
+        let hit = matches!(hit_test(&d, &f, tol), Target::Pictogram { .. });
+        prop_assert_eq!(hit, inside);
+    }
+
+    #[test]
+    fn cutouts_stay_inside_the_image(w in 1u32..200, h in 1u32..200, x0 in -300.0f32..300.0, y0 in -300.0f32..300.0, dw in 0.0f32..400.0, dh in 0.0f32..400.0) {
+        let img = Image { width: w, height: h, encoding: "mono8".into(), data: Buffer::from_vec(vec![7u8; (w * h) as usize]), frame: FrameRef::default() };
+        if let Some((c, cx, cy)) = crop(&img, x0, y0, x0 + dw, y0 + dh) {
+            prop_assert!(cx + c.width <= w && cy + c.height <= h && c.width > 0 && c.height > 0);
+            prop_assert!(c.validate().is_ok());
+        }
+    }
+}
