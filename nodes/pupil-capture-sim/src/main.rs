@@ -9,7 +9,7 @@ use std::sync::atomic::{AtomicBool, Ordering};
 
 use clap::Parser;
 use dora_node_api::{DoraNode, Event};
-use eyerac::pupil::sim::{FixationParams, GazeScript, ScriptedWorld, SimConfig, SimServer, World, WorldCamera, WorldFrames};
+use eyerac::pupil::sim::{FixationParams, GazeScript, ScriptedWorld, SimConfig, SimServer, WorldCamera, WorldFeed, WorldFrames};
 use eyerac::scene::scenario::{Scenario, UserView, repo_root_of};
 use eyre::{bail, eyre};
 
@@ -60,7 +60,7 @@ struct Args {
 
 fn main() -> eyre::Result<()> {
     let args = Args::parse();
-    let world: Box<dyn World> = match &args.scenario {
+    let world: Box<dyn WorldFeed> = match &args.scenario {
         Some(p) => {
             let mut s = Scenario::load(p, &repo_root_of(p)).map_err(|e| eyre!(e))?;
             if !(args.render_scale > 0.0 && args.render_scale <= 1.0) {

@@ -459,8 +459,10 @@ impl GazeCursor {
             // The user was told this selection is over: never let it run.
             if g.status.is_terminal() {
                 self.abandoned.remove(&sel);
-                if matches!(&self.state, State::Busy { selection_id, .. } if *selection_id == sel) {
-                    let task = match &self.state { State::Busy { task, .. } => task.clone(), _ => unreachable!() };
+                if let State::Busy { selection_id, task } = &self.state
+                    && *selection_id == sel
+                {
+                    let task = task.clone();
                     self.state = State::Idle;
                     return vec![self.cue(CueKind::RobotDone, &task, "stopped", sel, now)];
                 }

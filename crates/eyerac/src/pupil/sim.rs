@@ -141,13 +141,15 @@ pub struct GazeScript {
 fn yes() -> bool {
     true
 }
-fn default_jitter() -> f64 {
+// The simulated tracker's noise, shared with the scene simulator's scenarios:
+// precision (jitter) and accuracy (bias) of Pupil Core, degrees.
+pub(crate) fn default_jitter() -> f64 {
     0.1
 }
-fn default_bias() -> f64 {
+pub(crate) fn default_bias() -> f64 {
     0.55
 }
-fn default_confidence() -> f64 {
+pub(crate) fn default_confidence() -> f64 {
     0.95
 }
 
@@ -407,7 +409,7 @@ impl WorldFrames {
 
 /// What the simulated world camera and the eyes see: the frames Capture
 /// publishes and the gaze its detectors are fed.
-pub trait World: Send {
+pub trait WorldFeed: Send {
     /// BGR frame `index`, captured `t` seconds into the run.
     fn frame(&mut self, index: u64, t: f64) -> Result<(u32, u32, Vec<u8>), String>;
     /// Gaze sample `sample` at `t`: (norm_pos, confidence), None: no gaze.
@@ -432,7 +434,7 @@ impl ScriptedWorld {
     }
 }
 
-impl World for ScriptedWorld {
+impl WorldFeed for ScriptedWorld {
     fn frame(&mut self, index: u64, _t: f64) -> Result<(u32, u32, Vec<u8>), String> {
         self.frames.frame(index)
     }
@@ -452,7 +454,7 @@ pub struct SimConfig {
     /// Pupil Remote port; 0 picks a free one (see [`SimServer::remote_port`]).
     pub remote_port: u16,
     pub fps: f64,
-    pub world: Box<dyn World>,
+    pub world: Box<dyn WorldFeed>,
     pub fixation: FixationParams,
     pub gaze_hz: f64,
     pub publish_gaze: bool,

@@ -44,6 +44,8 @@ pub struct Scenario {
     /// scaled up (1.0 for data sets and checks; less for live simulation on
     /// two cores, where a full-resolution frame costs ~160 ms).
     pub render_scale: f64,
+    /// Seeded phases of the head's sway (yaw, pitch).
+    sway_phase: [f64; 2],
 }
 
 /// One robot-camera frame.
@@ -88,7 +90,9 @@ impl Scenario {
         // The robot's scene is still while it looks: cast once, develop each frame.
         let robot_raster = raycast(&robot_world, &color_cam, true);
         let robot_depth_raster = raycast(&robot_world, &depth_cam, false);
-        Ok(Self { spec, catalog, library, user_world, robot_world, head, rgbd, base_to_ee, ee_to_camera, robot_raster, robot_depth_raster, render_scale: 1.0 })
+        let mut r = ChaCha8Rng::seed_from_u64(spec.seed ^ 0x4EAD);
+        let sway_phase = [r.random_range(0.0..std::f64::consts::TAU), r.random_range(0.0..std::f64::consts::TAU)];
+        Ok(Self { spec, catalog, library, user_world, robot_world, head, rgbd, base_to_ee, ee_to_camera, robot_raster, robot_depth_raster, render_scale: 1.0, sway_phase })
     }
 
     pub fn seed(&self) -> u64 {
@@ -180,8 +184,7 @@ impl Scenario {
             None => base,
         };
         let h = &self.spec.user.head;
-        let mut r = ChaCha8Rng::seed_from_u64(self.spec.seed ^ 0x4EAD);
-        let (p1, p2): (f64, f64) = (r.random_range(0.0..6.3), r.random_range(0.0..6.3));
+        let [p1, p2] = self.sway_phase;
         let w = std::f64::consts::TAU * h.sway_hz;
         let yaw = (h.sway_deg * (w * t + p1).sin()).to_radians();
         let pitch = (0.6 * h.sway_deg * (0.7 * w * t + p2).sin()).to_radians();
@@ -318,7 +321,7 @@ fn upscale(bgr: &[u8], from: &Intrinsics, to: &Intrinsics) -> Result<Vec<u8>, St
 /// the script.
 pub struct UserView(pub Scenario);
 
-impl crate::pupil::sim::World for UserView {
+impl crate::pupil::sim::WorldFeed for UserView {
     fn frame(&mut self, index: u64, t: f64) -> Result<(u32, u32, Vec<u8>), String> {
         let bgr = self.0.render_user_pixels(index, t)?;
         Ok((self.0.head.width, self.0.head.height, bgr))

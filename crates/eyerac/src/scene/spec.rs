@@ -8,6 +8,7 @@ use std::path::{Path, PathBuf};
 use serde::Deserialize;
 
 use super::texture::TextureSpec;
+use crate::pupil::sim::{default_bias, default_confidence, default_jitter};
 
 fn load_yaml<T: serde::de::DeserializeOwned>(path: &Path) -> Result<T, String> {
     let text = std::fs::read_to_string(path).map_err(|e| format!("{}: {e}", path.display()))?;
@@ -294,16 +295,6 @@ pub struct GazeSpec {
     pub looks: Vec<Look>,
     #[serde(default = "yes")]
     pub looped: bool,
-}
-
-fn default_bias() -> f64 {
-    0.55
-}
-fn default_jitter() -> f64 {
-    0.1
-}
-fn default_confidence() -> f64 {
-    0.95
 }
 
 /// A set-up case: both views, the gaze behaviour and the catalog in force.
