@@ -42,11 +42,11 @@ pub struct DataflowRun {
     pub summaries: BTreeMap<String, serde_json::Value>,
 }
 
-/// Runs `dataflow` (a file in the repo root) without its `build:` steps —
-/// the test command builds first — for `duration`, with extra `env`.
+/// Runs `dataflow` (a path relative to the repo root) without its `build:`
+/// steps — the test command builds first — for `duration`, with extra `env`.
 pub fn run_dataflow(dataflow: &str, duration: Duration, env: &[(&str, &str)]) -> DataflowRun {
     let root = repo_root();
-    let text = std::fs::read_to_string(root.join(dataflow)).expect("dataflow file");
+    let text = std::fs::read_to_string(root.join(dataflow)).unwrap_or_else(|e| panic!("{dataflow}: {e}"));
     let mut yaml: serde_yaml::Value = serde_yaml::from_str(&text).expect("dataflow YAML");
     for node in yaml["nodes"].as_sequence_mut().into_iter().flatten() {
         if let Some(m) = node.as_mapping_mut() {
@@ -54,7 +54,9 @@ pub fn run_dataflow(dataflow: &str, duration: Duration, env: &[(&str, &str)]) ->
         }
     }
     // Next to the original, so relative paths and types/ resolve the same.
-    let copy = root.join(format!(".test-{}-{}", std::process::id(), dataflow));
+    let original = root.join(dataflow);
+    let name = original.file_name().expect("a file").to_string_lossy().to_string();
+    let copy = original.with_file_name(format!(".test-{}-{name}", std::process::id()));
     std::fs::write(&copy, serde_yaml::to_string(&yaml).unwrap()).unwrap();
     let mut cmd = Command::new("dora");
     cmd.current_dir(&root)

@@ -63,6 +63,33 @@ impl Default for CursorConfig {
     }
 }
 
+impl CursorConfig {
+    /// The configuration from `GAZE_*` settings (a dataflow's `env:`), any
+    /// missing one at its default; a malformed one is an error naming it.
+    pub fn from_settings(get: impl Fn(&str) -> Option<String>) -> Result<Self, String> {
+        let d = Self::default();
+        let f = |key: &str, default: f64| -> Result<f64, String> {
+            match get(key) {
+                None => Ok(default),
+                Some(v) => v.trim().parse::<f64>().ok().filter(|x| x.is_finite()).ok_or_else(|| format!("{key}={v:?}: expected a number")),
+            }
+        };
+        let cfg = Self {
+            dwell_s: f("GAZE_DWELL_S", d.dwell_s)?,
+            hit_tolerance_px: f("GAZE_HIT_TOLERANCE_PX", d.hit_tolerance_px)?,
+            cutout_scale: f("GAZE_CUTOUT_SCALE", d.cutout_scale)?,
+            secondary_cutout_share: f("GAZE_SECONDARY_CUTOUT_SHARE", d.secondary_cutout_share)?,
+            max_pair_gap_s: f("GAZE_MAX_PAIR_GAP_S", d.max_pair_gap_s)?,
+            max_fixation_age_s: f("GAZE_MAX_FIXATION_AGE_S", d.max_fixation_age_s)?,
+            min_confidence: f("GAZE_MIN_CONFIDENCE", d.min_confidence)?,
+            frame_buffer: f("GAZE_FRAME_BUFFER", d.frame_buffer as f64)? as usize,
+            answer_timeout_s: f("GAZE_ANSWER_TIMEOUT_S", d.answer_timeout_s)?,
+            first_selection_id: d.first_selection_id,
+        };
+        Ok(cfg)
+    }
+}
+
 #[derive(Debug, Clone, PartialEq)]
 pub enum Output {
     Selection(Selection),

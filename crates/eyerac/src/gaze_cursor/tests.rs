@@ -300,6 +300,17 @@ fn bad_input_is_dropped_and_counted() {
     assert_eq!(s.cursor.drops.get("detections-size-mismatch"), Some(&1));
 }
 
+#[test]
+fn settings_override_defaults_and_bad_ones_are_named() {
+    let c = CursorConfig::from_settings(|k| (k == "GAZE_DWELL_S").then(|| "0.8".to_string())).unwrap();
+    assert_eq!(c.dwell_s, 0.8);
+    assert_eq!(c.cutout_scale, CursorConfig::default().cutout_scale);
+    let e = CursorConfig::from_settings(|k| (k == "GAZE_CUTOUT_SCALE").then(|| "two".to_string())).unwrap_err();
+    assert!(e.contains("GAZE_CUTOUT_SCALE"), "{e}");
+    let bad = CursorConfig { dwell_s: 0.0, ..CursorConfig::default() };
+    assert!(GazeCursor::new(bad, catalog()).is_err());
+}
+
 proptest! {
     #[test]
     fn normalized_to_pixels_round_trips_at_any_resolution(nx in 0.0f64..1.0, ny in 0.0f64..1.0, w in 1u32..4000, h in 1u32..3000) {

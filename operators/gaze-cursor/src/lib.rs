@@ -1,0 +1,119 @@
+//! dora operator: the gaze cursor (`eyerac::gaze_cursor`) between the
+//! Pupil source, the pictogram detector, the matcher and the robot.
+//!
+//! Inputs: `world_image` (Image), `pictograms` (Detections), `fixation`
+//! (Fixation), `match_result` (MatchResult), `goal_status` (GoalStatus),
+//! `tick` (any timer, for timeouts). Outputs: `selection` (Selection),
+//! `cue` (Cue), `cancel` (GoalCancel).
+//! Settings (`env:` of its runtime node): `GAZE_CATALOG`
+//! (config/tasks.yml) and the `GAZE_*` numbers of
+//! `CursorConfig::from_settings`. A bad setting or catalog stops the
+//! operator at its first event with the reason.
+
+use std::collections::BTreeMap;
+
+use arrow_array::Array;
+use dora_operator_api::{DoraOperator, DoraOutputSender, DoraStatus, Event, register_operator};
+use eyerac::catalog::Catalog;
+use eyerac::gaze_cursor::{CursorConfig, GazeCursor, Output};
+use eyerac::pupil::clock::host_now;
+use eyerac::schema::{Detections, Fixation, GoalStatus, Image, MatchResult, Message};
+use eyerac::telemetry::Counters;
+
+register_operator!(GazeCursorOperator);
+
+pub struct GazeCursorOperator {
+    cursor: Option<GazeCursor>,
+    counters: Counters,
+    seen_drops: BTreeMap<&'static str, u64>,
+}
+
+impl Default for GazeCursorOperator {
+    fn default() -> Self {
+        Self { cursor: None, counters: Counters::new("gaze-cursor"), seen_drops: BTreeMap::new() }
+    }
+}
+
+fn start() -> Result<GazeCursor, String> {
+    let path = std::env::var("GAZE_CATALOG").unwrap_or_else(|_| "config/tasks.yml".into());
+    let catalog = Catalog::load(std::path::Path::new(&path))?;
+    let mut cfg = CursorConfig::from_settings(|k| std::env::var(k).ok())?;
+    // Unique across restarts and hot swaps: milliseconds since the epoch.
+    cfg.first_selection_id = (host_now() * 1000.0) as u64;
+    eprintln!("gaze-cursor: catalog {path} ({} tasks), {cfg:?}", catalog.tasks.len());
+    GazeCursor::new(cfg, catalog)
+}
+
+impl GazeCursorOperator {
+    fn handle(&mut self, id: &str, a: &dyn Array, now: f64) -> Result<Vec<Output>, String> {
+        let cursor = self.cursor.as_mut().expect("started");
+        let parsed = match id {
+            "world_image" => Image::from_arrow(a).map(|m| cursor.on_world_image(m, now)),
+            "pictograms" => Detections::from_arrow(a).map(|m| cursor.on_detections(m, now)),
+            "fixation" => Fixation::from_arrow(a).map(|m| cursor.on_fixation(m, now)),
+            "match_result" => MatchResult::from_arrow(a).map(|m| cursor.on_match_result(&m, now)),
+            "goal_status" => GoalStatus::from_arrow(a).map(|m| cursor.on_goal_status(&m, now)),
+            _ => Ok(cursor.tick(now)),
+        };
+        match parsed {
+            Ok(out) => Ok(out),
+            Err(e) => {
+                self.counters.dropped("malformed-message", &format!("{id}: {e}"));
+                Ok(Vec::new())
+            }
+        }
+    }
+}
+
+impl DoraOperator for GazeCursorOperator {
+    fn on_event(&mut self, event: &Event, sender: &mut DoraOutputSender) -> Result<DoraStatus, String> {
+        if self.cursor.is_none() {
+            self.cursor = Some(start().map_err(|e| format!("gaze-cursor: {e}"))?);
+        }
+        let now = host_now();
+        let out = match event {
+            Event::Input { id, data, .. } => {
+                self.counters.received(id);
+                let mut out = self.handle(id, data.as_array().as_ref(), now)?;
+                if *id != "tick" {
+                    out.extend(self.cursor.as_mut().expect("started").tick(now));
+                }
+                out
+            }
+            Event::InputParseError { id, error } => {
+                self.counters.dropped("unparsable-input", &format!("{id}: {error}"));
+                Vec::new()
+            }
+            Event::Stop => {
+                println!("{}", self.counters.summary_line());
+                return Ok(DoraStatus::Stop);
+            }
+            _ => Vec::new(),
+        };
+        for o in out {
+            let (name, array) = match o {
+                Output::Selection(s) => ("selection", s.to_arrow()),
+                Output::Cue(c) => {
+                    eprintln!("gaze-cursor: cue {} ({}): {}", c.kind.as_str(), c.task, c.text);
+                    ("cue", c.to_arrow())
+                }
+                Output::Cancel(c) => ("cancel", c.to_arrow()),
+            };
+            sender.send(name, array)?;
+            self.counters.sent(name);
+        }
+        // New drops inside the cursor, logged and counted like any node's.
+        let cursor = self.cursor.as_ref().expect("started");
+        for (kind, n) in &cursor.drops {
+            let seen = self.seen_drops.entry(kind).or_default();
+            for _ in *seen..*n {
+                self.counters.dropped(kind, &cursor.last_drop.as_deref().unwrap_or(""));
+            }
+            *seen = *n;
+        }
+        if let Some(line) = self.counters.progress() {
+            eprintln!("{line}");
+        }
+        Ok(DoraStatus::Continue)
+    }
+}

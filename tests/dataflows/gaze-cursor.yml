@@ -1,0 +1,43 @@
+# Test dataflow: the real gaze-cursor operator, loaded by dora's runtime,
+# against a scripted peer (tests/src/bin/cursor_driver.rs). Run by
+# tests/operators.rs; paths are relative to this folder.
+strict_types: true
+nodes:
+  - id: driver
+    path: ../../target/release/eyerac-test-cursor-driver
+    inputs:
+      tick: dora/timer/millis/33
+      selection: gaze-cursor/gaze-cursor/selection
+      cue: gaze-cursor/gaze-cursor/cue
+    input_types:
+      selection: eyerac/v1/Selection
+      cue: eyerac/v1/Cue
+    outputs: [world_image, pictograms, fixation, goal_status]
+    output_types:
+      world_image: eyerac/v1/Image
+      pictograms: eyerac/v1/Detections
+      fixation: eyerac/v1/Fixation
+      goal_status: eyerac/v1/GoalStatus
+
+  - id: gaze-cursor
+    env:
+      GAZE_CATALOG: ../../config/tasks.yml
+    operators:
+      - id: gaze-cursor
+        shared-library: ../../target/release/eyerac_gaze_cursor
+        inputs:
+          world_image: { source: driver/world_image, queue_size: 4, queue_policy: drop_oldest }
+          pictograms: driver/pictograms
+          fixation: driver/fixation
+          goal_status: driver/goal_status
+          tick: dora/timer/millis/100
+        input_types:
+          world_image: eyerac/v1/Image
+          pictograms: eyerac/v1/Detections
+          fixation: eyerac/v1/Fixation
+          goal_status: eyerac/v1/GoalStatus
+        outputs: [selection, cue, cancel]
+        output_types:
+          selection: eyerac/v1/Selection
+          cue: eyerac/v1/Cue
+          cancel: eyerac/v1/GoalCancel

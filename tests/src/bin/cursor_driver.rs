@@ -1,0 +1,113 @@
+//! Test peer for the gaze-cursor operator under dora: plays a 30 Hz world
+//! camera with one `drink` pictogram (detections two frames late, as a real
+//! detector lags), fixations that look at it, away, and at it again, and
+//! answers selections as a robot would (accepted, then succeeded). It prints
+//! the cues it got in order and its EYERAC_SUMMARY.
+
+use arrow_buffer::Buffer;
+use dora_node_api::dora_core::config::DataId;
+use dora_node_api::{DoraNode, Event, MetadataParameters};
+use eyerac::pupil::clock::host_now;
+use eyerac::schema::{BoundingBox, Cue, Detections, Fixation, FrameRef, GoalState, GoalStatus, Image, Message, Selection, goal_id_for};
+use eyerac::telemetry::Counters;
+
+const W: u32 = 640;
+const H: u32 = 480;
+const BOX: [f32; 4] = [300.0, 200.0, 40.0, 40.0];
+/// Pupil clock = host clock − this.
+const PUPIL_OFFSET: f64 = 1000.0;
+
+/// (fixation id, normalized x, y) at `t` seconds into the script.
+fn script(t: f64) -> Option<(u64, f64, f64)> {
+    let on = ((BOX[0] + BOX[2] / 2.0) as f64 / W as f64, 1.0 - (BOX[1] + BOX[3] / 2.0) as f64 / H as f64);
+    match t {
+        t if t < 1.6 => Some((1, on.0, on.1)),
+        t if t < 2.2 => Some((2, 0.1, 0.1)),
+        t if t < 3.8 => Some((3, on.0, on.1)),
+        _ => None,
+    }
+}
+
+fn main() -> eyre::Result<()> {
+    let (mut node, mut events) = DoraNode::init_from_env()?;
+    let mut counters = Counters::new("cursor-driver");
+    let mut frame: u64 = 0;
+    let mut start_of: Option<(u64, f64)> = None;
+    let mut lagged: std::collections::VecDeque<Detections> = Default::default();
+    let mut pending_done: Vec<(u64, f64)> = Vec::new();
+    let mut cues: Vec<String> = Vec::new();
+    let t0 = host_now();
+    let send = |node: &mut DoraNode, counters: &mut Counters, id: &str, a| -> eyre::Result<()> {
+        node.send_output(DataId::from(id.to_string()), MetadataParameters::default(), a)?;
+        counters.sent(id);
+        Ok(())
+    };
+    while let Some(event) = events.recv() {
+        match event {
+            Event::Input { id, data, .. } => {
+                counters.received(id.as_str());
+                let now = host_now();
+                match id.as_str() {
+                    "tick" => {
+                        let t = now - t0;
+                        let f = FrameRef { camera_id: "world".into(), frame_index: frame, timestamp: now - PUPIL_OFFSET, host_timestamp: now };
+                        let pixels: Vec<u8> = (0..(W * H * 3) as usize).map(|i| (i % 253) as u8).collect();
+                        let img = Image { width: W, height: H, encoding: "bgr8".into(), data: Buffer::from_vec(pixels), frame: f.clone() };
+                        send(&mut node, &mut counters, "world_image", img.to_arrow())?;
+                        let b = BoundingBox { x: BOX[0], y: BOX[1], width: BOX[2], height: BOX[3], confidence: 0.9, label: "drink".into() };
+                        lagged.push_back(Detections { boxes: vec![b], class_ids: vec![0], frame: f, image_width: W, image_height: H, model: "driver".into() });
+                        if lagged.len() > 2 {
+                            let d = lagged.pop_front().expect("len > 2");
+                            send(&mut node, &mut counters, "pictograms", d.to_arrow())?;
+                        }
+                        if let Some((fid, x, y)) = script(t) {
+                            let start = match start_of {
+                                Some((id, s)) if id == fid => s,
+                                _ => {
+                                    start_of = Some((fid, now));
+                                    now
+                                }
+                            };
+                            let ts = (now - 0.3).max(start);
+                            let fx = Fixation {
+                                id: fid,
+                                timestamp: ts - PUPIL_OFFSET,
+                                host_timestamp: ts,
+                                norm_x: x,
+                                norm_y: y,
+                                duration_ms: 300.0,
+                                dispersion_deg: 0.7,
+                                confidence: 0.95,
+                                method: "2d gaze".into(),
+                            };
+                            send(&mut node, &mut counters, "fixation", fx.to_arrow())?;
+                        }
+                        for (sel, at) in std::mem::take(&mut pending_done) {
+                            if now >= at {
+                                let g = GoalStatus { goal_id: goal_id_for(sel), status: GoalState::Succeeded, message: "done".into(), timestamp: now };
+                                send(&mut node, &mut counters, "goal_status", g.to_arrow())?;
+                            } else {
+                                pending_done.push((sel, at));
+                            }
+                        }
+                        frame += 1;
+                    }
+                    "selection" => {
+                        let s = Selection::from_arrow(data.as_array().as_ref())?;
+                        eprintln!("cursor-driver: selection {} {} cutout {}x{}", s.selection_id, s.task, s.cutout.width, s.cutout.height);
+                        let g = GoalStatus { goal_id: goal_id_for(s.selection_id), status: GoalState::Accepted, message: String::new(), timestamp: now };
+                        send(&mut node, &mut counters, "goal_status", g.to_arrow())?;
+                        pending_done.push((s.selection_id, now + 0.3));
+                    }
+                    "cue" => cues.push(Cue::from_arrow(data.as_array().as_ref())?.kind.as_str().to_string()),
+                    _ => {}
+                }
+            }
+            Event::Stop(_) => break,
+            _ => {}
+        }
+    }
+    println!("CURSOR_DRIVER_CUES {}", cues.join(","));
+    println!("{}", counters.summary_line());
+    Ok(())
+}
