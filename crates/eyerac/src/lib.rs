@@ -7,6 +7,7 @@
 
 pub mod catalog;
 pub mod gaze_cursor;
+pub mod matcher;
 pub mod monitor;
 pub mod pupil;
 pub mod scene;

@@ -1,0 +1,135 @@
+//! Local features and descriptor matching on OpenCV: the four detectors and
+//! two matchers of the paper's Table 3, with Lowe's ratio test.
+
+use opencv::core::{DMatch, KeyPoint, Mat, Ptr, Vector};
+use opencv::features2d;
+use opencv::prelude::*;
+
+/// OpenCV errors as strings (this crate's error style).
+pub fn cv<T>(r: opencv::Result<T>) -> Result<T, String> {
+    r.map_err(|e| e.message)
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Detector {
+    Akaze,
+    Brisk,
+    Orb,
+    Sift,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum MatcherKind {
+    /// Brute force (Hamming for binary descriptors, L2 for SIFT).
+    Bf,
+    /// FLANN: LSH for binary descriptors (table 6, key 12, multi-probe 1, as
+    /// the paper), KD-trees for SIFT; 50 checks.
+    Flann,
+}
+
+impl Detector {
+    pub const ALL: [Detector; 4] = [Detector::Akaze, Detector::Brisk, Detector::Orb, Detector::Sift];
+    pub fn name(self) -> &'static str {
+        match self {
+            Detector::Akaze => "AKAZE",
+            Detector::Brisk => "BRISK",
+            Detector::Orb => "ORB",
+            Detector::Sift => "SIFT",
+        }
+    }
+    fn binary(self) -> bool {
+        self != Detector::Sift
+    }
+    fn create(self) -> Result<Ptr<features2d::Feature2D>, String> {
+        // OpenCV's defaults throughout, as the paper used them.
+        Ok(match self {
+            Detector::Akaze => cv(features2d::AKAZE::create_def())?.into(),
+            Detector::Brisk => cv(features2d::BRISK::create_def())?.into(),
+            Detector::Orb => cv(features2d::ORB::create_def())?.into(),
+            Detector::Sift => cv(features2d::SIFT::create_def())?.into(),
+        })
+    }
+}
+
+impl MatcherKind {
+    pub const ALL: [MatcherKind; 2] = [MatcherKind::Bf, MatcherKind::Flann];
+    pub fn name(self) -> &'static str {
+        match self {
+            MatcherKind::Bf => "BF",
+            MatcherKind::Flann => "FLANN",
+        }
+    }
+}
+
+/// Keypoints and descriptors of one image.
+pub struct Features {
+    pub keypoints: Vector<KeyPoint>,
+    pub descriptors: Mat,
+}
+
+impl Features {
+    pub fn len(&self) -> usize {
+        self.keypoints.len()
+    }
+    pub fn is_empty(&self) -> bool {
+        self.keypoints.is_empty()
+    }
+    pub fn point(&self, i: usize) -> Result<(f32, f32), String> {
+        let k = cv(self.keypoints.get(i))?;
+        Ok((k.pt().x, k.pt().y))
+    }
+}
+
+/// Detects and describes features of an 8-bit gray image.
+pub fn detect(det: Detector, gray: &Mat) -> Result<Features, String> {
+    let mut f = det.create()?;
+    let mut keypoints = Vector::<KeyPoint>::new();
+    let mut descriptors = Mat::default();
+    if gray.rows() > 0 && gray.cols() > 0 {
+        cv(f.detect_and_compute(gray, &Mat::default(), &mut keypoints, &mut descriptors, false))?;
+    }
+    Ok(Features { keypoints, descriptors })
+}
+
+fn matcher(kind: MatcherKind, det: Detector) -> Result<Ptr<features2d::DescriptorMatcher>, String> {
+    use opencv::core::{NORM_HAMMING, NORM_L2};
+    Ok(match (kind, det.binary()) {
+        (MatcherKind::Bf, binary) => cv(features2d::BFMatcher::create(if binary { NORM_HAMMING } else { NORM_L2 }, false))?.into(),
+        (MatcherKind::Flann, true) => {
+            let index: opencv::flann::IndexParams = cv(opencv::flann::LshIndexParams::new(6, 12, 1))?.into();
+            let search: opencv::flann::SearchParams = cv(opencv::flann::SearchParams::new(50, 0.0, true, false))?;
+            Ptr::new(cv(features2d::FlannBasedMatcher::new(&Ptr::new(index), &Ptr::new(search)))?).into()
+        }
+        (MatcherKind::Flann, false) => {
+            let index: opencv::flann::IndexParams = cv(opencv::flann::KDTreeIndexParams::new(5))?.into();
+            let search: opencv::flann::SearchParams = cv(opencv::flann::SearchParams::new(50, 0.0, true, false))?;
+            Ptr::new(cv(features2d::FlannBasedMatcher::new(&Ptr::new(index), &Ptr::new(search)))?).into()
+        }
+    })
+}
+
+/// Matches `query` against `train` (k = 2) and keeps the matches that pass
+/// Lowe's ratio test. Empty inputs give no matches, not an error.
+pub fn ratio_matches(kind: MatcherKind, det: Detector, query: &Features, train: &Features, ratio: f32) -> Result<Vec<DMatch>, String> {
+    // FLANN-LSH needs a few train descriptors to build its tables; k = 2 needs two.
+    if query.len() < 2 || train.len() < 2 {
+        return Ok(Vec::new());
+    }
+    // FLANN's LSH tables are drawn from OpenCV's thread RNG: seed it, so the
+    // same input gives the same matches (and the same decision).
+    cv(opencv::core::set_rng_seed(0x5EED))?;
+    let m = matcher(kind, det)?;
+    let mut knn = Vector::<Vector<DMatch>>::new();
+    cv(m.knn_train_match(&query.descriptors, &train.descriptors, &mut knn, 2, &Mat::default(), false))?;
+    let mut good = Vec::new();
+    for pair in knn.iter() {
+        // LSH may find fewer than two neighbours: no ratio, no match.
+        if pair.len() == 2 {
+            let (a, b) = (cv(pair.get(0))?, cv(pair.get(1))?);
+            if a.distance < ratio * b.distance {
+                good.push(a);
+            }
+        }
+    }
+    Ok(good)
+}

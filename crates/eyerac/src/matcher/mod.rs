@@ -1,0 +1,312 @@
+//! The matcher: finds, in the robot's view, the object the user selected,
+//! from the cutout of the user's view (FLANN-AKAZE as in the paper), with
+//! the paper's two modes and a geometric check the paper lacked:
+//!
+//! - **comparative**: the cutout against each robot box whose class the task
+//!   allows; the best box wins if it has enough ratio-test matches;
+//! - **in-the-wild** (no allowed box, or comparative rejects): the cutout
+//!   against the whole robot image, seeded k-means (k = boxes + 1) on the
+//!   matched keypoints, the largest cluster's box — gated, never ungated;
+//! - **geometric verification**: RANSAC homography inliers between cutout
+//!   and robot keypoints as the decision score, so that a few chance matches
+//!   between different scenes do not send a task (the paper's SU3).
+//!
+//! The pictogram itself is masked out of the cutout by default: the same
+//! card exists in many places (SU3.1), its object does not.
+
+pub mod features;
+
+use linfa::traits::{Fit, Predict};
+use ndarray::Array2;
+use opencv::core::{DMatch, Mat, Point2f, Rect, Vector};
+use opencv::prelude::*;
+
+use features::{Detector, Features, MatcherKind, cv, detect, ratio_matches};
+use crate::schema::{BoundingBox, Detections, Image, MatchMethod, encoding};
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Verification {
+    /// The paper: ratio-test matches count.
+    None,
+    /// RANSAC homography inliers count.
+    Homography,
+}
+
+#[derive(Debug, Clone, PartialEq)]
+pub struct MatcherConfig {
+    pub detector: Detector,
+    pub matcher: MatcherKind,
+    /// Lowe's ratio (the paper: 0.75).
+    pub ratio: f32,
+    /// Ratio-test matches a box needs (the paper: 5).
+    pub min_matches: usize,
+    pub verification: Verification,
+    /// RANSAC inliers a box needs when verifying.
+    pub min_inliers: usize,
+    pub ransac_px: f64,
+    /// Leave the pictogram's own pixels out of the cutout's features.
+    pub mask_pictogram: bool,
+    pub in_the_wild: bool,
+    /// In-the-wild: matches against the whole image needed to try at all,
+    /// and the share of them the chosen box must hold.
+    pub wild_min_matches: usize,
+    pub wild_min_share: f64,
+    /// Robot boxes smaller than this (either side, px) are not matched.
+    pub min_box_px: f32,
+    pub seed: u64,
+}
+
+impl Default for MatcherConfig {
+    fn default() -> Self {
+        Self {
+            detector: Detector::Akaze,
+            matcher: MatcherKind::Flann,
+            ratio: 0.75,
+            min_matches: 5,
+            verification: Verification::Homography,
+            min_inliers: 8,
+            ransac_px: 6.0,
+            mask_pictogram: true,
+            in_the_wild: true,
+            wild_min_matches: 12,
+            wild_min_share: 0.5,
+            min_box_px: 12.0,
+            seed: 7,
+        }
+    }
+}
+
+/// The matcher's verdict on one object: a robot box index, or why not.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Decision {
+    pub object: Result<usize, String>,
+    pub method: Option<MatchMethod>,
+    pub good_matches: u32,
+    pub inliers: u32,
+    /// What decided: inliers when verifying, else good matches.
+    pub score: f64,
+}
+
+impl Decision {
+    fn reject(reason: String, method: Option<MatchMethod>) -> Self {
+        Self { object: Err(reason), method, good_matches: 0, inliers: 0, score: 0.0 }
+    }
+}
+
+/// An 8-bit gray copy of an image (bgr8, rgb8, mono8).
+pub fn gray(image: &Image) -> Result<Mat, String> {
+    image.validate().map_err(|e| e.to_string())?;
+    let (w, h) = (image.width as i32, image.height as i32);
+    let ch = encoding::bytes_per_pixel(&image.encoding).expect("validated");
+    let m = cv(Mat::new_rows_cols_with_data(h, w * ch as i32, image.data.as_slice()))?;
+    let m = cv(m.reshape(ch as i32, h))?;
+    let mut out = Mat::default();
+    match image.encoding.as_str() {
+        encoding::BGR8 => cv(opencv::imgproc::cvt_color_def(&m, &mut out, opencv::imgproc::COLOR_BGR2GRAY))?,
+        encoding::RGB8 => cv(opencv::imgproc::cvt_color_def(&m, &mut out, opencv::imgproc::COLOR_RGB2GRAY))?,
+        encoding::MONO8 => out = cv(m.try_clone())?,
+        other => return Err(format!("cannot match on a {other} image")),
+    }
+    Ok(out)
+}
+
+/// The part of `img` inside `b`, clamped; None when too small.
+fn crop(img: &Mat, b: &BoundingBox, min_px: f32) -> Result<Option<(Mat, f32, f32)>, String> {
+    let (w, h) = (img.cols() as f32, img.rows() as f32);
+    let x0 = b.x.max(0.0).floor();
+    let y0 = b.y.max(0.0).floor();
+    let x1 = (b.x + b.width).min(w).ceil();
+    let y1 = (b.y + b.height).min(h).ceil();
+    if !(x1 - x0 >= min_px && y1 - y0 >= min_px) {
+        return Ok(None);
+    }
+    let roi = cv(Mat::roi(img, Rect::new(x0 as i32, y0 as i32, (x1 - x0) as i32, (y1 - y0) as i32)))?;
+    Ok(Some((cv(roi.try_clone())?, x0, y0)))
+}
+
+/// Features of the cutout, with the pictogram's pixels masked out when asked
+/// (`pictogram` in cutout pixels).
+pub fn cutout_features(cfg: &MatcherConfig, cutout: &Mat, pictogram: Option<&BoundingBox>) -> Result<Features, String> {
+    let f = detect(cfg.detector, cutout)?;
+    let Some(p) = pictogram.filter(|_| cfg.mask_pictogram) else { return Ok(f) };
+    // Drop keypoints on the card (with a margin for the descriptor's support).
+    let m = 0.15 * p.width.max(p.height);
+    let mut keep_k = Vector::new();
+    let mut keep_d = Mat::default();
+    for i in 0..f.len() {
+        let (x, y) = f.point(i)?;
+        if x >= p.x - m && x < p.x + p.width + m && y >= p.y - m && y < p.y + p.height + m {
+            continue;
+        }
+        keep_k.push(cv(f.keypoints.get(i))?);
+        cv(keep_d.push_back(&cv(f.descriptors.row(i as i32))?))?;
+    }
+    Ok(Features { keypoints: keep_k, descriptors: keep_d })
+}
+
+/// RANSAC homography of matched point pairs: the 3×3 matrix (row-major)
+/// and which pairs are inliers; None with fewer than 4 pairs or no model.
+pub fn homography(src: &[(f32, f32)], dst: &[(f32, f32)], ransac_px: f64) -> Result<Option<([f64; 9], Vec<bool>)>, String> {
+    if src.len() < 4 {
+        return Ok(None);
+    }
+    let s: Vector<Point2f> = src.iter().map(|p| Point2f::new(p.0, p.1)).collect();
+    let d: Vector<Point2f> = dst.iter().map(|p| Point2f::new(p.0, p.1)).collect();
+    let mut mask = Mat::default();
+    let h = cv(opencv::calib3d::find_homography(&s, &d, &mut mask, opencv::calib3d::RANSAC, ransac_px))?;
+    if h.empty() {
+        return Ok(None);
+    }
+    let mut m = [0.0; 9];
+    for (i, v) in m.iter_mut().enumerate() {
+        *v = *cv(h.at_2d::<f64>(i as i32 / 3, i as i32 % 3))?;
+    }
+    let inliers = cv(mask.data_bytes())?.iter().map(|&b| b != 0).collect();
+    Ok(Some((m, inliers)))
+}
+
+/// How many matched pairs a RANSAC homography explains (0 with fewer than 4).
+pub fn homography_inliers(src: &[(f32, f32)], dst: &[(f32, f32)], ransac_px: f64) -> Result<usize, String> {
+    Ok(homography(src, dst, ransac_px)?.map_or(0, |(_, m)| m.iter().filter(|&&b| b).count()))
+}
+
+fn pairs(q: &Features, t: &Features, ms: &[DMatch], dx: f32, dy: f32) -> Result<(Vec<(f32, f32)>, Vec<(f32, f32)>), String> {
+    let mut a = Vec::with_capacity(ms.len());
+    let mut b = Vec::with_capacity(ms.len());
+    for m in ms {
+        a.push(q.point(m.query_idx as usize)?);
+        let p = t.point(m.train_idx as usize)?;
+        b.push((p.0 + dx, p.1 + dy));
+    }
+    Ok((a, b))
+}
+
+/// Finds the selected object among the robot's detections.
+/// `allowed`: class names the task accepts; `exclude`: a box already taken
+/// (the primary object, when matching the secondary).
+pub fn find_object(
+    cfg: &MatcherConfig,
+    cutout: &Features,
+    allowed: &[String],
+    robot: &Mat,
+    dets: &Detections,
+    exclude: Option<usize>,
+) -> Result<Decision, String> {
+    if dets.boxes.is_empty() {
+        return Ok(Decision::reject("no objects detected in the robot's view".into(), None));
+    }
+    if cutout.len() < cfg.min_matches {
+        return Ok(Decision::reject(format!("cutout has {} keypoints", cutout.len()), None));
+    }
+    let candidates: Vec<usize> = (0..dets.boxes.len()).filter(|&i| Some(i) != exclude && allowed.contains(&dets.boxes[i].label)).collect();
+    let mut why = format!("no robot box of class {allowed:?}");
+    if !candidates.is_empty() {
+        let d = comparative(cfg, cutout, robot, dets, &candidates)?;
+        if d.object.is_ok() || !cfg.in_the_wild {
+            return Ok(d);
+        }
+        why = d.object.clone().unwrap_err();
+    }
+    if !cfg.in_the_wild {
+        return Ok(Decision::reject(why, Some(MatchMethod::Comparative)));
+    }
+    let d = in_the_wild(cfg, cutout, robot, dets, exclude)?;
+    Ok(match d.object {
+        Ok(_) => d,
+        Err(e) => Decision { object: Err(format!("{why}; in the wild: {e}")), ..d },
+    })
+}
+
+fn score(cfg: &MatcherConfig, good: usize, inliers: usize) -> f64 {
+    match cfg.verification {
+        Verification::None => good as f64,
+        Verification::Homography => inliers as f64,
+    }
+}
+
+fn passes(cfg: &MatcherConfig, good: usize, inliers: usize) -> bool {
+    good >= cfg.min_matches && (cfg.verification == Verification::None || inliers >= cfg.min_inliers)
+}
+
+fn comparative(cfg: &MatcherConfig, cutout: &Features, robot: &Mat, dets: &Detections, candidates: &[usize]) -> Result<Decision, String> {
+    let mut best: Option<(usize, usize, usize, f64)> = None;
+    for &i in candidates {
+        let Some((img, x0, y0)) = crop(robot, &dets.boxes[i], cfg.min_box_px)? else { continue };
+        let f = detect(cfg.detector, &img)?;
+        let good = ratio_matches(cfg.matcher, cfg.detector, cutout, &f, cfg.ratio)?;
+        let inliers = if cfg.verification == Verification::Homography {
+            let (a, b) = pairs(cutout, &f, &good, x0, y0)?;
+            homography_inliers(&a, &b, cfg.ransac_px)?
+        } else {
+            0
+        };
+        let s = score(cfg, good.len(), inliers);
+        // Ties go to the earlier box: deterministic.
+        if best.is_none_or(|b| s > b.3) {
+            best = Some((i, good.len(), inliers, s));
+        }
+    }
+    let method = Some(MatchMethod::Comparative);
+    let Some((i, good, inliers, s)) = best else {
+        return Ok(Decision::reject("every allowed robot box is too small to match".into(), method));
+    };
+    let object = if passes(cfg, good, inliers) {
+        Ok(i)
+    } else {
+        Err(format!("best box has {good} matches, {inliers} inliers (need {} and {})", cfg.min_matches, cfg.min_inliers))
+    };
+    Ok(Decision { object, method, good_matches: good as u32, inliers: inliers as u32, score: s })
+}
+
+fn in_the_wild(cfg: &MatcherConfig, cutout: &Features, robot: &Mat, dets: &Detections, exclude: Option<usize>) -> Result<Decision, String> {
+    let method = Some(MatchMethod::InTheWild);
+    let f = detect(cfg.detector, robot)?;
+    let good = ratio_matches(cfg.matcher, cfg.detector, cutout, &f, cfg.ratio)?;
+    if good.len() < cfg.wild_min_matches {
+        return Ok(Decision { good_matches: good.len() as u32, ..Decision::reject(format!("{} matches in the whole image", good.len()), method) });
+    }
+    let (src, dst) = pairs(cutout, &f, &good, 0.0, 0.0)?;
+    // Seeded k-means, k = boxes + 1 (one cluster for the background).
+    let k = (dets.boxes.len() + 1).min(dst.len());
+    let data = Array2::from_shape_vec((dst.len(), 2), dst.iter().flat_map(|p| [p.0 as f64, p.1 as f64]).collect()).map_err(|e| e.to_string())?;
+    let ds = linfa::DatasetBase::from(data);
+    let rng = <rand_xoshiro::Xoshiro256Plus as rand_xoshiro::rand_core::SeedableRng>::seed_from_u64(cfg.seed);
+    let model = linfa_clustering::KMeans::params_with_rng(k, rng).max_n_iterations(100).tolerance(1e-4).fit(&ds).map_err(|e| e.to_string())?;
+    let labels = model.predict(&ds);
+    let mut counts = vec![0usize; k];
+    for &l in labels.iter() {
+        counts[l] += 1;
+    }
+    let (big, n_big) = counts.iter().enumerate().max_by_key(|(i, c)| (**c, usize::MAX - i)).map(|(i, c)| (i, *c)).expect("k ≥ 1");
+    let c = model.centroids().row(big);
+    let (cx, cy) = (c[0] as f32, c[1] as f32);
+    // Nearest box to the cluster's mean (distance to its rectangle).
+    let dist = |b: &BoundingBox| {
+        let dx = (b.x - cx).max(0.0).max(cx - (b.x + b.width));
+        let dy = (b.y - cy).max(0.0).max(cy - (b.y + b.height));
+        dx.hypot(dy)
+    };
+    let Some(i) = (0..dets.boxes.len()).filter(|&i| Some(i) != exclude).min_by(|&a, &b| dist(&dets.boxes[a]).total_cmp(&dist(&dets.boxes[b]))) else {
+        return Ok(Decision::reject("no box left to choose".into(), method));
+    };
+    // Gate: the chosen box holds most of the matches (k-means splits one
+    // well-matched object into several clusters, so the cluster's own share
+    // says little), and the matches inside it agree geometrically.
+    let b = &dets.boxes[i];
+    let inside: Vec<usize> = (0..dst.len()).filter(|&j| dst[j].0 >= b.x && dst[j].0 < b.x + b.width && dst[j].1 >= b.y && dst[j].1 < b.y + b.height).collect();
+    let share = inside.len() as f64 / dst.len() as f64;
+    let (a, bb): (Vec<_>, Vec<_>) = inside.iter().map(|&j| (src[j], dst[j])).unzip();
+    let inliers = if cfg.verification == Verification::Homography { homography_inliers(&a, &bb, cfg.ransac_px)? } else { 0 };
+    let s = score(cfg, inside.len(), inliers);
+    let object = if share < cfg.wild_min_share {
+        Err(format!("the box nearest the largest cluster ({n_big} matches) holds {:.0} % of {} matches (need {:.0} %)", share * 100.0, dst.len(), cfg.wild_min_share * 100.0))
+    } else if !passes(cfg, inside.len(), inliers) {
+        Err(format!("nearest box has {} matches, {inliers} inliers (need {} and {})", inside.len(), cfg.min_matches, cfg.min_inliers))
+    } else {
+        Ok(i)
+    };
+    Ok(Decision { object, method, good_matches: inside.len() as u32, inliers: inliers as u32, score: s })
+}
+
+#[cfg(test)]
+mod tests;

@@ -1,0 +1,176 @@
+//! The matcher on real photographs (Debian's opencv-doc), not on images the
+//! project made.
+
+use opencv::core::Mat;
+use opencv::prelude::*;
+
+use super::features::{Detector, MatcherKind, detect, ratio_matches};
+use super::*;
+
+const DATA: &str = crate::scene::texture::OPENCV_DATA;
+
+fn read_gray(name: &str) -> Mat {
+    let m = opencv::imgcodecs::imread(&format!("{DATA}/{name}"), opencv::imgcodecs::IMREAD_GRAYSCALE).unwrap();
+    assert!(!m.empty(), "{name}: install opencv-doc (scripts/setup)");
+    m
+}
+
+fn bbox(label: &str, x: f32, y: f32, w: f32, h: f32) -> BoundingBox {
+    BoundingBox { x, y, width: w, height: h, confidence: 0.9, label: label.into() }
+}
+
+/// box_in_scene.png's objects, boxed by eye: the Bastoncini box (the one
+/// box.png shows), the Basmati box, the book and the bag.
+fn scene_boxes(labels: [&str; 4]) -> Detections {
+    let boxes = vec![
+        bbox(labels[0], 95.0, 160.0, 175.0, 145.0),
+        bbox(labels[1], 235.0, 155.0, 150.0, 190.0),
+        bbox(labels[2], 145.0, 5.0, 255.0, 185.0),
+        bbox(labels[3], 60.0, 260.0, 240.0, 124.0),
+    ];
+    Detections { class_ids: vec![0; 4], boxes, image_width: 512, image_height: 384, ..Detections::default() }
+}
+
+#[test]
+fn comparative_finds_the_box_among_real_neighbours() {
+    let cfg = MatcherConfig::default();
+    let cutout = cutout_features(&cfg, &read_gray("box.png"), None).unwrap();
+    let robot = read_gray("box_in_scene.png");
+    let d = find_object(&cfg, &cutout, &["box".into()], &robot, &scene_boxes(["box"; 4]), None).unwrap();
+    assert_eq!(d.object, Ok(0), "{d:?}");
+    assert_eq!(d.method, Some(MatchMethod::Comparative));
+    assert!(d.inliers >= 15, "{d:?}");
+    // The primary taken, the next best of the same class is not good enough.
+    let d2 = find_object(&cfg, &cutout, &["box".into()], &robot, &scene_boxes(["box"; 4]), Some(0)).unwrap();
+    assert!(d2.object.is_err() || d2.object != Ok(0), "never the primary box again: {d2:?}");
+}
+
+#[test]
+fn class_gate_then_in_the_wild_with_its_own_gate() {
+    let robot = read_gray("box_in_scene.png");
+    let dets = scene_boxes(["box", "box", "book", "bag"]);
+    // No allowed class present and no fallback: nothing.
+    let strict = MatcherConfig { in_the_wild: false, ..MatcherConfig::default() };
+    let cutout = cutout_features(&strict, &read_gray("box.png"), None).unwrap();
+    let d = find_object(&strict, &cutout, &["cup".into()], &robot, &dets, None).unwrap();
+    assert!(d.object.unwrap_err().contains("no robot box of class"));
+    // With the fallback: the Bastoncini box, found in the whole image and gated.
+    let cfg = MatcherConfig::default();
+    let d = find_object(&cfg, &cutout, &["cup".into()], &robot, &dets, None).unwrap();
+    assert_eq!((d.object.clone(), d.method), (Ok(0), Some(MatchMethod::InTheWild)), "{d:?}");
+    assert!(d.inliers as usize >= cfg.min_inliers);
+}
+
+#[test]
+fn a_different_scene_is_rejected_not_guessed() {
+    // The box is nowhere in the graffiti: every mode must say no.
+    let cfg = MatcherConfig::default();
+    let cutout = cutout_features(&cfg, &read_gray("box.png"), None).unwrap();
+    let robot = read_gray("graf3.png");
+    let dets = Detections {
+        boxes: vec![bbox("box", 100.0, 100.0, 200.0, 200.0), bbox("box", 400.0, 300.0, 250.0, 200.0), bbox("book", 0.0, 0.0, 800.0, 640.0)],
+        class_ids: vec![0; 3],
+        image_width: 800,
+        image_height: 640,
+        ..Detections::default()
+    };
+    let d = find_object(&cfg, &cutout, &["box".into()], &robot, &dets, None).unwrap();
+    assert!(d.object.is_err(), "{d:?}");
+    // The paper's rule alone (≥ 5 ratio-test matches, no geometry) is what
+    // sent wrong tasks: show the difference on the same input.
+    let paper = MatcherConfig { verification: Verification::None, in_the_wild: false, ..MatcherConfig::default() };
+    let p = find_object(&paper, &cutout, &["box".into()], &robot, &dets, None).unwrap();
+    assert!(p.object.is_ok(), "the paper's rule sends here (measured: 25 chance matches): {p:?}");
+}
+
+#[test]
+fn graffiti_inliers_agree_with_the_ground_truth_homography() {
+    let (a, b) = (read_gray("graf1.png"), read_gray("graf3.png"));
+    let fa = detect(Detector::Akaze, &a).unwrap();
+    let fb = detect(Detector::Akaze, &b).unwrap();
+    let good = ratio_matches(MatcherKind::Flann, Detector::Akaze, &fa, &fb, 0.75).unwrap();
+    assert!(good.len() > 50, "{} matches", good.len());
+    // H1to3p maps graf1 to graf3.
+    let h = [[7.6285898e-01, -2.9922929e-01, 2.2567123e+02], [3.3443473e-01, 1.0143901e+00, -7.6999973e+01], [3.4663091e-04, -1.4364524e-05, 1.0]];
+    let project = |p: (f32, f32)| {
+        let (x, y) = (p.0 as f64, p.1 as f64);
+        let w = h[2][0] * x + h[2][1] * y + h[2][2];
+        ((h[0][0] * x + h[0][1] * y + h[0][2]) / w, (h[1][0] * x + h[1][1] * y + h[1][2]) / w)
+    };
+    let (src, dst) = pairs(&fa, &fb, &good, 0.0, 0.0).unwrap();
+    let (est, inlier) = homography(&src, &dst, 3.0).unwrap().expect("a homography");
+    let n_in = inlier.iter().filter(|&&b| b).count();
+    assert!(n_in > 100, "{n_in} inliers");
+    // The inliers are correct matches by the ground truth: within 3 px of
+    // it (RANSAC's 3 px are measured against its own estimate, so a few
+    // lie just beyond), none far off.
+    let err: Vec<f64> = (0..src.len())
+        .filter(|&i| inlier[i])
+        .map(|i| {
+            let p = project(src[i]);
+            (p.0 - dst[i].0 as f64).hypot(p.1 - dst[i].1 as f64)
+        })
+        .collect();
+    let beyond = err.iter().filter(|&&e| e >= 3.0).count();
+    let worst = err.iter().cloned().fold(0.0, f64::max);
+    assert!(beyond as f64 <= 0.05 * n_in as f64 && worst < 4.5, "{beyond} of {n_in} inliers beyond 3 px of the ground truth, worst {worst:.2} px");
+    // And the estimated homography is the ground truth's within 3 px over graf1.
+    for (x, y) in [(0.0, 0.0), (799.0, 0.0), (799.0, 639.0), (0.0, 639.0), (400.0, 320.0)] {
+        let w = est[6] * x + est[7] * y + est[8];
+        let e = ((est[0] * x + est[1] * y + est[2]) / w, (est[3] * x + est[4] * y + est[5]) / w);
+        let g = project((x as f32, y as f32));
+        assert!((e.0 - g.0).hypot(e.1 - g.1) < 3.0, "at ({x}, {y}): {e:?} vs {g:?}");
+    }
+}
+
+#[test]
+fn empty_tiny_and_featureless_inputs_are_explicit_rejections() {
+    let cfg = MatcherConfig::default();
+    let robot = read_gray("box_in_scene.png");
+    let cutout = cutout_features(&cfg, &read_gray("box.png"), None).unwrap();
+    // No boxes.
+    let none = Detections { image_width: 512, image_height: 384, ..Detections::default() };
+    assert!(find_object(&cfg, &cutout, &["box".into()], &robot, &none, None).unwrap().object.unwrap_err().contains("no objects"));
+    // Only a 5 px box, and one outside the image.
+    let tiny = Detections { boxes: vec![bbox("box", 10.0, 10.0, 5.0, 5.0), bbox("box", 900.0, 900.0, 50.0, 50.0)], class_ids: vec![0, 0], ..none.clone() };
+    let strict = MatcherConfig { in_the_wild: false, ..cfg.clone() };
+    assert!(find_object(&strict, &cutout, &["box".into()], &robot, &tiny, None).unwrap().object.unwrap_err().contains("too small"));
+    // A featureless cutout: zero keypoints.
+    let flat = Mat::new_rows_cols_with_default(100, 100, opencv::core::CV_8UC1, 128.0.into()).unwrap();
+    let empty = cutout_features(&cfg, &flat, None).unwrap();
+    assert_eq!(empty.len(), 0);
+    let d = find_object(&cfg, &empty, &["box".into()], &robot, &scene_boxes(["box"; 4]), None).unwrap();
+    assert!(d.object.unwrap_err().contains("keypoints"));
+    // An empty image has no features either (no panic).
+    assert_eq!(detect(Detector::Akaze, &Mat::default()).unwrap().len(), 0);
+}
+
+#[test]
+fn same_input_same_decision() {
+    let cfg = MatcherConfig::default();
+    let robot = read_gray("box_in_scene.png");
+    let dets = scene_boxes(["box", "box", "book", "bag"]);
+    let run = || {
+        let cutout = cutout_features(&cfg, &read_gray("box.png"), None).unwrap();
+        find_object(&cfg, &cutout, &["cup".into()], &robot, &dets, None).unwrap()
+    };
+    let first = run();
+    for _ in 0..3 {
+        assert_eq!(run(), first);
+    }
+}
+
+#[test]
+fn masking_the_pictogram_drops_only_its_keypoints() {
+    let cfg = MatcherConfig::default();
+    let img = read_gray("box_in_scene.png");
+    let all = cutout_features(&MatcherConfig { mask_pictogram: false, ..cfg.clone() }, &img, None).unwrap();
+    let card = bbox("drink", 100.0, 100.0, 100.0, 100.0);
+    let masked = cutout_features(&cfg, &img, Some(&card)).unwrap();
+    assert!(masked.len() < all.len() && masked.len() > all.len() / 2);
+    for i in 0..masked.len() {
+        let (x, y) = masked.point(i).unwrap();
+        assert!(!(x >= 85.0 && x < 215.0 && y >= 85.0 && y < 215.0), "({x}, {y}) is on the card");
+    }
+    assert_eq!(masked.descriptors.rows() as usize, masked.len());
+}
