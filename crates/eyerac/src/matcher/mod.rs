@@ -53,6 +53,10 @@ pub struct MatcherConfig {
     pub wild_min_share: f64,
     /// Robot boxes smaller than this (either side, px) are not matched.
     pub min_box_px: f32,
+    /// Robot crops whose shorter side is below this are scaled up to it
+    /// before detection: an object 40 px wide in a 640×480 frame gives AKAZE
+    /// too few keypoints at its native scale.
+    pub upscale_to_px: f32,
     pub seed: u64,
 }
 
@@ -71,6 +75,7 @@ impl Default for MatcherConfig {
             wild_min_matches: 12,
             wild_min_share: 0.5,
             min_box_px: 12.0,
+            upscale_to_px: 160.0,
             seed: 7,
         }
     }
@@ -142,6 +147,18 @@ pub fn cutout_features(cfg: &MatcherConfig, cutout: &Mat, pictogram: Option<&Bou
         cv(keep_d.push_back(&cv(f.descriptors.row(i as i32))?))?;
     }
     Ok(Features { keypoints: keep_k, descriptors: keep_d })
+}
+
+/// Keypoints found on a scaled image, back in the original's pixels.
+fn scale_keypoints(f: Features, k: f32) -> Result<Features, String> {
+    let mut kps = Vector::new();
+    for kp in f.keypoints.iter() {
+        let mut kp = kp;
+        kp.set_pt(Point2f::new(kp.pt().x * k, kp.pt().y * k));
+        kp.set_size(kp.size() * k);
+        kps.push(kp);
+    }
+    Ok(Features { keypoints: kps, descriptors: f.descriptors })
 }
 
 /// RANSAC homography of matched point pairs: the 3×3 matrix (row-major)
@@ -232,7 +249,15 @@ fn comparative(cfg: &MatcherConfig, cutout: &Features, robot: &Mat, dets: &Detec
     let mut best: Option<(usize, usize, usize, f64)> = None;
     for &i in candidates {
         let Some((img, x0, y0)) = crop(robot, &dets.boxes[i], cfg.min_box_px)? else { continue };
-        let f = detect(cfg.detector, &img)?;
+        let short = img.cols().min(img.rows()) as f32;
+        let k = if short < cfg.upscale_to_px { cfg.upscale_to_px / short } else { 1.0 };
+        let f = if k > 1.0 {
+            let mut big = Mat::default();
+            cv(opencv::imgproc::resize(&img, &mut big, opencv::core::Size::new(0, 0), k as f64, k as f64, opencv::imgproc::INTER_LINEAR))?;
+            scale_keypoints(detect(cfg.detector, &big)?, 1.0 / k)?
+        } else {
+            detect(cfg.detector, &img)?
+        };
         let good = ratio_matches(cfg.matcher, cfg.detector, cutout, &f, cfg.ratio)?;
         let inliers = if cfg.verification == Verification::Homography {
             let (a, b) = pairs(cutout, &f, &good, x0, y0)?;

@@ -1,0 +1,235 @@
+//! `eyerac-match`: matcher benchmarks that print their figures.
+//!   table3  the paper's Table 3: 4 detectors × 2 matchers on real image pairs
+//!   su      the matcher on the SU scenarios (oracle robot detections from the
+//!           scene truth), the paper's rule against this project's
+
+use std::path::PathBuf;
+use std::time::Instant;
+
+use clap::{Parser, Subcommand};
+use eyerac::matcher::features::{Detector, MatcherKind, detect, ratio_matches};
+use eyerac::matcher::{MatcherConfig, Verification, cutout_features, find_object, gray};
+use eyerac::scene::scenario::{Scenario, repo_root_of};
+use eyerac::scene::texture::OPENCV_DATA;
+use eyerac::schema::{BoundingBox, Detections, Image, encoding};
+use eyre::eyre;
+use opencv::core::Mat;
+use opencv::prelude::*;
+
+#[derive(Parser)]
+#[command(version, about = "EyeRAC matcher benchmarks")]
+struct Cli {
+    #[command(subcommand)]
+    cmd: Cmd,
+}
+
+#[derive(Subcommand)]
+enum Cmd {
+    /// Detector × matcher on real pairs (opencv-doc) and a simulator pair.
+    Table3 {
+        #[arg(long, default_value_t = 5)]
+        repeats: usize,
+    },
+    /// Matcher decisions on SU scenarios: sent / success / false sends.
+    Su {
+        #[arg(num_args = 1.., default_values = ["scenarios/su1.yml", "scenarios/su2.yml", "scenarios/su3-1.yml", "scenarios/su3-2.yml"])]
+        scenarios: Vec<PathBuf>,
+        /// Selections per scenario (one per pictogram look, in script order).
+        #[arg(long, default_value_t = 24)]
+        selections: usize,
+    },
+}
+
+fn read_gray(name: &str) -> eyre::Result<Mat> {
+    let m = opencv::imgcodecs::imread(&format!("{OPENCV_DATA}/{name}"), opencv::imgcodecs::IMREAD_GRAYSCALE)?;
+    if m.empty() {
+        return Err(eyre!("{OPENCV_DATA}/{name} missing (scripts/setup installs opencv-doc)"));
+    }
+    Ok(m)
+}
+
+fn median(v: &mut [f64]) -> f64 {
+    v.sort_by(f64::total_cmp);
+    v[v.len() / 2]
+}
+
+fn percentile(v: &mut [f64], q: f64) -> f64 {
+    v.sort_by(f64::total_cmp);
+    v[((v.len() - 1) as f64 * q).round() as usize]
+}
+
+fn image(width: u32, height: u32, bgr: Vec<u8>) -> Image {
+    Image { width, height, encoding: encoding::BGR8.into(), data: arrow_buffer::Buffer::from_vec(bgr), ..Image::default() }
+}
+
+/// One SU1 selection as the pipeline makes it: the cutout around the cup's
+/// pictogram in the user's frame, and the robot's colour image.
+fn simulator_pair() -> eyre::Result<(Mat, Mat)> {
+    let path = PathBuf::from("scenarios/su1.yml");
+    let s = Scenario::load(&path, &repo_root_of(&path)).map_err(|e| eyre!(e))?;
+    let (bgr, truth) = s.render_user(15, 0.5).map_err(|e| eyre!(e))?;
+    let p = truth.pictograms.iter().find(|p| p.object_id == "cup-1").and_then(|p| p.bbox).ok_or_else(|| eyre!("cup card not in view"))?;
+    let user = image(truth.width, truth.height, bgr);
+    let (w, h) = (p[2] as f32, p[3] as f32);
+    let (cut, _, _) = eyerac::gaze_cursor::crop(&user, p[0] as f32 - 2.0 * w, p[1] as f32 - 2.0 * h, p[0] as f32 + 3.0 * w, p[1] as f32 + 3.0 * h).ok_or_else(|| eyre!("empty cutout"))?;
+    let r = s.render_robot(0, 0.0).map_err(|e| eyre!(e))?;
+    let robot = image(s.rgbd.color.width, s.rgbd.color.height, r.color_bgr);
+    Ok((gray(&cut).map_err(|e| eyre!(e))?, gray(&robot).map_err(|e| eyre!(e))?))
+}
+
+fn table3(repeats: usize) -> eyre::Result<()> {
+    let graf_h = [[7.6285898e-01, -2.9922929e-01, 2.2567123e+02], [3.3443473e-01, 1.0143901e+00, -7.6999973e+01], [3.4663091e-04, -1.4364524e-05, 1.0]];
+    let (sim_q, sim_t) = simulator_pair()?;
+    let pairs: Vec<(&str, Mat, Mat, Option<[[f64; 3]; 3]>)> = vec![
+        ("box → box_in_scene", read_gray("box.png")?, read_gray("box_in_scene.png")?, None),
+        ("graf1 → graf3", read_gray("graf1.png")?, read_gray("graf3.png")?, Some(graf_h)),
+        ("SU1 cutout → robot view", sim_q, sim_t, None),
+    ];
+    println!("Table 3 (paper: mean per match on its own images, CPU unknown) beside this machine ({} threads), median of {repeats} runs", std::thread::available_parallelism().map_or(1, |n| n.get()));
+    println!("paper: FLANN-AKAZE 0.551 s, 0.194 ms/feature, 22.8 matches | BF-ORB 0.407 s, 12.5 matches | FLANN-SIFT 1.229 s, 35.1 matches | BF-SIFT 12.4 s");
+    for (name, q, t, gt) in &pairs {
+        println!("\n{name} ({}x{} → {}x{}):", q.cols(), q.rows(), t.cols(), t.rows());
+        println!("  {:<13} {:>10} {:>14} {:>9} {:>9}", "pair", "total ms", "ms/match", "matches", "correct");
+        for det in Detector::ALL {
+            for kind in MatcherKind::ALL {
+                let mut times = Vec::new();
+                let mut last = None;
+                for _ in 0..repeats.max(1) {
+                    let t0 = Instant::now();
+                    let fq = detect(det, q).map_err(|e| eyre!(e))?;
+                    let ft = detect(det, t).map_err(|e| eyre!(e))?;
+                    let good = ratio_matches(kind, det, &fq, &ft, 0.75).map_err(|e| eyre!(e))?;
+                    times.push(t0.elapsed().as_secs_f64() * 1e3);
+                    last = Some((fq, ft, good));
+                }
+                let (fq, ft, good) = last.expect("≥ 1 run");
+                let correct = match gt {
+                    Some(h) => {
+                        let mut n = 0;
+                        for m in &good {
+                            let (x, y) = fq.point(m.query_idx as usize).map_err(|e| eyre!(e))?;
+                            let (u, v) = ft.point(m.train_idx as usize).map_err(|e| eyre!(e))?;
+                            let (x, y) = (x as f64, y as f64);
+                            let w = h[2][0] * x + h[2][1] * y + h[2][2];
+                            let (px, py) = ((h[0][0] * x + h[0][1] * y + h[0][2]) / w, (h[1][0] * x + h[1][1] * y + h[1][2]) / w);
+                            if (px - u as f64).hypot(py - v as f64) < 3.0 {
+                                n += 1;
+                            }
+                        }
+                        format!("{n}")
+                    }
+                    None => "—".into(),
+                };
+                let total = median(&mut times);
+                let per = if good.is_empty() { f64::NAN } else { total / good.len() as f64 };
+                println!("  {:<13} {:>10.1} {:>14.3} {:>9} {:>9}", format!("{}-{}", kind.name(), det.name()), total, per, good.len(), correct);
+            }
+        }
+    }
+    Ok(())
+}
+
+/// Matcher settings compared on the SU cases.
+fn variants() -> Vec<(&'static str, MatcherConfig)> {
+    let ours = MatcherConfig::default();
+    let paper = MatcherConfig {
+        verification: Verification::None,
+        mask_pictogram: false,
+        // Its in-the-wild had no gate: any cluster, any share.
+        wild_min_matches: ours.min_matches,
+        wild_min_share: 0.0,
+        ..ours.clone()
+    };
+    let verify_only = MatcherConfig { mask_pictogram: false, ..ours.clone() };
+    vec![("paper rule (≥5 matches, no geometry)", paper), ("+ homography inliers ≥ 8", verify_only), ("+ pictogram masked (default)", ours)]
+}
+
+fn su(paths: &[PathBuf], n: usize) -> eyre::Result<()> {
+    println!("Matcher on the SU cases: oracle robot detections (scene truth boxes, visible ≥ 30 %), cutouts as the gaze cursor cuts them");
+    println!("from the user's frame mid-look; sent = a box was chosen; success = sent and the same object; false = sent, wrong object.");
+    for path in paths {
+        let s = Scenario::load(path, &repo_root_of(path)).map_err(|e| eyre!(e))?;
+        let robot = s.render_robot(0, 0.0).map_err(|e| eyre!(e))?;
+        let robot_img = image(s.rgbd.color.width, s.rgbd.color.height, robot.color_bgr);
+        let robot_gray = gray(&robot_img).map_err(|e| eyre!(e))?;
+        let objects: Vec<_> = robot.truth.objects.iter().filter(|o| o.bbox.is_some() && o.visible_fraction >= 0.3).collect();
+        let dets = Detections {
+            boxes: objects
+                .iter()
+                .map(|o| {
+                    let b = o.bbox.expect("filtered");
+                    BoundingBox { x: b[0] as f32, y: b[1] as f32, width: b[2] as f32, height: b[3] as f32, confidence: 1.0, label: o.class.clone() }
+                })
+                .collect(),
+            class_ids: objects.iter().map(|o| o.class_id).collect(),
+            image_width: s.rgbd.color.width,
+            image_height: s.rgbd.color.height,
+            ..Detections::default()
+        };
+        // Selections: the middle of each pictogram look, in script order.
+        let looks = &s.spec.gaze.looks;
+        let period: f64 = looks.iter().map(|l| l.hold_s).sum();
+        let mut times = Vec::new();
+        let mut k = 0;
+        while times.len() < n && k < 10 * n {
+            let (lp, within) = (k / looks.len(), k % looks.len());
+            let start: f64 = lp as f64 * period + looks[..within].iter().map(|l| l.hold_s).sum::<f64>();
+            if looks[within].target.starts_with("pictogram:") {
+                times.push(start + looks[within].hold_s * 0.6);
+            }
+            k += 1;
+        }
+        let mut stats: Vec<(usize, usize, usize, Vec<f64>)> = vec![(0, 0, 0, Vec::new()); variants().len()];
+        for (i, &t) in times.iter().enumerate() {
+            let (bgr, truth) = s.render_user(i as u64, t).map_err(|e| eyre!(e))?;
+            let intended = truth.gaze.as_ref().map(|g| g.intended.clone()).unwrap_or_default();
+            let id = intended.trim_start_matches("pictogram:");
+            let Some(p) = truth.pictograms.iter().find(|p| p.object_id == id) else { continue };
+            let Some(b) = p.bbox else { continue };
+            let task = s.catalog.task(&p.task).ok_or_else(|| eyre!("task {}", p.task))?;
+            let user = image(truth.width, truth.height, bgr);
+            let (w, h) = (b[2] as f32, b[3] as f32);
+            let Some((cut, cx, cy)) = eyerac::gaze_cursor::crop(&user, b[0] as f32 - 2.0 * w, b[1] as f32 - 2.0 * h, b[0] as f32 + 3.0 * w, b[1] as f32 + 3.0 * h) else { continue };
+            let cut_gray = gray(&cut).map_err(|e| eyre!(e))?;
+            let card = BoundingBox { x: b[0] as f32 - cx as f32, y: b[1] as f32 - cy as f32, width: w, height: h, ..BoundingBox::default() };
+            for (v, (_, cfg)) in variants().iter().enumerate() {
+                let t0 = Instant::now();
+                let f = cutout_features(cfg, &cut_gray, Some(&card)).map_err(|e| eyre!(e))?;
+                let d = find_object(cfg, &f, &task.objects, &robot_gray, &dets, None).map_err(|e| eyre!(e))?;
+                stats[v].3.push(t0.elapsed().as_secs_f64() * 1e3);
+                if let Ok(j) = d.object {
+                    stats[v].0 += 1;
+                    if objects[j].id == id {
+                        stats[v].1 += 1;
+                    } else {
+                        stats[v].2 += 1;
+                    }
+                }
+            }
+        }
+        println!("\n{} — {} ({} selections, {} robot boxes)", s.spec.name, s.spec.description, times.len(), dets.boxes.len());
+        for (v, (name, _)) in variants().iter().enumerate() {
+            let (sent, ok, wrong, ref mut ms) = stats[v];
+            let m = times.len().max(1) as f64;
+            let success = if sent > 0 { format!("{:.1} %", 100.0 * ok as f64 / sent as f64) } else { "—".into() };
+            println!(
+                "  {:<38} sent {:>5.1} %  success {:>7}  false sends {:>3}  matcher p50 {:>6.1} ms, p95 {:>6.1} ms",
+                name,
+                100.0 * sent as f64 / m,
+                success,
+                wrong,
+                percentile(ms, 0.5),
+                percentile(ms, 0.95)
+            );
+        }
+    }
+    println!("\npaper (Table 4): SU1 47.3 % sent, 97.1 % success | SU2 57.8 %, 92.8 % | SU3.1 47.4 % sent, all false | SU3.2 57.4 % sent, all false");
+    Ok(())
+}
+
+fn main() -> eyre::Result<()> {
+    match Cli::parse().cmd {
+        Cmd::Table3 { repeats } => table3(repeats),
+        Cmd::Su { scenarios, selections } => su(&scenarios, selections),
+    }
+}
