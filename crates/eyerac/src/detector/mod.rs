@@ -1,0 +1,274 @@
+//! Object/pictogram detection with Ultralytics-exported YOLO models
+//! (YOLOv8, YOLO11, YOLO12: one head, output `[1, 4 + classes, candidates]`)
+//! on ONNX Runtime. Preprocessing is Ultralytics' own: letterbox to the
+//! model's input keeping the aspect ratio, grey (114) padding, RGB, /255.
+
+use std::path::{Path, PathBuf};
+
+use opencv::core::{BORDER_CONSTANT, Mat, Scalar, Size};
+use opencv::prelude::*;
+
+use crate::schema::{BoundingBox, Image, encoding};
+
+#[derive(Debug, Clone, PartialEq)]
+pub struct DetectorConfig {
+    pub model: PathBuf,
+    /// Minimum class score.
+    pub confidence: f32,
+    /// IoU above which a lower-scored box of the same class is suppressed.
+    pub iou: f32,
+    pub max_detections: usize,
+    /// ONNX Runtime intra-op threads (0: its default).
+    pub threads: usize,
+}
+
+impl Default for DetectorConfig {
+    fn default() -> Self {
+        Self { model: PathBuf::new(), confidence: 0.5, iou: 0.45, max_detections: 100, threads: 2 }
+    }
+}
+
+/// How an image was fitted into the model's input.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Letterbox {
+    pub scale: f32,
+    pub pad_x: f32,
+    pub pad_y: f32,
+}
+
+impl Letterbox {
+    /// Ultralytics' letterbox: scale to fit, centre, pad.
+    pub fn fit(src_w: u32, src_h: u32, dst_w: u32, dst_h: u32) -> (Self, u32, u32) {
+        let scale = (dst_w as f32 / src_w as f32).min(dst_h as f32 / src_h as f32);
+        let (nw, nh) = ((src_w as f32 * scale).round() as u32, (src_h as f32 * scale).round() as u32);
+        let (dw, dh) = ((dst_w - nw.min(dst_w)) as f32 / 2.0, (dst_h - nh.min(dst_h)) as f32 / 2.0);
+        (Self { scale, pad_x: (dw - 0.1).round(), pad_y: (dh - 0.1).round() }, nw, nh)
+    }
+    /// Model-input pixels → source pixels.
+    pub fn to_source(&self, x: f32, y: f32) -> (f32, f32) {
+        ((x - self.pad_x) / self.scale, (y - self.pad_y) / self.scale)
+    }
+    pub fn to_input(&self, x: f32, y: f32) -> (f32, f32) {
+        (x * self.scale + self.pad_x, y * self.scale + self.pad_y)
+    }
+}
+
+/// One decoded candidate, in model-input pixels (centre, size).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Candidate {
+    pub cx: f32,
+    pub cy: f32,
+    pub w: f32,
+    pub h: f32,
+    pub score: f32,
+    pub class: u32,
+}
+
+impl Candidate {
+    fn iou(&self, o: &Candidate) -> f32 {
+        let ix = ((self.cx + self.w / 2.0).min(o.cx + o.w / 2.0) - (self.cx - self.w / 2.0).max(o.cx - o.w / 2.0)).max(0.0);
+        let iy = ((self.cy + self.h / 2.0).min(o.cy + o.h / 2.0) - (self.cy - self.h / 2.0).max(o.cy - o.h / 2.0)).max(0.0);
+        let inter = ix * iy;
+        let union = self.w * self.h + o.w * o.h - inter;
+        if union > 0.0 { inter / union } else { 0.0 }
+    }
+}
+
+/// Decodes a `[1, 4 + nc, n]` head output (row-major) into candidates whose
+/// best class score reaches `confidence`.
+pub fn decode(output: &[f32], shape: &[i64], confidence: f32) -> Result<Vec<Candidate>, String> {
+    let [1, rows, n] = shape else { return Err(format!("output shape {shape:?}: expected [1, 4 + classes, candidates]")) };
+    let (rows, n) = (*rows as usize, *n as usize);
+    if rows < 5 || output.len() != rows * n {
+        return Err(format!("output shape {shape:?} with {} values", output.len()));
+    }
+    let at = |r: usize, i: usize| output[r * n + i];
+    let mut out = Vec::new();
+    for i in 0..n {
+        let (mut best, mut class) = (f32::NEG_INFINITY, 0);
+        for c in 0..rows - 4 {
+            let s = at(4 + c, i);
+            if s > best {
+                best = s;
+                class = c;
+            }
+        }
+        if best >= confidence && best.is_finite() {
+            let cand = Candidate { cx: at(0, i), cy: at(1, i), w: at(2, i), h: at(3, i), score: best, class: class as u32 };
+            if [cand.cx, cand.cy, cand.w, cand.h].iter().all(|v| v.is_finite()) && cand.w > 0.0 && cand.h > 0.0 {
+                out.push(cand);
+            }
+        }
+    }
+    Ok(out)
+}
+
+/// Class-aware non-maximum suppression: highest score first; a box is
+/// dropped when it overlaps a kept box of the same class by more than `iou`.
+pub fn nms(mut c: Vec<Candidate>, iou: f32, max: usize) -> Vec<Candidate> {
+    c.sort_by(|a, b| b.score.total_cmp(&a.score).then(a.class.cmp(&b.class)));
+    let mut keep: Vec<Candidate> = Vec::new();
+    for cand in c {
+        if keep.len() >= max {
+            break;
+        }
+        if keep.iter().all(|k| k.class != cand.class || k.iou(&cand) <= iou) {
+            keep.push(cand);
+        }
+    }
+    keep
+}
+
+/// Class names from Ultralytics' `names` metadata, a Python dict literal
+/// such as `{0: 'person', 1: 'bicycle'}`; ids must be 0..n in order.
+pub fn parse_names(s: &str) -> Result<Vec<String>, String> {
+    let body = s.trim().strip_prefix('{').and_then(|b| b.strip_suffix('}')).ok_or_else(|| format!("names {s:?}: not a dict"))?;
+    let mut names = Vec::new();
+    let mut rest = body.trim();
+    while !rest.is_empty() {
+        let (id, after) = rest.split_once(':').ok_or_else(|| format!("names: bad entry near {rest:?}"))?;
+        let id: usize = id.trim().parse().map_err(|_| format!("names: bad id {id:?}"))?;
+        let after = after.trim_start();
+        let q = after.chars().next().filter(|c| *c == '\'' || *c == '"').ok_or_else(|| format!("names: unquoted name near {after:?}"))?;
+        let end = after[1..].find(q).ok_or_else(|| format!("names: unterminated name near {after:?}"))? + 1;
+        if id != names.len() {
+            return Err(format!("names: id {id} out of order (expected {})", names.len()));
+        }
+        names.push(after[1..end].to_string());
+        rest = after[end + 1..].trim_start().trim_start_matches(',').trim_start();
+    }
+    if names.is_empty() {
+        return Err("names: empty".into());
+    }
+    Ok(names)
+}
+
+/// Letterboxes a bgr8/rgb8 image into a CHW RGB f32 tensor of `w`×`h`.
+pub fn preprocess(image: &Image, w: u32, h: u32) -> Result<(Vec<f32>, Letterbox), String> {
+    image.validate().map_err(|e| e.to_string())?;
+    let code = match image.encoding.as_str() {
+        encoding::BGR8 => opencv::imgproc::COLOR_BGR2RGB,
+        encoding::RGB8 => -1,
+        other => return Err(format!("cannot detect on a {other} image (bgr8 or rgb8)")),
+    };
+    let cv = |e: opencv::Error| e.message;
+    let src = Mat::new_rows_cols_with_data(image.height as i32, image.width as i32 * 3, image.data.as_slice()).map_err(cv)?;
+    let src = src.reshape(3, image.height as i32).map_err(cv)?;
+    let (lb, nw, nh) = Letterbox::fit(image.width, image.height, w, h);
+    let mut resized = Mat::default();
+    opencv::imgproc::resize(&src, &mut resized, Size::new(nw as i32, nh as i32), 0.0, 0.0, opencv::imgproc::INTER_LINEAR).map_err(cv)?;
+    let (top, left) = (lb.pad_y as i32, lb.pad_x as i32);
+    let mut padded = Mat::default();
+    opencv::core::copy_make_border(&resized, &mut padded, top, h as i32 - nh as i32 - top, left, w as i32 - nw as i32 - left, BORDER_CONSTANT, Scalar::all(114.0)).map_err(cv)?;
+    let rgb = if code >= 0 {
+        let mut m = Mat::default();
+        opencv::imgproc::cvt_color_def(&padded, &mut m, code).map_err(cv)?;
+        m
+    } else {
+        padded
+    };
+    let px = rgb.data_bytes().map_err(cv)?;
+    let plane = (w * h) as usize;
+    let mut t = vec![0f32; 3 * plane];
+    for (i, p) in px.chunks_exact(3).enumerate() {
+        for c in 0..3 {
+            t[c * plane + i] = p[c] as f32 / 255.0;
+        }
+    }
+    Ok((t, lb))
+}
+
+/// A loaded model.
+pub struct Detector {
+    cfg: DetectorConfig,
+    session: ort::session::Session,
+    pub names: Vec<String>,
+    pub input_w: u32,
+    pub input_h: u32,
+    /// `<file stem> (<description>, <version>)`, written into Detections.
+    pub model_name: String,
+}
+
+fn ort_err(e: impl std::fmt::Display) -> String {
+    e.to_string()
+}
+
+/// ONNX Runtime, loaded once per process from `ORT_DYLIB_PATH` (it allows
+/// one environment per process; every detector shares it).
+fn runtime() -> Result<ort::environment::Environment, String> {
+    static ENV: std::sync::OnceLock<Result<ort::environment::Environment, String>> = std::sync::OnceLock::new();
+    ENV.get_or_init(|| {
+        let dylib = std::env::var_os("ORT_DYLIB_PATH").ok_or_else(|| "ORT_DYLIB_PATH is not set (scripts/setup sets it)".to_string())?;
+        let path = Path::new(&dylib);
+        ort::init_from(path).map_err(|e| format!("ONNX Runtime at {}: {e}", path.display()))?.build().map_err(ort_err)
+    })
+    .clone()
+}
+
+impl Detector {
+    /// Loads and checks a model; every problem is an error naming the file:
+    /// no ONNX Runtime, missing or malformed file, unexpected inputs or
+    /// outputs, class names missing or inconsistent with the head.
+    pub fn load(cfg: DetectorConfig) -> Result<Self, String> {
+        let path = cfg.model.clone();
+        let ctx = |e: String| format!("{}: {e}", path.display());
+        if !path.is_file() {
+            return Err(ctx("model file not found".into()));
+        }
+        let env = runtime()?;
+        let mut b = ort::session::Session::builder(&env).map_err(ort_err)?;
+        if cfg.threads > 0 {
+            b = b.with_intra_threads(cfg.threads).map_err(ort_err)?;
+        }
+        let session = b.commit_from_file(&path).map_err(|e| ctx(e.to_string()))?;
+        let (inputs, outputs) = (session.inputs(), session.outputs());
+        if inputs.len() != 1 || outputs.len() != 1 {
+            return Err(ctx(format!("{} inputs and {} outputs; a YOLO detection export has one of each", inputs.len(), outputs.len())));
+        }
+        let ishape: Vec<i64> = inputs[0].dtype().tensor_shape().map(|s| s.iter().copied().collect()).unwrap_or_default();
+        let [_, 3, ih, iw] = ishape[..] else { return Err(ctx(format!("input shape {ishape:?}: expected [1, 3, h, w]"))) };
+        if ih <= 0 || iw <= 0 {
+            return Err(ctx(format!("dynamic input shape {ishape:?}: export with a fixed imgsz")));
+        }
+        let (names_meta, description, version) = {
+            let meta = session.metadata().map_err(ort_err)?;
+            (meta.custom("names"), meta.custom("description").unwrap_or_default(), meta.custom("version").unwrap_or_default())
+        };
+        let names = parse_names(&names_meta.ok_or_else(|| ctx("no `names` metadata (not an Ultralytics export?)".into()))?).map_err(ctx)?;
+        let oshape: Vec<i64> = outputs[0].dtype().tensor_shape().map(|s| s.iter().copied().collect()).unwrap_or_default();
+        if oshape.len() != 3 || oshape[1] != 4 + names.len() as i64 {
+            return Err(ctx(format!("output shape {oshape:?} does not fit {} class names", names.len())));
+        }
+        let stem = path.file_stem().map(|s| s.to_string_lossy().to_string()).unwrap_or_default();
+        let model_name = format!("{stem} ({}, {})", description.trim(), version.trim());
+        Ok(Self { cfg, session, names, input_w: iw as u32, input_h: ih as u32, model_name })
+    }
+
+    pub fn config(&self) -> &DetectorConfig {
+        &self.cfg
+    }
+
+    /// Boxes (source pixels, clamped, label = class name) and class ids.
+    pub fn detect(&mut self, image: &Image) -> Result<Vec<(BoundingBox, u32)>, String> {
+        let (tensor, lb) = preprocess(image, self.input_w, self.input_h)?;
+        let input = ort::value::Tensor::from_array(([1usize, 3, self.input_h as usize, self.input_w as usize], tensor)).map_err(ort_err)?;
+        let outputs = self.session.run(ort::inputs![input]).map_err(ort_err)?;
+        let (shape, data) = outputs[0].try_extract_tensor::<f32>().map_err(ort_err)?;
+        let shape: Vec<i64> = shape.iter().copied().collect();
+        let cands = nms(decode(data, &shape, self.cfg.confidence)?, self.cfg.iou, self.cfg.max_detections);
+        let (w, h) = (image.width as f32, image.height as f32);
+        Ok(cands
+            .into_iter()
+            .filter_map(|c| {
+                let (x0, y0) = lb.to_source(c.cx - c.w / 2.0, c.cy - c.h / 2.0);
+                let (x1, y1) = lb.to_source(c.cx + c.w / 2.0, c.cy + c.h / 2.0);
+                let (x0, y0, x1, y1) = (x0.clamp(0.0, w), y0.clamp(0.0, h), x1.clamp(0.0, w), y1.clamp(0.0, h));
+                let label = self.names.get(c.class as usize)?.clone();
+                (x1 > x0 && y1 > y0).then(|| (BoundingBox { x: x0, y: y0, width: x1 - x0, height: y1 - y0, confidence: c.score, label }, c.class))
+            })
+            .collect())
+    }
+}
+
+#[cfg(test)]
+mod tests;

@@ -1,0 +1,112 @@
+use std::path::{Path, PathBuf};
+
+use arrow_buffer::Buffer;
+use proptest::prelude::*;
+
+use super::*;
+
+fn fixture(name: &str) -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("../../tests/fixtures").join(name)
+}
+
+fn image(w: u32, h: u32) -> Image {
+    Image { width: w, height: h, encoding: "bgr8".into(), data: Buffer::from_vec(vec![90u8; (w * h * 3) as usize]), ..Image::default() }
+}
+
+fn close(b: &BoundingBox, want: [f32; 4]) -> bool {
+    [b.x, b.y, b.width, b.height].iter().zip(want).all(|(a, w)| (a - w).abs() < 1e-2)
+}
+
+#[test]
+fn known_output_decodes_to_the_expected_boxes() {
+    let mut d = Detector::load(DetectorConfig { model: fixture("yolo-known-output.onnx"), ..DetectorConfig::default() }).unwrap();
+    assert_eq!(d.names, ["drink", "eat", "stop"]);
+    assert_eq!((d.input_w, d.input_h), (64, 64));
+    assert!(d.model_name.contains("yolo-known-output") && d.model_name.contains("fixture-1"), "{}", d.model_name);
+    // A 3:2 image: scale 2/3, 10 px of padding above (Ultralytics' rounding).
+    let got = d.detect(&image(96, 64)).unwrap();
+    let summary: Vec<(String, f32)> = got.iter().map(|(b, _)| (b.label.clone(), b.confidence)).collect();
+    assert_eq!(summary, [("drink".to_string(), 0.9), ("eat".to_string(), 0.7), ("drink".to_string(), 0.6)], "{got:?}");
+    assert!(close(&got[0].0, [22.5, 22.5, 15.0, 15.0]), "{:?}", got[0]);
+    assert!(close(&got[1].0, [24.0, 22.5, 15.0, 15.0]), "{:?}", got[1]);
+    assert!(close(&got[2].0, [63.0, 18.0, 9.0, 9.0]), "{:?}", got[2]);
+    assert_eq!(got.iter().map(|g| g.1).collect::<Vec<_>>(), [0, 1, 0]);
+}
+
+#[test]
+fn an_export_with_the_80_coco_names_decodes_unchanged() {
+    let mut d = Detector::load(DetectorConfig { model: fixture("yolo-coco80.onnx"), ..DetectorConfig::default() }).unwrap();
+    assert_eq!(d.names.len(), 80);
+    assert_eq!((d.names[0].as_str(), d.names[79].as_str()), ("person", "toothbrush"));
+    let got = d.detect(&image(64, 64)).unwrap();
+    assert_eq!(got.len(), 2);
+    assert_eq!((got[0].0.label.as_str(), got[0].1), ("person", 0));
+    assert!(close(&got[0].0, [22.0, 17.0, 20.0, 30.0]), "{:?}", got[0]);
+    assert_eq!((got[1].0.label.as_str(), got[1].1), ("toothbrush", 79));
+}
+
+#[test]
+fn missing_or_malformed_models_fail_at_load_with_the_file_named() {
+    let e = Detector::load(DetectorConfig { model: "/nonexistent/pictograms.onnx".into(), ..DetectorConfig::default() }).err().unwrap();
+    assert!(e.contains("/nonexistent/pictograms.onnx") && e.contains("not found"), "{e}");
+    let bad = std::env::temp_dir().join(format!("eyerac-bad-{}.onnx", std::process::id()));
+    std::fs::write(&bad, b"this is not a protobuf").unwrap();
+    let e = Detector::load(DetectorConfig { model: bad.clone(), ..DetectorConfig::default() }).err().unwrap();
+    assert!(e.contains(bad.to_str().unwrap()), "{e}");
+    std::fs::remove_file(bad).unwrap();
+}
+
+#[test]
+fn unexpected_images_are_rejected_with_a_reason() {
+    let mut d = Detector::load(DetectorConfig { model: fixture("yolo-known-output.onnx"), ..DetectorConfig::default() }).unwrap();
+    let mono = Image { width: 4, height: 4, encoding: "mono8".into(), data: Buffer::from_vec(vec![0u8; 16]), ..Image::default() };
+    assert!(d.detect(&mono).unwrap_err().contains("mono8"));
+    let mut truncated = image(8, 8);
+    truncated.data = Buffer::from_vec(vec![0u8; 10]);
+    assert!(d.detect(&truncated).unwrap_err().contains("bytes"));
+}
+
+#[test]
+fn nms_is_class_aware_and_ordered() {
+    let c = |cx, class, score| Candidate { cx, cy: 10.0, w: 10.0, h: 10.0, score, class };
+    let kept = nms(vec![c(10.0, 0, 0.6), c(11.0, 0, 0.9), c(11.0, 1, 0.5), c(40.0, 0, 0.4)], 0.45, 10);
+    assert_eq!(kept, [c(11.0, 0, 0.9), c(11.0, 1, 0.5), c(40.0, 0, 0.4)]);
+    assert_eq!(nms(vec![c(10.0, 0, 0.6), c(40.0, 0, 0.5)], 0.45, 1).len(), 1, "max detections");
+    assert!(nms(Vec::new(), 0.45, 10).is_empty());
+}
+
+#[test]
+fn decode_checks_shapes_and_skips_bad_values() {
+    assert!(decode(&[0.0; 10], &[1, 5, 3], 0.5).is_err(), "length mismatch");
+    assert!(decode(&[0.0; 12], &[1, 4, 3], 0.5).is_err(), "no class rows");
+    assert!(decode(&[0.0; 12], &[6, 2], 0.5).is_err(), "rank");
+    // One candidate with NaN width, one fine.
+    let out = [10.0, 20.0, f32::NAN, 5.0, 5.0, 5.0, 5.0, 5.0, 0.9, 0.9];
+    let d = decode(&out, &[1, 5, 2], 0.5).unwrap();
+    assert_eq!(d.len(), 1);
+    assert_eq!(d[0].cx, 20.0);
+}
+
+#[test]
+fn names_metadata_parses_like_python_reprs() {
+    assert_eq!(parse_names("{0: 'drink', 1: \"fill-cup\"}").unwrap(), ["drink", "fill-cup"]);
+    assert!(parse_names("{1: 'a'}").unwrap_err().contains("out of order"));
+    assert!(parse_names("['a', 'b']").is_err());
+    assert!(parse_names("{}").is_err());
+}
+
+proptest! {
+    #[test]
+    fn letterbox_round_trips_and_keeps_the_aspect(sw in 1u32..4000, sh in 1u32..3000, size in prop::sample::select(vec![320u32, 416, 640]), x in 0.0f32..1.0, y in 0.0f32..1.0) {
+        let (lb, nw, nh) = Letterbox::fit(sw, sh, size, size);
+        // One scale for both sides (aspect kept up to rounding), the longer side fills.
+        prop_assert!(nw <= size && nh <= size && (nw == size || nh == size));
+        prop_assert_eq!(nw, (sw as f32 * lb.scale).round() as u32);
+        prop_assert_eq!(nh, (sh as f32 * lb.scale).round() as u32);
+        let (px, py) = (x * sw as f32, y * sh as f32);
+        let (ix, iy) = lb.to_input(px, py);
+        prop_assert!(ix >= -0.5 && iy >= -0.5 && ix <= size as f32 + 0.5 && iy <= size as f32 + 0.5);
+        let (bx, by) = lb.to_source(ix, iy);
+        prop_assert!((bx - px).abs() < 1e-2 * sw.max(1) as f32 / 100.0 + 1e-2 && (by - py).abs() < 1e-2 * sh.max(1) as f32 / 100.0 + 1e-2);
+    }
+}
