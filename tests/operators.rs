@@ -19,3 +19,26 @@ fn gaze_cursor_operator_selects_once_per_look_and_follows_the_goal() {
     assert_eq!(cursor["dropped"], serde_json::json!({}), "{cursor}");
     assert!(cursor["received"]["fixation"].as_u64().unwrap() > 60, "{cursor}");
 }
+
+#[test]
+fn yolo_operator_detects_on_each_frame_and_drops_truncated_ones() {
+    eyerac_system_tests::binary("eyerac-test-yolo-driver");
+    let run = run_dataflow("tests/dataflows/yolo.yml", Duration::from_secs(4), &[]);
+    assert!(run.success, "dora run failed:\n{}", run.output);
+    let last = run.output.lines().find_map(|l| l.split("YOLO_DRIVER_LAST ").nth(1)).expect("driver got detections");
+    // The fixture's known boxes, mapped back to the 96×64 frame (see the detector's unit test).
+    assert!(last.starts_with("drink@22.5,22.5,15.0,15.0;eat@24.0,22.5,15.0,15.0;drink@63.0,18.0,9.0,9.0 "), "{last}");
+    assert!(last.contains("model=yolo-known-output (EyeRAC test fixture, fixture-1)") && last.ends_with("mismatched=0"), "{last}");
+    let yolo = &run.summaries["yolo"];
+    let images = yolo["received"]["image"].as_u64().unwrap();
+    let sent = yolo["sent"]["detections"].as_u64().unwrap();
+    let dropped = yolo["dropped"]["rejected-image"].as_u64().unwrap_or(0);
+    assert!(images >= 30 && dropped >= 2 && sent + dropped == images, "{yolo}");
+}
+
+#[test]
+fn yolo_operator_with_a_missing_model_fails_at_start_naming_it() {
+    let run = run_dataflow("tests/dataflows/yolo-missing-model.yml", Duration::from_secs(3), &[]);
+    assert!(!run.success, "a dataflow without its model must fail:\n{}", run.output);
+    assert!(run.output.contains("does-not-exist.onnx: model file not found"), "{}", run.output);
+}

@@ -219,7 +219,9 @@ pub fn export_yolo(
         DatasetKind::Pictograms => catalog.pictogram_classes(),
         DatasetKind::Objects => lib.classes.clone(),
     };
-    let mut yaml = String::from("# Written by eyerac-scene export-yolo; classes from config/tasks.yml or scenes/objects.yml.\npath: .\ntrain: images/train\nval: images/val\nnames:\n");
+    // An absolute path: Ultralytics resolves a relative one against its working directory.
+    let root = out.canonicalize().map_err(|e| format!("{}: {e}", out.display()))?;
+    let mut yaml = format!("# Written by eyerac-scene export-yolo; classes from config/tasks.yml or scenes/objects.yml.\npath: {}\ntrain: images/train\nval: images/val\nnames:\n", root.display());
     for (i, n) in names.iter().enumerate() {
         yaml += &format!("  {i}: {n}\n");
     }

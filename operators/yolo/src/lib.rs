@@ -1,0 +1,104 @@
+//! dora operator: runs an Ultralytics-exported YOLO model (`eyerac::detector`)
+//! on each `image` (Image, bgr8/rgb8) and sends `detections` (Detections of
+//! that frame, boxes in its pixels, class names from the model).
+//!
+//! Settings (`env:` of its runtime node): `YOLO_MODEL` (path, required),
+//! `YOLO_CONFIDENCE` (0.5), `YOLO_IOU` (0.45), `YOLO_MAX_DETECTIONS` (100),
+//! `YOLO_THREADS` (2). The model is loaded when the operator starts; a
+//! missing or malformed one is reported then and stops the operator at its
+//! first event, before any frame is processed.
+
+use arrow_array::Array;
+use dora_operator_api::{DoraOperator, DoraOutputSender, DoraStatus, Event, register_operator};
+use eyerac::detector::{Detector, DetectorConfig};
+use eyerac::schema::{Detections, Image, Message};
+use eyerac::telemetry::Counters;
+
+register_operator!(YoloOperator);
+
+pub struct YoloOperator {
+    detector: Result<Detector, String>,
+    counters: Counters,
+}
+
+fn setting<T: std::str::FromStr>(key: &str, default: T) -> Result<T, String> {
+    match std::env::var(key) {
+        Ok(v) => v.trim().parse().map_err(|_| format!("{key}={v:?}: not a valid value")),
+        Err(_) => Ok(default),
+    }
+}
+
+fn load() -> Result<Detector, String> {
+    let d = DetectorConfig::default();
+    let model = std::env::var("YOLO_MODEL").map_err(|_| "YOLO_MODEL is not set".to_string())?;
+    let cfg = DetectorConfig {
+        model: model.into(),
+        confidence: setting("YOLO_CONFIDENCE", d.confidence)?,
+        iou: setting("YOLO_IOU", d.iou)?,
+        max_detections: setting("YOLO_MAX_DETECTIONS", d.max_detections)?,
+        threads: setting("YOLO_THREADS", d.threads)?,
+    };
+    let det = Detector::load(cfg)?;
+    eprintln!("yolo: {} — {} classes, input {}x{}, {:?}", det.model_name, det.names.len(), det.input_w, det.input_h, det.config());
+    Ok(det)
+}
+
+impl Default for YoloOperator {
+    fn default() -> Self {
+        let detector = load();
+        if let Err(e) = &detector {
+            eprintln!("yolo: cannot start: {e}");
+        }
+        Self { detector, counters: Counters::new("yolo") }
+    }
+}
+
+impl YoloOperator {
+    fn detect(&mut self, array: &dyn Array) -> Result<Option<Detections>, String> {
+        let det = self.detector.as_mut().map_err(|e| e.clone())?;
+        let image = match Image::from_arrow(array) {
+            Ok(i) => i,
+            Err(e) => {
+                self.counters.dropped("malformed-image", &e);
+                return Ok(None);
+            }
+        };
+        match det.detect(&image) {
+            Ok(found) => {
+                let (boxes, class_ids) = found.into_iter().unzip();
+                Ok(Some(Detections { boxes, class_ids, frame: image.frame.clone(), image_width: image.width, image_height: image.height, model: det.model_name.clone() }))
+            }
+            Err(e) => {
+                self.counters.dropped("rejected-image", &format!("frame {}: {e}", image.frame.frame_index));
+                Ok(None)
+            }
+        }
+    }
+}
+
+impl DoraOperator for YoloOperator {
+    fn on_event(&mut self, event: &Event, sender: &mut DoraOutputSender) -> Result<DoraStatus, String> {
+        if let Err(e) = &self.detector {
+            return Err(format!("yolo: {e}"));
+        }
+        match event {
+            Event::Input { id, data, .. } => {
+                self.counters.received(id);
+                if let Some(d) = self.detect(data.as_array().as_ref())? {
+                    sender.send("detections", d.to_arrow())?;
+                    self.counters.sent("detections");
+                }
+            }
+            Event::InputParseError { id, error } => self.counters.dropped("unparsable-input", &format!("{id}: {error}")),
+            Event::Stop => {
+                println!("{}", self.counters.summary_line());
+                return Ok(DoraStatus::Stop);
+            }
+            _ => {}
+        }
+        if let Some(line) = self.counters.progress() {
+            eprintln!("{line}");
+        }
+        Ok(DoraStatus::Continue)
+    }
+}
