@@ -6,6 +6,7 @@
 //! reports ([`telemetry`]). Nodes stay thin adapters over it.
 
 pub mod catalog;
+pub mod cvmat;
 pub mod detector;
 pub mod gaze_cursor;
 pub mod matcher;

@@ -62,6 +62,13 @@ fn image(width: u32, height: u32, bgr: Vec<u8>) -> Image {
     Image { width, height, encoding: encoding::BGR8.into(), data: arrow_buffer::Buffer::from_vec(bgr), ..Image::default() }
 }
 
+/// The gaze cursor's cutout (default scale) around a truth box `[x, y, w, h]`.
+fn cutout(user: &Image, b: [u32; 4]) -> Option<(Image, u32, u32)> {
+    let card = BoundingBox { x: b[0] as f32, y: b[1] as f32, width: b[2] as f32, height: b[3] as f32, ..BoundingBox::default() };
+    let (x0, y0, x1, y1) = eyerac::gaze_cursor::cutout_bounds(&card, eyerac::gaze_cursor::CursorConfig::default().cutout_scale);
+    eyerac::gaze_cursor::crop(user, x0, y0, x1, y1)
+}
+
 /// One SU1 selection as the pipeline makes it: the cutout around the cup's
 /// pictogram in the user's frame, and the robot's colour image.
 fn simulator_pair() -> eyre::Result<(Mat, Mat)> {
@@ -70,8 +77,7 @@ fn simulator_pair() -> eyre::Result<(Mat, Mat)> {
     let (bgr, truth) = s.render_user(15, 0.5).map_err(|e| eyre!(e))?;
     let p = truth.pictograms.iter().find(|p| p.object_id == "cup-1").and_then(|p| p.bbox).ok_or_else(|| eyre!("cup card not in view"))?;
     let user = image(truth.width, truth.height, bgr);
-    let (w, h) = (p[2] as f32, p[3] as f32);
-    let (cut, _, _) = eyerac::gaze_cursor::crop(&user, p[0] as f32 - 2.0 * w, p[1] as f32 - 2.0 * h, p[0] as f32 + 3.0 * w, p[1] as f32 + 3.0 * h).ok_or_else(|| eyre!("empty cutout"))?;
+    let (cut, _, _) = cutout(&user, p).ok_or_else(|| eyre!("empty cutout"))?;
     let r = s.render_robot(0, 0.0).map_err(|e| eyre!(e))?;
     let robot = image(s.rgbd.color.width, s.rgbd.color.height, r.color_bgr);
     Ok((gray(&cut).map_err(|e| eyre!(e))?, gray(&robot).map_err(|e| eyre!(e))?))
@@ -188,10 +194,9 @@ fn su(paths: &[PathBuf], n: usize) -> eyre::Result<()> {
             let Some(b) = p.bbox else { continue };
             let task = s.catalog.task(&p.task).ok_or_else(|| eyre!("task {}", p.task))?;
             let user = image(truth.width, truth.height, bgr);
-            let (w, h) = (b[2] as f32, b[3] as f32);
-            let Some((cut, cx, cy)) = eyerac::gaze_cursor::crop(&user, b[0] as f32 - 2.0 * w, b[1] as f32 - 2.0 * h, b[0] as f32 + 3.0 * w, b[1] as f32 + 3.0 * h) else { continue };
+            let Some((cut, cx, cy)) = cutout(&user, b) else { continue };
             let cut_gray = gray(&cut).map_err(|e| eyre!(e))?;
-            let card = BoundingBox { x: b[0] as f32 - cx as f32, y: b[1] as f32 - cy as f32, width: w, height: h, ..BoundingBox::default() };
+            let card = BoundingBox { x: b[0] as f32 - cx as f32, y: b[1] as f32 - cy as f32, width: b[2] as f32, height: b[3] as f32, ..BoundingBox::default() };
             for (v, (_, cfg)) in variants().iter().enumerate() {
                 let t0 = Instant::now();
                 let f = cutout_features(cfg, &cut_gray, Some(&card)).map_err(|e| eyre!(e))?;

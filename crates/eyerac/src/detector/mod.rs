@@ -152,8 +152,7 @@ pub fn preprocess(image: &Image, w: u32, h: u32) -> Result<(Vec<f32>, Letterbox)
         other => return Err(format!("cannot detect on a {other} image (bgr8 or rgb8)")),
     };
     let cv = |e: opencv::Error| e.message;
-    let src = Mat::new_rows_cols_with_data(image.height as i32, image.width as i32 * 3, image.data.as_slice()).map_err(cv)?;
-    let src = src.reshape(3, image.height as i32).map_err(cv)?;
+    let src = crate::cvmat::image_view(image)?;
     let (lb, nw, nh) = Letterbox::fit(image.width, image.height, w, h);
     let mut resized = Mat::default();
     opencv::imgproc::resize(&src, &mut resized, Size::new(nw as i32, nh as i32), 0.0, 0.0, opencv::imgproc::INTER_LINEAR).map_err(cv)?;

@@ -401,8 +401,8 @@ impl GazeCursor {
             self.drop("no-image-for-frame", format!("frame {} has detections but its image is gone", r.frame_index));
             return Vec::new();
         };
-        let (g, gy) = (self.cfg.cutout_scale as f32 * bbox.width, self.cfg.cutout_scale as f32 * bbox.height);
-        let Some((cutout, cx, cy)) = crop(&image, bbox.x - g, bbox.y - gy, bbox.x + bbox.width + g, bbox.y + bbox.height + gy) else {
+        let (x0, y0, x1, y1) = cutout_bounds(bbox, self.cfg.cutout_scale);
+        let Some((cutout, cx, cy)) = crop(&image, x0, y0, x1, y1) else {
             self.drop("empty-cutout", format!("pictogram box {bbox:?} outside the frame"));
             return Vec::new();
         };
@@ -443,10 +443,7 @@ impl GazeCursor {
             return vec![self.cue(CueKind::Rejected, &draft.task.name, "no view of the second object, look again", draft.selection.selection_id, now)];
         };
         let (x0, y0, x1, y1) = match &r.target {
-            Target::Pictogram { bbox, .. } => {
-                let (g, gy) = (self.cfg.cutout_scale as f32 * bbox.width, self.cfg.cutout_scale as f32 * bbox.height);
-                (bbox.x - g, bbox.y - gy, bbox.x + bbox.width + g, bbox.y + bbox.height + gy)
-            }
+            Target::Pictogram { bbox, .. } => cutout_bounds(bbox, self.cfg.cutout_scale),
             Target::Point { x, y } => {
                 let half = (self.cfg.secondary_cutout_share * image.height as f64 / 2.0) as f32;
                 (*x as f32 - half, *y as f32 - half, *x as f32 + half, *y as f32 + half)
@@ -562,6 +559,13 @@ fn hit_test(d: &Detections, f: &Fixation, tol: f64) -> Target {
         })
         .map(|b| Target::Pictogram { task: b.label.clone(), bbox: b.clone() })
         .unwrap_or(Target::Point { x, y })
+}
+
+/// The cutout around a pictogram box: grown by `scale` × its width (height)
+/// on each side, before clamping (the paper: 2, so the object is inside).
+pub fn cutout_bounds(b: &BoundingBox, scale: f64) -> (f32, f32, f32, f32) {
+    let (g, gy) = (scale as f32 * b.width, scale as f32 * b.height);
+    (b.x - g, b.y - gy, b.x + b.width + g, b.y + b.height + gy)
 }
 
 /// Copies the part of `image` inside [x0, x1)×[y0, y1), clamped to the

@@ -100,11 +100,7 @@ impl Decision {
 
 /// An 8-bit gray copy of an image (bgr8, rgb8, mono8).
 pub fn gray(image: &Image) -> Result<Mat, String> {
-    image.validate().map_err(|e| e.to_string())?;
-    let (w, h) = (image.width as i32, image.height as i32);
-    let ch = encoding::bytes_per_pixel(&image.encoding).expect("validated");
-    let m = cv(Mat::new_rows_cols_with_data(h, w * ch as i32, image.data.as_slice()))?;
-    let m = cv(m.reshape(ch as i32, h))?;
+    let m = crate::cvmat::image_view(image)?;
     let mut out = Mat::default();
     match image.encoding.as_str() {
         encoding::BGR8 => cv(opencv::imgproc::cvt_color_def(&m, &mut out, opencv::imgproc::COLOR_BGR2GRAY))?,

@@ -2,7 +2,7 @@
 //! schema's pixel encodings. `yuv` is planar 4:2:2 full-range (JFIF) YCbCr,
 //! as Pupil's MJPEG decoder produces it: Y W×H, then U (W/2)×H, then V (W/2)×H.
 
-use opencv::core::{Mat, Vector};
+use opencv::core::Vector;
 use opencv::prelude::*;
 
 use crate::schema::encoding;
@@ -181,10 +181,7 @@ pub fn encode(format: FrameFormat, width: u32, height: u32, bgr: &[u8], jpeg_qua
             out
         }
         FrameFormat::Jpeg => {
-            let mat = Mat::new_rows_cols_with_data(height as i32, width as i32 * 3, bgr)
-                .and_then(|m| m.reshape(3, height as i32).map(|r| r.try_clone()))
-                .and_then(|r| r)
-                .map_err(|e| FrameError::Jpeg(e.message))?;
+            let mat = crate::cvmat::view(bgr, width, height, 3).map_err(FrameError::Jpeg)?;
             let mut buf = Vector::<u8>::new();
             let params = Vector::<i32>::from_slice(&[opencv::imgcodecs::IMWRITE_JPEG_QUALITY, jpeg_quality]);
             opencv::imgcodecs::imencode(".jpg", &mat, &mut buf, &params).map_err(|e| FrameError::Jpeg(e.message))?;

@@ -23,10 +23,8 @@ fn mkdir(p: &Path) -> Result<(), String> {
 }
 
 pub fn write_png_bgr(path: &Path, width: u32, height: u32, bgr: &[u8]) -> Result<(), String> {
-    use opencv::core::{Mat, Vector};
-    use opencv::prelude::*;
-    let m = Mat::new_rows_cols_with_data(height as i32, width as i32 * 3, bgr).map_err(|e| e.message)?;
-    let m = m.reshape(3, height as i32).map_err(|e| e.message)?;
+    use opencv::core::Vector;
+    let m = crate::cvmat::view(bgr, width, height, 3)?;
     let ok = opencv::imgcodecs::imwrite(path.to_str().ok_or("path not UTF-8")?, &m, &Vector::new()).map_err(|e| e.message)?;
     if ok { Ok(()) } else { Err(format!("{}: cannot write", path.display())) }
 }

@@ -309,8 +309,7 @@ impl Scenario {
 fn upscale(bgr: &[u8], from: &Intrinsics, to: &Intrinsics) -> Result<Vec<u8>, String> {
     use opencv::core::{Mat, Size};
     use opencv::prelude::*;
-    let src = Mat::new_rows_cols_with_data(from.height as i32, from.width as i32 * 3, bgr).map_err(|e| e.message)?;
-    let src = src.reshape(3, from.height as i32).map_err(|e| e.message)?;
+    let src = crate::cvmat::view(bgr, from.width, from.height, 3)?;
     let mut dst = Mat::default();
     opencv::imgproc::resize(&src, &mut dst, Size::new(to.width as i32, to.height as i32), 0.0, 0.0, opencv::imgproc::INTER_LINEAR).map_err(|e| e.message)?;
     Ok(dst.data_bytes().map_err(|e| e.message)?.to_vec())
