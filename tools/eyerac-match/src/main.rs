@@ -147,7 +147,13 @@ fn variants() -> Vec<(&'static str, MatcherConfig)> {
         ..ours.clone()
     };
     let verify_only = MatcherConfig { mask_pictogram: false, ..ours.clone() };
-    vec![("paper rule (≥5 matches, no geometry)", paper), ("+ homography inliers ≥ 8", verify_only), ("+ pictogram masked (default)", ours)]
+    let epipolar = MatcherConfig { mask_pictogram: false, verification: Verification::Fundamental, min_object_inliers: 3, ..ours.clone() };
+    vec![
+        ("paper rule (≥5 matches, no geometry)", paper),
+        ("+ homography inliers ≥ 8", verify_only),
+        ("+ pictogram masked (default)", ours),
+        ("F-matrix inliers ≥ 8, ≥ 3 off the card", epipolar),
+    ]
 }
 
 fn su(paths: &[PathBuf], n: usize) -> eyre::Result<()> {

@@ -28,8 +28,11 @@ use crate::schema::{BoundingBox, Detections, Image, MatchMethod, encoding};
 pub enum Verification {
     /// The paper: ratio-test matches count.
     None,
-    /// RANSAC homography inliers count.
+    /// RANSAC homography inliers count (one plane: the card, a box face).
     Homography,
+    /// RANSAC fundamental-matrix inliers count: any rigid scene, card and
+    /// object together (needs 8 matches).
+    Fundamental,
 }
 
 #[derive(Debug, Clone, PartialEq)]
@@ -46,6 +49,10 @@ pub struct MatcherConfig {
     pub ransac_px: f64,
     /// Leave the pictogram's own pixels out of the cutout's features.
     pub mask_pictogram: bool,
+    /// Verified matches that must lie off the pictogram, on the object
+    /// itself (0: no such rule). The same card exists elsewhere; its
+    /// object does not.
+    pub min_object_inliers: usize,
     pub in_the_wild: bool,
     /// In-the-wild: matches against the whole image needed to try at all,
     /// and the share of them the chosen box must hold.
@@ -71,6 +78,7 @@ impl Default for MatcherConfig {
             min_inliers: 8,
             ransac_px: 6.0,
             mask_pictogram: true,
+            min_object_inliers: 0,
             in_the_wild: true,
             wild_min_matches: 12,
             wild_min_share: 0.5,
@@ -125,24 +133,75 @@ fn crop(img: &Mat, b: &BoundingBox, min_px: f32) -> Result<Option<(Mat, f32, f32
     Ok(Some((cv(roi.try_clone())?, x0, y0)))
 }
 
-/// Features of the cutout, with the pictogram's pixels masked out when asked
-/// (`pictogram` in cutout pixels).
-pub fn cutout_features(cfg: &MatcherConfig, cutout: &Mat, pictogram: Option<&BoundingBox>) -> Result<Features, String> {
+/// The cutout's features and where its pictogram card is (cutout pixels).
+pub struct Cutout {
+    pub features: Features,
+    pub card: Option<BoundingBox>,
+}
+
+impl Cutout {
+    pub fn len(&self) -> usize {
+        self.features.len()
+    }
+    pub fn is_empty(&self) -> bool {
+        self.features.is_empty()
+    }
+    /// On the card, with a margin for the descriptor's support.
+    fn on_card(&self, x: f32, y: f32) -> bool {
+        self.card.as_ref().is_some_and(|p| {
+            let m = 0.15 * p.width.max(p.height);
+            x >= p.x - m && x < p.x + p.width + m && y >= p.y - m && y < p.y + p.height + m
+        })
+    }
+}
+
+/// Features of the cutout; the pictogram's keypoints are dropped when the
+/// configuration masks it (`pictogram` in cutout pixels).
+pub fn cutout_features(cfg: &MatcherConfig, cutout: &Mat, pictogram: Option<&BoundingBox>) -> Result<Cutout, String> {
     let f = detect(cfg.detector, cutout)?;
-    let Some(p) = pictogram.filter(|_| cfg.mask_pictogram) else { return Ok(f) };
-    // Drop keypoints on the card (with a margin for the descriptor's support).
-    let m = 0.15 * p.width.max(p.height);
+    let c = Cutout { features: f, card: pictogram.cloned() };
+    if !cfg.mask_pictogram || c.card.is_none() {
+        return Ok(c);
+    }
     let mut keep_k = Vector::new();
     let mut keep_d = Mat::default();
-    for i in 0..f.len() {
-        let (x, y) = f.point(i)?;
-        if x >= p.x - m && x < p.x + p.width + m && y >= p.y - m && y < p.y + p.height + m {
+    for i in 0..c.features.len() {
+        let (x, y) = c.features.point(i)?;
+        if c.on_card(x, y) {
             continue;
         }
-        keep_k.push(cv(f.keypoints.get(i))?);
-        cv(keep_d.push_back(&cv(f.descriptors.row(i as i32))?))?;
+        keep_k.push(cv(c.features.keypoints.get(i))?);
+        cv(keep_d.push_back(&cv(c.features.descriptors.row(i as i32))?))?;
     }
-    Ok(Features { keypoints: keep_k, descriptors: keep_d })
+    Ok(Cutout { features: Features { keypoints: keep_k, descriptors: keep_d }, card: c.card })
+}
+
+/// RANSAC fundamental-matrix inliers of matched pairs (None under 8 pairs).
+pub fn fundamental_inliers(src: &[(f32, f32)], dst: &[(f32, f32)], ransac_px: f64) -> Result<Option<Vec<bool>>, String> {
+    if src.len() < 8 {
+        return Ok(None);
+    }
+    let s: Vector<Point2f> = src.iter().map(|p| Point2f::new(p.0, p.1)).collect();
+    let d: Vector<Point2f> = dst.iter().map(|p| Point2f::new(p.0, p.1)).collect();
+    let mut mask = Mat::default();
+    let f = cv(opencv::calib3d::find_fundamental_mat(&s, &d, opencv::calib3d::FM_RANSAC, ransac_px, 0.99, 1000, &mut mask))?;
+    if f.empty() {
+        return Ok(None);
+    }
+    Ok(Some(cv(mask.data_bytes())?.iter().map(|&b| b != 0).collect()))
+}
+
+/// Verified matches of a candidate: (all inliers, inliers off the card).
+fn verify(cfg: &MatcherConfig, cutout: &Cutout, src: &[(f32, f32)], dst: &[(f32, f32)]) -> Result<(usize, usize), String> {
+    let mask = match cfg.verification {
+        Verification::None => return Ok((0, 0)),
+        Verification::Homography => homography(src, dst, cfg.ransac_px)?.map(|(_, m)| m),
+        Verification::Fundamental => fundamental_inliers(src, dst, cfg.ransac_px)?,
+    };
+    let Some(mask) = mask else { return Ok((0, 0)) };
+    let all = mask.iter().filter(|&&b| b).count();
+    let off_card = mask.iter().zip(src).filter(|(b, p)| **b && !cutout.on_card(p.0, p.1)).count();
+    Ok((all, off_card))
 }
 
 /// Keypoints found on a scaled image, back in the original's pixels.
@@ -199,7 +258,7 @@ fn pairs(q: &Features, t: &Features, ms: &[DMatch], dx: f32, dy: f32) -> Result<
 /// (the primary object, when matching the secondary).
 pub fn find_object(
     cfg: &MatcherConfig,
-    cutout: &Features,
+    cutout: &Cutout,
     allowed: &[String],
     robot: &Mat,
     dets: &Detections,
@@ -233,16 +292,17 @@ pub fn find_object(
 fn score(cfg: &MatcherConfig, good: usize, inliers: usize) -> f64 {
     match cfg.verification {
         Verification::None => good as f64,
-        Verification::Homography => inliers as f64,
+        Verification::Homography | Verification::Fundamental => inliers as f64,
     }
 }
 
-fn passes(cfg: &MatcherConfig, good: usize, inliers: usize) -> bool {
-    good >= cfg.min_matches && (cfg.verification == Verification::None || inliers >= cfg.min_inliers)
+fn passes(cfg: &MatcherConfig, good: usize, inliers: usize, object_inliers: usize) -> bool {
+    good >= cfg.min_matches
+        && (cfg.verification == Verification::None || (inliers >= cfg.min_inliers && object_inliers >= cfg.min_object_inliers))
 }
 
-fn comparative(cfg: &MatcherConfig, cutout: &Features, robot: &Mat, dets: &Detections, candidates: &[usize]) -> Result<Decision, String> {
-    let mut best: Option<(usize, usize, usize, f64)> = None;
+fn comparative(cfg: &MatcherConfig, cutout: &Cutout, robot: &Mat, dets: &Detections, candidates: &[usize]) -> Result<Decision, String> {
+    let mut best: Option<(usize, usize, usize, usize, f64)> = None;
     for &i in candidates {
         let Some((img, x0, y0)) = crop(robot, &dets.boxes[i], cfg.min_box_px)? else { continue };
         let short = img.cols().min(img.rows()) as f32;
@@ -254,39 +314,38 @@ fn comparative(cfg: &MatcherConfig, cutout: &Features, robot: &Mat, dets: &Detec
         } else {
             detect(cfg.detector, &img)?
         };
-        let good = ratio_matches(cfg.matcher, cfg.detector, cutout, &f, cfg.ratio)?;
-        let inliers = if cfg.verification == Verification::Homography {
-            let (a, b) = pairs(cutout, &f, &good, x0, y0)?;
-            homography_inliers(&a, &b, cfg.ransac_px)?
-        } else {
-            0
-        };
+        let good = ratio_matches(cfg.matcher, cfg.detector, &cutout.features, &f, cfg.ratio)?;
+        let (a, b) = pairs(&cutout.features, &f, &good, x0, y0)?;
+        let (inliers, on_object) = verify(cfg, cutout, &a, &b)?;
         let s = score(cfg, good.len(), inliers);
         // Ties go to the earlier box: deterministic.
-        if best.is_none_or(|b| s > b.3) {
-            best = Some((i, good.len(), inliers, s));
+        if best.is_none_or(|b| s > b.4) {
+            best = Some((i, good.len(), inliers, on_object, s));
         }
     }
     let method = Some(MatchMethod::Comparative);
-    let Some((i, good, inliers, s)) = best else {
+    let Some((i, good, inliers, on_object, s)) = best else {
         return Ok(Decision::reject("every allowed robot box is too small to match".into(), method));
     };
-    let object = if passes(cfg, good, inliers) {
+    let object = if passes(cfg, good, inliers, on_object) {
         Ok(i)
     } else {
-        Err(format!("best box has {good} matches, {inliers} inliers (need {} and {})", cfg.min_matches, cfg.min_inliers))
+        Err(format!(
+            "best box has {good} matches, {inliers} inliers, {on_object} off the pictogram (need {}, {}, {})",
+            cfg.min_matches, cfg.min_inliers, cfg.min_object_inliers
+        ))
     };
     Ok(Decision { object, method, good_matches: good as u32, inliers: inliers as u32, score: s })
 }
 
-fn in_the_wild(cfg: &MatcherConfig, cutout: &Features, robot: &Mat, dets: &Detections, exclude: Option<usize>) -> Result<Decision, String> {
+fn in_the_wild(cfg: &MatcherConfig, cutout: &Cutout, robot: &Mat, dets: &Detections, exclude: Option<usize>) -> Result<Decision, String> {
     let method = Some(MatchMethod::InTheWild);
     let f = detect(cfg.detector, robot)?;
-    let good = ratio_matches(cfg.matcher, cfg.detector, cutout, &f, cfg.ratio)?;
+    let good = ratio_matches(cfg.matcher, cfg.detector, &cutout.features, &f, cfg.ratio)?;
     if good.len() < cfg.wild_min_matches {
         return Ok(Decision { good_matches: good.len() as u32, ..Decision::reject(format!("{} matches in the whole image", good.len()), method) });
     }
-    let (src, dst) = pairs(cutout, &f, &good, 0.0, 0.0)?;
+    let (src, dst) = pairs(&cutout.features, &f, &good, 0.0, 0.0)?;
     // Seeded k-means, k = boxes + 1 (one cluster for the background).
     let k = (dets.boxes.len() + 1).min(dst.len());
     let data = Array2::from_shape_vec((dst.len(), 2), dst.iter().flat_map(|p| [p.0 as f64, p.1 as f64]).collect()).map_err(|e| e.to_string())?;
@@ -317,12 +376,18 @@ fn in_the_wild(cfg: &MatcherConfig, cutout: &Features, robot: &Mat, dets: &Detec
     let inside: Vec<usize> = (0..dst.len()).filter(|&j| dst[j].0 >= b.x && dst[j].0 < b.x + b.width && dst[j].1 >= b.y && dst[j].1 < b.y + b.height).collect();
     let share = inside.len() as f64 / dst.len() as f64;
     let (a, bb): (Vec<_>, Vec<_>) = inside.iter().map(|&j| (src[j], dst[j])).unzip();
-    let inliers = if cfg.verification == Verification::Homography { homography_inliers(&a, &bb, cfg.ransac_px)? } else { 0 };
+    let (inliers, on_object) = verify(cfg, cutout, &a, &bb)?;
     let s = score(cfg, inside.len(), inliers);
     let object = if share < cfg.wild_min_share {
         Err(format!("the box nearest the largest cluster ({n_big} matches) holds {:.0} % of {} matches (need {:.0} %)", share * 100.0, dst.len(), cfg.wild_min_share * 100.0))
-    } else if !passes(cfg, inside.len(), inliers) {
-        Err(format!("nearest box has {} matches, {inliers} inliers (need {} and {})", inside.len(), cfg.min_matches, cfg.min_inliers))
+    } else if !passes(cfg, inside.len(), inliers, on_object) {
+        Err(format!(
+            "nearest box has {} matches, {inliers} inliers, {on_object} off the pictogram (need {}, {}, {})",
+            inside.len(),
+            cfg.min_matches,
+            cfg.min_inliers,
+            cfg.min_object_inliers
+        ))
     } else {
         Ok(i)
     };

@@ -169,8 +169,22 @@ fn masking_the_pictogram_drops_only_its_keypoints() {
     let masked = cutout_features(&cfg, &img, Some(&card)).unwrap();
     assert!(masked.len() < all.len() && masked.len() > all.len() / 2);
     for i in 0..masked.len() {
-        let (x, y) = masked.point(i).unwrap();
+        let (x, y) = masked.features.point(i).unwrap();
         assert!(!(x >= 85.0 && x < 215.0 && y >= 85.0 && y < 215.0), "({x}, {y}) is on the card");
     }
-    assert_eq!(masked.descriptors.rows() as usize, masked.len());
+    assert_eq!(masked.features.descriptors.rows() as usize, masked.len());
+}
+
+#[test]
+fn fundamental_verification_needs_eight_pairs_and_finds_the_graffiti_inliers() {
+    let (a, b) = (read_gray("graf1.png"), read_gray("graf3.png"));
+    let fa = detect(Detector::Akaze, &a).unwrap();
+    let fb = detect(Detector::Akaze, &b).unwrap();
+    let good = ratio_matches(MatcherKind::Flann, Detector::Akaze, &fa, &fb, 0.75).unwrap();
+    let (src, dst) = pairs(&fa, &fb, &good, 0.0, 0.0).unwrap();
+    assert_eq!(fundamental_inliers(&src[..7], &dst[..7], 3.0).unwrap(), None);
+    let mask = fundamental_inliers(&src, &dst, 3.0).unwrap().unwrap();
+    let n = mask.iter().filter(|&&m| m).count();
+    // A plane satisfies the epipolar constraint too: at least the homography's inliers.
+    assert!(n >= homography_inliers(&src, &dst, 3.0).unwrap(), "{n}");
 }
