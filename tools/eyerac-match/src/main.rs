@@ -38,6 +38,26 @@ enum Cmd {
         #[arg(long, default_value_t = 24)]
         selections: usize,
     },
+    /// Sweeps the thresholds (every combination of the lists) on SU
+    /// scenarios and prints success / sent / false-send rates per setting:
+    /// the paper's lessons learned (calibrate cutout scale, minimum matches,
+    /// ratio), automated. Other settings stay at the defaults.
+    Calibrate {
+        #[arg(num_args = 1.., default_values = ["scenarios/su1.yml", "scenarios/su3-1.yml"])]
+        scenarios: Vec<PathBuf>,
+        #[arg(long, default_value_t = 12)]
+        selections: usize,
+        #[arg(long, value_delimiter = ',', default_value = "0.75,0.8")]
+        ratio: Vec<f32>,
+        #[arg(long, value_delimiter = ',', default_value = "5")]
+        min_matches: Vec<usize>,
+        #[arg(long, value_delimiter = ',', default_value = "6,8")]
+        min_inliers: Vec<usize>,
+        #[arg(long, value_delimiter = ',', default_value = "2")]
+        cutout_scale: Vec<f64>,
+        #[arg(long, value_delimiter = ',', default_value = "true,false")]
+        mask_pictogram: Vec<bool>,
+    },
 }
 
 fn read_gray(name: &str) -> eyre::Result<Mat> {
@@ -62,11 +82,15 @@ fn image(width: u32, height: u32, bgr: Vec<u8>) -> Image {
     Image { width, height, encoding: encoding::BGR8.into(), data: arrow_buffer::Buffer::from_vec(bgr), ..Image::default() }
 }
 
-/// The gaze cursor's cutout (default scale) around a truth box `[x, y, w, h]`.
-fn cutout(user: &Image, b: [u32; 4]) -> Option<(Image, u32, u32)> {
+/// The gaze cursor's cutout around a truth box `[x, y, w, h]`.
+fn cutout(user: &Image, b: [u32; 4], scale: f64) -> Option<(Image, u32, u32)> {
     let card = BoundingBox { x: b[0] as f32, y: b[1] as f32, width: b[2] as f32, height: b[3] as f32, ..BoundingBox::default() };
-    let (x0, y0, x1, y1) = eyerac::gaze_cursor::cutout_bounds(&card, eyerac::gaze_cursor::CursorConfig::default().cutout_scale);
+    let (x0, y0, x1, y1) = eyerac::gaze_cursor::cutout_bounds(&card, scale);
     eyerac::gaze_cursor::crop(user, x0, y0, x1, y1)
+}
+
+fn default_scale() -> f64 {
+    eyerac::gaze_cursor::CursorConfig::default().cutout_scale
 }
 
 /// One SU1 selection as the pipeline makes it: the cutout around the cup's
@@ -77,7 +101,7 @@ fn simulator_pair() -> eyre::Result<(Mat, Mat)> {
     let (bgr, truth) = s.render_user(15, 0.5).map_err(|e| eyre!(e))?;
     let p = truth.pictograms.iter().find(|p| p.object_id == "cup-1").and_then(|p| p.bbox).ok_or_else(|| eyre!("cup card not in view"))?;
     let user = image(truth.width, truth.height, bgr);
-    let (cut, _, _) = cutout(&user, p).ok_or_else(|| eyre!("empty cutout"))?;
+    let (cut, _, _) = cutout(&user, p, default_scale()).ok_or_else(|| eyre!("empty cutout"))?;
     let r = s.render_robot(0, 0.0).map_err(|e| eyre!(e))?;
     let robot = image(s.rgbd.color.width, s.rgbd.color.height, r.color_bgr);
     Ok((gray(&cut).map_err(|e| eyre!(e))?, gray(&robot).map_err(|e| eyre!(e))?))
@@ -135,8 +159,11 @@ fn table3(repeats: usize) -> eyre::Result<()> {
     Ok(())
 }
 
+/// A matcher setting under test: its name, configuration and cutout scale.
+type Variant = (String, MatcherConfig, f64);
+
 /// Matcher settings compared on the SU cases.
-fn variants() -> Vec<(&'static str, MatcherConfig)> {
+fn variants() -> Vec<Variant> {
     let ours = MatcherConfig::default();
     let paper = MatcherConfig {
         verification: Verification::None,
@@ -148,15 +175,18 @@ fn variants() -> Vec<(&'static str, MatcherConfig)> {
     };
     let verify_only = MatcherConfig { mask_pictogram: false, ..ours.clone() };
     let epipolar = MatcherConfig { mask_pictogram: false, verification: Verification::Fundamental, min_object_inliers: 3, ..ours.clone() };
-    vec![
+    [
         ("paper rule (≥5 matches, no geometry)", paper),
         ("+ homography inliers ≥ 8", verify_only),
         ("+ pictogram masked (default)", ours),
         ("F-matrix inliers ≥ 8, ≥ 3 off the card", epipolar),
     ]
+    .into_iter()
+    .map(|(n, c)| (n.to_string(), c, default_scale()))
+    .collect()
 }
 
-fn su(paths: &[PathBuf], n: usize) -> eyre::Result<()> {
+fn su(paths: &[PathBuf], n: usize, variants: &[Variant]) -> eyre::Result<()> {
     println!("Matcher on the SU cases: oracle robot detections (scene truth boxes, visible ≥ 30 %), cutouts as the gaze cursor cuts them");
     println!("from the user's frame mid-look; sent = a box was chosen; success = sent and the same object; false = sent, wrong object.");
     for path in paths {
@@ -191,7 +221,7 @@ fn su(paths: &[PathBuf], n: usize) -> eyre::Result<()> {
             }
             k += 1;
         }
-        let mut stats: Vec<(usize, usize, usize, Vec<f64>)> = vec![(0, 0, 0, Vec::new()); variants().len()];
+        let mut stats: Vec<(usize, usize, usize, Vec<f64>)> = vec![(0, 0, 0, Vec::new()); variants.len()];
         for (i, &t) in times.iter().enumerate() {
             let (bgr, truth) = s.render_user(i as u64, t).map_err(|e| eyre!(e))?;
             let intended = truth.gaze.as_ref().map(|g| g.intended.clone()).unwrap_or_default();
@@ -200,10 +230,10 @@ fn su(paths: &[PathBuf], n: usize) -> eyre::Result<()> {
             let Some(b) = p.bbox else { continue };
             let task = s.catalog.task(&p.task).ok_or_else(|| eyre!("task {}", p.task))?;
             let user = image(truth.width, truth.height, bgr);
-            let Some((cut, cx, cy)) = cutout(&user, b) else { continue };
-            let cut_gray = gray(&cut).map_err(|e| eyre!(e))?;
-            let card = BoundingBox { x: b[0] as f32 - cx as f32, y: b[1] as f32 - cy as f32, width: b[2] as f32, height: b[3] as f32, ..BoundingBox::default() };
-            for (v, (_, cfg)) in variants().iter().enumerate() {
+            for (v, (_, cfg, scale)) in variants.iter().enumerate() {
+                let Some((cut, cx, cy)) = cutout(&user, b, *scale) else { continue };
+                let cut_gray = gray(&cut).map_err(|e| eyre!(e))?;
+                let card = BoundingBox { x: b[0] as f32 - cx as f32, y: b[1] as f32 - cy as f32, width: b[2] as f32, height: b[3] as f32, ..BoundingBox::default() };
                 let t0 = Instant::now();
                 let f = cutout_features(cfg, &cut_gray, Some(&card)).map_err(|e| eyre!(e))?;
                 let d = find_object(cfg, &f, &task.objects, &robot_gray, &dets, None).map_err(|e| eyre!(e))?;
@@ -219,12 +249,12 @@ fn su(paths: &[PathBuf], n: usize) -> eyre::Result<()> {
             }
         }
         println!("\n{} — {} ({} selections, {} robot boxes)", s.spec.name, s.spec.description, times.len(), dets.boxes.len());
-        for (v, (name, _)) in variants().iter().enumerate() {
+        for (v, (name, _, _)) in variants.iter().enumerate() {
             let (sent, ok, wrong, ref mut ms) = stats[v];
             let m = times.len().max(1) as f64;
             let success = if sent > 0 { format!("{:.1} %", 100.0 * ok as f64 / sent as f64) } else { "—".into() };
             println!(
-                "  {:<38} sent {:>5.1} %  success {:>7}  false sends {:>3}  matcher p50 {:>6.1} ms, p95 {:>6.1} ms",
+                "  {:<44} sent {:>5.1} %  success {:>7}  false sends {:>3}  matcher p50 {:>6.1} ms, p95 {:>6.1} ms",
                 name,
                 100.0 * sent as f64 / m,
                 success,
@@ -241,6 +271,22 @@ fn su(paths: &[PathBuf], n: usize) -> eyre::Result<()> {
 fn main() -> eyre::Result<()> {
     match Cli::parse().cmd {
         Cmd::Table3 { repeats } => table3(repeats),
-        Cmd::Su { scenarios, selections } => su(&scenarios, selections),
+        Cmd::Su { scenarios, selections } => su(&scenarios, selections, &variants()),
+        Cmd::Calibrate { scenarios, selections, ratio, min_matches, min_inliers, cutout_scale, mask_pictogram } => {
+            let mut grid = Vec::new();
+            for &r in &ratio {
+                for &mm in &min_matches {
+                    for &mi in &min_inliers {
+                        for &sc in &cutout_scale {
+                            for &mask in &mask_pictogram {
+                                let cfg = MatcherConfig { ratio: r, min_matches: mm, min_inliers: mi, mask_pictogram: mask, ..MatcherConfig::default() };
+                                grid.push((format!("ratio {r} min {mm} inl {mi} cut {sc} mask {}", if mask { "on" } else { "off" }), cfg, sc));
+                            }
+                        }
+                    }
+                }
+            }
+            su(&scenarios, selections, &grid)
+        }
     }
 }
