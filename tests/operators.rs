@@ -42,3 +42,13 @@ fn yolo_operator_with_a_missing_model_fails_at_start_naming_it() {
     assert!(!run.success, "a dataflow without its model must fail:\n{}", run.output);
     assert!(run.output.contains("does-not-exist.onnx: model file not found"), "{}", run.output);
 }
+
+#[test]
+fn matcher_operator_finds_the_box_of_a_selection_in_the_robot_frame() {
+    eyerac_system_tests::binary("eyerac-test-matcher-driver");
+    let run = run_dataflow("tests/dataflows/matcher.yml", Duration::from_secs(4), &[]);
+    assert!(run.success, "dora run failed:\n{}", run.output);
+    let results: Vec<&str> = run.output.lines().filter_map(|l| l.split("MATCHER_DRIVER_RESULT ").nth(1)).collect();
+    assert_eq!(results, ["42 pick primary Some(\"comparative\") ok box@95,160 class 7"], "{}", run.output);
+    assert_eq!(run.summaries["matcher"]["dropped"], serde_json::json!({}));
+}

@@ -15,6 +15,7 @@
 //! card exists in many places (SU3.1), its object does not.
 
 pub mod features;
+pub mod service;
 
 use linfa::traits::{Fit, Predict};
 use ndarray::Array2;

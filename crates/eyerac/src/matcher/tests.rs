@@ -188,3 +188,54 @@ fn fundamental_verification_needs_eight_pairs_and_finds_the_graffiti_inliers() {
     // A plane satisfies the epipolar constraint too: at least the homography's inliers.
     assert!(n >= homography_inliers(&src, &dst, 3.0).unwrap(), "{n}");
 }
+
+fn image_of(name: &str, frame_index: u64, host: f64) -> Image {
+    let m = opencv::imgcodecs::imread(&format!("{DATA}/{name}"), opencv::imgcodecs::IMREAD_COLOR).unwrap();
+    Image {
+        width: m.cols() as u32,
+        height: m.rows() as u32,
+        encoding: "bgr8".into(),
+        data: arrow_buffer::Buffer::from_vec(m.data_bytes().unwrap().to_vec()),
+        frame: crate::schema::FrameRef { camera_id: "robot".into(), frame_index, timestamp: host, host_timestamp: host },
+    }
+}
+
+#[test]
+fn the_service_pairs_image_and_detections_of_one_frame_and_matches_both_objects() {
+    use crate::schema::{ObjectRole, Selection};
+    use service::MatcherService;
+    let mut svc = MatcherService::new(MatcherConfig::default());
+    let now = 100.0;
+    let cutout = image_of("box.png", 0, now);
+    let sel = Selection {
+        selection_id: 7,
+        task: "fill-cup".into(),
+        allowed_classes: vec!["box".into()],
+        // A card far off the box's texture, so masking leaves the box alone.
+        pictogram: bbox("fill-cup", 0.0, 0.0, 4.0, 4.0),
+        cutout: cutout.clone(),
+        secondary_classes: vec!["box".into()],
+        secondary_cutout: Some(cutout),
+        ..Selection::default()
+    };
+    // Only the image of frame 5 and detections of frame 4 so far: no pair, the selection waits.
+    let mut dets = scene_boxes(["box"; 4]);
+    dets.frame = crate::schema::FrameRef { camera_id: "robot".into(), frame_index: 4, timestamp: now, host_timestamp: now };
+    assert!(svc.on_robot_image(image_of("box_in_scene.png", 5, now), now).is_empty());
+    assert!(svc.on_robot_detections(dets.clone(), now).is_empty());
+    assert!(svc.on_selection(sel.clone(), now).is_empty(), "frame 4 has no image, frame 5 no detections");
+    dets.frame.frame_index = 5;
+    let out = svc.on_robot_detections(dets, now + 0.05);
+    assert_eq!(out.len(), 2, "{out:?}");
+    assert_eq!((out[0].role, out[0].object.as_ref().map(|o| o.0.x)), (ObjectRole::Primary, Ok(95.0)));
+    assert_eq!(out[0].robot_frame.frame_index, 5);
+    // The secondary never takes the primary's box; the same box image has no second copy here.
+    assert_eq!(out[1].role, ObjectRole::Secondary);
+    assert!(out[1].object.as_ref().map(|o| o.0.x != 95.0).unwrap_or(true), "{:?}", out[1]);
+    // No robot frame at all: an explicit rejection after the wait, not silence.
+    let mut lonely = MatcherService::new(MatcherConfig::default());
+    assert!(lonely.on_selection(sel, now).is_empty());
+    let late = lonely.tick(now + 2.0);
+    assert_eq!(late.len(), 2);
+    assert!(late.iter().all(|r| r.object.as_ref().unwrap_err().contains("no fresh robot frame")));
+}

@@ -1,0 +1,140 @@
+//! The matcher between messages: pairs each selection with one robot frame
+//! whose image and object detections belong together (same frame index),
+//! and turns decisions into `MatchResult`s — primary, then secondary (never
+//! the primary's box again).
+
+use std::collections::VecDeque;
+
+use super::{Decision, MatcherConfig, cutout_features, find_object, gray};
+use crate::schema::{BoundingBox, Detections, FrameRef, Image, MatchResult, ObjectRole, Selection};
+
+pub struct MatcherService {
+    pub cfg: MatcherConfig,
+    /// Robot frames kept for pairing.
+    capacity: usize,
+    /// A robot frame older than this (host clock) is not used.
+    pub max_frame_age_s: f64,
+    /// A selection waits this long for a usable robot frame.
+    pub max_wait_s: f64,
+    frames: VecDeque<(FrameRef, Option<Image>, Option<Detections>)>,
+    waiting: VecDeque<(Selection, f64)>,
+}
+
+impl MatcherService {
+    pub fn new(cfg: MatcherConfig) -> Self {
+        Self { cfg, capacity: 8, max_frame_age_s: 1.0, max_wait_s: 1.0, frames: VecDeque::new(), waiting: VecDeque::new() }
+    }
+
+    fn slot(&mut self, f: &FrameRef) -> &mut (FrameRef, Option<Image>, Option<Detections>) {
+        match self.frames.iter().position(|e| e.0.camera_id == f.camera_id && e.0.frame_index == f.frame_index) {
+            Some(i) => &mut self.frames[i],
+            None => {
+                if self.frames.len() >= self.capacity {
+                    self.frames.pop_front();
+                }
+                self.frames.push_back((f.clone(), None, None));
+                self.frames.back_mut().expect("pushed")
+            }
+        }
+    }
+
+    pub fn on_robot_image(&mut self, image: Image, now: f64) -> Vec<MatchResult> {
+        let f = image.frame.clone();
+        self.slot(&f).1 = Some(image);
+        self.process(now)
+    }
+
+    pub fn on_robot_detections(&mut self, d: Detections, now: f64) -> Vec<MatchResult> {
+        let f = d.frame.clone();
+        self.slot(&f).2 = Some(d);
+        self.process(now)
+    }
+
+    pub fn on_selection(&mut self, s: Selection, now: f64) -> Vec<MatchResult> {
+        self.waiting.push_back((s, now));
+        self.process(now)
+    }
+
+    pub fn tick(&mut self, now: f64) -> Vec<MatchResult> {
+        self.process(now)
+    }
+
+    /// The newest frame with both its image and its detections, fresh enough.
+    fn complete_frame(&self, now: f64) -> Option<usize> {
+        (0..self.frames.len()).rev().find(|&i| {
+            let (f, img, det) = &self.frames[i];
+            img.is_some() && det.is_some() && now - f.host_timestamp <= self.max_frame_age_s
+        })
+    }
+
+    fn process(&mut self, now: f64) -> Vec<MatchResult> {
+        let mut out = Vec::new();
+        while let Some((_, since)) = self.waiting.front() {
+            let since = *since;
+            let Some(i) = self.complete_frame(now) else {
+                if now - since < self.max_wait_s {
+                    break;
+                }
+                let (s, _) = self.waiting.pop_front().expect("front");
+                out.extend(rejections(&s, &FrameRef::default(), "no fresh robot frame with detections"));
+                continue;
+            };
+            let (s, _) = self.waiting.pop_front().expect("front");
+            let (frame, img, det) = &self.frames[i];
+            out.extend(match_selection(&self.cfg, &s, img.as_ref().expect("complete"), det.as_ref().expect("complete"), frame));
+        }
+        out
+    }
+}
+
+fn result(s: &Selection, role: ObjectRole, frame: &FrameRef, d: Decision, dets: &Detections) -> MatchResult {
+    MatchResult {
+        selection_id: s.selection_id,
+        task: s.task.clone(),
+        role,
+        method: d.method,
+        object: d.object.map(|i| (dets.boxes[i].clone(), dets.class_ids[i])),
+        good_matches: d.good_matches,
+        inliers: d.inliers,
+        score: d.score,
+        robot_frame: frame.clone(),
+    }
+}
+
+fn rejections(s: &Selection, frame: &FrameRef, why: &str) -> Vec<MatchResult> {
+    let mut v = vec![MatchResult { selection_id: s.selection_id, task: s.task.clone(), role: ObjectRole::Primary, object: Err(why.into()), robot_frame: frame.clone(), ..MatchResult::default() }];
+    if s.secondary_cutout.is_some() {
+        v.push(MatchResult { role: ObjectRole::Secondary, ..v[0].clone() });
+    }
+    v
+}
+
+/// Decides one selection on one robot frame.
+pub fn match_selection(cfg: &MatcherConfig, s: &Selection, robot: &Image, dets: &Detections, frame: &FrameRef) -> Vec<MatchResult> {
+    let decide = |cutout: &Image, card: Option<&BoundingBox>, allowed: &[String], exclude: Option<usize>| -> Result<Decision, String> {
+        let c = cutout_features(cfg, &gray(cutout)?, card)?;
+        find_object(cfg, &c, allowed, &gray(robot)?, dets, exclude)
+    };
+    if (robot.width, robot.height) != (dets.image_width, dets.image_height) {
+        return rejections(s, frame, "robot detections are for another image size");
+    }
+    // The card in cutout pixels, for masking.
+    let card = BoundingBox { x: s.pictogram.x - s.cutout_x as f32, y: s.pictogram.y - s.cutout_y as f32, ..s.pictogram.clone() };
+    let primary = match decide(&s.cutout, Some(&card), &s.allowed_classes, None) {
+        Ok(d) => d,
+        Err(e) => return rejections(s, frame, &format!("matcher error: {e}")),
+    };
+    let taken = primary.object.clone().ok();
+    let mut out = vec![result(s, ObjectRole::Primary, frame, primary, dets)];
+    if let Some(sec) = &s.secondary_cutout {
+        let r = match taken {
+            None => MatchResult { role: ObjectRole::Secondary, object: Err("primary object not found".into()), method: None, good_matches: 0, inliers: 0, score: 0.0, ..out[0].clone() },
+            Some(p) => match decide(sec, None, &s.secondary_classes, Some(p)) {
+                Ok(d) => result(s, ObjectRole::Secondary, frame, d, dets),
+                Err(e) => MatchResult { role: ObjectRole::Secondary, object: Err(format!("matcher error: {e}")), ..out[0].clone() },
+            },
+        };
+        out.push(r);
+    }
+    out
+}

@@ -1,0 +1,100 @@
+//! dora operator: the matcher (`eyerac::matcher`). Inputs: `selection`
+//! (Selection), `color` (Image, the robot's), `detections` (Detections of
+//! the robot's image), `tick` (timer, for waits). Output: `match_result`
+//! (MatchResult: primary, and secondary where the task has one).
+//! Settings (`env:`): `MATCH_RATIO` (0.75), `MATCH_MIN_MATCHES` (5),
+//! `MATCH_MIN_INLIERS` (8), `MATCH_RANSAC_PX` (6), `MATCH_MASK_PICTOGRAM`
+//! (true), `MATCH_IN_THE_WILD` (true), `MATCH_MAX_FRAME_AGE_S` (1.0).
+
+use arrow_array::Array;
+use dora_operator_api::{DoraOperator, DoraOutputSender, DoraStatus, Event, register_operator};
+use eyerac::matcher::MatcherConfig;
+use eyerac::matcher::service::MatcherService;
+use eyerac::pupil::clock::host_now;
+use eyerac::schema::{Detections, Image, Message, Selection};
+use eyerac::telemetry::Counters;
+
+register_operator!(MatcherOperator);
+
+pub struct MatcherOperator {
+    service: Result<MatcherService, String>,
+    counters: Counters,
+}
+
+fn setting<T: std::str::FromStr>(key: &str, default: T) -> Result<T, String> {
+    match std::env::var(key) {
+        Ok(v) => v.trim().parse().map_err(|_| format!("{key}={v:?}: not a valid value")),
+        Err(_) => Ok(default),
+    }
+}
+
+fn start() -> Result<MatcherService, String> {
+    let d = MatcherConfig::default();
+    let cfg = MatcherConfig {
+        ratio: setting("MATCH_RATIO", d.ratio)?,
+        min_matches: setting("MATCH_MIN_MATCHES", d.min_matches)?,
+        min_inliers: setting("MATCH_MIN_INLIERS", d.min_inliers)?,
+        ransac_px: setting("MATCH_RANSAC_PX", d.ransac_px)?,
+        mask_pictogram: setting("MATCH_MASK_PICTOGRAM", d.mask_pictogram)?,
+        in_the_wild: setting("MATCH_IN_THE_WILD", d.in_the_wild)?,
+        ..d
+    };
+    let mut s = MatcherService::new(cfg);
+    s.max_frame_age_s = setting("MATCH_MAX_FRAME_AGE_S", s.max_frame_age_s)?;
+    eprintln!("matcher: {:?}", s.cfg);
+    Ok(s)
+}
+
+impl Default for MatcherOperator {
+    fn default() -> Self {
+        let service = start();
+        if let Err(e) = &service {
+            eprintln!("matcher: cannot start: {e}");
+        }
+        Self { service, counters: Counters::new("matcher") }
+    }
+}
+
+impl DoraOperator for MatcherOperator {
+    fn on_event(&mut self, event: &Event, sender: &mut DoraOutputSender) -> Result<DoraStatus, String> {
+        let svc = self.service.as_mut().map_err(|e| format!("matcher: {e}"))?;
+        let now = host_now();
+        let results = match event {
+            Event::Input { id, data, .. } => {
+                self.counters.received(id);
+                let a: &dyn Array = data.as_array().as_ref();
+                let r = match *id {
+                    "selection" => Selection::from_arrow(a).map(|s| svc.on_selection(s, now)),
+                    "color" => Image::from_arrow(a).map(|i| svc.on_robot_image(i, now)),
+                    "detections" => Detections::from_arrow(a).map(|d| svc.on_robot_detections(d, now)),
+                    _ => Ok(svc.tick(now)),
+                };
+                match r {
+                    Ok(r) => r,
+                    Err(e) => {
+                        self.counters.dropped("malformed-message", &format!("{id}: {e}"));
+                        Vec::new()
+                    }
+                }
+            }
+            Event::InputParseError { id, error } => {
+                self.counters.dropped("unparsable-input", &format!("{id}: {error}"));
+                Vec::new()
+            }
+            Event::Stop => {
+                println!("{}", self.counters.summary_line());
+                return Ok(DoraStatus::Stop);
+            }
+            _ => Vec::new(),
+        };
+        for r in results {
+            match &r.object {
+                Ok((b, _)) => eprintln!("matcher: selection {} {} {}: {} box at ({:.0}, {:.0}), {} inliers", r.selection_id, r.task, r.role.as_str(), b.label, b.x, b.y, r.inliers),
+                Err(why) => eprintln!("matcher: selection {} {} {}: rejected: {why}", r.selection_id, r.task, r.role.as_str()),
+            }
+            sender.send("match_result", r.to_arrow())?;
+            self.counters.sent("match_result");
+        }
+        Ok(DoraStatus::Continue)
+    }
+}
