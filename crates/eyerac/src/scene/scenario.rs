@@ -46,6 +46,8 @@ pub struct Scenario {
     pub render_scale: f64,
     /// Seeded phases of the head's sway (yaw, pitch).
     sway_phase: [f64; 2],
+    /// The robot's view is still: its truth is computed once.
+    robot_truth: FrameTruth,
 }
 
 /// One robot-camera frame.
@@ -90,9 +92,10 @@ impl Scenario {
         // The robot's scene is still while it looks: cast once, develop each frame.
         let robot_raster = raycast(&robot_world, &color_cam, true);
         let robot_depth_raster = raycast(&robot_world, &depth_cam, false);
+        let robot_truth = frame_truth(&robot_world, &color_cam, &robot_raster, "robot", 0, 0.0);
         let mut r = ChaCha8Rng::seed_from_u64(spec.seed ^ 0x4EAD);
         let sway_phase = [r.random_range(0.0..std::f64::consts::TAU), r.random_range(0.0..std::f64::consts::TAU)];
-        Ok(Self { spec, catalog, library, user_world, robot_world, head, rgbd, base_to_ee, ee_to_camera, robot_raster, robot_depth_raster, render_scale: 1.0, sway_phase })
+        Ok(Self { spec, catalog, library, user_world, robot_world, head, rgbd, base_to_ee, ee_to_camera, robot_raster, robot_depth_raster, render_scale: 1.0, sway_phase, robot_truth })
     }
 
     pub fn seed(&self) -> u64 {
@@ -272,23 +275,27 @@ impl Scenario {
 
     /// Robot camera frame `index`: fresh sensor noise, same still scene.
     pub fn render_robot(&self, index: u64, t: f64) -> Result<RobotFrame, String> {
+        let (color_bgr, depth) = self.robot_pixels(index)?;
+        let truth = FrameTruth { frame_index: index, t, ..self.robot_truth.clone() };
+        Ok(RobotFrame { color_bgr, depth, truth })
+    }
+
+    /// Colour (bgr8) and depth (device units) of robot frame `index`.
+    fn robot_pixels(&self, index: u64) -> Result<(Vec<u8>, Vec<u16>), String> {
         let seed = self.spec.seed ^ index.wrapping_mul(0x2545_F491_4F6C_DD1D);
         let fx = ColorEffects { optics_sigma: 0.5, motion_px: [0.0, 0.0], noise: 2.0 };
-        let color_bgr = develop(&self.robot_raster, &fx, seed)?;
-        let depth = depth_image(&self.robot_depth_raster, &self.rgbd, seed ^ 0xDE97);
-        let truth = frame_truth(&self.robot_world, &self.robot_color_camera(), &self.robot_raster, "robot", index, t);
-        Ok(RobotFrame { color_bgr, depth, truth })
+        Ok((develop(&self.robot_raster, &fx, seed)?, depth_image(&self.robot_depth_raster, &self.rgbd, seed ^ 0xDE97)))
     }
 
     /// Robot frame `index` as the RealSense source's messages: colour
     /// (bgr8), depth (mono16, little-endian) and the camera model, all
     /// tagged with one frame reference (device clock `t`, host clock `host_t`).
     pub fn robot_messages(&self, index: u64, t: f64, host_t: f64) -> Result<(Image, DepthImage, CameraInfo), String> {
-        let f = self.render_robot(index, t)?;
+        let (color_bgr, depth) = self.robot_pixels(index)?;
         let frame = FrameRef { camera_id: "robot".into(), frame_index: index, timestamp: t, host_timestamp: host_t };
         let (c, d) = (&self.rgbd.color, &self.rgbd.depth);
-        let color = Image { width: c.width, height: c.height, encoding: encoding::BGR8.into(), data: Buffer::from_vec(f.color_bgr), frame: frame.clone() };
-        let bytes: Vec<u8> = f.depth.iter().flat_map(|v| v.to_le_bytes()).collect();
+        let color = Image { width: c.width, height: c.height, encoding: encoding::BGR8.into(), data: Buffer::from_vec(color_bgr), frame: frame.clone() };
+        let bytes: Vec<u8> = depth.iter().flat_map(|v| v.to_le_bytes()).collect();
         let depth = DepthImage {
             width: d.width,
             height: d.height,
