@@ -343,7 +343,7 @@ fn in_the_wild(cfg: &MatcherConfig, cutout: &Cutout, robot: &Mat, dets: &Detecti
     let method = Some(MatchMethod::InTheWild);
     let f = detect(cfg.detector, robot)?;
     let good = ratio_matches(cfg.matcher, cfg.detector, &cutout.features, &f, cfg.ratio)?;
-    if good.len() < cfg.wild_min_matches {
+    if good.is_empty() || good.len() < cfg.wild_min_matches {
         return Ok(Decision { good_matches: good.len() as u32, ..Decision::reject(format!("{} matches in the whole image", good.len()), method) });
     }
     let (src, dst) = pairs(&cutout.features, &f, &good, 0.0, 0.0)?;

@@ -171,8 +171,8 @@ pub fn export_yolo(
     catalog: &Catalog,
     icons_dir: &Path,
 ) -> Result<usize, String> {
-    if templates.is_empty() {
-        return Err("no scene templates".into());
+    if templates.is_empty() || lib.types.is_empty() {
+        return Err("a training set needs at least one scene template and one object type".into());
     }
     for d in ["images/train", "images/val", "labels/train", "labels/val"] {
         mkdir(&out.join(d))?;
