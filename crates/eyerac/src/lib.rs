@@ -14,4 +14,5 @@ pub mod monitor;
 pub mod pupil;
 pub mod scene;
 pub mod schema;
+pub mod settings;
 pub mod telemetry;

@@ -37,7 +37,7 @@ impl Default for GazeCursorOperator {
 fn start() -> Result<GazeCursor, String> {
     let path = std::env::var("GAZE_CATALOG").unwrap_or_else(|_| "config/tasks.yml".into());
     let catalog = Catalog::load(std::path::Path::new(&path))?;
-    let mut cfg = CursorConfig::from_settings(|k| std::env::var(k).ok())?;
+    let mut cfg = CursorConfig::from_settings(eyerac::settings::env)?;
     // Unique across restarts and hot swaps: milliseconds since the epoch.
     cfg.first_selection_id = (host_now() * 1000.0) as u64;
     eprintln!("gaze-cursor: catalog {path} ({} tasks), {cfg:?}", catalog.tasks.len());

@@ -12,6 +12,7 @@ use eyerac::matcher::MatcherConfig;
 use eyerac::matcher::service::MatcherService;
 use eyerac::pupil::clock::host_now;
 use eyerac::schema::{Detections, Image, Message, Selection};
+use eyerac::settings::{env, number, parse};
 use eyerac::telemetry::Counters;
 
 register_operator!(MatcherOperator);
@@ -21,26 +22,19 @@ pub struct MatcherOperator {
     counters: Counters,
 }
 
-fn setting<T: std::str::FromStr>(key: &str, default: T) -> Result<T, String> {
-    match std::env::var(key) {
-        Ok(v) => v.trim().parse().map_err(|_| format!("{key}={v:?}: not a valid value")),
-        Err(_) => Ok(default),
-    }
-}
-
 fn start() -> Result<MatcherService, String> {
     let d = MatcherConfig::default();
     let cfg = MatcherConfig {
-        ratio: setting("MATCH_RATIO", d.ratio)?,
-        min_matches: setting("MATCH_MIN_MATCHES", d.min_matches)?,
-        min_inliers: setting("MATCH_MIN_INLIERS", d.min_inliers)?,
-        ransac_px: setting("MATCH_RANSAC_PX", d.ransac_px)?,
-        mask_pictogram: setting("MATCH_MASK_PICTOGRAM", d.mask_pictogram)?,
-        in_the_wild: setting("MATCH_IN_THE_WILD", d.in_the_wild)?,
+        ratio: number(&env, "MATCH_RATIO", d.ratio)?,
+        min_matches: parse(&env, "MATCH_MIN_MATCHES", d.min_matches)?,
+        min_inliers: parse(&env, "MATCH_MIN_INLIERS", d.min_inliers)?,
+        ransac_px: number(&env, "MATCH_RANSAC_PX", d.ransac_px)?,
+        mask_pictogram: parse(&env, "MATCH_MASK_PICTOGRAM", d.mask_pictogram)?,
+        in_the_wild: parse(&env, "MATCH_IN_THE_WILD", d.in_the_wild)?,
         ..d
     };
     let mut s = MatcherService::new(cfg);
-    s.max_frame_age_s = setting("MATCH_MAX_FRAME_AGE_S", s.max_frame_age_s)?;
+    s.max_frame_age_s = number(&env, "MATCH_MAX_FRAME_AGE_S", s.max_frame_age_s)?;
     eprintln!("matcher: {:?}", s.cfg);
     Ok(s)
 }

@@ -12,6 +12,7 @@ use arrow_array::Array;
 use dora_operator_api::{DoraOperator, DoraOutputSender, DoraStatus, Event, register_operator};
 use eyerac::detector::{Detector, DetectorConfig};
 use eyerac::schema::{Detections, Image, Message};
+use eyerac::settings::{env, number, parse};
 use eyerac::telemetry::Counters;
 
 register_operator!(YoloOperator);
@@ -21,22 +22,15 @@ pub struct YoloOperator {
     counters: Counters,
 }
 
-fn setting<T: std::str::FromStr>(key: &str, default: T) -> Result<T, String> {
-    match std::env::var(key) {
-        Ok(v) => v.trim().parse().map_err(|_| format!("{key}={v:?}: not a valid value")),
-        Err(_) => Ok(default),
-    }
-}
-
 fn load() -> Result<Detector, String> {
     let d = DetectorConfig::default();
     let model = std::env::var("YOLO_MODEL").map_err(|_| "YOLO_MODEL is not set".to_string())?;
     let cfg = DetectorConfig {
         model: model.into(),
-        confidence: setting("YOLO_CONFIDENCE", d.confidence)?,
-        iou: setting("YOLO_IOU", d.iou)?,
-        max_detections: setting("YOLO_MAX_DETECTIONS", d.max_detections)?,
-        threads: setting("YOLO_THREADS", d.threads)?,
+        confidence: number(&env, "YOLO_CONFIDENCE", d.confidence)?,
+        iou: number(&env, "YOLO_IOU", d.iou)?,
+        max_detections: parse(&env, "YOLO_MAX_DETECTIONS", d.max_detections)?,
+        threads: parse(&env, "YOLO_THREADS", d.threads)?,
     };
     let det = Detector::load(cfg)?;
     eprintln!("yolo: {} — {} classes, input {}x{}, {:?}", det.model_name, det.names.len(), det.input_w, det.input_h, det.config());

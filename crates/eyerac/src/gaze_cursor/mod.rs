@@ -68,12 +68,7 @@ impl CursorConfig {
     /// missing one at its default; a malformed one is an error naming it.
     pub fn from_settings(get: impl Fn(&str) -> Option<String>) -> Result<Self, String> {
         let d = Self::default();
-        let f = |key: &str, default: f64| -> Result<f64, String> {
-            match get(key) {
-                None => Ok(default),
-                Some(v) => v.trim().parse::<f64>().ok().filter(|x| x.is_finite()).ok_or_else(|| format!("{key}={v:?}: expected a number")),
-            }
-        };
+        let f = |key: &str, default: f64| crate::settings::number(&get, key, default);
         let cfg = Self {
             dwell_s: f("GAZE_DWELL_S", d.dwell_s)?,
             hit_tolerance_px: f("GAZE_HIT_TOLERANCE_PX", d.hit_tolerance_px)?,
@@ -82,7 +77,7 @@ impl CursorConfig {
             max_pair_gap_s: f("GAZE_MAX_PAIR_GAP_S", d.max_pair_gap_s)?,
             max_fixation_age_s: f("GAZE_MAX_FIXATION_AGE_S", d.max_fixation_age_s)?,
             min_confidence: f("GAZE_MIN_CONFIDENCE", d.min_confidence)?,
-            frame_buffer: f("GAZE_FRAME_BUFFER", d.frame_buffer as f64)? as usize,
+            frame_buffer: crate::settings::parse(&get, "GAZE_FRAME_BUFFER", d.frame_buffer)?,
             answer_timeout_s: f("GAZE_ANSWER_TIMEOUT_S", d.answer_timeout_s)?,
             first_selection_id: d.first_selection_id,
         };
