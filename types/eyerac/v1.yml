@@ -131,6 +131,14 @@ types:
       - { name: points, type: std/media/v1/PointCloud }
       - { name: secondary_target, type: std/math/v1/Pose }
       - { name: timestamp, type: Float64 }
+  ArmState:
+    arrow: Struct
+    description: "Robot arm state: end-effector pose in the base frame, whether a goal is moving it"
+    fields:
+      - { name: frame_id, type: Utf8 }
+      - { name: ee_pose, type: std/math/v1/Pose }
+      - { name: moving, type: Boolean }
+      - { name: timestamp, type: Float64 }
   GoalStatus:
     arrow: Struct
     description: "Robot's report on a goal: accepted, executing, succeeded, aborted, canceled"

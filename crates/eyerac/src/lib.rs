@@ -9,6 +9,7 @@ pub mod catalog;
 pub mod cvmat;
 pub mod detector;
 pub mod gaze_cursor;
+pub mod localizer;
 pub mod matcher;
 pub mod monitor;
 pub mod pupil;

@@ -2,8 +2,8 @@
 //! camera and an Intel RealSense D455 (colour + depth with their own
 //! intrinsics and the depth→colour extrinsics, as the device reports them).
 
-use super::camera::{Iso, pose_from};
-use crate::schema::Intrinsics;
+use super::camera::{Iso, pose_from, to_schema_pose, to_schema_transform};
+use crate::schema::{CameraInfo, Intrinsics};
 
 fn pinhole(width: u32, height: u32, fx: f64, fy: f64, ppx: f64, ppy: f64) -> Intrinsics {
     Intrinsics { width, height, fx, fy, ppx, ppy, model: "none".into(), coeffs: vec![0.0; 5] }
@@ -36,6 +36,22 @@ impl RgbdModel {
     /// Depth noise standard deviation at `z_m`, metres.
     pub fn sigma_z(&self, z_m: f64) -> f64 {
         z_m * z_m * self.subpixel_px / (self.depth.fx * self.baseline_m)
+    }
+}
+
+impl RgbdModel {
+    /// What a RealSense source reports for this camera, with the colour
+    /// camera's pose in the robot base frame when known.
+    pub fn camera_info(&self, color_pose: Option<&Iso>, timestamp: f64) -> CameraInfo {
+        CameraInfo {
+            camera_id: "robot".into(),
+            color: self.color.clone(),
+            depth: self.depth.clone(),
+            depth_to_color: to_schema_transform(&self.depth_to_color),
+            depth_scale: self.depth_scale,
+            base_to_camera: color_pose.map(to_schema_pose),
+            timestamp,
+        }
     }
 }
 

@@ -9,7 +9,7 @@ use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use rand_distr::{Distribution, Normal};
 
-use super::camera::{Camera, Iso, P3, V3, look_at, pose_from, to_schema_pose, to_schema_transform};
+use super::camera::{Camera, Iso, P3, V3, look_at, pose_from};
 use super::render::{ColorEffects, Raster, depth_image, develop, raycast};
 use super::rig::{self, RgbdModel};
 use super::spec::{ArmSpec, ObjectLibrary, ScenarioSpec, SceneSpec};
@@ -115,15 +115,7 @@ impl Scenario {
     /// What the RealSense node reports: intrinsics, extrinsics, depth scale
     /// and the colour camera's pose in the base frame.
     pub fn camera_info(&self, timestamp: f64) -> CameraInfo {
-        CameraInfo {
-            camera_id: "robot".into(),
-            color: self.rgbd.color.clone(),
-            depth: self.rgbd.depth.clone(),
-            depth_to_color: to_schema_transform(&self.rgbd.depth_to_color),
-            depth_scale: self.rgbd.depth_scale,
-            base_to_camera: Some(to_schema_pose(&self.robot_color_camera().pose)),
-            timestamp,
-        }
+        self.rgbd.camera_info(Some(&self.robot_color_camera().pose), timestamp)
     }
 
     /// The look active at `t` and the number of looks begun before it (visits, counting loops).

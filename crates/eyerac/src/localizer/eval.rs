@@ -1,0 +1,158 @@
+//! Localizer accuracy against the scene simulator's ground truth: random
+//! tabletops seen by the robot's RGB-D camera from random viewpoints, every
+//! well-visible object localized from its (jittered) box, the result
+//! compared with the object's true centre in the base frame.
+
+use std::path::Path;
+use std::time::Instant;
+
+use rand::{Rng, SeedableRng};
+use rand_chacha::ChaCha8Rng;
+
+use super::{CentreMethod, LocalizerConfig, P3, RgbdGeometry, localize, percentile};
+use crate::catalog::Catalog;
+use crate::scene::camera::{Camera, look_at};
+use crate::scene::export::random_scene;
+use crate::scene::render::{depth_image, raycast};
+use crate::scene::rig;
+use crate::scene::spec::{ObjectLibrary, SceneSpec};
+use crate::scene::truth::frame_truth;
+use crate::scene::world::{BuildOptions, World};
+use crate::schema::{BoundingBox, DepthImage, FrameRef, encoding};
+
+/// What counts as a case: the working range and a clear view.
+pub const MIN_DEPTH_M: f64 = 0.4;
+pub const MAX_DEPTH_M: f64 = 1.2;
+const MIN_VISIBLE: f64 = 0.6;
+
+#[derive(Debug, Clone)]
+pub struct Case {
+    pub view: usize,
+    pub class: String,
+    pub depth_m: f64,
+    /// Target error and the plain visible-surface centroid's error, metres.
+    pub result: Result<(CentreMethod, f64, f64), String>,
+    pub micros: u128,
+}
+
+pub struct EvalOptions {
+    pub views: usize,
+    pub seed: u64,
+    /// Each box side moves by up to this share of the box's size (detector noise).
+    pub box_jitter: f64,
+}
+
+pub fn evaluate(templates: &[SceneSpec], lib: &ObjectLibrary, catalog: &Catalog, icons: &Path, opts: &EvalOptions, cfg: &LocalizerConfig) -> Result<Vec<Case>, String> {
+    if templates.is_empty() {
+        return Err("no scene templates".into());
+    }
+    let mut rng = ChaCha8Rng::seed_from_u64(opts.seed);
+    let mut cases = Vec::new();
+    for view in 0..opts.views {
+        let model = rig::d455(if view % 2 == 0 { "d455-640x480" } else { "d455-1280x720" })?;
+        let scene = random_scene(&mut rng, templates, lib, catalog);
+        let world = World::build(&scene, lib, catalog, icons, &BuildOptions::default())?;
+        let target = P3::new(scene.table.centre[0] + rng.random_range(-0.2..0.2), scene.table.centre[1] + rng.random_range(-0.25..0.25), 0.03);
+        // An eye-in-hand camera over the table: 0.5–1.0 m off, 25–60° down.
+        let dist = rng.random_range(0.5..1.0);
+        let az = (180.0f64 + rng.random_range(-35.0..35.0)).to_radians();
+        let el = rng.random_range(25.0f64..60.0).to_radians();
+        let eye = target + nalgebra::Vector3::new(az.cos() * el.cos(), az.sin() * el.cos(), el.sin()) * dist;
+        let roll = nalgebra::UnitQuaternion::from_euler_angles(0.0, 0.0, rng.random_range(-0.15..0.15));
+        let color = Camera::new(model.color.clone(), look_at(eye, target) * roll);
+        let depth_cam = Camera::new(model.depth.clone(), color.pose * model.depth_to_color);
+        let ids = raycast(&world, &color, false);
+        let truth = frame_truth(&world, &color, &ids, "robot", view as u64, 0.0);
+        let raw = depth_image(&raycast(&world, &depth_cam, false), &model, opts.seed ^ view as u64);
+        let depth = DepthImage {
+            width: model.depth.width,
+            height: model.depth.height,
+            encoding: encoding::MONO16.into(),
+            data: arrow_buffer::Buffer::from_vec(raw.iter().flat_map(|v| v.to_le_bytes()).collect::<Vec<u8>>()),
+            depth_scale: model.depth_scale,
+            frame: FrameRef::default(),
+        };
+        let geom = RgbdGeometry::from_camera_info(&model.camera_info(None, 0.0))?;
+        let (w, h) = (model.color.width, model.color.height);
+        for o in &truth.objects {
+            let Some(b) = o.bbox else { continue };
+            // Objects cut by the image edge are left out: their box shows part of them.
+            let inside = b[0] > 0 && b[1] > 0 && b[0] + b[2] < w && b[1] + b[3] < h;
+            if !inside || o.visible_fraction < MIN_VISIBLE || !(MIN_DEPTH_M..=MAX_DEPTH_M).contains(&o.depth_m) {
+                continue;
+            }
+            let mut j = |size: u32| rng.random_range(-opts.box_jitter..=opts.box_jitter) * size as f64;
+            let (x0, y0) = (b[0] as f64 + j(b[2]), b[1] as f64 + j(b[3]));
+            let (x1, y1) = ((b[0] + b[2]) as f64 + j(b[2]), (b[1] + b[3]) as f64 + j(b[3]));
+            let bbox = BoundingBox { x: x0 as f32, y: y0 as f32, width: (x1 - x0) as f32, height: (y1 - y0) as f32, confidence: 0.9, label: o.class.clone() };
+            let t0 = Instant::now();
+            let r = localize(&geom, &depth, &bbox, &color.pose, cfg);
+            let micros = t0.elapsed().as_micros();
+            let truth_p = P3::from(o.position);
+            let result = r.map(|l| (l.method, (l.target.translation.vector - truth_p.coords).norm(), (l.centroid - truth_p).norm())).map_err(|e| e.to_string());
+            cases.push(Case { view, class: o.class.clone(), depth_m: o.depth_m, result, micros });
+        }
+    }
+    Ok(cases)
+}
+
+/// Median and 95th percentile of the target errors of located cases.
+pub fn error_stats(cases: &[&Case]) -> Option<(f64, f64)> {
+    let e: Vec<f64> = cases.iter().filter_map(|c| c.result.as_ref().ok().map(|r| r.1)).collect();
+    (!e.is_empty()).then(|| (percentile(&e, 0.5), percentile(&e, 0.95)))
+}
+
+/// The report table: overall, per distance band, per class, per method.
+pub fn report(cases: &[Case]) -> String {
+    let mut out = String::new();
+    let row = |name: &str, cs: Vec<&Case>| -> String {
+        let ok: Vec<&(CentreMethod, f64, f64)> = cs.iter().filter_map(|c| c.result.as_ref().ok()).collect();
+        let e: Vec<f64> = ok.iter().map(|r| r.1 * 1e3).collect();
+        let ec: Vec<f64> = ok.iter().map(|r| r.2 * 1e3).collect();
+        let f = |v: &[f64], q: f64| if v.is_empty() { "-".to_string() } else { format!("{:.1}", percentile(v, q)) };
+        format!(
+            "{name:<18} {:>5} {:>6} {:>8} {:>8} {:>8} {:>10}\n",
+            cs.len(),
+            cs.len() - ok.len(),
+            f(&e, 0.5),
+            f(&e, 0.95),
+            f(&e, 1.0),
+            f(&ec, 0.5)
+        )
+    };
+    out += &format!("{:<18} {:>5} {:>6} {:>8} {:>8} {:>8} {:>10}\n", "cases", "n", "failed", "p50 mm", "p95 mm", "max mm", "centroid50");
+    out += &row("all", cases.iter().collect());
+    for (lo, hi) in [(0.4, 0.6), (0.6, 0.8), (0.8, 1.0), (1.0, 1.2)] {
+        out += &row(&format!("depth {lo:.1}-{hi:.1} m"), cases.iter().filter(|c| c.depth_m >= lo && c.depth_m < hi).collect());
+    }
+    let mut classes: Vec<&str> = cases.iter().map(|c| c.class.as_str()).collect();
+    classes.sort();
+    classes.dedup();
+    for k in classes {
+        out += &row(&format!("class {k}"), cases.iter().filter(|c| c.class == k).collect());
+    }
+    for m in [CentreMethod::TopFace, CentreMethod::Cylinder, CentreMethod::Prism, CentreMethod::Centroid] {
+        out += &row(&format!("method {}", m.as_str()), cases.iter().filter(|c| c.result.as_ref().is_ok_and(|r| r.0 == m)).collect());
+    }
+    let mut reasons: Vec<String> = cases.iter().filter_map(|c| c.result.as_ref().err().map(|e| e.split(':').next().unwrap_or(e).to_string())).collect();
+    reasons.sort();
+    for r in reasons.iter().fold(Vec::<(String, usize)>::new(), |mut acc, r| {
+        match acc.last_mut() {
+            Some((k, n)) if k == r => *n += 1,
+            _ => acc.push((r.clone(), 1)),
+        }
+        acc
+    }) {
+        out += &format!("failed: {} × {}\n", r.1, r.0);
+    }
+    let mut worst: Vec<&Case> = cases.iter().filter(|c| c.result.is_ok()).collect();
+    worst.sort_by(|a, b| b.result.as_ref().map_or(0.0, |r| r.1).total_cmp(&a.result.as_ref().map_or(0.0, |r| r.1)));
+    for c in worst.iter().take(5) {
+        if let Ok((m, e, _)) = &c.result {
+            out += &format!("worst: view {} {} at {:.2} m, {} {:.1} mm\n", c.view, c.class, c.depth_m, m.as_str(), e * 1e3);
+        }
+    }
+    let t: Vec<f64> = cases.iter().map(|c| c.micros as f64 / 1e3).collect();
+    out += &format!("localize time per object: p50 {:.2} ms, p95 {:.2} ms\n", percentile(&t, 0.5), percentile(&t, 0.95));
+    out
+}

@@ -1,0 +1,675 @@
+//! The localizer: where, in the robot base frame, is the object in a matched
+//! box of the robot's colour image?
+//!
+//! Paper eq. 3–6, made robust: every valid depth pixel is deprojected with
+//! the depth intrinsics, moved into the colour camera's frame with the
+//! depth→colour extrinsics and reprojected with the colour intrinsics; the
+//! points landing in the box are the candidates. Then, beyond the paper:
+//!
+//! 1. **coverage checks** — the box must lie in the depth camera's field of
+//!    view and hold enough valid depth, or the result is an explicit
+//!    failure (never a goal from a handful of pixels);
+//! 2. **support plane** — a RANSAC plane through the points in a ring
+//!    around the box (the table or wall behind the object) removes the
+//!    background inside the box;
+//! 3. **surface segmentation** — connected components on the depth grid
+//!    (neighbours closer than a depth jump); the component covering the
+//!    box's centre is the object, so a nearer or farther neighbour poking
+//!    into the box is cut off;
+//! 4. **centre** — the visible surface's centroid lies in front of the
+//!    object's centre (a cup of radius r: ≈0.8 r). Objects standing on a
+//!    support plane get a model-based centre: half their height above the
+//!    plane, and horizontally the middle of its top face where the camera
+//!    sees it whole (looking down at a table), else the centre of a circle
+//!    fitted to the sides (cylinders) or the midpoint of the two outermost
+//!    edges (boxes seen corner-on). Without a support plane the centroid is
+//!    the target.
+//!
+//! Pure library: no clock, no I/O. [`service`] pairs match results with
+//! depth frames and camera poses; `nodes/localizer` is its dora adapter.
+
+pub mod eval;
+pub mod lens;
+pub mod service;
+
+use nalgebra as na;
+use rand::{Rng, SeedableRng};
+use rand_chacha::ChaCha8Rng;
+
+pub use lens::Lens;
+use crate::schema::{BoundingBox, CameraInfo, DepthImage, Intrinsics, Pose, Quaternion, Transform, Vector3};
+
+pub type Iso = na::Isometry3<f64>;
+pub type V3 = na::Vector3<f64>;
+pub type P3 = na::Point3<f64>;
+
+/// The RGB-D camera's geometry from its `CameraInfo`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct RgbdGeometry {
+    pub color: Lens,
+    pub depth: Lens,
+    /// Depth camera frame → colour camera frame.
+    pub depth_to_color: Iso,
+    pub depth_scale: f64,
+}
+
+pub fn iso_of_pose(p: &Pose) -> Result<Iso, String> {
+    iso_of(&p.position, &p.orientation)
+}
+
+pub fn iso_of_transform(t: &Transform) -> Result<Iso, String> {
+    iso_of(&t.translation, &t.rotation)
+}
+
+fn iso_of(t: &Vector3, q: &Quaternion) -> Result<Iso, String> {
+    let v = [t.x, t.y, t.z, q.x, q.y, q.z, q.w];
+    if !v.iter().all(|x| x.is_finite()) {
+        return Err("pose has non-finite values".into());
+    }
+    let q = na::Quaternion::new(q.w, q.x, q.y, q.z);
+    let n = q.norm();
+    // A unit quaternion sent as f64 is within 1e-6 of norm 1; anything
+    // further off is a wrong message, not rounding.
+    if (n - 1.0).abs() > 1e-3 {
+        return Err(format!("rotation quaternion has norm {n:.4}, not 1"));
+    }
+    Ok(Iso::from_parts(na::Translation3::new(t.x, t.y, t.z), na::UnitQuaternion::new_normalize(q)))
+}
+
+pub fn pose_of_iso(p: &Iso) -> Pose {
+    let q = p.rotation.quaternion();
+    Pose {
+        position: Vector3 { x: p.translation.x, y: p.translation.y, z: p.translation.z },
+        orientation: Quaternion { x: q.i, y: q.j, z: q.k, w: q.w },
+    }
+}
+
+impl RgbdGeometry {
+    pub fn from_camera_info(c: &CameraInfo) -> Result<Self, String> {
+        let scale = c.depth_scale as f64;
+        if !(scale.is_finite() && scale > 0.0) {
+            return Err(format!("camera_info: depth_scale {scale} is not positive"));
+        }
+        Ok(Self {
+            color: Lens::new(&c.color).map_err(|e| format!("camera_info colour: {e}"))?,
+            depth: Lens::new(&c.depth).map_err(|e| format!("camera_info depth: {e}"))?,
+            depth_to_color: iso_of_transform(&c.depth_to_color).map_err(|e| format!("camera_info depth_to_color: {e}"))?,
+            depth_scale: scale,
+        })
+    }
+
+    pub fn color_intrinsics(&self) -> &Intrinsics {
+        &self.color.intrinsics
+    }
+}
+
+#[derive(Debug, Clone, PartialEq)]
+pub struct LocalizerConfig {
+    /// The box is shrunk by this share of its size on each side before
+    /// collecting points: detector boxes carry background at their rim.
+    pub box_margin: f64,
+    /// Width of the ring around the box where the support plane is sought,
+    /// as a share of the box's size.
+    pub ring: f64,
+    /// Object points needed for a result.
+    pub min_points: usize,
+    /// Share of the box (in the depth field of view) that must have depth.
+    pub min_depth_coverage: f64,
+    /// Share of the box that may lie outside the depth field of view.
+    pub max_outside_fov: f64,
+    /// RANSAC inlier distance for the support plane.
+    pub plane_inlier_m: f64,
+    /// Points closer to the support plane than this, or than 3× the plane
+    /// fit's RMS residual (the depth noise), are background. Small, so that
+    /// flat objects (a fork is 8 mm thick) stay.
+    pub plane_clearance_m: f64,
+    /// Share of the ring's points the plane must explain to be used.
+    pub min_plane_share: f64,
+    pub ransac_iterations: usize,
+    /// Neighbouring depth pixels belong to one surface when their depths
+    /// differ by less than `jump_m + jump_per_m · z`.
+    pub jump_m: f64,
+    pub jump_per_m: f64,
+    /// Depth readings outside this range are ignored (metres).
+    pub min_depth_m: f64,
+    pub max_depth_m: f64,
+    /// A plane counts as a support (table) when its normal is within this
+    /// angle of the base frame's +z (robot bases are z-up).
+    pub max_support_tilt_deg: f64,
+    pub seed: u64,
+}
+
+impl Default for LocalizerConfig {
+    fn default() -> Self {
+        Self {
+            box_margin: 0.0,
+            ring: 0.35,
+            min_points: 40,
+            min_depth_coverage: 0.35,
+            max_outside_fov: 0.2,
+            plane_inlier_m: 0.008,
+            plane_clearance_m: 0.004,
+            min_plane_share: 0.4,
+            ransac_iterations: 200,
+            jump_m: 0.012,
+            jump_per_m: 0.015,
+            min_depth_m: 0.15,
+            max_depth_m: 4.0,
+            max_support_tilt_deg: 25.0,
+            seed: 0x10CA_712E,
+        }
+    }
+}
+
+impl LocalizerConfig {
+    /// From `LOCALIZER_*` settings (a dataflow's `env:`); missing → default.
+    pub fn from_settings(get: impl Fn(&str) -> Option<String>) -> Result<Self, String> {
+        let d = Self::default();
+        let f = |key: &str, default: f64| crate::settings::number(&get, key, default);
+        let share = |key: &str, default: f64| -> Result<f64, String> {
+            let v = f(key, default)?;
+            if (0.0..=1.0).contains(&v) { Ok(v) } else { Err(format!("{key}={v}: expected a share in [0, 1]")) }
+        };
+        let cfg = Self {
+            box_margin: f("LOCALIZER_BOX_MARGIN", d.box_margin)?,
+            ring: f("LOCALIZER_RING", d.ring)?,
+            min_points: crate::settings::parse(&get, "LOCALIZER_MIN_POINTS", d.min_points)?,
+            min_depth_coverage: share("LOCALIZER_MIN_DEPTH_COVERAGE", d.min_depth_coverage)?,
+            max_outside_fov: share("LOCALIZER_MAX_OUTSIDE_FOV", d.max_outside_fov)?,
+            plane_inlier_m: f("LOCALIZER_PLANE_INLIER_M", d.plane_inlier_m)?,
+            plane_clearance_m: f("LOCALIZER_PLANE_CLEARANCE_M", d.plane_clearance_m)?,
+            min_plane_share: share("LOCALIZER_MIN_PLANE_SHARE", d.min_plane_share)?,
+            ransac_iterations: crate::settings::parse(&get, "LOCALIZER_RANSAC_ITERATIONS", d.ransac_iterations)?,
+            jump_m: f("LOCALIZER_JUMP_M", d.jump_m)?,
+            jump_per_m: f("LOCALIZER_JUMP_PER_M", d.jump_per_m)?,
+            min_depth_m: f("LOCALIZER_MIN_DEPTH_M", d.min_depth_m)?,
+            max_depth_m: f("LOCALIZER_MAX_DEPTH_M", d.max_depth_m)?,
+            max_support_tilt_deg: f("LOCALIZER_MAX_SUPPORT_TILT_DEG", d.max_support_tilt_deg)?,
+            seed: d.seed,
+        };
+        if !(0.0..0.5).contains(&cfg.box_margin) {
+            return Err(format!("LOCALIZER_BOX_MARGIN={}: expected [0, 0.5)", cfg.box_margin));
+        }
+        if !(cfg.min_depth_m > 0.0 && cfg.max_depth_m > cfg.min_depth_m) {
+            return Err(format!("LOCALIZER_MIN_DEPTH_M/MAX_DEPTH_M: {}..{} is not a range", cfg.min_depth_m, cfg.max_depth_m));
+        }
+        if cfg.ring < 0.0 || cfg.plane_inlier_m <= 0.0 || cfg.plane_clearance_m <= 0.0 || cfg.jump_m <= 0.0 || cfg.jump_per_m < 0.0 || cfg.min_points == 0 {
+            return Err("LOCALIZER_RING, _PLANE_INLIER_M, _PLANE_CLEARANCE_M, _JUMP_M, _JUMP_PER_M, _MIN_POINTS must be positive".into());
+        }
+        Ok(cfg)
+    }
+}
+
+/// Why no position could be given. Each is a reason to send nothing.
+#[derive(Debug, Clone, PartialEq)]
+pub enum LocalizeError {
+    BadBox(String),
+    SizeMismatch(String),
+    /// Share of the box outside the depth camera's field of view.
+    OutsideDepthFov(f64),
+    NoDepth,
+    /// Share of the box with valid depth.
+    DepthHoles(f64),
+    /// Points left on the object's surface, and how many were needed.
+    TooFewPoints { found: usize, needed: usize },
+}
+
+impl std::fmt::Display for LocalizeError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            Self::BadBox(m) => write!(f, "bad box: {m}"),
+            Self::SizeMismatch(m) => write!(f, "frame size mismatch: {m}"),
+            Self::OutsideDepthFov(s) => write!(f, "{:.0}% of the box is outside the depth camera's view", s * 100.0),
+            Self::NoDepth => write!(f, "no valid depth in the box"),
+            Self::DepthHoles(c) => write!(f, "depth holes: only {:.0}% of the box has depth", c * 100.0),
+            Self::TooFewPoints { found, needed } => write!(f, "{found} object points after background removal, {needed} needed"),
+        }
+    }
+}
+
+/// How the target position was obtained.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum CentreMethod {
+    /// Upright on a support plane, top face in view: its middle.
+    TopFace,
+    /// Upright on a support plane, circle fitted to the surface.
+    Cylinder,
+    /// Upright on a support plane, midpoint of the outermost edges.
+    Prism,
+    /// No support plane: the visible surface's centroid.
+    Centroid,
+}
+
+impl CentreMethod {
+    pub fn as_str(self) -> &'static str {
+        match self {
+            Self::TopFace => "top-face",
+            Self::Cylinder => "cylinder",
+            Self::Prism => "prism",
+            Self::Centroid => "centroid",
+        }
+    }
+}
+
+/// A plane n·p + d = 0, n pointing to the camera's side.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Plane {
+    pub normal: V3,
+    pub d: f64,
+}
+
+impl Plane {
+    pub fn distance(&self, p: &V3) -> f64 {
+        self.normal.dot(p) + self.d
+    }
+    fn transformed(&self, t: &Iso) -> Plane {
+        let n = t.rotation * self.normal;
+        let p0 = t * P3::from(-self.normal * self.d);
+        Plane { normal: n, d: -n.dot(&p0.coords) }
+    }
+}
+
+#[derive(Debug, Clone, PartialEq)]
+pub struct Localization {
+    /// Target in the base frame: position of the object's centre; for
+    /// objects on a support plane, z along the plane's normal (up) and x the
+    /// horizontal viewing direction (the approach), else identity.
+    pub target: Iso,
+    pub method: CentreMethod,
+    /// Centroid of the visible surface points, base frame.
+    pub centroid: P3,
+    /// Axis-aligned size of the object points (2nd–98th percentile), base frame.
+    pub extent: V3,
+    /// The object's surface points, base frame.
+    pub points: Vec<P3>,
+    /// The support plane in the base frame, if one was found.
+    pub support: Option<Plane>,
+    /// Share of the box with valid depth.
+    pub depth_coverage: f64,
+    /// Candidate points in the box, and how many the background removal dropped.
+    pub candidates: usize,
+    pub background: usize,
+}
+
+#[derive(Debug, Clone, Copy)]
+struct Sample {
+    /// Depth-grid position.
+    col: u32,
+    row: u32,
+    /// Colour-camera frame.
+    p: V3,
+    /// Colour pixel.
+    px: [f64; 2],
+}
+
+#[derive(Debug, Clone, Copy)]
+struct Rect {
+    x0: f64,
+    y0: f64,
+    x1: f64,
+    y1: f64,
+}
+
+impl Rect {
+    fn contains(&self, p: [f64; 2]) -> bool {
+        p[0] >= self.x0 && p[0] < self.x1 && p[1] >= self.y0 && p[1] < self.y1
+    }
+    fn grown(&self, by: f64, w: f64, h: f64) -> Rect {
+        let (gx, gy) = ((self.x1 - self.x0) * by, (self.y1 - self.y0) * by);
+        Rect { x0: (self.x0 - gx).max(0.0), y0: (self.y0 - gy).max(0.0), x1: (self.x1 + gx).min(w), y1: (self.y1 + gy).min(h) }
+    }
+    fn area(&self) -> f64 {
+        (self.x1 - self.x0).max(0.0) * (self.y1 - self.y0).max(0.0)
+    }
+}
+
+/// Locates the object in `bbox` (colour pixels) using `depth`;
+/// `camera_to_base` is the colour camera's pose in the base frame.
+pub fn localize(geom: &RgbdGeometry, depth: &DepthImage, bbox: &BoundingBox, camera_to_base: &Iso, cfg: &LocalizerConfig) -> Result<Localization, LocalizeError> {
+    let ck = &geom.color.intrinsics;
+    let dk = &geom.depth.intrinsics;
+    if depth.width != dk.width || depth.height != dk.height {
+        return Err(LocalizeError::SizeMismatch(format!("depth frame {}x{}, depth intrinsics {}x{}", depth.width, depth.height, dk.width, dk.height)));
+    }
+    depth.validate().map_err(|e| LocalizeError::SizeMismatch(e.to_string()))?;
+    let (cw, ch) = (ck.width as f64, ck.height as f64);
+    let vals = [bbox.x, bbox.y, bbox.width, bbox.height];
+    if !vals.iter().all(|v| v.is_finite()) || bbox.width < 2.0 || bbox.height < 2.0 {
+        return Err(LocalizeError::BadBox(format!("{:?} is not a box of at least 2×2 px", vals)));
+    }
+    let full = Rect { x0: (bbox.x as f64).max(0.0), y0: (bbox.y as f64).max(0.0), x1: ((bbox.x + bbox.width) as f64).min(cw), y1: ((bbox.y + bbox.height) as f64).min(ch) };
+    if full.area() < 4.0 {
+        return Err(LocalizeError::BadBox(format!("{:?} lies outside the {}x{} colour image", vals, ck.width, ck.height)));
+    }
+    let inner = full.grown(-cfg.box_margin, cw, ch);
+    let outer = full.grown(cfg.ring, cw, ch);
+
+    // Paper eq. 3–6: depth pixel → depth frame → colour frame → colour pixel.
+    let scale = geom.depth_scale;
+    let mut in_box = Vec::new();
+    let mut ring = Vec::new();
+    for row in 0..depth.height {
+        for col in 0..depth.width {
+            let raw = depth.raw_at(col, row).unwrap_or(0);
+            if raw == 0 {
+                continue;
+            }
+            let z = raw as f64 * scale;
+            if z < cfg.min_depth_m || z > cfg.max_depth_m {
+                continue;
+            }
+            let p = geom.depth_to_color * P3::from(geom.depth.deproject(col as f64 + 0.5, row as f64 + 0.5, z));
+            let Some(px) = geom.color.project(&p.coords) else { continue };
+            if !outer.contains(px) {
+                continue;
+            }
+            let s = Sample { col, row, p: p.coords, px };
+            if inner.contains(px) {
+                in_box.push(s);
+            } else if !full.contains(px) {
+                ring.push(s);
+            }
+        }
+    }
+
+    // Coverage: how much of the box the depth camera sees, and with depth.
+    let z_ref = median(in_box.iter().map(|s| s.p.z).collect()).unwrap_or(1.0);
+    let in_fov = fov_share(geom, &inner, z_ref);
+    if 1.0 - in_fov > cfg.max_outside_fov {
+        return Err(LocalizeError::OutsideDepthFov(1.0 - in_fov));
+    }
+    if in_box.is_empty() {
+        return Err(LocalizeError::NoDepth);
+    }
+    // Depth pixels per colour pixel (same depth; parallax ignored).
+    let density = (dk.fx * dk.fy) / (ck.fx * ck.fy);
+    let expected = inner.area() * in_fov * density;
+    let coverage = (in_box.len() as f64 / expected.max(1.0)).min(1.0);
+    if coverage < cfg.min_depth_coverage {
+        return Err(LocalizeError::DepthHoles(coverage));
+    }
+
+    // Background: the dominant plane around the box (the table), and a
+    // second one in what is left (a wall behind, the table behind a wall).
+    let mut planes: Vec<(Plane, f64)> = Vec::new();
+    let mut rest: Vec<V3> = ring.iter().map(|s| s.p).collect();
+    for share in [cfg.min_plane_share, cfg.min_plane_share / 2.0] {
+        // Both measured against the whole ring: a few stray points left
+        // after the table are not a wall.
+        let Some((pl, rms)) = fit_plane(&rest, (share * ring.len() as f64).ceil() as usize, cfg) else { break };
+        rest.retain(|p| pl.distance(p).abs() >= cfg.plane_inlier_m);
+        // Background lies behind the object: a second plane with much of
+        // the box behind it slices through the object (neighbours' faces
+        // line up that way) and is not removed.
+        let behind = in_box.iter().filter(|s| pl.distance(&s.p) < -cfg.plane_inlier_m).count();
+        if !planes.is_empty() && (behind as f64) > 0.1 * in_box.len() as f64 {
+            continue;
+        }
+        planes.push((pl, rms));
+    }
+    let candidates = in_box.len();
+    let kept: Vec<Sample> =
+        in_box.into_iter().filter(|s| planes.iter().all(|(pl, rms)| pl.distance(&s.p) > cfg.plane_clearance_m.max(3.0 * rms))).collect();
+    let background = candidates - kept.len();
+    let around: Vec<Sample> =
+        ring.iter().copied().filter(|s| planes.iter().all(|(pl, rms)| pl.distance(&s.p) > cfg.plane_clearance_m.max(3.0 * rms))).collect();
+    let object = central_component(&kept, &around, &inner, cfg);
+    if object.len() < cfg.min_points {
+        return Err(LocalizeError::TooFewPoints { found: object.len(), needed: cfg.min_points });
+    }
+
+    let points: Vec<P3> = object.iter().map(|s| camera_to_base * P3::from(s.p)).collect();
+    let centroid = P3::from(points.iter().map(|p| p.coords).sum::<V3>() / points.len() as f64);
+    let axis = |i: usize| -> f64 {
+        let v: Vec<f64> = points.iter().map(|p| p[i]).collect();
+        percentile(&v, 0.98) - percentile(&v, 0.02)
+    };
+    let extent = V3::new(axis(0), axis(1), axis(2));
+    let min_up = cfg.max_support_tilt_deg.to_radians().cos();
+    let base_planes: Vec<Plane> = planes.iter().map(|(p, _)| p.transformed(camera_to_base)).collect();
+    let upright = base_planes.iter().copied().find(|s| s.normal.z >= min_up);
+    let support = upright.or(base_planes.first().copied());
+    let camera_origin = P3::from(camera_to_base.translation.vector);
+    let (target, method) = match upright {
+        Some(s) => upright_centre(&points, &centroid, &s, &camera_origin),
+        None => (Iso::translation(centroid.x, centroid.y, centroid.z), CentreMethod::Centroid),
+    };
+    Ok(Localization { target, method, centroid, extent, points, support, depth_coverage: coverage, candidates, background })
+}
+
+/// Share of `r` (colour pixels) whose ray at depth `z` falls inside the depth image.
+fn fov_share(geom: &RgbdGeometry, r: &Rect, z: f64) -> f64 {
+    const N: usize = 12;
+    let to_depth = geom.depth_to_color.inverse();
+    let mut inside = 0;
+    for i in 0..N {
+        for j in 0..N {
+            let u = r.x0 + (r.x1 - r.x0) * (i as f64 + 0.5) / N as f64;
+            let v = r.y0 + (r.y1 - r.y0) * (j as f64 + 0.5) / N as f64;
+            let p = to_depth * P3::from(geom.color.deproject(u, v, z));
+            if geom.depth.project(&p.coords).is_some_and(|q| geom.depth.contains(q)) {
+                inside += 1;
+            }
+        }
+    }
+    inside as f64 / (N * N) as f64
+}
+
+/// RANSAC plane through the ring's points (seeded), refined by least squares;
+/// `None` when it explains fewer than `min_count`. Also the RMS residual.
+fn fit_plane(ring: &[V3], min_count: usize, cfg: &LocalizerConfig) -> Option<(Plane, f64)> {
+    const MIN_RING: usize = 30;
+    if ring.len() < MIN_RING {
+        return None;
+    }
+    let mut rng = ChaCha8Rng::seed_from_u64(cfg.seed);
+    let mut best: Option<(usize, Plane)> = None;
+    for _ in 0..cfg.ransac_iterations {
+        let [a, b, c] = [0, 1, 2].map(|_| ring[rng.random_range(0..ring.len())]);
+        let Some(n) = (b - a).cross(&(c - a)).try_normalize(1e-9) else { continue };
+        let pl = Plane { normal: n, d: -n.dot(&a) };
+        let count = ring.iter().filter(|p| pl.distance(p).abs() < cfg.plane_inlier_m).count();
+        if best.is_none_or(|(k, _)| count > k) {
+            best = Some((count, pl));
+        }
+    }
+    let (count, rough) = best?;
+    if count < min_count {
+        return None;
+    }
+    let inliers: Vec<V3> = ring.iter().copied().filter(|p| rough.distance(p).abs() < cfg.plane_inlier_m).collect();
+    let mean = inliers.iter().sum::<V3>() / inliers.len() as f64;
+    let cov = inliers.iter().fold(na::Matrix3::zeros(), |m, p| m + (p - mean) * (p - mean).transpose());
+    let eig = na::SymmetricEigen::new(cov);
+    let k = eig.eigenvalues.imin();
+    let mut n: V3 = eig.eigenvectors.column(k).into_owned();
+    // Face the camera (the colour frame's origin).
+    if n.dot(&(-mean)) < 0.0 {
+        n = -n;
+    }
+    let plane = Plane { normal: n, d: -n.dot(&mean) };
+    let rms = (inliers.iter().map(|p| plane.distance(p).powi(2)).sum::<f64>() / inliers.len() as f64).sqrt();
+    Some((plane, rms))
+}
+
+/// The connected surface (depth-grid neighbours without a depth jump) that
+/// is the box's object: many points, many in the middle half of the box,
+/// and few continuing outside it — a nearer object reaching into the box
+/// (an occluder) spills over its edge, the boxed object does not.
+fn central_component(in_box: &[Sample], around: &[Sample], inner: &Rect, cfg: &LocalizerConfig) -> Vec<Sample> {
+    if in_box.is_empty() {
+        return Vec::new();
+    }
+    let samples: Vec<Sample> = in_box.iter().chain(around).copied().collect();
+    let n_in = in_box.len();
+    let (c0, r0) = (samples.iter().map(|s| s.col).min().unwrap_or(0), samples.iter().map(|s| s.row).min().unwrap_or(0));
+    let (c1, r1) = (samples.iter().map(|s| s.col).max().unwrap_or(0), samples.iter().map(|s| s.row).max().unwrap_or(0));
+    let (gw, gh) = ((c1 - c0 + 1) as usize, (r1 - r0 + 1) as usize);
+    let mut grid = vec![usize::MAX; gw * gh];
+    for (i, s) in samples.iter().enumerate() {
+        grid[(s.row - r0) as usize * gw + (s.col - c0) as usize] = i;
+    }
+    let mut label = vec![usize::MAX; samples.len()];
+    let mut sizes: Vec<(usize, usize, usize)> = Vec::new(); // (in-box points, central points, points outside)
+    let centre = inner.grown(-0.25, f64::INFINITY, f64::INFINITY);
+    let mut stack = Vec::new();
+    for seed in 0..n_in {
+        if label[seed] != usize::MAX {
+            continue;
+        }
+        let id = sizes.len();
+        sizes.push((0, 0, 0));
+        label[seed] = id;
+        stack.push(seed);
+        while let Some(i) = stack.pop() {
+            let s = samples[i];
+            if i >= n_in {
+                sizes[id].2 += 1;
+            } else {
+                sizes[id].0 += 1;
+            }
+            if i < n_in && centre.contains(s.px) {
+                sizes[id].1 += 1;
+            }
+            let jump = cfg.jump_m + cfg.jump_per_m * s.p.z;
+            let (gc, gr) = ((s.col - c0) as i64, (s.row - r0) as i64);
+            for dr in -1..=1i64 {
+                for dc in -1..=1i64 {
+                    let (nc, nr) = (gc + dc, gr + dr);
+                    if nc < 0 || nr < 0 || nc >= gw as i64 || nr >= gh as i64 {
+                        continue;
+                    }
+                    let j = grid[nr as usize * gw + nc as usize];
+                    if j != usize::MAX && label[j] == usize::MAX && (samples[j].p.z - s.p.z).abs() <= jump {
+                        label[j] = id;
+                        stack.push(j);
+                    }
+                }
+            }
+        }
+    }
+    let score = |k: usize| {
+        let (inside, central, outside) = sizes[k];
+        let share = inside as f64 / (inside + outside).max(1) as f64;
+        (inside + central) as f64 * share * share
+    };
+    let best = (0..sizes.len()).max_by(|&a, &b| score(a).total_cmp(&score(b))).expect("at least one component");
+    in_box.iter().zip(&label).filter(|(_, l)| **l == best).map(|(s, _)| *s).collect()
+}
+
+/// Centre of an object standing on `support`: half its height up, and
+/// horizontally a fitted circle's centre (cylinders) or the midpoint of the
+/// outermost edges (prisms).
+fn upright_centre(points: &[P3], centroid: &P3, support: &Plane, camera: &P3) -> (Iso, CentreMethod) {
+    let n = support.normal;
+    let to_obj = centroid - camera;
+    let view = to_obj - n * n.dot(&to_obj);
+    let Some(v) = view.try_normalize(1e-6) else {
+        // Looking straight down: no horizontal direction to work with.
+        return (Iso::translation(centroid.x, centroid.y, centroid.z), CentreMethod::Centroid);
+    };
+    let l = n.cross(&v);
+    let heights: Vec<f64> = points.iter().map(|p| support.distance(&p.coords)).collect();
+    let top = percentile(&heights, 0.98);
+    // Horizontal coordinates in the plane: (lateral, along the view).
+    let xy: Vec<[f64; 2]> = points.iter().map(|p| [l.dot(&p.coords), v.dot(&p.coords)]).collect();
+    let lat: Vec<f64> = xy.iter().map(|q| q[0]).collect();
+    let (s_lo, s_hi) = (percentile(&lat, 0.02), percentile(&lat, 0.98));
+    let width = s_hi - s_lo;
+    // Seen from above, the top face shows whole: its middle is the centre.
+    let cap: Vec<[f64; 2]> = xy.iter().zip(&heights).filter(|(_, h)| **h > top - CAP_BAND_M).map(|(q, _)| *q).collect();
+    let cap_lat: Vec<f64> = cap.iter().map(|q| q[0]).collect();
+    let cap_width = percentile(&cap_lat, 0.98) - percentile(&cap_lat, 0.02);
+    let side: Vec<[f64; 2]> = xy.iter().zip(&heights).filter(|(_, h)| **h <= top - CAP_BAND_M).map(|(q, _)| *q).collect();
+    let (centre_xy, method) = if cap.len() >= 20 && cap_width >= 0.6 * width {
+        // The middle of its extent, not its mean: a centrally symmetric face
+        // (disc, rectangle) has its centre there whatever the pixel density,
+        // and the side wall's top rim projects inside the face's outline.
+        let cap_d: Vec<f64> = cap.iter().map(|q| q[1]).collect();
+        let mid = |v: &[f64]| (percentile(v, 0.01) + percentile(v, 0.99)) / 2.0;
+        ([mid(&cap_lat), mid(&cap_d)], CentreMethod::TopFace)
+    } else {
+        match fit_circle(&side) {
+            // A cylinder's visible arc: radius about half the silhouette width, small residual.
+            Some((c, r, rms)) if (r - width / 2.0).abs() < 0.2 * width && rms < 0.004f64.max(0.08 * r) => (c, CentreMethod::Cylinder),
+            _ => {
+                let band = 0.06 * width;
+                let mean_d = |pick: &dyn Fn(f64) -> bool| {
+                    let d: Vec<f64> = xy.iter().filter(|q| pick(q[0])).map(|q| q[1]).collect();
+                    d.iter().sum::<f64>() / d.len().max(1) as f64
+                };
+                let d_lo = mean_d(&|s| s <= s_lo + band);
+                let d_hi = mean_d(&|s| s >= s_hi - band);
+                ([(s_lo + s_hi) / 2.0, (d_lo + d_hi) / 2.0], CentreMethod::Prism)
+            }
+        }
+    };
+    // Back to 3D: the plane's foot point plus the three coordinates.
+    let foot = -n * support.d;
+    let along_n = n.dot(&foot) + top / 2.0;
+    let c = l * centre_xy[0] + v * centre_xy[1] + n * along_n;
+    let r = na::Rotation3::from_matrix_unchecked(na::Matrix3::from_columns(&[v, l, n]));
+    (Iso::from_parts(na::Translation3::from(c), na::UnitQuaternion::from_rotation_matrix(&r)), method)
+}
+
+/// Points this close to an object's top height are its top face.
+const CAP_BAND_M: f64 = 0.008;
+
+/// Least-squares circle (Kåsa, then Gauss–Newton on the geometric error):
+/// centre, radius, RMS residual.
+fn fit_circle(xy: &[[f64; 2]]) -> Option<([f64; 2], f64, f64)> {
+    if xy.len() < 10 {
+        return None;
+    }
+    let m = xy.len() as f64;
+    let (mx, my) = (xy.iter().map(|q| q[0]).sum::<f64>() / m, xy.iter().map(|q| q[1]).sum::<f64>() / m);
+    // Kåsa: x² + y² + D x + E y + F = 0, centred for conditioning.
+    let mut a = na::Matrix3::zeros();
+    let mut b = na::Vector3::zeros();
+    for q in xy {
+        let (x, y) = (q[0] - mx, q[1] - my);
+        let row = na::Vector3::new(x, y, 1.0);
+        a += row * row.transpose();
+        b += row * -(x * x + y * y);
+    }
+    let s = a.lu().solve(&b)?;
+    let (mut cx, mut cy) = (-s[0] / 2.0, -s[1] / 2.0);
+    let mut r = (cx * cx + cy * cy - s[2]).max(0.0).sqrt();
+    for _ in 0..10 {
+        let mut jtj = na::Matrix3::zeros();
+        let mut jtr = na::Vector3::zeros();
+        for q in xy {
+            let (dx, dy) = (q[0] - mx - cx, q[1] - my - cy);
+            let d = (dx * dx + dy * dy).sqrt().max(1e-12);
+            let j = na::Vector3::new(-dx / d, -dy / d, -1.0);
+            let res = d - r;
+            jtj += j * j.transpose();
+            jtr += j * res;
+        }
+        let step = jtj.lu().solve(&jtr)?;
+        cx -= step[0];
+        cy -= step[1];
+        r -= step[2];
+    }
+    let rms = (xy.iter().map(|q| (((q[0] - mx - cx).powi(2) + (q[1] - my - cy).powi(2)).sqrt() - r).powi(2)).sum::<f64>() / m).sqrt();
+    (r.is_finite() && r > 0.0).then_some(([cx + mx, cy + my], r, rms))
+}
+
+/// Linear-interpolated percentile `q` ∈ [0, 1] (NaN-free input).
+pub fn percentile(v: &[f64], q: f64) -> f64 {
+    if v.is_empty() {
+        return f64::NAN;
+    }
+    let mut s = v.to_vec();
+    s.sort_by(f64::total_cmp);
+    let pos = q.clamp(0.0, 1.0) * (s.len() - 1) as f64;
+    let (i, f) = (pos.floor() as usize, pos.fract());
+    if i + 1 < s.len() { s[i] * (1.0 - f) + s[i + 1] * f } else { s[i] }
+}
+
+fn median(v: Vec<f64>) -> Option<f64> {
+    (!v.is_empty()).then(|| percentile(&v, 0.5))
+}
+
+#[cfg(test)]
+mod tests;

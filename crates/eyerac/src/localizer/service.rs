@@ -1,0 +1,321 @@
+//! The localizer as a service: pairs each accepted match result with the
+//! depth frame of the same robot frame (or the nearest in time) and the
+//! camera's pose at that instant, localizes the object(s) and makes the
+//! task goal. It is the client side of dora's action pattern: goals go to
+//! the robot node, whose statuses it relays to the gaze cursor together
+//! with its own explicit failures (an aborted status naming the reason).
+
+use std::collections::{BTreeMap, VecDeque};
+
+use super::{Iso, LocalizeError, Localization, LocalizerConfig, RgbdGeometry, iso_of_pose, localize, pose_of_iso};
+use crate::catalog::Catalog;
+use crate::schema::{ArmState, CameraInfo, DepthImage, FrameRef, GoalState, GoalStatus, MatchResult, ObjectRole, PointCloud, TaskGoal, Vector3, goal_id_for};
+
+#[derive(Debug, Clone, PartialEq)]
+pub struct ServiceConfig {
+    pub localizer: LocalizerConfig,
+    /// Depth frames kept to pair with (a match result lags its frame by the
+    /// detector and matcher: ~0.3 s at 15 fps is 5 frames).
+    pub depth_buffer: usize,
+    /// A depth frame further than this from the colour frame (device clock)
+    /// does not show the same scene.
+    pub max_depth_skew_s: f64,
+    /// End effector → colour camera. When set, the camera pose comes from
+    /// the `arm_state` closest in time; else from the camera's own
+    /// `base_to_camera` (the simulator's camera reports it).
+    pub hand_eye: Option<Iso>,
+    pub arm_buffer: usize,
+    pub max_arm_skew_s: f64,
+    /// The base frame's name in goals (and the arm state's, when given).
+    pub frame_id: String,
+    /// How long a two-object task's primary waits for its secondary.
+    pub secondary_wait_s: f64,
+    /// Two targets closer than this are one object, not two.
+    pub min_secondary_distance_m: f64,
+    /// Points sent with a goal at most (evenly thinned beyond).
+    pub max_cloud_points: usize,
+}
+
+impl Default for ServiceConfig {
+    fn default() -> Self {
+        Self {
+            localizer: LocalizerConfig::default(),
+            depth_buffer: 30,
+            max_depth_skew_s: 0.04,
+            hand_eye: None,
+            arm_buffer: 200,
+            max_arm_skew_s: 0.1,
+            frame_id: "base".into(),
+            secondary_wait_s: 3.0,
+            min_secondary_distance_m: 0.04,
+            max_cloud_points: 20_000,
+        }
+    }
+}
+
+impl ServiceConfig {
+    /// From `LOCALIZER_*` settings. `LOCALIZER_HAND_EYE` is
+    /// `x,y,z,roll,pitch,yaw` (metres, degrees about x, y, z).
+    pub fn from_settings(get: impl Fn(&str) -> Option<String>) -> Result<Self, String> {
+        let d = Self::default();
+        let f = |key: &str, default: f64| crate::settings::number(&get, key, default);
+        let hand_eye = match get("LOCALIZER_HAND_EYE") {
+            None => None,
+            Some(s) => Some(parse_pose6(&s).map_err(|e| format!("LOCALIZER_HAND_EYE={s:?}: {e}"))?),
+        };
+        let cfg = Self {
+            localizer: LocalizerConfig::from_settings(&get)?,
+            depth_buffer: crate::settings::parse(&get, "LOCALIZER_DEPTH_BUFFER", d.depth_buffer)?,
+            max_depth_skew_s: f("LOCALIZER_MAX_DEPTH_SKEW_S", d.max_depth_skew_s)?,
+            hand_eye,
+            arm_buffer: crate::settings::parse(&get, "LOCALIZER_ARM_BUFFER", d.arm_buffer)?,
+            max_arm_skew_s: f("LOCALIZER_MAX_ARM_SKEW_S", d.max_arm_skew_s)?,
+            frame_id: get("LOCALIZER_FRAME_ID").unwrap_or(d.frame_id),
+            secondary_wait_s: f("LOCALIZER_SECONDARY_WAIT_S", d.secondary_wait_s)?,
+            min_secondary_distance_m: f("LOCALIZER_MIN_SECONDARY_DISTANCE_M", d.min_secondary_distance_m)?,
+            max_cloud_points: crate::settings::parse(&get, "LOCALIZER_MAX_CLOUD_POINTS", d.max_cloud_points)?,
+        };
+        if cfg.depth_buffer == 0 || cfg.arm_buffer == 0 || cfg.max_cloud_points == 0 {
+            return Err("LOCALIZER_DEPTH_BUFFER, _ARM_BUFFER and _MAX_CLOUD_POINTS must be at least 1".into());
+        }
+        Ok(cfg)
+    }
+}
+
+/// `x,y,z,roll,pitch,yaw` → pose (metres; degrees about x, y, z).
+pub fn parse_pose6(s: &str) -> Result<Iso, String> {
+    let v: Vec<f64> = s.split(',').map(|p| p.trim().parse::<f64>()).collect::<Result<_, _>>().map_err(|e| e.to_string())?;
+    match v.as_slice() {
+        [x, y, z, r, p, yw] if v.iter().all(|a| a.is_finite()) => Ok(crate::scene::camera::pose_from([*x, *y, *z], [*r, *p, *yw])),
+        _ => Err("expected six finite numbers x,y,z,roll,pitch,yaw".into()),
+    }
+}
+
+#[derive(Debug, Clone, PartialEq)]
+pub enum Output {
+    Goal(TaskGoal),
+    Status(GoalStatus),
+}
+
+struct Waiting {
+    task: String,
+    primary: Localization,
+    frame: FrameRef,
+    since: f64,
+}
+
+pub struct LocalizerService {
+    cfg: ServiceConfig,
+    catalog: Catalog,
+    depth: VecDeque<DepthImage>,
+    camera: Option<(CameraInfo, RgbdGeometry)>,
+    arm: VecDeque<ArmState>,
+    waiting: BTreeMap<u64, Waiting>,
+    /// Selections already answered (goal or failure): later results for
+    /// them are duplicates.
+    answered: VecDeque<u64>,
+    pub drops: BTreeMap<&'static str, u64>,
+    pub last_drop: String,
+    /// The last localization, for logs and benchmarks.
+    pub last: Option<Localization>,
+}
+
+const ANSWERED_KEPT: usize = 256;
+
+impl LocalizerService {
+    pub fn new(cfg: ServiceConfig, catalog: Catalog) -> Self {
+        Self {
+            cfg,
+            catalog,
+            depth: VecDeque::new(),
+            camera: None,
+            arm: VecDeque::new(),
+            waiting: BTreeMap::new(),
+            answered: VecDeque::new(),
+            drops: BTreeMap::new(),
+            last_drop: String::new(),
+            last: None,
+        }
+    }
+
+    pub fn config(&self) -> &ServiceConfig {
+        &self.cfg
+    }
+
+    fn drop(&mut self, kind: &'static str, detail: String) {
+        *self.drops.entry(kind).or_default() += 1;
+        self.last_drop = detail;
+    }
+
+    pub fn on_camera_info(&mut self, c: CameraInfo) {
+        if self.camera.as_ref().is_some_and(|(old, _)| old.color == c.color && old.depth == c.depth && old.depth_to_color == c.depth_to_color && old.depth_scale == c.depth_scale && old.base_to_camera == c.base_to_camera) {
+            return;
+        }
+        match RgbdGeometry::from_camera_info(&c) {
+            Ok(g) => self.camera = Some((c, g)),
+            Err(e) => self.drop("bad-camera-info", e),
+        }
+    }
+
+    pub fn on_depth(&mut self, d: DepthImage) {
+        if let Err(e) = d.validate() {
+            return self.drop("bad-depth", e.to_string());
+        }
+        self.depth.push_back(d);
+        while self.depth.len() > self.cfg.depth_buffer {
+            self.depth.pop_front();
+        }
+    }
+
+    pub fn on_arm_state(&mut self, a: ArmState) {
+        if a.frame_id != self.cfg.frame_id {
+            return self.drop("arm-frame", format!("arm state in frame {:?}, goals are in {:?}", a.frame_id, self.cfg.frame_id));
+        }
+        if let Err(e) = iso_of_pose(&a.ee_pose) {
+            return self.drop("bad-arm-state", e);
+        }
+        self.arm.push_back(a);
+        while self.arm.len() > self.cfg.arm_buffer {
+            self.arm.pop_front();
+        }
+    }
+
+    /// The robot's report on a goal, relayed to the gaze cursor.
+    pub fn on_goal_status(&mut self, g: GoalStatus) -> Vec<Output> {
+        vec![Output::Status(g)]
+    }
+
+    fn abort(&mut self, selection_id: u64, reason: String, now: f64) -> Vec<Output> {
+        self.answer(selection_id);
+        self.waiting.remove(&selection_id);
+        self.drop("localization-failed", format!("selection {selection_id}: {reason}"));
+        vec![Output::Status(GoalStatus { goal_id: goal_id_for(selection_id), status: GoalState::Aborted, message: format!("localizer: {reason}"), timestamp: now })]
+    }
+
+    fn answer(&mut self, selection_id: u64) {
+        self.answered.push_back(selection_id);
+        while self.answered.len() > ANSWERED_KEPT {
+            self.answered.pop_front();
+        }
+    }
+
+    /// The depth frame of `frame`: same camera and index, else the nearest
+    /// in device time within the skew bound.
+    fn depth_for(&self, frame: &FrameRef) -> Option<&DepthImage> {
+        let same = |d: &&DepthImage| d.frame.camera_id == frame.camera_id;
+        self.depth.iter().filter(same).find(|d| d.frame.frame_index == frame.frame_index).or_else(|| {
+            self.depth
+                .iter()
+                .filter(same)
+                .map(|d| ((d.frame.timestamp - frame.timestamp).abs(), d))
+                .filter(|(dt, _)| *dt <= self.cfg.max_depth_skew_s)
+                .min_by(|a, b| a.0.total_cmp(&b.0))
+                .map(|(_, d)| d)
+        })
+    }
+
+    /// Colour camera → base at the instant of `frame`.
+    fn camera_pose(&self, frame: &FrameRef) -> Result<Iso, String> {
+        match (&self.cfg.hand_eye, &self.camera) {
+            (Some(he), _) => {
+                let (dt, a) = self
+                    .arm
+                    .iter()
+                    .map(|a| ((a.timestamp - frame.host_timestamp).abs(), a))
+                    .min_by(|a, b| a.0.total_cmp(&b.0))
+                    .ok_or("no arm state received (needed with LOCALIZER_HAND_EYE)")?;
+                if dt > self.cfg.max_arm_skew_s {
+                    return Err(format!("no arm state within {:.0} ms of the robot frame (nearest {:.0} ms)", self.cfg.max_arm_skew_s * 1e3, dt * 1e3));
+                }
+                Ok(iso_of_pose(&a.ee_pose)? * he)
+            }
+            (None, Some((info, _))) => match &info.base_to_camera {
+                Some(p) => iso_of_pose(p).map_err(|e| format!("camera_info base_to_camera: {e}")),
+                None => Err("no camera pose: the camera reports none and LOCALIZER_HAND_EYE is not set".into()),
+            },
+            (None, None) => Err("no camera_info received".into()),
+        }
+    }
+
+    fn locate(&self, m: &MatchResult) -> Result<Localization, String> {
+        let Ok((bbox, _)) = &m.object else { unreachable!("only accepted results are located") };
+        let (_, geom) = self.camera.as_ref().ok_or("no camera_info received")?;
+        let depth = self.depth_for(&m.robot_frame).ok_or_else(|| {
+            format!("no depth frame for robot frame {} (within {:.0} ms)", m.robot_frame.frame_index, self.cfg.max_depth_skew_s * 1e3)
+        })?;
+        let pose = self.camera_pose(&m.robot_frame)?;
+        if bbox.label.is_empty() {
+            return Err("matched box has no class label".into());
+        }
+        localize(geom, depth, bbox, &pose, &self.cfg.localizer).map_err(|e: LocalizeError| format!("{} {}: {e}", m.role.as_str(), bbox.label))
+    }
+
+    pub fn on_match_result(&mut self, m: &MatchResult, now: f64) -> Vec<Output> {
+        let id = m.selection_id;
+        if self.answered.contains(&id) {
+            self.drop("duplicate-result", format!("selection {id}: already answered"));
+            return Vec::new();
+        }
+        if m.object.is_err() {
+            // The matcher's rejection reaches the gaze cursor directly; a
+            // two-object task without its second object sends nothing.
+            if self.waiting.remove(&id).is_some() {
+                self.answer(id);
+                self.drop("secondary-rejected", format!("selection {id}: second object not matched"));
+            }
+            return Vec::new();
+        }
+        let Some(task) = self.catalog.task(&m.task).cloned() else {
+            return self.abort(id, format!("task {:?} is not in the catalog", m.task), now);
+        };
+        let loc = match self.locate(m) {
+            Ok(l) => l,
+            Err(e) => return self.abort(id, e, now),
+        };
+        self.last = Some(loc.clone());
+        match (m.role, task.secondary.is_some()) {
+            (ObjectRole::Primary, false) => {
+                self.answer(id);
+                vec![Output::Goal(self.goal(id, &m.task, &loc, None, &m.robot_frame))]
+            }
+            (ObjectRole::Primary, true) => {
+                self.waiting.insert(id, Waiting { task: m.task.clone(), primary: loc, frame: m.robot_frame.clone(), since: now });
+                Vec::new()
+            }
+            (ObjectRole::Secondary, _) => {
+                let Some(w) = self.waiting.remove(&id) else {
+                    self.drop("secondary-without-primary", format!("selection {id}: secondary result without a located primary"));
+                    return Vec::new();
+                };
+                let gap = (w.primary.target.translation.vector - loc.target.translation.vector).norm();
+                if gap < self.cfg.min_secondary_distance_m {
+                    return self.abort(id, format!("the second object is the first one ({:.0} mm apart)", gap * 1e3), now);
+                }
+                self.answer(id);
+                vec![Output::Goal(self.goal(id, &w.task, &w.primary, Some(&loc), &w.frame))]
+            }
+        }
+    }
+
+    /// Two-object tasks whose second result never came.
+    pub fn tick(&mut self, now: f64) -> Vec<Output> {
+        let late: Vec<u64> = self.waiting.iter().filter(|(_, w)| now - w.since > self.cfg.secondary_wait_s).map(|(k, _)| *k).collect();
+        late.into_iter().flat_map(|id| self.abort(id, "no result for the second object".into(), now)).collect()
+    }
+
+    fn goal(&self, id: u64, task: &str, primary: &Localization, secondary: Option<&Localization>, frame: &FrameRef) -> TaskGoal {
+        let stride = primary.points.len().div_ceil(self.cfg.max_cloud_points).max(1);
+        let pts: Vec<[f32; 3]> = primary.points.iter().step_by(stride).map(|p| [p.x as f32, p.y as f32, p.z as f32]).collect();
+        TaskGoal {
+            goal_id: goal_id_for(id),
+            selection_id: id,
+            task: task.into(),
+            frame_id: self.cfg.frame_id.clone(),
+            target: pose_of_iso(&primary.target),
+            extent: Vector3 { x: primary.extent.x, y: primary.extent.y, z: primary.extent.z },
+            points: PointCloud::from_points(&pts),
+            secondary_target: secondary.map(|s| pose_of_iso(&s.target)),
+            timestamp: frame.host_timestamp,
+        }
+    }
+}

@@ -1,0 +1,57 @@
+//! `eyerac-localize bench`: the localizer on random simulated tabletops,
+//! objects 0.4–1.2 m from the robot's camera, against ground truth.
+
+use std::path::PathBuf;
+
+use clap::{Parser, Subcommand};
+use eyerac::catalog::Catalog;
+use eyerac::localizer::LocalizerConfig;
+use eyerac::localizer::eval::{EvalOptions, evaluate, report};
+use eyerac::scene::scenario::repo_root_of;
+use eyerac::scene::spec::{ObjectLibrary, SceneSpec};
+use eyre::eyre;
+
+#[derive(Parser)]
+#[command(version, about)]
+struct Cli {
+    #[command(subcommand)]
+    cmd: Cmd,
+}
+
+#[derive(Subcommand)]
+enum Cmd {
+    /// Position error of the localizer's target against the objects' true
+    /// centres (LOCALIZER_* settings from the environment apply).
+    Bench {
+        #[arg(long, default_value_t = 40)]
+        views: usize,
+        #[arg(long, default_value_t = 7)]
+        seed: u64,
+        /// Each box side moves by up to this share of its size (detector noise).
+        #[arg(long, default_value_t = 0.03)]
+        box_jitter: f64,
+        #[arg(long = "template", default_values = ["scenes/kitchen-a.yml", "scenes/kitchen-b.yml"])]
+        templates: Vec<PathBuf>,
+        #[arg(long, default_value = "scenes/objects.yml")]
+        objects: PathBuf,
+        #[arg(long, default_value = "config/tasks.yml")]
+        catalog: PathBuf,
+    },
+}
+
+fn main() -> eyre::Result<()> {
+    match Cli::parse().cmd {
+        Cmd::Bench { views, seed, box_jitter, templates, objects, catalog } => {
+            let lib = ObjectLibrary::load(&objects).map_err(|e| eyre!(e))?;
+            let cat = Catalog::load(&catalog).map_err(|e| eyre!(e))?;
+            let temps: Vec<SceneSpec> = templates.iter().map(|p| SceneSpec::load(p)).collect::<Result<_, _>>().map_err(|e| eyre!(e))?;
+            let icons = repo_root_of(&catalog).join("assets/icons");
+            let cfg = LocalizerConfig::from_settings(eyerac::settings::env).map_err(|e| eyre!(e))?;
+            let cases = evaluate(&temps, &lib, &cat, &icons, &EvalOptions { views, seed, box_jitter }, &cfg).map_err(|e| eyre!(e))?;
+            println!("localizer accuracy: {views} random views (seed {seed}), box jitter ±{:.0}%, objects {}–{} m, ≥60% visible, not cut by the image edge", box_jitter * 100.0, eyerac::localizer::eval::MIN_DEPTH_M, eyerac::localizer::eval::MAX_DEPTH_M);
+            print!("{}", report(&cases));
+            println!("goal: p50 ≤ 10 mm, p95 ≤ 20 mm (error of the target against the object's true centre; centroid50: the visible surface's centroid, for comparison)");
+        }
+    }
+    Ok(())
+}
