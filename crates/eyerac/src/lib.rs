@@ -13,6 +13,7 @@ pub mod localizer;
 pub mod matcher;
 pub mod monitor;
 pub mod pupil;
+pub mod robot;
 pub mod scene;
 pub mod schema;
 pub mod settings;

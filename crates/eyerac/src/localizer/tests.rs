@@ -156,3 +156,160 @@ fn simulated_tabletops_meet_the_median_accuracy() {
     assert!(cases.len() >= 20 && located * 10 >= cases.len() * 9, "{located} of {}", cases.len());
     assert!(p50 <= 0.01, "median {p50}");
 }
+
+mod service_tests {
+    use super::*;
+    use crate::localizer::service::{LocalizerService, Output, ServiceConfig, parse_pose6};
+    use crate::schema::{ArmState, GoalState, GoalStatus, MatchMethod, MatchResult, ObjectRole};
+
+    struct Rig {
+        s: Scenario,
+        svc: LocalizerService,
+    }
+
+    fn rig(cfg: ServiceConfig) -> Rig {
+        let s = su("su1");
+        let cat = crate::catalog::Catalog::load(&repo().join("config/tasks.yml")).unwrap();
+        Rig { s, svc: LocalizerService::new(cfg, cat) }
+    }
+
+    impl Rig {
+        /// Feeds robot frame `index` (device time index/10 s, host 1000 + that).
+        fn frame(&mut self, index: u64) {
+            let t = index as f64 / 10.0;
+            let (_, depth, info) = self.s.robot_messages(index, t, 1000.0 + t).unwrap();
+            self.svc.on_camera_info(info);
+            self.svc.on_depth(depth);
+        }
+        fn result(&self, selection_id: u64, task: &str, object: &str, role: ObjectRole, index: u64) -> MatchResult {
+            let truth = self.s.render_robot(index, 0.0).unwrap().truth;
+            let o = truth.objects.iter().find(|o| o.id == object).unwrap();
+            let t = index as f64 / 10.0;
+            MatchResult {
+                selection_id,
+                task: task.into(),
+                role,
+                method: Some(MatchMethod::Comparative),
+                object: Ok((truth_box(o.bbox.unwrap(), &o.class), o.class_id)),
+                robot_frame: crate::schema::FrameRef { camera_id: "robot".into(), frame_index: index, timestamp: t, host_timestamp: 1000.0 + t },
+                ..Default::default()
+            }
+        }
+        fn truth(&self, object: &str) -> V3 {
+            V3::from(self.s.render_robot(0, 0.0).unwrap().truth.objects.iter().find(|o| o.id == object).unwrap().position)
+        }
+    }
+
+    fn goal_of(out: &[Output]) -> &crate::schema::TaskGoal {
+        match out {
+            [Output::Goal(g)] => g,
+            other => panic!("expected one goal, got {other:?}"),
+        }
+    }
+
+    fn aborted(out: &[Output]) -> &GoalStatus {
+        match out {
+            [Output::Status(s)] if s.status == GoalState::Aborted => s,
+            other => panic!("expected an abort, got {other:?}"),
+        }
+    }
+
+    #[test]
+    fn a_match_becomes_a_goal_at_the_object_from_the_same_robot_frame() {
+        let mut r = rig(ServiceConfig::default());
+        for i in 0..5 {
+            r.frame(i);
+        }
+        let m = r.result(7, "drink", "cup-1", ObjectRole::Primary, 2);
+        let out = r.svc.on_match_result(&m, 2000.0);
+        let g = goal_of(&out);
+        assert_eq!((g.goal_id.as_str(), g.selection_id, g.task.as_str(), g.frame_id.as_str()), ("selection-7", 7, "drink", "base"));
+        let p = V3::new(g.target.position.x, g.target.position.y, g.target.position.z);
+        assert!((p - r.truth("cup-1")).norm() < 0.015, "{p:?}");
+        let cloud = g.points.to_points().unwrap();
+        assert!(cloud.len() > 500 && g.extent.z > 0.06 && g.extent.z < 0.11, "{} points, extent {:?}", cloud.len(), g.extent);
+        assert_eq!(g.timestamp, 1000.2);
+        // The same selection again is a duplicate, not a second goal.
+        assert!(r.svc.on_match_result(&m, 2000.1).is_empty());
+        assert_eq!(r.svc.drops.get("duplicate-result"), Some(&1));
+    }
+
+    #[test]
+    fn no_depth_for_the_frame_or_no_camera_pose_aborts_with_the_reason() {
+        let mut r = rig(ServiceConfig::default());
+        let m = r.result(1, "drink", "cup-1", ObjectRole::Primary, 9);
+        assert!(aborted(&r.svc.on_match_result(&m, 1.0)).message.contains("no camera_info"));
+        r.frame(0);
+        let m = r.result(2, "drink", "cup-1", ObjectRole::Primary, 9);
+        let s = aborted(&r.svc.on_match_result(&m, 1.0)).clone();
+        assert_eq!(s.goal_id, "selection-2");
+        assert!(s.message.contains("no depth frame for robot frame 9"), "{}", s.message);
+        // A hand-eye setting without arm states: no pose, no goal.
+        let mut r = rig(ServiceConfig { hand_eye: Some(Iso::identity()), ..Default::default() });
+        r.frame(0);
+        let m = r.result(3, "drink", "cup-1", ObjectRole::Primary, 0);
+        assert!(aborted(&r.svc.on_match_result(&m, 1.0)).message.contains("no arm state"));
+        // A task the catalog does not know.
+        let m = r.result(4, "juggle", "cup-1", ObjectRole::Primary, 0);
+        assert!(aborted(&r.svc.on_match_result(&m, 1.0)).message.contains("not in the catalog"));
+    }
+
+    #[test]
+    fn the_camera_pose_can_come_from_the_arm_and_the_hand_eye_calibration() {
+        let he = &su("su1").spec.robot.hand_eye.clone();
+        let he_text = format!("{},{},{},{},{},{}", he.translation[0], he.translation[1], he.translation[2], he.rpy_deg[0], he.rpy_deg[1], he.rpy_deg[2]);
+        let mut r = rig(ServiceConfig { hand_eye: Some(parse_pose6(&he_text).unwrap()), ..Default::default() });
+        r.frame(0);
+        let ee = pose_of_iso(&r.s.base_to_ee);
+        r.svc.on_arm_state(ArmState { frame_id: "base".into(), ee_pose: ee, moving: false, timestamp: 1000.03 });
+        let out = r.svc.on_match_result(&r.result(5, "pick", "bottle-1", ObjectRole::Primary, 0), 1.0);
+        let g = goal_of(&out);
+        let p = V3::new(g.target.position.x, g.target.position.y, g.target.position.z);
+        assert!((p - r.truth("bottle-1")).norm() < 0.015);
+        // An arm state too far from the frame's time does not count.
+        let mut r2 = rig(ServiceConfig { hand_eye: Some(Iso::identity()), ..Default::default() });
+        r2.frame(0);
+        r2.svc.on_arm_state(ArmState { frame_id: "base".into(), ee_pose: ee, moving: false, timestamp: 1003.0 });
+        assert!(aborted(&r2.svc.on_match_result(&r2.result(6, "pick", "bottle-1", ObjectRole::Primary, 0), 1.0)).message.contains("within 100 ms"));
+        assert!(parse_pose6("1,2,3").is_err() && parse_pose6("1,2,3,4,5,nan").is_err());
+    }
+
+    #[test]
+    fn fill_cup_waits_for_the_second_object_and_refuses_the_same_one_twice() {
+        let mut r = rig(ServiceConfig::default());
+        r.frame(0);
+        assert!(r.svc.on_match_result(&r.result(8, "fill-cup", "bottle-1", ObjectRole::Primary, 0), 1.0).is_empty());
+        let out = r.svc.on_match_result(&r.result(8, "fill-cup", "cup-1", ObjectRole::Secondary, 0), 1.2);
+        let g = goal_of(&out);
+        let s = g.secondary_target.expect("second target");
+        assert!((V3::new(s.position.x, s.position.y, s.position.z) - r.truth("cup-1")).norm() < 0.015);
+        assert!((V3::new(g.target.position.x, g.target.position.y, g.target.position.z) - r.truth("bottle-1")).norm() < 0.015);
+        // The same object as both: refused.
+        r.svc.on_match_result(&r.result(9, "fill-cup", "cup-1", ObjectRole::Primary, 0), 2.0);
+        assert!(aborted(&r.svc.on_match_result(&r.result(9, "fill-cup", "cup-1", ObjectRole::Secondary, 0), 2.1)).message.contains("is the first one"));
+        // No second result in time: aborted by the tick.
+        r.svc.on_match_result(&r.result(10, "fill-cup", "bottle-1", ObjectRole::Primary, 0), 3.0);
+        assert!(r.svc.tick(4.0).is_empty());
+        assert!(aborted(&r.svc.tick(6.5)).message.contains("second object"));
+        // A rejected second object: nothing is sent, the primary is dropped.
+        r.svc.on_match_result(&r.result(11, "fill-cup", "bottle-1", ObjectRole::Primary, 0), 7.0);
+        let mut rejected = r.result(11, "fill-cup", "cup-1", ObjectRole::Secondary, 0);
+        rejected.object = Err("no match".into());
+        assert!(r.svc.on_match_result(&rejected, 7.1).is_empty());
+        assert!(r.svc.tick(20.0).is_empty());
+    }
+
+    #[test]
+    fn robot_statuses_are_relayed_and_bad_inputs_counted() {
+        let mut r = rig(ServiceConfig::default());
+        let st = GoalStatus { goal_id: "selection-1".into(), status: GoalState::Executing, message: String::new(), timestamp: 1.0 };
+        assert_eq!(r.svc.on_goal_status(st.clone()), vec![Output::Status(st)]);
+        let (_, mut depth, mut info) = r.s.robot_messages(0, 0.0, 0.0).unwrap();
+        depth.depth_scale = 0.0;
+        r.svc.on_depth(depth);
+        info.color.fx = f64::NAN;
+        r.svc.on_camera_info(info);
+        r.svc.on_arm_state(ArmState { frame_id: "world".into(), ..Default::default() });
+        assert_eq!([r.svc.drops.get("bad-depth"), r.svc.drops.get("bad-camera-info"), r.svc.drops.get("arm-frame")], [Some(&1); 3]);
+    }
+}

@@ -1,0 +1,226 @@
+//! The reference robot: a simulated arm that takes task goals the way a
+//! real arm node must (see docs/robot-interface.md). It checks each goal
+//! (frame, known task, finite target inside its reach), runs one goal at a
+//! time, reports accepted → executing → succeeded, or aborted with the
+//! reason, and honours cancels. Pure: the caller passes the clock.
+
+use std::collections::BTreeSet;
+
+use crate::localizer::{Iso, iso_of_pose, pose_of_iso};
+use crate::schema::{ArmState, GoalCancel, GoalState, GoalStatus, Pose, TaskGoal};
+
+#[derive(Debug, Clone, PartialEq)]
+pub struct ArmConfig {
+    pub frame_id: String,
+    /// Reach: targets between these distances from the shoulder, metres
+    /// (Kinova Gen3: 0.902 m).
+    pub max_reach_m: f64,
+    pub min_reach_m: f64,
+    /// Shoulder height above the base frame's origin.
+    pub shoulder_z_m: f64,
+    /// Targets below this height are under the table the arm stands on.
+    pub min_z_m: f64,
+    /// Tool speed and the time the task itself takes once there.
+    pub speed_m_s: f64,
+    pub task_s: f64,
+    /// Tasks this arm can do (empty: any).
+    pub tasks: BTreeSet<String>,
+    /// End effector → base while holding the camera for the user.
+    pub home: Iso,
+}
+
+impl Default for ArmConfig {
+    fn default() -> Self {
+        Self {
+            frame_id: "base".into(),
+            max_reach_m: 0.902,
+            min_reach_m: 0.12,
+            shoulder_z_m: 0.24,
+            min_z_m: -0.02,
+            speed_m_s: 0.2,
+            task_s: 2.0,
+            tasks: BTreeSet::new(),
+            home: Iso::identity(),
+        }
+    }
+}
+
+#[derive(Debug, Clone, PartialEq)]
+struct Running {
+    goal_id: String,
+    done_at: f64,
+}
+
+#[derive(Debug, Clone, PartialEq)]
+pub struct SimArm {
+    cfg: ArmConfig,
+    running: Option<Running>,
+    pub completed: u64,
+    pub aborted: u64,
+}
+
+fn status(goal_id: &str, s: GoalState, message: impl Into<String>, now: f64) -> GoalStatus {
+    GoalStatus { goal_id: goal_id.into(), status: s, message: message.into(), timestamp: now }
+}
+
+impl SimArm {
+    pub fn new(cfg: ArmConfig) -> Self {
+        Self { cfg, running: None, completed: 0, aborted: 0 }
+    }
+
+    /// Why the arm cannot reach `p` (None: it can).
+    fn unreachable(&self, what: &str, p: &Pose) -> Option<String> {
+        let iso = match iso_of_pose(p) {
+            Ok(i) => i,
+            Err(e) => return Some(format!("{what}: {e}")),
+        };
+        let t = iso.translation.vector;
+        let r = (t - nalgebra::Vector3::new(0.0, 0.0, self.cfg.shoulder_z_m)).norm();
+        if r > self.cfg.max_reach_m {
+            return Some(format!("{what} is {r:.2} m from the shoulder, beyond the {:.2} m reach", self.cfg.max_reach_m));
+        }
+        if r < self.cfg.min_reach_m {
+            return Some(format!("{what} is {r:.2} m from the shoulder, inside the arm's own body"));
+        }
+        if t.z < self.cfg.min_z_m {
+            return Some(format!("{what} is {:.2} m below the base", -t.z));
+        }
+        None
+    }
+
+    pub fn on_goal(&mut self, g: &TaskGoal, now: f64) -> Vec<GoalStatus> {
+        let reject = |arm: &mut Self, why: String| {
+            arm.aborted += 1;
+            vec![status(&g.goal_id, GoalState::Aborted, why, now)]
+        };
+        if let Some(r) = &self.running {
+            return reject(self, format!("busy with {}", r.goal_id));
+        }
+        if g.frame_id != self.cfg.frame_id {
+            return reject(self, format!("goal in frame {:?}, the arm works in {:?}", g.frame_id, self.cfg.frame_id));
+        }
+        if !self.cfg.tasks.is_empty() && !self.cfg.tasks.contains(&g.task) {
+            return reject(self, format!("task {:?} is not one this arm does", g.task));
+        }
+        let mut checks = vec![("target", g.target)];
+        checks.extend(g.secondary_target.map(|s| ("second target", s)));
+        if let Some(why) = checks.iter().find_map(|(what, p)| self.unreachable(what, p)) {
+            return reject(self, why);
+        }
+        // Out and back along straight lines, plus the task itself.
+        let home = self.cfg.home.translation.vector;
+        let mut path = 0.0;
+        let mut at = home;
+        for (_, p) in &checks {
+            let t = nalgebra::Vector3::new(p.position.x, p.position.y, p.position.z);
+            path += (t - at).norm();
+            at = t;
+        }
+        path += (home - at).norm();
+        let done_at = now + path / self.cfg.speed_m_s + self.cfg.task_s;
+        self.running = Some(Running { goal_id: g.goal_id.clone(), done_at });
+        vec![
+            status(&g.goal_id, GoalState::Accepted, format!("{} at [{:.3}, {:.3}, {:.3}]", g.task, g.target.position.x, g.target.position.y, g.target.position.z), now),
+            status(&g.goal_id, GoalState::Executing, format!("{:.1} s", done_at - now), now),
+        ]
+    }
+
+    pub fn on_cancel(&mut self, c: &GoalCancel, now: f64) -> Vec<GoalStatus> {
+        match &self.running {
+            Some(r) if r.goal_id == c.goal_id => {
+                self.running = None;
+                vec![status(&c.goal_id, GoalState::Canceled, format!("cancelled: {}", c.reason), now)]
+            }
+            // Nothing of that id runs: say so, the sender may be waiting.
+            _ => vec![status(&c.goal_id, GoalState::Canceled, "not running", now)],
+        }
+    }
+
+    pub fn tick(&mut self, now: f64) -> Vec<GoalStatus> {
+        match &self.running {
+            Some(r) if now >= r.done_at => {
+                let id = r.goal_id.clone();
+                self.running = None;
+                self.completed += 1;
+                vec![status(&id, GoalState::Succeeded, "done", now)]
+            }
+            _ => Vec::new(),
+        }
+    }
+
+    pub fn busy(&self) -> bool {
+        self.running.is_some()
+    }
+
+    /// The simulated arm holds the camera at its home pose throughout: the
+    /// simulated robot camera's view is still.
+    pub fn state(&self, now: f64) -> ArmState {
+        ArmState { frame_id: self.cfg.frame_id.clone(), ee_pose: pose_of_iso(&self.cfg.home), moving: self.busy(), timestamp: now }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::schema::{Quaternion, Vector3};
+
+    fn goal(id: &str, x: f64, y: f64, z: f64) -> TaskGoal {
+        TaskGoal {
+            goal_id: id.into(),
+            task: "drink".into(),
+            frame_id: "base".into(),
+            target: Pose { position: Vector3 { x, y, z }, orientation: Quaternion::default() },
+            ..Default::default()
+        }
+    }
+
+    #[test]
+    fn a_reachable_goal_runs_to_success_and_one_at_a_time() {
+        let mut arm = SimArm::new(ArmConfig::default());
+        let s = arm.on_goal(&goal("selection-1", 0.5, 0.1, 0.05), 10.0);
+        assert_eq!(s.iter().map(|s| s.status).collect::<Vec<_>>(), [GoalState::Accepted, GoalState::Executing]);
+        assert!(arm.state(10.0).moving);
+        let busy = arm.on_goal(&goal("selection-2", 0.5, 0.0, 0.05), 10.5);
+        assert_eq!(busy[0].status, GoalState::Aborted);
+        assert!(busy[0].message.contains("busy with selection-1"));
+        assert!(arm.tick(10.6).is_empty());
+        let done = arm.tick(30.0);
+        assert_eq!((done[0].goal_id.as_str(), done[0].status), ("selection-1", GoalState::Succeeded));
+        assert!(!arm.busy() && arm.completed == 1);
+    }
+
+    #[test]
+    fn unreachable_wrong_frame_unknown_task_and_bad_poses_are_aborted() {
+        let mut cfg = ArmConfig::default();
+        cfg.tasks = ["drink".to_string()].into();
+        let mut arm = SimArm::new(cfg);
+        let far = goal("g", 1.5, 0.0, 0.0);
+        let mut wrong_frame = goal("g", 0.5, 0.0, 0.0);
+        wrong_frame.frame_id = "camera".into();
+        let mut task = goal("g", 0.5, 0.0, 0.0);
+        task.task = "juggle".into();
+        let mut nan = goal("g", f64::NAN, 0.0, 0.0);
+        nan.target.orientation.w = 1.0;
+        let mut second = goal("g", 0.5, 0.0, 0.0);
+        second.secondary_target = Some(far.target);
+        for (g, why) in [(far, "reach"), (goal("g", 0.0, 0.0, 0.25), "body"), (goal("g", 0.5, 0.0, -0.3), "below"), (wrong_frame, "frame"), (task, "juggle"), (nan, "non-finite"), (second, "second target")] {
+            let s = arm.on_goal(&g, 0.0);
+            assert_eq!(s.len(), 1);
+            assert_eq!(s[0].status, GoalState::Aborted);
+            assert!(s[0].message.contains(why), "{why}: {}", s[0].message);
+        }
+        assert!(!arm.busy());
+    }
+
+    #[test]
+    fn cancel_stops_the_running_goal_only() {
+        let mut arm = SimArm::new(ArmConfig::default());
+        arm.on_goal(&goal("selection-4", 0.5, 0.1, 0.05), 0.0);
+        let other = arm.on_cancel(&GoalCancel { goal_id: "selection-3".into(), reason: "stop".into(), timestamp: 0.1 }, 0.1);
+        assert_eq!(other[0].message, "not running");
+        assert!(arm.busy());
+        let c = arm.on_cancel(&GoalCancel { goal_id: "selection-4".into(), reason: "stop pictogram".into(), timestamp: 0.2 }, 0.2);
+        assert_eq!(c[0].status, GoalState::Canceled);
+        assert!(!arm.busy() && arm.tick(100.0).is_empty());
+    }
+}
