@@ -16,5 +16,6 @@ pub mod pupil;
 pub mod robot;
 pub mod scene;
 pub mod schema;
+pub mod session;
 pub mod settings;
 pub mod telemetry;

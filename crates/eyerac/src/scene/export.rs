@@ -83,26 +83,9 @@ pub fn render_session(s: &Scenario, out: &Path, seconds: f64, fps: f64, robot_fp
         n_robot += 1;
     }
     let info = s.camera_info(0.0);
-    let json = camera_info_json(&info);
+    let json = crate::session::camera_info_json(&info);
     std::fs::write(out.join("camera_info.json"), serde_json::to_string_pretty(&json).map_err(|e| e.to_string())?).map_err(|e| e.to_string())?;
     Ok((n_world, n_robot))
-}
-
-/// The session folder's `camera_info.json` (same fields as the schema's CameraInfo).
-pub fn camera_info_json(c: &crate::schema::CameraInfo) -> serde_json::Value {
-    let k = |i: &crate::schema::Intrinsics| {
-        serde_json::json!({"width": i.width, "height": i.height, "fx": i.fx, "fy": i.fy, "ppx": i.ppx, "ppy": i.ppy, "model": i.model, "coeffs": i.coeffs})
-    };
-    let v = |v: &crate::schema::Vector3| [v.x, v.y, v.z];
-    let q = |q: &crate::schema::Quaternion| [q.x, q.y, q.z, q.w];
-    serde_json::json!({
-        "camera_id": c.camera_id,
-        "color": k(&c.color),
-        "depth": k(&c.depth),
-        "depth_to_color": {"translation": v(&c.depth_to_color.translation), "rotation_xyzw": q(&c.depth_to_color.rotation)},
-        "depth_scale": c.depth_scale,
-        "base_to_camera": c.base_to_camera.as_ref().map(|p| serde_json::json!({"position": v(&p.position), "orientation_xyzw": q(&p.orientation)})),
-    })
 }
 
 /// Which detector a training set is for.

@@ -1,0 +1,175 @@
+//! Recorded session folders: the layout the simulator writes
+//! (`eyerac-scene render`) and a real run can record, read back for replay.
+//!
+//! ```text
+//! camera_info.json          the robot camera's model (CameraInfo fields)
+//! robot/color/NNNNNN.png    colour frames (8-bit BGR)
+//! robot/depth/NNNNNN.png    depth frames (16-bit, device units)
+//! robot.jsonl               one JSON object per robot frame, with `t` (s)
+//! world/…, world.jsonl, gaze.jsonl   the user's side
+//! ```
+
+use std::path::{Path, PathBuf};
+
+use arrow_buffer::Buffer;
+use serde_json::{Value, json};
+
+use crate::schema::{CameraInfo, DepthImage, FrameRef, Image, Intrinsics, Pose, Quaternion, Transform, Vector3, encoding};
+
+/// `camera_info.json` of a CameraInfo.
+pub fn camera_info_json(c: &CameraInfo) -> Value {
+    let k = |i: &Intrinsics| json!({"width": i.width, "height": i.height, "fx": i.fx, "fy": i.fy, "ppx": i.ppx, "ppy": i.ppy, "model": i.model, "coeffs": i.coeffs});
+    let v = |v: &Vector3| [v.x, v.y, v.z];
+    let q = |q: &Quaternion| [q.x, q.y, q.z, q.w];
+    json!({
+        "camera_id": c.camera_id,
+        "color": k(&c.color),
+        "depth": k(&c.depth),
+        "depth_to_color": {"translation": v(&c.depth_to_color.translation), "rotation_xyzw": q(&c.depth_to_color.rotation)},
+        "depth_scale": c.depth_scale,
+        "base_to_camera": c.base_to_camera.as_ref().map(|p| json!({"position": v(&p.position), "orientation_xyzw": q(&p.orientation)})),
+    })
+}
+
+/// The CameraInfo of a `camera_info.json`.
+pub fn camera_info_from_json(j: &Value) -> Result<CameraInfo, String> {
+    let num = |v: &Value, key: &str| v[key].as_f64().ok_or_else(|| format!("camera_info.json: {key} missing or not a number"));
+    let nums = |v: &Value, key: &str, n: usize| -> Result<Vec<f64>, String> {
+        let a = v[key].as_array().ok_or_else(|| format!("camera_info.json: {key} missing"))?;
+        let out: Vec<f64> = a.iter().filter_map(Value::as_f64).collect();
+        if out.len() == n && a.len() == n { Ok(out) } else { Err(format!("camera_info.json: {key} needs {n} numbers")) }
+    };
+    let k = |v: &Value, name: &str| -> Result<Intrinsics, String> {
+        let v = &v[name];
+        let dim = |key: &str| v[key].as_u64().and_then(|x| u32::try_from(x).ok()).ok_or_else(|| format!("camera_info.json: {name}.{key} missing"));
+        Ok(Intrinsics {
+            width: dim("width")?,
+            height: dim("height")?,
+            fx: num(v, "fx")?,
+            fy: num(v, "fy")?,
+            ppx: num(v, "ppx")?,
+            ppy: num(v, "ppy")?,
+            model: v["model"].as_str().unwrap_or("none").into(),
+            coeffs: v["coeffs"].as_array().map(|a| a.iter().filter_map(Value::as_f64).collect()).unwrap_or_default(),
+        })
+    };
+    let vec3 = |v: &[f64]| Vector3 { x: v[0], y: v[1], z: v[2] };
+    let quat = |q: &[f64]| Quaternion { x: q[0], y: q[1], z: q[2], w: q[3] };
+    let e = &j["depth_to_color"];
+    let base_to_camera = match &j["base_to_camera"] {
+        Value::Null => None,
+        p => Some(Pose { position: vec3(&nums(p, "position", 3)?), orientation: quat(&nums(p, "orientation_xyzw", 4)?) }),
+    };
+    Ok(CameraInfo {
+        camera_id: j["camera_id"].as_str().unwrap_or("robot").into(),
+        color: k(j, "color")?,
+        depth: k(j, "depth")?,
+        depth_to_color: Transform { translation: vec3(&nums(e, "translation", 3)?), rotation: quat(&nums(e, "rotation_xyzw", 4)?) },
+        depth_scale: num(j, "depth_scale")? as f32,
+        base_to_camera,
+        timestamp: 0.0,
+    })
+}
+
+/// The robot camera's side of a session folder.
+#[derive(Debug)]
+pub struct RobotRecording {
+    pub dir: PathBuf,
+    pub camera: CameraInfo,
+    /// Device time of each frame, seconds.
+    pub times: Vec<f64>,
+}
+
+impl RobotRecording {
+    pub fn open(dir: &Path) -> Result<Self, String> {
+        let info_path = dir.join("camera_info.json");
+        let text = std::fs::read_to_string(&info_path).map_err(|e| format!("{}: {e}", info_path.display()))?;
+        let camera = camera_info_from_json(&serde_json::from_str(&text).map_err(|e| format!("{}: {e}", info_path.display()))?)?;
+        let mut times = Vec::new();
+        let log = dir.join("robot.jsonl");
+        let text = std::fs::read_to_string(&log).map_err(|e| format!("{}: {e}", log.display()))?;
+        for (i, line) in text.lines().enumerate().filter(|(_, l)| !l.trim().is_empty()) {
+            let v: Value = serde_json::from_str(line).map_err(|e| format!("{}:{}: {e}", log.display(), i + 1))?;
+            let t = v["t"].as_f64().ok_or_else(|| format!("{}:{}: no `t`", log.display(), i + 1))?;
+            if times.last().is_some_and(|&p| t <= p) {
+                return Err(format!("{}:{}: time {t} does not increase", log.display(), i + 1));
+            }
+            times.push(t);
+        }
+        if times.is_empty() {
+            return Err(format!("{}: no frames", log.display()));
+        }
+        Ok(Self { dir: dir.to_path_buf(), camera, times })
+    }
+
+    pub fn len(&self) -> usize {
+        self.times.len()
+    }
+
+    pub fn is_empty(&self) -> bool {
+        self.times.is_empty()
+    }
+
+    /// Frame `i`'s colour and depth, checked against the camera model, tagged with `frame`.
+    pub fn frame(&self, i: usize, frame: FrameRef) -> Result<(Image, DepthImage), String> {
+        use opencv::prelude::*;
+        let read = |sub: &str, flags: i32| -> Result<opencv::core::Mat, String> {
+            let p = self.dir.join(format!("robot/{sub}/{i:06}.png"));
+            let m = opencv::imgcodecs::imread(p.to_str().ok_or("path not UTF-8")?, flags).map_err(|e| e.message)?;
+            if m.empty() { Err(format!("{}: missing or unreadable", p.display())) } else { Ok(m) }
+        };
+        let c = read("color", opencv::imgcodecs::IMREAD_COLOR)?;
+        let d = read("depth", opencv::imgcodecs::IMREAD_UNCHANGED)?;
+        let (ck, dk) = (&self.camera.color, &self.camera.depth);
+        if (c.cols() as u32, c.rows() as u32) != (ck.width, ck.height) {
+            return Err(format!("colour frame {i} is {}x{}, the camera model {}x{}", c.cols(), c.rows(), ck.width, ck.height));
+        }
+        if (d.cols() as u32, d.rows() as u32) != (dk.width, dk.height) || d.typ() != opencv::core::CV_16UC1 {
+            return Err(format!("depth frame {i} is {}x{} type {}, expected {}x{} 16-bit", d.cols(), d.rows(), d.typ(), dk.width, dk.height));
+        }
+        let color = Image { width: ck.width, height: ck.height, encoding: encoding::BGR8.into(), data: Buffer::from_vec(c.data_bytes().map_err(|e| e.message)?.to_vec()), frame: frame.clone() };
+        let raw: Vec<u8> = d.data_typed::<u16>().map_err(|e| e.message)?.iter().flat_map(|v| v.to_le_bytes()).collect();
+        let depth = DepthImage { width: dk.width, height: dk.height, encoding: encoding::MONO16.into(), data: Buffer::from_vec(raw), depth_scale: self.camera.depth_scale, frame };
+        Ok((color, depth))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn camera_info_survives_the_json_round_trip_and_bad_files_are_refused() {
+        let model = crate::scene::rig::d455("d455-1280x720").unwrap();
+        let pose = crate::scene::camera::pose_from([0.1, 0.2, 0.4], [10.0, 20.0, 30.0]);
+        let c = model.camera_info(Some(&pose), 0.0);
+        assert_eq!(camera_info_from_json(&camera_info_json(&c)).unwrap(), c);
+        let none = model.camera_info(None, 0.0);
+        assert_eq!(camera_info_from_json(&camera_info_json(&none)).unwrap(), none);
+        let mut broken = camera_info_json(&c);
+        broken["depth_to_color"]["translation"] = json!([1.0, 2.0]);
+        assert!(camera_info_from_json(&broken).unwrap_err().contains("translation"));
+        assert!(RobotRecording::open(Path::new("/nonexistent")).unwrap_err().contains("camera_info.json"));
+    }
+
+    #[test]
+    fn a_rendered_session_replays_the_frames_it_wrote() {
+        let repo = Path::new(env!("CARGO_MANIFEST_DIR")).join("../..").canonicalize().unwrap();
+        let s = crate::scene::scenario::Scenario::load(&repo.join("scenarios/su1.yml"), &repo).unwrap();
+        let dir = std::env::temp_dir().join(format!("eyerac-replay-{}", std::process::id()));
+        let _ = std::fs::remove_dir_all(&dir);
+        crate::scene::export::render_session(&s, &dir, 0.2, 5.0, 10.0, 100.0).unwrap();
+        let rec = RobotRecording::open(&dir).unwrap();
+        assert_eq!(rec.len(), 2);
+        assert_eq!(rec.camera, s.camera_info(0.0));
+        let (color, depth) = rec.frame(1, FrameRef { frame_index: 1, ..Default::default() }).unwrap();
+        let (c0, d0, _) = s.robot_messages(1, 0.1, 0.0).unwrap();
+        assert_eq!((color.data.as_slice(), depth.data.as_slice()), (c0.data.as_slice(), d0.data.as_slice()));
+        color.validate().unwrap();
+        depth.validate().unwrap();
+        // A missing frame is an error naming the file.
+        std::fs::remove_file(dir.join("robot/depth/000001.png")).unwrap();
+        assert!(rec.frame(1, FrameRef::default()).unwrap_err().contains("000001.png"));
+        std::fs::remove_dir_all(&dir).unwrap();
+    }
+}

@@ -1,0 +1,74 @@
+//! dora node: the localizer. Inputs `match_result`, `depth`, `camera_info`,
+//! optional `arm_state`, `goal_status` (from the robot node), `tick`;
+//! outputs `goal` (TaskGoal, to the robot) and `goal_status` (the robot's
+//! statuses relayed, plus its own aborts, to the gaze cursor). All logic is
+//! in `eyerac::localizer::service`; settings `LOCALIZER_*` (docs/localizer.md).
+
+use dora_node_api::dora_core::config::DataId;
+use dora_node_api::{DoraNode, Event, MetadataParameters};
+use eyerac::catalog::Catalog;
+use eyerac::localizer::service::{LocalizerService, Output, ServiceConfig};
+use eyerac::pupil::clock::host_now;
+use eyerac::schema::{ArmState, CameraInfo, DepthImage, GoalStatus, MatchResult, Message};
+use eyerac::telemetry::Counters;
+use eyre::{Context, eyre};
+
+fn main() -> eyre::Result<()> {
+    let cfg = ServiceConfig::from_settings(eyerac::settings::env).map_err(|e| eyre!(e))?;
+    let catalog_path = std::env::var("EYERAC_CATALOG").unwrap_or_else(|_| "config/tasks.yml".into());
+    let catalog = Catalog::load(std::path::Path::new(&catalog_path)).map_err(|e| eyre!(e))?;
+    let (mut node, mut events) = DoraNode::init_from_env()?;
+    eprintln!(
+        "localizer: catalog {catalog_path}, frame {:?}, camera pose from {}",
+        cfg.frame_id,
+        if cfg.hand_eye.is_some() { "arm_state × LOCALIZER_HAND_EYE" } else { "camera_info.base_to_camera" }
+    );
+    let mut svc = LocalizerService::new(cfg, catalog);
+    let mut counters = Counters::new("localizer");
+    while let Some(event) = events.recv() {
+        let (id, data) = match event {
+            Event::Input { id, data, .. } => (id, data),
+            Event::Stop(_) => break,
+            _ => continue,
+        };
+        counters.received(id.as_str());
+        let now = host_now();
+        let array = data.as_array();
+        let a = array.as_ref();
+        let outputs: Result<Vec<Output>, String> = match id.as_str() {
+            "match_result" => MatchResult::from_arrow(a).map(|m| svc.on_match_result(&m, now)).map_err(|e| e.to_string()),
+            "depth" => DepthImage::from_arrow(a).map(|d| { svc.on_depth(d); Vec::new() }).map_err(|e| e.to_string()),
+            "camera_info" => CameraInfo::from_arrow(a).map(|c| { svc.on_camera_info(c); Vec::new() }).map_err(|e| e.to_string()),
+            "arm_state" => ArmState::from_arrow(a).map(|s| { svc.on_arm_state(s); Vec::new() }).map_err(|e| e.to_string()),
+            "goal_status" => GoalStatus::from_arrow(a).map(|g| svc.on_goal_status(g)).map_err(|e| e.to_string()),
+            "tick" => Ok(svc.tick(now)),
+            other => Err(format!("unexpected input {other}")),
+        };
+        match outputs {
+            Err(e) => counters.dropped("bad-input", &format!("{id}: {e}")),
+            Ok(outs) => {
+                for o in outs {
+                    let (name, array) = match &o {
+                        Output::Goal(g) => {
+                            eprintln!("localizer: goal {} {} at [{:.3}, {:.3}, {:.3}] ({} points)", g.goal_id, g.task, g.target.position.x, g.target.position.y, g.target.position.z, g.points.width);
+                            ("goal", g.to_arrow())
+                        }
+                        Output::Status(s) => ("goal_status", s.to_arrow()),
+                    };
+                    node.send_output(DataId::from(name.to_string()), MetadataParameters::default(), array).wrap_err_with(|| format!("send {name}"))?;
+                    counters.sent(name);
+                }
+            }
+        }
+        for (kind, n) in std::mem::take(&mut svc.drops) {
+            for _ in 0..n {
+                counters.dropped(kind, &svc.last_drop);
+            }
+        }
+        if let Some(line) = counters.progress() {
+            eprintln!("{line}");
+        }
+    }
+    println!("{}", counters.summary_line());
+    Ok(())
+}

@@ -1,0 +1,90 @@
+//! dora node: the robot's RGB-D camera. `--replay DIR` plays a recorded
+//! session folder (`eyerac::session`: what `eyerac-scene render` or a real
+//! run writes) at its recorded pace: outputs `color` (Image, bgr8),
+//! `depth` (DepthImage, mono16), `camera_info` (CameraInfo), every frame —
+//! the outputs of `robot-camera-sim` and of a live camera.
+//!
+//! Live capture from a RealSense device is not in this build (see
+//! docs/localizer.md, "RealSense").
+
+use std::path::PathBuf;
+use std::time::{Duration, Instant, SystemTime, UNIX_EPOCH};
+
+use clap::Parser;
+use dora_node_api::dora_core::config::DataId;
+use dora_node_api::{DoraNode, Event, MetadataParameters, TryRecvError};
+use eyerac::schema::{FrameRef, Message};
+use eyerac::session::RobotRecording;
+use eyerac::telemetry::Counters;
+use eyre::{Context, bail, eyre};
+
+#[derive(Parser, Debug)]
+#[command(version, about = "Robot RGB-D camera: replay of a recorded session folder")]
+struct Args {
+    /// Session folder (camera_info.json, robot/color, robot/depth, robot.jsonl).
+    #[arg(long, env = "REALSENSE_REPLAY")]
+    replay: Option<PathBuf>,
+    /// Start again at the end (device time and frame index keep increasing).
+    #[arg(long, env = "REALSENSE_LOOP", default_value_t = false)]
+    r#loop: bool,
+    /// Playback speed relative to the recording.
+    #[arg(long, env = "REALSENSE_SPEED", default_value_t = 1.0)]
+    speed: f64,
+}
+
+fn main() -> eyre::Result<()> {
+    let args = Args::parse();
+    let Some(dir) = args.replay else {
+        bail!("no --replay folder given; live RealSense capture is not part of this build (docs/localizer.md)");
+    };
+    if !(args.speed > 0.0 && args.speed.is_finite()) {
+        bail!("--speed {} must be positive", args.speed);
+    }
+    let rec = RobotRecording::open(&dir).map_err(|e| eyre!(e))?;
+    let period = if rec.len() > 1 { (rec.times[rec.len() - 1] - rec.times[0]) / (rec.len() - 1) as f64 } else { 0.1 };
+    let length = rec.times[rec.len() - 1] - rec.times[0] + period;
+    eprintln!("realsense-source: replaying {} ({} frames, {:.1} s, colour {}x{}, depth {}x{})", dir.display(), rec.len(), length, rec.camera.color.width, rec.camera.color.height, rec.camera.depth.width, rec.camera.depth.height);
+    let (mut node, mut events) = DoraNode::init_from_env()?;
+    let mut counters = Counters::new("realsense-source");
+    let start = Instant::now();
+    let mut index = 0u64;
+    loop {
+        let (lap, i) = ((index as usize / rec.len()) as f64, index as usize % rec.len());
+        if lap > 0.0 && !args.r#loop {
+            break;
+        }
+        let t = rec.times[i] - rec.times[0] + lap * length;
+        let due = start + Duration::from_secs_f64(t / args.speed);
+        if let Some(wait) = due.checked_duration_since(Instant::now()) {
+            if let Some(Event::Stop(_)) = events.recv_timeout(wait) {
+                break;
+            }
+        }
+        match events.try_recv() {
+            Ok(Event::Stop(_)) | Err(TryRecvError::Closed) => break,
+            Ok(_) | Err(TryRecvError::Empty) => {}
+        }
+        if Instant::now() < due {
+            continue;
+        }
+        let host = SystemTime::now().duration_since(UNIX_EPOCH).map(|d| d.as_secs_f64()).unwrap_or(0.0);
+        let frame = FrameRef { camera_id: rec.camera.camera_id.clone(), frame_index: index, timestamp: t, host_timestamp: host };
+        match rec.frame(i, frame) {
+            Ok((color, depth)) => {
+                let info = eyerac::schema::CameraInfo { timestamp: t, ..rec.camera.clone() };
+                for (id, array) in [("color", color.to_arrow()), ("depth", depth.to_arrow()), ("camera_info", info.to_arrow())] {
+                    node.send_output(DataId::from(id.to_string()), MetadataParameters::default(), array).wrap_err_with(|| format!("send {id}"))?;
+                    counters.sent(id);
+                }
+            }
+            // A damaged frame is skipped, not the end of the replay.
+            Err(e) => counters.dropped("bad-frame", &e),
+        }
+        index += 1;
+        if let Some(line) = counters.progress() {
+            eprintln!("{line}");
+        }
+    }
+    println!("{}", counters.summary_line());
+    Ok(())
+}

@@ -1,0 +1,81 @@
+//! dora node: the reference robot (a simulated arm), the action server the
+//! localizer sends goals to. Inputs `goal` (TaskGoal), `cancel`
+//! (GoalCancel), `tick`; outputs `goal_status`, `arm_state` (each tick).
+//! A real arm node replaces it by keeping these ids and types
+//! (docs/robot-interface.md). Logic in `eyerac::robot`.
+
+use std::path::PathBuf;
+
+use clap::Parser;
+use dora_node_api::dora_core::config::DataId;
+use dora_node_api::{DoraNode, Event, MetadataParameters};
+use eyerac::pupil::clock::host_now;
+use eyerac::robot::{ArmConfig, SimArm};
+use eyerac::scene::scenario::{Scenario, repo_root_of};
+use eyerac::schema::{GoalCancel, GoalStatus, Message, TaskGoal};
+use eyerac::telemetry::Counters;
+use eyre::{Context, eyre};
+
+#[derive(Parser, Debug)]
+#[command(version, about = "Simulated arm: checks reach, runs one task goal at a time")]
+struct Args {
+    /// Scenario whose arm pose (base → end effector) the arm holds.
+    #[arg(long, env = "ROBOT_SCENARIO")]
+    scenario: Option<PathBuf>,
+    #[arg(long, env = "ROBOT_MAX_REACH_M", default_value_t = 0.902)]
+    max_reach_m: f64,
+    #[arg(long, env = "ROBOT_SPEED_M_S", default_value_t = 0.2)]
+    speed_m_s: f64,
+    #[arg(long, env = "ROBOT_TASK_S", default_value_t = 2.0)]
+    task_s: f64,
+}
+
+fn main() -> eyre::Result<()> {
+    let args = Args::parse();
+    let mut cfg = ArmConfig { max_reach_m: args.max_reach_m, speed_m_s: args.speed_m_s, task_s: args.task_s, ..Default::default() };
+    if !(cfg.max_reach_m > cfg.min_reach_m && cfg.speed_m_s > 0.0 && cfg.task_s >= 0.0) {
+        return Err(eyre!("reach, speed and task time must be positive"));
+    }
+    if let Some(p) = &args.scenario {
+        cfg.home = Scenario::load(p, &repo_root_of(p)).map_err(|e| eyre!(e))?.base_to_ee;
+    }
+    let (mut node, mut events) = DoraNode::init_from_env()?;
+    eprintln!("robot-sim: reach {:.3} m, {:.2} m/s, task {:.1} s", cfg.max_reach_m, cfg.speed_m_s, cfg.task_s);
+    let mut arm = SimArm::new(cfg);
+    let mut counters = Counters::new("robot-sim");
+    while let Some(event) = events.recv() {
+        let (id, data) = match event {
+            Event::Input { id, data, .. } => (id, data),
+            Event::Stop(_) => break,
+            _ => continue,
+        };
+        counters.received(id.as_str());
+        let now = host_now();
+        let array = data.as_array();
+        let statuses: Result<Vec<GoalStatus>, String> = match id.as_str() {
+            "goal" => TaskGoal::from_arrow(array.as_ref()).map(|g| arm.on_goal(&g, now)).map_err(|e| e.to_string()),
+            "cancel" => GoalCancel::from_arrow(array.as_ref()).map(|c| arm.on_cancel(&c, now)).map_err(|e| e.to_string()),
+            "tick" => {
+                node.send_output(DataId::from("arm_state".to_string()), MetadataParameters::default(), arm.state(now).to_arrow()).wrap_err("send arm_state")?;
+                counters.sent("arm_state");
+                Ok(arm.tick(now))
+            }
+            other => Err(format!("unexpected input {other}")),
+        };
+        match statuses {
+            Err(e) => counters.dropped("bad-input", &format!("{id}: {e}")),
+            Ok(list) => {
+                for s in list {
+                    eprintln!("robot-sim: {} {} {}", s.goal_id, s.status.as_str(), s.message);
+                    node.send_output(DataId::from("goal_status".to_string()), MetadataParameters::default(), s.to_arrow()).wrap_err("send goal_status")?;
+                    counters.sent("goal_status");
+                }
+            }
+        }
+        if let Some(line) = counters.progress() {
+            eprintln!("{line}");
+        }
+    }
+    println!("{}", counters.summary_line());
+    Ok(())
+}
