@@ -52,3 +52,28 @@ fn matcher_operator_finds_the_box_of_a_selection_in_the_robot_frame() {
     assert_eq!(results, ["42 pick primary Some(\"comparative\") ok box@95,160 class 7"], "{}", run.output);
     assert_eq!(run.summaries["matcher"]["dropped"], serde_json::json!({}));
 }
+
+#[test]
+fn localizer_and_robot_turn_matches_into_goals_and_report_back() {
+    eyerac_system_tests::binary("eyerac-test-localizer-driver");
+    let run = run_dataflow("tests/dataflows/localizer.yml", Duration::from_secs(7), &[]);
+    assert!(run.success, "dora run failed:\n{}", run.output);
+    let lines = |tag: &str| -> Vec<String> { run.output.lines().filter_map(|l| l.split(tag).nth(1)).map(str::to_string).collect() };
+    let goals = lines("LOCALIZER_DRIVER_GOAL ");
+    let statuses = lines("LOCALIZER_DRIVER_STATUS ");
+    assert_eq!(goals.len(), 2, "{}", run.output);
+    // Drink on the cup, within 2 cm of the truth.
+    let g1: Vec<&str> = goals[0].split(' ').collect();
+    assert_eq!(&g1[..2], ["selection-1", "drink"]);
+    assert!(g1[2].parse::<f64>().unwrap() < 20.0, "{}", goals[0]);
+    // Fill cup: bottle and cup both located.
+    let g3: Vec<&str> = goals[1].split(' ').collect();
+    assert_eq!(&g3[..2], ["selection-3", "fill-cup"]);
+    assert!(g3[2].parse::<f64>().unwrap() < 20.0 && goals[1].contains("Some("), "{}", goals[1]);
+    let of = |goal: &str| -> Vec<String> { statuses.iter().filter(|s| s.starts_with(&format!("{goal} "))).map(|s| s.split(' ').nth(1).unwrap().to_string()).collect() };
+    assert_eq!(of("selection-1"), ["accepted", "executing", "succeeded"], "{statuses:?}");
+    assert_eq!(of("selection-2"), ["aborted"], "{statuses:?}");
+    assert!(statuses.iter().any(|s| s.starts_with("selection-2 aborted localizer: primary bottle: bad box")), "{statuses:?}");
+    assert_eq!(of("selection-3"), ["accepted", "executing", "canceled"], "{statuses:?}");
+    assert_eq!(run.summaries["robot-sim"]["dropped"], serde_json::json!({}));
+}
