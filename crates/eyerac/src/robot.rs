@@ -55,6 +55,9 @@ struct Running {
 pub struct SimArm {
     cfg: ArmConfig,
     running: Option<Running>,
+    /// Goals cancelled before they arrived (a cancel can overtake its goal):
+    /// never run when they do.
+    cancelled_early: std::collections::VecDeque<String>,
     pub completed: u64,
     pub aborted: u64,
 }
@@ -65,7 +68,7 @@ fn status(goal_id: &str, s: GoalState, message: impl Into<String>, now: f64) -> 
 
 impl SimArm {
     pub fn new(cfg: ArmConfig) -> Self {
-        Self { cfg, running: None, completed: 0, aborted: 0 }
+        Self { cfg, running: None, cancelled_early: Default::default(), completed: 0, aborted: 0 }
     }
 
     /// Why the arm cannot reach `p` (None: it can).
@@ -93,6 +96,9 @@ impl SimArm {
             arm.aborted += 1;
             vec![status(&g.goal_id, GoalState::Aborted, why, now)]
         };
+        if self.cancelled_early.contains(&g.goal_id) {
+            return reject(self, "cancelled before it arrived".into());
+        }
         if let Some(r) = &self.running {
             return reject(self, format!("busy with {}", r.goal_id));
         }
@@ -131,8 +137,15 @@ impl SimArm {
                 self.running = None;
                 vec![status(&c.goal_id, GoalState::Canceled, format!("cancelled: {}", c.reason), now)]
             }
-            // Nothing of that id runs: say so, the sender may be waiting.
-            _ => vec![status(&c.goal_id, GoalState::Canceled, "not running", now)],
+            // Nothing of that id runs: say so (the sender may be waiting),
+            // and refuse it should it arrive later.
+            _ => {
+                self.cancelled_early.push_back(c.goal_id.clone());
+                if self.cancelled_early.len() > 64 {
+                    self.cancelled_early.pop_front();
+                }
+                vec![status(&c.goal_id, GoalState::Canceled, "not running", now)]
+            }
         }
     }
 
@@ -222,5 +235,9 @@ mod tests {
         let c = arm.on_cancel(&GoalCancel { goal_id: "selection-4".into(), reason: "stop pictogram".into(), timestamp: 0.2 }, 0.2);
         assert_eq!(c[0].status, GoalState::Canceled);
         assert!(!arm.busy() && arm.tick(100.0).is_empty());
+        // The goal cancelled before it arrived is never run.
+        let late = arm.on_goal(&goal("selection-3", 0.5, 0.1, 0.05), 101.0);
+        assert_eq!((late[0].status, late[0].message.as_str()), (GoalState::Aborted, "cancelled before it arrived"));
+        assert!(!arm.busy());
     }
 }

@@ -238,7 +238,7 @@ impl LocalizerService {
     }
 
     fn locate(&self, m: &MatchResult) -> Result<Localization, String> {
-        let Ok((bbox, _)) = &m.object else { unreachable!("only accepted results are located") };
+        let (bbox, _) = m.object.as_ref().map_err(|e| format!("rejected by the matcher: {e}"))?;
         let (_, geom) = self.camera.as_ref().ok_or("no camera_info received")?;
         let depth = self.depth_for(&m.robot_frame).ok_or_else(|| {
             format!("no depth frame for robot frame {} (within {:.0} ms)", m.robot_frame.frame_index, self.cfg.max_depth_skew_s * 1e3)
