@@ -128,8 +128,7 @@ impl RobotRecording {
             return Err(format!("depth frame {i} is {}x{} type {}, expected {}x{} 16-bit", d.cols(), d.rows(), d.typ(), dk.width, dk.height));
         }
         let color = Image { width: ck.width, height: ck.height, encoding: encoding::BGR8.into(), data: Buffer::from_vec(c.data_bytes().map_err(|e| e.message)?.to_vec()), frame: frame.clone() };
-        let raw: Vec<u8> = d.data_typed::<u16>().map_err(|e| e.message)?.iter().flat_map(|v| v.to_le_bytes()).collect();
-        let depth = DepthImage { width: dk.width, height: dk.height, encoding: encoding::MONO16.into(), data: Buffer::from_vec(raw), depth_scale: self.camera.depth_scale, frame };
+        let depth = DepthImage::from_units(dk.width, dk.height, d.data_typed::<u16>().map_err(|e| e.message)?, self.camera.depth_scale, frame);
         Ok((color, depth))
     }
 }

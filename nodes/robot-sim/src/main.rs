@@ -11,7 +11,8 @@ use dora_node_api::dora_core::config::DataId;
 use dora_node_api::{DoraNode, Event, MetadataParameters};
 use eyerac::pupil::clock::host_now;
 use eyerac::robot::{ArmConfig, SimArm};
-use eyerac::scene::scenario::{Scenario, repo_root_of};
+use eyerac::scene::scenario::arm_poses;
+use eyerac::scene::spec::ScenarioSpec;
 use eyerac::schema::{GoalCancel, GoalStatus, Message, TaskGoal};
 use eyerac::telemetry::Counters;
 use eyre::{Context, eyre};
@@ -37,7 +38,7 @@ fn main() -> eyre::Result<()> {
         return Err(eyre!("reach, speed and task time must be positive"));
     }
     if let Some(p) = &args.scenario {
-        cfg.home = Scenario::load(p, &repo_root_of(p)).map_err(|e| eyre!(e))?.base_to_ee;
+        cfg.home = arm_poses(&ScenarioSpec::load(p).map_err(|e| eyre!(e))?).0;
     }
     let (mut node, mut events) = DoraNode::init_from_env()?;
     eprintln!("robot-sim: reach {:.3} m, {:.2} m/s, task {:.1} s", cfg.max_reach_m, cfg.speed_m_s, cfg.task_s);

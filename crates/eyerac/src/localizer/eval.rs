@@ -18,7 +18,7 @@ use crate::scene::rig;
 use crate::scene::spec::{ObjectLibrary, SceneSpec};
 use crate::scene::truth::frame_truth;
 use crate::scene::world::{BuildOptions, World};
-use crate::schema::{BoundingBox, DepthImage, FrameRef, encoding};
+use crate::schema::{BoundingBox, DepthImage, FrameRef};
 
 /// What counts as a case: the working range and a clear view.
 pub const MIN_DEPTH_M: f64 = 0.4;
@@ -64,14 +64,7 @@ pub fn evaluate(templates: &[SceneSpec], lib: &ObjectLibrary, catalog: &Catalog,
         let ids = raycast(&world, &color, false);
         let truth = frame_truth(&world, &color, &ids, "robot", view as u64, 0.0);
         let raw = depth_image(&raycast(&world, &depth_cam, false), &model, opts.seed ^ view as u64);
-        let depth = DepthImage {
-            width: model.depth.width,
-            height: model.depth.height,
-            encoding: encoding::MONO16.into(),
-            data: arrow_buffer::Buffer::from_vec(raw.iter().flat_map(|v| v.to_le_bytes()).collect::<Vec<u8>>()),
-            depth_scale: model.depth_scale,
-            frame: FrameRef::default(),
-        };
+        let depth = DepthImage::from_units(model.depth.width, model.depth.height, &raw, model.depth_scale, FrameRef::default());
         let geom = RgbdGeometry::from_camera_info(&model.camera_info(None, 0.0))?;
         let (w, h) = (model.color.width, model.color.height);
         for o in &truth.objects {

@@ -148,7 +148,8 @@ impl LocalizerService {
     }
 
     pub fn on_camera_info(&mut self, c: CameraInfo) {
-        if self.camera.as_ref().is_some_and(|(old, _)| old.color == c.color && old.depth == c.depth && old.depth_to_color == c.depth_to_color && old.depth_scale == c.depth_scale && old.base_to_camera == c.base_to_camera) {
+        // Sent every frame; the geometry is rebuilt only when the model changes.
+        if self.camera.as_ref().is_some_and(|(old, _)| CameraInfo { timestamp: c.timestamp, ..old.clone() } == c) {
             return;
         }
         match RgbdGeometry::from_camera_info(&c) {

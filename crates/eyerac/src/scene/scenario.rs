@@ -81,12 +81,7 @@ impl Scenario {
         }
         let head = rig::head_camera(&spec.user.camera)?;
         let rgbd = rig::d455(&spec.robot.camera)?;
-        let he = &spec.robot.hand_eye;
-        let ee_to_camera = pose_from(he.translation, he.rpy_deg);
-        let base_to_ee = match &spec.robot.arm {
-            ArmSpec::BaseToEe(p) => pose_from(p.translation, p.rpy_deg),
-            ArmSpec::CameraLookAt { eye, target } => look_at(P3::from(*eye), P3::from(*target)) * ee_to_camera.inverse(),
-        };
+        let (base_to_ee, ee_to_camera) = arm_poses(&spec);
         let color_cam = Camera::new(rgbd.color.clone(), base_to_ee * ee_to_camera);
         let depth_cam = Camera::new(rgbd.depth.clone(), color_cam.pose * rgbd.depth_to_color);
         // The robot's scene is still while it looks: cast once, develop each frame.
@@ -287,15 +282,7 @@ impl Scenario {
         let frame = FrameRef { camera_id: "robot".into(), frame_index: index, timestamp: t, host_timestamp: host_t };
         let (c, d) = (&self.rgbd.color, &self.rgbd.depth);
         let color = Image { width: c.width, height: c.height, encoding: encoding::BGR8.into(), data: Buffer::from_vec(color_bgr), frame: frame.clone() };
-        let bytes: Vec<u8> = depth.iter().flat_map(|v| v.to_le_bytes()).collect();
-        let depth = DepthImage {
-            width: d.width,
-            height: d.height,
-            encoding: encoding::MONO16.into(),
-            data: Buffer::from_vec(bytes),
-            depth_scale: self.rgbd.depth_scale,
-            frame,
-        };
+        let depth = DepthImage::from_units(d.width, d.height, &depth, self.rgbd.depth_scale, frame);
         Ok((color, depth, self.camera_info(t)))
     }
 
@@ -330,6 +317,18 @@ impl crate::pupil::sim::WorldFeed for UserView {
     fn camera(&self) -> crate::pupil::sim::WorldCamera {
         crate::pupil::sim::WorldCamera::from_intrinsics(&self.0.head)
     }
+}
+
+/// The robot's arm pose (base → end effector) and hand-eye calibration
+/// (end effector → colour camera) of a scenario, without building its scenes.
+pub fn arm_poses(spec: &ScenarioSpec) -> (Iso, Iso) {
+    let he = &spec.robot.hand_eye;
+    let ee_to_camera = pose_from(he.translation, he.rpy_deg);
+    let base_to_ee = match &spec.robot.arm {
+        ArmSpec::BaseToEe(p) => pose_from(p.translation, p.rpy_deg),
+        ArmSpec::CameraLookAt { eye, target } => look_at(P3::from(*eye), P3::from(*target)) * ee_to_camera.inverse(),
+    };
+    (base_to_ee, ee_to_camera)
 }
 
 /// A look target's world point: `pictogram:<id>` (card centre),

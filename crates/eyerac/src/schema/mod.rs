@@ -173,6 +173,12 @@ impl DepthImage {
         Ok(())
     }
 
+    /// A mono16 depth image from its samples (device units, row-major).
+    pub fn from_units(width: u32, height: u32, units: &[u16], depth_scale: f32, frame: FrameRef) -> Self {
+        let bytes: Vec<u8> = units.iter().flat_map(|v| v.to_le_bytes()).collect();
+        Self { width, height, encoding: encoding::MONO16.into(), data: Buffer::from_vec(bytes), depth_scale, frame }
+    }
+
     /// Raw depth units at pixel (u, v); `None` outside the image.
     pub fn raw_at(&self, u: u32, v: u32) -> Option<u16> {
         if u >= self.width || v >= self.height {
