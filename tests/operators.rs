@@ -56,7 +56,7 @@ fn matcher_operator_finds_the_box_of_a_selection_in_the_robot_frame() {
 #[test]
 fn localizer_and_robot_turn_matches_into_goals_and_report_back() {
     eyerac_system_tests::binary("eyerac-test-localizer-driver");
-    let run = run_dataflow("tests/dataflows/localizer.yml", Duration::from_secs(7), &[]);
+    let run = run_dataflow("tests/dataflows/localizer.yml", Duration::from_secs(9), &[]);
     assert!(run.success, "dora run failed:\n{}", run.output);
     let lines = |tag: &str| -> Vec<String> { run.output.lines().filter_map(|l| l.split(tag).nth(1)).map(str::to_string).collect() };
     let goals = lines("LOCALIZER_DRIVER_GOAL ");

@@ -2,8 +2,11 @@
 //! matcher and the gaze cursor. It watches the simulated robot camera's
 //! frames and, from the scenario's ground truth, sends match results for
 //! SU1's robot view: drink on the cup, a 1-px box (must fail), fill-cup
-//! bottle → cup (then cancels it). Prints every goal (with its error
-//! against the truth) and every status it gets back.
+//! bottle → cup (then cancels it). Each step waits for the previous goal
+//! to end (a terminal status), as a user's next look would — a fixed
+//! schedule raced the robot's execution time on a loaded machine. Prints
+//! every goal (with its error against the truth) and every status it gets
+//! back.
 
 use std::path::Path;
 
@@ -26,8 +29,9 @@ fn main() -> eyre::Result<()> {
     };
     let (mut node, mut events) = DoraNode::init_from_env()?;
     let mut last_frame: Option<FrameRef> = None;
+    // The step to send next, and whether the goal before it has ended.
     let mut step = 0;
-    let t0 = host_now();
+    let mut previous_ended = true;
     let send = |node: &mut DoraNode, id: &str, array| node.send_output(DataId::from(id.to_string()), MetadataParameters::default(), array);
     let result = |sel: u64, task: &str, role: ObjectRole, b: (BoundingBox, u32), f: &FrameRef| MatchResult {
         selection_id: sel,
@@ -61,17 +65,20 @@ fn main() -> eyre::Result<()> {
             "goal_status" => {
                 let st = GoalStatus::from_arrow(array.as_ref())?;
                 println!("LOCALIZER_DRIVER_STATUS {} {} {}", st.goal_id, st.status.as_str(), st.message);
+                if st.goal_id == format!("selection-{step}") && st.status.is_terminal() {
+                    previous_ended = true;
+                }
                 if st.goal_id == "selection-3" && st.status == eyerac::schema::GoalState::Executing {
                     let c = GoalCancel { goal_id: st.goal_id.clone(), reason: "stop pictogram".into(), timestamp: host_now() };
                     send(&mut node, "cancel", c.to_arrow())?;
                 }
             }
             "tick" => {
-                let (Some(f), elapsed) = (&last_frame, host_now() - t0) else { continue };
-                // One step a second, once frames flow.
-                if elapsed < 1.0 + step as f64 {
+                let Some(f) = &last_frame else { continue };
+                if !previous_ended || step > 2 {
                     continue;
                 }
+                previous_ended = false;
                 match step {
                     0 => send(&mut node, "match_result", result(1, "drink", ObjectRole::Primary, bbox("cup-1"), f).to_arrow())?,
                     1 => {
