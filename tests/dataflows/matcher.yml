@@ -17,6 +17,13 @@ nodes:
       selection: eyerac/v1/Selection
 
   - id: matcher
+    # box.png is a photograph with no pictogram card around which colours
+    # could be checked: surround check off. Confirmation on 2 of 3 frames,
+    # so the settings' path is exercised.
+    env:
+      MATCH_SURROUND_MAX: "0"
+      MATCH_CONFIRM_K: "2"
+      MATCH_CONFIRM_N: "3"
     operators:
       - id: matcher
         shared-library: ../../target/release/eyerac_matcher

@@ -8,10 +8,12 @@ use std::time::Instant;
 
 use clap::{Parser, Subcommand};
 use eyerac::matcher::features::{Detector, MatcherKind, detect, ratio_matches};
-use eyerac::matcher::{MatcherConfig, Verification, cutout_features, find_object, gray};
+use eyerac::matcher::confirm::{Confirmation, verdict};
+use eyerac::matcher::eval::{look_times, oracle_robot, user_view};
+use eyerac::matcher::{MatcherConfig, Verification, bgr, cutout_features, find_object, gray};
 use eyerac::scene::scenario::{Scenario, repo_root_of};
 use eyerac::scene::texture::OPENCV_DATA;
-use eyerac::schema::{BoundingBox, Detections, Image, encoding};
+use eyerac::schema::MatchResult;
 use eyre::eyre;
 use opencv::core::Mat;
 use opencv::prelude::*;
@@ -57,6 +59,12 @@ enum Cmd {
         cutout_scale: Vec<f64>,
         #[arg(long, value_delimiter = ',', default_value = "true,false")]
         mask_pictogram: Vec<bool>,
+        /// Verified matches that must lie off the pictogram card.
+        #[arg(long, value_delimiter = ',', default_value = "0")]
+        min_object_inliers: Vec<usize>,
+        /// Surround check's largest colour distance (0: off).
+        #[arg(long, value_delimiter = ',', default_value = "0")]
+        surround: Vec<f64>,
     },
 }
 
@@ -78,33 +86,22 @@ fn percentile(v: &mut [f64], q: f64) -> f64 {
     v[((v.len() - 1) as f64 * q).round() as usize]
 }
 
-fn image(width: u32, height: u32, bgr: Vec<u8>) -> Image {
-    Image { width, height, encoding: encoding::BGR8.into(), data: arrow_buffer::Buffer::from_vec(bgr), ..Image::default() }
-}
-
-/// The gaze cursor's cutout around a truth box `[x, y, w, h]`.
-fn cutout(user: &Image, b: [u32; 4], scale: f64) -> Option<(Image, u32, u32)> {
-    let card = BoundingBox { x: b[0] as f32, y: b[1] as f32, width: b[2] as f32, height: b[3] as f32, ..BoundingBox::default() };
-    let (x0, y0, x1, y1) = eyerac::gaze_cursor::cutout_bounds(&card, scale);
-    eyerac::gaze_cursor::crop(user, x0, y0, x1, y1)
-}
-
 fn default_scale() -> f64 {
     eyerac::gaze_cursor::CursorConfig::default().cutout_scale
 }
 
 /// One SU1 selection as the pipeline makes it: the cutout around the cup's
-/// pictogram in the user's frame, and the robot's colour image.
+/// pictogram in the user's frame (the script's first look), and the
+/// robot's image.
 fn simulator_pair() -> eyre::Result<(Mat, Mat)> {
     let path = PathBuf::from("scenarios/su1.yml");
     let s = Scenario::load(&path, &repo_root_of(&path)).map_err(|e| eyre!(e))?;
-    let (bgr, truth) = s.render_user(15, 0.5).map_err(|e| eyre!(e))?;
-    let p = truth.pictograms.iter().find(|p| p.object_id == "cup-1").and_then(|p| p.bbox).ok_or_else(|| eyre!("cup card not in view"))?;
-    let user = image(truth.width, truth.height, bgr);
-    let (cut, _, _) = cutout(&user, p, default_scale()).ok_or_else(|| eyre!("empty cutout"))?;
-    let r = s.render_robot(0, 0.0).map_err(|e| eyre!(e))?;
-    let robot = image(s.rgbd.color.width, s.rgbd.color.height, r.color_bgr);
-    Ok((gray(&cut).map_err(|e| eyre!(e))?, gray(&robot).map_err(|e| eyre!(e))?))
+    let look = user_view(&s, 15, 0.5).map_err(|e| eyre!(e))?.and_then(|v| v.look(default_scale())).ok_or_else(|| eyre!("no card in view"))?;
+    eyre::ensure!(look.object_id == "cup-1", "SU1's first look is at {}, not the cup", look.object_id);
+    let robot = oracle_robot(&s, 1).map_err(|e| eyre!(e))?;
+    let mut robot_gray = Mat::default();
+    opencv::imgproc::cvt_color_def(&robot.frames[0], &mut robot_gray, opencv::imgproc::COLOR_BGR2GRAY)?;
+    Ok((gray(&look.cutout).map_err(|e| eyre!(e))?, robot_gray))
 }
 
 fn table3(repeats: usize) -> eyre::Result<()> {
@@ -159,8 +156,9 @@ fn table3(repeats: usize) -> eyre::Result<()> {
     Ok(())
 }
 
-/// A matcher setting under test: its name, configuration and cutout scale.
-type Variant = (String, MatcherConfig, f64);
+/// A matcher setting under test: its name, configuration, cutout scale and
+/// robot-frame confirmation.
+type Variant = (String, MatcherConfig, f64, Confirmation);
 
 /// Matcher settings compared on the SU cases.
 fn variants() -> Vec<Variant> {
@@ -168,21 +166,29 @@ fn variants() -> Vec<Variant> {
     let paper = MatcherConfig {
         verification: Verification::None,
         mask_pictogram: false,
+        surround_max_distance: 0.0,
         // Its in-the-wild had no gate: any cluster, any share.
         wild_min_matches: ours.min_matches,
         wild_min_share: 0.0,
         ..ours.clone()
     };
-    let verify_only = MatcherConfig { mask_pictogram: false, ..ours.clone() };
-    let epipolar = MatcherConfig { mask_pictogram: false, verification: Verification::Fundamental, min_object_inliers: 3, ..ours.clone() };
+    let verify_only = MatcherConfig { min_inliers: 8, surround_max_distance: 0.0, ..ours.clone() };
+    let masked = MatcherConfig { mask_pictogram: true, ..verify_only.clone() };
+    let epipolar = MatcherConfig { verification: Verification::Fundamental, min_inliers: 8, min_object_inliers: 3, surround_max_distance: 0.0, ..ours.clone() };
+    let two_of_three = Confirmation { k: 2, n: 3, ..Confirmation::SINGLE };
+    let three_of_three = Confirmation { k: 3, n: 3, ..Confirmation::SINGLE };
     [
-        ("paper rule (≥5 matches, no geometry)", paper),
-        ("+ homography inliers ≥ 8", verify_only),
-        ("+ pictogram masked (default)", ours),
-        ("F-matrix inliers ≥ 8, ≥ 3 off the card", epipolar),
+        ("paper rule (≥5 matches, no geometry)", paper.clone(), Confirmation::SINGLE),
+        ("paper rule, 2 of 3 robot frames", paper, two_of_three),
+        ("+ homography inliers ≥ 8", verify_only.clone(), Confirmation::SINGLE),
+        ("+ homography ≥ 8, 3 of 3 robot frames", verify_only, three_of_three),
+        ("+ homography ≥ 8, pictogram masked", masked, Confirmation::SINGLE),
+        ("F-matrix inliers ≥ 8, ≥ 3 off the card", epipolar, Confirmation::SINGLE),
+        ("homography ≥ 6 + surround (default)", ours.clone(), Confirmation::SINGLE),
+        ("default, 2 of 3 robot frames", ours, two_of_three),
     ]
     .into_iter()
-    .map(|(n, c)| (n.to_string(), c, default_scale()))
+    .map(|(n, c, k)| (n.to_string(), c, default_scale(), k))
     .collect()
 }
 
@@ -191,56 +197,40 @@ fn su(paths: &[PathBuf], n: usize, variants: &[Variant]) -> eyre::Result<()> {
     println!("from the user's frame mid-look; sent = a box was chosen; success = sent and the same object; false = sent, wrong object.");
     for path in paths {
         let s = Scenario::load(path, &repo_root_of(path)).map_err(|e| eyre!(e))?;
-        let robot = s.render_robot(0, 0.0).map_err(|e| eyre!(e))?;
-        let robot_img = image(s.rgbd.color.width, s.rgbd.color.height, robot.color_bgr);
-        let robot_gray = gray(&robot_img).map_err(|e| eyre!(e))?;
-        let objects: Vec<_> = robot.truth.objects.iter().filter(|o| o.bbox.is_some() && o.visible_fraction >= 0.3).collect();
-        let dets = Detections {
-            boxes: objects
-                .iter()
-                .map(|o| {
-                    let b = o.bbox.expect("filtered");
-                    BoundingBox { x: b[0] as f32, y: b[1] as f32, width: b[2] as f32, height: b[3] as f32, confidence: 1.0, label: o.class.clone() }
-                })
-                .collect(),
-            class_ids: objects.iter().map(|o| o.class_id).collect(),
-            image_width: s.rgbd.color.width,
-            image_height: s.rgbd.color.height,
-            ..Detections::default()
-        };
-        // Selections: the middle of each pictogram look, in script order.
-        let looks = &s.spec.gaze.looks;
-        let period: f64 = looks.iter().map(|l| l.hold_s).sum();
-        let mut times = Vec::new();
-        let mut k = 0;
-        while times.len() < n && k < 10 * n {
-            let (lp, within) = (k / looks.len(), k % looks.len());
-            let start: f64 = lp as f64 * period + looks[..within].iter().map(|l| l.hold_s).sum::<f64>();
-            if looks[within].target.starts_with("pictogram:") {
-                times.push(start + looks[within].hold_s * 0.6);
-            }
-            k += 1;
-        }
+        let n_frames = variants.iter().map(|v| v.3.n).max().unwrap_or(1);
+        let robot = oracle_robot(&s, n_frames).map_err(|e| eyre!(e))?;
+        let dets = &robot.detections;
+        let times = look_times(&s, n);
         let mut stats: Vec<(usize, usize, usize, Vec<f64>)> = vec![(0, 0, 0, Vec::new()); variants.len()];
         for (i, &t) in times.iter().enumerate() {
-            let (bgr, truth) = s.render_user(i as u64, t).map_err(|e| eyre!(e))?;
-            let intended = truth.gaze.as_ref().map(|g| g.intended.clone()).unwrap_or_default();
-            let id = intended.trim_start_matches("pictogram:");
-            let Some(p) = truth.pictograms.iter().find(|p| p.object_id == id) else { continue };
-            let Some(b) = p.bbox else { continue };
-            let task = s.catalog.task(&p.task).ok_or_else(|| eyre!("task {}", p.task))?;
-            let user = image(truth.width, truth.height, bgr);
-            for (v, (_, cfg, scale)) in variants.iter().enumerate() {
-                let Some((cut, cx, cy)) = cutout(&user, b, *scale) else { continue };
-                let cut_gray = gray(&cut).map_err(|e| eyre!(e))?;
-                let card = BoundingBox { x: b[0] as f32 - cx as f32, y: b[1] as f32 - cy as f32, width: b[2] as f32, height: b[3] as f32, ..BoundingBox::default() };
+            let Some(view) = user_view(&s, i as u64, t).map_err(|e| eyre!(e))? else { continue };
+            for (v, (_, cfg, scale, confirm)) in variants.iter().enumerate() {
+                let Some(look) = view.look(*scale) else { continue };
+                let cut_gray = gray(&look.cutout).map_err(|e| eyre!(e))?;
                 let t0 = Instant::now();
-                let f = cutout_features(cfg, &cut_gray, Some(&card)).map_err(|e| eyre!(e))?;
-                let d = find_object(cfg, &f, &task.objects, &robot_gray, &dets, None).map_err(|e| eyre!(e))?;
+                let f = cutout_features(cfg, &cut_gray, Some(&look.card)).map_err(|e| eyre!(e))?;
+                let f = match bgr(&look.cutout).map_err(|e| eyre!(e))? {
+                    Some(c) => f.with_colour(c),
+                    None => f,
+                };
+                // One vote per robot frame until the confirmation settles
+                // (the oracle boxes are the same in every frame).
+                let mut votes = Vec::new();
+                let mut settled = None;
+                for g in robot.frames.iter().take(confirm.n) {
+                    let d = find_object(cfg, &f, &look.allowed, g, dets, None).map_err(|e| eyre!(e))?;
+                    let object = d.object.map(|i| (dets.boxes[i].clone(), dets.class_ids[i]));
+                    votes.push(vec![MatchResult { object, ..MatchResult::default() }]);
+                    settled = verdict(*confirm, &votes);
+                    if settled.is_some() {
+                        break;
+                    }
+                }
                 stats[v].3.push(t0.elapsed().as_secs_f64() * 1e3);
-                if let Ok(j) = d.object {
+                let chosen = settled.and_then(|r| r[0].object.clone().ok()).and_then(|(b, _)| dets.boxes.iter().position(|x| *x == b));
+                if let Some(j) = chosen {
                     stats[v].0 += 1;
-                    if objects[j].id == id {
+                    if robot.object_ids[j] == look.object_id {
                         stats[v].1 += 1;
                     } else {
                         stats[v].2 += 1;
@@ -249,7 +239,7 @@ fn su(paths: &[PathBuf], n: usize, variants: &[Variant]) -> eyre::Result<()> {
             }
         }
         println!("\n{} — {} ({} selections, {} robot boxes)", s.spec.name, s.spec.description, times.len(), dets.boxes.len());
-        for (v, (name, _, _)) in variants.iter().enumerate() {
+        for (v, (name, ..)) in variants.iter().enumerate() {
             let (sent, ok, wrong, ref mut ms) = stats[v];
             let m = times.len().max(1) as f64;
             let success = if sent > 0 { format!("{:.1} %", 100.0 * ok as f64 / sent as f64) } else { "—".into() };
@@ -272,15 +262,30 @@ fn main() -> eyre::Result<()> {
     match Cli::parse().cmd {
         Cmd::Table3 { repeats } => table3(repeats),
         Cmd::Su { scenarios, selections } => su(&scenarios, selections, &variants()),
-        Cmd::Calibrate { scenarios, selections, ratio, min_matches, min_inliers, cutout_scale, mask_pictogram } => {
+        Cmd::Calibrate { scenarios, selections, ratio, min_matches, min_inliers, cutout_scale, mask_pictogram, min_object_inliers, surround } => {
             let mut grid = Vec::new();
             for &r in &ratio {
                 for &mm in &min_matches {
                     for &mi in &min_inliers {
                         for &sc in &cutout_scale {
                             for &mask in &mask_pictogram {
-                                let cfg = MatcherConfig { ratio: r, min_matches: mm, min_inliers: mi, mask_pictogram: mask, ..MatcherConfig::default() };
-                                grid.push((format!("ratio {r} min {mm} inl {mi} cut {sc} mask {}", if mask { "on" } else { "off" }), cfg, sc));
+                                for &mo in &min_object_inliers {
+                                    for &sd in &surround {
+                                        let cfg = MatcherConfig {
+                                            ratio: r,
+                                            min_matches: mm,
+                                            // With or without the surround check.
+                                            min_inliers: mi,
+                                            surround_min_inliers: mi,
+                                            mask_pictogram: mask,
+                                            min_object_inliers: mo,
+                                            surround_max_distance: sd,
+                                            ..MatcherConfig::default()
+                                        };
+                                        let name = format!("ratio {r} inl {mi} cut {sc} mask {} off-card {mo} surround {sd}", if mask { "on" } else { "off" });
+                                        grid.push((name, cfg, sc, Confirmation::SINGLE));
+                                    }
+                                }
                             }
                         }
                     }

@@ -14,6 +14,8 @@
 //! The pictogram itself is masked out of the cutout by default: the same
 //! card exists in many places (SU3.1), its object does not.
 
+pub mod confirm;
+pub mod eval;
 pub mod features;
 pub mod service;
 
@@ -45,7 +47,7 @@ pub struct MatcherConfig {
     /// Ratio-test matches a box needs (the paper: 5).
     pub min_matches: usize,
     pub verification: Verification,
-    /// RANSAC inliers a box needs when verifying.
+    /// RANSAC inliers a box needs when verifying (without a surround check).
     pub min_inliers: usize,
     pub ransac_px: f64,
     /// Leave the pictogram's own pixels out of the cutout's features.
@@ -54,6 +56,17 @@ pub struct MatcherConfig {
     /// itself (0: no such rule). The same card exists elsewhere; its
     /// object does not.
     pub min_object_inliers: usize,
+    /// Surround check (0: off): the Bhattacharyya distance (0 same … 1
+    /// disjoint) allowed between the colours around the card in the cutout
+    /// and around where the homography puts the card in the robot image.
+    /// The same card sits on other objects (SU3.1); their surface and what
+    /// stands behind them do not look alike.
+    pub surround_max_distance: f64,
+    /// The surround: a ring this many card sizes wide around the card.
+    pub surround_ring: f32,
+    /// RANSAC inliers a box needs when its surround is checked (the check
+    /// is evidence of its own); `min_inliers` otherwise.
+    pub surround_min_inliers: usize,
     pub in_the_wild: bool,
     /// In-the-wild: matches against the whole image needed to try at all,
     /// and the share of them the chosen box must hold.
@@ -76,10 +89,19 @@ impl Default for MatcherConfig {
             ratio: 0.75,
             min_matches: 5,
             verification: Verification::Homography,
+            // Measured with `eyerac-match su` / `calibrate` (docs/matcher.md):
+            // the card verified by ≥ 6 homography inliers and its surround
+            // checked sends in SU1 with no false send in SU3; masking the
+            // card instead sent nothing at all on the simulator's objects.
+            // Without a card to check around (a secondary object), 6
+            // inliers let a box through in the graffiti: 8 there.
             min_inliers: 8,
             ransac_px: 6.0,
-            mask_pictogram: true,
+            mask_pictogram: false,
             min_object_inliers: 0,
+            surround_max_distance: 0.5,
+            surround_min_inliers: 6,
+            surround_ring: 0.6,
             in_the_wild: true,
             wild_min_matches: 12,
             wild_min_share: 0.5,
@@ -120,6 +142,19 @@ pub fn gray(image: &Image) -> Result<Mat, String> {
     Ok(out)
 }
 
+/// A bgr8 copy of a colour image (bgr8, rgb8); None for mono8.
+pub fn bgr(image: &Image) -> Result<Option<Mat>, String> {
+    let m = crate::cvmat::image_view(image)?;
+    let mut out = Mat::default();
+    match image.encoding.as_str() {
+        encoding::BGR8 => out = cv(m.try_clone())?,
+        encoding::RGB8 => cv(opencv::imgproc::cvt_color_def(&m, &mut out, opencv::imgproc::COLOR_RGB2BGR))?,
+        encoding::MONO8 => return Ok(None),
+        other => return Err(format!("cannot match on a {other} image")),
+    }
+    Ok(Some(out))
+}
+
 /// The part of `img` inside `b`, clamped; None when too small.
 fn crop(img: &Mat, b: &BoundingBox, min_px: f32) -> Result<Option<(Mat, f32, f32)>, String> {
     let (w, h) = (img.cols() as f32, img.rows() as f32);
@@ -138,9 +173,15 @@ fn crop(img: &Mat, b: &BoundingBox, min_px: f32) -> Result<Option<(Mat, f32, f32
 pub struct Cutout {
     pub features: Features,
     pub card: Option<BoundingBox>,
+    /// The cutout in colour (bgr8), for the surround check.
+    pub colour: Option<Mat>,
 }
 
 impl Cutout {
+    /// The cutout's colour, for the surround check.
+    pub fn with_colour(self, bgr: Mat) -> Self {
+        Self { colour: Some(bgr), ..self }
+    }
     pub fn len(&self) -> usize {
         self.features.len()
     }
@@ -160,7 +201,7 @@ impl Cutout {
 /// configuration masks it (`pictogram` in cutout pixels).
 pub fn cutout_features(cfg: &MatcherConfig, cutout: &Mat, pictogram: Option<&BoundingBox>) -> Result<Cutout, String> {
     let f = detect(cfg.detector, cutout)?;
-    let c = Cutout { features: f, card: pictogram.cloned() };
+    let c = Cutout { features: f, card: pictogram.cloned(), colour: None };
     if !cfg.mask_pictogram || c.card.is_none() {
         return Ok(c);
     }
@@ -174,7 +215,7 @@ pub fn cutout_features(cfg: &MatcherConfig, cutout: &Mat, pictogram: Option<&Bou
         keep_k.push(cv(c.features.keypoints.get(i))?);
         cv(keep_d.push_back(&cv(c.features.descriptors.row(i as i32))?))?;
     }
-    Ok(Cutout { features: Features { keypoints: keep_k, descriptors: keep_d }, card: c.card })
+    Ok(Cutout { features: Features { keypoints: keep_k, descriptors: keep_d }, card: c.card, colour: None })
 }
 
 /// RANSAC fundamental-matrix inliers of matched pairs (None under 8 pairs).
@@ -192,17 +233,125 @@ pub fn fundamental_inliers(src: &[(f32, f32)], dst: &[(f32, f32)], ransac_px: f6
     Ok(Some(cv(mask.data_bytes())?.iter().map(|&b| b != 0).collect()))
 }
 
-/// Verified matches of a candidate: (all inliers, inliers off the card).
-fn verify(cfg: &MatcherConfig, cutout: &Cutout, src: &[(f32, f32)], dst: &[(f32, f32)]) -> Result<(usize, usize), String> {
-    let mask = match cfg.verification {
-        Verification::None => return Ok((0, 0)),
-        Verification::Homography => homography(src, dst, cfg.ransac_px)?.map(|(_, m)| m),
-        Verification::Fundamental => fundamental_inliers(src, dst, cfg.ransac_px)?,
+/// Verified matches of a candidate: all inliers, inliers off the card, and
+/// the homography (cutout → robot pixels) where one was fitted.
+fn verify(cfg: &MatcherConfig, cutout: &Cutout, src: &[(f32, f32)], dst: &[(f32, f32)]) -> Result<(usize, usize, Option<[f64; 9]>), String> {
+    let (mask, h) = match cfg.verification {
+        Verification::None => return Ok((0, 0, None)),
+        Verification::Homography => match homography(src, dst, cfg.ransac_px)? {
+            Some((h, m)) => (Some(m), Some(h)),
+            None => (None, None),
+        },
+        Verification::Fundamental => (fundamental_inliers(src, dst, cfg.ransac_px)?, None),
     };
-    let Some(mask) = mask else { return Ok((0, 0)) };
+    let Some(mask) = mask else { return Ok((0, 0, None)) };
     let all = mask.iter().filter(|&&b| b).count();
     let off_card = mask.iter().zip(src).filter(|(b, p)| **b && !cutout.on_card(p.0, p.1)).count();
-    Ok((all, off_card))
+    Ok((all, off_card, h))
+}
+
+/// The robot image as the matcher needs it: gray for features, colour (when
+/// given a bgr8 image) for the surround check.
+struct RobotView<'a> {
+    gray: std::borrow::Cow<'a, Mat>,
+    colour: Option<&'a Mat>,
+}
+
+impl<'a> RobotView<'a> {
+    fn of(robot: &'a Mat) -> Result<Self, String> {
+        if robot.channels() != 3 {
+            return Ok(Self { gray: std::borrow::Cow::Borrowed(robot), colour: None });
+        }
+        let mut g = Mat::default();
+        cv(opencv::imgproc::cvt_color_def(robot, &mut g, opencv::imgproc::COLOR_BGR2GRAY))?;
+        Ok(Self { gray: std::borrow::Cow::Owned(g), colour: Some(robot) })
+    }
+}
+
+fn apply_h(h: &[f64; 9], x: f32, y: f32) -> Option<(f32, f32)> {
+    let (x, y) = (x as f64, y as f64);
+    let w = h[6] * x + h[7] * y + h[8];
+    if w.abs() < 1e-9 {
+        return None;
+    }
+    Some((((h[0] * x + h[1] * y + h[2]) / w) as f32, ((h[3] * x + h[4] * y + h[5]) / w) as f32))
+}
+
+/// A ring mask (`outer` minus `inner` quadrilaterals) of an image's size.
+fn ring_mask(rows: i32, cols: i32, outer: &[(f32, f32); 4], inner: &[(f32, f32); 4]) -> Result<Mat, String> {
+    use opencv::core::{Point, Scalar};
+    let mut m = cv(Mat::zeros(rows, cols, opencv::core::CV_8UC1))?.to_mat().map_err(|e| e.message)?;
+    let poly = |q: &[(f32, f32); 4]| -> Vector<Point> { q.iter().map(|p| Point::new(p.0.round() as i32, p.1.round() as i32)).collect() };
+    cv(opencv::imgproc::fill_convex_poly(&mut m, &poly(outer), Scalar::all(255.0), opencv::imgproc::LINE_8, 0))?;
+    cv(opencv::imgproc::fill_convex_poly(&mut m, &poly(inner), Scalar::all(0.0), opencv::imgproc::LINE_8, 0))?;
+    Ok(m)
+}
+
+/// Chromaticity (Lab a*, b*) histogram of the masked pixels, and how many.
+fn ab_histogram(bgr: &Mat, mask: &Mat) -> Result<(Mat, i32), String> {
+    let mut lab = Mat::default();
+    cv(opencv::imgproc::cvt_color_def(bgr, &mut lab, opencv::imgproc::COLOR_BGR2Lab))?;
+    let images: Vector<Mat> = Vector::from_iter([lab]);
+    let mut hist = Mat::default();
+    let channels = Vector::<i32>::from_slice(&[1, 2]);
+    let sizes = Vector::<i32>::from_slice(&[16, 16]);
+    let ranges = Vector::<f32>::from_slice(&[0.0, 256.0, 0.0, 256.0]);
+    cv(opencv::imgproc::calc_hist(&images, &channels, mask, &mut hist, &sizes, &ranges, false))?;
+    Ok((hist, cv(opencv::core::count_non_zero(mask))?))
+}
+
+/// The surround check: the card's surroundings in the cutout against the
+/// same surroundings in the robot image, placed by the card's homography.
+/// Ok(distance) or Err(why it could not be checked).
+pub fn surround_distance(cfg: &MatcherConfig, cutout: &Cutout, robot_bgr: &Mat, h: &[f64; 9]) -> Result<Result<f64, String>, String> {
+    let (Some(card), Some(cut)) = (&cutout.card, &cutout.colour) else {
+        return Ok(Err("no card or no colour in the cutout".into()));
+    };
+    let quad = |grow: f32| -> [(f32, f32); 4] {
+        let g = grow * card.width.max(card.height);
+        let (x0, y0, x1, y1) = (card.x - g, card.y - g, card.x + card.width + g, card.y + card.height + g);
+        [(x0, y0), (x1, y0), (x1, y1), (x0, y1)]
+    };
+    // The card's white border belongs to the card: the ring starts past it.
+    let (inner, outer) = (quad(0.1), quad(cfg.surround_ring));
+    let mut r_inner = [(0.0, 0.0); 4];
+    let mut r_outer = [(0.0, 0.0); 4];
+    for i in 0..4 {
+        match (apply_h(h, inner[i].0, inner[i].1), apply_h(h, outer[i].0, outer[i].1)) {
+            (Some(a), Some(b)) => (r_inner[i], r_outer[i]) = (a, b),
+            _ => return Ok(Err("the card's homography is degenerate".into())),
+        }
+    }
+    let c_mask = ring_mask(cut.rows(), cut.cols(), &outer, &inner)?;
+    let r_mask = ring_mask(robot_bgr.rows(), robot_bgr.cols(), &r_outer, &r_inner)?;
+    let (mut ch, cn) = ab_histogram(cut, &c_mask)?;
+    let (mut rh, rn) = ab_histogram(robot_bgr, &r_mask)?;
+    // Too few pixels to compare: the card is at an image edge, or the
+    // homography squashed the ring.
+    if cn < 100 || rn < 40 {
+        return Ok(Err(format!("surround too small to compare ({cn} / {rn} px)")));
+    }
+    for hist in [&mut ch, &mut rh] {
+        let src = hist.try_clone().map_err(|e| e.message)?;
+        cv(opencv::core::normalize(&src, hist, 1.0, 0.0, opencv::core::NORM_L1, -1, &Mat::default()))?;
+    }
+    Ok(Ok(cv(opencv::imgproc::compare_hist(&ch, &rh, opencv::imgproc::HISTCMP_BHATTACHARYYA))?))
+}
+
+/// Whether a verified box's card surround looks like the cutout's (always
+/// true with the check off or without a card, e.g. a secondary object).
+fn surround_ok(cfg: &MatcherConfig, cutout: &Cutout, robot: &RobotView, h: Option<&[f64; 9]>) -> Result<Result<(), String>, String> {
+    if !checks_surround(cfg, cutout) {
+        return Ok(Ok(()));
+    }
+    let (Some(bgr), Some(h)) = (robot.colour, h) else {
+        return Ok(Err("surround check needs the robot's colour image and a homography".into()));
+    };
+    Ok(match surround_distance(cfg, cutout, bgr, h)? {
+        Ok(d) if d <= cfg.surround_max_distance => Ok(()),
+        Ok(d) => Err(format!("the card's surround differs (distance {d:.2}, max {:.2})", cfg.surround_max_distance)),
+        Err(e) => Err(format!("surround not checked: {e}")),
+    })
 }
 
 /// Keypoints found on a scaled image, back in the original's pixels.
@@ -254,7 +403,8 @@ fn pairs(q: &Features, t: &Features, ms: &[DMatch], dx: f32, dy: f32) -> Result<
     Ok((a, b))
 }
 
-/// Finds the selected object among the robot's detections.
+/// Finds the selected object among the robot's detections. `robot`: the
+/// robot image, 8-bit gray, or bgr8 (needed for the surround check).
 /// `allowed`: class names the task accepts; `exclude`: a box already taken
 /// (the primary object, when matching the secondary).
 pub fn find_object(
@@ -272,9 +422,10 @@ pub fn find_object(
         return Ok(Decision::reject(format!("cutout has {} keypoints", cutout.len()), None));
     }
     let candidates: Vec<usize> = (0..dets.boxes.len()).filter(|&i| Some(i) != exclude && allowed.contains(&dets.boxes[i].label)).collect();
+    let robot = RobotView::of(robot)?;
     let mut why = format!("no robot box of class {allowed:?}");
     if !candidates.is_empty() {
-        let d = comparative(cfg, cutout, robot, dets, &candidates)?;
+        let d = comparative(cfg, cutout, &robot, dets, &candidates)?;
         if d.object.is_ok() || !cfg.in_the_wild {
             return Ok(d);
         }
@@ -283,7 +434,7 @@ pub fn find_object(
     if !cfg.in_the_wild {
         return Ok(Decision::reject(why, Some(MatchMethod::Comparative)));
     }
-    let d = in_the_wild(cfg, cutout, robot, dets, exclude)?;
+    let d = in_the_wild(cfg, cutout, &robot, dets, exclude)?;
     Ok(match d.object {
         Ok(_) => d,
         Err(e) => Decision { object: Err(format!("{why}; in the wild: {e}")), ..d },
@@ -297,15 +448,25 @@ fn score(cfg: &MatcherConfig, good: usize, inliers: usize) -> f64 {
     }
 }
 
-fn passes(cfg: &MatcherConfig, good: usize, inliers: usize, object_inliers: usize) -> bool {
-    good >= cfg.min_matches
-        && (cfg.verification == Verification::None || (inliers >= cfg.min_inliers && object_inliers >= cfg.min_object_inliers))
+/// Whether the surround check applies to this cutout: on, and a card.
+fn checks_surround(cfg: &MatcherConfig, cutout: &Cutout) -> bool {
+    cfg.surround_max_distance > 0.0 && cutout.card.is_some()
 }
 
-fn comparative(cfg: &MatcherConfig, cutout: &Cutout, robot: &Mat, dets: &Detections, candidates: &[usize]) -> Result<Decision, String> {
-    let mut best: Option<(usize, usize, usize, usize, f64)> = None;
+/// Inliers a box needs for this cutout.
+fn min_inliers(cfg: &MatcherConfig, cutout: &Cutout) -> usize {
+    if checks_surround(cfg, cutout) { cfg.surround_min_inliers } else { cfg.min_inliers }
+}
+
+fn passes(cfg: &MatcherConfig, cutout: &Cutout, good: usize, inliers: usize, object_inliers: usize) -> bool {
+    good >= cfg.min_matches
+        && (cfg.verification == Verification::None || (inliers >= min_inliers(cfg, cutout) && object_inliers >= cfg.min_object_inliers))
+}
+
+fn comparative(cfg: &MatcherConfig, cutout: &Cutout, robot: &RobotView, dets: &Detections, candidates: &[usize]) -> Result<Decision, String> {
+    let mut best: Option<(usize, usize, usize, usize, f64, Option<[f64; 9]>)> = None;
     for &i in candidates {
-        let Some((img, x0, y0)) = crop(robot, &dets.boxes[i], cfg.min_box_px)? else { continue };
+        let Some((img, x0, y0)) = crop(&robot.gray, &dets.boxes[i], cfg.min_box_px)? else { continue };
         let short = img.cols().min(img.rows()) as f32;
         let k = if short < cfg.upscale_to_px { cfg.upscale_to_px / short } else { 1.0 };
         let f = if k > 1.0 {
@@ -317,31 +478,34 @@ fn comparative(cfg: &MatcherConfig, cutout: &Cutout, robot: &Mat, dets: &Detecti
         };
         let good = ratio_matches(cfg.matcher, cfg.detector, &cutout.features, &f, cfg.ratio)?;
         let (a, b) = pairs(&cutout.features, &f, &good, x0, y0)?;
-        let (inliers, on_object) = verify(cfg, cutout, &a, &b)?;
+        let (inliers, on_object, h) = verify(cfg, cutout, &a, &b)?;
         let s = score(cfg, good.len(), inliers);
         // Ties go to the earlier box: deterministic.
         if best.is_none_or(|b| s > b.4) {
-            best = Some((i, good.len(), inliers, on_object, s));
+            best = Some((i, good.len(), inliers, on_object, s, h));
         }
     }
     let method = Some(MatchMethod::Comparative);
-    let Some((i, good, inliers, on_object, s)) = best else {
+    let Some((i, good, inliers, on_object, s, h)) = best else {
         return Ok(Decision::reject("every allowed robot box is too small to match".into(), method));
     };
-    let object = if passes(cfg, good, inliers, on_object) {
-        Ok(i)
+    // The best box only: a runner-up is never promoted when it fails.
+    let object = if passes(cfg, cutout, good, inliers, on_object) {
+        surround_ok(cfg, cutout, robot, h.as_ref())?.map(|()| i)
     } else {
         Err(format!(
             "best box has {good} matches, {inliers} inliers, {on_object} off the pictogram (need {}, {}, {})",
-            cfg.min_matches, cfg.min_inliers, cfg.min_object_inliers
+            cfg.min_matches,
+            min_inliers(cfg, cutout),
+            cfg.min_object_inliers
         ))
     };
     Ok(Decision { object, method, good_matches: good as u32, inliers: inliers as u32, score: s })
 }
 
-fn in_the_wild(cfg: &MatcherConfig, cutout: &Cutout, robot: &Mat, dets: &Detections, exclude: Option<usize>) -> Result<Decision, String> {
+fn in_the_wild(cfg: &MatcherConfig, cutout: &Cutout, robot: &RobotView, dets: &Detections, exclude: Option<usize>) -> Result<Decision, String> {
     let method = Some(MatchMethod::InTheWild);
-    let f = detect(cfg.detector, robot)?;
+    let f = detect(cfg.detector, &robot.gray)?;
     let good = ratio_matches(cfg.matcher, cfg.detector, &cutout.features, &f, cfg.ratio)?;
     if good.is_empty() || good.len() < cfg.wild_min_matches {
         return Ok(Decision { good_matches: good.len() as u32, ..Decision::reject(format!("{} matches in the whole image", good.len()), method) });
@@ -377,20 +541,20 @@ fn in_the_wild(cfg: &MatcherConfig, cutout: &Cutout, robot: &Mat, dets: &Detecti
     let inside: Vec<usize> = (0..dst.len()).filter(|&j| dst[j].0 >= b.x && dst[j].0 < b.x + b.width && dst[j].1 >= b.y && dst[j].1 < b.y + b.height).collect();
     let share = inside.len() as f64 / dst.len() as f64;
     let (a, bb): (Vec<_>, Vec<_>) = inside.iter().map(|&j| (src[j], dst[j])).unzip();
-    let (inliers, on_object) = verify(cfg, cutout, &a, &bb)?;
+    let (inliers, on_object, h) = verify(cfg, cutout, &a, &bb)?;
     let s = score(cfg, inside.len(), inliers);
     let object = if share < cfg.wild_min_share {
         Err(format!("the box nearest the largest cluster ({n_big} matches) holds {:.0} % of {} matches (need {:.0} %)", share * 100.0, dst.len(), cfg.wild_min_share * 100.0))
-    } else if !passes(cfg, inside.len(), inliers, on_object) {
+    } else if !passes(cfg, cutout, inside.len(), inliers, on_object) {
         Err(format!(
             "nearest box has {} matches, {inliers} inliers, {on_object} off the pictogram (need {}, {}, {})",
             inside.len(),
             cfg.min_matches,
-            cfg.min_inliers,
+            min_inliers(cfg, cutout),
             cfg.min_object_inliers
         ))
     } else {
-        Ok(i)
+        surround_ok(cfg, cutout, robot, h.as_ref())?.map(|()| i)
     };
     Ok(Decision { object, method, good_matches: inside.len() as u32, inliers: inliers as u32, score: s })
 }

@@ -1,11 +1,13 @@
 //! The matcher between messages: pairs each selection with one robot frame
 //! whose image and object detections belong together (same frame index),
 //! and turns decisions into `MatchResult`s — primary, then secondary (never
-//! the primary's box again).
+//! the primary's box again). With k-of-n confirmation a selection is
+//! decided on successive frames until `confirm::verdict` settles it.
 
 use std::collections::VecDeque;
 
-use super::{Decision, MatcherConfig, cutout_features, find_object, gray};
+use super::confirm::{Confirmation, FrameVote, verdict};
+use super::{Decision, MatcherConfig, bgr, cutout_features, find_object, gray};
 use crate::schema::{BoundingBox, Detections, FrameRef, Image, MatchResult, ObjectRole, Selection};
 
 pub struct MatcherService {
@@ -16,13 +18,23 @@ pub struct MatcherService {
     pub max_frame_age_s: f64,
     /// A selection waits this long for a usable robot frame.
     pub max_wait_s: f64,
+    pub confirmation: Confirmation,
     frames: VecDeque<(FrameRef, Option<Image>, Option<Detections>)>,
-    waiting: VecDeque<(Selection, f64)>,
+    waiting: Vec<Pending>,
+}
+
+/// A selection being decided: when it came, its frames' votes so far and
+/// the last frame it was decided on.
+struct Pending {
+    selection: Selection,
+    since: f64,
+    votes: Vec<FrameVote>,
+    last_frame: Option<u64>,
 }
 
 impl MatcherService {
     pub fn new(cfg: MatcherConfig) -> Self {
-        Self { cfg, capacity: 8, max_frame_age_s: 1.0, max_wait_s: 1.0, frames: VecDeque::new(), waiting: VecDeque::new() }
+        Self { cfg, capacity: 8, max_frame_age_s: 1.0, max_wait_s: 1.0, confirmation: Confirmation::SINGLE, frames: VecDeque::new(), waiting: Vec::new() }
     }
 
     fn slot(&mut self, f: &FrameRef) -> &mut (FrameRef, Option<Image>, Option<Detections>) {
@@ -51,7 +63,7 @@ impl MatcherService {
     }
 
     pub fn on_selection(&mut self, s: Selection, now: f64) -> Vec<MatchResult> {
-        self.waiting.push_back((s, now));
+        self.waiting.push(Pending { selection: s, since: now, votes: Vec::new(), last_frame: None });
         self.process(now)
     }
 
@@ -59,29 +71,47 @@ impl MatcherService {
         self.process(now)
     }
 
-    /// The newest frame with both its image and its detections, fresh enough.
-    fn complete_frame(&self, now: f64) -> Option<usize> {
-        (0..self.frames.len()).rev().find(|&i| {
-            let (f, img, det) = &self.frames[i];
-            img.is_some() && det.is_some() && now - f.host_timestamp <= self.max_frame_age_s
-        })
+    /// The frame to decide on next: the newest complete, fresh frame at
+    /// first, then the oldest complete one after the last frame used.
+    fn next_frame(&self, after: Option<u64>, now: f64) -> Option<usize> {
+        let usable = |i: &usize| {
+            let (f, img, det) = &self.frames[*i];
+            img.is_some() && det.is_some() && now - f.host_timestamp <= self.max_frame_age_s && after.is_none_or(|a| f.frame_index > a)
+        };
+        match after {
+            None => (0..self.frames.len()).rev().find(usable),
+            Some(_) => (0..self.frames.len()).find(usable),
+        }
     }
 
     fn process(&mut self, now: f64) -> Vec<MatchResult> {
         let mut out = Vec::new();
-        while let Some((_, since)) = self.waiting.front() {
-            let since = *since;
-            let Some(i) = self.complete_frame(now) else {
-                if now - since < self.max_wait_s {
-                    break;
+        let mut i = 0;
+        while i < self.waiting.len() {
+            let mut settled = None;
+            while settled.is_none() {
+                let Some(f) = self.next_frame(self.waiting[i].last_frame, now) else { break };
+                let (frame, img, det) = &self.frames[f];
+                let p = &mut self.waiting[i];
+                p.votes.push(match_selection(&self.cfg, &p.selection, img.as_ref().expect("complete"), det.as_ref().expect("complete"), frame));
+                p.last_frame = Some(frame.frame_index);
+                settled = verdict(self.confirmation, &p.votes);
+            }
+            let p = &self.waiting[i];
+            if settled.is_none() && now - p.since >= self.max_wait_s {
+                // Out of time: decide on the frames there were.
+                settled = Some(match p.votes.len() {
+                    0 => rejections(&p.selection, &FrameRef::default(), "no fresh robot frame with detections"),
+                    n => verdict(Confirmation { n, ..self.confirmation }, &p.votes).expect("all frames in"),
+                });
+            }
+            match settled {
+                Some(r) => {
+                    out.extend(r);
+                    self.waiting.remove(i);
                 }
-                let (s, _) = self.waiting.pop_front().expect("front");
-                out.extend(rejections(&s, &FrameRef::default(), "no fresh robot frame with detections"));
-                continue;
-            };
-            let (s, _) = self.waiting.pop_front().expect("front");
-            let (frame, img, det) = &self.frames[i];
-            out.extend(match_selection(&self.cfg, &s, img.as_ref().expect("complete"), det.as_ref().expect("complete"), frame));
+                None => i += 1,
+            }
         }
         out
     }
@@ -112,8 +142,16 @@ fn rejections(s: &Selection, frame: &FrameRef, why: &str) -> Vec<MatchResult> {
 /// Decides one selection on one robot frame.
 pub fn match_selection(cfg: &MatcherConfig, s: &Selection, robot: &Image, dets: &Detections, frame: &FrameRef) -> Vec<MatchResult> {
     let decide = |cutout: &Image, card: Option<&BoundingBox>, allowed: &[String], exclude: Option<usize>| -> Result<Decision, String> {
-        let c = cutout_features(cfg, &gray(cutout)?, card)?;
-        find_object(cfg, &c, allowed, &gray(robot)?, dets, exclude)
+        let mut c = cutout_features(cfg, &gray(cutout)?, card)?;
+        if let Some(colour) = bgr(cutout)? {
+            c = c.with_colour(colour);
+        }
+        // Colour where there is colour (the surround check needs it).
+        let robot = match bgr(robot)? {
+            Some(colour) => colour,
+            None => gray(robot)?,
+        };
+        find_object(cfg, &c, allowed, &robot, dets, exclude)
     };
     if (robot.width, robot.height) != (dets.image_width, dets.image_height) {
         return rejections(s, frame, "robot detections are for another image size");

@@ -6,6 +6,7 @@ use opencv::prelude::*;
 
 use super::features::{Detector, MatcherKind, detect, ratio_matches};
 use super::*;
+use crate::schema::MatchResult;
 
 const DATA: &str = crate::scene::texture::OPENCV_DATA;
 
@@ -162,7 +163,7 @@ fn same_input_same_decision() {
 
 #[test]
 fn masking_the_pictogram_drops_only_its_keypoints() {
-    let cfg = MatcherConfig::default();
+    let cfg = MatcherConfig { mask_pictogram: true, ..MatcherConfig::default() };
     let img = read_gray("box_in_scene.png");
     let all = cutout_features(&MatcherConfig { mask_pictogram: false, ..cfg.clone() }, &img, None).unwrap();
     let card = bbox("drink", 100.0, 100.0, 100.0, 100.0);
@@ -204,7 +205,9 @@ fn image_of(name: &str, frame_index: u64, host: f64) -> Image {
 fn the_service_pairs_image_and_detections_of_one_frame_and_matches_both_objects() {
     use crate::schema::{ObjectRole, Selection};
     use service::MatcherService;
-    let mut svc = MatcherService::new(MatcherConfig::default());
+    // box.png has no card around which to check colours: pairing only.
+    let cfg = MatcherConfig { surround_max_distance: 0.0, ..MatcherConfig::default() };
+    let mut svc = MatcherService::new(cfg.clone());
     let now = 100.0;
     let cutout = image_of("box.png", 0, now);
     let sel = Selection {
@@ -233,9 +236,153 @@ fn the_service_pairs_image_and_detections_of_one_frame_and_matches_both_objects(
     assert_eq!(out[1].role, ObjectRole::Secondary);
     assert!(out[1].object.as_ref().map(|o| o.0.x != 95.0).unwrap_or(true), "{:?}", out[1]);
     // No robot frame at all: an explicit rejection after the wait, not silence.
-    let mut lonely = MatcherService::new(MatcherConfig::default());
+    let mut lonely = MatcherService::new(cfg);
     assert!(lonely.on_selection(sel, now).is_empty());
     let late = lonely.tick(now + 2.0);
     assert_eq!(late.len(), 2);
     assert!(late.iter().all(|r| r.object.as_ref().unwrap_err().contains("no fresh robot frame")));
+}
+
+/// The SU1 and SU3.1 robot frames with oracle boxes, and the user's looks
+/// (cup, fork, bottle, …) cut as the gaze cursor cuts them.
+fn su_case(path: &str, looks: usize) -> (eval::OracleRobot, Vec<eval::Look>) {
+    use crate::scene::scenario::{Scenario, repo_root_of};
+    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../..").join(path);
+    let s = Scenario::load(&path, &repo_root_of(&path)).unwrap();
+    let robot = eval::oracle_robot(&s, 3).unwrap();
+    let scale = crate::gaze_cursor::CursorConfig::default().cutout_scale;
+    let looks = eval::look_times(&s, looks).iter().enumerate().filter_map(|(i, &t)| eval::user_view(&s, i as u64, t).unwrap()?.look(scale)).collect();
+    (robot, looks)
+}
+
+/// Decides a look on robot frame `frame`: Some(object id) or None.
+fn decide(cfg: &MatcherConfig, look: &eval::Look, robot: &eval::OracleRobot, frame: usize) -> (Option<String>, Decision) {
+    let c = cutout_features(cfg, &gray(&look.cutout).unwrap(), Some(&look.card)).unwrap().with_colour(bgr(&look.cutout).unwrap().unwrap());
+    let d = find_object(cfg, &c, &look.allowed, &robot.frames[frame], &robot.detections, None).unwrap();
+    (d.object.clone().ok().map(|i| robot.object_ids[i].clone()), d)
+}
+
+#[test]
+fn the_surround_check_stops_the_same_card_on_another_object() {
+    let cfg = MatcherConfig::default();
+    // The same inliers asked for, without the check.
+    let unchecked = MatcherConfig { surround_max_distance: 0.0, min_inliers: cfg.surround_min_inliers, ..cfg.clone() };
+    // Same scene: the check lets correct sends through, never a wrong one.
+    let (robot, looks) = su_case("scenarios/su1.yml", 6);
+    let mut sent = 0;
+    for look in &looks {
+        let (got, d) = decide(&cfg, look, &robot, 0);
+        if let Some(id) = got {
+            assert_eq!(id, look.object_id, "{d:?}");
+            sent += 1;
+        }
+    }
+    assert!(sent >= 1, "SU1: nothing sent in {} looks", looks.len());
+    // Another table with the same cards: without the check the card alone
+    // sends wrong objects; with it, nothing is sent, each with its reason.
+    let (robot, looks) = su_case("scenarios/su3-1.yml", 6);
+    let mut false_unchecked = 0;
+    for look in &looks {
+        false_unchecked += decide(&unchecked, look, &robot, 0).0.is_some() as usize;
+        let (got, d) = decide(&cfg, look, &robot, 0);
+        assert_eq!(got, None, "SU3.1 sent {got:?} for {}: {d:?}", look.object_id);
+        assert!(d.object.unwrap_err().len() > 10);
+    }
+    assert!(false_unchecked >= 1, "the check must be what stops SU3.1 here");
+}
+
+#[test]
+fn the_surround_check_refuses_what_it_cannot_check() {
+    let (robot, looks) = su_case("scenarios/su1.yml", 1);
+    let cfg = MatcherConfig::default();
+    let look = &looks[0];
+    let c = cutout_features(&cfg, &gray(&look.cutout).unwrap(), Some(&look.card)).unwrap();
+    let identity = [1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0];
+    let colour = bgr(&look.cutout).unwrap().unwrap();
+    // The cutout against itself: the same colours.
+    let c = c.with_colour(colour.try_clone().unwrap());
+    let same = surround_distance(&cfg, &c, &colour, &identity).unwrap().unwrap();
+    assert!(same < 0.05, "{same}");
+    // A homography that squashes the card to a point: no surround to compare.
+    let squash = [1e-3, 0.0, 10.0, 0.0, 1e-3, 10.0, 0.0, 0.0, 1.0];
+    assert!(surround_distance(&cfg, &c, &colour, &squash).unwrap().unwrap_err().contains("too small"));
+    // A gray robot image, or a cutout without colour: not checked, not sent.
+    let gray_robot = {
+        let mut g = Mat::default();
+        opencv::imgproc::cvt_color_def(&robot.frames[0], &mut g, opencv::imgproc::COLOR_BGR2GRAY).unwrap();
+        g
+    };
+    let d = find_object(&cfg, &c, &look.allowed, &gray_robot, &robot.detections, None).unwrap();
+    assert!(d.object.is_err(), "{d:?}");
+    let no_colour = cutout_features(&cfg, &gray(&look.cutout).unwrap(), Some(&look.card)).unwrap();
+    let d = find_object(&cfg, &no_colour, &look.allowed, &robot.frames[0], &robot.detections, None).unwrap();
+    assert!(d.object.is_err(), "{d:?}");
+}
+
+fn vote(x: f32, class: u32) -> Vec<MatchResult> {
+    vec![MatchResult { object: Ok((bbox("cup", x, 10.0, 40.0, 40.0), class)), ..MatchResult::default() }]
+}
+
+fn miss(why: &str) -> Vec<MatchResult> {
+    vec![MatchResult { object: Err(why.into()), ..MatchResult::default() }]
+}
+
+#[test]
+fn k_of_n_confirms_only_agreeing_frames() {
+    use confirm::{Confirmation, verdict};
+    let c = Confirmation { k: 2, n: 3, min_iou: 0.5 };
+    assert!(c.validate().is_ok());
+    // Not a majority, or k > n: refused (two objects could both be confirmed).
+    assert!(Confirmation { k: 1, n: 3, ..c }.validate().is_err());
+    assert!(Confirmation { k: 2, n: 4, ..c }.validate().is_err());
+    assert!(Confirmation { k: 4, n: 3, ..c }.validate().is_err());
+    // One frame: undecided; two agreeing (a 2 px shift): confirmed, newest frame's box.
+    assert_eq!(verdict(c, &[vote(10.0, 1)]), None);
+    let v = verdict(c, &[vote(10.0, 1), vote(12.0, 1)]).unwrap();
+    assert_eq!(v[0].object.as_ref().unwrap().0.x, 12.0);
+    // Two different boxes, then a miss: cannot reach 2 → rejected with the count.
+    let r = verdict(c, &[vote(10.0, 1), vote(100.0, 1), miss("too few")]).unwrap();
+    assert!(r[0].object.as_ref().unwrap_err().starts_with("confirmed on 1 of 3"), "{r:?}");
+    // Same place, other class: not the same object.
+    assert_eq!(verdict(c, &[vote(10.0, 1), vote(10.0, 2)]), None);
+    // Two misses: rejected early, without a third frame.
+    assert!(verdict(c, &[miss("a"), miss("b")]).unwrap()[0].object.is_err());
+    // The first frame decides with confirmation off.
+    assert_eq!(verdict(Confirmation::SINGLE, &[miss("a")]).unwrap(), miss("a"));
+    // A secondary must agree too; the primary stands alone when it does not.
+    let pair = |x: f32, y: f32| vec![vote(x, 1).remove(0), MatchResult { role: crate::schema::ObjectRole::Secondary, ..vote(y, 3).remove(0) }];
+    assert_eq!(verdict(c, &[pair(10.0, 200.0), pair(10.0, 300.0)]), None);
+    let r = verdict(c, &[pair(10.0, 200.0), pair(10.0, 300.0), pair(10.0, 400.0)]).unwrap();
+    assert!(r[0].object.is_ok() && r[1].object.as_ref().unwrap_err().contains("secondary confirmed on 1 of 3"), "{r:?}");
+    let r = verdict(c, &[pair(10.0, 200.0), pair(10.0, 300.0), pair(10.0, 300.0)]).unwrap();
+    assert_eq!(r[1].object.as_ref().unwrap().0.x, 300.0);
+}
+
+#[test]
+fn the_service_confirms_a_selection_over_successive_frames() {
+    use crate::schema::Selection;
+    use service::MatcherService;
+    let cfg = MatcherConfig { surround_max_distance: 0.0, ..MatcherConfig::default() };
+    let mut svc = MatcherService::new(cfg);
+    svc.confirmation = confirm::Confirmation { k: 2, n: 3, min_iou: 0.5 };
+    let now = 100.0;
+    let sel = Selection { selection_id: 9, task: "pick".into(), allowed_classes: vec!["box".into()], cutout: image_of("box.png", 0, now), ..Selection::default() };
+    let frame = |svc: &mut MatcherService, i: u64, t: f64| {
+        let mut dets = scene_boxes(["box"; 4]);
+        dets.frame = crate::schema::FrameRef { camera_id: "robot".into(), frame_index: i, timestamp: t, host_timestamp: t };
+        let mut out = svc.on_robot_image(image_of("box_in_scene.png", i, t), t);
+        out.extend(svc.on_robot_detections(dets, t));
+        out
+    };
+    assert!(frame(&mut svc, 1, now).is_empty());
+    // Decided on frame 1, waits for a second frame.
+    assert!(svc.on_selection(sel.clone(), now).is_empty());
+    let out = frame(&mut svc, 2, now + 0.07);
+    assert_eq!(out.len(), 1, "{out:?}");
+    assert_eq!((out[0].object.as_ref().map(|o| o.0.x), out[0].robot_frame.frame_index), (Ok(95.0), 2));
+    // Frames stop coming: after the wait, a rejection naming the count.
+    assert!(svc.on_selection(sel, now + 0.1).is_empty());
+    let late = svc.tick(now + 1.2);
+    assert_eq!(late.len(), 1);
+    assert!(late[0].object.as_ref().unwrap_err().starts_with("confirmed on 1 of 1"), "{late:?}");
 }

@@ -1,0 +1,94 @@
+//! k-of-n robot-frame confirmation: one selection is decided on n
+//! successive robot frames and sent only when k of them chose the same
+//! object (boxes that overlap, IoU ≥ `min_iou`), primary and secondary
+//! alike. A chance match rarely survives a new frame's sensor noise; a real
+//! one does. Pure: the service and the SU benchmark share it.
+
+use crate::schema::{BoundingBox, MatchResult};
+
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Confirmation {
+    /// Frames that must agree.
+    pub k: usize,
+    /// Frames decided at most.
+    pub n: usize,
+    /// Two frames' boxes are the same object above this overlap.
+    pub min_iou: f32,
+}
+
+impl Confirmation {
+    /// No confirmation: the first frame decides (the paper).
+    pub const SINGLE: Confirmation = Confirmation { k: 1, n: 1, min_iou: 0.5 };
+
+    pub fn validate(self) -> Result<Self, String> {
+        // A majority (2k > n): two different objects can never both be
+        // confirmed, so agreement is never ambiguous.
+        if self.k == 0 || self.k > self.n || 2 * self.k <= self.n || !(self.min_iou > 0.0 && self.min_iou <= 1.0) {
+            return Err(format!("confirmation needs n/2 < k ≤ n and 0 < IoU ≤ 1, not k {} n {} IoU {}", self.k, self.n, self.min_iou));
+        }
+        Ok(self)
+    }
+}
+
+pub fn iou(a: &BoundingBox, b: &BoundingBox) -> f32 {
+    let w = ((a.x + a.width).min(b.x + b.width) - a.x.max(b.x)).max(0.0);
+    let h = ((a.y + a.height).min(b.y + b.height) - a.y.max(b.y)).max(0.0);
+    let inter = w * h;
+    let union = a.width * a.height + b.width * b.height - inter;
+    if union > 0.0 { inter / union } else { 0.0 }
+}
+
+/// One frame's results for a selection: the primary, and the secondary
+/// where the task has one (as `service::match_selection` returns them).
+pub type FrameVote = Vec<MatchResult>;
+
+fn same(a: &MatchResult, b: &MatchResult, min_iou: f32) -> bool {
+    match (&a.object, &b.object) {
+        (Ok((x, cx)), Ok((y, cy))) => cx == cy && iou(x, y) >= min_iou,
+        _ => false,
+    }
+}
+
+/// The verdict on the frames decided so far (oldest first): `Some(results)`
+/// when decided — confirmed boxes from the newest agreeing frame, or
+/// rejections saying how many frames agreed — and `None` while more frames
+/// could still change it.
+pub fn verdict(c: Confirmation, votes: &[FrameVote]) -> Option<Vec<MatchResult>> {
+    let last = votes.last()?;
+    if c.k == 1 && c.n == 1 {
+        return Some(last.clone());
+    }
+    // The largest group of frames agreeing with one frame's primary box.
+    let primary_group = |i: usize| -> Vec<usize> { (0..votes.len()).filter(|&j| same(&votes[i][0], &votes[j][0], c.min_iou)).collect() };
+    let best = (0..votes.len()).rev().map(primary_group).max_by_key(Vec::len).unwrap_or_default();
+    let remaining = c.n - votes.len().min(c.n);
+    if best.len() < c.k {
+        if best.len() + remaining >= c.k {
+            return None;
+        }
+        // Cannot reach k: reject, with the newest frame's own reason where it had one.
+        let why = |r: &MatchResult| match &r.object {
+            Err(e) => format!("confirmed on {} of {} robot frames (need {}); last: {e}", best.len(), votes.len(), c.k),
+            Ok(_) => format!("confirmed on {} of {} robot frames (need {})", best.len(), votes.len(), c.k),
+        };
+        return Some(last.iter().map(|r| MatchResult { object: Err(why(r)), ..r.clone() }).collect());
+    }
+    // Primary confirmed; a secondary must be confirmed within that group.
+    if last.len() < 2 {
+        let newest = *best.last().expect("k ≥ 1");
+        return Some(votes[newest].clone());
+    }
+    let secondary_group = |i: usize| -> Vec<usize> { best.iter().copied().filter(|&j| same(&votes[i][1], &votes[j][1], c.min_iou)).collect() };
+    let both = best.iter().rev().map(|&i| secondary_group(i)).max_by_key(Vec::len).unwrap_or_default();
+    if both.len() >= c.k {
+        return Some(votes[*both.last().expect("k ≥ 1")].clone());
+    }
+    if both.len() + remaining >= c.k {
+        return None;
+    }
+    let newest = *best.last().expect("k ≥ 1");
+    let mut out = votes[newest].clone();
+    let why = format!("secondary confirmed on {} of {} robot frames (need {})", both.len(), votes.len(), c.k);
+    out[1] = MatchResult { object: Err(why), ..out[1].clone() };
+    Some(out)
+}
