@@ -77,6 +77,9 @@ fn a_different_scene_is_rejected_not_guessed() {
     };
     let d = find_object(&cfg, &cutout, &["box".into()], &robot, &dets, None).unwrap();
     assert!(d.object.is_err(), "{d:?}");
+    // Why 8 inliers without a card to check around: 6 accept a box here.
+    let six = MatcherConfig { min_inliers: 6, ..cfg.clone() };
+    assert!(find_object(&six, &cutout, &["box".into()], &robot, &dets, None).unwrap().object.is_ok());
     // The paper's rule alone (≥ 5 ratio-test matches, no geometry) is what
     // sent wrong tasks: show the difference on the same input.
     let paper = MatcherConfig { verification: Verification::None, in_the_wild: false, ..MatcherConfig::default() };
