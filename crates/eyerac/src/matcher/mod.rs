@@ -322,6 +322,18 @@ pub fn surround_distance(cfg: &MatcherConfig, cutout: &Cutout, robot_bgr: &Mat, 
             _ => return Ok(Err("the card's homography is degenerate".into())),
         }
     }
+    // A homography that mirrors or folds the card (opposite or zero signed
+    // area, or a non-convex quad) is no placement of it.
+    let signed = |q: &[(f32, f32); 4]| -> f32 { (0..4).map(|i| q[i].0 * q[(i + 1) % 4].1 - q[(i + 1) % 4].0 * q[i].1).sum::<f32>() / 2.0 };
+    let turns = |q: &[(f32, f32); 4]| -> bool {
+        (0..4).all(|i| {
+            let (a, b, c) = (q[i], q[(i + 1) % 4], q[(i + 2) % 4]);
+            (b.0 - a.0) * (c.1 - b.1) - (b.1 - a.1) * (c.0 - b.0) > 0.0
+        })
+    };
+    if !(signed(&r_inner) > 0.0 && signed(&r_outer) > 0.0 && turns(&r_inner) && turns(&r_outer)) {
+        return Ok(Err("the card's homography mirrors or folds it".into()));
+    }
     let c_mask = ring_mask(cut.rows(), cut.cols(), &outer, &inner)?;
     let r_mask = ring_mask(robot_bgr.rows(), robot_bgr.cols(), &r_outer, &r_inner)?;
     let (mut ch, cn) = ab_histogram(cut, &c_mask)?;

@@ -309,6 +309,9 @@ fn the_surround_check_refuses_what_it_cannot_check() {
     // A homography that squashes the card to a point: no surround to compare.
     let squash = [1e-3, 0.0, 10.0, 0.0, 1e-3, 10.0, 0.0, 0.0, 1.0];
     assert!(surround_distance(&cfg, &c, &colour, &squash).unwrap().unwrap_err().contains("too small"));
+    // A mirroring homography is no placement of the card.
+    let mirror = [-1.0, 0.0, colour.cols() as f64, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0];
+    assert!(surround_distance(&cfg, &c, &colour, &mirror).unwrap().unwrap_err().contains("mirrors"));
     // A gray robot image, or a cutout without colour: not checked, not sent.
     let gray_robot = {
         let mut g = Mat::default();
