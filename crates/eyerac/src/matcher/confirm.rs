@@ -55,11 +55,15 @@ fn same(a: &MatchResult, b: &MatchResult, min_iou: f32) -> bool {
 /// could still change it.
 pub fn verdict(c: Confirmation, votes: &[FrameVote]) -> Option<Vec<MatchResult>> {
     let last = votes.last()?;
-    if c.k == 1 && c.n == 1 {
+    // An unvalidated k = 0 must not confirm an empty group.
+    let c = Confirmation { k: c.k.max(1), ..c };
+    if c.k == 1 && c.n <= 1 {
         return Some(last.clone());
     }
     // The largest group of frames agreeing with one frame's primary box.
-    let primary_group = |i: usize| -> Vec<usize> { (0..votes.len()).filter(|&j| same(&votes[i][0], &votes[j][0], c.min_iou)).collect() };
+    let primary_group = |i: usize| -> Vec<usize> {
+        (0..votes.len()).filter(|&j| matches!((votes[i].first(), votes[j].first()), (Some(a), Some(b)) if same(a, b, c.min_iou))).collect()
+    };
     let best = (0..votes.len()).rev().map(primary_group).max_by_key(Vec::len).unwrap_or_default();
     let remaining = c.n - votes.len().min(c.n);
     if best.len() < c.k {
@@ -78,7 +82,9 @@ pub fn verdict(c: Confirmation, votes: &[FrameVote]) -> Option<Vec<MatchResult>>
         let newest = *best.last().expect("k ≥ 1");
         return Some(votes[newest].clone());
     }
-    let secondary_group = |i: usize| -> Vec<usize> { best.iter().copied().filter(|&j| same(&votes[i][1], &votes[j][1], c.min_iou)).collect() };
+    let secondary_group = |i: usize| -> Vec<usize> {
+        best.iter().copied().filter(|&j| matches!((votes[i].get(1), votes[j].get(1)), (Some(a), Some(b)) if same(a, b, c.min_iou))).collect()
+    };
     let both = best.iter().rev().map(|&i| secondary_group(i)).max_by_key(Vec::len).unwrap_or_default();
     if both.len() >= c.k {
         return Some(votes[*both.last().expect("k ≥ 1")].clone());
@@ -89,6 +95,8 @@ pub fn verdict(c: Confirmation, votes: &[FrameVote]) -> Option<Vec<MatchResult>>
     let newest = *best.last().expect("k ≥ 1");
     let mut out = votes[newest].clone();
     let why = format!("secondary confirmed on {} of {} robot frames (need {})", both.len(), votes.len(), c.k);
-    out[1] = MatchResult { object: Err(why), ..out[1].clone() };
+    if let Some(sec) = out.get_mut(1) {
+        sec.object = Err(why);
+    }
     Some(out)
 }

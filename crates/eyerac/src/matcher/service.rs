@@ -102,7 +102,10 @@ impl MatcherService {
                 // Out of time: decide on the frames there were.
                 settled = Some(match p.votes.len() {
                     0 => rejections(&p.selection, &FrameRef::default(), "no fresh robot frame with detections"),
-                    n => verdict(Confirmation { n, ..self.confirmation }, &p.votes).expect("all frames in"),
+                    // With every frame in, a verdict always comes; the
+                    // fallback only keeps a logic slip from sending.
+                    n => verdict(Confirmation { n, ..self.confirmation }, &p.votes)
+                        .unwrap_or_else(|| rejections(&p.selection, &FrameRef::default(), "confirmation undecided")),
                 });
             }
             match settled {
