@@ -10,7 +10,7 @@ use clap::{Parser, Subcommand};
 use eyerac::matcher::features::{Detector, MatcherKind, detect, ratio_matches};
 use eyerac::matcher::confirm::{Confirmation, verdict};
 use eyerac::matcher::eval::{look_times, oracle_robot, user_view};
-use eyerac::matcher::{MatcherConfig, Verification, bgr, cutout_features, find_object, gray};
+use eyerac::matcher::{MatcherConfig, Verification, cutout_of_image, find_object, gray};
 use eyerac::scene::scenario::{Scenario, repo_root_of};
 use eyerac::scene::texture::OPENCV_DATA;
 use eyerac::schema::MatchResult;
@@ -206,13 +206,8 @@ fn su(paths: &[PathBuf], n: usize, variants: &[Variant]) -> eyre::Result<()> {
             let Some(view) = user_view(&s, i as u64, t).map_err(|e| eyre!(e))? else { continue };
             for (v, (_, cfg, scale, confirm)) in variants.iter().enumerate() {
                 let Some(look) = view.look(*scale) else { continue };
-                let cut_gray = gray(&look.cutout).map_err(|e| eyre!(e))?;
                 let t0 = Instant::now();
-                let f = cutout_features(cfg, &cut_gray, Some(&look.card)).map_err(|e| eyre!(e))?;
-                let f = match bgr(&look.cutout).map_err(|e| eyre!(e))? {
-                    Some(c) => f.with_colour(c),
-                    None => f,
-                };
+                let f = cutout_of_image(cfg, &look.cutout, Some(&look.card)).map_err(|e| eyre!(e))?;
                 // One vote per robot frame until the confirmation settles
                 // (the oracle boxes are the same in every frame).
                 let mut votes = Vec::new();

@@ -4,8 +4,8 @@
 //! boxes). Shared by `eyerac-match su` / `calibrate` and the tests.
 
 use opencv::core::Mat;
+use opencv::prelude::*;
 
-use super::bgr;
 use crate::scene::scenario::Scenario;
 use crate::schema::{BoundingBox, Detections, Image, encoding};
 
@@ -32,7 +32,7 @@ pub fn oracle_robot(s: &Scenario, n: usize) -> Result<OracleRobot, String> {
     let mut truth = None;
     for j in 0..n.max(1) {
         let r = s.render_robot(j as u64, j as f64 / 15.0)?;
-        frames.push(bgr(&bgr_image(w, h, r.color_bgr))?.ok_or("robot image has no colour")?);
+        frames.push(crate::cvmat::view(&r.color_bgr, w, h, 3)?.try_clone().map_err(|e| e.message)?);
         truth.get_or_insert(r.truth);
     }
     let truth = truth.expect("n ≥ 1");

@@ -218,6 +218,16 @@ pub fn cutout_features(cfg: &MatcherConfig, cutout: &Mat, pictogram: Option<&Bou
     Ok(Cutout { features: Features { keypoints: keep_k, descriptors: keep_d }, card: c.card, colour: None })
 }
 
+/// The cutout of a selection: features of its gray copy, and its colour
+/// where it has one (the surround check needs it).
+pub fn cutout_of_image(cfg: &MatcherConfig, image: &Image, pictogram: Option<&BoundingBox>) -> Result<Cutout, String> {
+    let c = cutout_features(cfg, &gray(image)?, pictogram)?;
+    Ok(match bgr(image)? {
+        Some(colour) => c.with_colour(colour),
+        None => c,
+    })
+}
+
 /// RANSAC fundamental-matrix inliers of matched pairs (None under 8 pairs).
 pub fn fundamental_inliers(src: &[(f32, f32)], dst: &[(f32, f32)], ransac_px: f64) -> Result<Option<Vec<bool>>, String> {
     if src.len() < 8 {

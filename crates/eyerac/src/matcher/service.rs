@@ -7,7 +7,7 @@
 use std::collections::VecDeque;
 
 use super::confirm::{Confirmation, FrameVote, verdict};
-use super::{Decision, MatcherConfig, bgr, cutout_features, find_object, gray};
+use super::{Decision, MatcherConfig, bgr, cutout_of_image, find_object, gray};
 use crate::schema::{BoundingBox, Detections, FrameRef, Image, MatchResult, ObjectRole, Selection};
 
 pub struct MatcherService {
@@ -144,21 +144,18 @@ fn rejections(s: &Selection, frame: &FrameRef, why: &str) -> Vec<MatchResult> {
 
 /// Decides one selection on one robot frame.
 pub fn match_selection(cfg: &MatcherConfig, s: &Selection, robot: &Image, dets: &Detections, frame: &FrameRef) -> Vec<MatchResult> {
-    let decide = |cutout: &Image, card: Option<&BoundingBox>, allowed: &[String], exclude: Option<usize>| -> Result<Decision, String> {
-        let mut c = cutout_features(cfg, &gray(cutout)?, card)?;
-        if let Some(colour) = bgr(cutout)? {
-            c = c.with_colour(colour);
-        }
-        // Colour where there is colour (the surround check needs it).
-        let robot = match bgr(robot)? {
-            Some(colour) => colour,
-            None => gray(robot)?,
-        };
-        find_object(cfg, &c, allowed, &robot, dets, exclude)
-    };
     if (robot.width, robot.height) != (dets.image_width, dets.image_height) {
         return rejections(s, frame, "robot detections are for another image size");
     }
+    // Colour where there is colour (the surround check needs it); once for
+    // both objects.
+    let robot = match bgr(robot).and_then(|c| c.map_or_else(|| gray(robot), Ok)) {
+        Ok(m) => m,
+        Err(e) => return rejections(s, frame, &format!("matcher error: {e}")),
+    };
+    let decide = |cutout: &Image, card: Option<&BoundingBox>, allowed: &[String], exclude: Option<usize>| -> Result<Decision, String> {
+        find_object(cfg, &cutout_of_image(cfg, cutout, card)?, allowed, &robot, dets, exclude)
+    };
     // The card in cutout pixels, for masking.
     let card = BoundingBox { x: s.pictogram.x - s.cutout_x as f32, y: s.pictogram.y - s.cutout_y as f32, ..s.pictogram.clone() };
     let primary = match decide(&s.cutout, Some(&card), &s.allowed_classes, None) {

@@ -260,7 +260,7 @@ fn su_case(path: &str, looks: usize) -> (eval::OracleRobot, Vec<eval::Look>) {
 
 /// Decides a look on robot frame `frame`: Some(object id) or None.
 fn decide(cfg: &MatcherConfig, look: &eval::Look, robot: &eval::OracleRobot, frame: usize) -> (Option<String>, Decision) {
-    let c = cutout_features(cfg, &gray(&look.cutout).unwrap(), Some(&look.card)).unwrap().with_colour(bgr(&look.cutout).unwrap().unwrap());
+    let c = cutout_of_image(cfg, &look.cutout, Some(&look.card)).unwrap();
     let d = find_object(cfg, &c, &look.allowed, &robot.frames[frame], &robot.detections, None).unwrap();
     (d.object.clone().ok().map(|i| robot.object_ids[i].clone()), d)
 }
@@ -299,11 +299,10 @@ fn the_surround_check_refuses_what_it_cannot_check() {
     let (robot, looks) = su_case("scenarios/su1.yml", 1);
     let cfg = MatcherConfig::default();
     let look = &looks[0];
-    let c = cutout_features(&cfg, &gray(&look.cutout).unwrap(), Some(&look.card)).unwrap();
+    let c = cutout_of_image(&cfg, &look.cutout, Some(&look.card)).unwrap();
     let identity = [1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0];
     let colour = bgr(&look.cutout).unwrap().unwrap();
     // The cutout against itself: the same colours.
-    let c = c.with_colour(colour.try_clone().unwrap());
     let same = surround_distance(&cfg, &c, &colour, &identity).unwrap().unwrap();
     assert!(same < 0.05, "{same}");
     // A homography that squashes the card to a point: no surround to compare.
