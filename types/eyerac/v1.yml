@@ -118,6 +118,8 @@ types:
       - { name: inliers, type: UInt32 }
       - { name: score, type: Float64 }
       - { name: robot_frame, type: eyerac/v1/FrameRef }
+      # the object's pictogram card in the robot image: TL, TR, BR, BL as x, y pixels, or empty
+      - { name: card, type: List<Float64> }
   TaskGoal:
     arrow: Struct
     description: "Task for the robot: target pose and object point cloud in the robot base frame"

@@ -43,6 +43,8 @@ fn main() -> eyre::Result<()> {
         inliers: 12,
         score: 12.0,
         robot_frame: f.clone(),
+        // As an in-the-wild match: no homography, so no card placement.
+        card: None,
     };
     while let Some(event) = events.recv() {
         let Event::Input { id, data, .. } = event else {

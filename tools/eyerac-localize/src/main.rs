@@ -30,6 +30,12 @@ enum Cmd {
         /// Each box side moves by up to this share of its size (detector noise).
         #[arg(long, default_value_t = 0.03)]
         box_jitter: f64,
+        /// Scenes without pictogram cards (what the cards cost in accuracy).
+        #[arg(long)]
+        without_cards: bool,
+        /// Do not tell the localizer where the cards are (no homography).
+        #[arg(long)]
+        hide_card_quads: bool,
         #[arg(long = "template", default_values = ["scenes/kitchen-a.yml", "scenes/kitchen-b.yml"])]
         templates: Vec<PathBuf>,
         #[arg(long, default_value = "scenes/objects.yml")]
@@ -41,13 +47,13 @@ enum Cmd {
 
 fn main() -> eyre::Result<()> {
     match Cli::parse().cmd {
-        Cmd::Bench { views, seed, box_jitter, templates, objects, catalog } => {
+        Cmd::Bench { views, seed, box_jitter, without_cards, hide_card_quads, templates, objects, catalog } => {
             let lib = ObjectLibrary::load(&objects).map_err(|e| eyre!(e))?;
             let cat = Catalog::load(&catalog).map_err(|e| eyre!(e))?;
             let temps: Vec<SceneSpec> = templates.iter().map(|p| SceneSpec::load(p)).collect::<Result<_, _>>().map_err(|e| eyre!(e))?;
             let icons = repo_root_of(&catalog).join("assets/icons");
             let cfg = LocalizerConfig::from_settings(eyerac::settings::env).map_err(|e| eyre!(e))?;
-            let cases = evaluate(&temps, &lib, &cat, &icons, &EvalOptions { views, seed, box_jitter }, &cfg).map_err(|e| eyre!(e))?;
+            let cases = evaluate(&temps, &lib, &cat, &icons, &EvalOptions { views, seed, box_jitter, without_cards, hide_card_quads }, &cfg).map_err(|e| eyre!(e))?;
             println!("localizer accuracy: {views} random views (seed {seed}), box jitter ±{:.0}%, objects {}–{} m, ≥60% visible, not cut by the image edge", box_jitter * 100.0, eyerac::localizer::eval::MIN_DEPTH_M, eyerac::localizer::eval::MAX_DEPTH_M);
             print!("{}", report(&cases));
             println!("goal: p50 ≤ 10 mm, p95 ≤ 20 mm (error of the target against the object's true centre; centroid50: the visible surface's centroid, for comparison)");

@@ -40,6 +40,11 @@ pub struct EvalOptions {
     pub seed: u64,
     /// Each box side moves by up to this share of the box's size (detector noise).
     pub box_jitter: f64,
+    /// Leave the pictogram cards out of the scenes (what they cost).
+    pub without_cards: bool,
+    /// Do not tell the localizer where the cards are (as without a
+    /// matcher homography: a secondary object, an in-the-wild match).
+    pub hide_card_quads: bool,
 }
 
 pub fn evaluate(templates: &[SceneSpec], lib: &ObjectLibrary, catalog: &Catalog, icons: &Path, opts: &EvalOptions, cfg: &LocalizerConfig) -> Result<Vec<Case>, String> {
@@ -47,11 +52,14 @@ pub fn evaluate(templates: &[SceneSpec], lib: &ObjectLibrary, catalog: &Catalog,
         return Err("no scene templates".into());
     }
     let mut rng = ChaCha8Rng::seed_from_u64(opts.seed);
+    // The cards' jitter from its own stream: the scenes stay the same with
+    // or without card quads.
+    let mut card_rng = ChaCha8Rng::seed_from_u64(opts.seed ^ 0xCA2D);
     let mut cases = Vec::new();
     for view in 0..opts.views {
         let model = rig::d455(if view % 2 == 0 { "d455-640x480" } else { "d455-1280x720" })?;
         let scene = random_scene(&mut rng, templates, lib, catalog);
-        let world = World::build(&scene, lib, catalog, icons, &BuildOptions::default())?;
+        let world = World::build(&scene, lib, catalog, icons, &BuildOptions { without_pictograms: opts.without_cards, ..BuildOptions::default() })?;
         let target = P3::new(scene.table.centre[0] + rng.random_range(-0.2..0.2), scene.table.centre[1] + rng.random_range(-0.25..0.25), 0.03);
         // An eye-in-hand camera over the table: 0.5–1.0 m off, 25–60° down.
         let dist = rng.random_range(0.5..1.0);
@@ -78,8 +86,16 @@ pub fn evaluate(templates: &[SceneSpec], lib: &ObjectLibrary, catalog: &Catalog,
             let (x0, y0) = (b[0] as f64 + j(b[2]), b[1] as f64 + j(b[3]));
             let (x1, y1) = ((b[0] + b[2]) as f64 + j(b[2]), (b[1] + b[3]) as f64 + j(b[3]));
             let bbox = BoundingBox { x: x0 as f32, y: y0 as f32, width: (x1 - x0) as f32, height: (y1 - y0) as f32, confidence: 0.9, label: o.class.clone() };
+            // The card as the matcher's homography places it: its corners,
+            // each off by up to the same share as the box's sides.
+            let card = truth.pictograms.iter().find(|p| p.object_id == o.id && p.bbox.is_some()).and_then(|p| p.corners_px);
+            let card = card.filter(|_| !opts.hide_card_quads).map(|q| {
+                let size = ((q[2][0] - q[0][0]).powi(2) + (q[2][1] - q[0][1]).powi(2)).sqrt() / std::f64::consts::SQRT_2;
+                let mut j = || (card_rng.random_range(-opts.box_jitter..=opts.box_jitter) * size) as f32;
+                q.map(|c| [c[0] as f32 + j(), c[1] as f32 + j()])
+            });
             let t0 = Instant::now();
-            let r = localize(&geom, &depth, &bbox, &color.pose, cfg);
+            let r = localize(&geom, &depth, &bbox, card.as_ref(), &color.pose, cfg);
             let micros = t0.elapsed().as_micros();
             let truth_p = P3::from(o.position);
             let result = r.map(|l| (l.method, (l.target.translation.vector - truth_p.coords).norm(), (l.centroid - truth_p).norm())).map_err(|e| e.to_string());
@@ -124,7 +140,7 @@ pub fn report(cases: &[Case]) -> String {
     for k in classes {
         out += &row(&format!("class {k}"), cases.iter().filter(|c| c.class == k).collect());
     }
-    for m in [CentreMethod::TopFace, CentreMethod::Cylinder, CentreMethod::Prism, CentreMethod::Centroid] {
+    for m in [CentreMethod::TopFace, CentreMethod::Cylinder, CentreMethod::Prism, CentreMethod::Flat, CentreMethod::Centroid] {
         out += &row(&format!("method {}", m.as_str()), cases.iter().filter(|c| c.result.as_ref().is_ok_and(|r| r.0 == m)).collect());
     }
     let mut reasons: Vec<String> = cases.iter().filter_map(|c| c.result.as_ref().err().map(|e| e.split(':').next().unwrap_or(e).to_string())).collect();

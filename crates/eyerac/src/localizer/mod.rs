@@ -136,6 +136,14 @@ pub struct LocalizerConfig {
     /// A plane counts as a support (table) when its normal is within this
     /// angle of the base frame's +z (robot bases are z-up).
     pub max_support_tilt_deg: f64,
+    /// The pictogram card's quad (from the matcher) is grown by this share
+    /// of its size before its depth is left out: edge pixels mix card and
+    /// what is behind it.
+    pub card_margin: f64,
+    /// Objects whose top is lower than this over their support (a fork, a
+    /// spoon: 8 mm) are within the depth noise of the table: their centre
+    /// is where the box's centre ray meets the support, not their points'.
+    pub flat_max_height_m: f64,
     pub seed: u64,
 }
 
@@ -149,13 +157,15 @@ impl Default for LocalizerConfig {
             max_outside_fov: 0.2,
             plane_inlier_m: 0.008,
             plane_clearance_m: 0.004,
-            min_plane_share: 0.4,
+            min_plane_share: 0.3,
             ransac_iterations: 200,
             jump_m: 0.012,
             jump_per_m: 0.015,
             min_depth_m: 0.15,
             max_depth_m: 4.0,
             max_support_tilt_deg: 25.0,
+            card_margin: 0.1,
+            flat_max_height_m: 0.015,
             seed: 0x10CA_712E,
         }
     }
@@ -185,6 +195,8 @@ impl LocalizerConfig {
             min_depth_m: f("LOCALIZER_MIN_DEPTH_M", d.min_depth_m)?,
             max_depth_m: f("LOCALIZER_MAX_DEPTH_M", d.max_depth_m)?,
             max_support_tilt_deg: f("LOCALIZER_MAX_SUPPORT_TILT_DEG", d.max_support_tilt_deg)?,
+            card_margin: share("LOCALIZER_CARD_MARGIN", d.card_margin)?,
+            flat_max_height_m: f("LOCALIZER_FLAT_MAX_HEIGHT_M", d.flat_max_height_m)?,
             seed: d.seed,
         };
         if !(0.0..0.5).contains(&cfg.box_margin) {
@@ -236,6 +248,8 @@ pub enum CentreMethod {
     Cylinder,
     /// Upright on a support plane, midpoint of the outermost edges.
     Prism,
+    /// Flat on a support plane: the box centre's ray on the plane.
+    Flat,
     /// No support plane: the visible surface's centroid.
     Centroid,
 }
@@ -246,6 +260,7 @@ impl CentreMethod {
             Self::TopFace => "top-face",
             Self::Cylinder => "cylinder",
             Self::Prism => "prism",
+            Self::Flat => "flat",
             Self::Centroid => "centroid",
         }
     }
@@ -289,6 +304,8 @@ pub struct Localization {
     /// Candidate points in the box, and how many the background removal dropped.
     pub candidates: usize,
     pub background: usize,
+    /// Depth points on the pictogram card, left out.
+    pub card_points: usize,
 }
 
 #[derive(Debug, Clone, Copy)]
@@ -323,9 +340,44 @@ impl Rect {
     }
 }
 
+/// A convex quadrilateral in colour pixels (TL, TR, BR, BL), grown about
+/// its centre.
+#[derive(Debug, Clone, Copy)]
+struct Quad([[f64; 2]; 4]);
+
+impl Quad {
+    fn grown(q: &[[f32; 2]; 4], by: f64) -> Option<Quad> {
+        let q = q.map(|p| [p[0] as f64, p[1] as f64]);
+        if !q.iter().flatten().all(|v| v.is_finite()) {
+            return None;
+        }
+        let c = [q.iter().map(|p| p[0]).sum::<f64>() / 4.0, q.iter().map(|p| p[1]).sum::<f64>() / 4.0];
+        Some(Quad(q.map(|p| [c[0] + (p[0] - c[0]) * (1.0 + 2.0 * by), c[1] + (p[1] - c[1]) * (1.0 + 2.0 * by)])))
+    }
+    /// Inside: on the same side of all four edges (either winding).
+    fn contains(&self, p: [f64; 2]) -> bool {
+        let side = |i: usize| {
+            let (a, b) = (self.0[i], self.0[(i + 1) % 4]);
+            (b[0] - a[0]) * (p[1] - a[1]) - (b[1] - a[1]) * (p[0] - a[0])
+        };
+        let s = [side(0), side(1), side(2), side(3)];
+        s.iter().all(|&v| v >= 0.0) || s.iter().all(|&v| v <= 0.0)
+    }
+}
+
 /// Locates the object in `bbox` (colour pixels) using `depth`;
-/// `camera_to_base` is the colour camera's pose in the base frame.
-pub fn localize(geom: &RgbdGeometry, depth: &DepthImage, bbox: &BoundingBox, camera_to_base: &Iso, cfg: &LocalizerConfig) -> Result<Localization, LocalizeError> {
+/// `camera_to_base` is the colour camera's pose in the base frame. `card`:
+/// where the object's pictogram card is in the colour image (the matcher's
+/// homography), if known — a card stands in front of its object and, on a
+/// flat one (a plate, a spoon), would count as most of its height.
+pub fn localize(
+    geom: &RgbdGeometry,
+    depth: &DepthImage,
+    bbox: &BoundingBox,
+    card: Option<&[[f32; 2]; 4]>,
+    camera_to_base: &Iso,
+    cfg: &LocalizerConfig,
+) -> Result<Localization, LocalizeError> {
     let ck = &geom.color.intrinsics;
     let dk = &geom.depth.intrinsics;
     if depth.width != dk.width || depth.height != dk.height {
@@ -343,11 +395,13 @@ pub fn localize(geom: &RgbdGeometry, depth: &DepthImage, bbox: &BoundingBox, cam
     }
     let inner = full.grown(-cfg.box_margin, cw, ch);
     let outer = full.grown(cfg.ring, cw, ch);
+    let card = card.and_then(|q| Quad::grown(q, cfg.card_margin));
 
     // Paper eq. 3–6: depth pixel → depth frame → colour frame → colour pixel.
     let scale = geom.depth_scale;
     let mut in_box = Vec::new();
     let mut ring = Vec::new();
+    let mut card_points = 0;
     for row in 0..depth.height {
         for col in 0..depth.width {
             let raw = depth.raw_at(col, row).unwrap_or(0);
@@ -361,6 +415,10 @@ pub fn localize(geom: &RgbdGeometry, depth: &DepthImage, bbox: &BoundingBox, cam
             let p = geom.depth_to_color * P3::from(geom.depth.deproject(col as f64 + 0.5, row as f64 + 0.5, z));
             let Some(px) = geom.color.project(&p.coords) else { continue };
             if !outer.contains(px) {
+                continue;
+            }
+            if card.is_some_and(|q| q.contains(px)) {
+                card_points += inner.contains(px) as usize;
                 continue;
             }
             let s = Sample { col, row, p: p.coords, px };
@@ -384,7 +442,8 @@ pub fn localize(geom: &RgbdGeometry, depth: &DepthImage, bbox: &BoundingBox, cam
     // Depth pixels per colour pixel (same depth; parallax ignored).
     let density = (dk.fx * dk.fy) / (ck.fx * ck.fy);
     let expected = inner.area() * in_fov * density;
-    let coverage = (in_box.len() as f64 / expected.max(1.0)).min(1.0);
+    // The card's points had depth: they count as covered.
+    let coverage = ((in_box.len() + card_points) as f64 / expected.max(1.0)).min(1.0);
     if coverage < cfg.min_depth_coverage {
         return Err(LocalizeError::DepthHoles(coverage));
     }
@@ -431,10 +490,17 @@ pub fn localize(geom: &RgbdGeometry, depth: &DepthImage, bbox: &BoundingBox, cam
     let support = upright.or(base_planes.first().copied());
     let camera_origin = P3::from(camera_to_base.translation.vector);
     let (target, method) = match upright {
-        Some(s) => upright_centre(&points, &centroid, &s, &camera_origin),
+        Some(s) => {
+            let heights: Vec<f64> = points.iter().map(|p| s.distance(&p.coords)).collect();
+            let top = percentile(&heights, 0.98);
+            match flat_centre(geom, &full, camera_to_base, &s, top).filter(|_| top < cfg.flat_max_height_m) {
+                Some(t) => (t, CentreMethod::Flat),
+                None => upright_centre(&points, &centroid, &s, &camera_origin),
+            }
+        }
         None => (Iso::translation(centroid.x, centroid.y, centroid.z), CentreMethod::Centroid),
     };
-    Ok(Localization { target, method, centroid, extent, points, support, depth_coverage: coverage, candidates, background })
+    Ok(Localization { target, method, centroid, extent, points, support, depth_coverage: coverage, candidates, background, card_points })
 }
 
 /// Share of `r` (colour pixels) whose ray at depth `z` falls inside the depth image.
@@ -608,8 +674,40 @@ fn upright_centre(points: &[P3], centroid: &P3, support: &Plane, camera: &P3) ->
     let foot = -n * support.d;
     let along_n = n.dot(&foot) + top / 2.0;
     let c = l * centre_xy[0] + v * centre_xy[1] + n * along_n;
-    let r = na::Rotation3::from_matrix_unchecked(na::Matrix3::from_columns(&[v, l, n]));
-    (Iso::from_parts(na::Translation3::from(c), na::UnitQuaternion::from_rotation_matrix(&r)), method)
+    (Iso::from_parts(na::Translation3::from(c), upright_rotation(&n, &v)), method)
+}
+
+/// A flat object's centre from its box alone (its surface is within the
+/// depth noise of the table): the rays through the middles of the box's
+/// four edges meet the object's near extreme on the support, its far one at
+/// its top and its sides half-way up; the centre is midway between each
+/// pair — not the box centre's ray, which perspective pulls towards the
+/// camera.
+fn flat_centre(geom: &RgbdGeometry, b: &Rect, camera_to_base: &Iso, support: &Plane, height: f64) -> Option<Iso> {
+    let origin = camera_to_base.translation.vector;
+    let n = support.normal;
+    let hit = |u: f64, v: f64, up: f64| -> Option<V3> {
+        let dir = camera_to_base.rotation * geom.color.deproject(u, v, 1.0);
+        let denom = n.dot(&dir);
+        let t = -(n.dot(&origin) + support.d - up) / denom;
+        (denom.abs() > 1e-6 && t > 0.0).then(|| origin + dir * t)
+    };
+    let (cx, cy) = ((b.x0 + b.x1) / 2.0, (b.y0 + b.y1) / 2.0);
+    let h2 = height / 2.0;
+    let [near, far, left, right] = [hit(cx, b.y1, 0.0)?, hit(cx, b.y0, height)?, hit(b.x0, cy, h2)?, hit(b.x1, cy, h2)?];
+    let mid = hit(cx, cy, h2)?;
+    let view = ((mid - origin) - n * n.dot(&(mid - origin))).try_normalize(1e-6)?;
+    let lat = n.cross(&view);
+    let c = mid + view * ((view.dot(&near) + view.dot(&far)) / 2.0 - view.dot(&mid)) + lat * ((lat.dot(&left) + lat.dot(&right)) / 2.0 - lat.dot(&mid))
+        ;
+    Some(Iso::from_parts(na::Translation3::from(c), upright_rotation(&n, &view)))
+}
+
+/// The upright target frame: x the horizontal viewing direction `v`, z the
+/// support's normal `n`.
+fn upright_rotation(n: &V3, v: &V3) -> na::UnitQuaternion<f64> {
+    let l = n.cross(v);
+    na::UnitQuaternion::from_rotation_matrix(&na::Rotation3::from_matrix_unchecked(na::Matrix3::from_columns(&[*v, l, *n])))
 }
 
 /// Points this close to an object's top height are its top face.

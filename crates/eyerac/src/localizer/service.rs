@@ -248,7 +248,7 @@ impl LocalizerService {
         if bbox.label.is_empty() {
             return Err("matched box has no class label".into());
         }
-        localize(geom, depth, bbox, &pose, &self.cfg.localizer).map_err(|e: LocalizeError| format!("{} {}: {e}", m.role.as_str(), bbox.label))
+        localize(geom, depth, bbox, m.card.as_ref(), &pose, &self.cfg.localizer).map_err(|e: LocalizeError| format!("{} {}: {e}", m.role.as_str(), bbox.label))
     }
 
     pub fn on_match_result(&mut self, m: &MatchResult, now: f64) -> Vec<Output> {

@@ -31,7 +31,7 @@ fn su1_objects_are_located_at_their_centres() {
     let mut errors = Vec::new();
     for o in truth.objects.iter().filter(|o| o.visible_fraction > 0.6) {
         let b = o.bbox.unwrap();
-        let loc = match localize(&geom, &depth, &truth_box(b, &o.class), &pose, &LocalizerConfig::default()) {
+        let loc = match localize(&geom, &depth, &truth_box(b, &o.class), None, &pose, &LocalizerConfig::default()) {
             Ok(l) => l,
             Err(e) => panic!("{}: {e}", o.id),
         };
@@ -47,6 +47,39 @@ fn su1_objects_are_located_at_their_centres() {
     let med = percentile(&errors, 0.5);
     assert!(med < 0.01, "median error {med}");
     assert!(errors.iter().all(|e| *e < 0.025), "{errors:?}");
+}
+
+#[test]
+fn cards_are_left_out_and_flat_objects_placed_from_their_box() {
+    let s = su("su1");
+    let (geom, depth, pose, truth) = robot_view(&s, 0);
+    let cfg = LocalizerConfig::default();
+    let mut checked = 0;
+    for o in truth.objects.iter().filter(|o| o.visible_fraction > 0.6) {
+        let Some(card) = truth.pictograms.iter().find(|p| p.object_id == o.id && p.bbox.is_some()) else { continue };
+        let quad = card.corners_px.unwrap().map(|c| [c[0] as f32, c[1] as f32]);
+        let b = truth_box(o.bbox.unwrap(), &o.class);
+        let with = localize(&geom, &depth, &b, Some(&quad), &pose, &cfg).unwrap();
+        let without = localize(&geom, &depth, &b, None, &pose, &cfg).unwrap();
+        let err = |l: &Localization| (l.target.translation.vector - P3::from(o.position).coords).norm();
+        eprintln!("{}: {:?} {:.1} mm with the card's quad ({} card points), {:?} {:.1} mm without", o.id, with.method, err(&with) * 1e3, with.card_points, without.method, err(&without) * 1e3);
+        assert_eq!(without.card_points, 0);
+        // Card points are counted as covered, never as holes.
+        assert!(with.depth_coverage >= without.depth_coverage - 0.02, "{} vs {}", with.depth_coverage, without.depth_coverage);
+        assert!(err(&with) < 0.012, "{}: {:.1} mm", o.id, err(&with) * 1e3);
+        if o.class == "fork" {
+            // 8 mm thick: its surface is within the table's depth noise.
+            assert_eq!(with.method, CentreMethod::Flat);
+            assert!(with.card_points > 50, "the card stands in the fork's box");
+        }
+        checked += 1;
+    }
+    assert!(checked >= 2, "{checked} objects with a visible card");
+    // A quad that is not finite is ignored, not trusted.
+    let o = truth.objects.iter().find(|o| o.id == "cup-1").unwrap();
+    let nan = [[f32::NAN; 2]; 4];
+    let l = localize(&geom, &depth, &truth_box(o.bbox.unwrap(), "cup"), Some(&nan), &pose, &cfg).unwrap();
+    assert_eq!(l.card_points, 0);
 }
 
 #[test]
@@ -73,8 +106,8 @@ fn localization_is_deterministic() {
     let (geom, depth, pose, truth) = robot_view(&s, 3);
     let o = truth.objects.iter().find(|o| o.id == "bottle-1").unwrap();
     let b = truth_box(o.bbox.unwrap(), "bottle");
-    let a = localize(&geom, &depth, &b, &pose, &LocalizerConfig::default()).unwrap();
-    let c = localize(&geom, &depth, &b, &pose, &LocalizerConfig::default()).unwrap();
+    let a = localize(&geom, &depth, &b, None, &pose, &LocalizerConfig::default()).unwrap();
+    let c = localize(&geom, &depth, &b, None, &pose, &LocalizerConfig::default()).unwrap();
     assert_eq!(a, c);
 }
 
@@ -87,7 +120,7 @@ fn holes_missing_depth_and_bad_boxes_fail_explicitly() {
     let cfg = LocalizerConfig::default();
     // No depth at all.
     let empty = DepthImage { data: arrow_buffer::Buffer::from_vec(vec![0u8; depth.data.len()]), ..depth.clone() };
-    assert_eq!(localize(&geom, &empty, &b, &pose, &cfg).unwrap_err(), LocalizeError::NoDepth);
+    assert_eq!(localize(&geom, &empty, &b, None, &pose, &cfg).unwrap_err(), LocalizeError::NoDepth);
     // Holes: keep one depth pixel in ten.
     let mut sparse: Vec<u8> = depth.data.to_vec();
     for (i, px) in sparse.chunks_exact_mut(2).enumerate() {
@@ -96,7 +129,7 @@ fn holes_missing_depth_and_bad_boxes_fail_explicitly() {
         }
     }
     let holes = DepthImage { data: arrow_buffer::Buffer::from_vec(sparse), ..depth.clone() };
-    assert!(matches!(localize(&geom, &holes, &b, &pose, &cfg).unwrap_err(), LocalizeError::DepthHoles(c) if c < 0.2));
+    assert!(matches!(localize(&geom, &holes, &b, None, &pose, &cfg).unwrap_err(), LocalizeError::DepthHoles(c) if c < 0.2));
     // Boxes that are not boxes, or not in the image.
     for bad in [
         BoundingBox { width: f32::NAN, ..b.clone() },
@@ -104,11 +137,11 @@ fn holes_missing_depth_and_bad_boxes_fail_explicitly() {
         BoundingBox { x: 5000.0, ..b.clone() },
         BoundingBox { x: -500.0, width: 100.0, ..b.clone() },
     ] {
-        assert!(matches!(localize(&geom, &depth, &bad, &pose, &cfg).unwrap_err(), LocalizeError::BadBox(_)), "{bad:?}");
+        assert!(matches!(localize(&geom, &depth, &bad, None, &pose, &cfg).unwrap_err(), LocalizeError::BadBox(_)), "{bad:?}");
     }
     // A depth frame of another size than the camera model says.
     let small = DepthImage { width: 320, height: 240, data: arrow_buffer::Buffer::from_vec(vec![0u8; 320 * 240 * 2]), ..depth.clone() };
-    assert!(matches!(localize(&geom, &small, &b, &pose, &cfg).unwrap_err(), LocalizeError::SizeMismatch(_)));
+    assert!(matches!(localize(&geom, &small, &b, None, &pose, &cfg).unwrap_err(), LocalizeError::SizeMismatch(_)));
 }
 
 #[test]
@@ -120,7 +153,7 @@ fn a_box_outside_the_depth_view_fails() {
     // Turn the depth camera 60° away: the cup's part of the colour image
     // is no longer in its view (the data still is, so only the model says so).
     geom.depth_to_color = geom.depth_to_color * Iso::rotation(V3::new(0.0, 60f64.to_radians(), 0.0));
-    match localize(&geom, &depth, &b, &pose, &LocalizerConfig::default()) {
+    match localize(&geom, &depth, &b, None, &pose, &LocalizerConfig::default()) {
         Err(LocalizeError::OutsideDepthFov(share)) => assert!(share > 0.2),
         other => panic!("{other:?}"),
     }
@@ -134,22 +167,43 @@ fn background_inside_the_box_is_removed() {
     let cup = truth.objects.iter().find(|o| o.id == "cup-1").unwrap();
     let [x, y, w, h] = cup.bbox.unwrap();
     let big = BoundingBox { x: x as f32 - w as f32 * 0.5, y: y as f32 - h as f32 * 0.5, width: w as f32 * 2.0, height: h as f32 * 2.0, confidence: 0.9, label: "cup".into() };
-    let loc = localize(&geom, &depth, &big, &pose, &LocalizerConfig::default()).unwrap();
+    let loc = localize(&geom, &depth, &big, None, &pose, &LocalizerConfig::default()).unwrap();
     assert!(loc.background > loc.points.len() / 2, "{} background of {}", loc.background, loc.candidates);
     let e = (loc.target.translation.vector - V3::from(cup.position)).norm();
     assert!(e < 0.02, "{e}");
     assert!(loc.support.is_some_and(|p| p.normal.z > 0.99), "table found: {:?}", loc.support);
 }
 
-#[test]
-fn simulated_tabletops_meet_the_median_accuracy() {
-    // A small version of `eyerac-localize bench` (the full run prints p95).
+/// `eyerac-localize bench` in small: random tabletops, `views` views.
+fn bench_cases(views: usize, hide_card_quads: bool) -> Vec<eval::Case> {
     use crate::scene::spec::{ObjectLibrary, SceneSpec};
     let r = repo();
     let temps = [SceneSpec::load(&r.join("scenes/kitchen-a.yml")).unwrap(), SceneSpec::load(&r.join("scenes/kitchen-b.yml")).unwrap()];
     let lib = ObjectLibrary::load(&r.join("scenes/objects.yml")).unwrap();
     let cat = crate::catalog::Catalog::load(&r.join("config/tasks.yml")).unwrap();
-    let cases = eval::evaluate(&temps, &lib, &cat, &r.join("assets/icons"), &eval::EvalOptions { views: 8, seed: 3, box_jitter: 0.03 }, &LocalizerConfig::default()).unwrap();
+    let opts = eval::EvalOptions { views, seed: 3, box_jitter: 0.03, without_cards: false, hide_card_quads };
+    eval::evaluate(&temps, &lib, &cat, &r.join("assets/icons"), &opts, &LocalizerConfig::default()).unwrap()
+}
+
+#[test]
+fn knowing_the_card_locates_flat_objects_behind_it() {
+    // A card stands taller than a plate or a spoon: counted as the object,
+    // it lifts and shifts the centre.
+    let flat = |cases: &[eval::Case]| {
+        let c: Vec<&eval::Case> = cases.iter().filter(|c| ["plate", "spoon", "fork"].contains(&c.class.as_str())).collect();
+        (c.len(), eval::error_stats(&c).unwrap().0)
+    };
+    let (n, with) = flat(&bench_cases(16, false));
+    let (_, without) = flat(&bench_cases(16, true));
+    eprintln!("{n} flat objects: median {:.1} mm with the card's quad, {:.1} mm without", with * 1e3, without * 1e3);
+    assert!(n >= 10, "{n} flat objects");
+    assert!(with <= 0.01 && with < 0.8 * without, "{with} vs {without}");
+}
+
+#[test]
+fn simulated_tabletops_meet_the_median_accuracy() {
+    // A small version of `eyerac-localize bench` (the full run prints p95).
+    let cases = bench_cases(8, false);
     let all: Vec<&eval::Case> = cases.iter().collect();
     let (p50, _) = eval::error_stats(&all).unwrap();
     let located = cases.iter().filter(|c| c.result.is_ok()).count();

@@ -121,11 +121,14 @@ pub struct Decision {
     pub inliers: u32,
     /// What decided: inliers when verifying, else good matches.
     pub score: f64,
+    /// The pictogram card in the robot image (TL, TR, BR, BL), where an
+    /// accepted box's homography places it.
+    pub card: Option<[[f32; 2]; 4]>,
 }
 
 impl Decision {
     fn reject(reason: String, method: Option<MatchMethod>) -> Self {
-        Self { object: Err(reason), method, good_matches: 0, inliers: 0, score: 0.0 }
+        Self { object: Err(reason), method, good_matches: 0, inliers: 0, score: 0.0, card: None }
     }
 }
 
@@ -287,6 +290,31 @@ fn apply_h(h: &[f64; 9], x: f32, y: f32) -> Option<(f32, f32)> {
     Some((((h[0] * x + h[1] * y + h[2]) / w) as f32, ((h[3] * x + h[4] * y + h[5]) / w) as f32))
 }
 
+/// `q` (clockwise in image coordinates, y down) moved by `h`, or why it
+/// is no placement: a degenerate homography, or one that mirrors or folds
+/// it (opposite or zero signed area, a non-convex result).
+fn place_quad(h: &[f64; 9], q: &[(f32, f32); 4]) -> Result<[(f32, f32); 4], String> {
+    let mut r = [(0.0, 0.0); 4];
+    for (to, from) in r.iter_mut().zip(q) {
+        *to = apply_h(h, from.0, from.1).ok_or("the card's homography is degenerate")?;
+    }
+    let signed = (0..4).map(|i| r[i].0 * r[(i + 1) % 4].1 - r[(i + 1) % 4].0 * r[i].1).sum::<f32>() / 2.0;
+    let turns = (0..4).all(|i| {
+        let (a, b, c) = (r[i], r[(i + 1) % 4], r[(i + 2) % 4]);
+        (b.0 - a.0) * (c.1 - b.1) - (b.1 - a.1) * (c.0 - b.0) > 0.0
+    });
+    if signed > 0.0 && turns { Ok(r) } else { Err("the card's homography mirrors or folds it".into()) }
+}
+
+/// Where the cutout's card lies in the robot image (TL, TR, BR, BL), when
+/// the verified homography places it plausibly — for the localizer, which
+/// must not count the card's depth as the object's.
+fn card_in_robot(cutout: &Cutout, h: Option<&[f64; 9]>) -> Option<[[f32; 2]; 4]> {
+    let (c, h) = (cutout.card.as_ref()?, h?);
+    let q = [(c.x, c.y), (c.x + c.width, c.y), (c.x + c.width, c.y + c.height), (c.x, c.y + c.height)];
+    place_quad(h, &q).ok().map(|r| r.map(|p| [p.0, p.1]))
+}
+
 /// A ring mask (`outer` minus `inner` quadrilaterals) of an image's size.
 fn ring_mask(rows: i32, cols: i32, outer: &[(f32, f32); 4], inner: &[(f32, f32); 4]) -> Result<Mat, String> {
     use opencv::core::{Point, Scalar};
@@ -324,26 +352,10 @@ pub fn surround_distance(cfg: &MatcherConfig, cutout: &Cutout, robot_bgr: &Mat, 
     };
     // The card's white border belongs to the card: the ring starts past it.
     let (inner, outer) = (quad(0.1), quad(cfg.surround_ring));
-    let mut r_inner = [(0.0, 0.0); 4];
-    let mut r_outer = [(0.0, 0.0); 4];
-    for i in 0..4 {
-        match (apply_h(h, inner[i].0, inner[i].1), apply_h(h, outer[i].0, outer[i].1)) {
-            (Some(a), Some(b)) => (r_inner[i], r_outer[i]) = (a, b),
-            _ => return Ok(Err("the card's homography is degenerate".into())),
-        }
-    }
-    // A homography that mirrors or folds the card (opposite or zero signed
-    // area, or a non-convex quad) is no placement of it.
-    let signed = |q: &[(f32, f32); 4]| -> f32 { (0..4).map(|i| q[i].0 * q[(i + 1) % 4].1 - q[(i + 1) % 4].0 * q[i].1).sum::<f32>() / 2.0 };
-    let turns = |q: &[(f32, f32); 4]| -> bool {
-        (0..4).all(|i| {
-            let (a, b, c) = (q[i], q[(i + 1) % 4], q[(i + 2) % 4]);
-            (b.0 - a.0) * (c.1 - b.1) - (b.1 - a.1) * (c.0 - b.0) > 0.0
-        })
+    let (r_inner, r_outer) = match (place_quad(h, &inner), place_quad(h, &outer)) {
+        (Ok(a), Ok(b)) => (a, b),
+        (Err(e), _) | (_, Err(e)) => return Ok(Err(e)),
     };
-    if !(signed(&r_inner) > 0.0 && signed(&r_outer) > 0.0 && turns(&r_inner) && turns(&r_outer)) {
-        return Ok(Err("the card's homography mirrors or folds it".into()));
-    }
     let c_mask = ring_mask(cut.rows(), cut.cols(), &outer, &inner)?;
     let r_mask = ring_mask(robot_bgr.rows(), robot_bgr.cols(), &r_outer, &r_inner)?;
     let (mut ch, cn) = ab_histogram(cut, &c_mask)?;
@@ -522,7 +534,8 @@ fn comparative(cfg: &MatcherConfig, cutout: &Cutout, robot: &RobotView, dets: &D
             cfg.min_object_inliers
         ))
     };
-    Ok(Decision { object, method, good_matches: good as u32, inliers: inliers as u32, score: s })
+    let card = object.as_ref().ok().and_then(|_| card_in_robot(cutout, h.as_ref()));
+    Ok(Decision { object, method, good_matches: good as u32, inliers: inliers as u32, score: s, card })
 }
 
 fn in_the_wild(cfg: &MatcherConfig, cutout: &Cutout, robot: &RobotView, dets: &Detections, exclude: Option<usize>) -> Result<Decision, String> {
@@ -578,7 +591,7 @@ fn in_the_wild(cfg: &MatcherConfig, cutout: &Cutout, robot: &RobotView, dets: &D
     } else {
         surround_ok(cfg, cutout, robot, h.as_ref())?.map(|()| i)
     };
-    Ok(Decision { object, method, good_matches: inside.len() as u32, inliers: inliers as u32, score: s })
+    Ok(Decision { object, method, good_matches: inside.len() as u32, inliers: inliers as u32, score: s, card: None })
 }
 
 #[cfg(test)]

@@ -131,6 +131,7 @@ fn result(s: &Selection, role: ObjectRole, frame: &FrameRef, d: Decision, dets: 
         inliers: d.inliers,
         score: d.score,
         robot_frame: frame.clone(),
+        card: d.card,
     }
 }
 
@@ -166,10 +167,10 @@ pub fn match_selection(cfg: &MatcherConfig, s: &Selection, robot: &Image, dets: 
     let mut out = vec![result(s, ObjectRole::Primary, frame, primary, dets)];
     if let Some(sec) = &s.secondary_cutout {
         let r = match taken {
-            None => MatchResult { role: ObjectRole::Secondary, object: Err("primary object not found".into()), method: None, good_matches: 0, inliers: 0, score: 0.0, ..out[0].clone() },
+            None => MatchResult { role: ObjectRole::Secondary, object: Err("primary object not found".into()), method: None, good_matches: 0, inliers: 0, score: 0.0, card: None, ..out[0].clone() },
             Some(p) => match decide(sec, None, &s.secondary_classes, Some(p)) {
                 Ok(d) => result(s, ObjectRole::Secondary, frame, d, dets),
-                Err(e) => MatchResult { role: ObjectRole::Secondary, object: Err(format!("matcher error: {e}")), ..out[0].clone() },
+                Err(e) => MatchResult { role: ObjectRole::Secondary, object: Err(format!("matcher error: {e}")), card: None, ..out[0].clone() },
             },
         };
         out.push(r);

@@ -272,12 +272,29 @@ fn the_surround_check_stops_the_same_card_on_another_object() {
     let unchecked = MatcherConfig { surround_max_distance: 0.0, min_inliers: cfg.surround_min_inliers, ..cfg.clone() };
     // Same scene: the check lets correct sends through, never a wrong one.
     let (robot, looks) = su_case("scenarios/su1.yml", 6);
+    let robot_truth = {
+        use crate::scene::scenario::{Scenario, repo_root_of};
+        let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../scenarios/su1.yml");
+        Scenario::load(&path, &repo_root_of(&path)).unwrap().render_robot(0, 0.0).unwrap().truth
+    };
     let mut sent = 0;
     for look in &looks {
         let (got, d) = decide(&cfg, look, &robot, 0);
         if let Some(id) = got {
             assert_eq!(id, look.object_id, "{d:?}");
+            // The homography also says where the card is, for the localizer:
+            // around the true card, about its size.
+            let q = d.card.expect("an accepted match with a card places it");
+            let t = robot_truth.pictograms.iter().find(|p| p.object_id == id).unwrap().corners_px.unwrap();
+            let area = |q: [[f64; 2]; 4]| (0..4).map(|i| q[i][0] * q[(i + 1) % 4][1] - q[(i + 1) % 4][0] * q[i][1]).sum::<f64>().abs() / 2.0;
+            let qd = q.map(|p| [p[0] as f64, p[1] as f64]);
+            let (cx, cy) = ((t[0][0] + t[2][0]) / 2.0, (t[0][1] + t[2][1]) / 2.0);
+            let (qx, qy) = ((qd[0][0] + qd[2][0]) / 2.0, (qd[0][1] + qd[2][1]) / 2.0);
+            assert!((cx - qx).hypot(cy - qy) < 0.25 * area(t).sqrt(), "card centre ({qx:.0}, {qy:.0}), true ({cx:.0}, {cy:.0})");
+            assert!((0.5..2.5).contains(&(area(qd) / area(t))), "card area {:.0} px², true {:.0}", area(qd), area(t));
             sent += 1;
+        } else {
+            assert_eq!(d.card, None, "a rejection places no card");
         }
     }
     assert!(sent >= 1, "SU1: nothing sent in {} looks", looks.len());

@@ -638,6 +638,10 @@ pub struct MatchResult {
     pub inliers: u32,
     pub score: f64,
     pub robot_frame: FrameRef,
+    /// The object's pictogram card in the robot image (TL, TR, BR, BL
+    /// pixels), where the matcher's homography placed it: not the object's
+    /// surface, so the localizer leaves its depth out.
+    pub card: Option<[[f32; 2]; 4]>,
 }
 impl Default for MatchResult {
     fn default() -> Self {
@@ -651,6 +655,7 @@ impl Default for MatchResult {
             inliers: 0,
             score: 0.0,
             robot_frame: FrameRef::default(),
+            card: None,
         }
     }
 }
@@ -673,6 +678,7 @@ impl Nested for MatchResult {
             .u32("inliers", self.inliers)
             .f64("score", self.score)
             .child("robot_frame", &self.robot_frame)
+            .f64s("card", &self.card.map_or_else(Vec::new, |q| q.iter().flatten().map(|&v| v as f64).collect()))
     }
     fn from_reader(r: &Reader<'_>) -> Result<Self, SchemaError> {
         let invalid = |field: &str, reason: String| SchemaError::Invalid { field: field.into(), reason };
@@ -698,6 +704,11 @@ impl Nested for MatchResult {
             inliers: r.u32("inliers")?,
             score: r.f64("score")?,
             robot_frame: r.child("robot_frame")?,
+            card: match r.f64s("card")?.as_slice() {
+                [] => None,
+                v if v.len() == 8 && v.iter().all(|x| x.is_finite()) => Some([0, 1, 2, 3].map(|i| [v[2 * i] as f32, v[2 * i + 1] as f32])),
+                v => return Err(invalid("card", format!("{} values, want 8 finite corner coordinates or none", v.len()))),
+            },
         })
     }
 }

@@ -115,6 +115,7 @@ fn every_message_round_trips() {
         inliers: 17,
         score: 17.0,
         robot_frame: frame("robot", 8),
+        card: Some([[101.5, 40.0], [130.0, 41.0], [129.0, 70.25], [100.0, 69.0]]),
     });
     round_trip(&MatchResult {
         role: ObjectRole::Secondary,
@@ -254,6 +255,20 @@ fn nested_errors_name_the_path() {
         Selection::from_arrow(&broken),
         Err(SchemaError::Missing("cutout.frame.frame_index".into()))
     );
+}
+
+#[test]
+fn a_match_result_card_needs_four_finite_corners() {
+    let m = MatchResult { card: Some([[1.0, 2.0]; 4]), ..Default::default() };
+    let arrow = m.to_arrow();
+    let (fields, mut cols, _) = arrow.as_any().downcast_ref::<StructArray>().unwrap().clone().into_parts();
+    let i = fields.find("card").unwrap().0;
+    for bad in [vec![1.0, 2.0, 3.0], vec![f64::NAN; 8]] {
+        let row = Row::new().f64s("card", &bad).finish();
+        cols[i] = row.column(0).clone();
+        let broken = StructArray::new(fields.clone(), cols.clone(), None);
+        assert!(matches!(MatchResult::from_arrow(&broken), Err(SchemaError::Invalid { field, .. }) if field == "card"), "{bad:?}");
+    }
 }
 
 #[test]
