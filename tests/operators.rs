@@ -9,12 +9,36 @@ fn gaze_cursor_operator_selects_once_per_look_and_follows_the_goal() {
     for bin in ["eyerac-test-cursor-driver"] {
         eyerac_system_tests::binary(bin);
     }
-    let run = run_dataflow("tests/dataflows/gaze-cursor.yml", Duration::from_secs(6), &[]);
+    eyerac_system_tests::binary("eyerac-feedback");
+    let wav = std::env::temp_dir().join(format!("eyerac-feedback-test-{}.wav", std::process::id()));
+    let run = run_dataflow("tests/dataflows/gaze-cursor.yml", Duration::from_secs(6), &[("FEEDBACK_WAV", wav.to_str().unwrap())]);
     assert!(run.success, "dora run failed:\n{}", run.output);
     let driver = &run.summaries["cursor-driver"];
     assert_eq!(driver["received"]["selection"], 2, "two looks, two selections: {driver}\n{}", run.output);
     let cues = run.output.lines().find_map(|l| l.split("CURSOR_DRIVER_CUES ").nth(1)).expect("driver printed its cues");
     assert_eq!(cues.trim(), "selected,sent,robot-done,selected,sent,robot-done", "{}", run.output);
+    // What the user would have heard: the same cues, in order, read back
+    // from the recording itself; a spoken phrase after each earcon.
+    let samples = eyerac::feedback::read_wav(&wav).unwrap();
+    let heard = eyerac::feedback::identify(&samples);
+    let earcons: Vec<&str> = heard.iter().filter_map(|h| h.kind.map(|k| k.as_str())).collect();
+    assert_eq!(earcons.join(","), cues.trim(), "{heard:?}");
+    assert!(heard.iter().any(|h| h.kind.is_none()), "phrases spoken (espeak-ng from scripts/setup): {heard:?}");
+    let log = std::fs::read_to_string(eyerac::feedback::log_path(&wav)).unwrap();
+    let played: Vec<eyerac::feedback::Played> = log.lines().map(|l| serde_json::from_str(l).unwrap()).collect();
+    assert_eq!(played.iter().map(|p| p.kind.as_str()).collect::<Vec<_>>().join(","), cues.trim());
+    for (p, h) in played.iter().zip(heard.iter().filter(|h| h.kind.is_some())) {
+        assert!((p.start_s - h.start_s).abs() < 0.01, "logged {p:?}, heard {h:?}");
+        assert!(p.latency_ms >= 0.0, "{p:?}");
+    }
+    // Nothing queued before the first: its latency is transport and synthesis.
+    assert!(played[0].latency_ms < 1000.0, "{:?}", played[0]);
+    let feedback = &run.summaries["feedback"];
+    assert_eq!(feedback["received"]["cue"], 6, "{feedback}");
+    assert_eq!(feedback["dropped"], serde_json::json!({}), "{feedback}");
+    for f in [wav.clone(), eyerac::feedback::log_path(&wav)] {
+        let _ = std::fs::remove_file(f);
+    }
     let cursor = &run.summaries["gaze-cursor"];
     assert_eq!(cursor["dropped"], serde_json::json!({}), "{cursor}");
     assert!(cursor["received"]["fixation"].as_u64().unwrap() > 60, "{cursor}");

@@ -41,3 +41,13 @@ nodes:
           selection: eyerac/v1/Selection
           cue: eyerac/v1/Cue
           cancel: eyerac/v1/GoalCancel
+
+  # What the user hears, recorded (no audio device in CI).
+  - id: feedback
+    path: ../../target/release/eyerac-feedback
+    env:
+      FEEDBACK_AUDIO: wav
+    inputs:
+      cue: gaze-cursor/gaze-cursor/cue
+    input_types:
+      cue: eyerac/v1/Cue

@@ -1,0 +1,126 @@
+//! dora node: feedback to the user. Input `cue` (eyerac/v1/Cue, from the
+//! gaze cursor); each cue plays its earcon and, with a text-to-speech
+//! engine, its phrase. No outputs. Logic in `eyerac::feedback`.
+
+use std::path::PathBuf;
+
+use clap::{Parser, ValueEnum};
+use dora_node_api::{DoraNode, Event};
+use eyerac::feedback::{Feedback, Player, Sink, Speech, Timeline};
+use eyerac::pupil::clock::host_now;
+use eyerac::schema::{Cue, Message};
+use eyerac::telemetry::Counters;
+use eyre::eyre;
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+enum Audio {
+    /// The player when an audio device and the player exist, else the WAV.
+    Auto,
+    Player,
+    Wav,
+    None,
+}
+
+#[derive(Parser, Debug)]
+#[command(version, about = "Earcons and spoken phrases for the gaze cursor's cues")]
+struct Args {
+    #[arg(long, env = "FEEDBACK_AUDIO", value_enum, default_value_t = Audio::Auto)]
+    audio: Audio,
+    /// Player command reading a WAV on its standard input.
+    #[arg(long, env = "FEEDBACK_PLAYER", default_value = "aplay -q")]
+    player: String,
+    /// Where the WAV backend records (and `<file>.jsonl`, what it played).
+    #[arg(long, env = "FEEDBACK_WAV", default_value = "out/feedback.wav")]
+    wav: PathBuf,
+    /// Text-to-speech engine (espeak-ng's command line), or `off`.
+    #[arg(long, env = "FEEDBACK_SPEECH", default_value = "espeak-ng")]
+    speech: String,
+    #[arg(long, env = "FEEDBACK_VOICE", default_value = "en")]
+    voice: String,
+    /// Words per minute.
+    #[arg(long, env = "FEEDBACK_RATE", default_value_t = 170)]
+    rate: u32,
+}
+
+fn on_path(program: &str) -> bool {
+    std::env::var_os("PATH").is_some_and(|p| std::env::split_paths(&p).any(|d| d.join(program).is_file()))
+}
+
+fn main() -> eyre::Result<()> {
+    let args = Args::parse();
+    let player_program = args.player.split_whitespace().next().unwrap_or("");
+    let audio = match args.audio {
+        Audio::Auto if on_path(player_program) && std::path::Path::new("/dev/snd").exists() => Audio::Player,
+        Audio::Auto => Audio::Wav,
+        a => a,
+    };
+    let sink = match audio {
+        Audio::Player => Sink::Player(Player::spawn(&args.player).map_err(|e| eyre!(e))?),
+        Audio::Wav => {
+            if let Some(dir) = args.wav.parent().filter(|d| !d.as_os_str().is_empty()) {
+                std::fs::create_dir_all(dir).map_err(|e| eyre!("{}: {e}", dir.display()))?;
+            }
+            Sink::Wav(Timeline::create(&args.wav, host_now()).map_err(|e| eyre!(e))?)
+        }
+        Audio::None | Audio::Auto => Sink::Silent,
+    };
+    // A missing engine is said once at start; the earcons still play.
+    let speech = match args.speech.as_str() {
+        "off" | "" => None,
+        engine if !on_path(engine) && !std::path::Path::new(engine).is_file() => {
+            eprintln!("feedback: text-to-speech engine {engine:?} not found: earcons only");
+            None
+        }
+        engine => Some(Speech { engine: engine.into(), voice: args.voice.clone(), rate: args.rate }),
+    };
+    let target = match audio {
+        Audio::Player => format!("player {:?}", args.player),
+        Audio::Wav => format!("recording {}", args.wav.display()),
+        _ => "no audio".into(),
+    };
+    eprintln!("feedback: {target}, speech {}", speech.as_ref().map_or("off".to_string(), |s| format!("{} ({})", s.engine, s.voice)));
+    let (_node, mut events) = DoraNode::init_from_env()?;
+    let mut feedback = Feedback::new(sink, speech);
+    let mut counters = Counters::new("feedback");
+    while let Some(event) = events.recv() {
+        let (id, data) = match event {
+            Event::Input { id, data, .. } => (id, data),
+            Event::Stop(_) => break,
+            _ => continue,
+        };
+        counters.received(id.as_str());
+        if id.as_str() != "cue" {
+            counters.dropped("bad-input", &format!("unexpected input {id}"));
+            continue;
+        }
+        let cue = match Cue::from_arrow(data.as_array().as_ref()) {
+            Ok(c) => c,
+            Err(e) => {
+                counters.dropped("bad-input", &format!("cue: {e}"));
+                continue;
+            }
+        };
+        match feedback.on_cue(&cue, host_now()) {
+            Ok((played, problem)) => {
+                counters.event(&format!("played-{}", played.kind));
+                eprintln!("feedback: {} {:?} (selection {}), {:.0} ms after the cue", played.kind, played.text, played.selection_id, played.latency_ms);
+                if let Some(p) = problem {
+                    counters.event("speech-failed");
+                    eprintln!("feedback: phrase not spoken: {p}");
+                }
+            }
+            Err(e) => counters.dropped("audio-error", &e),
+        }
+        if let Some(line) = counters.progress() {
+            eprintln!("{line}");
+        }
+    }
+    let l = &feedback.latencies_ms;
+    if !l.is_empty() {
+        let p = |q| eyerac::localizer::percentile(l, q);
+        eprintln!("feedback: cue → sound start p50 {:.1} ms, p95 {:.1} ms, max {:.1} ms over {} cues", p(0.5), p(0.95), p(1.0), l.len());
+    }
+    feedback.finish().map_err(|e| eyre!(e))?;
+    println!("{}", counters.summary_line());
+    Ok(())
+}
