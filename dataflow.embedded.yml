@@ -56,3 +56,21 @@ nodes:
       robot_color: eyerac/v1/Image
       robot_depth: eyerac/v1/DepthImage
       robot_camera_info: eyerac/v1/CameraInfo
+
+  # The researcher's live view (rerun): saved to out/live-view.rrd
+  # (LIVE_VIEW_SAVE); set LIVE_VIEW_CONNECT to stream to a running viewer
+  # as well (docs/live-view.md).
+  - id: live-view
+    path: nodes/live-view/live_view.py
+    inputs:
+      world_image: { source: pupil-source/world_image, queue_size: 2, queue_policy: drop_oldest }
+      fixation: { source: pupil-source/fixation, queue_size: 64, queue_policy: drop_oldest }
+      robot_color: { source: robot-camera-sim/color, queue_size: 2, queue_policy: drop_oldest }
+      robot_depth: { source: robot-camera-sim/depth, queue_size: 2, queue_policy: drop_oldest }
+      camera_info: { source: robot-camera-sim/camera_info, queue_size: 2, queue_policy: drop_oldest }
+    input_types:
+      world_image: eyerac/v1/Image
+      fixation: eyerac/v1/Fixation
+      robot_color: eyerac/v1/Image
+      robot_depth: eyerac/v1/DepthImage
+      camera_info: eyerac/v1/CameraInfo

@@ -31,3 +31,16 @@ nodes:
     input_types:
       world_image: eyerac/v1/Image
       fixation: eyerac/v1/Fixation
+
+  # The researcher's live view (rerun; optional: remove this node to run
+  # without it). Saved to out/live-view.rrd (LIVE_VIEW_SAVE); stream to a
+  # running viewer with LIVE_VIEW_CONNECT=rerun+http://HOST:9876/proxy, or
+  # LIVE_VIEW_SPAWN=1 to start one here (docs/live-view.md).
+  - id: live-view
+    path: nodes/live-view/live_view.py
+    inputs:
+      world_image: { source: pupil-source/world_image, queue_size: 2, queue_policy: drop_oldest }
+      fixation: { source: pupil-source/fixation, queue_size: 64, queue_policy: drop_oldest }
+    input_types:
+      world_image: eyerac/v1/Image
+      fixation: eyerac/v1/Fixation

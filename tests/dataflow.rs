@@ -12,10 +12,11 @@ fn embedded_default_moves_data_across_every_edge() {
         eyerac_system_tests::binary(bin);
     }
     let report = std::env::temp_dir().join(format!("eyerac-monitor-{}.json", std::process::id()));
+    let rrd = std::env::temp_dir().join(format!("eyerac-live-view-{}.rrd", std::process::id()));
     let run = run_dataflow(
         "dataflow.embedded.yml",
         Duration::from_secs(15),
-        &[("MONITOR_REPORT", report.to_str().unwrap())],
+        &[("MONITOR_REPORT", report.to_str().unwrap()), ("LIVE_VIEW_SAVE", rrd.to_str().unwrap())],
     );
     assert!(run.success, "dora run failed:\n{}", run.output);
     let yaml: serde_yaml::Value =
@@ -49,6 +50,18 @@ fn embedded_default_moves_data_across_every_edge() {
         assert_eq!(r[robot]["invalid"], 0, "{r}");
         assert!(r[robot]["count"].as_u64().unwrap() > 60, "{r}");
     }
+    // The live view's recording, read back with the rerun SDK: both
+    // cameras, the gaze on the world video, the depth.
+    let out = std::process::Command::new("python3").arg(root.join("tests/python/rrd_entities.py")).arg(&rrd).output().expect("python3");
+    let _ = std::fs::remove_file(&rrd);
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let entities: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    for (path, archetype) in [("/world/image", "EncodedImage"), ("/world/gaze", "Points2D"), ("/robot/image", "EncodedImage"), ("/base/camera", "Pinhole"), ("/base/camera", "Transform3D"), ("/robot/depth", "DepthImage")] {
+        let e = &entities[path];
+        assert!(e["archetypes"].as_array().is_some_and(|a| a.iter().any(|x| x == archetype)) && e["rows"].as_u64().unwrap_or(0) > 0, "{path}: no {archetype} in {entities}");
+    }
+    assert!(entities["/world/image"]["rows"].as_u64().unwrap() >= 20, "world video at ≥ 2 Hz in the recording: {entities}");
+    assert_eq!(run.summaries["live-view"]["dropped"], serde_json::json!({}), "{}", run.summaries["live-view"]);
     let source = &run.summaries["pupil-source"];
     assert_eq!(source["dropped"], serde_json::json!({}), "no message lost: {source}");
     assert!(source["events"]["connected"].as_u64().unwrap_or(0) >= 1, "{source}");

@@ -80,7 +80,8 @@ fn matcher_operator_finds_the_box_of_a_selection_in_the_robot_frame() {
 #[test]
 fn localizer_and_robot_turn_matches_into_goals_and_report_back() {
     eyerac_system_tests::binary("eyerac-test-localizer-driver");
-    let run = run_dataflow("tests/dataflows/localizer.yml", Duration::from_secs(9), &[]);
+    let rrd = std::env::temp_dir().join(format!("eyerac-live-view-localizer-{}.rrd", std::process::id()));
+    let run = run_dataflow("tests/dataflows/localizer.yml", Duration::from_secs(9), &[("LIVE_VIEW_SAVE", rrd.to_str().unwrap())]);
     assert!(run.success, "dora run failed:\n{}", run.output);
     let lines = |tag: &str| -> Vec<String> { run.output.lines().filter_map(|l| l.split(tag).nth(1)).map(str::to_string).collect() };
     let goals = lines("LOCALIZER_DRIVER_GOAL ");
@@ -100,4 +101,15 @@ fn localizer_and_robot_turn_matches_into_goals_and_report_back() {
     assert!(statuses.iter().any(|s| s.starts_with("selection-2 aborted localizer: primary bottle: bad box")), "{statuses:?}");
     assert_eq!(of("selection-3"), ["accepted", "executing", "canceled"], "{statuses:?}");
     assert_eq!(run.summaries["robot-sim"]["dropped"], serde_json::json!({}));
+    // The live view saw the decisions: matched boxes, the targets and their
+    // point clouds in the base frame, the robot's reports.
+    let out = std::process::Command::new("python3").arg(eyerac_system_tests::repo_root().join("tests/python/rrd_entities.py")).arg(&rrd).output().expect("python3");
+    let _ = std::fs::remove_file(&rrd);
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let e: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    for (path, archetype) in [("/robot/image", "EncodedImage"), ("/robot/match/primary", "Boxes2D"), ("/log/matcher", "TextLog"), ("/base/target", "Transform3D"), ("/base/object", "Points3D"), ("/log/robot", "TextLog")] {
+        assert!(e[path]["archetypes"].as_array().is_some_and(|a| a.iter().any(|x| x == archetype)), "{path}: no {archetype} in {e}");
+    }
+    assert_eq!(e["/base/target"]["rows"], 2, "two goals: {e}");
+    assert_eq!(run.summaries["live-view"]["dropped"], serde_json::json!({}), "{}", run.summaries["live-view"]);
 }

@@ -66,3 +66,22 @@ nodes:
     output_types:
       goal_status: eyerac/v1/GoalStatus
       arm_state: eyerac/v1/ArmState
+
+  # The live view, recording the decisions of this run (tests/operators.rs
+  # reads the recording back).
+  - id: live-view
+    path: ../../nodes/live-view/live_view.py
+    inputs:
+      robot_color: { source: robot-camera/color, queue_size: 2, queue_policy: drop_oldest }
+      robot_depth: { source: robot-camera/depth, queue_size: 2, queue_policy: drop_oldest }
+      camera_info: { source: robot-camera/camera_info, queue_size: 2, queue_policy: drop_oldest }
+      match_result: driver/match_result
+      goal: localizer/goal
+      goal_status: localizer/goal_status
+    input_types:
+      robot_color: eyerac/v1/Image
+      robot_depth: eyerac/v1/DepthImage
+      camera_info: eyerac/v1/CameraInfo
+      match_result: eyerac/v1/MatchResult
+      goal: eyerac/v1/TaskGoal
+      goal_status: eyerac/v1/GoalStatus
