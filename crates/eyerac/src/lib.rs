@@ -14,6 +14,7 @@ pub mod localizer;
 pub mod matcher;
 pub mod monitor;
 pub mod pupil;
+pub mod realsense;
 pub mod robot;
 pub mod scene;
 pub mod schema;

@@ -1,11 +1,13 @@
-//! dora node: the robot's RGB-D camera. `--replay DIR` plays a recorded
-//! session folder (`eyerac::session`: what `eyerac-scene render` or a real
-//! run writes) at its recorded pace: outputs `color` (Image, bgr8),
+//! dora node: the robot's RGB-D camera. Outputs `color` (Image, bgr8),
 //! `depth` (DepthImage, mono16), `camera_info` (CameraInfo), every frame —
-//! the outputs of `robot-camera-sim` and of a live camera.
-//!
-//! Live capture from a RealSense device is not in this build (see
-//! docs/localizer.md, "RealSense").
+//! the outputs of `robot-camera-sim`. `--live` captures from an Intel
+//! RealSense (built with `--features live`, which needs librealsense; see
+//! docs/localizer.md, "RealSense source"); `--replay DIR` plays a recorded
+//! session folder (`eyerac::session`: what `eyerac-scene render` or a real
+//! run writes) at its recorded pace.
+
+#[cfg(feature = "live")]
+mod live;
 
 use std::path::PathBuf;
 use std::time::{Duration, Instant, SystemTime, UNIX_EPOCH};
@@ -19,8 +21,24 @@ use eyerac::telemetry::Counters;
 use eyre::{Context, bail, eyre};
 
 #[derive(Parser, Debug)]
-#[command(version, about = "Robot RGB-D camera: replay of a recorded session folder")]
+#[command(version, about = "Robot RGB-D camera: live RealSense capture, or replay of a recorded session folder")]
 struct Args {
+    /// Capture from a RealSense device (needs a build with `--features live`).
+    #[arg(long, env = "REALSENSE_LIVE", default_value_t = false)]
+    live: bool,
+    /// Serial number of the device to open (default: the first found).
+    #[arg(long, env = "REALSENSE_SERIAL")]
+    serial: Option<String>,
+    /// `camera_id` of every frame.
+    #[arg(long, env = "REALSENSE_CAMERA_ID", default_value = "robot")]
+    camera_id: String,
+    /// Colour and depth resolution, `WIDTHxHEIGHT`, and the rate (Hz).
+    #[arg(long, env = "REALSENSE_COLOR", default_value = "640x480")]
+    color: String,
+    #[arg(long, env = "REALSENSE_DEPTH", default_value = "640x480")]
+    depth: String,
+    #[arg(long, env = "REALSENSE_FPS", default_value_t = 30)]
+    fps: usize,
     /// Session folder (camera_info.json, robot/color, robot/depth, robot.jsonl).
     #[arg(long, env = "REALSENSE_REPLAY")]
     replay: Option<PathBuf>,
@@ -32,10 +50,43 @@ struct Args {
     speed: f64,
 }
 
+fn resolution(s: &str) -> eyre::Result<(usize, usize)> {
+    let (w, h) = s.split_once('x').ok_or_else(|| eyre!("{s:?}: expected WIDTHxHEIGHT"))?;
+    let (w, h): (usize, usize) = (w.parse().wrap_err_with(|| format!("{s:?}"))?, h.parse().wrap_err_with(|| format!("{s:?}"))?);
+    if w == 0 || h == 0 {
+        bail!("{s:?}: empty image");
+    }
+    Ok((w, h))
+}
+
+#[cfg(feature = "live")]
+fn run_live(args: &Args) -> eyre::Result<()> {
+    let live = live::LiveArgs { serial: args.serial.clone(), camera_id: args.camera_id.clone(), color: resolution(&args.color)?, depth: resolution(&args.depth)?, fps: args.fps };
+    let camera = live::open(&live)?;
+    let (mut node, mut events) = DoraNode::init_from_env()?;
+    let mut counters = Counters::new("realsense-source");
+    let r = live::stream(camera, &live, &mut node, &mut events, &mut counters);
+    println!("{}", counters.summary_line());
+    r
+}
+
+#[cfg(not(feature = "live"))]
+fn run_live(args: &Args) -> eyre::Result<()> {
+    // Checked anyway, so that a configuration error is found before the SDK is.
+    let _ = (resolution(&args.color)?, resolution(&args.depth)?, args.fps);
+    bail!("--live: this build has no RealSense support; build with `cargo build --release -p eyerac-realsense-source --features live` where librealsense is installed (docs/localizer.md)")
+}
+
 fn main() -> eyre::Result<()> {
     let args = Args::parse();
+    if args.live {
+        if args.replay.is_some() {
+            bail!("--live and --replay: choose one");
+        }
+        return run_live(&args);
+    }
     let Some(dir) = args.replay else {
-        bail!("no --replay folder given; live RealSense capture is not part of this build (docs/localizer.md)");
+        bail!("give --live (a RealSense device) or --replay DIR (a recorded session folder)");
     };
     if !(args.speed > 0.0 && args.speed.is_finite()) {
         bail!("--speed {} must be positive", args.speed);
