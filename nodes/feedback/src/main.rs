@@ -5,7 +5,8 @@
 use std::path::PathBuf;
 
 use clap::{Parser, ValueEnum};
-use dora_node_api::{DoraNode, Event};
+use dora_node_api::DoraNode;
+use eyerac_node::next_input;
 use eyerac::feedback::{Feedback, Player, Sink, Speech, Timeline};
 use eyerac::pupil::clock::host_now;
 use eyerac::schema::{Cue, Message};
@@ -82,18 +83,12 @@ fn main() -> eyre::Result<()> {
     let (_node, mut events) = DoraNode::init_from_env()?;
     let mut feedback = Feedback::new(sink, speech);
     let mut counters = Counters::new("feedback");
-    while let Some(event) = events.recv() {
-        let (id, data) = match event {
-            Event::Input { id, data, .. } => (id, data),
-            Event::Stop(_) => break,
-            _ => continue,
-        };
-        counters.received(id.as_str());
-        if id.as_str() != "cue" {
+    while let Some((id, array)) = next_input(&mut events, &mut counters) {
+        if id != "cue" {
             counters.dropped("bad-input", &format!("unexpected input {id}"));
             continue;
         }
-        let cue = match Cue::from_arrow(data.as_array().as_ref()) {
+        let cue = match Cue::from_arrow(array.as_ref()) {
             Ok(c) => c,
             Err(e) => {
                 counters.dropped("bad-input", &format!("cue: {e}"));

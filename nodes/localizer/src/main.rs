@@ -4,14 +4,14 @@
 //! statuses relayed, plus its own aborts, to the gaze cursor). All logic is
 //! in `eyerac::localizer::service`; settings `LOCALIZER_*` (docs/localizer.md).
 
-use dora_node_api::dora_core::config::DataId;
-use dora_node_api::{DoraNode, Event, MetadataParameters};
+use dora_node_api::DoraNode;
 use eyerac::catalog::Catalog;
 use eyerac::localizer::service::{LocalizerService, Output, ServiceConfig};
 use eyerac::pupil::clock::host_now;
 use eyerac::schema::{ArmState, CameraInfo, DepthImage, GoalStatus, MatchResult, Message};
 use eyerac::telemetry::Counters;
-use eyre::{Context, eyre};
+use eyerac_node::{next_input, send};
+use eyre::eyre;
 
 fn main() -> eyre::Result<()> {
     let cfg = ServiceConfig::from_settings(eyerac::settings::env).map_err(|e| eyre!(e))?;
@@ -25,15 +25,8 @@ fn main() -> eyre::Result<()> {
     );
     let mut svc = LocalizerService::new(cfg, catalog);
     let mut counters = Counters::new("localizer");
-    while let Some(event) = events.recv() {
-        let (id, data) = match event {
-            Event::Input { id, data, .. } => (id, data),
-            Event::Stop(_) => break,
-            _ => continue,
-        };
-        counters.received(id.as_str());
+    while let Some((id, array)) = next_input(&mut events, &mut counters) {
         let now = host_now();
-        let array = data.as_array();
         let a = array.as_ref();
         let outputs: Result<Vec<Output>, String> = match id.as_str() {
             "match_result" => MatchResult::from_arrow(a).map(|m| svc.on_match_result(&m, now)).map_err(|e| e.to_string()),
@@ -48,15 +41,13 @@ fn main() -> eyre::Result<()> {
             Err(e) => counters.dropped("bad-input", &format!("{id}: {e}")),
             Ok(outs) => {
                 for o in outs {
-                    let (name, array) = match &o {
+                    match &o {
                         Output::Goal(g) => {
                             eprintln!("localizer: goal {} {} at [{:.3}, {:.3}, {:.3}] ({} points)", g.goal_id, g.task, g.target.position.x, g.target.position.y, g.target.position.z, g.points.width);
-                            ("goal", g.to_arrow())
+                            send(&mut node, &mut counters, "goal", g)?;
                         }
-                        Output::Status(s) => ("goal_status", s.to_arrow()),
-                    };
-                    node.send_output(DataId::from(name.to_string()), MetadataParameters::default(), array).wrap_err_with(|| format!("send {name}"))?;
-                    counters.sent(name);
+                        Output::Status(s) => send(&mut node, &mut counters, "goal_status", s)?,
+                    }
                 }
             }
         }

@@ -3,26 +3,20 @@
 //! seconds on stderr; at stop a JSON report to `MONITOR_REPORT` (if set) and
 //! the `EYERAC_SUMMARY` line.
 
-use dora_node_api::{DoraNode, Event};
+use dora_node_api::DoraNode;
 use eyerac::monitor::Monitor;
 use eyerac::pupil::clock::host_now;
 use eyerac::telemetry::Counters;
+use eyerac_node::next_input;
 
 fn main() -> eyre::Result<()> {
     let (_node, mut events) = DoraNode::init_from_env()?;
     let mut monitor = Monitor::default();
     let mut counters = Counters::new("monitor");
-    while let Some(event) = events.recv() {
-        match event {
-            Event::Input { id, data, .. } => {
-                counters.received(id.as_str());
-                monitor.observe(id.as_str(), data.as_array().as_ref(), host_now());
-                if counters.progress().is_some() {
-                    eprintln!("monitor: {}", monitor.report());
-                }
-            }
-            Event::Stop(_) => break,
-            _ => {}
+    while let Some((id, array)) = next_input(&mut events, &mut counters) {
+        monitor.observe(&id, array.as_ref(), host_now());
+        if counters.progress().is_some() {
+            eprintln!("monitor: {}", monitor.report());
         }
     }
     let report = monitor.report();

@@ -7,15 +7,15 @@
 use std::path::PathBuf;
 
 use clap::Parser;
-use dora_node_api::dora_core::config::DataId;
-use dora_node_api::{DoraNode, Event, MetadataParameters};
+use dora_node_api::DoraNode;
 use eyerac::pupil::clock::host_now;
 use eyerac::robot::{ArmConfig, SimArm};
 use eyerac::scene::scenario::arm_poses;
 use eyerac::scene::spec::ScenarioSpec;
 use eyerac::schema::{GoalCancel, GoalStatus, Message, TaskGoal};
 use eyerac::telemetry::Counters;
-use eyre::{Context, eyre};
+use eyerac_node::{next_input, send};
+use eyre::eyre;
 
 #[derive(Parser, Debug)]
 #[command(version, about = "Simulated arm: checks reach, runs one task goal at a time")]
@@ -44,21 +44,13 @@ fn main() -> eyre::Result<()> {
     eprintln!("robot-sim: reach {:.3} m, {:.2} m/s, task {:.1} s", cfg.max_reach_m, cfg.speed_m_s, cfg.task_s);
     let mut arm = SimArm::new(cfg);
     let mut counters = Counters::new("robot-sim");
-    while let Some(event) = events.recv() {
-        let (id, data) = match event {
-            Event::Input { id, data, .. } => (id, data),
-            Event::Stop(_) => break,
-            _ => continue,
-        };
-        counters.received(id.as_str());
+    while let Some((id, array)) = next_input(&mut events, &mut counters) {
         let now = host_now();
-        let array = data.as_array();
         let statuses: Result<Vec<GoalStatus>, String> = match id.as_str() {
             "goal" => TaskGoal::from_arrow(array.as_ref()).map(|g| arm.on_goal(&g, now)).map_err(|e| e.to_string()),
             "cancel" => GoalCancel::from_arrow(array.as_ref()).map(|c| arm.on_cancel(&c, now)).map_err(|e| e.to_string()),
             "tick" => {
-                node.send_output(DataId::from("arm_state".to_string()), MetadataParameters::default(), arm.state(now).to_arrow()).wrap_err("send arm_state")?;
-                counters.sent("arm_state");
+                send(&mut node, &mut counters, "arm_state", &arm.state(now))?;
                 Ok(arm.tick(now))
             }
             other => Err(format!("unexpected input {other}")),
@@ -68,8 +60,7 @@ fn main() -> eyre::Result<()> {
             Ok(list) => {
                 for s in list {
                     eprintln!("robot-sim: {} {} {}", s.goal_id, s.status.as_str(), s.message);
-                    node.send_output(DataId::from("goal_status".to_string()), MetadataParameters::default(), s.to_arrow()).wrap_err("send goal_status")?;
-                    counters.sent("goal_status");
+                    send(&mut node, &mut counters, "goal_status", &s)?;
                 }
             }
         }

@@ -1,0 +1,34 @@
+//! The part of a dora node that is the same in every EyeRAC node: wait
+//! for the next input (counted in the node's telemetry; stop on `Stop`),
+//! and send a schema message on an output (counted). The library crate
+//! `eyerac` stays free of dora; this one is the thin layer between.
+
+use dora_node_api::arrow_v59::array::ArrayRef;
+use dora_node_api::dora_core::config::DataId;
+use dora_node_api::{DoraNode, Event, EventStream, MetadataParameters};
+use eyerac::schema::Message;
+use eyerac::telemetry::Counters;
+use eyre::Context;
+
+/// The next input (`id`, data), counted as received; None at `Stop` or when
+/// the stream ends. Other events (input closed, reload, …) are passed over.
+pub fn next_input(events: &mut EventStream, counters: &mut Counters) -> Option<(String, ArrayRef)> {
+    while let Some(event) = events.recv() {
+        match event {
+            Event::Input { id, data, .. } => {
+                counters.received(id.as_str());
+                return Some((id.to_string(), data.as_array().clone()));
+            }
+            Event::Stop(_) => return None,
+            _ => continue,
+        }
+    }
+    None
+}
+
+/// Sends `msg` on `output`, counted as sent.
+pub fn send<M: Message>(node: &mut DoraNode, counters: &mut Counters, output: &str, msg: &M) -> eyre::Result<()> {
+    node.send_output(DataId::from(output.to_string()), MetadataParameters::default(), msg.to_arrow()).wrap_err_with(|| format!("send {output}"))?;
+    counters.sent(output);
+    Ok(())
+}
