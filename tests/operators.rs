@@ -82,6 +82,25 @@ fn localizer_and_robot_turn_matches_into_goals_and_report_back() {
     eyerac_system_tests::binary("eyerac-test-localizer-driver");
     let rrd = std::env::temp_dir().join(format!("eyerac-live-view-localizer-{}.rrd", std::process::id()));
     let run = run_dataflow("tests/dataflows/localizer.yml", Duration::from_secs(9), &[("LIVE_VIEW_SAVE", rrd.to_str().unwrap())]);
+    check_localizer_run(&run, &rrd);
+}
+
+#[test]
+fn the_localizer_dataflow_takes_the_same_decisions_across_two_daemons() {
+    // The camera, the scripted matcher and the arm on the wheelchair's
+    // computer; the localizer and the live view on another machine id.
+    eyerac_system_tests::binary("eyerac-test-localizer-driver");
+    let rrd = std::env::temp_dir().join(format!("eyerac-live-view-2d-{}.rrd", std::process::id()));
+    let placement = [("robot-camera", "wheelchair"), ("driver", "wheelchair"), ("robot", "wheelchair"), ("localizer", "gpu"), ("live-view", "gpu")];
+    let run = eyerac_system_tests::run_distributed("tests/dataflows/localizer.yml", &placement, Duration::from_secs(10), &[("LIVE_VIEW_SAVE", rrd.to_str().unwrap())]);
+    for machine in ["wheelchair", "gpu"] {
+        assert!(run.output.contains(&format!("on daemon `{machine}`")), "no node ran on {machine}:\n{}", run.output);
+    }
+    check_localizer_run(&run, &rrd);
+}
+
+/// What the localizer test dataflow must show, wherever its nodes ran.
+fn check_localizer_run(run: &eyerac_system_tests::DataflowRun, rrd: &std::path::Path) {
     assert!(run.success, "dora run failed:\n{}", run.output);
     let lines = |tag: &str| -> Vec<String> { run.output.lines().filter_map(|l| l.split(tag).nth(1)).map(str::to_string).collect() };
     let goals = lines("LOCALIZER_DRIVER_GOAL ");
@@ -103,8 +122,8 @@ fn localizer_and_robot_turn_matches_into_goals_and_report_back() {
     assert_eq!(run.summaries["robot-sim"]["dropped"], serde_json::json!({}));
     // The live view saw the decisions: matched boxes, the targets and their
     // point clouds in the base frame, the robot's reports.
-    let out = std::process::Command::new("python3").arg(eyerac_system_tests::repo_root().join("tests/python/rrd_entities.py")).arg(&rrd).output().expect("python3");
-    let _ = std::fs::remove_file(&rrd);
+    let out = std::process::Command::new("python3").arg(eyerac_system_tests::repo_root().join("tests/python/rrd_entities.py")).arg(rrd).output().expect("python3");
+    let _ = std::fs::remove_file(rrd);
     assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
     let e: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
     for (path, archetype) in [("/robot/image", "EncodedImage"), ("/robot/match/primary", "Boxes2D"), ("/log/matcher", "TextLog"), ("/base/target", "Transform3D"), ("/base/object", "Points3D"), ("/log/robot", "TextLog")] {

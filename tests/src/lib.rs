@@ -42,36 +42,50 @@ pub struct DataflowRun {
     pub summaries: BTreeMap<String, serde_json::Value>,
 }
 
-/// Runs `dataflow` (a path relative to the repo root) without its `build:`
-/// steps — the test command builds first — for `duration`, with extra `env`.
-pub fn run_dataflow(dataflow: &str, duration: Duration, env: &[(&str, &str)]) -> DataflowRun {
+/// A copy of `dataflow` (next to it, so relative paths and `types/` resolve
+/// the same) without its `build:` steps — the test command builds first —
+/// and with `deploy: {machine}` set for the nodes in `placement`.
+fn test_copy(dataflow: &str, placement: &[(&str, &str)]) -> PathBuf {
     let root = repo_root();
-    let text = std::fs::read_to_string(root.join(dataflow)).unwrap_or_else(|e| panic!("{dataflow}: {e}"));
+    let original = root.join(dataflow);
+    let text = std::fs::read_to_string(&original).unwrap_or_else(|e| panic!("{dataflow}: {e}"));
     let mut yaml: serde_yaml::Value = serde_yaml::from_str(&text).expect("dataflow YAML");
     for node in yaml["nodes"].as_sequence_mut().into_iter().flatten() {
+        let id = node["id"].as_str().unwrap_or_default().to_string();
         if let Some(m) = node.as_mapping_mut() {
             m.remove("build");
+            if let Some((_, machine)) = placement.iter().find(|(n, _)| *n == id) {
+                let mut deploy = serde_yaml::Mapping::new();
+                deploy.insert("machine".into(), (*machine).into());
+                m.insert("deploy".into(), serde_yaml::Value::Mapping(deploy));
+            }
         }
     }
-    // Next to the original, so relative paths and types/ resolve the same.
-    let original = root.join(dataflow);
     let name = original.file_name().expect("a file").to_string_lossy().to_string();
-    let copy = original.with_file_name(format!(".test-{}-{name}", std::process::id()));
+    // Unique per run: dora remembers how a dataflow file was last started
+    // (a local `dora run` build is refused by a coordinator).
+    static RUNS: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsize::new(0);
+    let n = RUNS.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+    let copy = original.with_file_name(format!(".test-{}-{n}-{name}", std::process::id()));
     std::fs::write(&copy, serde_yaml::to_string(&yaml).unwrap()).unwrap();
-    let mut cmd = Command::new("dora");
-    cmd.current_dir(&root)
-        .arg("run")
-        .arg(&copy)
-        .arg("--stop-after")
-        .arg(format!("{}s", duration.as_secs()))
-        .stdout(Stdio::piped())
-        .stderr(Stdio::piped());
-    for (k, v) in env {
-        cmd.env(k, v);
+    copy
+}
+
+fn finish_run(output: String, success: bool) -> DataflowRun {
+    let mut summaries = BTreeMap::new();
+    for line in output.lines() {
+        if let Some(v) = eyerac::telemetry::parse_summary(line)
+            && let Some(node) = v["node"].as_str()
+        {
+            summaries.insert(node.to_string(), v.clone());
+        }
     }
-    let child = cmd.spawn().expect("`dora` on PATH (scripts/setup puts it there)");
+    DataflowRun { output, success, summaries }
+}
+
+/// Waits for `child` with a watchdog: killed `grace` after `duration`.
+fn wait_bounded(child: std::process::Child, deadline: Duration) -> std::process::Output {
     let pid = child.id();
-    let deadline = duration + Duration::from_secs(60);
     let watchdog = std::thread::spawn(move || {
         let start = Instant::now();
         while start.elapsed() < deadline {
@@ -82,17 +96,81 @@ pub fn run_dataflow(dataflow: &str, duration: Duration, env: &[(&str, &str)]) ->
         }
         let _ = Command::new("kill").arg("-9").arg(pid.to_string()).status();
     });
-    let out = child.wait_with_output().expect("dora run");
+    let out = child.wait_with_output().expect("dora");
     let _ = watchdog.join();
-    let _ = std::fs::remove_file(&copy);
-    let output = format!("{}{}", String::from_utf8_lossy(&out.stdout), String::from_utf8_lossy(&out.stderr));
-    let mut summaries = BTreeMap::new();
-    for line in output.lines() {
-        if let Some(v) = eyerac::telemetry::parse_summary(line)
-            && let Some(node) = v["node"].as_str()
-        {
-            summaries.insert(node.to_string(), v.clone());
-        }
+    out
+}
+
+fn text_of(out: &std::process::Output) -> String {
+    format!("{}{}", String::from_utf8_lossy(&out.stdout), String::from_utf8_lossy(&out.stderr))
+}
+
+/// Runs `dataflow` (a path relative to the repo root) with `dora run`
+/// for `duration`, with extra `env`.
+pub fn run_dataflow(dataflow: &str, duration: Duration, env: &[(&str, &str)]) -> DataflowRun {
+    let copy = test_copy(dataflow, &[]);
+    let mut cmd = Command::new("dora");
+    cmd.current_dir(repo_root()).arg("run").arg(&copy).arg("--stop-after").arg(format!("{}s", duration.as_secs())).stdout(Stdio::piped()).stderr(Stdio::piped());
+    for (k, v) in env {
+        cmd.env(k, v);
     }
-    DataflowRun { output, success: out.status.success(), summaries }
+    let child = cmd.spawn().expect("`dora` on PATH (scripts/setup puts it there)");
+    let out = wait_bounded(child, duration + Duration::from_secs(60));
+    let _ = std::fs::remove_file(&copy);
+    finish_run(text_of(&out), out.status.success())
+}
+
+fn free_port() -> u16 {
+    std::net::TcpListener::bind("127.0.0.1:0").and_then(|l| l.local_addr()).map(|a| a.port()).expect("a free port")
+}
+
+/// Runs `dataflow` across a coordinator and one daemon per machine id of
+/// `placement` (node id → machine id), all on loopback with their own
+/// ports, for `duration`; then stops it and tears the daemons down.
+pub fn run_distributed(dataflow: &str, placement: &[(&str, &str)], duration: Duration, env: &[(&str, &str)]) -> DataflowRun {
+    let copy = test_copy(dataflow, placement);
+    let port = free_port().to_string();
+    let zenoh = format!("tcp/127.0.0.1:{}", free_port());
+    let mut machines: Vec<&str> = placement.iter().map(|(_, m)| *m).collect();
+    machines.sort();
+    machines.dedup();
+    let spawn = |args: &[&str]| -> std::process::Child {
+        let mut cmd = Command::new("dora");
+        cmd.current_dir(repo_root()).args(args).stdout(Stdio::piped()).stderr(Stdio::piped());
+        for (k, v) in env {
+            cmd.env(k, v);
+        }
+        cmd.spawn().expect("`dora` on PATH (scripts/setup puts it there)")
+    };
+    let coordinator = spawn(&["coordinator", "--interface", "127.0.0.1", "--port", &port]);
+    std::thread::sleep(Duration::from_millis(500));
+    let daemons: Vec<std::process::Child> = machines
+        .iter()
+        .map(|m| {
+            let listen = free_port().to_string();
+            spawn(&["daemon", "--machine-id", m, "--coordinator-port", &port, "--local-listen-port", &listen, "--zenoh-peer", &zenoh])
+        })
+        .collect();
+    // The daemons register with the coordinator.
+    std::thread::sleep(Duration::from_secs(2));
+    let name = format!("test-{}", std::process::id());
+    let mut start = vec!["start".to_string(), copy.to_string_lossy().into_owned(), "--name".into(), name.clone(), "--coordinator-port".into(), port.clone(), "--attach".into()];
+    for (k, v) in env {
+        start.push("--env".into());
+        start.push(format!("{k}={v}"));
+    }
+    let started = spawn(&start.iter().map(String::as_str).collect::<Vec<_>>());
+    std::thread::sleep(duration);
+    let stop = spawn(&["stop", "--name", &name, "--coordinator-port", &port, "--grace-duration", "5s"]);
+    let stop_out = wait_bounded(stop, Duration::from_secs(30));
+    let out = wait_bounded(started, Duration::from_secs(30));
+    let down = spawn(&["down", "--coordinator-port", &port]);
+    let _ = wait_bounded(down, Duration::from_secs(20));
+    for mut c in daemons.into_iter().chain([coordinator]) {
+        let _ = c.kill();
+        let _ = c.wait();
+    }
+    let _ = std::fs::remove_file(&copy);
+    let output = text_of(&out) + &text_of(&stop_out);
+    finish_run(output, out.status.success() && stop_out.status.success())
 }
