@@ -45,9 +45,55 @@ fn gaze_cursor_operator_selects_once_per_look_and_follows_the_goal() {
 }
 
 #[test]
+fn the_gaze_cursor_is_swapped_live_and_comes_back_idle() {
+    // The driver repeats its looks every 4 s; 6 s in, the gaze cursor's
+    // runtime node is restarted (a rebuilt operator library is loaded the
+    // same way, docs/hot-swap.md) while driver and feedback keep running.
+    eyerac_system_tests::binary("eyerac-test-cursor-driver");
+    let wav = std::env::temp_dir().join(format!("eyerac-feedback-swap-{}.wav", std::process::id()));
+    let restart = [eyerac_system_tests::Action { at: Duration::from_secs(6), prepare: None, args: &["node", "restart", "gaze-cursor"] }];
+    let (run, done) = eyerac_system_tests::run_on_daemons(
+        "tests/dataflows/gaze-cursor.yml",
+        &[],
+        Duration::from_secs(14),
+        &[("DRIVER_REPEAT_S", "4"), ("FEEDBACK_WAV", wav.to_str().unwrap())],
+        &restart,
+    );
+    for f in [wav.clone(), eyerac::feedback::log_path(&wav)] {
+        let _ = std::fs::remove_file(f);
+    }
+    assert!(run.success, "dataflow failed:\n{}", run.output);
+    let loads: Vec<f64> = run.output.lines().filter(|l| l.contains("gaze-cursor: loaded ")).filter_map(|l| l.rsplit("started ").next()?.trim().parse().ok()).collect();
+    assert_eq!(loads.len(), 2, "loaded once, then once more by the swap:\n{}\n{:?}", run.output, done);
+    assert!(done[0].0 >= loads[0] && loads[1] >= loads[0] + 5.0, "{loads:?} {done:?}");
+    let selections: Vec<(f64, u64)> = run
+        .output
+        .lines()
+        .filter_map(|l| {
+            let mut w = l.split("CURSOR_DRIVER_SELECTION ").nth(1)?.split_whitespace();
+            Some((w.next()?.parse().ok()?, w.next()?.parse().ok()?))
+        })
+        .collect();
+    let (before, after): (Vec<(f64, u64)>, Vec<(f64, u64)>) = selections.iter().partition(|s| s.0 < loads[1]);
+    eprintln!("cursor loaded at {loads:?}; selections {selections:?}");
+    assert!(!before.is_empty() && !after.is_empty(), "selections before and after the swap: {selections:?}, swap at {}", loads[1]);
+    // The swapped-in cursor was idle: its first selection took a whole dwell
+    // it saw itself (1 s), however far the user's look had got.
+    assert!(after[0].0 - loads[1] >= 0.95, "first selection {:.3} s after the new cursor started", after[0].0 - loads[1]);
+    // Its selection ids are new ones, never a reuse of the old instance's.
+    assert!(after.iter().all(|a| before.iter().all(|b| a.1 > b.1)), "{selections:?}");
+    // Only the cursor restarted: one driver and one feedback process, running throughout.
+    assert_eq!(run.output.matches("CURSOR_DRIVER_CUES").count(), 1, "{}", run.output);
+    let driver = &run.summaries["cursor-driver"];
+    assert!(driver["sent"]["world_image"].as_u64().unwrap() >= 12 * 25, "the driver sent frames all along: {driver}");
+    assert!(run.summaries["feedback"]["received"]["cue"].as_u64().unwrap() >= 4, "{}", run.summaries["feedback"]);
+}
+
+#[test]
 fn yolo_operator_detects_on_each_frame_and_drops_truncated_ones() {
     eyerac_system_tests::binary("eyerac-test-yolo-driver");
-    let run = run_dataflow("tests/dataflows/yolo.yml", Duration::from_secs(4), &[]);
+    let model = eyerac_system_tests::repo_root().join("tests/fixtures/yolo-known-output.onnx");
+    let run = run_dataflow("tests/dataflows/yolo.yml", Duration::from_secs(4), &[("YOLO_MODEL", model.to_str().unwrap())]);
     assert!(run.success, "dora run failed:\n{}", run.output);
     let last = run.output.lines().find_map(|l| l.split("YOLO_DRIVER_LAST ").nth(1)).expect("driver got detections");
     // The fixture's known boxes, mapped back to the 96×64 frame (see the detector's unit test).
@@ -58,6 +104,44 @@ fn yolo_operator_detects_on_each_frame_and_drops_truncated_ones() {
     let sent = yolo["sent"]["detections"].as_u64().unwrap();
     let dropped = yolo["dropped"]["rejected-image"].as_u64().unwrap_or(0);
     assert!(images >= 30 && dropped >= 2 && sent + dropped == images, "{yolo}");
+}
+
+#[test]
+fn a_new_model_file_is_swapped_in_without_stopping_the_dataflow() {
+    // The YOLO instance reads YOLO_MODEL; a new file is put there and only
+    // its runtime node restarted (docs/hot-swap.md).
+    eyerac_system_tests::binary("eyerac-test-yolo-driver");
+    let fixtures = eyerac_system_tests::repo_root().join("tests/fixtures");
+    let dir = std::env::temp_dir().join(format!("eyerac-model-swap-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let model = dir.join("objects.onnx");
+    std::fs::copy(fixtures.join("yolo-known-output.onnx"), &model).unwrap();
+    let put_new_model = || {
+        std::fs::copy(fixtures.join("yolo-coco80.onnx"), &model).unwrap();
+    };
+    let swap = [eyerac_system_tests::Action { at: Duration::from_secs(4), prepare: Some(&put_new_model), args: &["node", "restart", "yolo"] }];
+    let (run, done) = eyerac_system_tests::run_on_daemons("tests/dataflows/yolo.yml", &[], Duration::from_secs(10), &[("YOLO_MODEL", model.to_str().unwrap())], &swap);
+    let _ = std::fs::remove_dir_all(&dir);
+    assert!(run.success, "dataflow failed:\n{}", run.output);
+    let models: Vec<(f64, String)> = run
+        .output
+        .lines()
+        .filter_map(|l| {
+            let (t, m) = l.split("YOLO_DRIVER_MODEL ").nth(1)?.split_once(' ')?;
+            Some((t.parse().ok()?, m.to_string()))
+        })
+        .collect();
+    eprintln!("models heard: {models:?}; restart returned at {:.3}", done[0].0);
+    assert_eq!(models.len(), 2, "the old model, then the new one: {models:?}\n{}", run.output);
+    // Same file name and metadata: the class count and the file's digest differ.
+    assert!(models[0].1.contains(" 3 classes #") && models[1].1.contains(" 80 classes #"), "{models:?}");
+    assert!(models[1].0 > models[0].0 + 3.0, "{models:?}");
+    // Detections stopped at most once (the swap), and not for long.
+    let silences = run.output.lines().find_map(|l| l.split("YOLO_DRIVER_SILENCES ").nth(1)).expect("driver printed its silences").trim().to_string();
+    let long: Vec<f64> = if silences == "none" { vec![] } else { silences.split(',').map(|g| g.parse().unwrap()).collect() };
+    assert!(long.len() <= 1 && long.iter().all(|g| *g < 5.0), "silences over 0.5 s: {silences}");
+    // The driver ran throughout: one process, one report.
+    assert_eq!(run.output.matches("YOLO_DRIVER_LAST").count(), 1, "{}", run.output);
 }
 
 #[test]

@@ -1,6 +1,8 @@
 # Test dataflow: the real YOLO operator, loaded by dora's runtime, on the
 # known-output fixture model, against a scripted peer
 # (tests/src/bin/yolo_driver.rs). Run by tests/operators.rs.
+# YOLO_MODEL comes from the environment (the tests give a fixture model;
+# the model-swap test swaps the file it names).
 strict_types: true
 nodes:
   - id: driver
@@ -15,8 +17,6 @@ nodes:
       image: eyerac/v1/Image
 
   - id: yolo
-    env:
-      YOLO_MODEL: ../fixtures/yolo-known-output.onnx
     operators:
       - id: yolo
         shared-library: ../../target/release/eyerac_yolo

@@ -128,6 +128,23 @@ fn free_port() -> u16 {
 /// `placement` (node id → machine id), all on loopback with their own
 /// ports, for `duration`; then stops it and tears the daemons down.
 pub fn run_distributed(dataflow: &str, placement: &[(&str, &str)], duration: Duration, env: &[(&str, &str)]) -> DataflowRun {
+    run_on_daemons(dataflow, placement, duration, env, &[]).0
+}
+
+/// A dora CLI command run at some point of a dataflow's run (after `at`),
+/// with `--dataflow NAME --coordinator-port PORT` appended, e.g.
+/// `["node", "restart", "gaze-cursor"]`.
+pub struct Action<'a> {
+    pub at: Duration,
+    /// Done first (e.g. put a new model file in place).
+    pub prepare: Option<&'a dyn Fn()>,
+    pub args: &'a [&'a str],
+}
+
+/// [`run_distributed`] with `actions` during the run (an empty `placement`:
+/// one daemon). Also the host time (Unix s) at which each action returned
+/// and its output.
+pub fn run_on_daemons(dataflow: &str, placement: &[(&str, &str)], duration: Duration, env: &[(&str, &str)], actions: &[Action]) -> (DataflowRun, Vec<(f64, String)>) {
     let copy = test_copy(dataflow, placement);
     let port = free_port().to_string();
     let zenoh = format!("tcp/127.0.0.1:{}", free_port());
@@ -144,11 +161,16 @@ pub fn run_distributed(dataflow: &str, placement: &[(&str, &str)], duration: Dur
     };
     let coordinator = spawn(&["coordinator", "--interface", "127.0.0.1", "--port", &port]);
     std::thread::sleep(Duration::from_millis(500));
-    let daemons: Vec<std::process::Child> = machines
+    let daemon_ids: Vec<Option<&str>> = if machines.is_empty() { vec![None] } else { machines.iter().map(|m| Some(*m)).collect() };
+    let daemons: Vec<std::process::Child> = daemon_ids
         .iter()
         .map(|m| {
             let listen = free_port().to_string();
-            spawn(&["daemon", "--machine-id", m, "--coordinator-port", &port, "--local-listen-port", &listen, "--zenoh-peer", &zenoh])
+            let mut args = vec!["daemon", "--coordinator-port", &port, "--local-listen-port", &listen, "--zenoh-peer", &zenoh];
+            if let Some(m) = m {
+                args.extend(["--machine-id", m]);
+            }
+            spawn(&args)
         })
         .collect();
     // The daemons register with the coordinator.
@@ -160,7 +182,24 @@ pub fn run_distributed(dataflow: &str, placement: &[(&str, &str)], duration: Dur
         start.push(format!("{k}={v}"));
     }
     let started = spawn(&start.iter().map(String::as_str).collect::<Vec<_>>());
-    std::thread::sleep(duration);
+    let t0 = Instant::now();
+    let mut done = Vec::new();
+    for a in actions {
+        if let Some(wait) = a.at.checked_sub(t0.elapsed()) {
+            std::thread::sleep(wait);
+        }
+        if let Some(prepare) = a.prepare {
+            prepare();
+        }
+        let mut args: Vec<&str> = a.args.to_vec();
+        args.extend(["--dataflow", &name, "--coordinator-port", &port]);
+        let out = wait_bounded(spawn(&args), Duration::from_secs(30));
+        let at = std::time::SystemTime::now().duration_since(std::time::UNIX_EPOCH).map_or(0.0, |d| d.as_secs_f64());
+        done.push((at, text_of(&out)));
+    }
+    if let Some(wait) = duration.checked_sub(t0.elapsed()) {
+        std::thread::sleep(wait);
+    }
     let stop = spawn(&["stop", "--name", &name, "--coordinator-port", &port, "--grace-duration", "5s"]);
     let stop_out = wait_bounded(stop, Duration::from_secs(30));
     let out = wait_bounded(started, Duration::from_secs(30));
@@ -172,5 +211,5 @@ pub fn run_distributed(dataflow: &str, placement: &[(&str, &str)], duration: Dur
     }
     let _ = std::fs::remove_file(&copy);
     let output = text_of(&out) + &text_of(&stop_out);
-    finish_run(output, out.status.success() && stop_out.status.success())
+    (finish_run(output, out.status.success() && stop_out.status.success()), done)
 }

@@ -2,7 +2,9 @@
 //! camera with one `drink` pictogram (detections two frames late, as a real
 //! detector lags), fixations that look at it, away, and at it again, and
 //! answers selections as a robot would (accepted, then succeeded). It prints
-//! the cues it got in order and its EYERAC_SUMMARY.
+//! each selection with its host time, the cues it got in order and its
+//! EYERAC_SUMMARY. With DRIVER_REPEAT_S the script repeats with that period
+//! (new fixation ids each time), for runs that outlast it (hot swap).
 
 use arrow_buffer::Buffer;
 use dora_node_api::dora_core::config::DataId;
@@ -17,13 +19,20 @@ const BOX: [f32; 4] = [300.0, 200.0, 40.0, 40.0];
 /// Pupil clock = host clock − this.
 const PUPIL_OFFSET: f64 = 1000.0;
 
-/// (fixation id, normalized x, y) at `t` seconds into the script.
-fn script(t: f64) -> Option<(u64, f64, f64)> {
+/// (fixation id, normalized x, y) at `t` seconds into the script,
+/// repeated every `period` seconds if given.
+fn script(t: f64, period: Option<f64>) -> Option<(u64, f64, f64)> {
     let on = ((BOX[0] + BOX[2] / 2.0) as f64 / W as f64, 1.0 - (BOX[1] + BOX[3] / 2.0) as f64 / H as f64);
+    let (lap, t) = match period {
+        Some(p) => ((t / p).floor() as u64, t % p),
+        None => (0, t),
+    };
+    let id = |i: u64| i + 10 * lap;
     match t {
-        t if t < 1.6 => Some((1, on.0, on.1)),
-        t if t < 2.2 => Some((2, 0.1, 0.1)),
-        t if t < 3.8 => Some((3, on.0, on.1)),
+        t if t < 1.6 => Some((id(1), on.0, on.1)),
+        t if t < 2.2 => Some((id(2), 0.1, 0.1)),
+        t if t < 3.8 => Some((id(3), on.0, on.1)),
+        _ if period.is_some() => Some((id(4), 0.1, 0.1)),
         _ => None,
     }
 }
@@ -37,6 +46,7 @@ fn main() -> eyre::Result<()> {
     let mut pending_done: Vec<(u64, f64)> = Vec::new();
     let mut cues: Vec<String> = Vec::new();
     let t0 = host_now();
+    let period: Option<f64> = std::env::var("DRIVER_REPEAT_S").ok().and_then(|s| s.parse().ok()).filter(|p: &f64| *p >= 4.0);
     let send = |node: &mut DoraNode, counters: &mut Counters, id: &str, a| -> eyre::Result<()> {
         node.send_output(DataId::from(id.to_string()), MetadataParameters::default(), a)?;
         counters.sent(id);
@@ -60,7 +70,7 @@ fn main() -> eyre::Result<()> {
                             let d = lagged.pop_front().expect("len > 2");
                             send(&mut node, &mut counters, "pictograms", d.to_arrow())?;
                         }
-                        if let Some((fid, x, y)) = script(t) {
+                        if let Some((fid, x, y)) = script(t, period) {
                             let start = match start_of {
                                 Some((id, s)) if id == fid => s,
                                 _ => {
@@ -95,6 +105,7 @@ fn main() -> eyre::Result<()> {
                     "selection" => {
                         let s = Selection::from_arrow(data.as_array().as_ref())?;
                         eprintln!("cursor-driver: selection {} {} cutout {}x{}", s.selection_id, s.task, s.cutout.width, s.cutout.height);
+                        println!("CURSOR_DRIVER_SELECTION {now:.3} {}", s.selection_id);
                         let g = GoalStatus { goal_id: goal_id_for(s.selection_id), status: GoalState::Accepted, message: String::new(), timestamp: now };
                         send(&mut node, &mut counters, "goal_status", g.to_arrow())?;
                         pending_done.push((s.selection_id, now + 0.3));

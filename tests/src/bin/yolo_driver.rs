@@ -1,6 +1,8 @@
 //! Test peer for the YOLO operator under dora: sends a 96×64 frame per tick
 //! and checks nothing itself; it prints what came back (labels and boxes of
-//! the last detections, and their frame index) for tests/operators.rs.
+//! the last detections, and their frame index) for tests/operators.rs —
+//! and, for the model swap, each model it heard from (with the host time
+//! of its first detections) and the longest silence between detections.
 
 use arrow_buffer::Buffer;
 use dora_node_api::dora_core::config::DataId;
@@ -15,6 +17,9 @@ fn main() -> eyre::Result<()> {
     let mut frame = 0u64;
     let mut last: Option<Detections> = None;
     let mut mismatched = 0;
+    let mut model = String::new();
+    let mut last_at: Option<f64> = None;
+    let mut gaps: Vec<f64> = Vec::new();
     while let Some(event) = events.recv() {
         match event {
             Event::Input { id, data, .. } => {
@@ -37,6 +42,14 @@ fn main() -> eyre::Result<()> {
                     }
                     "detections" => {
                         let d = Detections::from_arrow(data.as_array().as_ref())?;
+                        let now = host_now();
+                        if d.model != model {
+                            model = d.model.clone();
+                            println!("YOLO_DRIVER_MODEL {now:.3} {model}");
+                        }
+                        if let Some(t) = last_at.replace(now) {
+                            gaps.push(now - t);
+                        }
                         if d.image_width != 96 || d.frame.camera_id != "robot" {
                             mismatched += 1;
                         }
@@ -53,6 +66,9 @@ fn main() -> eyre::Result<()> {
         let boxes: Vec<String> = d.boxes.iter().map(|b| format!("{}@{:.1},{:.1},{:.1},{:.1}", b.label, b.x, b.y, b.width, b.height)).collect();
         println!("YOLO_DRIVER_LAST {} model={} mismatched={mismatched}", boxes.join(";"), d.model);
     }
+    gaps.sort_by(f64::total_cmp);
+    let long: Vec<String> = gaps.iter().filter(|g| **g > 0.5).map(|g| format!("{g:.2}")).collect();
+    println!("YOLO_DRIVER_SILENCES {}", if long.is_empty() { "none".to_string() } else { long.join(",") });
     println!("{}", counters.summary_line());
     Ok(())
 }

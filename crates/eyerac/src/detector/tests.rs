@@ -22,7 +22,7 @@ fn known_output_decodes_to_the_expected_boxes() {
     let mut d = Detector::load(DetectorConfig { model: fixture("yolo-known-output.onnx"), ..DetectorConfig::default() }).unwrap();
     assert_eq!(d.names, ["drink", "eat", "stop"]);
     assert_eq!((d.input_w, d.input_h), (64, 64));
-    assert!(d.model_name.contains("yolo-known-output") && d.model_name.contains("fixture-1"), "{}", d.model_name);
+    assert!(d.model_name.contains("yolo-known-output") && d.model_name.contains("fixture-1") && d.model_name.contains(" 3 classes #"), "{}", d.model_name);
     // A 3:2 image: scale 2/3, 10 px of padding above (Ultralytics' rounding).
     let got = d.detect(&image(96, 64)).unwrap();
     let summary: Vec<(String, f32)> = got.iter().map(|(b, _)| (b.label.clone(), b.confidence)).collect();

@@ -160,6 +160,11 @@ pub struct GazeCursor {
     /// Selections the user was told are over (cancelled, timed out): their
     /// goals are cancelled if they turn up.
     abandoned: BTreeSet<u64>,
+    /// End (Pupil clock) of the first fixation datum this cursor saw: a
+    /// dwell counts from here at the earliest. A cursor started (or swapped
+    /// in) while the user was already looking somewhere is idle, never
+    /// half-way through a selection it did not see begin.
+    seen_from: Option<f64>,
     /// Logged, counted drops by kind.
     pub drops: BTreeMap<&'static str, u64>,
     pub last_drop: Option<String>,
@@ -181,6 +186,7 @@ impl GazeCursor {
             state: State::Idle,
             next_id,
             abandoned: BTreeSet::new(),
+            seen_from: None,
             drops: BTreeMap::new(),
             last_drop: None,
         })
@@ -304,13 +310,14 @@ impl GazeCursor {
             }
         }
         let end = f.timestamp + f.duration_ms / 1000.0;
+        let seen_from = *self.seen_from.get_or_insert(end);
         match &mut self.run {
             Some(r) if r.fixation_id == f.id && r.target.same_as(&target) => {
                 r.end = r.end.max(end);
                 r.target = target;
                 r.frame_index = frame_index;
             }
-            _ => self.run = Some(Run { fixation_id: f.id, target, start: f.timestamp, end, frame_index, fired: false }),
+            _ => self.run = Some(Run { fixation_id: f.id, target, start: f.timestamp.max(seen_from), end, frame_index, fired: false }),
         }
         let r = self.run.as_ref().expect("set above");
         if r.fired || r.end - r.start < self.cfg.dwell_s {

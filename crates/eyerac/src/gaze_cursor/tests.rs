@@ -140,6 +140,25 @@ fn exactly_one_selection_per_look() {
 }
 
 #[test]
+fn a_cursor_started_mid_look_is_idle_and_needs_a_whole_dwell() {
+    // A swapped-in (or restarted) cursor meets a fixation that began 0.9 s
+    // ago, whose first datum already spans 0.3 s (Pupil's window): it did
+    // not see that begin, so it counts the dwell from its first datum.
+    let mut s = Sim::new(1280, 720, vec![("drink", DRINK)]);
+    let (x, y) = centre(1280, 720, DRINK);
+    let began = s.t - 0.9;
+    for _ in 0..(0.85 * FPS) as usize {
+        s.step(Some((7, x, y, began)));
+    }
+    assert!(s.selections().is_empty(), "0.85 s seen: no selection (the window before it does not count)");
+    for _ in 0..(0.35 * FPS) as usize {
+        s.step(Some((7, x, y, began)));
+    }
+    assert_eq!(s.selections().len(), 1, "a whole dwell seen: selected");
+    assert!(s.selections()[0].dwell_ms < 1100.0, "dwell counted from what it saw: {}", s.selections()[0].dwell_ms);
+}
+
+#[test]
 fn a_short_look_does_not_select() {
     let mut s = Sim::new(1280, 720, vec![("drink", DRINK)]);
     let (x, y) = centre(1280, 720, DRINK);
