@@ -47,3 +47,26 @@ fn every_message_kind_becomes_its_entity_and_bad_ones_are_counted() {
     assert_eq!(r["dropped"], serde_json::json!({"bad-input": 3, "unknown-input": 1}), "{r}");
     assert_eq!(e["/base/target"]["rows"], 1, "the broken goal left no target: {e}");
 }
+
+#[test]
+fn the_live_view_streams_to_a_viewer_and_saves_at_once() {
+    // `rerun --save` is a viewer's gRPC server without the window: what it
+    // receives is what a viewer would show.
+    let dir = std::env::temp_dir().join(format!("eyerac-live-view-stream-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let (saved, streamed) = (dir.join("saved.rrd"), dir.join("streamed.rrd"));
+    let port = std::net::TcpListener::bind("127.0.0.1:0").unwrap().local_addr().unwrap().port();
+    let mut server = Command::new("rerun").args(["--port", &port.to_string(), "--save"]).arg(&streamed).stdout(std::process::Stdio::null()).stderr(std::process::Stdio::null()).spawn().expect("rerun (from scripts/setup) on PATH");
+    std::thread::sleep(std::time::Duration::from_secs(2));
+    let r = python("tests/python/live_view_entities.py", &[saved.to_str().unwrap(), &format!("rerun+http://127.0.0.1:{port}/proxy")]);
+    std::thread::sleep(std::time::Duration::from_secs(1));
+    // SIGINT: the server finishes its file.
+    let _ = Command::new("kill").args(["-INT", &server.id().to_string()]).status();
+    let _ = server.wait();
+    let back = python("tests/python/rrd_entities.py", &[streamed.to_str().unwrap()]);
+    let _ = std::fs::remove_dir_all(&dir);
+    for path in ["/world/image", "/robot/match/primary", "/base/object", "/cursor/state"] {
+        assert!(r["entities"][path]["rows"].as_u64().unwrap_or(0) > 0, "saved: no {path} in {r}");
+        assert_eq!(back[path]["rows"], r["entities"][path]["rows"], "streamed and saved differ at {path}: {back}");
+    }
+}

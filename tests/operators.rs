@@ -176,7 +176,7 @@ fn the_localizer_dataflow_takes_the_same_decisions_across_two_daemons() {
     eyerac_system_tests::binary("eyerac-test-localizer-driver");
     let rrd = std::env::temp_dir().join(format!("eyerac-live-view-2d-{}.rrd", std::process::id()));
     let placement = [("robot-camera", "wheelchair"), ("driver", "wheelchair"), ("robot", "wheelchair"), ("localizer", "gpu"), ("live-view", "gpu")];
-    let run = eyerac_system_tests::run_distributed("tests/dataflows/localizer.yml", &placement, Duration::from_secs(10), &[("LIVE_VIEW_SAVE", rrd.to_str().unwrap())]);
+    let run = eyerac_system_tests::run_distributed("tests/dataflows/localizer.yml", &placement, Duration::from_secs(14), &[("LIVE_VIEW_SAVE", rrd.to_str().unwrap())]);
     for machine in ["wheelchair", "gpu"] {
         assert!(run.output.contains(&format!("on daemon `{machine}`")), "no node ran on {machine}:\n{}", run.output);
     }

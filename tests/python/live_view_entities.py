@@ -1,7 +1,7 @@
 """Feeds one message of every kind the live view takes (plus broken ones)
-into nodes/live-view/live_view.py, saves the recording to argv[1], reads
-it back with the rerun SDK and prints what it holds as JSON. Run by
-tests/live_view.rs."""
+into nodes/live-view/live_view.py, saves the recording to argv[1] (and
+streams it to the URL argv[2], if given), reads the file back with the
+rerun SDK and prints what it holds as JSON. Run by tests/live_view.rs."""
 
 import json
 import os
@@ -35,7 +35,9 @@ def pose(x):
 
 
 out = sys.argv[1]
-live_view.start_recording(out, "", False)
+# Optional: also stream to a viewer (or `rerun --save` server) at this URL.
+connect = sys.argv[2] if len(sys.argv) > 2 else ""
+live_view.start_recording(out, connect, False)
 view = live_view.LiveView()
 view.on_input("fixation", msg({"id": 1, "timestamp": 1.0, "host_timestamp": 1.7e9, "norm_x": 0.5, "norm_y": 0.5, "duration_ms": 300.0, "dispersion_deg": 1.0, "confidence": 0.9, "method": "2d"}))
 view.on_input("world_image", msg(image(64, 48, "world")))

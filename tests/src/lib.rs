@@ -151,16 +151,26 @@ pub fn run_on_daemons(dataflow: &str, placement: &[(&str, &str)], duration: Dura
     let mut machines: Vec<&str> = placement.iter().map(|(_, m)| *m).collect();
     machines.sort();
     machines.dedup();
-    let spawn = |args: &[&str]| -> std::process::Child {
+    let spawn_with = |args: &[&str], out: fn() -> Stdio| -> std::process::Child {
         let mut cmd = Command::new("dora");
-        cmd.current_dir(repo_root()).args(args).stdout(Stdio::piped()).stderr(Stdio::piped());
+        cmd.current_dir(repo_root()).args(args).stdout(out()).stderr(out());
         for (k, v) in env {
             cmd.env(k, v);
         }
         cmd.spawn().expect("`dora` on PATH (scripts/setup puts it there)")
     };
-    let coordinator = spawn(&["coordinator", "--interface", "127.0.0.1", "--port", &port]);
-    std::thread::sleep(Duration::from_millis(500));
+    let spawn = |args: &[&str]| spawn_with(args, Stdio::piped);
+    // Coordinator and daemons log on their own: not read, so not piped (a
+    // full pipe would stall them).
+    let spawn_quiet = |args: &[&str]| spawn_with(args, Stdio::null);
+    // Its own state in memory: the default store (~/.dora/coordinator.redb)
+    // is locked by any other coordinator, e.g. a test running alongside.
+    let coordinator = spawn_quiet(&["coordinator", "--interface", "127.0.0.1", "--port", &port, "--store", "memory"]);
+    // Up when it accepts connections (a loaded machine takes seconds).
+    let up = Instant::now();
+    while std::net::TcpStream::connect(("127.0.0.1", port.parse::<u16>().expect("a port"))).is_err() && up.elapsed() < Duration::from_secs(30) {
+        std::thread::sleep(Duration::from_millis(100));
+    }
     let daemon_ids: Vec<Option<&str>> = if machines.is_empty() { vec![None] } else { machines.iter().map(|m| Some(*m)).collect() };
     let daemons: Vec<std::process::Child> = daemon_ids
         .iter()
@@ -170,11 +180,20 @@ pub fn run_on_daemons(dataflow: &str, placement: &[(&str, &str)], duration: Dura
             if let Some(m) = m {
                 args.extend(["--machine-id", m]);
             }
-            spawn(&args)
+            spawn_quiet(&args)
         })
         .collect();
-    // The daemons register with the coordinator.
-    std::thread::sleep(Duration::from_secs(2));
+    // Started when every daemon has registered with the coordinator.
+    let registered = || -> bool {
+        let Ok(out) = Command::new("dora").args(["cluster", "status", "--coordinator-port", &port]).output() else { return false };
+        let text = String::from_utf8_lossy(&out.stdout).to_string();
+        let rows: Vec<&str> = text.lines().filter(|l| l.contains(" ago")).collect();
+        rows.len() >= daemon_ids.len() && daemon_ids.iter().flatten().all(|m| rows.iter().any(|r| r.starts_with(&format!("{m}-"))))
+    };
+    let since = Instant::now();
+    while !registered() && since.elapsed() < Duration::from_secs(30) {
+        std::thread::sleep(Duration::from_millis(200));
+    }
     let name = format!("test-{}", std::process::id());
     let mut start = vec!["start".to_string(), copy.to_string_lossy().into_owned(), "--name".into(), name.clone(), "--coordinator-port".into(), port.clone(), "--attach".into()];
     for (k, v) in env {

@@ -32,6 +32,7 @@ fn main() -> eyre::Result<()> {
     // The step to send next, and whether the goal before it has ended.
     let mut step = 0;
     let mut previous_ended = true;
+    let mut frames_seen = 0u32;
     let send = |node: &mut DoraNode, id: &str, array| node.send_output(DataId::from(id.to_string()), MetadataParameters::default(), array);
     let result = |sel: u64, task: &str, role: ObjectRole, b: (BoundingBox, u32), f: &FrameRef| MatchResult {
         selection_id: sel,
@@ -55,7 +56,10 @@ fn main() -> eyre::Result<()> {
         };
         let array = data.as_array();
         match id.as_str() {
-            "color" => last_frame = Some(Image::from_arrow(array.as_ref())?.frame),
+            "color" => {
+                last_frame = Some(Image::from_arrow(array.as_ref())?.frame);
+                frames_seen += 1;
+            }
             "goal" => {
                 let g = TaskGoal::from_arrow(array.as_ref())?;
                 let p = nalgebra::Vector3::new(g.target.position.x, g.target.position.y, g.target.position.z);
@@ -76,7 +80,10 @@ fn main() -> eyre::Result<()> {
                 }
             }
             "tick" => {
-                let Some(f) = &last_frame else { continue };
+                // As a user's first look comes well after start: the first
+                // second of frames lets every node (on every daemon) start
+                // and the localizer get its camera model.
+                let Some(f) = last_frame.as_ref().filter(|_| frames_seen >= 10) else { continue };
                 if !previous_ended || step > 2 {
                     continue;
                 }
