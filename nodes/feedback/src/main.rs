@@ -56,6 +56,10 @@ fn main() -> eyre::Result<()> {
         a => a,
     };
     let sink = match audio {
+        // Said at start, not at the first cue: a missing player means silence.
+        Audio::Player if !on_path(player_program) && !std::path::Path::new(player_program).is_file() => {
+            return Err(eyre!("FEEDBACK_AUDIO=player: player {player_program:?} not found (install alsa-utils, or set FEEDBACK_PLAYER)"));
+        }
         Audio::Player => Sink::Player(Player::spawn(&args.player).map_err(|e| eyre!(e))?),
         Audio::Wav => {
             if let Some(dir) = args.wav.parent().filter(|d| !d.as_os_str().is_empty()) {

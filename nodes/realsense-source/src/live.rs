@@ -28,17 +28,20 @@ pub struct LiveArgs {
     pub fps: usize,
 }
 
-fn intrinsics(i: &Rs2Intrinsics) -> DeviceIntrinsics {
-    let d = i.distortion();
-    let model = match d.model {
-        Rs2DistortionModel::None => "none",
-        Rs2DistortionModel::BrownConrady => "brown_conrady",
-        Rs2DistortionModel::BrownConradyModified => "modified_brown_conrady",
-        Rs2DistortionModel::BrownConradyInverse => "inverse_brown_conrady",
-        Rs2DistortionModel::FThetaFisheye => "ftheta",
-        Rs2DistortionModel::KannalaBrandt => "kannala_brandt4",
-    };
-    DeviceIntrinsics { width: i.width() as u32, height: i.height() as u32, fx: i.fx(), fy: i.fy(), ppx: i.ppx(), ppy: i.ppy(), model, coeffs: d.coeffs }
+/// The stream's intrinsics; an unknown distortion model (a newer SDK) is
+/// an error, not a panic (`Rs2Intrinsics::distortion` would unwrap it).
+fn intrinsics(i: &Rs2Intrinsics) -> eyre::Result<DeviceIntrinsics> {
+    let raw = i.0.model as i32;
+    let models = [
+        (Rs2DistortionModel::None, "none"),
+        (Rs2DistortionModel::BrownConrady, "brown_conrady"),
+        (Rs2DistortionModel::BrownConradyModified, "modified_brown_conrady"),
+        (Rs2DistortionModel::BrownConradyInverse, "inverse_brown_conrady"),
+        (Rs2DistortionModel::FThetaFisheye, "ftheta"),
+        (Rs2DistortionModel::KannalaBrandt, "kannala_brandt4"),
+    ];
+    let model = models.iter().find(|(m, _)| *m as i32 == raw).map(|(_, n)| *n).ok_or_else(|| eyre!("unknown distortion model {raw}"))?;
+    Ok(DeviceIntrinsics { width: i.width() as u32, height: i.height() as u32, fx: i.fx(), fy: i.fy(), ppx: i.ppx(), ppy: i.ppy(), model, coeffs: i.0.coeffs })
 }
 
 fn host_now() -> f64 {
@@ -79,8 +82,8 @@ pub fn open(args: &LiveArgs) -> eyre::Result<Camera> {
     let streams = pipe.profile().streams();
     let find = |k| streams.iter().find(|s| s.kind() == k).ok_or_else(|| eyre!("the device gave no {k:?} stream"));
     let (cp, dp) = (find(Rs2StreamKind::Color)?, find(Rs2StreamKind::Depth)?);
-    let color_k = intrinsics(&cp.intrinsics().map_err(|e| eyre!("colour intrinsics: {e}"))?);
-    let depth_k = intrinsics(&dp.intrinsics().map_err(|e| eyre!("depth intrinsics: {e}"))?);
+    let color_k = intrinsics(&cp.intrinsics().map_err(|e| eyre!("colour intrinsics: {e}"))?).wrap_err("colour stream")?;
+    let depth_k = intrinsics(&dp.intrinsics().map_err(|e| eyre!("depth intrinsics: {e}"))?).wrap_err("depth stream")?;
     let ex = dp.extrinsics(cp).map_err(|e| eyre!("depth→colour extrinsics: {e}"))?;
     let depth_to_color = transform_of_extrinsics(ex.rotation(), ex.translation()).map_err(|e| eyre!(e))?;
     eprintln!("realsense-source: live colour {}x{} ({}), depth {}x{} ({}), {} Hz", color_k.width, color_k.height, color_k.model, depth_k.width, depth_k.height, depth_k.model, args.fps);
