@@ -99,6 +99,7 @@ fn main() -> eyre::Result<()> {
     let mut counters = Counters::new("realsense-source");
     let start = Instant::now();
     let mut index = 0u64;
+    let mut stopped = false;
     loop {
         let (lap, i) = ((index as usize / rec.len()) as f64, index as usize % rec.len());
         if lap > 0.0 && !args.r#loop {
@@ -108,11 +109,15 @@ fn main() -> eyre::Result<()> {
         let due = start + Duration::from_secs_f64(t / args.speed);
         if let Some(wait) = due.checked_duration_since(Instant::now()) {
             if let Some(Event::Stop(_)) = events.recv_timeout(wait) {
+                stopped = true;
                 break;
             }
         }
         match events.try_recv() {
-            Ok(Event::Stop(_)) | Err(TryRecvError::Closed) => break,
+            Ok(Event::Stop(_)) | Err(TryRecvError::Closed) => {
+                stopped = true;
+                break;
+            }
             Ok(_) | Err(TryRecvError::Empty) => {}
         }
         if Instant::now() < due {
@@ -135,6 +140,12 @@ fn main() -> eyre::Result<()> {
         if let Some(line) = counters.progress() {
             eprintln!("{line}");
         }
+    }
+    // The recording is over: give the daemon a moment to deliver the last
+    // frame's messages before this node's outputs close (an immediate exit
+    // lost the last camera_info now and then).
+    if !stopped {
+        let _ = events.recv_timeout(Duration::from_secs(1));
     }
     println!("{}", counters.summary_line());
     Ok(())
