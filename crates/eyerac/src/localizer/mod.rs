@@ -493,7 +493,10 @@ pub fn localize(
         Some(s) => {
             let heights: Vec<f64> = points.iter().map(|p| s.distance(&p.coords)).collect();
             let top = percentile(&heights, 0.98);
-            match flat_centre(geom, &full, camera_to_base, &s, top).filter(|_| top < cfg.flat_max_height_m) {
+            // From its box only when the box holds all of it: one cut by the
+            // image edge says nothing about the extreme beyond.
+            let whole = full.x0 > 1.0 && full.y0 > 1.0 && full.x1 < cw - 1.0 && full.y1 < ch - 1.0;
+            match flat_centre(geom, &full, camera_to_base, &s, top).filter(|_| whole && top < cfg.flat_max_height_m) {
                 Some(t) => (t, CentreMethod::Flat),
                 None => upright_centre(&points, &centroid, &s, &camera_origin),
             }

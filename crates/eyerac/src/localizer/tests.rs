@@ -71,6 +71,12 @@ fn cards_are_left_out_and_flat_objects_placed_from_their_box() {
             // 8 mm thick: its surface is within the table's depth noise.
             assert_eq!(with.method, CentreMethod::Flat);
             assert!(with.card_points > 50, "the card stands in the fork's box");
+            // The same box reaching the image edge: not placed from the box.
+            let b = o.bbox.unwrap();
+            let cut = BoundingBox { x: 0.0, width: (b[0] + b[2]) as f32, ..truth_box(b, "fork") };
+            if let Ok(l) = localize(&geom, &depth, &cut, Some(&quad), &pose, &cfg) {
+                assert_ne!(l.method, CentreMethod::Flat, "a box at the image edge");
+            }
         }
         checked += 1;
     }
