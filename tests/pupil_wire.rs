@@ -116,7 +116,10 @@ fn source_decodes_all_four_formats_with_monotonic_timestamps() {
             assert!(pair[1].frame.timestamp > pair[0].frame.timestamp);
             assert!(pair[1].frame.host_timestamp > pair[0].frame.host_timestamp);
         }
-        for img in &imgs[..3] {
+        // Checked on the last frames: Capture publishes in its default format
+        // (jpeg, which also decodes to bgr8) until the source's request for
+        // ours takes effect, and under load a few such frames come first.
+        for img in &imgs[imgs.len() - 3..] {
             img.validate().unwrap();
             assert_eq!((img.width, img.height, img.frame.camera_id.as_str()), (W, H, "world"));
             let bgr = expected_bgr(img.frame.frame_index);
