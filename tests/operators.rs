@@ -90,6 +90,36 @@ fn the_gaze_cursor_is_swapped_live_and_comes_back_idle() {
 }
 
 #[test]
+fn the_matcher_is_swapped_live_and_keeps_answering() {
+    // A selection every 2 s; 5 s in, only the matcher's runtime node restarts.
+    eyerac_system_tests::binary("eyerac-test-matcher-driver");
+    let restart = [eyerac_system_tests::Action { at: Duration::from_secs(5), prepare: None, args: &["node", "restart", "matcher"] }];
+    let (run, done) = eyerac_system_tests::run_on_daemons("tests/dataflows/matcher.yml", &[], Duration::from_secs(11), &[("DRIVER_REPEAT_S", "2")], &restart);
+    assert!(run.success, "dataflow failed:\n{}", run.output);
+    let loads: Vec<f64> = run.output.lines().filter(|l| l.contains("matcher: loaded ")).filter_map(|l| l.rsplit("started ").next()?.trim().parse().ok()).collect();
+    assert_eq!(loads.len(), 2, "loaded once, then once more by the swap:\n{}\n{:?}", run.output, done);
+    let results: Vec<(f64, u64, bool)> = run
+        .output
+        .lines()
+        .filter_map(|l| {
+            let mut w = l.split("MATCHER_DRIVER_AT ").nth(1)?.split_whitespace();
+            Some((w.next()?.parse().ok()?, w.next()?.parse().ok()?, w.next()? == "true"))
+        })
+        .collect();
+    eprintln!("matcher loaded at {loads:?}; results {results:?}");
+    // The box is found before and after the swap; the new instance answers.
+    assert!(results.iter().any(|r| r.0 < loads[1] && r.2) && results.iter().any(|r| r.0 > loads[1] && r.2), "{results:?}");
+    // Each selection answered at most once (no duplicate from two instances).
+    let mut ids: Vec<u64> = results.iter().map(|r| r.1).collect();
+    ids.sort();
+    let n = ids.len();
+    ids.dedup();
+    assert_eq!(ids.len(), n, "{results:?}");
+    // The driver ran throughout: one process, one report.
+    assert_eq!(run.output.matches("\"node\":\"matcher-driver\"").count(), 1, "{}", run.output);
+}
+
+#[test]
 fn yolo_operator_detects_on_each_frame_and_drops_truncated_ones() {
     eyerac_system_tests::binary("eyerac-test-yolo-driver");
     let model = eyerac_system_tests::repo_root().join("tests/fixtures/yolo-known-output.onnx");

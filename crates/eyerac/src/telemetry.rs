@@ -111,3 +111,17 @@ mod tests {
         assert_eq!(c.dropped_total(), 1);
     }
 }
+
+/// Which build of an operator library is loaded into this process: the
+/// mapped file whose path contains `library` (e.g. `eyerac_matcher`), its
+/// size and modification time — a rebuilt or replaced library differs. For
+/// the load line a hot swap is checked by (docs/hot-swap.md).
+pub fn loaded_library(library: &str, package: &str, version: &str) -> String {
+    let maps = std::fs::read_to_string("/proc/self/maps").unwrap_or_default();
+    let Some(path) = maps.lines().filter_map(|l| l.split_whitespace().nth(5)).find(|p| p.contains(library)) else {
+        return format!("{package} {version}");
+    };
+    let meta = std::fs::metadata(path);
+    let mtime = meta.as_ref().ok().and_then(|m| m.modified().ok()).and_then(|t| t.duration_since(std::time::UNIX_EPOCH).ok()).map_or(0.0, |d| d.as_secs_f64());
+    format!("{package} {version} from {path} ({} bytes, modified {mtime:.3})", meta.map_or(0, |m| m.len()))
+}

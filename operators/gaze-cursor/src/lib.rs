@@ -42,21 +42,9 @@ fn start() -> Result<GazeCursor, String> {
     cfg.first_selection_id = (host_now() * 1000.0) as u64;
     eprintln!("gaze-cursor: catalog {path} ({} tasks), {cfg:?}", catalog.tasks.len());
     // The line a hot swap is checked by: which build answers from when.
-    eprintln!("gaze-cursor: loaded {} (pid {}), started {:.3}", build_identity(), std::process::id(), host_now());
+    let lib = eyerac::telemetry::loaded_library("eyerac_gaze_cursor", env!("CARGO_PKG_NAME"), env!("CARGO_PKG_VERSION"));
+    eprintln!("gaze-cursor: loaded {lib} (pid {}), started {:.3}", std::process::id(), host_now());
     GazeCursor::new(cfg, catalog)
-}
-
-/// Which build of this operator is loaded: its shared library's path, size
-/// and modification time, from the process's memory map (a rebuilt or
-/// replaced library differs).
-fn build_identity() -> String {
-    let maps = std::fs::read_to_string("/proc/self/maps").unwrap_or_default();
-    let Some(path) = maps.lines().filter_map(|l| l.split_whitespace().nth(5)).find(|p| p.contains("eyerac_gaze_cursor")) else {
-        return format!("eyerac-gaze-cursor {}", env!("CARGO_PKG_VERSION"));
-    };
-    let meta = std::fs::metadata(path);
-    let mtime = meta.as_ref().ok().and_then(|m| m.modified().ok()).and_then(|t| t.duration_since(std::time::UNIX_EPOCH).ok()).map_or(0.0, |d| d.as_secs_f64());
-    format!("eyerac-gaze-cursor {} from {path} ({} bytes, modified {mtime:.3})", env!("CARGO_PKG_VERSION"), meta.map_or(0, |m| m.len()))
 }
 
 impl GazeCursorOperator {

@@ -49,6 +49,9 @@ fn start() -> Result<MatcherService, String> {
     }
     .validate()?;
     eprintln!("matcher: {:?}", s.cfg);
+    // The line a hot swap is checked by: which build answers from when.
+    let lib = eyerac::telemetry::loaded_library("eyerac_matcher", env!("CARGO_PKG_NAME"), env!("CARGO_PKG_VERSION"));
+    eprintln!("matcher: loaded {lib} (pid {}), started {:.3}", std::process::id(), eyerac::pupil::clock::host_now());
     Ok(s)
 }
 

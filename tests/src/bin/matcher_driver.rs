@@ -1,7 +1,8 @@
 //! Test peer for the matcher operator under dora: a robot camera showing
 //! opencv-doc's box_in_scene with its four objects boxed (frame index
-//! counting up), and after one second a selection whose cutout is box.png.
-//! Prints each match result it gets back.
+//! counting up), and after one second a selection whose cutout is box.png
+//! (with DRIVER_REPEAT_S, a new one every that many seconds). Prints each
+//! match result it gets back, with its host arrival time.
 
 use arrow_buffer::Buffer;
 use dora_node_api::dora_core::config::DataId;
@@ -22,7 +23,8 @@ fn main() -> eyre::Result<()> {
     let scene = read("box_in_scene.png")?;
     let object = read("box.png")?;
     let t0 = host_now();
-    let (mut frame, mut sent_selection) = (0u64, false);
+    let (mut frame, mut selections) = (0u64, 0u64);
+    let repeat: Option<f64> = std::env::var("DRIVER_REPEAT_S").ok().and_then(|s| s.parse().ok()).filter(|p: &f64| *p > 0.0);
     let b = |x, y, w, h| BoundingBox { x, y, width: w, height: h, confidence: 0.9, label: "box".into() };
     while let Some(event) = events.recv() {
         match event {
@@ -44,10 +46,14 @@ fn main() -> eyre::Result<()> {
                         };
                         node.send_output(DataId::from("detections".to_string()), MetadataParameters::default(), dets.to_arrow())?;
                         frame += 1;
-                        if !sent_selection && now - t0 > 1.0 {
+                        let due = match repeat {
+                            Some(p) => now - t0 > 1.0 + selections as f64 * p,
+                            None => selections == 0 && now - t0 > 1.0,
+                        };
+                        if due {
                             let cutout = Image { width: object.0, height: object.1, encoding: "bgr8".into(), data: Buffer::from_vec(object.2.clone()), ..Image::default() };
                             let s = Selection {
-                                selection_id: 42,
+                                selection_id: 42 + selections,
                                 task: "pick".into(),
                                 allowed_classes: vec!["box".into()],
                                 pictogram: BoundingBox { x: 0.0, y: 0.0, width: 4.0, height: 4.0, confidence: 0.9, label: "pick".into() },
@@ -55,7 +61,7 @@ fn main() -> eyre::Result<()> {
                                 ..Selection::default()
                             };
                             node.send_output(DataId::from("selection".to_string()), MetadataParameters::default(), s.to_arrow())?;
-                            sent_selection = true;
+                            selections += 1;
                         }
                     }
                     "match_result" => {
@@ -65,6 +71,7 @@ fn main() -> eyre::Result<()> {
                             Err(e) => format!("rejected {e}"),
                         };
                         println!("MATCHER_DRIVER_RESULT {} {} {} {:?} {what}", r.selection_id, r.task, r.role.as_str(), r.method.map(|m| m.as_str()));
+                        println!("MATCHER_DRIVER_AT {now:.3} {} {}", r.selection_id, r.object.is_ok());
                     }
                     _ => {}
                 }
