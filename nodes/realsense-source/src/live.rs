@@ -5,13 +5,14 @@
 
 use std::collections::HashSet;
 use std::ffi::CString;
-use std::time::{Duration, SystemTime, UNIX_EPOCH};
+use std::time::Duration;
 
-use dora_node_api::dora_core::config::DataId;
-use dora_node_api::{DoraNode, Event, EventStream, MetadataParameters, TryRecvError};
+use dora_node_api::{DoraNode, Event, EventStream, TryRecvError};
+use eyerac::pupil::clock::host_now;
 use eyerac::realsense::{DeviceIntrinsics, camera_info, color_image, depth_image, device_seconds, transform_of_extrinsics};
-use eyerac::schema::{FrameRef, Message};
+use eyerac::schema::FrameRef;
 use eyerac::telemetry::Counters;
+use eyerac_node::send;
 use eyre::{Context as _, bail, eyre};
 use realsense_rust::base::Rs2Intrinsics;
 use realsense_rust::config::Config;
@@ -42,10 +43,6 @@ fn intrinsics(i: &Rs2Intrinsics) -> eyre::Result<DeviceIntrinsics> {
     ];
     let model = models.iter().find(|(m, _)| *m as i32 == raw).map(|(_, n)| *n).ok_or_else(|| eyre!("unknown distortion model {raw}"))?;
     Ok(DeviceIntrinsics { width: i.width() as u32, height: i.height() as u32, fx: i.fx(), fy: i.fy(), ppx: i.ppx(), ppy: i.ppy(), model, coeffs: i.0.coeffs })
-}
-
-fn host_now() -> f64 {
-    SystemTime::now().duration_since(UNIX_EPOCH).map(|d| d.as_secs_f64()).unwrap_or(0.0)
 }
 
 /// The opened device: before dora is joined, so that a missing or
@@ -139,10 +136,9 @@ pub fn stream(camera: Camera, args: &LiveArgs, node: &mut DoraNode, events: &mut
             }
         };
         let info = camera_info(&args.camera_id, &color_k, &depth_k, depth_to_color.clone(), scale, t).map_err(|e| eyre!(e))?;
-        for (id, array) in [("color", image.to_arrow()), ("depth", depth_image.to_arrow()), ("camera_info", info.to_arrow())] {
-            node.send_output(DataId::from(id.to_string()), MetadataParameters::default(), array).wrap_err_with(|| format!("send {id}"))?;
-            counters.sent(id);
-        }
+        send(node, counters, "color", &image)?;
+        send(node, counters, "depth", &depth_image)?;
+        send(node, counters, "camera_info", &info)?;
         if let Some(line) = counters.progress() {
             eprintln!("{line}");
         }

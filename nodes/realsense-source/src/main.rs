@@ -10,14 +10,15 @@
 mod live;
 
 use std::path::PathBuf;
-use std::time::{Duration, Instant, SystemTime, UNIX_EPOCH};
+use std::time::{Duration, Instant};
 
 use clap::Parser;
-use dora_node_api::dora_core::config::DataId;
-use dora_node_api::{DoraNode, Event, MetadataParameters, TryRecvError};
-use eyerac::schema::{FrameRef, Message};
+use dora_node_api::{DoraNode, Event, TryRecvError};
+use eyerac::pupil::clock::host_now;
+use eyerac::schema::FrameRef;
 use eyerac::session::RobotRecording;
 use eyerac::telemetry::Counters;
+use eyerac_node::send;
 use eyre::{Context, bail, eyre};
 
 #[derive(Parser, Debug)]
@@ -74,7 +75,7 @@ fn run_live(args: &Args) -> eyre::Result<()> {
 fn run_live(args: &Args) -> eyre::Result<()> {
     // Checked anyway, so that a configuration error is found before the SDK is.
     let _ = (resolution(&args.color)?, resolution(&args.depth)?, args.fps);
-    bail!("--live: this build has no RealSense support; build with `cargo build --release -p eyerac-realsense-source --features live` where librealsense is installed (docs/localizer.md)")
+    bail!("--live: this build has no RealSense support; build the node's `--features live` where librealsense is installed: `cargo build --release --workspace --locked --features eyerac-realsense-source/live` (docs/localizer.md)")
 }
 
 fn main() -> eyre::Result<()> {
@@ -123,15 +124,13 @@ fn main() -> eyre::Result<()> {
         if Instant::now() < due {
             continue;
         }
-        let host = SystemTime::now().duration_since(UNIX_EPOCH).map(|d| d.as_secs_f64()).unwrap_or(0.0);
-        let frame = FrameRef { camera_id: rec.camera.camera_id.clone(), frame_index: index, timestamp: t, host_timestamp: host };
+        let frame = FrameRef { camera_id: rec.camera.camera_id.clone(), frame_index: index, timestamp: t, host_timestamp: host_now() };
         match rec.frame(i, frame) {
             Ok((color, depth)) => {
                 let info = eyerac::schema::CameraInfo { timestamp: t, ..rec.camera.clone() };
-                for (id, array) in [("color", color.to_arrow()), ("depth", depth.to_arrow()), ("camera_info", info.to_arrow())] {
-                    node.send_output(DataId::from(id.to_string()), MetadataParameters::default(), array).wrap_err_with(|| format!("send {id}"))?;
-                    counters.sent(id);
-                }
+                send(&mut node, &mut counters, "color", &color)?;
+                send(&mut node, &mut counters, "depth", &depth)?;
+                send(&mut node, &mut counters, "camera_info", &info)?;
             }
             // A damaged frame is skipped, not the end of the replay.
             Err(e) => counters.dropped("bad-frame", &e),
