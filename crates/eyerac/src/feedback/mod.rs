@@ -44,6 +44,11 @@ pub fn earcon(kind: CueKind) -> &'static [f32] {
     }
 }
 
+/// 16-bit mono at [`SAMPLE_RATE`]: every WAV this module writes.
+fn wav_spec() -> hound::WavSpec {
+    hound::WavSpec { channels: 1, sample_rate: SAMPLE_RATE, bits_per_sample: 16, sample_format: hound::SampleFormat::Int }
+}
+
 fn ms(n: u32) -> usize {
     (SAMPLE_RATE as u64 * n as u64 / 1000) as usize
 }
@@ -178,6 +183,21 @@ pub struct Played {
     pub latency_ms: f64,
 }
 
+impl Played {
+    /// `sound` for `cue`, its earcon starting at `start_s` — host time
+    /// `start_host` (for the latency).
+    fn of(cue: &Cue, sound: &Sound, start_s: f64, start_host: f64) -> Self {
+        Self {
+            kind: cue.kind.as_str().into(),
+            selection_id: cue.selection_id,
+            text: cue.text.clone(),
+            start_s,
+            duration_s: sound.duration_s(),
+            latency_ms: (start_host - cue.timestamp) * 1e3,
+        }
+    }
+}
+
 /// A recording of what would be heard: each earcon at the instant its cue
 /// arrived (after the previous earcon, never into it), its phrase after it
 /// until the next cue cuts in. Earcons are written at once, so the file is
@@ -199,8 +219,7 @@ impl Timeline {
     /// A recording at `path` (and its log at `path` + `.jsonl`) starting at
     /// host time `origin`.
     pub fn create(path: &Path, origin: f64) -> Result<Self, String> {
-        let spec = hound::WavSpec { channels: 1, sample_rate: SAMPLE_RATE, bits_per_sample: 16, sample_format: hound::SampleFormat::Int };
-        let writer = hound::WavWriter::create(path, spec).map_err(|e| format!("{}: {e}", path.display()))?;
+        let writer = hound::WavWriter::create(path, wav_spec()).map_err(|e| format!("{}: {e}", path.display()))?;
         let log_path = log_path(path);
         let log = std::fs::File::create(&log_path).map_err(|e| format!("{}: {e}", log_path.display()))?;
         Ok(Self { writer, log, origin, written: 0, pending: None, cut_phrases: 0 })
@@ -250,14 +269,7 @@ impl Timeline {
         }
         self.writer.flush().map_err(|e| e.to_string())?;
         let start_s = start as f64 / SAMPLE_RATE as f64;
-        let played = Played {
-            kind: cue.kind.as_str().into(),
-            selection_id: cue.selection_id,
-            text: cue.text.clone(),
-            start_s,
-            duration_s: sound.duration_s(),
-            latency_ms: (self.origin + start_s - cue.timestamp) * 1e3,
-        };
+        let played = Played::of(cue, sound, start_s, self.origin + start_s);
         let line = serde_json::to_string(&played).map_err(|e| e.to_string())?;
         writeln!(self.log, "{line}").map_err(|e| e.to_string())?;
         Ok(played)
@@ -439,9 +451,8 @@ impl Player {
 
 /// A complete in-memory WAV of `samples`.
 pub fn wav_bytes(samples: &[i16]) -> Result<Vec<u8>, String> {
-    let spec = hound::WavSpec { channels: 1, sample_rate: SAMPLE_RATE, bits_per_sample: 16, sample_format: hound::SampleFormat::Int };
     let mut buf = std::io::Cursor::new(Vec::new());
-    let mut w = hound::WavWriter::new(&mut buf, spec).map_err(|e| e.to_string())?;
+    let mut w = hound::WavWriter::new(&mut buf, wav_spec()).map_err(|e| e.to_string())?;
     for &s in samples {
         w.write_sample(s).map_err(|e| e.to_string())?;
     }
@@ -478,18 +489,17 @@ impl Feedback {
     /// if the phrase could not be spoken, why (the earcon still sounds).
     pub fn on_cue(&mut self, cue: &Cue, now: f64) -> Result<(Played, Option<String>), String> {
         let (sound, speech_problem) = Sound::of(cue, self.speech.as_ref().map(|s| (s, self.scratch.as_path())));
-        let duration_s = sound.duration_s();
-        let at = host_now_or(now);
-        let immediate = || Played { kind: cue.kind.as_str().into(), selection_id: cue.selection_id, text: cue.text.clone(), start_s: at, duration_s, latency_ms: (at - cue.timestamp) * 1e3 };
+        // Placed after synthesis (speech takes tens of milliseconds), which
+        // is part of the latency the user hears.
+        let at = crate::pupil::clock::host_now().max(now);
         let played = match &mut self.sink {
             Sink::Wav(t) => t.place(cue, &sound, at)?,
             Sink::Player(p) => {
                 // Queued to the player now; a device's own buffering is not seen.
-                let played = immediate();
                 p.play(&sound)?;
-                played
+                Played::of(cue, &sound, at, at)
             }
-            Sink::Silent => immediate(),
+            Sink::Silent => Played::of(cue, &sound, at, at),
         };
         self.latencies_ms.push(played.latency_ms);
         Ok((played, speech_problem))
@@ -502,13 +512,6 @@ impl Feedback {
             _ => Ok(()),
         }
     }
-}
-
-/// The instant the sound is placed: after synthesis (speech takes tens of
-/// milliseconds), which is part of the latency the user hears.
-fn host_now_or(arrived: f64) -> f64 {
-    let now = crate::pupil::clock::host_now();
-    if now >= arrived { now } else { arrived }
 }
 
 #[cfg(test)]
