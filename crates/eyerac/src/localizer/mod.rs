@@ -496,9 +496,9 @@ pub fn localize(
             // From its box only when the box holds all of it: one cut by the
             // image edge says nothing about the extreme beyond.
             let whole = full.x0 > 1.0 && full.y0 > 1.0 && full.x1 < cw - 1.0 && full.y1 < ch - 1.0;
-            match flat_centre(geom, &full, camera_to_base, &s, top).filter(|_| whole && top < cfg.flat_max_height_m) {
+            match (whole && top < cfg.flat_max_height_m).then(|| flat_centre(geom, &full, camera_to_base, &s, top)).flatten() {
                 Some(t) => (t, CentreMethod::Flat),
-                None => upright_centre(&points, &centroid, &s, &camera_origin),
+                None => upright_centre(&points, &heights, top, &centroid, &s, &camera_origin),
             }
         }
         None => (Iso::translation(centroid.x, centroid.y, centroid.z), CentreMethod::Centroid),
@@ -629,7 +629,8 @@ fn central_component(in_box: &[Sample], around: &[Sample], inner: &Rect, cfg: &L
 /// Centre of an object standing on `support`: half its height up, and
 /// horizontally a fitted circle's centre (cylinders) or the midpoint of the
 /// outermost edges (prisms).
-fn upright_centre(points: &[P3], centroid: &P3, support: &Plane, camera: &P3) -> (Iso, CentreMethod) {
+/// `heights`: each point's over the support; `top` their 98th percentile.
+fn upright_centre(points: &[P3], heights: &[f64], top: f64, centroid: &P3, support: &Plane, camera: &P3) -> (Iso, CentreMethod) {
     let n = support.normal;
     let to_obj = centroid - camera;
     let view = to_obj - n * n.dot(&to_obj);
@@ -638,18 +639,16 @@ fn upright_centre(points: &[P3], centroid: &P3, support: &Plane, camera: &P3) ->
         return (Iso::translation(centroid.x, centroid.y, centroid.z), CentreMethod::Centroid);
     };
     let l = n.cross(&v);
-    let heights: Vec<f64> = points.iter().map(|p| support.distance(&p.coords)).collect();
-    let top = percentile(&heights, 0.98);
     // Horizontal coordinates in the plane: (lateral, along the view).
     let xy: Vec<[f64; 2]> = points.iter().map(|p| [l.dot(&p.coords), v.dot(&p.coords)]).collect();
     let lat: Vec<f64> = xy.iter().map(|q| q[0]).collect();
     let (s_lo, s_hi) = (percentile(&lat, 0.02), percentile(&lat, 0.98));
     let width = s_hi - s_lo;
     // Seen from above, the top face shows whole: its middle is the centre.
-    let cap: Vec<[f64; 2]> = xy.iter().zip(&heights).filter(|(_, h)| **h > top - CAP_BAND_M).map(|(q, _)| *q).collect();
+    let cap: Vec<[f64; 2]> = xy.iter().zip(heights).filter(|(_, h)| **h > top - CAP_BAND_M).map(|(q, _)| *q).collect();
     let cap_lat: Vec<f64> = cap.iter().map(|q| q[0]).collect();
     let cap_width = percentile(&cap_lat, 0.98) - percentile(&cap_lat, 0.02);
-    let side: Vec<[f64; 2]> = xy.iter().zip(&heights).filter(|(_, h)| **h <= top - CAP_BAND_M).map(|(q, _)| *q).collect();
+    let side: Vec<[f64; 2]> = xy.iter().zip(heights).filter(|(_, h)| **h <= top - CAP_BAND_M).map(|(q, _)| *q).collect();
     let (centre_xy, method) = if cap.len() >= 20 && cap_width >= 0.6 * width {
         // The middle of its extent, not its mean: a centrally symmetric face
         // (disc, rectangle) has its centre there whatever the pixel density,
@@ -701,8 +700,7 @@ fn flat_centre(geom: &RgbdGeometry, b: &Rect, camera_to_base: &Iso, support: &Pl
     let mid = hit(cx, cy, h2)?;
     let view = ((mid - origin) - n * n.dot(&(mid - origin))).try_normalize(1e-6)?;
     let lat = n.cross(&view);
-    let c = mid + view * ((view.dot(&near) + view.dot(&far)) / 2.0 - view.dot(&mid)) + lat * ((lat.dot(&left) + lat.dot(&right)) / 2.0 - lat.dot(&mid))
-        ;
+    let c = mid + view * ((view.dot(&near) + view.dot(&far)) / 2.0 - view.dot(&mid)) + lat * ((lat.dot(&left) + lat.dot(&right)) / 2.0 - lat.dot(&mid));
     Some(Iso::from_parts(na::Translation3::from(c), upright_rotation(&n, &view)))
 }
 
