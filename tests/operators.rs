@@ -15,7 +15,7 @@ fn gaze_cursor_operator_selects_once_per_look_and_follows_the_goal() {
     assert!(run.success, "dora run failed:\n{}", run.output);
     let driver = &run.summaries["cursor-driver"];
     assert_eq!(driver["received"]["selection"], 2, "two looks, two selections: {driver}\n{}", run.output);
-    let cues = run.output.lines().find_map(|l| l.split("CURSOR_DRIVER_CUES ").nth(1)).expect("driver printed its cues");
+    let cues = *run.tagged("CURSOR_DRIVER_CUES ").first().expect("driver printed its cues");
     assert_eq!(cues.trim(), "selected,sent,robot-done,selected,sent,robot-done", "{}", run.output);
     // What the user would have heard: the same cues, in order, read back
     // from the recording itself; a spoken phrase after each earcon.
@@ -63,14 +63,14 @@ fn the_gaze_cursor_is_swapped_live_and_comes_back_idle() {
         let _ = std::fs::remove_file(f);
     }
     assert!(run.success, "dataflow failed:\n{}", run.output);
-    let loads: Vec<f64> = run.output.lines().filter(|l| l.contains("gaze-cursor: loaded ")).filter_map(|l| l.rsplit("started ").next()?.trim().parse().ok()).collect();
+    let loads = run.loads("gaze-cursor");
     assert_eq!(loads.len(), 2, "loaded once, then once more by the swap:\n{}\n{:?}", run.output, done);
     assert!(done[0].0 >= loads[0] && loads[1] >= loads[0] + 5.0, "{loads:?} {done:?}");
     let selections: Vec<(f64, u64)> = run
-        .output
-        .lines()
+        .tagged("CURSOR_DRIVER_SELECTION ")
+        .iter()
         .filter_map(|l| {
-            let mut w = l.split("CURSOR_DRIVER_SELECTION ").nth(1)?.split_whitespace();
+            let mut w = l.split_whitespace();
             Some((w.next()?.parse().ok()?, w.next()?.parse().ok()?))
         })
         .collect();
@@ -96,13 +96,13 @@ fn the_matcher_is_swapped_live_and_keeps_answering() {
     let restart = [eyerac_system_tests::Action { at: Duration::from_secs(5), prepare: None, args: &["node", "restart", "matcher"] }];
     let (run, done) = eyerac_system_tests::run_on_daemons("tests/dataflows/matcher.yml", &[], Duration::from_secs(11), &[("DRIVER_REPEAT_S", "2")], &restart);
     assert!(run.success, "dataflow failed:\n{}", run.output);
-    let loads: Vec<f64> = run.output.lines().filter(|l| l.contains("matcher: loaded ")).filter_map(|l| l.rsplit("started ").next()?.trim().parse().ok()).collect();
+    let loads = run.loads("matcher");
     assert_eq!(loads.len(), 2, "loaded once, then once more by the swap:\n{}\n{:?}", run.output, done);
     let results: Vec<(f64, u64, bool)> = run
-        .output
-        .lines()
+        .tagged("MATCHER_DRIVER_AT ")
+        .iter()
         .filter_map(|l| {
-            let mut w = l.split("MATCHER_DRIVER_AT ").nth(1)?.split_whitespace();
+            let mut w = l.split_whitespace();
             Some((w.next()?.parse().ok()?, w.next()?.parse().ok()?, w.next()? == "true"))
         })
         .collect();
@@ -125,7 +125,7 @@ fn yolo_operator_detects_on_each_frame_and_drops_truncated_ones() {
     let model = eyerac_system_tests::repo_root().join("tests/fixtures/yolo-known-output.onnx");
     let run = run_dataflow("tests/dataflows/yolo.yml", Duration::from_secs(4), &[("YOLO_MODEL", model.to_str().unwrap())]);
     assert!(run.success, "dora run failed:\n{}", run.output);
-    let last = run.output.lines().find_map(|l| l.split("YOLO_DRIVER_LAST ").nth(1)).expect("driver got detections");
+    let last = *run.tagged("YOLO_DRIVER_LAST ").first().expect("driver got detections");
     // The fixture's known boxes, mapped back to the 96×64 frame (see the detector's unit test).
     assert!(last.starts_with("drink@22.5,22.5,15.0,15.0;eat@24.0,22.5,15.0,15.0;drink@63.0,18.0,9.0,9.0 "), "{last}");
     assert!(last.contains("model=yolo-known-output (EyeRAC test fixture, fixture-1)") && last.ends_with("mismatched=0"), "{last}");
@@ -154,10 +154,10 @@ fn a_new_model_file_is_swapped_in_without_stopping_the_dataflow() {
     let _ = std::fs::remove_dir_all(&dir);
     assert!(run.success, "dataflow failed:\n{}", run.output);
     let models: Vec<(f64, String)> = run
-        .output
-        .lines()
+        .tagged("YOLO_DRIVER_MODEL ")
+        .iter()
         .filter_map(|l| {
-            let (t, m) = l.split("YOLO_DRIVER_MODEL ").nth(1)?.split_once(' ')?;
+            let (t, m) = l.split_once(' ')?;
             Some((t.parse().ok()?, m.to_string()))
         })
         .collect();
@@ -167,7 +167,7 @@ fn a_new_model_file_is_swapped_in_without_stopping_the_dataflow() {
     assert!(models[0].1.contains(" 3 classes #") && models[1].1.contains(" 80 classes #"), "{models:?}");
     assert!(models[1].0 > models[0].0 + 3.0, "{models:?}");
     // Detections stopped at most once (the swap), and not for long.
-    let silences = run.output.lines().find_map(|l| l.split("YOLO_DRIVER_SILENCES ").nth(1)).expect("driver printed its silences").trim().to_string();
+    let silences = run.tagged("YOLO_DRIVER_SILENCES ").first().expect("driver printed its silences").trim().to_string();
     let long: Vec<f64> = if silences == "none" { vec![] } else { silences.split(',').map(|g| g.parse().unwrap()).collect() };
     assert!(long.len() <= 1 && long.iter().all(|g| *g < 5.0), "silences over 0.5 s: {silences}");
     // The driver ran throughout: one process, one report.
@@ -186,7 +186,7 @@ fn matcher_operator_finds_the_box_of_a_selection_in_the_robot_frame() {
     eyerac_system_tests::binary("eyerac-test-matcher-driver");
     let run = run_dataflow("tests/dataflows/matcher.yml", Duration::from_secs(4), &[]);
     assert!(run.success, "dora run failed:\n{}", run.output);
-    let results: Vec<&str> = run.output.lines().filter_map(|l| l.split("MATCHER_DRIVER_RESULT ").nth(1)).collect();
+    let results = run.tagged("MATCHER_DRIVER_RESULT ");
     assert_eq!(results, ["42 pick primary Some(\"comparative\") ok box@95,160 class 7"], "{}", run.output);
     assert_eq!(run.summaries["matcher"]["dropped"], serde_json::json!({}));
 }
@@ -216,9 +216,8 @@ fn the_localizer_dataflow_takes_the_same_decisions_across_two_daemons() {
 /// What the localizer test dataflow must show, wherever its nodes ran.
 fn check_localizer_run(run: &eyerac_system_tests::DataflowRun, rrd: &std::path::Path) {
     assert!(run.success, "dora run failed:\n{}", run.output);
-    let lines = |tag: &str| -> Vec<String> { run.output.lines().filter_map(|l| l.split(tag).nth(1)).map(str::to_string).collect() };
-    let goals = lines("LOCALIZER_DRIVER_GOAL ");
-    let statuses = lines("LOCALIZER_DRIVER_STATUS ");
+    let goals = run.tagged("LOCALIZER_DRIVER_GOAL ");
+    let statuses = run.tagged("LOCALIZER_DRIVER_STATUS ");
     assert_eq!(goals.len(), 2, "{}", run.output);
     // Drink on the cup, within 2 cm of the truth.
     let g1: Vec<&str> = goals[0].split(' ').collect();

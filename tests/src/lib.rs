@@ -42,6 +42,20 @@ pub struct DataflowRun {
     pub summaries: BTreeMap<String, serde_json::Value>,
 }
 
+impl DataflowRun {
+    /// What follows `tag` (e.g. `"CURSOR_DRIVER_CUES "`) on every output
+    /// line that has it: the scripted peers' reports.
+    pub fn tagged(&self, tag: &str) -> Vec<&str> {
+        self.output.lines().filter_map(|l| l.split(tag).nth(1)).collect()
+    }
+
+    /// The host start time of each load of `operator`, from its
+    /// `<operator>: loaded … started <t>` line (one per hot swap, plus the first).
+    pub fn loads(&self, operator: &str) -> Vec<f64> {
+        self.tagged(&format!("{operator}: loaded ")).iter().filter_map(|l| l.rsplit("started ").next()?.trim().parse().ok()).collect()
+    }
+}
+
 /// A copy of `dataflow` (next to it, so relative paths and `types/` resolve
 /// the same) without its `build:` steps — the test command builds first —
 /// and with `deploy: {machine}` set for the nodes in `placement`.
