@@ -4,15 +4,15 @@
 //! camera's pose in the robot base frame), every frame.
 
 use std::path::PathBuf;
-use std::time::{Duration, Instant, SystemTime, UNIX_EPOCH};
+use std::time::{Duration, Instant};
 
 use clap::Parser;
-use dora_node_api::dora_core::config::DataId;
-use dora_node_api::{DoraNode, Event, MetadataParameters, TryRecvError};
+use dora_node_api::{DoraNode, Event, TryRecvError};
+use eyerac::pupil::clock::host_now;
 use eyerac::scene::scenario::{Scenario, repo_root_of};
-use eyerac::schema::Message;
 use eyerac::telemetry::Counters;
-use eyre::{Context, bail, eyre};
+use eyerac_node::send;
+use eyre::{bail, eyre};
 
 #[derive(Parser, Debug)]
 #[command(version, about = "Simulated robot RGB-D camera (scene simulator)")]
@@ -56,12 +56,10 @@ fn main() -> eyre::Result<()> {
         }
         // Device clock: seconds since the camera started, as a RealSense's.
         let t = start.elapsed().as_secs_f64();
-        let host_t = SystemTime::now().duration_since(UNIX_EPOCH).map(|d| d.as_secs_f64()).unwrap_or(0.0);
-        let (color, depth, info) = s.robot_messages(index, t, host_t).map_err(|e| eyre!(e))?;
-        for (id, array) in [("color", color.to_arrow()), ("depth", depth.to_arrow()), ("camera_info", info.to_arrow())] {
-            node.send_output(DataId::from(id.to_string()), MetadataParameters::default(), array).wrap_err_with(|| format!("send {id}"))?;
-            counters.sent(id);
-        }
+        let (color, depth, info) = s.robot_messages(index, t, host_now()).map_err(|e| eyre!(e))?;
+        send(&mut node, &mut counters, "color", &color)?;
+        send(&mut node, &mut counters, "depth", &depth)?;
+        send(&mut node, &mut counters, "camera_info", &info)?;
         index += 1;
         // Late frames are not caught up: a camera drops, it does not burst.
         next += period;
