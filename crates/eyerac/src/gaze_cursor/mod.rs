@@ -269,8 +269,8 @@ impl GazeCursor {
     }
 
     /// Pairs waiting fixations with detection frames; each fixation waits
-    /// until a frame at or after its end has detections (the detector
-    /// lags the eye tracker), or until it is too old.
+    /// until a frame at or after its end has detections and its image (the
+    /// detector lags the eye tracker), or until it is too old.
     fn process(&mut self, now: f64) -> Vec<Output> {
         let mut out = Vec::new();
         while let Some(w) = self.waiting.front() {
@@ -282,7 +282,10 @@ impl GazeCursor {
                 self.drop("stale-fixation", format!("fixation {} ended {:.2} s ago", w.fixation.id, now - host_end));
                 continue;
             }
-            let newest = self.frames.iter().filter(|e| e.detections.is_some()).map(|e| e.frame.timestamp).fold(f64::NEG_INFINITY, f64::max);
+            // A frame counts once it has both halves: detections may come
+            // before their image (a detector faster than the image path).
+            let complete = |e: &&FrameEntry| e.detections.is_some() && e.image.is_some();
+            let newest = self.frames.iter().filter(complete).map(|e| e.frame.timestamp).fold(f64::NEG_INFINITY, f64::max);
             if newest < end && now - w.arrived < self.cfg.max_fixation_age_s {
                 break; // its frame's detections are not here yet
             }
@@ -290,7 +293,7 @@ impl GazeCursor {
             let best = self
                 .frames
                 .iter()
-                .filter(|e| e.detections.is_some())
+                .filter(complete)
                 .min_by(|a, b| (a.frame.timestamp - end).abs().total_cmp(&(b.frame.timestamp - end).abs()))
                 .filter(|e| (e.frame.timestamp - end).abs() <= self.cfg.max_pair_gap_s)
                 .map(|e| (e.frame.frame_index, hit_test(e.detections.as_ref().expect("filtered"), &w.fixation, self.cfg.hit_tolerance_px)));

@@ -24,6 +24,10 @@ struct Sim {
     /// Detector lag, frames: detections arrive this many frames after the image.
     lag: usize,
     pending: VecDeque<Detections>,
+    /// Image lag, frames: images arrive this many frames after their frame
+    /// (a detector faster than the image path, e.g. the simulated one).
+    image_lag: usize,
+    pending_images: VecDeque<Image>,
     out: Vec<Output>,
 }
 
@@ -32,7 +36,7 @@ const FPS: f64 = 30.0;
 impl Sim {
     fn new(w: u32, h: u32, boxes: Vec<(&str, [f32; 4])>) -> Self {
         let boxes = boxes.into_iter().map(|(l, b)| BoundingBox { x: b[0], y: b[1], width: b[2], height: b[3], confidence: 0.9, label: l.into() }).collect();
-        Self { cursor: GazeCursor::new(CursorConfig::default(), catalog()).unwrap(), w, h, frame: 0, t: 100.0, boxes, lag: 2, pending: VecDeque::new(), out: Vec::new() }
+        Self { cursor: GazeCursor::new(CursorConfig::default(), catalog()).unwrap(), w, h, frame: 0, t: 100.0, boxes, lag: 2, pending: VecDeque::new(), image_lag: 0, pending_images: VecDeque::new(), out: Vec::new() }
     }
     fn now(&self) -> f64 {
         self.t + 1000.0
@@ -48,9 +52,12 @@ impl Sim {
     /// One world frame: image, lagged detections, and the fixation datum (if any).
     fn step(&mut self, fixation: Option<(u64, f64, f64, f64)>) {
         let now = self.now();
-        let img = self.image();
-        let o = self.cursor.on_world_image(img, now);
-        self.out.extend(o);
+        self.pending_images.push_back(self.image());
+        if self.pending_images.len() > self.image_lag {
+            let img = self.pending_images.pop_front().unwrap();
+            let o = self.cursor.on_world_image(img, now);
+            self.out.extend(o);
+        }
         self.pending.push_back(Detections {
             boxes: self.boxes.clone(),
             class_ids: (0..self.boxes.len() as u32).collect(),
@@ -205,6 +212,22 @@ fn fixations_pair_with_their_own_frame_not_the_latest() {
     s.boxes.clear();
     s.look(1, x, y, 2.0);
     assert!(s.selections().is_empty(), "no selection once the pictogram is gone");
+}
+
+#[test]
+fn detections_ahead_of_their_image_wait_for_it() {
+    // The simulated detector (and any detector on the camera side) can be
+    // faster than the image path: a dwell must complete on a frame whose
+    // image is here, not be dropped for lack of one.
+    let mut s = Sim::new(1280, 720, vec![("drink", DRINK)]);
+    (s.lag, s.image_lag) = (0, 3);
+    let (x, y) = centre(1280, 720, DRINK);
+    s.look(1, x, y, 2.0);
+    assert_eq!(s.selections().len(), 1, "drops: {:?}", s.cursor.drops);
+    let sel = s.selections()[0];
+    assert_eq!((sel.cutout.width, sel.cutout.height), (300, 300));
+    assert!(sel.cutout.frame.frame_index + 3 <= s.frame, "a frame whose image had arrived");
+    assert!(s.cursor.drops.is_empty(), "{:?}", s.cursor.drops);
 }
 
 #[test]
