@@ -210,15 +210,23 @@ pub fn export_yolo(
     Ok(boxes)
 }
 
+/// What a detector trained on these sets should find in a frame: class
+/// id, class name (task name for pictograms) and box of each labelled
+/// pictogram or object. The training labels and the simulated detector
+/// (`scene::detector`) both come from here.
+pub fn labelled(t: &FrameTruth, kind: DatasetKind) -> Vec<(u32, String, [u32; 4])> {
+    let keep = |b: &Option<[u32; 4]>, vis: f64, min: f64| b.filter(|b| vis >= min && b[2] >= MIN_BOX_PX && b[3] >= MIN_BOX_PX);
+    match kind {
+        DatasetKind::Pictograms => t.pictograms.iter().filter_map(|p| keep(&p.bbox, p.visible_fraction, MIN_VISIBLE_PICTOGRAM).map(|b| (p.class_id, p.task.clone(), b))).collect(),
+        DatasetKind::Objects => t.objects.iter().filter_map(|o| keep(&o.bbox, o.visible_fraction, MIN_VISIBLE_OBJECT).map(|b| (o.class_id, o.class.clone(), b))).collect(),
+    }
+}
+
 /// YOLO label lines (`class cx cy w h`, normalized) of one frame's truth.
 pub fn yolo_labels(t: &FrameTruth, kind: DatasetKind) -> Vec<String> {
     let (w, h) = (t.width as f64, t.height as f64);
     let line = |c: u32, b: [u32; 4]| {
         format!("{c} {:.6} {:.6} {:.6} {:.6}\n", (b[0] as f64 + b[2] as f64 / 2.0) / w, (b[1] as f64 + b[3] as f64 / 2.0) / h, b[2] as f64 / w, b[3] as f64 / h)
     };
-    let keep = |b: &Option<[u32; 4]>, vis: f64, min: f64| b.filter(|b| vis >= min && b[2] >= MIN_BOX_PX && b[3] >= MIN_BOX_PX);
-    match kind {
-        DatasetKind::Pictograms => t.pictograms.iter().filter_map(|p| keep(&p.bbox, p.visible_fraction, MIN_VISIBLE_PICTOGRAM).map(|b| line(p.class_id, b))).collect(),
-        DatasetKind::Objects => t.objects.iter().filter_map(|o| keep(&o.bbox, o.visible_fraction, MIN_VISIBLE_OBJECT).map(|b| line(o.class_id, b))).collect(),
-    }
+    labelled(t, kind).into_iter().map(|(c, _, b)| line(c, b)).collect()
 }

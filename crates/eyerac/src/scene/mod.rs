@@ -7,6 +7,7 @@
 //! library), `scenes/*.yml` (scenes), `scenarios/*.yml` (set-up cases).
 
 pub mod camera;
+pub mod detector;
 pub mod export;
 pub mod geometry;
 pub mod pictogram;

@@ -263,3 +263,94 @@ fn a_rendered_session_folder_has_frames_truth_and_camera_model() {
     assert_eq!(opencv::prelude::MatTraitConst::typ(&depth), opencv::core::CV_16U);
     std::fs::remove_dir_all(&out).unwrap();
 }
+
+fn object(id: &str, class: &str, class_id: u32, bbox: Option<[u32; 4]>, visible_fraction: f64) -> super::truth::ObjectTruth {
+    super::truth::ObjectTruth {
+        id: id.into(),
+        class: class.into(),
+        class_id,
+        position: [0.0; 3],
+        depth_m: 0.8,
+        bbox,
+        visible_px: bbox.map_or(0, |b| b[2] * b[3]),
+        visible_fraction,
+    }
+}
+
+fn robot_truth(objects: Vec<super::truth::ObjectTruth>) -> super::truth::FrameTruth {
+    super::truth::FrameTruth { camera: "robot".into(), frame_index: 0, t: 0.0, width: 640, height: 480, objects, pictograms: vec![], gaze: None }
+}
+
+fn frame(index: u64) -> crate::schema::FrameRef {
+    crate::schema::FrameRef { camera_id: "robot".into(), frame_index: index, timestamp: 12.5, host_timestamp: 1.7e9 }
+}
+
+#[test]
+fn simulated_detector_reports_what_the_training_labels_hold_and_nothing_else() {
+    use super::detector::SimulatedDetector;
+    use super::export::DatasetKind;
+    let t = robot_truth(vec![
+        object("cup-1", "cup", 1, Some([100, 120, 60, 80]), 0.9),
+        object("bottle-1", "bottle", 0, Some([300, 100, 40, 150]), 0.1), // mostly hidden: a detector would not be taught it
+        object("plate-1", "plate", 4, None, 0.0),                        // not in view
+        object("fork-1", "fork", 2, Some([500, 400, 3, 30]), 1.0),       // thinner than a labelled box
+        object("book-1", "book", 6, Some([600, 440, 40, 40]), 0.6),      // cut by the image corner
+    ]);
+    let d = SimulatedDetector::new(DatasetKind::Objects).detect(&t, frame(7));
+    let labels: Vec<&str> = d.boxes.iter().map(|b| b.label.as_str()).collect();
+    assert_eq!(labels, ["cup", "book"]);
+    assert_eq!(d.class_ids, [1, 6]);
+    assert_eq!((d.boxes[0].x, d.boxes[0].y, d.boxes[0].width, d.boxes[0].height), (100.0, 120.0, 60.0, 80.0));
+    assert_eq!((d.boxes[1].x + d.boxes[1].width, d.boxes[1].y + d.boxes[1].height), (640.0, 480.0));
+    assert_eq!(d.frame, frame(7), "tagged with the image's own frame, so consumers pair them");
+    assert_eq!((d.image_width, d.image_height), (640, 480));
+    assert!(d.model.starts_with("scene-truth objects"), "{}", d.model);
+    assert!(SimulatedDetector::new(DatasetKind::Objects).detect(&robot_truth(vec![]), frame(1)).boxes.is_empty());
+}
+
+#[test]
+fn simulated_detector_misses_and_jitter_are_seeded_bounded_and_as_configured() {
+    use super::detector::SimulatedDetector;
+    use super::export::DatasetKind;
+    let t = robot_truth(vec![object("cup-1", "cup", 1, Some([0, 200, 60, 80]), 1.0), object("box-1", "box", 5, Some([400, 300, 100, 90]), 1.0)]);
+    let noisy = SimulatedDetector { miss_rate: 0.3, jitter_px: 4.0, seed: 9, ..SimulatedDetector::new(DatasetKind::Objects) }.validate().unwrap();
+    let runs: Vec<_> = (0..2000).map(|i| noisy.detect(&t, frame(i))).collect();
+    assert_eq!(runs[5], noisy.detect(&t, frame(5)), "same frame, same detections");
+    let kept = runs.iter().map(|d| d.boxes.len()).sum::<usize>() as f64 / 4000.0;
+    assert!((kept - 0.7).abs() < 0.03, "kept share {kept}");
+    let mut dx = Vec::new();
+    for d in &runs {
+        for b in &d.boxes {
+            assert!(b.x >= 0.0 && b.y >= 0.0 && b.x + b.width <= 640.0 && b.y + b.height <= 480.0, "{b:?}");
+            if b.label == "box" {
+                dx.push((b.x - 400.0) as f64);
+            }
+        }
+    }
+    let sd = (dx.iter().map(|v| v * v).sum::<f64>() / dx.len() as f64).sqrt();
+    assert!((sd - 4.0).abs() < 0.4, "edge jitter σ {sd}");
+    assert_ne!(runs[1].boxes, runs[2].boxes, "jitter differs frame to frame");
+    for bad in [SimulatedDetector { miss_rate: 1.0, ..noisy }, SimulatedDetector { miss_rate: -0.1, ..noisy }, SimulatedDetector { jitter_px: f64::NAN, ..noisy }] {
+        assert!(bad.validate().is_err(), "{bad:?}");
+    }
+}
+
+#[test]
+fn simulated_pictogram_detections_name_the_tasks_of_the_cards_in_view() {
+    use super::detector::SimulatedDetector;
+    use super::export::DatasetKind;
+    let s = su("su1");
+    let catalog = crate::catalog::Catalog::load(&repo().join("config/tasks.yml")).unwrap();
+    let mut seen = 0;
+    for i in 0..6 {
+        let t = 1.0 + i as f64 * 1.7;
+        let (_, truth) = s.render_user(i, t).unwrap();
+        let d = SimulatedDetector::new(DatasetKind::Pictograms).detect(&truth, crate::schema::FrameRef { camera_id: "world".into(), frame_index: i, timestamp: t, host_timestamp: t });
+        for (b, c) in d.boxes.iter().zip(&d.class_ids) {
+            assert_eq!(catalog.pictogram_classes()[*c as usize], b.label, "class id is the task's catalog position");
+            assert!(catalog.task(&b.label).is_some());
+            seen += 1;
+        }
+    }
+    assert!(seen > 0, "SU1's user sees pictograms");
+}
