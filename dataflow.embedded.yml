@@ -5,26 +5,39 @@
 # source node connects to it over ZMQ; the robot's RGB-D camera is simulated
 # from the same 3D scene. World frames run at 10 Hz here: two cores also
 # ray-cast both views (see docs/scene-simulator.md).
-# Components that are not built yet are added as they land; nothing in this
-# file is a placeholder.
+#
+# The whole chain runs: gaze cursor → matcher → localizer → simulated arm,
+# with the user's feedback. The one part that is simulated besides the
+# cameras is the *detectors*: no trained YOLO model exists yet (issue 5,
+# models/README.md), so the two simulators also send the boxes a trained
+# detector should find, from the scene's ground truth
+# (`--simulate-pictogram-detector`, `--simulate-object-detector`;
+# eyerac::scene::detector; their Detections say `model: scene-truth …`).
+# Which robot box is the user's object is still the matcher's decision,
+# by feature matching, as behind YOLO. dataflow.yml (real hardware) has
+# no such stand-in.
 #   scripts/demo          # sets up, builds and runs this for 20 s
 strict_types: true
 nodes:
   - id: pupil-capture-sim
     build: cargo build --release --workspace --locked
     path: target/release/eyerac-pupil-capture-sim
-    args: --host 127.0.0.1 --port 50120 --scenario scenarios/su1.yml --fps 10 --render-scale 0.5
+    args: --host 127.0.0.1 --port 50120 --scenario scenarios/su1.yml --fps 10 --render-scale 0.5 --simulate-pictogram-detector
+    outputs: [pictograms]
+    output_types:
+      pictograms: eyerac/v1/Detections
 
   - id: robot-camera-sim
     build: cargo build --release --workspace --locked
     path: target/release/eyerac-robot-camera-sim
-    args: --scenario scenarios/su1.yml --fps 10
+    args: --scenario scenarios/su1.yml --fps 10 --simulate-object-detector
     shared_memory_pool_size: 32MB
-    outputs: [color, depth, camera_info]
+    outputs: [color, depth, camera_info, detections]
     output_types:
       color: eyerac/v1/Image
       depth: eyerac/v1/DepthImage
       camera_info: eyerac/v1/CameraInfo
+      detections: eyerac/v1/Detections
 
   - id: pupil-source
     build: cargo build --release --workspace --locked
@@ -41,6 +54,106 @@ nodes:
       world_image: eyerac/v1/Image
       fixation: eyerac/v1/Fixation
 
+  # Dwell on a pictogram → selection (task, cutout of that same frame);
+  # the matcher's rejections and the goal status from the localizer (its
+  # own refusals and the robot's reports) close each selection.
+  - id: gaze-cursor
+    env:
+      GAZE_CATALOG: config/tasks.yml
+    operators:
+      - id: gaze-cursor
+        build: cargo build --release --workspace --locked
+        shared-library: target/release/eyerac_gaze_cursor
+        inputs:
+          world_image: { source: pupil-source/world_image, queue_size: 4, queue_policy: drop_oldest }
+          pictograms: { source: pupil-capture-sim/pictograms, queue_size: 4, queue_policy: drop_oldest }
+          fixation: { source: pupil-source/fixation, queue_size: 64, queue_policy: drop_oldest }
+          match_result: matcher/matcher/match_result
+          goal_status: localizer/goal_status
+          tick: dora/timer/millis/100
+        input_types:
+          world_image: eyerac/v1/Image
+          pictograms: eyerac/v1/Detections
+          fixation: eyerac/v1/Fixation
+          match_result: eyerac/v1/MatchResult
+          goal_status: eyerac/v1/GoalStatus
+        outputs: [selection, cue, cancel]
+        output_types:
+          selection: eyerac/v1/Selection
+          cue: eyerac/v1/Cue
+          cancel: eyerac/v1/GoalCancel
+
+  # The user's cutout against the robot's boxes: FLANN-AKAZE, verified.
+  - id: matcher
+    operators:
+      - id: matcher
+        build: cargo build --release --workspace --locked
+        shared-library: target/release/eyerac_matcher
+        inputs:
+          selection: gaze-cursor/gaze-cursor/selection
+          color: { source: robot-camera-sim/color, queue_size: 2, queue_policy: drop_oldest }
+          detections: { source: robot-camera-sim/detections, queue_size: 2, queue_policy: drop_oldest }
+          tick: dora/timer/millis/100
+        input_types:
+          selection: eyerac/v1/Selection
+          color: eyerac/v1/Image
+          detections: eyerac/v1/Detections
+        outputs: [match_result]
+        output_types:
+          match_result: eyerac/v1/MatchResult
+
+  # Matched box + depth → 3D target in the robot base frame → task goal.
+  - id: localizer
+    build: cargo build --release --workspace --locked
+    path: target/release/eyerac-localizer
+    env:
+      EYERAC_CATALOG: config/tasks.yml
+    inputs:
+      match_result: matcher/matcher/match_result
+      depth: { source: robot-camera-sim/depth, queue_size: 4, queue_policy: drop_oldest }
+      camera_info: { source: robot-camera-sim/camera_info, queue_size: 1, queue_policy: drop_oldest }
+      goal_status: robot-sim/goal_status
+      arm_state: { source: robot-sim/arm_state, queue_size: 4, queue_policy: drop_oldest }
+      tick: dora/timer/millis/200
+    input_types:
+      match_result: eyerac/v1/MatchResult
+      depth: eyerac/v1/DepthImage
+      camera_info: eyerac/v1/CameraInfo
+      goal_status: eyerac/v1/GoalStatus
+      arm_state: eyerac/v1/ArmState
+    outputs: [goal, goal_status]
+    output_types:
+      goal: eyerac/v1/TaskGoal
+      goal_status: eyerac/v1/GoalStatus
+
+  # The reference arm (docs/robot-interface.md): a real arm node takes its place.
+  - id: robot-sim
+    build: cargo build --release --workspace --locked
+    path: target/release/eyerac-robot-sim
+    args: --scenario scenarios/su1.yml
+    inputs:
+      goal: localizer/goal
+      cancel: gaze-cursor/gaze-cursor/cancel
+      tick: dora/timer/millis/100
+    input_types:
+      goal: eyerac/v1/TaskGoal
+      cancel: eyerac/v1/GoalCancel
+    outputs: [goal_status, arm_state]
+    output_types:
+      goal_status: eyerac/v1/GoalStatus
+      arm_state: eyerac/v1/ArmState
+
+  # What the user hears: an earcon and a spoken phrase per cue, on the
+  # sound card where there is one (FEEDBACK_AUDIO=auto), else recorded to
+  # out/feedback.wav with out/feedback.wav.jsonl (docs/feedback.md).
+  - id: feedback
+    build: cargo build --release --workspace --locked
+    path: target/release/eyerac-feedback
+    inputs:
+      cue: gaze-cursor/gaze-cursor/cue
+    input_types:
+      cue: eyerac/v1/Cue
+
   - id: monitor
     build: cargo build --release --workspace --locked
     path: target/release/eyerac-monitor
@@ -50,12 +163,24 @@ nodes:
       robot_color: { source: robot-camera-sim/color, queue_size: 2, queue_policy: drop_oldest }
       robot_depth: { source: robot-camera-sim/depth, queue_size: 2, queue_policy: drop_oldest }
       robot_camera_info: { source: robot-camera-sim/camera_info, queue_size: 2, queue_policy: drop_oldest }
+      pictograms: { source: pupil-capture-sim/pictograms, queue_size: 2, queue_policy: drop_oldest }
+      robot_detections: { source: robot-camera-sim/detections, queue_size: 2, queue_policy: drop_oldest }
+      selection: gaze-cursor/gaze-cursor/selection
+      match_result: matcher/matcher/match_result
+      goal: localizer/goal
+      goal_status: localizer/goal_status
     input_types:
       world_image: eyerac/v1/Image
       fixation: eyerac/v1/Fixation
       robot_color: eyerac/v1/Image
       robot_depth: eyerac/v1/DepthImage
       robot_camera_info: eyerac/v1/CameraInfo
+      pictograms: eyerac/v1/Detections
+      robot_detections: eyerac/v1/Detections
+      selection: eyerac/v1/Selection
+      match_result: eyerac/v1/MatchResult
+      goal: eyerac/v1/TaskGoal
+      goal_status: eyerac/v1/GoalStatus
 
   # The researcher's live view (rerun): saved to out/live-view.rrd
   # (LIVE_VIEW_SAVE); set LIVE_VIEW_CONNECT to stream to a running viewer
@@ -68,9 +193,21 @@ nodes:
       robot_color: { source: robot-camera-sim/color, queue_size: 2, queue_policy: drop_oldest }
       robot_depth: { source: robot-camera-sim/depth, queue_size: 2, queue_policy: drop_oldest }
       camera_info: { source: robot-camera-sim/camera_info, queue_size: 2, queue_policy: drop_oldest }
+      pictograms: { source: pupil-capture-sim/pictograms, queue_size: 2, queue_policy: drop_oldest }
+      detections: { source: robot-camera-sim/detections, queue_size: 2, queue_policy: drop_oldest }
+      match_result: matcher/matcher/match_result
+      goal: localizer/goal
+      goal_status: localizer/goal_status
+      cue: gaze-cursor/gaze-cursor/cue
     input_types:
       world_image: eyerac/v1/Image
       fixation: eyerac/v1/Fixation
       robot_color: eyerac/v1/Image
       robot_depth: eyerac/v1/DepthImage
       camera_info: eyerac/v1/CameraInfo
+      pictograms: eyerac/v1/Detections
+      detections: eyerac/v1/Detections
+      match_result: eyerac/v1/MatchResult
+      goal: eyerac/v1/TaskGoal
+      goal_status: eyerac/v1/GoalStatus
+      cue: eyerac/v1/Cue

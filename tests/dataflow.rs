@@ -1,5 +1,8 @@
 //! Runs the embedded-default dataflow with `dora run` and checks that data
-//! crossed every edge it declares, from the nodes' own stop-time summaries.
+//! crossed every edge it declares, from the nodes' own stop-time summaries;
+//! that the user's looks became selections, matches and goals on the right
+//! objects; that the user heard the gaze cursor's cues in order; and that
+//! the live view recorded all of it.
 
 use std::time::Duration;
 
@@ -8,15 +11,18 @@ use eyerac_system_tests::{edges, repo_root, run_dataflow};
 #[test]
 fn embedded_default_moves_data_across_every_edge() {
     let root = repo_root();
-    for bin in ["eyerac-pupil-capture-sim", "eyerac-pupil-source", "eyerac-monitor", "eyerac-robot-camera-sim"] {
+    for bin in ["eyerac-pupil-capture-sim", "eyerac-pupil-source", "eyerac-monitor", "eyerac-robot-camera-sim", "eyerac-localizer", "eyerac-robot-sim", "eyerac-feedback"] {
         eyerac_system_tests::binary(bin);
     }
     let report = std::env::temp_dir().join(format!("eyerac-monitor-{}.json", std::process::id()));
     let rrd = std::env::temp_dir().join(format!("eyerac-live-view-{}.rrd", std::process::id()));
+    let wav = std::env::temp_dir().join(format!("eyerac-feedback-embedded-{}.wav", std::process::id()));
+    // 30 s: SU1's looks cycle every 8.8 s (drink, place, pick); a goal needs
+    // a verified match, and the robot takes ~9 s to do it.
     let run = run_dataflow(
         "dataflow.embedded.yml",
-        Duration::from_secs(15),
-        &[("MONITOR_REPORT", report.to_str().unwrap()), ("LIVE_VIEW_SAVE", rrd.to_str().unwrap())],
+        Duration::from_secs(30),
+        &[("MONITOR_REPORT", report.to_str().unwrap()), ("LIVE_VIEW_SAVE", rrd.to_str().unwrap()), ("FEEDBACK_AUDIO", "wav"), ("FEEDBACK_WAV", wav.to_str().unwrap())],
     );
     assert!(run.success, "dora run failed:\n{}", run.output);
     let yaml: serde_yaml::Value =
@@ -24,6 +30,9 @@ fn embedded_default_moves_data_across_every_edge() {
     let edges = edges(&yaml);
     assert!(!edges.is_empty());
     for (node, input, src, output) in &edges {
+        if (node.as_str(), input.as_str()) == ("robot-sim", "cancel") {
+            continue; // only a look at the stop pictogram sends one; SU1 has none
+        }
         let received = run.summaries.get(node).map(|s| s["received"][input].as_u64().unwrap_or(0));
         assert!(
             received.unwrap_or(0) > 0,
@@ -56,7 +65,22 @@ fn embedded_default_moves_data_across_every_edge() {
     let _ = std::fs::remove_file(&rrd);
     assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
     let entities: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
-    for (path, archetype) in [("/world/image", "EncodedImage"), ("/world/gaze", "Points2D"), ("/robot/image", "EncodedImage"), ("/base/camera", "Pinhole"), ("/base/camera", "Transform3D"), ("/robot/depth", "DepthImage")] {
+    for (path, archetype) in [
+        ("/world/image", "EncodedImage"),
+        ("/world/gaze", "Points2D"),
+        ("/world/pictograms", "Boxes2D"),
+        ("/robot/image", "EncodedImage"),
+        ("/robot/detections", "Boxes2D"),
+        ("/base/camera", "Pinhole"),
+        ("/base/camera", "Transform3D"),
+        ("/robot/depth", "DepthImage"),
+        ("/robot/match/primary", "Boxes2D"),
+        ("/log/matcher", "TextLog"),
+        ("/base/target", "Transform3D"),
+        ("/base/object", "Points3D"),
+        ("/cursor/state", "TextDocument"),
+        ("/log/cursor", "TextLog"),
+    ] {
         let e = &entities[path];
         assert!(e["archetypes"].as_array().is_some_and(|a| a.iter().any(|x| x == archetype)) && e["rows"].as_u64().unwrap_or(0) > 0, "{path}: no {archetype} in {entities}");
     }
@@ -65,4 +89,67 @@ fn embedded_default_moves_data_across_every_edge() {
     let source = &run.summaries["pupil-source"];
     assert_eq!(source["dropped"], serde_json::json!({}), "no message lost: {source}");
     assert!(source["events"]["connected"].as_u64().unwrap_or(0) >= 1, "{source}");
+    the_looks_became_the_right_goals_and_the_user_heard_them(&run, &wav);
+}
+
+/// The chain's decisions in the run: every goal is for the object whose
+/// pictogram carries its task (never another object), placed within 3 cm
+/// of it; every selection got its answer; the WAV holds the gaze cursor's
+/// cues in the order it sent them.
+fn the_looks_became_the_right_goals_and_the_user_heard_them(run: &eyerac_system_tests::DataflowRun, wav: &std::path::Path) {
+    let root = repo_root();
+    let su1 = eyerac::scene::scenario::Scenario::load(&root.join("scenarios/su1.yml"), &root).unwrap();
+    let truth = su1.robot_truth(0, 0.0);
+    // "localizer: goal selection-N <task> at [x, y, z] (…)"
+    let goals: Vec<(String, [f64; 3])> = run
+        .tagged("localizer: goal selection-")
+        .iter()
+        .map(|l| {
+            let task = l.split_whitespace().nth(1).unwrap().to_string();
+            let xyz = l.split('[').nth(1).and_then(|r| r.split(']').next()).unwrap();
+            let v: Vec<f64> = xyz.split(',').map(|c| c.trim().parse().unwrap()).collect();
+            (task, [v[0], v[1], v[2]])
+        })
+        .collect();
+    assert!(!goals.is_empty(), "no goal in 30 s:\n{}", run.output);
+    for (task, at) in &goals {
+        let owner = &truth.pictograms.iter().find(|p| &p.task == task).unwrap_or_else(|| panic!("SU1 has no {task} card")).object_id;
+        let object = truth.objects.iter().find(|o| &o.id == owner).unwrap();
+        let d = ((at[0] - object.position[0]).powi(2) + (at[1] - object.position[1]).powi(2) + (at[2] - object.position[2]).powi(2)).sqrt();
+        assert!(d < 0.03, "{task} goal at {at:?}: {:.0} mm from {owner} at {:?}", d * 1e3, object.position);
+        let nearest = truth
+            .objects
+            .iter()
+            .min_by(|a, b| {
+                let da: f64 = (0..3).map(|i| (a.position[i] - at[i]).powi(2)).sum();
+                let db: f64 = (0..3).map(|i| (b.position[i] - at[i]).powi(2)).sum();
+                da.total_cmp(&db)
+            })
+            .unwrap();
+        assert_eq!(&nearest.id, owner, "{task} goal nearest {} instead", nearest.id);
+    }
+    // "gaze-cursor: cue <kind> (<task>): <text>", in the order sent.
+    let cues: Vec<&str> = run.tagged("gaze-cursor: cue ").iter().map(|l| l.split_whitespace().next().unwrap()).collect();
+    assert_eq!(cues.first(), Some(&"selected"), "{cues:?}");
+    // Each selection is answered before the next: sent (then robot done) or rejected.
+    let mut rest = &cues[..];
+    while !rest.is_empty() {
+        match rest {
+            ["selected", "sent", "robot-done", tail @ ..] | ["selected", "rejected", tail @ ..] => rest = tail,
+            ["selected", "sent"] | ["selected"] => break, // the run stopped mid-selection
+            _ => panic!("cue order {cues:?}"),
+        }
+    }
+    assert_eq!(cues.iter().filter(|&&c| c == "sent").count(), goals.len(), "one sent cue per goal: {cues:?}");
+    // What the user heard, read back from the recording: the same cues.
+    let heard = eyerac::feedback::identify(&eyerac::feedback::read_wav(wav).unwrap());
+    let earcons: Vec<&str> = heard.iter().filter_map(|h| h.kind.map(|k| k.as_str())).collect();
+    assert_eq!(earcons, cues, "{heard:?}");
+    assert!(heard.iter().any(|h| h.kind.is_none()), "phrases spoken: {heard:?}");
+    for f in [wav.to_path_buf(), eyerac::feedback::log_path(wav)] {
+        let _ = std::fs::remove_file(f);
+    }
+    let cursor = &run.summaries["gaze-cursor"];
+    assert_eq!(cursor["dropped"].get("no-image-for-frame"), None, "{cursor}");
+    assert_eq!(run.summaries["feedback"]["dropped"], serde_json::json!({}), "{}", run.summaries["feedback"]);
 }

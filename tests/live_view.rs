@@ -42,9 +42,11 @@ fn every_message_kind_becomes_its_entity_and_bad_ones_are_counted() {
     }
     // An accepted and a rejected match: both in the matcher's log.
     assert_eq!(e["/log/matcher"]["rows"], 2, "{e}");
-    // A gaze point before any world frame, a truncated image, a goal with a
-    // short point cloud (nothing of it logged), an unknown input: counted.
-    assert_eq!(r["dropped"], serde_json::json!({"bad-input": 3, "unknown-input": 1}), "{r}");
+    // A truncated image, a goal with a short point cloud (nothing of it
+    // logged), an unknown input: counted drops. A gaze point before any
+    // world frame (normal at start): an event, not bad input.
+    assert_eq!(r["dropped"], serde_json::json!({"bad-input": 2, "unknown-input": 1}), "{r}");
+    assert_eq!(r["events"]["gaze-before-first-frame"], 1, "{r}");
     assert_eq!(e["/base/target"]["rows"], 1, "the broken goal left no target: {e}");
 }
 

@@ -143,7 +143,10 @@ class LiveView:
     def fixation(self, m):
         set_host_time(m["host_timestamp"])
         if self.world_size is None:
-            raise ValueError("no world frame yet: gaze has no pixel position")
+            # Normal at start (gaze and frames come by different paths):
+            # not bad input, but nothing to place it on yet.
+            self.counters.count(self.counters.events, "gaze-before-first-frame")
+            return
         w, h = self.world_size
         # Pupil's normalized coordinates: origin bottom-left.
         x, y = m["norm_x"] * w, (1.0 - m["norm_y"]) * h

@@ -65,4 +65,4 @@ rr.disconnect()
 
 from rrd_entities import entities  # noqa: E402
 
-print(json.dumps({"entities": entities(out), "received": view.counters.received, "dropped": view.counters.dropped}, sort_keys=True))
+print(json.dumps({"entities": entities(out), "received": view.counters.received, "dropped": view.counters.dropped, "events": view.counters.events}, sort_keys=True))

@@ -17,19 +17,27 @@ pub fn binary(name: &str) -> PathBuf {
     p
 }
 
-/// `(target node, input id, source node, source output)` for every input.
+/// `(target, input id, source, source output)` for every input, where a
+/// target or source is a node id, or an operator's id for the operators of
+/// a runtime node (`node/operator/output`): the names their
+/// `EYERAC_SUMMARY` lines carry.
 pub fn edges(dataflow: &serde_yaml::Value) -> Vec<(String, String, String, String)> {
     let mut out = Vec::new();
-    for node in dataflow["nodes"].as_sequence().into_iter().flatten() {
-        let id = node["id"].as_str().unwrap_or_default().to_string();
-        let inputs = node["inputs"].as_mapping().cloned().unwrap_or_default();
-        for (input, spec) in inputs {
+    let mut add = |target: &str, inputs: &serde_yaml::Value| {
+        for (input, spec) in inputs.as_mapping().cloned().unwrap_or_default() {
             let source = spec.as_str().or_else(|| spec["source"].as_str()).unwrap_or_default();
             if source.starts_with("dora/") {
                 continue; // timers are not edges between components
             }
-            let (src_node, src_out) = source.rsplit_once('/').unwrap_or((source, ""));
-            out.push((id.clone(), input.as_str().unwrap_or_default().to_string(), src_node.into(), src_out.into()));
+            let (src, src_out) = source.rsplit_once('/').unwrap_or((source, ""));
+            let src = src.rsplit('/').next().unwrap_or(src); // node/operator → operator
+            out.push((target.to_string(), input.as_str().unwrap_or_default().to_string(), src.into(), src_out.into()));
+        }
+    };
+    for node in dataflow["nodes"].as_sequence().into_iter().flatten() {
+        add(node["id"].as_str().unwrap_or_default(), &node["inputs"]);
+        for op in node["operators"].as_sequence().into_iter().flatten() {
+            add(op["id"].as_str().unwrap_or_default(), &op["inputs"]);
         }
     }
     out
@@ -68,6 +76,12 @@ fn test_copy(dataflow: &str, placement: &[(&str, &str)]) -> PathBuf {
         let id = node["id"].as_str().unwrap_or_default().to_string();
         if let Some(m) = node.as_mapping_mut() {
             m.remove("build");
+            // Operators of a runtime node carry their own `build:`.
+            for op in m.get_mut("operators").and_then(|o| o.as_sequence_mut()).into_iter().flatten() {
+                if let Some(op) = op.as_mapping_mut() {
+                    op.remove("build");
+                }
+            }
             if let Some((_, machine)) = placement.iter().find(|(n, _)| *n == id) {
                 let mut deploy = serde_yaml::Mapping::new();
                 deploy.insert("machine".into(), (*machine).into());

@@ -1,16 +1,26 @@
 //! Pupil Capture simulator. Runs standalone (`eyerac-pupil-capture-sim
 //! --help`) or as a node of the embedded-default dataflow, where it serves
-//! Pupil Remote on loopback and stops with the dataflow. It sends no dora
-//! outputs: like the real Capture, it is reached over ZMQ.
+//! Pupil Remote on loopback and stops with the dataflow. Like the real
+//! Capture, its frames and fixations are reached over ZMQ; its one dora
+//! output, with `--simulate-pictogram-detector` on a scenario, is
+//! `pictograms` (Detections of each world frame from the scene's ground
+//! truth: `eyerac::scene::detector`, in place of a trained pictogram model).
 
 use std::path::PathBuf;
 use std::sync::Arc;
 use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::mpsc::{Receiver, sync_channel};
+use std::time::Duration;
 
 use clap::Parser;
 use dora_node_api::{DoraNode, Event};
-use eyerac::pupil::sim::{FixationParams, GazeScript, ScriptedWorld, SimConfig, SimServer, WorldCamera, WorldFeed, WorldFrames};
+use eyerac::pupil::clock::host_now;
+use eyerac::pupil::sim::{FixationParams, GazeScript, ScriptedWorld, SimConfig, SimServer, WorldCamera, WorldFeed, WorldFrames, WorldTruth};
+use eyerac::scene::detector::SimulatedDetector;
+use eyerac::scene::export::DatasetKind;
 use eyerac::scene::scenario::{Scenario, UserView, repo_root_of};
+use eyerac::schema::FrameRef;
+use eyerac::telemetry::Counters;
 use eyre::{bail, eyre};
 
 #[derive(Parser, Debug)]
@@ -56,6 +66,20 @@ struct Args {
     /// Stop after this many world frames.
     #[arg(long)]
     max_frames: Option<u64>,
+    /// Under dora, with a scenario: send `pictograms`, the simulated
+    /// pictogram detector's Detections of every world frame (ground truth;
+    /// the embedded default's stand-in for a trained model).
+    #[arg(long, env = "SIM_PICTOGRAM_DETECTOR", default_value_t = false, requires = "scenario")]
+    simulate_pictogram_detector: bool,
+    /// The simulated detector's share of missed pictograms and its box-edge
+    /// noise (σ, pixels).
+    #[arg(long, env = "SIM_DETECTOR_MISS_RATE", default_value_t = 0.0)]
+    detector_miss_rate: f64,
+    #[arg(long, env = "SIM_DETECTOR_JITTER_PX", default_value_t = 0.0)]
+    detector_jitter_px: f64,
+    /// Camera id the frames get downstream (the Pupil source's PUPIL_CAMERA_ID).
+    #[arg(long, env = "SIM_CAMERA_ID", default_value = "world")]
+    camera_id: String,
 }
 
 fn main() -> eyre::Result<()> {
@@ -85,6 +109,18 @@ fn main() -> eyre::Result<()> {
     if !(args.fps > 0.0 && args.fps <= 240.0) {
         bail!("--fps {} out of range (0, 240]", args.fps);
     }
+    let under_dora = std::env::var_os("DORA_NODE_CONFIG").is_some();
+    let detector = if args.simulate_pictogram_detector {
+        if !under_dora {
+            bail!("--simulate-pictogram-detector sends a dora output: run this as a dataflow node");
+        }
+        let d = SimulatedDetector { miss_rate: args.detector_miss_rate, jitter_px: args.detector_jitter_px, seed: args.seed, ..SimulatedDetector::new(DatasetKind::Pictograms) };
+        Some(d.validate().map_err(|e| eyre!("simulated pictogram detector: {e}"))?)
+    } else {
+        None
+    };
+    // A few frames of slack: the dora side converts and sends at once.
+    let (truth_tx, truth_rx) = sync_channel(8);
     let cfg = SimConfig {
         host: args.host,
         remote_port: args.port,
@@ -93,6 +129,7 @@ fn main() -> eyre::Result<()> {
         fixation: FixationParams { max_dispersion_deg: args.max_dispersion, min_duration_s: args.min_duration_ms / 1000.0 },
         publish_gaze: args.publish_gaze,
         max_frames: args.max_frames,
+        truth: detector.map(|_| truth_tx),
         ..SimConfig::default()
     };
     let mut server = SimServer::bind(cfg).map_err(|e| eyre!(e))?;
@@ -102,22 +139,46 @@ fn main() -> eyre::Result<()> {
         server.sub_port(),
         server.pub_port()
     );
-    let stop = Arc::new(AtomicBool::new(false));
-    if std::env::var_os("DORA_NODE_CONFIG").is_some() {
-        // Under dora: stop when the dataflow stops.
-        let (node, mut events) = DoraNode::init_from_env()?;
-        let stop = stop.clone();
-        std::thread::spawn(move || {
-            let _node = node; // dropping it would tell dora we are done
-            while let Some(event) = events.recv() {
-                if matches!(event, Event::Stop(_)) {
-                    break;
-                }
-            }
-            stop.store(true, Ordering::Relaxed);
-        });
+    if let Some(d) = &detector {
+        println!("pupil-capture-sim: sending pictograms from {}", d.model_name());
     }
-    let stats = server.run(&stop).map_err(|e| eyre!(e))?;
+    let stop = Arc::new(AtomicBool::new(false));
+    let dora = if under_dora {
+        // Under dora: stop when the dataflow stops; send the detector's output.
+        let (node, events) = DoraNode::init_from_env()?;
+        let stop = stop.clone();
+        let camera_id = args.camera_id.clone();
+        Some(std::thread::spawn(move || dora_side(node, events, truth_rx, detector, &camera_id, &stop)))
+    } else {
+        None
+    };
+    let stats = server.run(&stop);
+    stop.store(true, Ordering::Relaxed);
+    let stats = stats.map_err(|e| eyre!(e))?;
     println!("pupil-capture-sim: stopped after {stats:?}");
+    if let Some(t) = dora {
+        t.join().map_err(|_| eyre!("dora thread panicked"))??;
+    }
+    Ok(())
+}
+
+/// The dora half: watches for `Stop`, and turns each world frame's truth
+/// into the simulated detector's `pictograms`.
+fn dora_side(mut node: DoraNode, mut events: dora_node_api::EventStream, truth: Receiver<WorldTruth>, detector: Option<SimulatedDetector>, camera_id: &str, stop: &AtomicBool) -> eyre::Result<()> {
+    let mut counters = Counters::new("pupil-capture-sim");
+    while !stop.load(Ordering::Relaxed) {
+        match events.recv_timeout(Duration::from_millis(10)) {
+            Some(Event::Stop(_)) => break,
+            Some(_) | None => {}
+        }
+        while let (Ok(t), Some(d)) = (truth.try_recv(), &detector) {
+            let frame = FrameRef { camera_id: camera_id.to_string(), frame_index: t.index, timestamp: t.timestamp, host_timestamp: host_now() };
+            eyerac_node::send(&mut node, &mut counters, "pictograms", &d.detect(&t.truth, frame))?;
+        }
+    }
+    stop.store(true, Ordering::Relaxed);
+    if detector.is_some() {
+        println!("{}", counters.summary_line());
+    }
     Ok(())
 }

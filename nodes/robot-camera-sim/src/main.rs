@@ -1,7 +1,10 @@
 //! dora node: the robot's eye-in-hand RGB-D camera, simulated from a
 //! scenario's robot view. Same outputs as the RealSense source: `color`
 //! (Image), `depth` (DepthImage), `camera_info` (CameraInfo with the
-//! camera's pose in the robot base frame), every frame.
+//! camera's pose in the robot base frame), every frame; with
+//! `--simulate-object-detector` also `detections` (Detections of each
+//! colour frame from the scene's ground truth: `eyerac::scene::detector`,
+//! in place of a trained object model).
 
 use std::path::PathBuf;
 use std::time::{Duration, Instant};
@@ -9,6 +12,8 @@ use std::time::{Duration, Instant};
 use clap::Parser;
 use dora_node_api::{DoraNode, Event, TryRecvError};
 use eyerac::pupil::clock::host_now;
+use eyerac::scene::detector::SimulatedDetector;
+use eyerac::scene::export::DatasetKind;
 use eyerac::scene::scenario::{Scenario, repo_root_of};
 use eyerac::telemetry::Counters;
 use eyerac_node::send;
@@ -22,6 +27,19 @@ struct Args {
     scenario: PathBuf,
     #[arg(long, env = "ROBOT_FPS", default_value_t = 15.0)]
     fps: f64,
+    /// Also send `detections`: the simulated object detector's boxes of
+    /// every colour frame (ground truth; the embedded default's stand-in
+    /// for a trained model).
+    #[arg(long, env = "ROBOT_OBJECT_DETECTOR", default_value_t = false)]
+    simulate_object_detector: bool,
+    /// The simulated detector's share of missed objects and its box-edge
+    /// noise (σ, pixels).
+    #[arg(long, env = "ROBOT_DETECTOR_MISS_RATE", default_value_t = 0.0)]
+    detector_miss_rate: f64,
+    #[arg(long, env = "ROBOT_DETECTOR_JITTER_PX", default_value_t = 0.0)]
+    detector_jitter_px: f64,
+    #[arg(long, env = "ROBOT_DETECTOR_SEED", default_value_t = 1)]
+    detector_seed: u64,
 }
 
 fn main() -> eyre::Result<()> {
@@ -29,11 +47,20 @@ fn main() -> eyre::Result<()> {
     if !(args.fps > 0.0 && args.fps <= 90.0) {
         bail!("--fps {} out of range (0, 90]", args.fps);
     }
+    let detector = if args.simulate_object_detector {
+        let d = SimulatedDetector { miss_rate: args.detector_miss_rate, jitter_px: args.detector_jitter_px, seed: args.detector_seed, ..SimulatedDetector::new(DatasetKind::Objects) };
+        Some(d.validate().map_err(|e| eyre!("simulated object detector: {e}"))?)
+    } else {
+        None
+    };
     let s = Scenario::load(&args.scenario, &repo_root_of(&args.scenario)).map_err(|e| eyre!(e))?;
     eprintln!(
         "robot-camera-sim: {} ({}), {} colour {}x{}, depth {}x{}, {} Hz",
         s.spec.name, s.spec.description, s.rgbd.name, s.rgbd.color.width, s.rgbd.color.height, s.rgbd.depth.width, s.rgbd.depth.height, args.fps
     );
+    if let Some(d) = &detector {
+        eprintln!("robot-camera-sim: sending detections from {}", d.model_name());
+    }
     let (mut node, mut events) = DoraNode::init_from_env()?;
     let mut counters = Counters::new("robot-camera-sim");
     let period = Duration::from_secs_f64(1.0 / args.fps);
@@ -60,6 +87,9 @@ fn main() -> eyre::Result<()> {
         send(&mut node, &mut counters, "color", &color)?;
         send(&mut node, &mut counters, "depth", &depth)?;
         send(&mut node, &mut counters, "camera_info", &info)?;
+        if let Some(d) = &detector {
+            send(&mut node, &mut counters, "detections", &d.detect(&s.robot_truth(index, t), color.frame.clone()))?;
+        }
         index += 1;
         // Late frames are not caught up: a camera drops, it does not burst.
         next += period;

@@ -7,6 +7,7 @@
 use std::collections::VecDeque;
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
+use std::sync::mpsc::SyncSender;
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::time::{Duration, Instant};
 
@@ -17,6 +18,7 @@ use serde::Deserialize;
 
 use super::frames::{self, FrameFormat};
 use super::{BusMessage, FixationDatum, FrameHeader, GazeDatum, Notification, decode, encode_named};
+use crate::scene::truth::FrameTruth;
 
 /// What `v` answers.
 pub const PUPIL_VERSION: &str = "3.5.1";
@@ -412,6 +414,11 @@ impl WorldFrames {
 pub trait WorldFeed: Send {
     /// BGR frame `index`, captured `t` seconds into the run.
     fn frame(&mut self, index: u64, t: f64) -> Result<(u32, u32, Vec<u8>), String>;
+    /// The same frame with its ground truth, where the feed has one (a
+    /// simulated scene); the default has none.
+    fn frame_with_truth(&mut self, index: u64, t: f64) -> Result<(u32, u32, Vec<u8>, Option<FrameTruth>), String> {
+        self.frame(index, t).map(|(w, h, bgr)| (w, h, bgr, None))
+    }
     /// Gaze sample `sample` at `t`: (norm_pos, confidence), None: no gaze.
     fn gaze(&mut self, t: f64, sample: u64) -> Option<([f64; 2], f64)>;
     /// Every frame is the same image (encode it once).
@@ -461,6 +468,19 @@ pub struct SimConfig {
     pub jpeg_quality: i32,
     /// Stop after this many world frames (None: run until stopped).
     pub max_frames: Option<u64>,
+    /// Where each published frame's ground truth goes, when the world has
+    /// one (the simulated detector's input). Never blocks the frame loop:
+    /// a full channel drops the truth and counts it.
+    pub truth: Option<SyncSender<WorldTruth>>,
+}
+
+/// Ground truth of one published world frame: its Pupil frame index and
+/// timestamp, as the frame's header carries them.
+#[derive(Debug, Clone)]
+pub struct WorldTruth {
+    pub index: u64,
+    pub timestamp: f64,
+    pub truth: FrameTruth,
 }
 
 impl Default for SimConfig {
@@ -475,6 +495,7 @@ impl Default for SimConfig {
             publish_gaze: false,
             jpeg_quality: 90,
             max_frames: None,
+            truth: None,
         }
     }
 }
@@ -487,6 +508,8 @@ pub struct SimStats {
     pub gaze: u64,
     pub remote_requests: u64,
     pub notifications: u64,
+    /// Frame truths left out because their consumer was behind.
+    pub truth_dropped: u64,
 }
 
 /// A running simulator: bound sockets and the backbone proxy thread.
@@ -705,8 +728,15 @@ impl SimServer {
             // Stamped with the instant the frame shows (capture time, as
             // Capture does), taken before rendering and encoding.
             let captured = script_now + pupil_offset;
+            let mut truth = None;
             if !reuse {
-                let (w, h, bgr) = self.cfg.world.frame(index, script_now)?;
+                let (w, h, bgr) = if self.cfg.truth.is_some() {
+                    let (w, h, bgr, t) = self.cfg.world.frame_with_truth(index, script_now)?;
+                    truth = t;
+                    (w, h, bgr)
+                } else {
+                    self.cfg.world.frame(index, script_now)?
+                };
                 let blob = frames::encode(self.format, w, h, &bgr, self.cfg.jpeg_quality).map_err(|e| e.to_string())?;
                 encoded = Some((self.format, w, h, Arc::new(blob)));
             }
@@ -721,6 +751,11 @@ impl SimServer {
             };
             self.publish(&[b"frame.world", &encode_named(&header), blob]);
             self.stats.frames += 1;
+            if let (Some(tx), Some(truth)) = (&self.cfg.truth, truth) {
+                if tx.try_send(WorldTruth { index, timestamp: captured, truth }).is_err() {
+                    self.stats.truth_dropped += 1;
+                }
+            }
             index += 1;
         }
         Ok(self.stats.clone())

@@ -263,8 +263,13 @@ impl Scenario {
     /// Robot camera frame `index`: fresh sensor noise, same still scene.
     pub fn render_robot(&self, index: u64, t: f64) -> Result<RobotFrame, String> {
         let (color_bgr, depth) = self.robot_pixels(index)?;
-        let truth = FrameTruth { frame_index: index, t, ..self.robot_truth.clone() };
-        Ok(RobotFrame { color_bgr, depth, truth })
+        Ok(RobotFrame { color_bgr, depth, truth: self.robot_truth(index, t) })
+    }
+
+    /// Ground truth of robot frame `index` (the scene is still: the same
+    /// boxes every frame).
+    pub fn robot_truth(&self, index: u64, t: f64) -> FrameTruth {
+        FrameTruth { frame_index: index, t, ..self.robot_truth.clone() }
     }
 
     /// Colour (bgr8) and depth (device units) of robot frame `index`.
@@ -310,6 +315,10 @@ impl crate::pupil::sim::WorldFeed for UserView {
     fn frame(&mut self, index: u64, t: f64) -> Result<(u32, u32, Vec<u8>), String> {
         let bgr = self.0.render_user_pixels(index, t)?;
         Ok((self.0.head.width, self.0.head.height, bgr))
+    }
+    fn frame_with_truth(&mut self, index: u64, t: f64) -> Result<(u32, u32, Vec<u8>, Option<FrameTruth>), String> {
+        let (bgr, truth) = self.0.render_user(index, t)?;
+        Ok((self.0.head.width, self.0.head.height, bgr, Some(truth)))
     }
     fn gaze(&mut self, t: f64, sample: u64) -> Option<([f64; 2], f64)> {
         self.0.gaze(t, sample).map(|(p, c, _)| (p, c))
