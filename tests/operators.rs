@@ -66,15 +66,19 @@ fn the_gaze_cursor_is_swapped_live_and_comes_back_idle() {
     let loads = run.loads("gaze-cursor");
     assert_eq!(loads.len(), 2, "loaded once, then once more by the swap:\n{}\n{:?}", run.output, done);
     assert!(done[0].0 >= loads[0] && loads[1] >= loads[0] + 5.0, "{loads:?} {done:?}");
-    let selections: Vec<(f64, u64)> = run
+    // (arrival, selection id, its producer's load instant)
+    let selections: Vec<(f64, u64, f64)> = run
         .tagged("CURSOR_DRIVER_SELECTION ")
         .iter()
         .filter_map(|l| {
             let mut w = l.split_whitespace();
-            Some((w.next()?.parse().ok()?, w.next()?.parse().ok()?))
+            Some((w.next()?.parse().ok()?, w.next()?.parse().ok()?, producer_loaded(l)?))
         })
         .collect();
-    let (before, after): (Vec<(f64, u64)>, Vec<(f64, u64)>) = selections.iter().partition(|s| s.0 < loads[1]);
+    assert_eq!(selections.len(), run.tagged("CURSOR_DRIVER_SELECTION ").len(), "every selection names its producer: {}", run.output);
+    let (before, after): (Vec<&(f64, u64, f64)>, Vec<&(f64, u64, f64)>) = selections.iter().partition(|s| s.0 < loads[1]);
+    // The data says which instance answered: the old one before, the new one after.
+    assert!(before.iter().all(|s| s.2 == loads[0]) && after.iter().all(|s| s.2 == loads[1]), "{selections:?} {loads:?}");
     eprintln!("cursor loaded at {loads:?}; selections {selections:?}");
     assert!(!before.is_empty() && !after.is_empty(), "selections before and after the swap: {selections:?}, swap at {}", loads[1]);
     // The swapped-in cursor was idle: its first selection took a whole dwell
@@ -98,15 +102,20 @@ fn the_matcher_is_swapped_live_and_keeps_answering() {
     assert!(run.success, "dataflow failed:\n{}", run.output);
     let loads = run.loads("matcher");
     assert_eq!(loads.len(), 2, "loaded once, then once more by the swap:\n{}\n{:?}", run.output, done);
-    let results: Vec<(f64, u64, bool)> = run
+    // (arrival, selection id, accepted, its producer's load instant)
+    let results: Vec<(f64, u64, bool, f64)> = run
         .tagged("MATCHER_DRIVER_AT ")
         .iter()
         .filter_map(|l| {
             let mut w = l.split_whitespace();
-            Some((w.next()?.parse().ok()?, w.next()?.parse().ok()?, w.next()? == "true"))
+            Some((w.next()?.parse().ok()?, w.next()?.parse().ok()?, w.next()? == "true", producer_loaded(l)?))
         })
         .collect();
     eprintln!("matcher loaded at {loads:?}; results {results:?}");
+    assert_eq!(results.len(), run.tagged("MATCHER_DRIVER_AT ").len(), "every result names its producer: {}", run.output);
+    // Each result names the instance that made it; after the swap, the new one.
+    assert!(results.iter().all(|r| r.3 == loads[0] || r.3 == loads[1]), "{results:?} {loads:?}");
+    assert!(results.iter().filter(|r| r.0 > loads[1] + 0.5).all(|r| r.3 == loads[1]), "{results:?} {loads:?}");
     // The box is found before and after the swap; the new instance answers.
     assert!(results.iter().any(|r| r.0 < loads[1] && r.2) && results.iter().any(|r| r.0 > loads[1] && r.2), "{results:?}");
     // Each selection answered at most once (no duplicate from two instances).
@@ -244,4 +253,9 @@ fn check_localizer_run(run: &eyerac_system_tests::DataflowRun, rrd: &std::path::
     }
     assert_eq!(e["/base/target"]["rows"], 2, "two goals: {e}");
     assert_eq!(run.summaries["live-view"]["dropped"], serde_json::json!({}), "{}", run.summaries["live-view"]);
+}
+
+/// The load instant in a message's `producer` ("… build XXXXXXXX loaded T").
+fn producer_loaded(line: &str) -> Option<f64> {
+    line.split(" loaded ").nth(1)?.split_whitespace().next()?.parse().ok()
 }

@@ -102,6 +102,8 @@ types:
       - { name: dwell_ms, type: Float64 }
       - { name: secondary_classes, type: List<Utf8> }
       - { name: secondary_cutout, type: eyerac/v1/Image }
+      # the build and load instant of the operator that made it (hot swaps show in the data)
+      - { name: producer, type: Utf8 }
   MatchResult:
     arrow: Struct
     description: "Matcher decision for one object of a selection: robot box and class, or rejected with a reason"
@@ -120,6 +122,7 @@ types:
       - { name: robot_frame, type: eyerac/v1/FrameRef }
       # the object's pictogram card in the robot image: TL, TR, BR, BL as x, y pixels, or empty
       - { name: card, type: List<Float64> }
+      - { name: producer, type: Utf8 }
   TaskGoal:
     arrow: Struct
     description: "Task for the robot: target pose and object point cloud in the robot base frame"

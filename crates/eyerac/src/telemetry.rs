@@ -110,18 +110,54 @@ mod tests {
         assert_eq!(v["events"]["connected"], 1);
         assert_eq!(c.dropped_total(), 1);
     }
+
+    #[test]
+    fn producer_names_package_build_and_load_instant() {
+        // This test binary's own executable is mapped: its build fingerprint is stable.
+        let exe = std::env::current_exe().unwrap();
+        let name = exe.file_name().unwrap().to_str().unwrap().to_string();
+        let a = super::producer(&name, "eyerac-x", "0.1.0", 1797195437.1444);
+        let b = super::producer(&name, "eyerac-x", "0.1.0", 1797195440.0);
+        assert!(a.starts_with("eyerac-x 0.1.0 build ") && a.ends_with(" loaded 1797195437.144"), "{a}");
+        let build = |p: &str| p.split_whitespace().nth(3).unwrap().to_string();
+        assert_eq!(build(&a), build(&b), "same file, same build");
+        assert_ne!(build(&a), "unknown", "{a}");
+        assert_ne!(a, b, "another load instant, another producer");
+        assert!(super::producer("no-such-library", "eyerac-x", "0.1.0", 1.0).contains("build unknown"));
+    }
 }
 
-/// Which build of an operator library is loaded into this process: the
-/// mapped file whose path contains `library` (e.g. `eyerac_matcher`), its
-/// size and modification time — a rebuilt or replaced library differs. For
-/// the load line a hot swap is checked by (docs/hot-swap.md).
-pub fn loaded_library(library: &str, package: &str, version: &str) -> String {
+/// The mapped file whose path contains `library`: its path, size and
+/// modification time (a rebuilt or replaced library differs).
+fn mapped_library(library: &str) -> Option<(String, u64, f64)> {
     let maps = std::fs::read_to_string("/proc/self/maps").unwrap_or_default();
-    let Some(path) = maps.lines().filter_map(|l| l.split_whitespace().nth(5)).find(|p| p.contains(library)) else {
-        return format!("{package} {version}");
-    };
-    let meta = std::fs::metadata(path);
+    let path = maps.lines().filter_map(|l| l.split_whitespace().nth(5)).find(|p| p.contains(library))?.to_string();
+    let meta = std::fs::metadata(&path);
     let mtime = meta.as_ref().ok().and_then(|m| m.modified().ok()).and_then(|t| t.duration_since(std::time::UNIX_EPOCH).ok()).map_or(0.0, |d| d.as_secs_f64());
-    format!("{package} {version} from {path} ({} bytes, modified {mtime:.3})", meta.map_or(0, |m| m.len()))
+    let bytes = meta.map_or(0, |m| m.len());
+    Some((path, bytes, mtime))
+}
+
+/// Which build of an operator library is loaded into this process (e.g.
+/// `eyerac_matcher`): path, size and modification time. For the load line
+/// a hot swap is checked by (docs/hot-swap.md).
+pub fn loaded_library(library: &str, package: &str, version: &str) -> String {
+    match mapped_library(library) {
+        Some((path, bytes, mtime)) => format!("{package} {version} from {path} ({bytes} bytes, modified {mtime:.3})"),
+        None => format!("{package} {version}"),
+    }
+}
+
+/// The short identity an operator puts in its messages (`producer`): its
+/// package and version, a build fingerprint (FNV-1a of the loaded file's
+/// size and modification time) and the instant it was loaded — so data
+/// made after a hot swap names the instance that made it.
+pub fn producer(library: &str, package: &str, version: &str, loaded_at: f64) -> String {
+    let build = mapped_library(library).map_or_else(|| "unknown".to_string(), |(_, bytes, mtime)| format!("{:08x}", fnv1a(format!("{bytes}:{mtime:.3}").as_bytes()) as u32));
+    format!("{package} {version} build {build} loaded {loaded_at:.3}")
+}
+
+/// FNV-1a, 64 bits: a cheap fingerprint (model files, builds; not security).
+pub fn fnv1a(bytes: &[u8]) -> u64 {
+    bytes.iter().fold(0xcbf2_9ce4_8422_2325u64, |h, &b| (h ^ b as u64).wrapping_mul(0x0000_0100_0000_01b3))
 }

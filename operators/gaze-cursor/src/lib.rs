@@ -17,24 +17,26 @@ use dora_operator_api::{DoraOperator, DoraOutputSender, DoraStatus, Event, regis
 use eyerac::catalog::Catalog;
 use eyerac::gaze_cursor::{CursorConfig, GazeCursor, Output};
 use eyerac::pupil::clock::host_now;
-use eyerac::schema::{Detections, Fixation, GoalStatus, Image, MatchResult, Message};
+use eyerac::schema::{Detections, Fixation, GoalStatus, Image, MatchResult, Message, Selection};
 use eyerac::telemetry::Counters;
 
 register_operator!(GazeCursorOperator);
 
 pub struct GazeCursorOperator {
     cursor: Option<GazeCursor>,
+    /// This instance's identity, in every selection it sends.
+    producer: String,
     counters: Counters,
     seen_drops: BTreeMap<&'static str, u64>,
 }
 
 impl Default for GazeCursorOperator {
     fn default() -> Self {
-        Self { cursor: None, counters: Counters::new("gaze-cursor"), seen_drops: BTreeMap::new() }
+        Self { cursor: None, producer: String::new(), counters: Counters::new("gaze-cursor"), seen_drops: BTreeMap::new() }
     }
 }
 
-fn start() -> Result<GazeCursor, String> {
+fn start() -> Result<(GazeCursor, String), String> {
     let path = std::env::var("GAZE_CATALOG").unwrap_or_else(|_| "config/tasks.yml".into());
     let catalog = Catalog::load(std::path::Path::new(&path))?;
     let mut cfg = CursorConfig::from_settings(eyerac::settings::env)?;
@@ -42,9 +44,11 @@ fn start() -> Result<GazeCursor, String> {
     cfg.first_selection_id = (host_now() * 1000.0) as u64;
     eprintln!("gaze-cursor: catalog {path} ({} tasks), {cfg:?}", catalog.tasks.len());
     // The line a hot swap is checked by: which build answers from when.
-    let lib = eyerac::telemetry::loaded_library("eyerac_gaze_cursor", env!("CARGO_PKG_NAME"), env!("CARGO_PKG_VERSION"));
-    eprintln!("gaze-cursor: loaded {lib} (pid {}), started {:.3}", std::process::id(), host_now());
-    GazeCursor::new(cfg, catalog)
+    let (package, version) = (env!("CARGO_PKG_NAME"), env!("CARGO_PKG_VERSION"));
+    let lib = eyerac::telemetry::loaded_library("eyerac_gaze_cursor", package, version);
+    let started = host_now();
+    eprintln!("gaze-cursor: loaded {lib} (pid {}), started {started:.3}", std::process::id());
+    Ok((GazeCursor::new(cfg, catalog)?, eyerac::telemetry::producer("eyerac_gaze_cursor", package, version, started)))
 }
 
 impl GazeCursorOperator {
@@ -71,7 +75,8 @@ impl GazeCursorOperator {
 impl DoraOperator for GazeCursorOperator {
     fn on_event(&mut self, event: &Event, sender: &mut DoraOutputSender) -> Result<DoraStatus, String> {
         if self.cursor.is_none() {
-            self.cursor = Some(start().map_err(|e| format!("gaze-cursor: {e}"))?);
+            let (cursor, producer) = start().map_err(|e| format!("gaze-cursor: {e}"))?;
+            (self.cursor, self.producer) = (Some(cursor), producer);
         }
         let now = host_now();
         let out = match event {
@@ -95,7 +100,7 @@ impl DoraOperator for GazeCursorOperator {
         };
         for o in out {
             let (name, array) = match o {
-                Output::Selection(s) => ("selection", s.to_arrow()),
+                Output::Selection(s) => ("selection", Selection { producer: self.producer.clone(), ..s }.to_arrow()),
                 Output::Cue(c) => {
                     eprintln!("gaze-cursor: cue {} ({}): {}", c.kind.as_str(), c.task, c.text);
                     ("cue", c.to_arrow())

@@ -23,10 +23,12 @@ register_operator!(MatcherOperator);
 
 pub struct MatcherOperator {
     service: Result<MatcherService, String>,
+    /// This instance's identity, in every result it sends.
+    producer: String,
     counters: Counters,
 }
 
-fn start() -> Result<MatcherService, String> {
+fn start() -> Result<(MatcherService, String), String> {
     let d = MatcherConfig::default();
     let cfg = MatcherConfig {
         ratio: number(&env, "MATCH_RATIO", d.ratio)?,
@@ -50,18 +52,21 @@ fn start() -> Result<MatcherService, String> {
     .validate()?;
     eprintln!("matcher: {:?}", s.cfg);
     // The line a hot swap is checked by: which build answers from when.
-    let lib = eyerac::telemetry::loaded_library("eyerac_matcher", env!("CARGO_PKG_NAME"), env!("CARGO_PKG_VERSION"));
-    eprintln!("matcher: loaded {lib} (pid {}), started {:.3}", std::process::id(), eyerac::pupil::clock::host_now());
-    Ok(s)
+    let (package, version) = (env!("CARGO_PKG_NAME"), env!("CARGO_PKG_VERSION"));
+    let lib = eyerac::telemetry::loaded_library("eyerac_matcher", package, version);
+    let started = host_now();
+    eprintln!("matcher: loaded {lib} (pid {}), started {started:.3}", std::process::id());
+    Ok((s, eyerac::telemetry::producer("eyerac_matcher", package, version, started)))
 }
 
 impl Default for MatcherOperator {
     fn default() -> Self {
-        let service = start();
-        if let Err(e) = &service {
+        let started = start();
+        if let Err(e) = &started {
             eprintln!("matcher: cannot start: {e}");
         }
-        Self { service, counters: Counters::new("matcher") }
+        let producer = started.as_ref().map(|s| s.1.clone()).unwrap_or_default();
+        Self { service: started.map(|s| s.0), producer, counters: Counters::new("matcher") }
     }
 }
 
@@ -97,7 +102,8 @@ impl DoraOperator for MatcherOperator {
             }
             _ => Vec::new(),
         };
-        for r in results {
+        for mut r in results {
+            r.producer.clone_from(&self.producer);
             match &r.object {
                 Ok((b, _)) => eprintln!("matcher: selection {} {} {}: {} box at ({:.0}, {:.0}), {} inliers", r.selection_id, r.task, r.role.as_str(), b.label, b.x, b.y, r.inliers),
                 Err(why) => eprintln!("matcher: selection {} {} {}: rejected: {why}", r.selection_id, r.task, r.role.as_str()),

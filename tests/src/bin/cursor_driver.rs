@@ -105,7 +105,7 @@ fn main() -> eyre::Result<()> {
                     "selection" => {
                         let s = Selection::from_arrow(data.as_array().as_ref())?;
                         eprintln!("cursor-driver: selection {} {} cutout {}x{}", s.selection_id, s.task, s.cutout.width, s.cutout.height);
-                        println!("CURSOR_DRIVER_SELECTION {now:.3} {}", s.selection_id);
+                        println!("CURSOR_DRIVER_SELECTION {now:.3} {} {}", s.selection_id, s.producer);
                         let g = GoalStatus { goal_id: goal_id_for(s.selection_id), status: GoalState::Accepted, message: String::new(), timestamp: now };
                         send(&mut node, &mut counters, "goal_status", g.to_arrow())?;
                         pending_done.push((s.selection_id, now + 0.3));

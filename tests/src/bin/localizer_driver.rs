@@ -46,6 +46,7 @@ fn main() -> eyre::Result<()> {
         robot_frame: f.clone(),
         // As an in-the-wild match: no homography, so no card placement.
         card: None,
+        producer: "localizer-driver".into(),
     };
     while let Some(event) = events.recv() {
         let Event::Input { id, data, .. } = event else {

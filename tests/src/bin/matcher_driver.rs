@@ -71,7 +71,7 @@ fn main() -> eyre::Result<()> {
                             Err(e) => format!("rejected {e}"),
                         };
                         println!("MATCHER_DRIVER_RESULT {} {} {} {:?} {what}", r.selection_id, r.task, r.role.as_str(), r.method.map(|m| m.as_str()));
-                        println!("MATCHER_DRIVER_AT {now:.3} {} {}", r.selection_id, r.object.is_ok());
+                        println!("MATCHER_DRIVER_AT {now:.3} {} {} {}", r.selection_id, r.object.is_ok(), r.producer);
                     }
                     _ => {}
                 }

@@ -204,11 +204,6 @@ fn runtime() -> Result<ort::environment::Environment, String> {
     .clone()
 }
 
-/// FNV-1a, 64 bits: a cheap fingerprint of a model file (not security).
-fn fnv1a(bytes: &[u8]) -> u64 {
-    bytes.iter().fold(0xcbf2_9ce4_8422_2325u64, |h, &b| (h ^ b as u64).wrapping_mul(0x0000_0100_0000_01b3))
-}
-
 impl Detector {
     /// Loads and checks a model; every problem is an error naming the file:
     /// no ONNX Runtime, missing or malformed file, unexpected inputs or
@@ -246,7 +241,7 @@ impl Detector {
         let stem = path.file_stem().map(|s| s.to_string_lossy().to_string()).unwrap_or_default();
         // The file's digest too: two exports with the same name and metadata
         // (a retrained model put in place) are told apart downstream.
-        let digest = std::fs::read(&path).map(|b| fnv1a(&b)).map_err(|e| ctx(e.to_string()))?;
+        let digest = std::fs::read(&path).map(|b| crate::telemetry::fnv1a(&b)).map_err(|e| ctx(e.to_string()))?;
         let model_name = format!("{stem} ({}, {}) {} classes #{:08x}", description.trim(), version.trim(), names.len(), digest >> 32);
         Ok(Self { cfg, session, names, input_w: iw as u32, input_h: ih as u32, model_name })
     }

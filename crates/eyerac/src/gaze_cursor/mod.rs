@@ -425,6 +425,7 @@ impl GazeCursor {
             dwell_ms: (r.end - r.start) * 1000.0,
             secondary_classes: task.secondary.as_ref().map(|s| s.objects.clone()).unwrap_or_default(),
             secondary_cutout: None,
+            producer: String::new(), // the operator names itself
         };
         match task.secondary.clone() {
             Some(sec) => {

@@ -132,6 +132,7 @@ fn result(s: &Selection, role: ObjectRole, frame: &FrameRef, d: Decision, dets: 
         score: d.score,
         robot_frame: frame.clone(),
         card: d.card,
+        producer: String::new(), // the operator names itself
     }
 }
 

@@ -544,6 +544,10 @@ pub struct Selection {
     /// Class names for the secondary object; empty when the task needs none.
     pub secondary_classes: Vec<String>,
     pub secondary_cutout: Option<Image>,
+    /// Which build of the gaze cursor, loaded when, made it
+    /// (`telemetry::producer`; empty in-process): a hot swap is visible
+    /// in the data.
+    pub producer: String,
 }
 impl Nested for Selection {
     fn to_row(&self) -> Row {
@@ -559,6 +563,7 @@ impl Nested for Selection {
             .f64("dwell_ms", self.dwell_ms)
             .strs("secondary_classes", &self.secondary_classes)
             .opt_child("secondary_cutout", self.secondary_cutout.as_ref())
+            .str("producer", &self.producer)
     }
     fn from_reader(r: &Reader<'_>) -> Result<Self, SchemaError> {
         Ok(Self {
@@ -573,6 +578,7 @@ impl Nested for Selection {
             dwell_ms: r.f64("dwell_ms")?,
             secondary_classes: r.strs("secondary_classes")?,
             secondary_cutout: r.opt_child("secondary_cutout")?,
+            producer: r.str("producer")?,
         })
     }
 }
@@ -642,6 +648,8 @@ pub struct MatchResult {
     /// pixels), where the matcher's homography placed it: not the object's
     /// surface, so the localizer leaves its depth out.
     pub card: Option<[[f32; 2]; 4]>,
+    /// Which build of the matcher, loaded when, decided (as `Selection::producer`).
+    pub producer: String,
 }
 impl Default for MatchResult {
     fn default() -> Self {
@@ -656,6 +664,7 @@ impl Default for MatchResult {
             score: 0.0,
             robot_frame: FrameRef::default(),
             card: None,
+            producer: String::new(),
         }
     }
 }
@@ -679,6 +688,7 @@ impl Nested for MatchResult {
             .f64("score", self.score)
             .child("robot_frame", &self.robot_frame)
             .f64s("card", &self.card.map_or_else(Vec::new, |q| q.iter().flatten().map(|&v| v as f64).collect()))
+            .str("producer", &self.producer)
     }
     fn from_reader(r: &Reader<'_>) -> Result<Self, SchemaError> {
         let invalid = |field: &str, reason: String| SchemaError::Invalid { field: field.into(), reason };
@@ -709,6 +719,7 @@ impl Nested for MatchResult {
                 v if v.len() == 8 && v.iter().all(|x| x.is_finite()) => Some([0, 1, 2, 3].map(|i| [v[2 * i] as f32, v[2 * i + 1] as f32])),
                 v => return Err(invalid("card", format!("{} values, want 8 finite corner coordinates or none", v.len()))),
             },
+            producer: r.str("producer")?,
         })
     }
 }

@@ -103,6 +103,7 @@ fn every_message_round_trips() {
             dwell_ms: 812.0,
             secondary_classes: vec!["cup".into(), "mug".into()],
             secondary_cutout,
+            producer: "eyerac-gaze-cursor 0.1.0 build 0a1b2c3d loaded 1797195437.144".into(),
         });
     }
     round_trip(&MatchResult {
@@ -116,6 +117,7 @@ fn every_message_round_trips() {
         score: 17.0,
         robot_frame: frame("robot", 8),
         card: Some([[101.5, 40.0], [130.0, 41.0], [129.0, 70.25], [100.0, 69.0]]),
+        producer: "eyerac-matcher 0.1.0 build 0a1b2c3d loaded 1797195437.144".into(),
     });
     round_trip(&MatchResult {
         role: ObjectRole::Secondary,
