@@ -11,7 +11,8 @@
 # - `action: cancel`: the stop pictogram, the one thing that acts while the
 #   robot is busy.
 # - `pictogram.icons`: SVG icons from assets/icons (licence recorded there),
-#   drawn inside the common frame; `frame`: black (task) or stop (red octagon).
+#   drawn inside the common frame; `frame`: black (task) or stop (red octagon);
+#   `layout` for two icons: pour (fill cup) or give (hand over).
 version: 1
 tasks:
   - name: drink
@@ -52,3 +53,10 @@ tasks:
     objects: []
     action: cancel
     cue: stop
+  # Added after the paper's set, the way any task is added (docs/adding-a-task.md):
+  # an entry at the end (existing class ids stay), an icon, the objects it
+  # accepts; its robot side is the example operator operators/hand-over.
+  - name: hand-over
+    pictogram: { icons: [mdi/package-up, mdi/hand-extended], layout: give }
+    objects: [book, box, bottle, cup]
+    cue: hand over

@@ -158,7 +158,7 @@ mod tests {
         let c = shipped();
         assert_eq!(
             c.pictogram_classes(),
-            ["drink", "fill-cup", "eat", "scratch", "switch-light", "brush", "pick", "place", "stop"]
+            ["drink", "fill-cup", "eat", "scratch", "switch-light", "brush", "pick", "place", "stop", "hand-over"]
         );
         let fill = c.task("fill-cup").unwrap();
         assert_eq!(fill.objects, ["bottle"]);

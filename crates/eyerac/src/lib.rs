@@ -10,6 +10,7 @@ pub mod cvmat;
 pub mod detector;
 pub mod feedback;
 pub mod gaze_cursor;
+pub mod hand_over;
 pub mod localizer;
 pub mod matcher;
 pub mod monitor;

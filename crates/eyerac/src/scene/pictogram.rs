@@ -46,6 +46,10 @@ pub fn group(task: &Task, icons_dir: &Path) -> Result<String, String> {
         (Some("pour"), [from, into]) => format!(
             "<g transform=\"translate(14,12) scale(1.9) rotate(-50 12 12)\">{from}</g><g transform=\"translate(44,42) scale(1.75)\">{into}</g>"
         ),
+        // An object held out on an open hand (hand over).
+        (Some("give"), [object, hand]) => format!(
+            "<g transform=\"translate(46,13) scale(1.6)\">{object}</g><g transform=\"translate(11,37) scale(2.15)\">{hand}</g>"
+        ),
         (layout, _) => return Err(format!("task {:?}: layout {layout:?} with {} icons", task.name, icons.len())),
     };
     Ok(format!("{frame}<g fill=\"{ink}\">{placed}</g>"))

@@ -339,18 +339,23 @@ fn simulated_detector_misses_and_jitter_are_seeded_bounded_and_as_configured() {
 fn simulated_pictogram_detections_name_the_tasks_of_the_cards_in_view() {
     use super::detector::SimulatedDetector;
     use super::export::DatasetKind;
-    let s = su("su1");
     let catalog = crate::catalog::Catalog::load(&repo().join("config/tasks.yml")).unwrap();
     let mut seen = 0;
-    for i in 0..6 {
+    let mut tasks = std::collections::BTreeSet::new();
+    // SU1, and the scenario of the task added after the paper's set.
+    let (su1, hand_over) = (su("su1"), su("hand-over"));
+    for (i, s) in (0..6).map(|i| (i, &su1)).chain((0..2).map(|i| (i, &hand_over))) {
         let t = 1.0 + i as f64 * 1.7;
         let (_, truth) = s.render_user(i, t).unwrap();
         let d = SimulatedDetector::new(DatasetKind::Pictograms).detect(&truth, crate::schema::FrameRef { camera_id: "world".into(), frame_index: i, timestamp: t, host_timestamp: t });
         for (b, c) in d.boxes.iter().zip(&d.class_ids) {
             assert_eq!(catalog.pictogram_classes()[*c as usize], b.label, "class id is the task's catalog position");
             assert!(catalog.task(&b.label).is_some());
+            tasks.insert(b.label.clone());
             seen += 1;
         }
     }
     assert!(seen > 0, "SU1's user sees pictograms");
+    assert!(["drink", "place", "pick", "hand-over"].iter().all(|t| tasks.contains(*t)), "{tasks:?}");
+    assert_eq!(catalog.pictogram_classes().iter().position(|c| c == "hand-over"), Some(9), "appended: the paper's class ids stay");
 }

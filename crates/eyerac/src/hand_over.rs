@@ -1,0 +1,152 @@
+//! The hand-over task's robot side: the example of a task added after the
+//! paper's set (docs/adding-a-task.md), run by `operators/hand-over`.
+//!
+//! A task operator sits on the goal path between the localizer and the
+//! arm. Goals of its task become a task-specific goal — here: grasp the
+//! object at the top of its points from above, then bring it to a fixed
+//! hand-over pose in front of the user (`secondary_target`). Goals of any
+//! other task pass unchanged; a goal of its task that it cannot plan is
+//! refused with a reason (an aborted status back to the gaze cursor), never
+//! sent on half-planned.
+
+use crate::schema::{GoalState, GoalStatus, Pose, Quaternion, TaskGoal, Vector3};
+use crate::settings::number;
+
+#[derive(Debug, Clone, PartialEq)]
+pub struct HandOver {
+    /// The catalog task this operator acts for.
+    pub task: String,
+    /// Where the user takes the object, robot base frame.
+    pub handover: Pose,
+    /// Grasp this far above the object's top, metres.
+    pub grasp_clearance_m: f64,
+}
+
+#[derive(Debug, Clone, PartialEq)]
+pub enum Decision {
+    /// Not this operator's task: forwarded as it came.
+    Pass(TaskGoal),
+    /// This task, planned: the goal the arm gets instead.
+    Plan(TaskGoal),
+    /// This task, not plannable: nothing goes to the arm.
+    Refuse(GoalStatus),
+}
+
+/// Tool pointing straight down (its z along the base's −z): a half turn
+/// about x.
+const TOP_DOWN: Quaternion = Quaternion { x: 1.0, y: 0.0, z: 0.0, w: 0.0 };
+
+impl HandOver {
+    /// Settings: `HANDOVER_TASK` (hand-over), `HANDOVER_X/Y/Z` (the
+    /// hand-over position, m; 0.30, 0.25, 0.30: in front of a user seated at
+    /// the arm's left), `HANDOVER_CLEARANCE_M` (0.0).
+    pub fn from_settings(get: impl Fn(&str) -> Option<String>) -> Result<Self, String> {
+        let task = get("HANDOVER_TASK").unwrap_or_else(|| "hand-over".into());
+        let position = Vector3 { x: number(&get, "HANDOVER_X", 0.30)?, y: number(&get, "HANDOVER_Y", 0.25)?, z: number(&get, "HANDOVER_Z", 0.30)? };
+        let grasp_clearance_m = number(&get, "HANDOVER_CLEARANCE_M", 0.0)?;
+        if !(0.0..=0.2).contains(&grasp_clearance_m) {
+            return Err(format!("HANDOVER_CLEARANCE_M={grasp_clearance_m}: expected 0–0.2 m"));
+        }
+        Ok(Self { task, handover: Pose { position, orientation: Quaternion::default() }, grasp_clearance_m })
+    }
+
+    pub fn on_goal(&self, g: TaskGoal, now: f64) -> Decision {
+        if g.task != self.task {
+            return Decision::Pass(g);
+        }
+        let refuse = |why: String| Decision::Refuse(GoalStatus { goal_id: g.goal_id.clone(), status: GoalState::Aborted, message: format!("{}: {why}", self.task), timestamp: now });
+        let p = &g.target.position;
+        let e = &g.extent;
+        if ![p.x, p.y, p.z].iter().all(|v| v.is_finite()) {
+            return refuse("target is not finite".into());
+        }
+        if ![e.x, e.y, e.z].iter().all(|v| v.is_finite() && *v >= 0.0) {
+            return refuse(format!("object extent ({:.3}, {:.3}, {:.3}) m is not a size", e.x, e.y, e.z));
+        }
+        if g.secondary_target.is_some() {
+            // The catalog's hand-over has no second object: such a goal was
+            // made for another task definition.
+            return refuse("goal already has a second target".into());
+        }
+        let grasp = Pose { position: Vector3 { x: p.x, y: p.y, z: p.z + e.z / 2.0 + self.grasp_clearance_m }, orientation: TOP_DOWN };
+        Decision::Plan(TaskGoal { target: grasp, secondary_target: Some(self.handover.clone()), ..g })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::schema::PointCloud;
+
+    fn goal(task: &str) -> TaskGoal {
+        TaskGoal {
+            goal_id: "selection-7".into(),
+            selection_id: 7,
+            task: task.into(),
+            frame_id: "base".into(),
+            target: Pose { position: Vector3 { x: 0.64, y: 0.02, z: 0.11 }, orientation: Quaternion::default() },
+            extent: Vector3 { x: 0.04, y: 0.15, z: 0.22 },
+            points: PointCloud::from_points(&[[0.64, 0.02, 0.0], [0.64, 0.02, 0.22]]),
+            secondary_target: None,
+            timestamp: 5.0,
+        }
+    }
+
+    fn op() -> HandOver {
+        HandOver::from_settings(|_| None).unwrap()
+    }
+
+    #[test]
+    fn its_task_is_planned_top_grasp_then_the_hand_over_pose() {
+        let Decision::Plan(p) = op().on_goal(goal("hand-over"), 6.0) else { panic!("planned") };
+        let t = &p.target.position;
+        assert!((t.x - 0.64).abs() < 1e-12 && (t.y - 0.02).abs() < 1e-12 && (t.z - 0.22).abs() < 1e-12, "grasp at the top: {t:?}");
+        assert_eq!(p.target.orientation, TOP_DOWN);
+        let h = p.secondary_target.unwrap().position;
+        assert_eq!((h.x, h.y, h.z), (0.30, 0.25, 0.30));
+        // Identity, object and cloud unchanged: the gaze cursor still follows it.
+        let g = goal("hand-over");
+        assert_eq!((p.goal_id, p.selection_id, p.task, p.points, p.extent), (g.goal_id, g.selection_id, g.task, g.points, g.extent));
+    }
+
+    #[test]
+    fn other_tasks_pass_unchanged() {
+        for task in ["drink", "pick", "fill-cup"] {
+            assert_eq!(op().on_goal(goal(task), 6.0), Decision::Pass(goal(task)));
+        }
+    }
+
+    #[test]
+    fn an_unplannable_goal_of_its_task_is_refused_with_the_reason() {
+        let mut no_size = goal("hand-over");
+        no_size.extent.z = f64::NAN;
+        let mut two = goal("hand-over");
+        two.secondary_target = Some(Pose::default());
+        let mut lost = goal("hand-over");
+        lost.target.position.x = f64::INFINITY;
+        for (g, why) in [(no_size, "not a size"), (two, "second target"), (lost, "not finite")] {
+            match op().on_goal(g, 6.0) {
+                Decision::Refuse(s) => {
+                    assert_eq!((s.goal_id.as_str(), s.status), ("selection-7", GoalState::Aborted));
+                    assert!(s.message.contains(why), "{}", s.message);
+                }
+                d => panic!("{why}: {d:?}"),
+            }
+        }
+    }
+
+    #[test]
+    fn settings_move_the_hand_over_pose_and_bad_ones_are_named() {
+        let get = |k: &str| match k {
+            "HANDOVER_X" => Some("0.2".to_string()),
+            "HANDOVER_TASK" => Some("give".to_string()),
+            _ => None,
+        };
+        let o = HandOver::from_settings(get).unwrap();
+        assert_eq!((o.task.as_str(), o.handover.position.x), ("give", 0.2));
+        let bad = HandOver::from_settings(|k: &str| (k == "HANDOVER_Z").then(|| "high".to_string())).unwrap_err();
+        assert!(bad.contains("HANDOVER_Z"), "{bad}");
+        let far = HandOver::from_settings(|k: &str| (k == "HANDOVER_CLEARANCE_M").then(|| "0.5".to_string())).unwrap_err();
+        assert!(far.contains("CLEARANCE"), "{far}");
+    }
+}
