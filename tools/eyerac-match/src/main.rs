@@ -39,6 +39,10 @@ enum Cmd {
         /// Selections per scenario (one per pictogram look, in script order).
         #[arg(long, default_value_t = 24)]
         selections: usize,
+        /// Also print each look's decision under each setting (object looked
+        /// at → box chosen, or the rejection reason).
+        #[arg(long)]
+        detail: bool,
     },
     /// Sweeps the thresholds (every combination of the lists) on SU
     /// scenarios and prints success / sent / false-send rates per setting:
@@ -192,7 +196,7 @@ fn variants() -> Vec<Variant> {
     .collect()
 }
 
-fn su(paths: &[PathBuf], n: usize, variants: &[Variant]) -> eyre::Result<()> {
+fn su(paths: &[PathBuf], n: usize, variants: &[Variant], detail: bool) -> eyre::Result<()> {
     println!("Matcher on the SU cases: oracle robot detections (scene truth boxes, visible ≥ 30 %), cutouts as the gaze cursor cuts them");
     println!("from the user's frame mid-look; sent = a box was chosen; success = sent and the same object; false = sent, wrong object.");
     for path in paths {
@@ -214,6 +218,10 @@ fn su(paths: &[PathBuf], n: usize, variants: &[Variant]) -> eyre::Result<()> {
                 let mut settled = None;
                 for g in robot.frames.iter().take(confirm.n) {
                     let d = find_object(cfg, &f, &look.allowed, g, dets, None).map_err(|e| eyre!(e))?;
+                    if detail {
+                        let what = d.object.as_ref().map_or_else(|why| format!("rejected: {why}"), |&j| format!("{} ({} inliers)", robot.object_ids[j], d.inliers));
+                        println!("  look {i} at {} — {}: {what}", look.object_id, variants[v].0);
+                    }
                     let object = d.object.map(|i| (dets.boxes[i].clone(), dets.class_ids[i]));
                     votes.push(vec![MatchResult { object, ..MatchResult::default() }]);
                     settled = verdict(*confirm, &votes);
@@ -256,7 +264,7 @@ fn su(paths: &[PathBuf], n: usize, variants: &[Variant]) -> eyre::Result<()> {
 fn main() -> eyre::Result<()> {
     match Cli::parse().cmd {
         Cmd::Table3 { repeats } => table3(repeats),
-        Cmd::Su { scenarios, selections } => su(&scenarios, selections, &variants()),
+        Cmd::Su { scenarios, selections, detail } => su(&scenarios, selections, &variants(), detail),
         Cmd::Calibrate { scenarios, selections, ratio, min_matches, min_inliers, cutout_scale, mask_pictogram, min_object_inliers, surround } => {
             let mut grid = Vec::new();
             for &r in &ratio {
@@ -286,7 +294,7 @@ fn main() -> eyre::Result<()> {
                     }
                 }
             }
-            su(&scenarios, selections, &grid)
+            su(&scenarios, selections, &grid, false)
         }
     }
 }
