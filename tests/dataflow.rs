@@ -153,3 +153,79 @@ fn the_looks_became_the_right_goals_and_the_user_heard_them(run: &eyerac_system_
     assert_eq!(cursor["dropped"].get("no-image-for-frame"), None, "{cursor}");
     assert_eq!(run.summaries["feedback"]["dropped"], serde_json::json!({}), "{}", run.summaries["feedback"]);
 }
+
+/// `(node id, machine id)` of every node with a `deploy: {machine}`.
+fn placement_of(yaml: &serde_yaml::Value) -> Vec<(String, String)> {
+    yaml["nodes"].as_sequence().into_iter().flatten().filter_map(|n| Some((n["id"].as_str()?.to_string(), n["deploy"]["machine"].as_str()?.to_string()))).collect()
+}
+
+#[test]
+fn the_distributed_variant_is_the_embedded_default_placed_on_two_machines() {
+    let root = repo_root();
+    let read = |f: &str| -> serde_yaml::Value { serde_yaml::from_str(&std::fs::read_to_string(root.join(f)).unwrap()).unwrap() };
+    let (embedded, mut distributed) = (read("dataflow.embedded.yml"), read("dataflow.distributed.yml"));
+    let placement = placement_of(&distributed);
+    let on = |m: &str| placement.iter().filter(|p| p.1 == m).map(|p| p.0.as_str()).collect::<Vec<_>>();
+    assert_eq!(on("gpu"), ["matcher", "localizer"], "{placement:?}");
+    assert!(["pupil-capture-sim", "pupil-source", "robot-camera-sim", "gaze-cursor", "robot-sim", "feedback"].iter().all(|n| on("wheelchair").contains(n)), "{placement:?}");
+    // Its data paths and operator libraries are given from the daemon's
+    // working folder (`../../`).
+    let from_root = |v: &mut serde_yaml::Value| {
+        if let Some(t) = v.as_str().filter(|t| t.contains("../../")) {
+            *v = t.replace("../../", "").into();
+        }
+    };
+    for node in distributed["nodes"].as_sequence_mut().unwrap() {
+        node.as_mapping_mut().unwrap().remove("deploy");
+        if let Some(args) = node.get_mut("args") {
+            from_root(args);
+        }
+        let mut envs: Vec<&mut serde_yaml::Value> = Vec::new();
+        let (env, ops) = match node.as_mapping_mut() {
+            Some(m) => {
+                let mut env = None;
+                let mut ops = None;
+                for (k, v) in m.iter_mut() {
+                    match k.as_str() {
+                        Some("env") => env = Some(v),
+                        Some("operators") => ops = Some(v),
+                        _ => {}
+                    }
+                }
+                (env, ops)
+            }
+            None => (None, None),
+        };
+        envs.extend(env);
+        for op in ops.and_then(|o| o.as_sequence_mut()).into_iter().flatten() {
+            // An operator's library is opened from the working folder too.
+            if let Some(lib) = op.get_mut("shared-library") {
+                from_root(lib);
+            }
+            envs.extend(op.get_mut("env"));
+        }
+        for (_, v) in envs.into_iter().filter_map(|e| e.as_mapping_mut()).flatten() {
+            from_root(v);
+        }
+    }
+    let nodes = |y: &serde_yaml::Value| y["nodes"].as_sequence().cloned().unwrap_or_default();
+    let differ: Vec<String> = nodes(&distributed).iter().zip(nodes(&embedded)).filter(|(a, b)| *a != b).map(|(a, _)| a["id"].as_str().unwrap_or("?").to_string()).collect();
+    assert!(distributed == embedded, "dataflow.distributed.yml must be dataflow.embedded.yml plus deploy keys (and ../../ paths); differs at {differ:?}");
+    assert_eq!(placement.len(), embedded["nodes"].as_sequence().unwrap().len(), "every node placed");
+
+    // Run on a coordinator and two daemons on loopback: the same loop
+    // closes, with the matcher and localizer on the other machine.
+    let wav = std::env::temp_dir().join(format!("eyerac-feedback-distributed-{}.wav", std::process::id()));
+    let placement: Vec<(&str, &str)> = placement.iter().map(|(n, m)| (n.as_str(), m.as_str())).collect();
+    let run = eyerac_system_tests::run_distributed(
+        "dataflow.distributed.yml",
+        &placement,
+        Duration::from_secs(30),
+        &[("FEEDBACK_AUDIO", "wav"), ("FEEDBACK_WAV", wav.to_str().unwrap()), ("LIVE_VIEW_SAVE", "")],
+    );
+    assert!(run.success, "dataflow failed:\n{}", run.output);
+    for (node, input) in [("matcher", "selection"), ("localizer", "match_result"), ("gaze-cursor", "match_result"), ("robot-sim", "goal"), ("localizer", "goal_status")] {
+        assert!(run.summaries.get(node).and_then(|s| s["received"][input].as_u64()).unwrap_or(0) > 0, "{node}/{input}: nothing crossed\n{}", run.output);
+    }
+    the_looks_became_the_right_goals_and_the_user_heard_them(&run, &wav);
+}

@@ -1,0 +1,227 @@
+# EyeRAC embedded default across two machines (dora coordinator + a
+# daemon per machine): the same nodes, inputs and settings as
+# dataflow.embedded.yml (tests/dataflow.rs checks that nothing but the
+# `deploy:` keys and the `../../` of data and library paths differ — change both
+# together), placed as on a wheelchair
+# with a GPU box beside it:
+#   wheelchair  the sources (simulated Pupil Capture + Pupil source, robot
+#               camera), the gaze cursor, the user's feedback, the arm, the
+#               monitor and live view
+#   gpu         the matcher and the localizer (and the YOLO detectors, once
+#               trained models exist: with the simulated detectors they are
+#               inside the sources)
+# Each node runs in its daemon's working folder for the dataflow,
+# `_work/<dataflow id>/` under the folder the daemon was started in, so the
+# data files nodes open and the operators' libraries are given as `../../…`
+# (node executables resolve from this file's folder; start daemons in the
+# repository root); the recordings (feedback WAV, live view) land in that
+# working folder's out/ unless FEEDBACK_WAV / LIVE_VIEW_SAVE say otherwise.
+# Run it (docs/distributed.md; daemons started in the repository root):
+#   dora coordinator --interface 0.0.0.0 --port 6013
+#   dora daemon --machine-id wheelchair --coordinator-addr COORD_IP --zenoh-peer tcp/COORD_IP:7447
+#   dora daemon --machine-id gpu        --coordinator-addr COORD_IP --zenoh-peer tcp/COORD_IP:7447
+#   dora build dataflow.distributed.yml && dora start dataflow.distributed.yml --name eyerac --attach
+strict_types: true
+nodes:
+  - id: pupil-capture-sim
+    deploy: { machine: wheelchair }
+    build: cargo build --release --workspace --locked
+    path: target/release/eyerac-pupil-capture-sim
+    args: --host 127.0.0.1 --port 50120 --scenario ../../scenarios/su1.yml --fps 10 --render-scale 0.5 --simulate-pictogram-detector
+    outputs: [pictograms]
+    output_types:
+      pictograms: eyerac/v1/Detections
+
+  - id: robot-camera-sim
+    deploy: { machine: wheelchair }
+    build: cargo build --release --workspace --locked
+    path: target/release/eyerac-robot-camera-sim
+    args: --scenario ../../scenarios/su1.yml --fps 10 --simulate-object-detector
+    shared_memory_pool_size: 32MB
+    outputs: [color, depth, camera_info, detections]
+    output_types:
+      color: eyerac/v1/Image
+      depth: eyerac/v1/DepthImage
+      camera_info: eyerac/v1/CameraInfo
+      detections: eyerac/v1/Detections
+
+  - id: pupil-source
+    deploy: { machine: wheelchair }
+    build: cargo build --release --workspace --locked
+    path: target/release/eyerac-pupil-source
+    shared_memory_pool_size: 64MB
+    restart_policy: on-failure
+    env:
+      PUPIL_HOST: "127.0.0.1"
+      PUPIL_PORT: "50120"
+      PUPIL_FRAME_FORMAT: bgr
+      PUPIL_CAMERA_ID: world
+    outputs: [world_image, fixation]
+    output_types:
+      world_image: eyerac/v1/Image
+      fixation: eyerac/v1/Fixation
+
+  # Dwell on a pictogram → selection (task, cutout of that same frame);
+  # the matcher's rejections and the goal status from the localizer (its
+  # own refusals and the robot's reports) close each selection.
+  - id: gaze-cursor
+    deploy: { machine: wheelchair }
+    env:
+      GAZE_CATALOG: ../../config/tasks.yml
+    operators:
+      - id: gaze-cursor
+        build: cargo build --release --workspace --locked
+        shared-library: ../../target/release/eyerac_gaze_cursor
+        inputs:
+          world_image: { source: pupil-source/world_image, queue_size: 4, queue_policy: drop_oldest }
+          pictograms: { source: pupil-capture-sim/pictograms, queue_size: 4, queue_policy: drop_oldest }
+          fixation: { source: pupil-source/fixation, queue_size: 64, queue_policy: drop_oldest }
+          match_result: matcher/matcher/match_result
+          goal_status: localizer/goal_status
+          tick: dora/timer/millis/100
+        input_types:
+          world_image: eyerac/v1/Image
+          pictograms: eyerac/v1/Detections
+          fixation: eyerac/v1/Fixation
+          match_result: eyerac/v1/MatchResult
+          goal_status: eyerac/v1/GoalStatus
+        outputs: [selection, cue, cancel]
+        output_types:
+          selection: eyerac/v1/Selection
+          cue: eyerac/v1/Cue
+          cancel: eyerac/v1/GoalCancel
+
+  # The user's cutout against the robot's boxes: FLANN-AKAZE, verified.
+  - id: matcher
+    deploy: { machine: gpu }
+    operators:
+      - id: matcher
+        build: cargo build --release --workspace --locked
+        shared-library: ../../target/release/eyerac_matcher
+        inputs:
+          selection: gaze-cursor/gaze-cursor/selection
+          color: { source: robot-camera-sim/color, queue_size: 2, queue_policy: drop_oldest }
+          detections: { source: robot-camera-sim/detections, queue_size: 2, queue_policy: drop_oldest }
+          tick: dora/timer/millis/100
+        input_types:
+          selection: eyerac/v1/Selection
+          color: eyerac/v1/Image
+          detections: eyerac/v1/Detections
+        outputs: [match_result]
+        output_types:
+          match_result: eyerac/v1/MatchResult
+
+  # Matched box + depth → 3D target in the robot base frame → task goal.
+  - id: localizer
+    deploy: { machine: gpu }
+    build: cargo build --release --workspace --locked
+    path: target/release/eyerac-localizer
+    env:
+      EYERAC_CATALOG: ../../config/tasks.yml
+    inputs:
+      match_result: matcher/matcher/match_result
+      depth: { source: robot-camera-sim/depth, queue_size: 4, queue_policy: drop_oldest }
+      camera_info: { source: robot-camera-sim/camera_info, queue_size: 1, queue_policy: drop_oldest }
+      goal_status: robot-sim/goal_status
+      arm_state: { source: robot-sim/arm_state, queue_size: 4, queue_policy: drop_oldest }
+      tick: dora/timer/millis/200
+    input_types:
+      match_result: eyerac/v1/MatchResult
+      depth: eyerac/v1/DepthImage
+      camera_info: eyerac/v1/CameraInfo
+      goal_status: eyerac/v1/GoalStatus
+      arm_state: eyerac/v1/ArmState
+    outputs: [goal, goal_status]
+    output_types:
+      goal: eyerac/v1/TaskGoal
+      goal_status: eyerac/v1/GoalStatus
+
+  # The reference arm (docs/robot-interface.md): a real arm node takes its place.
+  - id: robot-sim
+    deploy: { machine: wheelchair }
+    build: cargo build --release --workspace --locked
+    path: target/release/eyerac-robot-sim
+    args: --scenario ../../scenarios/su1.yml
+    inputs:
+      goal: localizer/goal
+      cancel: gaze-cursor/gaze-cursor/cancel
+      tick: dora/timer/millis/100
+    input_types:
+      goal: eyerac/v1/TaskGoal
+      cancel: eyerac/v1/GoalCancel
+    outputs: [goal_status, arm_state]
+    output_types:
+      goal_status: eyerac/v1/GoalStatus
+      arm_state: eyerac/v1/ArmState
+
+  # What the user hears: an earcon and a spoken phrase per cue, on the
+  # sound card where there is one (FEEDBACK_AUDIO=auto), else recorded to
+  # out/feedback.wav with out/feedback.wav.jsonl (docs/feedback.md).
+  - id: feedback
+    deploy: { machine: wheelchair }
+    build: cargo build --release --workspace --locked
+    path: target/release/eyerac-feedback
+    inputs:
+      cue: gaze-cursor/gaze-cursor/cue
+    input_types:
+      cue: eyerac/v1/Cue
+
+  - id: monitor
+    deploy: { machine: wheelchair }
+    build: cargo build --release --workspace --locked
+    path: target/release/eyerac-monitor
+    inputs:
+      world_image: { source: pupil-source/world_image, queue_size: 2, queue_policy: drop_oldest }
+      fixation: { source: pupil-source/fixation, queue_size: 64, queue_policy: drop_oldest }
+      robot_color: { source: robot-camera-sim/color, queue_size: 2, queue_policy: drop_oldest }
+      robot_depth: { source: robot-camera-sim/depth, queue_size: 2, queue_policy: drop_oldest }
+      robot_camera_info: { source: robot-camera-sim/camera_info, queue_size: 2, queue_policy: drop_oldest }
+      pictograms: { source: pupil-capture-sim/pictograms, queue_size: 2, queue_policy: drop_oldest }
+      robot_detections: { source: robot-camera-sim/detections, queue_size: 2, queue_policy: drop_oldest }
+      selection: gaze-cursor/gaze-cursor/selection
+      match_result: matcher/matcher/match_result
+      goal: localizer/goal
+      goal_status: localizer/goal_status
+    input_types:
+      world_image: eyerac/v1/Image
+      fixation: eyerac/v1/Fixation
+      robot_color: eyerac/v1/Image
+      robot_depth: eyerac/v1/DepthImage
+      robot_camera_info: eyerac/v1/CameraInfo
+      pictograms: eyerac/v1/Detections
+      robot_detections: eyerac/v1/Detections
+      selection: eyerac/v1/Selection
+      match_result: eyerac/v1/MatchResult
+      goal: eyerac/v1/TaskGoal
+      goal_status: eyerac/v1/GoalStatus
+
+  # The researcher's live view (rerun): saved to out/live-view.rrd
+  # (LIVE_VIEW_SAVE); set LIVE_VIEW_CONNECT to stream to a running viewer
+  # as well (docs/live-view.md).
+  - id: live-view
+    deploy: { machine: wheelchair }
+    path: nodes/live-view/live_view.py
+    inputs:
+      world_image: { source: pupil-source/world_image, queue_size: 2, queue_policy: drop_oldest }
+      fixation: { source: pupil-source/fixation, queue_size: 64, queue_policy: drop_oldest }
+      robot_color: { source: robot-camera-sim/color, queue_size: 2, queue_policy: drop_oldest }
+      robot_depth: { source: robot-camera-sim/depth, queue_size: 2, queue_policy: drop_oldest }
+      camera_info: { source: robot-camera-sim/camera_info, queue_size: 2, queue_policy: drop_oldest }
+      pictograms: { source: pupil-capture-sim/pictograms, queue_size: 2, queue_policy: drop_oldest }
+      detections: { source: robot-camera-sim/detections, queue_size: 2, queue_policy: drop_oldest }
+      match_result: matcher/matcher/match_result
+      goal: localizer/goal
+      goal_status: localizer/goal_status
+      cue: gaze-cursor/gaze-cursor/cue
+    input_types:
+      world_image: eyerac/v1/Image
+      fixation: eyerac/v1/Fixation
+      robot_color: eyerac/v1/Image
+      robot_depth: eyerac/v1/DepthImage
+      camera_info: eyerac/v1/CameraInfo
+      pictograms: eyerac/v1/Detections
+      detections: eyerac/v1/Detections
+      match_result: eyerac/v1/MatchResult
+      goal: eyerac/v1/TaskGoal
+      goal_status: eyerac/v1/GoalStatus
+      cue: eyerac/v1/Cue
