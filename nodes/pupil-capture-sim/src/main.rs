@@ -13,7 +13,7 @@ use std::sync::mpsc::{Receiver, sync_channel};
 use std::time::Duration;
 
 use clap::Parser;
-use dora_node_api::{DoraNode, Event};
+use dora_node_api::{DoraNode, Event, TryRecvError};
 use eyerac::pupil::clock::host_now;
 use eyerac::pupil::sim::{FixationParams, GazeScript, ScriptedWorld, SimConfig, SimServer, WorldCamera, WorldFeed, WorldFrames, WorldTruth};
 use eyerac::scene::detector::SimulatedDetector;
@@ -162,23 +162,30 @@ fn main() -> eyre::Result<()> {
     Ok(())
 }
 
-/// The dora half: watches for `Stop`, and turns each world frame's truth
-/// into the simulated detector's `pictograms`.
+/// The dora half: watches for `Stop` (or the stream closing), and turns
+/// each world frame's truth into the simulated detector's `pictograms`.
+/// However it ends, it stops the simulator too.
 fn dora_side(mut node: DoraNode, mut events: dora_node_api::EventStream, truth: Receiver<WorldTruth>, detector: Option<SimulatedDetector>, camera_id: &str, stop: &AtomicBool) -> eyre::Result<()> {
     let mut counters = Counters::new("pupil-capture-sim");
-    while !stop.load(Ordering::Relaxed) {
-        match events.recv_timeout(Duration::from_millis(10)) {
-            Some(Event::Stop(_)) => break,
-            Some(_) | None => {}
+    let mut serve = || -> eyre::Result<()> {
+        while !stop.load(Ordering::Relaxed) {
+            if let Some(Event::Stop(_)) = events.recv_timeout(Duration::from_millis(10)) {
+                return Ok(());
+            }
+            if let Ok(Event::Stop(_)) | Err(TryRecvError::Closed) = events.try_recv() {
+                return Ok(());
+            }
+            while let (Ok(t), Some(d)) = (truth.try_recv(), &detector) {
+                let frame = FrameRef { camera_id: camera_id.to_string(), frame_index: t.index, timestamp: t.timestamp, host_timestamp: host_now() };
+                eyerac_node::send(&mut node, &mut counters, "pictograms", &d.detect(&t.truth, frame))?;
+            }
         }
-        while let (Ok(t), Some(d)) = (truth.try_recv(), &detector) {
-            let frame = FrameRef { camera_id: camera_id.to_string(), frame_index: t.index, timestamp: t.timestamp, host_timestamp: host_now() };
-            eyerac_node::send(&mut node, &mut counters, "pictograms", &d.detect(&t.truth, frame))?;
-        }
-    }
+        Ok(())
+    };
+    let result = serve();
     stop.store(true, Ordering::Relaxed);
     if detector.is_some() {
         println!("{}", counters.summary_line());
     }
-    Ok(())
+    result
 }
