@@ -8,8 +8,13 @@ use std::time::Duration;
 
 use eyerac_system_tests::{edges, repo_root, run_dataflow};
 
+/// Both tests here run the simulated Pupil Capture on the embedded
+/// default's fixed loopback port (50120): one at a time.
+static PUPIL_PORT: std::sync::Mutex<()> = std::sync::Mutex::new(());
+
 #[test]
 fn embedded_default_moves_data_across_every_edge() {
+    let _port = PUPIL_PORT.lock().unwrap_or_else(|e| e.into_inner());
     let root = repo_root();
     for bin in ["eyerac-pupil-capture-sim", "eyerac-pupil-source", "eyerac-monitor", "eyerac-robot-camera-sim", "eyerac-localizer", "eyerac-robot-sim", "eyerac-feedback"] {
         eyerac_system_tests::binary(bin);
@@ -215,6 +220,7 @@ fn the_distributed_variant_is_the_embedded_default_placed_on_two_machines() {
 
     // Run on a coordinator and two daemons on loopback: the same loop
     // closes, with the matcher and localizer on the other machine.
+    let _port = PUPIL_PORT.lock().unwrap_or_else(|e| e.into_inner());
     let wav = std::env::temp_dir().join(format!("eyerac-feedback-distributed-{}.wav", std::process::id()));
     let placement: Vec<(&str, &str)> = placement.iter().map(|(n, m)| (n.as_str(), m.as_str())).collect();
     let run = eyerac_system_tests::run_distributed(
