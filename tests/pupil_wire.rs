@@ -108,8 +108,10 @@ fn source_decodes_all_four_formats_with_monotonic_timestamps() {
         let mut src = source(sim.port, format);
         let encoding = if format == FrameFormat::Gray { "mono8" } else { "bgr8" };
         // The first frames may still be in the previous format: wait for ours.
-        let (imgs, fixations) = frames(&mut src, 20, Duration::from_secs(10), encoding);
-        assert_eq!(imgs.len(), 20, "{format:?}: frames arrive");
+        // 60 at 30 Hz: under load (CI, a parallel test) the switch has
+        // taken more than 20 frames.
+        let (imgs, fixations) = frames(&mut src, 60, Duration::from_secs(15), encoding);
+        assert_eq!(imgs.len(), 60, "{format:?}: frames arrive");
         assert!(fixations > 0, "{format:?}: fixations arrive with the frames");
         for pair in imgs.windows(2) {
             assert!(pair[1].frame.frame_index > pair[0].frame.frame_index);
