@@ -185,32 +185,18 @@ fn the_distributed_variant_is_the_embedded_default_placed_on_two_machines() {
         if let Some(args) = node.get_mut("args") {
             from_root(args);
         }
-        let mut envs: Vec<&mut serde_yaml::Value> = Vec::new();
-        let (env, ops) = match node.as_mapping_mut() {
-            Some(m) => {
-                let mut env = None;
-                let mut ops = None;
-                for (k, v) in m.iter_mut() {
-                    match k.as_str() {
-                        Some("env") => env = Some(v),
-                        Some("operators") => ops = Some(v),
-                        _ => {}
-                    }
-                }
-                (env, ops)
+        let env_from_root = |env: Option<&mut serde_yaml::Value>| {
+            for (_, v) in env.and_then(|e| e.as_mapping_mut()).into_iter().flatten() {
+                from_root(v);
             }
-            None => (None, None),
         };
-        envs.extend(env);
-        for op in ops.and_then(|o| o.as_sequence_mut()).into_iter().flatten() {
+        env_from_root(node.get_mut("env"));
+        for op in node.get_mut("operators").and_then(|o| o.as_sequence_mut()).into_iter().flatten() {
             // An operator's library is opened from the working folder too.
             if let Some(lib) = op.get_mut("shared-library") {
                 from_root(lib);
             }
-            envs.extend(op.get_mut("env"));
-        }
-        for (_, v) in envs.into_iter().filter_map(|e| e.as_mapping_mut()).flatten() {
-            from_root(v);
+            env_from_root(op.get_mut("env"));
         }
     }
     let nodes = |y: &serde_yaml::Value| y["nodes"].as_sequence().cloned().unwrap_or_default();
