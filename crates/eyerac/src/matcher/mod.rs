@@ -372,16 +372,42 @@ pub fn surround_distance(cfg: &MatcherConfig, cutout: &Cutout, robot_bgr: &Mat, 
     Ok(Ok(cv(opencv::imgproc::compare_hist(&ch, &rh, opencv::imgproc::HISTCMP_BHATTACHARYYA))?))
 }
 
+/// A RANSAC similarity (rotation, uniform scale, shift) of matched pairs as
+/// a 3×3 matrix: it cannot mirror or fold, where a homography fitted on a
+/// few clustered inliers can.
+fn similarity(src: &[(f32, f32)], dst: &[(f32, f32)], ransac_px: f64) -> Result<Option<[f64; 9]>, String> {
+    if src.len() < 3 {
+        return Ok(None);
+    }
+    let s: Vector<Point2f> = src.iter().map(|p| Point2f::new(p.0, p.1)).collect();
+    let d: Vector<Point2f> = dst.iter().map(|p| Point2f::new(p.0, p.1)).collect();
+    let mut mask = Mat::default();
+    let m = cv(opencv::calib3d::estimate_affine_partial_2d(&s, &d, &mut mask, opencv::calib3d::RANSAC, ransac_px, 2000, 0.99, 10))?;
+    if m.empty() {
+        return Ok(None);
+    }
+    let at = |r: i32, c: i32| cv(m.at_2d::<f64>(r, c)).map(|v| *v);
+    Ok(Some([at(0, 0)?, at(0, 1)?, at(0, 2)?, at(1, 0)?, at(1, 1)?, at(1, 2)?, 0.0, 0.0, 1.0]))
+}
+
 /// Whether a verified box's card surround looks like the cutout's (always
 /// true with the check off or without a card, e.g. a secondary object).
-fn surround_ok(cfg: &MatcherConfig, cutout: &Cutout, robot: &RobotView, h: Option<&[f64; 9]>) -> Result<Result<(), String>, String> {
+/// The surround is placed by the box's homography; where that cannot place
+/// it (folded, squashed), by a similarity of the same matched pairs.
+fn surround_ok(cfg: &MatcherConfig, cutout: &Cutout, robot: &RobotView, h: Option<&[f64; 9]>, src: &[(f32, f32)], dst: &[(f32, f32)]) -> Result<Result<(), String>, String> {
     if !checks_surround(cfg, cutout) {
         return Ok(Ok(()));
     }
     let (Some(bgr), Some(h)) = (robot.colour, h) else {
         return Ok(Err("surround check needs the robot's colour image and a homography".into()));
     };
-    Ok(match surround_distance(cfg, cutout, bgr, h)? {
+    let mut measured = surround_distance(cfg, cutout, bgr, h)?;
+    if let Err(by_homography) = &measured {
+        if let Some(sim) = similarity(src, dst, cfg.ransac_px)? {
+            measured = surround_distance(cfg, cutout, bgr, &sim)?.map_err(|e| format!("{by_homography}; by a similarity: {e}"));
+        }
+    }
+    Ok(match measured {
         Ok(d) if d <= cfg.surround_max_distance => Ok(()),
         Ok(d) => Err(format!("the card's surround differs (distance {d:.2}, max {:.2})", cfg.surround_max_distance)),
         Err(e) => Err(format!("surround not checked: {e}")),
@@ -498,7 +524,8 @@ fn passes(cfg: &MatcherConfig, cutout: &Cutout, good: usize, inliers: usize, obj
 }
 
 fn comparative(cfg: &MatcherConfig, cutout: &Cutout, robot: &RobotView, dets: &Detections, candidates: &[usize]) -> Result<Decision, String> {
-    let mut best: Option<(usize, usize, usize, usize, f64, Option<[f64; 9]>)> = None;
+    type Pairs = (Vec<(f32, f32)>, Vec<(f32, f32)>);
+    let mut best: Option<(usize, usize, usize, usize, f64, Option<[f64; 9]>, Pairs)> = None;
     for &i in candidates {
         let Some((img, x0, y0)) = crop(&robot.gray, &dets.boxes[i], cfg.min_box_px)? else { continue };
         let short = img.cols().min(img.rows()) as f32;
@@ -515,17 +542,17 @@ fn comparative(cfg: &MatcherConfig, cutout: &Cutout, robot: &RobotView, dets: &D
         let (inliers, on_object, h) = verify(cfg, cutout, &a, &b)?;
         let s = score(cfg, good.len(), inliers);
         // Ties go to the earlier box: deterministic.
-        if best.is_none_or(|b| s > b.4) {
-            best = Some((i, good.len(), inliers, on_object, s, h));
+        if best.as_ref().is_none_or(|b| s > b.4) {
+            best = Some((i, good.len(), inliers, on_object, s, h, (a, b)));
         }
     }
     let method = Some(MatchMethod::Comparative);
-    let Some((i, good, inliers, on_object, s, h)) = best else {
+    let Some((i, good, inliers, on_object, s, h, pairs)) = best else {
         return Ok(Decision::reject("every allowed robot box is too small to match".into(), method));
     };
     // The best box only: a runner-up is never promoted when it fails.
     let object = if passes(cfg, cutout, good, inliers, on_object) {
-        surround_ok(cfg, cutout, robot, h.as_ref())?.map(|()| i)
+        surround_ok(cfg, cutout, robot, h.as_ref(), &pairs.0, &pairs.1)?.map(|()| i)
     } else {
         Err(format!(
             "best box has {good} matches, {inliers} inliers, {on_object} off the pictogram (need {}, {}, {})",
@@ -534,6 +561,9 @@ fn comparative(cfg: &MatcherConfig, cutout: &Cutout, robot: &RobotView, dets: &D
             cfg.min_object_inliers
         ))
     };
+    // The card for the localizer only where the homography places it: a
+    // similarity is close enough to compare the surround's colours, not to
+    // cut the card's depth points out (it was ~12 px off on SU1's cup).
     let card = object.as_ref().ok().and_then(|_| card_in_robot(cutout, h.as_ref()));
     Ok(Decision { object, method, good_matches: good as u32, inliers: inliers as u32, score: s, card })
 }
@@ -589,7 +619,7 @@ fn in_the_wild(cfg: &MatcherConfig, cutout: &Cutout, robot: &RobotView, dets: &D
             cfg.min_object_inliers
         ))
     } else {
-        surround_ok(cfg, cutout, robot, h.as_ref())?.map(|()| i)
+        surround_ok(cfg, cutout, robot, h.as_ref(), &a, &bb)?.map(|()| i)
     };
     Ok(Decision { object, method, good_matches: inside.len() as u32, inliers: inliers as u32, score: s, card: None })
 }

@@ -277,14 +277,19 @@ fn the_surround_check_stops_the_same_card_on_another_object() {
         let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../scenarios/su1.yml");
         Scenario::load(&path, &repo_root_of(&path)).unwrap().render_robot(0, 0.0).unwrap().truth
     };
-    let mut sent = 0;
+    let (mut sent, mut placed) = (0, 0);
     for look in &looks {
         let (got, d) = decide(&cfg, look, &robot, 0);
         if let Some(id) = got {
             assert_eq!(id, look.object_id, "{d:?}");
             // The homography also says where the card is, for the localizer:
-            // around the true card, about its size.
-            let q = d.card.expect("an accepted match with a card places it");
+            // around the true card, about its size. (Not where it folds the
+            // card and the surround was placed by a similarity instead.)
+            let Some(q) = d.card else {
+                sent += 1;
+                continue;
+            };
+            placed += 1;
             let t = robot_truth.pictograms.iter().find(|p| p.object_id == id).unwrap().corners_px.unwrap();
             let area = |q: [[f64; 2]; 4]| (0..4).map(|i| q[i][0] * q[(i + 1) % 4][1] - q[(i + 1) % 4][0] * q[i][1]).sum::<f64>().abs() / 2.0;
             let qd = q.map(|p| [p[0] as f64, p[1] as f64]);
@@ -298,6 +303,7 @@ fn the_surround_check_stops_the_same_card_on_another_object() {
         }
     }
     assert!(sent >= 1, "SU1: nothing sent in {} looks", looks.len());
+    assert!(placed >= 1, "no accepted match placed its card");
     // Another table with the same cards: without the check the card alone
     // sends wrong objects; with it, nothing is sent, each with its reason.
     let (robot, looks) = su_case("scenarios/su3-1.yml", 6);
@@ -339,6 +345,30 @@ fn the_surround_check_refuses_what_it_cannot_check() {
     let no_colour = cutout_features(&cfg, &gray(&look.cutout).unwrap(), Some(&look.card)).unwrap();
     let d = find_object(&cfg, &no_colour, &look.allowed, &robot.frames[0], &robot.detections, None).unwrap();
     assert!(d.object.is_err(), "{d:?}");
+}
+
+#[test]
+fn a_folding_homography_gives_way_to_a_similarity_of_the_same_pairs() {
+    let (_, looks) = su_case("scenarios/su1.yml", 1);
+    let cfg = MatcherConfig::default();
+    let look = &looks[0];
+    let c = cutout_of_image(&cfg, &look.cutout, Some(&look.card)).unwrap();
+    let colour = bgr(&look.cutout).unwrap().unwrap();
+    let view = RobotView::of(&colour).unwrap();
+    // The cutout against itself, matched point for point, but with a
+    // homography that mirrors the card (as one fitted on a few clustered
+    // inliers can): the surround is still measured, by the pairs' similarity.
+    let mirror = [-1.0, 0.0, colour.cols() as f64, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0];
+    let pts: Vec<(f32, f32)> = (0..12).map(|i| (20.0 + 9.0 * i as f32, 15.0 + 7.0 * (i % 4) as f32)).collect();
+    assert_eq!(surround_ok(&cfg, &c, &view, Some(&mirror), &pts, &pts).unwrap(), Ok(()));
+    // Without pairs to fit, the homography's verdict stands: not checked, not sent.
+    let why = surround_ok(&cfg, &c, &view, Some(&mirror), &[], &[]).unwrap().unwrap_err();
+    assert!(why.contains("surround not checked") && why.contains("mirrors"), "{why}");
+    // The similarity places, it does not excuse: the same placement on a
+    // robot image of other colours is measured and refused.
+    let blue = Mat::new_rows_cols_with_default(colour.rows(), colour.cols(), opencv::core::CV_8UC3, opencv::core::Scalar::new(255.0, 0.0, 0.0, 0.0)).unwrap();
+    let other = surround_ok(&cfg, &c, &RobotView::of(&blue).unwrap(), Some(&mirror), &pts, &pts).unwrap().unwrap_err();
+    assert!(other.contains("surround differs"), "{other}");
 }
 
 fn vote(x: f32, class: u32) -> Vec<MatchResult> {
