@@ -6,10 +6,11 @@
 
 use std::path::Path;
 
-use dora_node_api::dora_core::config::DataId;
-use dora_node_api::{DoraNode, Event, MetadataParameters};
+use dora_node_api::DoraNode;
 use eyerac::scene::scenario::Scenario;
 use eyerac::schema::{BoundingBox, FrameRef, GoalStatus, Image, MatchMethod, MatchResult, Message, ObjectRole, TaskGoal};
+use eyerac::telemetry::Counters;
+use eyerac_node::{next_input, send};
 
 fn main() -> eyre::Result<()> {
     let scenario = std::env::var("DRIVER_SCENARIO")?;
@@ -25,14 +26,8 @@ fn main() -> eyre::Result<()> {
     let (mut node, mut events) = DoraNode::init_from_env()?;
     let (mut last_frame, mut frames_seen): (Option<FrameRef>, u32) = (None, 0);
     let (mut step, mut previous_ended) = (0usize, true);
-    while let Some(event) = events.recv() {
-        let Event::Input { id, data, .. } = event else {
-            if matches!(event, Event::Stop(_)) {
-                break;
-            }
-            continue;
-        };
-        let array = data.as_array();
+    let mut counters = Counters::new("hand-over-driver");
+    while let Some((id, array)) = next_input(&mut events, &mut counters) {
         match id.as_str() {
             "color" => {
                 last_frame = Some(Image::from_arrow(array.as_ref())?.frame);
@@ -73,10 +68,11 @@ fn main() -> eyre::Result<()> {
                     producer: "hand-over-driver".into(),
                     ..MatchResult::default()
                 };
-                node.send_output(DataId::from("match_result".to_string()), MetadataParameters::default(), m.to_arrow())?;
+                send(&mut node, &mut counters, "match_result", &m)?;
             }
             _ => {}
         }
     }
+    println!("{}", counters.summary_line());
     Ok(())
 }
