@@ -70,13 +70,18 @@ fn source(port: u16, format: FrameFormat) -> PupilSource {
 
 /// Polls until `n` world frames in `format`'s decoded encoding arrived.
 fn frames(src: &mut PupilSource, n: usize, timeout: Duration, want_encoding: &str) -> (Vec<Image>, usize) {
+    frames_once(src, n, timeout, want_encoding, |_| true)
+}
+
+/// [`frames`], counted from the first frame `settled` accepts.
+fn frames_once(src: &mut PupilSource, n: usize, timeout: Duration, want_encoding: &str, settled: impl Fn(&Image) -> bool) -> (Vec<Image>, usize) {
     let start = Instant::now();
     let (mut out, mut buf, mut fixations) = (Vec::new(), Vec::new(), 0);
     while out.len() < n && start.elapsed() < timeout {
         src.poll(Duration::from_millis(20), &mut buf);
         for e in buf.drain(..) {
             match e {
-                SourceEvent::World(img) if img.encoding == want_encoding => out.push(img),
+                SourceEvent::World(img) if img.encoding == want_encoding && (!out.is_empty() || settled(&img)) => out.push(img),
                 SourceEvent::Fixation(_) => fixations += 1,
                 SourceEvent::Dropped { kind, detail } => panic!("dropped {kind}: {detail}"),
                 _ => {}
@@ -96,6 +101,11 @@ fn expected_bgr(index: u64) -> Vec<u8> {
     v
 }
 
+/// Pupil's BGR → gray (BT.601 weights, rounded).
+fn gray_of(bgr: &[u8]) -> Vec<u8> {
+    bgr.chunks(3).map(|p| (0.114 * p[0] as f32 + 0.587 * p[1] as f32 + 0.299 * p[2] as f32).round() as u8).collect()
+}
+
 fn mad(a: &[u8], b: &[u8]) -> f64 {
     assert_eq!(a.len(), b.len());
     a.iter().zip(b).map(|(x, y)| (*x as f64 - *y as f64).abs()).sum::<f64>() / a.len() as f64
@@ -107,20 +117,27 @@ fn source_decodes_all_four_formats_with_monotonic_timestamps() {
     for format in [FrameFormat::Bgr, FrameFormat::Gray, FrameFormat::Yuv, FrameFormat::Jpeg] {
         let mut src = source(sim.port, format);
         let encoding = if format == FrameFormat::Gray { "mono8" } else { "bgr8" };
-        // The first frames may still be in the previous format: wait for ours.
-        // 60 at 30 Hz: under load (CI, a parallel test) the switch has
-        // taken more than 20 frames.
-        let (imgs, fixations) = frames(&mut src, 60, Duration::from_secs(15), encoding);
-        assert_eq!(imgs.len(), 60, "{format:?}: frames arrive");
+        // Capture publishes in its default format (jpeg, which also decodes
+        // to bgr8) until the source's request for ours takes effect — under
+        // CI load more than 60 frames later, seen twice: count from the
+        // first frame that is ours (bit-exact for the raw formats).
+        let ours = |img: &Image| {
+            let bgr = expected_bgr(img.frame.frame_index);
+            match format {
+                FrameFormat::Bgr => img.data.as_slice() == &bgr[..],
+                FrameFormat::Gray => img.data.as_slice() == &gray_of(&bgr)[..],
+                FrameFormat::Yuv => mad(img.data.as_slice(), &bgr) < 2.0,
+                FrameFormat::Jpeg => true,
+            }
+        };
+        let (imgs, fixations) = frames_once(&mut src, 20, Duration::from_secs(20), encoding, ours);
+        assert_eq!(imgs.len(), 20, "{format:?}: frames arrive in the format asked for");
         assert!(fixations > 0, "{format:?}: fixations arrive with the frames");
         for pair in imgs.windows(2) {
             assert!(pair[1].frame.frame_index > pair[0].frame.frame_index);
             assert!(pair[1].frame.timestamp > pair[0].frame.timestamp);
             assert!(pair[1].frame.host_timestamp > pair[0].frame.host_timestamp);
         }
-        // Checked on the last frames: Capture publishes in its default format
-        // (jpeg, which also decodes to bgr8) until the source's request for
-        // ours takes effect, and under load a few such frames come first.
         for img in &imgs[imgs.len() - 3..] {
             img.validate().unwrap();
             assert_eq!((img.width, img.height, img.frame.camera_id.as_str()), (W, H, "world"));
@@ -130,13 +147,7 @@ fn source_decodes_all_four_formats_with_monotonic_timestamps() {
             assert!((-0.05..5.0).contains(&age), "{format:?}: age {age}");
             match format {
                 FrameFormat::Bgr => assert_eq!(img.data.as_slice(), &bgr[..]),
-                FrameFormat::Gray => {
-                    let gray: Vec<u8> = bgr
-                        .chunks(3)
-                        .map(|p| (0.114 * p[0] as f32 + 0.587 * p[1] as f32 + 0.299 * p[2] as f32).round() as u8)
-                        .collect();
-                    assert_eq!(img.data.as_slice(), &gray[..]);
-                }
+                FrameFormat::Gray => assert_eq!(img.data.as_slice(), &gray_of(&bgr)[..]),
                 FrameFormat::Yuv => assert!(mad(img.data.as_slice(), &bgr) < 2.0),
                 FrameFormat::Jpeg => assert!(mad(img.data.as_slice(), &bgr) < 4.0, "{}", mad(img.data.as_slice(), &bgr)),
             }
