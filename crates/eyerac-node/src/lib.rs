@@ -5,7 +5,9 @@
 
 use dora_node_api::arrow_v59::array::ArrayRef;
 use dora_node_api::dora_core::config::DataId;
-use dora_node_api::{DoraNode, Event, EventStream, MetadataParameters};
+use std::time::Duration;
+
+use dora_node_api::{DoraNode, Event, EventStream, MetadataParameters, TryRecvError};
 use eyerac::schema::Message;
 use eyerac::telemetry::Counters;
 use eyre::Context;
@@ -24,6 +26,16 @@ pub fn next_input(events: &mut EventStream, counters: &mut Counters) -> Option<(
         }
     }
     None
+}
+
+/// For nodes without inputs that run on their own clock (sources): waits
+/// up to `wait` (zero: only looks) and says whether the dataflow asked to
+/// stop or the event stream has closed. Other events are passed over.
+pub fn stop_requested(events: &mut EventStream, wait: Duration) -> bool {
+    if !wait.is_zero() && matches!(events.recv_timeout(wait), Some(Event::Stop(_))) {
+        return true;
+    }
+    matches!(events.try_recv(), Ok(Event::Stop(_)) | Err(TryRecvError::Closed))
 }
 
 /// Sends `msg` on `output`, counted as sent.

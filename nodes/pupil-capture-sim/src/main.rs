@@ -13,7 +13,7 @@ use std::sync::mpsc::{Receiver, sync_channel};
 use std::time::Duration;
 
 use clap::Parser;
-use dora_node_api::{DoraNode, Event, TryRecvError};
+use dora_node_api::DoraNode;
 use eyerac::pupil::clock::host_now;
 use eyerac::pupil::sim::{FixationParams, GazeScript, ScriptedWorld, SimConfig, SimServer, WorldCamera, WorldFeed, WorldFrames, WorldTruth};
 use eyerac::scene::detector::SimulatedDetector;
@@ -169,10 +169,7 @@ fn dora_side(mut node: DoraNode, mut events: dora_node_api::EventStream, truth: 
     let mut counters = Counters::new("pupil-capture-sim");
     let mut serve = || -> eyre::Result<()> {
         while !stop.load(Ordering::Relaxed) {
-            if let Some(Event::Stop(_)) = events.recv_timeout(Duration::from_millis(10)) {
-                return Ok(());
-            }
-            if let Ok(Event::Stop(_)) | Err(TryRecvError::Closed) = events.try_recv() {
+            if eyerac_node::stop_requested(&mut events, Duration::from_millis(10)) {
                 return Ok(());
             }
             while let (Ok(t), Some(d)) = (truth.try_recv(), &detector) {

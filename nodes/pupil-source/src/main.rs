@@ -8,7 +8,7 @@
 use std::time::Duration;
 
 use dora_node_api::dora_core::config::DataId;
-use dora_node_api::{DoraNode, Event, MetadataParameters, TryRecvError};
+use dora_node_api::{DoraNode, MetadataParameters};
 use eyerac::pupil::frames::FrameFormat;
 use eyerac::pupil::source::{PupilSource, SourceConfig, SourceEvent};
 use eyerac::schema::Message;
@@ -48,9 +48,8 @@ fn main() -> eyre::Result<()> {
     let mut was_connected = false;
     let mut down_logged = false;
     loop {
-        match events.try_recv() {
-            Ok(Event::Stop(_)) | Err(TryRecvError::Closed) => break,
-            Ok(_) | Err(TryRecvError::Empty) => {}
+        if eyerac_node::stop_requested(&mut events, Duration::ZERO) {
+            break;
         }
         source.poll(Duration::from_millis(20), &mut batch);
         for event in batch.drain(..) {

@@ -13,7 +13,7 @@ use std::path::PathBuf;
 use std::time::{Duration, Instant};
 
 use clap::Parser;
-use dora_node_api::{DoraNode, Event, TryRecvError};
+use dora_node_api::DoraNode;
 use eyerac::pupil::clock::host_now;
 use eyerac::schema::FrameRef;
 use eyerac::session::RobotRecording;
@@ -108,18 +108,9 @@ fn main() -> eyre::Result<()> {
         }
         let t = rec.times[i] - rec.times[0] + lap * length;
         let due = start + Duration::from_secs_f64(t / args.speed);
-        if let Some(wait) = due.checked_duration_since(Instant::now()) {
-            if let Some(Event::Stop(_)) = events.recv_timeout(wait) {
-                stopped = true;
-                break;
-            }
-        }
-        match events.try_recv() {
-            Ok(Event::Stop(_)) | Err(TryRecvError::Closed) => {
-                stopped = true;
-                break;
-            }
-            Ok(_) | Err(TryRecvError::Empty) => {}
+        if eyerac_node::stop_requested(&mut events, due.saturating_duration_since(Instant::now())) {
+            stopped = true;
+            break;
         }
         if Instant::now() < due {
             continue;

@@ -10,13 +10,13 @@ use std::path::PathBuf;
 use std::time::{Duration, Instant};
 
 use clap::Parser;
-use dora_node_api::{DoraNode, Event, TryRecvError};
+use dora_node_api::DoraNode;
 use eyerac::pupil::clock::host_now;
 use eyerac::scene::detector::SimulatedDetector;
 use eyerac::scene::export::DatasetKind;
 use eyerac::scene::scenario::{Scenario, repo_root_of};
 use eyerac::telemetry::Counters;
-use eyerac_node::send;
+use eyerac_node::{send, stop_requested};
 use eyre::{bail, eyre};
 
 #[derive(Parser, Debug)]
@@ -68,15 +68,8 @@ fn main() -> eyre::Result<()> {
     let mut next = start;
     let mut index = 0u64;
     loop {
-        let wait = next.saturating_duration_since(Instant::now());
-        if !wait.is_zero() {
-            if let Some(Event::Stop(_)) = events.recv_timeout(wait) {
-                break;
-            }
-        }
-        match events.try_recv() {
-            Ok(Event::Stop(_)) | Err(TryRecvError::Closed) => break,
-            Ok(_) | Err(TryRecvError::Empty) => {}
+        if stop_requested(&mut events, next.saturating_duration_since(Instant::now())) {
+            break;
         }
         if Instant::now() < next {
             continue;
