@@ -138,14 +138,21 @@ fn mapped_library(library: &str) -> Option<(String, u64, f64)> {
     Some((path, bytes, mtime))
 }
 
-/// Which build of an operator library is loaded into this process (e.g.
-/// `eyerac_matcher`): path, size and modification time. For the load line
-/// a hot swap is checked by (docs/hot-swap.md).
-pub fn loaded_library(library: &str, package: &str, version: &str) -> String {
-    match mapped_library(library) {
-        Some((path, bytes, mtime)) => format!("{package} {version} from {path} ({bytes} bytes, modified {mtime:.3})"),
-        None => format!("{package} {version}"),
-    }
+/// An operator's start: prints the load line a hot swap is checked by
+/// (`<operator>: loaded <package> <version> from <path> (<bytes>, modified
+/// <mtime>) (pid <pid>), started <instant>`; docs/hot-swap.md) and returns
+/// the identity its messages carry (`producer`), for the same instant.
+/// `library` is the part of the mapped file's path that names it (e.g.
+/// `eyerac_matcher`).
+pub fn announce_load(operator: &str, library: &str, package: &str, version: &str) -> String {
+    let mapped = mapped_library(library);
+    let started = crate::pupil::clock::host_now();
+    let from = match &mapped {
+        Some((path, bytes, mtime)) => format!(" from {path} ({bytes} bytes, modified {mtime:.3})"),
+        None => String::new(),
+    };
+    eprintln!("{operator}: loaded {package} {version}{from} (pid {}), started {started:.3}", std::process::id());
+    producer_of(package, version, mapped.as_ref(), started)
 }
 
 /// The short identity an operator puts in its messages (`producer`): its
@@ -153,7 +160,11 @@ pub fn loaded_library(library: &str, package: &str, version: &str) -> String {
 /// size and modification time) and the instant it was loaded — so data
 /// made after a hot swap names the instance that made it.
 pub fn producer(library: &str, package: &str, version: &str, loaded_at: f64) -> String {
-    let build = mapped_library(library).map_or_else(|| "unknown".to_string(), |(_, bytes, mtime)| format!("{:08x}", fnv1a(format!("{bytes}:{mtime:.3}").as_bytes()) as u32));
+    producer_of(package, version, mapped_library(library).as_ref(), loaded_at)
+}
+
+fn producer_of(package: &str, version: &str, mapped: Option<&(String, u64, f64)>, loaded_at: f64) -> String {
+    let build = mapped.map_or_else(|| "unknown".to_string(), |(_, bytes, mtime)| format!("{:08x}", fnv1a(format!("{bytes}:{mtime:.3}").as_bytes()) as u32));
     format!("{package} {version} build {build} loaded {loaded_at:.3}")
 }
 

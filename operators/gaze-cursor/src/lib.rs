@@ -43,12 +43,9 @@ fn start() -> Result<(GazeCursor, String), String> {
     // Unique across restarts and hot swaps: milliseconds since the epoch.
     cfg.first_selection_id = (host_now() * 1000.0) as u64;
     eprintln!("gaze-cursor: catalog {path} ({} tasks), {cfg:?}", catalog.tasks.len());
-    // The line a hot swap is checked by: which build answers from when.
-    let (package, version) = (env!("CARGO_PKG_NAME"), env!("CARGO_PKG_VERSION"));
-    let lib = eyerac::telemetry::loaded_library("eyerac_gaze_cursor", package, version);
-    let started = host_now();
-    eprintln!("gaze-cursor: loaded {lib} (pid {}), started {started:.3}", std::process::id());
-    Ok((GazeCursor::new(cfg, catalog)?, eyerac::telemetry::producer("eyerac_gaze_cursor", package, version, started)))
+    // Which build answers from when: the load line and the messages' producer.
+    let producer = eyerac::telemetry::announce_load("gaze-cursor", "eyerac_gaze_cursor", env!("CARGO_PKG_NAME"), env!("CARGO_PKG_VERSION"));
+    Ok((GazeCursor::new(cfg, catalog)?, producer))
 }
 
 impl GazeCursorOperator {

@@ -24,7 +24,11 @@ impl Default for HandOverOperator {
     fn default() -> Self {
         let task = HandOver::from_settings(eyerac::settings::env);
         match &task {
-            Ok(t) => eprintln!("hand-over: task {:?}, hand-over at {:?}, {:?}", t.task, t.handover.position, eyerac::telemetry::loaded_library("eyerac_hand_over", env!("CARGO_PKG_NAME"), env!("CARGO_PKG_VERSION"))),
+            Ok(t) => {
+                eprintln!("hand-over: task {:?}, hand-over at {:?}", t.task, t.handover.position);
+                // Its goals carry no producer field: the load line only.
+                let _ = eyerac::telemetry::announce_load("hand-over", "eyerac_hand_over", env!("CARGO_PKG_NAME"), env!("CARGO_PKG_VERSION"));
+            }
             Err(e) => eprintln!("hand-over: cannot start: {e}"),
         }
         Self { task, counters: Counters::new("hand-over") }

@@ -51,12 +51,8 @@ fn start() -> Result<(MatcherService, String), String> {
     }
     .validate()?;
     eprintln!("matcher: {:?}", s.cfg);
-    // The line a hot swap is checked by: which build answers from when.
-    let (package, version) = (env!("CARGO_PKG_NAME"), env!("CARGO_PKG_VERSION"));
-    let lib = eyerac::telemetry::loaded_library("eyerac_matcher", package, version);
-    let started = host_now();
-    eprintln!("matcher: loaded {lib} (pid {}), started {started:.3}", std::process::id());
-    Ok((s, eyerac::telemetry::producer("eyerac_matcher", package, version, started)))
+    // Which build answers from when: the load line and the messages' producer.
+    Ok((s, eyerac::telemetry::announce_load("matcher", "eyerac_matcher", env!("CARGO_PKG_NAME"), env!("CARGO_PKG_VERSION"))))
 }
 
 impl Default for MatcherOperator {
