@@ -56,3 +56,31 @@ fn a_recorded_session_replays_under_dora() {
     }
     assert_eq!(run.summaries["realsense-source"]["dropped"], serde_json::json!({}), "{}", run.summaries["realsense-source"]);
 }
+
+#[test]
+fn inputs_queued_when_the_source_ends_are_still_delivered() {
+    // dora hands a node the end of its inputs (Stop: all inputs closed)
+    // ahead of inputs it has queued; a node loop that ended there lost the
+    // last of a recording (seen as a flake of the test above under load).
+    // A consumer slower than the replay makes it happen every time.
+    for bin in ["eyerac-scene", "eyerac-test-slow-sink", "eyerac-realsense-source"] {
+        binary(bin);
+    }
+    let dir = std::env::temp_dir().join(format!("eyerac-slow-sink-{}", std::process::id()));
+    let out = Command::new(binary("eyerac-scene"))
+        .args(["render", "scenarios/su1.yml", "--seconds", "2", "--fps", "5", "--robot-fps", "5", "--out"])
+        .arg(&dir)
+        .current_dir(repo_root())
+        .output()
+        .unwrap();
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let run = run_dataflow("tests/dataflows/slow-sink.yml", Duration::from_secs(10), &[("REALSENSE_REPLAY", dir.to_str().unwrap())]);
+    let _ = std::fs::remove_dir_all(&dir);
+    assert!(run.success, "dora run failed:\n{}", run.output);
+    let counts = run.tagged("SLOW_SINK_COUNTS ");
+    assert_eq!(counts.len(), 1, "{}", run.output);
+    let counts: serde_json::Value = serde_json::from_str(counts[0]).unwrap();
+    // 10 frames, three messages each, all of them consumed (30 × 100 ms:
+    // the source has long ended when the sink gets to the last ones).
+    assert_eq!(counts, serde_json::json!({"color": 10, "depth": 10, "camera_info": 10}), "{}", run.output);
+}

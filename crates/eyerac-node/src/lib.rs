@@ -1,5 +1,5 @@
 //! The part of a dora node that is the same in every EyeRAC node: wait
-//! for the next input (counted in the node's telemetry; stop on `Stop`),
+//! for the next input (counted in the node's telemetry; end with the stream),
 //! and send a schema message on an output (counted). The library crate
 //! `eyerac` stays free of dora; this one is the thin layer between.
 
@@ -12,8 +12,9 @@ use eyerac::schema::Message;
 use eyerac::telemetry::Counters;
 use eyre::Context;
 
-/// The next input (`id`, data), counted as received; None at `Stop` or when
-/// the stream ends. Other events (input closed, reload, …) are passed over.
+/// The next input (`id`, data), counted as received; None when the stream
+/// ends (after `Stop`, once the inputs queued before it are handed over).
+/// Other events (input closed, reload, …) are passed over.
 pub fn next_input(events: &mut EventStream, counters: &mut Counters) -> Option<(String, ArrayRef)> {
     while let Some(event) = events.recv() {
         match event {
@@ -21,7 +22,10 @@ pub fn next_input(events: &mut EventStream, counters: &mut Counters) -> Option<(
                 counters.received(id.as_str());
                 return Some((id.to_string(), data.as_array().clone()));
             }
-            Event::Stop(_) => return None,
+            // dora delivers Stop ahead of inputs still queued (the end of
+            // a source's stream jumps the queue) and then hands those over
+            // before the stream ends: keep taking them, or the last
+            // messages of every stream are lost under load.
             _ => continue,
         }
     }

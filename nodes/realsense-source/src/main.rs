@@ -100,7 +100,6 @@ fn main() -> eyre::Result<()> {
     let mut counters = Counters::new("realsense-source");
     let start = Instant::now();
     let mut index = 0u64;
-    let mut stopped = false;
     loop {
         let (lap, i) = ((index as usize / rec.len()) as f64, index as usize % rec.len());
         if lap > 0.0 && !args.r#loop {
@@ -109,7 +108,6 @@ fn main() -> eyre::Result<()> {
         let t = rec.times[i] - rec.times[0] + lap * length;
         let due = start + Duration::from_secs_f64(t / args.speed);
         if eyerac_node::stop_requested(&mut events, due.saturating_duration_since(Instant::now())) {
-            stopped = true;
             break;
         }
         if Instant::now() < due {
@@ -130,12 +128,6 @@ fn main() -> eyre::Result<()> {
         if let Some(line) = counters.progress() {
             eprintln!("{line}");
         }
-    }
-    // The recording is over: give the daemon a moment to deliver the last
-    // frame's messages before this node's outputs close (an immediate exit
-    // lost the last camera_info now and then).
-    if !stopped {
-        let _ = events.recv_timeout(Duration::from_secs(1));
     }
     println!("{}", counters.summary_line());
     Ok(())

@@ -114,7 +114,7 @@ fn main() -> eyre::Result<()> {
                     _ => {}
                 }
             }
-            Event::Stop(_) => break,
+            // Stop too: inputs queued before it still come, then the stream ends.
             _ => {}
         }
     }

@@ -49,10 +49,9 @@ fn main() -> eyre::Result<()> {
         producer: "localizer-driver".into(),
     };
     while let Some(event) = events.recv() {
+        // Not ended at Stop: inputs queued before it still come (dora
+        // delivers Stop first), then the stream ends.
         let Event::Input { id, data, .. } = event else {
-            if matches!(event, Event::Stop(_)) {
-                break;
-            }
             continue;
         };
         let array = data.as_array();
