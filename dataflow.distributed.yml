@@ -76,8 +76,8 @@ nodes:
           world_image: { source: pupil-source/world_image, queue_size: 4, queue_policy: drop_oldest }
           pictograms: { source: pupil-capture-sim/pictograms, queue_size: 4, queue_policy: drop_oldest }
           fixation: { source: pupil-source/fixation, queue_size: 64, queue_policy: drop_oldest }
-          match_result: matcher/matcher/match_result
-          goal_status: localizer/goal_status
+          match_result: { source: matcher/matcher/match_result, queue_policy: backpressure }
+          goal_status: { source: localizer/goal_status, queue_policy: backpressure }
           tick: dora/timer/millis/100
         input_types:
           world_image: eyerac/v1/Image
@@ -99,7 +99,7 @@ nodes:
         build: cargo build --release --workspace --locked
         shared-library: ../../target/release/eyerac_matcher
         inputs:
-          selection: gaze-cursor/gaze-cursor/selection
+          selection: { source: gaze-cursor/gaze-cursor/selection, queue_policy: backpressure }
           color: { source: robot-camera-sim/color, queue_size: 2, queue_policy: drop_oldest }
           detections: { source: robot-camera-sim/detections, queue_size: 2, queue_policy: drop_oldest }
           tick: dora/timer/millis/100
@@ -119,10 +119,10 @@ nodes:
     env:
       EYERAC_CATALOG: ../../config/tasks.yml
     inputs:
-      match_result: matcher/matcher/match_result
+      match_result: { source: matcher/matcher/match_result, queue_policy: backpressure }
       depth: { source: robot-camera-sim/depth, queue_size: 4, queue_policy: drop_oldest }
       camera_info: { source: robot-camera-sim/camera_info, queue_size: 1, queue_policy: drop_oldest }
-      goal_status: robot-sim/goal_status
+      goal_status: { source: robot-sim/goal_status, queue_policy: backpressure }
       arm_state: { source: robot-sim/arm_state, queue_size: 4, queue_policy: drop_oldest }
       tick: dora/timer/millis/200
     input_types:
@@ -143,8 +143,8 @@ nodes:
     path: target/release/eyerac-robot-sim
     args: --scenario ../../scenarios/su1.yml
     inputs:
-      goal: localizer/goal
-      cancel: gaze-cursor/gaze-cursor/cancel
+      goal: { source: localizer/goal, queue_policy: backpressure }
+      cancel: { source: gaze-cursor/gaze-cursor/cancel, queue_policy: backpressure }
       tick: dora/timer/millis/100
     input_types:
       goal: eyerac/v1/TaskGoal
@@ -162,7 +162,7 @@ nodes:
     build: cargo build --release --workspace --locked
     path: target/release/eyerac-feedback
     inputs:
-      cue: gaze-cursor/gaze-cursor/cue
+      cue: { source: gaze-cursor/gaze-cursor/cue, queue_policy: backpressure }
     input_types:
       cue: eyerac/v1/Cue
 
@@ -178,10 +178,10 @@ nodes:
       robot_camera_info: { source: robot-camera-sim/camera_info, queue_size: 2, queue_policy: drop_oldest }
       pictograms: { source: pupil-capture-sim/pictograms, queue_size: 2, queue_policy: drop_oldest }
       robot_detections: { source: robot-camera-sim/detections, queue_size: 2, queue_policy: drop_oldest }
-      selection: gaze-cursor/gaze-cursor/selection
-      match_result: matcher/matcher/match_result
-      goal: localizer/goal
-      goal_status: localizer/goal_status
+      selection: { source: gaze-cursor/gaze-cursor/selection, queue_policy: backpressure }
+      match_result: { source: matcher/matcher/match_result, queue_policy: backpressure }
+      goal: { source: localizer/goal, queue_policy: backpressure }
+      goal_status: { source: localizer/goal_status, queue_policy: backpressure }
     input_types:
       world_image: eyerac/v1/Image
       fixation: eyerac/v1/Fixation
@@ -209,10 +209,10 @@ nodes:
       camera_info: { source: robot-camera-sim/camera_info, queue_size: 2, queue_policy: drop_oldest }
       pictograms: { source: pupil-capture-sim/pictograms, queue_size: 2, queue_policy: drop_oldest }
       detections: { source: robot-camera-sim/detections, queue_size: 2, queue_policy: drop_oldest }
-      match_result: matcher/matcher/match_result
-      goal: localizer/goal
-      goal_status: localizer/goal_status
-      cue: gaze-cursor/gaze-cursor/cue
+      match_result: { source: matcher/matcher/match_result, queue_policy: backpressure }
+      goal: { source: localizer/goal, queue_policy: backpressure }
+      goal_status: { source: localizer/goal_status, queue_policy: backpressure }
+      cue: { source: gaze-cursor/gaze-cursor/cue, queue_policy: backpressure }
     input_types:
       world_image: eyerac/v1/Image
       fixation: eyerac/v1/Fixation

@@ -7,8 +7,8 @@ nodes:
     path: ../../target/release/eyerac-test-cursor-driver
     inputs:
       tick: dora/timer/millis/33
-      selection: gaze-cursor/gaze-cursor/selection
-      cue: gaze-cursor/gaze-cursor/cue
+      selection: { source: gaze-cursor/gaze-cursor/selection, queue_policy: backpressure }
+      cue: { source: gaze-cursor/gaze-cursor/cue, queue_policy: backpressure }
     input_types:
       selection: eyerac/v1/Selection
       cue: eyerac/v1/Cue
@@ -29,7 +29,7 @@ nodes:
           world_image: { source: driver/world_image, queue_size: 4, queue_policy: drop_oldest }
           pictograms: driver/pictograms
           fixation: driver/fixation
-          goal_status: driver/goal_status
+          goal_status: { source: driver/goal_status, queue_policy: backpressure }
           tick: dora/timer/millis/100
         input_types:
           world_image: eyerac/v1/Image
@@ -48,6 +48,6 @@ nodes:
     env:
       FEEDBACK_AUDIO: wav
     inputs:
-      cue: gaze-cursor/gaze-cursor/cue
+      cue: { source: gaze-cursor/gaze-cursor/cue, queue_policy: backpressure }
     input_types:
       cue: eyerac/v1/Cue

@@ -21,8 +21,8 @@ nodes:
     inputs:
       tick: dora/timer/millis/100
       color: { source: robot-camera/color, queue_size: 1, queue_policy: drop_oldest }
-      goal: hand-over/hand-over/goal
-      goal_status: localizer/goal_status
+      goal: { source: hand-over/hand-over/goal, queue_policy: backpressure }
+      goal_status: { source: localizer/goal_status, queue_policy: backpressure }
     input_types:
       color: eyerac/v1/Image
       goal: eyerac/v1/TaskGoal
@@ -36,11 +36,11 @@ nodes:
     env:
       EYERAC_CATALOG: ../../config/tasks.yml
     inputs:
-      match_result: driver/match_result
+      match_result: { source: driver/match_result, queue_policy: backpressure }
       depth: { source: robot-camera/depth, queue_size: 4, queue_policy: drop_oldest }
       camera_info: { source: robot-camera/camera_info, queue_size: 1, queue_policy: drop_oldest }
       # The task operator relays the arm's reports (and adds its refusals).
-      goal_status: hand-over/hand-over/goal_status
+      goal_status: { source: hand-over/hand-over/goal_status, queue_policy: backpressure }
       arm_state: { source: robot/arm_state, queue_size: 4, queue_policy: drop_oldest }
       tick: dora/timer/millis/200
     input_types:
@@ -65,8 +65,8 @@ nodes:
       - id: hand-over
         shared-library: ../../target/release/eyerac_hand_over
         inputs:
-          goal: localizer/goal
-          goal_status: robot/goal_status
+          goal: { source: localizer/goal, queue_policy: backpressure }
+          goal_status: { source: robot/goal_status, queue_policy: backpressure }
         input_types:
           goal: eyerac/v1/TaskGoal
           goal_status: eyerac/v1/GoalStatus
@@ -79,7 +79,7 @@ nodes:
     path: ../../target/release/eyerac-robot-sim
     args: --scenario ../../scenarios/hand-over.yml --speed-m-s 1.0 --task-s 0.5
     inputs:
-      goal: hand-over/hand-over/goal
+      goal: { source: hand-over/hand-over/goal, queue_policy: backpressure }
       tick: dora/timer/millis/100
     input_types:
       goal: eyerac/v1/TaskGoal

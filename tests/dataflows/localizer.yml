@@ -19,8 +19,8 @@ nodes:
     inputs:
       tick: dora/timer/millis/100
       color: { source: robot-camera/color, queue_size: 1, queue_policy: drop_oldest }
-      goal: localizer/goal
-      goal_status: localizer/goal_status
+      goal: { source: localizer/goal, queue_policy: backpressure }
+      goal_status: { source: localizer/goal_status, queue_policy: backpressure }
     input_types:
       color: eyerac/v1/Image
       goal: eyerac/v1/TaskGoal
@@ -35,10 +35,10 @@ nodes:
     env:
       EYERAC_CATALOG: ../../config/tasks.yml
     inputs:
-      match_result: driver/match_result
+      match_result: { source: driver/match_result, queue_policy: backpressure }
       depth: { source: robot-camera/depth, queue_size: 4, queue_policy: drop_oldest }
       camera_info: { source: robot-camera/camera_info, queue_size: 1, queue_policy: drop_oldest }
-      goal_status: robot/goal_status
+      goal_status: { source: robot/goal_status, queue_policy: backpressure }
       arm_state: { source: robot/arm_state, queue_size: 4, queue_policy: drop_oldest }
       tick: dora/timer/millis/200
     input_types:
@@ -56,8 +56,8 @@ nodes:
     path: ../../target/release/eyerac-robot-sim
     args: --scenario ../../scenarios/su1.yml --speed-m-s 1.0 --task-s 0.5
     inputs:
-      goal: localizer/goal
-      cancel: driver/cancel
+      goal: { source: localizer/goal, queue_policy: backpressure }
+      cancel: { source: driver/cancel, queue_policy: backpressure }
       tick: dora/timer/millis/100
     input_types:
       goal: eyerac/v1/TaskGoal
@@ -75,9 +75,9 @@ nodes:
       robot_color: { source: robot-camera/color, queue_size: 2, queue_policy: drop_oldest }
       robot_depth: { source: robot-camera/depth, queue_size: 2, queue_policy: drop_oldest }
       camera_info: { source: robot-camera/camera_info, queue_size: 2, queue_policy: drop_oldest }
-      match_result: driver/match_result
-      goal: localizer/goal
-      goal_status: localizer/goal_status
+      match_result: { source: driver/match_result, queue_policy: backpressure }
+      goal: { source: localizer/goal, queue_policy: backpressure }
+      goal_status: { source: localizer/goal_status, queue_policy: backpressure }
     input_types:
       robot_color: eyerac/v1/Image
       robot_depth: eyerac/v1/DepthImage

@@ -7,7 +7,7 @@ nodes:
     path: ../../target/release/eyerac-test-matcher-driver
     inputs:
       tick: dora/timer/millis/100
-      match_result: matcher/matcher/match_result
+      match_result: { source: matcher/matcher/match_result, queue_policy: backpressure }
     input_types:
       match_result: eyerac/v1/MatchResult
     outputs: [color, detections, selection]
@@ -28,7 +28,7 @@ nodes:
       - id: matcher
         shared-library: ../../target/release/eyerac_matcher
         inputs:
-          selection: driver/selection
+          selection: { source: driver/selection, queue_policy: backpressure }
           color: { source: driver/color, queue_size: 2, queue_policy: drop_oldest }
           detections: { source: driver/detections, queue_size: 2, queue_policy: drop_oldest }
           tick: dora/timer/millis/100

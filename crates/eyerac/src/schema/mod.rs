@@ -1014,5 +1014,14 @@ impl Message for GoalCancel {
     const URN: &'static str = "eyerac/v1/GoalCancel";
 }
 
+/// The messages that are decisions, not samples: a look, its match, a goal,
+/// its status, a cancel, a cue. Losing one loses a command, a stop or the
+/// user's feedback, so every dataflow edge carrying one declares
+/// `queue_policy: backpressure` — which also keeps it on dora's lossless
+/// daemon path instead of direct zenoh, which drops messages under load.
+/// Images, depth and gaze are samples: the next one replaces a lost one.
+/// (`tests/dataflow_edges.rs` checks every dataflow in the repository.)
+pub const DECISION_URNS: [&str; 6] = [Selection::URN, MatchResult::URN, TaskGoal::URN, GoalStatus::URN, GoalCancel::URN, Cue::URN];
+
 #[cfg(test)]
 mod tests;
