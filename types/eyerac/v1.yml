@@ -100,6 +100,8 @@ types:
       - { name: cutout_y, type: UInt32 }
       - { name: fixation_id, type: UInt64 }
       - { name: dwell_ms, type: Float64 }
+      # when the dwell was complete, host clock (Unix s): latency starts here
+      - { name: dwell_end_host, type: Float64 }
       - { name: secondary_classes, type: List<Utf8> }
       - { name: secondary_cutout, type: eyerac/v1/Image }
       # the build and load instant of the operator that made it (hot swaps show in the data)

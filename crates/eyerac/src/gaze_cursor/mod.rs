@@ -423,6 +423,7 @@ impl GazeCursor {
             cutout_y: cy,
             fixation_id: f.id,
             dwell_ms: (r.end - r.start) * 1000.0,
+            dwell_end_host: r.end + (f.host_timestamp - f.timestamp),
             secondary_classes: task.secondary.as_ref().map(|s| s.objects.clone()).unwrap_or_default(),
             secondary_cutout: None,
             producer: String::new(), // the operator names itself

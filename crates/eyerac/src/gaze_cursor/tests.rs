@@ -131,6 +131,9 @@ fn exactly_one_selection_per_look() {
     let sel = s.selections()[0].clone();
     assert_eq!((sel.task.as_str(), sel.allowed_classes.clone()), ("drink", vec!["cup".to_string()]));
     assert!(sel.dwell_ms >= 1000.0 && sel.dwell_ms < 1100.0, "{}", sel.dwell_ms);
+    // The dwell's end on the host clock (Pupil + 1000 here): the run's end,
+    // not when the selection went out; the frame it pairs with is within the pair gap.
+    assert!((sel.dwell_end_host - 1000.0 - sel.cutout.frame.timestamp).abs() <= 0.12, "{} vs frame {}", sel.dwell_end_host, sel.cutout.frame.timestamp);
     // Cutout: 2× the box on each side → 5× its size, from the same frame.
     assert_eq!((sel.cutout.width, sel.cutout.height, sel.cutout_x, sel.cutout_y), (300, 300, 480, 180));
     assert!(sel.cutout.frame.frame_index < s.frame);

@@ -541,6 +541,10 @@ pub struct Selection {
     pub cutout_y: u32,
     pub fixation_id: u64,
     pub dwell_ms: f64,
+    /// When the dwell was complete, host clock (Unix s): the end of the
+    /// fixation run on the eye tracker's clock, moved to the host's with the
+    /// fixation's own offset — where the user's wait for the robot starts.
+    pub dwell_end_host: f64,
     /// Class names for the secondary object; empty when the task needs none.
     pub secondary_classes: Vec<String>,
     pub secondary_cutout: Option<Image>,
@@ -561,6 +565,7 @@ impl Nested for Selection {
             .u32("cutout_y", self.cutout_y)
             .u64("fixation_id", self.fixation_id)
             .f64("dwell_ms", self.dwell_ms)
+            .f64("dwell_end_host", self.dwell_end_host)
             .strs("secondary_classes", &self.secondary_classes)
             .opt_child("secondary_cutout", self.secondary_cutout.as_ref())
             .str("producer", &self.producer)
@@ -576,6 +581,7 @@ impl Nested for Selection {
             cutout_y: r.u32("cutout_y")?,
             fixation_id: r.u64("fixation_id")?,
             dwell_ms: r.f64("dwell_ms")?,
+            dwell_end_host: r.f64("dwell_end_host")?,
             secondary_classes: r.strs("secondary_classes")?,
             secondary_cutout: r.opt_child("secondary_cutout")?,
             producer: r.str("producer")?,

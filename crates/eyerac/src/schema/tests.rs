@@ -101,6 +101,7 @@ fn every_message_round_trips() {
             cutout_y: 0,
             fixation_id: 7,
             dwell_ms: 812.0,
+            dwell_end_host: 1797195440.25,
             secondary_classes: vec!["cup".into(), "mug".into()],
             secondary_cutout,
             producer: "eyerac-gaze-cursor 0.1.0 build 0a1b2c3d loaded 1797195437.144".into(),
