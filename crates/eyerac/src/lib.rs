@@ -8,6 +8,7 @@
 pub mod catalog;
 pub mod cvmat;
 pub mod detector;
+pub mod evaluation;
 pub mod feedback;
 pub mod gaze_cursor;
 pub mod hand_over;

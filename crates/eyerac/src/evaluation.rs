@@ -1,0 +1,337 @@
+//! SU-case evaluation (the paper's Table 4, through the real dataflow):
+//! what the pipeline decided for each look, recorded as it happened, then
+//! scored against the scene simulator's ground truth.
+//!
+//! The recorder node turns the decision messages it sees into [`Record`]s
+//! (one JSON line each, stamped with the host clock on arrival);
+//! [`score`] pairs them per selection and asks the scenario what was true:
+//! which object the user meant (the gaze script), which object carries the
+//! pictogram the gaze cursor selected, which object the matched robot box
+//! is on, and how far the goal is from that object's centre.
+
+use std::collections::BTreeMap;
+
+use arrow_array::Array;
+use serde::{Deserialize, Serialize};
+
+use crate::localizer::percentile;
+use crate::scene::scenario::Scenario;
+use crate::scene::truth::FrameTruth;
+use crate::schema::{BoundingBox, GoalState, GoalStatus, MatchResult, Message, ObjectRole, SchemaError, Selection, TaskGoal, selection_of_goal};
+
+/// One decision message as the recorder saw it; `rx` is the host clock
+/// (Unix s) on arrival.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(tag = "kind", rename_all = "snake_case")]
+pub enum Record {
+    Selection { rx: f64, selection_id: u64, task: String, frame_index: u64, pictogram: [f32; 4], dwell_end_host: f64 },
+    Match { rx: f64, selection_id: u64, role: String, object: Option<[f32; 4]>, reason: String, robot_frame_index: u64, inliers: u32 },
+    Goal { rx: f64, selection_id: u64, task: String, position: [f64; 3] },
+    Status { rx: f64, goal_id: String, status: String, message: String },
+}
+
+fn xywh(b: &BoundingBox) -> [f32; 4] {
+    [b.x, b.y, b.width, b.height]
+}
+
+impl Record {
+    /// The record of input `id` (`selection`, `match_result`, `goal`,
+    /// `goal_status`); None for other inputs.
+    pub fn from_input(id: &str, array: &dyn Array, rx: f64) -> Result<Option<Record>, SchemaError> {
+        Ok(Some(match id {
+            "selection" => {
+                let s = Selection::from_arrow(array)?;
+                Record::Selection { rx, selection_id: s.selection_id, task: s.task, frame_index: s.cutout.frame.frame_index, pictogram: xywh(&s.pictogram), dwell_end_host: s.dwell_end_host }
+            }
+            "match_result" => {
+                let m = MatchResult::from_arrow(array)?;
+                let (object, reason) = match &m.object {
+                    Ok((b, _)) => (Some(xywh(b)), String::new()),
+                    Err(why) => (None, why.clone()),
+                };
+                Record::Match { rx, selection_id: m.selection_id, role: m.role.as_str().into(), object, reason, robot_frame_index: m.robot_frame.frame_index, inliers: m.inliers }
+            }
+            "goal" => {
+                let g = TaskGoal::from_arrow(array)?;
+                let p = &g.target.position;
+                Record::Goal { rx, selection_id: g.selection_id, task: g.task, position: [p.x, p.y, p.z] }
+            }
+            "goal_status" => {
+                let s = GoalStatus::from_arrow(array)?;
+                Record::Status { rx, goal_id: s.goal_id, status: s.status.as_str().into(), message: s.message }
+            }
+            _ => return Ok(None),
+        }))
+    }
+}
+
+/// What became of one selection.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Outcome {
+    pub selection_id: u64,
+    pub task: String,
+    /// Scenario time of the selection's world frame, s.
+    pub t: f64,
+    /// The object the gaze script was looking at (None: not a pictogram).
+    pub intended: Option<String>,
+    /// The object whose pictogram the gaze cursor selected (box overlap).
+    pub selected: Option<String>,
+    /// The object under the matched robot box; None when nothing matched
+    /// or the box is on no object.
+    pub matched: Option<String>,
+    /// The matcher's reason when it rejected; empty otherwise.
+    pub rejection: String,
+    /// A goal went to the robot.
+    pub sent: bool,
+    /// Sent, and for the object the user meant with the task of its
+    /// pictogram (never where the robot sees another scene).
+    pub correct: bool,
+    /// Goal position against the matched object's true centre, mm.
+    pub error_mm: Option<f64>,
+    /// The robot's last status for the goal.
+    pub final_status: String,
+    /// dwell complete → selection arrives, ms.
+    pub selection_ms: f64,
+    /// selection → match result, ms.
+    pub match_ms: Option<f64>,
+    /// match result → goal, ms.
+    pub goal_ms: Option<f64>,
+    /// dwell complete → goal, ms.
+    pub total_ms: Option<f64>,
+}
+
+fn iou(a: [f32; 4], b: [u32; 4]) -> f64 {
+    let (ax1, ay1, ax2, ay2) = (a[0] as f64, a[1] as f64, (a[0] + a[2]) as f64, (a[1] + a[3]) as f64);
+    let (bx1, by1, bx2, by2) = (b[0] as f64, b[1] as f64, (b[0] + b[2]) as f64, (b[1] + b[3]) as f64);
+    let w = (ax2.min(bx2) - ax1.max(bx1)).max(0.0);
+    let h = (ay2.min(by2) - ay1.max(by1)).max(0.0);
+    let inter = w * h;
+    let union = (ax2 - ax1) * (ay2 - ay1) + (bx2 - bx1) * (by2 - by1) - inter;
+    if union > 0.0 { inter / union } else { 0.0 }
+}
+
+/// The id whose box overlaps `b` most, if by at least half (IoU ≥ 0.5).
+fn best_overlap<'a>(b: [f32; 4], candidates: impl Iterator<Item = (&'a str, Option<[u32; 4]>)>) -> Option<String> {
+    candidates.filter_map(|(id, c)| c.map(|c| (id, iou(b, c)))).filter(|(_, v)| *v >= 0.5).max_by(|x, y| x.1.total_cmp(&y.1)).map(|(id, _)| id.to_string())
+}
+
+/// The simulated frames a run's messages name: frame index → scenario time
+/// is `index / fps` (the simulators' schedule; a late frame is off by its
+/// lateness, which boxes matched by overlap absorb).
+#[derive(Debug, Clone, Copy)]
+pub struct Clocks {
+    pub user_fps: f64,
+    pub robot_fps: f64,
+}
+
+/// Pairs `records` per selection and scores them against `s`'s truth.
+/// `user_truth` gives the user's frame truth at (index, t) — the scenario's
+/// render, passed in so tests can stand in for it.
+pub fn score(s: &Scenario, records: &[Record], clocks: Clocks, mut user_truth: impl FnMut(u64, f64) -> Result<FrameTruth, String>) -> Result<Vec<Outcome>, String> {
+    let mut out = Vec::new();
+    for r in records {
+        let Record::Selection { rx, selection_id, task, frame_index, pictogram, dwell_end_host } = r else { continue };
+        let id = *selection_id;
+        let t = *frame_index as f64 / clocks.user_fps;
+        let truth = user_truth(*frame_index, t)?;
+        let intended = truth.gaze.as_ref().and_then(|g| g.intended.strip_prefix("pictogram:")).map(str::to_string);
+        let selected = best_overlap(*pictogram, truth.pictograms.iter().map(|p| (p.object_id.as_str(), p.bbox)));
+        let primary = records.iter().find_map(|m| match m {
+            Record::Match { selection_id, role, .. } if *selection_id == id && role == ObjectRole::Primary.as_str() => Some(m),
+            _ => None,
+        });
+        let (mut matched, mut rejection, mut match_rx) = (None, String::new(), None);
+        if let Some(Record::Match { rx, object, reason, robot_frame_index, .. }) = primary {
+            match_rx = Some(*rx);
+            rejection = reason.clone();
+            if let Some(b) = object {
+                let robot = s.robot_truth(*robot_frame_index, *robot_frame_index as f64 / clocks.robot_fps);
+                matched = best_overlap(*b, robot.objects.iter().map(|o| (o.id.as_str(), o.bbox)));
+                if matched.is_none() {
+                    matched = Some("(no object)".into());
+                }
+            }
+        }
+        let goal = records.iter().find_map(|g| match g {
+            Record::Goal { rx, selection_id, position, .. } if *selection_id == id => Some((*rx, *position)),
+            _ => None,
+        });
+        let error_mm = goal.zip(matched.as_ref()).and_then(|((_, p), m)| {
+            let o = s.robot_truth(0, 0.0).objects.into_iter().find(|o| &o.id == m)?;
+            Some(((p[0] - o.position[0]).powi(2) + (p[1] - o.position[1]).powi(2) + (p[2] - o.position[2]).powi(2)).sqrt() * 1e3)
+        });
+        let final_status = records
+            .iter()
+            .filter_map(|st| match st {
+                Record::Status { goal_id, status, .. } if selection_of_goal(goal_id) == Some(id) => Some(status.clone()),
+                _ => None,
+            })
+            .last()
+            .unwrap_or_default();
+        let sent = goal.is_some();
+        // Ids name objects within a scene: where the robot sees another
+        // table (SU3), no robot box is the user's object.
+        let same_scene = s.spec.user.scene == s.spec.robot.scene;
+        let meant = same_scene && intended.is_some() && intended == selected;
+        out.push(Outcome {
+            selection_id: id,
+            task: task.clone(),
+            t,
+            correct: sent && meant && matched == intended,
+            intended,
+            selected,
+            matched,
+            rejection,
+            sent,
+            error_mm,
+            final_status,
+            selection_ms: (rx - dwell_end_host) * 1e3,
+            match_ms: match_rx.map(|m| (m - rx) * 1e3),
+            goal_ms: goal.zip(match_rx).map(|((g, _), m)| (g - m) * 1e3),
+            total_ms: goal.map(|(g, _)| (g - dwell_end_host) * 1e3),
+        });
+    }
+    Ok(out)
+}
+
+/// How far a run has got: selections seen, and how many of the first `n`
+/// are answered — rejected by the matcher, or their goal ended (any
+/// terminal status, the localizer's refusals included).
+pub fn answered(records: &[Record], n: usize) -> (usize, usize) {
+    let ids: Vec<u64> = records.iter().filter_map(|r| if let Record::Selection { selection_id, .. } = r { Some(*selection_id) } else { None }).collect();
+    let done = |id: u64| {
+        records.iter().any(|r| match r {
+            Record::Match { selection_id, role, object: None, .. } => *selection_id == id && role == ObjectRole::Primary.as_str(),
+            Record::Status { goal_id, status, .. } => selection_of_goal(goal_id) == Some(id) && GoalState::parse(status).is_some_and(GoalState::is_terminal),
+            _ => false,
+        })
+    };
+    (ids.len(), ids.iter().take(n).filter(|&&id| done(id)).count())
+}
+
+/// The records of the first `n` selections' run: later selections (made
+/// while the run was being stopped) are left out; answers are kept.
+pub fn first_selections(records: &[Record], n: usize) -> Vec<Record> {
+    let mut seen = 0;
+    records
+        .iter()
+        .filter(|r| {
+            if matches!(r, Record::Selection { .. }) {
+                seen += 1;
+                seen <= n
+            } else {
+                true
+            }
+        })
+        .cloned()
+        .collect()
+}
+
+/// A rejection's kind: the reason up to its details, figures as `n`.
+fn rejection_kind(reason: &str) -> String {
+    let head = reason.split([':', '(', ';']).next().unwrap_or_default().trim();
+    let mut out = String::new();
+    let mut in_number = false;
+    for c in head.chars() {
+        if c.is_ascii_digit() {
+            if !in_number {
+                out.push('n');
+            }
+            in_number = true;
+        } else {
+            in_number = false;
+            out.push(c);
+        }
+    }
+    out
+}
+
+/// p50 / p95 / p99 of a latency stage, ms (NaN where there is none).
+#[derive(Debug, Clone, Copy, Serialize)]
+pub struct Spread {
+    pub n: usize,
+    pub p50: f64,
+    pub p95: f64,
+    pub p99: f64,
+}
+
+impl Spread {
+    pub fn of(v: &[f64]) -> Self {
+        Self { n: v.len(), p50: percentile(v, 0.5), p95: percentile(v, 0.95), p99: percentile(v, 0.99) }
+    }
+}
+
+/// One SU case's figures, in the paper's terms plus ours.
+#[derive(Debug, Clone, Serialize)]
+pub struct CaseSummary {
+    pub case: String,
+    /// Selections the gaze cursor made (the paper's "measurements").
+    pub measurements: usize,
+    /// Looks whose selected pictogram is the one the user meant.
+    pub selected_right: usize,
+    /// The matcher chose a robot box.
+    pub matched: usize,
+    /// A goal went to the robot (the paper's "sent").
+    pub sent: usize,
+    pub correct: usize,
+    /// Sent for the wrong object (or a pictogram the user did not mean).
+    pub false_sends: usize,
+    /// Per intended object: (looks, correct sends).
+    pub per_object: BTreeMap<String, (usize, usize)>,
+    /// Why the matcher rejected, with counts.
+    pub rejections: BTreeMap<String, usize>,
+    pub error_mm: Spread,
+    pub selection_ms: Spread,
+    pub match_ms: Spread,
+    pub goal_ms: Spread,
+    pub total_ms: Spread,
+}
+
+impl CaseSummary {
+    pub fn of(case: &str, outcomes: &[Outcome]) -> Self {
+        let mut per_object: BTreeMap<String, (usize, usize)> = BTreeMap::new();
+        let mut rejections: BTreeMap<String, usize> = BTreeMap::new();
+        for o in outcomes {
+            let e = per_object.entry(o.intended.clone().unwrap_or_else(|| "(not a pictogram)".into())).or_default();
+            e.0 += 1;
+            e.1 += o.correct as usize;
+            if !o.rejection.is_empty() {
+                *rejections.entry(rejection_kind(&o.rejection)).or_default() += 1;
+            }
+        }
+        let col = |f: &dyn Fn(&Outcome) -> Option<f64>| outcomes.iter().filter_map(f).collect::<Vec<_>>();
+        Self {
+            case: case.into(),
+            measurements: outcomes.len(),
+            selected_right: outcomes.iter().filter(|o| o.intended.is_some() && o.intended == o.selected).count(),
+            matched: outcomes.iter().filter(|o| o.matched.is_some()).count(),
+            sent: outcomes.iter().filter(|o| o.sent).count(),
+            correct: outcomes.iter().filter(|o| o.correct).count(),
+            false_sends: outcomes.iter().filter(|o| o.sent && !o.correct).count(),
+            per_object,
+            rejections,
+            error_mm: Spread::of(&col(&|o| o.error_mm.filter(|_| o.correct))),
+            selection_ms: Spread::of(&col(&|o| Some(o.selection_ms))),
+            match_ms: Spread::of(&col(&|o| o.match_ms)),
+            goal_ms: Spread::of(&col(&|o| o.goal_ms)),
+            total_ms: Spread::of(&col(&|o| o.total_ms)),
+        }
+    }
+
+    /// Sent share of measurements, %.
+    pub fn sent_rate(&self) -> f64 {
+        100.0 * self.sent as f64 / self.measurements.max(1) as f64
+    }
+
+    /// Correct share of sent, % (NaN when nothing was sent).
+    pub fn success_rate(&self) -> f64 {
+        if self.sent == 0 { f64::NAN } else { 100.0 * self.correct as f64 / self.sent as f64 }
+    }
+}
+
+/// The paper's Table 4 (shared/docs/original-framework.md): measurements,
+/// sent %, success % (SU3: every send was false).
+pub const PAPER_TABLE4: [(&str, usize, f64, f64); 4] = [("SU1", 74, 47.3, 97.1), ("SU2", 102, 57.8, 92.8), ("SU3.1", 95, 47.4, 0.0), ("SU3.2", 98, 57.4, 0.0)];
+
+#[cfg(test)]
+mod tests;

@@ -1,0 +1,442 @@
+//! `eyerac-eval`: the SU cases (the paper's Table 4) through the real
+//! dataflow. `run` starts the embedded default on each scenario with
+//! `dora run` — simulated Pupil Capture over ZMQ → Pupil source → gaze
+//! cursor → matcher → localizer → reference arm, detectors simulated from
+//! the scene truth (no trained YOLO model yet, issue 5) — adds a recorder
+//! node on the decision edges, samples every node's CPU and memory, then
+//! scores each selection against the scenario's truth. `report` writes
+//! the report folder (markdown, CSV, PNG) from the saved cases.
+
+mod plot;
+mod procs;
+
+use std::collections::BTreeMap;
+use std::path::{Path, PathBuf};
+use std::process::{Command, Stdio};
+use std::time::{Duration, Instant};
+
+use clap::{Parser, Subcommand};
+use eyerac::evaluation::{CaseSummary, Clocks, Outcome, PAPER_TABLE4, Record, answered, first_selections, score};
+use eyerac::matcher::eval::look_times;
+use eyerac::scene::scenario::{Scenario, repo_root_of};
+use eyre::{Context, bail, eyre};
+use serde::{Deserialize, Serialize};
+
+#[derive(Parser)]
+#[command(version, about = "SU-case evaluation through the real dataflow, with a report")]
+struct Cli {
+    #[command(subcommand)]
+    cmd: Cmd,
+}
+
+#[derive(Subcommand)]
+enum Cmd {
+    /// Run each scenario through `dora run` and score it; then write the report.
+    Run {
+        /// Scenario files (default: the four SU cases).
+        scenarios: Vec<PathBuf>,
+        /// Selections per case (default: the scenario's `selections`).
+        #[arg(long)]
+        selections: Option<usize>,
+        /// Report folder.
+        #[arg(long, default_value = "reports/su")]
+        out: PathBuf,
+        /// World and robot frame rate of the simulated cameras.
+        #[arg(long, default_value_t = 10.0)]
+        fps: f64,
+        /// The reference arm's time per task: short, so that it is free for the next look.
+        #[arg(long, default_value_t = 0.1)]
+        robot_task_s: f64,
+    },
+    /// Write the report folder from the cases saved there.
+    Report {
+        #[arg(long, default_value = "reports/su")]
+        out: PathBuf,
+    },
+}
+
+/// What one case run leaves in the report folder (`<case>.json`).
+#[derive(Serialize, Deserialize)]
+struct SavedCase {
+    summary: serde_json::Value,
+    /// Selections asked for (the run stops once they are answered).
+    asked: usize,
+    seconds: f64,
+    fps: f64,
+    nodes: Vec<procs::NodeUsage>,
+    /// dwell complete → goal of every sent selection, ms (for the plot).
+    total_ms: Vec<f64>,
+    command: String,
+}
+
+fn case_slug(name: &str) -> String {
+    name.to_lowercase().replace('.', "-")
+}
+
+/// The embedded default for `scenario`: same nodes and edges, without its
+/// `build:` steps (built before) and the live view (a viewer, not part of
+/// the chain), with a recorder on the decision edges and an arm that is
+/// quick to finish.
+fn dataflow_for(root: &Path, scenario: &Path, fps: f64, robot_task_s: f64, record: &Path, out: &Path, slug: &str) -> eyre::Result<serde_yaml::Value> {
+    let text = std::fs::read_to_string(root.join("dataflow.embedded.yml"))?;
+    let mut yaml: serde_yaml::Value = serde_yaml::from_str(&text)?;
+    let rel = scenario.strip_prefix(root).unwrap_or(scenario).to_string_lossy().to_string();
+    let nodes = yaml["nodes"].as_sequence_mut().ok_or_else(|| eyre!("dataflow.embedded.yml: no nodes"))?;
+    nodes.retain(|n| n["id"].as_str() != Some("live-view"));
+    for node in nodes.iter_mut() {
+        let m = node.as_mapping_mut().ok_or_else(|| eyre!("node is not a mapping"))?;
+        m.remove("build");
+        for op in m.get_mut("operators").and_then(|o| o.as_sequence_mut()).into_iter().flatten() {
+            if let Some(op) = op.as_mapping_mut() {
+                op.remove("build");
+            }
+        }
+        if let Some(args) = m.get_mut("args").and_then(|a| a.as_str().map(str::to_string)) {
+            let args = args.replace("scenarios/su1.yml", &rel).replace("--fps 10", &format!("--fps {fps}"));
+            m.insert("args".into(), args.into());
+        }
+        let id = m.get("id").and_then(|i| i.as_str()).unwrap_or_default().to_string();
+        let env = m.entry("env".into()).or_insert_with(|| serde_yaml::Mapping::new().into());
+        let env = env.as_mapping_mut().ok_or_else(|| eyre!("{id}: env is not a mapping"))?;
+        match id.as_str() {
+            "robot-sim" => {
+                env.insert("ROBOT_TASK_S".into(), robot_task_s.to_string().into());
+                env.insert("ROBOT_SPEED_M_S".into(), "1.0".into());
+            }
+            "feedback" => {
+                env.insert("FEEDBACK_AUDIO".into(), "wav".into());
+                // Heard by nobody here, and megabytes: not kept in the report.
+                let wav = std::env::temp_dir().join(format!("eyerac-eval-{slug}.wav"));
+                env.insert("FEEDBACK_WAV".into(), wav.to_string_lossy().to_string().into());
+            }
+            "monitor" => {
+                env.insert("MONITOR_REPORT".into(), out.join(format!("{slug}.monitor.json")).to_string_lossy().to_string().into());
+            }
+            _ => {}
+        }
+    }
+    let recorder = format!(
+        r#"
+id: eval-recorder
+path: target/release/eyerac-eval-recorder
+env: {{ EVAL_RECORD: "{}" }}
+inputs:
+  selection: {{ source: gaze-cursor/gaze-cursor/selection, queue_policy: backpressure }}
+  match_result: {{ source: matcher/matcher/match_result, queue_policy: backpressure }}
+  goal: {{ source: localizer/goal, queue_policy: backpressure }}
+  goal_status: {{ source: localizer/goal_status, queue_policy: backpressure }}
+input_types:
+  selection: eyerac/v1/Selection
+  match_result: eyerac/v1/MatchResult
+  goal: eyerac/v1/TaskGoal
+  goal_status: eyerac/v1/GoalStatus
+"#,
+        record.display()
+    );
+    nodes.push(serde_yaml::from_str(&recorder)?);
+    Ok(yaml)
+}
+
+fn render_scale_of(yaml: &serde_yaml::Value) -> Option<f64> {
+    let node = yaml["nodes"].as_sequence()?.iter().find(|n| n["id"].as_str() == Some("pupil-capture-sim"))?;
+    let args: Vec<&str> = node["args"].as_str()?.split_whitespace().collect();
+    args.iter().position(|a| *a == "--render-scale").and_then(|i| args.get(i + 1)?.parse().ok())
+}
+
+fn read_records(path: &Path) -> eyre::Result<Vec<Record>> {
+    let text = std::fs::read_to_string(path).wrap_err_with(|| format!("{}", path.display()))?;
+    text.lines().filter(|l| !l.trim().is_empty()).map(|l| serde_json::from_str(l).wrap_err_with(|| format!("{}: {l}", path.display()))).collect()
+}
+
+fn run_case(root: &Path, scenario: &Path, selections: Option<usize>, out: &Path, fps: f64, robot_task_s: f64) -> eyre::Result<()> {
+    let mut s = Scenario::load(scenario, &repo_root_of(scenario)).map_err(|e| eyre!(e))?;
+    let n = selections.unwrap_or(s.spec.selections as usize);
+    let slug = case_slug(&s.spec.name);
+    let looks = look_times(&s, n);
+    let last_look = looks.last().copied().ok_or_else(|| eyre!("{}: no pictogram looks in its gaze script", scenario.display()))?;
+    // The simulators start their clocks when dora has started them (seconds
+    // on two cores); then the script, then time for the last answer.
+    // The run is stopped once the first `n` selections are answered; this
+    // bounds it should they never be (looks that select nothing: twice the
+    // script's time for `n` looks).
+    let seconds = (2.0 * last_look + 60.0).ceil();
+    let record = out.join(format!("{slug}.records.jsonl"));
+    let _ = std::fs::remove_file(&record);
+    let yaml = dataflow_for(root, scenario, fps, robot_task_s, &record, out, &slug)?;
+    // The user's frames as the Capture simulator renders them (its --render-scale).
+    s.render_scale = render_scale_of(&yaml).unwrap_or(1.0);
+    let file = root.join(format!(".eval-{}-{slug}.yml", std::process::id()));
+    std::fs::write(&file, serde_yaml::to_string(&yaml)?)?;
+    let log_path = out.join(format!("{slug}.log"));
+    let log = std::fs::File::create(&log_path)?;
+    eprintln!("{}: {n} selections asked, through dora (at most {seconds:.0} s; log: {})", s.spec.name, log_path.display());
+    let mut child = Command::new("dora")
+        .current_dir(root)
+        .arg("run")
+        .arg(&file)
+        .arg("--stop-after")
+        .arg(format!("{seconds:.0}s"))
+        .stdout(Stdio::from(log.try_clone()?))
+        .stderr(Stdio::from(log))
+        .spawn()
+        .wrap_err("`dora` on PATH (scripts/setup puts it there)")?;
+    let node_paths: Vec<(String, String)> = yaml["nodes"]
+        .as_sequence()
+        .into_iter()
+        .flatten()
+        .filter_map(|n| Some((n["id"].as_str()?.to_string(), n["path"].as_str().unwrap_or_default().to_string())))
+        .collect();
+    let mut sampler = procs::Sampler::new(child.id(), node_paths);
+    let start = Instant::now();
+    let mut last_progress = Instant::now();
+    let mut stopping: Option<Instant> = None;
+    let mut n_th_at: Option<Instant> = None;
+    let status = loop {
+        if let Some(st) = child.try_wait()? {
+            break st;
+        }
+        sampler.sample();
+        let recs = read_records(&record).unwrap_or_default();
+        let (made, done) = answered(&recs, n);
+        if made >= n {
+            n_th_at.get_or_insert_with(Instant::now);
+        }
+        // All answered, or the last one given 30 s: stop as Ctrl-C would.
+        if stopping.is_none() && (done >= n || n_th_at.is_some_and(|t| t.elapsed() > Duration::from_secs(30))) {
+            eprintln!("  {}: {made} selections, the first {n}: {done} answered — stopping", s.spec.name);
+            let _ = Command::new("kill").arg("-INT").arg(child.id().to_string()).status();
+            stopping = Some(Instant::now());
+        }
+        if stopping.is_some_and(|t| t.elapsed() > Duration::from_secs(60)) {
+            let _ = child.kill();
+        }
+        if last_progress.elapsed() >= Duration::from_secs(15) {
+            last_progress = Instant::now();
+            let goals = recs.iter().filter(|r| matches!(r, Record::Goal { .. })).count();
+            eprintln!("  {}: {:>4.0} s, {made} / {n} selections, {done} answered, {goals} goals", s.spec.name, start.elapsed().as_secs_f64());
+        }
+        std::thread::sleep(Duration::from_millis(500));
+    };
+    let seconds = start.elapsed().as_secs_f64().round();
+    let _ = std::fs::remove_file(&file);
+    if !status.success() {
+        bail!("{}: dora run failed ({status}); see {}", s.spec.name, log_path.display());
+    }
+    let records = first_selections(&read_records(&record)?, n);
+    let outcomes = score(&s, &records, Clocks { user_fps: fps, robot_fps: fps }, |i, t| s.render_user(i, t).map(|(_, truth)| truth)).map_err(|e| eyre!(e))?;
+    write_outcomes(&out.join(format!("{slug}.outcomes.csv")), &outcomes)?;
+    let summary = CaseSummary::of(&s.spec.name, &outcomes);
+    let saved = SavedCase {
+        summary: serde_json::to_value(&summary)?,
+        asked: n,
+        seconds,
+        fps,
+        nodes: sampler.usage(),
+        total_ms: outcomes.iter().filter_map(|o| o.total_ms).collect(),
+        command: std::env::args().collect::<Vec<_>>().join(" "),
+    };
+    std::fs::write(out.join(format!("{slug}.json")), serde_json::to_string_pretty(&saved)?)?;
+    eprintln!(
+        "  {}: {} selections, {} sent ({:.1} %), {} correct, {} false; dwell → goal p50 {:.0} ms",
+        s.spec.name,
+        summary.measurements,
+        summary.sent,
+        summary.sent_rate(),
+        summary.correct,
+        summary.false_sends,
+        summary.total_ms.p50
+    );
+    Ok(())
+}
+
+fn opt(v: Option<f64>) -> String {
+    v.map_or(String::new(), |v| format!("{v:.1}"))
+}
+
+fn write_outcomes(path: &Path, outcomes: &[Outcome]) -> eyre::Result<()> {
+    let mut csv = String::from("selection_id,t_s,task,intended,selected,matched,sent,correct,error_mm,final_status,selection_ms,match_ms,goal_ms,total_ms,rejection\n");
+    for o in outcomes {
+        csv += &format!(
+            "{},{:.2},{},{},{},{},{},{},{},{},{:.1},{},{},{},\"{}\"\n",
+            o.selection_id,
+            o.t,
+            o.task,
+            o.intended.as_deref().unwrap_or(""),
+            o.selected.as_deref().unwrap_or(""),
+            o.matched.as_deref().unwrap_or(""),
+            o.sent,
+            o.correct,
+            opt(o.error_mm),
+            o.final_status,
+            o.selection_ms,
+            opt(o.match_ms),
+            opt(o.goal_ms),
+            opt(o.total_ms),
+            o.rejection.replace('"', "'")
+        );
+    }
+    std::fs::write(path, csv)?;
+    Ok(())
+}
+
+fn load_cases(out: &Path) -> eyre::Result<Vec<SavedCase>> {
+    let mut cases = Vec::new();
+    for (name, ..) in PAPER_TABLE4 {
+        let slug = case_slug(name);
+        let path = out.join(format!("{slug}.json"));
+        if !path.exists() {
+            continue;
+        }
+        cases.push(serde_json::from_str(&std::fs::read_to_string(&path)?).wrap_err_with(|| format!("{}", path.display()))?);
+    }
+    if cases.is_empty() {
+        bail!("{}: no saved cases (run `eyerac-eval run` first)", out.display());
+    }
+    Ok(cases)
+}
+
+fn f(v: f64) -> String {
+    if v.is_nan() { "—".into() } else { format!("{v:.1}") }
+}
+
+fn report(out: &Path) -> eyre::Result<()> {
+    let cases = load_cases(out)?;
+    let mut md = String::from("# SU cases through the real dataflow\n\n");
+    md += "Produced by `eyerac-eval run` (`scripts/eval-su`), on this machine, from `dataflow.embedded.yml` with each scenario:\n";
+    md += "simulated Pupil Capture over ZMQ → Pupil source → gaze cursor → matcher → localizer → reference arm, with feedback and monitor;\n";
+    md += "the live view left out, a recorder node added on the decision edges, and the arm's task time shortened so it is free for the next look.\n";
+    md += "**Detectors are simulated** (the boxes a trained detector should find, from the scene truth): no trained YOLO model exists yet (issue 5).\n";
+    md += "Which robot box is the user's object is the matcher's own decision.\n\n";
+    md += "Definitions: *measurements* = selections the gaze cursor made; *sent* = a goal reached the robot; *success* = sent goals for the object the user meant\n";
+    md += "(by the gaze script) with the task of its pictogram; *false* = any other send. In SU3 the robot sees another table: every send is false.\n\n";
+    md += "## Beside the paper's Table 4\n\n| case | selections asked | measurements (paper) | sent % (paper) | success % (paper) | false sends | selected the meant pictogram |\n|---|---|---|---|---|---|---|\n";
+    let mut csv = String::from("case,asked,measurements,matched,sent,sent_pct,correct,success_pct,false_sends,error_mm_p50,error_mm_p95,selection_ms_p50,match_ms_p50,match_ms_p95,goal_ms_p50,total_ms_p50,total_ms_p95,total_ms_p99,paper_measurements,paper_sent_pct,paper_success_pct\n");
+    println!("{:<6} {:>7} {:>13} {:>15} {:>17} {:>6}", "case", "asked", "measurements", "sent % (paper)", "success % (paper)", "false");
+    for saved in &cases {
+        let s: CaseSummaryView = serde_json::from_value(saved.summary.clone())?;
+        let paper = PAPER_TABLE4.iter().find(|p| p.0 == s.case).copied().unwrap_or(("", 0, f64::NAN, f64::NAN));
+        let sent = 100.0 * s.sent as f64 / s.measurements.max(1) as f64;
+        let success = if s.sent == 0 { f64::NAN } else { 100.0 * s.correct as f64 / s.sent as f64 };
+        md += &format!(
+            "| {} | {} | {} ({}) | {} ({}) | {} ({}) | {} | {} of {} |\n",
+            s.case,
+            saved.asked,
+            s.measurements,
+            paper.1,
+            f(sent),
+            paper.2,
+            f(success),
+            if paper.3 == 0.0 { "all false".to_string() } else { paper.3.to_string() },
+            s.false_sends,
+            s.selected_right,
+            s.measurements
+        );
+        println!("{:<6} {:>7} {:>6} ({:>4}) {:>6} ({:>5}) {:>7} ({:>7}) {:>6}", s.case, saved.asked, s.measurements, paper.1, f(sent), paper.2, f(success), if paper.3 == 0.0 { "false".into() } else { paper.3.to_string() }, s.false_sends);
+        csv += &format!(
+            "{},{},{},{},{},{:.1},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n",
+            s.case,
+            saved.asked,
+            s.measurements,
+            s.matched,
+            s.sent,
+            sent,
+            s.correct,
+            f(success),
+            s.false_sends,
+            f(s.error_mm.p50),
+            f(s.error_mm.p95),
+            f(s.selection_ms.p50),
+            f(s.match_ms.p50),
+            f(s.match_ms.p95),
+            f(s.goal_ms.p50),
+            f(s.total_ms.p50),
+            f(s.total_ms.p95),
+            f(s.total_ms.p99),
+            paper.1,
+            paper.2,
+            paper.3
+        );
+    }
+    md += "\n## Per case\n";
+    for saved in &cases {
+        let s: CaseSummaryView = serde_json::from_value(saved.summary.clone())?;
+        md += &format!("\n### {}\n\n{} s run at {} fps; {} matched by the matcher, {} sent, {} correct.\n\n", s.case, saved.seconds, saved.fps, s.matched, s.sent, s.correct);
+        md += "Correct sends per object (looks meant for it → correct sends): ";
+        md += &s.per_object.iter().map(|(k, (n, c))| format!("{k} {n} → {c}")).collect::<Vec<_>>().join(", ");
+        md += "\n\nMatcher rejections: ";
+        md += &if s.rejections.is_empty() { "none".to_string() } else { s.rejections.iter().map(|(k, n)| format!("{k} × {n}")).collect::<Vec<_>>().join("; ") };
+        md += &format!("\n\n3D error of correct sends (goal vs. the object's true centre): p50 {} mm, p95 {} mm (n = {}).\n\n", f(s.error_mm.p50), f(s.error_mm.p95), s.error_mm.n);
+        md += "| latency, ms | n | p50 | p95 | p99 |\n|---|---|---|---|---|\n";
+        for (name, sp) in [("dwell complete → selection", &s.selection_ms), ("selection → match result", &s.match_ms), ("match result → goal", &s.goal_ms), ("dwell complete → goal", &s.total_ms)] {
+            md += &format!("| {name} | {} | {} | {} | {} |\n", sp.n, f(sp.p50), f(sp.p95), f(sp.p99));
+        }
+        md += "\n| node | CPU s | CPU % of one core | peak RSS MB |\n|---|---|---|---|\n";
+        for u in &saved.nodes {
+            md += &format!("| {} | {:.1} | {:.0} | {:.0} |\n", u.node, u.cpu_s, 100.0 * u.cpu_s / u.wall_s.max(1e-9), u.peak_rss_mb);
+        }
+    }
+    md += "\nFiles: `summary.csv` (this table), `<case>.outcomes.csv` (every selection), `<case>.records.jsonl` (the decision messages as recorded),\n";
+    md += "`<case>.json` (summary, per-node CPU and memory), `<case>.monitor.json` (every stream's rate and age), `<case>.log` (dora's log),\n`latency.png` (dwell complete → goal, all cases). CPU and memory are sampled from /proc every 0.5 s.\n";
+    std::fs::write(out.join("report.md"), md)?;
+    std::fs::write(out.join("summary.csv"), csv)?;
+    let series: Vec<(String, Vec<f64>)> = cases.iter().map(|c| (c.summary["case"].as_str().unwrap_or_default().to_string(), c.total_ms.clone())).collect();
+    plot::latency_histogram(&out.join("latency.png"), &series)?;
+    println!("paper (Table 4): success in SU3 is 'all false' (every send was wrong)");
+    println!("report: {}", out.join("report.md").display());
+    Ok(())
+}
+
+/// The saved summary, read back (the fields the report prints).
+#[derive(Deserialize)]
+struct CaseSummaryView {
+    case: String,
+    measurements: usize,
+    selected_right: usize,
+    matched: usize,
+    sent: usize,
+    correct: usize,
+    false_sends: usize,
+    per_object: BTreeMap<String, (usize, usize)>,
+    rejections: BTreeMap<String, usize>,
+    error_mm: SpreadView,
+    selection_ms: SpreadView,
+    match_ms: SpreadView,
+    goal_ms: SpreadView,
+    total_ms: SpreadView,
+}
+
+#[derive(Deserialize)]
+struct SpreadView {
+    n: usize,
+    #[serde(deserialize_with = "nan_or")]
+    p50: f64,
+    #[serde(deserialize_with = "nan_or")]
+    p95: f64,
+    #[serde(deserialize_with = "nan_or")]
+    p99: f64,
+}
+
+/// serde_json writes NaN as null.
+fn nan_or<'de, D: serde::Deserializer<'de>>(d: D) -> Result<f64, D::Error> {
+    Ok(Option::<f64>::deserialize(d)?.unwrap_or(f64::NAN))
+}
+
+fn main() -> eyre::Result<()> {
+    let root = std::env::current_dir()?;
+    if !root.join("dataflow.embedded.yml").is_file() {
+        bail!("run from the repository root (dataflow.embedded.yml is not in {})", root.display());
+    }
+    match Cli::parse().cmd {
+        Cmd::Run { scenarios, selections, out, fps, robot_task_s } => {
+            let scenarios = if scenarios.is_empty() { ["su1", "su2", "su3-1", "su3-2"].iter().map(|n| root.join(format!("scenarios/{n}.yml"))).collect() } else { scenarios };
+            std::fs::create_dir_all(&out)?;
+            let out = out.canonicalize()?;
+            for sc in &scenarios {
+                let sc = sc.canonicalize().wrap_err_with(|| format!("{}", sc.display()))?;
+                run_case(&root, &sc, selections, &out, fps, robot_task_s)?;
+            }
+            report(&out)
+        }
+        Cmd::Report { out } => report(&out),
+    }
+}

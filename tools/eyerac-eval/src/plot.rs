@@ -1,0 +1,84 @@
+//! The report's PNG plots, drawn with OpenCV (already a dependency): a
+//! histogram of one latency, one colour per case.
+
+use std::path::Path;
+
+use eyre::eyre;
+use opencv::core::{Mat, Point, Scalar, Vector};
+use opencv::imgproc;
+
+const W: i32 = 900;
+const H: i32 = 520;
+const LEFT: i32 = 70;
+const RIGHT: i32 = 30;
+const TOP: i32 = 50;
+const BOTTOM: i32 = 60;
+
+fn colour(i: usize) -> Scalar {
+    // BGR: blue, orange, green, red.
+    [Scalar::new(180.0, 119.0, 31.0, 0.0), Scalar::new(14.0, 127.0, 255.0, 0.0), Scalar::new(44.0, 160.0, 44.0, 0.0), Scalar::new(40.0, 39.0, 214.0, 0.0)][i % 4]
+}
+
+fn text(img: &mut Mat, s: &str, x: i32, y: i32, scale: f64, c: Scalar) -> opencv::Result<()> {
+    imgproc::put_text(img, s, Point::new(x, y), imgproc::FONT_HERSHEY_SIMPLEX, scale, c, 1, imgproc::LINE_AA, false)
+}
+
+/// Histogram of `series` (name, values in ms), 20 bins over their range,
+/// bars of the cases side by side within a bin.
+pub fn latency_histogram(path: &Path, series: &[(String, Vec<f64>)]) -> eyre::Result<()> {
+    let black = Scalar::new(0.0, 0.0, 0.0, 0.0);
+    let mut img = Mat::new_rows_cols_with_default(H, W, opencv::core::CV_8UC3, Scalar::all(255.0))?;
+    text(&mut img, "dwell complete -> goal at the robot (ms), sent selections", LEFT, 30, 0.6, black)?;
+    let all: Vec<f64> = series.iter().flat_map(|(_, v)| v.iter().copied()).filter(|v| v.is_finite()).collect();
+    let (plot_w, plot_h) = (W - LEFT - RIGHT, H - TOP - BOTTOM);
+    imgproc::line(&mut img, Point::new(LEFT, H - BOTTOM), Point::new(W - RIGHT, H - BOTTOM), black, 1, imgproc::LINE_8, 0)?;
+    imgproc::line(&mut img, Point::new(LEFT, TOP), Point::new(LEFT, H - BOTTOM), black, 1, imgproc::LINE_8, 0)?;
+    if all.is_empty() {
+        text(&mut img, "no selection was sent", LEFT + 20, TOP + 40, 0.6, black)?;
+    } else {
+        let lo = 0.0_f64.min(all.iter().copied().fold(f64::INFINITY, f64::min));
+        let hi = all.iter().copied().fold(f64::NEG_INFINITY, f64::max).max(lo + 1.0) * 1.05;
+        let bins = 20usize;
+        let counts: Vec<Vec<usize>> = series
+            .iter()
+            .map(|(_, v)| {
+                let mut c = vec![0; bins];
+                for &x in v.iter().filter(|x| x.is_finite()) {
+                    c[(((x - lo) / (hi - lo)) * bins as f64).floor().clamp(0.0, bins as f64 - 1.0) as usize] += 1;
+                }
+                c
+            })
+            .collect();
+        let top = counts.iter().flatten().copied().max().unwrap_or(1).max(1);
+        let bin_w = plot_w as f64 / bins as f64;
+        let bar_w = (bin_w / series.len().max(1) as f64).max(1.0);
+        for (k, c) in counts.iter().enumerate() {
+            for (b, &n) in c.iter().enumerate() {
+                if n == 0 {
+                    continue;
+                }
+                let x0 = LEFT as f64 + b as f64 * bin_w + k as f64 * bar_w;
+                let h = (n as f64 / top as f64 * plot_h as f64).round() as i32;
+                let r = opencv::core::Rect::new(x0 as i32, H - BOTTOM - h, bar_w.ceil() as i32, h);
+                imgproc::rectangle(&mut img, r, colour(k), imgproc::FILLED, imgproc::LINE_8, 0)?;
+            }
+        }
+        for i in 0..=5 {
+            let v = lo + (hi - lo) * i as f64 / 5.0;
+            let x = LEFT + (plot_w as f64 * i as f64 / 5.0) as i32;
+            text(&mut img, &format!("{v:.0}"), x - 12, H - BOTTOM + 22, 0.45, black)?;
+        }
+        text(&mut img, &format!("{top}"), 20, TOP + 5, 0.45, black)?;
+        text(&mut img, "0", 40, H - BOTTOM, 0.45, black)?;
+    }
+    for (k, (name, v)) in series.iter().enumerate() {
+        let y = TOP + 10 + 22 * k as i32;
+        imgproc::rectangle(&mut img, opencv::core::Rect::new(W - 230, y - 12, 14, 14), colour(k), imgproc::FILLED, imgproc::LINE_8, 0)?;
+        text(&mut img, &format!("{name} (n = {})", v.len()), W - 210, y, 0.5, black)?;
+    }
+    let p = path.to_string_lossy().to_string();
+    if !opencv::imgcodecs::imwrite(&p, &img, &Vector::new())? {
+        return Err(eyre!("{p}: could not write"));
+    }
+    Ok(())
+}

@@ -1,0 +1,112 @@
+//! CPU time and peak memory of every node of a `dora run`, sampled from
+//! /proc: the node processes are the children of the `dora run` process
+//! (which is itself the coordinator and daemon, reported as `dora`).
+
+use std::collections::BTreeMap;
+use std::time::Instant;
+
+use serde::{Deserialize, Serialize};
+
+#[derive(Debug, Clone, Serialize, Deserialize)]
+pub struct NodeUsage {
+    pub node: String,
+    /// User + system CPU time, s.
+    pub cpu_s: f64,
+    /// How long it was seen running, s.
+    pub wall_s: f64,
+    /// The kernel's high-water mark of resident memory (VmHWM), MB.
+    pub peak_rss_mb: f64,
+}
+
+struct Seen {
+    node: String,
+    cpu_s: f64,
+    hwm_kb: u64,
+    first: Instant,
+    last: Instant,
+}
+
+pub struct Sampler {
+    dora: u32,
+    /// (node id, its `path:`): executables are known by file name, runtime
+    /// nodes (operators) by the `# <node id>` dora puts on their command line.
+    nodes: Vec<(String, String)>,
+    by_pid: BTreeMap<u32, Seen>,
+    ticks_per_s: f64,
+}
+
+fn read(path: String) -> Option<String> {
+    std::fs::read_to_string(path).ok()
+}
+
+/// (ppid, utime + stime in ticks) from /proc/<pid>/stat.
+fn stat(pid: u32) -> Option<(u32, u64)> {
+    let s = read(format!("/proc/{pid}/stat"))?;
+    // The command name may hold spaces and parentheses: fields start after the last ')'.
+    let rest = &s[s.rfind(')')? + 2..];
+    let f: Vec<&str> = rest.split_whitespace().collect();
+    // rest[0] is field 3 (state): ppid is field 4, utime 14, stime 15.
+    Some((f.get(1)?.parse().ok()?, f.get(11)?.parse::<u64>().ok()? + f.get(12)?.parse::<u64>().ok()?))
+}
+
+fn hwm_kb(pid: u32) -> Option<u64> {
+    read(format!("/proc/{pid}/status"))?.lines().find_map(|l| l.strip_prefix("VmHWM:")?.trim().trim_end_matches("kB").trim().parse().ok())
+}
+
+impl Sampler {
+    pub fn new(dora: u32, nodes: Vec<(String, String)>) -> Self {
+        let ticks_per_s = std::process::Command::new("getconf")
+            .arg("CLK_TCK")
+            .output()
+            .ok()
+            .and_then(|o| String::from_utf8_lossy(&o.stdout).trim().parse().ok())
+            .unwrap_or(100.0);
+        Self { dora, nodes, by_pid: BTreeMap::new(), ticks_per_s }
+    }
+
+    fn node_of(&self, pid: u32) -> Option<String> {
+        if pid == self.dora {
+            return Some("dora".into());
+        }
+        let cmd = read(format!("/proc/{pid}/cmdline"))?.replace('\0', " ");
+        if let Some((_, id)) = cmd.rsplit_once("# ") {
+            return Some(id.trim().to_string());
+        }
+        let exe = cmd.split_whitespace().next()?.rsplit('/').next()?.to_string();
+        self.nodes.iter().find(|(_, path)| path.rsplit('/').next() == Some(exe.as_str())).map(|(id, _)| id.clone())
+    }
+
+    /// One look at the dora process and its children.
+    pub fn sample(&mut self) {
+        let now = Instant::now();
+        let Ok(dir) = std::fs::read_dir("/proc") else { return };
+        let pids: Vec<u32> = dir.flatten().filter_map(|e| e.file_name().to_str()?.parse().ok()).collect();
+        for pid in pids {
+            let Some((ppid, ticks)) = stat(pid) else { continue };
+            if pid != self.dora && ppid != self.dora {
+                continue;
+            }
+            if !self.by_pid.contains_key(&pid) {
+                let Some(node) = self.node_of(pid) else { continue };
+                self.by_pid.insert(pid, Seen { node, cpu_s: 0.0, hwm_kb: 0, first: now, last: now });
+            }
+            let tps = self.ticks_per_s;
+            let seen = self.by_pid.get_mut(&pid).expect("inserted above");
+            seen.cpu_s = ticks as f64 / tps;
+            seen.hwm_kb = seen.hwm_kb.max(hwm_kb(pid).unwrap_or(0));
+            seen.last = now;
+        }
+    }
+
+    /// Per node (a restarted node's processes summed, its peak the larger).
+    pub fn usage(&self) -> Vec<NodeUsage> {
+        let mut out: BTreeMap<String, NodeUsage> = BTreeMap::new();
+        for s in self.by_pid.values() {
+            let u = out.entry(s.node.clone()).or_insert_with(|| NodeUsage { node: s.node.clone(), cpu_s: 0.0, wall_s: 0.0, peak_rss_mb: 0.0 });
+            u.cpu_s += s.cpu_s;
+            u.wall_s = u.wall_s.max((s.last - s.first).as_secs_f64());
+            u.peak_rss_mb = u.peak_rss_mb.max(s.hwm_kb as f64 / 1024.0);
+        }
+        out.into_values().collect()
+    }
+}
