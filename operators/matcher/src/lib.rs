@@ -5,18 +5,17 @@
 //! Settings (`env:`): `MATCH_RATIO` (0.75), `MATCH_MIN_MATCHES` (5),
 //! `MATCH_MIN_INLIERS` (8), `MATCH_RANSAC_PX` (6), `MATCH_MASK_PICTOGRAM`
 //! (false), `MATCH_SURROUND_MAX` (0.5; 0: off), `MATCH_SURROUND_MIN_INLIERS`
-//! (6), `MATCH_IN_THE_WILD` (true), `MATCH_MAX_FRAME_AGE_S` (1.0),
+//! (6), `MATCH_ICON_MIN_CORRELATION` (0.3; 0: off), `MATCH_MIN_OBJECT_INLIERS`
+//! (2), `MATCH_IN_THE_WILD` (true), `MATCH_MAX_FRAME_AGE_S` (1.0),
 //! `MATCH_CONFIRM_K` / `MATCH_CONFIRM_N` / `MATCH_CONFIRM_IOU` (k-of-n
 //! robot-frame confirmation; 1 / 1 / 0.5: off).
 
 use arrow_array::Array;
 use dora_operator_api::{DoraOperator, DoraOutputSender, DoraStatus, Event, register_operator};
-use eyerac::matcher::MatcherConfig;
-use eyerac::matcher::confirm::Confirmation;
 use eyerac::matcher::service::MatcherService;
 use eyerac::pupil::clock::host_now;
 use eyerac::schema::{Detections, Image, Message, Selection};
-use eyerac::settings::{env, number, parse};
+use eyerac::settings::env;
 use eyerac::telemetry::Counters;
 
 register_operator!(MatcherOperator);
@@ -29,27 +28,7 @@ pub struct MatcherOperator {
 }
 
 fn start() -> Result<(MatcherService, String), String> {
-    let d = MatcherConfig::default();
-    let cfg = MatcherConfig {
-        ratio: number(&env, "MATCH_RATIO", d.ratio)?,
-        min_matches: parse(&env, "MATCH_MIN_MATCHES", d.min_matches)?,
-        min_inliers: parse(&env, "MATCH_MIN_INLIERS", d.min_inliers)?,
-        ransac_px: number(&env, "MATCH_RANSAC_PX", d.ransac_px)?,
-        mask_pictogram: parse(&env, "MATCH_MASK_PICTOGRAM", d.mask_pictogram)?,
-        surround_max_distance: number(&env, "MATCH_SURROUND_MAX", d.surround_max_distance)?,
-        surround_min_inliers: parse(&env, "MATCH_SURROUND_MIN_INLIERS", d.surround_min_inliers)?,
-        in_the_wild: parse(&env, "MATCH_IN_THE_WILD", d.in_the_wild)?,
-        ..d
-    };
-    let mut s = MatcherService::new(cfg);
-    s.max_frame_age_s = number(&env, "MATCH_MAX_FRAME_AGE_S", s.max_frame_age_s)?;
-    let c = s.confirmation;
-    s.confirmation = Confirmation {
-        k: parse(&env, "MATCH_CONFIRM_K", c.k)?,
-        n: parse(&env, "MATCH_CONFIRM_N", c.n)?,
-        min_iou: number(&env, "MATCH_CONFIRM_IOU", c.min_iou)?,
-    }
-    .validate()?;
+    let s = MatcherService::from_settings(env)?;
     eprintln!("matcher: {:?}", s.cfg);
     // Which build answers from when: the load line and the messages' producer.
     Ok((s, eyerac::telemetry::announce_load("matcher", "eyerac_matcher", env!("CARGO_PKG_NAME"), env!("CARGO_PKG_VERSION"))))

@@ -67,6 +67,13 @@ pub struct MatcherConfig {
     /// RANSAC inliers a box needs when its surround is checked (the check
     /// is evidence of its own); `min_inliers` otherwise.
     pub surround_min_inliers: usize,
+    /// With the surround check: the normalized cross-correlation (at 8×8)
+    /// the inside of the card must reach against the robot's pixels where
+    /// the card is placed (0: no such check). Every card has the same frame:
+    /// matches on another card's frame place the card off its pictogram, or
+    /// on a pictogram of another shape. It does not tell apart pictograms
+    /// of similar shape (drink, eat, scratch against place: 0.7).
+    pub icon_min_correlation: f64,
     pub in_the_wild: bool,
     /// In-the-wild: matches against the whole image needed to try at all,
     /// and the share of them the chosen box must hold.
@@ -98,10 +105,16 @@ impl Default for MatcherConfig {
             min_inliers: 8,
             ransac_px: 6.0,
             mask_pictogram: false,
-            min_object_inliers: 0,
+            // `eyerac-eval in-process`, 30 looks each (docs/matcher.md): in
+            // SU1 a look at the fork's card went to the bottle's card (1 of
+            // 14 sends wrong); with the same card on both (same-pictogram),
+            // 2 of 10. With two inliers on the object itself and the card's
+            // inside compared (below): 10 and 8 sends, none wrong.
+            min_object_inliers: 2,
             surround_max_distance: 0.5,
             surround_min_inliers: 6,
             surround_ring: 0.6,
+            icon_min_correlation: 0.3,
             in_the_wild: true,
             wild_min_matches: 12,
             wild_min_share: 0.5,
@@ -390,10 +403,11 @@ fn similarity(src: &[(f32, f32)], dst: &[(f32, f32)], ransac_px: f64) -> Result<
     Ok(Some([at(0, 0)?, at(0, 1)?, at(0, 2)?, at(1, 0)?, at(1, 1)?, at(1, 2)?, 0.0, 0.0, 1.0]))
 }
 
-/// Whether a verified box's card surround looks like the cutout's (always
-/// true with the check off or without a card, e.g. a secondary object).
-/// The surround is placed by the box's homography; where that cannot place
-/// it (folded, squashed), by a similarity of the same matched pairs.
+/// Whether a verified box's card is the cutout's: its surround looks alike
+/// and it shows the same pictogram (always true with the surround check off
+/// or without a card, e.g. a secondary object). The card is placed by the
+/// box's homography; where that cannot place it (folded, squashed), by a
+/// similarity of the same matched pairs.
 fn surround_ok(cfg: &MatcherConfig, cutout: &Cutout, robot: &RobotView, h: Option<&[f64; 9]>, src: &[(f32, f32)], dst: &[(f32, f32)]) -> Result<Result<(), String>, String> {
     if !checks_surround(cfg, cutout) {
         return Ok(Ok(()));
@@ -401,17 +415,84 @@ fn surround_ok(cfg: &MatcherConfig, cutout: &Cutout, robot: &RobotView, h: Optio
     let (Some(bgr), Some(h)) = (robot.colour, h) else {
         return Ok(Err("surround check needs the robot's colour image and a homography".into()));
     };
+    let mut placed = *h;
     let mut measured = surround_distance(cfg, cutout, bgr, h)?;
     if let Err(by_homography) = &measured {
         if let Some(sim) = similarity(src, dst, cfg.ransac_px)? {
             measured = surround_distance(cfg, cutout, bgr, &sim)?.map_err(|e| format!("{by_homography}; by a similarity: {e}"));
+            placed = sim;
         }
     }
-    Ok(match measured {
-        Ok(d) if d <= cfg.surround_max_distance => Ok(()),
-        Ok(d) => Err(format!("the card's surround differs (distance {d:.2}, max {:.2})", cfg.surround_max_distance)),
-        Err(e) => Err(format!("surround not checked: {e}")),
+    match measured {
+        Ok(d) if d <= cfg.surround_max_distance => {}
+        Ok(d) => return Ok(Err(format!("the card's surround differs (distance {d:.2}, max {:.2})", cfg.surround_max_distance))),
+        Err(e) => return Ok(Err(format!("surround not checked: {e}"))),
+    }
+    if cfg.icon_min_correlation <= 0.0 {
+        return Ok(Ok(()));
+    }
+    Ok(match icon_correlation(cutout, &robot.gray, &placed)? {
+        Ok(c) if c >= cfg.icon_min_correlation => Ok(()),
+        Ok(c) => Err(format!("the card shows another pictogram (correlation {c:.2}, min {:.2})", cfg.icon_min_correlation)),
+        Err(e) => Err(format!("pictogram not compared: {e}")),
     })
+}
+
+/// Side of the square both pictograms are compared at: their shapes, not
+/// their pixels (the robot sees the card far smaller and blurrier).
+const ICON_SIDE: i32 = 8;
+
+/// Normalized cross-correlation of the pictogram inside the cutout's card
+/// (past its frame, which every card shares) with the robot's pixels where
+/// `h` (cutout → robot) puts it.
+pub fn icon_correlation(cutout: &Cutout, robot_gray: &Mat, h: &[f64; 9]) -> Result<Result<f64, String>, String> {
+    use opencv::core::{BORDER_CONSTANT, Scalar, Size};
+    use opencv::imgproc::{INTER_AREA, INTER_LINEAR, WARP_INVERSE_MAP};
+    let (Some(card), Some(cut)) = (&cutout.card, &cutout.colour) else {
+        return Ok(Err("no card or no colour in the cutout".into()));
+    };
+    // The card's inside: its frame (stroke at 5–12 % of the side) left out.
+    let m = 0.15;
+    let (x0, y0, w, hh) = (card.x + m * card.width, card.y + m * card.height, card.width * (1.0 - 2.0 * m), card.height * (1.0 - 2.0 * m));
+    if w < 4.0 || hh < 4.0 {
+        return Ok(Err(format!("the card is {:.0}×{:.0} px", card.width, card.height)));
+    }
+    let big = 4 * ICON_SIDE;
+    // Square (0..big)² → cutout → robot: warp the robot image into the square.
+    let (sx, sy) = (w as f64 / big as f64, hh as f64 / big as f64);
+    let s = [sx, 0.0, x0 as f64, 0.0, sy, y0 as f64, 0.0, 0.0, 1.0];
+    let mut hs = [0.0; 9];
+    for r in 0..3 {
+        for c in 0..3 {
+            hs[r * 3 + c] = (0..3).map(|k| h[r * 3 + k] * s[k * 3 + c]).sum();
+        }
+    }
+    let hm = cv(Mat::from_slice_2d(&[&hs[0..3], &hs[3..6], &hs[6..9]]))?;
+    let (mut robot_sq, mut cut_gray, mut cut_sq) = (Mat::default(), Mat::default(), Mat::default());
+    cv(opencv::imgproc::warp_perspective(robot_gray, &mut robot_sq, &hm, Size::new(big, big), INTER_LINEAR | WARP_INVERSE_MAP, BORDER_CONSTANT, Scalar::all(0.0)))?;
+    cv(opencv::imgproc::cvt_color_def(cut, &mut cut_gray, opencv::imgproc::COLOR_BGR2GRAY))?;
+    let sm = cv(Mat::from_slice_2d(&[&s[0..3], &s[3..6], &s[6..9]]))?;
+    cv(opencv::imgproc::warp_perspective(&cut_gray, &mut cut_sq, &sm, Size::new(big, big), INTER_LINEAR | WARP_INVERSE_MAP, BORDER_CONSTANT, Scalar::all(0.0)))?;
+    let small = |m: &Mat| -> Result<Vec<f64>, String> {
+        let mut out = Mat::default();
+        cv(opencv::imgproc::resize(m, &mut out, Size::new(ICON_SIDE, ICON_SIDE), 0.0, 0.0, INTER_AREA))?;
+        Ok(cv(out.data_bytes())?.iter().map(|&v| v as f64).collect())
+    };
+    let (a, b) = (small(&cut_sq)?, small(&robot_sq)?);
+    let mean = |v: &[f64]| v.iter().sum::<f64>() / v.len() as f64;
+    let (ma, mb) = (mean(&a), mean(&b));
+    let (mut ab, mut aa, mut bb) = (0.0, 0.0, 0.0);
+    for (x, y) in a.iter().zip(&b) {
+        ab += (x - ma) * (y - mb);
+        aa += (x - ma).powi(2);
+        bb += (y - mb).powi(2);
+    }
+    // A flat square: nothing to compare (the card washed out, or off the image).
+    let n = a.len() as f64;
+    if aa / n < 25.0 || bb / n < 25.0 {
+        return Ok(Err("no pictogram to compare (a flat card)".into()));
+    }
+    Ok(Ok(ab / (aa * bb).sqrt()))
 }
 
 /// Keypoints found on a scaled image, back in the original's pixels.

@@ -37,6 +37,37 @@ impl MatcherService {
         Self { cfg, capacity: 8, max_frame_age_s: 1.0, max_wait_s: 1.0, confirmation: Confirmation::SINGLE, frames: VecDeque::new(), waiting: Vec::new() }
     }
 
+    /// The service from `MATCH_*` settings (a dataflow's `env:`; the
+    /// operator's doc lists them), any missing one at its default; a
+    /// malformed one is an error naming it.
+    pub fn from_settings(get: impl Fn(&str) -> Option<String>) -> Result<Self, String> {
+        use crate::settings::{number, parse};
+        let d = MatcherConfig::default();
+        let cfg = MatcherConfig {
+            ratio: number(&get, "MATCH_RATIO", d.ratio)?,
+            min_matches: parse(&get, "MATCH_MIN_MATCHES", d.min_matches)?,
+            min_inliers: parse(&get, "MATCH_MIN_INLIERS", d.min_inliers)?,
+            min_object_inliers: parse(&get, "MATCH_MIN_OBJECT_INLIERS", d.min_object_inliers)?,
+            ransac_px: number(&get, "MATCH_RANSAC_PX", d.ransac_px)?,
+            mask_pictogram: parse(&get, "MATCH_MASK_PICTOGRAM", d.mask_pictogram)?,
+            surround_max_distance: number(&get, "MATCH_SURROUND_MAX", d.surround_max_distance)?,
+            surround_min_inliers: parse(&get, "MATCH_SURROUND_MIN_INLIERS", d.surround_min_inliers)?,
+            icon_min_correlation: number(&get, "MATCH_ICON_MIN_CORRELATION", d.icon_min_correlation)?,
+            in_the_wild: parse(&get, "MATCH_IN_THE_WILD", d.in_the_wild)?,
+            ..d
+        };
+        let mut s = Self::new(cfg);
+        s.max_frame_age_s = number(&get, "MATCH_MAX_FRAME_AGE_S", s.max_frame_age_s)?;
+        let c = s.confirmation;
+        s.confirmation = Confirmation {
+            k: parse(&get, "MATCH_CONFIRM_K", c.k)?,
+            n: parse(&get, "MATCH_CONFIRM_N", c.n)?,
+            min_iou: number(&get, "MATCH_CONFIRM_IOU", c.min_iou)?,
+        }
+        .validate()?;
+        Ok(s)
+    }
+
     fn slot(&mut self, f: &FrameRef) -> &mut (FrameRef, Option<Image>, Option<Detections>) {
         match self.frames.iter().position(|e| e.0.camera_id == f.camera_id && e.0.frame_index == f.frame_index) {
             Some(i) => &mut self.frames[i],

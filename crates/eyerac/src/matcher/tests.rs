@@ -438,3 +438,63 @@ fn the_service_confirms_a_selection_over_successive_frames() {
     assert_eq!(late.len(), 1);
     assert!(late[0].object.as_ref().unwrap_err().starts_with("confirmed on 1 of 1"), "{late:?}");
 }
+
+#[test]
+fn the_service_takes_its_settings_and_names_a_bad_one() {
+    use service::MatcherService;
+    let get = |pairs: &'static [(&'static str, &'static str)]| move |k: &str| pairs.iter().find(|p| p.0 == k).map(|p| p.1.to_string());
+    let s = MatcherService::from_settings(get(&[("MATCH_MIN_INLIERS", "9"), ("MATCH_RATIO", "0.7"), ("MATCH_CONFIRM_K", "2"), ("MATCH_CONFIRM_N", "3")])).unwrap();
+    assert_eq!((s.cfg.min_inliers, s.cfg.ratio, s.confirmation.k, s.confirmation.n), (9, 0.7, 2, 3));
+    // Unset: the library's defaults, the same as MatcherService::new.
+    let d = MatcherService::from_settings(get(&[])).unwrap();
+    assert_eq!(d.cfg, MatcherConfig::default());
+    let e = MatcherService::from_settings(get(&[("MATCH_MIN_INLIERS", "many")])).err().unwrap();
+    assert!(e.contains("MATCH_MIN_INLIERS"), "{e}");
+    assert!(MatcherService::from_settings(get(&[("MATCH_CONFIRM_K", "4"), ("MATCH_CONFIRM_N", "3")])).is_err());
+}
+
+
+/// The card of `task` (the simulator's texture) as a bgr8 Mat, `side` px.
+fn card_mat(task: &str, side: i32) -> Mat {
+    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../..");
+    let catalog = crate::catalog::Catalog::load(&root.join("config/tasks.yml")).unwrap();
+    let t = crate::scene::pictogram::texture(catalog.task(task).unwrap(), &root.join("assets/icons")).unwrap();
+    let bytes: Vec<u8> = t.data.iter().flat_map(|p| p.map(|v| v.round().clamp(0.0, 255.0) as u8)).collect();
+    let m = crate::cvmat::view(&bytes, t.width as u32, t.height as u32, 3).unwrap().try_clone().unwrap();
+    let mut out = Mat::default();
+    opencv::imgproc::resize(&m, &mut out, opencv::core::Size::new(side, side), 0.0, 0.0, opencv::imgproc::INTER_AREA).unwrap();
+    out
+}
+
+#[test]
+fn the_card_must_show_the_cutouts_pictogram_where_it_is_placed() {
+    // The user's card at 96 px; the robot sees a card at 40 px, 200 px in.
+    let cut = card_mat("place", 96);
+    let cutout = Cutout { features: Features { keypoints: opencv::core::Vector::new(), descriptors: Mat::default() }, card: Some(BoundingBox { x: 0.0, y: 0.0, width: 96.0, height: 96.0, ..BoundingBox::default() }), colour: Some(cut) };
+    let at = |x: f64, y: f64| [40.0 / 96.0, 0.0, x, 0.0, 40.0 / 96.0, y, 0.0, 0.0, 1.0];
+    let robot_with = |task: &str| {
+        let mut robot = Mat::new_rows_cols_with_default(480, 640, opencv::core::CV_8UC1, opencv::core::Scalar::all(90.0)).unwrap();
+        let mut gray = Mat::default();
+        opencv::imgproc::cvt_color_def(&card_mat(task, 40), &mut gray, opencv::imgproc::COLOR_BGR2GRAY).unwrap();
+        let mut roi = Mat::roi_mut(&mut robot, opencv::core::Rect::new(200, 120, 40, 40)).unwrap();
+        gray.copy_to(&mut roi).unwrap();
+        robot
+    };
+    let min = MatcherConfig::default().icon_min_correlation;
+    let same = icon_correlation(&cutout, &robot_with("place"), &at(200.0, 120.0)).unwrap().unwrap();
+    assert!(same > 0.8, "the same pictogram, placed right: {same}");
+    // The same card where a homography fitted to another card's frame would
+    // put it — half a card off — does not line up.
+    let off = icon_correlation(&cutout, &robot_with("place"), &at(220.0, 120.0)).unwrap().unwrap();
+    assert!(off < min, "half a card off: {off}");
+    // Pictograms of other shapes; at the robot's resolution some others
+    // (drink, eat, scratch: a dark blob in the middle) correlate about as
+    // well as the same one would (docs/matcher.md).
+    for other in ["stop", "hand-over", "fill-cup"] {
+        let c = icon_correlation(&cutout, &robot_with(other), &at(200.0, 120.0)).unwrap().unwrap();
+        assert!(c < min, "{other}: {c}");
+    }
+    // Placed on plain background: nothing to compare, said so.
+    let blank = Mat::new_rows_cols_with_default(480, 640, opencv::core::CV_8UC1, opencv::core::Scalar::all(90.0)).unwrap();
+    assert!(icon_correlation(&cutout, &blank, &at(200.0, 120.0)).unwrap().unwrap_err().contains("flat"));
+}
