@@ -39,29 +39,33 @@ impl Record {
     /// `goal_status`); None for other inputs.
     pub fn from_input(id: &str, array: &dyn Array, rx: f64) -> Result<Option<Record>, SchemaError> {
         Ok(Some(match id {
-            "selection" => {
-                let s = Selection::from_arrow(array)?;
-                Record::Selection { rx, selection_id: s.selection_id, task: s.task, frame_index: s.cutout.frame.frame_index, pictogram: xywh(&s.pictogram), dwell_end_host: s.dwell_end_host }
-            }
-            "match_result" => {
-                let m = MatchResult::from_arrow(array)?;
-                let (object, reason) = match &m.object {
-                    Ok((b, _)) => (Some(xywh(b)), String::new()),
-                    Err(why) => (None, why.clone()),
-                };
-                Record::Match { rx, selection_id: m.selection_id, role: m.role.as_str().into(), object, reason, robot_frame_index: m.robot_frame.frame_index, inliers: m.inliers }
-            }
-            "goal" => {
-                let g = TaskGoal::from_arrow(array)?;
-                let p = &g.target.position;
-                Record::Goal { rx, selection_id: g.selection_id, task: g.task, position: [p.x, p.y, p.z] }
-            }
-            "goal_status" => {
-                let s = GoalStatus::from_arrow(array)?;
-                Record::Status { rx, goal_id: s.goal_id, status: s.status.as_str().into(), message: s.message }
-            }
+            "selection" => Self::selection(&Selection::from_arrow(array)?, rx),
+            "match_result" => Self::match_result(&MatchResult::from_arrow(array)?, rx),
+            "goal" => Self::goal(&TaskGoal::from_arrow(array)?, rx),
+            "goal_status" => Self::status(&GoalStatus::from_arrow(array)?, rx),
             _ => return Ok(None),
         }))
+    }
+
+    pub fn selection(s: &Selection, rx: f64) -> Record {
+        Record::Selection { rx, selection_id: s.selection_id, task: s.task.clone(), frame_index: s.cutout.frame.frame_index, pictogram: xywh(&s.pictogram), dwell_end_host: s.dwell_end_host }
+    }
+
+    pub fn match_result(m: &MatchResult, rx: f64) -> Record {
+        let (object, reason) = match &m.object {
+            Ok((b, _)) => (Some(xywh(b)), String::new()),
+            Err(why) => (None, why.clone()),
+        };
+        Record::Match { rx, selection_id: m.selection_id, role: m.role.as_str().into(), object, reason, robot_frame_index: m.robot_frame.frame_index, inliers: m.inliers }
+    }
+
+    pub fn goal(g: &TaskGoal, rx: f64) -> Record {
+        let p = &g.target.position;
+        Record::Goal { rx, selection_id: g.selection_id, task: g.task.clone(), position: [p.x, p.y, p.z] }
+    }
+
+    pub fn status(s: &GoalStatus, rx: f64) -> Record {
+        Record::Status { rx, goal_id: s.goal_id.clone(), status: s.status.as_str().into(), message: s.message.clone() }
     }
 }
 
@@ -115,6 +119,13 @@ fn best_overlap<'a>(b: [f32; 4], candidates: impl Iterator<Item = (&'a str, Opti
     candidates.filter_map(|(id, c)| c.map(|c| (id, iou(b, c)))).filter(|(_, v)| *v >= 0.5).max_by(|x, y| x.1.total_cmp(&y.1)).map(|(id, _)| id.to_string())
 }
 
+/// The object under box `b` of robot frame `index` (`(no object)` when the
+/// box is on none).
+pub fn robot_object(s: &Scenario, index: u64, robot_fps: f64, b: [f32; 4]) -> String {
+    let robot = s.robot_truth(index, index as f64 / robot_fps);
+    best_overlap(b, robot.objects.iter().map(|o| (o.id.as_str(), o.bbox))).unwrap_or_else(|| "(no object)".into())
+}
+
 /// The simulated frames a run's messages name: frame index → scenario time
 /// is `index / fps` (the simulators' schedule; a late frame is off by its
 /// lateness, which boxes matched by overlap absorb).
@@ -145,11 +156,7 @@ pub fn score(s: &Scenario, records: &[Record], clocks: Clocks, mut user_truth: i
             match_rx = Some(*rx);
             rejection = reason.clone();
             if let Some(b) = object {
-                let robot = s.robot_truth(*robot_frame_index, *robot_frame_index as f64 / clocks.robot_fps);
-                matched = best_overlap(*b, robot.objects.iter().map(|o| (o.id.as_str(), o.bbox)));
-                if matched.is_none() {
-                    matched = Some("(no object)".into());
-                }
+                matched = Some(robot_object(s, *robot_frame_index, clocks.robot_fps, *b));
             }
         }
         let goal = records.iter().find_map(|g| match g {
@@ -332,6 +339,8 @@ impl CaseSummary {
 /// The paper's Table 4 (shared/docs/original-framework.md): measurements,
 /// sent %, success % (SU3: every send was false).
 pub const PAPER_TABLE4: [(&str, usize, f64, f64); 4] = [("SU1", 74, 47.3, 97.1), ("SU2", 102, 57.8, 92.8), ("SU3.1", 95, 47.4, 0.0), ("SU3.2", 98, 57.4, 0.0)];
+
+pub mod in_process;
 
 #[cfg(test)]
 mod tests;

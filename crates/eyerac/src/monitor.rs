@@ -16,6 +16,9 @@ pub struct StreamStats {
     /// Arrival − `host_timestamp`, milliseconds.
     ages_ms: Vec<f64>,
     pub last_error: Option<String>,
+    /// Since the last [`Monitor::window`]: messages and ages.
+    window_count: u64,
+    window_ages_ms: Vec<f64>,
 }
 
 /// The host timestamp a message carries, top level or in its `frame`.
@@ -60,6 +63,7 @@ fn percentile(sorted: &[f64], p: f64) -> Option<f64> {
 #[derive(Debug, Default)]
 pub struct Monitor {
     pub streams: BTreeMap<String, StreamStats>,
+    window_start: Option<f64>,
 }
 
 impl Monitor {
@@ -68,11 +72,15 @@ impl Monitor {
         st.count += 1;
         st.first_arrival.get_or_insert(arrival);
         st.last_arrival = Some(arrival);
+        st.window_count += 1;
+        self.window_start.get_or_insert(arrival);
         if let Some(t) = host_timestamp(array) {
+            let age = (arrival - t) * 1000.0;
             // Bounded: enough for percentiles over a long run.
             if st.ages_ms.len() < 1_000_000 {
-                st.ages_ms.push((arrival - t) * 1000.0);
+                st.ages_ms.push(age);
             }
+            st.window_ages_ms.push(age);
         }
         let check = match image_kind(array) {
             Some(ImageKind::Color) => Image::from_arrow(array).and_then(|img| img.validate()),
@@ -83,6 +91,26 @@ impl Monitor {
             st.invalid += 1;
             st.last_error = Some(e.to_string());
         }
+    }
+
+    /// Per stream, since the last call (or the first message): count, rate,
+    /// age p50 / p99 — a long run's time series, where an age that keeps
+    /// growing is a queue building up. `at` is `now`, host clock.
+    pub fn window(&mut self, now: f64) -> serde_json::Value {
+        let span = now - self.window_start.unwrap_or(now);
+        self.window_start = Some(now);
+        let streams: serde_json::Map<String, serde_json::Value> = self
+            .streams
+            .iter_mut()
+            .map(|(k, s)| {
+                let mut ages = std::mem::take(&mut s.window_ages_ms);
+                ages.sort_by(f64::total_cmp);
+                let count = std::mem::take(&mut s.window_count);
+                let rate = if span > 0.0 { count as f64 / span } else { 0.0 };
+                (k.clone(), serde_json::json!({ "count": count, "rate_hz": rate, "age_ms_p50": percentile(&ages, 0.5), "age_ms_p99": percentile(&ages, 0.99) }))
+            })
+            .collect();
+        serde_json::json!({ "at": now, "span_s": span, "streams": streams })
     }
 
     pub fn report(&self) -> serde_json::Value {
@@ -143,5 +171,17 @@ mod tests {
         assert!((r["fixation"]["age_ms_p99"].as_f64().unwrap() - 30.0).abs() < 1e-6);
         assert_eq!(r["world"]["invalid"], 1);
         assert!(r["world"]["last_error"].as_str().unwrap().contains("bytes"));
+        // The window holds what came since the first message, then starts again.
+        let w = m.window(100.050);
+        assert_eq!(w["streams"]["fixation"]["count"], 2);
+        assert!((w["streams"]["fixation"]["age_ms_p99"].as_f64().unwrap() - 30.0).abs() < 1e-6);
+        m.observe("fixation", f.to_arrow().as_ref(), 100.150);
+        let w = m.window(101.050);
+        assert_eq!((w["streams"]["fixation"]["count"].as_u64(), w["streams"]["world"]["count"].as_u64()), (Some(1), Some(0)));
+        assert!((w["streams"]["fixation"]["rate_hz"].as_f64().unwrap() - 1.0).abs() < 1e-9);
+        assert!((w["streams"]["fixation"]["age_ms_p50"].as_f64().unwrap() - 150.0).abs() < 1e-6);
+        assert!(w["streams"]["world"]["age_ms_p50"].is_null());
+        // The run's report is unchanged by windows.
+        assert_eq!(m.report()["fixation"]["count"], 3);
     }
 }

@@ -1,6 +1,7 @@
 //! dora node: watches any streams wired to it and reports, per input, count,
 //! rate, age on arrival (host clock) and invalid images. Progress every few
-//! seconds on stderr; at stop a JSON report to `MONITOR_REPORT` (if set) and
+//! seconds on stderr (the run so far, and the period alone as
+//! `monitor-window:`); at stop a JSON report to `MONITOR_REPORT` (if set) and
 //! the `EYERAC_SUMMARY` line.
 
 use dora_node_api::DoraNode;
@@ -17,6 +18,8 @@ fn main() -> eyre::Result<()> {
         monitor.observe(&id, array.as_ref(), host_now());
         if counters.progress().is_some() {
             eprintln!("monitor: {}", monitor.report());
+            // The same period on its own: what `eyerac-eval soak` plots over time.
+            eprintln!("monitor-window: {}", monitor.window(host_now()));
         }
     }
     let report = monitor.report();

@@ -7,8 +7,10 @@
 //! scores each selection against the scenario's truth. `report` writes
 //! the report folder (markdown, CSV, PNG) from the saved cases.
 
+mod inproc;
 mod plot;
 mod procs;
+mod soak;
 
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
@@ -47,6 +49,49 @@ enum Cmd {
         /// The reference arm's time per task: short, so that it is free for the next look.
         #[arg(long, default_value_t = 0.1)]
         robot_task_s: f64,
+        /// `NODE:KEY=VALUE`: a setting for a node's `env:` (e.g.
+        /// `matcher:MATCH_AMBIGUITY=0`), for comparing settings.
+        #[arg(long = "env")]
+        envs: Vec<String>,
+    },
+    /// The same scenarios through the library code without dora (decisions
+    /// only, no latency), and a sweep of the matcher's inlier threshold over
+    /// the selections made; then the report (with both modes).
+    InProcess {
+        /// Scenario files (default: the four SU cases).
+        scenarios: Vec<PathBuf>,
+        #[arg(long)]
+        selections: Option<usize>,
+        #[arg(long, default_value = "reports/su")]
+        out: PathBuf,
+        #[arg(long, default_value_t = 10.0)]
+        fps: f64,
+        #[arg(long, default_value_t = 0.1)]
+        robot_task_s: f64,
+        /// Inlier thresholds (MATCH_MIN_INLIERS, with the surround's) to sweep.
+        #[arg(long, value_delimiter = ',', default_value = "4,5,6,7,8,10,12")]
+        sweep: Vec<usize>,
+        /// `NODE:KEY=VALUE`, as for `run`.
+        #[arg(long = "env")]
+        envs: Vec<String>,
+    },
+    /// Run one scenario for a long time at camera rate and report memory
+    /// per node and every stream's rate and age on arrival over time.
+    Soak {
+        /// Scenario (default: SU1).
+        #[arg(long, default_value = "scenarios/su1.yml")]
+        scenario: PathBuf,
+        /// How long, minutes.
+        #[arg(long, default_value_t = 60.0)]
+        minutes: f64,
+        /// World and robot frame rate asked of the simulated cameras.
+        #[arg(long, default_value_t = 30.0)]
+        fps: f64,
+        /// Seconds between memory samples in the report.
+        #[arg(long, default_value_t = 10.0)]
+        every: f64,
+        #[arg(long, default_value = "reports/soak")]
+        out: PathBuf,
     },
     /// Write the report folder from the cases saved there.
     Report {
@@ -69,18 +114,33 @@ struct SavedCase {
     command: String,
 }
 
-fn case_slug(name: &str) -> String {
+pub(crate) fn case_slug(name: &str) -> String {
     name.to_lowercase().replace('.', "-")
 }
 
 /// The embedded default for `scenario`: same nodes and edges, without its
 /// `build:` steps (built before) and the live view (a viewer, not part of
-/// the chain), with a recorder on the decision edges and an arm that is
-/// quick to finish.
-fn dataflow_for(root: &Path, scenario: &Path, fps: f64, robot_task_s: f64, record: &Path, out: &Path, slug: &str) -> eyre::Result<serde_yaml::Value> {
+/// the chain), with the scenario's catalog, a recorder on the decision
+/// edges and an arm that is quick to finish.
+/// Settings for nodes' `env:`: (node, key, value) from `NODE:KEY=VALUE`.
+pub(crate) fn parse_envs(envs: &[String]) -> eyre::Result<Vec<(String, String, String)>> {
+    envs.iter()
+        .map(|e| {
+            let (node, kv) = e.split_once(':').ok_or_else(|| eyre!("--env {e}: expected NODE:KEY=VALUE"))?;
+            let (k, v) = kv.split_once('=').ok_or_else(|| eyre!("--env {e}: expected NODE:KEY=VALUE"))?;
+            Ok((node.to_string(), k.to_string(), v.to_string()))
+        })
+        .collect()
+}
+
+pub(crate) fn dataflow_for(root: &Path, scenario: &Path, fps: f64, robot_task_s: f64, record: &Path, out: &Path, slug: &str, extra: &[(String, String, String)]) -> eyre::Result<serde_yaml::Value> {
     let text = std::fs::read_to_string(root.join("dataflow.embedded.yml"))?;
     let mut yaml: serde_yaml::Value = serde_yaml::from_str(&text)?;
     let rel = scenario.strip_prefix(root).unwrap_or(scenario).to_string_lossy().to_string();
+    // The scenario's own catalog (SU2 breaks the class mapping there) for
+    // the gaze cursor and the localizer.
+    let spec = eyerac::scene::spec::ScenarioSpec::load(scenario).map_err(|e| eyre!(e))?;
+    let catalog = spec.resolve(&spec.catalog).to_string_lossy().to_string();
     let nodes = yaml["nodes"].as_sequence_mut().ok_or_else(|| eyre!("dataflow.embedded.yml: no nodes"))?;
     nodes.retain(|n| n["id"].as_str() != Some("live-view"));
     for node in nodes.iter_mut() {
@@ -99,6 +159,12 @@ fn dataflow_for(root: &Path, scenario: &Path, fps: f64, robot_task_s: f64, recor
         let env = m.entry("env".into()).or_insert_with(|| serde_yaml::Mapping::new().into());
         let env = env.as_mapping_mut().ok_or_else(|| eyre!("{id}: env is not a mapping"))?;
         match id.as_str() {
+            "gaze-cursor" => {
+                env.insert("GAZE_CATALOG".into(), catalog.clone().into());
+            }
+            "localizer" => {
+                env.insert("EYERAC_CATALOG".into(), catalog.clone().into());
+            }
             "robot-sim" => {
                 env.insert("ROBOT_TASK_S".into(), robot_task_s.to_string().into());
                 env.insert("ROBOT_SPEED_M_S".into(), "1.0".into());
@@ -114,6 +180,12 @@ fn dataflow_for(root: &Path, scenario: &Path, fps: f64, robot_task_s: f64, recor
             }
             _ => {}
         }
+        for (_, k, v) in extra.iter().filter(|e| e.0 == id) {
+            env.insert(k.clone().into(), v.clone().into());
+        }
+    }
+    if let Some((node, ..)) = extra.iter().find(|e| !nodes.iter().any(|n| n["id"].as_str() == Some(e.0.as_str()))) {
+        bail!("--env: no node {node:?} in the dataflow");
     }
     let recorder = format!(
         r#"
@@ -137,18 +209,18 @@ input_types:
     Ok(yaml)
 }
 
-fn render_scale_of(yaml: &serde_yaml::Value) -> Option<f64> {
+pub(crate) fn render_scale_of(yaml: &serde_yaml::Value) -> Option<f64> {
     let node = yaml["nodes"].as_sequence()?.iter().find(|n| n["id"].as_str() == Some("pupil-capture-sim"))?;
     let args: Vec<&str> = node["args"].as_str()?.split_whitespace().collect();
     args.iter().position(|a| *a == "--render-scale").and_then(|i| args.get(i + 1)?.parse().ok())
 }
 
-fn read_records(path: &Path) -> eyre::Result<Vec<Record>> {
+pub(crate) fn read_records(path: &Path) -> eyre::Result<Vec<Record>> {
     let text = std::fs::read_to_string(path).wrap_err_with(|| format!("{}", path.display()))?;
     text.lines().filter(|l| !l.trim().is_empty()).map(|l| serde_json::from_str(l).wrap_err_with(|| format!("{}: {l}", path.display()))).collect()
 }
 
-fn run_case(root: &Path, scenario: &Path, selections: Option<usize>, out: &Path, fps: f64, robot_task_s: f64) -> eyre::Result<()> {
+fn run_case(root: &Path, scenario: &Path, selections: Option<usize>, out: &Path, fps: f64, robot_task_s: f64, extra: &[(String, String, String)]) -> eyre::Result<()> {
     let mut s = Scenario::load(scenario, &repo_root_of(scenario)).map_err(|e| eyre!(e))?;
     let n = selections.unwrap_or(s.spec.selections as usize);
     let slug = case_slug(&s.spec.name);
@@ -162,7 +234,7 @@ fn run_case(root: &Path, scenario: &Path, selections: Option<usize>, out: &Path,
     let seconds = (2.0 * last_look + 60.0).ceil();
     let record = out.join(format!("{slug}.records.jsonl"));
     let _ = std::fs::remove_file(&record);
-    let yaml = dataflow_for(root, scenario, fps, robot_task_s, &record, out, &slug)?;
+    let yaml = dataflow_for(root, scenario, fps, robot_task_s, &record, out, &slug, extra)?;
     // The user's frames as the Capture simulator renders them (its --render-scale).
     s.render_scale = render_scale_of(&yaml).unwrap_or(1.0);
     let file = root.join(format!(".eval-{}-{slug}.yml", std::process::id()));
@@ -253,7 +325,7 @@ fn opt(v: Option<f64>) -> String {
     v.map_or(String::new(), |v| format!("{v:.1}"))
 }
 
-fn write_outcomes(path: &Path, outcomes: &[Outcome]) -> eyre::Result<()> {
+pub(crate) fn write_outcomes(path: &Path, outcomes: &[Outcome]) -> eyre::Result<()> {
     let mut csv = String::from("selection_id,t_s,task,intended,selected,matched,sent,correct,error_mm,final_status,selection_ms,match_ms,goal_ms,total_ms,rejection\n");
     for o in outcomes {
         csv += &format!(
@@ -279,20 +351,83 @@ fn write_outcomes(path: &Path, outcomes: &[Outcome]) -> eyre::Result<()> {
     Ok(())
 }
 
+/// The cases saved in `out` with `suffix` (`.json`, `.in-process.json`):
+/// the paper's first, in its order, then any others by name.
+pub(crate) fn saved_slugs(out: &Path, suffix: &str) -> Vec<String> {
+    let mut others: Vec<String> = std::fs::read_dir(out)
+        .into_iter()
+        .flatten()
+        .flatten()
+        .filter_map(|e| e.file_name().to_str()?.strip_suffix(suffix).map(str::to_string))
+        .filter(|slug| !slug.contains('.'))
+        .collect();
+    others.sort();
+    let mut slugs: Vec<String> = PAPER_TABLE4.iter().map(|p| case_slug(p.0)).filter(|s| others.contains(s)).collect();
+    slugs.extend(others.into_iter().filter(|s| !PAPER_TABLE4.iter().any(|p| &case_slug(p.0) == s)));
+    slugs
+}
+
 fn load_cases(out: &Path) -> eyre::Result<Vec<SavedCase>> {
     let mut cases = Vec::new();
-    for (name, ..) in PAPER_TABLE4 {
-        let slug = case_slug(name);
+    for slug in saved_slugs(out, ".json") {
         let path = out.join(format!("{slug}.json"));
         if !path.exists() {
             continue;
         }
         cases.push(serde_json::from_str(&std::fs::read_to_string(&path)?).wrap_err_with(|| format!("{}", path.display()))?);
     }
-    if cases.is_empty() {
-        bail!("{}: no saved cases (run `eyerac-eval run` first)", out.display());
-    }
     Ok(cases)
+}
+
+/// The in-process runs saved in `out`, beside the dataflow's, and the
+/// threshold sweep (table and `threshold.png`); empty when there are none.
+fn in_process_section(out: &Path) -> eyre::Result<String> {
+    let mut saved = Vec::new();
+    for slug in saved_slugs(out, ".in-process.json") {
+        let path = out.join(format!("{slug}.in-process.json"));
+        {
+            saved.push(serde_json::from_str::<serde_json::Value>(&std::fs::read_to_string(&path)?).wrap_err_with(|| format!("{}", path.display()))?);
+        }
+    }
+    if saved.is_empty() {
+        return Ok(String::new());
+    }
+    let mut md = String::from("\n## In process: the same library code without dora\n\n");
+    md += "`eyerac-eval in-process` (`scripts/eval-su --in-process`): the chain's library code on a simulated clock, configured from the same dataflow;\n";
+    md += "decisions only (no transport, no latency). Beside the dataflow run of the same case:\n\n";
+    md += "| case | measurements | sent % | success % | false sends | dataflow: sent % / success % / false |\n|---|---|---|---|---|---|\n";
+    let dataflow = load_cases(out).unwrap_or_default();
+    let mut series_sent = Vec::new();
+    let mut series_ok = Vec::new();
+    let mut sweep_md = String::from("\n### Inlier threshold sweep (in process)\n\nEach selection's primary match again on its own robot frame, with `MATCH_MIN_INLIERS` (and the surround's) at each value: sent % of selections, success % of sent. `threshold.png` plots both.\n\n| case | min inliers | sent % | success % |\n|---|---|---|---|\n");
+    for v in &saved {
+        let s: CaseSummaryView = serde_json::from_value(v["summary"].clone())?;
+        let sent = 100.0 * s.sent as f64 / s.measurements.max(1) as f64;
+        let success = if s.sent == 0 { f64::NAN } else { 100.0 * s.correct as f64 / s.sent as f64 };
+        let df = dataflow.iter().find(|c| c.summary["case"].as_str() == Some(s.case.as_str())).and_then(|c| serde_json::from_value::<CaseSummaryView>(c.summary.clone()).ok());
+        let df = df.map_or("—".to_string(), |d| {
+            let sent = 100.0 * d.sent as f64 / d.measurements.max(1) as f64;
+            let ok = if d.sent == 0 { f64::NAN } else { 100.0 * d.correct as f64 / d.sent as f64 };
+            format!("{} / {} / {}", f(sent), f(ok), d.false_sends)
+        });
+        md += &format!("| {} | {} | {} | {} | {} | {df} |\n", s.case, s.measurements, f(sent), f(success), s.false_sends);
+        let (mut ps, mut po) = (Vec::new(), Vec::new());
+        for p in v["sweep"].as_array().into_iter().flatten() {
+            let (mi, sent, correct, n) = (p["min_inliers"].as_f64().unwrap_or(f64::NAN), p["sent"].as_f64().unwrap_or(0.0), p["correct"].as_f64().unwrap_or(0.0), p["selections"].as_f64().unwrap_or(0.0));
+            let (sp, op) = (100.0 * sent / n.max(1.0), if sent > 0.0 { 100.0 * correct / sent } else { f64::NAN });
+            sweep_md += &format!("| {} | {mi} | {} | {} |\n", s.case, f(sp), f(op));
+            ps.push((mi, sp));
+            if op.is_finite() {
+                po.push((mi, op));
+            }
+        }
+        series_sent.push((format!("{} sent %", s.case), ps));
+        series_ok.push((format!("{} success %", s.case), po));
+    }
+    let mut series = series_sent;
+    series.extend(series_ok);
+    plot::line_plot(&out.join("threshold.png"), "in process: sent % (of selections) and success % (of sent) against MATCH_MIN_INLIERS", "min inliers", &series)?;
+    Ok(md + &sweep_md)
 }
 
 fn f(v: f64) -> String {
@@ -301,6 +436,9 @@ fn f(v: f64) -> String {
 
 fn report(out: &Path) -> eyre::Result<()> {
     let cases = load_cases(out)?;
+    if cases.is_empty() && saved_slugs(out, ".in-process.json").is_empty() {
+        bail!("{}: no saved cases (run `eyerac-eval run` or `in-process` first)", out.display());
+    }
     let mut md = String::from("# SU cases through the real dataflow\n\n");
     md += "Produced by `eyerac-eval run` (`scripts/eval-su`), on this machine, from `dataflow.embedded.yml` with each scenario:\n";
     md += "simulated Pupil Capture over ZMQ → Pupil source → gaze cursor → matcher → localizer → reference arm, with feedback and monitor;\n";
@@ -311,27 +449,33 @@ fn report(out: &Path) -> eyre::Result<()> {
     md += "(by the gaze script) with the task of its pictogram; *false* = any other send. In SU3 the robot sees another table: every send is false.\n\n";
     md += "## Beside the paper's Table 4\n\n| case | selections asked | measurements (paper) | sent % (paper) | success % (paper) | false sends | selected the meant pictogram |\n|---|---|---|---|---|---|---|\n";
     let mut csv = String::from("case,asked,measurements,matched,sent,sent_pct,correct,success_pct,false_sends,error_mm_p50,error_mm_p95,selection_ms_p50,match_ms_p50,match_ms_p95,goal_ms_p50,total_ms_p50,total_ms_p95,total_ms_p99,paper_measurements,paper_sent_pct,paper_success_pct\n");
-    println!("{:<6} {:>7} {:>13} {:>15} {:>17} {:>6}", "case", "asked", "measurements", "sent % (paper)", "success % (paper)", "false");
+    println!("{:<14} {:>5} {:>13} {:>15} {:>19} {:>6}", "case", "asked", "measurements", "sent % (paper)", "success % (paper)", "false");
     for saved in &cases {
         let s: CaseSummaryView = serde_json::from_value(saved.summary.clone())?;
+        // Cases beyond the paper have no figures beside them.
         let paper = PAPER_TABLE4.iter().find(|p| p.0 == s.case).copied().unwrap_or(("", 0, f64::NAN, f64::NAN));
         let sent = 100.0 * s.sent as f64 / s.measurements.max(1) as f64;
         let success = if s.sent == 0 { f64::NAN } else { 100.0 * s.correct as f64 / s.sent as f64 };
+        let (p_n, p_sent, p_ok) = if paper.0.is_empty() {
+            ("—".to_string(), "—".to_string(), "—".to_string())
+        } else {
+            (paper.1.to_string(), paper.2.to_string(), if paper.3 == 0.0 { "all false".to_string() } else { paper.3.to_string() })
+        };
         md += &format!(
             "| {} | {} | {} ({}) | {} ({}) | {} ({}) | {} | {} of {} |\n",
             s.case,
             saved.asked,
             s.measurements,
-            paper.1,
+            p_n,
             f(sent),
-            paper.2,
+            p_sent,
             f(success),
-            if paper.3 == 0.0 { "all false".to_string() } else { paper.3.to_string() },
+            p_ok,
             s.false_sends,
             s.selected_right,
             s.measurements
         );
-        println!("{:<6} {:>7} {:>6} ({:>4}) {:>6} ({:>5}) {:>7} ({:>7}) {:>6}", s.case, saved.asked, s.measurements, paper.1, f(sent), paper.2, f(success), if paper.3 == 0.0 { "false".into() } else { paper.3.to_string() }, s.false_sends);
+        println!("{:<14} {:>5} {:>6} ({:>4}) {:>6} ({:>5}) {:>7} ({:>9}) {:>6}", s.case, saved.asked, s.measurements, p_n, f(sent), p_sent, f(success), p_ok, s.false_sends);
         csv += &format!(
             "{},{},{},{},{},{:.1},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n",
             s.case,
@@ -357,7 +501,8 @@ fn report(out: &Path) -> eyre::Result<()> {
             paper.3
         );
     }
-    md += "\n## Per case\n";
+    md += &in_process_section(out)?;
+    md += "\n## Per case (dataflow)\n";
     for saved in &cases {
         let s: CaseSummaryView = serde_json::from_value(saved.summary.clone())?;
         md += &format!("\n### {}\n\n{} s run at {} fps; {} matched by the matcher, {} sent, {} correct.\n\n", s.case, saved.seconds, saved.fps, s.matched, s.sent, s.correct);
@@ -421,22 +566,41 @@ fn nan_or<'de, D: serde::Deserializer<'de>>(d: D) -> Result<f64, D::Error> {
     Ok(Option::<f64>::deserialize(d)?.unwrap_or(f64::NAN))
 }
 
+/// `scenarios`, or the four SU cases.
+fn default_cases(root: &Path, scenarios: Vec<PathBuf>) -> Vec<PathBuf> {
+    if scenarios.is_empty() { ["su1", "su2", "su3-1", "su3-2"].iter().map(|n| root.join(format!("scenarios/{n}.yml"))).collect() } else { scenarios }
+}
+
 fn main() -> eyre::Result<()> {
     let root = std::env::current_dir()?;
     if !root.join("dataflow.embedded.yml").is_file() {
         bail!("run from the repository root (dataflow.embedded.yml is not in {})", root.display());
     }
     match Cli::parse().cmd {
-        Cmd::Run { scenarios, selections, out, fps, robot_task_s } => {
-            let scenarios = if scenarios.is_empty() { ["su1", "su2", "su3-1", "su3-2"].iter().map(|n| root.join(format!("scenarios/{n}.yml"))).collect() } else { scenarios };
+        Cmd::Run { scenarios, selections, out, fps, robot_task_s, envs } => {
+            let extra = parse_envs(&envs)?;
             std::fs::create_dir_all(&out)?;
             let out = out.canonicalize()?;
-            for sc in &scenarios {
+            for sc in &default_cases(&root, scenarios) {
                 let sc = sc.canonicalize().wrap_err_with(|| format!("{}", sc.display()))?;
-                run_case(&root, &sc, selections, &out, fps, robot_task_s)?;
+                run_case(&root, &sc, selections, &out, fps, robot_task_s, &extra)?;
             }
             report(&out)
         }
         Cmd::Report { out } => report(&out),
+        Cmd::InProcess { scenarios, selections, out, fps, robot_task_s, sweep, envs } => {
+            let extra = parse_envs(&envs)?;
+            std::fs::create_dir_all(&out)?;
+            let out = out.canonicalize()?;
+            for sc in &default_cases(&root, scenarios) {
+                let sc = sc.canonicalize().wrap_err_with(|| format!("{}", sc.display()))?;
+                inproc::run_case(&root, &sc, selections, &out, fps, robot_task_s, &sweep, &extra)?;
+            }
+            report(&out)
+        }
+        Cmd::Soak { scenario, minutes, fps, every, out } => {
+            std::fs::create_dir_all(&out)?;
+            soak::run(&root, &scenario.canonicalize()?, minutes, fps, every, &out.canonicalize()?)
+        }
     }
 }

@@ -82,3 +82,57 @@ pub fn latency_histogram(path: &Path, series: &[(String, Vec<f64>)]) -> eyre::Re
     }
     Ok(())
 }
+
+/// Lines of `series` (name, (x, y) points) on common axes: `title` on top,
+/// `x_label` below. Up to eight colours, then they repeat.
+pub fn line_plot(path: &Path, title: &str, x_label: &str, series: &[(String, Vec<(f64, f64)>)]) -> eyre::Result<()> {
+    let black = Scalar::new(0.0, 0.0, 0.0, 0.0);
+    let palette = [
+        Scalar::new(180.0, 119.0, 31.0, 0.0),
+        Scalar::new(14.0, 127.0, 255.0, 0.0),
+        Scalar::new(44.0, 160.0, 44.0, 0.0),
+        Scalar::new(40.0, 39.0, 214.0, 0.0),
+        Scalar::new(189.0, 103.0, 148.0, 0.0),
+        Scalar::new(75.0, 86.0, 140.0, 0.0),
+        Scalar::new(194.0, 119.0, 227.0, 0.0),
+        Scalar::new(127.0, 127.0, 127.0, 0.0),
+    ];
+    let (w, h, right) = (W + 200, H, RIGHT + 200);
+    let mut img = Mat::new_rows_cols_with_default(h, w, opencv::core::CV_8UC3, Scalar::all(255.0))?;
+    text(&mut img, title, LEFT, 30, 0.6, black)?;
+    let pts: Vec<(f64, f64)> = series.iter().flat_map(|(_, v)| v.iter().copied()).filter(|p| p.0.is_finite() && p.1.is_finite()).collect();
+    let (plot_w, plot_h) = (w - LEFT - right, h - TOP - BOTTOM);
+    imgproc::line(&mut img, Point::new(LEFT, h - BOTTOM), Point::new(w - right, h - BOTTOM), black, 1, imgproc::LINE_8, 0)?;
+    imgproc::line(&mut img, Point::new(LEFT, TOP), Point::new(LEFT, h - BOTTOM), black, 1, imgproc::LINE_8, 0)?;
+    text(&mut img, x_label, LEFT + plot_w / 2 - 40, h - 15, 0.5, black)?;
+    if !pts.is_empty() {
+        let x1 = pts.iter().map(|p| p.0).fold(f64::NEG_INFINITY, f64::max).max(1e-9);
+        let y1 = pts.iter().map(|p| p.1).fold(f64::NEG_INFINITY, f64::max).max(1e-9) * 1.1;
+        let at = |x: f64, y: f64| Point::new(LEFT + (x / x1 * plot_w as f64) as i32, h - BOTTOM - (y / y1 * plot_h as f64) as i32);
+        for (k, (_, v)) in series.iter().enumerate() {
+            let c = palette[k % palette.len()];
+            let v: Vec<&(f64, f64)> = v.iter().filter(|p| p.0.is_finite() && p.1.is_finite()).collect();
+            for pair in v.windows(2) {
+                imgproc::line(&mut img, at(pair[0].0, pair[0].1), at(pair[1].0, pair[1].1), c, 2, imgproc::LINE_AA, 0)?;
+            }
+            if let [only] = v.as_slice() {
+                imgproc::circle(&mut img, at(only.0, only.1), 3, c, imgproc::FILLED, imgproc::LINE_AA, 0)?;
+            }
+        }
+        for i in 0..=5 {
+            let f = i as f64 / 5.0;
+            text(&mut img, &format!("{:.0}", x1 * f), LEFT + (plot_w as f64 * f) as i32 - 10, h - BOTTOM + 20, 0.45, black)?;
+            text(&mut img, &format!("{:.0}", y1 * f), 5, h - BOTTOM - (plot_h as f64 * f) as i32 + 5, 0.45, black)?;
+        }
+    }
+    for (k, (name, _)) in series.iter().enumerate() {
+        let y = TOP + 10 + 20 * k as i32;
+        imgproc::rectangle(&mut img, opencv::core::Rect::new(w - right + 15, y - 11, 12, 12), palette[k % palette.len()], imgproc::FILLED, imgproc::LINE_8, 0)?;
+        text(&mut img, name, w - right + 32, y, 0.45, black)?;
+    }
+    let p = path.to_string_lossy().to_string();
+    if !opencv::imgcodecs::imwrite(&p, &img, &Vector::new())? {
+        return Err(eyre!("{p}: could not write"));
+    }
+    Ok(())
+}

@@ -22,6 +22,7 @@ struct Seen {
     node: String,
     cpu_s: f64,
     hwm_kb: u64,
+    rss_kb: u64,
     first: Instant,
     last: Instant,
 }
@@ -49,8 +50,9 @@ fn stat(pid: u32) -> Option<(u32, u64)> {
     Some((f.get(1)?.parse().ok()?, f.get(11)?.parse::<u64>().ok()? + f.get(12)?.parse::<u64>().ok()?))
 }
 
-fn hwm_kb(pid: u32) -> Option<u64> {
-    read(format!("/proc/{pid}/status"))?.lines().find_map(|l| l.strip_prefix("VmHWM:")?.trim().trim_end_matches("kB").trim().parse().ok())
+/// A `Vm…:` line of /proc/<pid>/status, kB.
+fn status_kb(pid: u32, key: &str) -> Option<u64> {
+    read(format!("/proc/{pid}/status"))?.lines().find_map(|l| l.strip_prefix(key)?.trim().trim_end_matches("kB").trim().parse().ok())
 }
 
 impl Sampler {
@@ -88,14 +90,28 @@ impl Sampler {
             }
             if !self.by_pid.contains_key(&pid) {
                 let Some(node) = self.node_of(pid) else { continue };
-                self.by_pid.insert(pid, Seen { node, cpu_s: 0.0, hwm_kb: 0, first: now, last: now });
+                self.by_pid.insert(pid, Seen { node, cpu_s: 0.0, hwm_kb: 0, rss_kb: 0, first: now, last: now });
             }
             let tps = self.ticks_per_s;
             let seen = self.by_pid.get_mut(&pid).expect("inserted above");
             seen.cpu_s = ticks as f64 / tps;
-            seen.hwm_kb = seen.hwm_kb.max(hwm_kb(pid).unwrap_or(0));
+            seen.hwm_kb = seen.hwm_kb.max(status_kb(pid, "VmHWM:").unwrap_or(0));
+            seen.rss_kb = status_kb(pid, "VmRSS:").unwrap_or(0);
             seen.last = now;
         }
+    }
+
+    /// Per node now: resident memory (MB) and CPU time so far (s) of the
+    /// processes seen in the last sample.
+    pub fn snapshot(&self) -> Vec<(String, f64, f64)> {
+        let newest = self.by_pid.values().map(|s| s.last).max();
+        let mut out: BTreeMap<String, (f64, f64)> = BTreeMap::new();
+        for s in self.by_pid.values().filter(|s| Some(s.last) == newest) {
+            let e = out.entry(s.node.clone()).or_default();
+            e.0 += s.rss_kb as f64 / 1024.0;
+            e.1 += s.cpu_s;
+        }
+        out.into_iter().map(|(k, (r, c))| (k, r, c)).collect()
     }
 
     /// Per node (a restarted node's processes summed, its peak the larger).

@@ -226,17 +226,10 @@ impl PupilSource {
                     Err(e) => dropped(e.kind(), format!("frame {}: {e}", h.index)),
                 }
             }
-            BusMessage::Fixation(f) => SourceEvent::Fixation(Fixation {
-                id: f.id,
-                timestamp: f.timestamp,
-                host_timestamp: self.clock.to_host(f.timestamp).unwrap_or(f64::NAN),
-                norm_x: f.norm_pos[0],
-                norm_y: f.norm_pos[1],
-                duration_ms: f.duration,
-                dispersion_deg: f.dispersion,
-                confidence: f.confidence,
-                method: f.method,
-            }),
+            BusMessage::Fixation(f) => {
+                let host = self.clock.to_host(f.timestamp).unwrap_or(f64::NAN);
+                SourceEvent::Fixation(fixation_message(f, host))
+            }
             BusMessage::Gaze(g) => SourceEvent::Gaze(Gaze {
                 topic: g.topic,
                 timestamp: g.timestamp,
@@ -258,5 +251,21 @@ fn decode_owned(mut frames: Vec<Vec<u8>>) -> Result<BusMessage, super::DecodeErr
     match decode(&frames)? {
         BusMessage::Frame(h, _) => Ok(BusMessage::Frame(h, blob)),
         other => Ok(other),
+    }
+}
+
+/// A fixation datum off the bus as the message the source sends, with its
+/// window start on the host clock (`host_timestamp`).
+pub fn fixation_message(f: crate::pupil::FixationDatum, host_timestamp: f64) -> Fixation {
+    Fixation {
+        id: f.id,
+        timestamp: f.timestamp,
+        host_timestamp,
+        norm_x: f.norm_pos[0],
+        norm_y: f.norm_pos[1],
+        duration_ms: f.duration,
+        dispersion_deg: f.dispersion,
+        confidence: f.confidence,
+        method: f.method,
     }
 }

@@ -1,0 +1,87 @@
+//! The SU evaluation's two modes take the same decisions: the dataflow
+//! (`eyerac-eval run`, the embedded default under `dora run`) and the
+//! library code in process (`eyerac-eval in-process`), on the same
+//! scenario and settings.
+//!
+//! What "the same" can mean here: the gaze script is the same, so both
+//! must make the same selections in the same order (task and the object
+//! whose pictogram was selected), and neither may send a goal for an
+//! object the other sent elsewhere. Whether a borderline look is sent at
+//! all is not compared: in the dataflow the frames a look pairs with
+//! depend on timing (which world frame is nearest the dwell's end, which
+//! robot frame is newest), each with its own sensor noise, and a look
+//! near the inlier threshold goes either way — between two dataflow runs
+//! as well. SU3.2 (nothing in the robot's view is the user's object) must
+//! send nothing in either mode.
+
+use std::process::Command;
+
+use eyerac::matcher::eval::look_times;
+use eyerac::scene::scenario::{Scenario, repo_root_of};
+use eyerac_system_tests::{binary, repo_root};
+
+const N: usize = 6;
+
+/// One selection's outcome: scenario time, task, selected, matched, sent.
+type Row = (f64, String, String, String, bool);
+
+/// Each selection's outcome, from an outcomes file the tool wrote (scored
+/// against the scene truth by `eyerac::evaluation::score`, the same for
+/// both modes).
+fn outcomes(path: &std::path::Path) -> Vec<Row> {
+    let text = std::fs::read_to_string(path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+    let mut lines = text.lines();
+    let header: Vec<&str> = lines.next().expect("a header").split(',').collect();
+    let col = |name: &str| header.iter().position(|h| *h == name).unwrap_or_else(|| panic!("{name} not in {header:?}"));
+    let (t, task, selected, matched, sent) = (col("t_s"), col("task"), col("selected"), col("matched"), col("sent"));
+    lines
+        .map(|l| {
+            // The free-text rejection is the last column: the others hold no commas.
+            let f: Vec<&str> = l.split(',').collect();
+            (f[t].parse().unwrap(), f[task].to_string(), f[selected].to_string(), f[matched].to_string(), f[sent] == "true")
+        })
+        .collect()
+}
+
+fn eval(args: &[&str], out: &std::path::Path) -> String {
+    let o = Command::new(binary("eyerac-eval")).args(args).arg("--selections").arg(N.to_string()).arg("--out").arg(out).current_dir(repo_root()).output().unwrap();
+    let text = format!("{}{}", String::from_utf8_lossy(&o.stdout), String::from_utf8_lossy(&o.stderr));
+    assert!(o.status.success(), "eyerac-eval {args:?} failed:\n{text}");
+    text
+}
+
+#[test]
+fn the_dataflow_and_the_library_in_process_take_the_same_decisions() {
+    for bin in ["eyerac-eval", "eyerac-eval-recorder", "eyerac-pupil-capture-sim", "eyerac-robot-camera-sim", "eyerac-localizer"] {
+        binary(bin);
+    }
+    let out = std::env::temp_dir().join(format!("eyerac-eval-modes-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&out);
+    for (scenario, slug) in [("scenarios/su1.yml", "su1"), ("scenarios/su3-2.yml", "su3-2")] {
+        let log = eval(&["run", scenario], &out);
+        eval(&["in-process", scenario, "--sweep", "6"], &out);
+        let dataflow = outcomes(&out.join(format!("{slug}.outcomes.csv")));
+        let library = outcomes(&out.join(format!("{slug}.in-process.outcomes.csv")));
+        assert_eq!(dataflow.len(), N, "{scenario}: the dataflow made {} of {N} selections\n{log}", dataflow.len());
+        // Which scripted look each selection belongs to: the dataflow may
+        // miss the first look while the Pupil source connects.
+        let path = repo_root().join(scenario);
+        let looks = look_times(&Scenario::load(&path, &repo_root_of(&path)).unwrap(), 2 * N);
+        let look_of = |t: f64| looks.iter().position(|&m| (m - t).abs() < 1.5);
+        let by_look = |rows: &[Row]| rows.iter().filter_map(|r| Some((look_of(r.0)?, r.clone()))).collect::<std::collections::BTreeMap<_, _>>();
+        let (d, l) = (by_look(&dataflow), by_look(&library));
+        let both: Vec<usize> = d.keys().filter(|k| l.contains_key(k)).copied().collect();
+        assert!(both.len() >= N - 2, "{scenario}: looks selected in both modes: {both:?}\ndataflow {dataflow:?}\nin process {library:?}");
+        for k in both {
+            let (d, l) = (&d[&k], &l[&k]);
+            assert_eq!((&d.1, &d.2), (&l.1, &l.2), "{scenario}: look {k}: the same task and pictogram in both modes");
+            if d.4 && l.4 {
+                assert_eq!(d.3, l.3, "{scenario}: look {k} ({}) sent to different objects", d.1);
+            }
+        }
+        if slug == "su3-2" {
+            assert!(dataflow.iter().chain(&library).all(|o| !o.4), "{scenario}: a send where nothing is the user's object: {dataflow:?} {library:?}");
+        }
+    }
+    let _ = std::fs::remove_dir_all(&out);
+}

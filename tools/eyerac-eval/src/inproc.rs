@@ -1,0 +1,156 @@
+//! `eyerac-eval in-process`: the same scenarios through the library code
+//! without dora (`eyerac::evaluation::in_process`), configured from the
+//! same dataflow the `run` mode starts; then a sweep of the matcher's
+//! inlier threshold over the selections it made (the matcher alone again
+//! on each selection's own robot frame): success and sent against the
+//! threshold.
+
+use std::path::Path;
+
+use eyerac::catalog::Catalog;
+use eyerac::evaluation::in_process::{Chain, run};
+use eyerac::evaluation::{CaseSummary, Clocks, Record, first_selections, robot_object, score};
+use eyerac::gaze_cursor::CursorConfig;
+use eyerac::localizer::service::ServiceConfig;
+use eyerac::matcher::service::{MatcherService, match_selection};
+use eyerac::pupil::sim::{FixationParams, SimConfig};
+use eyerac::robot::ArmConfig;
+use eyerac::scene::detector::SimulatedDetector;
+use eyerac::scene::export::DatasetKind;
+use eyerac::scene::scenario::{Scenario, arm_poses, repo_root_of};
+use eyerac::schema::{ObjectRole, Selection};
+use eyerac::settings::{number, parse};
+use eyre::eyre;
+use serde::Serialize;
+
+use crate::{case_slug, dataflow_for, render_scale_of};
+
+/// The `env:` of node `id` (and of its operators) in `yaml`.
+fn env_of(yaml: &serde_yaml::Value, id: &str) -> impl Fn(&str) -> Option<String> + use<> {
+    let node = yaml["nodes"].as_sequence().into_iter().flatten().find(|n| n["id"].as_str() == Some(id)).cloned().unwrap_or_default();
+    let mut pairs: Vec<(String, String)> = Vec::new();
+    let mut add = |env: &serde_yaml::Value| {
+        for (k, v) in env.as_mapping().cloned().unwrap_or_default() {
+            let v = v.as_str().map(str::to_string).or_else(|| serde_yaml::to_string(&v).ok().map(|s| s.trim().to_string())).unwrap_or_default();
+            pairs.push((k.as_str().unwrap_or_default().to_string(), v));
+        }
+    };
+    add(&node["env"]);
+    for op in node["operators"].as_sequence().into_iter().flatten() {
+        add(&op["env"]);
+    }
+    move |k: &str| pairs.iter().find(|p| p.0 == k).map(|p| p.1.clone())
+}
+
+/// The chain as `yaml` (the evaluation's dataflow) configures its nodes.
+pub(crate) fn chain_for(root: &Path, yaml: &serde_yaml::Value, s: &Scenario, fps: f64) -> eyre::Result<Chain> {
+    let catalog = |get: &dyn Fn(&str) -> Option<String>, key: &str| Catalog::load(&root.join(get(key).unwrap_or_else(|| "config/tasks.yml".into()))).map_err(|e| eyre!(e));
+    let cursor_env = env_of(yaml, "gaze-cursor");
+    let localizer_env = env_of(yaml, "localizer");
+    let robot_env = env_of(yaml, "robot-sim");
+    let d = ArmConfig::default();
+    let arm = ArmConfig {
+        max_reach_m: number(&robot_env, "ROBOT_MAX_REACH_M", d.max_reach_m).map_err(|e| eyre!(e))?,
+        speed_m_s: number(&robot_env, "ROBOT_SPEED_M_S", d.speed_m_s).map_err(|e| eyre!(e))?,
+        task_s: number(&robot_env, "ROBOT_TASK_S", d.task_s).map_err(|e| eyre!(e))?,
+        home: arm_poses(&s.spec).0,
+        ..d
+    };
+    Ok(Chain {
+        cursor: CursorConfig::from_settings(&cursor_env).map_err(|e| eyre!(e))?,
+        cursor_catalog: catalog(&cursor_env, "GAZE_CATALOG")?,
+        matcher: MatcherService::from_settings(env_of(yaml, "matcher")).map_err(|e| eyre!(e))?,
+        localizer: ServiceConfig::from_settings(&localizer_env).map_err(|e| eyre!(e))?,
+        localizer_catalog: catalog(&localizer_env, "EYERAC_CATALOG")?,
+        arm,
+        fps,
+        robot_fps: fps,
+        gaze_hz: SimConfig::default().gaze_hz,
+        fixation: FixationParams::default(),
+        pictograms: SimulatedDetector::new(DatasetKind::Pictograms),
+        objects: SimulatedDetector::new(DatasetKind::Objects),
+        world_camera_id: parse(&env_of(yaml, "pupil-source"), "PUPIL_CAMERA_ID", "world".to_string()).map_err(|e| eyre!(e))?,
+    })
+}
+
+/// One point of the threshold sweep.
+#[derive(Serialize)]
+pub(crate) struct SweepPoint {
+    pub min_inliers: usize,
+    pub sent: usize,
+    pub correct: usize,
+    pub selections: usize,
+}
+
+/// Runs `scenario` in process; writes `<case>.in-process.{records.jsonl,json}`.
+pub(crate) fn run_case(root: &Path, scenario: &Path, selections: Option<usize>, out: &Path, fps: f64, robot_task_s: f64, sweep: &[usize], extra: &[(String, String, String)]) -> eyre::Result<()> {
+    let mut s = Scenario::load(scenario, &repo_root_of(scenario)).map_err(|e| eyre!(e))?;
+    let n = selections.unwrap_or(s.spec.selections as usize);
+    let slug = case_slug(&s.spec.name);
+    let yaml = dataflow_for(root, scenario, fps, robot_task_s, Path::new("/dev/null"), out, &slug, extra)?;
+    s.render_scale = render_scale_of(&yaml).unwrap_or(1.0);
+    let chain = chain_for(root, &yaml, &s, fps)?;
+    let matcher_cfg = chain.matcher.cfg.clone();
+    let objects = chain.objects;
+    let last = eyerac::matcher::eval::look_times(&s, n).last().copied().unwrap_or(0.0);
+    eprintln!("{} in process: {n} selections asked", s.spec.name);
+    let started = std::time::Instant::now();
+    let mut last_report = 0usize;
+    let made = run(&s, chain, n, 2.0 * last + 60.0, |made, t| {
+        if made >= last_report + 10 {
+            last_report = made;
+            eprintln!("  {}: {made} / {n} selections at scenario time {t:.0} s ({:.0} s so far)", s.spec.name, started.elapsed().as_secs_f64());
+        }
+    })
+    .map_err(|e| eyre!(e))?;
+    let records = first_selections(&made.records, n);
+    let lines: Vec<String> = records.iter().map(serde_json::to_string).collect::<Result<_, _>>()?;
+    std::fs::write(out.join(format!("{slug}.in-process.records.jsonl")), lines.join("\n") + "\n")?;
+    let outcomes = score(&s, &records, Clocks { user_fps: fps, robot_fps: fps }, |i, t| s.render_user(i, t).map(|(_, truth)| truth)).map_err(|e| eyre!(e))?;
+    crate::write_outcomes(&out.join(format!("{slug}.in-process.outcomes.csv")), &outcomes)?;
+    let summary = CaseSummary::of(&s.spec.name, &outcomes);
+    eprintln!("  {} in process: {} selections, {} sent ({:.1} %), {} correct, {} false ({:.0} s)", s.spec.name, summary.measurements, summary.sent, summary.sent_rate(), summary.correct, summary.false_sends, started.elapsed().as_secs_f64());
+    // The sweep: each selection's primary match again, on its own robot frame.
+    let same_scene = s.spec.user.scene == s.spec.robot.scene;
+    let mut points = Vec::new();
+    // Each selection with the robot frame its primary match used.
+    let sels: Vec<(&Selection, u64)> = made
+        .selections
+        .iter()
+        .take(n)
+        .filter_map(|sel| {
+            records.iter().find_map(|r| match r {
+                Record::Match { selection_id, role, robot_frame_index, .. } if *selection_id == sel.selection_id && role == ObjectRole::Primary.as_str() => Some((sel, *robot_frame_index)),
+                _ => None,
+            })
+        })
+        .collect();
+    for &mi in sweep {
+        let cfg = eyerac::matcher::MatcherConfig { min_inliers: mi, surround_min_inliers: mi, ..matcher_cfg.clone() };
+        let (mut sent, mut correct) = (0, 0);
+        for (sel, robot_index) in &sels {
+            let t = *robot_index as f64 / fps;
+            let (color, _, _) = s.robot_messages(*robot_index, t, t).map_err(|e| eyre!(e))?;
+            let dets = objects.detect(&s.robot_truth(*robot_index, t), color.frame.clone());
+            let r = match_selection(&cfg, sel, &color, &dets, &color.frame);
+            let Some(Ok((b, _))) = r.iter().find(|m| m.role == ObjectRole::Primary).map(|m| m.object.clone()) else { continue };
+            sent += 1;
+            let on = robot_object(&s, *robot_index, fps, [b.x, b.y, b.width, b.height]);
+            let meant = outcomes.iter().find(|o| o.selection_id == sel.selection_id).and_then(|o| o.intended.clone().filter(|i| Some(i) == o.selected.as_ref()));
+            if same_scene && meant.as_deref() == Some(on.as_str()) {
+                correct += 1;
+            }
+        }
+        points.push(SweepPoint { min_inliers: mi, sent, correct, selections: sels.len() });
+    }
+    let saved = serde_json::json!({
+        "summary": summary,
+        "asked": n,
+        "sweep": points,
+        "seconds": started.elapsed().as_secs_f64().round(),
+        "command": std::env::args().collect::<Vec<_>>().join(" "),
+    });
+    std::fs::write(out.join(format!("{slug}.in-process.json")), serde_json::to_string_pretty(&saved)?)?;
+    Ok(())
+}
+

@@ -1,0 +1,153 @@
+//! The soak run: the embedded default on one scenario for a long time at
+//! camera rate. Memory of every node over time (a leak is a slope), and
+//! each stream's rate and age on arrival per monitor period (with
+//! drop-oldest queues of 2–4 a backlog cannot pile up; it shows as age
+//! growing, or as the rate falling below what was asked).
+
+use std::path::Path;
+use std::process::{Command, Stdio};
+use std::time::{Duration, Instant};
+
+use eyerac::evaluation::Record;
+use eyerac::scene::scenario::{Scenario, repo_root_of};
+use eyre::{Context, bail, eyre};
+
+use crate::{case_slug, dataflow_for, plot, procs, read_records};
+
+/// Least-squares slope of `points` (x, y), per unit of x.
+fn slope(points: &[(f64, f64)]) -> f64 {
+    let n = points.len() as f64;
+    if points.len() < 2 {
+        return f64::NAN;
+    }
+    let (mx, my) = (points.iter().map(|p| p.0).sum::<f64>() / n, points.iter().map(|p| p.1).sum::<f64>() / n);
+    let sxx: f64 = points.iter().map(|p| (p.0 - mx).powi(2)).sum();
+    let sxy: f64 = points.iter().map(|p| (p.0 - mx) * (p.1 - my)).sum();
+    if sxx > 0.0 { sxy / sxx } else { f64::NAN }
+}
+
+/// The monitor's `monitor-window:` lines in a dora log: (host time, window).
+fn windows(log: &str) -> Vec<(f64, serde_json::Value)> {
+    log.lines()
+        .filter_map(|l| serde_json::from_str::<serde_json::Value>(l.split("monitor-window: ").nth(1)?.trim()).ok())
+        .filter_map(|w| Some((w["at"].as_f64()?, w)))
+        .collect()
+}
+
+pub fn run(root: &Path, scenario: &Path, minutes: f64, fps: f64, every: f64, out: &Path) -> eyre::Result<()> {
+    if !(minutes > 0.0 && fps > 0.0 && every > 0.0) {
+        bail!("--minutes, --fps and --every must be positive");
+    }
+    let s = Scenario::load(scenario, &repo_root_of(scenario)).map_err(|e| eyre!(e))?;
+    let slug = format!("soak-{}", case_slug(&s.spec.name));
+    let record = out.join(format!("{slug}.records.jsonl"));
+    let yaml = dataflow_for(root, scenario, fps, 0.1, &record, out, &slug, &[])?;
+    let file = root.join(format!(".eval-{}-{slug}.yml", std::process::id()));
+    std::fs::write(&file, serde_yaml::to_string(&yaml)?)?;
+    let log_path = out.join(format!("{slug}.log"));
+    let log = std::fs::File::create(&log_path)?;
+    let seconds = (minutes * 60.0).round();
+    eprintln!("soak: {} at {fps} fps for {seconds:.0} s (log: {})", s.spec.name, log_path.display());
+    let mut child = Command::new("dora")
+        .current_dir(root)
+        .arg("run")
+        .arg(&file)
+        .arg("--stop-after")
+        .arg(format!("{seconds:.0}s"))
+        .stdout(Stdio::from(log.try_clone()?))
+        .stderr(Stdio::from(log))
+        .spawn()
+        .wrap_err("`dora` on PATH (scripts/setup puts it there)")?;
+    let node_paths = yaml["nodes"].as_sequence().into_iter().flatten().filter_map(|n| Some((n["id"].as_str()?.to_string(), n["path"].as_str().unwrap_or_default().to_string()))).collect();
+    let mut sampler = procs::Sampler::new(child.id(), node_paths);
+    let start = Instant::now();
+    let (mut next_row, mut next_progress) = (0.0, 60.0);
+    let mut memory: Vec<(f64, String, f64, f64)> = Vec::new();
+    let status = loop {
+        if let Some(st) = child.try_wait()? {
+            break st;
+        }
+        sampler.sample();
+        let t = start.elapsed().as_secs_f64();
+        if t >= next_row {
+            next_row += every;
+            memory.extend(sampler.snapshot().into_iter().map(|(node, rss, cpu)| (t, node, rss, cpu)));
+        }
+        if t >= next_progress {
+            next_progress += 60.0;
+            let total: f64 = sampler.snapshot().iter().map(|x| x.1).sum();
+            let sel = read_records(&record).unwrap_or_default().iter().filter(|r| matches!(r, Record::Selection { .. })).count();
+            eprintln!("  soak: {t:>5.0} / {seconds:.0} s, all nodes {total:.0} MB resident, {sel} selections");
+        }
+        std::thread::sleep(Duration::from_millis(500));
+    };
+    let _ = std::fs::remove_file(&file);
+    if !status.success() {
+        bail!("soak: dora run failed ({status}); see {}", log_path.display());
+    }
+    let text = std::fs::read_to_string(&log_path)?;
+    let wins = windows(&text);
+    let t0 = wins.first().map(|w| w.0).unwrap_or(0.0);
+    let mut md = format!("# Soak: {} at {fps} fps for {:.0} min\n\nProduced by `eyerac-eval soak --scenario {} --minutes {minutes} --fps {fps}` (`scripts/eval-soak`), on this machine:\n", s.spec.name, minutes, scenario.strip_prefix(root).unwrap_or(scenario).display());
+    md += "the embedded default (live view left out, the evaluation's recorder in) under `dora run`. Memory sampled from /proc every 0.5 s,\n";
+    md += "tabled every {every} s; stream rates and ages are the monitor's own periods (`monitor-window:` lines of the log).\n\n";
+    md = md.replace("{every}", &format!("{every}"));
+    md += "## Memory per node\n\n| node | first MB | last MB | peak MB | slope MB/h (fit after the first minute) | CPU % of one core |\n|---|---|---|---|---|---|\n";
+    let mut csv = String::from("t_s,node,rss_mb,cpu_s\n");
+    let mut nodes: Vec<String> = memory.iter().map(|m| m.1.clone()).collect();
+    nodes.sort();
+    nodes.dedup();
+    let mut mem_series = Vec::new();
+    let usage = sampler.usage();
+    for node in &nodes {
+        let pts: Vec<(f64, f64)> = memory.iter().filter(|m| &m.1 == node).map(|m| (m.0, m.2)).collect();
+        let settled: Vec<(f64, f64)> = pts.iter().copied().filter(|p| p.0 >= 60.0).collect();
+        let peak = usage.iter().find(|u| &u.node == node).map_or(f64::NAN, |u| u.peak_rss_mb);
+        let cpu = usage.iter().find(|u| &u.node == node).map_or(f64::NAN, |u| 100.0 * u.cpu_s / u.wall_s.max(1e-9));
+        md += &format!(
+            "| {node} | {:.0} | {:.0} | {peak:.0} | {:.1} | {cpu:.0} |\n",
+            pts.first().map_or(f64::NAN, |p| p.1),
+            pts.last().map_or(f64::NAN, |p| p.1),
+            slope(&settled) * 3600.0
+        );
+        mem_series.push((node.clone(), pts));
+    }
+    for m in &memory {
+        csv += &format!("{:.1},{},{:.1},{:.2}\n", m.0, m.1, m.2, m.3);
+    }
+    std::fs::write(out.join(format!("{slug}.memory.csv")), csv)?;
+    plot::line_plot(&out.join(format!("{slug}.memory.png")), "resident memory per node (MB) over the run", "seconds", &mem_series)?;
+    // Streams: rate and age per window.
+    let mut streams: Vec<String> = wins.iter().flat_map(|w| w.1["streams"].as_object().map(|o| o.keys().cloned().collect::<Vec<_>>()).unwrap_or_default()).collect();
+    streams.sort();
+    streams.dedup();
+    let mut csv = String::from("t_s,stream,count,rate_hz,age_ms_p50,age_ms_p99\n");
+    md += &format!("\n## Streams at the monitor ({} periods)\n\n| stream | asked Hz | rate Hz, first → last period | age p50 ms, first → last | age p99 ms, worst period |\n|---|---|---|---|---|\n", wins.len());
+    let mut age_series = Vec::new();
+    for st in &streams {
+        let rows: Vec<(f64, f64, f64, f64)> = wins
+            .iter()
+            .map(|(at, w)| {
+                let x = &w["streams"][st];
+                (at - t0, x["rate_hz"].as_f64().unwrap_or(f64::NAN), x["age_ms_p50"].as_f64().unwrap_or(f64::NAN), x["age_ms_p99"].as_f64().unwrap_or(f64::NAN))
+            })
+            .collect();
+        for (w, r) in wins.iter().zip(&rows) {
+            csv += &format!("{:.1},{st},{},{:.2},{:.1},{:.1}\n", r.0, w.1["streams"][st]["count"].as_u64().unwrap_or(0), r.1, r.2, r.3);
+        }
+        let asked = if ["world_image", "robot_color", "robot_depth", "robot_camera_info", "pictograms", "robot_detections"].contains(&st.as_str()) { format!("{fps}") } else { "—".into() };
+        let (first, last) = (rows.first().copied().unwrap_or((0.0, f64::NAN, f64::NAN, f64::NAN)), rows.last().copied().unwrap_or((0.0, f64::NAN, f64::NAN, f64::NAN)));
+        let worst = rows.iter().map(|r| r.3).filter(|v| v.is_finite()).fold(f64::NAN, f64::max);
+        md += &format!("| {st} | {asked} | {:.1} → {:.1} | {:.0} → {:.0} | {worst:.0} |\n", first.1, last.1, first.2, last.2);
+        if ["world_image", "robot_color", "robot_depth", "fixation"].contains(&st.as_str()) {
+            age_series.push((st.clone(), rows.iter().filter(|r| r.2.is_finite()).map(|r| (r.0, r.2)).collect()));
+        }
+    }
+    std::fs::write(out.join(format!("{slug}.streams.csv")), csv)?;
+    plot::line_plot(&out.join(format!("{slug}.age.png")), "age on arrival at the monitor, p50 per period (ms)", "seconds", &age_series)?;
+    let sel = read_records(&record).unwrap_or_default().iter().filter(|r| matches!(r, Record::Selection { .. })).count();
+    md += &format!("\n{sel} selections were made during the run (decisions are not scored here; see reports/su).\n\nFiles: `{slug}.memory.csv`, `{slug}.memory.png`, `{slug}.streams.csv`, `{slug}.age.png`, `{slug}.log`.\n");
+    std::fs::write(out.join(format!("{slug}.md")), &md)?;
+    println!("{md}");
+    Ok(())
+}
