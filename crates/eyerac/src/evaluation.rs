@@ -234,8 +234,12 @@ pub fn first_selections(records: &[Record], n: usize) -> Vec<Record> {
         .collect()
 }
 
-/// A rejection's kind: the reason up to its details, figures as `n`.
+/// A rejection's kind: the reason up to its details, figures as `n`; a
+/// comparative rejection followed by the in-the-wild one keeps both.
 fn rejection_kind(reason: &str) -> String {
+    if let Some((comparative, wild)) = reason.split_once("; in the wild: ") {
+        return format!("{}; in the wild: {}", rejection_kind(comparative), rejection_kind(wild));
+    }
     let head = reason.split([':', '(', ';']).next().unwrap_or_default().trim();
     let mut out = String::new();
     let mut in_number = false;

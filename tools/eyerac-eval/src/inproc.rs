@@ -146,9 +146,11 @@ pub(crate) fn run_case(root: &Path, scenario: &Path, selections: Option<usize>, 
     let saved = serde_json::json!({
         "summary": summary,
         "asked": n,
+        "fps": fps,
         "sweep": points,
         "seconds": started.elapsed().as_secs_f64().round(),
         "command": std::env::args().collect::<Vec<_>>().join(" "),
+        "commit": crate::commit_of(root),
     });
     std::fs::write(out.join(format!("{slug}.in-process.json")), serde_json::to_string_pretty(&saved)?)?;
     Ok(())

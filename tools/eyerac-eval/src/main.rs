@@ -97,6 +97,10 @@ enum Cmd {
     Report {
         #[arg(long, default_value = "reports/su")]
         out: PathBuf,
+        /// Score the saved records again first (after a change to the
+        /// scoring): each case's scenario is found in scenarios/ by name.
+        #[arg(long)]
+        rescore: bool,
     },
 }
 
@@ -112,6 +116,16 @@ struct SavedCase {
     /// dwell complete → goal of every sent selection, ms (for the plot).
     total_ms: Vec<f64>,
     command: String,
+    /// The commit the binaries were built from (`-dirty`: with changes).
+    #[serde(default)]
+    commit: String,
+}
+
+/// `git describe` of the working tree, for the report.
+pub(crate) fn commit_of(root: &Path) -> String {
+    let git = |args: &[&str]| Command::new("git").current_dir(root).args(args).output().ok().map(|o| String::from_utf8_lossy(&o.stdout).trim().to_string()).unwrap_or_default();
+    let dirty = !git(&["status", "--porcelain", "--untracked-files=no"]).is_empty();
+    format!("{}{}", git(&["rev-parse", "--short", "HEAD"]), if dirty { "-dirty" } else { "" })
 }
 
 pub(crate) fn case_slug(name: &str) -> String {
@@ -220,14 +234,39 @@ pub(crate) fn read_records(path: &Path) -> eyre::Result<Vec<Record>> {
     text.lines().filter(|l| !l.trim().is_empty()).map(|l| serde_json::from_str(l).wrap_err_with(|| format!("{}: {l}", path.display()))).collect()
 }
 
+/// Writes `yaml` next to the embedded default and starts it with `dora run`
+/// for at most `seconds`, its output to `log`: the child, the file (to
+/// remove when done) and a sampler of its nodes' processes.
+pub(crate) fn start_dora(root: &Path, yaml: &serde_yaml::Value, slug: &str, seconds: f64, log: &Path) -> eyre::Result<(std::process::Child, PathBuf, procs::Sampler)> {
+    let file = root.join(format!(".eval-{}-{slug}.yml", std::process::id()));
+    std::fs::write(&file, serde_yaml::to_string(yaml)?)?;
+    let out = std::fs::File::create(log)?;
+    let child = Command::new("dora")
+        .current_dir(root)
+        .arg("run")
+        .arg(&file)
+        .arg("--stop-after")
+        .arg(format!("{seconds:.0}s"))
+        .stdout(Stdio::from(out.try_clone()?))
+        .stderr(Stdio::from(out))
+        .spawn()
+        .wrap_err("`dora` on PATH (scripts/setup puts it there)")?;
+    let node_paths = yaml["nodes"]
+        .as_sequence()
+        .into_iter()
+        .flatten()
+        .filter_map(|n| Some((n["id"].as_str()?.to_string(), n["path"].as_str().unwrap_or_default().to_string())))
+        .collect();
+    let sampler = procs::Sampler::new(child.id(), node_paths);
+    Ok((child, file, sampler))
+}
+
 fn run_case(root: &Path, scenario: &Path, selections: Option<usize>, out: &Path, fps: f64, robot_task_s: f64, extra: &[(String, String, String)]) -> eyre::Result<()> {
     let mut s = Scenario::load(scenario, &repo_root_of(scenario)).map_err(|e| eyre!(e))?;
     let n = selections.unwrap_or(s.spec.selections as usize);
     let slug = case_slug(&s.spec.name);
     let looks = look_times(&s, n);
     let last_look = looks.last().copied().ok_or_else(|| eyre!("{}: no pictogram looks in its gaze script", scenario.display()))?;
-    // The simulators start their clocks when dora has started them (seconds
-    // on two cores); then the script, then time for the last answer.
     // The run is stopped once the first `n` selections are answered; this
     // bounds it should they never be (looks that select nothing: twice the
     // script's time for `n` looks).
@@ -237,28 +276,9 @@ fn run_case(root: &Path, scenario: &Path, selections: Option<usize>, out: &Path,
     let yaml = dataflow_for(root, scenario, fps, robot_task_s, &record, out, &slug, extra)?;
     // The user's frames as the Capture simulator renders them (its --render-scale).
     s.render_scale = render_scale_of(&yaml).unwrap_or(1.0);
-    let file = root.join(format!(".eval-{}-{slug}.yml", std::process::id()));
-    std::fs::write(&file, serde_yaml::to_string(&yaml)?)?;
     let log_path = out.join(format!("{slug}.log"));
-    let log = std::fs::File::create(&log_path)?;
     eprintln!("{}: {n} selections asked, through dora (at most {seconds:.0} s; log: {})", s.spec.name, log_path.display());
-    let mut child = Command::new("dora")
-        .current_dir(root)
-        .arg("run")
-        .arg(&file)
-        .arg("--stop-after")
-        .arg(format!("{seconds:.0}s"))
-        .stdout(Stdio::from(log.try_clone()?))
-        .stderr(Stdio::from(log))
-        .spawn()
-        .wrap_err("`dora` on PATH (scripts/setup puts it there)")?;
-    let node_paths: Vec<(String, String)> = yaml["nodes"]
-        .as_sequence()
-        .into_iter()
-        .flatten()
-        .filter_map(|n| Some((n["id"].as_str()?.to_string(), n["path"].as_str().unwrap_or_default().to_string())))
-        .collect();
-    let mut sampler = procs::Sampler::new(child.id(), node_paths);
+    let (mut child, file, mut sampler) = start_dora(root, &yaml, &slug, seconds, &log_path)?;
     let start = Instant::now();
     let mut last_progress = Instant::now();
     let mut stopping: Option<Instant> = None;
@@ -306,6 +326,7 @@ fn run_case(root: &Path, scenario: &Path, selections: Option<usize>, out: &Path,
         nodes: sampler.usage(),
         total_ms: outcomes.iter().filter_map(|o| o.total_ms).collect(),
         command: std::env::args().collect::<Vec<_>>().join(" "),
+        commit: commit_of(root),
     };
     std::fs::write(out.join(format!("{slug}.json")), serde_json::to_string_pretty(&saved)?)?;
     eprintln!(
@@ -422,7 +443,13 @@ fn in_process_section(out: &Path) -> eyre::Result<String> {
             }
         }
         series_sent.push((format!("{} sent %", s.case), ps));
-        series_ok.push((format!("{} success %", s.case), po));
+        // Success is defined only where something was sent.
+        if !po.is_empty() {
+            series_ok.push((format!("{} success %", s.case), po));
+        }
+    }
+    if let Some(v) = saved.first() {
+        md += &format!("\nCommand: `{}`{}.\n", v["command"].as_str().unwrap_or_default(), v["commit"].as_str().filter(|c| !c.is_empty()).map(|c| format!(", at commit {c}")).unwrap_or_default());
     }
     let mut series = series_sent;
     series.extend(series_ok);
@@ -432,6 +459,37 @@ fn in_process_section(out: &Path) -> eyre::Result<String> {
 
 fn f(v: f64) -> String {
     if v.is_nan() { "—".into() } else { format!("{v:.1}") }
+}
+
+/// Scores every saved case's records again (dataflow and in process) and
+/// rewrites its summary and outcomes; the sweep is kept as it was.
+fn rescore(root: &Path, out: &Path) -> eyre::Result<()> {
+    let embedded: serde_yaml::Value = serde_yaml::from_str(&std::fs::read_to_string(root.join("dataflow.embedded.yml"))?)?;
+    let scenarios: Vec<PathBuf> = std::fs::read_dir(root.join("scenarios"))?.flatten().map(|e| e.path()).filter(|p| p.extension().is_some_and(|x| x == "yml")).collect();
+    for (suffix, records_suffix) in [(".json", ".records.jsonl"), (".in-process.json", ".in-process.records.jsonl")] {
+        for slug in saved_slugs(out, suffix) {
+            let path = out.join(format!("{slug}{suffix}"));
+            let mut saved: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(&path)?)?;
+            let name = saved["summary"]["case"].as_str().unwrap_or_default().to_string();
+            let Some(mut s) = scenarios.iter().filter_map(|p| Scenario::load(p, root).ok()).find(|s| s.spec.name == name) else {
+                bail!("{}: no scenario named {name:?} in scenarios/", path.display());
+            };
+            s.render_scale = render_scale_of(&embedded).unwrap_or(1.0);
+            let fps = saved["fps"].as_f64().unwrap_or(10.0);
+            let n = saved["asked"].as_u64().unwrap_or(100) as usize;
+            let records = first_selections(&read_records(&out.join(format!("{slug}{records_suffix}")))?, n);
+            let outcomes = score(&s, &records, Clocks { user_fps: fps, robot_fps: fps }, |i, t| s.render_user(i, t).map(|(_, truth)| truth)).map_err(|e| eyre!(e))?;
+            let csv = if suffix == ".json" { format!("{slug}.outcomes.csv") } else { format!("{slug}.in-process.outcomes.csv") };
+            write_outcomes(&out.join(csv), &outcomes)?;
+            saved["summary"] = serde_json::to_value(CaseSummary::of(&name, &outcomes))?;
+            if suffix == ".json" {
+                saved["total_ms"] = serde_json::to_value(outcomes.iter().filter_map(|o| o.total_ms).collect::<Vec<_>>())?;
+            }
+            std::fs::write(&path, serde_json::to_string_pretty(&saved)?)?;
+            eprintln!("rescored {}", path.display());
+        }
+    }
+    Ok(())
 }
 
 fn report(out: &Path) -> eyre::Result<()> {
@@ -506,6 +564,7 @@ fn report(out: &Path) -> eyre::Result<()> {
     for saved in &cases {
         let s: CaseSummaryView = serde_json::from_value(saved.summary.clone())?;
         md += &format!("\n### {}\n\n{} s run at {} fps; {} matched by the matcher, {} sent, {} correct.\n\n", s.case, saved.seconds, saved.fps, s.matched, s.sent, s.correct);
+        md += &format!("Command: `{}`{}.\n\n", saved.command, if saved.commit.is_empty() { String::new() } else { format!(", at commit {}", saved.commit) });
         md += "Correct sends per object (looks meant for it → correct sends): ";
         md += &s.per_object.iter().map(|(k, (n, c))| format!("{k} {n} → {c}")).collect::<Vec<_>>().join(", ");
         md += "\n\nMatcher rejections: ";
@@ -587,7 +646,12 @@ fn main() -> eyre::Result<()> {
             }
             report(&out)
         }
-        Cmd::Report { out } => report(&out),
+        Cmd::Report { out, rescore: again } => {
+            if again {
+                rescore(&root, &out)?;
+            }
+            report(&out)
+        }
         Cmd::InProcess { scenarios, selections, out, fps, robot_task_s, sweep, envs } => {
             let extra = parse_envs(&envs)?;
             std::fs::create_dir_all(&out)?;

@@ -14,9 +14,22 @@ const RIGHT: i32 = 30;
 const TOP: i32 = 50;
 const BOTTOM: i32 = 60;
 
+/// Ten distinguishable colours (BGR), then they repeat.
 fn colour(i: usize) -> Scalar {
-    // BGR: blue, orange, green, red.
-    [Scalar::new(180.0, 119.0, 31.0, 0.0), Scalar::new(14.0, 127.0, 255.0, 0.0), Scalar::new(44.0, 160.0, 44.0, 0.0), Scalar::new(40.0, 39.0, 214.0, 0.0)][i % 4]
+    const P: [(f64, f64, f64); 10] = [
+        (180.0, 119.0, 31.0),
+        (14.0, 127.0, 255.0),
+        (44.0, 160.0, 44.0),
+        (40.0, 39.0, 214.0),
+        (189.0, 103.0, 148.0),
+        (75.0, 86.0, 140.0),
+        (194.0, 119.0, 227.0),
+        (127.0, 127.0, 127.0),
+        (34.0, 189.0, 188.0),
+        (207.0, 190.0, 23.0),
+    ];
+    let c = P[i % P.len()];
+    Scalar::new(c.0, c.1, c.2, 0.0)
 }
 
 fn text(img: &mut Mat, s: &str, x: i32, y: i32, scale: f64, c: Scalar) -> opencv::Result<()> {
@@ -27,17 +40,21 @@ fn text(img: &mut Mat, s: &str, x: i32, y: i32, scale: f64, c: Scalar) -> opencv
 /// bars of the cases side by side within a bin.
 pub fn latency_histogram(path: &Path, series: &[(String, Vec<f64>)]) -> eyre::Result<()> {
     let black = Scalar::new(0.0, 0.0, 0.0, 0.0);
-    let mut img = Mat::new_rows_cols_with_default(H, W, opencv::core::CV_8UC3, Scalar::all(255.0))?;
+    // Room on the right for the legend.
+    let (w, right) = (W + 220, RIGHT + 220);
+    let mut img = Mat::new_rows_cols_with_default(H, w, opencv::core::CV_8UC3, Scalar::all(255.0))?;
     text(&mut img, "dwell complete -> goal at the robot (ms), sent selections", LEFT, 30, 0.6, black)?;
     let all: Vec<f64> = series.iter().flat_map(|(_, v)| v.iter().copied()).filter(|v| v.is_finite()).collect();
-    let (plot_w, plot_h) = (W - LEFT - RIGHT, H - TOP - BOTTOM);
-    imgproc::line(&mut img, Point::new(LEFT, H - BOTTOM), Point::new(W - RIGHT, H - BOTTOM), black, 1, imgproc::LINE_8, 0)?;
+    let (plot_w, plot_h) = (w - LEFT - right, H - TOP - BOTTOM);
+    imgproc::line(&mut img, Point::new(LEFT, H - BOTTOM), Point::new(w - right, H - BOTTOM), black, 1, imgproc::LINE_8, 0)?;
     imgproc::line(&mut img, Point::new(LEFT, TOP), Point::new(LEFT, H - BOTTOM), black, 1, imgproc::LINE_8, 0)?;
     if all.is_empty() {
         text(&mut img, "no selection was sent", LEFT + 20, TOP + 40, 0.6, black)?;
     } else {
-        let lo = 0.0_f64.min(all.iter().copied().fold(f64::INFINITY, f64::min));
-        let hi = all.iter().copied().fold(f64::NEG_INFINITY, f64::max).max(lo + 1.0) * 1.05;
+        // The data's own range, a little wider.
+        let (min, max) = (all.iter().copied().fold(f64::INFINITY, f64::min), all.iter().copied().fold(f64::NEG_INFINITY, f64::max));
+        let pad = ((max - min) * 0.05).max(1.0);
+        let (lo, hi) = ((min - pad).max(0.0), max + pad);
         let bins = 20usize;
         let counts: Vec<Vec<usize>> = series
             .iter()
@@ -73,8 +90,8 @@ pub fn latency_histogram(path: &Path, series: &[(String, Vec<f64>)]) -> eyre::Re
     }
     for (k, (name, v)) in series.iter().enumerate() {
         let y = TOP + 10 + 22 * k as i32;
-        imgproc::rectangle(&mut img, opencv::core::Rect::new(W - 230, y - 12, 14, 14), colour(k), imgproc::FILLED, imgproc::LINE_8, 0)?;
-        text(&mut img, &format!("{name} (n = {})", v.len()), W - 210, y, 0.5, black)?;
+        imgproc::rectangle(&mut img, opencv::core::Rect::new(w - right + 15, y - 12, 14, 14), colour(k), imgproc::FILLED, imgproc::LINE_8, 0)?;
+        text(&mut img, &format!("{name} (n = {})", v.len()), w - right + 35, y, 0.5, black)?;
     }
     let p = path.to_string_lossy().to_string();
     if !opencv::imgcodecs::imwrite(&p, &img, &Vector::new())? {
@@ -84,20 +101,10 @@ pub fn latency_histogram(path: &Path, series: &[(String, Vec<f64>)]) -> eyre::Re
 }
 
 /// Lines of `series` (name, (x, y) points) on common axes: `title` on top,
-/// `x_label` below. Up to eight colours, then they repeat.
+/// `x_label` below. Ten colours, then they repeat.
 pub fn line_plot(path: &Path, title: &str, x_label: &str, series: &[(String, Vec<(f64, f64)>)]) -> eyre::Result<()> {
     let black = Scalar::new(0.0, 0.0, 0.0, 0.0);
-    let palette = [
-        Scalar::new(180.0, 119.0, 31.0, 0.0),
-        Scalar::new(14.0, 127.0, 255.0, 0.0),
-        Scalar::new(44.0, 160.0, 44.0, 0.0),
-        Scalar::new(40.0, 39.0, 214.0, 0.0),
-        Scalar::new(189.0, 103.0, 148.0, 0.0),
-        Scalar::new(75.0, 86.0, 140.0, 0.0),
-        Scalar::new(194.0, 119.0, 227.0, 0.0),
-        Scalar::new(127.0, 127.0, 127.0, 0.0),
-    ];
-    let (w, h, right) = (W + 200, H, RIGHT + 200);
+    let (w, h, right) = (W + 260, H, RIGHT + 260);
     let mut img = Mat::new_rows_cols_with_default(h, w, opencv::core::CV_8UC3, Scalar::all(255.0))?;
     text(&mut img, title, LEFT, 30, 0.6, black)?;
     let pts: Vec<(f64, f64)> = series.iter().flat_map(|(_, v)| v.iter().copied()).filter(|p| p.0.is_finite() && p.1.is_finite()).collect();
@@ -110,7 +117,7 @@ pub fn line_plot(path: &Path, title: &str, x_label: &str, series: &[(String, Vec
         let y1 = pts.iter().map(|p| p.1).fold(f64::NEG_INFINITY, f64::max).max(1e-9) * 1.1;
         let at = |x: f64, y: f64| Point::new(LEFT + (x / x1 * plot_w as f64) as i32, h - BOTTOM - (y / y1 * plot_h as f64) as i32);
         for (k, (_, v)) in series.iter().enumerate() {
-            let c = palette[k % palette.len()];
+            let c = colour(k);
             let v: Vec<&(f64, f64)> = v.iter().filter(|p| p.0.is_finite() && p.1.is_finite()).collect();
             for pair in v.windows(2) {
                 imgproc::line(&mut img, at(pair[0].0, pair[0].1), at(pair[1].0, pair[1].1), c, 2, imgproc::LINE_AA, 0)?;
@@ -127,7 +134,7 @@ pub fn line_plot(path: &Path, title: &str, x_label: &str, series: &[(String, Vec
     }
     for (k, (name, _)) in series.iter().enumerate() {
         let y = TOP + 10 + 20 * k as i32;
-        imgproc::rectangle(&mut img, opencv::core::Rect::new(w - right + 15, y - 11, 12, 12), palette[k % palette.len()], imgproc::FILLED, imgproc::LINE_8, 0)?;
+        imgproc::rectangle(&mut img, opencv::core::Rect::new(w - right + 15, y - 11, 12, 12), colour(k), imgproc::FILLED, imgproc::LINE_8, 0)?;
         text(&mut img, name, w - right + 32, y, 0.45, black)?;
     }
     let p = path.to_string_lossy().to_string();

@@ -5,14 +5,13 @@
 //! growing, or as the rate falling below what was asked).
 
 use std::path::Path;
-use std::process::{Command, Stdio};
 use std::time::{Duration, Instant};
 
 use eyerac::evaluation::Record;
 use eyerac::scene::scenario::{Scenario, repo_root_of};
-use eyre::{Context, bail, eyre};
+use eyre::{bail, eyre};
 
-use crate::{case_slug, dataflow_for, plot, procs, read_records};
+use crate::{case_slug, dataflow_for, plot, read_records, start_dora};
 
 /// Least-squares slope of `points` (x, y), per unit of x.
 fn slope(points: &[(f64, f64)]) -> f64 {
@@ -42,24 +41,10 @@ pub fn run(root: &Path, scenario: &Path, minutes: f64, fps: f64, every: f64, out
     let slug = format!("soak-{}", case_slug(&s.spec.name));
     let record = out.join(format!("{slug}.records.jsonl"));
     let yaml = dataflow_for(root, scenario, fps, 0.1, &record, out, &slug, &[])?;
-    let file = root.join(format!(".eval-{}-{slug}.yml", std::process::id()));
-    std::fs::write(&file, serde_yaml::to_string(&yaml)?)?;
     let log_path = out.join(format!("{slug}.log"));
-    let log = std::fs::File::create(&log_path)?;
     let seconds = (minutes * 60.0).round();
     eprintln!("soak: {} at {fps} fps for {seconds:.0} s (log: {})", s.spec.name, log_path.display());
-    let mut child = Command::new("dora")
-        .current_dir(root)
-        .arg("run")
-        .arg(&file)
-        .arg("--stop-after")
-        .arg(format!("{seconds:.0}s"))
-        .stdout(Stdio::from(log.try_clone()?))
-        .stderr(Stdio::from(log))
-        .spawn()
-        .wrap_err("`dora` on PATH (scripts/setup puts it there)")?;
-    let node_paths = yaml["nodes"].as_sequence().into_iter().flatten().filter_map(|n| Some((n["id"].as_str()?.to_string(), n["path"].as_str().unwrap_or_default().to_string()))).collect();
-    let mut sampler = procs::Sampler::new(child.id(), node_paths);
+    let (mut child, file, mut sampler) = start_dora(root, &yaml, &slug, seconds, &log_path)?;
     let start = Instant::now();
     let (mut next_row, mut next_progress) = (0.0, 60.0);
     let mut memory: Vec<(f64, String, f64, f64)> = Vec::new();

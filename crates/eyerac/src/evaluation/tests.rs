@@ -123,7 +123,11 @@ fn rejections_and_unanswered_selections_are_not_sent_and_counted_by_kind() {
     let sum = CaseSummary::of("SU1", &o);
     assert_eq!((sum.measurements, sum.sent, sum.false_sends, sum.matched), (3, 0, 0, 0));
     assert_eq!(sum.rejections.get("too few inliers"), Some(&2));
-    assert_eq!(rejection_kind("best box has 8 matches, 5 inliers, 1 off the pictogram (need 5, 6, 0); in the wild: 3 matches"), "best box has n matches, n inliers, n off the pictogram");
+    assert_eq!(rejection_kind("best box has 8 matches, 5 inliers, 1 off the pictogram (need 5, 6, 0)"), "best box has n matches, n inliers, n off the pictogram");
+    assert_eq!(
+        rejection_kind("no robot box of class [\"x\"]; in the wild: 3 matches in the whole image"),
+        "no robot box of class [\"x\"]; in the wild: n matches in the whole image"
+    );
     assert!(sum.success_rate().is_nan() && sum.sent_rate() == 0.0);
     assert_eq!(sum.match_ms.n, 2);
     // Looks at the pick card counted for the cup here: the script says the cup was meant.
