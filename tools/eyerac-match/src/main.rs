@@ -188,8 +188,8 @@ fn variants() -> Vec<Variant> {
         ("+ homography ≥ 8, 3 of 3 robot frames", verify_only, three_of_three),
         ("+ homography ≥ 8, pictogram masked", masked, Confirmation::SINGLE),
         ("F-matrix inliers ≥ 8, ≥ 3 off the card", epipolar, Confirmation::SINGLE),
-        ("homography ≥ 6 + surround only (before 2026-12)", MatcherConfig { icon_min_correlation: 0.0, min_object_inliers: 0, ..ours.clone() }, Confirmation::SINGLE),
-        ("homography ≥ 6 + surround (default)", ours.clone(), Confirmation::SINGLE),
+        ("homography ≥ 6 + surround (until 2026-12-14)", MatcherConfig { icon_min_correlation: 0.0, min_object_inliers: 0, ..ours.clone() }, Confirmation::SINGLE),
+        ("+ card's face, 2 on the object (default)", ours.clone(), Confirmation::SINGLE),
         ("default, 2 of 3 robot frames", ours, two_of_three),
     ]
     .into_iter()
