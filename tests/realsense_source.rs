@@ -27,19 +27,26 @@ fn the_source_says_what_is_missing_before_it_starts() {
     assert!(!ok && out.contains("nonexistent-session"), "{out}");
 }
 
-#[test]
-fn a_recorded_session_replays_under_dora() {
-    for bin in ["eyerac-scene", "eyerac-monitor", "eyerac-realsense-source"] {
-        binary(bin);
-    }
-    let dir = std::env::temp_dir().join(format!("eyerac-replay-{}", std::process::id()));
+/// A session folder of SU1, `seconds` long at 5 fps, rendered by the scene
+/// simulator into a temporary folder named after `name`.
+fn recorded_session(name: &str, seconds: u32) -> std::path::PathBuf {
+    let dir = std::env::temp_dir().join(format!("eyerac-{name}-{}", std::process::id()));
     let out = Command::new(binary("eyerac-scene"))
-        .args(["render", "scenarios/su1.yml", "--seconds", "1", "--fps", "5", "--robot-fps", "5", "--out"])
+        .args(["render", "scenarios/su1.yml", "--seconds", &seconds.to_string(), "--fps", "5", "--robot-fps", "5", "--out"])
         .arg(&dir)
         .current_dir(repo_root())
         .output()
         .unwrap();
     assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    dir
+}
+
+#[test]
+fn a_recorded_session_replays_under_dora() {
+    for bin in ["eyerac-scene", "eyerac-monitor", "eyerac-realsense-source"] {
+        binary(bin);
+    }
+    let dir = recorded_session("replay", 1);
     let report = dir.join("monitor.json");
     let run = run_dataflow(
         "tests/dataflows/realsense-replay.yml",
@@ -61,19 +68,12 @@ fn a_recorded_session_replays_under_dora() {
 fn inputs_queued_when_the_source_ends_are_still_delivered() {
     // dora hands a node the end of its inputs (Stop: all inputs closed)
     // ahead of inputs it has queued; a node loop that ended there lost the
-    // last of a recording (seen as a flake of the test above under load).
-    // A consumer slower than the replay makes it happen every time.
+    // last messages of a stream. A consumer slower than the replay makes it
+    // happen every time (5 of 10 frames, before).
     for bin in ["eyerac-scene", "eyerac-test-slow-sink", "eyerac-realsense-source"] {
         binary(bin);
     }
-    let dir = std::env::temp_dir().join(format!("eyerac-slow-sink-{}", std::process::id()));
-    let out = Command::new(binary("eyerac-scene"))
-        .args(["render", "scenarios/su1.yml", "--seconds", "2", "--fps", "5", "--robot-fps", "5", "--out"])
-        .arg(&dir)
-        .current_dir(repo_root())
-        .output()
-        .unwrap();
-    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let dir = recorded_session("slow-sink", 2);
     let run = run_dataflow("tests/dataflows/slow-sink.yml", Duration::from_secs(10), &[("REALSENSE_REPLAY", dir.to_str().unwrap())]);
     let _ = std::fs::remove_dir_all(&dir);
     assert!(run.success, "dora run failed:\n{}", run.output);

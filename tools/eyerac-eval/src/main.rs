@@ -31,49 +31,42 @@ struct Cli {
     cmd: Cmd,
 }
 
+/// What `run` and `in-process` both take.
+#[derive(clap::Args)]
+struct Cases {
+    /// Scenario files (default: the four SU cases).
+    scenarios: Vec<PathBuf>,
+    /// Selections per case (default: the scenario's `selections`).
+    #[arg(long)]
+    selections: Option<usize>,
+    /// Report folder.
+    #[arg(long, default_value = "reports/su")]
+    out: PathBuf,
+    /// World and robot frame rate of the simulated cameras.
+    #[arg(long, default_value_t = 10.0)]
+    fps: f64,
+    /// The reference arm's time per task: short, so that it is free for the next look.
+    #[arg(long, default_value_t = 0.1)]
+    robot_task_s: f64,
+    /// `NODE:KEY=VALUE`: a setting for a node's `env:` (e.g.
+    /// `matcher:MATCH_ICON_MIN_CORRELATION=0`), for comparing settings.
+    #[arg(long = "env")]
+    envs: Vec<String>,
+}
+
 #[derive(Subcommand)]
 enum Cmd {
     /// Run each scenario through `dora run` and score it; then write the report.
-    Run {
-        /// Scenario files (default: the four SU cases).
-        scenarios: Vec<PathBuf>,
-        /// Selections per case (default: the scenario's `selections`).
-        #[arg(long)]
-        selections: Option<usize>,
-        /// Report folder.
-        #[arg(long, default_value = "reports/su")]
-        out: PathBuf,
-        /// World and robot frame rate of the simulated cameras.
-        #[arg(long, default_value_t = 10.0)]
-        fps: f64,
-        /// The reference arm's time per task: short, so that it is free for the next look.
-        #[arg(long, default_value_t = 0.1)]
-        robot_task_s: f64,
-        /// `NODE:KEY=VALUE`: a setting for a node's `env:` (e.g.
-        /// `matcher:MATCH_AMBIGUITY=0`), for comparing settings.
-        #[arg(long = "env")]
-        envs: Vec<String>,
-    },
+    Run(Cases),
     /// The same scenarios through the library code without dora (decisions
     /// only, no latency), and a sweep of the matcher's inlier threshold over
     /// the selections made; then the report (with both modes).
     InProcess {
-        /// Scenario files (default: the four SU cases).
-        scenarios: Vec<PathBuf>,
-        #[arg(long)]
-        selections: Option<usize>,
-        #[arg(long, default_value = "reports/su")]
-        out: PathBuf,
-        #[arg(long, default_value_t = 10.0)]
-        fps: f64,
-        #[arg(long, default_value_t = 0.1)]
-        robot_task_s: f64,
+        #[command(flatten)]
+        cases: Cases,
         /// Inlier thresholds (MATCH_MIN_INLIERS, with the surround's) to sweep.
         #[arg(long, value_delimiter = ',', default_value = "4,5,6,7,8,10,12")]
         sweep: Vec<usize>,
-        /// `NODE:KEY=VALUE`, as for `run`.
-        #[arg(long = "env")]
-        envs: Vec<String>,
     },
     /// Run one scenario for a long time at camera rate and report memory
     /// per node and every stream's rate and age on arrival over time.
@@ -625,6 +618,12 @@ fn nan_or<'de, D: serde::Deserializer<'de>>(d: D) -> Result<f64, D::Error> {
     Ok(Option::<f64>::deserialize(d)?.unwrap_or(f64::NAN))
 }
 
+/// The report folder, made and absolute.
+fn prepare(out: &Path) -> eyre::Result<PathBuf> {
+    std::fs::create_dir_all(out)?;
+    Ok(out.canonicalize()?)
+}
+
 /// `scenarios`, or the four SU cases.
 fn default_cases(root: &Path, scenarios: Vec<PathBuf>) -> Vec<PathBuf> {
     if scenarios.is_empty() { ["su1", "su2", "su3-1", "su3-2"].iter().map(|n| root.join(format!("scenarios/{n}.yml"))).collect() } else { scenarios }
@@ -636,13 +635,10 @@ fn main() -> eyre::Result<()> {
         bail!("run from the repository root (dataflow.embedded.yml is not in {})", root.display());
     }
     match Cli::parse().cmd {
-        Cmd::Run { scenarios, selections, out, fps, robot_task_s, envs } => {
-            let extra = parse_envs(&envs)?;
-            std::fs::create_dir_all(&out)?;
-            let out = out.canonicalize()?;
-            for sc in &default_cases(&root, scenarios) {
-                let sc = sc.canonicalize().wrap_err_with(|| format!("{}", sc.display()))?;
-                run_case(&root, &sc, selections, &out, fps, robot_task_s, &extra)?;
+        Cmd::Run(c) => {
+            let (extra, out) = (parse_envs(&c.envs)?, prepare(&c.out)?);
+            for sc in &default_cases(&root, c.scenarios) {
+                run_case(&root, &sc.canonicalize().wrap_err_with(|| format!("{}", sc.display()))?, c.selections, &out, c.fps, c.robot_task_s, &extra)?;
             }
             report(&out)
         }
@@ -652,13 +648,10 @@ fn main() -> eyre::Result<()> {
             }
             report(&out)
         }
-        Cmd::InProcess { scenarios, selections, out, fps, robot_task_s, sweep, envs } => {
-            let extra = parse_envs(&envs)?;
-            std::fs::create_dir_all(&out)?;
-            let out = out.canonicalize()?;
-            for sc in &default_cases(&root, scenarios) {
-                let sc = sc.canonicalize().wrap_err_with(|| format!("{}", sc.display()))?;
-                inproc::run_case(&root, &sc, selections, &out, fps, robot_task_s, &sweep, &extra)?;
+        Cmd::InProcess { cases: c, sweep } => {
+            let (extra, out) = (parse_envs(&c.envs)?, prepare(&c.out)?);
+            for sc in &default_cases(&root, c.scenarios) {
+                inproc::run_case(&root, &sc.canonicalize().wrap_err_with(|| format!("{}", sc.display()))?, c.selections, &out, c.fps, c.robot_task_s, &sweep, &extra)?;
             }
             report(&out)
         }
