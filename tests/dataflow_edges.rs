@@ -47,27 +47,17 @@ fn output_types(yaml: &serde_yaml::Value) -> BTreeMap<String, String> {
     out
 }
 
-/// `(file, consumer/input, source, type, queue_policy)` of every input.
+/// `(consumer/input, source, type, queue_policy)` of every input.
 fn inputs(file: &PathBuf) -> Vec<(String, String, String, Option<String>)> {
     let yaml: serde_yaml::Value = serde_yaml::from_str(&std::fs::read_to_string(file).unwrap()).unwrap_or_else(|e| panic!("{}: {e}", file.display()));
     let types = output_types(&yaml);
-    let mut out = Vec::new();
-    let mut add = |consumer: &str, inputs: &serde_yaml::Value| {
-        for (input, spec) in inputs.as_mapping().cloned().unwrap_or_default() {
-            let source = spec.as_str().or_else(|| spec["source"].as_str()).unwrap_or_default().to_string();
-            let policy = spec["queue_policy"].as_str().map(str::to_string);
+    eyerac_system_tests::inputs(&yaml)
+        .into_iter()
+        .map(|(consumer, input, source, spec)| {
             let ty = types.get(&source).cloned().unwrap_or_default();
-            out.push((format!("{consumer}/{}", input.as_str().unwrap_or_default()), source, ty, policy));
-        }
-    };
-    for node in yaml["nodes"].as_sequence().into_iter().flatten() {
-        let id = node["id"].as_str().unwrap_or_default();
-        add(id, &node["inputs"]);
-        for op in node["operators"].as_sequence().into_iter().flatten() {
-            add(&format!("{id}/{}", op["id"].as_str().unwrap_or_default()), &op["inputs"]);
-        }
-    }
-    out
+            (format!("{consumer}/{input}"), source, ty, spec["queue_policy"].as_str().map(str::to_string))
+        })
+        .collect()
 }
 
 #[test]

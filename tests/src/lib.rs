@@ -17,30 +17,43 @@ pub fn binary(name: &str) -> PathBuf {
     p
 }
 
+/// Every input of a dataflow: `(target, input id, source, spec)`, where
+/// target is a node id or `node/operator` for the operators of a runtime
+/// node, source the full `node[/operator]/output` (or `dora/…` timer) and
+/// spec the input's own YAML (a string or `{source, queue_size, …}`).
+pub fn inputs(dataflow: &serde_yaml::Value) -> Vec<(String, String, String, serde_yaml::Value)> {
+    let mut out = Vec::new();
+    let mut add = |target: String, inputs: &serde_yaml::Value| {
+        for (input, spec) in inputs.as_mapping().cloned().unwrap_or_default() {
+            let source = spec.as_str().or_else(|| spec["source"].as_str()).unwrap_or_default().to_string();
+            out.push((target.clone(), input.as_str().unwrap_or_default().to_string(), source, spec));
+        }
+    };
+    for node in dataflow["nodes"].as_sequence().into_iter().flatten() {
+        let id = node["id"].as_str().unwrap_or_default();
+        add(id.to_string(), &node["inputs"]);
+        for op in node["operators"].as_sequence().into_iter().flatten() {
+            add(format!("{id}/{}", op["id"].as_str().unwrap_or_default()), &op["inputs"]);
+        }
+    }
+    out
+}
+
 /// `(target, input id, source, source output)` for every input, where a
 /// target or source is a node id, or an operator's id for the operators of
 /// a runtime node (`node/operator/output`): the names their
 /// `EYERAC_SUMMARY` lines carry.
 pub fn edges(dataflow: &serde_yaml::Value) -> Vec<(String, String, String, String)> {
-    let mut out = Vec::new();
-    let mut add = |target: &str, inputs: &serde_yaml::Value| {
-        for (input, spec) in inputs.as_mapping().cloned().unwrap_or_default() {
-            let source = spec.as_str().or_else(|| spec["source"].as_str()).unwrap_or_default();
-            if source.starts_with("dora/") {
-                continue; // timers are not edges between components
-            }
-            let (src, src_out) = source.rsplit_once('/').unwrap_or((source, ""));
-            let src = src.rsplit('/').next().unwrap_or(src); // node/operator → operator
-            out.push((target.to_string(), input.as_str().unwrap_or_default().to_string(), src.into(), src_out.into()));
-        }
-    };
-    for node in dataflow["nodes"].as_sequence().into_iter().flatten() {
-        add(node["id"].as_str().unwrap_or_default(), &node["inputs"]);
-        for op in node["operators"].as_sequence().into_iter().flatten() {
-            add(op["id"].as_str().unwrap_or_default(), &op["inputs"]);
-        }
-    }
-    out
+    inputs(dataflow)
+        .into_iter()
+        // Timers are not edges between components.
+        .filter(|(_, _, source, _)| !source.starts_with("dora/"))
+        .map(|(target, input, source, _)| {
+            let operator = |name: &str| name.rsplit('/').next().unwrap_or(name).to_string(); // node/operator → operator
+            let (src, src_out) = source.rsplit_once('/').unwrap_or((source.as_str(), ""));
+            (operator(&target), input, operator(src), src_out.to_string())
+        })
+        .collect()
 }
 
 pub struct DataflowRun {
