@@ -15,6 +15,7 @@ use arrow_array::Array;
 use serde::{Deserialize, Serialize};
 
 use crate::localizer::percentile;
+use crate::matcher::confirm::iou;
 use crate::scene::scenario::Scenario;
 use crate::scene::truth::FrameTruth;
 use crate::schema::{BoundingBox, GoalState, GoalStatus, MatchResult, Message, ObjectRole, SchemaError, Selection, TaskGoal, selection_of_goal};
@@ -104,19 +105,19 @@ pub struct Outcome {
     pub total_ms: Option<f64>,
 }
 
-fn iou(a: [f32; 4], b: [u32; 4]) -> f64 {
-    let (ax1, ay1, ax2, ay2) = (a[0] as f64, a[1] as f64, (a[0] + a[2]) as f64, (a[1] + a[3]) as f64);
-    let (bx1, by1, bx2, by2) = (b[0] as f64, b[1] as f64, (b[0] + b[2]) as f64, (b[1] + b[3]) as f64);
-    let w = (ax2.min(bx2) - ax1.max(bx1)).max(0.0);
-    let h = (ay2.min(by2) - ay1.max(by1)).max(0.0);
-    let inter = w * h;
-    let union = (ax2 - ax1) * (ay2 - ay1) + (bx2 - bx1) * (by2 - by1) - inter;
-    if union > 0.0 { inter / union } else { 0.0 }
+/// `[x, y, w, h]` as a box, for the matcher's IoU.
+fn as_box(b: [f32; 4]) -> BoundingBox {
+    BoundingBox { x: b[0], y: b[1], width: b[2], height: b[3], ..BoundingBox::default() }
 }
 
 /// The id whose box overlaps `b` most, if by at least half (IoU ≥ 0.5).
 fn best_overlap<'a>(b: [f32; 4], candidates: impl Iterator<Item = (&'a str, Option<[u32; 4]>)>) -> Option<String> {
-    candidates.filter_map(|(id, c)| c.map(|c| (id, iou(b, c)))).filter(|(_, v)| *v >= 0.5).max_by(|x, y| x.1.total_cmp(&y.1)).map(|(id, _)| id.to_string())
+    let b = as_box(b);
+    candidates
+        .filter_map(|(id, c)| c.map(|c| (id, iou(&b, &as_box(c.map(|v| v as f32))))))
+        .filter(|(_, v)| *v >= 0.5)
+        .max_by(|x, y| x.1.total_cmp(&y.1))
+        .map(|(id, _)| id.to_string())
 }
 
 /// The object under box `b` of robot frame `index` (`(no object)` when the
