@@ -9,7 +9,7 @@ use std::path::Path;
 
 use eyerac::catalog::Catalog;
 use eyerac::evaluation::in_process::{Chain, run};
-use eyerac::evaluation::{CaseSummary, Clocks, Record, first_selections, robot_object, score};
+use eyerac::evaluation::{CaseSummary, Record, first_selections, robot_object};
 use eyerac::gaze_cursor::CursorConfig;
 use eyerac::localizer::service::ServiceConfig;
 use eyerac::matcher::service::{MatcherService, match_selection};
@@ -106,7 +106,7 @@ pub(crate) fn run_case(root: &Path, scenario: &Path, selections: Option<usize>, 
     let records = first_selections(&made.records, n);
     let lines: Vec<String> = records.iter().map(serde_json::to_string).collect::<Result<_, _>>()?;
     std::fs::write(out.join(format!("{slug}.in-process.records.jsonl")), lines.join("\n") + "\n")?;
-    let outcomes = score(&s, &records, Clocks { user_fps: fps, robot_fps: fps }, |i, t| s.render_user(i, t).map(|(_, truth)| truth)).map_err(|e| eyre!(e))?;
+    let outcomes = crate::score_case(&s, &records, fps)?;
     crate::write_outcomes(&out.join(format!("{slug}.in-process.outcomes.csv")), &outcomes)?;
     let summary = CaseSummary::of(&s.spec.name, &outcomes);
     eprintln!("  {} in process: {} selections, {} sent ({:.1} %), {} correct, {} false ({:.0} s)", s.spec.name, summary.measurements, summary.sent, summary.sent_rate(), summary.correct, summary.false_sends, started.elapsed().as_secs_f64());

@@ -216,6 +216,12 @@ input_types:
     Ok(yaml)
 }
 
+/// `records` scored against `s`'s truth, its user frames rendered as the
+/// Capture simulator rendered them; both cameras at `fps`.
+pub(crate) fn score_case(s: &Scenario, records: &[Record], fps: f64) -> eyre::Result<Vec<Outcome>> {
+    score(s, records, Clocks { user_fps: fps, robot_fps: fps }, |i, t| s.render_user(i, t).map(|(_, truth)| truth)).map_err(|e| eyre!(e))
+}
+
 pub(crate) fn render_scale_of(yaml: &serde_yaml::Value) -> Option<f64> {
     let node = yaml["nodes"].as_sequence()?.iter().find(|n| n["id"].as_str() == Some("pupil-capture-sim"))?;
     let args: Vec<&str> = node["args"].as_str()?.split_whitespace().collect();
@@ -308,7 +314,7 @@ fn run_case(root: &Path, scenario: &Path, selections: Option<usize>, out: &Path,
         bail!("{}: dora run failed ({status}); see {}", s.spec.name, log_path.display());
     }
     let records = first_selections(&read_records(&record)?, n);
-    let outcomes = score(&s, &records, Clocks { user_fps: fps, robot_fps: fps }, |i, t| s.render_user(i, t).map(|(_, truth)| truth)).map_err(|e| eyre!(e))?;
+    let outcomes = score_case(&s, &records, fps)?;
     write_outcomes(&out.join(format!("{slug}.outcomes.csv")), &outcomes)?;
     let summary = CaseSummary::of(&s.spec.name, &outcomes);
     let saved = SavedCase {
@@ -471,7 +477,7 @@ fn rescore(root: &Path, out: &Path) -> eyre::Result<()> {
             let fps = saved["fps"].as_f64().unwrap_or(10.0);
             let n = saved["asked"].as_u64().unwrap_or(100) as usize;
             let records = first_selections(&read_records(&out.join(format!("{slug}{records_suffix}")))?, n);
-            let outcomes = score(&s, &records, Clocks { user_fps: fps, robot_fps: fps }, |i, t| s.render_user(i, t).map(|(_, truth)| truth)).map_err(|e| eyre!(e))?;
+            let outcomes = score_case(&s, &records, fps)?;
             let csv = if suffix == ".json" { format!("{slug}.outcomes.csv") } else { format!("{slug}.in-process.outcomes.csv") };
             write_outcomes(&out.join(csv), &outcomes)?;
             saved["summary"] = serde_json::to_value(CaseSummary::of(&name, &outcomes))?;
