@@ -9,9 +9,9 @@
 //! 1. **coverage checks** — the box must lie in the depth camera's field of
 //!    view and hold enough valid depth, or the result is an explicit
 //!    failure (never a goal from a handful of pixels);
-//! 2. **support plane** — a RANSAC plane through the points in a ring
-//!    around the box (the table or wall behind the object) removes the
-//!    background inside the box;
+//! 2. **support plane** — RANSAC planes through the points in a ring around
+//!    the box, the support (a near-horizontal one: the table) first, then a
+//!    wall behind, remove the background inside the box;
 //! 3. **surface segmentation** — connected components on the depth grid
 //!    (neighbours closer than a depth jump); the component covering the
 //!    box's centre is the object, so a nearer or farther neighbour poking
@@ -19,10 +19,11 @@
 //! 4. **centre** — the visible surface's centroid lies in front of the
 //!    object's centre (a cup of radius r: ≈0.8 r). Objects standing on a
 //!    support plane get a model-based centre: half their height above the
-//!    plane, and horizontally the middle of its top face where the camera
-//!    sees it whole (looking down at a table), else the centre of a circle
-//!    fitted to the sides (cylinders) or the midpoint of the two outermost
-//!    edges (boxes seen corner-on). Without a support plane the centroid is
+//!    plane (refused when their surface stops short of the box's top in a
+//!    depth hole: the height is not measured), and horizontally the middle
+//!    of its top face where the camera sees it whole (looking down at a
+//!    table), else the centre of a circle fitted to the sides (cylinders)
+//!    or the midpoint of the two outermost edges (boxes seen corner-on). Without a support plane the centroid is
 //!    the target.
 //!
 //! Pure library: no clock, no I/O. [`service`] pairs match results with
@@ -123,8 +124,12 @@ pub struct LocalizerConfig {
     /// fit's RMS residual (the depth noise), are background. Small, so that
     /// flat objects (a fork is 8 mm thick) stay.
     pub plane_clearance_m: f64,
-    /// Share of the ring's points the plane must explain to be used.
+    /// Share of the ring's points a background plane must explain to be used.
     pub min_plane_share: f64,
+    /// Share of the ring's points the support (a near-horizontal plane)
+    /// must explain: less than another plane's, as near a table's far edge
+    /// it may show in only the ring's lower part.
+    pub min_support_share: f64,
     pub ransac_iterations: usize,
     /// Neighbouring depth pixels belong to one surface when their depths
     /// differ by less than `jump_m + jump_per_m · z`.
@@ -144,6 +149,9 @@ pub struct LocalizerConfig {
     /// spoon: 8 mm) are within the depth noise of the table: their centre
     /// is where the box's centre ray meets the support, not their points'.
     pub flat_max_height_m: f64,
+    /// An upright object's surface must reach this close to the box's top
+    /// (share of the box): its height is measured there.
+    pub max_top_gap: f64,
     pub seed: u64,
 }
 
@@ -158,6 +166,7 @@ impl Default for LocalizerConfig {
             plane_inlier_m: 0.008,
             plane_clearance_m: 0.004,
             min_plane_share: 0.3,
+            min_support_share: 0.1,
             ransac_iterations: 200,
             jump_m: 0.012,
             jump_per_m: 0.015,
@@ -166,6 +175,7 @@ impl Default for LocalizerConfig {
             max_support_tilt_deg: 25.0,
             card_margin: 0.1,
             flat_max_height_m: 0.015,
+            max_top_gap: 0.15,
             seed: 0x10CA_712E,
         }
     }
@@ -189,6 +199,7 @@ impl LocalizerConfig {
             plane_inlier_m: f("LOCALIZER_PLANE_INLIER_M", d.plane_inlier_m)?,
             plane_clearance_m: f("LOCALIZER_PLANE_CLEARANCE_M", d.plane_clearance_m)?,
             min_plane_share: share("LOCALIZER_MIN_PLANE_SHARE", d.min_plane_share)?,
+            min_support_share: share("LOCALIZER_MIN_SUPPORT_SHARE", d.min_support_share)?,
             ransac_iterations: crate::settings::parse(&get, "LOCALIZER_RANSAC_ITERATIONS", d.ransac_iterations)?,
             jump_m: f("LOCALIZER_JUMP_M", d.jump_m)?,
             jump_per_m: f("LOCALIZER_JUMP_PER_M", d.jump_per_m)?,
@@ -197,6 +208,7 @@ impl LocalizerConfig {
             max_support_tilt_deg: f("LOCALIZER_MAX_SUPPORT_TILT_DEG", d.max_support_tilt_deg)?,
             card_margin: share("LOCALIZER_CARD_MARGIN", d.card_margin)?,
             flat_max_height_m: f("LOCALIZER_FLAT_MAX_HEIGHT_M", d.flat_max_height_m)?,
+            max_top_gap: share("LOCALIZER_MAX_TOP_GAP", d.max_top_gap)?,
             seed: d.seed,
         };
         if !(0.0..0.5).contains(&cfg.box_margin) {
@@ -224,6 +236,8 @@ pub enum LocalizeError {
     DepthHoles(f64),
     /// Points left on the object's surface, and how many were needed.
     TooFewPoints { found: usize, needed: usize },
+    /// The object's surface ends this share of the box below its top.
+    TopNotMeasured(f64),
 }
 
 impl std::fmt::Display for LocalizeError {
@@ -235,6 +249,7 @@ impl std::fmt::Display for LocalizeError {
             Self::NoDepth => write!(f, "no valid depth in the box"),
             Self::DepthHoles(c) => write!(f, "depth holes: only {:.0}% of the box has depth", c * 100.0),
             Self::TooFewPoints { found, needed } => write!(f, "{found} object points after background removal, {needed} needed"),
+            Self::TopNotMeasured(g) => write!(f, "top not measured: the object's depth ends {:.0}% of the box below its top (too near for the depth camera, or hidden)", g * 100.0),
         }
     }
 }
@@ -401,7 +416,7 @@ pub fn localize(
     let scale = geom.depth_scale;
     let mut in_box = Vec::new();
     let mut ring = Vec::new();
-    let mut card_points = 0;
+    let mut card_px = Vec::new();
     for row in 0..depth.height {
         for col in 0..depth.width {
             let raw = depth.raw_at(col, row).unwrap_or(0);
@@ -418,7 +433,9 @@ pub fn localize(
                 continue;
             }
             if card.is_some_and(|q| q.contains(px)) {
-                card_points += inner.contains(px) as usize;
+                if inner.contains(px) {
+                    card_px.push(px);
+                }
                 continue;
             }
             let s = Sample { col, row, p: p.coords, px };
@@ -443,32 +460,43 @@ pub fn localize(
     let density = (dk.fx * dk.fy) / (ck.fx * ck.fy);
     let expected = inner.area() * in_fov * density;
     // The card's points had depth: they count as covered.
+    let card_points = card_px.len();
     let coverage = ((in_box.len() + card_points) as f64 / expected.max(1.0)).min(1.0);
     if coverage < cfg.min_depth_coverage {
         return Err(LocalizeError::DepthHoles(coverage));
     }
 
-    // Background: the dominant plane around the box (the table), and a
-    // second one in what is left (a wall behind, the table behind a wall).
+    // Background: the support (the table the object stands on) and one
+    // more plane in what is left (a wall behind, the table behind a wall).
+    // The support is sought first and among near-horizontal planes only:
+    // near a table's far edge the wall below it can hold more of the ring
+    // than the table does. Shares are of the whole ring: a few stray points
+    // left after the table are not a wall.
+    let up = camera_to_base.inverse_transform_vector(&V3::z());
+    let min_up = cfg.max_support_tilt_deg.to_radians().cos();
+    let count = |share: f64| (share * ring.len() as f64).ceil() as usize;
     let mut planes: Vec<(Plane, f64)> = Vec::new();
     let mut rest: Vec<V3> = ring.iter().map(|s| s.p).collect();
-    for share in [cfg.min_plane_share, cfg.min_plane_share / 2.0] {
-        // Both measured against the whole ring: a few stray points left
-        // after the table are not a wall.
-        let Some((pl, rms)) = fit_plane(&rest, (share * ring.len() as f64).ceil() as usize, cfg) else { break };
+    let searches = [(cfg.min_support_share, Some((up, min_up))), (cfg.min_plane_share, None), (cfg.min_plane_share / 2.0, None)];
+    for (share, upright) in searches {
+        if planes.len() == 2 {
+            break;
+        }
+        let Some((pl, rms)) = fit_plane(&rest, count(share), upright, cfg) else { continue };
         rest.retain(|p| pl.distance(p).abs() >= cfg.plane_inlier_m);
-        // Background lies behind the object: a second plane with much of
-        // the box behind it slices through the object (neighbours' faces
-        // line up that way) and is not removed.
+        // Background lies behind the object: a plane other than the
+        // support with much of the box behind it slices through the object
+        // (neighbours' faces line up that way) and is not removed. (Below
+        // the support is background: the wall under a table's edge.)
         let behind = in_box.iter().filter(|s| pl.distance(&s.p) < -cfg.plane_inlier_m).count();
-        if !planes.is_empty() && (behind as f64) > 0.1 * in_box.len() as f64 {
+        if upright.is_none() && !planes.is_empty() && (behind as f64) > 0.1 * in_box.len() as f64 {
             continue;
         }
         planes.push((pl, rms));
     }
     let candidates = in_box.len();
     let kept: Vec<Sample> =
-        in_box.into_iter().filter(|s| planes.iter().all(|(pl, rms)| pl.distance(&s.p) > cfg.plane_clearance_m.max(3.0 * rms))).collect();
+        in_box.iter().copied().filter(|s| planes.iter().all(|(pl, rms)| pl.distance(&s.p) > cfg.plane_clearance_m.max(3.0 * rms))).collect();
     let background = candidates - kept.len();
     let around: Vec<Sample> =
         ring.iter().copied().filter(|s| planes.iter().all(|(pl, rms)| pl.distance(&s.p) > cfg.plane_clearance_m.max(3.0 * rms))).collect();
@@ -484,7 +512,6 @@ pub fn localize(
         percentile(&v, 0.98) - percentile(&v, 0.02)
     };
     let extent = V3::new(axis(0), axis(1), axis(2));
-    let min_up = cfg.max_support_tilt_deg.to_radians().cos();
     let base_planes: Vec<Plane> = planes.iter().map(|(p, _)| p.transformed(camera_to_base)).collect();
     let upright = base_planes.iter().copied().find(|s| s.normal.z >= min_up);
     let support = upright.or(base_planes.first().copied());
@@ -498,12 +525,55 @@ pub fn localize(
             let whole = full.x0 > 1.0 && full.y0 > 1.0 && full.x1 < cw - 1.0 && full.y1 < ch - 1.0;
             match (whole && top < cfg.flat_max_height_m).then(|| flat_centre(geom, &full, camera_to_base, &s, top)).flatten() {
                 Some(t) => (t, CentreMethod::Flat),
-                None => upright_centre(&points, &heights, top, &centroid, &s, &camera_origin),
+                None => {
+                    // Its height is its top over the support: measured only
+                    // if its surface reaches the box's upper side.
+                    if let Some(gap) = top_gap(geom, &object, &in_box, &card_px, density, &inner, &camera_to_base.inverse_transform_vector(&s.normal))
+                        .filter(|g| *g > cfg.max_top_gap) {
+                        return Err(LocalizeError::TopNotMeasured(gap));
+                    }
+                    upright_centre(&points, &heights, top, &centroid, &s, &camera_origin)
+                }
             }
         }
         None => (Iso::translation(centroid.x, centroid.y, centroid.z), CentreMethod::Centroid),
     };
     Ok(Localization { target, method, centroid, extent, points, support, depth_coverage: coverage, candidates, background, card_points })
+}
+
+/// How far short of the box's upper side — the side the image direction of
+/// `up` (colour camera frame) points to most — the object's measured
+/// surface ends, as a share of the box's size across that side, where what
+/// lies between is not seen past the object: depth holes (nearer than the
+/// depth camera's range, a grazing face) or something nearer (hiding it).
+/// Its height would come out short. `None`: looking straight down (no such
+/// side), or the object ends there (the background beyond it has depth).
+fn top_gap(geom: &RgbdGeometry, object: &[Sample], in_box: &[Sample], card_px: &[[f64; 2]], density: f64, r: &Rect, up: &V3) -> Option<f64> {
+    let c = object.iter().map(|s| s.p).sum::<V3>() / object.len().max(1) as f64;
+    let (a, b) = (geom.color.project(&c)?, geom.color.project(&(c + up * 0.05))?);
+    let d = [b[0] - a[0], b[1] - a[1]];
+    if d[0].hypot(d[1]) < 1.0 {
+        return None;
+    }
+    // (pixel coordinate across the side, its sign towards the side, the side's position, the box's size)
+    let (axis, sign, side, size) = match (d[0].abs() > d[1].abs(), d[0] > 0.0, d[1] > 0.0) {
+        (true, true, _) => (0, 1.0, r.x1, r.x1 - r.x0),
+        (true, false, _) => (0, -1.0, r.x0, r.x1 - r.x0),
+        (false, _, true) => (1, 1.0, r.y1, r.y1 - r.y0),
+        (false, _, false) => (1, -1.0, r.y0, r.y1 - r.y0),
+    };
+    let reach: Vec<f64> = object.iter().map(|s| sign * s.px[axis]).collect();
+    let reach = percentile(&reach, 0.995);
+    let gap = ((sign * side - reach) / size.max(1.0)).max(0.0);
+    // The strip between, across the object's width: seen past the object
+    // where it has depth no nearer than the object (or the card's).
+    let along: Vec<f64> = object.iter().map(|s| s.px[1 - axis]).collect();
+    let (lo, hi) = (percentile(&along, 0.05), percentile(&along, 0.95));
+    let in_strip = |p: [f64; 2]| sign * p[axis] > reach && (lo..=hi).contains(&p[1 - axis]);
+    let nearest = percentile(&object.iter().map(|s| s.p.z).collect::<Vec<_>>(), 0.05);
+    let seen = in_box.iter().filter(|s| in_strip(s.px) && s.p.z >= nearest).count() + card_px.iter().filter(|p| in_strip(**p)).count();
+    let expected = (sign * side - reach).max(0.0) * (hi - lo) * density;
+    ((seen as f64) < 0.5 * expected).then_some(gap)
 }
 
 /// Share of `r` (colour pixels) whose ray at depth `z` falls inside the depth image.
@@ -526,37 +596,66 @@ fn fov_share(geom: &RgbdGeometry, r: &Rect, z: f64) -> f64 {
 
 /// RANSAC plane through the ring's points (seeded), refined by least squares;
 /// `None` when it explains fewer than `min_count`. Also the RMS residual.
-fn fit_plane(ring: &[V3], min_count: usize, cfg: &LocalizerConfig) -> Option<(Plane, f64)> {
+/// `upright`: only planes whose normal is within the angle (its cosine) of
+/// this direction. Hypotheses are scored MSAC-style (truncated squared
+/// residuals), not by inlier count: a plane tilted to take a strip of a
+/// wall beside the table would otherwise outnumber the table itself.
+fn fit_plane(ring: &[V3], min_count: usize, upright: Option<(V3, f64)>, cfg: &LocalizerConfig) -> Option<(Plane, f64)> {
     const MIN_RING: usize = 30;
-    if ring.len() < MIN_RING {
+    // Hypotheses are scored on at most this many points, evenly spread.
+    const SCORED: usize = 3000;
+    // The three points of a hypothesis lie within this of each other: a
+    // plane is sampled where it is, not across the gap between two.
+    const SPAN_M: f64 = 0.15;
+    if ring.len() < MIN_RING.max(min_count) {
         return None;
     }
+    let scored: Vec<V3> = ring.iter().step_by(ring.len().div_ceil(SCORED)).copied().collect();
+    let t2 = cfg.plane_inlier_m * cfg.plane_inlier_m;
     let mut rng = ChaCha8Rng::seed_from_u64(cfg.seed);
-    let mut best: Option<(usize, Plane)> = None;
-    for _ in 0..cfg.ransac_iterations {
+    let mut best: Option<(f64, Plane)> = None;
+    let (mut tried, mut drawn) = (0, 0);
+    while tried < cfg.ransac_iterations && drawn < 50 * cfg.ransac_iterations {
+        drawn += 1;
         let [a, b, c] = [0, 1, 2].map(|_| ring[rng.random_range(0..ring.len())]);
+        if (b - a).norm() > SPAN_M || (c - a).norm() > SPAN_M {
+            continue;
+        }
         let Some(n) = (b - a).cross(&(c - a)).try_normalize(1e-9) else { continue };
+        if upright.is_some_and(|(up, cos)| n.dot(&up).abs() < cos) {
+            continue;
+        }
+        tried += 1;
         let pl = Plane { normal: n, d: -n.dot(&a) };
-        let count = ring.iter().filter(|p| pl.distance(p).abs() < cfg.plane_inlier_m).count();
-        if best.is_none_or(|(k, _)| count > k) {
-            best = Some((count, pl));
+        let cost: f64 = scored.iter().map(|p| pl.distance(p).powi(2).min(t2)).sum();
+        if best.is_none_or(|(k, _)| cost < k) {
+            best = Some((cost, pl));
         }
     }
-    let (count, rough) = best?;
-    if count < min_count {
+    let (_, rough) = best?;
+    let near = |pl: &Plane, band: f64| -> Vec<V3> { ring.iter().copied().filter(|p| pl.distance(p).abs() < band).collect() };
+    if near(&rough, cfg.plane_inlier_m).len() < min_count.max(3) {
         return None;
     }
-    let inliers: Vec<V3> = ring.iter().copied().filter(|p| rough.distance(p).abs() < cfg.plane_inlier_m).collect();
-    let mean = inliers.iter().sum::<V3>() / inliers.len() as f64;
-    let cov = inliers.iter().fold(na::Matrix3::zeros(), |m, p| m + (p - mean) * (p - mean).transpose());
-    let eig = na::SymmetricEigen::new(cov);
-    let k = eig.eigenvalues.imin();
-    let mut n: V3 = eig.eigenvectors.column(k).into_owned();
-    // Face the camera (the colour frame's origin).
-    if n.dot(&(-mean)) < 0.0 {
-        n = -n;
+    // Least squares on narrowing bands: what else lies within the first
+    // band (the top rows of a wall below the table's edge) tilts the plane.
+    let mut plane = rough;
+    for band in [1.0, 0.5, 0.25].map(|k| k * cfg.plane_inlier_m) {
+        let inliers = near(&plane, band);
+        if inliers.len() < 3 {
+            break;
+        }
+        let mean = inliers.iter().sum::<V3>() / inliers.len() as f64;
+        let cov = inliers.iter().fold(na::Matrix3::zeros(), |m, p| m + (p - mean) * (p - mean).transpose());
+        let eig = na::SymmetricEigen::new(cov);
+        let mut n: V3 = eig.eigenvectors.column(eig.eigenvalues.imin()).into_owned();
+        // Face the camera (the colour frame's origin).
+        if n.dot(&(-mean)) < 0.0 {
+            n = -n;
+        }
+        plane = Plane { normal: n, d: -n.dot(&mean) };
     }
-    let plane = Plane { normal: n, d: -n.dot(&mean) };
+    let inliers = near(&plane, cfg.plane_inlier_m);
     let rms = (inliers.iter().map(|p| plane.distance(p).powi(2)).sum::<f64>() / inliers.len() as f64).sqrt();
     Some((plane, rms))
 }

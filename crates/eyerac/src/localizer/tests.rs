@@ -180,14 +180,91 @@ fn background_inside_the_box_is_removed() {
     assert!(loc.support.is_some_and(|p| p.normal.z > 0.99), "table found: {:?}", loc.support);
 }
 
+/// Kitchen A's room and table with only `objects` (type, position) on it.
+fn tabletop(objects: &[(&str, [f64; 2])]) -> crate::scene::world::World {
+    use crate::scene::spec::{ObjectLibrary, Placement, SceneSpec};
+    let r = repo();
+    let mut scene = SceneSpec::load(&r.join("scenes/kitchen-a.yml")).unwrap();
+    scene.objects =
+        objects.iter().enumerate().map(|(i, (kind, at))| Placement { id: format!("o{i}"), kind: kind.to_string(), at: *at, yaw_deg: 0.0, pictogram: None }).collect();
+    let lib = ObjectLibrary::load(&r.join("scenes/objects.yml")).unwrap();
+    let cat = crate::catalog::Catalog::load(&r.join("config/tasks.yml")).unwrap();
+    crate::scene::world::World::build(&scene, &lib, &cat, &r.join("assets/icons"), &Default::default()).unwrap()
+}
+
+/// The first object of `world` seen from `eye` (looking at `at`) by the
+/// 640×480 D455, localized from its true box.
+fn locate_first(world: &crate::scene::world::World, eye: [f64; 3], at: [f64; 3], cfg: &LocalizerConfig) -> (Result<Localization, LocalizeError>, P3) {
+    let model = crate::scene::rig::d455("d455-640x480").unwrap();
+    let v = eval::robot_view(world, &model, P3::from(eye), P3::from(at), 0.0, 0, 1).unwrap();
+    let o = v.truth.objects.iter().find(|o| o.id == "o0").unwrap();
+    let b = truth_box(o.bbox.expect("in view"), &o.class);
+    (localize(&v.geom, &v.depth, &b, None, &v.camera_to_base, cfg), P3::from(o.position))
+}
+
+#[test]
+fn the_support_is_the_table_where_a_wall_holds_more_of_the_ring() {
+    // Behind an object at a table's far edge (x = 1.07 m) the ring around
+    // its box shows a strip of table and, beyond the edge, much more of the
+    // wall below the table top (x = 1.45 m). The camera frame is the base
+    // frame moved to the camera (0.3 m before the table, 0.4 m up).
+    let camera = V3::new(0.3, 0.0, 0.4);
+    let wobble = |i: usize| ((i as f64 * 12.9898).sin() * 43758.5453).fract() * 0.0014 - 0.0007;
+    let mut ring = Vec::new();
+    for i in 0..28 {
+        for j in 0..30 {
+            ring.push(V3::new(0.80 + i as f64 * 0.01, -0.15 + j as f64 * 0.01, wobble(ring.len())));
+        }
+    }
+    let table = ring.len();
+    for i in 0..50 {
+        for j in 0..40 {
+            ring.push(V3::new(1.45 + wobble(ring.len()), -0.20 + j as f64 * 0.01, -0.25 + i as f64 * 0.005));
+        }
+    }
+    assert!(ring.len() - table > 2 * table, "the wall outnumbers the table");
+    ring.iter_mut().for_each(|p| *p -= camera);
+    let cfg = LocalizerConfig::default();
+    let min_up = cfg.max_support_tilt_deg.to_radians().cos();
+    let need = (cfg.min_support_share * ring.len() as f64).ceil() as usize;
+    let (support, rms) = fit_plane(&ring, need, Some((V3::z(), min_up)), &cfg).expect("a support");
+    // Under the middle of the table's strip, in the base frame.
+    let table_top = Plane { normal: support.normal, d: support.d - support.normal.dot(&camera) }.distance(&V3::new(0.93, 0.0, 0.0));
+    assert!(support.normal.z > 0.9999 && table_top.abs() < 0.001 && rms < 0.002, "{support:?} rms {rms}");
+    // Unconstrained, the dominant plane is the wall: why the support is sought first.
+    let (dominant, _) = fit_plane(&ring, need, None, &cfg).unwrap();
+    assert!(dominant.normal.x.abs() > 0.99, "{dominant:?}");
+}
+
+#[test]
+fn a_top_too_near_for_the_depth_camera_fails_instead_of_a_short_object() {
+    // A 28 cm lamp seen from just above and beside it: its top is nearer
+    // than the D455's 0.4 m, a hole in the depth, and its height would
+    // come out short.
+    let world = tabletop(&[("lamp", [0.6, 0.0])]);
+    let at = [0.6, 0.0, 0.1];
+    let near = [0.25, 0.0, 0.45];
+    match locate_first(&world, near, at, &LocalizerConfig::default()).0 {
+        Err(LocalizeError::TopNotMeasured(gap)) => assert!(gap > 0.3, "{gap}"),
+        other => panic!("{other:?}"),
+    }
+    // Without the check the target is centimetres low.
+    let (r, truth) = locate_first(&world, near, at, &LocalizerConfig { max_top_gap: 1.0, ..LocalizerConfig::default() });
+    let e = r.unwrap().target.translation.vector - truth.coords;
+    assert!(e.z < -0.03, "{e:?}");
+    // 15 cm farther back the same lamp is measured whole.
+    let (r, truth) = locate_first(&world, [0.1, 0.0, 0.45], at, &LocalizerConfig::default());
+    assert!((r.unwrap().target.translation.vector - truth.coords).norm() < 0.01);
+}
+
 /// `eyerac-localize bench` in small: random tabletops, `views` views.
-fn bench_cases(views: usize, hide_card_quads: bool) -> Vec<eval::Case> {
+fn bench_cases(views: usize, seed: u64, hide_card_quads: bool) -> Vec<eval::Case> {
     use crate::scene::spec::{ObjectLibrary, SceneSpec};
     let r = repo();
     let temps = [SceneSpec::load(&r.join("scenes/kitchen-a.yml")).unwrap(), SceneSpec::load(&r.join("scenes/kitchen-b.yml")).unwrap()];
     let lib = ObjectLibrary::load(&r.join("scenes/objects.yml")).unwrap();
     let cat = crate::catalog::Catalog::load(&r.join("config/tasks.yml")).unwrap();
-    let opts = eval::EvalOptions { views, seed: 3, box_jitter: 0.03, without_cards: false, hide_card_quads };
+    let opts = eval::EvalOptions { views, seed, box_jitter: 0.03, without_cards: false, hide_card_quads };
     eval::evaluate(&temps, &lib, &cat, &r.join("assets/icons"), &opts, &LocalizerConfig::default()).unwrap()
 }
 
@@ -199,22 +276,25 @@ fn knowing_the_card_locates_flat_objects_behind_it() {
         let c: Vec<&eval::Case> = cases.iter().filter(|c| ["plate", "spoon", "fork"].contains(&c.class.as_str())).collect();
         (c.len(), eval::error_stats(&c).unwrap().0)
     };
-    let (n, with) = flat(&bench_cases(16, false));
-    let (_, without) = flat(&bench_cases(16, true));
+    let (n, with) = flat(&bench_cases(16, 3, false));
+    let (_, without) = flat(&bench_cases(16, 3, true));
     eprintln!("{n} flat objects: median {:.1} mm with the card's quad, {:.1} mm without", with * 1e3, without * 1e3);
     assert!(n >= 10, "{n} flat objects");
     assert!(with <= 0.01 && with < 0.8 * without, "{with} vs {without}");
 }
 
 #[test]
-fn simulated_tabletops_meet_the_median_accuracy() {
-    // A small version of `eyerac-localize bench` (the full run prints p95).
-    let cases = bench_cases(8, false);
+fn simulated_tabletops_meet_the_accuracy_goal() {
+    // `eyerac-localize bench` with 40 views (the full run: 60, several
+    // seeds). Seed 11 was the worst before the support was sought among
+    // near-horizontal planes and unmeasured tops refused: p95 25 mm.
+    let cases = bench_cases(40, 11, false);
     let all: Vec<&eval::Case> = cases.iter().collect();
-    let (p50, _) = eval::error_stats(&all).unwrap();
+    let (p50, p95) = eval::error_stats(&all).unwrap();
     let located = cases.iter().filter(|c| c.result.is_ok()).count();
-    assert!(cases.len() >= 20 && located * 10 >= cases.len() * 9, "{located} of {}", cases.len());
-    assert!(p50 <= 0.01, "median {p50}");
+    eprintln!("{located} of {} located: p50 {:.1} mm, p95 {:.1} mm", cases.len(), p50 * 1e3, p95 * 1e3);
+    assert!(cases.len() >= 100 && located * 100 >= cases.len() * 95, "{located} of {}", cases.len());
+    assert!(p50 <= 0.01 && p95 <= 0.02, "p50 {p50}, p95 {p95}");
 }
 
 mod service_tests {
@@ -373,3 +453,4 @@ mod service_tests {
         assert_eq!([r.svc.drops.get("bad-depth"), r.svc.drops.get("bad-camera-info"), r.svc.drops.get("arm-frame")], [Some(&1); 3]);
     }
 }
+
