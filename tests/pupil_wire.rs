@@ -118,9 +118,11 @@ fn source_decodes_all_four_formats_with_monotonic_timestamps() {
         let mut src = source(sim.port, format);
         let encoding = if format == FrameFormat::Gray { "mono8" } else { "bgr8" };
         // Capture publishes in its default format (jpeg, which also decodes
-        // to bgr8) until the source's request for ours takes effect — under
-        // CI load more than 60 frames later, seen twice: count from the
-        // first frame that is ours (bit-exact for the raw formats).
+        // to bgr8) until the source's request for ours takes effect: count
+        // from the first frame that is ours (bit-exact for the raw formats).
+        // (Under CI load the request was once lost altogether — the sim's
+        // own notification subscriber not yet joined; `SimServer::bind`
+        // now waits for it.)
         let ours = |img: &Image| {
             let bgr = expected_bgr(img.frame.frame_index);
             match format {

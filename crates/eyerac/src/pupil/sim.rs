@@ -540,6 +540,28 @@ fn zerr(e: zmq::Error) -> String {
     e.to_string()
 }
 
+/// Subject of the notification [`wait_for_bus`] sends itself.
+const BUS_PROBE: &str = "eyerac_sim.bus_ready";
+
+/// Publishes a probe notification until its own subscriber gets it. A
+/// subscription reaches the publisher through the proxy some time after
+/// connecting (ZeroMQ's slow joiner); a client's first request — the Pupil
+/// source's `frame_publishing.set_format` — sent before that was lost, and
+/// the sim published its default format for good (seen under CI load).
+fn wait_for_bus(publisher: &zmq::Socket, sub: &zmq::Socket) -> Result<(), String> {
+    let [topic, payload] = Notification::new(BUS_PROBE).to_frames();
+    let deadline = Instant::now() + Duration::from_secs(10);
+    while Instant::now() < deadline {
+        let _ = publisher.send_multipart([&topic[..], &payload[..]], zmq::DONTWAIT);
+        if sub.poll(zmq::POLLIN, 20).map_err(zerr)? > 0 {
+            // Drain the probes: they are not the client's notifications.
+            while sub.recv_multipart(zmq::DONTWAIT).is_ok() {}
+            return Ok(());
+        }
+    }
+    Err("the sim's notification bus did not connect within 10 s".into())
+}
+
 impl SimServer {
     pub fn bind(cfg: SimConfig) -> Result<Self, String> {
         let ctx = zmq::Context::new();
@@ -569,6 +591,7 @@ impl SimServer {
         let notify_sub = ctx.socket(zmq::SUB).map_err(zerr)?;
         notify_sub.connect(&format!("tcp://{}:{sub_port}", cfg.host)).map_err(zerr)?;
         notify_sub.set_subscribe(b"notify.").map_err(zerr)?;
+        wait_for_bus(&publisher, &notify_sub)?;
         Ok(Self {
             ctx,
             cfg,
@@ -653,6 +676,9 @@ impl SimServer {
     fn handle_notifications(&mut self) {
         while let Ok(frames) = self.notify_sub.recv_multipart(zmq::DONTWAIT) {
             let Ok(BusMessage::Notification(n)) = decode(&frames) else { continue };
+            if n.subject == BUS_PROBE {
+                continue; // a late copy of bind's own probe
+            }
             self.stats.notifications += 1;
             match n.subject.as_str() {
                 "frame_publishing.set_format" => {
