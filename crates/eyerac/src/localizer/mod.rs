@@ -236,7 +236,8 @@ pub enum LocalizeError {
     DepthHoles(f64),
     /// Points left on the object's surface, and how many were needed.
     TooFewPoints { found: usize, needed: usize },
-    /// The object's surface ends this share of the box below its top.
+    /// The object's surface ends this share of the box below its top (1:
+    /// the box's top is the image's border).
     TopNotMeasured(f64),
 }
 
@@ -249,6 +250,7 @@ impl std::fmt::Display for LocalizeError {
             Self::NoDepth => write!(f, "no valid depth in the box"),
             Self::DepthHoles(c) => write!(f, "depth holes: only {:.0}% of the box has depth", c * 100.0),
             Self::TooFewPoints { found, needed } => write!(f, "{found} object points after background removal, {needed} needed"),
+            Self::TopNotMeasured(g) if *g >= 1.0 => write!(f, "top not measured: the box ends at the image's border on its upper side"),
             Self::TopNotMeasured(g) => write!(f, "top not measured: the object's depth ends {:.0}% of the box below its top (too near for the depth camera, or hidden)", g * 100.0),
         }
     }
@@ -546,8 +548,10 @@ pub fn localize(
 /// surface ends, as a share of the box's size across that side, where what
 /// lies between is not seen past the object: depth holes (nearer than the
 /// depth camera's range, a grazing face) or something nearer (hiding it).
-/// Its height would come out short. `None`: looking straight down (no such
-/// side), or the object ends there (the background beyond it has depth).
+/// Its height would come out short; so it would where that side is the
+/// image's border (1: the whole box). `None`: looking straight down (no
+/// such side), or the object ends there (the background beyond it has
+/// depth).
 fn top_gap(geom: &RgbdGeometry, object: &[Sample], in_box: &[Sample], card_px: &[[f64; 2]], density: f64, r: &Rect, up: &V3) -> Option<f64> {
     let c = object.iter().map(|s| s.p).sum::<V3>() / object.len().max(1) as f64;
     let (a, b) = (geom.color.project(&c)?, geom.color.project(&(c + up * 0.05))?);
@@ -562,6 +566,11 @@ fn top_gap(geom: &RgbdGeometry, object: &[Sample], in_box: &[Sample], card_px: &
         (false, _, true) => (1, 1.0, r.y1, r.y1 - r.y0),
         (false, _, false) => (1, -1.0, r.y0, r.y1 - r.y0),
     };
+    // The box on the image's border there: the top may be beyond it.
+    let border = if sign > 0.0 { [geom.color.intrinsics.width, geom.color.intrinsics.height][axis] as f64 } else { 0.0 };
+    if (side - border).abs() <= 1.0 {
+        return Some(1.0);
+    }
     let reach: Vec<f64> = object.iter().map(|s| sign * s.px[axis]).collect();
     let reach = percentile(&reach, 0.995);
     let gap = ((sign * side - reach) / size.max(1.0)).max(0.0);
@@ -656,6 +665,9 @@ fn fit_plane(ring: &[V3], min_count: usize, upright: Option<(V3, f64)>, cfg: &Lo
         plane = Plane { normal: n, d: -n.dot(&mean) };
     }
     let inliers = near(&plane, cfg.plane_inlier_m);
+    if inliers.is_empty() {
+        return None;
+    }
     let rms = (inliers.iter().map(|p| plane.distance(p).powi(2)).sum::<f64>() / inliers.len() as f64).sqrt();
     Some((plane, rms))
 }

@@ -252,6 +252,16 @@ fn a_top_too_near_for_the_depth_camera_fails_instead_of_a_short_object() {
     let (r, truth) = locate_first(&world, near, at, &LocalizerConfig { max_top_gap: 1.0, ..LocalizerConfig::default() });
     let e = r.unwrap().target.translation.vector - truth.coords;
     assert!(e.z < -0.03, "{e:?}");
+    // Aimed low, the lamp's top is above the image (its box starts at row
+    // 0): not measured either; unchecked, the target is centimetres off.
+    let (low_eye, low_at) = ([0.05, 0.0, 0.3], [0.6, 0.0, -0.12]);
+    match locate_first(&world, low_eye, low_at, &LocalizerConfig::default()).0 {
+        Err(LocalizeError::TopNotMeasured(gap)) => assert_eq!(gap, 1.0),
+        other => panic!("{other:?}"),
+    }
+    let (r, truth) = locate_first(&world, low_eye, low_at, &LocalizerConfig { max_top_gap: 1.0, ..LocalizerConfig::default() });
+    let e = r.unwrap().target.translation.vector - truth.coords;
+    assert!(e.norm() > 0.02, "{e:?}");
     // 15 cm farther back the same lamp is measured whole.
     let (r, truth) = locate_first(&world, [0.1, 0.0, 0.45], at, &LocalizerConfig::default());
     assert!((r.unwrap().target.translation.vector - truth.coords).norm() < 0.01);
@@ -453,4 +463,3 @@ mod service_tests {
         assert_eq!([r.svc.drops.get("bad-depth"), r.svc.drops.get("bad-camera-info"), r.svc.drops.get("arm-frame")], [Some(&1); 3]);
     }
 }
-
