@@ -530,7 +530,7 @@ pub fn localize(
                 None => {
                     // Its height is its top over the support: measured only
                     // if its surface reaches the box's upper side.
-                    if let Some(gap) = top_gap(geom, &object, &in_box, &card_px, density, &inner, &camera_to_base.inverse_transform_vector(&s.normal))
+                    if let Some(gap) = top_gap(geom, &object, &in_box, &card_px, density, &inner, &full, &camera_to_base.inverse_transform_vector(&s.normal))
                         .filter(|g| *g > cfg.max_top_gap) {
                         return Err(LocalizeError::TopNotMeasured(gap));
                     }
@@ -552,7 +552,7 @@ pub fn localize(
 /// image's border (1: the whole box). `None`: looking straight down (no
 /// such side), or the object ends there (the background beyond it has
 /// depth).
-fn top_gap(geom: &RgbdGeometry, object: &[Sample], in_box: &[Sample], card_px: &[[f64; 2]], density: f64, r: &Rect, up: &V3) -> Option<f64> {
+fn top_gap(geom: &RgbdGeometry, object: &[Sample], in_box: &[Sample], card_px: &[[f64; 2]], density: f64, r: &Rect, full: &Rect, up: &V3) -> Option<f64> {
     let c = object.iter().map(|s| s.p).sum::<V3>() / object.len().max(1) as f64;
     let (a, b) = (geom.color.project(&c)?, geom.color.project(&(c + up * 0.05))?);
     let d = [b[0] - a[0], b[1] - a[1]];
@@ -566,9 +566,16 @@ fn top_gap(geom: &RgbdGeometry, object: &[Sample], in_box: &[Sample], card_px: &
         (false, _, true) => (1, 1.0, r.y1, r.y1 - r.y0),
         (false, _, false) => (1, -1.0, r.y0, r.y1 - r.y0),
     };
-    // The box on the image's border there: the top may be beyond it.
+    // The box on the image's border there (`full`: not shrunk by the
+    // margin): the top may be beyond it.
     let border = if sign > 0.0 { [geom.color.intrinsics.width, geom.color.intrinsics.height][axis] as f64 } else { 0.0 };
-    if (side - border).abs() <= 1.0 {
+    let full_side = match (axis, sign > 0.0) {
+        (0, true) => full.x1,
+        (0, false) => full.x0,
+        (_, true) => full.y1,
+        (_, false) => full.y0,
+    };
+    if (full_side - border).abs() <= 1.0 {
         return Some(1.0);
     }
     let reach: Vec<f64> = object.iter().map(|s| sign * s.px[axis]).collect();
