@@ -255,9 +255,11 @@ fn a_top_too_near_for_the_depth_camera_fails_instead_of_a_short_object() {
     // Aimed low, the lamp's top is above the image (its box starts at row
     // 0): not measured either; unchecked, the target is centimetres off.
     let (low_eye, low_at) = ([0.05, 0.0, 0.3], [0.6, 0.0, -0.12]);
-    match locate_first(&world, low_eye, low_at, &LocalizerConfig::default()).0 {
-        Err(LocalizeError::TopNotMeasured(gap)) => assert_eq!(gap, 1.0),
-        other => panic!("{other:?}"),
+    for box_margin in [0.0, 0.1] {
+        match locate_first(&world, low_eye, low_at, &LocalizerConfig { box_margin, ..LocalizerConfig::default() }).0 {
+            Err(LocalizeError::TopNotMeasured(gap)) => assert_eq!(gap, 1.0, "margin {box_margin}"),
+            other => panic!("margin {box_margin}: {other:?}"),
+        }
     }
     let (r, truth) = locate_first(&world, low_eye, low_at, &LocalizerConfig { max_top_gap: 1.0, ..LocalizerConfig::default() });
     let e = r.unwrap().target.translation.vector - truth.coords;
