@@ -559,23 +559,20 @@ fn top_gap(geom: &RgbdGeometry, object: &[Sample], in_box: &[Sample], card_px: &
     if d[0].hypot(d[1]) < 1.0 {
         return None;
     }
-    // (pixel coordinate across the side, its sign towards the side, the side's position, the box's size)
-    let (axis, sign, side, size) = match (d[0].abs() > d[1].abs(), d[0] > 0.0, d[1] > 0.0) {
-        (true, true, _) => (0, 1.0, r.x1, r.x1 - r.x0),
-        (true, false, _) => (0, -1.0, r.x0, r.x1 - r.x0),
-        (false, _, true) => (1, 1.0, r.y1, r.y1 - r.y0),
-        (false, _, false) => (1, -1.0, r.y0, r.y1 - r.y0),
+    // The pixel coordinate across that side, and +1 where it grows towards it.
+    let axis = if d[0].abs() > d[1].abs() { 0 } else { 1 };
+    let sign = if d[axis] > 0.0 { 1.0 } else { -1.0 };
+    let side_of = |q: &Rect| match (axis, sign > 0.0) {
+        (0, true) => q.x1,
+        (0, false) => q.x0,
+        (_, true) => q.y1,
+        (_, false) => q.y0,
     };
+    let (side, size) = (side_of(r), [r.x1 - r.x0, r.y1 - r.y0][axis]);
     // The box on the image's border there (`full`: not shrunk by the
     // margin): the top may be beyond it.
     let border = if sign > 0.0 { [geom.color.intrinsics.width, geom.color.intrinsics.height][axis] as f64 } else { 0.0 };
-    let full_side = match (axis, sign > 0.0) {
-        (0, true) => full.x1,
-        (0, false) => full.x0,
-        (_, true) => full.y1,
-        (_, false) => full.y0,
-    };
-    if (full_side - border).abs() <= 1.0 {
+    if (side_of(full) - border).abs() <= 1.0 {
         return Some(1.0);
     }
     let reach: Vec<f64> = object.iter().map(|s| sign * s.px[axis]).collect();

@@ -180,15 +180,20 @@ fn background_inside_the_box_is_removed() {
     assert!(loc.support.is_some_and(|p| p.normal.z > 0.99), "table found: {:?}", loc.support);
 }
 
+/// The repository's object library and task catalog.
+fn library() -> (crate::scene::spec::ObjectLibrary, crate::catalog::Catalog) {
+    let r = repo();
+    (crate::scene::spec::ObjectLibrary::load(&r.join("scenes/objects.yml")).unwrap(), crate::catalog::Catalog::load(&r.join("config/tasks.yml")).unwrap())
+}
+
 /// Kitchen A's room and table with only `objects` (type, position) on it.
 fn tabletop(objects: &[(&str, [f64; 2])]) -> crate::scene::world::World {
-    use crate::scene::spec::{ObjectLibrary, Placement, SceneSpec};
+    use crate::scene::spec::{Placement, SceneSpec};
     let r = repo();
     let mut scene = SceneSpec::load(&r.join("scenes/kitchen-a.yml")).unwrap();
     scene.objects =
         objects.iter().enumerate().map(|(i, (kind, at))| Placement { id: format!("o{i}"), kind: kind.to_string(), at: *at, yaw_deg: 0.0, pictogram: None }).collect();
-    let lib = ObjectLibrary::load(&r.join("scenes/objects.yml")).unwrap();
-    let cat = crate::catalog::Catalog::load(&r.join("config/tasks.yml")).unwrap();
+    let (lib, cat) = library();
     crate::scene::world::World::build(&scene, &lib, &cat, &r.join("assets/icons"), &Default::default()).unwrap()
 }
 
@@ -271,11 +276,10 @@ fn a_top_too_near_for_the_depth_camera_fails_instead_of_a_short_object() {
 
 /// `eyerac-localize bench` in small: random tabletops, `views` views.
 fn bench_cases(views: usize, seed: u64, hide_card_quads: bool) -> Vec<eval::Case> {
-    use crate::scene::spec::{ObjectLibrary, SceneSpec};
+    use crate::scene::spec::SceneSpec;
     let r = repo();
     let temps = [SceneSpec::load(&r.join("scenes/kitchen-a.yml")).unwrap(), SceneSpec::load(&r.join("scenes/kitchen-b.yml")).unwrap()];
-    let lib = ObjectLibrary::load(&r.join("scenes/objects.yml")).unwrap();
-    let cat = crate::catalog::Catalog::load(&r.join("config/tasks.yml")).unwrap();
+    let (lib, cat) = library();
     let opts = eval::EvalOptions { views, seed, box_jitter: 0.03, without_cards: false, hide_card_quads };
     eval::evaluate(&temps, &lib, &cat, &r.join("assets/icons"), &opts, &LocalizerConfig::default()).unwrap()
 }
