@@ -464,20 +464,30 @@ fn f(v: f64) -> String {
 /// rewrites its summary and outcomes; the sweep is kept as it was.
 fn rescore(root: &Path, out: &Path) -> eyre::Result<()> {
     let embedded: serde_yaml::Value = serde_yaml::from_str(&std::fs::read_to_string(root.join("dataflow.embedded.yml"))?)?;
-    let scenarios: Vec<PathBuf> = std::fs::read_dir(root.join("scenarios"))?.flatten().map(|e| e.path()).filter(|p| p.extension().is_some_and(|x| x == "yml")).collect();
+    // Loaded once, each with the user's frames as the Capture simulator renders them.
+    let render_scale = render_scale_of(&embedded).unwrap_or(1.0);
+    let scenarios: Vec<Scenario> = std::fs::read_dir(root.join("scenarios"))?
+        .flatten()
+        .map(|e| e.path())
+        .filter(|p| p.extension().is_some_and(|x| x == "yml"))
+        .filter_map(|p| Scenario::load(&p, root).ok())
+        .map(|mut s| {
+            s.render_scale = render_scale;
+            s
+        })
+        .collect();
     for (suffix, records_suffix) in [(".json", ".records.jsonl"), (".in-process.json", ".in-process.records.jsonl")] {
         for slug in saved_slugs(out, suffix) {
             let path = out.join(format!("{slug}{suffix}"));
             let mut saved: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(&path)?)?;
             let name = saved["summary"]["case"].as_str().unwrap_or_default().to_string();
-            let Some(mut s) = scenarios.iter().filter_map(|p| Scenario::load(p, root).ok()).find(|s| s.spec.name == name) else {
+            let Some(s) = scenarios.iter().find(|s| s.spec.name == name) else {
                 bail!("{}: no scenario named {name:?} in scenarios/", path.display());
             };
-            s.render_scale = render_scale_of(&embedded).unwrap_or(1.0);
             let fps = saved["fps"].as_f64().unwrap_or(10.0);
             let n = saved["asked"].as_u64().unwrap_or(100) as usize;
             let records = first_selections(&read_records(&out.join(format!("{slug}{records_suffix}")))?, n);
-            let outcomes = score_case(&s, &records, fps)?;
+            let outcomes = score_case(s, &records, fps)?;
             let csv = if suffix == ".json" { format!("{slug}.outcomes.csv") } else { format!("{slug}.in-process.outcomes.csv") };
             write_outcomes(&out.join(csv), &outcomes)?;
             saved["summary"] = serde_json::to_value(CaseSummary::of(&name, &outcomes))?;
