@@ -2,6 +2,8 @@
 //!   table3  the paper's Table 3: 4 detectors × 2 matchers on real image pairs
 //!   su      the matcher on the SU scenarios (oracle robot detections from the
 //!           scene truth), the paper's rule against this project's
+//!   stages  the matcher's time per selection and per stage on SU looks
+//!   calibrate  threshold sweeps on SU scenarios
 
 use std::path::PathBuf;
 use std::time::Instant;
@@ -43,6 +45,15 @@ enum Cmd {
         /// at → box chosen, or the rejection reason).
         #[arg(long)]
         detail: bool,
+    },
+    /// Times the matcher's stages on SU looks (default settings, oracle
+    /// boxes): the cutout's features, each candidate crop's, the
+    /// whole-frame features of the in-the-wild fallback, and the decision.
+    Stages {
+        #[arg(num_args = 1.., default_values = ["scenarios/su1.yml", "scenarios/su2.yml"])]
+        scenarios: Vec<PathBuf>,
+        #[arg(long, default_value_t = 12)]
+        selections: usize,
     },
     /// Sweeps the thresholds (every combination of the lists) on SU
     /// scenarios and prints success / sent / false-send rates per setting:
@@ -188,8 +199,9 @@ fn variants() -> Vec<Variant> {
         ("+ homography ≥ 8, 3 of 3 robot frames", verify_only, three_of_three),
         ("+ homography ≥ 8, pictogram masked", masked, Confirmation::SINGLE),
         ("F-matrix inliers ≥ 8, ≥ 3 off the card", epipolar, Confirmation::SINGLE),
-        ("homography ≥ 6 + surround (until 2026-12-14)", MatcherConfig { icon_min_correlation: 0.0, min_object_inliers: 0, ..ours.clone() }, Confirmation::SINGLE),
-        ("+ card's face, 2 on the object (default)", ours.clone(), Confirmation::SINGLE),
+        ("homography ≥ 6 + surround (until 2026-12-14)", MatcherConfig { icon_min_correlation: 0.0, min_object_inliers: 0, card_min_face: 0.0, ..ours.clone() }, Confirmation::SINGLE),
+        ("+ card's face, 2 on the object (no frames)", MatcherConfig { card_min_face: 0.0, ..ours.clone() }, Confirmation::SINGLE),
+        ("+ the card found by its frame (default)", ours.clone(), Confirmation::SINGLE),
         ("default, 2 of 3 robot frames", ours, two_of_three),
     ]
     .into_iter()
@@ -262,9 +274,58 @@ fn su(paths: &[PathBuf], n: usize, variants: &[Variant], detail: bool) -> eyre::
     Ok(())
 }
 
+/// p50 / p95 of a list of milliseconds, as printed.
+fn p50_p95(ms: &mut [f64]) -> String {
+    if ms.is_empty() {
+        return "—".into();
+    }
+    format!("p50 {:>6.1} ms, p95 {:>6.1} ms (n {})", percentile(ms, 0.5), percentile(ms, 0.95), ms.len())
+}
+
+fn stages(paths: &[PathBuf], n: usize) -> eyre::Result<()> {
+    let cfg = MatcherConfig::default();
+    println!("Matcher stages, default settings, oracle robot boxes, this machine ({} threads)", std::thread::available_parallelism().map_or(1, |n| n.get()));
+    for path in paths {
+        let s = Scenario::load(path, &repo_root_of(path)).map_err(|e| eyre!(e))?;
+        let robot = oracle_robot(&s, 1).map_err(|e| eyre!(e))?;
+        let frame = &robot.frames[0];
+        let mut robot_gray = Mat::default();
+        opencv::imgproc::cvt_color_def(frame, &mut robot_gray, opencv::imgproc::COLOR_BGR2GRAY)?;
+        let (mut cut, mut crops, mut whole, mut total) = (Vec::new(), Vec::new(), Vec::new(), Vec::new());
+        let mut sizes = Vec::new();
+        for (i, &t) in look_times(&s, n).iter().enumerate() {
+            let Some(look) = user_view(&s, i as u64, t).map_err(|e| eyre!(e))?.and_then(|v| v.look(default_scale())) else { continue };
+            sizes.push(format!("{}x{}", look.cutout.width, look.cutout.height));
+            let t0 = Instant::now();
+            cutout_of_image(&cfg, &look.cutout, Some(&look.card)).map_err(|e| eyre!(e))?;
+            cut.push(t0.elapsed().as_secs_f64() * 1e3);
+            for b in robot.detections.boxes.iter().filter(|b| look.allowed.contains(&b.label)) {
+                let t0 = Instant::now();
+                eyerac::matcher::crop_features(&cfg, &robot_gray, b).map_err(|e| eyre!(e))?;
+                crops.push(t0.elapsed().as_secs_f64() * 1e3);
+            }
+            let t0 = Instant::now();
+            eyerac::matcher::frame_features(&cfg, &robot_gray).map_err(|e| eyre!(e))?;
+            whole.push(t0.elapsed().as_secs_f64() * 1e3);
+            let t0 = Instant::now();
+            let f = cutout_of_image(&cfg, &look.cutout, Some(&look.card)).map_err(|e| eyre!(e))?;
+            find_object(&cfg, &f, &look.allowed, frame, &robot.detections, None).map_err(|e| eyre!(e))?;
+            total.push(t0.elapsed().as_secs_f64() * 1e3);
+        }
+        sizes.dedup();
+        println!("\n{} ({}x{} robot frame; cutouts {})", s.spec.name, frame.cols(), frame.rows(), sizes.join(" "));
+        println!("  cutout features          {}", p50_p95(&mut cut));
+        println!("  one candidate crop       {}", p50_p95(&mut crops));
+        println!("  whole frame, in the wild {}", p50_p95(&mut whole));
+        println!("  selection, all stages    {}", p50_p95(&mut total));
+    }
+    Ok(())
+}
+
 fn main() -> eyre::Result<()> {
     match Cli::parse().cmd {
         Cmd::Table3 { repeats } => table3(repeats),
+        Cmd::Stages { scenarios, selections } => stages(&scenarios, selections),
         Cmd::Su { scenarios, selections, detail } => su(&scenarios, selections, &variants(), detail),
         Cmd::Calibrate { scenarios, selections, ratio, min_matches, min_inliers, cutout_scale, mask_pictogram, min_object_inliers, surround } => {
             let mut grid = Vec::new();

@@ -14,6 +14,7 @@
 //! The pictogram itself is masked out of the cutout by default: the same
 //! card exists in many places (SU3.1), its object does not.
 
+pub mod card;
 pub mod confirm;
 pub mod eval;
 pub mod features;
@@ -74,6 +75,18 @@ pub struct MatcherConfig {
     /// on a pictogram of another shape. It does not tell apart pictograms
     /// of similar shape (drink, eat, scratch against place: 0.7).
     pub icon_min_correlation: f64,
+    /// Cards found by their frame (card::find_cards; 0: not used): the
+    /// normalized cross-correlation (8×8) a robot card's pictogram must reach
+    /// against the cutout's to be the same pictogram. Placed exactly by its
+    /// frame, the same pictogram correlates at 0.94–0.99 on the SU cases,
+    /// another at most 0.80.
+    pub card_min_face: f64,
+    /// The largest surround distance of the card chosen by its frame.
+    pub card_max_surround: f64,
+    /// How much farther the next card with the same pictogram (on another
+    /// allowed box) must be in surround distance: the same card on two
+    /// objects of one table differs only in its surround.
+    pub card_margin: f64,
     pub in_the_wild: bool,
     /// In-the-wild: matches against the whole image needed to try at all,
     /// and the share of them the chosen box must hold.
@@ -115,6 +128,9 @@ impl Default for MatcherConfig {
             surround_min_inliers: 6,
             surround_ring: 0.6,
             icon_min_correlation: 0.3,
+            card_min_face: 0.9,
+            card_max_surround: 0.4,
+            card_margin: 0.1,
             in_the_wild: true,
             wild_min_matches: 12,
             wild_min_share: 0.5,
@@ -191,6 +207,9 @@ pub struct Cutout {
     pub card: Option<BoundingBox>,
     /// The cutout in colour (bgr8), for the surround check.
     pub colour: Option<Mat>,
+    /// The card's own corners in the cutout, where its frame was found
+    /// (card::find_cards): the box above is only the card's bounds.
+    pub card_quad: Option<card::Quad>,
 }
 
 impl Cutout {
@@ -217,7 +236,11 @@ impl Cutout {
 /// configuration masks it (`pictogram` in cutout pixels).
 pub fn cutout_features(cfg: &MatcherConfig, cutout: &Mat, pictogram: Option<&BoundingBox>) -> Result<Cutout, String> {
     let f = detect(cfg.detector, cutout)?;
-    let c = Cutout { features: f, card: pictogram.cloned(), colour: None };
+    let card_quad = match pictogram {
+        Some(p) => card_in_cutout(cutout, p)?,
+        None => None,
+    };
+    let c = Cutout { features: f, card: pictogram.cloned(), colour: None, card_quad };
     if !cfg.mask_pictogram || c.card.is_none() {
         return Ok(c);
     }
@@ -231,7 +254,24 @@ pub fn cutout_features(cfg: &MatcherConfig, cutout: &Mat, pictogram: Option<&Bou
         keep_k.push(cv(c.features.keypoints.get(i))?);
         cv(keep_d.push_back(&cv(c.features.descriptors.row(i as i32))?))?;
     }
-    Ok(Cutout { features: Features { keypoints: keep_k, descriptors: keep_d }, card: c.card, colour: None })
+    Ok(Cutout { features: Features { keypoints: keep_k, descriptors: keep_d }, card: c.card, colour: None, card_quad: c.card_quad })
+}
+
+/// The card found by its frame inside the pictogram's box (grown a little:
+/// the box may be tight), the one covering most of the box; None where no
+/// frame is found or none covers half the box.
+fn card_in_cutout(cutout: &Mat, p: &BoundingBox) -> Result<Option<card::Quad>, String> {
+    let g = 0.15 * p.width.max(p.height);
+    let roi = Rect::new((p.x - g).floor() as i32, (p.y - g).floor() as i32, (p.width + 2.0 * g).ceil() as i32, (p.height + 2.0 * g).ceil() as i32);
+    let area = |q: &card::Quad| (0..4).map(|i| q[i].0 * q[(i + 1) % 4].1 - q[(i + 1) % 4].0 * q[i].1).sum::<f32>() / 2.0;
+    let box_area = p.width * p.height;
+    Ok(card::find_cards(cutout, roi)?
+        .into_iter()
+        .filter(|q| {
+            let a = area(q);
+            a >= 0.5 * box_area && a <= 1.5 * box_area
+        })
+        .max_by(|a, b| area(a).total_cmp(&area(b))))
 }
 
 /// The cutout of a selection: features of its gray copy, and its colour
@@ -294,22 +334,13 @@ impl<'a> RobotView<'a> {
     }
 }
 
-fn apply_h(h: &[f64; 9], x: f32, y: f32) -> Option<(f32, f32)> {
-    let (x, y) = (x as f64, y as f64);
-    let w = h[6] * x + h[7] * y + h[8];
-    if w.abs() < 1e-9 {
-        return None;
-    }
-    Some((((h[0] * x + h[1] * y + h[2]) / w) as f32, ((h[3] * x + h[4] * y + h[5]) / w) as f32))
-}
-
 /// `q` (clockwise in image coordinates, y down) moved by `h`, or why it
 /// is no placement: a degenerate homography, or one that mirrors or folds
 /// it (opposite or zero signed area, a non-convex result).
 fn place_quad(h: &[f64; 9], q: &[(f32, f32); 4]) -> Result<[(f32, f32); 4], String> {
     let mut r = [(0.0, 0.0); 4];
     for (to, from) in r.iter_mut().zip(q) {
-        *to = apply_h(h, from.0, from.1).ok_or("the card's homography is degenerate")?;
+        *to = card::apply(h, *from).ok_or("the card's homography is degenerate")?;
     }
     let signed = (0..4).map(|i| r[i].0 * r[(i + 1) % 4].1 - r[(i + 1) % 4].0 * r[i].1).sum::<f32>() / 2.0;
     let turns = (0..4).all(|i| {
@@ -324,8 +355,24 @@ fn place_quad(h: &[f64; 9], q: &[(f32, f32); 4]) -> Result<[(f32, f32); 4], Stri
 /// must not count the card's depth as the object's.
 fn card_in_robot(cutout: &Cutout, h: Option<&[f64; 9]>) -> Option<[[f32; 2]; 4]> {
     let (c, h) = (cutout.card.as_ref()?, h?);
-    let q = [(c.x, c.y), (c.x + c.width, c.y), (c.x + c.width, c.y + c.height), (c.x, c.y + c.height)];
+    let q = cutout.card_quad.unwrap_or([(c.x, c.y), (c.x + c.width, c.y), (c.x + c.width, c.y + c.height), (c.x, c.y + c.height)]);
     place_quad(h, &q).ok().map(|r| r.map(|p| [p.0, p.1]))
+}
+
+/// Chromaticity histogram of the ring between `outer` and `inner` in a
+/// bgr8 image, and its pixel count; only the ring's bounds are converted
+/// (a whole 640×480 frame per card took milliseconds).
+fn ring_histogram(bgr: &Mat, outer: &[(f32, f32); 4], inner: &[(f32, f32); 4]) -> Result<(Mat, i32), String> {
+    let (x0, x1) = outer.iter().fold((f32::MAX, f32::MIN), |(lo, hi), p| (lo.min(p.0), hi.max(p.0)));
+    let (y0, y1) = outer.iter().fold((f32::MAX, f32::MIN), |(lo, hi), p| (lo.min(p.1), hi.max(p.1)));
+    let (x0, y0) = ((x0.floor() as i32).max(0), (y0.floor() as i32).max(0));
+    let (x1, y1) = ((x1.ceil() as i32 + 1).min(bgr.cols()), (y1.ceil() as i32 + 1).min(bgr.rows()));
+    if x1 <= x0 || y1 <= y0 {
+        return Ok((Mat::default(), 0));
+    }
+    let shift = |q: &[(f32, f32); 4]| q.map(|p| (p.0 - x0 as f32, p.1 - y0 as f32));
+    let region = cv(Mat::roi(bgr, Rect::new(x0, y0, x1 - x0, y1 - y0)))?;
+    ab_histogram(&region.try_clone().map_err(|e| e.message)?, &ring_mask(y1 - y0, x1 - x0, &shift(outer), &shift(inner))?)
 }
 
 /// A ring mask (`outer` minus `inner` quadrilaterals) of an image's size.
@@ -369,10 +416,8 @@ pub fn surround_distance(cfg: &MatcherConfig, cutout: &Cutout, robot_bgr: &Mat, 
         (Ok(a), Ok(b)) => (a, b),
         (Err(e), _) | (_, Err(e)) => return Ok(Err(e)),
     };
-    let c_mask = ring_mask(cut.rows(), cut.cols(), &outer, &inner)?;
-    let r_mask = ring_mask(robot_bgr.rows(), robot_bgr.cols(), &r_outer, &r_inner)?;
-    let (mut ch, cn) = ab_histogram(cut, &c_mask)?;
-    let (mut rh, rn) = ab_histogram(robot_bgr, &r_mask)?;
+    let (mut ch, cn) = ring_histogram(cut, &outer, &inner)?;
+    let (mut rh, rn) = ring_histogram(robot_bgr, &r_outer, &r_inner)?;
     // Too few pixels to compare: the card is at an image edge, or the
     // homography squashed the ring.
     if cn < 100 || rn < 40 {
@@ -458,15 +503,20 @@ pub fn icon_correlation(cutout: &Cutout, robot_gray: &Mat, h: &[f64; 9]) -> Resu
         return Ok(Err(format!("the card is {:.0}×{:.0} px", card.width, card.height)));
     }
     let big = 4 * ICON_SIDE;
-    // Square (0..big)² → cutout → robot: warp the robot image into the square.
-    let (sx, sy) = (w as f64 / big as f64, hh as f64 / big as f64);
-    let s = [sx, 0.0, x0 as f64, 0.0, sy, y0 as f64, 0.0, 0.0, 1.0];
-    let mut hs = [0.0; 9];
-    for r in 0..3 {
-        for c in 0..3 {
-            hs[r * 3 + c] = (0..3).map(|k| h[r * 3 + k] * s[k * 3 + c]).sum();
+    // Square (0..big)² → cutout → robot: warp the robot image into the
+    // square. The square is the card's inside: on its quad where the frame
+    // was found, else inside its box.
+    let s = match cutout.card_quad.as_ref().and_then(|q| card::perspective(&card::UNIT, q)) {
+        Some(on_card) => {
+            let k = (1.0 - 2.0 * m) as f64 / big as f64;
+            compose(&on_card, &[k, 0.0, m as f64, 0.0, k, m as f64, 0.0, 0.0, 1.0])
         }
-    }
+        None => {
+            let (sx, sy) = (w as f64 / big as f64, hh as f64 / big as f64);
+            [sx, 0.0, x0 as f64, 0.0, sy, y0 as f64, 0.0, 0.0, 1.0]
+        }
+    };
+    let hs = compose(h, &s);
     let hm = cv(Mat::from_slice_2d(&[&hs[0..3], &hs[3..6], &hs[6..9]]))?;
     let (mut robot_sq, mut cut_gray, mut cut_sq) = (Mat::default(), Mat::default(), Mat::default());
     cv(opencv::imgproc::warp_perspective(robot_gray, &mut robot_sq, &hm, Size::new(big, big), INTER_LINEAR | WARP_INVERSE_MAP, BORDER_CONSTANT, Scalar::all(0.0)))?;
@@ -493,6 +543,17 @@ pub fn icon_correlation(cutout: &Cutout, robot_gray: &Mat, h: &[f64; 9]) -> Resu
         return Ok(Err("no pictogram to compare (a flat card)".into()));
     }
     Ok(Ok(ab / (aa * bb).sqrt()))
+}
+
+/// `a` after `b` (3×3, row-major).
+fn compose(a: &[f64; 9], b: &[f64; 9]) -> [f64; 9] {
+    let mut out = [0.0; 9];
+    for r in 0..3 {
+        for c in 0..3 {
+            out[r * 3 + c] = (0..3).map(|k| a[r * 3 + k] * b[k * 3 + c]).sum();
+        }
+    }
+    out
 }
 
 /// Keypoints found on a scaled image, back in the original's pixels.
@@ -604,20 +665,131 @@ fn passes(cfg: &MatcherConfig, cutout: &Cutout, good: usize, inliers: usize, obj
         && (cfg.verification == Verification::None || (inliers >= min_inliers(cfg, cutout) && object_inliers >= cfg.min_object_inliers))
 }
 
+/// Features of a robot box's crop (clamped to the image; scaled up first
+/// when small), in crop pixels, and the crop's origin; None when the box is
+/// too small to match.
+pub fn crop_features(cfg: &MatcherConfig, gray: &Mat, b: &BoundingBox) -> Result<Option<(Features, f32, f32)>, String> {
+    let Some((img, x0, y0)) = crop(gray, b, cfg.min_box_px)? else { return Ok(None) };
+    let short = img.cols().min(img.rows()) as f32;
+    let k = if short < cfg.upscale_to_px { cfg.upscale_to_px / short } else { 1.0 };
+    let f = if k > 1.0 {
+        let mut big = Mat::default();
+        cv(opencv::imgproc::resize(&img, &mut big, opencv::core::Size::new(0, 0), k as f64, k as f64, opencv::imgproc::INTER_LINEAR))?;
+        scale_keypoints(detect(cfg.detector, &big)?, 1.0 / k)?
+    } else {
+        detect(cfg.detector, &img)?
+    };
+    Ok(Some((f, x0, y0)))
+}
+
+/// Features of the whole robot image, for the in-the-wild fallback.
+pub fn frame_features(cfg: &MatcherConfig, gray: &Mat) -> Result<Features, String> {
+    detect(cfg.detector, gray)
+}
+
+/// A card found by its frame on a robot box, turned as its pictogram
+/// correlates best with the cutout's: the evidence that box carries the
+/// card the user looked at.
+#[derive(Debug, Clone)]
+struct FramedCard {
+    object: usize,
+    /// Corners in the robot image, turned to match the cutout's card.
+    quad: card::Quad,
+    face: f64,
+    surround: Result<f64, String>,
+}
+
+/// How far around a box its card is sought, in box sizes: a card stuck at
+/// an object's foot (the fork's) reaches out of the object's box.
+const CARD_SEARCH_GROWTH: f32 = 0.35;
+
+fn grown(b: &BoundingBox, g: f32) -> Rect {
+    let g = g * b.width.max(b.height);
+    Rect::new((b.x - g).floor() as i32, (b.y - g).floor() as i32, (b.width + 2.0 * g).ceil() as i32, (b.height + 2.0 * g).ceil() as i32)
+}
+
+/// Overlap of a quad's bounds with a box, px².
+fn overlap(q: &card::Quad, b: &BoundingBox) -> f32 {
+    let (x0, x1) = q.iter().fold((f32::MAX, f32::MIN), |(lo, hi), p| (lo.min(p.0), hi.max(p.0)));
+    let (y0, y1) = q.iter().fold((f32::MAX, f32::MIN), |(lo, hi), p| (lo.min(p.1), hi.max(p.1)));
+    let w = (x1.min(b.x + b.width) - x0.max(b.x)).max(0.0);
+    let h = (y1.min(b.y + b.height) - y0.max(b.y)).max(0.0);
+    w * h
+}
+
+/// The framed cards of boxes `of`: each card found near a box and
+/// belonging to it (of all boxes, it overlaps this one most), at its best
+/// turn, with its surround distance.
+fn framed_cards(cfg: &MatcherConfig, cutout: &Cutout, robot: &RobotView, dets: &Detections, of: &[usize]) -> Result<Vec<FramedCard>, String> {
+    let (Some(cq), Some(bgr)) = (cutout.card_quad, robot.colour) else { return Ok(Vec::new()) };
+    let mut out = Vec::new();
+    for &i in of {
+        for q in card::find_cards(&robot.gray, grown(&dets.boxes[i], CARD_SEARCH_GROWTH))? {
+            let owner = (0..dets.boxes.len()).max_by(|&a, &b| overlap(&q, &dets.boxes[a]).total_cmp(&overlap(&q, &dets.boxes[b])).then(b.cmp(&a)));
+            if owner != Some(i) {
+                continue;
+            }
+            let mut best: Option<(f64, card::Quad, [f64; 9])> = None;
+            for turn in 0..4 {
+                let rq = card::turned(&q, turn);
+                let Some(h) = card::perspective(&cq, &rq) else { continue };
+                if let Ok(face) = icon_correlation(cutout, &robot.gray, &h)? {
+                    if best.as_ref().is_none_or(|b| face > b.0) {
+                        best = Some((face, rq, h));
+                    }
+                }
+            }
+            if let Some((face, quad, h)) = best {
+                out.push(FramedCard { object: i, quad, face, surround: surround_distance(cfg, cutout, bgr, &h)? });
+            }
+        }
+    }
+    Ok(out)
+}
+
+/// The decision by framed cards among boxes `of`, where one shows the
+/// cutout's pictogram: the one whose surround is nearest, when near enough
+/// and clearly nearer than the next (another object with the same card).
+/// None where no card there shows it: the matches decide.
+fn by_card(cfg: &MatcherConfig, cutout: &Cutout, robot: &RobotView, dets: &Detections, of: &[usize], method: Option<MatchMethod>) -> Result<Option<Decision>, String> {
+    if cfg.card_min_face <= 0.0 || !checks_surround(cfg, cutout) {
+        return Ok(None);
+    }
+    let mut same: Vec<FramedCard> = framed_cards(cfg, cutout, robot, dets, of)?.into_iter().filter(|c| c.face >= cfg.card_min_face).collect();
+    if same.is_empty() {
+        return Ok(None);
+    }
+    // Unmeasured surrounds sort last: never chosen, never hiding a rival.
+    let key = |c: &FramedCard| c.surround.as_ref().map_or(f64::INFINITY, |d| *d);
+    same.sort_by(|a, b| key(a).total_cmp(&key(b)));
+    let best = &same[0];
+    let reject = |why: String| Decision { object: Err(why), method, good_matches: 0, inliers: 0, score: best.face, card: None };
+    let d = match &best.surround {
+        Err(e) => return Ok(Some(reject(format!("the card found by its frame: surround not checked: {e}")))),
+        Ok(d) => *d,
+    };
+    if d > cfg.card_max_surround {
+        return Ok(Some(reject(format!("the card found by its frame: its surround differs (distance {d:.2}, max {:.2})", cfg.card_max_surround))));
+    }
+    if let Some(next) = same.get(1).filter(|n| key(n) - d < cfg.card_margin) {
+        return Ok(Some(reject(format!("two cards alike: surround {d:.2} on box {} and {:.2} on box {} (need {:.2} apart)", best.object, key(next), next.object, cfg.card_margin))));
+    }
+    Ok(Some(Decision { object: Ok(best.object), method, good_matches: 0, inliers: 0, score: best.face, card: Some(best.quad.map(|p| [p.0, p.1])) }))
+}
+
 fn comparative(cfg: &MatcherConfig, cutout: &Cutout, robot: &RobotView, dets: &Detections, candidates: &[usize]) -> Result<Decision, String> {
     type Pairs = (Vec<(f32, f32)>, Vec<(f32, f32)>);
+    let method = Some(MatchMethod::Comparative);
+    // A card found by its frame, showing the cutout's pictogram, decides
+    // over the matches' placement: 4–8 matches on a 40 px card place it
+    // off the card (docs/matcher.md). Its box still needs the paper's
+    // matches.
+    if let Some(d) = by_card(cfg, cutout, robot, dets, candidates, method)? {
+        return with_matches(cfg, cutout, robot, dets, d);
+    }
     let mut best: Option<(usize, usize, usize, usize, f64, Option<[f64; 9]>, Pairs)> = None;
     for &i in candidates {
-        let Some((img, x0, y0)) = crop(&robot.gray, &dets.boxes[i], cfg.min_box_px)? else { continue };
-        let short = img.cols().min(img.rows()) as f32;
-        let k = if short < cfg.upscale_to_px { cfg.upscale_to_px / short } else { 1.0 };
-        let f = if k > 1.0 {
-            let mut big = Mat::default();
-            cv(opencv::imgproc::resize(&img, &mut big, opencv::core::Size::new(0, 0), k as f64, k as f64, opencv::imgproc::INTER_LINEAR))?;
-            scale_keypoints(detect(cfg.detector, &big)?, 1.0 / k)?
-        } else {
-            detect(cfg.detector, &img)?
-        };
+        let Some((f, x0, y0)) = crop_features(cfg, &robot.gray, &dets.boxes[i])? else { continue };
         let good = ratio_matches(cfg.matcher, cfg.detector, &cutout.features, &f, cfg.ratio)?;
         let (a, b) = pairs(&cutout.features, &f, &good, x0, y0)?;
         let (inliers, on_object, h) = verify(cfg, cutout, &a, &b)?;
@@ -627,7 +799,6 @@ fn comparative(cfg: &MatcherConfig, cutout: &Cutout, robot: &RobotView, dets: &D
             best = Some((i, good.len(), inliers, on_object, s, h, (a, b)));
         }
     }
-    let method = Some(MatchMethod::Comparative);
     let Some((i, good, inliers, on_object, s, h, pairs)) = best else {
         return Ok(Decision::reject("every allowed robot box is too small to match".into(), method));
     };
@@ -649,9 +820,30 @@ fn comparative(cfg: &MatcherConfig, cutout: &Cutout, robot: &RobotView, dets: &D
     Ok(Decision { object, method, good_matches: good as u32, inliers: inliers as u32, score: s, card })
 }
 
+/// A card decision held to the paper's rule: ≥ `min_matches` ratio-test
+/// matches between the cutout and the chosen box.
+fn with_matches(cfg: &MatcherConfig, cutout: &Cutout, robot: &RobotView, dets: &Detections, d: Decision) -> Result<Decision, String> {
+    let Ok(i) = d.object else { return Ok(d) };
+    let good = match crop_features(cfg, &robot.gray, &dets.boxes[i])? {
+        Some((f, _, _)) => ratio_matches(cfg.matcher, cfg.detector, &cutout.features, &f, cfg.ratio)?.len(),
+        None => 0,
+    };
+    Ok(if good >= cfg.min_matches {
+        Decision { good_matches: good as u32, ..d }
+    } else {
+        Decision { object: Err(format!("the card found by its frame is on a box with {good} matches (need {})", cfg.min_matches)), good_matches: good as u32, card: None, ..d }
+    })
+}
+
 fn in_the_wild(cfg: &MatcherConfig, cutout: &Cutout, robot: &RobotView, dets: &Detections, exclude: Option<usize>) -> Result<Decision, String> {
     let method = Some(MatchMethod::InTheWild);
-    let f = detect(cfg.detector, &robot.gray)?;
+    // Any box may carry the card: the detector may have named its object
+    // wrongly (the reason for going in the wild).
+    let all: Vec<usize> = (0..dets.boxes.len()).filter(|&i| Some(i) != exclude).collect();
+    if let Some(d) = by_card(cfg, cutout, robot, dets, &all, method)? {
+        return with_matches(cfg, cutout, robot, dets, d);
+    }
+    let f = frame_features(cfg, &robot.gray)?;
     let good = ratio_matches(cfg.matcher, cfg.detector, &cutout.features, &f, cfg.ratio)?;
     if good.is_empty() || good.len() < cfg.wild_min_matches {
         return Ok(Decision { good_matches: good.len() as u32, ..Decision::reject(format!("{} matches in the whole image", good.len()), method) });

@@ -53,6 +53,9 @@ impl MatcherService {
             surround_max_distance: number(&get, "MATCH_SURROUND_MAX", d.surround_max_distance)?,
             surround_min_inliers: parse(&get, "MATCH_SURROUND_MIN_INLIERS", d.surround_min_inliers)?,
             icon_min_correlation: number(&get, "MATCH_ICON_MIN_CORRELATION", d.icon_min_correlation)?,
+            card_min_face: number(&get, "MATCH_CARD_MIN_FACE", d.card_min_face)?,
+            card_max_surround: number(&get, "MATCH_CARD_MAX_SURROUND", d.card_max_surround)?,
+            card_margin: number(&get, "MATCH_CARD_MARGIN", d.card_margin)?,
             in_the_wild: parse(&get, "MATCH_IN_THE_WILD", d.in_the_wild)?,
             ..d
         };

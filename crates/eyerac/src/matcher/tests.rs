@@ -470,7 +470,7 @@ fn card_mat(task: &str, side: i32) -> Mat {
 fn the_card_must_show_the_cutouts_pictogram_where_it_is_placed() {
     // The user's card at 96 px; the robot sees a card at 40 px, 200 px in.
     let cut = card_mat("place", 96);
-    let cutout = Cutout { features: Features { keypoints: opencv::core::Vector::new(), descriptors: Mat::default() }, card: Some(BoundingBox { x: 0.0, y: 0.0, width: 96.0, height: 96.0, ..BoundingBox::default() }), colour: Some(cut) };
+    let cutout = Cutout { features: Features { keypoints: opencv::core::Vector::new(), descriptors: Mat::default() }, card: Some(BoundingBox { x: 0.0, y: 0.0, width: 96.0, height: 96.0, ..BoundingBox::default() }), colour: Some(cut), card_quad: None };
     let at = |x: f64, y: f64| [40.0 / 96.0, 0.0, x, 0.0, 40.0 / 96.0, y, 0.0, 0.0, 1.0];
     let robot_with = |task: &str| {
         let mut robot = Mat::new_rows_cols_with_default(480, 640, opencv::core::CV_8UC1, opencv::core::Scalar::all(90.0)).unwrap();
@@ -497,4 +497,138 @@ fn the_card_must_show_the_cutouts_pictogram_where_it_is_placed() {
     // Placed on plain background: nothing to compare, said so.
     let blank = Mat::new_rows_cols_with_default(480, 640, opencv::core::CV_8UC1, opencv::core::Scalar::all(90.0)).unwrap();
     assert!(icon_correlation(&cutout, &blank, &at(200.0, 120.0)).unwrap().unwrap_err().contains("flat"));
+}
+
+/// Robot frame 0 of a scenario and its truth.
+fn robot_truth(path: &str) -> (Mat, crate::scene::truth::FrameTruth) {
+    use crate::scene::scenario::{Scenario, repo_root_of};
+    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../..").join(path);
+    let s = Scenario::load(&path, &repo_root_of(&path)).unwrap();
+    let r = s.render_robot(0, 0.0).unwrap();
+    let colour = crate::cvmat::view(&r.color_bgr, s.rgbd.color.width, s.rgbd.color.height, 3).unwrap().try_clone().unwrap();
+    let mut g = Mat::default();
+    opencv::imgproc::cvt_color_def(&colour, &mut g, opencv::imgproc::COLOR_BGR2GRAY).unwrap();
+    (g, r.truth)
+}
+
+/// The largest distance between a found card's corners and the true ones.
+fn corner_error(found: &card::Quad, truth: &[[f64; 2]; 4]) -> f64 {
+    found.iter().zip(truth).map(|(f, t)| (f.0 as f64 - t[0]).hypot(f.1 as f64 - t[1])).fold(0.0, f64::max)
+}
+
+#[test]
+fn cards_are_found_by_their_frame_where_the_robot_sees_them() {
+    // SU1's robot view: the cup's card on a dark cup (its frame's outer
+    // edge lost in the cup), the bottle's on blue, the fork's on the table,
+    // each ~35 px wide.
+    let (gray, truth) = robot_truth("scenarios/su1.yml");
+    let mut found = 0;
+    for p in truth.pictograms.iter().filter(|p| p.fully_in_view) {
+        let (b, t) = (p.bbox.unwrap(), p.corners_px.unwrap());
+        let roi = opencv::core::Rect::new(b[0] as i32 - 20, b[1] as i32 - 20, b[2] as i32 + 40, b[3] as i32 + 40);
+        let cards = card::find_cards(&gray, roi).unwrap();
+        assert_eq!(cards.len(), 1, "{}: {cards:?}", p.object_id);
+        // Upright cards: found in the truth's corner order, within 2 px.
+        let e = corner_error(&cards[0], &t);
+        assert!(e < 2.0, "{}: corners {:?}, true {t:?} ({e:.1} px off)", p.object_id, cards[0]);
+        found += 1;
+    }
+    assert_eq!(found, 3);
+    // A card cut by the region's border, or under 10 px inside: none.
+    let cup = truth.pictograms.iter().find(|p| p.object_id == "cup-1").unwrap().bbox.unwrap();
+    let half = opencv::core::Rect::new(cup[0] as i32 + cup[2] as i32 / 2, cup[1] as i32 - 10, 60, cup[3] as i32 + 20);
+    assert!(card::find_cards(&gray, half).unwrap().is_empty());
+    let mut small = Mat::default();
+    opencv::imgproc::resize(&gray, &mut small, opencv::core::Size::new(160, 120), 0.0, 0.0, opencv::imgproc::INTER_AREA).unwrap();
+    assert!(card::find_cards(&small, opencv::core::Rect::new(0, 0, 160, 120)).unwrap().is_empty());
+    // Regions outside the image or empty: none, no error.
+    assert!(card::find_cards(&gray, opencv::core::Rect::new(700, 500, 50, 50)).unwrap().is_empty());
+    assert!(card::find_cards(&Mat::default(), opencv::core::Rect::new(0, 0, 50, 50)).unwrap().is_empty());
+}
+
+#[test]
+fn no_card_is_found_where_there_is_none() {
+    // SU3.2's robot view has no pictogram: its books, boxes and lamps are
+    // no cards, nor is a flat image.
+    let (gray, truth) = robot_truth("scenarios/su3-2.yml");
+    assert!(truth.pictograms.iter().all(|p| p.bbox.is_none()));
+    let all = opencv::core::Rect::new(0, 0, gray.cols(), gray.rows());
+    assert_eq!(card::find_cards(&gray, all).unwrap(), Vec::<card::Quad>::new());
+    let flat = Mat::new_rows_cols_with_default(480, 640, opencv::core::CV_8UC1, opencv::core::Scalar::all(128.0)).unwrap();
+    assert!(card::find_cards(&flat, all).unwrap().is_empty());
+}
+
+#[test]
+fn a_card_found_by_its_frame_decides_and_is_placed_exactly() {
+    let cfg = MatcherConfig::default();
+    let (_, truth) = robot_truth("scenarios/su1.yml");
+    // SU1: the cup's looks, seldom sent by matches alone (their 4–8 inliers
+    // place the card off the card), are sent by the card's frame, and the
+    // card handed to the localizer is the true one within 2 px.
+    let (robot, looks) = su_case("scenarios/su1.yml", 9);
+    let no_frames = MatcherConfig { card_min_face: 0.0, ..cfg.clone() };
+    let (mut cups, mut by_matches) = (0, 0);
+    for look in looks.iter().filter(|l| l.object_id == "cup-1") {
+        by_matches += decide(&no_frames, look, &robot, 0).0.is_some() as usize;
+        let (got, d) = decide(&cfg, look, &robot, 0);
+        assert_eq!(got.as_deref(), Some("cup-1"), "{d:?}");
+        let t = truth.pictograms.iter().find(|p| p.object_id == "cup-1").unwrap().corners_px.unwrap();
+        let q = d.card.unwrap().map(|p| (p[0], p[1]));
+        assert!(corner_error(&q, &t) < 2.0, "card {q:?}, true {t:?}");
+        cups += 1;
+    }
+    assert!(cups >= 3 && by_matches < cups, "{cups} cup looks, {by_matches} sent by matches alone");
+    // One card on three objects: every send is the object looked at; a
+    // look whose own card cannot be used is refused, not given to the
+    // object whose surround comes nearest.
+    let (robot, looks) = su_case("scenarios/same-pictogram.yml", 12);
+    let mut sent = 0;
+    for look in &looks {
+        let (got, d) = decide(&cfg, look, &robot, 0);
+        if let Some(id) = got {
+            assert_eq!(id, look.object_id, "{d:?}");
+            sent += 1;
+        }
+    }
+    assert!(sent >= 6, "same-pictogram: {sent} of {} sent", looks.len());
+    // SU2 (no box of the task's class): in the wild, by the card, right.
+    let (robot, looks) = su_case("scenarios/su2.yml", 6);
+    let mut wild = 0;
+    for look in &looks {
+        let (got, d) = decide(&cfg, look, &robot, 0);
+        if let Some(id) = got {
+            assert_eq!((id.as_str(), d.method), (look.object_id.as_str(), Some(MatchMethod::InTheWild)), "{d:?}");
+            wild += 1;
+        }
+    }
+    assert!(wild >= 2, "SU2: {wild} of {} sent", looks.len());
+}
+
+#[test]
+fn a_card_alike_on_another_object_is_no_send() {
+    // The same card on two boxes whose surrounds differ by less than the
+    // margin: refused, naming both. Built from SU1's cup look against a
+    // robot image holding two copies of the cup's card region.
+    let cfg = MatcherConfig::default();
+    let (robot, looks) = su_case("scenarios/su1.yml", 1);
+    let look = &looks[0];
+    let c = cutout_of_image(&cfg, &look.cutout, Some(&look.card)).unwrap();
+    let cup = robot.object_ids.iter().position(|id| id == "cup-1").unwrap();
+    let b = robot.detections.boxes[cup].clone();
+    let mut img = robot.frames[0].clone();
+    // The box and its surround (30 px), copied up and to the right.
+    let region = opencv::core::Rect::new(b.x as i32 - 30, b.y as i32 - 30, b.width as i32 + 60, b.height as i32 + 60);
+    let src = Mat::roi(&robot.frames[0], region).unwrap().try_clone().unwrap();
+    let (dx, dy) = (300, -150);
+    let mut dst = Mat::roi_mut(&mut img, opencv::core::Rect::new(region.x + dx, region.y + dy, region.width, region.height)).unwrap();
+    src.copy_to(&mut dst).unwrap();
+    let mut dets = robot.detections.clone();
+    dets.boxes.push(BoundingBox { x: b.x + dx as f32, y: b.y + dy as f32, ..b.clone() });
+    dets.class_ids.push(dets.class_ids[cup]);
+    let d = find_object(&cfg, &c, &look.allowed, &img, &dets, None).unwrap();
+    let why = d.object.unwrap_err();
+    assert!(why.contains("two cards alike"), "{why}");
+    // Alone (the copy removed from the boxes), the cup is sent.
+    let d = find_object(&cfg, &c, &look.allowed, &robot.frames[0], &robot.detections, None).unwrap();
+    assert_eq!(d.object, Ok(cup));
 }

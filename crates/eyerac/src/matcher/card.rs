@@ -1,0 +1,168 @@
+//! Pictogram cards found by their shape. Every framed card (scene::pictogram,
+//! the printed sheet) is a white square with one black frame whose inner
+//! edge runs at 8.5 % and 91.5 % of the side. That inner edge — a bright
+//! quadrilateral enclosed by dark — stays clean whatever the card is stuck
+//! on (a dark cup swallows the frame's outer edge, never its inner one), so
+//! it places the card exactly where 4–8 matched keypoints on the frame,
+//! which every card shares, cannot (they put the card turned by 90° or on
+//! the object's stripes; docs/matcher.md).
+
+use opencv::core::{Mat, Point, Point2f, Rect, Size, Vector};
+use opencv::imgproc;
+use opencv::prelude::*;
+
+use super::features::cv;
+
+/// Corners in image pixels, clockwise (y down), the first nearest the
+/// region's top-left.
+pub type Quad = [(f32, f32); 4];
+
+/// The frame's inner edge, in card sides (scene::pictogram: a stroke of 7
+/// centred on a 90-wide square at 5, in a 100-wide card).
+pub const FRAME_INNER: (f32, f32) = (0.085, 0.915);
+
+/// The card in its own units (sides of 1), clockwise from the top-left.
+pub const UNIT: Quad = [(0.0, 0.0), (1.0, 0.0), (1.0, 1.0), (0.0, 1.0)];
+
+/// The smallest card worth finding (image pixels, either side of its inner
+/// edge): under this its pictogram cannot be compared either.
+const MIN_INNER_PX: f32 = 10.0;
+
+/// Regions are scaled up to this short side first: a 35 px card's frame is
+/// 2–3 px wide, too thin to threshold at its native size.
+const WORK_PX: f32 = 240.0;
+
+/// The cards in `roi` of an 8-bit gray image: each card's outer quad,
+/// extrapolated from its frame's inner edge. Empty where there is none (a
+/// card too small, washed out, cut by the region's border, a stop card).
+pub fn find_cards(gray: &Mat, roi: Rect) -> Result<Vec<Quad>, String> {
+    let r = roi & Rect::new(0, 0, gray.cols(), gray.rows());
+    if (r.width as f32) < MIN_INNER_PX || (r.height as f32) < MIN_INNER_PX {
+        return Ok(Vec::new());
+    }
+    let k = (WORK_PX / r.width.min(r.height) as f32).clamp(1.0, 6.0);
+    let region = cv(Mat::roi(gray, r))?;
+    let mut big = Mat::default();
+    cv(imgproc::resize(&region, &mut big, Size::new(0, 0), k as f64, k as f64, imgproc::INTER_LINEAR))?;
+    // Dark strokes → 255, against the local mean: lighting varies across a
+    // crop, and the card's white is only a few pixels wide at its border.
+    let block = ((big.cols().min(big.rows()) / 8) | 1).max(11);
+    let mut ink = Mat::default();
+    cv(imgproc::adaptive_threshold(&big, &mut ink, 255.0, imgproc::ADAPTIVE_THRESH_MEAN_C, imgproc::THRESH_BINARY_INV, block, 7.0))?;
+    let mut contours = Vector::<Vector<Point>>::new();
+    let mut hierarchy = Vector::<opencv::core::Vec4i>::new();
+    cv(imgproc::find_contours_with_hierarchy(&ink, &mut contours, &mut hierarchy, imgproc::RETR_TREE, imgproc::CHAIN_APPROX_SIMPLE, Point::new(0, 0)))?;
+    let min_side = MIN_INNER_PX * k;
+    let mut cards = Vec::new();
+    for (i, c) in contours.iter().enumerate() {
+        // Holes (bright, inside a dark component) sit at odd depths.
+        if depth(&hierarchy, i)? % 2 == 0 {
+            continue;
+        }
+        let Some(inner) = quad_of(&c, min_side)? else { continue };
+        // A card holds its pictogram: ink inside the frame. A bright tile
+        // between dark joints holds none.
+        if !holds_ink(&contours, &hierarchy, i, &inner)? {
+            continue;
+        }
+        let inner = inner.map(|p| (p.0 / k + r.x as f32, p.1 / k + r.y as f32));
+        if let Some(card) = card_from_inner(&inner) {
+            cards.push(card);
+        }
+    }
+    Ok(cards)
+}
+
+/// How many contours enclose contour `i` (RETR_TREE hierarchy).
+fn depth(hierarchy: &Vector<opencv::core::Vec4i>, i: usize) -> Result<usize, String> {
+    let (mut d, mut at) = (0, cv(hierarchy.get(i))?[3]);
+    while at >= 0 {
+        d += 1;
+        at = cv(hierarchy.get(at as usize))?[3];
+    }
+    Ok(d)
+}
+
+/// Ink covering at least this share of the frame's inside: the pictograms
+/// cover 10–40 % of it.
+const MIN_INK_SHARE: f64 = 0.04;
+
+/// Whether the hole `i` (a frame's inside, `inner`) holds dark shapes away
+/// from its border: its pictogram.
+fn holds_ink(contours: &Vector<Vector<Point>>, hierarchy: &Vector<opencv::core::Vec4i>, i: usize, inner: &Quad) -> Result<bool, String> {
+    let area = |q: &Quad| (0..4).map(|j| q[j].0 * q[(j + 1) % 4].1 - q[(j + 1) % 4].0 * q[j].1).sum::<f32>().abs() as f64 / 2.0;
+    let mut ink = 0.0;
+    let mut child = cv(hierarchy.get(i))?[2];
+    while child >= 0 {
+        ink += cv(imgproc::contour_area(&cv(contours.get(child as usize))?, false))?;
+        child = cv(hierarchy.get(child as usize))?[0];
+    }
+    Ok(ink >= MIN_INK_SHARE * area(inner))
+}
+
+/// A contour as a convex quadrilateral of sides ≥ `min_side` whose shortest
+/// side is at least a third of its longest (a card seen at up to ~70°),
+/// clockwise from the corner nearest the top-left; None otherwise.
+fn quad_of(c: &Vector<Point>, min_side: f32) -> Result<Option<Quad>, String> {
+    let perimeter = cv(imgproc::arc_length(c, true))?;
+    if (perimeter as f32) < 4.0 * min_side {
+        return Ok(None);
+    }
+    let mut approx = Vector::<Point>::new();
+    cv(imgproc::approx_poly_dp(c, &mut approx, 0.05 * perimeter, true))?;
+    if approx.len() != 4 || !cv(imgproc::is_contour_convex(&approx))? {
+        return Ok(None);
+    }
+    let mut q: Vec<(f32, f32)> = approx.iter().map(|p| (p.x as f32, p.y as f32)).collect();
+    // Clockwise on screen (y down) is a positive shoelace sum.
+    let signed: f32 = (0..4).map(|i| q[i].0 * q[(i + 1) % 4].1 - q[(i + 1) % 4].0 * q[i].1).sum();
+    if signed < 0.0 {
+        q.reverse();
+    }
+    let sides: Vec<f32> = (0..4).map(|i| (q[(i + 1) % 4].0 - q[i].0).hypot(q[(i + 1) % 4].1 - q[i].1)).collect();
+    let (lo, hi) = sides.iter().fold((f32::MAX, 0.0f32), |(lo, hi), &s| (lo.min(s), hi.max(s)));
+    if lo < min_side || lo < hi / 3.0 {
+        return Ok(None);
+    }
+    let first = (0..4).min_by(|&a, &b| (q[a].0 + q[a].1).total_cmp(&(q[b].0 + q[b].1))).expect("four corners");
+    Ok(Some([q[first], q[(first + 1) % 4], q[(first + 2) % 4], q[(first + 3) % 4]]))
+}
+
+/// The card's outer corners from its frame's inner edge (same order), by
+/// the perspective of the card's plane; None for a degenerate quad.
+fn card_from_inner(inner: &Quad) -> Option<Quad> {
+    let (a, b) = FRAME_INNER;
+    let h = perspective(&[(a, a), (b, a), (b, b), (a, b)], inner)?;
+    let mut out = [(0.0, 0.0); 4];
+    for (o, p) in out.iter_mut().zip(UNIT) {
+        *o = apply(&h, p)?;
+    }
+    Some(out)
+}
+
+/// The homography (row-major 3×3) taking `from`'s corners to `to`'s.
+pub fn perspective(from: &Quad, to: &Quad) -> Option<[f64; 9]> {
+    let f: Vector<Point2f> = from.iter().map(|p| Point2f::new(p.0, p.1)).collect();
+    let t: Vector<Point2f> = to.iter().map(|p| Point2f::new(p.0, p.1)).collect();
+    let m = imgproc::get_perspective_transform(&f, &t, opencv::core::DECOMP_LU).ok()?;
+    let mut h = [0.0; 9];
+    for (i, v) in h.iter_mut().enumerate() {
+        *v = *m.at_2d::<f64>(i as i32 / 3, i as i32 % 3).ok()?;
+    }
+    h.iter().all(|v| v.is_finite()).then_some(h)
+}
+
+/// `h` applied to a point; None at infinity.
+pub fn apply(h: &[f64; 9], p: (f32, f32)) -> Option<(f32, f32)> {
+    let (x, y) = (p.0 as f64, p.1 as f64);
+    let w = h[6] * x + h[7] * y + h[8];
+    if w.abs() < 1e-9 {
+        return None;
+    }
+    Some((((h[0] * x + h[1] * y + h[2]) / w) as f32, ((h[3] * x + h[4] * y + h[5]) / w) as f32))
+}
+
+/// `q`'s corners starting `turn` places on (the card turned by 90° × turn).
+pub fn turned(q: &Quad, turn: usize) -> Quad {
+    [q[turn % 4], q[(turn + 1) % 4], q[(turn + 2) % 4], q[(turn + 3) % 4]]
+}
