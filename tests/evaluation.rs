@@ -59,7 +59,7 @@ fn the_dataflow_and_the_library_in_process_take_the_same_decisions() {
     let _ = std::fs::remove_dir_all(&out);
     for (scenario, slug) in [("scenarios/su1.yml", "su1"), ("scenarios/su3-2.yml", "su3-2")] {
         let log = eval(&["run", scenario], &out);
-        eval(&["in-process", scenario, "--sweep", "6"], &out);
+        eval(&["in-process", scenario, "--sweep", "0.4"], &out);
         let dataflow = outcomes(&out.join(format!("{slug}.outcomes.csv")));
         let library = outcomes(&out.join(format!("{slug}.in-process.outcomes.csv")));
         assert_eq!(dataflow.len(), N, "{scenario}: the dataflow made {} of {N} selections\n{log}", dataflow.len());

@@ -73,17 +73,32 @@ pub(crate) fn chain_for(root: &Path, yaml: &serde_yaml::Value, s: &Scenario, fps
     })
 }
 
-/// One point of the threshold sweep.
+/// One point of the threshold sweep: the swept setting's value.
 #[derive(Serialize)]
 pub(crate) struct SweepPoint {
-    pub min_inliers: usize,
+    pub value: f64,
     pub sent: usize,
     pub correct: usize,
     pub selections: usize,
 }
 
 /// Runs `scenario` in process; writes `<case>.in-process.{records.jsonl,json}`.
-pub(crate) fn run_case(root: &Path, scenario: &Path, selections: Option<usize>, out: &Path, fps: f64, robot_task_s: f64, sweep: &[usize], extra: &[(String, String, String)]) -> eyre::Result<()> {
+/// The matcher settings the in-process sweep can vary.
+pub(crate) const SWEEPABLE: [&str; 3] = ["MATCH_CARD_MAX_SURROUND", "MATCH_CARD_MIN_FACE", "MATCH_MIN_INLIERS"];
+
+/// `cfg` with the swept setting `key` at `v`.
+pub(crate) fn swept(cfg: &eyerac::matcher::MatcherConfig, key: &str, v: f64) -> eyre::Result<eyerac::matcher::MatcherConfig> {
+    use eyerac::matcher::MatcherConfig;
+    Ok(match key {
+        "MATCH_CARD_MAX_SURROUND" => MatcherConfig { card_max_surround: v, ..cfg.clone() },
+        "MATCH_CARD_MIN_FACE" => MatcherConfig { card_min_face: v, ..cfg.clone() },
+        // With the surround's: the inliers a box needs either way.
+        "MATCH_MIN_INLIERS" if v >= 0.0 && v.fract() == 0.0 => MatcherConfig { min_inliers: v as usize, surround_min_inliers: v as usize, ..cfg.clone() },
+        other => eyre::bail!("cannot sweep {other} = {v}: one of {SWEEPABLE:?} (inliers: whole numbers)"),
+    })
+}
+
+pub(crate) fn run_case(root: &Path, scenario: &Path, selections: Option<usize>, out: &Path, fps: f64, robot_task_s: f64, sweep: (&str, &[f64]), extra: &[(String, String, String)]) -> eyre::Result<()> {
     let mut s = Scenario::load(scenario, &repo_root_of(scenario)).map_err(|e| eyre!(e))?;
     let n = selections.unwrap_or(s.spec.selections as usize);
     let slug = case_slug(&s.spec.name);
@@ -125,8 +140,9 @@ pub(crate) fn run_case(root: &Path, scenario: &Path, selections: Option<usize>, 
             })
         })
         .collect();
-    for &mi in sweep {
-        let cfg = eyerac::matcher::MatcherConfig { min_inliers: mi, surround_min_inliers: mi, ..matcher_cfg.clone() };
+    let (key, values) = sweep;
+    for &v in values {
+        let cfg = swept(&matcher_cfg, key, v)?;
         let (mut sent, mut correct) = (0, 0);
         for (sel, robot_index) in &sels {
             let t = *robot_index as f64 / fps;
@@ -141,12 +157,13 @@ pub(crate) fn run_case(root: &Path, scenario: &Path, selections: Option<usize>, 
                 correct += 1;
             }
         }
-        points.push(SweepPoint { min_inliers: mi, sent, correct, selections: sels.len() });
+        points.push(SweepPoint { value: v, sent, correct, selections: sels.len() });
     }
     let saved = serde_json::json!({
         "summary": summary,
         "asked": n,
         "fps": fps,
+        "swept": key,
         "sweep": points,
         "seconds": started.elapsed().as_secs_f64().round(),
         "command": std::env::args().collect::<Vec<_>>().join(" "),

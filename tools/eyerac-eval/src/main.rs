@@ -59,14 +59,19 @@ enum Cmd {
     /// Run each scenario through `dora run` and score it; then write the report.
     Run(Cases),
     /// The same scenarios through the library code without dora (decisions
-    /// only, no latency), and a sweep of the matcher's inlier threshold over
-    /// the selections made; then the report (with both modes).
+    /// only, no latency), and a sweep of one matcher threshold over the
+    /// selections made; then the report (with both modes).
     InProcess {
         #[command(flatten)]
         cases: Cases,
-        /// Inlier thresholds (MATCH_MIN_INLIERS, with the surround's) to sweep.
-        #[arg(long, value_delimiter = ',', default_value = "4,5,6,7,8,10,12")]
-        sweep: Vec<usize>,
+        /// The setting swept: MATCH_CARD_MAX_SURROUND (the card found by its
+        /// frame: how alike its surround must be), MATCH_CARD_MIN_FACE or
+        /// MATCH_MIN_INLIERS (with the surround's).
+        #[arg(long, default_value = "MATCH_CARD_MAX_SURROUND")]
+        sweep_key: String,
+        /// Its values.
+        #[arg(long, value_delimiter = ',', default_value = "0.2,0.25,0.3,0.35,0.4,0.5,0.6")]
+        sweep: Vec<f64>,
     },
     /// Run one scenario for a long time at camera rate and report memory
     /// per node and every stream's rate and age on arrival over time.
@@ -419,7 +424,9 @@ fn in_process_section(out: &Path) -> eyre::Result<String> {
     let dataflow = load_cases(out).unwrap_or_default();
     let mut series_sent = Vec::new();
     let mut series_ok = Vec::new();
-    let mut sweep_md = String::from("\n### Inlier threshold sweep (in process)\n\nEach selection's primary match again on its own robot frame, with `MATCH_MIN_INLIERS` (and the surround's) at each value: sent % of selections, success % of sent. `threshold.png` plots both.\n\n| case | min inliers | sent % | success % |\n|---|---|---|---|\n");
+    // Saved before the sweep could vary anything else: the inliers.
+    let key = saved.first().and_then(|v| v["swept"].as_str()).unwrap_or("MATCH_MIN_INLIERS").to_string();
+    let mut sweep_md = format!("\n### Threshold sweep (in process): `{key}`\n\nEach selection's primary match again on its own robot frame, with `{key}` at each value: sent % of selections, success % of sent. `threshold.png` plots both.\n\n| case | {key} | sent % | success % |\n|---|---|---|---|\n");
     for v in &saved {
         let s: CaseSummaryView = serde_json::from_value(v["summary"].clone())?;
         let sent = 100.0 * s.sent as f64 / s.measurements.max(1) as f64;
@@ -433,7 +440,7 @@ fn in_process_section(out: &Path) -> eyre::Result<String> {
         md += &format!("| {} | {} | {} | {} | {} | {df} |\n", s.case, s.measurements, f(sent), f(success), s.false_sends);
         let (mut ps, mut po) = (Vec::new(), Vec::new());
         for p in v["sweep"].as_array().into_iter().flatten() {
-            let (mi, sent, correct, n) = (p["min_inliers"].as_f64().unwrap_or(f64::NAN), p["sent"].as_f64().unwrap_or(0.0), p["correct"].as_f64().unwrap_or(0.0), p["selections"].as_f64().unwrap_or(0.0));
+            let (mi, sent, correct, n) = (p["value"].as_f64().or(p["min_inliers"].as_f64()).unwrap_or(f64::NAN), p["sent"].as_f64().unwrap_or(0.0), p["correct"].as_f64().unwrap_or(0.0), p["selections"].as_f64().unwrap_or(0.0));
             let (sp, op) = (100.0 * sent / n.max(1.0), if sent > 0.0 { 100.0 * correct / sent } else { f64::NAN });
             sweep_md += &format!("| {} | {mi} | {} | {} |\n", s.case, f(sp), f(op));
             ps.push((mi, sp));
@@ -452,7 +459,7 @@ fn in_process_section(out: &Path) -> eyre::Result<String> {
     }
     let mut series = series_sent;
     series.extend(series_ok);
-    plot::line_plot(&out.join("threshold.png"), "in process: sent % (of selections) and success % (of sent) against MATCH_MIN_INLIERS", "min inliers", &series)?;
+    plot::line_plot(&out.join("threshold.png"), &format!("in process: sent % (of selections) and success % (of sent) against {key}"), &key, &series)?;
     Ok(md + &sweep_md)
 }
 
@@ -664,10 +671,13 @@ fn main() -> eyre::Result<()> {
             }
             report(&out)
         }
-        Cmd::InProcess { cases: c, sweep } => {
+        Cmd::InProcess { cases: c, sweep_key, sweep } => {
+            for &v in &sweep {
+                inproc::swept(&eyerac::matcher::MatcherConfig::default(), &sweep_key, v)?;
+            }
             let (extra, out) = (parse_envs(&c.envs)?, prepare(&c.out)?);
             for sc in &default_cases(&root, c.scenarios) {
-                inproc::run_case(&root, &sc.canonicalize().wrap_err_with(|| format!("{}", sc.display()))?, c.selections, &out, c.fps, c.robot_task_s, &sweep, &extra)?;
+                inproc::run_case(&root, &sc.canonicalize().wrap_err_with(|| format!("{}", sc.display()))?, c.selections, &out, c.fps, c.robot_task_s, (&sweep_key, &sweep), &extra)?;
             }
             report(&out)
         }

@@ -65,12 +65,59 @@ pub fn find_cards(gray: &Mat, roi: Rect) -> Result<Vec<Quad>, String> {
         if !holds_ink(&contours, &hierarchy, i, &inner)? {
             continue;
         }
+        // The frame's inner edge: dark stroke outside, white card inside.
+        // (The card's outer edge, a white margin against a darker object,
+        // has the stroke inside it instead.)
+        if !frame_inside(&big, &inner)? {
+            continue;
+        }
         let inner = inner.map(|p| (p.0 / k + r.x as f32, p.1 / k + r.y as f32));
         if let Some(card) = card_from_inner(&inner) {
             cards.push(card);
         }
     }
     Ok(cards)
+}
+
+/// Where the frame's stroke and the white inside it are sampled, in card
+/// sides: the stroke spans 1.5–8.5 %, the pictograms start at ~20 %.
+const STROKE_AT: f32 = 0.05;
+const WHITE_AT: f32 = 0.14;
+
+/// Whether `inner` (work pixels) is a frame's inner edge: along its four
+/// sides (their middle 60 %, clear of the rounded corners), the card's
+/// white just inside is clearly brighter than the stroke just outside.
+fn frame_inside(img: &Mat, inner: &Quad) -> Result<bool, String> {
+    let (a, b) = FRAME_INNER;
+    let Some(h) = perspective(&[(a, a), (b, a), (b, b), (a, b)], inner) else { return Ok(false) };
+    let sample = |u: f32, v: f32| -> Result<Option<f32>, String> {
+        let Some((x, y)) = apply(&h, (u, v)) else { return Ok(None) };
+        let (xi, yi) = (x.round() as i32, y.round() as i32);
+        if xi < 0 || yi < 0 || xi >= img.cols() || yi >= img.rows() {
+            return Ok(None);
+        }
+        Ok(Some(*cv(img.at_2d::<u8>(yi, xi))? as f32))
+    };
+    let (mut stroke, mut white) = (Vec::new(), Vec::new());
+    for k in 0..12 {
+        let t = 0.2 + 0.6 * k as f32 / 11.0;
+        for (out, at) in [(&mut stroke, STROKE_AT), (&mut white, WHITE_AT)] {
+            for p in [(t, at), (1.0 - at, t), (t, 1.0 - at), (at, t)] {
+                if let Some(v) = sample(p.0, p.1)? {
+                    out.push(v);
+                }
+            }
+        }
+    }
+    if stroke.len() < 24 || white.len() < 24 {
+        return Ok(false);
+    }
+    let median = |v: &mut Vec<f32>| {
+        v.sort_by(f32::total_cmp);
+        v[v.len() / 2]
+    };
+    let (s, w) = (median(&mut stroke), median(&mut white));
+    Ok(w - s >= 30.0_f32.max(0.25 * w))
 }
 
 /// How many contours enclose contour `i` (RETR_TREE hierarchy).

@@ -725,7 +725,8 @@ fn framed_cards(cfg: &MatcherConfig, cutout: &Cutout, robot: &RobotView, dets: &
     let mut out = Vec::new();
     for &i in of {
         for q in card::find_cards(&robot.gray, grown(&dets.boxes[i], CARD_SEARCH_GROWTH))? {
-            let owner = (0..dets.boxes.len()).max_by(|&a, &b| overlap(&q, &dets.boxes[a]).total_cmp(&overlap(&q, &dets.boxes[b])).then(b.cmp(&a)));
+            // A card on no box belongs to none; ties go to the earlier box.
+            let owner = (0..dets.boxes.len()).filter(|&j| overlap(&q, &dets.boxes[j]) > 0.0).max_by(|&a, &b| overlap(&q, &dets.boxes[a]).total_cmp(&overlap(&q, &dets.boxes[b])).then(b.cmp(&a)));
             if owner != Some(i) {
                 continue;
             }

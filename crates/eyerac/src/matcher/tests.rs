@@ -632,3 +632,54 @@ fn a_card_alike_on_another_object_is_no_send() {
     let d = find_object(&cfg, &c, &look.allowed, &robot.frames[0], &robot.detections, None).unwrap();
     assert_eq!(d.object, Ok(cup));
 }
+
+#[test]
+fn every_catalog_pictogram_is_told_apart_from_every_other_by_its_face() {
+    // A catalog lint as much as a test: the card found by its frame sends
+    // where its pictogram correlates ≥ card_min_face with the cutout's, at
+    // any of four turns. Every pair of framed catalog pictograms, the
+    // user's at 96 px and the robot's at 36 px (blurred as a far camera
+    // sees it), must fall under that, and each must pass against itself.
+    // A new task whose pictogram is too like an existing one fails here.
+    let cfg = MatcherConfig::default();
+    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../..");
+    let catalog = crate::catalog::Catalog::load(&root.join("config/tasks.yml")).unwrap();
+    let framed: Vec<&str> = catalog.tasks.iter().filter(|t| t.pictogram.frame.as_deref() != Some("stop")).map(|t| t.name.as_str()).collect();
+    assert!(framed.len() >= 8, "{framed:?}");
+    let robot_with = |task: &str| {
+        let mut robot = Mat::new_rows_cols_with_default(480, 640, opencv::core::CV_8UC1, opencv::core::Scalar::all(90.0)).unwrap();
+        let mut g = Mat::default();
+        opencv::imgproc::cvt_color_def(&card_mat(task, 36), &mut g, opencv::imgproc::COLOR_BGR2GRAY).unwrap();
+        g.copy_to(&mut Mat::roi_mut(&mut robot, opencv::core::Rect::new(300, 200, 36, 36)).unwrap()).unwrap();
+        let mut blurred = Mat::default();
+        opencv::imgproc::gaussian_blur_def(&robot, &mut blurred, opencv::core::Size::new(3, 3), 0.8).unwrap();
+        blurred
+    };
+    let mut worst_other: (f64, &str, &str) = (f64::MIN, "", "");
+    for user in &framed {
+        let cut = card_mat(user, 96);
+        let mut cut_gray = Mat::default();
+        opencv::imgproc::cvt_color_def(&cut, &mut cut_gray, opencv::imgproc::COLOR_BGR2GRAY).unwrap();
+        let card = BoundingBox { x: 0.0, y: 0.0, width: 96.0, height: 96.0, ..BoundingBox::default() };
+        // The whole cutout is the card: its frame found inside it.
+        let mut padded = Mat::default();
+        opencv::core::copy_make_border(&cut_gray, &mut padded, 16, 16, 16, 16, opencv::core::BORDER_CONSTANT, opencv::core::Scalar::all(90.0)).unwrap();
+        let q = card_in_cutout(&padded, &BoundingBox { x: 16.0, y: 16.0, ..card.clone() }).unwrap().unwrap_or_else(|| panic!("{user}: frame not found in the cutout"));
+        let cutout = Cutout { features: detect(cfg.detector, &cut_gray).unwrap(), card: Some(card), colour: Some(cut), card_quad: Some(q.map(|p| (p.0 - 16.0, p.1 - 16.0))) };
+        for other in &framed {
+            let robot = robot_with(other);
+            let found = card::find_cards(&robot, opencv::core::Rect::new(280, 180, 76, 76)).unwrap();
+            assert_eq!(found.len(), 1, "{other}: {found:?}");
+            let best = (0..4)
+                .filter_map(|t| card::perspective(&cutout.card_quad.unwrap(), &card::turned(&found[0], t)))
+                .map(|h| icon_correlation(&cutout, &robot, &h).unwrap().unwrap_or(f64::MIN))
+                .fold(f64::MIN, f64::max);
+            if user == other {
+                assert!(best >= cfg.card_min_face + 0.03, "{user} against itself: {best:.2}");
+            } else if best > worst_other.0 {
+                worst_other = (best, user, other);
+            }
+        }
+    }
+    assert!(worst_other.0 < cfg.card_min_face - 0.05, "{} and {} correlate at {:.2}", worst_other.1, worst_other.2, worst_other.0);
+}
