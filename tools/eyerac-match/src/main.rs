@@ -80,6 +80,13 @@ enum Cmd {
         /// Surround check's largest colour distance (0: off).
         #[arg(long, value_delimiter = ',', default_value = "0")]
         surround: Vec<f64>,
+        /// The card found by its frame: the pictogram correlation it needs
+        /// (0: cards not used; they need the surround check on).
+        #[arg(long, value_delimiter = ',', default_value = "0.9")]
+        card_face: Vec<f64>,
+        /// The card found by its frame: its largest surround distance.
+        #[arg(long, value_delimiter = ',', default_value = "0.4")]
+        card_surround: Vec<f64>,
     },
 }
 
@@ -327,7 +334,13 @@ fn main() -> eyre::Result<()> {
         Cmd::Table3 { repeats } => table3(repeats),
         Cmd::Stages { scenarios, selections } => stages(&scenarios, selections),
         Cmd::Su { scenarios, selections, detail } => su(&scenarios, selections, &variants(), detail),
-        Cmd::Calibrate { scenarios, selections, ratio, min_matches, min_inliers, cutout_scale, mask_pictogram, min_object_inliers, surround } => {
+        Cmd::Calibrate { scenarios, selections, ratio, min_matches, min_inliers, cutout_scale, mask_pictogram, min_object_inliers, surround, card_face, card_surround } => {
+            let mut cards = Vec::new();
+            for &f in &card_face {
+                for &cs in &card_surround {
+                    cards.push((f, cs));
+                }
+            }
             let mut grid = Vec::new();
             for &r in &ratio {
                 for &mm in &min_matches {
@@ -335,7 +348,7 @@ fn main() -> eyre::Result<()> {
                         for &sc in &cutout_scale {
                             for &mask in &mask_pictogram {
                                 for &mo in &min_object_inliers {
-                                    for &sd in &surround {
+                                    for (&sd, &(face, card_surround)) in surround.iter().flat_map(|sd| cards.iter().map(move |c| (sd, c))) {
                                         let cfg = MatcherConfig {
                                             ratio: r,
                                             min_matches: mm,
@@ -345,9 +358,11 @@ fn main() -> eyre::Result<()> {
                                             mask_pictogram: mask,
                                             min_object_inliers: mo,
                                             surround_max_distance: sd,
+                                            card_min_face: face,
+                                            card_max_surround: card_surround,
                                             ..MatcherConfig::default()
                                         };
-                                        let name = format!("ratio {r} inl {mi} cut {sc} mask {} off-card {mo} surround {sd}", if mask { "on" } else { "off" });
+                                        let name = format!("ratio {r} inl {mi} cut {sc} mask {} off-card {mo} surround {sd} card {face}/{card_surround}", if mask { "on" } else { "off" });
                                         grid.push((name, cfg, sc, Confirmation::SINGLE));
                                     }
                                 }

@@ -7,12 +7,18 @@
 //! - **in-the-wild** (no allowed box, or comparative rejects): the cutout
 //!   against the whole robot image, seeded k-means (k = boxes + 1) on the
 //!   matched keypoints, the largest cluster's box — gated, never ungated;
-//! - **geometric verification**: RANSAC homography inliers between cutout
-//!   and robot keypoints as the decision score, so that a few chance matches
-//!   between different scenes do not send a task (the paper's SU3).
+//! - **the card found by its frame** (`card`): where a robot box carries a
+//!   card showing the cutout's pictogram, placed exactly by the card's own
+//!   black frame, the card whose surround looks most like the cutout's
+//!   decides (clearly ahead of any other card alike), its box still needing
+//!   the paper's matches;
+//! - **geometric verification** (where no such card is found): RANSAC
+//!   homography inliers between cutout and robot keypoints as the decision
+//!   score, so that a few chance matches between different scenes do not
+//!   send a task (the paper's SU3), then the card's surround and face.
 //!
-//! The pictogram itself is masked out of the cutout by default: the same
-//! card exists in many places (SU3.1), its object does not.
+//! The same card exists in many places (SU3.1), its object does not: no
+//! decision rests on the card's pictogram alone.
 
 pub mod card;
 pub mod confirm;
@@ -148,10 +154,11 @@ pub struct Decision {
     pub method: Option<MatchMethod>,
     pub good_matches: u32,
     pub inliers: u32,
-    /// What decided: inliers when verifying, else good matches.
+    /// What decided: the pictogram's correlation where a card found by its
+    /// frame decided; else inliers when verifying, else good matches.
     pub score: f64,
-    /// The pictogram card in the robot image (TL, TR, BR, BL), where an
-    /// accepted box's homography places it.
+    /// The pictogram card in the robot image (TL, TR, BR, BL), where it was
+    /// found by its frame or an accepted box's homography places it.
     pub card: Option<[[f32; 2]; 4]>,
 }
 

@@ -651,7 +651,8 @@ pub struct MatchResult {
     pub score: f64,
     pub robot_frame: FrameRef,
     /// The object's pictogram card in the robot image (TL, TR, BR, BL
-    /// pixels), where the matcher's homography placed it: not the object's
+    /// pixels), where the matcher found it by its frame or its verified
+    /// homography placed it: not the object's
     /// surface, so the localizer leaves its depth out.
     pub card: Option<[[f32; 2]; 4]>,
     /// Which build of the matcher, loaded when, decided (as `Selection::producer`).
