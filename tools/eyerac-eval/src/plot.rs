@@ -126,10 +126,12 @@ pub fn line_plot(path: &Path, title: &str, x_label: &str, series: &[(String, Vec
                 imgproc::circle(&mut img, at(only.0, only.1), 3, c, imgproc::FILLED, imgproc::LINE_AA, 0)?;
             }
         }
+        // Axes under 10 (a distance threshold of 0.4) need decimals.
+        let tick = |v: f64, top: f64| if top < 10.0 { format!("{v:.2}") } else { format!("{v:.0}") };
         for i in 0..=5 {
             let f = i as f64 / 5.0;
-            text(&mut img, &format!("{:.0}", x1 * f), LEFT + (plot_w as f64 * f) as i32 - 10, h - BOTTOM + 20, 0.45, black)?;
-            text(&mut img, &format!("{:.0}", y1 * f), 5, h - BOTTOM - (plot_h as f64 * f) as i32 + 5, 0.45, black)?;
+            text(&mut img, &tick(x1 * f, x1), LEFT + (plot_w as f64 * f) as i32 - 10, h - BOTTOM + 20, 0.45, black)?;
+            text(&mut img, &tick(y1 * f, y1), 5, h - BOTTOM - (plot_h as f64 * f) as i32 + 5, 0.45, black)?;
         }
     }
     for (k, (name, _)) in series.iter().enumerate() {

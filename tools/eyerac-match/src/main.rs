@@ -299,10 +299,10 @@ fn stages(paths: &[PathBuf], n: usize) -> eyre::Result<()> {
         let mut robot_gray = Mat::default();
         opencv::imgproc::cvt_color_def(frame, &mut robot_gray, opencv::imgproc::COLOR_BGR2GRAY)?;
         let (mut cut, mut crops, mut whole, mut total) = (Vec::new(), Vec::new(), Vec::new(), Vec::new());
-        let mut sizes = Vec::new();
+        let mut sizes: Vec<(u32, u32)> = Vec::new();
         for (i, &t) in look_times(&s, n).iter().enumerate() {
             let Some(look) = user_view(&s, i as u64, t).map_err(|e| eyre!(e))?.and_then(|v| v.look(default_scale())) else { continue };
-            sizes.push(format!("{}x{}", look.cutout.width, look.cutout.height));
+            sizes.push((look.cutout.width, look.cutout.height));
             let t0 = Instant::now();
             cutout_of_image(&cfg, &look.cutout, Some(&look.card)).map_err(|e| eyre!(e))?;
             cut.push(t0.elapsed().as_secs_f64() * 1e3);
@@ -319,8 +319,9 @@ fn stages(paths: &[PathBuf], n: usize) -> eyre::Result<()> {
             find_object(&cfg, &f, &look.allowed, frame, &robot.detections, None).map_err(|e| eyre!(e))?;
             total.push(t0.elapsed().as_secs_f64() * 1e3);
         }
-        sizes.dedup();
-        println!("\n{} ({}x{} robot frame; cutouts {})", s.spec.name, frame.cols(), frame.rows(), sizes.join(" "));
+        let span = |v: Vec<u32>| format!("{}–{}", v.iter().min().unwrap_or(&0), v.iter().max().unwrap_or(&0));
+        let (ws, hs) = sizes.into_iter().unzip();
+        println!("\n{} ({}x{} robot frame; cutouts {} × {} px)", s.spec.name, frame.cols(), frame.rows(), span(ws), span(hs));
         println!("  cutout features          {}", p50_p95(&mut cut));
         println!("  one candidate crop       {}", p50_p95(&mut crops));
         println!("  whole frame, in the wild {}", p50_p95(&mut whole));
