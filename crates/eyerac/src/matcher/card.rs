@@ -17,9 +17,12 @@ use super::features::cv;
 /// region's top-left.
 pub type Quad = [(f32, f32); 4];
 
-/// The frame's inner edge, in card sides (scene::pictogram: a stroke of 7
-/// centred on a 90-wide square at 5, in a 100-wide card).
-pub const FRAME_INNER: (f32, f32) = (0.085, 0.915);
+/// The frame's inner edge, in card sides (scene::pictogram's frame).
+pub const FRAME_INNER: (f32, f32) = {
+    use crate::scene::pictogram::{FRAME_INSET, FRAME_STROKE};
+    let inner = (FRAME_INSET + FRAME_STROKE / 2.0) / 100.0;
+    (inner as f32, (1.0 - inner) as f32)
+};
 
 /// The card in its own units (sides of 1), clockwise from the top-left.
 pub const UNIT: Quad = [(0.0, 0.0), (1.0, 0.0), (1.0, 1.0), (0.0, 1.0)];
@@ -80,9 +83,13 @@ pub fn find_cards(gray: &Mat, roi: Rect) -> Result<Vec<Quad>, String> {
 }
 
 /// Where the frame's stroke and the white inside it are sampled, in card
-/// sides: the stroke spans 1.5–8.5 %, the pictograms start at ~20 %.
-const STROKE_AT: f32 = 0.05;
-const WHITE_AT: f32 = 0.14;
+/// sides: the stroke's middle, and halfway from its inner edge to where
+/// the pictograms start (~20 %).
+const STROKE_AT: f32 = {
+    use crate::scene::pictogram::FRAME_INSET;
+    (FRAME_INSET / 100.0) as f32
+};
+const WHITE_AT: f32 = (FRAME_INNER.0 + 0.2) / 2.0;
 
 /// Whether `inner` (work pixels) is a frame's inner edge: along its four
 /// sides (their middle 60 %, clear of the rounded corners), the card's

@@ -7,6 +7,12 @@ use std::path::Path;
 use super::texture::Texture;
 use crate::catalog::{Catalog, Task};
 
+/// The black frame of every task's card, in the card's 100 units: a
+/// square inset this far from the card's edge, drawn with this stroke
+/// (centred on it). The matcher finds cards by this frame (matcher::card).
+pub const FRAME_INSET: f64 = 5.0;
+pub const FRAME_STROKE: f64 = 7.0;
+
 /// Side of a rendered pictogram texture, pixels.
 pub const TEXTURE_SIZE: u32 = 256;
 
@@ -37,7 +43,11 @@ pub fn group(task: &Task, icons_dir: &Path) -> Result<String, String> {
         (format!("<rect width=\"100\" height=\"100\" fill=\"#ffffff\"/><polygon points=\"{}\" fill=\"#c8102e\"/>", pts.join(" ")), "#ffffff")
     } else {
         (
-            "<rect width=\"100\" height=\"100\" fill=\"#ffffff\"/><rect x=\"5\" y=\"5\" width=\"90\" height=\"90\" rx=\"9\" fill=\"none\" stroke=\"#000000\" stroke-width=\"7\"/>".to_string(),
+            format!(
+                "<rect width=\"100\" height=\"100\" fill=\"#ffffff\"/><rect x=\"{i}\" y=\"{i}\" width=\"{s}\" height=\"{s}\" rx=\"9\" fill=\"none\" stroke=\"#000000\" stroke-width=\"{FRAME_STROKE}\"/>",
+                i = FRAME_INSET,
+                s = 100.0 - 2.0 * FRAME_INSET
+            ),
             "#000000",
         )
     };
