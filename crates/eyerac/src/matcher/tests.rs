@@ -272,11 +272,7 @@ fn the_surround_check_stops_the_same_card_on_another_object() {
     let unchecked = MatcherConfig { surround_max_distance: 0.0, min_inliers: cfg.surround_min_inliers, ..cfg.clone() };
     // Same scene: the check lets correct sends through, never a wrong one.
     let (robot, looks) = su_case("scenarios/su1.yml", 6);
-    let robot_truth = {
-        use crate::scene::scenario::{Scenario, repo_root_of};
-        let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../scenarios/su1.yml");
-        Scenario::load(&path, &repo_root_of(&path)).unwrap().render_robot(0, 0.0).unwrap().truth
-    };
+    let (_, robot_truth) = robot_truth("scenarios/su1.yml");
     let (mut sent, mut placed) = (0, 0);
     for look in &looks {
         let (got, d) = decide(&cfg, look, &robot, 0);
