@@ -82,7 +82,6 @@ pub(crate) struct SweepPoint {
     pub selections: usize,
 }
 
-/// Runs `scenario` in process; writes `<case>.in-process.{records.jsonl,json}`.
 /// The matcher settings the in-process sweep can vary.
 pub(crate) const SWEEPABLE: [&str; 3] = ["MATCH_CARD_MAX_SURROUND", "MATCH_CARD_MIN_FACE", "MATCH_MIN_INLIERS"];
 
@@ -98,6 +97,7 @@ pub(crate) fn swept(cfg: &eyerac::matcher::MatcherConfig, key: &str, v: f64) -> 
     })
 }
 
+/// Runs `scenario` in process; writes `<case>.in-process.{records.jsonl,json}`.
 pub(crate) fn run_case(root: &Path, scenario: &Path, selections: Option<usize>, out: &Path, fps: f64, robot_task_s: f64, sweep: (&str, &[f64]), extra: &[(String, String, String)]) -> eyre::Result<()> {
     let mut s = Scenario::load(scenario, &repo_root_of(scenario)).map_err(|e| eyre!(e))?;
     let n = selections.unwrap_or(s.spec.selections as usize);
