@@ -829,10 +829,21 @@ fn comparative(cfg: &MatcherConfig, cutout: &Cutout, robot: &RobotView, dets: &D
 }
 
 /// A card decision held to the paper's rule: ≥ `min_matches` ratio-test
-/// matches between the cutout and the chosen box.
+/// matches between the cutout and the chosen box, grown to hold its card
+/// (the cutout holds the card and its object; a fork's card stands half
+/// out of the fork's box).
 fn with_matches(cfg: &MatcherConfig, cutout: &Cutout, robot: &RobotView, dets: &Detections, d: Decision) -> Result<Decision, String> {
     let Ok(i) = d.object else { return Ok(d) };
-    let good = match crop_features(cfg, &robot.gray, &dets.boxes[i])? {
+    let b = &dets.boxes[i];
+    let region = match &d.card {
+        Some(q) => {
+            let (x0, x1) = q.iter().fold((b.x, b.x + b.width), |(lo, hi), p| (lo.min(p[0]), hi.max(p[0])));
+            let (y0, y1) = q.iter().fold((b.y, b.y + b.height), |(lo, hi), p| (lo.min(p[1]), hi.max(p[1])));
+            BoundingBox { x: x0, y: y0, width: x1 - x0, height: y1 - y0, ..b.clone() }
+        }
+        None => b.clone(),
+    };
+    let good = match crop_features(cfg, &robot.gray, &region)? {
         Some((f, _, _)) => ratio_matches(cfg.matcher, cfg.detector, &cutout.features, &f, cfg.ratio)?.len(),
         None => 0,
     };

@@ -574,6 +574,11 @@ fn a_card_found_by_its_frame_decides_and_is_placed_exactly() {
         cups += 1;
     }
     assert!(cups >= 3 && by_matches < cups, "{cups} cup looks, {by_matches} sent by matches alone");
+    // The fork's card stands at its foot, half out of the fork's box: the
+    // paper's ≥ 5 matches are counted on the box grown to hold its card
+    // (the white fork alone gives 1–4).
+    let forks: Vec<_> = looks.iter().filter(|l| l.object_id == "fork-1").map(|l| decide(&cfg, l, &robot, 0).0).collect();
+    assert!(forks.len() >= 3 && forks.iter().filter(|g| g.as_deref() == Some("fork-1")).count() >= 2 && forks.iter().all(|g| g.as_deref().is_none_or(|id| id == "fork-1")), "{forks:?}");
     // One card on three objects: every send is the object looked at; a
     // look whose own card cannot be used is refused, not given to the
     // object whose surround comes nearest.
