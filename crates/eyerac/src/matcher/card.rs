@@ -144,14 +144,13 @@ const MIN_INK_SHARE: f64 = 0.04;
 /// Whether the hole `i` (a frame's inside, `inner`) holds dark shapes away
 /// from its border: its pictogram.
 fn holds_ink(contours: &Vector<Vector<Point>>, hierarchy: &Vector<opencv::core::Vec4i>, i: usize, inner: &Quad) -> Result<bool, String> {
-    let area = |q: &Quad| (0..4).map(|j| q[j].0 * q[(j + 1) % 4].1 - q[(j + 1) % 4].0 * q[j].1).sum::<f32>().abs() as f64 / 2.0;
     let mut ink = 0.0;
     let mut child = cv(hierarchy.get(i))?[2];
     while child >= 0 {
         ink += cv(imgproc::contour_area(&cv(contours.get(child as usize))?, false))?;
         child = cv(hierarchy.get(child as usize))?[0];
     }
-    Ok(ink >= MIN_INK_SHARE * area(inner))
+    Ok(ink >= MIN_INK_SHARE * signed_area(inner).abs() as f64)
 }
 
 /// A contour as a convex quadrilateral of sides ≥ `min_side` whose shortest
@@ -167,10 +166,11 @@ fn quad_of(c: &Vector<Point>, min_side: f32) -> Result<Option<Quad>, String> {
     if approx.len() != 4 || !cv(imgproc::is_contour_convex(&approx))? {
         return Ok(None);
     }
-    let mut q: Vec<(f32, f32)> = approx.iter().map(|p| (p.x as f32, p.y as f32)).collect();
-    // Clockwise on screen (y down) is a positive shoelace sum.
-    let signed: f32 = (0..4).map(|i| q[i].0 * q[(i + 1) % 4].1 - q[(i + 1) % 4].0 * q[i].1).sum();
-    if signed < 0.0 {
+    let mut q: Quad = [(0.0, 0.0); 4];
+    for (c, p) in q.iter_mut().zip(approx.iter()) {
+        *c = (p.x as f32, p.y as f32);
+    }
+    if signed_area(&q) < 0.0 {
         q.reverse();
     }
     let sides: Vec<f32> = (0..4).map(|i| (q[(i + 1) % 4].0 - q[i].0).hypot(q[(i + 1) % 4].1 - q[i].1)).collect();
@@ -214,6 +214,16 @@ pub fn apply(h: &[f64; 9], p: (f32, f32)) -> Option<(f32, f32)> {
         return None;
     }
     Some((((h[0] * x + h[1] * y + h[2]) / w) as f32, ((h[3] * x + h[4] * y + h[5]) / w) as f32))
+}
+
+/// Signed area (shoelace): positive for corners clockwise on screen (y down).
+pub fn signed_area(q: &Quad) -> f32 {
+    (0..4).map(|i| q[i].0 * q[(i + 1) % 4].1 - q[(i + 1) % 4].0 * q[i].1).sum::<f32>() / 2.0
+}
+
+/// The quad's bounds: (x0, y0, x1, y1).
+pub fn bounds(q: &Quad) -> (f32, f32, f32, f32) {
+    q.iter().fold((f32::MAX, f32::MAX, f32::MIN, f32::MIN), |(x0, y0, x1, y1), p| (x0.min(p.0), y0.min(p.1), x1.max(p.0), y1.max(p.1)))
 }
 
 /// `q`'s corners starting `turn` places on (the card turned by 90° × turn).

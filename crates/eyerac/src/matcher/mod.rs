@@ -268,11 +268,9 @@ pub fn cutout_features(cfg: &MatcherConfig, cutout: &Mat, pictogram: Option<&Bou
 /// the box may be tight), the one covering most of the box; None where no
 /// frame is found or none covers half the box.
 fn card_in_cutout(cutout: &Mat, p: &BoundingBox) -> Result<Option<card::Quad>, String> {
-    let g = 0.15 * p.width.max(p.height);
-    let roi = Rect::new((p.x - g).floor() as i32, (p.y - g).floor() as i32, (p.width + 2.0 * g).ceil() as i32, (p.height + 2.0 * g).ceil() as i32);
-    let area = |q: &card::Quad| (0..4).map(|i| q[i].0 * q[(i + 1) % 4].1 - q[(i + 1) % 4].0 * q[i].1).sum::<f32>() / 2.0;
+    let area = card::signed_area;
     let box_area = p.width * p.height;
-    Ok(card::find_cards(cutout, roi)?
+    Ok(card::find_cards(cutout, grown(p, 0.15))?
         .into_iter()
         .filter(|q| {
             let a = area(q);
@@ -349,7 +347,7 @@ fn place_quad(h: &[f64; 9], q: &[(f32, f32); 4]) -> Result<[(f32, f32); 4], Stri
     for (to, from) in r.iter_mut().zip(q) {
         *to = card::apply(h, *from).ok_or("the card's homography is degenerate")?;
     }
-    let signed = (0..4).map(|i| r[i].0 * r[(i + 1) % 4].1 - r[(i + 1) % 4].0 * r[i].1).sum::<f32>() / 2.0;
+    let signed = card::signed_area(&r);
     let turns = (0..4).all(|i| {
         let (a, b, c) = (r[i], r[(i + 1) % 4], r[(i + 2) % 4]);
         (b.0 - a.0) * (c.1 - b.1) - (b.1 - a.1) * (c.0 - b.0) > 0.0
@@ -370,8 +368,7 @@ fn card_in_robot(cutout: &Cutout, h: Option<&[f64; 9]>) -> Option<[[f32; 2]; 4]>
 /// bgr8 image, and its pixel count; only the ring's bounds are converted
 /// (a whole 640×480 frame per card took milliseconds).
 fn ring_histogram(bgr: &Mat, outer: &[(f32, f32); 4], inner: &[(f32, f32); 4]) -> Result<(Mat, i32), String> {
-    let (x0, x1) = outer.iter().fold((f32::MAX, f32::MIN), |(lo, hi), p| (lo.min(p.0), hi.max(p.0)));
-    let (y0, y1) = outer.iter().fold((f32::MAX, f32::MIN), |(lo, hi), p| (lo.min(p.1), hi.max(p.1)));
+    let (x0, y0, x1, y1) = card::bounds(outer);
     let (x0, y0) = ((x0.floor() as i32).max(0), (y0.floor() as i32).max(0));
     let (x1, y1) = ((x1.ceil() as i32 + 1).min(bgr.cols()), (y1.ceil() as i32 + 1).min(bgr.rows()));
     if x1 <= x0 || y1 <= y0 {
@@ -717,8 +714,7 @@ fn grown(b: &BoundingBox, g: f32) -> Rect {
 
 /// Overlap of a quad's bounds with a box, px².
 fn overlap(q: &card::Quad, b: &BoundingBox) -> f32 {
-    let (x0, x1) = q.iter().fold((f32::MAX, f32::MIN), |(lo, hi), p| (lo.min(p.0), hi.max(p.0)));
-    let (y0, y1) = q.iter().fold((f32::MAX, f32::MIN), |(lo, hi), p| (lo.min(p.1), hi.max(p.1)));
+    let (x0, y0, x1, y1) = card::bounds(q);
     let w = (x1.min(b.x + b.width) - x0.max(b.x)).max(0.0);
     let h = (y1.min(b.y + b.height) - y0.max(b.y)).max(0.0);
     w * h
@@ -837,8 +833,8 @@ fn with_matches(cfg: &MatcherConfig, cutout: &Cutout, robot: &RobotView, dets: &
     let b = &dets.boxes[i];
     let region = match &d.card {
         Some(q) => {
-            let (x0, x1) = q.iter().fold((b.x, b.x + b.width), |(lo, hi), p| (lo.min(p[0]), hi.max(p[0])));
-            let (y0, y1) = q.iter().fold((b.y, b.y + b.height), |(lo, hi), p| (lo.min(p[1]), hi.max(p[1])));
+            let (qx0, qy0, qx1, qy1) = card::bounds(&q.map(|p| (p[0], p[1])));
+            let (x0, y0, x1, y1) = (qx0.min(b.x), qy0.min(b.y), qx1.max(b.x + b.width), qy1.max(b.y + b.height));
             BoundingBox { x: x0, y: y0, width: x1 - x0, height: y1 - y0, ..b.clone() }
         }
         None => b.clone(),
