@@ -12,7 +12,7 @@ use clap::{Parser, Subcommand};
 use eyerac::matcher::features::{Detector, MatcherKind, detect, ratio_matches};
 use eyerac::matcher::confirm::{Confirmation, verdict};
 use eyerac::matcher::eval::{look_times, oracle_robot, user_view};
-use eyerac::matcher::{MatcherConfig, Verification, cutout_of_image, find_object, gray};
+use eyerac::matcher::{MatcherConfig, Verification, cutout_of_image, find_object, find_object_in_image, gray};
 use eyerac::scene::scenario::{Scenario, repo_root_of};
 use eyerac::scene::texture::OPENCV_DATA;
 use eyerac::schema::MatchResult;
@@ -48,7 +48,9 @@ enum Cmd {
     },
     /// Times the matcher's stages on SU looks (default settings, oracle
     /// boxes): the cutout's features, each candidate crop's, the
-    /// whole-frame features of the in-the-wild fallback, and the decision.
+    /// whole-frame features of the in-the-wild fallback, and the decision,
+    /// stage after stage on one thread and as the operator takes it (the
+    /// cutout's features on a second thread); fails if the two differ.
     Stages {
         #[arg(num_args = 1.., default_values = ["scenarios/su1.yml", "scenarios/su2.yml"])]
         scenarios: Vec<PathBuf>,
@@ -298,34 +300,49 @@ fn stages(paths: &[PathBuf], n: usize) -> eyre::Result<()> {
         let frame = &robot.frames[0];
         let mut robot_gray = Mat::default();
         opencv::imgproc::cvt_color_def(frame, &mut robot_gray, opencv::imgproc::COLOR_BGR2GRAY)?;
-        let (mut cut, mut crops, mut whole, mut total) = (Vec::new(), Vec::new(), Vec::new(), Vec::new());
+        let (mut cut, mut crops, mut matching, mut whole, mut serial, mut total) = (Vec::new(), Vec::new(), Vec::new(), Vec::new(), Vec::new(), Vec::new());
         let mut sizes: Vec<(u32, u32)> = Vec::new();
         for (i, &t) in look_times(&s, n).iter().enumerate() {
             let Some(look) = user_view(&s, i as u64, t).map_err(|e| eyre!(e))?.and_then(|v| v.look(default_scale())) else { continue };
             sizes.push((look.cutout.width, look.cutout.height));
             let t0 = Instant::now();
-            cutout_of_image(&cfg, &look.cutout, Some(&look.card)).map_err(|e| eyre!(e))?;
+            let c = cutout_of_image(&cfg, &look.cutout, Some(&look.card)).map_err(|e| eyre!(e))?;
             cut.push(t0.elapsed().as_secs_f64() * 1e3);
             for b in robot.detections.boxes.iter().filter(|b| look.allowed.contains(&b.label)) {
                 let t0 = Instant::now();
-                eyerac::matcher::crop_features(&cfg, &robot_gray, b).map_err(|e| eyre!(e))?;
+                let f = eyerac::matcher::crop_features(&cfg, &robot_gray, b).map_err(|e| eyre!(e))?;
                 crops.push(t0.elapsed().as_secs_f64() * 1e3);
+                if let Some((f, _, _)) = f {
+                    let t0 = Instant::now();
+                    ratio_matches(cfg.matcher, cfg.detector, &c.features, &f, cfg.ratio).map_err(|e| eyre!(e))?;
+                    matching.push(t0.elapsed().as_secs_f64() * 1e3);
+                }
             }
             let t0 = Instant::now();
             eyerac::matcher::frame_features(&cfg, &robot_gray).map_err(|e| eyre!(e))?;
             whole.push(t0.elapsed().as_secs_f64() * 1e3);
+            // One thread, stage after stage; then as the matcher operator
+            // decides, the cutout's features beside the robot side.
             let t0 = Instant::now();
             let f = cutout_of_image(&cfg, &look.cutout, Some(&look.card)).map_err(|e| eyre!(e))?;
-            find_object(&cfg, &f, &look.allowed, frame, &robot.detections, None).map_err(|e| eyre!(e))?;
+            let one = find_object(&cfg, &f, &look.allowed, frame, &robot.detections, None).map_err(|e| eyre!(e))?;
+            serial.push(t0.elapsed().as_secs_f64() * 1e3);
+            let t0 = Instant::now();
+            let two = find_object_in_image(&cfg, &look.cutout, Some(&look.card), &look.allowed, frame, &robot.detections, None).map_err(|e| eyre!(e))?;
             total.push(t0.elapsed().as_secs_f64() * 1e3);
+            if one != two {
+                return Err(eyre!("look {i}: the two ways decided differently: {one:?} / {two:?}"));
+            }
         }
         let span = |v: Vec<u32>| format!("{}–{}", v.iter().min().unwrap_or(&0), v.iter().max().unwrap_or(&0));
         let (ws, hs) = sizes.into_iter().unzip();
         println!("\n{} ({}x{} robot frame; cutouts {} × {} px)", s.spec.name, frame.cols(), frame.rows(), span(ws), span(hs));
         println!("  cutout features          {}", p50_p95(&mut cut));
         println!("  one candidate crop       {}", p50_p95(&mut crops));
+        println!("  its FLANN ratio matches  {}", p50_p95(&mut matching));
         println!("  whole frame, in the wild {}", p50_p95(&mut whole));
-        println!("  selection, all stages    {}", p50_p95(&mut total));
+        println!("  selection, one thread    {}", p50_p95(&mut serial));
+        println!("  selection, as operator   {}", p50_p95(&mut total));
     }
     Ok(())
 }

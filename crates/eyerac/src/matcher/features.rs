@@ -68,6 +68,10 @@ pub struct Features {
 }
 
 impl Features {
+    /// No keypoints: what an empty image gives.
+    pub fn empty() -> Self {
+        Self { keypoints: Vector::new(), descriptors: Mat::default() }
+    }
     pub fn len(&self) -> usize {
         self.keypoints.len()
     }
@@ -83,8 +87,7 @@ impl Features {
 /// Detects and describes features of an 8-bit gray image.
 pub fn detect(det: Detector, gray: &Mat) -> Result<Features, String> {
     let mut f = det.create()?;
-    let mut keypoints = Vector::<KeyPoint>::new();
-    let mut descriptors = Mat::default();
+    let Features { mut keypoints, mut descriptors } = Features::empty();
     if gray.rows() > 0 && gray.cols() > 0 {
         cv(f.detect_and_compute(gray, &Mat::default(), &mut keypoints, &mut descriptors, false))?;
     }

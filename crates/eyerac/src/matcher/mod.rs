@@ -26,6 +26,10 @@ pub mod eval;
 pub mod features;
 pub mod service;
 
+use std::cell::RefCell;
+use std::collections::HashMap;
+use std::rc::Rc;
+
 use linfa::traits::{Fit, Predict};
 use ndarray::Array2;
 use opencv::core::{DMatch, Mat, Point2f, Rect, Vector};
@@ -242,26 +246,37 @@ impl Cutout {
 /// Features of the cutout; the pictogram's keypoints are dropped when the
 /// configuration masks it (`pictogram` in cutout pixels).
 pub fn cutout_features(cfg: &MatcherConfig, cutout: &Mat, pictogram: Option<&BoundingBox>) -> Result<Cutout, String> {
-    let f = detect(cfg.detector, cutout)?;
-    let card_quad = match pictogram {
-        Some(p) => card_in_cutout(cutout, p)?,
-        None => None,
-    };
-    let c = Cutout { features: f, card: pictogram.cloned(), colour: None, card_quad };
-    if !cfg.mask_pictogram || c.card.is_none() {
-        return Ok(c);
+    Cutout::card_of(cutout, pictogram)?.with_features(cfg, detect(cfg.detector, cutout)?)
+}
+
+impl Cutout {
+    /// The cutout before its features: where its card is.
+    fn card_of(cutout: &Mat, pictogram: Option<&BoundingBox>) -> Result<Self, String> {
+        let card_quad = match pictogram {
+            Some(p) => card_in_cutout(cutout, p)?,
+            None => None,
+        };
+        Ok(Cutout { features: Features::empty(), card: pictogram.cloned(), colour: None, card_quad })
     }
-    let mut keep_k = Vector::new();
-    let mut keep_d = Mat::default();
-    for i in 0..c.features.len() {
-        let (x, y) = c.features.point(i)?;
-        if c.on_card(x, y) {
-            continue;
+
+    /// With its features `f`, less the card's where the configuration
+    /// masks it.
+    fn with_features(self, cfg: &MatcherConfig, f: Features) -> Result<Self, String> {
+        let c = Cutout { features: f, ..self };
+        if !cfg.mask_pictogram || c.card.is_none() {
+            return Ok(c);
         }
-        keep_k.push(cv(c.features.keypoints.get(i))?);
-        cv(keep_d.push_back(&cv(c.features.descriptors.row(i as i32))?))?;
+        let mut kept = Features::empty();
+        for i in 0..c.features.len() {
+            let (x, y) = c.features.point(i)?;
+            if c.on_card(x, y) {
+                continue;
+            }
+            kept.keypoints.push(cv(c.features.keypoints.get(i))?);
+            cv(kept.descriptors.push_back(&cv(c.features.descriptors.row(i as i32))?))?;
+        }
+        Ok(Cutout { features: kept, ..c })
     }
-    Ok(Cutout { features: Features { keypoints: keep_k, descriptors: keep_d }, card: c.card, colour: None, card_quad: c.card_quad })
 }
 
 /// The card found by its frame inside the pictogram's box (grown a little:
@@ -322,20 +337,40 @@ fn verify(cfg: &MatcherConfig, cutout: &Cutout, src: &[(f32, f32)], dst: &[(f32,
 }
 
 /// The robot image as the matcher needs it: gray for features, colour (when
-/// given a bgr8 image) for the surround check.
+/// given a bgr8 image) for the surround check; and what one decision would
+/// otherwise compute twice (the card rule is tried in comparative, then in
+/// the wild; the cutout's features are detected beside it). A view serves
+/// one cutout: its framed cards were turned and compared to that cutout's.
 struct RobotView<'a> {
     gray: std::borrow::Cow<'a, Mat>,
     colour: Option<&'a Mat>,
+    /// Each box's framed cards, by box index.
+    framed: RefCell<HashMap<usize, Vec<FramedCard>>>,
+    /// Features of robot crops, by region (its bits).
+    crops: RefCell<HashMap<[u32; 4], Rc<Option<(Features, f32, f32)>>>>,
 }
 
 impl<'a> RobotView<'a> {
     fn of(robot: &'a Mat) -> Result<Self, String> {
-        if robot.channels() != 3 {
-            return Ok(Self { gray: std::borrow::Cow::Borrowed(robot), colour: None });
+        let (gray, colour) = if robot.channels() != 3 {
+            (std::borrow::Cow::Borrowed(robot), None)
+        } else {
+            let mut g = Mat::default();
+            cv(opencv::imgproc::cvt_color_def(robot, &mut g, opencv::imgproc::COLOR_BGR2GRAY))?;
+            (std::borrow::Cow::Owned(g), Some(robot))
+        };
+        Ok(Self { gray, colour, framed: RefCell::default(), crops: RefCell::default() })
+    }
+
+    /// `crop_features` of region `b`, once per region.
+    fn crop(&self, cfg: &MatcherConfig, b: &BoundingBox) -> Result<Rc<Option<(Features, f32, f32)>>, String> {
+        let key = [b.x, b.y, b.width, b.height].map(f32::to_bits);
+        if let Some(f) = self.crops.borrow().get(&key) {
+            return Ok(f.clone());
         }
-        let mut g = Mat::default();
-        cv(opencv::imgproc::cvt_color_def(robot, &mut g, opencv::imgproc::COLOR_BGR2GRAY))?;
-        Ok(Self { gray: std::borrow::Cow::Owned(g), colour: Some(robot) })
+        let f = Rc::new(crop_features(cfg, &self.gray, b)?);
+        self.crops.borrow_mut().insert(key, f.clone());
+        Ok(f)
     }
 }
 
@@ -621,17 +656,79 @@ pub fn find_object(
     dets: &Detections,
     exclude: Option<usize>,
 ) -> Result<Decision, String> {
+    decide(cfg, cutout, allowed, &RobotView::of(robot)?, dets, exclude)
+}
+
+/// `find_object` on the cutout as it comes in a selection (`pictogram` in
+/// cutout pixels), taking the same decision sooner: the cutout's features
+/// (its AKAZE, ~14 ms on SU cutouts, the largest stage) are detected on a
+/// second thread while this one does the robot side that needs none — the
+/// framed cards and the crop the card's box will be matched on.
+pub fn find_object_in_image(
+    cfg: &MatcherConfig,
+    cutout: &Image,
+    pictogram: Option<&BoundingBox>,
+    allowed: &[String],
+    robot: &Mat,
+    dets: &Detections,
+    exclude: Option<usize>,
+) -> Result<Decision, String> {
+    let cut_gray = gray(cutout)?;
+    std::thread::scope(|s| {
+        let job = s.spawn(|| detect(cfg.detector, &cut_gray));
+        let ahead = (|| {
+            let mut c = Cutout::card_of(&cut_gray, pictogram)?;
+            if let Some(colour) = bgr(cutout)? {
+                c = c.with_colour(colour);
+            }
+            let view = RobotView::of(robot)?;
+            card_side(cfg, &c, &view, dets, allowed, exclude)?;
+            Ok::<_, String>((c, view))
+        })();
+        let features = job.join().map_err(|_| "the cutout's feature detection panicked".to_string());
+        let (c, view) = ahead?;
+        decide(cfg, &c.with_features(cfg, features??)?, allowed, &view, dets, exclude)
+    })
+}
+
+/// Boxes the task's classes allow, less the one taken.
+fn candidates(dets: &Detections, allowed: &[String], exclude: Option<usize>) -> Vec<usize> {
+    (0..dets.boxes.len()).filter(|&i| Some(i) != exclude && allowed.contains(&dets.boxes[i].label)).collect()
+}
+
+/// Every box but the one taken: in the wild any may carry the card.
+fn all_boxes(dets: &Detections, exclude: Option<usize>) -> Vec<usize> {
+    (0..dets.boxes.len()).filter(|&i| Some(i) != exclude).collect()
+}
+
+/// The part of `decide` that needs only the cutout's card, not its
+/// features, run into `robot`'s caches: the card rule on the allowed boxes
+/// (then, in the wild, on all) and the crop its box is matched on.
+fn card_side(cfg: &MatcherConfig, cutout: &Cutout, robot: &RobotView, dets: &Detections, allowed: &[String], exclude: Option<usize>) -> Result<(), String> {
+    let mut sets = vec![candidates(dets, allowed, exclude)];
+    if cfg.in_the_wild {
+        sets.push(all_boxes(dets, exclude));
+    }
+    for of in sets.iter().filter(|of| !of.is_empty()) {
+        if let Some(Decision { object: Ok(i), card, .. }) = by_card(cfg, cutout, robot, dets, of, None)? {
+            robot.crop(cfg, &card_region(&dets.boxes[i], card.as_ref()))?;
+            return Ok(());
+        }
+    }
+    Ok(())
+}
+
+fn decide(cfg: &MatcherConfig, cutout: &Cutout, allowed: &[String], robot: &RobotView, dets: &Detections, exclude: Option<usize>) -> Result<Decision, String> {
     if dets.boxes.is_empty() {
         return Ok(Decision::reject("no objects detected in the robot's view".into(), None));
     }
     if cutout.len() < cfg.min_matches {
         return Ok(Decision::reject(format!("cutout has {} keypoints", cutout.len()), None));
     }
-    let candidates: Vec<usize> = (0..dets.boxes.len()).filter(|&i| Some(i) != exclude && allowed.contains(&dets.boxes[i].label)).collect();
-    let robot = RobotView::of(robot)?;
+    let candidates = candidates(dets, allowed, exclude);
     let mut why = format!("no robot box of class {allowed:?}");
     if !candidates.is_empty() {
-        let d = comparative(cfg, cutout, &robot, dets, &candidates)?;
+        let d = comparative(cfg, cutout, robot, dets, &candidates)?;
         if d.object.is_ok() || !cfg.in_the_wild {
             return Ok(d);
         }
@@ -640,7 +737,7 @@ pub fn find_object(
     if !cfg.in_the_wild {
         return Ok(Decision::reject(why, Some(MatchMethod::Comparative)));
     }
-    let d = in_the_wild(cfg, cutout, &robot, dets, exclude)?;
+    let d = in_the_wild(cfg, cutout, robot, dets, exclude)?;
     Ok(match d.object {
         Ok(_) => d,
         Err(e) => Decision { object: Err(format!("{why}; in the wild: {e}")), ..d },
@@ -727,9 +824,15 @@ fn framed_cards(cfg: &MatcherConfig, cutout: &Cutout, robot: &RobotView, dets: &
     let (Some(cq), Some(bgr)) = (cutout.card_quad, robot.colour) else { return Ok(Vec::new()) };
     let mut out = Vec::new();
     for &i in of {
+        if let Some(cards) = robot.framed.borrow().get(&i) {
+            out.extend(cards.iter().cloned());
+            continue;
+        }
+        let mut cards = Vec::new();
         for q in card::find_cards(&robot.gray, grown(&dets.boxes[i], CARD_SEARCH_GROWTH))? {
             // A card on no box belongs to none; ties go to the earlier box.
-            let owner = (0..dets.boxes.len()).filter(|&j| overlap(&q, &dets.boxes[j]) > 0.0).max_by(|&a, &b| overlap(&q, &dets.boxes[a]).total_cmp(&overlap(&q, &dets.boxes[b])).then(b.cmp(&a)));
+            let overlaps: Vec<f32> = dets.boxes.iter().map(|b| overlap(&q, b)).collect();
+            let owner = (0..overlaps.len()).filter(|&j| overlaps[j] > 0.0).max_by(|&a, &b| overlaps[a].total_cmp(&overlaps[b]).then(b.cmp(&a)));
             if owner != Some(i) {
                 continue;
             }
@@ -744,9 +847,11 @@ fn framed_cards(cfg: &MatcherConfig, cutout: &Cutout, robot: &RobotView, dets: &
                 }
             }
             if let Some((face, quad, h)) = best {
-                out.push(FramedCard { object: i, quad, face, surround: surround_distance(cfg, cutout, bgr, &h)? });
+                cards.push(FramedCard { object: i, quad, face, surround: surround_distance(cfg, cutout, bgr, &h)? });
             }
         }
+        out.extend(cards.iter().cloned());
+        robot.framed.borrow_mut().insert(i, cards);
     }
     Ok(out)
 }
@@ -793,9 +898,10 @@ fn comparative(cfg: &MatcherConfig, cutout: &Cutout, robot: &RobotView, dets: &D
     }
     let mut best: Option<(usize, usize, usize, usize, f64, Option<[f64; 9]>, Pairs)> = None;
     for &i in candidates {
-        let Some((f, x0, y0)) = crop_features(cfg, &robot.gray, &dets.boxes[i])? else { continue };
-        let good = ratio_matches(cfg.matcher, cfg.detector, &cutout.features, &f, cfg.ratio)?;
-        let (a, b) = pairs(&cutout.features, &f, &good, x0, y0)?;
+        let crop = robot.crop(cfg, &dets.boxes[i])?;
+        let Some((f, x0, y0)) = crop.as_ref() else { continue };
+        let good = ratio_matches(cfg.matcher, cfg.detector, &cutout.features, f, cfg.ratio)?;
+        let (a, b) = pairs(&cutout.features, f, &good, *x0, *y0)?;
         let (inliers, on_object, h) = verify(cfg, cutout, &a, &b)?;
         let s = score(cfg, good.len(), inliers);
         // Ties go to the earlier box: deterministic.
@@ -830,17 +936,8 @@ fn comparative(cfg: &MatcherConfig, cutout: &Cutout, robot: &RobotView, dets: &D
 /// out of the fork's box).
 fn with_matches(cfg: &MatcherConfig, cutout: &Cutout, robot: &RobotView, dets: &Detections, d: Decision) -> Result<Decision, String> {
     let Ok(i) = d.object else { return Ok(d) };
-    let b = &dets.boxes[i];
-    let region = match &d.card {
-        Some(q) => {
-            let (qx0, qy0, qx1, qy1) = card::bounds(&q.map(|p| (p[0], p[1])));
-            let (x0, y0, x1, y1) = (qx0.min(b.x), qy0.min(b.y), qx1.max(b.x + b.width), qy1.max(b.y + b.height));
-            BoundingBox { x: x0, y: y0, width: x1 - x0, height: y1 - y0, ..b.clone() }
-        }
-        None => b.clone(),
-    };
-    let good = match crop_features(cfg, &robot.gray, &region)? {
-        Some((f, _, _)) => ratio_matches(cfg.matcher, cfg.detector, &cutout.features, &f, cfg.ratio)?.len(),
+    let good = match robot.crop(cfg, &card_region(&dets.boxes[i], d.card.as_ref()))?.as_ref() {
+        Some((f, _, _)) => ratio_matches(cfg.matcher, cfg.detector, &cutout.features, f, cfg.ratio)?.len(),
         None => 0,
     };
     Ok(if good >= cfg.min_matches {
@@ -850,12 +947,19 @@ fn with_matches(cfg: &MatcherConfig, cutout: &Cutout, robot: &RobotView, dets: &
     })
 }
 
+/// Box `b` grown to hold its card (robot corners), where one was found.
+fn card_region(b: &BoundingBox, card: Option<&[[f32; 2]; 4]>) -> BoundingBox {
+    let Some(q) = card else { return b.clone() };
+    let (qx0, qy0, qx1, qy1) = card::bounds(&q.map(|p| (p[0], p[1])));
+    let (x0, y0, x1, y1) = (qx0.min(b.x), qy0.min(b.y), qx1.max(b.x + b.width), qy1.max(b.y + b.height));
+    BoundingBox { x: x0, y: y0, width: x1 - x0, height: y1 - y0, ..b.clone() }
+}
+
 fn in_the_wild(cfg: &MatcherConfig, cutout: &Cutout, robot: &RobotView, dets: &Detections, exclude: Option<usize>) -> Result<Decision, String> {
     let method = Some(MatchMethod::InTheWild);
     // Any box may carry the card: the detector may have named its object
     // wrongly (the reason for going in the wild).
-    let all: Vec<usize> = (0..dets.boxes.len()).filter(|&i| Some(i) != exclude).collect();
-    if let Some(d) = by_card(cfg, cutout, robot, dets, &all, method)? {
+    if let Some(d) = by_card(cfg, cutout, robot, dets, &all_boxes(dets, exclude), method)? {
         return with_matches(cfg, cutout, robot, dets, d);
     }
     let f = frame_features(cfg, &robot.gray)?;

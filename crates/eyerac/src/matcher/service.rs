@@ -7,7 +7,7 @@
 use std::collections::VecDeque;
 
 use super::confirm::{Confirmation, FrameVote, verdict};
-use super::{Decision, MatcherConfig, bgr, cutout_of_image, find_object, gray};
+use super::{Decision, MatcherConfig, bgr, find_object_in_image, gray};
 use crate::schema::{BoundingBox, Detections, FrameRef, Image, MatchResult, ObjectRole, Selection};
 
 pub struct MatcherService {
@@ -190,7 +190,7 @@ pub fn match_selection(cfg: &MatcherConfig, s: &Selection, robot: &Image, dets: 
         Err(e) => return rejections(s, frame, &format!("matcher error: {e}")),
     };
     let decide = |cutout: &Image, card: Option<&BoundingBox>, allowed: &[String], exclude: Option<usize>| -> Result<Decision, String> {
-        find_object(cfg, &cutout_of_image(cfg, cutout, card)?, allowed, &robot, dets, exclude)
+        find_object_in_image(cfg, cutout, card, allowed, &robot, dets, exclude)
     };
     // The card in cutout pixels, for masking.
     let card = BoundingBox { x: s.pictogram.x - s.cutout_x as f32, y: s.pictogram.y - s.cutout_y as f32, ..s.pictogram.clone() };

@@ -635,6 +635,30 @@ fn a_card_alike_on_another_object_is_no_send() {
 }
 
 #[test]
+fn the_cutouts_features_beside_the_robot_side_decide_as_one_thread_does() {
+    // The operator's path (find_object_in_image) must take exactly the
+    // decision of the stage-after-stage path, sends and refusals alike:
+    // cards decided, matches decided, in the wild, a taken box, masking.
+    let masked = MatcherConfig { mask_pictogram: true, ..MatcherConfig::default() };
+    let mut sent = 0;
+    for (path, n) in [("scenarios/su1.yml", 4), ("scenarios/same-pictogram.yml", 3), ("scenarios/su3-1.yml", 2), ("scenarios/su2.yml", 2)] {
+        let (robot, looks) = su_case(path, n);
+        for cfg in [MatcherConfig::default(), masked.clone()] {
+            for look in &looks {
+                for exclude in [None, Some(0)] {
+                    let c = cutout_of_image(&cfg, &look.cutout, Some(&look.card)).unwrap();
+                    let one = find_object(&cfg, &c, &look.allowed, &robot.frames[0], &robot.detections, exclude).unwrap();
+                    let two = find_object_in_image(&cfg, &look.cutout, Some(&look.card), &look.allowed, &robot.frames[0], &robot.detections, exclude).unwrap();
+                    assert_eq!(one, two, "{path}, {}", look.object_id);
+                    sent += usize::from(one.object.is_ok());
+                }
+            }
+        }
+    }
+    assert!(sent >= 8, "only {sent} sends compared");
+}
+
+#[test]
 fn every_catalog_pictogram_is_told_apart_from_every_other_by_its_face() {
     // A catalog lint as much as a test: the card found by its frame sends
     // where its pictogram correlates ≥ card_min_face with the cutout's, at
