@@ -12,7 +12,8 @@ use eyerac::schema::Message;
 use eyerac::telemetry::Counters;
 use eyre::Context;
 
-/// The next input (`id`, data), counted as received; None when the stream
+/// The next input (`id`, data), counted as received, with its queue's state
+/// (events waiting behind it, dora's overflow drops); None when the stream
 /// ends (after `Stop`, once the inputs queued before it are handed over).
 /// Other events (input closed, reload, …) are passed over.
 pub fn next_input(events: &mut EventStream, counters: &mut Counters) -> Option<(String, ArrayRef)> {
@@ -20,6 +21,10 @@ pub fn next_input(events: &mut EventStream, counters: &mut Counters) -> Option<(
         match event {
             Event::Input { id, data, .. } => {
                 counters.received(id.as_str());
+                counters.taken(id.as_str(), !events.is_empty());
+                for (input, n) in events.drain_drop_counts() {
+                    counters.queue_dropped(input.as_str(), n);
+                }
                 return Some((id.to_string(), data.as_array().clone()));
             }
             // dora delivers Stop ahead of inputs still queued (the end of

@@ -9,6 +9,29 @@ use std::collections::BTreeMap;
 use std::time::{Duration, Instant};
 
 pub const SUMMARY_PREFIX: &str = "EYERAC_SUMMARY ";
+/// A node's input queues over one progress period, as one JSON line.
+pub const QUEUES_PREFIX: &str = "EYERAC_QUEUES ";
+
+/// One input's queue as its node took from it: dora's queue (`queue_size`,
+/// drop-oldest or backpressure) is not observable from outside, so the node
+/// counts what it was handed, how often more was waiting behind it, and
+/// what dora reports it dropped on overflow (`EventStream::drain_drop_counts`).
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, serde::Serialize)]
+pub struct QueueStats {
+    pub taken: u64,
+    /// Taken while other events were already waiting (the node is behind).
+    pub behind: u64,
+    /// Dropped by dora on overflow, before the node saw them.
+    pub dropped: u64,
+}
+
+impl QueueStats {
+    fn add(&mut self, o: &QueueStats) {
+        self.taken += o.taken;
+        self.behind += o.behind;
+        self.dropped += o.dropped;
+    }
+}
 
 #[derive(Debug, Clone)]
 pub struct Counters {
@@ -18,6 +41,9 @@ pub struct Counters {
     pub dropped: BTreeMap<String, u64>,
     /// Things that happened that are not messages (connects, disconnects).
     pub events: BTreeMap<String, u64>,
+    /// Input queues: the whole run, and the period since the last progress line.
+    pub queues: BTreeMap<String, QueueStats>,
+    period_queues: BTreeMap<String, QueueStats>,
     last_report: Instant,
     every: Duration,
 }
@@ -30,6 +56,8 @@ impl Counters {
             sent: BTreeMap::new(),
             dropped: BTreeMap::new(),
             events: BTreeMap::new(),
+            queues: BTreeMap::new(),
+            period_queues: BTreeMap::new(),
             last_report: Instant::now(),
             every: Duration::from_secs(5),
         }
@@ -50,6 +78,28 @@ impl Counters {
             eprintln!("[{}] dropped ({reason}, #{n}): {detail}", self.node);
         }
     }
+    /// An input taken from its queue; `behind`: other events were waiting.
+    pub fn taken(&mut self, input: &str, behind: bool) {
+        let q = QueueStats { taken: 1, behind: u64::from(behind), dropped: 0 };
+        self.period_queues.entry(input.into()).or_default().add(&q);
+    }
+    /// `n` events of `input` dropped by dora's queue on overflow.
+    pub fn queue_dropped(&mut self, input: &str, n: u64) {
+        self.period_queues.entry(input.into()).or_default().add(&QueueStats { dropped: n, ..QueueStats::default() });
+    }
+    /// The queues over the period since the last call, as an
+    /// `EYERAC_QUEUES {json}` line (None for a node that takes no input),
+    /// added to the run's totals.
+    pub fn queue_period(&mut self, now: f64) -> Option<String> {
+        if self.period_queues.is_empty() && self.queues.is_empty() {
+            return None;
+        }
+        let period = std::mem::take(&mut self.period_queues);
+        for (k, q) in &period {
+            self.queues.entry(k.clone()).or_default().add(q);
+        }
+        Some(format!("{QUEUES_PREFIX}{}", serde_json::json!({ "node": self.node, "at": now, "inputs": period })))
+    }
     pub fn event(&mut self, name: &str) {
         *self.events.entry(name.into()).or_default() += 1;
     }
@@ -64,7 +114,17 @@ impl Counters {
             "sent": self.sent,
             "dropped": self.dropped,
             "events": self.events,
+            "queues": self.total_queues(),
         })
+    }
+
+    /// The run's queues, the current period included.
+    pub fn total_queues(&self) -> BTreeMap<String, QueueStats> {
+        let mut all = self.queues.clone();
+        for (k, q) in &self.period_queues {
+            all.entry(k.clone()).or_default().add(q);
+        }
+        all
     }
 
     /// The stop-time line the dataflow test reads.
@@ -72,17 +132,26 @@ impl Counters {
         format!("{SUMMARY_PREFIX}{}", self.json())
     }
 
-    /// A progress line at most every few seconds (None otherwise).
+    /// A progress line at most every few seconds (None otherwise); for a
+    /// node that takes inputs, followed by its queues' period line.
     pub fn progress(&mut self) -> Option<String> {
         if self.last_report.elapsed() < self.every {
             return None;
         }
         self.last_report = Instant::now();
-        Some(format!(
-            "[{}] received {:?} sent {:?} dropped {:?}",
-            self.node, self.received, self.sent, self.dropped
-        ))
+        let line = format!("[{}] received {:?} sent {:?} dropped {:?}", self.node, self.received, self.sent, self.dropped);
+        let now = std::time::SystemTime::now().duration_since(std::time::UNIX_EPOCH).map_or(0.0, |d| d.as_secs_f64());
+        Some(match self.queue_period(now) {
+            Some(q) => format!("{line}\n{q}"),
+            None => line,
+        })
     }
+}
+
+/// Parses an `EYERAC_QUEUES` line back (the soak report reads them).
+pub fn parse_queues(line: &str) -> Option<serde_json::Value> {
+    let at = line.find(QUEUES_PREFIX)?;
+    serde_json::from_str(line[at + QUEUES_PREFIX.len()..].trim()).ok()
 }
 
 /// Parses an `EYERAC_SUMMARY` line back (for tests and the evaluation tools).
@@ -109,6 +178,31 @@ mod tests {
         assert_eq!(v["dropped"]["bad-payload"], 1);
         assert_eq!(v["events"]["connected"], 1);
         assert_eq!(c.dropped_total(), 1);
+    }
+
+    #[test]
+    fn queues_are_reported_per_period_and_in_total() {
+        let mut c = Counters::new("localizer");
+        assert_eq!(c.queue_period(1.0), None, "no input, no queue line");
+        c.taken("depth", false);
+        c.taken("depth", true);
+        c.queue_dropped("depth", 3);
+        c.taken("match_result", false);
+        let p = parse_queues(&format!("[localizer] {}", c.queue_period(2.0).unwrap())).unwrap();
+        assert_eq!(p["node"], "localizer");
+        assert_eq!(p["at"], 2.0);
+        assert_eq!(p["inputs"]["depth"]["taken"], 2);
+        assert_eq!(p["inputs"]["depth"]["behind"], 1);
+        assert_eq!(p["inputs"]["depth"]["dropped"], 3);
+        // The next period starts from zero; the totals keep the run.
+        c.taken("depth", true);
+        let p = parse_queues(&c.queue_period(3.0).unwrap()).unwrap();
+        assert_eq!(p["inputs"]["depth"]["taken"], 1);
+        assert!(p["inputs"]["match_result"].is_null(), "{p}");
+        c.queue_dropped("depth", 1);
+        let v = parse_summary(&c.summary_line()).unwrap();
+        assert_eq!(v["queues"]["depth"], serde_json::json!({ "taken": 3, "behind": 2, "dropped": 4 }));
+        assert_eq!(v["queues"]["match_result"]["taken"], 1);
     }
 
     #[test]

@@ -16,7 +16,9 @@ fn main() -> eyre::Result<()> {
     let mut counters = Counters::new("monitor");
     while let Some((id, array)) = next_input(&mut events, &mut counters) {
         monitor.observe(&id, array.as_ref(), host_now());
-        if counters.progress().is_some() {
+        if let Some(line) = counters.progress() {
+            // Its own queues' line with it (the soak report tables them).
+            eprintln!("{line}");
             eprintln!("monitor: {}", monitor.report());
             // The same period on its own: what `eyerac-eval soak` plots over time.
             eprintln!("monitor-window: {}", monitor.window(host_now()));

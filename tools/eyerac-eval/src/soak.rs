@@ -2,7 +2,8 @@
 //! camera rate. Memory of every node over time (a leak is a slope), and
 //! each stream's rate and age on arrival per monitor period (with
 //! drop-oldest queues of 2–4 a backlog cannot pile up; it shows as age
-//! growing, or as the rate falling below what was asked).
+//! growing, or as the rate falling below what was asked), and each node's
+//! input queues per period: taken, taken behind others, dropped by dora.
 
 use std::path::Path;
 use std::time::{Duration, Instant};
@@ -31,6 +32,51 @@ fn windows(log: &str) -> Vec<(f64, serde_json::Value)> {
         .filter_map(|l| serde_json::from_str::<serde_json::Value>(l.split("monitor-window: ").nth(1)?.trim()).ok())
         .filter_map(|w| Some((w["at"].as_f64()?, w)))
         .collect()
+}
+
+/// The nodes' `EYERAC_QUEUES` lines in a dora log, tabled per node and
+/// input (run totals, the worst period), each period to `csv`.
+fn queues_section(log: &str, csv_path: &Path) -> eyre::Result<String> {
+    #[derive(Default)]
+    struct Row {
+        periods: u64,
+        taken: u64,
+        behind: u64,
+        dropped: u64,
+        worst_dropped: u64,
+        worst_behind_share: f64,
+    }
+    let mut rows: std::collections::BTreeMap<(String, String), Row> = Default::default();
+    let mut csv = String::from("at,node,input,taken,behind,dropped\n");
+    for p in log.lines().filter_map(eyerac::telemetry::parse_queues) {
+        let (Some(node), Some(at), Some(inputs)) = (p["node"].as_str(), p["at"].as_f64(), p["inputs"].as_object()) else { continue };
+        for (input, q) in inputs {
+            let n = |k: &str| q[k].as_u64().unwrap_or(0);
+            let (taken, behind, dropped) = (n("taken"), n("behind"), n("dropped"));
+            csv += &format!("{at:.1},{node},{input},{taken},{behind},{dropped}\n");
+            let r = rows.entry((node.to_string(), input.clone())).or_default();
+            r.periods += 1;
+            r.taken += taken;
+            r.behind += behind;
+            r.dropped += dropped;
+            r.worst_dropped = r.worst_dropped.max(dropped);
+            if taken > 0 {
+                r.worst_behind_share = r.worst_behind_share.max(behind as f64 / taken as f64);
+            }
+        }
+    }
+    std::fs::write(csv_path, csv)?;
+    let mut md = String::from("\n## Input queues at the nodes (`EYERAC_QUEUES` lines, one per node's progress period)\n\n");
+    md += "Taken: inputs the node was handed; behind: taken while other events already waited in its queue; dropped: what dora's queue discarded on overflow before the node saw it (drop-oldest inputs drop by design when a node is slower than its source). Operators (object detector, gaze cursor, matcher) run inside dora's runtime and report no queues.\n\n";
+    if rows.is_empty() {
+        return Ok(md + "No queue lines in the log.\n");
+    }
+    md += "| node | input | periods | taken | behind % | dropped | dropped, worst period | behind %, worst period |\n|---|---|---|---|---|---|---|---|\n";
+    for ((node, input), r) in &rows {
+        let share = if r.taken > 0 { 100.0 * r.behind as f64 / r.taken as f64 } else { 0.0 };
+        md += &format!("| {node} | {input} | {} | {} | {share:.1} | {} | {} | {:.0} |\n", r.periods, r.taken, r.dropped, r.worst_dropped, 100.0 * r.worst_behind_share);
+    }
+    Ok(md)
 }
 
 pub fn run(root: &Path, scenario: &Path, minutes: f64, fps: f64, every: f64, out: &Path) -> eyre::Result<()> {
@@ -130,9 +176,30 @@ pub fn run(root: &Path, scenario: &Path, minutes: f64, fps: f64, every: f64, out
     }
     std::fs::write(out.join(format!("{slug}.streams.csv")), csv)?;
     plot::line_plot(&out.join(format!("{slug}.age.png")), "age on arrival at the monitor, p50 per period (ms)", "seconds", &age_series)?;
+    md += &queues_section(&text, &out.join(format!("{slug}.queues.csv")))?;
     let sel = read_records(&record).unwrap_or_default().iter().filter(|r| matches!(r, Record::Selection { .. })).count();
-    md += &format!("\n{sel} selections were made during the run (decisions are not scored here; see reports/su).\n\nFiles: `{slug}.memory.csv`, `{slug}.memory.png`, `{slug}.streams.csv`, `{slug}.age.png`, `{slug}.log`.\n");
+    md += &format!("\n{sel} selections were made during the run (decisions are not scored here; see reports/su).\n\nFiles: `{slug}.memory.csv`, `{slug}.memory.png`, `{slug}.streams.csv`, `{slug}.age.png`, `{slug}.queues.csv`, `{slug}.log`.\n");
     std::fs::write(out.join(format!("{slug}.md")), &md)?;
     println!("{md}");
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    #[test]
+    fn queue_lines_are_tabled_per_node_and_input() {
+        let log = "\
+localizer stderr: EYERAC_QUEUES {\"node\":\"localizer\",\"at\":10.0,\"inputs\":{\"depth\":{\"taken\":30,\"behind\":3,\"dropped\":0}}}
+not a queue line
+localizer stderr: EYERAC_QUEUES {\"node\":\"localizer\",\"at\":15.0,\"inputs\":{\"depth\":{\"taken\":10,\"behind\":5,\"dropped\":4}}}
+monitor stderr: EYERAC_QUEUES {\"node\":\"monitor\",\"at\":15.0,\"inputs\":{}}";
+        let csv = std::env::temp_dir().join(format!("eyerac-queues-{}.csv", std::process::id()));
+        let md = super::queues_section(log, &csv).unwrap();
+        // Totals over both periods, the worst period's drops and share behind.
+        assert!(md.contains("| localizer | depth | 2 | 40 | 20.0 | 4 | 4 | 50 |"), "{md}");
+        let rows = std::fs::read_to_string(&csv).unwrap();
+        assert_eq!(rows.lines().count(), 3, "{rows}");
+        assert!(super::queues_section("", &csv).unwrap().contains("No queue lines"));
+        let _ = std::fs::remove_file(csv);
+    }
 }
