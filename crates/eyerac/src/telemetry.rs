@@ -41,8 +41,9 @@ pub struct Counters {
     pub dropped: BTreeMap<String, u64>,
     /// Things that happened that are not messages (connects, disconnects).
     pub events: BTreeMap<String, u64>,
-    /// Input queues: the whole run, and the period since the last progress line.
-    pub queues: BTreeMap<String, QueueStats>,
+    /// Input queues: the periods closed so far (`total_queues` adds the
+    /// open one), and the period since the last progress line.
+    queues: BTreeMap<String, QueueStats>,
     period_queues: BTreeMap<String, QueueStats>,
     last_report: Instant,
     every: Duration,
@@ -140,8 +141,7 @@ impl Counters {
         }
         self.last_report = Instant::now();
         let line = format!("[{}] received {:?} sent {:?} dropped {:?}", self.node, self.received, self.sent, self.dropped);
-        let now = std::time::SystemTime::now().duration_since(std::time::UNIX_EPOCH).map_or(0.0, |d| d.as_secs_f64());
-        Some(match self.queue_period(now) {
+        Some(match self.queue_period(crate::pupil::clock::host_now()) {
             Some(q) => format!("{line}\n{q}"),
             None => line,
         })

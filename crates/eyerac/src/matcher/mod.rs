@@ -661,7 +661,7 @@ pub fn find_object(
 
 /// `find_object` on the cutout as it comes in a selection (`pictogram` in
 /// cutout pixels), taking the same decision sooner: the cutout's features
-/// (its AKAZE, ~14 ms on SU cutouts, the largest stage) are detected on a
+/// (their AKAZE, ~12 ms on SU cutouts, the largest stage) are detected on a
 /// second thread while this one does the robot side that needs none — the
 /// framed cards and the crop the card's box will be matched on.
 pub fn find_object_in_image(
