@@ -67,7 +67,7 @@ fn queues_section(log: &str, csv_path: &Path) -> eyre::Result<String> {
     }
     std::fs::write(csv_path, csv)?;
     let mut md = String::from("\n## Input queues at the nodes (`EYERAC_QUEUES` lines, one per node's progress period)\n\n");
-    md += "Taken: inputs the node was handed; behind: taken while other events already waited in its queue; dropped: what dora's queue discarded on overflow before the node saw it (drop-oldest inputs drop by design when a node is slower than its source). Operators (object detector, gaze cursor, matcher) run inside dora's runtime and report no queues.\n\n";
+    md += "Taken: inputs the node was handed; behind: taken while other events already waited in its queues; dropped: what dora's queue discarded on overflow before the node saw it (drop-oldest inputs drop by design when a node is slower than its source). Operators (object detector, gaze cursor, matcher) run inside dora's runtime and report no queues.\n\n";
     if rows.is_empty() {
         return Ok(md + "No queue lines in the log.\n");
     }

@@ -300,7 +300,7 @@ fn stages(paths: &[PathBuf], n: usize) -> eyre::Result<()> {
         let frame = &robot.frames[0];
         let mut robot_gray = Mat::default();
         opencv::imgproc::cvt_color_def(frame, &mut robot_gray, opencv::imgproc::COLOR_BGR2GRAY)?;
-        let (mut cut, mut crops, mut matching, mut whole, mut serial, mut total) = (Vec::new(), Vec::new(), Vec::new(), Vec::new(), Vec::new(), Vec::new());
+        let (mut cut, mut crops, mut matching, mut whole, mut serial, mut operator) = (Vec::new(), Vec::new(), Vec::new(), Vec::new(), Vec::new(), Vec::new());
         let mut sizes: Vec<(u32, u32)> = Vec::new();
         for (i, &t) in look_times(&s, n).iter().enumerate() {
             let Some(look) = user_view(&s, i as u64, t).map_err(|e| eyre!(e))?.and_then(|v| v.look(default_scale())) else { continue };
@@ -321,15 +321,29 @@ fn stages(paths: &[PathBuf], n: usize) -> eyre::Result<()> {
             let t0 = Instant::now();
             eyerac::matcher::frame_features(&cfg, &robot_gray).map_err(|e| eyre!(e))?;
             whole.push(t0.elapsed().as_secs_f64() * 1e3);
-            // One thread, stage after stage; then as the matcher operator
-            // decides, the cutout's features beside the robot side.
-            let t0 = Instant::now();
-            let f = cutout_of_image(&cfg, &look.cutout, Some(&look.card)).map_err(|e| eyre!(e))?;
-            let one = find_object(&cfg, &f, &look.allowed, frame, &robot.detections, None).map_err(|e| eyre!(e))?;
-            serial.push(t0.elapsed().as_secs_f64() * 1e3);
-            let t0 = Instant::now();
-            let two = find_object_in_image(&cfg, &look.cutout, Some(&look.card), &look.allowed, frame, &robot.detections, None).map_err(|e| eyre!(e))?;
-            total.push(t0.elapsed().as_secs_f64() * 1e3);
+            // One thread, stage after stage; and as the matcher operator
+            // decides, the cutout's features beside the robot side. Which
+            // goes first alternates: neither always finds the caches warm.
+            let one_thread = || -> eyre::Result<(eyerac::matcher::Decision, f64)> {
+                let t0 = Instant::now();
+                let f = cutout_of_image(&cfg, &look.cutout, Some(&look.card)).map_err(|e| eyre!(e))?;
+                let d = find_object(&cfg, &f, &look.allowed, frame, &robot.detections, None).map_err(|e| eyre!(e))?;
+                Ok((d, t0.elapsed().as_secs_f64() * 1e3))
+            };
+            let as_operator = || -> eyre::Result<(eyerac::matcher::Decision, f64)> {
+                let t0 = Instant::now();
+                let d = find_object_in_image(&cfg, &look.cutout, Some(&look.card), &look.allowed, frame, &robot.detections, None).map_err(|e| eyre!(e))?;
+                Ok((d, t0.elapsed().as_secs_f64() * 1e3))
+            };
+            let ((one, t1), (two, t2)) = if i % 2 == 0 {
+                let a = one_thread()?;
+                (a, as_operator()?)
+            } else {
+                let b = as_operator()?;
+                (one_thread()?, b)
+            };
+            serial.push(t1);
+            operator.push(t2);
             if one != two {
                 return Err(eyre!("look {i}: the two ways decided differently: {one:?} / {two:?}"));
             }
@@ -342,7 +356,7 @@ fn stages(paths: &[PathBuf], n: usize) -> eyre::Result<()> {
         println!("  its FLANN ratio matches  {}", p50_p95(&mut matching));
         println!("  whole frame, in the wild {}", p50_p95(&mut whole));
         println!("  selection, one thread    {}", p50_p95(&mut serial));
-        println!("  selection, as operator   {}", p50_p95(&mut total));
+        println!("  selection, as operator   {}", p50_p95(&mut operator));
     }
     Ok(())
 }
