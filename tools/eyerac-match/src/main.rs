@@ -150,7 +150,7 @@ fn table3(repeats: usize) -> eyre::Result<()> {
                     let fq = detect(det, q).map_err(|e| eyre!(e))?;
                     let ft = detect(det, t).map_err(|e| eyre!(e))?;
                     let good = ratio_matches(kind, det, &fq, &ft, 0.75).map_err(|e| eyre!(e))?;
-                    times.push(t0.elapsed().as_secs_f64() * 1e3);
+                    times.push(ms_since(t0));
                     last = Some((fq, ft, good));
                 }
                 let (fq, ft, good) = last.expect("≥ 1 run");
@@ -251,7 +251,7 @@ fn su(paths: &[PathBuf], n: usize, variants: &[Variant], detail: bool) -> eyre::
                         break;
                     }
                 }
-                stats[v].3.push(t0.elapsed().as_secs_f64() * 1e3);
+                stats[v].3.push(ms_since(t0));
                 let chosen = settled.and_then(|r| r[0].object.clone().ok()).and_then(|(b, _)| dets.boxes.iter().position(|x| *x == b));
                 if let Some(j) = chosen {
                     stats[v].0 += 1;
@@ -283,6 +283,11 @@ fn su(paths: &[PathBuf], n: usize, variants: &[Variant], detail: bool) -> eyre::
     Ok(())
 }
 
+/// Milliseconds since `t0`, as every timing here is kept.
+fn ms_since(t0: Instant) -> f64 {
+    t0.elapsed().as_secs_f64() * 1e3
+}
+
 /// p50 / p95 of a list of milliseconds, as printed.
 fn p50_p95(ms: &mut [f64]) -> String {
     if ms.is_empty() {
@@ -307,20 +312,20 @@ fn stages(paths: &[PathBuf], n: usize) -> eyre::Result<()> {
             sizes.push((look.cutout.width, look.cutout.height));
             let t0 = Instant::now();
             let c = cutout_of_image(&cfg, &look.cutout, Some(&look.card)).map_err(|e| eyre!(e))?;
-            cut.push(t0.elapsed().as_secs_f64() * 1e3);
+            cut.push(ms_since(t0));
             for b in robot.detections.boxes.iter().filter(|b| look.allowed.contains(&b.label)) {
                 let t0 = Instant::now();
                 let f = eyerac::matcher::crop_features(&cfg, &robot_gray, b).map_err(|e| eyre!(e))?;
-                crops.push(t0.elapsed().as_secs_f64() * 1e3);
+                crops.push(ms_since(t0));
                 if let Some((f, _, _)) = f {
                     let t0 = Instant::now();
                     ratio_matches(cfg.matcher, cfg.detector, &c.features, &f, cfg.ratio).map_err(|e| eyre!(e))?;
-                    matching.push(t0.elapsed().as_secs_f64() * 1e3);
+                    matching.push(ms_since(t0));
                 }
             }
             let t0 = Instant::now();
             eyerac::matcher::frame_features(&cfg, &robot_gray).map_err(|e| eyre!(e))?;
-            whole.push(t0.elapsed().as_secs_f64() * 1e3);
+            whole.push(ms_since(t0));
             // One thread, stage after stage; and as the matcher operator
             // decides, the cutout's features beside the robot side. Which
             // goes first alternates: neither always finds the caches warm.
@@ -328,12 +333,12 @@ fn stages(paths: &[PathBuf], n: usize) -> eyre::Result<()> {
                 let t0 = Instant::now();
                 let f = cutout_of_image(&cfg, &look.cutout, Some(&look.card)).map_err(|e| eyre!(e))?;
                 let d = find_object(&cfg, &f, &look.allowed, frame, &robot.detections, None).map_err(|e| eyre!(e))?;
-                Ok((d, t0.elapsed().as_secs_f64() * 1e3))
+                Ok((d, ms_since(t0)))
             };
             let as_operator = || -> eyre::Result<(eyerac::matcher::Decision, f64)> {
                 let t0 = Instant::now();
                 let d = find_object_in_image(&cfg, &look.cutout, Some(&look.card), &look.allowed, frame, &robot.detections, None).map_err(|e| eyre!(e))?;
-                Ok((d, t0.elapsed().as_secs_f64() * 1e3))
+                Ok((d, ms_since(t0)))
             };
             let ((one, t1), (two, t2)) = if i % 2 == 0 {
                 let a = one_thread()?;
