@@ -85,9 +85,12 @@ nodes:
           fixation: eyerac/v1/Fixation
           match_result: eyerac/v1/MatchResult
           goal_status: eyerac/v1/GoalStatus
-        outputs: [selection, cue, cancel]
+        outputs: [selection, cue, cancel, cutout_ahead]
         output_types:
           selection: eyerac/v1/Selection
+          # The cutout a dwell still running will select: the matcher
+          # describes it before the selection comes.
+          cutout_ahead: eyerac/v1/Image
           cue: eyerac/v1/Cue
           cancel: eyerac/v1/GoalCancel
 
@@ -100,11 +103,13 @@ nodes:
         shared-library: ../../target/release/eyerac_matcher
         inputs:
           selection: { source: gaze-cursor/gaze-cursor/selection, queue_policy: backpressure }
+          cutout_ahead: { source: gaze-cursor/gaze-cursor/cutout_ahead, queue_size: 2, queue_policy: drop_oldest }
           color: { source: robot-camera-sim/color, queue_size: 2, queue_policy: drop_oldest }
           detections: { source: robot-camera-sim/detections, queue_size: 2, queue_policy: drop_oldest }
           tick: dora/timer/millis/100
         input_types:
           selection: eyerac/v1/Selection
+          cutout_ahead: eyerac/v1/Image
           color: eyerac/v1/Image
           detections: eyerac/v1/Detections
         outputs: [match_result]

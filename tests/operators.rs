@@ -15,6 +15,9 @@ fn gaze_cursor_operator_selects_once_per_look_and_follows_the_goal() {
     assert!(run.success, "dora run failed:\n{}", run.output);
     let driver = &run.summaries["cursor-driver"];
     assert_eq!(driver["received"]["selection"], 2, "two looks, two selections: {driver}\n{}", run.output);
+    // Each selection's cutout came ahead of it, halfway through its dwell.
+    assert_eq!(driver["received"]["cutout_ahead"], 2, "{driver}");
+    assert_eq!(driver["events"]["selection-cutout-came-ahead"], 2, "{driver}");
     let cues = *run.tagged("CURSOR_DRIVER_CUES ").first().expect("driver printed its cues");
     assert_eq!(cues.trim(), "selected,sent,robot-done,selected,sent,robot-done", "{}", run.output);
     // What the user would have heard: the same cues, in order, read back

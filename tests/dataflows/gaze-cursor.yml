@@ -9,8 +9,10 @@ nodes:
       tick: dora/timer/millis/33
       selection: { source: gaze-cursor/gaze-cursor/selection, queue_policy: backpressure }
       cue: { source: gaze-cursor/gaze-cursor/cue, queue_policy: backpressure }
+      cutout_ahead: { source: gaze-cursor/gaze-cursor/cutout_ahead, queue_policy: backpressure }
     input_types:
       selection: eyerac/v1/Selection
+      cutout_ahead: eyerac/v1/Image
       cue: eyerac/v1/Cue
     outputs: [world_image, pictograms, fixation, goal_status]
     output_types:
@@ -36,9 +38,12 @@ nodes:
           pictograms: eyerac/v1/Detections
           fixation: eyerac/v1/Fixation
           goal_status: eyerac/v1/GoalStatus
-        outputs: [selection, cue, cancel]
+        outputs: [selection, cue, cancel, cutout_ahead]
         output_types:
           selection: eyerac/v1/Selection
+          # The cutout a dwell still running will select: the matcher
+          # describes it before the selection comes.
+          cutout_ahead: eyerac/v1/Image
           cue: eyerac/v1/Cue
           cancel: eyerac/v1/GoalCancel
 

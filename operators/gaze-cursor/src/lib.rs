@@ -4,7 +4,9 @@
 //! Inputs: `world_image` (Image), `pictograms` (Detections), `fixation`
 //! (Fixation), `match_result` (MatchResult), `goal_status` (GoalStatus),
 //! `tick` (any timer, for timeouts). Outputs: `selection` (Selection),
-//! `cue` (Cue), `cancel` (GoalCancel).
+//! `cue` (Cue), `cancel` (GoalCancel), `cutout_ahead` (Image: the cutout a
+//! dwell still running will select, for the matcher to describe early; a
+//! dataflow that does not wire it loses only that head start).
 //! Settings (`env:` of its runtime node): `GAZE_CATALOG`
 //! (config/tasks.yml) and the `GAZE_*` numbers of
 //! `CursorConfig::from_settings`. A bad setting or catalog stops the
@@ -98,6 +100,7 @@ impl DoraOperator for GazeCursorOperator {
         for o in out {
             let (name, array) = match o {
                 Output::Selection(s) => ("selection", Selection { producer: self.producer.clone(), ..s }.to_arrow()),
+                Output::CutoutAhead(c) => ("cutout_ahead", c.to_arrow()),
                 Output::Cue(c) => {
                     eprintln!("gaze-cursor: cue {} ({}): {}", c.kind.as_str(), c.task, c.text);
                     ("cue", c.to_arrow())

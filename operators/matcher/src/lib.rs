@@ -1,6 +1,8 @@
 //! dora operator: the matcher (`eyerac::matcher`). Inputs: `selection`
 //! (Selection), `color` (Image, the robot's), `detections` (Detections of
-//! the robot's image), `tick` (timer, for waits). Output: `match_result`
+//! the robot's image), `tick` (timer, for waits), and optionally
+//! `cutout_ahead` (Image: the gaze cursor's cutout before its selection,
+//! described at once so the selection finds its features ready). Output: `match_result`
 //! (MatchResult: primary, and secondary where the task has one).
 //! Settings (`env:`): `MATCH_RATIO` (0.75), `MATCH_MIN_MATCHES` (5),
 //! `MATCH_MIN_INLIERS` (8), `MATCH_RANSAC_PX` (6), `MATCH_MASK_PICTOGRAM`
@@ -59,6 +61,13 @@ impl DoraOperator for MatcherOperator {
                     "selection" => Selection::from_arrow(a).map(|s| svc.on_selection(s, now)),
                     "color" => Image::from_arrow(a).map(|i| svc.on_robot_image(i, now)),
                     "detections" => Detections::from_arrow(a).map(|d| svc.on_robot_detections(d, now)),
+                    "cutout_ahead" => Image::from_arrow(a).map(|c| {
+                        // Not described now: described when its selection comes.
+                        if let Err(e) = svc.on_cutout_ahead(c) {
+                            self.counters.dropped("cutout-not-described", &e);
+                        }
+                        Vec::new()
+                    }),
                     _ => Ok(svc.tick(now)),
                 };
                 match r {
@@ -74,6 +83,10 @@ impl DoraOperator for MatcherOperator {
                 Vec::new()
             }
             Event::Stop => {
+                // How many decisions found their cutout described ahead.
+                let (ahead, late) = svc.ahead.counts();
+                self.counters.events.insert("cutout-described-ahead".into(), ahead);
+                self.counters.events.insert("cutout-described-late".into(), late);
                 println!("{}", self.counters.summary_line());
                 return Ok(DoraStatus::Stop);
             }

@@ -45,6 +45,8 @@ fn main() -> eyre::Result<()> {
     let mut lagged: std::collections::VecDeque<Detections> = Default::default();
     let mut pending_done: Vec<(u64, f64)> = Vec::new();
     let mut cues: Vec<String> = Vec::new();
+    // The cutout sent ahead of the next selection, which must carry it.
+    let mut ahead: Option<Image> = None;
     let t0 = host_now();
     let period: Option<f64> = std::env::var("DRIVER_REPEAT_S").ok().and_then(|s| s.parse().ok()).filter(|p: &f64| *p >= 4.0);
     let send = |node: &mut DoraNode, counters: &mut Counters, id: &str, a| -> eyre::Result<()> {
@@ -106,10 +108,14 @@ fn main() -> eyre::Result<()> {
                         let s = Selection::from_arrow(data.as_array().as_ref())?;
                         eprintln!("cursor-driver: selection {} {} cutout {}x{}", s.selection_id, s.task, s.cutout.width, s.cutout.height);
                         println!("CURSOR_DRIVER_SELECTION {now:.3} {} {}", s.selection_id, s.producer);
+                        if ahead.take().is_some_and(|a| a == s.cutout) {
+                            counters.event("selection-cutout-came-ahead");
+                        }
                         let g = GoalStatus { goal_id: goal_id_for(s.selection_id), status: GoalState::Accepted, message: String::new(), timestamp: now };
                         send(&mut node, &mut counters, "goal_status", g.to_arrow())?;
                         pending_done.push((s.selection_id, now + 0.3));
                     }
+                    "cutout_ahead" => ahead = Some(Image::from_arrow(data.as_array().as_ref())?),
                     "cue" => cues.push(Cue::from_arrow(data.as_array().as_ref())?.kind.as_str().to_string()),
                     _ => {}
                 }

@@ -12,7 +12,7 @@ use eyerac::evaluation::in_process::{Chain, run};
 use eyerac::evaluation::{CaseSummary, Record, first_selections, robot_object};
 use eyerac::gaze_cursor::CursorConfig;
 use eyerac::localizer::service::ServiceConfig;
-use eyerac::matcher::service::{MatcherService, match_selection};
+use eyerac::matcher::service::{Ahead, MatcherService, match_selection};
 use eyerac::pupil::sim::{FixationParams, SimConfig};
 use eyerac::robot::ArmConfig;
 use eyerac::scene::detector::SimulatedDetector;
@@ -148,7 +148,7 @@ pub(crate) fn run_case(root: &Path, scenario: &Path, selections: Option<usize>, 
             let t = *robot_index as f64 / fps;
             let (color, _, _) = s.robot_messages(*robot_index, t, t).map_err(|e| eyre!(e))?;
             let dets = objects.detect(&s.robot_truth(*robot_index, t), color.frame.clone());
-            let r = match_selection(&cfg, sel, &color, &dets, &color.frame);
+            let r = match_selection(&cfg, &Ahead::default(), sel, &color, &dets, &color.frame);
             let Some(Ok((b, _))) = r.iter().find(|m| m.role == ObjectRole::Primary).map(|m| m.object.clone()) else { continue };
             sent += 1;
             let on = robot_object(&s, *robot_index, fps, [b.x, b.y, b.width, b.height]);

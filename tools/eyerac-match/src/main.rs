@@ -48,14 +48,20 @@ enum Cmd {
     },
     /// Times the matcher's stages on SU looks (default settings, oracle
     /// boxes): the cutout's features, each candidate crop's, the
-    /// whole-frame features of the in-the-wild fallback, and the decision,
-    /// stage after stage on one thread and as the operator takes it (the
-    /// cutout's features on a second thread); fails if the two differ.
+    /// whole-frame features of the in-the-wild fallback, and the decision
+    /// three ways: stage after stage on one thread; as the operator takes it
+    /// when the cutout comes only with its selection (its features on a
+    /// second thread); and when the gaze cursor sent it ahead (its features
+    /// described during the dwell). Fails if any two decide differently.
     Stages {
         #[arg(num_args = 1.., default_values = ["scenarios/su1.yml", "scenarios/su2.yml"])]
         scenarios: Vec<PathBuf>,
         #[arg(long, default_value_t = 12)]
         selections: usize,
+        /// The cutout described at most this short side (px; 0: as it
+        /// comes; default: the matcher's default).
+        #[arg(long)]
+        cutout_px: Option<f32>,
     },
     /// Sweeps the thresholds (every combination of the lists) on SU
     /// scenarios and prints success / sent / false-send rates per setting:
@@ -89,6 +95,9 @@ enum Cmd {
         /// The card found by its frame: its largest surround distance.
         #[arg(long, value_delimiter = ',', default_value = "0.4")]
         card_surround: Vec<f64>,
+        /// The cutout described at most this short side (px; 0: as it comes).
+        #[arg(long, value_delimiter = ',', default_value = "0")]
+        cutout_px: Vec<f32>,
     },
 }
 
@@ -296,16 +305,21 @@ fn p50_p95(ms: &mut [f64]) -> String {
     format!("p50 {:>6.1} ms, p95 {:>6.1} ms (n {})", percentile(ms, 0.5), percentile(ms, 0.95), ms.len())
 }
 
-fn stages(paths: &[PathBuf], n: usize) -> eyre::Result<()> {
-    let cfg = MatcherConfig::default();
-    println!("Matcher stages, default settings, oracle robot boxes, this machine ({} threads)", std::thread::available_parallelism().map_or(1, |n| n.get()));
+fn stages(paths: &[PathBuf], n: usize, cutout_px: Option<f32>) -> eyre::Result<()> {
+    let d = MatcherConfig::default();
+    let cfg = MatcherConfig { cutout_short_px: cutout_px.unwrap_or(d.cutout_short_px), ..d };
+    let described = if cfg.cutout_short_px > 0.0 { format!("at most {} px short side", cfg.cutout_short_px) } else { "as it comes".into() };
+    println!(
+        "Matcher stages, default settings (the cutout described {described}), oracle robot boxes, this machine ({} threads)",
+        std::thread::available_parallelism().map_or(1, |n| n.get())
+    );
     for path in paths {
         let s = Scenario::load(path, &repo_root_of(path)).map_err(|e| eyre!(e))?;
         let robot = oracle_robot(&s, 1).map_err(|e| eyre!(e))?;
         let frame = &robot.frames[0];
         let mut robot_gray = Mat::default();
         opencv::imgproc::cvt_color_def(frame, &mut robot_gray, opencv::imgproc::COLOR_BGR2GRAY)?;
-        let (mut cut, mut crops, mut matching, mut whole, mut serial, mut operator) = (Vec::new(), Vec::new(), Vec::new(), Vec::new(), Vec::new(), Vec::new());
+        let (mut cut, mut crops, mut matching, mut whole, mut serial, mut operator, mut ahead) = (Vec::new(), Vec::new(), Vec::new(), Vec::new(), Vec::new(), Vec::new(), Vec::new());
         let mut sizes: Vec<(u32, u32)> = Vec::new();
         for (i, &t) in look_times(&s, n).iter().enumerate() {
             let Some(look) = user_view(&s, i as u64, t).map_err(|e| eyre!(e))?.and_then(|v| v.look(default_scale())) else { continue };
@@ -326,31 +340,36 @@ fn stages(paths: &[PathBuf], n: usize) -> eyre::Result<()> {
             let t0 = Instant::now();
             eyerac::matcher::frame_features(&cfg, &robot_gray).map_err(|e| eyre!(e))?;
             whole.push(ms_since(t0));
-            // One thread, stage after stage; and as the matcher operator
-            // decides, the cutout's features beside the robot side. Which
-            // goes first alternates: neither always finds the caches warm.
-            let one_thread = || -> eyre::Result<(eyerac::matcher::Decision, f64)> {
+            // One thread, stage after stage; as the matcher operator decides
+            // when the selection brings an undescribed cutout (its features
+            // beside the robot side); and as it decides when the cutout came
+            // ahead, during the dwell (its features ready, not timed here).
+            // The order rotates: none always finds the caches warm.
+            let ready = eyerac::matcher::describe_cutout(&cfg, &look.cutout).map_err(|e| eyre!(e))?;
+            let path = |k: usize| -> eyre::Result<(eyerac::matcher::Decision, f64)> {
                 let t0 = Instant::now();
-                let f = cutout_of_image(&cfg, &look.cutout, Some(&look.card)).map_err(|e| eyre!(e))?;
-                let d = find_object(&cfg, &f, &look.allowed, frame, &robot.detections, None).map_err(|e| eyre!(e))?;
+                let d = match k {
+                    0 => {
+                        let f = cutout_of_image(&cfg, &look.cutout, Some(&look.card)).map_err(|e| eyre!(e))?;
+                        find_object(&cfg, &f, &look.allowed, frame, &robot.detections, None)
+                    }
+                    1 => find_object_in_image(&cfg, &look.cutout, None, Some(&look.card), &look.allowed, frame, &robot.detections, None),
+                    _ => find_object_in_image(&cfg, &look.cutout, Some(&ready), Some(&look.card), &look.allowed, frame, &robot.detections, None),
+                }
+                .map_err(|e| eyre!(e))?;
                 Ok((d, ms_since(t0)))
             };
-            let as_operator = || -> eyre::Result<(eyerac::matcher::Decision, f64)> {
-                let t0 = Instant::now();
-                let d = find_object_in_image(&cfg, &look.cutout, Some(&look.card), &look.allowed, frame, &robot.detections, None).map_err(|e| eyre!(e))?;
-                Ok((d, ms_since(t0)))
-            };
-            let ((one, t1), (two, t2)) = if i % 2 == 0 {
-                let a = one_thread()?;
-                (a, as_operator()?)
-            } else {
-                let b = as_operator()?;
-                (one_thread()?, b)
-            };
+            let mut timed: [Option<(eyerac::matcher::Decision, f64)>; 3] = [None, None, None];
+            for j in 0..3 {
+                let k = (i + j) % 3;
+                timed[k] = Some(path(k)?);
+            }
+            let [Some((one, t1)), Some((two, t2)), Some((three, t3))] = timed else { return Err(eyre!("look {i}: a path was not timed")) };
             serial.push(t1);
             operator.push(t2);
-            if one != two {
-                return Err(eyre!("look {i}: the two ways decided differently: {one:?} / {two:?}"));
+            ahead.push(t3);
+            if one != two || one != three {
+                return Err(eyre!("look {i}: the three ways decided differently: {one:?} / {two:?} / {three:?}"));
             }
         }
         let span = |v: Vec<u32>| format!("{}–{}", v.iter().min().unwrap_or(&0), v.iter().max().unwrap_or(&0));
@@ -362,6 +381,7 @@ fn stages(paths: &[PathBuf], n: usize) -> eyre::Result<()> {
         println!("  whole frame, in the wild {}", p50_p95(&mut whole));
         println!("  selection, one thread    {}", p50_p95(&mut serial));
         println!("  selection, as operator   {}", p50_p95(&mut operator));
+        println!("  …its cutout sent ahead   {}", p50_p95(&mut ahead));
     }
     Ok(())
 }
@@ -369,13 +389,15 @@ fn stages(paths: &[PathBuf], n: usize) -> eyre::Result<()> {
 fn main() -> eyre::Result<()> {
     match Cli::parse().cmd {
         Cmd::Table3 { repeats } => table3(repeats),
-        Cmd::Stages { scenarios, selections } => stages(&scenarios, selections),
+        Cmd::Stages { scenarios, selections, cutout_px } => stages(&scenarios, selections, cutout_px),
         Cmd::Su { scenarios, selections, detail } => su(&scenarios, selections, &variants(), detail),
-        Cmd::Calibrate { scenarios, selections, ratio, min_matches, min_inliers, cutout_scale, mask_pictogram, min_object_inliers, surround, card_face, card_surround } => {
+        Cmd::Calibrate { scenarios, selections, ratio, min_matches, min_inliers, cutout_scale, mask_pictogram, min_object_inliers, surround, card_face, card_surround, cutout_px } => {
             let mut cards = Vec::new();
             for &f in &card_face {
                 for &cs in &card_surround {
-                    cards.push((f, cs));
+                    for &px in &cutout_px {
+                        cards.push((f, cs, px));
+                    }
                 }
             }
             let mut grid = Vec::new();
@@ -385,7 +407,7 @@ fn main() -> eyre::Result<()> {
                         for &sc in &cutout_scale {
                             for &mask in &mask_pictogram {
                                 for &mo in &min_object_inliers {
-                                    for (&sd, &(face, card_surround)) in surround.iter().flat_map(|sd| cards.iter().map(move |c| (sd, c))) {
+                                    for (&sd, &(face, card_surround, px)) in surround.iter().flat_map(|sd| cards.iter().map(move |c| (sd, c))) {
                                         let cfg = MatcherConfig {
                                             ratio: r,
                                             min_matches: mm,
@@ -397,9 +419,13 @@ fn main() -> eyre::Result<()> {
                                             surround_max_distance: sd,
                                             card_min_face: face,
                                             card_max_surround: card_surround,
+                                            cutout_short_px: px,
                                             ..MatcherConfig::default()
                                         };
-                                        let name = format!("ratio {r} inl {mi} cut {sc} mask {} off-card {mo} surround {sd} card {face}/{card_surround}", if mask { "on" } else { "off" });
+                                        let name = format!(
+                                            "ratio {r} inl {mi} cut {sc} mask {} off-card {mo} surround {sd} card {face}/{card_surround} cutout ≤ {px} px",
+                                            if mask { "on" } else { "off" }
+                                        );
                                         grid.push((name, cfg, sc, Confirmation::SINGLE));
                                     }
                                 }

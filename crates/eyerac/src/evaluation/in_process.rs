@@ -109,6 +109,11 @@ pub fn run(s: &Scenario, chain: Chain, selections: usize, max_seconds: f64, mut 
                         made.push(sel.clone());
                         to_route.extend(matcher.on_selection(sel, t));
                     }
+                    CursorOutput::CutoutAhead(c) => {
+                        if let Err(e) = matcher.on_cutout_ahead(c) {
+                            eprintln!("in-process: a cutout ahead not described: {e}");
+                        }
+                    }
                     CursorOutput::Cancel(c) => statuses.extend(arm.on_cancel(&c, t)),
                     CursorOutput::Cue(_) => {}
                 }

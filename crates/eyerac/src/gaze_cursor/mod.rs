@@ -32,6 +32,12 @@ pub struct CursorConfig {
     /// Secondary object without a pictogram: a square cutout of this share
     /// of the image height around the fixation.
     pub secondary_cutout_share: f64,
+    /// The cutout is taken once this share of the dwell is done, and the
+    /// selection carries it. Below 1 it is also sent at once
+    /// (`Output::CutoutAhead`), so the matcher describes it while the dwell
+    /// runs on, not after (its features were the largest part of the
+    /// matcher's time); 1: taken when the dwell completes, nothing ahead.
+    pub cutout_at: f64,
     /// A fixation pairs with the detection frame nearest its end, if within this, seconds.
     pub max_pair_gap_s: f64,
     /// A fixation whose end is older than this (host clock) never selects.
@@ -53,6 +59,7 @@ impl Default for CursorConfig {
             hit_tolerance_px: 8.0,
             cutout_scale: 2.0,
             secondary_cutout_share: 0.3,
+            cutout_at: 0.5,
             max_pair_gap_s: 0.12,
             max_fixation_age_s: 1.0,
             min_confidence: 0.6,
@@ -74,6 +81,7 @@ impl CursorConfig {
             hit_tolerance_px: f("GAZE_HIT_TOLERANCE_PX", d.hit_tolerance_px)?,
             cutout_scale: f("GAZE_CUTOUT_SCALE", d.cutout_scale)?,
             secondary_cutout_share: f("GAZE_SECONDARY_CUTOUT_SHARE", d.secondary_cutout_share)?,
+            cutout_at: f("GAZE_CUTOUT_AT", d.cutout_at)?,
             max_pair_gap_s: f("GAZE_MAX_PAIR_GAP_S", d.max_pair_gap_s)?,
             max_fixation_age_s: f("GAZE_MAX_FIXATION_AGE_S", d.max_fixation_age_s)?,
             min_confidence: f("GAZE_MIN_CONFIDENCE", d.min_confidence)?,
@@ -88,6 +96,8 @@ impl CursorConfig {
 #[derive(Debug, Clone, PartialEq)]
 pub enum Output {
     Selection(Selection),
+    /// The cutout a dwell still running will select, ahead of its selection.
+    CutoutAhead(Image),
     Cue(Cue),
     Cancel(GoalCancel),
 }
@@ -118,6 +128,27 @@ struct Run {
     end: f64,
     frame_index: u64,
     fired: bool,
+    /// The cutout this run's selection will carry, once taken.
+    taken: Option<Taken>,
+}
+
+/// A cutout of the user's view: its image, its origin in the world frame,
+/// and the pictogram box it was cut around (in world pixels; none for a
+/// secondary object looked at without one).
+#[derive(Debug, Clone)]
+struct Taken {
+    cutout: Image,
+    x: u32,
+    y: u32,
+    pictogram: Option<BoundingBox>,
+}
+
+/// Why a cutout could not be taken.
+enum NoCutout {
+    /// The frame's image has left the buffer.
+    NoImage,
+    /// The box (or the point's square) lies outside the frame.
+    Empty,
 }
 
 #[derive(Debug, Clone)]
@@ -172,7 +203,7 @@ pub struct GazeCursor {
 
 impl GazeCursor {
     pub fn new(cfg: CursorConfig, catalog: Catalog) -> Result<Self, String> {
-        if !(cfg.dwell_s > 0.0 && cfg.cutout_scale >= 0.0 && cfg.hit_tolerance_px >= 0.0 && cfg.frame_buffer > 0) {
+        if !(cfg.dwell_s > 0.0 && cfg.cutout_scale >= 0.0 && cfg.hit_tolerance_px >= 0.0 && cfg.frame_buffer > 0 && cfg.cutout_at > 0.0 && cfg.cutout_at <= 1.0) {
             return Err(format!("invalid gaze-cursor configuration {cfg:?}"));
         }
         let next_id = cfg.first_selection_id.max(1);
@@ -320,20 +351,74 @@ impl GazeCursor {
                 r.target = target;
                 r.frame_index = frame_index;
             }
-            _ => self.run = Some(Run { fixation_id: f.id, target, start: f.timestamp.max(seen_from), end, frame_index, fired: false }),
+            _ => self.run = Some(Run { fixation_id: f.id, target, start: f.timestamp.max(seen_from), end, frame_index, fired: false, taken: None }),
+        }
+        let mut out = Vec::new();
+        let r = self.run.as_ref().expect("set above");
+        if !r.fired && r.taken.is_none() && r.end - r.start >= self.cfg.cutout_at * self.cfg.dwell_s && self.would_select(r, f) {
+            // Taken now, the selection carries this cutout; sent ahead so
+            // the matcher can describe it while the dwell runs on.
+            if let Ok(t) = self.cut(r) {
+                if self.cfg.cutout_at < 1.0 {
+                    out.push(Output::CutoutAhead(t.cutout.clone()));
+                }
+                self.run.as_mut().expect("set above").taken = Some(t);
+            }
         }
         let r = self.run.as_ref().expect("set above");
         if r.fired || r.end - r.start < self.cfg.dwell_s {
-            return Vec::new();
+            return out;
         }
         if let Target::Pictogram { task, .. } = &r.target {
             if self.disarmed.as_deref() == Some(task.as_str()) {
-                return Vec::new();
+                return out;
             }
         }
         let r = r.clone();
         self.run.as_mut().expect("set").fired = true;
-        self.fire(&r, f, now)
+        out.extend(self.fire(&r, f, now));
+        out
+    }
+
+    /// Whether run `r`, once its dwell completes, makes a selection (the
+    /// primary object's or the secondary's) rather than nothing, a stop or
+    /// a drop: only then is its cutout taken ahead.
+    fn would_select(&self, r: &Run, f: &Fixation) -> bool {
+        let action = match &r.target {
+            Target::Pictogram { task, .. } if self.disarmed.as_deref() == Some(task.as_str()) => return false,
+            Target::Pictogram { task, .. } => match self.catalog.task(task) {
+                Some(t) => Some(t.action),
+                None => return false,
+            },
+            Target::Point { .. } => None,
+        };
+        match &self.state {
+            State::Idle => action == Some(Action::Task),
+            State::AwaitingSecondary { draft, .. } => f.id != draft.fixation_id && action != Some(Action::Cancel),
+            State::Pending { .. } | State::Busy { .. } => false,
+        }
+    }
+
+    /// The cutout run `r` selects, from the frame it was last paired with:
+    /// around the pictogram, grown by `cutout_scale`; around a point (a
+    /// secondary object without a pictogram), a square of
+    /// `secondary_cutout_share` of the image height.
+    fn cut(&self, r: &Run) -> Result<Taken, NoCutout> {
+        let image = self.frame_entry(r.frame_index).and_then(|e| e.image.as_ref()).ok_or(NoCutout::NoImage)?;
+        let ((x0, y0, x1, y1), pictogram) = match &r.target {
+            Target::Pictogram { bbox, .. } => (cutout_bounds(bbox, self.cfg.cutout_scale), Some(bbox.clone())),
+            Target::Point { x, y } => {
+                let half = (self.cfg.secondary_cutout_share * image.height as f64 / 2.0) as f32;
+                ((*x as f32 - half, *y as f32 - half, *x as f32 + half, *y as f32 + half), None)
+            }
+        };
+        let (cutout, x, y) = crop(image, x0, y0, x1, y1).ok_or(NoCutout::Empty)?;
+        Ok(Taken { cutout, x, y, pictogram })
+    }
+
+    /// The run's cutout: the one taken during its dwell, else one taken now.
+    fn cutout_of(&self, r: &Run) -> Result<Taken, NoCutout> {
+        r.taken.clone().map_or_else(|| self.cut(r), Ok)
     }
 
     fn cue(&self, kind: CueKind, task: &str, text: &str, selection_id: u64, now: f64) -> Output {
@@ -401,15 +486,17 @@ impl GazeCursor {
     }
 
     fn select_primary(&mut self, task: Task, r: &Run, f: &Fixation, now: f64) -> Vec<Output> {
-        let Target::Pictogram { bbox, .. } = &r.target else { return Vec::new() };
-        let Some(image) = self.frame_entry(r.frame_index).and_then(|e| e.image.clone()) else {
-            self.drop("no-image-for-frame", format!("frame {} has detections but its image is gone", r.frame_index));
-            return Vec::new();
-        };
-        let (x0, y0, x1, y1) = cutout_bounds(bbox, self.cfg.cutout_scale);
-        let Some((cutout, cx, cy)) = crop(&image, x0, y0, x1, y1) else {
-            self.drop("empty-cutout", format!("pictogram box {bbox:?} outside the frame"));
-            return Vec::new();
+        let (bbox, cutout, cx, cy) = match self.cutout_of(r) {
+            Ok(Taken { pictogram: Some(p), cutout, x, y }) => (p, cutout, x, y),
+            Ok(Taken { pictogram: None, .. }) => return Vec::new(), // a point: no primary object
+            Err(NoCutout::NoImage) => {
+                self.drop("no-image-for-frame", format!("frame {} has detections but its image is gone", r.frame_index));
+                return Vec::new();
+            }
+            Err(NoCutout::Empty) => {
+                self.drop("empty-cutout", format!("pictogram box {:?} outside the frame", r.target));
+                return Vec::new();
+            }
         };
         let id = self.next_id;
         self.next_id += 1;
@@ -417,7 +504,7 @@ impl GazeCursor {
             selection_id: id,
             task: task.name.clone(),
             allowed_classes: task.objects.clone(),
-            pictogram: bbox.clone(),
+            pictogram: bbox,
             cutout,
             cutout_x: cx,
             cutout_y: cy,
@@ -444,24 +531,20 @@ impl GazeCursor {
     }
 
     fn select_secondary(&mut self, draft: Draft, r: &Run, now: f64) -> Vec<Output> {
-        let Some(image) = self.frame_entry(r.frame_index).and_then(|e| e.image.clone()) else {
-            self.drop("no-image-for-frame", format!("frame {} has detections but its image is gone", r.frame_index));
-            self.state = State::Idle;
-            return vec![self.cue(CueKind::Rejected, &draft.task.name, "no view of the second object, look again", draft.selection.selection_id, now)];
-        };
-        let (x0, y0, x1, y1) = match &r.target {
-            Target::Pictogram { bbox, .. } => cutout_bounds(bbox, self.cfg.cutout_scale),
-            Target::Point { x, y } => {
-                let half = (self.cfg.secondary_cutout_share * image.height as f64 / 2.0) as f32;
-                (*x as f32 - half, *y as f32 - half, *x as f32 + half, *y as f32 + half)
+        let id = draft.selection.selection_id;
+        let cutout = match self.cutout_of(r) {
+            Ok(t) => t.cutout,
+            Err(NoCutout::NoImage) => {
+                self.drop("no-image-for-frame", format!("frame {} has detections but its image is gone", r.frame_index));
+                self.state = State::Idle;
+                return vec![self.cue(CueKind::Rejected, &draft.task.name, "no view of the second object, look again", id, now)];
+            }
+            Err(NoCutout::Empty) => {
+                self.state = State::Idle;
+                return vec![self.cue(CueKind::Rejected, &draft.task.name, "the second object is out of view, look again", id, now)];
             }
         };
         let mut sel = draft.selection;
-        let id = sel.selection_id;
-        let Some((cutout, _, _)) = crop(&image, x0, y0, x1, y1) else {
-            self.state = State::Idle;
-            return vec![self.cue(CueKind::Rejected, &draft.task.name, "the second object is out of view, look again", id, now)];
-        };
         sel.secondary_cutout = Some(cutout);
         self.state = State::Pending { selection_id: id, task: draft.task.name.clone(), since: now };
         vec![self.cue(CueKind::SecondarySelected, &draft.task.name, &draft.task.cue, id, now), Output::Selection(sel)]

@@ -104,6 +104,13 @@ impl Sim {
     fn cues(&self) -> Vec<CueKind> {
         self.out.iter().filter_map(|o| if let Output::Cue(c) = o { Some(c.kind) } else { None }).collect()
     }
+    /// Where each cutout sent ahead stands in the output, and the cutout.
+    fn ahead(&self) -> Vec<(usize, &Image)> {
+        self.out.iter().enumerate().filter_map(|(i, o)| if let Output::CutoutAhead(c) = o { Some((i, c)) } else { None }).collect()
+    }
+    fn position_of_selection(&self, n: usize) -> usize {
+        self.out.iter().enumerate().filter(|(_, o)| matches!(o, Output::Selection(_))).nth(n).expect("selection made").0
+    }
     fn cancels(&self) -> usize {
         self.out.iter().filter(|o| matches!(o, Output::Cancel(_))).count()
     }
@@ -132,9 +139,11 @@ fn exactly_one_selection_per_look() {
     assert_eq!((sel.task.as_str(), sel.allowed_classes.clone()), ("drink", vec!["cup".to_string()]));
     assert!(sel.dwell_ms >= 1000.0 && sel.dwell_ms < 1100.0, "{}", sel.dwell_ms);
     // The dwell's end on the host clock (Pupil + 1000 here): the run's end,
-    // not when the selection went out; the frame it pairs with is within the pair gap.
-    assert!((sel.dwell_end_host - 1000.0 - sel.cutout.frame.timestamp).abs() <= 0.12, "{} vs frame {}", sel.dwell_end_host, sel.cutout.frame.timestamp);
-    // Cutout: 2× the box on each side → 5× its size, from the same frame.
+    // not when the selection went out. The cutout is from the frame paired
+    // halfway through the dwell (within the pair gap), when it was taken.
+    let halfway = sel.dwell_end_host - 1000.0 - sel.dwell_ms / 1000.0 + 0.5;
+    assert!((halfway - sel.cutout.frame.timestamp).abs() <= 0.12, "{halfway} vs frame {}", sel.cutout.frame.timestamp);
+    // Cutout: 2× the box on each side → 5× its size, from one frame.
     assert_eq!((sel.cutout.width, sel.cutout.height, sel.cutout_x, sel.cutout_y), (300, 300, 480, 180));
     assert!(sel.cutout.frame.frame_index < s.frame);
     assert_eq!(s.cues(), [CueKind::Selected]);
@@ -147,6 +156,40 @@ fn exactly_one_selection_per_look() {
     s.look(4, x, y, 1.5);
     assert_eq!(s.selections().len(), 2, "after leaving, a new look selects");
     assert_eq!(s.cues(), [CueKind::Selected, CueKind::Sent, CueKind::RobotDone, CueKind::Selected]);
+}
+
+#[test]
+fn the_cutout_is_taken_halfway_and_sent_ahead_of_its_selection() {
+    let mut s = Sim::new(1280, 720, vec![("drink", DRINK), ("stop", STOP)]);
+    let (x, y) = centre(1280, 720, DRINK);
+    s.look(1, x, y, 1.5);
+    let ahead = s.ahead();
+    assert_eq!(ahead.len(), 1, "one cutout ahead per look");
+    assert!(ahead[0].0 < s.position_of_selection(0), "ahead of the selection");
+    let sel = s.selections()[0].clone();
+    assert_eq!(ahead[0].1, &sel.cutout, "the selection carries the cutout sent ahead");
+    // What selects nothing sends nothing ahead: the stop pictogram with no
+    // task running, a look at a plain point, the same pictogram again
+    // before the gaze left it.
+    s.status(sel.selection_id, GoalState::Accepted);
+    s.status(sel.selection_id, GoalState::Succeeded);
+    let (sx, sy) = centre(1280, 720, STOP);
+    s.look(2, sx, sy, 1.5);
+    s.look(3, 0.1, 0.9, 1.5);
+    assert_eq!(s.ahead().len(), 1);
+    // A look that ends before its dwell completes: its cutout went ahead,
+    // no selection follows (the matcher keeps only the newest few).
+    s.look(4, x, y, 0.7);
+    s.look(5, 0.1, 0.9, 0.5);
+    assert_eq!((s.ahead().len(), s.selections().len()), (2, 1));
+    // At 1: taken when the dwell completes, from a later frame; nothing ahead.
+    let mut late = Sim::new(1280, 720, vec![("drink", DRINK)]);
+    late.cursor = GazeCursor::new(CursorConfig { cutout_at: 1.0, ..CursorConfig::default() }, catalog()).unwrap();
+    late.look(1, x, y, 1.5);
+    assert!(late.ahead().is_empty());
+    let at_end = late.selections()[0];
+    assert_eq!((at_end.cutout.width, at_end.cutout.height), (sel.cutout.width, sel.cutout.height));
+    assert!(at_end.cutout.frame.frame_index >= sel.cutout.frame.frame_index + 12, "{} vs {}", at_end.cutout.frame.frame_index, sel.cutout.frame.frame_index);
 }
 
 #[test]
@@ -260,6 +303,9 @@ fn fill_cup_takes_the_next_look_as_the_secondary_object() {
     let sec = sel[0].secondary_cutout.as_ref().expect("secondary cutout");
     assert_eq!(sel[0].secondary_classes, ["cup"]);
     assert_eq!((sec.width, sec.height), (216, 216), "0.3 of the height, square");
+    // Both cutouts went ahead: the pictogram's, then the cup's.
+    let ahead: Vec<&Image> = s.ahead().into_iter().map(|(_, c)| c).collect();
+    assert_eq!(ahead, [&sel[0].cutout, sec]);
     assert_eq!(s.cues(), [CueKind::Selected, CueKind::SecondarySelected]);
 }
 
@@ -354,6 +400,11 @@ fn settings_override_defaults_and_bad_ones_are_named() {
     assert!(e.contains("GAZE_CUTOUT_SCALE"), "{e}");
     let bad = CursorConfig { dwell_s: 0.0, ..CursorConfig::default() };
     assert!(GazeCursor::new(bad, catalog()).is_err());
+    let c = CursorConfig::from_settings(|k| (k == "GAZE_CUTOUT_AT").then(|| "0.7".to_string())).unwrap();
+    assert_eq!(c.cutout_at, 0.7);
+    for at in [0.0, 1.5, -0.2] {
+        assert!(GazeCursor::new(CursorConfig { cutout_at: at, ..CursorConfig::default() }, catalog()).is_err(), "{at}");
+    }
 }
 
 proptest! {

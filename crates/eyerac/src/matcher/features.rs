@@ -72,6 +72,10 @@ impl Features {
     pub fn empty() -> Self {
         Self { keypoints: Vector::new(), descriptors: Mat::default() }
     }
+    /// A copy (OpenCV's `Mat` is shared, not copied, by `clone`).
+    pub fn try_clone(&self) -> Result<Self, String> {
+        Ok(Self { keypoints: self.keypoints.iter().collect(), descriptors: cv(self.descriptors.try_clone())? })
+    }
     pub fn len(&self) -> usize {
         self.keypoints.len()
     }

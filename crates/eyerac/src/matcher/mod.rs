@@ -108,6 +108,12 @@ pub struct MatcherConfig {
     /// before detection: an object 40 px wide in a 640×480 frame gives AKAZE
     /// too few keypoints at its native scale.
     pub upscale_to_px: f32,
+    /// The cutout is described at most this short side (px; 0: as it
+    /// comes): scaled down first, its keypoints put back in its own pixels.
+    /// The user's cutout shows the object 3–8 times larger than the
+    /// robot's crop does, so its finest detail has nothing to match, and
+    /// its AKAZE was the largest stage of a selection.
+    pub cutout_short_px: f32,
     pub seed: u64,
 }
 
@@ -146,6 +152,7 @@ impl Default for MatcherConfig {
             wild_min_share: 0.5,
             min_box_px: 12.0,
             upscale_to_px: 160.0,
+            cutout_short_px: 0.0,
             seed: 7,
         }
     }
@@ -246,7 +253,20 @@ impl Cutout {
 /// Features of the cutout; the pictogram's keypoints are dropped when the
 /// configuration masks it (`pictogram` in cutout pixels).
 pub fn cutout_features(cfg: &MatcherConfig, cutout: &Mat, pictogram: Option<&BoundingBox>) -> Result<Cutout, String> {
-    Cutout::card_of(cutout, pictogram)?.with_features(cfg, detect(cfg.detector, cutout)?)
+    Cutout::card_of(cutout, pictogram)?.with_features(cfg, detect_cutout(cfg, cutout)?)
+}
+
+/// The cutout's keypoints and descriptors (gray, in its own pixels), at
+/// most `cutout_short_px` short side.
+fn detect_cutout(cfg: &MatcherConfig, gray: &Mat) -> Result<Features, String> {
+    let short = gray.cols().min(gray.rows()) as f32;
+    if cfg.cutout_short_px <= 0.0 || short <= cfg.cutout_short_px {
+        return detect(cfg.detector, gray);
+    }
+    let k = cfg.cutout_short_px / short;
+    let mut small = Mat::default();
+    cv(opencv::imgproc::resize(gray, &mut small, opencv::core::Size::new(0, 0), k as f64, k as f64, opencv::imgproc::INTER_AREA))?;
+    scale_keypoints(detect(cfg.detector, &small)?, 1.0 / k)
 }
 
 impl Cutout {
@@ -660,13 +680,16 @@ pub fn find_object(
 }
 
 /// `find_object` on the cutout as it comes in a selection (`pictogram` in
-/// cutout pixels), taking the same decision sooner: the cutout's features
-/// (their AKAZE, ~12 ms on SU cutouts, the largest stage) are detected on a
-/// second thread while this one does the robot side that needs none — the
-/// framed cards and the crop the card's box will be matched on.
+/// cutout pixels). Its features are `known` when they were described ahead
+/// (`describe_cutout`, while the dwell ran); else they are detected here,
+/// on a second thread (their AKAZE, ~12–20 ms on SU cutouts, is the largest
+/// stage) while this one does the robot side that needs none — the framed
+/// cards and the crop the card's box will be matched on. The same decision
+/// either way.
 pub fn find_object_in_image(
     cfg: &MatcherConfig,
     cutout: &Image,
+    known: Option<&Features>,
     pictogram: Option<&BoundingBox>,
     allowed: &[String],
     robot: &Mat,
@@ -674,13 +697,21 @@ pub fn find_object_in_image(
     exclude: Option<usize>,
 ) -> Result<Decision, String> {
     let cut_gray = gray(cutout)?;
+    let of_cutout = || {
+        let c = Cutout::card_of(&cut_gray, pictogram)?;
+        Ok::<_, String>(match bgr(cutout)? {
+            Some(colour) => c.with_colour(colour),
+            None => c,
+        })
+    };
+    if let Some(f) = known {
+        let view = RobotView::of(robot)?;
+        return decide(cfg, &of_cutout()?.with_features(cfg, f.try_clone()?)?, allowed, &view, dets, exclude);
+    }
     std::thread::scope(|s| {
-        let job = s.spawn(|| detect(cfg.detector, &cut_gray));
+        let job = s.spawn(|| detect_cutout(cfg, &cut_gray));
         let ahead = (|| {
-            let mut c = Cutout::card_of(&cut_gray, pictogram)?;
-            if let Some(colour) = bgr(cutout)? {
-                c = c.with_colour(colour);
-            }
+            let c = of_cutout()?;
             let view = RobotView::of(robot)?;
             card_side(cfg, &c, &view, dets, allowed, exclude)?;
             Ok::<_, String>((c, view))
@@ -689,6 +720,13 @@ pub fn find_object_in_image(
         let (c, view) = ahead?;
         decide(cfg, &c.with_features(cfg, features??)?, allowed, &view, dets, exclude)
     })
+}
+
+/// The features of a selection's cutout, described before the selection
+/// comes (the gaze cursor sends the cutout while its dwell still runs), for
+/// `find_object_in_image`.
+pub fn describe_cutout(cfg: &MatcherConfig, cutout: &Image) -> Result<Features, String> {
+    detect_cutout(cfg, &gray(cutout)?)
 }
 
 /// Boxes the task's classes allow, less the one taken.

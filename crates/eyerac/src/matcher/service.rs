@@ -3,11 +3,16 @@
 //! and turns decisions into `MatchResult`s — primary, then secondary (never
 //! the primary's box again). With k-of-n confirmation a selection is
 //! decided on successive frames until `confirm::verdict` settles it.
+//! Cutouts the gaze cursor sends ahead, while a dwell still runs, are
+//! described then (`Ahead`), so a selection finds its cutout's features
+//! ready: the same decision, sooner.
 
+use std::cell::Cell;
 use std::collections::VecDeque;
 
 use super::confirm::{Confirmation, FrameVote, verdict};
-use super::{Decision, MatcherConfig, bgr, find_object_in_image, gray};
+use super::features::Features;
+use super::{Decision, MatcherConfig, bgr, describe_cutout, find_object_in_image, gray};
 use crate::schema::{BoundingBox, Detections, FrameRef, Image, MatchResult, ObjectRole, Selection};
 
 pub struct MatcherService {
@@ -21,6 +26,55 @@ pub struct MatcherService {
     pub confirmation: Confirmation,
     frames: VecDeque<(FrameRef, Option<Image>, Option<Detections>)>,
     waiting: Vec<Pending>,
+    pub ahead: Ahead,
+}
+
+/// Cutouts described ahead of their selection: the newest few, each with
+/// its features. A selection's cutout is looked up by its content, so a
+/// cutout that differs in any pixel (or a gaze cursor that sends none) is
+/// simply described when its selection comes.
+#[derive(Default)]
+pub struct Ahead {
+    cutouts: VecDeque<(Image, Features)>,
+    found: Cell<u64>,
+    missed: Cell<u64>,
+}
+
+impl Ahead {
+    /// Enough for a primary and a secondary look and one abandoned dwell.
+    const KEPT: usize = 4;
+
+    /// Describes `cutout` now and keeps it.
+    pub fn describe(&mut self, cfg: &MatcherConfig, cutout: Image) -> Result<(), String> {
+        cutout.validate().map_err(|e| e.to_string())?;
+        if self.get(&cutout).is_some() {
+            return Ok(());
+        }
+        let f = describe_cutout(cfg, &cutout)?;
+        if self.cutouts.len() >= Self::KEPT {
+            self.cutouts.pop_front();
+        }
+        self.cutouts.push_back((cutout, f));
+        Ok(())
+    }
+
+    fn get(&self, cutout: &Image) -> Option<&Features> {
+        self.cutouts.iter().find(|(c, _)| c == cutout).map(|(_, f)| f)
+    }
+
+    /// The features of a selection's cutout if it was described ahead,
+    /// counted either way.
+    pub(super) fn features_of(&self, cutout: &Image) -> Option<&Features> {
+        let f = self.get(cutout);
+        let n = if f.is_some() { &self.found } else { &self.missed };
+        n.set(n.get() + 1);
+        f
+    }
+
+    /// Selection cutouts found described ahead, and not found.
+    pub fn counts(&self) -> (u64, u64) {
+        (self.found.get(), self.missed.get())
+    }
 }
 
 /// A selection being decided: when it came, its frames' votes so far and
@@ -34,7 +88,7 @@ struct Pending {
 
 impl MatcherService {
     pub fn new(cfg: MatcherConfig) -> Self {
-        Self { cfg, capacity: 8, max_frame_age_s: 1.0, max_wait_s: 1.0, confirmation: Confirmation::SINGLE, frames: VecDeque::new(), waiting: Vec::new() }
+        Self { cfg, capacity: 8, max_frame_age_s: 1.0, max_wait_s: 1.0, confirmation: Confirmation::SINGLE, frames: VecDeque::new(), waiting: Vec::new(), ahead: Ahead::default() }
     }
 
     /// The service from `MATCH_*` settings (a dataflow's `env:`; the
@@ -57,6 +111,7 @@ impl MatcherService {
             card_max_surround: number(&get, "MATCH_CARD_MAX_SURROUND", d.card_max_surround)?,
             card_margin: number(&get, "MATCH_CARD_MARGIN", d.card_margin)?,
             in_the_wild: parse(&get, "MATCH_IN_THE_WILD", d.in_the_wild)?,
+            cutout_short_px: number(&get, "MATCH_CUTOUT_SHORT_PX", d.cutout_short_px)?,
             ..d
         };
         let mut s = Self::new(cfg);
@@ -96,6 +151,11 @@ impl MatcherService {
         self.process(now)
     }
 
+    /// A cutout the gaze cursor sent ahead of its selection: described now.
+    pub fn on_cutout_ahead(&mut self, cutout: Image) -> Result<(), String> {
+        self.ahead.describe(&self.cfg, cutout)
+    }
+
     pub fn on_selection(&mut self, s: Selection, now: f64) -> Vec<MatchResult> {
         self.waiting.push(Pending { selection: s, since: now, votes: Vec::new(), last_frame: None });
         self.process(now)
@@ -127,7 +187,7 @@ impl MatcherService {
                 let Some(f) = self.next_frame(self.waiting[i].last_frame, now) else { break };
                 let (frame, img, det) = &self.frames[f];
                 let p = &mut self.waiting[i];
-                p.votes.push(match_selection(&self.cfg, &p.selection, img.as_ref().expect("complete"), det.as_ref().expect("complete"), frame));
+                p.votes.push(match_selection(&self.cfg, &self.ahead, &p.selection, img.as_ref().expect("complete"), det.as_ref().expect("complete"), frame));
                 p.last_frame = Some(frame.frame_index);
                 settled = verdict(self.confirmation, &p.votes);
             }
@@ -178,8 +238,9 @@ fn rejections(s: &Selection, frame: &FrameRef, why: &str) -> Vec<MatchResult> {
     v
 }
 
-/// Decides one selection on one robot frame.
-pub fn match_selection(cfg: &MatcherConfig, s: &Selection, robot: &Image, dets: &Detections, frame: &FrameRef) -> Vec<MatchResult> {
+/// Decides one selection on one robot frame, with its cutouts' features
+/// where they were described `ahead`.
+pub fn match_selection(cfg: &MatcherConfig, ahead: &Ahead, s: &Selection, robot: &Image, dets: &Detections, frame: &FrameRef) -> Vec<MatchResult> {
     if (robot.width, robot.height) != (dets.image_width, dets.image_height) {
         return rejections(s, frame, "robot detections are for another image size");
     }
@@ -190,7 +251,7 @@ pub fn match_selection(cfg: &MatcherConfig, s: &Selection, robot: &Image, dets: 
         Err(e) => return rejections(s, frame, &format!("matcher error: {e}")),
     };
     let decide = |cutout: &Image, card: Option<&BoundingBox>, allowed: &[String], exclude: Option<usize>| -> Result<Decision, String> {
-        find_object_in_image(cfg, cutout, card, allowed, &robot, dets, exclude)
+        find_object_in_image(cfg, cutout, ahead.features_of(cutout), card, allowed, &robot, dets, exclude)
     };
     // The card in cutout pixels, for masking.
     let card = BoundingBox { x: s.pictogram.x - s.cutout_x as f32, y: s.pictogram.y - s.cutout_y as f32, ..s.pictogram.clone() };

@@ -246,6 +246,78 @@ fn the_service_pairs_image_and_detections_of_one_frame_and_matches_both_objects(
     assert!(late.iter().all(|r| r.object.as_ref().unwrap_err().contains("no fresh robot frame")));
 }
 
+#[test]
+fn a_cutout_described_smaller_keeps_its_keypoints_in_its_own_pixels() {
+    let (_, looks) = su_case("scenarios/su1.yml", 1);
+    let cutout = &looks[0].cutout;
+    let whole = describe_cutout(&MatcherConfig::default(), cutout).unwrap();
+    let small = describe_cutout(&MatcherConfig { cutout_short_px: 120.0, ..MatcherConfig::default() }, cutout).unwrap();
+    assert!(small.len() >= 10 && small.len() < whole.len(), "{} of {}", small.len(), whole.len());
+    let xs: Vec<f32> = (0..small.len()).map(|i| small.point(i).unwrap().0).collect();
+    let (lo, hi) = xs.iter().fold((f32::MAX, f32::MIN), |(lo, hi), &x| (lo.min(x), hi.max(x)));
+    // Spread over the cutout as it came, not over the 120 px copy.
+    assert!(lo >= 0.0 && hi < cutout.width as f32 && hi > 0.6 * cutout.width as f32, "{lo}..{hi} in {}", cutout.width);
+    // A cutout already that small is described as it comes.
+    let same = describe_cutout(&MatcherConfig { cutout_short_px: 4000.0, ..MatcherConfig::default() }, cutout).unwrap();
+    assert_eq!(same.len(), whole.len());
+}
+
+#[test]
+fn a_cutout_sent_ahead_is_described_once_and_its_selection_decided_as_without() {
+    use crate::schema::{FrameRef, Selection};
+    use service::MatcherService;
+    let (robot, looks) = su_case("scenarios/su1.yml", 2);
+    let now = 100.0;
+    let frame = FrameRef { camera_id: "robot".into(), frame_index: 3, timestamp: now, host_timestamp: now };
+    let colour = {
+        let m = &robot.frames[0];
+        Image { width: m.cols() as u32, height: m.rows() as u32, encoding: "bgr8".into(), data: arrow_buffer::Buffer::from_vec(m.data_bytes().unwrap().to_vec()), frame: frame.clone() }
+    };
+    let dets = Detections { frame: frame.clone(), ..robot.detections.clone() };
+    let mut decided = Vec::new();
+    for with_ahead in [false, true] {
+        let mut svc = MatcherService::new(MatcherConfig::default());
+        svc.on_robot_image(colour.clone(), now);
+        svc.on_robot_detections(dets.clone(), now);
+        let mut out = Vec::new();
+        for (i, look) in looks.iter().enumerate() {
+            if with_ahead {
+                svc.on_cutout_ahead(look.cutout.clone()).unwrap();
+                svc.on_cutout_ahead(look.cutout.clone()).unwrap(); // sent twice: described once
+            }
+            let card = &look.card;
+            let sel = Selection {
+                selection_id: i as u64 + 1,
+                task: "drink".into(),
+                allowed_classes: look.allowed.clone(),
+                pictogram: BoundingBox { x: card.x + 10.0, y: card.y + 20.0, ..card.clone() },
+                cutout: look.cutout.clone(),
+                cutout_x: 10,
+                cutout_y: 20,
+                ..Selection::default()
+            };
+            out.extend(svc.on_selection(sel, now + 0.1));
+        }
+        let n = looks.len() as u64;
+        assert_eq!(svc.ahead.counts(), if with_ahead { (n, 0) } else { (0, n) });
+        decided.push(out);
+    }
+    assert_eq!(decided[0].len(), looks.len());
+    assert!(decided[0].iter().any(|r| r.object.is_ok()), "{:?}", decided[0]);
+    assert_eq!(decided[0], decided[1]);
+    // A cutout that differs in one pixel is not taken for the one described.
+    let mut svc = MatcherService::new(MatcherConfig::default());
+    svc.on_cutout_ahead(looks[0].cutout.clone()).unwrap();
+    let mut changed = looks[0].cutout.data.as_slice().to_vec();
+    changed[0] ^= 1;
+    let other = Image { data: arrow_buffer::Buffer::from_vec(changed), ..looks[0].cutout.clone() };
+    assert!(svc.ahead.features_of(&other).is_none());
+    assert!(svc.ahead.features_of(&looks[0].cutout).is_some());
+    // A truncated cutout is refused with a reason, not described.
+    let short = Image { data: arrow_buffer::Buffer::from_vec(vec![0u8; 10]), ..looks[0].cutout.clone() };
+    assert!(svc.on_cutout_ahead(short).is_err());
+}
+
 /// The SU1 and SU3.1 robot frames with oracle boxes, and the user's looks
 /// (cup, fork, bottle, …) cut as the gaze cursor cuts them.
 fn su_case(path: &str, looks: usize) -> (eval::OracleRobot, Vec<eval::Look>) {
@@ -635,9 +707,10 @@ fn a_card_alike_on_another_object_is_no_send() {
 }
 
 #[test]
-fn the_cutouts_features_beside_the_robot_side_decide_as_one_thread_does() {
-    // The operator's path (find_object_in_image) must take exactly the
-    // decision of the stage-after-stage path, sends and refusals alike:
+fn the_cutouts_features_beside_the_robot_side_or_ahead_decide_as_one_thread_does() {
+    // The operator's paths (find_object_in_image, the cutout's features
+    // detected beside the robot side or described ahead) must take exactly
+    // the decision of the stage-after-stage path, sends and refusals alike:
     // cards decided, matches decided, in the wild, a taken box, masking.
     let masked = MatcherConfig { mask_pictogram: true, ..MatcherConfig::default() };
     let mut sent = 0;
@@ -648,8 +721,12 @@ fn the_cutouts_features_beside_the_robot_side_decide_as_one_thread_does() {
                 for exclude in [None, Some(0)] {
                     let c = cutout_of_image(&cfg, &look.cutout, Some(&look.card)).unwrap();
                     let one = find_object(&cfg, &c, &look.allowed, &robot.frames[0], &robot.detections, exclude).unwrap();
-                    let two = find_object_in_image(&cfg, &look.cutout, Some(&look.card), &look.allowed, &robot.frames[0], &robot.detections, exclude).unwrap();
+                    let two = find_object_in_image(&cfg, &look.cutout, None, Some(&look.card), &look.allowed, &robot.frames[0], &robot.detections, exclude).unwrap();
                     assert_eq!(one, two, "{path}, {}", look.object_id);
+                    // Its features described ahead (during the dwell): the same again.
+                    let ahead = describe_cutout(&cfg, &look.cutout).unwrap();
+                    let three = find_object_in_image(&cfg, &look.cutout, Some(&ahead), Some(&look.card), &look.allowed, &robot.frames[0], &robot.detections, exclude).unwrap();
+                    assert_eq!(one, three, "{path}, {} described ahead", look.object_id);
                     sent += usize::from(one.object.is_ok());
                 }
             }
