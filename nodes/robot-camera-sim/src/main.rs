@@ -14,6 +14,7 @@ use dora_node_api::DoraNode;
 use eyerac::pupil::clock::host_now;
 use eyerac::scene::detector::SimulatedDetector;
 use eyerac::scene::export::DatasetKind;
+use eyerac::scene::frame_clock::FrameClock;
 use eyerac::scene::scenario::{Scenario, repo_root_of};
 use eyerac::telemetry::Counters;
 use eyerac_node::{send, stop_requested};
@@ -63,32 +64,26 @@ fn main() -> eyre::Result<()> {
     }
     let (mut node, mut events) = DoraNode::init_from_env()?;
     let mut counters = Counters::new("robot-camera-sim");
-    let period = Duration::from_secs_f64(1.0 / args.fps);
+    let mut clock = FrameClock::new(args.fps).map_err(|e| eyre!("--fps: {e}"))?;
     let start = Instant::now();
-    let mut next = start;
-    let mut index = 0u64;
     loop {
+        let next = start + Duration::from_secs_f64(clock.next_due_s());
         if stop_requested(&mut events, next.saturating_duration_since(Instant::now())) {
             break;
         }
-        if Instant::now() < next {
-            continue;
+        // Device clock: seconds since the camera started, as a RealSense's;
+        // each frame shows, and is stamped with, its own instant.
+        let Some(tick) = clock.take(start.elapsed().as_secs_f64()) else { continue };
+        for _ in 0..tick.dropped {
+            counters.event("frame-dropped-behind");
         }
-        // Device clock: seconds since the camera started, as a RealSense's.
-        let t = start.elapsed().as_secs_f64();
+        let (index, t) = (tick.index, tick.t);
         let (color, depth, info) = s.robot_messages(index, t, host_now()).map_err(|e| eyre!(e))?;
         send(&mut node, &mut counters, "color", &color)?;
         send(&mut node, &mut counters, "depth", &depth)?;
         send(&mut node, &mut counters, "camera_info", &info)?;
         if let Some(d) = &detector {
             send(&mut node, &mut counters, "detections", &d.detect(&s.robot_truth(index, t), color.frame.clone()))?;
-        }
-        index += 1;
-        // Late frames are not caught up: a camera drops, it does not burst.
-        next += period;
-        if next < Instant::now() {
-            counters.event("render-overrun");
-            next = Instant::now() + period;
         }
         if let Some(line) = counters.progress() {
             eprintln!("{line}");

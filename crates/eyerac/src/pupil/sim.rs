@@ -18,6 +18,7 @@ use serde::Deserialize;
 
 use super::frames::{self, FrameFormat};
 use super::{BusMessage, FixationDatum, FrameHeader, GazeDatum, Notification, decode, encode_named};
+use crate::scene::frame_clock::FrameClock;
 use crate::scene::truth::FrameTruth;
 
 /// What `v` answers.
@@ -510,6 +511,9 @@ pub struct SimStats {
     pub notifications: u64,
     /// Frame truths left out because their consumer was behind.
     pub truth_dropped: u64,
+    /// World frames never sent because the simulator was behind their time
+    /// (`FrameClock`): the frame index skips them.
+    pub frames_dropped: u64,
 }
 
 /// A running simulator: bound sockets and the backbone proxy thread.
@@ -704,17 +708,18 @@ impl SimServer {
     }
 
     /// Serves until `stop` is set (or `max_frames` world frames were sent).
+    /// World frames follow a `FrameClock`: frame `i` shows the scene at
+    /// `i / fps`; frames whose time passed while it was behind are dropped.
     pub fn run(&mut self, stop: &AtomicBool) -> Result<SimStats, String> {
         let mut detector = OnlineFixationDetector::new(self.cfg.fixation, self.cfg.world.camera());
         let mut gaze_k: u64 = 0;
-        let frame_period = Duration::from_secs_f64(1.0 / self.cfg.fps.max(0.1));
+        let mut clock = FrameClock::new(self.cfg.fps)?;
         let gaze_period = 1.0 / self.cfg.gaze_hz.max(1.0);
         let start = Instant::now();
-        let mut next_frame = start;
         let mut gaze_t = 0.0; // script time of the next gaze sample
-        let mut index: u64 = 0;
         let mut encoded: Option<(FrameFormat, u32, u32, Arc<Vec<u8>>)> = None;
-        while !stop.load(Ordering::Relaxed) && self.cfg.max_frames.is_none_or(|m| index < m) {
+        while !stop.load(Ordering::Relaxed) && self.cfg.max_frames.is_none_or(|m| self.stats.frames < m) {
+            let next_frame = start + Duration::from_secs_f64(clock.next_due_s());
             let wait = next_frame.saturating_duration_since(Instant::now());
             let mut items = [self.rep.as_poll_item(zmq::POLLIN), self.notify_sub.as_poll_item(zmq::POLLIN)];
             zmq::poll(&mut items, (wait.as_millis() as i64).clamp(0, 50)).map_err(zerr)?;
@@ -725,11 +730,10 @@ impl SimServer {
             if notify_ready {
                 self.handle_notifications();
             }
-            if Instant::now() < next_frame {
-                continue;
-            }
-            next_frame += frame_period;
             let script_now = start.elapsed().as_secs_f64();
+            let Some(tick) = clock.take(script_now) else { continue };
+            self.stats.frames_dropped += tick.dropped;
+            let index = tick.index;
             let pupil_offset = self.pupil_now() - script_now;
             while gaze_t <= script_now {
                 gaze_k += 1;
@@ -751,17 +755,17 @@ impl SimServer {
             }
             // A still image is encoded once per format, not every frame.
             let reuse = self.cfg.world.still() && encoded.as_ref().is_some_and(|e| e.0 == self.format);
-            // Stamped with the instant the frame shows (capture time, as
-            // Capture does), taken before rendering and encoding.
-            let captured = script_now + pupil_offset;
+            // Shows its own instant (`FrameClock`), and is stamped with it
+            // (capture time, as Capture does), not when it was rendered.
+            let captured = tick.t + pupil_offset;
             let mut truth = None;
             if !reuse {
                 let (w, h, bgr) = if self.cfg.truth.is_some() {
-                    let (w, h, bgr, t) = self.cfg.world.frame_with_truth(index, script_now)?;
+                    let (w, h, bgr, t) = self.cfg.world.frame_with_truth(index, tick.t)?;
                     truth = t;
                     (w, h, bgr)
                 } else {
-                    self.cfg.world.frame(index, script_now)?
+                    self.cfg.world.frame(index, tick.t)?
                 };
                 let blob = frames::encode(self.format, w, h, &bgr, self.cfg.jpeg_quality).map_err(|e| e.to_string())?;
                 encoded = Some((self.format, w, h, Arc::new(blob)));
@@ -782,7 +786,6 @@ impl SimServer {
                     self.stats.truth_dropped += 1;
                 }
             }
-            index += 1;
         }
         Ok(self.stats.clone())
     }
@@ -824,6 +827,40 @@ mod tests {
         assert_eq!(r(""), (None, RemoteEffect::None));
         let multi = vec![b"notify.x".to_vec(), vec![0x80]];
         assert_eq!(remote_reply(&multi, 1, 2, 0.0).0.as_deref(), Some("Message forwarded."));
+    }
+
+    #[test]
+    fn a_simulator_behind_its_frame_rate_drops_frames_and_shows_each_at_its_own_instant() {
+        // Each render takes 120 ms, at 30 fps: about three of four frames
+        // cannot be sent in time.
+        struct Slow(Arc<std::sync::Mutex<Vec<(u64, f64)>>>);
+        impl WorldFeed for Slow {
+            fn frame(&mut self, index: u64, t: f64) -> Result<(u32, u32, Vec<u8>), String> {
+                self.0.lock().unwrap().push((index, t));
+                std::thread::sleep(Duration::from_millis(120));
+                Ok((8, 8, vec![128; 8 * 8 * 3]))
+            }
+            fn gaze(&mut self, _t: f64, _sample: u64) -> Option<([f64; 2], f64)> {
+                None
+            }
+            fn camera(&self) -> WorldCamera {
+                WorldCamera::default()
+            }
+        }
+        let seen = Arc::new(std::sync::Mutex::new(Vec::new()));
+        let cfg = SimConfig { remote_port: 0, fps: 30.0, world: Box::new(Slow(seen.clone())), max_frames: Some(6), ..SimConfig::default() };
+        let stats = SimServer::bind(cfg).unwrap().run(&AtomicBool::new(false)).unwrap();
+        let seen = seen.lock().unwrap();
+        assert_eq!((stats.frames, seen.len()), (6, 6));
+        assert!(stats.frames_dropped >= 10, "{stats:?}");
+        for w in seen.windows(2) {
+            assert!(w[1].0 >= w[0].0 + 3, "frames dropped, not renumbered: {seen:?}");
+        }
+        // The scene each frame shows is the one at its index's instant, the
+        // time the evaluation scores it at.
+        for (i, t) in seen.iter() {
+            assert!((t - *i as f64 / 30.0).abs() < 1e-9, "{seen:?}");
+        }
     }
 
     #[test]

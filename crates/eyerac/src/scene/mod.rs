@@ -9,6 +9,7 @@
 pub mod camera;
 pub mod detector;
 pub mod export;
+pub mod frame_clock;
 pub mod geometry;
 pub mod pictogram;
 pub mod render;
