@@ -128,9 +128,10 @@ pub fn robot_object(s: &Scenario, index: u64, robot_fps: f64, b: [f32; 4]) -> St
 }
 
 /// The simulated frames a run's messages name: frame index → scenario time
-/// is `index / fps` exactly (`scene::frame_clock`: a simulator behind its
-/// rate drops frames rather than renumbering them, so a loaded host cannot
-/// shift the truth a frame is scored against).
+/// is `index / fps`, within one period (`scene::frame_clock`: a simulator
+/// behind its rate drops frames rather than renumbering them, so a loaded
+/// host cannot shift the truth a frame is scored against further; boxes
+/// matched by overlap absorb the period).
 #[derive(Debug, Clone, Copy)]
 pub struct Clocks {
     pub user_fps: f64,

@@ -72,7 +72,7 @@ fn main() -> eyre::Result<()> {
             break;
         }
         // Device clock: seconds since the camera started, as a RealSense's;
-        // each frame shows, and is stamped with, its own instant.
+        // a frame shows, and is stamped with, the instant it is taken.
         let Some(tick) = clock.take(start.elapsed().as_secs_f64()) else { continue };
         for _ in 0..tick.dropped {
             counters.event("frame-dropped-behind");

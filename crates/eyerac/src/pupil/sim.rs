@@ -708,8 +708,9 @@ impl SimServer {
     }
 
     /// Serves until `stop` is set (or `max_frames` world frames were sent).
-    /// World frames follow a `FrameClock`: frame `i` shows the scene at
-    /// `i / fps`; frames whose time passed while it was behind are dropped.
+    /// World frames follow a `FrameClock`: frame `i` is taken within
+    /// `[i / fps, (i + 1) / fps)`; frames whose slot passed while it was
+    /// behind are dropped.
     pub fn run(&mut self, stop: &AtomicBool) -> Result<SimStats, String> {
         let mut detector = OnlineFixationDetector::new(self.cfg.fixation, self.cfg.world.camera());
         let mut gaze_k: u64 = 0;
@@ -755,17 +756,17 @@ impl SimServer {
             }
             // A still image is encoded once per format, not every frame.
             let reuse = self.cfg.world.still() && encoded.as_ref().is_some_and(|e| e.0 == self.format);
-            // Shows its own instant (`FrameClock`), and is stamped with it
-            // (capture time, as Capture does), not when it was rendered.
-            let captured = tick.t + pupil_offset;
+            // Stamped with the instant the frame shows (capture time, as
+            // Capture does), taken before rendering and encoding.
+            let captured = script_now + pupil_offset;
             let mut truth = None;
             if !reuse {
                 let (w, h, bgr) = if self.cfg.truth.is_some() {
-                    let (w, h, bgr, t) = self.cfg.world.frame_with_truth(index, tick.t)?;
+                    let (w, h, bgr, t) = self.cfg.world.frame_with_truth(index, script_now)?;
                     truth = t;
                     (w, h, bgr)
                 } else {
-                    self.cfg.world.frame(index, tick.t)?
+                    self.cfg.world.frame(index, script_now)?
                 };
                 let blob = frames::encode(self.format, w, h, &bgr, self.cfg.jpeg_quality).map_err(|e| e.to_string())?;
                 encoded = Some((self.format, w, h, Arc::new(blob)));
@@ -830,7 +831,7 @@ mod tests {
     }
 
     #[test]
-    fn a_simulator_behind_its_frame_rate_drops_frames_and_shows_each_at_its_own_instant() {
+    fn a_simulator_behind_its_frame_rate_drops_frames_and_takes_each_in_its_own_slot() {
         // Each render takes 120 ms, at 30 fps: about three of four frames
         // cannot be sent in time.
         struct Slow(Arc<std::sync::Mutex<Vec<(u64, f64)>>>);
@@ -856,10 +857,11 @@ mod tests {
         for w in seen.windows(2) {
             assert!(w[1].0 >= w[0].0 + 3, "frames dropped, not renumbered: {seen:?}");
         }
-        // The scene each frame shows is the one at its index's instant, the
-        // time the evaluation scores it at.
+        // The scene each frame shows is within one period of its index's
+        // instant, the time the evaluation scores it at.
         for (i, t) in seen.iter() {
-            assert!((t - *i as f64 / 30.0).abs() < 1e-9, "{seen:?}");
+            let slot = *i as f64 / 30.0;
+            assert!(slot - 1e-9 <= *t && *t < slot + 1.0 / 30.0, "{seen:?}");
         }
     }
 

@@ -1,18 +1,22 @@
 //! A simulated camera's frame schedule, one for both simulators (the Capture
-//! simulator's world camera and the robot camera): frame `i` is due at
-//! `i / fps` seconds after the start and shows the scene at that instant.
-//! A host that falls behind neither bursts the late frames nor renumbers
-//! them: the frames it missed are dropped, as a camera at a fixed rate drops
-//! what its host does not take. So a frame's index alone says when it was
-//! captured, which is what the evaluation scores it by (`index / fps`):
-//! numbering rendered frames instead let the index fall seconds behind the
-//! scene it showed on a loaded host, and correct sends were scored false.
+//! simulator's world camera and the robot camera): frame `i` belongs to the
+//! slot `[i / fps, (i + 1) / fps)` and is taken at an instant within it, the
+//! instant it shows. A host that falls behind neither bursts the late
+//! frames nor renumbers them: the frames whose slot passed are dropped, as a
+//! camera at a fixed rate drops what its host does not take. So a frame's
+//! index alone says, to within one period, when it was taken, which is what
+//! the evaluation scores it by (`index / fps`). Numbering rendered frames
+//! one after another instead let the index fall seconds behind the scene it
+//! showed on a loaded host, and correct sends were scored false.
+//! The frame shows the instant it is taken, not its slot's start: a
+//! simulator's own rendering lag is not the pipeline's latency.
 
 /// One frame to capture now.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Tick {
     pub index: u64,
-    /// Seconds after the start that the frame shows: `index / fps`.
+    /// Seconds after the start that the frame is taken and shows; within
+    /// its slot, `[index / fps, (index + 1) / fps)`.
     pub t: f64,
     /// Frames dropped just before this one (their time had passed).
     pub dropped: u64,
@@ -41,9 +45,9 @@ impl FrameClock {
         self.next as f64 / self.fps
     }
 
-    /// The frame to capture at `elapsed_s` after the start: None while the
-    /// next one is not due yet; else the newest frame due, those between
-    /// dropped.
+    /// The frame to take at `elapsed_s` after the start: None while the
+    /// next one is not due yet; else the frame whose slot holds `elapsed_s`,
+    /// those whose slot passed dropped.
     pub fn take(&mut self, elapsed_s: f64) -> Option<Tick> {
         if elapsed_s < self.next_due_s() {
             return None;
@@ -52,7 +56,7 @@ impl FrameClock {
         let index = ((elapsed_s * self.fps).floor() as u64).max(self.next);
         let dropped = index - self.next;
         self.next = index + 1;
-        Some(Tick { index, t: index as f64 / self.fps, dropped })
+        Some(Tick { index, t: elapsed_s, dropped })
     }
 }
 
@@ -61,7 +65,7 @@ mod tests {
     use super::*;
 
     #[test]
-    fn on_time_frames_are_numbered_one_after_another_at_their_own_instant() {
+    fn on_time_frames_are_numbered_one_after_another() {
         let mut c = FrameClock::new(30.0).unwrap();
         assert_eq!(c.take(0.0), Some(Tick { index: 0, t: 0.0, dropped: 0 }));
         assert_eq!(c.take(0.01), None, "frame 1 is not due before 1/30 s");
@@ -70,19 +74,18 @@ mod tests {
             let at = i as f64 / 30.0 + 0.02;
             let tick = c.take(at).unwrap();
             assert_eq!((tick.index, tick.dropped), (i, 0));
-            assert!((tick.t - i as f64 / 30.0).abs() < 1e-12);
+            assert_eq!(tick.t, at);
             assert!(c.take(at).is_none());
         }
     }
 
     #[test]
-    fn a_host_that_falls_behind_drops_frames_and_keeps_each_index_at_its_time() {
+    fn a_host_that_falls_behind_drops_frames_and_keeps_each_index_in_its_slot() {
         let mut c = FrameClock::new(10.0).unwrap();
         c.take(0.0).unwrap();
         // A 2.35 s stall: frames 1–22 were due meanwhile.
         let tick = c.take(2.35).unwrap();
-        assert_eq!((tick.index, tick.dropped), (23, 22));
-        assert!((tick.t - 2.3).abs() < 1e-12, "{tick:?}");
+        assert_eq!((tick.index, tick.dropped, tick.t), (23, 22, 2.35));
         // Then on time again, with no burst of late frames.
         assert!(c.take(2.36).is_none());
         assert_eq!(c.take(2.4).map(|t| (t.index, t.dropped)), Some((24, 0)));
@@ -92,7 +95,8 @@ mod tests {
         let mut at = 0.0;
         while at < 600.0 {
             if let Some(t) = c.take(at) {
-                assert!(at - t.t < 1.0 / 30.0 + 1e-9, "frame {} shows {} s at {at} s", t.index, t.t);
+                let slot = t.index as f64 / 30.0;
+                assert!(slot <= at + 1e-9 && at < slot + 1.0 / 30.0 + 1e-9, "frame {} taken at {at} s", t.index);
             }
             at += 0.047; // a render that takes longer than a period
         }
