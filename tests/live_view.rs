@@ -58,13 +58,31 @@ fn the_live_view_streams_to_a_viewer_and_saves_at_once() {
     std::fs::create_dir_all(&dir).unwrap();
     let (saved, streamed) = (dir.join("saved.rrd"), dir.join("streamed.rrd"));
     let port = std::net::TcpListener::bind("127.0.0.1:0").unwrap().local_addr().unwrap().port();
-    let mut server = Command::new("rerun").args(["--port", &port.to_string(), "--save"]).arg(&streamed).stdout(std::process::Stdio::null()).stderr(std::process::Stdio::null()).spawn().expect("rerun (from scripts/setup) on PATH");
+    // The server finishes its file on SIGINT. A shell that starts the tests
+    // in the background without job control leaves SIGINT ignored, and an
+    // ignored signal is inherited (the test then hung): Python resets it
+    // and execs rerun (from scripts/setup, on PATH).
+    let reset_sigint = "import os, signal, sys; signal.signal(signal.SIGINT, signal.SIG_DFL); os.execvp('rerun', ['rerun'] + sys.argv[1:])";
+    let mut server = Command::new("python3")
+        .args(["-c", reset_sigint, "--port", &port.to_string(), "--save"])
+        .arg(&streamed)
+        .stdout(std::process::Stdio::null())
+        .stderr(std::process::Stdio::null())
+        .spawn()
+        .expect("python3 on PATH");
     std::thread::sleep(std::time::Duration::from_secs(2));
     let r = python("tests/python/live_view_entities.py", &[saved.to_str().unwrap(), &format!("rerun+http://127.0.0.1:{port}/proxy")]);
     std::thread::sleep(std::time::Duration::from_secs(1));
     // SIGINT: the server finishes its file.
     let _ = Command::new("kill").args(["-INT", &server.id().to_string()]).status();
-    let _ = server.wait();
+    let deadline = std::time::Instant::now() + std::time::Duration::from_secs(30);
+    while server.try_wait().unwrap().is_none() {
+        if std::time::Instant::now() > deadline {
+            let _ = server.kill();
+            panic!("the rerun server did not stop within 30 s of SIGINT");
+        }
+        std::thread::sleep(std::time::Duration::from_millis(100));
+    }
     let back = python("tests/python/rrd_entities.py", &[streamed.to_str().unwrap()]);
     let _ = std::fs::remove_dir_all(&dir);
     for path in ["/world/image", "/robot/match/primary", "/base/object", "/cursor/state"] {
