@@ -36,10 +36,6 @@ impl FrameClock {
         Ok(Self { fps, next: 0 })
     }
 
-    pub fn fps(&self) -> f64 {
-        self.fps
-    }
-
     /// When the next frame is due, seconds after the start.
     pub fn next_due_s(&self) -> f64 {
         self.next as f64 / self.fps
