@@ -110,9 +110,18 @@ enum Target {
 }
 
 impl Target {
+    /// Whether `other` goes on this run's dwell. A pictogram: the same task
+    /// on the same card, `other`'s centre inside this box. A card moves
+    /// little from one frame to the next, while one fixation id can drift
+    /// from a card to another of the same task (Pupil's dispersion bound,
+    /// 3°, spans a gap between cards): a dwell split between two cards
+    /// selects neither, and a selection's cutout shows the card dwelt on.
     fn same_as(&self, other: &Target) -> bool {
         match (self, other) {
-            (Target::Pictogram { task: a, .. }, Target::Pictogram { task: b, .. }) => a == b,
+            (Target::Pictogram { task: a, bbox: p }, Target::Pictogram { task: b, bbox: q }) => {
+                let (cx, cy) = (q.x + q.width / 2.0, q.y + q.height / 2.0);
+                a == b && cx >= p.x && cx <= p.x + p.width && cy >= p.y && cy <= p.y + p.height
+            }
             (Target::Point { .. }, Target::Point { .. }) => true,
             _ => false,
         }

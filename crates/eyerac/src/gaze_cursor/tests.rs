@@ -277,6 +277,27 @@ fn detections_ahead_of_their_image_wait_for_it() {
 }
 
 #[test]
+fn a_dwell_is_on_one_card_not_split_between_two_of_a_task() {
+    // Two drink cards side by side (the same-pictogram case). One fixation
+    // id drifts from the left card to the right one (Pupil's dispersion
+    // bound is 3°, wider than the gap): the dwell starts again on the right
+    // card, and the selection is that card's, with its own cutout.
+    let right = [680.0, 300.0, 60.0, 60.0];
+    let mut s = Sim::new(1280, 720, vec![("drink", DRINK), ("drink", right)]);
+    let (lx, ly) = centre(1280, 720, DRINK);
+    let (rx, ry) = centre(1280, 720, right);
+    s.look(1, 0.1, 0.9, 0.5); // the cursor has seen the user before
+    s.look(2, lx, ly, 0.7);
+    s.look(2, rx, ry, 0.7);
+    assert!(s.selections().is_empty(), "0.7 s on each card is no dwell on either");
+    s.look(2, rx, ry, 0.7);
+    let sels = s.selections();
+    assert_eq!(sels.len(), 1);
+    assert_eq!((sels[0].pictogram.x, sels[0].cutout_x), (680.0, 560), "the right card and its cutout");
+    assert!(sels[0].dwell_ms < 1300.0, "counted from the right card: {}", sels[0].dwell_ms);
+}
+
+#[test]
 fn pictogram_at_the_image_edge_gives_a_clamped_cutout() {
     let edge = [0.0, 690.0, 40.0, 30.0];
     let mut s = Sim::new(1280, 720, vec![("drink", edge)]);
