@@ -119,8 +119,7 @@ impl Target {
     fn same_as(&self, other: &Target) -> bool {
         match (self, other) {
             (Target::Pictogram { task: a, bbox: p }, Target::Pictogram { task: b, bbox: q }) => {
-                let (cx, cy) = (q.x + q.width / 2.0, q.y + q.height / 2.0);
-                a == b && cx >= p.x && cx <= p.x + p.width && cy >= p.y && cy <= p.y + p.height
+                a == b && inside(p, (q.x + q.width / 2.0) as f64, (q.y + q.height / 2.0) as f64, 0.0)
             }
             (Target::Point { .. }, Target::Point { .. }) => true,
             _ => false,
@@ -646,11 +645,7 @@ fn hit_test(d: &Detections, f: &Fixation, tol: f64) -> Target {
     let (x, y) = norm_to_px(f.norm_x, f.norm_y, d.image_width, d.image_height);
     d.boxes
         .iter()
-        .filter(|b| {
-            let (x0, y0) = (b.x as f64 - tol, b.y as f64 - tol);
-            let (x1, y1) = (b.x as f64 + b.width as f64 + tol, b.y as f64 + b.height as f64 + tol);
-            x >= x0 && x < x1 && y >= y0 && y < y1
-        })
+        .filter(|b| inside(b, x, y, tol))
         .min_by(|a, b| {
             let da = (a.x as f64 + a.width as f64 / 2.0 - x).hypot(a.y as f64 + a.height as f64 / 2.0 - y);
             let db = (b.x as f64 + b.width as f64 / 2.0 - x).hypot(b.y as f64 + b.height as f64 / 2.0 - y);
@@ -658,6 +653,13 @@ fn hit_test(d: &Detections, f: &Fixation, tol: f64) -> Target {
         })
         .map(|b| Target::Pictogram { task: b.label.clone(), bbox: b.clone() })
         .unwrap_or(Target::Point { x, y })
+}
+
+/// Whether pixel (x, y) lies in box `b` grown by `tol` on each side.
+fn inside(b: &BoundingBox, x: f64, y: f64, tol: f64) -> bool {
+    let (x0, y0) = (b.x as f64 - tol, b.y as f64 - tol);
+    let (x1, y1) = (b.x as f64 + b.width as f64 + tol, b.y as f64 + b.height as f64 + tol);
+    x >= x0 && x < x1 && y >= y0 && y < y1
 }
 
 /// The cutout around a pictogram box: grown by `scale` × its width (height)
