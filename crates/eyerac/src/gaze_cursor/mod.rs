@@ -119,7 +119,8 @@ impl Target {
     fn same_as(&self, other: &Target) -> bool {
         match (self, other) {
             (Target::Pictogram { task: a, bbox: p }, Target::Pictogram { task: b, bbox: q }) => {
-                a == b && inside(p, (q.x + q.width / 2.0) as f64, (q.y + q.height / 2.0) as f64, 0.0)
+                let (cx, cy) = centre(q);
+                a == b && inside(p, cx, cy, 0.0)
             }
             (Target::Point { .. }, Target::Point { .. }) => true,
             _ => false,
@@ -647,12 +648,18 @@ fn hit_test(d: &Detections, f: &Fixation, tol: f64) -> Target {
         .iter()
         .filter(|b| inside(b, x, y, tol))
         .min_by(|a, b| {
-            let da = (a.x as f64 + a.width as f64 / 2.0 - x).hypot(a.y as f64 + a.height as f64 / 2.0 - y);
-            let db = (b.x as f64 + b.width as f64 / 2.0 - x).hypot(b.y as f64 + b.height as f64 / 2.0 - y);
-            da.total_cmp(&db)
+            let distance = |b: &BoundingBox| {
+                let (cx, cy) = centre(b);
+                (cx - x).hypot(cy - y)
+            };
+            distance(a).total_cmp(&distance(b))
         })
         .map(|b| Target::Pictogram { task: b.label.clone(), bbox: b.clone() })
         .unwrap_or(Target::Point { x, y })
+}
+
+fn centre(b: &BoundingBox) -> (f64, f64) {
+    (b.x as f64 + b.width as f64 / 2.0, b.y as f64 + b.height as f64 / 2.0)
 }
 
 /// Whether pixel (x, y) lies in box `b` grown by `tol` on each side.
