@@ -19,6 +19,7 @@ pub mod pupil;
 pub mod realsense;
 pub mod robot;
 pub mod scene;
+pub mod seeds;
 pub mod schema;
 pub mod session;
 pub mod settings;

@@ -44,18 +44,28 @@ enum Cmd {
         #[arg(long, default_value_t = 120.0)]
         gaze_hz: f64,
     },
-    /// Write a YOLO training set of random tabletop scenes.
+    /// Write (or extend) a YOLO data set of random tabletop scenes.
     ExportYolo {
         #[arg(long, value_enum)]
         kind: Kind,
         #[arg(long)]
         out: PathBuf,
+        /// Seed range of config/seeds.yml the frames come from; its use
+        /// (train, val, report) names the split folder.
+        #[arg(long, default_value = "detector-train")]
+        seeds: String,
+        /// Frames first-frame..first-frame+frames of the range (files are
+        /// named by seed: a later call extends the set).
+        #[arg(long, default_value_t = 0)]
+        first_frame: u64,
         #[arg(long, default_value_t = 500)]
-        images: usize,
-        #[arg(long, default_value_t = 0.2)]
-        val_share: f64,
-        #[arg(long, default_value_t = 1)]
-        seed: u64,
+        frames: u64,
+        /// Pictograms: square crops of this many pixels around simulated
+        /// gaze (the operator's region of interest) instead of whole frames.
+        #[arg(long)]
+        roi: Option<u32>,
+        #[arg(long, default_value = "config/seeds.yml")]
+        registry: PathBuf,
         /// Scene files whose rooms, tables and lighting are reused.
         #[arg(long, num_args = 1.., default_values = ["scenes/kitchen-a.yml", "scenes/kitchen-b.yml"])]
         templates: Vec<PathBuf>,
@@ -103,18 +113,28 @@ fn main() -> eyre::Result<()> {
             std::fs::copy(&scenario, out.join("scenario.yml"))?;
             println!("{}: {w} world frames, {r} robot frames → {} in {:.1} s", s.spec.name, out.display(), t0.elapsed().as_secs_f64());
         }
-        Cmd::ExportYolo { kind, out, images, val_share, seed, templates, objects, catalog } => {
+        Cmd::ExportYolo { kind, out, seeds, first_frame, frames, roi, registry, templates, objects, catalog } => {
+            use eyerac::seeds::{SeedRegistry, SeedUse};
             let lib = ObjectLibrary::load(&objects).map_err(|e| eyre!(e))?;
             let cat = Catalog::load(&catalog).map_err(|e| eyre!(e))?;
             let temps: Vec<SceneSpec> = templates.iter().map(|p| SceneSpec::load(p)).collect::<Result<_, _>>().map_err(|e| eyre!(e))?;
             let icons = repo_root_of(&catalog).join("assets/icons");
+            let reg = SeedRegistry::load(&registry)?;
+            let range = reg.range(&seeds)?;
+            let split = match range.purpose {
+                SeedUse::Train => "train",
+                SeedUse::Val => "val",
+                SeedUse::Report => "test",
+                SeedUse::Tune => bail!("seed range {seeds:?} is for tuning, not for a detector's data set"),
+            };
             let kind = match kind {
                 Kind::Pictograms => DatasetKind::Pictograms,
                 Kind::Objects => DatasetKind::Objects,
             };
+            let plan = export::ExportPlan { kind, split: split.into(), range_name: seeds, range, first_frame, frames, roi_px: roi, photos: reg.photos_for(&range).to_vec() };
             let t0 = Instant::now();
-            let n = export::export_yolo(&out, kind, images, val_share, seed, &temps, &lib, &cat, &icons).map_err(|e| eyre!(e))?;
-            println!("{images} images, {n} boxes → {} in {:.1} s", out.display(), t0.elapsed().as_secs_f64());
+            let (images, boxes) = export::export_yolo(&out, &plan, &temps, &lib, &cat, &icons).map_err(|e| eyre!(e))?;
+            println!("{frames} frames → {images} images, {boxes} boxes in {}/{split} in {:.1} s", out.display(), t0.elapsed().as_secs_f64());
         }
         Cmd::Pictograms { out, catalog, size_mm } => {
             let cat = Catalog::load(&catalog).map_err(|e| eyre!(e))?;

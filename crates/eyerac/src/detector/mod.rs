@@ -53,6 +53,25 @@ impl Letterbox {
     }
 }
 
+/// The region of interest a detector runs on: a `side_px` square centred on
+/// `centre_px` (a gaze point), moved to lie inside the `width`×`height`
+/// frame rather than cut by its border (a square the frame cannot hold is
+/// cut to it). `[x, y, w, h]`; None for a non-finite centre or empty frame.
+/// Training crops (scene export) and the operator's ROI both come from here.
+pub fn roi_window(centre_px: [f64; 2], side_px: u32, width: u32, height: u32) -> Option<[u32; 4]> {
+    if !(centre_px[0].is_finite() && centre_px[1].is_finite()) || width == 0 || height == 0 || side_px == 0 {
+        return None;
+    }
+    let place = |c: f64, frame: u32| {
+        let side = side_px.min(frame);
+        let start = (c - side as f64 / 2.0).round().clamp(0.0, (frame - side) as f64);
+        (start as u32, side)
+    };
+    let (x, w) = place(centre_px[0], width);
+    let (y, h) = place(centre_px[1], height);
+    Some([x, y, w, h])
+}
+
 /// One decoded candidate, in model-input pixels (centre, size).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Candidate {
@@ -141,6 +160,17 @@ pub fn parse_names(s: &str) -> Result<Vec<String>, String> {
         return Err("names: empty".into());
     }
     Ok(names)
+}
+
+/// A model's class names must be the ones the dataflow expects, in the same
+/// order (class id = position): a model trained on another catalog would
+/// otherwise name the wrong task. The error names the file and both lists.
+pub fn check_names(model: &Path, names: &[String], expected: &[String]) -> Result<(), String> {
+    if names == expected {
+        Ok(())
+    } else {
+        Err(format!("{}: the model's classes [{}] are not the expected [{}] (in order)", model.display(), names.join(", "), expected.join(", ")))
+    }
 }
 
 /// Letterboxes a bgr8/rgb8 image into a CHW RGB f32 tensor of `w`×`h`.

@@ -110,3 +110,24 @@ proptest! {
         prop_assert!((bx - px).abs() < 1e-2 * sw.max(1) as f32 / 100.0 + 1e-2 && (by - py).abs() < 1e-2 * sh.max(1) as f32 / 100.0 + 1e-2);
     }
 }
+
+#[test]
+fn a_region_of_interest_is_centred_on_the_gaze_and_moved_inside_the_frame() {
+    assert_eq!(roi_window([640.0, 360.0], 256, 1280, 720), Some([512, 232, 256, 256]));
+    // At the frame's corner the square slides in instead of being cut.
+    assert_eq!(roi_window([5.0, 715.0], 256, 1280, 720), Some([0, 464, 256, 256]));
+    assert_eq!(roi_window([-400.0, 9e9], 256, 1280, 720), Some([0, 464, 256, 256]));
+    // A frame smaller than the square: the whole frame.
+    assert_eq!(roi_window([10.0, 10.0], 256, 200, 100), Some([0, 0, 200, 100]));
+    assert_eq!(roi_window([f64::NAN, 10.0], 256, 1280, 720), None);
+    assert_eq!(roi_window([10.0, 10.0], 256, 0, 720), None);
+}
+
+#[test]
+fn a_model_whose_classes_differ_from_the_catalog_is_refused_naming_both() {
+    let d = Detector::load(DetectorConfig { model: fixture("yolo-known-output.onnx"), ..DetectorConfig::default() }).unwrap();
+    let catalog = ["drink".to_string(), "stop".to_string(), "eat".to_string()];
+    let e = check_names(&fixture("yolo-known-output.onnx"), &d.names, &catalog).unwrap_err();
+    assert!(e.contains("yolo-known-output.onnx") && e.contains("[drink, eat, stop]") && e.contains("[drink, stop, eat]"), "{e}");
+    check_names(&fixture("yolo-known-output.onnx"), &d.names, &d.names).unwrap();
+}

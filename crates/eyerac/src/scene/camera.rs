@@ -22,6 +22,17 @@ impl Camera {
         Self { intrinsics, pose }
     }
 
+    /// The same camera with its image scaled by `k` (a cheaper render of
+    /// the same view).
+    pub fn scaled(&self, k: f64) -> Self {
+        let mut c = self.clone();
+        let i = &mut c.intrinsics;
+        i.width = (i.width as f64 * k).round() as u32;
+        i.height = (i.height as f64 * k).round() as u32;
+        (i.fx, i.fy, i.ppx, i.ppy) = (i.fx * k, i.fy * k, i.ppx * k, i.ppy * k);
+        c
+    }
+
     /// World-frame ray direction through image point (u, v), scaled so that
     /// its camera-frame z is 1: a hit at parameter t lies at depth z = t.
     pub fn ray(&self, u: f64, v: f64) -> V3 {

@@ -5,7 +5,7 @@
 use std::io::Write;
 use std::path::Path;
 
-use rand::seq::IndexedRandom;
+use rand::seq::{IndexedRandom, SliceRandom};
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 
@@ -14,6 +14,8 @@ use super::render::{ColorEffects, develop, raycast};
 use super::rig;
 use super::scenario::Scenario;
 use super::spec::{Lighting, ObjectLibrary, PictogramPlacement, Placement, SceneSpec};
+use super::texture::{PatternKind, TextureSpec};
+use crate::seeds::SeedRange;
 use super::truth::{FrameTruth, frame_truth};
 use super::world::{BuildOptions, World};
 use crate::catalog::Catalog;
@@ -106,6 +108,13 @@ const MIN_BOX_PX: u32 = 6;
 /// A random tabletop: room, table and lighting from one of `templates`,
 /// 3–7 objects from the library placed without overlap, pictograms on most.
 pub fn random_scene(rng: &mut ChaCha8Rng, templates: &[SceneSpec], lib: &ObjectLibrary, catalog: &Catalog) -> SceneSpec {
+    random_scene_with(rng, templates, lib, catalog, &[])
+}
+
+/// [`random_scene`], with the table, wall and posters dressed in `photos`
+/// (the seed registry's pool for the scene's use) when any are given, or in
+/// a seeded pattern: a table nobody trained or tuned on.
+pub fn random_scene_with(rng: &mut ChaCha8Rng, templates: &[SceneSpec], lib: &ObjectLibrary, catalog: &Catalog, photos: &[String]) -> SceneSpec {
     let mut s = templates.choose(rng).expect("at least one template").clone();
     let l = s.lighting;
     s.lighting = Lighting {
@@ -114,6 +123,9 @@ pub fn random_scene(rng: &mut ChaCha8Rng, templates: &[SceneSpec], lib: &ObjectL
         direction: [rng.random_range(-0.8..0.8), rng.random_range(-0.8..0.8), -1.0],
         gain: rng.random_range(0.7..1.3),
     };
+    if !photos.is_empty() {
+        dress(rng, &mut s, photos);
+    }
     let types: Vec<&String> = lib.types.keys().collect();
     let tasks: Vec<&str> = catalog.tasks.iter().map(|t| t.name.as_str()).collect();
     let n = rng.random_range(3..=7);
@@ -141,62 +153,208 @@ pub fn random_scene(rng: &mut ChaCha8Rng, templates: &[SceneSpec], lib: &ObjectL
     s
 }
 
-/// Writes an Ultralytics YOLO dataset (`images/{train,val}`, `labels/…`,
-/// `data.yaml`) of `count` images; returns the number of boxes labelled.
-pub fn export_yolo(
-    out: &Path,
-    kind: DatasetKind,
-    count: usize,
-    val_share: f64,
-    seed: u64,
-    templates: &[SceneSpec],
-    lib: &ObjectLibrary,
-    catalog: &Catalog,
-    icons_dir: &Path,
-) -> Result<usize, String> {
-    if templates.is_empty() || lib.types.is_empty() {
-        return Err("a training set needs at least one scene template and one object type".into());
+/// New surfaces for a template's table, wall, floor and posters.
+fn dress(rng: &mut ChaCha8Rng, s: &mut SceneSpec, photos: &[String]) {
+    let photo = |rng: &mut ChaCha8Rng| TextureSpec::Photo { file: photos.choose(rng).expect("non-empty").clone(), crop: None };
+    let pattern = |rng: &mut ChaCha8Rng| {
+        let kinds = [PatternKind::Wood, PatternKind::Speckle, PatternKind::Checks, PatternKind::Stripes];
+        let mut colour = || [rng.random_range(20..250u8), rng.random_range(20..250u8), rng.random_range(20..250u8)];
+        let (base, accent) = (colour(), colour());
+        TextureSpec::Pattern { kind: *kinds.choose(rng).expect("non-empty"), base, accent, text: None, seed: rng.random() }
+    };
+    s.table.texture = if rng.random_bool(0.5) { photo(rng) } else { pattern(rng) };
+    let r = rng.random_range(2.0..10.0);
+    s.table.repeat = [r, r * s.table.size[1] / s.table.size[0]];
+    s.room.wall = if rng.random_bool(0.6) { photo(rng) } else { pattern(rng) };
+    s.room.floor = pattern(rng);
+    for p in &mut s.room.posters {
+        p.texture = photo(rng);
     }
-    for d in ["images/train", "images/val", "labels/train", "labels/val"] {
-        mkdir(&out.join(d))?;
+}
+
+/// Which seeds, how many frames and which crops a data set is written from.
+#[derive(Debug, Clone)]
+pub struct ExportPlan {
+    pub kind: DatasetKind,
+    /// Output split folder: `train`, `val` (or `test`).
+    pub split: String,
+    /// Registry name of the seed range (for messages) and the range.
+    pub range_name: String,
+    pub range: SeedRange,
+    /// Frames `first_frame..first_frame + frames` of the range: a set is
+    /// extended, or an interrupted export resumed, without rewriting it.
+    pub first_frame: u64,
+    pub frames: u64,
+    /// Pictograms: crops of this side around a simulated gaze point instead
+    /// of whole frames (the operator's region of interest).
+    pub roi_px: Option<u32>,
+    /// Photographs the scenes' surfaces are drawn from (registry pool).
+    pub photos: Vec<String>,
+}
+
+/// A frame's scene and the camera looking at it, from one seed: the same
+/// seed always gives the same view (the export and the detector's
+/// evaluation share it).
+pub struct SampledView {
+    pub scene: SceneSpec,
+    pub world: World,
+    pub camera: Camera,
+    pub rng: ChaCha8Rng,
+}
+
+/// The view a data-set frame or test frame shows: a random tabletop seen
+/// from the user's or the robot's side, 0.4–1.2 m away, 25–60° down.
+pub fn sample_view(seed: u64, kind: DatasetKind, templates: &[SceneSpec], lib: &ObjectLibrary, catalog: &Catalog, icons_dir: &Path, photos: &[String]) -> Result<SampledView, String> {
+    if templates.is_empty() || lib.types.is_empty() {
+        return Err("a view needs at least one scene template and one object type".into());
     }
     let mut rng = ChaCha8Rng::seed_from_u64(seed);
-    let mut boxes = 0;
-    let rgbd = rig::d455("d455-640x480")?;
-    let n_val = ((count as f64) * val_share).round() as usize;
-    for i in 0..count {
-        let scene = random_scene(&mut rng, templates, lib, catalog);
-        let world = World::build(&scene, lib, catalog, icons_dir, &BuildOptions::default())?;
-        let target = P3::new(
-            scene.table.centre[0] + rng.random_range(-0.25..0.25),
-            scene.table.centre[1] + rng.random_range(-0.25..0.25),
-            rng.random_range(0.0..0.08),
-        );
-        // Viewpoints from the user's and the robot's side of the table, 0.4–1.2 m away.
-        let dist = rng.random_range(0.45..1.1);
-        let az = (180.0f64 + rng.random_range(-40.0..40.0)).to_radians();
-        let el = rng.random_range(25.0f64..60.0).to_radians();
-        let eye = target + nalgebra::Vector3::new(az.cos() * el.cos(), az.sin() * el.cos(), el.sin()) * dist;
-        let roll = nalgebra::UnitQuaternion::from_euler_angles(0.0, 0.0, rng.random_range(-0.2..0.2));
-        let intr = match kind {
-            DatasetKind::Pictograms => rig::pupil_core_world(),
-            DatasetKind::Objects => rgbd.color.clone(),
-        };
-        let cam = Camera::new(intr, look_at(eye, target) * roll);
-        let r = raycast(&world, &cam, true);
-        let blur = if kind == DatasetKind::Pictograms { rng.random_range(0.0..7.0) } else { rng.random_range(0.0..1.5) };
-        let dir = rng.random_range(0.0..std::f64::consts::TAU);
-        let fx = ColorEffects { optics_sigma: rng.random_range(0.4..1.4), motion_px: [blur * dir.cos(), blur * dir.sin()], noise: rng.random_range(1.0..5.0) };
-        let bgr = develop(&r, &fx, seed ^ (i as u64).wrapping_mul(0x51_7CC1))?;
-        let truth = frame_truth(&world, &cam, &r, "train", i as u64, 0.0);
-        let split = if i < n_val { "val" } else { "train" };
-        let name = format!("{:?}-{seed}-{i:05}", kind).to_lowercase();
-        write_png_bgr(&out.join(format!("images/{split}/{name}.png")), truth.width, truth.height, &bgr)?;
-        let labels = yolo_labels(&truth, kind);
-        boxes += labels.len();
-        std::fs::write(out.join(format!("labels/{split}/{name}.txt")), labels.join("")).map_err(|e| e.to_string())?;
+    let scene = random_scene_with(&mut rng, templates, lib, catalog, photos);
+    let world = World::build(&scene, lib, catalog, icons_dir, &BuildOptions::default())?;
+    let target = P3::new(scene.table.centre[0] + rng.random_range(-0.25..0.25), scene.table.centre[1] + rng.random_range(-0.25..0.25), rng.random_range(0.0..0.08));
+    let dist = rng.random_range(0.4..1.2);
+    let az = (180.0f64 + rng.random_range(-40.0..40.0)).to_radians();
+    let el = rng.random_range(25.0f64..60.0).to_radians();
+    let eye = target + nalgebra::Vector3::new(az.cos() * el.cos(), az.sin() * el.cos(), el.sin()) * dist;
+    let roll = nalgebra::UnitQuaternion::from_euler_angles(0.0, 0.0, rng.random_range(-0.2..0.2));
+    let intr = match kind {
+        DatasetKind::Pictograms => rig::pupil_core_world(),
+        DatasetKind::Objects => rig::d455("d455-640x480")?.color,
+    };
+    let camera = Camera::new(intr, look_at(eye, target) * roll);
+    Ok(SampledView { scene, world, camera, rng })
+}
+
+/// Renders a sampled view: BGR pixels at the camera's full resolution and
+/// the truth in its pixels. Head-camera frames are rendered at half scale
+/// and scaled up half the time, as the embedded default sends them.
+pub fn render_view(v: &mut SampledView, kind: DatasetKind, seed: u64) -> Result<(Vec<u8>, FrameTruth), String> {
+    let full = v.camera.clone();
+    let half = kind == DatasetKind::Pictograms && v.rng.random_bool(0.5);
+    let cam = if half { full.scaled(0.5) } else { full.clone() };
+    let r = raycast(&v.world, &cam, true);
+    let blur = if kind == DatasetKind::Pictograms { v.rng.random_range(0.0..7.0) } else { v.rng.random_range(0.0..1.5) };
+    let dir = v.rng.random_range(0.0..std::f64::consts::TAU);
+    let k = if half { 0.5 } else { 1.0 };
+    let fx = ColorEffects { optics_sigma: v.rng.random_range(0.4..1.4) * k, motion_px: [blur * dir.cos() * k, blur * dir.sin() * k], noise: v.rng.random_range(1.0..5.0) };
+    let mut bgr = develop(&r, &fx, seed.wrapping_mul(0x51_7CC1))?;
+    let mut truth = frame_truth(&v.world, &cam, &r, "train", seed, 0.0);
+    if half {
+        bgr = super::scenario::upscale(&bgr, &cam.intrinsics, &full.intrinsics)?;
+        truth.scale_to(&full, &v.world, 2.0);
     }
-    let names: Vec<String> = match kind {
+    Ok((bgr, truth))
+}
+
+/// Where simulated gaze lands on a pictogram: its centre, moved by an
+/// accuracy error of up to 2.5° (Pupil Core's is 1.5–2.5° in use) and, a
+/// third of the time, by up to 35 % of the crop, so pictograms are also
+/// learnt cut by the crop's edge.
+pub fn gaze_near(rng: &mut ChaCha8Rng, b: [u32; 4], fx: f64, roi_px: u32) -> [f64; 2] {
+    let (cx, cy) = (b[0] as f64 + b[2] as f64 / 2.0, b[1] as f64 + b[3] as f64 / 2.0);
+    let ang = rng.random_range(0.0..std::f64::consts::TAU);
+    let err_px = rng.random_range(0.0..2.5f64).to_radians().tan() * fx;
+    let mut p = [cx + err_px * ang.cos(), cy + err_px * ang.sin()];
+    if rng.random_bool(1.0 / 3.0) {
+        let m = 0.35 * roi_px as f64;
+        p[0] += rng.random_range(-m..m);
+        p[1] += rng.random_range(-m..m);
+    }
+    p
+}
+
+/// The labels of a crop: boxes that keep at least half their area inside
+/// it, clipped, in crop pixels; pictograms cut more than that are left
+/// unlabelled rather than taught as whole.
+pub fn crop_labels(labels: &[(u32, String, [u32; 4])], roi: [u32; 4]) -> Vec<(u32, [u32; 4])> {
+    let mut out = Vec::new();
+    for (c, _, b) in labels {
+        let x0 = b[0].max(roi[0]);
+        let y0 = b[1].max(roi[1]);
+        let x1 = (b[0] + b[2]).min(roi[0] + roi[2]);
+        let y1 = (b[1] + b[3]).min(roi[1] + roi[3]);
+        if x1 <= x0 || y1 <= y0 {
+            continue;
+        }
+        let kept = ((x1 - x0) as u64 * (y1 - y0) as u64) as f64 / (b[2] as u64 * b[3] as u64).max(1) as f64;
+        if kept >= 0.5 && x1 - x0 >= MIN_BOX_PX && y1 - y0 >= MIN_BOX_PX {
+            out.push((*c, [x0 - roi[0], y0 - roi[1], x1 - x0, y1 - y0]));
+        }
+    }
+    out
+}
+
+/// A crop of a BGR frame.
+pub fn crop_bgr(bgr: &[u8], width: u32, roi: [u32; 4]) -> Vec<u8> {
+    let mut out = Vec::with_capacity((roi[2] * roi[3] * 3) as usize);
+    for y in roi[1]..roi[1] + roi[3] {
+        let row = (y * width + roi[0]) as usize * 3;
+        out.extend_from_slice(&bgr[row..row + roi[2] as usize * 3]);
+    }
+    out
+}
+
+fn label_lines(boxes: &[(u32, [u32; 4])], w: u32, h: u32) -> String {
+    let (w, h) = (w as f64, h as f64);
+    boxes
+        .iter()
+        .map(|(c, b)| format!("{c} {:.6} {:.6} {:.6} {:.6}\n", (b[0] as f64 + b[2] as f64 / 2.0) / w, (b[1] as f64 + b[3] as f64 / 2.0) / h, b[2] as f64 / w, b[3] as f64 / h))
+        .collect()
+}
+
+/// Writes frames of an Ultralytics YOLO data set (`images/<split>`,
+/// `labels/<split>`, `data.yaml`); files are named by seed, so a second
+/// call with later frames extends the set. With a region of interest each
+/// pictogram frame gives up to two crops around simulated gaze on its
+/// pictograms and, every other frame, one crop away from them all (a
+/// negative). Returns (images written, boxes labelled).
+pub fn export_yolo(out: &Path, plan: &ExportPlan, templates: &[SceneSpec], lib: &ObjectLibrary, catalog: &Catalog, icons_dir: &Path) -> Result<(usize, usize), String> {
+    for d in ["images", "labels"] {
+        mkdir(&out.join(d).join(&plan.split))?;
+    }
+    if plan.roi_px.is_some() && plan.kind != DatasetKind::Pictograms {
+        return Err("a region of interest is for the pictogram detector only".into());
+    }
+    let (mut images, mut boxes) = (0, 0);
+    let prefix = format!("{:?}", plan.kind).to_lowercase();
+    let mut write = |name: String, bgr: &[u8], w: u32, h: u32, labels: &[(u32, [u32; 4])]| -> Result<(), String> {
+        write_png_bgr(&out.join(format!("images/{}/{name}.png", plan.split)), w, h, bgr)?;
+        std::fs::write(out.join(format!("labels/{}/{name}.txt", plan.split)), label_lines(labels, w, h)).map_err(|e| e.to_string())?;
+        images += 1;
+        boxes += labels.len();
+        Ok(())
+    };
+    for i in plan.first_frame..plan.first_frame + plan.frames {
+        let seed = plan.range.seed(&plan.range_name, i).map_err(|e| e.to_string())?;
+        let mut v = sample_view(seed, plan.kind, templates, lib, catalog, icons_dir, &plan.photos)?;
+        let (bgr, truth) = render_view(&mut v, plan.kind, seed)?;
+        let labels = labelled(&truth, plan.kind);
+        let Some(side) = plan.roi_px else {
+            let all: Vec<(u32, [u32; 4])> = labels.iter().map(|(c, _, b)| (*c, *b)).collect();
+            write(format!("{prefix}-{seed}"), &bgr, truth.width, truth.height, &all)?;
+            continue;
+        };
+        let fx = v.camera.intrinsics.fx;
+        let mut order: Vec<usize> = (0..labels.len()).collect();
+        order.shuffle(&mut v.rng);
+        let mut centres: Vec<[f64; 2]> = order.iter().take(2).map(|&k| gaze_near(&mut v.rng, labels[k].2, fx, side)).collect();
+        if i % 2 == 0 {
+            // A negative: the first of ten random points whose crop holds no pictogram at all.
+            let clear = |p: [f64; 2]| {
+                let r = crate::detector::roi_window(p, side, truth.width, truth.height);
+                r.is_some_and(|r| truth.pictograms.iter().filter_map(|t| t.bbox).all(|b| crop_labels(&[(0, String::new(), b)], r).is_empty() && !overlaps(b, r)))
+            };
+            let (w, h) = (truth.width as f64, truth.height as f64);
+            if let Some(p) = (0..10).map(|_| [v.rng.random_range(0.0..w), v.rng.random_range(0.0..h)]).find(|p| clear(*p)) {
+                centres.push(p);
+            }
+        }
+        for (k, c) in centres.into_iter().enumerate() {
+            let Some(roi) = crate::detector::roi_window(c, side, truth.width, truth.height) else { continue };
+            write(format!("{prefix}-{seed}-{k}"), &crop_bgr(&bgr, truth.width, roi), roi[2], roi[3], &crop_labels(&labels, roi))?;
+        }
+    }
+    let names: Vec<String> = match plan.kind {
         DatasetKind::Pictograms => catalog.pictogram_classes(),
         DatasetKind::Objects => lib.classes.clone(),
     };
@@ -207,7 +365,11 @@ pub fn export_yolo(
         yaml += &format!("  {i}: {n}\n");
     }
     std::fs::write(out.join("data.yaml"), yaml).map_err(|e| e.to_string())?;
-    Ok(boxes)
+    Ok((images, boxes))
+}
+
+fn overlaps(a: [u32; 4], b: [u32; 4]) -> bool {
+    a[0] < b[0] + b[2] && b[0] < a[0] + a[2] && a[1] < b[1] + b[3] && b[1] < a[1] + a[3]
 }
 
 /// What a detector trained on these sets should find in a frame: class

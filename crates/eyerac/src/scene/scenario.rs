@@ -220,13 +220,7 @@ impl Scenario {
     fn render_user_inner(&self, index: u64, t: f64, with_truth: bool) -> Result<(Vec<u8>, Option<FrameTruth>), String> {
         let full = self.head_camera(t);
         let k = self.render_scale.clamp(0.1, 1.0);
-        let mut cam = full.clone();
-        if k < 1.0 {
-            let i = &mut cam.intrinsics;
-            i.width = (i.width as f64 * k).round() as u32;
-            i.height = (i.height as f64 * k).round() as u32;
-            (i.fx, i.fy, i.ppx, i.ppy) = (i.fx * k, i.fy * k, i.ppx * k, i.ppy * k);
-        }
+        let cam = if k < 1.0 { full.scaled(k) } else { full.clone() };
         let r = raycast(&self.user_world, &cam, true);
         // Motion blur: how far the aim point moves across the exposure.
         let aim = self.base_aim();
@@ -297,7 +291,7 @@ impl Scenario {
     }
 }
 
-fn upscale(bgr: &[u8], from: &Intrinsics, to: &Intrinsics) -> Result<Vec<u8>, String> {
+pub(crate) fn upscale(bgr: &[u8], from: &Intrinsics, to: &Intrinsics) -> Result<Vec<u8>, String> {
     use opencv::core::{Mat, Size};
     use opencv::prelude::*;
     let src = crate::cvmat::view(bgr, from.width, from.height, 3)?;

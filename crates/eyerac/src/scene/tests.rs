@@ -211,6 +211,36 @@ fn a_pictogram_cut_by_the_image_edge_has_a_clamped_box() {
     assert!(p.visible_fraction > 0.95, "{}", p.visible_fraction);
 }
 
+fn export_plan(kind: super::export::DatasetKind, split: &str, first_frame: u64, frames: u64, roi_px: Option<u32>) -> super::export::ExportPlan {
+    let seeds = crate::seeds::SeedRegistry::load(&repo().join("config/seeds.yml")).unwrap();
+    let range = seeds.range("detector-train").unwrap();
+    super::export::ExportPlan { kind, split: split.into(), range_name: "detector-train".into(), range, first_frame, frames, roi_px, photos: seeds.photos_for(&range).to_vec() }
+}
+
+/// Every label line of a data set folder, checked to be a valid YOLO line;
+/// (label files, lines).
+fn yolo_lines(out: &std::path::Path, classes: usize) -> (usize, usize) {
+    let (mut files, mut lines) = (0, 0);
+    for split in ["train", "val"] {
+        let Ok(dir) = std::fs::read_dir(out.join("labels").join(split)) else { continue };
+        for e in dir {
+            let p = e.unwrap().path();
+            let img = out.join("images").join(split).join(p.with_extension("png").file_name().unwrap());
+            assert!(img.is_file(), "{} has its image", p.display());
+            files += 1;
+            for l in std::fs::read_to_string(&p).unwrap().lines() {
+                let v: Vec<f64> = l.split(' ').map(|x| x.parse().unwrap()).collect();
+                assert_eq!(v.len(), 5);
+                assert!((v[0] as usize) < classes && v[0].fract() == 0.0);
+                assert!(v[1..].iter().all(|x| (0.0..=1.0).contains(x)), "{l}");
+                assert!(v[1] - v[3] / 2.0 >= -1e-6 && v[1] + v[3] / 2.0 <= 1.0 + 1e-6, "{l}");
+                lines += 1;
+            }
+        }
+    }
+    (files, lines)
+}
+
 #[test]
 fn yolo_export_writes_valid_labels_for_both_detectors() {
     use super::export::{DatasetKind, export_yolo};
@@ -221,29 +251,61 @@ fn yolo_export_writes_valid_labels_for_both_detectors() {
     let templates = vec![SceneSpec::load(&root.join("scenes/kitchen-a.yml")).unwrap()];
     for (kind, classes) in [(DatasetKind::Pictograms, cat.tasks.len()), (DatasetKind::Objects, lib.classes.len())] {
         let out = std::env::temp_dir().join(format!("eyerac-yolo-{kind:?}-{}", std::process::id()));
-        let boxes = export_yolo(&out, kind, 4, 0.25, 5, &templates, &lib, &cat, &root.join("assets/icons")).unwrap();
-        assert!(boxes >= 4, "{kind:?}: {boxes} boxes in 4 images");
-        let mut lines = 0;
-        for split in ["train", "val"] {
-            for e in std::fs::read_dir(out.join("labels").join(split)).unwrap() {
-                let p = e.unwrap().path();
-                let img = out.join("images").join(split).join(p.with_extension("png").file_name().unwrap());
-                assert!(img.is_file(), "{} has its image", p.display());
-                for l in std::fs::read_to_string(&p).unwrap().lines() {
-                    let v: Vec<f64> = l.split(' ').map(|x| x.parse().unwrap()).collect();
-                    assert_eq!(v.len(), 5);
-                    assert!((v[0] as usize) < classes && v[0].fract() == 0.0);
-                    assert!(v[1..].iter().all(|x| (0.0..=1.0).contains(x)), "{l}");
-                    assert!(v[1] - v[3] / 2.0 >= -1e-6 && v[1] + v[3] / 2.0 <= 1.0 + 1e-6, "{l}");
-                    lines += 1;
-                }
-            }
-        }
-        assert_eq!(lines, boxes);
+        let (images, boxes) = export_yolo(&out, &export_plan(kind, "train", 0, 3, None), &templates, &lib, &cat, &root.join("assets/icons")).unwrap();
+        let (_, more) = export_yolo(&out, &export_plan(kind, "val", 3, 1, None), &templates, &lib, &cat, &root.join("assets/icons")).unwrap();
+        assert_eq!(images, 3);
+        assert!(boxes + more >= 4, "{kind:?}: {boxes} boxes in 4 images");
+        assert_eq!(yolo_lines(&out, classes), (4, boxes + more));
         let yaml = std::fs::read_to_string(out.join("data.yaml")).unwrap();
         assert!(yaml.contains(&format!("  {}: ", classes - 1)) && !yaml.contains(&format!("  {classes}: ")));
         std::fs::remove_dir_all(&out).unwrap();
     }
+}
+
+#[test]
+fn pictogram_crops_are_native_squares_around_gaze_with_negatives_and_extend_without_rewriting() {
+    use super::export::{DatasetKind, export_yolo};
+    use super::spec::{ObjectLibrary, SceneSpec};
+    let root = repo();
+    let lib = ObjectLibrary::load(&root.join("scenes/objects.yml")).unwrap();
+    let cat = crate::catalog::Catalog::load(&root.join("config/tasks.yml")).unwrap();
+    let templates = vec![SceneSpec::load(&root.join("scenes/kitchen-a.yml")).unwrap()];
+    let out = std::env::temp_dir().join(format!("eyerac-yolo-roi-{}", std::process::id()));
+    let icons = root.join("assets/icons");
+    let (first, boxes) = export_yolo(&out, &export_plan(DatasetKind::Pictograms, "train", 0, 4, Some(256)), &templates, &lib, &cat, &icons).unwrap();
+    let listing = |out: &std::path::Path| {
+        let mut v: Vec<_> = std::fs::read_dir(out.join("images/train")).unwrap().map(|e| e.unwrap().file_name()).collect();
+        v.sort();
+        v
+    };
+    let before = listing(&out);
+    let (second, more) = export_yolo(&out, &export_plan(DatasetKind::Pictograms, "train", 4, 2, Some(256)), &templates, &lib, &cat, &icons).unwrap();
+    let after = listing(&out);
+    assert_eq!(after.len(), first + second, "the second call added files, none overwritten");
+    assert!(before.iter().all(|f| after.contains(f)));
+    let (files, lines) = yolo_lines(&out, cat.tasks.len());
+    assert_eq!((files, lines), (first + second, boxes + more));
+    assert!(first > 4, "{first} crops from 4 frames: two per frame's pictograms and negatives");
+    let empty = std::fs::read_dir(out.join("labels/train")).unwrap().filter(|e| std::fs::read_to_string(e.as_ref().unwrap().path()).unwrap().is_empty()).count();
+    assert!(empty >= 1, "at least one negative crop");
+    for f in &after {
+        let m = opencv::imgcodecs::imread(out.join("images/train").join(f).to_str().unwrap(), opencv::imgcodecs::IMREAD_COLOR).unwrap();
+        assert_eq!((opencv::prelude::MatTraitConst::cols(&m), opencv::prelude::MatTraitConst::rows(&m)), (256, 256), "{f:?}");
+    }
+    std::fs::remove_dir_all(&out).unwrap();
+}
+
+#[test]
+fn crop_labels_keep_boxes_mostly_inside_clipped_and_drop_the_rest() {
+    use super::export::crop_labels;
+    let l = |b| (3u32, String::new(), b);
+    let roi = [100, 100, 256, 256];
+    // Inside: shifted into crop pixels.
+    assert_eq!(crop_labels(&[l([150, 160, 40, 40])], roi), [(3, [50, 60, 40, 40])]);
+    // 60 % inside: clipped and kept; 25 % inside: unlabelled; outside: gone.
+    assert_eq!(crop_labels(&[l([76, 200, 60, 20])], roi), [(3, [0, 100, 36, 20])]);
+    assert!(crop_labels(&[l([85, 200, 20, 20])], roi).is_empty());
+    assert!(crop_labels(&[l([0, 0, 50, 50])], roi).is_empty());
 }
 
 #[test]

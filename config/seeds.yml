@@ -1,0 +1,44 @@
+# The project's one seed registry: which seeds make which scenes, and what
+# the scenes made from them may be used for. Every generated data set,
+# benchmark and evaluation takes its seeds from a range named here; the
+# ranges never overlap (a test checks it).
+#
+#   train   fits model weights
+#   val     picks a model's checkpoint and operating threshold
+#   tune    fits a component's thresholds and design choices
+#   report  the figures we publish: nothing is ever fitted to them
+#
+# Ranges are inclusive. Scenes from a `report` range also draw their
+# surfaces from `report_photos`, photographs that no training or tuning
+# scene shows: a user's table is never one of ours.
+ranges:
+  detector-train:         { first: 1000000, last: 1999999, use: train }
+  detector-val:           { first: 2000000, last: 2099999, use: val }
+  random-scenes-tune:     { first: 3000000, last: 3009999, use: tune }
+  natural-viewing-tune:   { first: 4000000, last: 4009999, use: tune }
+  detector-test:          { first: 9000000, last: 9099999, use: report }
+  random-scenes-report:   { first: 9100000, last: 9109999, use: report }
+  natural-viewing-report: { first: 9200000, last: 9209999, use: report }
+
+# Real photographs for tables, walls and posters of generated scenes
+# (`opencv:` Debian's opencv-doc; `skimage:` the scikit-image wheel's data).
+fit_photos:
+  - "opencv:graf1.png"
+  - "opencv:building.jpg"
+  - "opencv:fruits.jpg"
+  - "opencv:baboon.jpg"
+  - "opencv:board.jpg"
+  - "opencv:home.jpg"
+  - "opencv:leuvenA.jpg"
+  - "opencv:aero1.jpg"
+  - "skimage:brick.png"
+  - "skimage:coffee.png"
+report_photos:
+  - "opencv:messi5.jpg"
+  - "opencv:butterfly.jpg"
+  - "opencv:HappyFish.jpg"
+  - "opencv:blox.jpg"
+  - "opencv:starry_night.jpg"
+  - "skimage:grass.png"
+  - "skimage:gravel.png"
+  - "skimage:chelsea.png"
