@@ -102,6 +102,8 @@ types:
       - { name: dwell_ms, type: Float64 }
       # when the dwell was complete, host clock (Unix s): latency starts here
       - { name: dwell_end_host, type: Float64 }
+      # host clock (Unix s) after which no goal of this selection may start
+      - { name: deadline_host, type: Float64 }
       - { name: secondary_classes, type: List<Utf8> }
       - { name: secondary_cutout, type: eyerac/v1/Image }
       # the build and load instant of the operator that made it (hot swaps show in the data)
@@ -122,6 +124,7 @@ types:
       - { name: inliers, type: UInt32 }
       - { name: score, type: Float64 }
       - { name: robot_frame, type: eyerac/v1/FrameRef }
+      - { name: deadline_host, type: Float64 }
       # the object's pictogram card in the robot image: TL, TR, BR, BL as x, y pixels, or empty
       - { name: card, type: List<Float64> }
       - { name: producer, type: Utf8 }
@@ -138,6 +141,8 @@ types:
       - { name: points, type: std/media/v1/PointCloud }
       - { name: secondary_target, type: std/math/v1/Pose }
       - { name: timestamp, type: Float64 }
+      # host clock (Unix s) after which the arm refuses to start the goal
+      - { name: deadline_host, type: Float64 }
   ArmState:
     arrow: Struct
     description: "Robot arm state: end-effector pose in the base frame, whether a goal is moving it"

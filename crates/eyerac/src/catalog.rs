@@ -69,6 +69,19 @@ struct Variant {
 
 impl Catalog {
     pub fn load(path: &Path) -> Result<Self, String> {
+        Self::load_from(path, &mut Vec::new())
+    }
+
+    /// `chain`: the files being loaded, outermost first, so a variant that
+    /// extends itself (directly or through others) is an error, not an
+    /// endless recursion.
+    fn load_from(path: &Path, chain: &mut Vec<std::path::PathBuf>) -> Result<Self, String> {
+        let key = path.canonicalize().unwrap_or_else(|_| path.to_path_buf());
+        if chain.contains(&key) {
+            let names: Vec<String> = chain.iter().chain([&key]).map(|p| p.display().to_string()).collect();
+            return Err(format!("catalog variants extend each other in a loop: {}", names.join(" → ")));
+        }
+        chain.push(key);
         let text = std::fs::read_to_string(path).map_err(|e| format!("{}: {e}", path.display()))?;
         let doc: serde_yaml::Value = serde_yaml::from_str(&text).map_err(|e| format!("{}: {e}", path.display()))?;
         if doc.get("extends").is_none() {
@@ -76,7 +89,7 @@ impl Catalog {
         }
         let v: Variant = serde_yaml::from_value(doc).map_err(|e| format!("{}: {e}", path.display()))?;
         let base_path = path.parent().unwrap_or(Path::new(".")).join(&v.extends);
-        let mut c = Self::load(&base_path)?;
+        let mut c = Self::load_from(&base_path, chain)?;
         for (task, objects) in v.objects {
             let t = c.tasks.iter_mut().find(|t| t.name == task).ok_or_else(|| format!("{}: no task {task:?} in {}", path.display(), base_path.display()))?;
             t.objects = objects;
@@ -176,6 +189,20 @@ mod tests {
         for t in base.tasks.iter().filter(|t| t.name != "place") {
             assert_eq!(v.task(&t.name), Some(t));
         }
+    }
+
+    #[test]
+    fn variants_that_extend_each_other_in_a_loop_are_refused() {
+        let dir = std::env::temp_dir().join(format!("eyerac-catalog-loop-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        std::fs::write(dir.join("self.yml"), "extends: self.yml\nobjects: {}\n").unwrap();
+        std::fs::write(dir.join("a.yml"), "extends: b.yml\nobjects: {}\n").unwrap();
+        std::fs::write(dir.join("b.yml"), "extends: a.yml\nobjects: {}\n").unwrap();
+        for f in ["self.yml", "a.yml"] {
+            let e = Catalog::load(&dir.join(f)).unwrap_err();
+            assert!(e.contains("loop"), "{f}: {e}");
+        }
+        std::fs::remove_dir_all(&dir).unwrap();
     }
 
     #[test]

@@ -8,7 +8,8 @@ use crate::schema::{Image, encoding};
 
 /// `height` rows of `width` pixels of `channels` interleaved bytes.
 pub fn view(data: &[u8], width: u32, height: u32, channels: i32) -> Result<BoxedRef<'_, Mat>, String> {
-    if data.len() != width as usize * height as usize * channels as usize {
+    let expected = usize::try_from(channels).ok().and_then(|c| crate::schema::buffer_len(width, height, c));
+    if expected != Some(data.len()) {
         return Err(format!("{} bytes for {width}x{height}x{channels}", data.len()));
     }
     let (h, w) = (height as i32, width as i32);

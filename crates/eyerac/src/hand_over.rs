@@ -89,6 +89,7 @@ mod tests {
             points: PointCloud::from_points(&[[0.64, 0.02, 0.0], [0.64, 0.02, 0.22]]),
             secondary_target: None,
             timestamp: 5.0,
+            deadline_host: 20.0,
         }
     }
 

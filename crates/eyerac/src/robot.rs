@@ -7,7 +7,7 @@
 use std::collections::BTreeSet;
 
 use crate::localizer::{Iso, iso_of_pose, pose_of_iso};
-use crate::schema::{ArmState, GoalCancel, GoalState, GoalStatus, Pose, TaskGoal};
+use crate::schema::{ArmState, CANCEL_ALL, GoalCancel, GoalState, GoalStatus, Pose, TaskGoal};
 
 #[derive(Debug, Clone, PartialEq)]
 pub struct ArmConfig {
@@ -99,6 +99,10 @@ impl SimArm {
         if self.cancelled_early.contains(&g.goal_id) {
             return reject(self, "cancelled before it arrived".into());
         }
+        if !(g.deadline_host.is_finite() && now <= g.deadline_host) {
+            // The user was told by then that this selection is over.
+            return reject(self, format!("expired: deadline passed {:.2} s ago", now - g.deadline_host));
+        }
         if let Some(r) = &self.running {
             return reject(self, format!("busy with {}", r.goal_id));
         }
@@ -133,10 +137,14 @@ impl SimArm {
 
     pub fn on_cancel(&mut self, c: &GoalCancel, now: f64) -> Vec<GoalStatus> {
         match &self.running {
-            Some(r) if r.goal_id == c.goal_id => {
+            // The running goal by its id, or by the cancel-all id (a stop
+            // from a supervisor that does not know what runs).
+            Some(r) if r.goal_id == c.goal_id || c.goal_id == CANCEL_ALL => {
+                let id = r.goal_id.clone();
                 self.running = None;
-                vec![status(&c.goal_id, GoalState::Canceled, format!("cancelled: {}", c.reason), now)]
+                vec![status(&id, GoalState::Canceled, format!("cancelled: {}", c.reason), now)]
             }
+            _ if c.goal_id == CANCEL_ALL => vec![status(CANCEL_ALL, GoalState::Canceled, "nothing running", now)],
             // Nothing of that id runs: say so (the sender may be waiting),
             // and refuse it should it arrive later.
             _ => {
@@ -183,6 +191,7 @@ mod tests {
             task: "drink".into(),
             frame_id: "base".into(),
             target: Pose { position: Vector3 { x, y, z }, orientation: Quaternion::default() },
+            deadline_host: 1e6,
             ..Default::default()
         }
     }
@@ -239,5 +248,35 @@ mod tests {
         let late = arm.on_goal(&goal("selection-3", 0.5, 0.1, 0.05), 101.0);
         assert_eq!((late[0].status, late[0].message.as_str()), (GoalState::Aborted, "cancelled before it arrived"));
         assert!(!arm.busy());
+    }
+
+    #[test]
+    fn a_goal_past_its_deadline_or_without_one_is_refused_and_never_runs() {
+        let mut arm = SimArm::new(ArmConfig::default());
+        for (deadline, now) in [(10.0, 10.5), (0.0, 1.0), (f64::NAN, 1.0), (f64::INFINITY, 1.0)] {
+            let g = TaskGoal { deadline_host: deadline, ..goal("selection-7", 0.5, 0.1, 0.05) };
+            let s = arm.on_goal(&g, now);
+            assert_eq!(s.len(), 1, "deadline {deadline}");
+            assert_eq!(s[0].status, GoalState::Aborted);
+            assert!(s[0].message.contains("expired"), "{}", s[0].message);
+            assert!(!arm.busy());
+        }
+        // Just in time: it runs.
+        let g = TaskGoal { deadline_host: 10.0, ..goal("selection-8", 0.5, 0.1, 0.05) };
+        assert_eq!(arm.on_goal(&g, 10.0)[0].status, GoalState::Accepted);
+    }
+
+    #[test]
+    fn cancel_all_stops_whatever_runs_and_answers_when_nothing_does() {
+        let mut arm = SimArm::new(ArmConfig::default());
+        let all = GoalCancel { goal_id: CANCEL_ALL.into(), reason: "stop, state unknown".into(), timestamp: 0.0 };
+        let idle = arm.on_cancel(&all, 0.0);
+        assert_eq!((idle[0].goal_id.as_str(), idle[0].status), (CANCEL_ALL, GoalState::Canceled));
+        arm.on_goal(&goal("selection-9", 0.5, 0.1, 0.05), 1.0);
+        let c = arm.on_cancel(&all, 1.1);
+        assert_eq!((c[0].goal_id.as_str(), c[0].status), ("selection-9", GoalState::Canceled));
+        assert!(!arm.busy());
+        // The cancel-all id is not remembered as a goal to refuse later.
+        assert_eq!(arm.on_goal(&goal("selection-10", 0.5, 0.1, 0.05), 2.0)[0].status, GoalState::Accepted);
     }
 }

@@ -44,6 +44,7 @@ fn main() -> eyre::Result<()> {
         inliers: 12,
         score: 12.0,
         robot_frame: f.clone(),
+        deadline_host: eyerac::pupil::clock::host_now() + 15.0,
         // As an in-the-wild match: no homography, so no card placement.
         card: None,
         producer: "localizer-driver".into(),

@@ -15,7 +15,7 @@ use std::collections::{BTreeMap, BTreeSet, VecDeque};
 
 use crate::catalog::{Action, Catalog, Task};
 use crate::schema::{
-    BoundingBox, Cue, CueKind, Detections, Fixation, FrameRef, GoalCancel, GoalState, GoalStatus, Image, MatchResult, Selection,
+    BoundingBox, Cue, CueKind, Detections, Fixation, FrameRef, CANCEL_ALL, GoalCancel, GoalState, GoalStatus, Image, MatchResult, Selection,
     encoding, goal_id_for, selection_of_goal,
 };
 
@@ -45,8 +45,12 @@ pub struct CursorConfig {
     pub min_confidence: f64,
     /// World frames (image + detections) kept for pairing.
     pub frame_buffer: usize,
-    /// Waiting longer than this for the matcher or the robot abandons the selection.
+    /// Waiting longer than this for the matcher or the robot abandons the
+    /// selection: its goal is cancelled and carries this as its deadline.
     pub answer_timeout_s: f64,
+    /// A task the robot has not reported done this long after it started is
+    /// cancelled and the user told: a silent robot never locks the interface.
+    pub busy_timeout_s: f64,
     /// First selection id (the operator derives it from the host clock, so
     /// ids stay unique across restarts and swaps).
     pub first_selection_id: u64,
@@ -65,6 +69,7 @@ impl Default for CursorConfig {
             min_confidence: 0.6,
             frame_buffer: 90,
             answer_timeout_s: 15.0,
+            busy_timeout_s: 120.0,
             first_selection_id: 1,
         }
     }
@@ -87,6 +92,7 @@ impl CursorConfig {
             min_confidence: f("GAZE_MIN_CONFIDENCE", d.min_confidence)?,
             frame_buffer: crate::settings::parse(&get, "GAZE_FRAME_BUFFER", d.frame_buffer)?,
             answer_timeout_s: f("GAZE_ANSWER_TIMEOUT_S", d.answer_timeout_s)?,
+            busy_timeout_s: f("GAZE_BUSY_TIMEOUT_S", d.busy_timeout_s)?,
             first_selection_id: d.first_selection_id,
         };
         Ok(cfg)
@@ -173,7 +179,7 @@ enum State {
     Idle,
     AwaitingSecondary { draft: Box<Draft>, deadline: f64 },
     Pending { selection_id: u64, task: String, since: f64 },
-    Busy { selection_id: u64, task: String },
+    Busy { selection_id: u64, task: String, since: f64 },
 }
 
 struct FrameEntry {
@@ -212,7 +218,7 @@ pub struct GazeCursor {
 
 impl GazeCursor {
     pub fn new(cfg: CursorConfig, catalog: Catalog) -> Result<Self, String> {
-        if !(cfg.dwell_s > 0.0 && cfg.cutout_scale >= 0.0 && cfg.hit_tolerance_px >= 0.0 && cfg.frame_buffer > 0 && cfg.cutout_at > 0.0 && cfg.cutout_at <= 1.0) {
+        if !(cfg.dwell_s > 0.0 && cfg.cutout_scale >= 0.0 && cfg.hit_tolerance_px >= 0.0 && cfg.frame_buffer > 0 && cfg.cutout_at > 0.0 && cfg.cutout_at <= 1.0 && cfg.answer_timeout_s > 0.0 && cfg.busy_timeout_s > 0.0) {
             return Err(format!("invalid gaze-cursor configuration {cfg:?}"));
         }
         let next_id = cfg.first_selection_id.max(1);
@@ -452,11 +458,14 @@ impl GazeCursor {
         match std::mem::replace(&mut self.state, State::Idle) {
             State::Idle => match task {
                 Some(t) if t.action == Action::Task => self.select_primary(t, r, f, now),
-                _ => Vec::new(), // stop with nothing to stop; a plain look at a point
+                // Nothing of ours runs, but this cursor may have been restarted
+                // while a goal ran: a stop never does nothing.
+                Some(_) => vec![self.cancel_all("stop pictogram, no task known", now), self.cue(CueKind::Cancelled, "stop", "stopped", 0, now)],
+                None => Vec::new(), // a plain look at a point
             },
             State::AwaitingSecondary { draft, deadline } => {
                 if is_stop {
-                    return vec![self.cue(CueKind::Cancelled, &draft.task.name, "cancelled", 0, now)];
+                    return vec![self.cancel_all("stop pictogram", now), self.cue(CueKind::Cancelled, &draft.task.name, "cancelled", 0, now)];
                 }
                 if f.id == draft.fixation_id {
                     self.state = State::AwaitingSecondary { draft, deadline };
@@ -472,7 +481,7 @@ impl GazeCursor {
                 self.abandoned.insert(selection_id);
                 vec![self.cancel(selection_id, now), self.cue(CueKind::Cancelled, &name, "cancelled", selection_id, now)]
             }
-            State::Busy { selection_id, task: name } => {
+            State::Busy { selection_id, task: name, since } => {
                 let out = if is_stop {
                     self.abandoned.insert(selection_id);
                     vec![self.cancel(selection_id, now), self.cue(CueKind::Cancelled, &name, "cancelled", selection_id, now)]
@@ -480,14 +489,23 @@ impl GazeCursor {
                     Vec::new()
                 };
                 // Busy until the robot says it is done, cancelled or not.
-                self.state = State::Busy { selection_id, task: name };
+                self.state = State::Busy { selection_id, task: name, since };
                 out
             }
         }
     }
 
     fn cancel(&self, selection_id: u64, now: f64) -> Output {
-        Output::Cancel(GoalCancel { goal_id: goal_id_for(selection_id), reason: "stop pictogram".into(), timestamp: now })
+        self.cancel_goal(&goal_id_for(selection_id), "stop pictogram", now)
+    }
+
+    fn cancel_goal(&self, goal_id: &str, reason: &str, now: f64) -> Output {
+        Output::Cancel(GoalCancel { goal_id: goal_id.into(), reason: reason.into(), timestamp: now })
+    }
+
+    /// Cancels whatever goal runs ([`CANCEL_ALL`]).
+    fn cancel_all(&self, reason: &str, now: f64) -> Output {
+        self.cancel_goal(CANCEL_ALL, reason, now)
     }
 
     fn frame_entry(&self, frame_index: u64) -> Option<&FrameEntry> {
@@ -520,6 +538,7 @@ impl GazeCursor {
             fixation_id: f.id,
             dwell_ms: (r.end - r.start) * 1000.0,
             dwell_end_host: r.end + (f.host_timestamp - f.timestamp),
+            deadline_host: now + self.cfg.answer_timeout_s,
             secondary_classes: task.secondary.as_ref().map(|s| s.objects.clone()).unwrap_or_default(),
             secondary_cutout: None,
             producer: String::new(), // the operator names itself
@@ -555,6 +574,7 @@ impl GazeCursor {
         };
         let mut sel = draft.selection;
         sel.secondary_cutout = Some(cutout);
+        sel.deadline_host = now + self.cfg.answer_timeout_s;
         self.state = State::Pending { selection_id: id, task: draft.task.name.clone(), since: now };
         vec![self.cue(CueKind::SecondarySelected, &draft.task.name, &draft.task.cue, id, now), Output::Selection(sel)]
     }
@@ -574,15 +594,30 @@ impl GazeCursor {
     }
 
     pub fn on_goal_status(&mut self, g: &GoalStatus, now: f64) -> Vec<Output> {
-        let Some(sel) = selection_of_goal(&g.goal_id) else {
-            self.drop("foreign-goal", format!("goal id {:?}", g.goal_id));
-            return Vec::new();
+        let owned = match &self.state {
+            State::Pending { selection_id, .. } | State::Busy { selection_id, .. } => selection_of_goal(&g.goal_id) == Some(*selection_id),
+            _ => false,
         };
+        let sel = selection_of_goal(&g.goal_id);
+        if !owned && !sel.is_some_and(|s| self.abandoned.contains(&s)) {
+            if g.status.is_terminal() {
+                return Vec::new(); // over already (a cancel-all's answer, an earlier instance's goal)
+            }
+            // A goal this cursor did not start (an earlier instance's, before
+            // a restart or swap, or another sender's) is running: the user
+            // cannot stop what the cursor does not know, so it is stopped.
+            self.drop("foreign-goal", format!("goal id {:?} is {} and not this cursor's: cancelled", g.goal_id, g.status.as_str()));
+            return vec![
+                self.cancel_goal(&g.goal_id, "not started by this gaze cursor", now),
+                self.cue(CueKind::Cancelled, "", "stopped a task this system did not start", 0, now),
+            ];
+        }
+        let Some(sel) = sel else { return Vec::new() };
         if self.abandoned.contains(&sel) {
             // The user was told this selection is over: never let it run.
             if g.status.is_terminal() {
                 self.abandoned.remove(&sel);
-                if let State::Busy { selection_id, task } = &self.state
+                if let State::Busy { selection_id, task, .. } = &self.state
                     && *selection_id == sel
                 {
                     let task = task.clone();
@@ -596,7 +631,7 @@ impl GazeCursor {
         match (&self.state, g.status) {
             (State::Pending { selection_id, task, .. }, GoalState::Accepted | GoalState::Executing) if *selection_id == sel => {
                 let task = task.clone();
-                self.state = State::Busy { selection_id: sel, task: task.clone() };
+                self.state = State::Busy { selection_id: sel, task: task.clone(), since: now };
                 vec![self.cue(CueKind::Sent, &task, &format!("{task} — sent"), sel, now)]
             }
             (State::Pending { selection_id, task, .. }, s) if *selection_id == sel && s.is_terminal() => {
@@ -604,7 +639,7 @@ impl GazeCursor {
                 self.state = State::Idle;
                 vec![self.cue(CueKind::Rejected, &task, &format!("the robot cannot do it ({})", g.message), sel, now)]
             }
-            (State::Busy { selection_id, task }, s) if *selection_id == sel && s.is_terminal() => {
+            (State::Busy { selection_id, task, .. }, s) if *selection_id == sel && s.is_terminal() => {
                 let task = task.clone();
                 self.state = State::Idle;
                 vec![self.cue(CueKind::RobotDone, &task, s.as_str(), sel, now)]
@@ -623,10 +658,20 @@ impl GazeCursor {
                 out.push(self.cue(CueKind::Timeout, &task, "no second object, look again", id, now));
             }
             State::Pending { selection_id, task, since } if now - since >= self.cfg.answer_timeout_s => {
+                // Cancelled at once, not only forgotten: a goal on its way
+                // must not start a motion the user was told was abandoned.
                 let (task, id) = (task.clone(), *selection_id);
                 self.abandoned.insert(id);
                 self.state = State::Idle;
+                out.push(self.cancel_goal(&goal_id_for(id), "no answer in time", now));
                 out.push(self.cue(CueKind::Rejected, &task, "no answer, look again", id, now));
+            }
+            State::Busy { selection_id, task, since } if now - since >= self.cfg.busy_timeout_s => {
+                let (task, id) = (task.clone(), *selection_id);
+                self.abandoned.insert(id);
+                self.state = State::Idle;
+                out.push(self.cancel_goal(&goal_id_for(id), "the robot did not report the task done in time", now));
+                out.push(self.cue(CueKind::Timeout, &task, "the robot is not answering, task stopped", id, now));
             }
             _ => {}
         }

@@ -112,7 +112,11 @@ impl Sim {
         self.out.iter().enumerate().filter(|(_, o)| matches!(o, Output::Selection(_))).nth(n).expect("selection made").0
     }
     fn cancels(&self) -> usize {
-        self.out.iter().filter(|o| matches!(o, Output::Cancel(_))).count()
+        self.cancel_ids().len()
+    }
+    /// The goal id of every cancel sent, in order.
+    fn cancel_ids(&self) -> Vec<String> {
+        self.out.iter().filter_map(|o| if let Output::Cancel(c) = o { Some(c.goal_id.clone()) } else { None }).collect()
     }
     fn status(&mut self, sel: u64, s: GoalState) {
         let now = self.now();
@@ -356,7 +360,7 @@ fn robot_busy_only_stop_acts_and_it_cancels() {
     s.look(3, x, y, 1.5); // while busy: ignored
     assert_eq!(s.selections().len(), 1);
     s.look(4, sx, sy, 1.5);
-    assert_eq!(s.cancels(), 1);
+    assert_eq!(s.cancel_ids(), [goal_id_for(id)], "the cancel names the running goal");
     assert_eq!(s.cues(), [CueKind::Selected, CueKind::Sent, CueKind::Cancelled]);
     assert_eq!(s.cursor.state_name(), "busy", "until the robot reports the cancel");
     s.status(id, GoalState::Canceled);
@@ -383,9 +387,11 @@ fn rejection_and_silence_return_to_idle_and_late_goals_are_cancelled() {
         s.step(None);
     }
     assert_eq!(*s.cues().last().unwrap(), CueKind::Rejected);
-    // ...and if its goal shows up later, it is cancelled, not run.
+    // ...its goal cancelled at once, should it be on its way...
+    assert_eq!(s.cancel_ids(), [goal_id_for(id2)]);
+    // ...and again if it shows up later: never run.
     s.status(id2, GoalState::Accepted);
-    assert_eq!(s.cancels(), 1);
+    assert_eq!(s.cancel_ids(), [goal_id_for(id2), goal_id_for(id2)]);
     assert_eq!(s.cursor.state_name(), "idle");
 }
 
@@ -463,4 +469,113 @@ proptest! {
             prop_assert!(c.validate().is_ok());
         }
     }
+}
+
+#[test]
+fn a_selection_carries_the_deadline_its_timeout_cancels_at() {
+    let mut s = Sim::new(1280, 720, vec![("drink", DRINK)]);
+    let (x, y) = centre(1280, 720, DRINK);
+    s.look(1, x, y, 1.5);
+    let sel = s.selections()[0].clone();
+    assert!(s.cancel_ids().is_empty());
+    // The timeout fires on the first tick at or past the deadline, not before.
+    let mut cancelled_at = None;
+    for _ in 0..(16.0 * FPS) as usize {
+        let before = s.now();
+        s.step(None);
+        if cancelled_at.is_none() && s.cancels() == 1 {
+            cancelled_at = Some(before);
+        }
+    }
+    let t = cancelled_at.expect("cancelled at its timeout");
+    assert!(t >= sel.deadline_host && t < sel.deadline_host + 2.0 / FPS, "cancelled at {t}, deadline {}", sel.deadline_host);
+    assert!((sel.deadline_host - (sel.dwell_end_host + CursorConfig::default().answer_timeout_s)).abs() < 0.5);
+}
+
+#[test]
+fn a_stop_look_with_no_task_known_cancels_whatever_runs() {
+    // A cursor just restarted or swapped in is idle while the arm may still move.
+    let mut s = Sim::new(1280, 720, vec![("stop", STOP)]);
+    let (sx, sy) = centre(1280, 720, STOP);
+    s.look(1, sx, sy, 1.5);
+    assert_eq!(s.cancel_ids(), [CANCEL_ALL]);
+    assert_eq!(s.cues(), [CueKind::Cancelled]);
+    // The arm's answer to a cancel-all is no foreign goal to cancel again.
+    let now = s.now();
+    let o = s.cursor.on_goal_status(&GoalStatus { goal_id: CANCEL_ALL.into(), status: GoalState::Canceled, message: "nothing running".into(), timestamp: now }, now);
+    assert!(o.is_empty(), "{o:?}");
+}
+
+#[test]
+fn stop_while_pending_or_awaiting_the_second_object_cancels() {
+    let mut s = Sim::new(1280, 720, vec![("drink", DRINK), ("stop", STOP)]);
+    let (x, y) = centre(1280, 720, DRINK);
+    let (sx, sy) = centre(1280, 720, STOP);
+    s.look(1, x, y, 1.5);
+    let id = s.selections()[0].selection_id;
+    assert_eq!(s.cursor.state_name(), "pending");
+    s.look(2, sx, sy, 1.5);
+    assert_eq!(s.cancel_ids(), [goal_id_for(id)]);
+    assert_eq!(s.cursor.state_name(), "idle");
+    // A goal of it that arrives after the stop is cancelled again.
+    s.status(id, GoalState::Accepted);
+    assert_eq!(s.cancel_ids(), [goal_id_for(id), goal_id_for(id)]);
+
+    let fill = [300.0, 300.0, 60.0, 60.0];
+    let mut s = Sim::new(1280, 720, vec![("fill-cup", fill), ("stop", STOP)]);
+    let (fx, fy) = centre(1280, 720, fill);
+    s.look(1, fx, fy, 1.5);
+    assert_eq!(s.cursor.state_name(), "awaiting-secondary");
+    s.look(2, sx, sy, 1.5);
+    assert_eq!(s.cancel_ids(), [CANCEL_ALL]);
+    assert_eq!(s.cues(), [CueKind::Selected, CueKind::Cancelled]);
+    assert_eq!(s.cursor.state_name(), "idle");
+    assert!(s.selections().is_empty());
+}
+
+#[test]
+fn a_goal_this_cursor_did_not_start_is_cancelled_and_the_user_told() {
+    let mut s = Sim::new(1280, 720, vec![("drink", DRINK)]);
+    // An earlier instance's goal, still executing after a restart.
+    s.status(77, GoalState::Executing);
+    assert_eq!(s.cancel_ids(), [goal_id_for(77)]);
+    assert_eq!(s.cues(), [CueKind::Cancelled]);
+    assert_eq!(s.cursor.drops.get("foreign-goal"), Some(&1));
+    // Another sender's goal id of any form, too; terminal reports are left be.
+    let now = s.now();
+    let o = s.cursor.on_goal_status(&GoalStatus { goal_id: "teleop-3".into(), status: GoalState::Accepted, message: String::new(), timestamp: now }, now);
+    s.out.extend(o);
+    s.status(78, GoalState::Succeeded);
+    assert_eq!(s.cancel_ids(), [goal_id_for(77), "teleop-3".to_string()]);
+    // While busy with its own goal, a foreign one is still cancelled and its own runs on.
+    let (x, y) = centre(1280, 720, DRINK);
+    s.look(1, x, y, 1.5);
+    let id = s.selections()[0].selection_id;
+    s.status(id, GoalState::Executing);
+    s.status(79, GoalState::Executing);
+    assert_eq!(s.cancel_ids().last().unwrap(), &goal_id_for(79));
+    assert_eq!(s.cursor.state_name(), "busy");
+}
+
+#[test]
+fn a_robot_that_never_reports_done_does_not_lock_the_interface() {
+    let mut s = Sim::new(1280, 720, vec![("drink", DRINK)]);
+    s.cursor = GazeCursor::new(CursorConfig { busy_timeout_s: 3.0, ..CursorConfig::default() }, catalog()).unwrap();
+    let (x, y) = centre(1280, 720, DRINK);
+    s.look(1, x, y, 1.5);
+    let id = s.selections()[0].selection_id;
+    s.status(id, GoalState::Executing);
+    for _ in 0..(2.5 * FPS) as usize {
+        s.step(None);
+    }
+    assert_eq!(s.cursor.state_name(), "busy");
+    for _ in 0..FPS as usize {
+        s.step(None);
+    }
+    assert_eq!(s.cursor.state_name(), "idle");
+    assert_eq!(s.cancel_ids(), [goal_id_for(id)]);
+    assert_eq!(*s.cues().last().unwrap(), CueKind::Timeout);
+    // Its late report is cancelled, not taken as the start of a new task.
+    s.status(id, GoalState::Executing);
+    assert_eq!(s.cancels(), 2);
 }

@@ -102,6 +102,7 @@ struct Waiting {
     primary: Localization,
     frame: FrameRef,
     since: f64,
+    deadline_host: f64,
 }
 
 pub struct LocalizerService {
@@ -266,6 +267,10 @@ impl LocalizerService {
             }
             return Vec::new();
         }
+        if !(now <= m.deadline_host) {
+            // The user has been told this selection is over (or it never had a deadline).
+            return self.abort(id, format!("expired {:.1} s before it could be located", now - m.deadline_host), now);
+        }
         let Some(task) = self.catalog.task(&m.task).cloned() else {
             return self.abort(id, format!("task {:?} is not in the catalog", m.task), now);
         };
@@ -277,10 +282,10 @@ impl LocalizerService {
         match (m.role, task.secondary.is_some()) {
             (ObjectRole::Primary, false) => {
                 self.answer(id);
-                vec![Output::Goal(self.goal(id, &m.task, &loc, None, &m.robot_frame))]
+                vec![Output::Goal(self.goal(id, &m.task, &loc, None, &m.robot_frame, m.deadline_host))]
             }
             (ObjectRole::Primary, true) => {
-                self.waiting.insert(id, Waiting { task: m.task.clone(), primary: loc, frame: m.robot_frame.clone(), since: now });
+                self.waiting.insert(id, Waiting { task: m.task.clone(), primary: loc, frame: m.robot_frame.clone(), since: now, deadline_host: m.deadline_host });
                 Vec::new()
             }
             (ObjectRole::Secondary, _) => {
@@ -293,7 +298,7 @@ impl LocalizerService {
                     return self.abort(id, format!("the second object is the first one ({:.0} mm apart)", gap * 1e3), now);
                 }
                 self.answer(id);
-                vec![Output::Goal(self.goal(id, &w.task, &w.primary, Some(&loc), &w.frame))]
+                vec![Output::Goal(self.goal(id, &w.task, &w.primary, Some(&loc), &w.frame, w.deadline_host.min(m.deadline_host)))]
             }
         }
     }
@@ -304,7 +309,7 @@ impl LocalizerService {
         late.into_iter().flat_map(|id| self.abort(id, "no result for the second object".into(), now)).collect()
     }
 
-    fn goal(&self, id: u64, task: &str, primary: &Localization, secondary: Option<&Localization>, frame: &FrameRef) -> TaskGoal {
+    fn goal(&self, id: u64, task: &str, primary: &Localization, secondary: Option<&Localization>, frame: &FrameRef, deadline_host: f64) -> TaskGoal {
         let stride = primary.points.len().div_ceil(self.cfg.max_cloud_points).max(1);
         let pts: Vec<[f32; 3]> = primary.points.iter().step_by(stride).map(|p| [p.x as f32, p.y as f32, p.z as f32]).collect();
         TaskGoal {
@@ -317,6 +322,7 @@ impl LocalizerService {
             points: PointCloud::from_points(&pts),
             secondary_target: secondary.map(|s| pose_of_iso(&s.target)),
             timestamp: frame.host_timestamp,
+            deadline_host,
         }
     }
 }

@@ -348,6 +348,7 @@ mod service_tests {
                 method: Some(MatchMethod::Comparative),
                 object: Ok((truth_box(o.bbox.unwrap(), &o.class), o.class_id)),
                 robot_frame: crate::schema::FrameRef { camera_id: "robot".into(), frame_index: index, timestamp: t, host_timestamp: 1000.0 + t },
+                deadline_host: 2015.0,
                 ..Default::default()
             }
         }
@@ -385,9 +386,22 @@ mod service_tests {
         let cloud = g.points.to_points().unwrap();
         assert!(cloud.len() > 500 && g.extent.z > 0.06 && g.extent.z < 0.11, "{} points, extent {:?}", cloud.len(), g.extent);
         assert_eq!(g.timestamp, 1000.2);
+        assert_eq!(g.deadline_host, 2015.0, "the selection's deadline goes on to the arm");
         // The same selection again is a duplicate, not a second goal.
         assert!(r.svc.on_match_result(&m, 2000.1).is_empty());
         assert_eq!(r.svc.drops.get("duplicate-result"), Some(&1));
+    }
+
+    #[test]
+    fn a_match_past_its_deadline_is_aborted_not_located() {
+        let mut r = rig(ServiceConfig::default());
+        for i in 0..5 {
+            r.frame(i);
+        }
+        let m = r.result(8, "drink", "cup-1", ObjectRole::Primary, 2);
+        assert!(aborted(&r.svc.on_match_result(&m, 2015.5)).message.contains("expired"));
+        let no_deadline = MatchResult { selection_id: 9, deadline_host: f64::NAN, ..m };
+        assert!(aborted(&r.svc.on_match_result(&no_deadline, 2000.0)).message.contains("expired"));
     }
 
     #[test]

@@ -225,13 +225,14 @@ fn result(s: &Selection, role: ObjectRole, frame: &FrameRef, d: Decision, dets: 
         inliers: d.inliers,
         score: d.score,
         robot_frame: frame.clone(),
+        deadline_host: s.deadline_host,
         card: d.card,
         producer: String::new(), // the operator names itself
     }
 }
 
 fn rejections(s: &Selection, frame: &FrameRef, why: &str) -> Vec<MatchResult> {
-    let mut v = vec![MatchResult { selection_id: s.selection_id, task: s.task.clone(), role: ObjectRole::Primary, object: Err(why.into()), robot_frame: frame.clone(), ..MatchResult::default() }];
+    let mut v = vec![MatchResult { selection_id: s.selection_id, task: s.task.clone(), role: ObjectRole::Primary, object: Err(why.into()), robot_frame: frame.clone(), deadline_host: s.deadline_host, ..MatchResult::default() }];
     if s.secondary_cutout.is_some() {
         v.push(MatchResult { role: ObjectRole::Secondary, ..v[0].clone() });
     }

@@ -75,7 +75,8 @@ fn check_size(format: &'static str, width: u32, height: u32, got: usize, per_pix
     if width == 0 || height == 0 || width > MAX_SIDE || height > MAX_SIDE {
         return Err(FrameError::Dimensions { width, height });
     }
-    let expected = width as usize * height as usize * per_pixel_x2 / 2;
+    // Sides are bounded above, so this cannot overflow; checked all the same.
+    let expected = crate::schema::buffer_len(width, height, per_pixel_x2).ok_or(FrameError::Dimensions { width, height })? / 2;
     if got != expected {
         return Err(FrameError::Size { format, width, height, got, expected });
     }

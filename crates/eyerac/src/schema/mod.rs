@@ -85,13 +85,16 @@ impl Image {
             field: "encoding".into(),
             reason: format!("unsupported encoding `{}`", self.encoding),
         })?;
-        let expected = self.width as usize * self.height as usize * bpp;
         if self.width == 0 || self.height == 0 {
             return Err(SchemaError::Invalid {
                 field: "width/height".into(),
                 reason: format!("empty image {}x{}", self.width, self.height),
             });
         }
+        let expected = buffer_len(self.width, self.height, bpp).ok_or_else(|| SchemaError::Invalid {
+            field: "width/height".into(),
+            reason: format!("{}x{} {} does not fit in memory", self.width, self.height, self.encoding),
+        })?;
         if self.data.len() != expected {
             return Err(SchemaError::Invalid {
                 field: "data".into(),
@@ -158,7 +161,10 @@ impl DepthImage {
                 reason: format!("{} is not a positive scale", self.depth_scale),
             });
         }
-        let expected = self.width as usize * self.height as usize * 2;
+        let expected = buffer_len(self.width, self.height, 2).ok_or_else(|| SchemaError::Invalid {
+            field: "width/height".into(),
+            reason: format!("{}x{} depth image does not fit in memory", self.width, self.height),
+        })?;
         if self.data.len() != expected || expected == 0 {
             return Err(SchemaError::Invalid {
                 field: "data".into(),
@@ -184,8 +190,8 @@ impl DepthImage {
         if u >= self.width || v >= self.height {
             return None;
         }
-        let i = 2 * (v as usize * self.width as usize + u as usize);
-        let bytes = self.data.get(i..i + 2)?;
+        let i = buffer_len(v, self.width, 2)?.checked_add(2 * u as usize)?;
+        let bytes = self.data.get(i..i.checked_add(2)?)?;
         Some(u16::from_le_bytes([bytes[0], bytes[1]]))
     }
 }
@@ -545,6 +551,9 @@ pub struct Selection {
     /// fixation run on the eye tracker's clock, moved to the host's with the
     /// fixation's own offset — where the user's wait for the robot starts.
     pub dwell_end_host: f64,
+    /// Host clock (Unix s) after which no goal of this selection may start:
+    /// when the gaze cursor gives up waiting and tells the user so.
+    pub deadline_host: f64,
     /// Class names for the secondary object; empty when the task needs none.
     pub secondary_classes: Vec<String>,
     pub secondary_cutout: Option<Image>,
@@ -566,6 +575,7 @@ impl Nested for Selection {
             .u64("fixation_id", self.fixation_id)
             .f64("dwell_ms", self.dwell_ms)
             .f64("dwell_end_host", self.dwell_end_host)
+            .f64("deadline_host", self.deadline_host)
             .strs("secondary_classes", &self.secondary_classes)
             .opt_child("secondary_cutout", self.secondary_cutout.as_ref())
             .str("producer", &self.producer)
@@ -582,6 +592,7 @@ impl Nested for Selection {
             fixation_id: r.u64("fixation_id")?,
             dwell_ms: r.f64("dwell_ms")?,
             dwell_end_host: r.f64("dwell_end_host")?,
+            deadline_host: r.f64("deadline_host")?,
             secondary_classes: r.strs("secondary_classes")?,
             secondary_cutout: r.opt_child("secondary_cutout")?,
             producer: r.str("producer")?,
@@ -650,6 +661,8 @@ pub struct MatchResult {
     pub inliers: u32,
     pub score: f64,
     pub robot_frame: FrameRef,
+    /// The selection's deadline (host clock, Unix s), carried on to the goal.
+    pub deadline_host: f64,
     /// The object's pictogram card in the robot image (TL, TR, BR, BL
     /// pixels), where the matcher found it by its frame or its verified
     /// homography placed it: not the object's
@@ -670,6 +683,8 @@ impl Default for MatchResult {
             inliers: 0,
             score: 0.0,
             robot_frame: FrameRef::default(),
+            // Already past: a result nobody gave a deadline never moves the arm.
+            deadline_host: 0.0,
             card: None,
             producer: String::new(),
         }
@@ -694,6 +709,7 @@ impl Nested for MatchResult {
             .u32("inliers", self.inliers)
             .f64("score", self.score)
             .child("robot_frame", &self.robot_frame)
+            .f64("deadline_host", self.deadline_host)
             .f64s("card", &self.card.map_or_else(Vec::new, |q| q.iter().flatten().map(|&v| v as f64).collect()))
             .str("producer", &self.producer)
     }
@@ -721,6 +737,7 @@ impl Nested for MatchResult {
             inliers: r.u32("inliers")?,
             score: r.f64("score")?,
             robot_frame: r.child("robot_frame")?,
+            deadline_host: r.f64("deadline_host")?,
             card: match r.f64s("card")?.as_slice() {
                 [] => None,
                 v if v.len() == 8 && v.iter().all(|x| x.is_finite()) => Some([0, 1, 2, 3].map(|i| [v[2 * i] as f32, v[2 * i + 1] as f32])),
@@ -732,6 +749,13 @@ impl Nested for MatchResult {
 }
 impl Message for MatchResult {
     const URN: &'static str = "eyerac/v1/MatchResult";
+}
+
+/// Bytes of a `width`×`height` buffer of `bytes_per_item` each; None where
+/// the product overflows (a peer's header claiming a huge size must give an
+/// error, not a panic under `overflow-checks`).
+pub fn buffer_len(width: u32, height: u32, bytes_per_item: usize) -> Option<usize> {
+    (width as usize).checked_mul(height as usize)?.checked_mul(bytes_per_item)
 }
 
 /// `std/media/v1/PointCloud`: `points` is `width*height` xyz triplets of
@@ -748,8 +772,8 @@ impl PointCloud {
         Self { points: Buffer::from_vec(bytes), width: points.len() as u32, height: 1 }
     }
     pub fn to_points(&self) -> Result<Vec<[f32; 3]>, SchemaError> {
-        let n = self.width as usize * self.height as usize;
-        if self.points.len() != n * 12 {
+        let n = buffer_len(self.width, self.height, 1).unwrap_or(usize::MAX);
+        if buffer_len(self.width, self.height, 12) != Some(self.points.len()) {
             return Err(SchemaError::Invalid {
                 field: "points".into(),
                 reason: format!("{} bytes for {n} points", self.points.len()),
@@ -789,6 +813,9 @@ pub struct TaskGoal {
     /// For tasks with a second object (fill cup: the cup to pour into).
     pub secondary_target: Option<Pose>,
     pub timestamp: f64,
+    /// Host clock (Unix s) after which the arm must refuse to start this
+    /// goal: the user has been told by then that the selection is over.
+    pub deadline_host: f64,
 }
 impl Nested for TaskGoal {
     fn to_row(&self) -> Row {
@@ -802,6 +829,7 @@ impl Nested for TaskGoal {
             .child("points", &self.points)
             .opt_child("secondary_target", self.secondary_target.as_ref())
             .f64("timestamp", self.timestamp)
+            .f64("deadline_host", self.deadline_host)
     }
     fn from_reader(r: &Reader<'_>) -> Result<Self, SchemaError> {
         Ok(Self {
@@ -814,6 +842,7 @@ impl Nested for TaskGoal {
             points: r.child("points")?,
             secondary_target: r.opt_child("secondary_target")?,
             timestamp: r.f64("timestamp")?,
+            deadline_host: r.f64("deadline_host")?,
         })
     }
 }
@@ -921,6 +950,11 @@ impl Message for GoalStatus {
 pub fn goal_id_for(selection_id: u64) -> String {
     format!("selection-{selection_id}")
 }
+
+/// The goal id of a GoalCancel that cancels whatever goal runs: what a
+/// stop look sends when the gaze cursor does not know what runs (after a
+/// restart or hot swap, say). Every arm node honours it.
+pub const CANCEL_ALL: &str = "*";
 
 /// The selection a goal id was made for (see [`goal_id_for`]).
 pub fn selection_of_goal(goal_id: &str) -> Option<u64> {

@@ -102,6 +102,7 @@ fn every_message_round_trips() {
             fixation_id: 7,
             dwell_ms: 812.0,
             dwell_end_host: 1797195440.25,
+            deadline_host: 1797195455.5,
             secondary_classes: vec!["cup".into(), "mug".into()],
             secondary_cutout,
             producer: "eyerac-gaze-cursor 0.1.0 build 0a1b2c3d loaded 1797195437.144".into(),
@@ -117,6 +118,7 @@ fn every_message_round_trips() {
         inliers: 17,
         score: 17.0,
         robot_frame: frame("robot", 8),
+        deadline_host: 1797195455.5,
         card: Some([[101.5, 40.0], [130.0, 41.0], [129.0, 70.25], [100.0, 69.0]]),
         producer: "eyerac-matcher 0.1.0 build 0a1b2c3d loaded 1797195437.144".into(),
     });
@@ -138,6 +140,7 @@ fn every_message_round_trips() {
             points: PointCloud::from_points(&[[0.1, 0.2, 0.3], [0.4, 0.5, 0.6]]),
             secondary_target,
             timestamp: 5.0,
+            deadline_host: 20.0,
         });
     }
     for status in [GoalState::Accepted, GoalState::Executing, GoalState::Succeeded, GoalState::Aborted, GoalState::Canceled] {
@@ -289,4 +292,18 @@ fn point_cloud_checks_its_length() {
     assert!(pc.to_points().is_err());
     let pc = PointCloud::from_points(&[[1.0, -2.0, 3.5]]);
     assert_eq!(pc.to_points().unwrap(), vec![[1.0, -2.0, 3.5]]);
+}
+
+#[test]
+fn a_header_claiming_a_huge_size_is_an_error_not_a_panic() {
+    let mut img = image(4, 3);
+    (img.width, img.height) = (u32::MAX, u32::MAX);
+    assert!(img.validate().unwrap_err().to_string().contains("does not fit"), "bgr8: 3 · (2³²−1)² overflows usize");
+    let d = DepthImage { width: u32::MAX, height: u32::MAX, encoding: "mono16".into(), data: Buffer::from_vec(vec![0u8; 8]), depth_scale: 0.001, frame: frame("robot", 1) };
+    assert!(d.validate().is_err());
+    assert_eq!(d.raw_at(u32::MAX - 1, u32::MAX - 1), None, "no overflow looking a pixel up in an unvalidated image");
+    let pc = PointCloud { points: Buffer::from_vec(vec![0u8; 12]), width: u32::MAX, height: u32::MAX };
+    assert!(pc.to_points().is_err());
+    assert_eq!(buffer_len(u32::MAX, u32::MAX, 1), Some((u32::MAX as usize).pow(2)));
+    assert_eq!(buffer_len(u32::MAX, u32::MAX, 2), None);
 }
