@@ -146,10 +146,10 @@ fn yes() -> bool {
 }
 // The simulated tracker's noise, shared with the scene simulator's scenarios:
 // precision (jitter) and accuracy (bias) of Pupil Core, degrees.
-pub(crate) fn default_jitter() -> f64 {
+pub fn default_jitter() -> f64 {
     0.1
 }
-pub(crate) fn default_bias() -> f64 {
+pub fn default_bias() -> f64 {
     0.55
 }
 pub(crate) fn default_confidence() -> f64 {

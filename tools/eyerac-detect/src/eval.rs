@@ -1,0 +1,229 @@
+//! `eyerac-detect eval`: a shipped ONNX model through `eyerac::detector` on
+//! views rendered from seeds no training used, scored against their truth.
+//!
+//! Pictograms run on the region of interest a simulated gaze would give
+//! (the scene simulator's Pupil accuracy and jitter); objects on the whole
+//! robot frame. The operating threshold is chosen on the validation seeds
+//! and then applied to the report seeds. A second pictogram set is not
+//! ray-traced: the printed pictograms warped by random homographies onto
+//! real photographs the scenes never show.
+
+use std::path::{Path, PathBuf};
+
+use eyerac::catalog::Catalog;
+use eyerac::detector::{Detector, roi_window};
+use eyerac::evaluation::detector::{Confusion, Labelled, Sample, Scored, choose_threshold, score, threshold_grid};
+use eyerac::scene::export::{DatasetKind, crop_bgr, crop_labels, labelled, render_view, sample_view};
+use eyerac::scene::spec::{ObjectLibrary, SceneSpec};
+use eyerac::scene::texture::{photo_path, read_photo};
+use eyerac::schema::{Image, encoding};
+use eyerac::seeds::SeedRegistry;
+use eyre::{WrapErr, eyre};
+use opencv::core::{Mat, Point2f, Scalar, Size, Vector};
+use opencv::prelude::*;
+use rand::{Rng, SeedableRng};
+use rand_chacha::ChaCha8Rng;
+use rand_distr::{Distribution, Normal};
+
+pub struct EvalSetup {
+    pub kind: DatasetKind,
+    pub roi_px: u32,
+    pub templates: Vec<SceneSpec>,
+    pub lib: ObjectLibrary,
+    pub catalog: Catalog,
+    pub icons: PathBuf,
+    pub registry: SeedRegistry,
+    /// The Pupil accuracy offset (°) and per-sample jitter σ (°) of the
+    /// scene simulator's gaze.
+    pub bias_deg: f64,
+    pub jitter_deg: f64,
+}
+
+fn bgr_image(width: u32, height: u32, bgr: Vec<u8>) -> Image {
+    Image { width, height, encoding: encoding::BGR8.into(), data: arrow_buffer::Buffer::from_vec(bgr), ..Image::default() }
+}
+
+fn as_f64(b: [u32; 4]) -> [f64; 4] {
+    b.map(|v| v as f64)
+}
+
+/// Where the scene simulator's gaze lands when the user looks at the
+/// centre of `b`: a per-look offset of the tracker's accuracy in a random
+/// direction and one sample's jitter.
+fn gaze_at(rng: &mut ChaCha8Rng, b: [u32; 4], fx: f64, fy: f64, bias_deg: f64, jitter_deg: f64) -> [f64; 2] {
+    let ang = rng.random_range(0.0..std::f64::consts::TAU);
+    let mag = bias_deg * rng.random_range(0.7..1.3);
+    let n = Normal::new(0.0, jitter_deg.max(0.0)).expect("σ ≥ 0");
+    let (dx, dy) = (mag * ang.cos() + n.sample(rng), mag * ang.sin() + n.sample(rng));
+    [b[0] as f64 + b[2] as f64 / 2.0 + dx.to_radians().tan() * fx, b[1] as f64 + b[3] as f64 / 2.0 + dy.to_radians().tan() * fy]
+}
+
+fn detect(det: &mut Detector, img: &Image, times_ms: &mut Vec<f64>) -> eyre::Result<Vec<Scored>> {
+    let t0 = std::time::Instant::now();
+    let found = det.detect(img).map_err(|e| eyre!(e))?;
+    times_ms.push(t0.elapsed().as_secs_f64() * 1e3);
+    Ok(found.into_iter().map(|(b, c)| Scored { class: c, bbox: [b.x as f64, b.y as f64, b.width as f64, b.height as f64], score: b.confidence as f64 }).collect())
+}
+
+/// Samples of the ray-traced views of seed range `range` until every class
+/// has `instances` true boxes (or `max_frames` frames were rendered).
+pub fn rendered_samples(s: &EvalSetup, det: &mut Detector, range: &str, instances: u64, max_frames: u64, times_ms: &mut Vec<f64>) -> eyre::Result<(Vec<Sample>, u64)> {
+    let r = s.registry.range(range)?;
+    let photos = s.registry.photos_for(&r).to_vec();
+    let classes = det.names.len();
+    let mut counts = vec![0u64; classes];
+    let mut samples = Vec::new();
+    let mut frames = 0;
+    while frames < max_frames && counts.iter().any(|&c| c < instances) {
+        let seed = r.seed(range, frames)?;
+        frames += 1;
+        let mut v = sample_view(seed, s.kind, &s.templates, &s.lib, &s.catalog, &s.icons, &photos).map_err(|e| eyre!(e))?;
+        let (bgr, truth) = render_view(&mut v, s.kind, seed).map_err(|e| eyre!(e))?;
+        let labels = labelled(&truth, s.kind);
+        let mut add = |sample: Sample, counts: &mut Vec<u64>| {
+            for t in &sample.truth {
+                if let Some(c) = counts.get_mut(t.class as usize) {
+                    *c += 1;
+                }
+            }
+            samples.push(sample);
+        };
+        match s.kind {
+            DatasetKind::Objects => {
+                let dets = detect(det, &bgr_image(truth.width, truth.height, bgr), times_ms)?;
+                let truth = labels.iter().map(|(c, _, b)| Labelled { class: *c, bbox: as_f64(*b) }).collect();
+                add(Sample { truth, detections: dets }, &mut counts);
+            }
+            DatasetKind::Pictograms => {
+                let mut rng = ChaCha8Rng::seed_from_u64(seed ^ 0x6A2E_0000);
+                let (fx, fy) = (v.camera.intrinsics.fx, v.camera.intrinsics.fy);
+                // Up to two looks a frame, at pictograms of the rarest classes first.
+                let mut order: Vec<usize> = (0..labels.len()).collect();
+                order.sort_by_key(|&k| counts.get(labels[k].0 as usize).copied().unwrap_or(u64::MAX));
+                for &k in order.iter().take(2) {
+                    let g = gaze_at(&mut rng, labels[k].2, fx, fy, s.bias_deg, s.jitter_deg);
+                    let Some(roi) = roi_window(g, s.roi_px, truth.width, truth.height) else { continue };
+                    let crop = bgr_image(roi[2], roi[3], crop_bgr(&bgr, truth.width, roi));
+                    let dets = detect(det, &crop, times_ms)?;
+                    let truth = crop_labels(&labels, roi).into_iter().map(|(c, b)| Labelled { class: c, bbox: as_f64(b) }).collect();
+                    add(Sample { truth, detections: dets }, &mut counts);
+                }
+            }
+        }
+    }
+    Ok((samples, frames))
+}
+
+/// The printed pictograms warped onto real photographs: `count` crops, each
+/// one card of a random task seen at up to 60° and 35–110 px wide, under a
+/// random exposure, blur and noise, inside a region of interest around
+/// simulated gaze. Photographs from the report pool: no scene shows them.
+pub fn real_photo_samples(s: &EvalSetup, det: &mut Detector, count: u64, times_ms: &mut Vec<f64>) -> eyre::Result<Vec<Sample>> {
+    use eyerac::scene::pictogram::texture;
+    let cards: Vec<(u32, Mat)> = s
+        .catalog
+        .tasks
+        .iter()
+        .enumerate()
+        .map(|(i, t)| {
+            let tex = texture(t, &s.icons).map_err(|e| eyre!(e))?;
+            let bgr: Vec<u8> = tex.data.iter().flat_map(|p| p.map(|v| v.round().clamp(0.0, 255.0) as u8)).collect();
+            let m = Mat::new_rows_cols_with_data(tex.height as i32, (tex.width * 3) as i32, &bgr)?.reshape(3, tex.height as i32)?.try_clone()?;
+            Ok((i as u32, m))
+        })
+        .collect::<eyre::Result<_>>()?;
+    let report = s.registry.range("detector-test")?;
+    let photos: Vec<Mat> = s
+        .registry
+        .photos_for(&report)
+        .iter()
+        .map(|p| {
+            let path = photo_path(p, Path::new(".")).map_err(|e| eyre!(e))?;
+            let t = read_photo(&path, None).map_err(|e| eyre!(e))?;
+            let bgr: Vec<u8> = t.data.iter().flat_map(|p| p.map(|v| v as u8)).collect();
+            let m = Mat::new_rows_cols_with_data(t.height as i32, (t.width * 3) as i32, &bgr)?.reshape(3, t.height as i32)?.try_clone()?;
+            let mut big = Mat::default();
+            opencv::imgproc::resize(&m, &mut big, Size::new(1280, 720), 0.0, 0.0, opencv::imgproc::INTER_LINEAR)?;
+            Ok(big)
+        })
+        .collect::<eyre::Result<_>>()?;
+    let mut rng = ChaCha8Rng::seed_from_u64(report.first ^ 0x0EA1_F070);
+    let mut out = Vec::new();
+    for _ in 0..count {
+        let (class, card) = &cards[rng.random_range(0..cards.len())];
+        let mut frame = photos[rng.random_range(0..photos.len())].try_clone()?;
+        // The card's corners: a square turned in the image plane and
+        // foreshortened along a random axis (tilt up to 60°).
+        let side = rng.random_range(35.0..110.0f64);
+        let (cx, cy) = (rng.random_range(side..1280.0 - side), rng.random_range(side..720.0 - side));
+        let (roll, axis) = (rng.random_range(-0.5..0.5f64), rng.random_range(0.0..std::f64::consts::PI));
+        let squash = rng.random_range(0.0f64..60.0).to_radians().cos();
+        let corners: Vec<Point2f> = [(-0.5, -0.5), (0.5, -0.5), (0.5, 0.5), (-0.5, 0.5)]
+            .iter()
+            .map(|&(x, y)| {
+                let (x, y) = (x * side, y * side);
+                // Foreshorten along `axis`, then roll.
+                let (u, w) = (x * axis.cos() + y * axis.sin(), -x * axis.sin() + y * axis.cos());
+                let u = u * squash;
+                let (x, y) = (u * axis.cos() - w * axis.sin(), u * axis.sin() + w * axis.cos());
+                Point2f::new((cx + x * roll.cos() - y * roll.sin()) as f32, (cy + x * roll.sin() + y * roll.cos()) as f32)
+            })
+            .collect();
+        let n = card.cols() as f32;
+        let src: Vector<Point2f> = [Point2f::new(0.0, 0.0), Point2f::new(n, 0.0), Point2f::new(n, n), Point2f::new(0.0, n)].into_iter().collect();
+        let dst: Vector<Point2f> = corners.iter().copied().collect();
+        let h = opencv::imgproc::get_perspective_transform(&src, &dst, opencv::core::DECOMP_LU)?;
+        let mut warped = Mat::default();
+        opencv::imgproc::warp_perspective(card, &mut warped, &h, Size::new(1280, 720), opencv::imgproc::INTER_LINEAR, opencv::core::BORDER_CONSTANT, Scalar::all(0.0))?;
+        let white = Mat::new_rows_cols_with_default(card.rows(), card.cols(), opencv::core::CV_8UC1, Scalar::all(255.0))?;
+        let mut mask = Mat::default();
+        opencv::imgproc::warp_perspective(&white, &mut mask, &h, Size::new(1280, 720), opencv::imgproc::INTER_NEAREST, opencv::core::BORDER_CONSTANT, Scalar::all(0.0))?;
+        warped.copy_to_masked(&mut frame, &mask)?;
+        // Exposure, optics blur and sensor noise.
+        let mut lit = Mat::default();
+        frame.convert_to(&mut lit, -1, rng.random_range(0.55..1.25), rng.random_range(-25.0..25.0))?;
+        let mut blurred = Mat::default();
+        let sigma = rng.random_range(0.3..1.8);
+        opencv::imgproc::gaussian_blur(&lit, &mut blurred, Size::new(0, 0), sigma, sigma, opencv::core::BORDER_DEFAULT)?;
+        let mut bgr = blurred.data_bytes()?.to_vec();
+        let noise = Normal::new(0.0, rng.random_range(1.0..6.0)).expect("σ > 0");
+        for p in bgr.iter_mut() {
+            *p = (*p as f64 + noise.sample(&mut rng)).round().clamp(0.0, 255.0) as u8;
+        }
+        let xs = corners.iter().map(|p| p.x as f64);
+        let ys = corners.iter().map(|p| p.y as f64);
+        let (x0, x1) = (xs.clone().fold(f64::INFINITY, f64::min), xs.fold(f64::NEG_INFINITY, f64::max));
+        let (y0, y1) = (ys.clone().fold(f64::INFINITY, f64::min), ys.fold(f64::NEG_INFINITY, f64::max));
+        let bbox = [x0.floor() as u32, y0.floor() as u32, (x1 - x0).ceil() as u32, (y1 - y0).ceil() as u32];
+        let g = gaze_at(&mut rng, bbox, 829.4, 799.6, s.bias_deg, s.jitter_deg);
+        let Some(roi) = roi_window(g, s.roi_px, 1280, 720) else { continue };
+        let crop = bgr_image(roi[2], roi[3], crop_bgr(&bgr, 1280, roi));
+        let dets = detect(det, &crop, times_ms)?;
+        let truth = crop_labels(&[(*class, String::new(), bbox)], roi).into_iter().map(|(c, b)| Labelled { class: c, bbox: as_f64(b) }).collect();
+        out.push(Sample { truth, detections: dets });
+    }
+    Ok(out)
+}
+
+/// The threshold chosen on validation, then every figure at it.
+pub struct Evaluation {
+    pub threshold: f64,
+    pub val_frames: u64,
+    pub test_frames: u64,
+    pub test: Confusion,
+    pub real_photo: Option<Confusion>,
+}
+
+pub fn run(s: &EvalSetup, det: &mut Detector, instances: u64, max_frames: u64, real_photos: u64, times_ms: &mut Vec<f64>) -> eyre::Result<Evaluation> {
+    let classes = det.names.len();
+    let (val, val_frames) = rendered_samples(s, det, "detector-val", instances / 2, max_frames / 2, times_ms).wrap_err("validation views")?;
+    let max_swap = if s.kind == DatasetKind::Pictograms { 0.005 } else { 1.0 };
+    let threshold = choose_threshold(&val, classes, &threshold_grid(), max_swap).unwrap_or(0.5);
+    let (test, test_frames) = rendered_samples(s, det, "detector-test", instances, max_frames, times_ms).wrap_err("test views")?;
+    let real_photo = if s.kind == DatasetKind::Pictograms && real_photos > 0 {
+        Some(score(&real_photo_samples(s, det, real_photos, times_ms)?, classes, threshold))
+    } else {
+        None
+    };
+    Ok(Evaluation { threshold, val_frames, test_frames, test: score(&test, classes, threshold), real_photo })
+}
