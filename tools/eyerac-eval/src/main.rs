@@ -10,6 +10,7 @@
 mod inproc;
 mod plot;
 mod procs;
+mod random_scenes;
 mod soak;
 
 use std::collections::BTreeMap;
@@ -89,6 +90,30 @@ enum Cmd {
         #[arg(long, default_value_t = 10.0)]
         every: f64,
         #[arg(long, default_value = "reports/soak")]
+        out: PathBuf,
+    },
+    /// The matcher on generated tables nobody tuned it on (in process,
+    /// scene-truth detectors): per scene selections, sent, correct, false;
+    /// the distribution over scenes and the worst scenes' reasons, into
+    /// OUT/summary.json and OUT/scenes.csv (each case's files in OUT/cases).
+    RandomScenes {
+        /// Seed range of config/seeds.yml: random-scenes-tune to tune on,
+        /// random-scenes-report for the figures (nothing is fitted there).
+        #[arg(long, default_value = "random-scenes-report")]
+        seeds: String,
+        #[arg(long, default_value_t = 30)]
+        scenes: u64,
+        /// Extra cases where the robot sees another table: every send false.
+        #[arg(long, default_value_t = 3)]
+        other_tables: u64,
+        /// Selections per scene.
+        #[arg(long, default_value_t = 20)]
+        selections: u32,
+        #[arg(long, default_value_t = 10.0)]
+        fps: f64,
+        #[arg(long, default_value = "config/seeds.yml")]
+        registry: PathBuf,
+        #[arg(long, default_value = "reports/random-scenes")]
         out: PathBuf,
     },
     /// Write the report folder from the cases saved there.
@@ -680,6 +705,11 @@ fn main() -> eyre::Result<()> {
                 inproc::run_case(&root, &sc.canonicalize().wrap_err_with(|| format!("{}", sc.display()))?, c.selections, &out, c.fps, c.robot_task_s, (&sweep_key, &sweep), &extra)?;
             }
             report(&out)
+        }
+        Cmd::RandomScenes { seeds, scenes, other_tables, selections, fps, registry, out } => {
+            std::fs::create_dir_all(&out)?;
+            let out = out.canonicalize()?;
+            random_scenes::run_all(&random_scenes::Plan { root: &root, registry: &root.join(registry), range: &seeds, scenes, other_tables, selections, fps, out: &out })
         }
         Cmd::Soak { scenario, minutes, fps, every, out } => {
             std::fs::create_dir_all(&out)?;

@@ -44,6 +44,9 @@ pub struct Chain {
 pub struct Run {
     pub records: Vec<Record>,
     pub selections: Vec<crate::schema::Selection>,
+    /// Host time the matcher spent deciding each selection it answered on
+    /// arrival, ms, by selection id (its only cost here: no transport).
+    pub matcher_wall_ms: Vec<(u64, f64)>,
 }
 
 /// Runs `s` until the first `selections` are answered or `max_seconds` of
@@ -60,6 +63,7 @@ pub fn run(s: &Scenario, chain: Chain, selections: usize, max_seconds: f64, mut 
     let mut fixations = OnlineFixationDetector::new(chain.fixation, WorldCamera::from_intrinsics(&s.head));
     let mut records = Vec::new();
     let mut made = Vec::new();
+    let mut matcher_wall_ms = Vec::new();
     let (mut gaze_t, mut gaze_k) = (0.0, 0u64);
     let (mut robot_t, mut robot_index) = (0.0, 0u64);
     for index in 0u64.. {
@@ -107,7 +111,9 @@ pub fn run(s: &Scenario, chain: Chain, selections: usize, max_seconds: f64, mut 
                     CursorOutput::Selection(sel) => {
                         records.push(Record::selection(&sel, t));
                         made.push(sel.clone());
+                        let (id, t0) = (sel.selection_id, std::time::Instant::now());
                         to_route.extend(matcher.on_selection(sel, t));
+                        matcher_wall_ms.push((id, t0.elapsed().as_secs_f64() * 1e3));
                     }
                     CursorOutput::CutoutAhead(c) => {
                         if let Err(e) = matcher.on_cutout_ahead(c) {
@@ -145,5 +151,5 @@ pub fn run(s: &Scenario, chain: Chain, selections: usize, max_seconds: f64, mut 
             break;
         }
     }
-    Ok(Run { records, selections: made })
+    Ok(Run { records, selections: made, matcher_wall_ms })
 }

@@ -152,7 +152,7 @@ pub fn default_jitter() -> f64 {
 pub fn default_bias() -> f64 {
     0.55
 }
-pub(crate) fn default_confidence() -> f64 {
+pub fn default_confidence() -> f64 {
     0.95
 }
 

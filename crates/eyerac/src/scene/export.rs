@@ -108,13 +108,13 @@ const MIN_BOX_PX: u32 = 6;
 /// A random tabletop: room, table and lighting from one of `templates`,
 /// 3–7 objects from the library placed without overlap, pictograms on most.
 pub fn random_scene(rng: &mut ChaCha8Rng, templates: &[SceneSpec], lib: &ObjectLibrary, catalog: &Catalog) -> SceneSpec {
-    random_scene_with(rng, templates, lib, catalog, &[])
+    random_scene_with(rng, templates, lib, catalog, &[], 3..=7)
 }
 
 /// [`random_scene`], with the table, wall and posters dressed in `photos`
 /// (the seed registry's pool for the scene's use) when any are given, or in
-/// a seeded pattern: a table nobody trained or tuned on.
-pub fn random_scene_with(rng: &mut ChaCha8Rng, templates: &[SceneSpec], lib: &ObjectLibrary, catalog: &Catalog, photos: &[String]) -> SceneSpec {
+/// a seeded pattern: a table nobody trained or tuned on; `objects` of them.
+pub fn random_scene_with(rng: &mut ChaCha8Rng, templates: &[SceneSpec], lib: &ObjectLibrary, catalog: &Catalog, photos: &[String], objects: std::ops::RangeInclusive<usize>) -> SceneSpec {
     let mut s = templates.choose(rng).expect("at least one template").clone();
     let l = s.lighting;
     s.lighting = Lighting {
@@ -128,7 +128,7 @@ pub fn random_scene_with(rng: &mut ChaCha8Rng, templates: &[SceneSpec], lib: &Ob
     }
     let types: Vec<&String> = lib.types.keys().collect();
     let tasks: Vec<&str> = catalog.tasks.iter().map(|t| t.name.as_str()).collect();
-    let n = rng.random_range(3..=7);
+    let n = rng.random_range(objects);
     let mut objects: Vec<Placement> = Vec::new();
     let (cx, cy) = (s.table.centre[0], s.table.centre[1]);
     let (hx, hy) = (s.table.size[0] / 2.0 - 0.08, s.table.size[1] / 2.0 - 0.08);
@@ -209,7 +209,7 @@ pub fn sample_view(seed: u64, kind: DatasetKind, templates: &[SceneSpec], lib: &
         return Err("a view needs at least one scene template and one object type".into());
     }
     let mut rng = ChaCha8Rng::seed_from_u64(seed);
-    let scene = random_scene_with(&mut rng, templates, lib, catalog, photos);
+    let scene = random_scene_with(&mut rng, templates, lib, catalog, photos, 3..=7);
     let world = World::build(&scene, lib, catalog, icons_dir, &BuildOptions::default())?;
     let target = P3::new(scene.table.centre[0] + rng.random_range(-0.25..0.25), scene.table.centre[1] + rng.random_range(-0.25..0.25), rng.random_range(0.0..0.08));
     let dist = rng.random_range(0.4..1.2);

@@ -12,6 +12,7 @@ pub mod export;
 pub mod frame_clock;
 pub mod geometry;
 pub mod pictogram;
+pub mod random_case;
 pub mod render;
 pub mod rig;
 pub mod scenario;

@@ -5,7 +5,7 @@
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 
-use serde::Deserialize;
+use serde::{Deserialize, Serialize};
 
 use super::texture::TextureSpec;
 use crate::pupil::sim::{default_bias, default_confidence, default_jitter};
@@ -15,7 +15,7 @@ fn load_yaml<T: serde::de::DeserializeOwned>(path: &Path) -> Result<T, String> {
     serde_yaml::from_str(&text).map_err(|e| format!("{}: {e}", path.display()))
 }
 
-#[derive(Debug, Clone, Deserialize, PartialEq)]
+#[derive(Debug, Clone, Deserialize, Serialize, PartialEq)]
 #[serde(rename_all = "lowercase", deny_unknown_fields)]
 pub enum ShapeSpec {
     Cylinder { radius: f64, height: f64 },
@@ -32,7 +32,7 @@ impl ShapeSpec {
     }
 }
 
-#[derive(Debug, Clone, Deserialize, PartialEq)]
+#[derive(Debug, Clone, Deserialize, Serialize, PartialEq)]
 #[serde(deny_unknown_fields)]
 pub struct ObjectType {
     pub class: String,
@@ -51,7 +51,7 @@ pub struct ObjectType {
 
 /// `scenes/objects.yml`: object detector classes (in class-id order) and
 /// the object types scenes place.
-#[derive(Debug, Clone, Deserialize, PartialEq)]
+#[derive(Debug, Clone, Deserialize, Serialize, PartialEq)]
 #[serde(deny_unknown_fields)]
 pub struct ObjectLibrary {
     pub classes: Vec<String>,
@@ -77,7 +77,7 @@ impl ObjectLibrary {
     }
 }
 
-#[derive(Debug, Clone, Deserialize, PartialEq)]
+#[derive(Debug, Clone, Deserialize, Serialize, PartialEq)]
 #[serde(deny_unknown_fields)]
 pub struct PictogramPlacement {
     pub task: String,
@@ -102,7 +102,7 @@ fn default_facing() -> f64 {
     180.0
 }
 
-#[derive(Debug, Clone, Deserialize, PartialEq)]
+#[derive(Debug, Clone, Deserialize, Serialize, PartialEq)]
 #[serde(deny_unknown_fields)]
 pub struct Placement {
     /// Identity across views: the same physical object has the same id in
@@ -118,7 +118,7 @@ pub struct Placement {
     pub pictogram: Option<PictogramPlacement>,
 }
 
-#[derive(Debug, Clone, Deserialize, PartialEq)]
+#[derive(Debug, Clone, Deserialize, Serialize, PartialEq)]
 #[serde(deny_unknown_fields)]
 pub struct TableSpec {
     /// Extent along x and y, metres; the top is at z = 0 (the robot base is
@@ -135,7 +135,7 @@ fn one_one() -> [f64; 2] {
     [1.0, 1.0]
 }
 
-#[derive(Debug, Clone, Deserialize, PartialEq)]
+#[derive(Debug, Clone, Deserialize, Serialize, PartialEq)]
 #[serde(deny_unknown_fields)]
 pub struct PosterSpec {
     #[serde(with = "serde_yaml::with::singleton_map")]
@@ -145,7 +145,7 @@ pub struct PosterSpec {
     pub size: [f64; 2],
 }
 
-#[derive(Debug, Clone, Deserialize, PartialEq)]
+#[derive(Debug, Clone, Deserialize, Serialize, PartialEq)]
 #[serde(deny_unknown_fields)]
 pub struct RoomSpec {
     /// The wall behind the table is the plane x = wall_x.
@@ -163,7 +163,7 @@ pub struct RoomSpec {
     pub posters: Vec<PosterSpec>,
 }
 
-#[derive(Debug, Clone, Copy, Deserialize, PartialEq)]
+#[derive(Debug, Clone, Copy, Deserialize, Serialize, PartialEq)]
 #[serde(deny_unknown_fields)]
 pub struct Lighting {
     pub ambient: f64,
@@ -179,7 +179,7 @@ fn unit() -> f64 {
     1.0
 }
 
-#[derive(Debug, Clone, Deserialize, PartialEq)]
+#[derive(Debug, Clone, Deserialize, Serialize, PartialEq)]
 #[serde(deny_unknown_fields)]
 pub struct SceneSpec {
     pub table: TableSpec,
@@ -203,7 +203,7 @@ impl SceneSpec {
     }
 }
 
-#[derive(Debug, Clone, Deserialize, PartialEq)]
+#[derive(Debug, Clone, Deserialize, Serialize, PartialEq)]
 #[serde(deny_unknown_fields)]
 pub struct HeadSpec {
     pub eye: [f64; 3],
@@ -223,7 +223,7 @@ fn default_sway_hz() -> f64 {
     0.3
 }
 
-#[derive(Debug, Clone, Copy, Deserialize, PartialEq)]
+#[derive(Debug, Clone, Copy, Deserialize, Serialize, PartialEq)]
 #[serde(deny_unknown_fields)]
 pub struct PoseSpec {
     pub translation: [f64; 3],
@@ -231,7 +231,7 @@ pub struct PoseSpec {
     pub rpy_deg: [f64; 3],
 }
 
-#[derive(Debug, Clone, Deserialize, PartialEq)]
+#[derive(Debug, Clone, Deserialize, Serialize, PartialEq)]
 #[serde(rename_all = "snake_case", deny_unknown_fields)]
 pub enum ArmSpec {
     /// The end-effector pose in the robot base frame (from the arm's state).
@@ -241,7 +241,7 @@ pub enum ArmSpec {
     CameraLookAt { eye: [f64; 3], target: [f64; 3] },
 }
 
-#[derive(Debug, Clone, Deserialize, PartialEq)]
+#[derive(Debug, Clone, Deserialize, Serialize, PartialEq)]
 #[serde(deny_unknown_fields)]
 pub struct UserView {
     pub scene: PathBuf,
@@ -260,7 +260,7 @@ fn yes() -> bool {
     true
 }
 
-#[derive(Debug, Clone, Deserialize, PartialEq)]
+#[derive(Debug, Clone, Deserialize, Serialize, PartialEq)]
 #[serde(deny_unknown_fields)]
 pub struct RobotView {
     pub scene: PathBuf,
@@ -275,7 +275,7 @@ pub struct RobotView {
     pub hand_eye: PoseSpec,
 }
 
-#[derive(Debug, Clone, Deserialize, PartialEq)]
+#[derive(Debug, Clone, Deserialize, Serialize, PartialEq)]
 #[serde(deny_unknown_fields)]
 pub struct Look {
     /// `pictogram:<object id>`, `object:<object id>`, `point:x,y,z` or `away`.
@@ -283,7 +283,7 @@ pub struct Look {
     pub hold_s: f64,
 }
 
-#[derive(Debug, Clone, Deserialize, PartialEq)]
+#[derive(Debug, Clone, Deserialize, Serialize, PartialEq)]
 #[serde(deny_unknown_fields)]
 pub struct GazeSpec {
     #[serde(default = "default_bias")]
@@ -298,7 +298,7 @@ pub struct GazeSpec {
 }
 
 /// A set-up case: both views, the gaze behaviour and the catalog in force.
-#[derive(Debug, Clone, Deserialize, PartialEq)]
+#[derive(Debug, Clone, Deserialize, Serialize, PartialEq)]
 #[serde(deny_unknown_fields)]
 pub struct ScenarioSpec {
     pub name: String,

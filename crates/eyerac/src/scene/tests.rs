@@ -421,3 +421,33 @@ fn simulated_pictogram_detections_name_the_tasks_of_the_cards_in_view() {
     assert!(["drink", "place", "pick", "hand-over"].iter().all(|t| tasks.contains(*t)), "{tasks:?}");
     assert_eq!(catalog.pictogram_classes().iter().position(|c| c == "hand-over"), Some(9), "appended: the paper's class ids stay");
 }
+
+#[test]
+fn a_random_case_is_written_as_files_that_load_as_a_scenario_and_the_same_seed_gives_the_same_case() {
+    use super::random_case::random_case;
+    use super::spec::{ObjectLibrary, SceneSpec};
+    let root = repo();
+    let lib = ObjectLibrary::load(&root.join("scenes/objects.yml")).unwrap();
+    let cat = crate::catalog::Catalog::load(&root.join("config/tasks.yml")).unwrap();
+    let templates = vec![SceneSpec::load(&root.join("scenes/kitchen-a.yml")).unwrap(), SceneSpec::load(&root.join("scenes/kitchen-b.yml")).unwrap()];
+    let photos = vec!["opencv:fruits.jpg".to_string(), "skimage:brick.png".to_string()];
+    let base = std::env::temp_dir().join(format!("eyerac-random-case-{}", std::process::id()));
+    let mut texts = Vec::new();
+    for (k, other) in [(0, false), (1, false), (2, true)] {
+        let mut c = random_case(3_000_007, &templates, &lib, &cat, &photos, other, 20);
+        let dir = base.join(k.to_string());
+        let path = c.write(&dir, &root.join("config/tasks.yml"), &root.join("scenes/objects.yml")).unwrap();
+        let s = super::scenario::Scenario::load(&path, &root).unwrap();
+        assert!((3..=8).contains(&c.user_scene.objects.len()), "{} objects", c.user_scene.objects.len());
+        assert!(s.spec.gaze.looks.iter().any(|l| l.target.starts_with("pictogram:")));
+        assert_eq!(s.spec.user.scene == s.spec.robot.scene, !other, "the other-table case names another scene");
+        // Cards name tasks the robot does, never the stop pictogram.
+        for l in s.spec.gaze.looks.iter().filter_map(|l| l.target.strip_prefix("pictogram:")) {
+            let o = c.user_scene.objects.iter().find(|o| o.id == l).unwrap();
+            assert_eq!(cat.task(&o.pictogram.as_ref().unwrap().task).unwrap().action, crate::catalog::Action::Task);
+        }
+        texts.push(std::fs::read_to_string(&path).unwrap() + &std::fs::read_to_string(dir.join("user.yml")).unwrap());
+    }
+    assert_eq!(texts[0], texts[1], "a seed always gives the same case");
+    std::fs::remove_dir_all(&base).unwrap();
+}

@@ -6,13 +6,13 @@ use std::path::{Path, PathBuf};
 
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
-use serde::Deserialize;
+use serde::{Deserialize, Serialize};
 
 /// Where `opencv:` photo names live (Debian package opencv-doc).
 pub const OPENCV_DATA: &str = "/usr/share/doc/opencv-doc/examples/data";
 
 /// Colours in data files are RGB (as people write them); textures are BGR.
-#[derive(Debug, Clone, Deserialize, PartialEq)]
+#[derive(Debug, Clone, Deserialize, Serialize, PartialEq)]
 #[serde(rename_all = "lowercase", deny_unknown_fields)]
 pub enum TextureSpec {
     Solid([u8; 3]),
@@ -34,7 +34,7 @@ pub enum TextureSpec {
     },
 }
 
-#[derive(Debug, Clone, Copy, Deserialize, PartialEq, Eq)]
+#[derive(Debug, Clone, Copy, Deserialize, Serialize, PartialEq, Eq)]
 #[serde(rename_all = "lowercase")]
 pub enum PatternKind {
     /// A product label: band with text, printed shapes around it.

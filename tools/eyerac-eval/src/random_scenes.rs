@@ -1,0 +1,219 @@
+//! `eyerac-eval random-scenes`: the matcher on tables nobody tuned it on.
+//! Cases generated from a seed range of config/seeds.yml
+//! (`scene::random_case`), each run in process through the chain the
+//! embedded default configures, with scene-truth detectors so that only the
+//! matcher (and the localizer behind it) is judged; a few "other table"
+//! cases, where the robot sees another table, must send nothing.
+//!
+//! A send is correct when its goal is for the very object instance the user
+//! looked at, with that card's task, within 2 cm of the object's centre;
+//! any other send is false.
+
+use std::path::Path;
+
+use eyerac::catalog::Catalog;
+use eyerac::evaluation::in_process::run;
+use eyerac::evaluation::{Outcome, Spread, first_selections};
+use eyerac::scene::random_case::{lookable, random_case};
+use eyerac::scene::scenario::{Scenario, repo_root_of};
+use eyerac::scene::spec::{ObjectLibrary, SceneSpec};
+use eyerac::seeds::SeedRegistry;
+use eyre::eyre;
+use serde::Serialize;
+
+use crate::inproc::chain_for;
+use crate::{case_slug, dataflow_for, render_scale_of, score_case};
+
+/// A correct send's goal is within this of the object's true centre.
+pub const MAX_ERROR_MM: f64 = 20.0;
+
+#[derive(Serialize, Clone)]
+pub struct SceneResult {
+    pub seed: u64,
+    pub other_table: bool,
+    pub objects: usize,
+    pub cards: usize,
+    pub selections: usize,
+    pub sent: usize,
+    pub correct: usize,
+    pub false_sends: usize,
+    /// The matcher's reasons for the selections it rejected, with counts.
+    pub rejections: std::collections::BTreeMap<String, usize>,
+}
+
+impl SceneResult {
+    fn sent_pct(&self) -> f64 {
+        if self.selections == 0 { 0.0 } else { 100.0 * self.sent as f64 / self.selections as f64 }
+    }
+}
+
+/// The send is for the object meant, with its task, at its place.
+pub fn correct(o: &Outcome) -> bool {
+    o.sent && o.correct && o.error_mm.is_some_and(|e| e <= MAX_ERROR_MM)
+}
+
+pub struct Plan<'a> {
+    pub root: &'a Path,
+    pub registry: &'a Path,
+    pub range: &'a str,
+    pub scenes: u64,
+    pub other_tables: u64,
+    pub selections: u32,
+    pub fps: f64,
+    pub out: &'a Path,
+}
+
+pub fn run_all(p: &Plan) -> eyre::Result<()> {
+    let reg = SeedRegistry::load(p.registry)?;
+    let range = reg.range(p.range)?;
+    let photos = reg.photos_for(&range).to_vec();
+    let catalog_path = p.root.join("config/tasks.yml");
+    let objects_path = p.root.join("scenes/objects.yml");
+    let cat = Catalog::load(&catalog_path).map_err(|e| eyre!(e))?;
+    let lib = ObjectLibrary::load(&objects_path).map_err(|e| eyre!(e))?;
+    let templates: Vec<SceneSpec> = ["scenes/kitchen-a.yml", "scenes/kitchen-b.yml"].iter().map(|f| SceneSpec::load(&p.root.join(f))).collect::<Result<_, _>>().map_err(|e| eyre!(e))?;
+    std::fs::create_dir_all(p.out.join("cases"))?;
+    let started = std::time::Instant::now();
+    let (mut results, mut matcher_ms, mut skipped) = (Vec::new(), Vec::new(), Vec::new());
+    for k in 0..p.scenes + p.other_tables {
+        let other = k >= p.scenes;
+        let seed = range.seed(p.range, k)?;
+        let mut case = random_case(seed, &templates, &lib, &cat, &photos, other, p.selections);
+        let cards = case.user_scene.objects.iter().filter(|o| o.pictogram.is_some()).count();
+        let objects = case.user_scene.objects.len();
+        let dir = p.out.join("cases").join(&case.scenario.name);
+        let path = case.write(&dir, &catalog_path, &objects_path).map_err(|e| eyre!(e))?;
+        // The user looks only at cards they can see; a table where they see
+        // none is skipped (and said so).
+        let first = Scenario::load(&path, &repo_root_of(&catalog_path)).map_err(|e| eyre!(e))?;
+        let (_, truth) = first.render_user(0, 0.0).map_err(|e| eyre!(e))?;
+        let seen: Vec<String> = truth.pictograms.iter().filter(|t| lookable(t)).map(|t| t.object_id.clone()).collect();
+        if !case.look_only_at(&seen) {
+            eprintln!("{}: the user sees no card whole: skipped", case.scenario.name);
+            skipped.push(seed);
+            continue;
+        }
+        let path = case.write(&dir, &catalog_path, &objects_path).map_err(|e| eyre!(e))?;
+        let mut s = Scenario::load(&path, &repo_root_of(&catalog_path)).map_err(|e| eyre!(e))?;
+        let slug = case_slug(&s.spec.name);
+        let yaml = dataflow_for(p.root, &path, p.fps, 0.1, Path::new("/dev/null"), &dir, &slug, &[])?;
+        s.render_scale = render_scale_of(&yaml).unwrap_or(1.0);
+        let chain = chain_for(p.root, &yaml, &s, p.fps)?;
+        let n = p.selections as usize;
+        // Each card looked at for 2.6 s a round: time for every selection twice over.
+        let max_s = 2.0 * (n as f64 * 2.6) + 30.0;
+        let made = run(&s, chain, n, max_s, |_, _| {}).map_err(|e| eyre!(e))?;
+        let records = first_selections(&made.records, n);
+        let outcomes = score_case(&s, &records, p.fps)?;
+        for o in &outcomes {
+            let wall = made.matcher_wall_ms.iter().find(|(id, _)| *id == o.selection_id).map_or(0.0, |w| w.1);
+            // Frames waited for, in scenario time, plus the decision's own time.
+            matcher_ms.push(o.match_ms.unwrap_or(0.0) + wall);
+        }
+        let mut rejections = std::collections::BTreeMap::new();
+        for o in outcomes.iter().filter(|o| !o.rejection.is_empty()) {
+            *rejections.entry(o.rejection.clone()).or_insert(0) += 1;
+        }
+        let r = SceneResult {
+            seed,
+            other_table: other,
+            objects,
+            cards,
+            selections: outcomes.len(),
+            sent: outcomes.iter().filter(|o| o.sent).count(),
+            correct: outcomes.iter().filter(|o| correct(o)).count(),
+            false_sends: outcomes.iter().filter(|o| o.sent && !correct(o)).count(),
+            rejections,
+        };
+        eprintln!(
+            "{}: {} objects, {cards} cards: {} selections, {} sent ({:.0} %), {} correct, {} false ({:.0} s so far)",
+            s.spec.name,
+            objects,
+            r.selections,
+            r.sent,
+            r.sent_pct(),
+            r.correct,
+            r.false_sends,
+            started.elapsed().as_secs_f64()
+        );
+        crate::write_outcomes(&dir.join("outcomes.csv"), &outcomes)?;
+        results.push(r);
+    }
+    let mut summary = summarise(&results, &matcher_ms, p, started.elapsed().as_secs_f64(), &crate::commit_of(p.root));
+    summary.skipped_seeds = skipped;
+    std::fs::write(p.out.join("summary.json"), serde_json::to_string_pretty(&summary)? + "\n")?;
+    let mut csv = String::from("seed,other_table,objects,cards,selections,sent,correct,false_sends,top_rejection\n");
+    for r in &results {
+        let top = r.rejections.iter().max_by_key(|(_, n)| **n).map(|(k, n)| format!("{n}x {k}")).unwrap_or_default();
+        csv += &format!("{},{},{},{},{},{},{},{},\"{}\"\n", r.seed, r.other_table, r.objects, r.cards, r.selections, r.sent, r.correct, r.false_sends, top.replace('"', "'"));
+    }
+    std::fs::write(p.out.join("scenes.csv"), csv)?;
+    print_summary(&summary, &results);
+    Ok(())
+}
+
+#[derive(Serialize)]
+pub struct Summary {
+    pub seeds: String,
+    pub scenes: usize,
+    pub other_table_scenes: usize,
+    pub selections: usize,
+    pub sent_pct_p10: f64,
+    pub sent_pct_median: f64,
+    /// Correct sends over all sends, %.
+    pub success_pct: f64,
+    pub false_sends: usize,
+    /// Sends where the robot saw another table (each one false).
+    pub other_table_sends: usize,
+    pub matcher_ms_p50: f64,
+    pub matcher_ms_p95: f64,
+    /// Seeds whose user saw no card whole (no look could be scripted).
+    pub skipped_seeds: Vec<u64>,
+    pub detector: String,
+    pub fps: f64,
+    pub seconds: f64,
+    pub command: String,
+    pub commit: String,
+}
+
+fn summarise(results: &[SceneResult], matcher_ms: &[f64], p: &Plan, seconds: f64, commit: &str) -> Summary {
+    let own: Vec<&SceneResult> = results.iter().filter(|r| !r.other_table).collect();
+    let pcts: Vec<f64> = own.iter().map(|r| r.sent_pct()).collect();
+    let spread = Spread::of(&pcts);
+    let sent: usize = own.iter().map(|r| r.sent).sum();
+    let correct: usize = own.iter().map(|r| r.correct).sum();
+    let times = Spread::of(matcher_ms);
+    Summary {
+        seeds: p.range.into(),
+        scenes: own.len(),
+        other_table_scenes: results.len() - own.len(),
+        selections: own.iter().map(|r| r.selections).sum(),
+        sent_pct_p10: eyerac::localizer::percentile(&pcts, 0.1),
+        sent_pct_median: spread.p50,
+        success_pct: if sent > 0 { 100.0 * correct as f64 / sent as f64 } else { 0.0 },
+        false_sends: results.iter().map(|r| r.false_sends).sum(),
+        other_table_sends: results.iter().filter(|r| r.other_table).map(|r| r.sent).sum(),
+        matcher_ms_p50: times.p50,
+        matcher_ms_p95: times.p95,
+        skipped_seeds: Vec::new(),
+        detector: "scene-truth (simulated detectors: only the matcher and localizer are judged)".into(),
+        fps: p.fps,
+        seconds: seconds.round(),
+        command: std::env::args().collect::<Vec<_>>().join(" "),
+        commit: commit.into(),
+    }
+}
+
+fn print_summary(s: &Summary, results: &[SceneResult]) {
+    println!(
+        "{} scenes ({}), {} selections: sent p10 {:.0} %, median {:.0} %; success {:.1} % of sent; {} false sends ({} with the robot at another table over {} such scenes); matcher ms p50 {:.1}, p95 {:.1}",
+        s.scenes, s.seeds, s.selections, s.sent_pct_p10, s.sent_pct_median, s.success_pct, s.false_sends, s.other_table_sends, s.other_table_scenes, s.matcher_ms_p50, s.matcher_ms_p95
+    );
+    let mut worst: Vec<&SceneResult> = results.iter().filter(|r| !r.other_table).collect();
+    worst.sort_by(|a, b| a.sent_pct().total_cmp(&b.sent_pct()));
+    println!("worst scenes:");
+    for r in worst.iter().take(5) {
+        let reasons: Vec<String> = r.rejections.iter().map(|(k, n)| format!("{n}x {k}")).collect();
+        println!("  seed {}: {} of {} sent ({} objects, {} cards): {}", r.seed, r.sent, r.selections, r.objects, r.cards, reasons.join("; "));
+    }
+}
