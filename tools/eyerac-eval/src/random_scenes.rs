@@ -213,7 +213,24 @@ fn print_summary(s: &Summary, results: &[SceneResult]) {
     worst.sort_by(|a, b| a.sent_pct().total_cmp(&b.sent_pct()));
     println!("worst scenes:");
     for r in worst.iter().take(5) {
-        let reasons: Vec<String> = r.rejections.iter().map(|(k, n)| format!("{n}x {k}")).collect();
-        println!("  seed {}: {} of {} sent ({} objects, {} cards): {}", r.seed, r.sent, r.selections, r.objects, r.cards, reasons.join("; "));
+        println!("  seed {}: {} of {} sent ({} objects, {} cards); most frequent reasons:", r.seed, r.sent, r.selections, r.objects, r.cards);
+        for (n, why) in top_reasons(&r.rejections, 3) {
+            println!("    {n}x {why}");
+        }
     }
+}
+
+/// The `n` most frequent rejections, grouped by their first clause (the
+/// comparative verdict; what in the wild then said follows it), each cut
+/// to one line.
+fn top_reasons(rejections: &std::collections::BTreeMap<String, usize>, n: usize) -> Vec<(usize, String)> {
+    let mut by_head: std::collections::BTreeMap<String, usize> = std::collections::BTreeMap::new();
+    for (why, k) in rejections {
+        let head: String = why.split(';').next().unwrap_or(why).chars().filter(|c| !c.is_ascii_digit()).collect();
+        *by_head.entry(head.trim().to_string()).or_default() += k;
+    }
+    let mut v: Vec<(usize, String)> = by_head.into_iter().map(|(k, n)| (n, k.chars().take(140).collect())).collect();
+    v.sort_by(|a, b| b.0.cmp(&a.0).then(a.1.cmp(&b.1)));
+    v.truncate(n);
+    v
 }

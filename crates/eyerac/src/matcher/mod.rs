@@ -366,6 +366,9 @@ struct RobotView<'a> {
     colour: Option<&'a Mat>,
     /// Each box's framed cards, by box index.
     framed: RefCell<HashMap<usize, Vec<FramedCard>>>,
+    /// Every card found by its frame anywhere in the image, once a
+    /// decision needs them (the rivals of a card that decides).
+    all_cards: RefCell<Option<Rc<Vec<card::Quad>>>>,
     /// Features of robot crops, by region (its bits).
     crops: RefCell<HashMap<[u32; 4], Rc<Option<(Features, f32, f32)>>>>,
 }
@@ -379,7 +382,39 @@ impl<'a> RobotView<'a> {
             cv(opencv::imgproc::cvt_color_def(robot, &mut g, opencv::imgproc::COLOR_BGR2GRAY))?;
             (std::borrow::Cow::Owned(g), Some(robot))
         };
-        Ok(Self { gray, colour, framed: RefCell::default(), crops: RefCell::default() })
+        Ok(Self { gray, colour, framed: RefCell::default(), all_cards: RefCell::default(), crops: RefCell::default() })
+    }
+
+    /// The cards of the whole image, found tile by tile (a card's frame is
+    /// too thin to find at the native scale of the whole image), each once.
+    fn all_cards(&self) -> Result<Rc<Vec<card::Quad>>, String> {
+        if let Some(c) = self.all_cards.borrow().as_ref() {
+            return Ok(c.clone());
+        }
+        let (w, h) = (self.gray.cols(), self.gray.rows());
+        let starts = |len: i32| {
+            let mut v: Vec<i32> = (0..).map(|k| k * RIVAL_TILE_STRIDE).take_while(|&x| x + RIVAL_TILE < len).collect();
+            v.push((len - RIVAL_TILE).max(0));
+            v
+        };
+        let mut found: Vec<card::Quad> = Vec::new();
+        for y in starts(h) {
+            for x in starts(w) {
+                for q in card::find_cards(&self.gray, Rect::new(x, y, RIVAL_TILE, RIVAL_TILE))? {
+                    let (cx, cy) = centre_of(&q);
+                    let side = side_of(&q);
+                    if !found.iter().any(|f| {
+                        let (fx, fy) = centre_of(f);
+                        (fx - cx).hypot(fy - cy) < 0.3 * side.max(side_of(f))
+                    }) {
+                        found.push(q);
+                    }
+                }
+            }
+        }
+        let found = Rc::new(found);
+        *self.all_cards.borrow_mut() = Some(found.clone());
+        Ok(found)
     }
 
     /// `crop_features` of region `b`, once per region.
@@ -838,6 +873,63 @@ struct FramedCard {
     surround: Result<f64, String>,
 }
 
+/// Tiles the whole robot image is searched in for rival cards (px) and
+/// their stride: a card up to half a tile across lies whole in one tile.
+const RIVAL_TILE: i32 = 192;
+const RIVAL_TILE_STRIDE: i32 = 96;
+
+fn centre_of(q: &card::Quad) -> (f32, f32) {
+    (q.iter().map(|p| p.0).sum::<f32>() / 4.0, q.iter().map(|p| p.1).sum::<f32>() / 4.0)
+}
+
+fn side_of(q: &card::Quad) -> f32 {
+    let (x0, y0, x1, y1) = card::bounds(q);
+    (x1 - x0).max(y1 - y0)
+}
+
+/// The card's best turn against the cutout's card: (face correlation,
+/// turned quad, cutout → robot homography).
+fn best_turn(cutout: &Cutout, robot: &RobotView, cq: &card::Quad, q: &card::Quad) -> Result<Option<(f64, card::Quad, [f64; 9])>, String> {
+    let mut best: Option<(f64, card::Quad, [f64; 9])> = None;
+    for turn in 0..4 {
+        let rq = card::turned(q, turn);
+        let Some(h) = card::perspective(cq, &rq) else { continue };
+        if let Ok(face) = icon_correlation(cutout, &robot.gray, &h)? {
+            if best.as_ref().is_none_or(|b| face > b.0) {
+                best = Some((face, rq, h));
+            }
+        }
+    }
+    Ok(best)
+}
+
+/// The nearest surround distance among the cards alike (same pictogram)
+/// anywhere in the image other than `chosen`, whatever box they are on or
+/// none: the object the user meant may be one the detector missed, or one
+/// whose card lies outside the box searched. A rival whose surround cannot
+/// be measured counts as alike (0).
+fn nearest_rival(cfg: &MatcherConfig, cutout: &Cutout, robot: &RobotView, chosen: &card::Quad) -> Result<Option<((f32, f32), f64)>, String> {
+    let (Some(cq), Some(bgr)) = (cutout.card_quad, robot.colour) else { return Ok(None) };
+    let (cx, cy) = centre_of(chosen);
+    let side = side_of(chosen);
+    let mut nearest: Option<((f32, f32), f64)> = None;
+    for q in robot.all_cards()?.iter() {
+        let (qx, qy) = centre_of(q);
+        if (qx - cx).hypot(qy - cy) < 0.5 * side.max(side_of(q)) {
+            continue; // the chosen card itself
+        }
+        let Some((face, _, h)) = best_turn(cutout, robot, &cq, q)? else { continue };
+        if face < cfg.card_min_face {
+            continue;
+        }
+        let d = surround_distance(cfg, cutout, bgr, &h)?.unwrap_or(0.0);
+        if nearest.is_none_or(|n| d < n.1) {
+            nearest = Some(((qx, qy), d));
+        }
+    }
+    Ok(nearest)
+}
+
 /// How far around a box its card is sought, in box sizes: a card stuck at
 /// an object's foot (the fork's) reaches out of the object's box.
 const CARD_SEARCH_GROWTH: f32 = 0.35;
@@ -874,17 +966,7 @@ fn framed_cards(cfg: &MatcherConfig, cutout: &Cutout, robot: &RobotView, dets: &
             if owner != Some(i) {
                 continue;
             }
-            let mut best: Option<(f64, card::Quad, [f64; 9])> = None;
-            for turn in 0..4 {
-                let rq = card::turned(&q, turn);
-                let Some(h) = card::perspective(&cq, &rq) else { continue };
-                if let Ok(face) = icon_correlation(cutout, &robot.gray, &h)? {
-                    if best.as_ref().is_none_or(|b| face > b.0) {
-                        best = Some((face, rq, h));
-                    }
-                }
-            }
-            if let Some((face, quad, h)) = best {
+            if let Some((face, quad, h)) = best_turn(cutout, robot, &cq, &q)? {
                 cards.push(FramedCard { object: i, quad, face, surround: surround_distance(cfg, cutout, bgr, &h)? });
             }
         }
@@ -921,6 +1003,10 @@ fn by_card(cfg: &MatcherConfig, cutout: &Cutout, robot: &RobotView, dets: &Detec
     if let Some(next) = same.get(1).filter(|n| key(n) - d < cfg.card_margin) {
         return Ok(Some(reject(format!("two cards alike: surround {d:.2} on box {} and {:.2} on box {} (need {:.2} apart)", best.object, key(next), next.object, cfg.card_margin))));
     }
+    // Not only the boxes searched: a card alike anywhere in the view.
+    if let Some(((x, y), r)) = nearest_rival(cfg, cutout, robot, &best.quad)?.filter(|(_, r)| r - d < cfg.card_margin) {
+        return Ok(Some(reject(format!("two cards alike: surround {d:.2} on box {} and {r:.2} on a card at ({x:.0}, {y:.0}) (need {:.2} apart)", best.object, cfg.card_margin))));
+    }
     Ok(Some(Decision { object: Ok(best.object), method, good_matches: 0, inliers: 0, score: best.face, card: Some(best.quad.map(|p| [p.0, p.1])) }))
 }
 
@@ -952,7 +1038,7 @@ fn comparative(cfg: &MatcherConfig, cutout: &Cutout, robot: &RobotView, dets: &D
     };
     // The best box only: a runner-up is never promoted when it fails.
     let object = if passes(cfg, cutout, good, inliers, on_object) {
-        surround_ok(cfg, cutout, robot, h.as_ref(), &pairs.0, &pairs.1)?.map(|()| i)
+        surround_ok(cfg, cutout, robot, h.as_ref(), &pairs.0, &pairs.1)?.and_then(|()| card_owned_by(cutout, h.as_ref(), dets, i)).map(|()| i)
     } else {
         Err(format!(
             "best box has {good} matches, {inliers} inliers, {on_object} off the pictogram (need {}, {}, {})",
@@ -966,6 +1052,24 @@ fn comparative(cfg: &MatcherConfig, cutout: &Cutout, robot: &RobotView, dets: &D
     // cut the card's depth points out (it was ~12 px off on SU1's cup).
     let card = object.as_ref().ok().and_then(|_| card_in_robot(cutout, h.as_ref()));
     Ok(Decision { object, method, good_matches: good as u32, inliers: inliers as u32, score: s, card })
+}
+
+/// The homography must place the cutout's card, and on the chosen box (of
+/// all boxes, the one it overlaps most): the cutout also shows the card's
+/// neighbours, and matches on a neighbour — whose own object the robot may
+/// see while it does not see the one looked at — place the card off it.
+fn card_owned_by(cutout: &Cutout, h: Option<&[f64; 9]>, dets: &Detections, i: usize) -> Result<(), String> {
+    if cutout.card.is_none() {
+        return Ok(()); // a secondary object's cutout: no card to place
+    }
+    let Some(q) = card_in_robot(cutout, h) else { return Err(format!("the matches on box {i} do not place the card")) };
+    let q = q.map(|p| (p[0], p[1]));
+    let overlaps: Vec<f32> = dets.boxes.iter().map(|b| overlap(&q, b)).collect();
+    match (0..overlaps.len()).filter(|&j| overlaps[j] > 0.0).max_by(|&a, &b| overlaps[a].total_cmp(&overlaps[b]).then(b.cmp(&a))) {
+        Some(owner) if owner == i => Ok(()),
+        Some(owner) => Err(format!("the matches are on box {i} but place the card on box {owner}")),
+        None => Err(format!("the matches are on box {i} but place the card on no box")),
+    }
 }
 
 /// A card decision held to the paper's rule: ≥ `min_matches` ratio-test
@@ -1049,7 +1153,7 @@ fn in_the_wild(cfg: &MatcherConfig, cutout: &Cutout, robot: &RobotView, dets: &D
             cfg.min_object_inliers
         ))
     } else {
-        surround_ok(cfg, cutout, robot, h.as_ref(), &a, &bb)?.map(|()| i)
+        surround_ok(cfg, cutout, robot, h.as_ref(), &a, &bb)?.and_then(|()| card_owned_by(cutout, h.as_ref(), dets, i)).map(|()| i)
     };
     Ok(Decision { object, method, good_matches: inside.len() as u32, inliers: inliers as u32, score: s, card: None })
 }

@@ -707,6 +707,28 @@ fn a_card_alike_on_another_object_is_no_send() {
 }
 
 #[test]
+fn a_card_alike_on_an_object_the_detector_missed_is_no_send_either() {
+    // The meant object may be one the robot's detector missed, or whose
+    // card lies outside every box searched: a card alike anywhere in the
+    // view is a rival. SU1's cup region copied into the image, no box given.
+    let cfg = MatcherConfig::default();
+    let (robot, looks) = su_case("scenarios/su1.yml", 1);
+    let look = &looks[0];
+    let c = cutout_of_image(&cfg, &look.cutout, Some(&look.card)).unwrap();
+    let cup = robot.object_ids.iter().position(|id| id == "cup-1").unwrap();
+    let b = robot.detections.boxes[cup].clone();
+    let mut img = robot.frames[0].clone();
+    let region = opencv::core::Rect::new(b.x as i32 - 30, b.y as i32 - 30, b.width as i32 + 60, b.height as i32 + 60);
+    let src = Mat::roi(&robot.frames[0], region).unwrap().try_clone().unwrap();
+    let (dx, dy) = (300, -150);
+    let mut dst = Mat::roi_mut(&mut img, opencv::core::Rect::new(region.x + dx, region.y + dy, region.width, region.height)).unwrap();
+    src.copy_to(&mut dst).unwrap();
+    let d = find_object(&cfg, &c, &look.allowed, &img, &robot.detections, None).unwrap();
+    let why = d.object.unwrap_err();
+    assert!(why.contains("two cards alike") && why.contains("on a card at"), "{why}");
+}
+
+#[test]
 fn the_cutouts_features_beside_the_robot_side_or_ahead_decide_as_one_thread_does() {
     // The operator's paths (find_object_in_image, the cutout's features
     // detected beside the robot side or described ahead) must take exactly
