@@ -56,7 +56,8 @@ fn main() -> eyre::Result<()> {
                                 selection_id: 42 + selections,
                                 task: "pick".into(),
                                 allowed_classes: vec!["box".into()],
-                                pictogram: BoundingBox { x: 0.0, y: 0.0, width: 4.0, height: 4.0, confidence: 0.9, label: "pick".into() },
+                                // A "card" in the middle of the object: the matches must place it on the box they choose.
+                                pictogram: BoundingBox { x: object.0 as f32 / 2.0 - 20.0, y: object.1 as f32 / 2.0 - 20.0, width: 40.0, height: 40.0, confidence: 0.9, label: "pick".into() },
                                 cutout,
                                 ..Selection::default()
                             };

@@ -72,6 +72,66 @@ pub fn roi_window(centre_px: [f64; 2], side_px: u32, width: u32, height: u32) ->
     Some([x, y, w, h])
 }
 
+/// Region `roi` (`[x, y, w, h]`, inside the image) of a validated image, as
+/// an image of its own (same encoding and frame).
+pub fn crop_image(image: &Image, roi: [u32; 4]) -> Result<Image, String> {
+    image.validate().map_err(|e| e.to_string())?;
+    let bpp = encoding::bytes_per_pixel(&image.encoding).ok_or_else(|| format!("unsupported encoding {}", image.encoding))?;
+    let [x, y, w, h] = roi;
+    let fits = x.checked_add(w).is_some_and(|r| r <= image.width) && y.checked_add(h).is_some_and(|b| b <= image.height);
+    if w == 0 || h == 0 || !fits {
+        return Err(format!("region {roi:?} is not inside the {}x{} image", image.width, image.height));
+    }
+    let stride = image.width as usize * bpp;
+    let mut data = Vec::with_capacity(w as usize * h as usize * bpp);
+    for row in y..y + h {
+        let start = row as usize * stride + x as usize * bpp;
+        data.extend_from_slice(&image.data[start..start + w as usize * bpp]);
+    }
+    Ok(Image { width: w, height: h, encoding: image.encoding.clone(), data: arrow_buffer::Buffer::from_vec(data), frame: image.frame.clone() })
+}
+
+/// Where the pictogram detector looks: the region of interest around the
+/// latest gaze point, while it is recent. The user selects by looking, so
+/// a card far from the gaze needs no detecting; a native-resolution region
+/// shows a 5 cm card at 0.8 m with ~50 px, a whole frame letterboxed to the
+/// model's input with ~8.
+#[derive(Debug, Clone, PartialEq)]
+pub struct GazeRegion {
+    pub side_px: u32,
+    /// A gaze point older than this (host clock) places no region.
+    pub max_age_s: f64,
+    /// Latest point: normalized (origin bottom-left) and its host time.
+    last: Option<([f64; 2], f64)>,
+}
+
+impl GazeRegion {
+    pub fn new(side_px: u32, max_age_s: f64) -> Self {
+        Self { side_px, max_age_s, last: None }
+    }
+
+    /// A gaze or fixation position; a non-finite one is ignored (false).
+    pub fn on_gaze(&mut self, norm: [f64; 2], host_s: f64) -> bool {
+        if !(norm[0].is_finite() && norm[1].is_finite() && host_s.is_finite()) {
+            return false;
+        }
+        if self.last.is_none_or(|(_, t)| host_s >= t) {
+            self.last = Some((norm, host_s));
+        }
+        true
+    }
+
+    /// The region for a `width`×`height` frame at host time `now`: None
+    /// while no recent gaze point is known.
+    pub fn region(&self, width: u32, height: u32, now: f64) -> Option<[u32; 4]> {
+        let (norm, t) = self.last?;
+        if now - t > self.max_age_s {
+            return None;
+        }
+        roi_window([norm[0] * width as f64, (1.0 - norm[1]) * height as f64], self.side_px, width, height)
+    }
+}
+
 /// One decoded candidate, in model-input pixels (centre, size).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Candidate {
@@ -278,6 +338,21 @@ impl Detector {
 
     pub fn config(&self) -> &DetectorConfig {
         &self.cfg
+    }
+
+    /// [`Self::detect`] on region `roi` of `image` (None: all of it), the
+    /// boxes put back in the whole image's pixels: consumers see no
+    /// difference between a frame detected whole and one detected around
+    /// the gaze.
+    pub fn detect_in(&mut self, image: &Image, roi: Option<[u32; 4]>) -> Result<Vec<(BoundingBox, u32)>, String> {
+        let Some(r) = roi else { return self.detect(image) };
+        let crop = crop_image(image, r)?;
+        let mut found = self.detect(&crop)?;
+        for (b, _) in &mut found {
+            b.x += r[0] as f32;
+            b.y += r[1] as f32;
+        }
+        Ok(found)
     }
 
     /// Boxes (source pixels, clamped, label = class name) and class ids.

@@ -131,3 +131,37 @@ fn a_model_whose_classes_differ_from_the_catalog_is_refused_naming_both() {
     assert!(e.contains("yolo-known-output.onnx") && e.contains("[drink, eat, stop]") && e.contains("[drink, stop, eat]"), "{e}");
     check_names(&fixture("yolo-known-output.onnx"), &d.names, &d.names).unwrap();
 }
+
+#[test]
+fn detections_in_a_region_come_back_in_the_whole_frames_pixels() {
+    let mut d = Detector::load(DetectorConfig { model: fixture("yolo-known-output.onnx"), ..DetectorConfig::default() }).unwrap();
+    let whole = image(96, 64);
+    let in_crop = d.detect(&image(96, 64)).unwrap();
+    // The same 96x64 content placed at (40, 30) of a larger frame.
+    let big = image(200, 120);
+    let got = d.detect_in(&big, Some([40, 30, 96, 64])).unwrap();
+    assert_eq!(got.len(), in_crop.len());
+    for ((g, _), (c, _)) in got.iter().zip(&in_crop) {
+        assert!((g.x - (c.x + 40.0)).abs() < 1e-3 && (g.y - (c.y + 30.0)).abs() < 1e-3 && g.width == c.width, "{g:?} vs {c:?}");
+    }
+    assert_eq!(d.detect_in(&whole, None).unwrap(), in_crop);
+    // A region outside the frame is an error, not a panic.
+    assert!(d.detect_in(&big, Some([150, 30, 96, 64])).unwrap_err().contains("not inside"));
+    assert!(crop_image(&big, [u32::MAX, 0, 2, 2]).is_err());
+}
+
+#[test]
+fn the_gaze_region_follows_the_latest_recent_gaze_and_ignores_nan() {
+    let mut g = GazeRegion::new(192, 1.0);
+    assert_eq!(g.region(1280, 720, 10.0), None, "no gaze yet: no region");
+    assert!(g.on_gaze([0.5, 0.5], 10.0));
+    assert_eq!(g.region(1280, 720, 10.5), Some([544, 264, 192, 192]));
+    assert!(!g.on_gaze([f64::NAN, 0.5], 10.6));
+    // An older point arriving late does not move the region back.
+    g.on_gaze([0.0, 1.0], 9.0);
+    assert_eq!(g.region(1280, 720, 10.9), Some([544, 264, 192, 192]));
+    // Top-left corner (normalized origin is bottom-left): slid inside.
+    g.on_gaze([0.0, 1.0], 11.0);
+    assert_eq!(g.region(1280, 720, 11.1), Some([0, 0, 192, 192]));
+    assert_eq!(g.region(1280, 720, 12.5), None, "stale gaze: no region");
+}

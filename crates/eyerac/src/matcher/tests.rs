@@ -486,7 +486,9 @@ fn the_service_confirms_a_selection_over_successive_frames() {
     let mut svc = MatcherService::new(cfg);
     svc.confirmation = confirm::Confirmation { k: 2, n: 3, min_iou: 0.5 };
     let now = 100.0;
-    let sel = Selection { selection_id: 9, task: "pick".into(), allowed_classes: vec!["box".into()], cutout: image_of("box.png", 0, now), ..Selection::default() };
+    // A "card" on the box's face: the matches must place it on the box chosen.
+    let pictogram = BoundingBox { x: 120.0, y: 80.0, width: 60.0, height: 60.0, confidence: 0.9, label: "pick".into() };
+    let sel = Selection { selection_id: 9, task: "pick".into(), allowed_classes: vec!["box".into()], cutout: image_of("box.png", 0, now), pictogram, ..Selection::default() };
     let frame = |svc: &mut MatcherService, i: u64, t: f64| {
         let mut dets = scene_boxes(["box"; 4]);
         dets.frame = crate::schema::FrameRef { camera_id: "robot".into(), frame_index: i, timestamp: t, host_timestamp: t };
