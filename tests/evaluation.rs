@@ -85,3 +85,30 @@ fn the_dataflow_and_the_library_in_process_take_the_same_decisions() {
     }
     let _ = std::fs::remove_dir_all(&out);
 }
+
+/// The random-scene benchmark's smoke version (the full one is a command
+/// of tens of minutes): one generated table of the tune range and one
+/// where the robot sees another table, a few selections each. Whatever it
+/// sends on its own table is the object looked at; on the other table it
+/// sends nothing; the summary names its fields.
+#[test]
+fn random_scenes_smoke_sends_nothing_wrong_and_writes_its_summary() {
+    let out = std::env::temp_dir().join(format!("eyerac-random-scenes-{}", std::process::id()));
+    let st = Command::new(binary("eyerac-eval"))
+        .current_dir(repo_root())
+        .args(["random-scenes", "--seeds", "random-scenes-tune", "--scenes", "1", "--other-tables", "1", "--selections", "6", "--out"])
+        .arg(&out)
+        .status()
+        .expect("eyerac-eval runs");
+    assert!(st.success());
+    let s: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(out.join("summary.json")).unwrap()).unwrap();
+    for k in ["scenes", "selections", "sent_pct_p10", "sent_pct_median", "success_pct", "false_sends", "matcher_ms_p50", "detector"] {
+        assert!(s.get(k).is_some(), "summary has {k}: {s}");
+    }
+    assert_eq!((s["scenes"].as_u64(), s["other_table_scenes"].as_u64()), (Some(1), Some(1)), "{s}");
+    assert!(s["selections"].as_u64().unwrap() >= 4, "{s}");
+    assert_eq!(s["false_sends"].as_u64(), Some(0), "{s}");
+    assert_eq!(s["other_table_sends"].as_u64(), Some(0), "{s}");
+    assert!(s["detector"].as_str().unwrap().starts_with("scene-truth"));
+    std::fs::remove_dir_all(&out).unwrap();
+}

@@ -4,25 +4,31 @@
 //!
 //! Settings (`env:` of its runtime node): `YOLO_MODEL` (path, required),
 //! `YOLO_CONFIDENCE` (0.5), `YOLO_IOU` (0.45), `YOLO_MAX_DETECTIONS` (100),
-//! `YOLO_THREADS` (2). The model is loaded when the operator starts; a
-//! missing or malformed one is reported then and stops the operator at its
-//! first event, before any frame is processed.
+//! `YOLO_THREADS` (2), `YOLO_CATALOG` (a task catalog: the model's classes
+//! must be its pictograms, in order), `YOLO_ROI_PX` (0: the whole frame;
+//! else detect on a square of this side around the latest `fixation`, an
+//! optional input, and skip frames while none is younger than
+//! `YOLO_ROI_MAX_AGE_S`, 1.0). Boxes are in the whole frame's pixels either
+//! way. The model is loaded when the operator starts; a missing or
+//! malformed one is reported then and stops the operator at its first
+//! event, before any frame is processed.
 
 use arrow_array::Array;
 use dora_operator_api::{DoraOperator, DoraOutputSender, DoraStatus, Event, register_operator};
-use eyerac::detector::{Detector, DetectorConfig};
-use eyerac::schema::{Detections, Image, Message};
+use eyerac::detector::{Detector, DetectorConfig, GazeRegion, check_names};
+use eyerac::pupil::clock::host_now;
+use eyerac::schema::{Detections, Fixation, Image, Message};
 use eyerac::settings::{env, number, parse};
 use eyerac::telemetry::Counters;
 
 register_operator!(YoloOperator);
 
 pub struct YoloOperator {
-    detector: Result<Detector, String>,
+    detector: Result<(Detector, Option<GazeRegion>), String>,
     counters: Counters,
 }
 
-fn load() -> Result<Detector, String> {
+fn load() -> Result<(Detector, Option<GazeRegion>), String> {
     let d = DetectorConfig::default();
     let model = std::env::var("YOLO_MODEL").map_err(|_| "YOLO_MODEL is not set".to_string())?;
     let cfg = DetectorConfig {
@@ -33,8 +39,14 @@ fn load() -> Result<Detector, String> {
         threads: parse(&env, "YOLO_THREADS", d.threads)?,
     };
     let det = Detector::load(cfg)?;
-    eprintln!("yolo: {} — {} classes, input {}x{}, {:?}", det.model_name, det.names.len(), det.input_w, det.input_h, det.config());
-    Ok(det)
+    if let Ok(path) = std::env::var("YOLO_CATALOG") {
+        let catalog = eyerac::catalog::Catalog::load(std::path::Path::new(&path))?;
+        check_names(&det.config().model, &det.names, &catalog.pictogram_classes())?;
+    }
+    let roi_px: u32 = parse(&env, "YOLO_ROI_PX", 0)?;
+    let region = (roi_px > 0).then(|| number(&env, "YOLO_ROI_MAX_AGE_S", 1.0f64).map(|age| GazeRegion::new(roi_px, age))).transpose()?;
+    eprintln!("yolo: {} — {} classes, input {}x{}, {:?}, region {region:?}", det.model_name, det.names.len(), det.input_w, det.input_h, det.config());
+    Ok((det, region))
 }
 
 impl Default for YoloOperator {
@@ -48,8 +60,17 @@ impl Default for YoloOperator {
 }
 
 impl YoloOperator {
+    fn on_fixation(&mut self, array: &dyn Array) {
+        let Ok((_, Some(region))) = self.detector.as_mut() else { return };
+        match Fixation::from_arrow(array) {
+            Ok(f) if region.on_gaze([f.norm_x, f.norm_y], f.host_timestamp) => {}
+            Ok(f) => self.counters.dropped("invalid-fixation", &format!("fixation {}: position ({}, {})", f.id, f.norm_x, f.norm_y)),
+            Err(e) => self.counters.dropped("malformed-fixation", &e),
+        }
+    }
+
     fn detect(&mut self, array: &dyn Array) -> Result<Option<Detections>, String> {
-        let det = self.detector.as_mut().map_err(|e| e.clone())?;
+        let (det, region) = self.detector.as_mut().map_err(|e| e.clone())?;
         let image = match Image::from_arrow(array) {
             Ok(i) => i,
             Err(e) => {
@@ -57,7 +78,18 @@ impl YoloOperator {
                 return Ok(None);
             }
         };
-        match det.detect(&image) {
+        let roi = match region {
+            None => None,
+            Some(r) => match r.region(image.width, image.height, host_now()) {
+                Some(roi) => Some(roi),
+                None => {
+                    // Nobody looks: nothing to select, nothing to detect.
+                    self.counters.dropped("no-recent-gaze", &format!("frame {}", image.frame.frame_index));
+                    return Ok(None);
+                }
+            },
+        };
+        match det.detect_in(&image, roi) {
             Ok(found) => {
                 let (boxes, class_ids) = found.into_iter().unzip();
                 Ok(Some(Detections { boxes, class_ids, frame: image.frame.clone(), image_width: image.width, image_height: image.height, model: det.model_name.clone() }))
@@ -76,6 +108,10 @@ impl DoraOperator for YoloOperator {
             return Err(format!("yolo: {e}"));
         }
         match event {
+            Event::Input { id, data, .. } if *id == "fixation" => {
+                self.counters.received(id);
+                self.on_fixation(data.as_array().as_ref());
+            }
             Event::Input { id, data, .. } => {
                 self.counters.received(id);
                 if let Some(d) = self.detect(data.as_array().as_ref())? {
