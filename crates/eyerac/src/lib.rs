@@ -24,3 +24,4 @@ pub mod schema;
 pub mod session;
 pub mod settings;
 pub mod telemetry;
+pub mod workspace;

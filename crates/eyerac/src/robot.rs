@@ -27,6 +27,9 @@ pub struct ArmConfig {
     pub tasks: BTreeSet<String>,
     /// End effector → base while holding the camera for the user.
     pub home: Iso,
+    /// Targets outside it are refused (`EYERAC_WORKSPACE_M`, the
+    /// localizer's setting too).
+    pub workspace: crate::workspace::Workspace,
 }
 
 impl Default for ArmConfig {
@@ -41,6 +44,7 @@ impl Default for ArmConfig {
             task_s: 2.0,
             tasks: BTreeSet::new(),
             home: Iso::identity(),
+            workspace: crate::workspace::Workspace::default(),
         }
     }
 }
@@ -88,7 +92,7 @@ impl SimArm {
         if t.z < self.cfg.min_z_m {
             return Some(format!("{what} is {:.2} m below the base", -t.z));
         }
-        None
+        self.cfg.workspace.outside([t.x, t.y, t.z]).map(|why| format!("{what}: {why}"))
     }
 
     pub fn on_goal(&mut self, g: &TaskGoal, now: f64) -> Vec<GoalStatus> {
@@ -279,4 +283,16 @@ mod tests {
         // The cancel-all id is not remembered as a goal to refuse later.
         assert_eq!(arm.on_goal(&goal("selection-10", 0.5, 0.1, 0.05), 2.0)[0].status, GoalState::Accepted);
     }
+
+    #[test]
+    fn a_target_outside_the_workspace_is_refused_even_within_reach() {
+        let cfg = ArmConfig { workspace: crate::workspace::Workspace::parse("0.3,1.0,-0.3,0.3,-0.05,0.4").unwrap(), ..ArmConfig::default() };
+        let mut arm = SimArm::new(cfg);
+        // 0.2 m in front of the base: within the arm's reach, not the table's.
+        let s = arm.on_goal(&goal("selection-11", 0.2, 0.0, 0.3), 1.0);
+        assert_eq!(s[0].status, GoalState::Aborted);
+        assert!(s[0].message.contains("out of reach") && s[0].message.contains("workspace"), "{}", s[0].message);
+        assert_eq!(arm.on_goal(&goal("selection-12", 0.5, 0.1, 0.05), 1.0)[0].status, GoalState::Accepted);
+    }
 }
+

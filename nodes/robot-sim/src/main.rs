@@ -2,7 +2,8 @@
 //! localizer sends goals to. Inputs `goal` (TaskGoal), `cancel`
 //! (GoalCancel), `tick`; outputs `goal_status`, `arm_state` (each tick).
 //! A real arm node replaces it by keeping these ids and types
-//! (docs/robot-interface.md). Logic in `eyerac::robot`.
+//! (docs/robot-interface.md). Logic in `eyerac::robot`. Targets outside
+//! `EYERAC_WORKSPACE_M` (the localizer's workspace too) are refused.
 
 use std::path::PathBuf;
 
@@ -33,7 +34,8 @@ struct Args {
 
 fn main() -> eyre::Result<()> {
     let args = Args::parse();
-    let mut cfg = ArmConfig { max_reach_m: args.max_reach_m, speed_m_s: args.speed_m_s, task_s: args.task_s, ..Default::default() };
+    let workspace = eyerac::workspace::Workspace::from_env().map_err(|e| eyre!(e))?;
+    let mut cfg = ArmConfig { max_reach_m: args.max_reach_m, speed_m_s: args.speed_m_s, task_s: args.task_s, workspace, ..Default::default() };
     if !(cfg.max_reach_m > cfg.min_reach_m && cfg.speed_m_s > 0.0 && cfg.task_s >= 0.0) {
         return Err(eyre!("reach, speed and task time must be positive"));
     }

@@ -34,6 +34,8 @@ pub struct ServiceConfig {
     pub min_secondary_distance_m: f64,
     /// Points sent with a goal at most (evenly thinned beyond).
     pub max_cloud_points: usize,
+    /// No goal is made for a target outside it (`EYERAC_WORKSPACE_M`).
+    pub workspace: crate::workspace::Workspace,
 }
 
 impl Default for ServiceConfig {
@@ -49,6 +51,7 @@ impl Default for ServiceConfig {
             secondary_wait_s: 3.0,
             min_secondary_distance_m: 0.04,
             max_cloud_points: 20_000,
+            workspace: crate::workspace::Workspace::default(),
         }
     }
 }
@@ -74,6 +77,7 @@ impl ServiceConfig {
             secondary_wait_s: f("LOCALIZER_SECONDARY_WAIT_S", d.secondary_wait_s)?,
             min_secondary_distance_m: f("LOCALIZER_MIN_SECONDARY_DISTANCE_M", d.min_secondary_distance_m)?,
             max_cloud_points: crate::settings::parse(&get, "LOCALIZER_MAX_CLOUD_POINTS", d.max_cloud_points)?,
+            workspace: crate::workspace::Workspace::from_settings(&get)?,
         };
         if cfg.depth_buffer == 0 || cfg.arm_buffer == 0 || cfg.max_cloud_points == 0 {
             return Err("LOCALIZER_DEPTH_BUFFER, _ARM_BUFFER and _MAX_CLOUD_POINTS must be at least 1".into());
@@ -278,6 +282,11 @@ impl LocalizerService {
             Ok(l) => l,
             Err(e) => return self.abort(id, e, now),
         };
+        let t = loc.target.translation.vector;
+        if let Some(why) = self.cfg.workspace.outside([t.x, t.y, t.z]) {
+            self.drop("outside-workspace", format!("selection {id}: {why}"));
+            return self.abort(id, why, now);
+        }
         self.last = Some(loc.clone());
         match (m.role, task.secondary.is_some()) {
             (ObjectRole::Primary, false) => {

@@ -393,6 +393,26 @@ mod service_tests {
     }
 
     #[test]
+    fn a_target_outside_the_workspace_is_no_goal_but_a_counted_refusal() {
+        // SU1's cup stands at x ≈ 0.56 m: a workspace ending at 0.4 m leaves it out.
+        let ws = crate::workspace::Workspace::parse("0.05,0.4,-0.8,0.8,-0.05,0.6").unwrap();
+        let mut r = rig(ServiceConfig { workspace: ws, ..ServiceConfig::default() });
+        for i in 0..5 {
+            r.frame(i);
+        }
+        let m = r.result(10, "drink", "cup-1", ObjectRole::Primary, 2);
+        let s = aborted(&r.svc.on_match_result(&m, 2000.0)).clone();
+        assert!(s.message.contains("out of reach") && s.message.contains("workspace"), "{}", s.message);
+        assert_eq!(r.svc.drops.get("outside-workspace"), Some(&1));
+        // The default workspace holds the rig's table: the same look is a goal.
+        let mut r = rig(ServiceConfig::default());
+        for i in 0..5 {
+            r.frame(i);
+        }
+        goal_of(&r.svc.on_match_result(&r.result(10, "drink", "cup-1", ObjectRole::Primary, 2), 2000.0));
+    }
+
+    #[test]
     fn a_match_past_its_deadline_is_aborted_not_located() {
         let mut r = rig(ServiceConfig::default());
         for i in 0..5 {
