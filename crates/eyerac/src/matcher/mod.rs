@@ -1003,6 +1003,16 @@ fn by_card(cfg: &MatcherConfig, cutout: &Cutout, robot: &RobotView, dets: &Detec
     if let Some(next) = same.get(1).filter(|n| key(n) - d < cfg.card_margin) {
         return Ok(Some(reject(format!("two cards alike: surround {d:.2} on box {} and {:.2} on box {} (need {:.2} apart)", best.object, key(next), next.object, cfg.card_margin))));
     }
+    // A twin: another box of the same class whose card the robot does not
+    // see. Two mugs alike on one table differ in nothing the card's
+    // surround shows; the one looked at may be the twin whose card is
+    // hidden from the robot.
+    let class = dets.class_ids.get(best.object).copied();
+    for j in (0..dets.boxes.len()).filter(|&j| j != best.object && dets.class_ids.get(j).copied() == class) {
+        if framed_cards(cfg, cutout, robot, dets, &[j])?.is_empty() {
+            return Ok(Some(reject(format!("another {} in view (box {j}) shows no card the robot can see: the one looked at may be that one", dets.boxes[j].label))));
+        }
+    }
     // Not only the boxes searched: a card alike anywhere in the view.
     if let Some(((x, y), r)) = nearest_rival(cfg, cutout, robot, &best.quad)?.filter(|(_, r)| r - d < cfg.card_margin) {
         return Ok(Some(reject(format!("two cards alike: surround {d:.2} on box {} and {r:.2} on a card at ({x:.0}, {y:.0}) (need {:.2} apart)", best.object, cfg.card_margin))));

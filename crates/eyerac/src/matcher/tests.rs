@@ -731,6 +731,40 @@ fn a_card_alike_on_an_object_the_detector_missed_is_no_send_either() {
 }
 
 #[test]
+fn a_twin_of_the_chosen_object_whose_card_the_robot_cannot_see_is_no_send() {
+    // Two mugs alike: the one looked at may be the one whose card is hidden
+    // from the robot. SU1's cup region copied, its card painted over, and a
+    // box of the same class given for the copy.
+    let cfg = MatcherConfig::default();
+    let (_, truth) = robot_truth("scenarios/su1.yml");
+    let (robot, looks) = su_case("scenarios/su1.yml", 1);
+    let look = &looks[0];
+    let c = cutout_of_image(&cfg, &look.cutout, Some(&look.card)).unwrap();
+    let cup = robot.object_ids.iter().position(|id| id == "cup-1").unwrap();
+    let b = robot.detections.boxes[cup].clone();
+    let card = truth.pictograms.iter().find(|p| p.object_id == "cup-1").unwrap().bbox.unwrap();
+    let mut img = robot.frames[0].clone();
+    let region = opencv::core::Rect::new(b.x as i32 - 30, b.y as i32 - 30, b.width as i32 + 60, b.height as i32 + 60);
+    let mut src = Mat::roi(&robot.frames[0], region).unwrap().try_clone().unwrap();
+    let hide = opencv::core::Rect::new(card[0] as i32 - region.x - 2, card[1] as i32 - region.y - 2, card[2] as i32 + 4, card[3] as i32 + 4);
+    opencv::imgproc::rectangle(&mut src, hide, opencv::core::Scalar::new(60.0, 60.0, 160.0, 0.0), -1, opencv::imgproc::LINE_8, 0).unwrap();
+    let (dx, dy) = (300, -150);
+    let mut dst = Mat::roi_mut(&mut img, opencv::core::Rect::new(region.x + dx, region.y + dy, region.width, region.height)).unwrap();
+    src.copy_to(&mut dst).unwrap();
+    let mut dets = robot.detections.clone();
+    dets.boxes.push(BoundingBox { x: b.x + dx as f32, y: b.y + dy as f32, ..b.clone() });
+    dets.class_ids.push(dets.class_ids[cup]);
+    let d = find_object(&cfg, &c, &look.allowed, &img, &dets, None).unwrap();
+    let why = d.object.unwrap_err();
+    assert!(why.contains("shows no card the robot can see"), "{why}");
+    // A box of another class there instead: the cup is sent.
+    let other = (0..dets.class_ids.len()).map(|i| dets.class_ids[i]).find(|&k| k != dets.class_ids[cup]).unwrap();
+    *dets.class_ids.last_mut().unwrap() = other;
+    dets.boxes.last_mut().unwrap().label = "other".into();
+    assert_eq!(find_object(&cfg, &c, &look.allowed, &img, &dets, None).unwrap().object, Ok(cup));
+}
+
+#[test]
 fn the_cutouts_features_beside_the_robot_side_or_ahead_decide_as_one_thread_does() {
     // The operator's paths (find_object_in_image, the cutout's features
     // detected beside the robot side or described ahead) must take exactly
