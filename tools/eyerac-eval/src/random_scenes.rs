@@ -74,6 +74,8 @@ pub fn run_all(p: &Plan) -> eyre::Result<()> {
     let templates: Vec<SceneSpec> = ["scenes/kitchen-a.yml", "scenes/kitchen-b.yml"].iter().map(|f| SceneSpec::load(&p.root.join(f))).collect::<Result<_, _>>().map_err(|e| eyre!(e))?;
     std::fs::create_dir_all(p.out.join("cases"))?;
     let started = std::time::Instant::now();
+    // The code measured is the code at the start (a commit made meanwhile is not it).
+    let commit = crate::commit_of(p.root);
     let (mut results, mut matcher_ms, mut skipped) = (Vec::new(), Vec::new(), Vec::new());
     for k in 0..p.scenes + p.other_tables {
         let other = k >= p.scenes;
@@ -139,7 +141,7 @@ pub fn run_all(p: &Plan) -> eyre::Result<()> {
         crate::write_outcomes(&dir.join("outcomes.csv"), &outcomes)?;
         results.push(r);
     }
-    let mut summary = summarise(&results, &matcher_ms, p, started.elapsed().as_secs_f64(), &crate::commit_of(p.root));
+    let mut summary = summarise(&results, &matcher_ms, p, started.elapsed().as_secs_f64(), &commit);
     summary.skipped_seeds = skipped;
     std::fs::write(p.out.join("summary.json"), serde_json::to_string_pretty(&summary)? + "\n")?;
     let mut csv = String::from("seed,other_table,objects,cards,selections,sent,correct,false_sends,top_rejection\n");
@@ -226,7 +228,14 @@ fn print_summary(s: &Summary, results: &[SceneResult]) {
 fn top_reasons(rejections: &std::collections::BTreeMap<String, usize>, n: usize) -> Vec<(usize, String)> {
     let mut by_head: std::collections::BTreeMap<String, usize> = std::collections::BTreeMap::new();
     for (why, k) in rejections {
-        let head: String = why.split(';').next().unwrap_or(why).chars().filter(|c| !c.is_ascii_digit()).collect();
+        // Numbers as '#', so that one reason with other counts groups as one.
+        let mut head = String::new();
+        for c in why.split(';').next().unwrap_or(why).chars() {
+            let c = if c.is_ascii_digit() { '#' } else { c };
+            if !(c == '#' && head.ends_with('#')) && !(c == '.' && head.ends_with('#')) {
+                head.push(c);
+            }
+        }
         *by_head.entry(head.trim().to_string()).or_default() += k;
     }
     let mut v: Vec<(usize, String)> = by_head.into_iter().map(|(k, n)| (n, k.chars().take(140).collect())).collect();
