@@ -679,32 +679,48 @@ fn a_card_found_by_its_frame_decides_and_is_placed_exactly() {
     assert!(wild >= 2, "SU2: {wild} of {} sent", looks.len());
 }
 
+/// SU1's first cup look, and its robot frame with a copy of the cup's box
+/// and 30 px around it pasted 300 px right and 150 px up, its card painted
+/// over where `hide_card` (a twin whose card the robot cannot see): the
+/// cutout, the cup's box index, the frame with the copy, and the copy's
+/// box (not added to the detections: each test says what the detector saw).
+fn su1_cup_and_a_copy(cfg: &MatcherConfig, hide_card: bool) -> (Cutout, Vec<String>, usize, Mat, eval::OracleRobot, BoundingBox) {
+    let (robot, looks) = su_case("scenarios/su1.yml", 1);
+    let look = &looks[0];
+    let c = cutout_of_image(cfg, &look.cutout, Some(&look.card)).unwrap();
+    let cup = robot.object_ids.iter().position(|id| id == "cup-1").unwrap();
+    let b = robot.detections.boxes[cup].clone();
+    let mut img = robot.frames[0].clone();
+    let region = opencv::core::Rect::new(b.x as i32 - 30, b.y as i32 - 30, b.width as i32 + 60, b.height as i32 + 60);
+    let mut src = Mat::roi(&robot.frames[0], region).unwrap().try_clone().unwrap();
+    if hide_card {
+        let (_, truth) = robot_truth("scenarios/su1.yml");
+        let card = truth.pictograms.iter().find(|p| p.object_id == "cup-1").unwrap().bbox.unwrap();
+        let hide = opencv::core::Rect::new(card[0] as i32 - region.x - 2, card[1] as i32 - region.y - 2, card[2] as i32 + 4, card[3] as i32 + 4);
+        opencv::imgproc::rectangle(&mut src, hide, opencv::core::Scalar::new(60.0, 60.0, 160.0, 0.0), -1, opencv::imgproc::LINE_8, 0).unwrap();
+    }
+    let (dx, dy) = (300, -150);
+    let mut dst = Mat::roi_mut(&mut img, opencv::core::Rect::new(region.x + dx, region.y + dy, region.width, region.height)).unwrap();
+    src.copy_to(&mut dst).unwrap();
+    let copy = BoundingBox { x: b.x + dx as f32, y: b.y + dy as f32, ..b };
+    (c, look.allowed.clone(), cup, img, robot, copy)
+}
+
 #[test]
 fn a_card_alike_on_another_object_is_no_send() {
     // The same card on two boxes whose surrounds differ by less than the
     // margin: refused, naming both. Built from SU1's cup look against a
     // robot image holding two copies of the cup's card region.
     let cfg = MatcherConfig::default();
-    let (robot, looks) = su_case("scenarios/su1.yml", 1);
-    let look = &looks[0];
-    let c = cutout_of_image(&cfg, &look.cutout, Some(&look.card)).unwrap();
-    let cup = robot.object_ids.iter().position(|id| id == "cup-1").unwrap();
-    let b = robot.detections.boxes[cup].clone();
-    let mut img = robot.frames[0].clone();
-    // The box and its surround (30 px), copied up and to the right.
-    let region = opencv::core::Rect::new(b.x as i32 - 30, b.y as i32 - 30, b.width as i32 + 60, b.height as i32 + 60);
-    let src = Mat::roi(&robot.frames[0], region).unwrap().try_clone().unwrap();
-    let (dx, dy) = (300, -150);
-    let mut dst = Mat::roi_mut(&mut img, opencv::core::Rect::new(region.x + dx, region.y + dy, region.width, region.height)).unwrap();
-    src.copy_to(&mut dst).unwrap();
+    let (c, allowed, cup, img, robot, copy) = su1_cup_and_a_copy(&cfg, false);
     let mut dets = robot.detections.clone();
-    dets.boxes.push(BoundingBox { x: b.x + dx as f32, y: b.y + dy as f32, ..b.clone() });
+    dets.boxes.push(copy);
     dets.class_ids.push(dets.class_ids[cup]);
-    let d = find_object(&cfg, &c, &look.allowed, &img, &dets, None).unwrap();
+    let d = find_object(&cfg, &c, &allowed, &img, &dets, None).unwrap();
     let why = d.object.unwrap_err();
     assert!(why.contains("two cards alike"), "{why}");
     // Alone (the copy removed from the boxes), the cup is sent.
-    let d = find_object(&cfg, &c, &look.allowed, &robot.frames[0], &robot.detections, None).unwrap();
+    let d = find_object(&cfg, &c, &allowed, &robot.frames[0], &robot.detections, None).unwrap();
     assert_eq!(d.object, Ok(cup));
 }
 
@@ -714,18 +730,8 @@ fn a_card_alike_on_an_object_the_detector_missed_is_no_send_either() {
     // card lies outside every box searched: a card alike anywhere in the
     // view is a rival. SU1's cup region copied into the image, no box given.
     let cfg = MatcherConfig::default();
-    let (robot, looks) = su_case("scenarios/su1.yml", 1);
-    let look = &looks[0];
-    let c = cutout_of_image(&cfg, &look.cutout, Some(&look.card)).unwrap();
-    let cup = robot.object_ids.iter().position(|id| id == "cup-1").unwrap();
-    let b = robot.detections.boxes[cup].clone();
-    let mut img = robot.frames[0].clone();
-    let region = opencv::core::Rect::new(b.x as i32 - 30, b.y as i32 - 30, b.width as i32 + 60, b.height as i32 + 60);
-    let src = Mat::roi(&robot.frames[0], region).unwrap().try_clone().unwrap();
-    let (dx, dy) = (300, -150);
-    let mut dst = Mat::roi_mut(&mut img, opencv::core::Rect::new(region.x + dx, region.y + dy, region.width, region.height)).unwrap();
-    src.copy_to(&mut dst).unwrap();
-    let d = find_object(&cfg, &c, &look.allowed, &img, &robot.detections, None).unwrap();
+    let (c, allowed, _, img, robot, _) = su1_cup_and_a_copy(&cfg, false);
+    let d = find_object(&cfg, &c, &allowed, &img, &robot.detections, None).unwrap();
     let why = d.object.unwrap_err();
     assert!(why.contains("two cards alike") && why.contains("on a card at"), "{why}");
 }
@@ -736,32 +742,18 @@ fn a_twin_of_the_chosen_object_whose_card_the_robot_cannot_see_is_no_send() {
     // from the robot. SU1's cup region copied, its card painted over, and a
     // box of the same class given for the copy.
     let cfg = MatcherConfig::default();
-    let (_, truth) = robot_truth("scenarios/su1.yml");
-    let (robot, looks) = su_case("scenarios/su1.yml", 1);
-    let look = &looks[0];
-    let c = cutout_of_image(&cfg, &look.cutout, Some(&look.card)).unwrap();
-    let cup = robot.object_ids.iter().position(|id| id == "cup-1").unwrap();
-    let b = robot.detections.boxes[cup].clone();
-    let card = truth.pictograms.iter().find(|p| p.object_id == "cup-1").unwrap().bbox.unwrap();
-    let mut img = robot.frames[0].clone();
-    let region = opencv::core::Rect::new(b.x as i32 - 30, b.y as i32 - 30, b.width as i32 + 60, b.height as i32 + 60);
-    let mut src = Mat::roi(&robot.frames[0], region).unwrap().try_clone().unwrap();
-    let hide = opencv::core::Rect::new(card[0] as i32 - region.x - 2, card[1] as i32 - region.y - 2, card[2] as i32 + 4, card[3] as i32 + 4);
-    opencv::imgproc::rectangle(&mut src, hide, opencv::core::Scalar::new(60.0, 60.0, 160.0, 0.0), -1, opencv::imgproc::LINE_8, 0).unwrap();
-    let (dx, dy) = (300, -150);
-    let mut dst = Mat::roi_mut(&mut img, opencv::core::Rect::new(region.x + dx, region.y + dy, region.width, region.height)).unwrap();
-    src.copy_to(&mut dst).unwrap();
+    let (c, allowed, cup, img, robot, copy) = su1_cup_and_a_copy(&cfg, true);
     let mut dets = robot.detections.clone();
-    dets.boxes.push(BoundingBox { x: b.x + dx as f32, y: b.y + dy as f32, ..b.clone() });
+    dets.boxes.push(copy);
     dets.class_ids.push(dets.class_ids[cup]);
-    let d = find_object(&cfg, &c, &look.allowed, &img, &dets, None).unwrap();
+    let d = find_object(&cfg, &c, &allowed, &img, &dets, None).unwrap();
     let why = d.object.unwrap_err();
     assert!(why.contains("shows no card the robot can see"), "{why}");
     // A box of another class there instead: the cup is sent.
     let other = (0..dets.class_ids.len()).map(|i| dets.class_ids[i]).find(|&k| k != dets.class_ids[cup]).unwrap();
     *dets.class_ids.last_mut().unwrap() = other;
     dets.boxes.last_mut().unwrap().label = "other".into();
-    assert_eq!(find_object(&cfg, &c, &look.allowed, &img, &dets, None).unwrap().object, Ok(cup));
+    assert_eq!(find_object(&cfg, &c, &allowed, &img, &dets, None).unwrap().object, Ok(cup));
 }
 
 #[test]
