@@ -112,3 +112,40 @@ fn random_scenes_smoke_sends_nothing_wrong_and_writes_its_summary() {
     assert!(s["detector"].as_str().unwrap().starts_with("scene-truth"));
     std::fs::remove_dir_all(&out).unwrap();
 }
+
+/// The stop pictogram through the real dataflow (`eyerac-eval run`, the
+/// embedded default under dora): a look at the cup's drink card starts a
+/// goal the arm takes 20 s over; the next look, at the stop card, sends
+/// the gaze cursor's GoalCancel across dora to the arm, which halts that
+/// very goal (its id) long before it could finish; nothing else runs.
+#[test]
+fn a_stop_look_through_the_dataflow_halts_the_running_goal() {
+    let out = std::env::temp_dir().join(format!("eyerac-stop-{}", std::process::id()));
+    std::fs::create_dir_all(&out).unwrap();
+    let st = Command::new(binary("eyerac-eval"))
+        .current_dir(repo_root())
+        .args(["run", "scenarios/stop.yml", "--selections", "1", "--robot-task-s", "20", "--out"])
+        .arg(&out)
+        .status()
+        .expect("eyerac-eval runs");
+    assert!(st.success());
+    let text = std::fs::read_to_string(out.join("stop.records.jsonl")).unwrap();
+    let recs: Vec<serde_json::Value> = text.lines().map(|l| serde_json::from_str(l).unwrap()).collect();
+    let goals: Vec<&serde_json::Value> = recs.iter().filter(|r| r["kind"] == "goal").collect();
+    assert_eq!(goals.len(), 1, "{text}");
+    let goal_id = format!("selection-{}", goals[0]["selection_id"]);
+    assert_eq!(goals[0]["task"], "drink");
+    let statuses: Vec<(&str, &str, f64)> = recs
+        .iter()
+        .filter(|r| r["kind"] == "status")
+        .map(|r| (r["goal_id"].as_str().unwrap(), r["status"].as_str().unwrap(), r["rx"].as_f64().unwrap()))
+        .collect();
+    assert!(statuses.iter().all(|s| s.0 == goal_id), "only the drink goal: {statuses:?}");
+    let executing = statuses.iter().find(|s| s.1 == "executing").expect("it ran").2;
+    let canceled = statuses.iter().find(|s| s.1 == "canceled").unwrap_or_else(|| panic!("never cancelled: {text}")).2;
+    assert!(!statuses.iter().any(|s| s.1 == "succeeded"), "{statuses:?}");
+    assert!(canceled - executing < 15.0, "halted {:.1} s after it started, of its 20 s", canceled - executing);
+    let msg = recs.iter().find(|r| r["kind"] == "status" && r["status"] == "canceled").unwrap()["message"].as_str().unwrap().to_string();
+    assert!(msg.contains("stop pictogram"), "{msg}");
+    std::fs::remove_dir_all(&out).unwrap();
+}
