@@ -1066,3 +1066,6 @@ pub const DECISION_URNS: [&str; 6] = [Selection::URN, MatchResult::URN, TaskGoal
 
 #[cfg(test)]
 mod tests;
+
+#[cfg(test)]
+mod fuzz_tests;
