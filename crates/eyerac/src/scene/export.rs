@@ -342,7 +342,7 @@ pub fn export_yolo(out: &Path, plan: &ExportPlan, templates: &[SceneSpec], lib: 
             // A negative: the first of ten random points whose crop holds no pictogram at all.
             let clear = |p: [f64; 2]| {
                 let r = crate::detector::roi_window(p, side, truth.width, truth.height);
-                r.is_some_and(|r| truth.pictograms.iter().filter_map(|t| t.bbox).all(|b| crop_labels(&[(0, String::new(), b)], r).is_empty() && !overlaps(b, r)))
+                r.is_some_and(|r| truth.pictograms.iter().filter_map(|t| t.bbox).all(|b| !overlaps(b, r)))
             };
             let (w, h) = (truth.width as f64, truth.height as f64);
             if let Some(p) = (0..10).map(|_| [v.rng.random_range(0.0..w), v.rng.random_range(0.0..h)]).find(|p| clear(*p)) {
