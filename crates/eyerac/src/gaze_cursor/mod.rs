@@ -658,24 +658,25 @@ impl GazeCursor {
                 out.push(self.cue(CueKind::Timeout, &task, "no second object, look again", id, now));
             }
             State::Pending { selection_id, task, since } if now - since >= self.cfg.answer_timeout_s => {
-                // Cancelled at once, not only forgotten: a goal on its way
-                // must not start a motion the user was told was abandoned.
                 let (task, id) = (task.clone(), *selection_id);
-                self.abandoned.insert(id);
-                self.state = State::Idle;
-                out.push(self.cancel_goal(&goal_id_for(id), "no answer in time", now));
-                out.push(self.cue(CueKind::Rejected, &task, "no answer, look again", id, now));
+                out.extend(self.give_up(id, &task, "no answer in time", CueKind::Rejected, "no answer, look again", now));
             }
             State::Busy { selection_id, task, since } if now - since >= self.cfg.busy_timeout_s => {
                 let (task, id) = (task.clone(), *selection_id);
-                self.abandoned.insert(id);
-                self.state = State::Idle;
-                out.push(self.cancel_goal(&goal_id_for(id), "the robot did not report the task done in time", now));
-                out.push(self.cue(CueKind::Timeout, &task, "the robot is not answering, task stopped", id, now));
+                out.extend(self.give_up(id, &task, "the robot did not report the task done in time", CueKind::Timeout, "the robot is not answering, task stopped", now));
             }
             _ => {}
         }
         out
+    }
+
+    /// Abandons selection `id` on a timeout: its goal cancelled at once, not
+    /// only forgotten (a goal on its way must not start a motion the user
+    /// was told was abandoned), the user told, the cursor idle.
+    fn give_up(&mut self, id: u64, task: &str, reason: &str, kind: CueKind, text: &str, now: f64) -> [Output; 2] {
+        self.abandoned.insert(id);
+        self.state = State::Idle;
+        [self.cancel_goal(&goal_id_for(id), reason, now), self.cue(kind, task, text, id, now)]
     }
 }
 
