@@ -47,6 +47,30 @@ fn comparative_finds_the_box_among_real_neighbours() {
 }
 
 #[test]
+fn matches_that_place_the_card_on_another_box_than_theirs_are_no_send() {
+    // The cutout shows the card's neighbours too; matches on a neighbour
+    // place the card off it. Here the box's matches place the cutout's
+    // "card" (the middle of box.png) inside a second, tight box listed
+    // first, which owns it (ties go to the earlier box): refused, where
+    // before the box with the matches was sent.
+    let cfg = MatcherConfig { surround_max_distance: 0.0, ..MatcherConfig::default() };
+    let card = bbox("pick", 120.0, 80.0, 60.0, 60.0);
+    let cutout = cutout_features(&cfg, &read_gray("box.png"), Some(&card)).unwrap();
+    let robot = read_gray("box_in_scene.png");
+    let alone = scene_boxes(["box"; 4]);
+    let d = find_object(&cfg, &cutout, &["box".into()], &robot, &alone, None).unwrap();
+    assert_eq!(d.object, Ok(0), "{d:?}");
+    let placed = d.card.expect("the homography places the card");
+    let (x0, y0, x1, y1) = card::bounds(&placed.map(|p| (p[0], p[1])));
+    let mut dets = alone.clone();
+    dets.boxes.insert(0, bbox("box", x0, y0, x1 - x0, y1 - y0));
+    dets.class_ids.insert(0, 0);
+    let d = find_object(&cfg, &cutout, &["box".into()], &robot, &dets, None).unwrap();
+    let why = d.object.unwrap_err();
+    assert!(why.contains("place the card on box 0"), "{why}");
+}
+
+#[test]
 fn class_gate_then_in_the_wild_with_its_own_gate() {
     let robot = read_gray("box_in_scene.png");
     let dets = scene_boxes(["box", "box", "book", "bag"]);
