@@ -95,8 +95,11 @@ pub fn run_all(p: &Plan) -> eyre::Result<()> {
             skipped.push(seed);
             continue;
         }
+        // Written again for whoever reruns the case; the loaded scenario
+        // takes the new looks as they are (its worlds do not depend on them).
         let path = case.write(&dir, &catalog_path, &objects_path).map_err(|e| eyre!(e))?;
-        let mut s = Scenario::load(&path, &repo_root_of(&catalog_path)).map_err(|e| eyre!(e))?;
+        let mut s = first;
+        s.spec.gaze.looks = case.scenario.gaze.looks.clone();
         let slug = case_slug(&s.spec.name);
         let yaml = dataflow_for(p.root, &path, p.fps, 0.1, Path::new("/dev/null"), &dir, &slug, &[])?;
         s.render_scale = render_scale_of(&yaml).unwrap_or(1.0);
