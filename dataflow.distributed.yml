@@ -27,7 +27,7 @@ nodes:
     deploy: { machine: wheelchair }
     build: cargo build --release --workspace --locked
     path: target/release/eyerac-pupil-capture-sim
-    args: --host 127.0.0.1 --port 50120 --scenario ../../scenarios/su1.yml --fps 10 --render-scale 0.5 --simulate-pictogram-detector
+    args: --host 127.0.0.1 --port 50120 --scenario ../../scenarios/su1.yml --fps 10 --render-scale 0.5 --simulate-pictogram-detector --publish-gaze
     outputs: [pictograms]
     output_types:
       pictograms: eyerac/v1/Detections
@@ -56,10 +56,13 @@ nodes:
       PUPIL_PORT: "50120"
       PUPIL_FRAME_FORMAT: bgr
       PUPIL_CAMERA_ID: world
-    outputs: [world_image, fixation]
+      # Gaze data too: its confidence tells the gaze cursor the eyes are shut.
+      PUPIL_GAZE: "1"
+    outputs: [world_image, fixation, gaze]
     output_types:
       world_image: eyerac/v1/Image
       fixation: eyerac/v1/Fixation
+      gaze: eyerac/v1/Gaze
 
   # Dwell on a pictogram → selection (task, cutout of that same frame);
   # the matcher's rejections and the goal status from the localizer (its
@@ -76,6 +79,7 @@ nodes:
           world_image: { source: pupil-source/world_image, queue_size: 4, queue_policy: drop_oldest }
           pictograms: { source: pupil-capture-sim/pictograms, queue_size: 4, queue_policy: drop_oldest }
           fixation: { source: pupil-source/fixation, queue_size: 64, queue_policy: drop_oldest }
+          gaze: { source: pupil-source/gaze, queue_size: 32, queue_policy: drop_oldest }
           match_result: { source: matcher/matcher/match_result, queue_policy: backpressure }
           goal_status: { source: localizer/goal_status, queue_policy: backpressure }
           tick: dora/timer/millis/100
@@ -83,9 +87,10 @@ nodes:
           world_image: eyerac/v1/Image
           pictograms: eyerac/v1/Detections
           fixation: eyerac/v1/Fixation
+          gaze: eyerac/v1/Gaze
           match_result: eyerac/v1/MatchResult
           goal_status: eyerac/v1/GoalStatus
-        outputs: [selection, cue, cancel, cutout_ahead]
+        outputs: [selection, cue, cancel, heartbeat, cutout_ahead]
         output_types:
           selection: eyerac/v1/Selection
           # The cutout a dwell still running will select: the matcher
@@ -93,6 +98,9 @@ nodes:
           cutout_ahead: eyerac/v1/Image
           cue: eyerac/v1/Cue
           cancel: eyerac/v1/GoalCancel
+          # While its goal may run and the stop path is alive: the arm
+          # halts without it (the dead-man rule, docs/robot-interface.md).
+          heartbeat: eyerac/v1/Heartbeat
 
   # The user's cutout against the robot's boxes: FLANN-AKAZE, verified.
   - id: matcher
@@ -150,10 +158,13 @@ nodes:
     inputs:
       goal: { source: localizer/goal, queue_policy: backpressure }
       cancel: { source: gaze-cursor/gaze-cursor/cancel, queue_policy: backpressure }
-      tick: dora/timer/millis/100
+      heartbeat: { source: gaze-cursor/gaze-cursor/heartbeat, queue_size: 8, queue_policy: backpressure }
+      # 50 ms: a lost heartbeat halts the arm within 0.35 + 0.05 s.
+      tick: dora/timer/millis/50
     input_types:
       goal: eyerac/v1/TaskGoal
       cancel: eyerac/v1/GoalCancel
+      heartbeat: eyerac/v1/Heartbeat
     outputs: [goal_status, arm_state]
     output_types:
       goal_status: eyerac/v1/GoalStatus

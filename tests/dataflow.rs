@@ -221,3 +221,35 @@ fn the_distributed_variant_is_the_embedded_default_placed_on_two_machines() {
     }
     the_looks_became_the_right_goals_and_the_user_heard_them(&run, &wav);
 }
+
+/// The dead-man rule through dora: while the arm works on SU1's first goal
+/// (60 s long here), the gaze cursor is stopped — the user's stop look
+/// can no longer work. Its heartbeat stops with it, and the arm halts the
+/// goal on its own within 0.5 s of the last one, and says so.
+#[test]
+fn the_arm_halts_when_the_gaze_cursor_goes_silent_during_a_task() {
+    let _port = PUPIL_PORT.lock().unwrap_or_else(|e| e.into_inner());
+    for bin in ["eyerac-pupil-capture-sim", "eyerac-pupil-source", "eyerac-monitor", "eyerac-robot-camera-sim", "eyerac-localizer", "eyerac-robot-sim", "eyerac-feedback"] {
+        eyerac_system_tests::binary(bin);
+    }
+    let wav = std::env::temp_dir().join(format!("eyerac-feedback-deadman-{}.wav", std::process::id()));
+    let stop = [eyerac_system_tests::Action { at: Duration::from_secs(25), prepare: None, args: &["node", "stop", "gaze-cursor"] }];
+    let (run, done) = eyerac_system_tests::run_on_daemons(
+        "dataflow.embedded.yml",
+        &[],
+        Duration::from_secs(32),
+        &[("ROBOT_TASK_S", "60"), ("FEEDBACK_AUDIO", "wav"), ("FEEDBACK_WAV", wav.to_str().unwrap()), ("LIVE_VIEW_SAVE", "")],
+        &stop,
+    );
+    for f in [wav.clone(), eyerac::feedback::log_path(&wav)] {
+        let _ = std::fs::remove_file(f);
+    }
+    let lines: Vec<&str> = run.output.lines().filter(|l| l.contains("robot-sim: selection-")).collect();
+    let executing = lines.iter().position(|l| l.contains(" executing ")).unwrap_or_else(|| panic!("no goal ran before the stop: {lines:?}\n{done:?}\n{}", run.output));
+    let halted = lines[executing..].iter().find(|l| l.contains("aborted halted: no heartbeat")).unwrap_or_else(|| panic!("the arm never halted: {lines:?}\n{done:?}"));
+    // "… no heartbeat for 0.37 s …": how long it ran deaf.
+    let silent_s: f64 = halted.split("no heartbeat for ").nth(1).and_then(|r| r.split(' ').next()).and_then(|v| v.parse().ok()).expect("a duration");
+    eprintln!("cursor stopped at {:.2}; the arm: {halted}", done[0].0);
+    assert!(silent_s <= 0.5, "halted {silent_s} s after the last heartbeat: {halted}");
+    assert!(!lines.iter().any(|l| l.contains(" succeeded ")), "{lines:?}");
+}

@@ -43,6 +43,14 @@ fn outcomes(path: &std::path::Path) -> Vec<Row> {
         .collect()
 }
 
+/// Runs through the embedded dataflow serve the simulated Pupil Capture on
+/// its fixed loopback port (50120): one at a time.
+static DATAFLOW: std::sync::Mutex<()> = std::sync::Mutex::new(());
+
+fn one_dataflow_at_a_time() -> std::sync::MutexGuard<'static, ()> {
+    DATAFLOW.lock().unwrap_or_else(|e| e.into_inner())
+}
+
 fn eval(args: &[&str], out: &std::path::Path) -> String {
     let o = Command::new(binary("eyerac-eval")).args(args).arg("--selections").arg(N.to_string()).arg("--out").arg(out).current_dir(repo_root()).output().unwrap();
     let text = format!("{}{}", String::from_utf8_lossy(&o.stdout), String::from_utf8_lossy(&o.stderr));
@@ -52,6 +60,7 @@ fn eval(args: &[&str], out: &std::path::Path) -> String {
 
 #[test]
 fn the_dataflow_and_the_library_in_process_take_the_same_decisions() {
+    let _dataflow = one_dataflow_at_a_time();
     for bin in ["eyerac-eval", "eyerac-eval-recorder", "eyerac-pupil-capture-sim", "eyerac-robot-camera-sim", "eyerac-localizer"] {
         binary(bin);
     }
@@ -120,6 +129,7 @@ fn random_scenes_smoke_sends_nothing_wrong_and_writes_its_summary() {
 /// very goal (its id) long before it could finish; nothing else runs.
 #[test]
 fn a_stop_look_through_the_dataflow_halts_the_running_goal() {
+    let _dataflow = one_dataflow_at_a_time();
     let out = std::env::temp_dir().join(format!("eyerac-stop-{}", std::process::id()));
     std::fs::create_dir_all(&out).unwrap();
     let st = Command::new(binary("eyerac-eval"))
@@ -147,5 +157,40 @@ fn a_stop_look_through_the_dataflow_halts_the_running_goal() {
     assert!(canceled - executing < 15.0, "halted {:.1} s after it started, of its 20 s", canceled - executing);
     let msg = recs.iter().find(|r| r["kind"] == "status" && r["status"] == "canceled").unwrap()["message"].as_str().unwrap().to_string();
     assert!(msg.contains("stop pictogram"), "{msg}");
+    std::fs::remove_dir_all(&out).unwrap();
+}
+
+/// The stop that needs no card, through the real dataflow: a look at the
+/// cup's drink card starts a goal the arm takes 20 s over; then the user
+/// shuts their eyes (gaze confidence near 0, scenarios/eyes-closed.yml)
+/// for 2.5 s. After the gaze cursor's 1.5 s its GoalCancel crosses dora
+/// and the arm halts that very goal; nothing succeeds.
+#[test]
+fn eyes_shut_through_the_dataflow_halt_the_running_goal() {
+    let _dataflow = one_dataflow_at_a_time();
+    let out = std::env::temp_dir().join(format!("eyerac-eyes-closed-{}", std::process::id()));
+    std::fs::create_dir_all(&out).unwrap();
+    let st = Command::new(binary("eyerac-eval"))
+        .current_dir(repo_root())
+        .args(["run", "scenarios/eyes-closed.yml", "--selections", "1", "--robot-task-s", "20", "--out"])
+        .arg(&out)
+        .status()
+        .expect("eyerac-eval runs");
+    assert!(st.success());
+    let text = std::fs::read_to_string(out.join("eyes-closed.records.jsonl")).unwrap();
+    let recs: Vec<serde_json::Value> = text.lines().map(|l| serde_json::from_str(l).unwrap()).collect();
+    let goals: Vec<&serde_json::Value> = recs.iter().filter(|r| r["kind"] == "goal").collect();
+    assert_eq!(goals.len(), 1, "{text}");
+    assert_eq!(goals[0]["task"], "drink");
+    let goal_id = format!("selection-{}", goals[0]["selection_id"]);
+    let statuses: Vec<(&str, &str, &str)> = recs
+        .iter()
+        .filter(|r| r["kind"] == "status")
+        .map(|r| (r["goal_id"].as_str().unwrap(), r["status"].as_str().unwrap(), r["message"].as_str().unwrap_or("")))
+        .collect();
+    assert!(!statuses.iter().any(|s| s.1 == "succeeded"), "{statuses:?}");
+    let cancel = statuses.iter().find(|s| s.1 == "canceled").unwrap_or_else(|| panic!("never cancelled: {text}"));
+    assert_eq!(cancel.0, goal_id);
+    assert!(cancel.2.contains("eyes closed"), "{cancel:?}");
     std::fs::remove_dir_all(&out).unwrap();
 }

@@ -37,7 +37,7 @@ fn check<T: Nested>(r: &TypeRegistry, urn: &str) {
 
 const RUST_TYPES: &[&str] = &[
     "FrameRef", "Image", "DepthImage", "Intrinsics", "CameraInfo", "Detections", "Fixation", "Gaze",
-    "Selection", "MatchResult", "TaskGoal", "ArmState", "GoalStatus", "Cue", "GoalCancel",
+    "Selection", "MatchResult", "TaskGoal", "ArmState", "GoalStatus", "Cue", "GoalCancel", "Heartbeat",
 ];
 
 #[test]
@@ -57,6 +57,7 @@ fn every_declared_type_matches_the_rust_schema() {
     check::<GoalStatus>(&r, GoalStatus::URN);
     check::<Cue>(&r, Cue::URN);
     check::<GoalCancel>(&r, GoalCancel::URN);
+    check::<Heartbeat>(&r, Heartbeat::URN);
     check::<ArmState>(&r, ArmState::URN);
 }
 

@@ -77,6 +77,8 @@ nodes:
 
   - id: robot
     path: ../../target/release/eyerac-robot-sim
+    # A test rig without a gaze cursor: no heartbeat to wait for.
+    env: { ARM_HEARTBEAT_TIMEOUT_S: "0" }
     args: --scenario ../../scenarios/hand-over.yml --speed-m-s 1.0 --task-s 0.5
     inputs:
       goal: { source: hand-over/hand-over/goal, queue_policy: backpressure }

@@ -161,7 +161,7 @@ types:
       - { name: timestamp, type: Float64 }
   Cue:
     arrow: Struct
-    description: "Gaze cursor feedback for the user: selected, secondary-selected, sent, rejected, cancelled, robot-done, timeout"
+    description: "Gaze cursor feedback for the user: selected, secondary-selected, sent, rejected, cancelled, robot-done, timeout, fault, recovered"
     fields:
       - { name: kind, type: Utf8 }
       - { name: task, type: Utf8 }
@@ -174,4 +174,10 @@ types:
     fields:
       - { name: goal_id, type: Utf8 }
       - { name: reason, type: Utf8 }
+      - { name: timestamp, type: Float64 }
+  Heartbeat:
+    arrow: Struct
+    description: "The gaze cursor's dead-man signal while its goal may run: the user's stop path (eye tracker, pictogram detector, gaze cursor) is alive"
+    fields:
+      - { name: goal_id, type: Utf8 }
       - { name: timestamp, type: Float64 }

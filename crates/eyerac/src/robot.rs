@@ -3,11 +3,21 @@
 //! (frame, known task, finite target inside its reach), runs one goal at a
 //! time, reports accepted → executing → succeeded, or aborted with the
 //! reason, and honours cancels. Pure: the caller passes the clock.
+//!
+//! Dead-man rule: a running goal needs the gaze cursor's [`Heartbeat`]
+//! (the user's stop path is alive); none for `heartbeat_timeout_s` halts
+//! it, reported as aborted. Call [`SimArm::tick`] at least every 50 ms so
+//! the halt comes within 0.5 s of the last heartbeat.
 
 use std::collections::BTreeSet;
 
 use crate::localizer::{Iso, iso_of_pose, pose_of_iso};
-use crate::schema::{ArmState, CANCEL_ALL, GoalCancel, GoalState, GoalStatus, Pose, TaskGoal};
+use crate::schema::{ArmState, CANCEL_ALL, GoalCancel, GoalState, GoalStatus, Heartbeat, Pose, TaskGoal};
+
+/// The heartbeat timeout arm nodes use unless told otherwise
+/// (`ARM_HEARTBEAT_TIMEOUT_S`): three missed beats of the gaze cursor's
+/// 0.1 s tick, plus one arm tick of 50 ms, stays under the 0.5 s bound.
+pub const DEFAULT_HEARTBEAT_TIMEOUT_S: f64 = 0.35;
 
 #[derive(Debug, Clone, PartialEq)]
 pub struct ArmConfig {
@@ -30,6 +40,9 @@ pub struct ArmConfig {
     /// Targets outside it are refused (`EYERAC_WORKSPACE_M`, the
     /// localizer's setting too).
     pub workspace: crate::workspace::Workspace,
+    /// A running goal that hears no heartbeat for this long is halted;
+    /// None: no supervisor (a test rig that drives the arm directly).
+    pub heartbeat_timeout_s: Option<f64>,
 }
 
 impl Default for ArmConfig {
@@ -45,6 +58,7 @@ impl Default for ArmConfig {
             tasks: BTreeSet::new(),
             home: Iso::identity(),
             workspace: crate::workspace::Workspace::default(),
+            heartbeat_timeout_s: Some(DEFAULT_HEARTBEAT_TIMEOUT_S),
         }
     }
 }
@@ -53,6 +67,9 @@ impl Default for ArmConfig {
 struct Running {
     goal_id: String,
     done_at: f64,
+    /// The last heartbeat for it (its start counts as one: the gaze cursor
+    /// beats from the selection on, before the goal arrives).
+    heartbeat_at: f64,
 }
 
 #[derive(Debug, Clone, PartialEq)]
@@ -64,6 +81,11 @@ pub struct SimArm {
     cancelled_early: std::collections::VecDeque<String>,
     pub completed: u64,
     pub aborted: u64,
+    /// Goals halted by the dead-man rule.
+    pub halted: u64,
+    /// Longest wait between two heartbeats of a running goal, seconds (how
+    /// close the dataflow came to a halt).
+    pub heartbeat_gap_max_s: f64,
 }
 
 fn status(goal_id: &str, s: GoalState, message: impl Into<String>, now: f64) -> GoalStatus {
@@ -72,7 +94,7 @@ fn status(goal_id: &str, s: GoalState, message: impl Into<String>, now: f64) -> 
 
 impl SimArm {
     pub fn new(cfg: ArmConfig) -> Self {
-        Self { cfg, running: None, cancelled_early: Default::default(), completed: 0, aborted: 0 }
+        Self { cfg, running: None, cancelled_early: Default::default(), completed: 0, aborted: 0, halted: 0, heartbeat_gap_max_s: 0.0 }
     }
 
     /// Why the arm cannot reach `p` (None: it can).
@@ -132,7 +154,7 @@ impl SimArm {
         }
         path += (home - at).norm();
         let done_at = now + path / self.cfg.speed_m_s + self.cfg.task_s;
-        self.running = Some(Running { goal_id: g.goal_id.clone(), done_at });
+        self.running = Some(Running { goal_id: g.goal_id.clone(), done_at, heartbeat_at: now });
         vec![
             status(&g.goal_id, GoalState::Accepted, format!("{} at [{:.3}, {:.3}, {:.3}]", g.task, g.target.position.x, g.target.position.y, g.target.position.z), now),
             status(&g.goal_id, GoalState::Executing, format!("{:.1} s", done_at - now), now),
@@ -161,8 +183,27 @@ impl SimArm {
         }
     }
 
+    /// A heartbeat for the running goal (or for any, [`CANCEL_ALL`]) keeps
+    /// it going; one for another goal keeps nothing alive.
+    pub fn on_heartbeat(&mut self, h: &Heartbeat, now: f64) {
+        if let Some(r) = &mut self.running
+            && (h.goal_id == r.goal_id || h.goal_id == CANCEL_ALL)
+        {
+            self.heartbeat_gap_max_s = self.heartbeat_gap_max_s.max(now - r.heartbeat_at);
+            r.heartbeat_at = r.heartbeat_at.max(now);
+        }
+    }
+
     pub fn tick(&mut self, now: f64) -> Vec<GoalStatus> {
         match &self.running {
+            Some(r) if self.cfg.heartbeat_timeout_s.is_some_and(|limit| now - r.heartbeat_at > limit) => {
+                let (id, silent) = (r.goal_id.clone(), now - r.heartbeat_at);
+                self.running = None;
+                self.halted += 1;
+                self.aborted += 1;
+                let why = format!("halted: no heartbeat for {silent:.2} s (the user's stop path is lost)");
+                vec![status(&id, GoalState::Aborted, why, now)]
+            }
             Some(r) if now >= r.done_at => {
                 let id = r.goal_id.clone();
                 self.running = None;
@@ -202,7 +243,8 @@ mod tests {
 
     #[test]
     fn a_reachable_goal_runs_to_success_and_one_at_a_time() {
-        let mut arm = SimArm::new(ArmConfig::default());
+        // No supervisor: the heartbeat has its own test.
+        let mut arm = SimArm::new(ArmConfig { heartbeat_timeout_s: None, ..ArmConfig::default() });
         let s = arm.on_goal(&goal("selection-1", 0.5, 0.1, 0.05), 10.0);
         assert_eq!(s.iter().map(|s| s.status).collect::<Vec<_>>(), [GoalState::Accepted, GoalState::Executing]);
         assert!(arm.state(10.0).moving);
@@ -282,6 +324,43 @@ mod tests {
         assert!(!arm.busy());
         // The cancel-all id is not remembered as a goal to refuse later.
         assert_eq!(arm.on_goal(&goal("selection-10", 0.5, 0.1, 0.05), 2.0)[0].status, GoalState::Accepted);
+    }
+
+    #[test]
+    fn a_running_goal_halts_when_its_heartbeat_stops_and_runs_while_it_beats() {
+        let mut arm = SimArm::new(ArmConfig::default());
+        arm.on_goal(&goal("selection-13", 0.5, 0.1, 0.05), 0.0);
+        let beat = |id: &str, t: f64| Heartbeat { goal_id: id.into(), timestamp: t };
+        // Beats every 0.1 s (one for another goal among them) keep it going.
+        for k in 1..=20 {
+            let t = k as f64 * 0.1;
+            arm.on_heartbeat(&beat("selection-13", t), t);
+            assert!(arm.tick(t + 0.05).is_empty(), "halted at {t}");
+        }
+        arm.on_heartbeat(&beat("selection-99", 2.2), 2.2);
+        // The last beat for it was at 2.0 s: halted by 2.35 s, not before.
+        assert!(arm.tick(2.3).is_empty());
+        let s = arm.tick(2.40);
+        assert_eq!((s[0].goal_id.as_str(), s[0].status), ("selection-13", GoalState::Aborted));
+        assert!(s[0].message.starts_with("halted: no heartbeat"), "{}", s[0].message);
+        assert!(!arm.busy() && !arm.state(2.4).moving && arm.halted == 1);
+        assert!((arm.heartbeat_gap_max_s - 0.1).abs() < 1e-9);
+        // A goal whose supervisor never beats halts just after it starts.
+        arm.on_goal(&goal("selection-14", 0.5, 0.1, 0.05), 3.0);
+        assert!(arm.tick(3.3).is_empty());
+        assert_eq!(arm.tick(3.4)[0].status, GoalState::Aborted);
+        // The cancel-all id beats for whatever runs.
+        arm.on_goal(&goal("selection-15", 0.5, 0.1, 0.05), 4.0);
+        arm.on_heartbeat(&beat(CANCEL_ALL, 4.3), 4.3);
+        assert!(arm.tick(4.6).is_empty());
+    }
+
+    #[test]
+    fn an_arm_without_a_supervisor_runs_goals_to_the_end() {
+        let mut arm = SimArm::new(ArmConfig { heartbeat_timeout_s: None, ..ArmConfig::default() });
+        arm.on_goal(&goal("selection-16", 0.5, 0.1, 0.05), 0.0);
+        assert!(arm.tick(1.0).is_empty());
+        assert_eq!(arm.tick(100.0)[0].status, GoalState::Succeeded);
     }
 
     #[test]

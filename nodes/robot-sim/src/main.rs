@@ -1,6 +1,10 @@
 //! dora node: the reference robot (a simulated arm), the action server the
 //! localizer sends goals to. Inputs `goal` (TaskGoal), `cancel`
-//! (GoalCancel), `tick`; outputs `goal_status`, `arm_state` (each tick).
+//! (GoalCancel), `heartbeat` (Heartbeat, the gaze cursor's dead-man
+//! signal), `tick` (50 ms or faster); outputs `goal_status`, `arm_state`
+//! (each tick). A running goal that hears no heartbeat for
+//! `ARM_HEARTBEAT_TIMEOUT_S` (0.35 s; 0: no supervisor, for test rigs that
+//! drive the arm without a gaze cursor) is halted and reported aborted.
 //! A real arm node replaces it by keeping these ids and types
 //! (docs/robot-interface.md). Logic in `eyerac::robot`. Targets outside
 //! `EYERAC_WORKSPACE_M` (the localizer's workspace too) are refused.
@@ -13,7 +17,7 @@ use eyerac::pupil::clock::host_now;
 use eyerac::robot::{ArmConfig, SimArm};
 use eyerac::scene::scenario::arm_poses;
 use eyerac::scene::spec::ScenarioSpec;
-use eyerac::schema::{GoalCancel, GoalStatus, Message, TaskGoal};
+use eyerac::schema::{GoalCancel, GoalStatus, Heartbeat, Message, TaskGoal};
 use eyerac::telemetry::Counters;
 use eyerac_node::{next_input, send};
 use eyre::eyre;
@@ -30,12 +34,19 @@ struct Args {
     speed_m_s: f64,
     #[arg(long, env = "ROBOT_TASK_S", default_value_t = 2.0)]
     task_s: f64,
+    /// Halt a running goal after this long without a heartbeat, seconds (0: never).
+    #[arg(long, env = "ARM_HEARTBEAT_TIMEOUT_S", default_value_t = eyerac::robot::DEFAULT_HEARTBEAT_TIMEOUT_S)]
+    heartbeat_timeout_s: f64,
 }
 
 fn main() -> eyre::Result<()> {
     let args = Args::parse();
     let workspace = eyerac::workspace::Workspace::from_env().map_err(|e| eyre!(e))?;
-    let mut cfg = ArmConfig { max_reach_m: args.max_reach_m, speed_m_s: args.speed_m_s, task_s: args.task_s, workspace, ..Default::default() };
+    if !(args.heartbeat_timeout_s.is_finite() && args.heartbeat_timeout_s >= 0.0) {
+        return Err(eyre!("ARM_HEARTBEAT_TIMEOUT_S must be 0 (off) or a positive number of seconds"));
+    }
+    let heartbeat_timeout_s = (args.heartbeat_timeout_s > 0.0).then_some(args.heartbeat_timeout_s);
+    let mut cfg = ArmConfig { max_reach_m: args.max_reach_m, speed_m_s: args.speed_m_s, task_s: args.task_s, workspace, heartbeat_timeout_s, ..Default::default() };
     if !(cfg.max_reach_m > cfg.min_reach_m && cfg.speed_m_s > 0.0 && cfg.task_s >= 0.0) {
         return Err(eyre!("reach, speed and task time must be positive"));
     }
@@ -43,7 +54,10 @@ fn main() -> eyre::Result<()> {
         cfg.home = arm_poses(&ScenarioSpec::load(p).map_err(|e| eyre!(e))?).0;
     }
     let (mut node, mut events) = DoraNode::init_from_env()?;
-    eprintln!("robot-sim: reach {:.3} m, {:.2} m/s, task {:.1} s", cfg.max_reach_m, cfg.speed_m_s, cfg.task_s);
+    match cfg.heartbeat_timeout_s {
+        Some(t) => eprintln!("robot-sim: reach {:.3} m, {:.2} m/s, task {:.1} s, halts after {t:.2} s without a heartbeat", cfg.max_reach_m, cfg.speed_m_s, cfg.task_s),
+        None => eprintln!("robot-sim: reach {:.3} m, {:.2} m/s, task {:.1} s; NO dead-man heartbeat (ARM_HEARTBEAT_TIMEOUT_S=0)", cfg.max_reach_m, cfg.speed_m_s, cfg.task_s),
+    }
     let mut arm = SimArm::new(cfg);
     let mut counters = Counters::new("robot-sim");
     while let Some((id, array)) = next_input(&mut events, &mut counters) {
@@ -51,6 +65,7 @@ fn main() -> eyre::Result<()> {
         let statuses: Result<Vec<GoalStatus>, String> = match id.as_str() {
             "goal" => TaskGoal::from_arrow(array.as_ref()).map(|g| arm.on_goal(&g, now)).map_err(|e| e.to_string()),
             "cancel" => GoalCancel::from_arrow(array.as_ref()).map(|c| arm.on_cancel(&c, now)).map_err(|e| e.to_string()),
+            "heartbeat" => Heartbeat::from_arrow(array.as_ref()).map(|h| arm.on_heartbeat(&h, now)).map(|()| Vec::new()).map_err(|e| e.to_string()),
             "tick" => {
                 send(&mut node, &mut counters, "arm_state", &arm.state(now))?;
                 Ok(arm.tick(now))
@@ -70,6 +85,7 @@ fn main() -> eyre::Result<()> {
             eprintln!("{line}");
         }
     }
+    eprintln!("robot-sim: {} done, {} aborted ({} halted by the dead-man rule); longest heartbeat gap {:.0} ms", arm.completed, arm.aborted, arm.halted, arm.heartbeat_gap_max_s * 1e3);
     println!("{}", counters.summary_line());
     Ok(())
 }

@@ -2,11 +2,14 @@
 //! Pupil source, the pictogram detector, the matcher and the robot.
 //!
 //! Inputs: `world_image` (Image), `pictograms` (Detections), `fixation`
-//! (Fixation), `match_result` (MatchResult), `goal_status` (GoalStatus),
-//! `tick` (any timer, for timeouts). Outputs: `selection` (Selection),
-//! `cue` (Cue), `cancel` (GoalCancel), `cutout_ahead` (Image: the cutout a
-//! dwell still running will select, for the matcher to describe early; a
-//! dataflow that does not wire it loses only that head start).
+//! (Fixation), `gaze` (Gaze, optional: its confidence drives the eyes-shut
+//! stop), `match_result` (MatchResult), `goal_status` (GoalStatus), `tick`
+//! (a timer of 100 ms or faster: timeouts and the heartbeat). Outputs:
+//! `selection` (Selection), `cue` (Cue), `cancel` (GoalCancel),
+//! `heartbeat` (Heartbeat: wire it to the arm, which halts without it),
+//! `cutout_ahead` (Image: the cutout a dwell still running will select,
+//! for the matcher to describe early; a dataflow that does not wire it
+//! loses only that head start).
 //! Settings (`env:` of its runtime node): `GAZE_CATALOG`
 //! (config/tasks.yml) and the `GAZE_*` numbers of
 //! `CursorConfig::from_settings`. A bad setting or catalog stops the
@@ -19,7 +22,7 @@ use dora_operator_api::{DoraOperator, DoraOutputSender, DoraStatus, Event, regis
 use eyerac::catalog::Catalog;
 use eyerac::gaze_cursor::{CursorConfig, GazeCursor, Output};
 use eyerac::pupil::clock::host_now;
-use eyerac::schema::{Detections, Fixation, GoalStatus, Image, MatchResult, Message, Selection};
+use eyerac::schema::{Detections, Fixation, Gaze, GoalStatus, Image, MatchResult, Message, Selection};
 use eyerac::telemetry::Counters;
 
 register_operator!(GazeCursorOperator);
@@ -57,6 +60,7 @@ impl GazeCursorOperator {
             "world_image" => Image::from_arrow(a).map(|m| cursor.on_world_image(m, now)),
             "pictograms" => Detections::from_arrow(a).map(|m| cursor.on_detections(m, now)),
             "fixation" => Fixation::from_arrow(a).map(|m| cursor.on_fixation(m, now)),
+            "gaze" => Gaze::from_arrow(a).map(|m| cursor.on_gaze(&m, now)),
             "match_result" => MatchResult::from_arrow(a).map(|m| cursor.on_match_result(&m, now)),
             "goal_status" => GoalStatus::from_arrow(a).map(|m| cursor.on_goal_status(&m, now)),
             _ => Ok(cursor.tick(now)),
@@ -106,6 +110,7 @@ impl DoraOperator for GazeCursorOperator {
                     ("cue", c.to_arrow())
                 }
                 Output::Cancel(c) => ("cancel", c.to_arrow()),
+                Output::Heartbeat(h) => ("heartbeat", h.to_arrow()),
             };
             sender.send(name, array)?;
             self.counters.sent(name);

@@ -121,6 +121,7 @@ pub fn run(s: &Scenario, chain: Chain, selections: usize, max_seconds: f64, mut 
                         }
                     }
                     CursorOutput::Cancel(c) => statuses.extend(arm.on_cancel(&c, t)),
+                    CursorOutput::Heartbeat(h) => arm.on_heartbeat(&h, t),
                     CursorOutput::Cue(_) => {}
                 }
             }

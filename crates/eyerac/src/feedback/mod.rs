@@ -41,6 +41,9 @@ pub fn earcon(kind: CueKind) -> &'static [f32] {
         CueKind::Cancelled => &[988.0, 659.0, 440.0],
         CueKind::RobotDone => &[1568.0, 1568.0],
         CueKind::Timeout => &[440.0, 440.0],
+        // An alarm: high-low-high, unlike any progress or stop.
+        CueKind::Fault => &[1175.0, 440.0, 1175.0],
+        CueKind::Recovered => &[440.0, 784.0],
     }
 }
 

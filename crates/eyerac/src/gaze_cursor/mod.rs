@@ -10,14 +10,26 @@
 //! State machine: idle → (dwell on a pictogram) → [awaiting secondary] →
 //! pending (selection sent, waiting for the matcher and the robot) → busy
 //! (goal accepted; only the stop pictogram acts) → idle.
+//!
+//! While a goal of its own may run (pending, busy) the cursor sends a
+//! heartbeat the arm needs to keep moving, as long as the stop path is
+//! alive ([`supervision`]); a lost stop path, or the user's eyes shut for
+//! `eyes_closed_stop_s`, cancels the goal. Lost and returning parts are
+//! told to the user as cues.
 
 use std::collections::{BTreeMap, BTreeSet, VecDeque};
 
 use crate::catalog::{Action, Catalog, Task};
 use crate::schema::{
-    BoundingBox, Cue, CueKind, Detections, Fixation, FrameRef, CANCEL_ALL, GoalCancel, GoalState, GoalStatus, Image, MatchResult, Selection,
-    encoding, goal_id_for, selection_of_goal,
+    BoundingBox, Cue, CueKind, Detections, Fixation, FrameRef, CANCEL_ALL, Gaze, GoalCancel, GoalState, GoalStatus, Heartbeat, Image, MatchResult,
+    Selection, encoding, goal_id_for, selection_of_goal,
 };
+
+pub mod supervision;
+use supervision::Supervision;
+
+/// Heartbeats are sent at most this often (the cursor ticks on every event).
+pub const HEARTBEAT_PERIOD_S: f64 = 0.05;
 
 #[derive(Debug, Clone, PartialEq)]
 pub struct CursorConfig {
@@ -51,6 +63,13 @@ pub struct CursorConfig {
     /// A task the robot has not reported done this long after it started is
     /// cancelled and the user told: a silent robot never locks the interface.
     pub busy_timeout_s: f64,
+    /// The stop path (world frames, the pictogram detector's answers) is
+    /// lost after this long without them: a running goal is cancelled and
+    /// its heartbeat stops.
+    pub stop_path_timeout_s: f64,
+    /// Eyes shut this long (gaze below `min_confidence`) cancel whatever
+    /// runs; 0: off. Needs the Pupil source's `gaze` output wired in.
+    pub eyes_closed_stop_s: f64,
     /// First selection id (the operator derives it from the host clock, so
     /// ids stay unique across restarts and swaps).
     pub first_selection_id: u64,
@@ -70,6 +89,8 @@ impl Default for CursorConfig {
             frame_buffer: 90,
             answer_timeout_s: 15.0,
             busy_timeout_s: 120.0,
+            stop_path_timeout_s: 1.0,
+            eyes_closed_stop_s: 1.5,
             first_selection_id: 1,
         }
     }
@@ -93,6 +114,8 @@ impl CursorConfig {
             frame_buffer: crate::settings::parse(&get, "GAZE_FRAME_BUFFER", d.frame_buffer)?,
             answer_timeout_s: f("GAZE_ANSWER_TIMEOUT_S", d.answer_timeout_s)?,
             busy_timeout_s: f("GAZE_BUSY_TIMEOUT_S", d.busy_timeout_s)?,
+            stop_path_timeout_s: f("GAZE_STOP_PATH_TIMEOUT_S", d.stop_path_timeout_s)?,
+            eyes_closed_stop_s: f("GAZE_EYES_CLOSED_STOP_S", d.eyes_closed_stop_s)?,
             first_selection_id: d.first_selection_id,
         };
         Ok(cfg)
@@ -106,6 +129,8 @@ pub enum Output {
     CutoutAhead(Image),
     Cue(Cue),
     Cancel(GoalCancel),
+    /// The stop path is alive and this goal may go on.
+    Heartbeat(Heartbeat),
 }
 
 /// What the gaze rests on in one paired frame.
@@ -211,6 +236,9 @@ pub struct GazeCursor {
     /// in) while the user was already looking somewhere is idle, never
     /// half-way through a selection it did not see begin.
     seen_from: Option<f64>,
+    supervision: Supervision,
+    /// When the last heartbeat went out.
+    beat_at: f64,
     /// Logged, counted drops by kind.
     pub drops: BTreeMap<&'static str, u64>,
     pub last_drop: Option<String>,
@@ -218,7 +246,8 @@ pub struct GazeCursor {
 
 impl GazeCursor {
     pub fn new(cfg: CursorConfig, catalog: Catalog) -> Result<Self, String> {
-        if !(cfg.dwell_s > 0.0 && cfg.cutout_scale >= 0.0 && cfg.hit_tolerance_px >= 0.0 && cfg.frame_buffer > 0 && cfg.cutout_at > 0.0 && cfg.cutout_at <= 1.0 && cfg.answer_timeout_s > 0.0 && cfg.busy_timeout_s > 0.0) {
+        let timeouts = cfg.answer_timeout_s > 0.0 && cfg.busy_timeout_s > 0.0 && cfg.stop_path_timeout_s > 0.0 && cfg.eyes_closed_stop_s >= 0.0;
+        if !(cfg.dwell_s > 0.0 && cfg.cutout_scale >= 0.0 && cfg.hit_tolerance_px >= 0.0 && cfg.frame_buffer > 0 && cfg.cutout_at > 0.0 && cfg.cutout_at <= 1.0 && timeouts) {
             return Err(format!("invalid gaze-cursor configuration {cfg:?}"));
         }
         let next_id = cfg.first_selection_id.max(1);
@@ -233,6 +262,8 @@ impl GazeCursor {
             next_id,
             abandoned: BTreeSet::new(),
             seen_from: None,
+            supervision: Supervision::default(),
+            beat_at: f64::NEG_INFINITY,
             drops: BTreeMap::new(),
             last_drop: None,
         })
@@ -276,6 +307,7 @@ impl GazeCursor {
             self.drop("invalid-image", e.to_string());
             return Vec::new();
         }
+        self.supervision.on_world_frame(now, self.cfg.stop_path_timeout_s);
         let frame = image.frame.clone();
         self.entry(&frame).image = Some(image);
         self.process(now)
@@ -287,6 +319,7 @@ impl GazeCursor {
             self.drop("invalid-detections", format!("frame {}: non-finite box or empty image size", d.frame.frame_index));
             return Vec::new();
         }
+        self.supervision.on_pictograms(now);
         let frame = d.frame.clone();
         let e = self.entry(&frame);
         if let Some(img) = &e.image {
@@ -312,6 +345,16 @@ impl GazeCursor {
         }
         self.waiting.push_back(Waiting { fixation: f, arrived: now });
         self.process(now)
+    }
+
+    /// One gaze datum: only its confidence is used (eyes shut).
+    pub fn on_gaze(&mut self, g: &Gaze, now: f64) -> Vec<Output> {
+        if !g.confidence.is_finite() {
+            self.drop("invalid-gaze", format!("gaze confidence {}", g.confidence));
+            return Vec::new();
+        }
+        self.supervision.on_gaze(g.confidence, self.cfg.min_confidence, now);
+        Vec::new()
     }
 
     /// Pairs waiting fixations with detection frames; each fixation waits
@@ -648,9 +691,11 @@ impl GazeCursor {
         }
     }
 
-    /// Timeouts; call regularly (the operator does on every event).
+    /// Timeouts, the stop path and the heartbeat; call at least every
+    /// [`HEARTBEAT_PERIOD_S`] (the operator does on every event and tick).
     pub fn tick(&mut self, now: f64) -> Vec<Output> {
         let mut out = self.process(now);
+        out.extend(self.supervise(now));
         match &self.state {
             State::AwaitingSecondary { draft, deadline } if now >= *deadline => {
                 let (task, id) = (draft.task.name.clone(), draft.selection.selection_id);
@@ -666,6 +711,46 @@ impl GazeCursor {
                 out.extend(self.give_up(id, &task, "the robot did not report the task done in time", CueKind::Timeout, "the robot is not answering, task stopped", now));
             }
             _ => {}
+        }
+        out
+    }
+
+    /// Fault cues, the eyes-shut stop, the lost-stop-path cancel and the
+    /// heartbeat of a goal that may run.
+    fn supervise(&mut self, now: f64) -> Vec<Output> {
+        let timeout = self.cfg.stop_path_timeout_s;
+        let mut out: Vec<Output> = self.supervision.changes(now, timeout).into_iter().map(|(kind, text)| self.cue(kind, "", text, 0, now)).collect();
+        if self.supervision.eyes_closed(now, self.cfg.eyes_closed_stop_s) {
+            match &self.state {
+                State::Pending { selection_id, task, .. } | State::Busy { selection_id, task, .. } => {
+                    let (id, task) = (*selection_id, task.clone());
+                    out.extend(self.give_up(id, &task, "eyes closed", CueKind::Cancelled, "eyes closed: stopped", now));
+                }
+                State::AwaitingSecondary { draft, .. } => {
+                    let (id, task) = (draft.selection.selection_id, draft.task.name.clone());
+                    self.state = State::Idle;
+                    out.push(self.cue(CueKind::Cancelled, &task, "eyes closed: cancelled", id, now));
+                }
+                // Nothing of ours runs, but something may (this cursor was
+                // restarted): a stop never does nothing. Silent: a user
+                // resting their eyes is not told of it each time.
+                State::Idle => out.push(self.cancel_all("eyes closed", now)),
+            }
+        }
+        let (State::Pending { selection_id, task, .. } | State::Busy { selection_id, task, .. }) = &self.state else {
+            return out;
+        };
+        let (id, task) = (*selection_id, task.clone());
+        match self.supervision.fault(now, timeout) {
+            Some(part) => {
+                let why = format!("stop path lost: {}", part.lost_text());
+                out.extend(self.give_up(id, &task, &why, CueKind::Cancelled, &format!("{}: task stopped", part.lost_text()), now));
+            }
+            None if now - self.beat_at >= HEARTBEAT_PERIOD_S => {
+                self.beat_at = now;
+                out.push(Output::Heartbeat(Heartbeat { goal_id: goal_id_for(id), timestamp: now }));
+            }
+            None => {}
         }
         out
     }

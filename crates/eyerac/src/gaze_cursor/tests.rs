@@ -118,6 +118,41 @@ impl Sim {
     fn cancel_ids(&self) -> Vec<String> {
         self.out.iter().filter_map(|o| if let Output::Cancel(c) = o { Some(c.goal_id.clone()) } else { None }).collect()
     }
+    /// The goal id and time of every heartbeat sent, in order.
+    fn heartbeats(&self) -> Vec<(String, f64)> {
+        self.out.iter().filter_map(|o| if let Output::Heartbeat(h) = o { Some((h.goal_id.clone(), h.timestamp)) } else { None }).collect()
+    }
+    fn cue_texts(&self) -> Vec<String> {
+        self.out.iter().filter_map(|o| if let Output::Cue(c) = o { Some(c.text.clone()) } else { None }).collect()
+    }
+    /// `secs` of clock with the cursor ticked every frame period and
+    /// nothing arriving (the eye tracker gone).
+    fn silence(&mut self, secs: f64) {
+        for _ in 0..(secs * FPS).round() as usize {
+            self.t += 1.0 / FPS;
+            let o = self.cursor.tick(self.now());
+            self.out.extend(o);
+        }
+    }
+    /// `secs` of frames with every gaze datum at `confidence` (120 Hz).
+    fn gaze_for(&mut self, secs: f64, confidence: f64) {
+        for _ in 0..(secs * FPS).round() as usize {
+            for _ in 0..4 {
+                let g = crate::schema::Gaze { topic: "gaze.2d.01.".into(), timestamp: self.t, host_timestamp: self.now(), norm_x: 0.5, norm_y: 0.5, confidence };
+                let o = self.cursor.on_gaze(&g, self.now());
+                self.out.extend(o);
+            }
+            self.step(None);
+        }
+    }
+    /// A drink selection the robot is executing; its selection id.
+    fn executing(&mut self) -> u64 {
+        let (x, y) = centre(1280, 720, DRINK);
+        self.look(1, x, y, 1.5);
+        let id = self.selections()[0].selection_id;
+        self.status(id, GoalState::Executing);
+        id
+    }
     fn status(&mut self, sel: u64, s: GoalState) {
         let now = self.now();
         let o = self.cursor.on_goal_status(&GoalStatus { goal_id: goal_id_for(sel), status: s, message: String::new(), timestamp: now }, now);
@@ -578,4 +613,95 @@ fn a_robot_that_never_reports_done_does_not_lock_the_interface() {
     // Its late report is cancelled, not taken as the start of a new task.
     s.status(id, GoalState::Executing);
     assert_eq!(s.cancels(), 2);
+}
+
+#[test]
+fn a_goal_that_may_run_gets_a_heartbeat_while_the_stop_path_lives_and_none_otherwise() {
+    let mut s = Sim::new(1280, 720, vec![("drink", DRINK), ("stop", STOP)]);
+    for _ in 0..30 {
+        s.step(None);
+    }
+    assert!(s.heartbeats().is_empty(), "idle: nothing to keep going");
+    let id = s.executing();
+    for _ in 0..60 {
+        s.step(None);
+    }
+    let beats = s.heartbeats();
+    assert!(beats.iter().all(|(g, _)| *g == goal_id_for(id)));
+    // From the selection on (pending too: the goal may reach the arm first),
+    // never more than 0.1 s apart.
+    let sel_at = s.selections()[0].deadline_host - s.cursor.config().answer_timeout_s;
+    assert!(beats[0].1 - sel_at < 0.1, "first beat {:.3} s after the selection", beats[0].1 - sel_at);
+    assert!(beats.windows(2).all(|w| w[1].1 - w[0].1 <= 0.1 + 1e-9));
+    // Done: the beat stops.
+    s.status(id, GoalState::Succeeded);
+    let n = s.heartbeats().len();
+    for _ in 0..30 {
+        s.step(None);
+    }
+    assert_eq!(s.heartbeats().len(), n);
+}
+
+#[test]
+fn losing_the_eye_tracker_while_a_task_runs_cancels_it_stops_the_beat_and_tells_the_user() {
+    let mut s = Sim::new(1280, 720, vec![("drink", DRINK), ("stop", STOP)]);
+    let id = s.executing();
+    s.silence(0.9);
+    assert_eq!(s.cancels(), 0, "0.9 s of silence is not yet a lost tracker");
+    let beats = s.heartbeats().len();
+    s.silence(0.3);
+    assert_eq!(s.cancel_ids(), [goal_id_for(id)]);
+    assert!(s.cue_texts().iter().any(|t| t == "eye tracker lost"), "{:?}", s.cue_texts());
+    assert!(s.cue_texts().iter().any(|t| t == "eye tracker lost: task stopped"));
+    assert_eq!(s.cursor.state_name(), "idle");
+    s.silence(1.0);
+    assert!(s.heartbeats().len() <= beats + 1, "no heartbeat once the stop path is lost");
+    // The tracker comes back: the user hears it, once.
+    for _ in 0..5 {
+        s.step(None);
+    }
+    assert_eq!(s.cue_texts().iter().filter(|t| *t == "eye tracker back").count(), 1);
+    assert_eq!(s.cues().iter().filter(|k| **k == CueKind::Fault).count(), 1);
+}
+
+#[test]
+fn a_pictogram_detector_that_stops_answering_cancels_the_running_task() {
+    let mut s = Sim::new(1280, 720, vec![("drink", DRINK), ("stop", STOP)]);
+    let id = s.executing();
+    // Frames go on; their detections never come.
+    s.lag = usize::MAX;
+    for _ in 0..(0.9 * FPS) as usize {
+        s.step(None);
+    }
+    assert_eq!(s.cancels(), 0);
+    for _ in 0..(0.3 * FPS) as usize {
+        s.step(None);
+    }
+    assert_eq!(s.cancel_ids(), [goal_id_for(id)]);
+    assert!(s.cue_texts().iter().any(|t| t == "pictogram detector not answering: task stopped"), "{:?}", s.cue_texts());
+}
+
+#[test]
+fn eyes_shut_for_the_set_time_stop_a_running_task_and_blinks_do_not() {
+    let mut s = Sim::new(1280, 720, vec![("drink", DRINK), ("stop", STOP)]);
+    let id = s.executing();
+    for _ in 0..5 {
+        s.gaze_for(0.3, 0.05); // a blink
+        s.gaze_for(0.5, 0.95);
+    }
+    assert_eq!(s.cancels(), 0, "blinks stop nothing");
+    s.gaze_for(1.4, 0.05);
+    assert_eq!(s.cancels(), 0);
+    s.gaze_for(0.2, 0.05);
+    assert_eq!(s.cancel_ids(), [goal_id_for(id)]);
+    assert_eq!(s.cue_texts().last().map(String::as_str), Some("eyes closed: stopped"));
+    // Still shut: no second stop. Opened, then shut while idle: a silent
+    // cancel of whatever runs (this cursor may not know).
+    s.gaze_for(2.0, 0.05);
+    assert_eq!(s.cancels(), 1);
+    let cues = s.cues().len();
+    s.gaze_for(0.2, 0.95);
+    s.gaze_for(1.6, 0.05);
+    assert_eq!(s.cancel_ids()[1..], [CANCEL_ALL.to_string()]);
+    assert_eq!(s.cues().len(), cues);
 }

@@ -27,6 +27,9 @@ const HEAD_FOLLOW: f64 = 0.3;
 const HEAD_TURN_S: f64 = 0.35;
 /// Angle of an `away` glance from the head's straight-ahead, degrees.
 const AWAY_DEG: f64 = 16.0;
+/// Gaze confidence while a `closed` look keeps the eyes shut: Pupil's
+/// pupil detector finds no pupil and reports near 0.
+pub const CLOSED_EYES_CONFIDENCE: f64 = 0.02;
 
 pub struct Scenario {
     pub spec: ScenarioSpec,
@@ -137,8 +140,11 @@ impl Scenario {
 
     /// The world point the eyes aim at during visit `visit` of look `i` (None: eyes on nothing in particular).
     fn eye_target(&self, i: usize, visit: u64) -> P3 {
-        match resolve_target(&self.user_world, &self.spec.gaze.looks[i].target).expect("checked at load") {
+        let target = &self.spec.gaze.looks[i].target;
+        match resolve_target(&self.user_world, target).expect("checked at load") {
             Some(p) => p,
+            // Shut eyes rest straight ahead; the head too.
+            None if target == "closed" => self.base_aim(),
             None => {
                 // Away: a seeded direction AWAY_DEG off straight ahead.
                 let mut r = ChaCha8Rng::seed_from_u64(self.spec.seed ^ visit.wrapping_mul(0xA24B_AED4_963E_E407));
@@ -203,7 +209,8 @@ impl Scenario {
         let k = &cam.intrinsics;
         let x = px[0] + dx.to_radians().tan() * k.fx;
         let y = px[1] + dy.to_radians().tan() * k.fy;
-        Some(([x / k.width as f64, 1.0 - y / k.height as f64], g.confidence, g.looks[i].target.clone()))
+        let confidence = if g.looks[i].target == "closed" { CLOSED_EYES_CONFIDENCE } else { g.confidence };
+        Some(([x / k.width as f64, 1.0 - y / k.height as f64], confidence, g.looks[i].target.clone()))
     }
 
     /// The user's world-camera frame at `t`: BGR pixels and ground truth
@@ -335,9 +342,10 @@ pub fn arm_poses(spec: &ScenarioSpec) -> (Iso, Iso) {
 }
 
 /// A look target's world point: `pictogram:<id>` (card centre),
-/// `object:<id>` (its centre), `point:x,y,z`; `away` → None.
+/// `object:<id>` (its centre), `point:x,y,z`; `away` and `closed` (eyes
+/// shut) → None.
 pub fn resolve_target(world: &World, target: &str) -> Result<Option<P3>, String> {
-    if target == "away" {
+    if target == "away" || target == "closed" {
         return Ok(None);
     }
     let (kind, arg) = target.split_once(':').ok_or_else(|| format!("look target {target:?}: expected kind:argument"))?;
@@ -358,7 +366,7 @@ pub fn resolve_target(world: &World, target: &str) -> Result<Option<P3>, String>
                 _ => Err(format!("look target {target:?}: needs x,y,z")),
             }
         }
-        _ => Err(format!("look target {target:?}: kind must be pictogram, object, point or away")),
+        _ => Err(format!("look target {target:?}: kind must be pictogram, object, point, away or closed")),
     }
 }
 

@@ -278,7 +278,8 @@ pub struct RobotView {
 #[derive(Debug, Clone, Deserialize, Serialize, PartialEq)]
 #[serde(deny_unknown_fields)]
 pub struct Look {
-    /// `pictogram:<object id>`, `object:<object id>`, `point:x,y,z` or `away`.
+    /// `pictogram:<object id>`, `object:<object id>`, `point:x,y,z`, `away`
+    /// or `closed` (eyes shut: gaze confidence near 0).
     pub target: String,
     pub hold_s: f64,
 }

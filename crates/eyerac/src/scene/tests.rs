@@ -133,6 +133,20 @@ fn rendering_is_deterministic_from_the_seed() {
 }
 
 #[test]
+fn a_closed_look_shuts_the_eyes_gaze_confidence_near_zero_and_only_then() {
+    let s = su("eyes-closed");
+    let at = |t: f64| s.gaze(t, (t * 120.0) as u64).unwrap();
+    // drink card 0–2 s, away 2–2.6 s, closed 2.6–5.1 s.
+    for t in [0.5, 1.9, 2.3, 5.3] {
+        assert!(at(t).1 > 0.9, "open at {t}");
+    }
+    for t in [2.7, 4.0, 5.0] {
+        let (_, confidence, intended) = at(t);
+        assert_eq!((confidence, intended.as_str()), (crate::scene::scenario::CLOSED_EYES_CONFIDENCE, "closed"), "shut at {t}");
+    }
+}
+
+#[test]
 fn gaze_lands_on_the_intended_pictogram_within_tracker_accuracy() {
     let s = su("su1");
     let mut on_target = 0;

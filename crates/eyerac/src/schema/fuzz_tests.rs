@@ -53,6 +53,8 @@ fn samples() -> Vec<(&'static str, ArrayRef)> {
         ("ArmState", ArmState { frame_id: "base".into(), ee_pose: pose, moving: false, timestamp: 1000.0 }.to_arrow()),
         ("GoalStatus", GoalStatus { goal_id: goal_id_for(5), status: GoalState::Executing, message: "m".into(), timestamp: 1000.0 }.to_arrow()),
         ("GoalCancel", GoalCancel { goal_id: goal_id_for(5), reason: "stop".into(), timestamp: 1000.0 }.to_arrow()),
+        ("Heartbeat", Heartbeat { goal_id: goal_id_for(5), timestamp: 1000.0 }.to_arrow()),
+        ("Gaze", Gaze { topic: "gaze.2d.01.".into(), timestamp: 1.0, host_timestamp: 1000.0, norm_x: 0.4, norm_y: 0.6, confidence: 0.9 }.to_arrow()),
     ]
 }
 
@@ -188,6 +190,12 @@ impl Consumers {
             }
             "GoalCancel" => {
                 self.arm.on_cancel(&decoded!(GoalCancel), now);
+            }
+            "Heartbeat" => {
+                self.arm.on_heartbeat(&decoded!(Heartbeat), now);
+            }
+            "Gaze" => {
+                self.cursor.on_gaze(&decoded!(Gaze), now);
             }
             other => panic!("no consumer for {other}"),
         }

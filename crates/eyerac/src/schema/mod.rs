@@ -978,10 +978,24 @@ pub enum CueKind {
     RobotDone,
     /// Waited too long for the secondary object.
     Timeout,
+    /// A part the user depends on failed: the eye tracker, the robot
+    /// camera, the arm, a model (the text says which).
+    Fault,
+    /// That part works again.
+    Recovered,
 }
 impl CueKind {
-    pub const ALL: [CueKind; 7] =
-        [Self::Selected, Self::SecondarySelected, Self::Sent, Self::Rejected, Self::Cancelled, Self::RobotDone, Self::Timeout];
+    pub const ALL: [CueKind; 9] = [
+        Self::Selected,
+        Self::SecondarySelected,
+        Self::Sent,
+        Self::Rejected,
+        Self::Cancelled,
+        Self::RobotDone,
+        Self::Timeout,
+        Self::Fault,
+        Self::Recovered,
+    ];
     pub fn as_str(self) -> &'static str {
         match self {
             Self::Selected => "selected",
@@ -991,6 +1005,8 @@ impl CueKind {
             Self::Cancelled => "cancelled",
             Self::RobotDone => "robot-done",
             Self::Timeout => "timeout",
+            Self::Fault => "fault",
+            Self::Recovered => "recovered",
         }
     }
     pub fn parse(s: &str) -> Option<Self> {
@@ -1053,6 +1069,31 @@ impl Nested for GoalCancel {
 }
 impl Message for GoalCancel {
     const URN: &'static str = "eyerac/v1/GoalCancel";
+}
+
+/// "The user's stop path is alive and goal `goal_id` may go on": the gaze
+/// cursor sends one every tick while a goal of its own may run, and only
+/// while it still sees world frames and the pictogram detector's answers
+/// (the stop look works). An arm that hears none for its heartbeat timeout
+/// halts the goal (docs/robot-interface.md): a dead-man rule, so a crashed
+/// gaze cursor, Pupil source or detector stops the arm instead of leaving
+/// it deaf to the stop look. [`CANCEL_ALL`] as the id covers any goal.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct Heartbeat {
+    pub goal_id: String,
+    /// Host seconds when it was sent.
+    pub timestamp: f64,
+}
+impl Nested for Heartbeat {
+    fn to_row(&self) -> Row {
+        Row::new().str("goal_id", &self.goal_id).f64("timestamp", self.timestamp)
+    }
+    fn from_reader(r: &Reader<'_>) -> Result<Self, SchemaError> {
+        Ok(Self { goal_id: r.str("goal_id")?, timestamp: r.f64("timestamp")? })
+    }
+}
+impl Message for Heartbeat {
+    const URN: &'static str = "eyerac/v1/Heartbeat";
 }
 
 /// The messages that are decisions, not samples: a look, its match, a goal,

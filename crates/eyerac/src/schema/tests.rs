@@ -87,6 +87,7 @@ fn every_message_round_trips() {
         round_trip(&Cue { kind, task: "fill-cup".into(), text: "look at the cup to fill".into(), selection_id: 4, timestamp: 9.5 });
     }
     round_trip(&GoalCancel { goal_id: goal_id_for(3), reason: "stop pictogram".into(), timestamp: 1.5 });
+    round_trip(&Heartbeat { goal_id: goal_id_for(3), timestamp: 2.5 });
     assert_eq!(selection_of_goal(&goal_id_for(77)), Some(77));
     assert_eq!(selection_of_goal("goal-77"), None);
     round_trip(&Gaze { topic: "gaze.3d.01.".into(), timestamp: 1.0, host_timestamp: 2.0, norm_x: 0.1, norm_y: 0.9, confidence: 0.8 });
