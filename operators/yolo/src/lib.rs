@@ -7,9 +7,11 @@
 //! `YOLO_THREADS` (2), `YOLO_CATALOG` (a task catalog: the model's classes
 //! must be its pictograms, in order), `YOLO_ROI_PX` (0: the whole frame;
 //! else detect on a square of this side around the latest `fixation`, an
-//! optional input, and skip frames while none is younger than
-//! `YOLO_ROI_MAX_AGE_S`, 1.0). Boxes are in the whole frame's pixels either
-//! way. The model is loaded when the operator starts; a missing or
+//! optional input; while none is younger than `YOLO_ROI_MAX_AGE_S`, 1.0,
+//! the model is not run and the frame is answered with no boxes — nobody
+//! looks, so nothing can be selected, and the gaze cursor still sees the
+//! detector answer: a silent detector is a lost stop path). Boxes are in
+//! the whole frame's pixels either way. The model is loaded when the operator starts; a missing or
 //! malformed one is reported then and stops the operator at its first
 //! event, before any frame is processed.
 
@@ -78,22 +80,24 @@ impl YoloOperator {
                 return Ok(None);
             }
         };
+        let model = det.model_name.clone();
+        let answer = |found: Vec<_>| {
+            let (boxes, class_ids) = found.into_iter().unzip();
+            Detections { boxes, class_ids, frame: image.frame.clone(), image_width: image.width, image_height: image.height, model: model.clone() }
+        };
         let roi = match region {
             None => None,
             Some(r) => match r.region(image.width, image.height, host_now()) {
                 Some(roi) => Some(roi),
                 None => {
-                    // Nobody looks: nothing to select, nothing to detect.
-                    self.counters.dropped("no-recent-gaze", &format!("frame {}", image.frame.frame_index));
-                    return Ok(None);
+                    // Nobody looks: nothing to select, so nothing to detect.
+                    self.counters.event("no-recent-gaze");
+                    return Ok(Some(answer(Vec::new())));
                 }
             },
         };
         match det.detect_in(&image, roi) {
-            Ok(found) => {
-                let (boxes, class_ids) = found.into_iter().unzip();
-                Ok(Some(Detections { boxes, class_ids, frame: image.frame.clone(), image_width: image.width, image_height: image.height, model: det.model_name.clone() }))
-            }
+            Ok(found) => Ok(Some(answer(found))),
             Err(e) => {
                 self.counters.dropped("rejected-image", &format!("frame {}: {e}", image.frame.frame_index));
                 Ok(None)
