@@ -3,7 +3,10 @@
 //!
 //! Inputs: `world_image` (Image), `pictograms` (Detections), `fixation`
 //! (Fixation), `gaze` (Gaze, optional: its confidence drives the eyes-shut
-//! stop), `match_result` (MatchResult), `goal_status` (GoalStatus), `tick`
+//! stop), `robot_camera` (CameraInfo), `objects` (Detections), `arm_state`
+//! (ArmState) — the last three optional, only their arrival counts: a
+//! silent one is cued to the user —, `match_result` (MatchResult),
+//! `goal_status` (GoalStatus), `tick`
 //! (a timer of 100 ms or faster: timeouts and the heartbeat). Outputs:
 //! `selection` (Selection), `cue` (Cue), `cancel` (GoalCancel),
 //! `heartbeat` (Heartbeat: wire it to the arm, which halts without it),
@@ -20,9 +23,10 @@ use std::collections::BTreeMap;
 use arrow_array::Array;
 use dora_operator_api::{DoraOperator, DoraOutputSender, DoraStatus, Event, register_operator};
 use eyerac::catalog::Catalog;
+use eyerac::gaze_cursor::supervision::Part;
 use eyerac::gaze_cursor::{CursorConfig, GazeCursor, Output};
 use eyerac::pupil::clock::host_now;
-use eyerac::schema::{Detections, Fixation, Gaze, GoalStatus, Image, MatchResult, Message, Selection};
+use eyerac::schema::{ArmState, CameraInfo, Detections, Fixation, Gaze, GoalStatus, Image, MatchResult, Message, Selection};
 use eyerac::telemetry::Counters;
 
 register_operator!(GazeCursorOperator);
@@ -61,6 +65,9 @@ impl GazeCursorOperator {
             "pictograms" => Detections::from_arrow(a).map(|m| cursor.on_detections(m, now)),
             "fixation" => Fixation::from_arrow(a).map(|m| cursor.on_fixation(m, now)),
             "gaze" => Gaze::from_arrow(a).map(|m| cursor.on_gaze(&m, now)),
+            "robot_camera" => CameraInfo::from_arrow(a).map(|_| cursor.on_robot_side(Part::RobotCamera, now)),
+            "objects" => Detections::from_arrow(a).map(|_| cursor.on_robot_side(Part::ObjectDetector, now)),
+            "arm_state" => ArmState::from_arrow(a).map(|_| cursor.on_robot_side(Part::Arm, now)),
             "match_result" => MatchResult::from_arrow(a).map(|m| cursor.on_match_result(&m, now)),
             "goal_status" => GoalStatus::from_arrow(a).map(|m| cursor.on_goal_status(&m, now)),
             _ => Ok(cursor.tick(now)),

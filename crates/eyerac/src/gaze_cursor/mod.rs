@@ -26,7 +26,7 @@ use crate::schema::{
 };
 
 pub mod supervision;
-use supervision::Supervision;
+use supervision::{Part, Supervision};
 
 /// Heartbeats are sent at most this often (the cursor ticks on every event).
 pub const HEARTBEAT_PERIOD_S: f64 = 0.05;
@@ -307,7 +307,7 @@ impl GazeCursor {
             self.drop("invalid-image", e.to_string());
             return Vec::new();
         }
-        self.supervision.on_world_frame(now, self.cfg.stop_path_timeout_s);
+        self.supervision.heard(Part::EyeTracker, now, self.cfg.stop_path_timeout_s);
         let frame = image.frame.clone();
         self.entry(&frame).image = Some(image);
         self.process(now)
@@ -319,7 +319,7 @@ impl GazeCursor {
             self.drop("invalid-detections", format!("frame {}: non-finite box or empty image size", d.frame.frame_index));
             return Vec::new();
         }
-        self.supervision.on_pictograms(now);
+        self.supervision.heard(Part::PictogramDetector, now, self.cfg.stop_path_timeout_s);
         let frame = d.frame.clone();
         let e = self.entry(&frame);
         if let Some(img) = &e.image {
@@ -345,6 +345,13 @@ impl GazeCursor {
         }
         self.waiting.push_back(Waiting { fixation: f, arrived: now });
         self.process(now)
+    }
+
+    /// A message from a robot-side part (its camera, its object detector,
+    /// the arm): only its arrival counts, so a silent one is cued.
+    pub fn on_robot_side(&mut self, part: Part, now: f64) -> Vec<Output> {
+        self.supervision.heard(part, now, self.cfg.stop_path_timeout_s);
+        Vec::new()
     }
 
     /// One gaze datum: only its confidence is used (eyes shut).
@@ -741,7 +748,7 @@ impl GazeCursor {
             return out;
         };
         let (id, task) = (*selection_id, task.clone());
-        match self.supervision.fault(now, timeout) {
+        match self.supervision.stop_path_fault(now, timeout) {
             Some(part) => {
                 let why = format!("stop path lost: {}", part.lost_text());
                 out.extend(self.give_up(id, &task, &why, CueKind::Cancelled, &format!("{}: task stopped", part.lost_text()), now));

@@ -18,52 +18,89 @@
 
 use crate::schema::CueKind;
 
-/// A part of the stop path.
+/// A part the user depends on, watched by when its messages last came.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Part {
+    /// The Pupil source's world frames.
     EyeTracker,
+    /// Answers to those frames.
     PictogramDetector,
+    /// The robot camera's frames (its camera info, sent with each).
+    RobotCamera,
+    /// Answers to those frames.
+    ObjectDetector,
+    /// The arm's state reports.
+    Arm,
 }
 
 impl Part {
+    const ALL: [Part; 5] = [Part::EyeTracker, Part::PictogramDetector, Part::RobotCamera, Part::ObjectDetector, Part::Arm];
+
+    /// The part whose messages this one answers (a detector is not lost
+    /// while its camera is: it has nothing to answer).
+    fn answers(self) -> Option<Part> {
+        match self {
+            Part::PictogramDetector => Some(Part::EyeTracker),
+            Part::ObjectDetector => Some(Part::RobotCamera),
+            _ => None,
+        }
+    }
+
+    /// Whether the stop look needs it.
+    pub fn on_stop_path(self) -> bool {
+        matches!(self, Part::EyeTracker | Part::PictogramDetector)
+    }
+
     pub fn lost_text(self) -> &'static str {
         match self {
             Part::EyeTracker => "eye tracker lost",
             Part::PictogramDetector => "pictogram detector not answering",
+            Part::RobotCamera => "robot camera lost",
+            Part::ObjectDetector => "object detector not answering",
+            Part::Arm => "arm not responding",
         }
     }
     pub fn back_text(self) -> &'static str {
         match self {
             Part::EyeTracker => "eye tracker back",
             Part::PictogramDetector => "pictogram detector back",
+            Part::RobotCamera => "robot camera back",
+            Part::ObjectDetector => "object detector back",
+            Part::Arm => "arm back",
         }
     }
 }
 
+/// When a part's messages came: the newest, and the first after the last
+/// gap (a detector is judged from when its camera came back).
+#[derive(Debug, Clone, Copy, Default)]
+struct Watch {
+    at: Option<f64>,
+    since: Option<f64>,
+    /// Told to the user as lost.
+    told_lost: bool,
+}
+
 #[derive(Debug, Clone, Default)]
 pub struct Supervision {
-    /// Arrival of the newest world frame, and of the first one after the
-    /// last gap (the detector is judged from then on).
-    world_at: Option<f64>,
-    world_since: Option<f64>,
-    pictograms_at: Option<f64>,
-    /// The part told to the user as lost, if any.
-    lost: Option<Part>,
+    watches: [Watch; 5],
     closed_since: Option<f64>,
     /// The stop for the current closure is done: the eyes must open first.
     closed_acted: bool,
 }
 
 impl Supervision {
-    pub fn on_world_frame(&mut self, now: f64, timeout_s: f64) {
-        if self.world_at.is_none_or(|t| now - t > timeout_s) {
-            self.world_since = Some(now);
-        }
-        self.world_at = Some(now);
+    fn watch(&self, p: Part) -> &Watch {
+        &self.watches[p as usize]
     }
 
-    pub fn on_pictograms(&mut self, now: f64) {
-        self.pictograms_at = Some(now);
+    /// A message of part `p` came.
+    pub fn heard(&mut self, p: Part, now: f64, timeout_s: f64) {
+        let w = &mut self.watches[p as usize];
+        if w.at.is_none_or(|t| now - t > timeout_s) {
+            w.since = Some(now);
+        }
+        w.at = Some(now);
     }
 
     /// One gaze datum's confidence (Pupil: near 0 with no pupil in view).
@@ -76,36 +113,51 @@ impl Supervision {
         }
     }
 
-    /// The lost part of the stop path, if one is (the eye tracker first:
-    /// without frames the detector has nothing to answer). Nothing before
-    /// the first world frame: a cursor that never saw the tracker has no
-    /// goal of its own to guard, and says so once it has (see `changes`).
-    pub fn fault(&self, now: f64, timeout_s: f64) -> Option<Part> {
-        let world_at = self.world_at?;
-        if now - world_at > timeout_s {
-            return Some(Part::EyeTracker);
-        }
-        let since = self.pictograms_at.map_or(self.world_since.unwrap_or(world_at), |p| p.max(self.world_since.unwrap_or(p)));
-        (now - since > timeout_s).then_some(Part::PictogramDetector)
-    }
-
-    /// Cues for what changed since the last call: a part lost, a part back.
-    pub fn changes(&mut self, now: f64, timeout_s: f64) -> Vec<(CueKind, &'static str)> {
-        let fault = self.fault(now, timeout_s);
-        if fault == self.lost {
-            return Vec::new();
-        }
-        let mut out = Vec::new();
-        if let Some(p) = self.lost {
-            // A detector with no frames to answer is not back.
-            if !(p == Part::PictogramDetector && fault == Some(Part::EyeTracker)) {
-                out.push((CueKind::Recovered, p.back_text()));
+    /// Whether `p` is lost: silent for `timeout_s` since it was last heard
+    /// — a detector since its camera's frames (re)started, even if it never
+    /// answered (a model that did not load). A part never heard, or a
+    /// detector whose camera is lost, is not (a dataflow without an arm
+    /// state, say, is not told it lost one).
+    pub fn is_lost(&self, p: Part, now: f64, timeout_s: f64) -> bool {
+        match p.answers() {
+            None => self.watch(p).at.is_some_and(|t| now - t > timeout_s),
+            Some(source) => {
+                let s = self.watch(source);
+                let Some(source_at) = s.at else { return false };
+                if now - source_at > timeout_s {
+                    return false;
+                }
+                let from = s.since.unwrap_or(source_at);
+                let last = self.watch(p).at.map_or(from, |a| a.max(from));
+                now - last > timeout_s
             }
         }
-        if let Some(p) = fault {
-            out.push((CueKind::Fault, p.lost_text()));
+    }
+
+    /// The lost part of the stop path, if one is (the eye tracker first).
+    pub fn stop_path_fault(&self, now: f64, timeout_s: f64) -> Option<Part> {
+        Part::ALL.into_iter().filter(|p| p.on_stop_path()).find(|p| self.is_lost(*p, now, timeout_s))
+    }
+
+    /// Cues for what changed since the last call: a part lost, a part
+    /// back; each once. A detector that goes quiet because its camera did
+    /// is not said to be back.
+    pub fn changes(&mut self, now: f64, timeout_s: f64) -> Vec<(CueKind, &'static str)> {
+        let mut out = Vec::new();
+        for p in Part::ALL {
+            let lost = self.is_lost(p, now, timeout_s);
+            let w = self.watches[p as usize];
+            if lost && !w.told_lost {
+                out.push((CueKind::Fault, p.lost_text()));
+            } else if !lost && w.told_lost {
+                let source_lost = p.answers().is_some_and(|s| self.is_lost(s, now, timeout_s));
+                if source_lost {
+                    continue; // still owed its "back" once it answers again
+                }
+                out.push((CueKind::Recovered, p.back_text()));
+            }
+            self.watches[p as usize].told_lost = lost;
         }
-        self.lost = fault;
         out
     }
 
@@ -128,57 +180,89 @@ mod tests {
     #[test]
     fn the_stop_path_is_alive_while_frames_and_detections_flow_and_lost_when_either_stops() {
         let mut s = Supervision::default();
-        assert_eq!(s.fault(10.0, 1.0), None, "nothing seen yet: nothing to judge");
+        assert_eq!(s.stop_path_fault(10.0, 1.0), None, "nothing seen yet: nothing to judge");
         for k in 0..20 {
             let t = k as f64 * 0.1;
-            s.on_world_frame(t, 1.0);
-            s.on_pictograms(t + 0.03);
-            assert_eq!(s.fault(t + 0.05, 1.0), None);
+            s.heard(Part::EyeTracker, t, 1.0);
+            s.heard(Part::PictogramDetector, t + 0.03, 1.0);
+            assert_eq!(s.stop_path_fault(t + 0.05, 1.0), None);
         }
         // The detector stops answering; frames still come.
         for k in 20..40 {
-            s.on_world_frame(k as f64 * 0.1, 1.0);
+            s.heard(Part::EyeTracker, k as f64 * 0.1, 1.0);
         }
-        assert_eq!(s.fault(2.9, 1.0), None, "1.0 s since its last answer at 1.93 s is not yet lost");
-        assert_eq!(s.fault(3.0, 1.0), Some(Part::PictogramDetector));
+        assert_eq!(s.stop_path_fault(2.9, 1.0), None, "1.0 s since its last answer at 1.93 s is not yet lost");
+        assert_eq!(s.stop_path_fault(3.0, 1.0), Some(Part::PictogramDetector));
         // Then the frames stop too: the tracker is the fault.
-        assert_eq!(s.fault(5.0, 1.0), Some(Part::EyeTracker));
+        assert_eq!(s.stop_path_fault(5.0, 1.0), Some(Part::EyeTracker));
     }
 
     #[test]
     fn a_detector_that_never_answers_is_lost_and_one_gets_time_after_the_frames_come_back() {
         let mut s = Supervision::default();
         for k in 0..15 {
-            s.on_world_frame(k as f64 * 0.1, 1.0);
+            s.heard(Part::EyeTracker, k as f64 * 0.1, 1.0);
         }
-        assert_eq!(s.fault(1.4, 1.0), Some(Part::PictogramDetector), "a model that failed to load");
-        s.on_pictograms(1.45);
+        assert_eq!(s.stop_path_fault(1.4, 1.0), Some(Part::PictogramDetector), "a model that failed to load");
+        s.heard(Part::PictogramDetector, 1.45, 1.0);
         // A tracker outage, then frames again: the detector is not blamed
         // for the time it had nothing to answer.
         for k in 50..62 {
-            s.on_world_frame(k as f64 * 0.1, 1.0);
+            s.heard(Part::EyeTracker, k as f64 * 0.1, 1.0);
         }
-        assert_eq!(s.fault(5.5, 1.0), None);
-        assert_eq!(s.fault(6.1, 1.0), Some(Part::PictogramDetector));
+        assert_eq!(s.stop_path_fault(5.5, 1.0), None);
+        assert_eq!(s.stop_path_fault(6.1, 1.0), Some(Part::PictogramDetector));
     }
 
     #[test]
     fn a_lost_part_is_told_once_and_its_return_once() {
         let mut s = Supervision::default();
-        s.on_world_frame(0.0, 1.0);
-        s.on_pictograms(0.0);
+        s.heard(Part::EyeTracker, 0.0, 1.0);
+        s.heard(Part::PictogramDetector, 0.0, 1.0);
         assert!(s.changes(0.5, 1.0).is_empty());
         assert_eq!(s.changes(1.5, 1.0), vec![(CueKind::Fault, "eye tracker lost")]);
         assert!(s.changes(2.0, 1.0).is_empty(), "told once");
-        s.on_world_frame(2.5, 1.0);
-        s.on_pictograms(2.5);
+        s.heard(Part::EyeTracker, 2.5, 1.0);
+        s.heard(Part::PictogramDetector, 2.5, 1.0);
         assert_eq!(s.changes(2.6, 1.0), vec![(CueKind::Recovered, "eye tracker back")]);
         assert!(s.changes(2.7, 1.0).is_empty());
         // The detector goes quiet, then the tracker too: the detector is not "back".
-        s.on_world_frame(3.5, 1.0);
-        s.on_world_frame(4.0, 1.0);
+        s.heard(Part::EyeTracker, 3.5, 1.0);
+        s.heard(Part::EyeTracker, 4.0, 1.0);
         assert_eq!(s.changes(4.0, 1.0), vec![(CueKind::Fault, "pictogram detector not answering")]);
         assert_eq!(s.changes(5.5, 1.0), vec![(CueKind::Fault, "eye tracker lost")]);
+    }
+
+    #[test]
+    fn the_robot_side_parts_are_told_lost_and_back_without_touching_the_stop_path() {
+        let mut s = Supervision::default();
+        let t = 1.0;
+        for p in [Part::EyeTracker, Part::PictogramDetector] {
+            for k in 0..=32 {
+                s.heard(p, k as f64 * 0.1, t);
+            }
+        }
+        s.heard(Part::RobotCamera, 0.0, t);
+        s.heard(Part::ObjectDetector, 0.0, t);
+        s.heard(Part::Arm, 0.0, t);
+        assert!(s.changes(0.5, t).is_empty());
+        // Camera and arm go silent; the stop path does not.
+        let cues = s.changes(1.5, t);
+        assert_eq!(cues, vec![(CueKind::Fault, "robot camera lost"), (CueKind::Fault, "arm not responding")]);
+        assert_eq!(s.stop_path_fault(1.5, t), None);
+        // The camera comes back, its detector does not answer: lost, once.
+        for k in 0..12 {
+            s.heard(Part::RobotCamera, 2.0 + k as f64 * 0.1, t);
+        }
+        assert_eq!(s.changes(2.5, t), vec![(CueKind::Recovered, "robot camera back")]);
+        assert_eq!(s.changes(3.1, t), vec![(CueKind::Fault, "object detector not answering")]);
+        s.heard(Part::ObjectDetector, 3.15, t);
+        s.heard(Part::Arm, 3.15, t);
+        assert_eq!(s.changes(3.2, t), vec![(CueKind::Recovered, "object detector back"), (CueKind::Recovered, "arm back")]);
+        // A dataflow that never sends arm states is never told it lost one.
+        let mut no_arm = Supervision::default();
+        no_arm.heard(Part::EyeTracker, 0.0, t);
+        assert!(!no_arm.is_lost(Part::Arm, 100.0, t));
     }
 
     #[test]

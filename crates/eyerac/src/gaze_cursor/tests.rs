@@ -705,3 +705,24 @@ fn eyes_shut_for_the_set_time_stop_a_running_task_and_blinks_do_not() {
     assert_eq!(s.cancel_ids()[1..], [CANCEL_ALL.to_string()]);
     assert_eq!(s.cues().len(), cues);
 }
+
+#[test]
+fn a_silent_robot_camera_or_arm_is_told_to_the_user_and_the_task_goes_on() {
+    let mut s = Sim::new(1280, 720, vec![("drink", DRINK), ("stop", STOP)]);
+    let now = s.now();
+    s.cursor.on_robot_side(supervision::Part::RobotCamera, now);
+    s.cursor.on_robot_side(supervision::Part::Arm, now);
+    let id = s.executing();
+    assert!(s.cue_texts().iter().any(|t| t == "robot camera lost") && s.cue_texts().iter().any(|t| t == "arm not responding"), "{:?}", s.cue_texts());
+    assert_eq!(s.cancels(), 0, "the stop path is alive: the task is not stopped for it");
+    let beats = s.heartbeats().len();
+    for _ in 0..10 {
+        s.step(None);
+    }
+    assert!(s.heartbeats().len() > beats);
+    let now = s.now();
+    s.cursor.on_robot_side(supervision::Part::RobotCamera, now);
+    s.step(None);
+    assert_eq!(s.cue_texts().iter().filter(|t| *t == "robot camera back").count(), 1);
+    s.status(id, GoalState::Succeeded);
+}
