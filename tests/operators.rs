@@ -187,10 +187,16 @@ fn a_new_model_file_is_swapped_in_without_stopping_the_dataflow() {
 }
 
 #[test]
-fn yolo_operator_with_a_missing_model_fails_at_start_naming_it() {
+fn yolo_operator_with_a_missing_model_stays_up_names_it_and_answers_nothing() {
+    eyerac_system_tests::binary("eyerac-test-yolo-driver");
     let run = run_dataflow("tests/dataflows/yolo-missing-model.yml", Duration::from_secs(3), &[]);
-    assert!(!run.success, "a dataflow without its model must fail:\n{}", run.output);
+    // Alive (no crash loop under a restart policy), saying why, every
+    // frame a counted drop; the gaze cursor cues the silent detector.
+    assert!(run.success, "the dataflow keeps running:\n{}", run.output);
     assert!(run.output.contains("does-not-exist.onnx: model file not found"), "{}", run.output);
+    let yolo = &run.summaries["yolo"];
+    assert!(yolo["dropped"]["model-not-loaded"].as_u64().unwrap_or(0) > 10, "{yolo}");
+    assert_eq!(yolo["sent"], serde_json::json!({}), "{yolo}");
 }
 
 #[test]

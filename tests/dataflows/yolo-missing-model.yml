@@ -1,5 +1,6 @@
 # Test dataflow: the YOLO operator with a model file that does not exist:
-# it must fail at start, naming the file. Run by tests/operators.rs.
+# it names the file at start and stays up answering nothing (a restart
+# policy must not make it crash-loop). Run by tests/operators.rs.
 strict_types: true
 nodes:
   - id: driver

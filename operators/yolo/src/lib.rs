@@ -11,9 +11,12 @@
 //! the model is not run and the frame is answered with no boxes — nobody
 //! looks, so nothing can be selected, and the gaze cursor still sees the
 //! detector answer: a silent detector is a lost stop path). Boxes are in
-//! the whole frame's pixels either way. The model is loaded when the operator starts; a missing or
-//! malformed one is reported then and stops the operator at its first
-//! event, before any frame is processed.
+//! the whole frame's pixels either way. The model is loaded when the
+//! operator starts. A missing or malformed one (or a bad setting) is
+//! reported then, and the operator stays alive answering nothing, every
+//! frame a counted `model-not-loaded` drop: it does not crash-loop under a
+//! restart policy, and the gaze cursor tells the user the detector is not
+//! answering.
 
 use arrow_array::Array;
 use dora_operator_api::{DoraOperator, DoraOutputSender, DoraStatus, Event, register_operator};
@@ -108,10 +111,12 @@ impl YoloOperator {
 
 impl DoraOperator for YoloOperator {
     fn on_event(&mut self, event: &Event, sender: &mut DoraOutputSender) -> Result<DoraStatus, String> {
-        if let Err(e) = &self.detector {
-            return Err(format!("yolo: {e}"));
-        }
         match event {
+            Event::Input { id, .. } if self.detector.is_err() && *id != "fixation" => {
+                self.counters.received(id);
+                let why = self.detector.as_ref().err().cloned().unwrap_or_default();
+                self.counters.dropped("model-not-loaded", &why);
+            }
             Event::Input { id, data, .. } if *id == "fixation" => {
                 self.counters.received(id);
                 self.on_fixation(data.as_array().as_ref());
