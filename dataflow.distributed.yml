@@ -24,6 +24,7 @@
 strict_types: true
 nodes:
   - id: pupil-capture-sim
+    restart_policy: on-failure
     deploy: { machine: wheelchair }
     build: cargo build --release --workspace --locked
     path: target/release/eyerac-pupil-capture-sim
@@ -33,6 +34,7 @@ nodes:
       pictograms: eyerac/v1/Detections
 
   - id: robot-camera-sim
+    restart_policy: on-failure
     deploy: { machine: wheelchair }
     build: cargo build --release --workspace --locked
     path: target/release/eyerac-robot-camera-sim
@@ -68,6 +70,7 @@ nodes:
   # the matcher's rejections and the goal status from the localizer (its
   # own refusals and the robot's reports) close each selection.
   - id: gaze-cursor
+    # No restart_policy: dora 1.1 refuses it on operator runtime nodes.
     deploy: { machine: wheelchair }
     env:
       GAZE_CATALOG: ../../config/tasks.yml
@@ -80,6 +83,10 @@ nodes:
           pictograms: { source: pupil-capture-sim/pictograms, queue_size: 4, queue_policy: drop_oldest }
           fixation: { source: pupil-source/fixation, queue_size: 64, queue_policy: drop_oldest }
           gaze: { source: pupil-source/gaze, queue_size: 32, queue_policy: drop_oldest }
+          # Only their arrival counts: a silent one is cued to the user.
+          robot_camera: { source: robot-camera-sim/camera_info, queue_size: 1, queue_policy: drop_oldest }
+          objects: { source: robot-camera-sim/detections, queue_size: 1, queue_policy: drop_oldest }
+          arm_state: { source: robot-sim/arm_state, queue_size: 1, queue_policy: drop_oldest }
           match_result: { source: matcher/matcher/match_result, queue_policy: backpressure }
           goal_status: { source: localizer/goal_status, queue_policy: backpressure }
           tick: dora/timer/millis/100
@@ -88,6 +95,9 @@ nodes:
           pictograms: eyerac/v1/Detections
           fixation: eyerac/v1/Fixation
           gaze: eyerac/v1/Gaze
+          robot_camera: eyerac/v1/CameraInfo
+          objects: eyerac/v1/Detections
+          arm_state: eyerac/v1/ArmState
           match_result: eyerac/v1/MatchResult
           goal_status: eyerac/v1/GoalStatus
         outputs: [selection, cue, cancel, heartbeat, cutout_ahead]
@@ -104,6 +114,7 @@ nodes:
 
   # The user's cutout against the robot's boxes: FLANN-AKAZE, verified.
   - id: matcher
+    # No restart_policy: dora 1.1 refuses it on operator runtime nodes.
     deploy: { machine: gpu }
     operators:
       - id: matcher
@@ -126,6 +137,7 @@ nodes:
 
   # Matched box + depth → 3D target in the robot base frame → task goal.
   - id: localizer
+    restart_policy: on-failure
     deploy: { machine: gpu }
     build: cargo build --release --workspace --locked
     path: target/release/eyerac-localizer
@@ -151,6 +163,7 @@ nodes:
 
   # The reference arm (docs/robot-interface.md): a real arm node takes its place.
   - id: robot-sim
+    restart_policy: on-failure
     deploy: { machine: wheelchair }
     build: cargo build --release --workspace --locked
     path: target/release/eyerac-robot-sim
@@ -174,6 +187,7 @@ nodes:
   # sound card where there is one (FEEDBACK_AUDIO=auto), else recorded to
   # out/feedback.wav with out/feedback.wav.jsonl (docs/feedback.md).
   - id: feedback
+    restart_policy: on-failure
     deploy: { machine: wheelchair }
     build: cargo build --release --workspace --locked
     path: target/release/eyerac-feedback
@@ -183,6 +197,7 @@ nodes:
       cue: eyerac/v1/Cue
 
   - id: monitor
+    restart_policy: on-failure
     deploy: { machine: wheelchair }
     build: cargo build --release --workspace --locked
     path: target/release/eyerac-monitor
@@ -215,6 +230,7 @@ nodes:
   # (LIVE_VIEW_SAVE); set LIVE_VIEW_CONNECT to stream to a running viewer
   # as well (docs/live-view.md).
   - id: live-view
+    restart_policy: on-failure
     deploy: { machine: wheelchair }
     path: nodes/live-view/live_view.py
     inputs:

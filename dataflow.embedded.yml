@@ -20,6 +20,7 @@
 strict_types: true
 nodes:
   - id: pupil-capture-sim
+    restart_policy: on-failure
     build: cargo build --release --workspace --locked
     path: target/release/eyerac-pupil-capture-sim
     args: --host 127.0.0.1 --port 50120 --scenario scenarios/su1.yml --fps 10 --render-scale 0.5 --simulate-pictogram-detector --publish-gaze
@@ -28,6 +29,7 @@ nodes:
       pictograms: eyerac/v1/Detections
 
   - id: robot-camera-sim
+    restart_policy: on-failure
     build: cargo build --release --workspace --locked
     path: target/release/eyerac-robot-camera-sim
     args: --scenario scenarios/su1.yml --fps 10 --simulate-object-detector
@@ -61,6 +63,7 @@ nodes:
   # the matcher's rejections and the goal status from the localizer (its
   # own refusals and the robot's reports) close each selection.
   - id: gaze-cursor
+    # No restart_policy: dora 1.1 refuses it on operator runtime nodes.
     env:
       GAZE_CATALOG: config/tasks.yml
     operators:
@@ -72,6 +75,10 @@ nodes:
           pictograms: { source: pupil-capture-sim/pictograms, queue_size: 4, queue_policy: drop_oldest }
           fixation: { source: pupil-source/fixation, queue_size: 64, queue_policy: drop_oldest }
           gaze: { source: pupil-source/gaze, queue_size: 32, queue_policy: drop_oldest }
+          # Only their arrival counts: a silent one is cued to the user.
+          robot_camera: { source: robot-camera-sim/camera_info, queue_size: 1, queue_policy: drop_oldest }
+          objects: { source: robot-camera-sim/detections, queue_size: 1, queue_policy: drop_oldest }
+          arm_state: { source: robot-sim/arm_state, queue_size: 1, queue_policy: drop_oldest }
           match_result: { source: matcher/matcher/match_result, queue_policy: backpressure }
           goal_status: { source: localizer/goal_status, queue_policy: backpressure }
           tick: dora/timer/millis/100
@@ -80,6 +87,9 @@ nodes:
           pictograms: eyerac/v1/Detections
           fixation: eyerac/v1/Fixation
           gaze: eyerac/v1/Gaze
+          robot_camera: eyerac/v1/CameraInfo
+          objects: eyerac/v1/Detections
+          arm_state: eyerac/v1/ArmState
           match_result: eyerac/v1/MatchResult
           goal_status: eyerac/v1/GoalStatus
         outputs: [selection, cue, cancel, heartbeat, cutout_ahead]
@@ -96,6 +106,7 @@ nodes:
 
   # The user's cutout against the robot's boxes: FLANN-AKAZE, verified.
   - id: matcher
+    # No restart_policy: dora 1.1 refuses it on operator runtime nodes.
     operators:
       - id: matcher
         build: cargo build --release --workspace --locked
@@ -117,6 +128,7 @@ nodes:
 
   # Matched box + depth → 3D target in the robot base frame → task goal.
   - id: localizer
+    restart_policy: on-failure
     build: cargo build --release --workspace --locked
     path: target/release/eyerac-localizer
     env:
@@ -141,6 +153,7 @@ nodes:
 
   # The reference arm (docs/robot-interface.md): a real arm node takes its place.
   - id: robot-sim
+    restart_policy: on-failure
     build: cargo build --release --workspace --locked
     path: target/release/eyerac-robot-sim
     args: --scenario scenarios/su1.yml
@@ -163,6 +176,7 @@ nodes:
   # sound card where there is one (FEEDBACK_AUDIO=auto), else recorded to
   # out/feedback.wav with out/feedback.wav.jsonl (docs/feedback.md).
   - id: feedback
+    restart_policy: on-failure
     build: cargo build --release --workspace --locked
     path: target/release/eyerac-feedback
     inputs:
@@ -171,6 +185,7 @@ nodes:
       cue: eyerac/v1/Cue
 
   - id: monitor
+    restart_policy: on-failure
     build: cargo build --release --workspace --locked
     path: target/release/eyerac-monitor
     inputs:
@@ -202,6 +217,7 @@ nodes:
   # (LIVE_VIEW_SAVE); set LIVE_VIEW_CONNECT to stream to a running viewer
   # as well (docs/live-view.md).
   - id: live-view
+    restart_policy: on-failure
     path: nodes/live-view/live_view.py
     inputs:
       world_image: { source: pupil-source/world_image, queue_size: 2, queue_policy: drop_oldest }

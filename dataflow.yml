@@ -22,6 +22,7 @@ nodes:
       fixation: eyerac/v1/Fixation
 
   - id: monitor
+    restart_policy: on-failure
     build: cargo build --release --workspace --locked
     path: target/release/eyerac-monitor
     inputs:
@@ -37,6 +38,7 @@ nodes:
   # running viewer with LIVE_VIEW_CONNECT=rerun+http://HOST:9876/proxy, or
   # LIVE_VIEW_SPAWN=1 to start one here (docs/live-view.md).
   - id: live-view
+    restart_policy: on-failure
     path: nodes/live-view/live_view.py
     inputs:
       world_image: { source: pupil-source/world_image, queue_size: 2, queue_policy: drop_oldest }

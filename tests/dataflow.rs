@@ -223,9 +223,10 @@ fn the_distributed_variant_is_the_embedded_default_placed_on_two_machines() {
 }
 
 /// The dead-man rule through dora: while the arm works on SU1's first goal
-/// (60 s long here), the gaze cursor is stopped — the user's stop look
-/// can no longer work. Its heartbeat stops with it, and the arm halts the
-/// goal on its own within 0.5 s of the last one, and says so.
+/// (60 s long here), the robot camera is stopped (the user hears "robot
+/// camera lost"; the task goes on), then the gaze cursor — the user's stop
+/// look can no longer work. Its heartbeat stops with it, and the arm halts
+/// the goal on its own within 0.5 s of the last one, and says so.
 #[test]
 fn the_arm_halts_when_the_gaze_cursor_goes_silent_during_a_task() {
     let _port = PUPIL_PORT.lock().unwrap_or_else(|e| e.into_inner());
@@ -233,7 +234,11 @@ fn the_arm_halts_when_the_gaze_cursor_goes_silent_during_a_task() {
         eyerac_system_tests::binary(bin);
     }
     let wav = std::env::temp_dir().join(format!("eyerac-feedback-deadman-{}.wav", std::process::id()));
-    let stop = [eyerac_system_tests::Action { at: Duration::from_secs(25), prepare: None, args: &["node", "stop", "gaze-cursor"] }];
+    let stop = [
+        // The robot camera first: the user is told, the task goes on.
+        eyerac_system_tests::Action { at: Duration::from_secs(22), prepare: None, args: &["node", "stop", "robot-camera-sim"] },
+        eyerac_system_tests::Action { at: Duration::from_secs(25), prepare: None, args: &["node", "stop", "gaze-cursor"] },
+    ];
     let (run, done) = eyerac_system_tests::run_on_daemons(
         "dataflow.embedded.yml",
         &[],
@@ -241,9 +246,11 @@ fn the_arm_halts_when_the_gaze_cursor_goes_silent_during_a_task() {
         &[("ROBOT_TASK_S", "60"), ("FEEDBACK_AUDIO", "wav"), ("FEEDBACK_WAV", wav.to_str().unwrap()), ("LIVE_VIEW_SAVE", "")],
         &stop,
     );
+    let heard = std::fs::read_to_string(eyerac::feedback::log_path(&wav)).unwrap_or_default();
     for f in [wav.clone(), eyerac::feedback::log_path(&wav)] {
         let _ = std::fs::remove_file(f);
     }
+    assert!(heard.lines().any(|l| l.contains("\"fault\"") && l.contains("robot camera lost")), "the user heard no fault cue: {heard}");
     let lines: Vec<&str> = run.output.lines().filter(|l| l.contains("robot-sim: selection-")).collect();
     let executing = lines.iter().position(|l| l.contains(" executing ")).unwrap_or_else(|| panic!("no goal ran before the stop: {lines:?}\n{done:?}\n{}", run.output));
     let halted = lines[executing..].iter().find(|l| l.contains("aborted halted: no heartbeat")).unwrap_or_else(|| panic!("the arm never halted: {lines:?}\n{done:?}"));
@@ -252,4 +259,42 @@ fn the_arm_halts_when_the_gaze_cursor_goes_silent_during_a_task() {
     eprintln!("cursor stopped at {:.2}; the arm: {halted}", done[0].0);
     assert!(silent_s <= 0.5, "halted {silent_s} s after the last heartbeat: {halted}");
     assert!(!lines.iter().any(|l| l.contains(" succeeded ")), "{lines:?}");
+}
+
+/// A node that crashes comes back alone (`restart_policy: on-failure` on
+/// every node of the shipped dataflows, tests/dataflow_edges.rs): the
+/// localizer is killed (SIGKILL) 12 s into SU1, dora restarts it, and the
+/// chain sends goals again — without restarting any other node.
+#[test]
+fn a_crashed_localizer_comes_back_alone_and_the_chain_works_again() {
+    let _port = PUPIL_PORT.lock().unwrap_or_else(|e| e.into_inner());
+    for bin in ["eyerac-pupil-capture-sim", "eyerac-pupil-source", "eyerac-monitor", "eyerac-robot-camera-sim", "eyerac-localizer", "eyerac-robot-sim", "eyerac-feedback"] {
+        eyerac_system_tests::binary(bin);
+    }
+    let wav = std::env::temp_dir().join(format!("eyerac-feedback-crash-{}.wav", std::process::id()));
+    let kill = || {
+        let st = std::process::Command::new("pkill").args(["-KILL", "-f", "target/release/eyerac-localizer"]).status().expect("pkill");
+        assert!(st.success(), "no localizer process to kill");
+    };
+    let crash = [eyerac_system_tests::Action { at: Duration::from_secs(12), prepare: Some(&kill), args: &["node", "list"] }];
+    let (run, _) = eyerac_system_tests::run_on_daemons(
+        "dataflow.embedded.yml",
+        &[],
+        Duration::from_secs(40),
+        &[("FEEDBACK_AUDIO", "wav"), ("FEEDBACK_WAV", wav.to_str().unwrap()), ("LIVE_VIEW_SAVE", "")],
+        &crash,
+    );
+    for f in [wav.clone(), eyerac::feedback::log_path(&wav)] {
+        let _ = std::fs::remove_file(f);
+    }
+    let lines: Vec<&str> = run.output.lines().collect();
+    // Its own start lines (dora also repeats the dead one's stderr).
+    let starts: Vec<usize> = lines.iter().enumerate().filter(|(_, l)| l.contains("stdout localizer: localizer: catalog ")).map(|(i, _)| i).collect();
+    assert_eq!(starts.len(), 2, "the localizer started once and once more after the crash:\n{}", run.output);
+    let goals_after = lines[starts[1]..].iter().filter(|l| l.contains("localizer: goal selection-")).count();
+    assert!(goals_after >= 1, "no goal after the restart:\n{}", run.output);
+    // Nobody else restarted.
+    for once in ["robot-sim: reach ", "connected to Pupil Capture", "gaze-cursor: catalog "] {
+        assert_eq!(lines.iter().filter(|l| l.contains(once)).count(), 1, "{once}:\n{}", run.output);
+    }
 }

@@ -80,3 +80,23 @@ fn every_decision_edge_in_every_dataflow_is_lossless() {
     assert!(decision_edges > 40, "only {decision_edges} decision edges found: types not resolved?");
     assert!(wrong.is_empty(), "decision edges that may drop messages (declare `queue_policy: backpressure`):\n{}", wrong.join("\n"));
 }
+
+/// Every node of the shipped dataflows comes back alone when it crashes
+/// (`restart_policy: on-failure`); a node that cannot work (a missing
+/// model, a bad setting) stays up and says why instead of crash-looping.
+/// Operator runtime nodes are the exception dora 1.1 makes (it refuses
+/// the field there): a dead gaze cursor halts the arm by the dead-man
+/// rule, a dead matcher ends its selection by the answer timeout, and
+/// `dora node restart` brings either back (docs/hot-swap.md).
+#[test]
+fn every_node_of_the_shipped_dataflows_restarts_on_failure() {
+    // Not the benchmarks: a restart there would hide in the figures.
+    let shipped = |f: &PathBuf| f.parent() == Some(repo_root().as_path()) && !f.to_string_lossy().contains(".bench-");
+    for file in dataflows().into_iter().filter(shipped) {
+        let yaml: serde_yaml::Value = serde_yaml::from_str(&std::fs::read_to_string(&file).unwrap()).unwrap();
+        for node in yaml["nodes"].as_sequence().into_iter().flatten() {
+            let expected = if node.get("operators").is_some() { None } else { Some("on-failure") };
+            assert_eq!(node["restart_policy"].as_str(), expected, "{}: node {:?}", file.display(), node["id"]);
+        }
+    }
+}
