@@ -726,7 +726,20 @@ impl GazeCursor {
     /// heartbeat of a goal that may run.
     fn supervise(&mut self, now: f64) -> Vec<Output> {
         let timeout = self.cfg.stop_path_timeout_s;
-        let mut out: Vec<Output> = self.supervision.changes(now, timeout).into_iter().map(|(kind, text)| self.cue(kind, "", text, 0, now)).collect();
+        let mut out = Vec::new();
+        for (kind, part) in self.supervision.changes(now, timeout) {
+            let text = if kind == CueKind::Fault { part.lost_text() } else { part.back_text() };
+            out.push(self.cue(kind, "", text, 0, now));
+            // An arm that went silent and is back may have restarted and
+            // forgotten the goal (it will never report it done): the goal
+            // is cancelled, the user told to look again.
+            if (kind, part) == (CueKind::Recovered, Part::Arm)
+                && let State::Pending { selection_id, task, .. } | State::Busy { selection_id, task, .. } = &self.state
+            {
+                let (id, task) = (*selection_id, task.clone());
+                out.extend(self.give_up(id, &task, "the arm was not responding", CueKind::Cancelled, "the arm was not responding: task stopped, look again", now));
+            }
+        }
         if self.supervision.eyes_closed(now, self.cfg.eyes_closed_stop_s) {
             match &self.state {
                 State::Pending { selection_id, task, .. } | State::Busy { selection_id, task, .. } => {

@@ -142,19 +142,19 @@ impl Supervision {
     /// Cues for what changed since the last call: a part lost, a part
     /// back; each once. A detector that goes quiet because its camera did
     /// is not said to be back.
-    pub fn changes(&mut self, now: f64, timeout_s: f64) -> Vec<(CueKind, &'static str)> {
+    pub fn changes(&mut self, now: f64, timeout_s: f64) -> Vec<(CueKind, Part)> {
         let mut out = Vec::new();
         for p in Part::ALL {
             let lost = self.is_lost(p, now, timeout_s);
             let w = self.watches[p as usize];
             if lost && !w.told_lost {
-                out.push((CueKind::Fault, p.lost_text()));
+                out.push((CueKind::Fault, p));
             } else if !lost && w.told_lost {
                 let source_lost = p.answers().is_some_and(|s| self.is_lost(s, now, timeout_s));
                 if source_lost {
                     continue; // still owed its "back" once it answers again
                 }
-                out.push((CueKind::Recovered, p.back_text()));
+                out.push((CueKind::Recovered, p));
             }
             self.watches[p as usize].told_lost = lost;
         }
@@ -176,6 +176,10 @@ impl Supervision {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    fn texts(changes: Vec<(CueKind, Part)>) -> Vec<(CueKind, &'static str)> {
+        changes.into_iter().map(|(k, p)| (k, if k == CueKind::Fault { p.lost_text() } else { p.back_text() })).collect()
+    }
 
     #[test]
     fn the_stop_path_is_alive_while_frames_and_detections_flow_and_lost_when_either_stops() {
@@ -219,18 +223,18 @@ mod tests {
         let mut s = Supervision::default();
         s.heard(Part::EyeTracker, 0.0, 1.0);
         s.heard(Part::PictogramDetector, 0.0, 1.0);
-        assert!(s.changes(0.5, 1.0).is_empty());
-        assert_eq!(s.changes(1.5, 1.0), vec![(CueKind::Fault, "eye tracker lost")]);
-        assert!(s.changes(2.0, 1.0).is_empty(), "told once");
+        assert!(texts(s.changes(0.5, 1.0)).is_empty());
+        assert_eq!(texts(s.changes(1.5, 1.0)), vec![(CueKind::Fault, "eye tracker lost")]);
+        assert!(texts(s.changes(2.0, 1.0)).is_empty(), "told once");
         s.heard(Part::EyeTracker, 2.5, 1.0);
         s.heard(Part::PictogramDetector, 2.5, 1.0);
-        assert_eq!(s.changes(2.6, 1.0), vec![(CueKind::Recovered, "eye tracker back")]);
-        assert!(s.changes(2.7, 1.0).is_empty());
+        assert_eq!(texts(s.changes(2.6, 1.0)), vec![(CueKind::Recovered, "eye tracker back")]);
+        assert!(texts(s.changes(2.7, 1.0)).is_empty());
         // The detector goes quiet, then the tracker too: the detector is not "back".
         s.heard(Part::EyeTracker, 3.5, 1.0);
         s.heard(Part::EyeTracker, 4.0, 1.0);
-        assert_eq!(s.changes(4.0, 1.0), vec![(CueKind::Fault, "pictogram detector not answering")]);
-        assert_eq!(s.changes(5.5, 1.0), vec![(CueKind::Fault, "eye tracker lost")]);
+        assert_eq!(texts(s.changes(4.0, 1.0)), vec![(CueKind::Fault, "pictogram detector not answering")]);
+        assert_eq!(texts(s.changes(5.5, 1.0)), vec![(CueKind::Fault, "eye tracker lost")]);
     }
 
     #[test]
@@ -245,20 +249,20 @@ mod tests {
         s.heard(Part::RobotCamera, 0.0, t);
         s.heard(Part::ObjectDetector, 0.0, t);
         s.heard(Part::Arm, 0.0, t);
-        assert!(s.changes(0.5, t).is_empty());
+        assert!(texts(s.changes(0.5, t)).is_empty());
         // Camera and arm go silent; the stop path does not.
-        let cues = s.changes(1.5, t);
+        let cues = texts(s.changes(1.5, t));
         assert_eq!(cues, vec![(CueKind::Fault, "robot camera lost"), (CueKind::Fault, "arm not responding")]);
         assert_eq!(s.stop_path_fault(1.5, t), None);
         // The camera comes back, its detector does not answer: lost, once.
         for k in 0..12 {
             s.heard(Part::RobotCamera, 2.0 + k as f64 * 0.1, t);
         }
-        assert_eq!(s.changes(2.5, t), vec![(CueKind::Recovered, "robot camera back")]);
-        assert_eq!(s.changes(3.1, t), vec![(CueKind::Fault, "object detector not answering")]);
+        assert_eq!(texts(s.changes(2.5, t)), vec![(CueKind::Recovered, "robot camera back")]);
+        assert_eq!(texts(s.changes(3.1, t)), vec![(CueKind::Fault, "object detector not answering")]);
         s.heard(Part::ObjectDetector, 3.15, t);
         s.heard(Part::Arm, 3.15, t);
-        assert_eq!(s.changes(3.2, t), vec![(CueKind::Recovered, "object detector back"), (CueKind::Recovered, "arm back")]);
+        assert_eq!(texts(s.changes(3.2, t)), vec![(CueKind::Recovered, "object detector back"), (CueKind::Recovered, "arm back")]);
         // A dataflow that never sends arm states is never told it lost one.
         let mut no_arm = Supervision::default();
         no_arm.heard(Part::EyeTracker, 0.0, t);

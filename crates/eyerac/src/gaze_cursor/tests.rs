@@ -707,7 +707,7 @@ fn eyes_shut_for_the_set_time_stop_a_running_task_and_blinks_do_not() {
 }
 
 #[test]
-fn a_silent_robot_camera_or_arm_is_told_to_the_user_and_the_task_goes_on() {
+fn a_silent_robot_camera_or_arm_is_told_to_the_user_and_an_arm_back_from_silence_ends_the_task() {
     let mut s = Sim::new(1280, 720, vec![("drink", DRINK), ("stop", STOP)]);
     let now = s.now();
     s.cursor.on_robot_side(supervision::Part::RobotCamera, now);
@@ -724,5 +724,13 @@ fn a_silent_robot_camera_or_arm_is_told_to_the_user_and_the_task_goes_on() {
     s.cursor.on_robot_side(supervision::Part::RobotCamera, now);
     s.step(None);
     assert_eq!(s.cue_texts().iter().filter(|t| *t == "robot camera back").count(), 1);
-    s.status(id, GoalState::Succeeded);
+    assert_eq!(s.cancels(), 0);
+    // The arm is back: it may have restarted and forgotten the goal, which
+    // would keep the cursor busy for good; the goal is cancelled instead.
+    let now = s.now();
+    s.cursor.on_robot_side(supervision::Part::Arm, now);
+    s.step(None);
+    assert_eq!(s.cancel_ids(), [goal_id_for(id)]);
+    assert_eq!(s.cursor.state_name(), "idle");
+    assert!(s.cue_texts().iter().any(|t| t == "arm back"));
 }
