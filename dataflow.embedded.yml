@@ -24,6 +24,10 @@ nodes:
     build: cargo build --release --workspace --locked
     path: target/release/eyerac-pupil-capture-sim
     args: --host 127.0.0.1 --port 50120 --scenario scenarios/su1.yml --fps 10 --render-scale 0.5 --simulate-pictogram-detector --publish-gaze
+    # dora 1.1 restarts only a node with an open input: a source gets
+    # this timer (ignored) so that its restart_policy works.
+    inputs:
+      keepalive: dora/timer/millis/1000
     outputs: [pictograms]
     output_types:
       pictograms: eyerac/v1/Detections
@@ -34,6 +38,10 @@ nodes:
     path: target/release/eyerac-robot-camera-sim
     args: --scenario scenarios/su1.yml --fps 10 --simulate-object-detector
     shared_memory_pool_size: 32MB
+    # dora 1.1 restarts only a node with an open input: a source gets
+    # this timer (ignored) so that its restart_policy works.
+    inputs:
+      keepalive: dora/timer/millis/1000
     outputs: [color, depth, camera_info, detections]
     output_types:
       color: eyerac/v1/Image
@@ -53,6 +61,10 @@ nodes:
       PUPIL_CAMERA_ID: world
       # Gaze data too: its confidence tells the gaze cursor the eyes are shut.
       PUPIL_GAZE: "1"
+    # dora 1.1 restarts only a node with an open input: a source gets
+    # this timer (ignored) so that its restart_policy works.
+    inputs:
+      keepalive: dora/timer/millis/1000
     outputs: [world_image, fixation, gaze]
     output_types:
       world_image: eyerac/v1/Image

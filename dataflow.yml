@@ -16,6 +16,10 @@ nodes:
       PUPIL_PORT: "50020"
       PUPIL_FRAME_FORMAT: bgr
       PUPIL_CAMERA_ID: world
+    # dora 1.1 restarts only a node with an open input: a source gets
+    # this timer (ignored) so that its restart_policy works.
+    inputs:
+      keepalive: dora/timer/millis/1000
     outputs: [world_image, fixation]
     output_types:
       world_image: eyerac/v1/Image
