@@ -194,3 +194,26 @@ fn eyes_shut_through_the_dataflow_halt_the_running_goal() {
     assert!(cancel.2.contains("eyes closed"), "{cancel:?}");
     std::fs::remove_dir_all(&out).unwrap();
 }
+
+/// The fault matrix's short version (`eyerac-eval faults`; the whole one
+/// is a command, docs/reliability.md): the gaze cursor killed while the
+/// arm works halts the arm on its own (no heartbeat); the localizer
+/// killed leaves the stop look working, and comes back. No wrong goal.
+#[test]
+fn fault_matrix_smoke_the_arm_halts_or_the_stop_look_works_and_nothing_wrong_is_sent() {
+    let _dataflow = one_dataflow_at_a_time();
+    let out = std::env::temp_dir().join(format!("eyerac-faults-{}", std::process::id()));
+    std::fs::create_dir_all(&out).unwrap();
+    let o = Command::new(binary("eyerac-eval")).current_dir(repo_root()).args(["faults", "--nodes", "gaze-cursor,localizer", "--out"]).arg(&out).output().unwrap();
+    let text = format!("{}{}", String::from_utf8_lossy(&o.stdout), String::from_utf8_lossy(&o.stderr));
+    assert!(o.status.success(), "{text}");
+    let s: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(out.join("summary.json")).unwrap()).unwrap();
+    for k in ["faults_injected", "wrong_goals", "stop_latency_ms_max", "fuzz_messages", "panics", "soak_minutes", "soak_passed"] {
+        assert!(s.get(k).is_some(), "summary has {k}: {s}");
+    }
+    assert_eq!((s["faults_injected"].as_u64(), s["faults_passed"].as_u64(), s["wrong_goals"].as_u64()), (Some(2), Some(2), Some(0)), "{s}");
+    let cursor = &s["trials"][0];
+    assert!(cursor["outcome"].as_str().unwrap().contains("no heartbeat") && cursor["halt_after_kill_s"].as_f64().unwrap() <= 0.6, "{cursor}");
+    assert!(s["trials"][1]["next_goal_after_kill_s"].as_f64().is_some(), "the localizer came back: {s}");
+    std::fs::remove_dir_all(&out).unwrap();
+}

@@ -29,6 +29,8 @@ pub enum Record {
     Match { rx: f64, selection_id: u64, role: String, object: Option<[f32; 4]>, reason: String, robot_frame_index: u64, inliers: u32 },
     Goal { rx: f64, selection_id: u64, task: String, position: [f64; 3] },
     Status { rx: f64, goal_id: String, status: String, message: String },
+    /// A GoalCancel on its way to the arm (the fault matrix times stops by it).
+    Cancel { rx: f64, goal_id: String, reason: String },
 }
 
 fn xywh(b: &BoundingBox) -> [f32; 4] {
@@ -37,13 +39,17 @@ fn xywh(b: &BoundingBox) -> [f32; 4] {
 
 impl Record {
     /// The record of input `id` (`selection`, `match_result`, `goal`,
-    /// `goal_status`); None for other inputs.
+    /// `goal_status`, `cancel`); None for other inputs.
     pub fn from_input(id: &str, array: &dyn Array, rx: f64) -> Result<Option<Record>, SchemaError> {
         Ok(Some(match id {
             "selection" => Self::selection(&Selection::from_arrow(array)?, rx),
             "match_result" => Self::match_result(&MatchResult::from_arrow(array)?, rx),
             "goal" => Self::goal(&TaskGoal::from_arrow(array)?, rx),
             "goal_status" => Self::status(&GoalStatus::from_arrow(array)?, rx),
+            "cancel" => {
+                let c = crate::schema::GoalCancel::from_arrow(array)?;
+                Record::Cancel { rx, goal_id: c.goal_id, reason: c.reason }
+            }
             _ => return Ok(None),
         }))
     }

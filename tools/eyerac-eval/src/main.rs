@@ -7,6 +7,7 @@
 //! scores each selection against the scenario's truth. `report` writes
 //! the report folder (markdown, CSV, PNG) from the saved cases.
 
+mod faults;
 mod inproc;
 mod plot;
 mod procs;
@@ -90,6 +91,22 @@ enum Cmd {
         #[arg(long, default_value_t = 10.0)]
         every: f64,
         #[arg(long, default_value = "reports/soak")]
+        out: PathBuf,
+    },
+    /// The fault matrix: each node SIGKILLed in turn while the arm runs a
+    /// task (scenarios/stop.yml); whether the arm halted in time and no
+    /// wrong goal was sent, into OUT/summary.json and OUT/report.md. Fails
+    /// when a fault did not hold.
+    Faults {
+        #[arg(long, default_value = "scenarios/stop.yml")]
+        scenario: PathBuf,
+        /// Nodes to kill, in turn (default: every node but the recorder).
+        #[arg(long, value_delimiter = ',')]
+        nodes: Vec<String>,
+        /// The arm's time per task: long, so the fault comes while it runs.
+        #[arg(long, default_value_t = 30.0)]
+        robot_task_s: f64,
+        #[arg(long, default_value = "reports/faults")]
         out: PathBuf,
     },
     /// The matcher on generated tables nobody tuned it on (in process,
@@ -710,6 +727,11 @@ fn main() -> eyre::Result<()> {
             std::fs::create_dir_all(&out)?;
             let out = out.canonicalize()?;
             random_scenes::run_all(&random_scenes::Plan { root: &root, registry: &root.join(registry), range: &seeds, scenes, other_tables, selections, fps, out: &out })
+        }
+        Cmd::Faults { scenario, nodes, robot_task_s, out } => {
+            std::fs::create_dir_all(&out)?;
+            let nodes = if nodes.is_empty() { faults::NODES.iter().map(|n| n.to_string()).collect() } else { nodes };
+            faults::run(&root, &scenario.canonicalize()?, &nodes, robot_task_s, &out.canonicalize()?)
         }
         Cmd::Soak { scenario, minutes, fps, every, out } => {
             std::fs::create_dir_all(&out)?;

@@ -101,6 +101,12 @@ impl Sampler {
         }
     }
 
+    /// The live processes of `node` (seen in the last sample).
+    pub fn pids_of(&self, node: &str) -> Vec<u32> {
+        let newest = self.by_pid.values().map(|s| s.last).max();
+        self.by_pid.iter().filter(|(_, s)| s.node == node && Some(s.last) == newest).map(|(pid, _)| *pid).collect()
+    }
+
     /// Per node now: resident memory (MB) and CPU time so far (s) of the
     /// processes seen in the last sample.
     pub fn snapshot(&self) -> Vec<(String, f64, f64)> {
