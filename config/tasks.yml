@@ -10,6 +10,9 @@
 #   to pour into); `timeout_s` bounds the wait.
 # - `action: cancel`: the stop pictogram, the one thing that acts while the
 #   robot is busy.
+# - `object_sizes`: how big each object detector class can look to the
+#   robot (largest side of what its camera sees, metres): the localizer
+#   refuses a target outside (a box that took in the table, a speck).
 # - `pictogram.icons`: SVG icons from assets/icons (licence recorded there),
 #   drawn inside the common frame; `frame`: black (task) or stop (red octagon);
 #   `layout` for two icons: pour (fill cup) or give (hand over).
@@ -60,3 +63,17 @@ tasks:
     pictogram: { icons: [mdi/package-up, mdi/hand-extended], layout: give }
     objects: [book, box, bottle, cup]
     cue: hand over
+
+# Physical sizes of real objects, not of the simulator's: a partial view
+# can be half an object's size, a leak into the background is larger.
+object_sizes:
+  cup: { min_m: 0.03, max_m: 0.25 }
+  bottle: { min_m: 0.05, max_m: 0.45 }
+  fork: { min_m: 0.04, max_m: 0.30 }
+  spoon: { min_m: 0.04, max_m: 0.30 }
+  plate: { min_m: 0.06, max_m: 0.40 }
+  brush: { min_m: 0.04, max_m: 0.40 }
+  lamp: { min_m: 0.08, max_m: 0.90 }
+  box: { min_m: 0.02, max_m: 0.60 }
+  book: { min_m: 0.05, max_m: 0.50 }
+  apple: { min_m: 0.03, max_m: 0.15 }

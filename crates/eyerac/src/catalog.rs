@@ -50,11 +50,26 @@ pub struct Task {
     pub cue: String,
 }
 
+/// How big a real object of a class can look to the robot: the largest
+/// side of the part its camera sees (a partial view is smaller than the
+/// object; one that took in the table or the wall is far larger), metres.
+#[derive(Debug, Clone, Copy, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct SizeRange {
+    pub min_m: f64,
+    pub max_m: f64,
+}
+
 #[derive(Debug, Clone, Deserialize, PartialEq)]
 #[serde(deny_unknown_fields)]
 pub struct Catalog {
     pub version: u32,
     pub tasks: Vec<Task>,
+    /// Plausible sizes of the object detector's classes; the localizer
+    /// refuses a target whose measured size is outside its class's range.
+    /// A class without one is not checked.
+    #[serde(default)]
+    pub object_sizes: std::collections::BTreeMap<String, SizeRange>,
 }
 
 /// A catalog variant: another catalog with some tasks' object classes
@@ -132,7 +147,23 @@ impl Catalog {
                 }
             }
         }
+        for (class, r) in &self.object_sizes {
+            if !(r.min_m.is_finite() && r.max_m.is_finite() && r.min_m > 0.0 && r.max_m > r.min_m) {
+                return Err(format!("object_sizes.{class}: needs 0 < min_m < max_m"));
+            }
+        }
         Ok(())
+    }
+
+    /// Why an object of `class` measured `largest_m` across cannot be one
+    /// (None: it can, or its class has no range).
+    pub fn implausible_size(&self, class: &str, largest_m: f64) -> Option<String> {
+        let r = self.object_sizes.get(class)?;
+        if !largest_m.is_finite() {
+            return Some(format!("a {class} of no measurable size"));
+        }
+        (largest_m < r.min_m || largest_m > r.max_m)
+            .then(|| format!("a {class} {:.0} mm across is not one (a {class} is {:.0}–{:.0} mm)", largest_m * 1e3, r.min_m * 1e3, r.max_m * 1e3))
     }
 
     /// The pictogram detector's class names, in class-id order.
@@ -220,5 +251,23 @@ mod tests {
             let e = Catalog::parse(&bad).unwrap_err();
             assert!(e.contains(why), "{why}: {e}");
         }
+    }
+
+    #[test]
+    fn object_sizes_refuse_what_no_object_of_the_class_measures_and_check_their_ranges() {
+        let c = Catalog::load(&std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../config/tasks.yml")).unwrap();
+        assert_eq!(c.implausible_size("cup", 0.08), None);
+        assert!(c.implausible_size("cup", 0.62).unwrap().contains("620 mm"));
+        assert!(c.implausible_size("cup", 0.01).is_some());
+        assert!(c.implausible_size("cup", f64::NAN).is_some());
+        assert_eq!(c.implausible_size("teapot", 3.0), None, "no range: not checked");
+        // Every class a shipped task acts on has a range.
+        for t in &c.tasks {
+            for class in t.objects.iter().chain(t.secondary.iter().flat_map(|s| &s.objects)) {
+                assert!(c.object_sizes.contains_key(class), "{}: {class} has no object_sizes entry", t.name);
+            }
+        }
+        let bad = "version: 1\ntasks:\n  - { name: drink, pictogram: { icons: [a] }, objects: [cup], cue: d }\nobject_sizes:\n  cup: { min_m: 0.3, max_m: 0.1 }\n";
+        assert!(Catalog::parse(bad).unwrap_err().contains("object_sizes.cup"));
     }
 }

@@ -287,6 +287,11 @@ impl LocalizerService {
             self.drop("outside-workspace", format!("selection {id}: {why}"));
             return self.abort(id, why, now);
         }
+        let class = m.object.as_ref().map(|(b, _)| b.label.as_str()).unwrap_or_default();
+        if let Some(why) = self.catalog.implausible_size(class, loc.extent.max()) {
+            self.drop("implausible-size", format!("selection {id}: {why}"));
+            return self.abort(id, format!("{why}: the wrong thing was measured"), now);
+        }
         self.last = Some(loc.clone());
         match (m.role, task.secondary.is_some()) {
             (ObjectRole::Primary, false) => {

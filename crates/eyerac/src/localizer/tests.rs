@@ -393,6 +393,22 @@ mod service_tests {
     }
 
     #[test]
+    fn an_object_whose_measured_size_does_not_fit_its_class_is_no_goal() {
+        // The shipped catalog's cup range holds SU1's cup (the first test);
+        // one that says cups are 0.2–0.3 m across does not.
+        let mut cat = crate::catalog::Catalog::load(&repo().join("config/tasks.yml")).unwrap();
+        cat.object_sizes.insert("cup".into(), crate::catalog::SizeRange { min_m: 0.2, max_m: 0.3 });
+        let mut r = Rig { s: su("su1"), svc: LocalizerService::new(ServiceConfig::default(), cat) };
+        for i in 0..5 {
+            r.frame(i);
+        }
+        let m = r.result(12, "drink", "cup-1", ObjectRole::Primary, 2);
+        let s = aborted(&r.svc.on_match_result(&m, 2000.0)).clone();
+        assert!(s.message.contains("a cup") && s.message.contains("mm across"), "{}", s.message);
+        assert_eq!(r.svc.drops.get("implausible-size"), Some(&1));
+    }
+
+    #[test]
     fn a_target_outside_the_workspace_is_no_goal_but_a_counted_refusal() {
         // SU1's cup stands at x ≈ 0.56 m: a workspace ending at 0.4 m leaves it out.
         let ws = crate::workspace::Workspace::parse("0.05,0.4,-0.8,0.8,-0.05,0.6").unwrap();
