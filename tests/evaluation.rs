@@ -22,8 +22,9 @@ use eyerac_system_tests::{binary, repo_root};
 
 const N: usize = 6;
 
-/// One selection's outcome: scenario time, task, selected, matched, sent.
-type Row = (f64, String, String, String, bool);
+/// One selection's outcome: scenario time, task, selected, matched, sent,
+/// correct (sent, for the object the user looked at, with its task).
+type Row = (f64, String, String, String, bool, bool);
 
 /// Each selection's outcome, from an outcomes file the tool wrote (scored
 /// against the scene truth by `eyerac::evaluation::score`, the same for
@@ -33,12 +34,12 @@ fn outcomes(path: &std::path::Path) -> Vec<Row> {
     let mut lines = text.lines();
     let header: Vec<&str> = lines.next().expect("a header").split(',').collect();
     let col = |name: &str| header.iter().position(|h| *h == name).unwrap_or_else(|| panic!("{name} not in {header:?}"));
-    let (t, task, selected, matched, sent) = (col("t_s"), col("task"), col("selected"), col("matched"), col("sent"));
+    let (t, task, selected, matched, sent, correct) = (col("t_s"), col("task"), col("selected"), col("matched"), col("sent"), col("correct"));
     lines
         .map(|l| {
             // The free-text rejection is the last column: the others hold no commas.
             let f: Vec<&str> = l.split(',').collect();
-            (f[t].parse().unwrap(), f[task].to_string(), f[selected].to_string(), f[matched].to_string(), f[sent] == "true")
+            (f[t].parse().unwrap(), f[task].to_string(), f[selected].to_string(), f[matched].to_string(), f[sent] == "true", f[correct] == "true")
         })
         .collect()
 }
@@ -88,6 +89,10 @@ fn the_dataflow_and_the_library_in_process_take_the_same_decisions() {
                 assert_eq!(d.3, l.3, "{scenario}: look {k} ({}) sent to different objects", d.1);
             }
         }
+        // Every goal sent is what the user meant, in both modes (the truth
+        // says whose card was looked at; SU3-2's table has no such object).
+        let wrong: Vec<&Row> = dataflow.iter().chain(&library).filter(|o| o.4 && !o.5).collect();
+        assert!(wrong.is_empty(), "{scenario}: goals not for the object and task the user meant: {wrong:?}");
         if slug == "su3-2" {
             assert!(dataflow.iter().chain(&library).all(|o| !o.4), "{scenario}: a send where nothing is the user's object: {dataflow:?} {library:?}");
         }

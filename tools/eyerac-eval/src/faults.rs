@@ -248,6 +248,8 @@ pub fn run(root: &Path, scenario: &Path, nodes: &[String], robot_task_s: f64, ou
         .map(|e| std::fs::read_to_string(e.path()).unwrap_or_default().matches("panicked at").count())
         .sum();
     let stop_latency_ms_max = trials.iter().filter_map(|t| t.stop_latency_ms).reduce(f64::max);
+    // The soak's verdict, where one was run (`eyerac-eval soak`).
+    let soak: Option<serde_json::Value> = std::fs::read_to_string(root.join("reports/soak/summary.json")).ok().and_then(|t| serde_json::from_str(&t).ok());
     let summary = Summary {
         faults_injected: trials.len(),
         faults_passed: trials.iter().filter(|t| t.passed).count(),
@@ -255,8 +257,8 @@ pub fn run(root: &Path, scenario: &Path, nodes: &[String], robot_task_s: f64, ou
         stop_latency_ms_max,
         fuzz_messages: None,
         panics,
-        soak_minutes: None,
-        soak_passed: None,
+        soak_minutes: soak.as_ref().and_then(|v| v["minutes"].as_f64()),
+        soak_passed: soak.as_ref().and_then(|v| v["passed"].as_bool()),
         trials,
         command: std::env::args().collect::<Vec<_>>().join(" "),
         commit: crate::commit_of(root),

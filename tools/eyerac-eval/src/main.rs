@@ -90,6 +90,15 @@ enum Cmd {
         /// Seconds between memory samples in the report.
         #[arg(long, default_value_t = 10.0)]
         every: f64,
+        /// Fail on memory growth above this per process, MB/h…
+        #[arg(long, default_value_t = 10.0)]
+        max_growth_mb_h: f64,
+        /// …after this long (start-up allocations are not a leak).
+        #[arg(long, default_value_t = 300.0)]
+        settle_s: f64,
+        /// Fail when less than this share of a stream's messages arrives.
+        #[arg(long, default_value_t = 0.9)]
+        min_delivered: f64,
         #[arg(long, default_value = "reports/soak")]
         out: PathBuf,
     },
@@ -733,9 +742,10 @@ fn main() -> eyre::Result<()> {
             let nodes = if nodes.is_empty() { faults::NODES.iter().map(|n| n.to_string()).collect() } else { nodes };
             faults::run(&root, &scenario.canonicalize()?, &nodes, robot_task_s, &out.canonicalize()?)
         }
-        Cmd::Soak { scenario, minutes, fps, every, out } => {
+        Cmd::Soak { scenario, minutes, fps, every, max_growth_mb_h, settle_s, min_delivered, out } => {
             std::fs::create_dir_all(&out)?;
-            soak::run(&root, &scenario.canonicalize()?, minutes, fps, every, &out.canonicalize()?)
+            let limits = soak::Limits { max_growth_mb_h, settle_s, min_delivered };
+            soak::run(&root, &scenario.canonicalize()?, minutes, fps, every, &limits, &out.canonicalize()?)
         }
     }
 }

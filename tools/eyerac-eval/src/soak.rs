@@ -79,7 +79,48 @@ fn queues_section(log: &str, csv_path: &Path) -> eyre::Result<String> {
     Ok(md)
 }
 
-pub fn run(root: &Path, scenario: &Path, minutes: f64, fps: f64, every: f64, out: &Path) -> eyre::Result<()> {
+/// What a soak must hold to pass.
+pub struct Limits {
+    /// Memory growth per process after `settle_s`, MB per hour.
+    pub max_growth_mb_h: f64,
+    pub settle_s: f64,
+    /// Of what each stream's source sent, the share that must arrive.
+    pub min_delivered: f64,
+}
+
+/// `(monitor input, source node, source output)` of each monitored stream.
+fn monitored(yaml: &serde_yaml::Value) -> Vec<(String, String, String)> {
+    let monitor = yaml["nodes"].as_sequence().into_iter().flatten().find(|n| n["id"].as_str() == Some("monitor"));
+    monitor
+        .and_then(|m| m["inputs"].as_mapping().cloned())
+        .unwrap_or_default()
+        .into_iter()
+        .filter_map(|(k, v)| {
+            let src = v.as_str().or_else(|| v["source"].as_str())?.to_string();
+            // node/output, or node/operator/output: the operator names its summary.
+            let (prefix, output) = src.rsplit_once('/')?;
+            let node = prefix.rsplit('/').next().unwrap_or(prefix);
+            (!src.starts_with("dora/")).then(|| (k.as_str().unwrap_or_default().to_string(), node.to_string(), output.to_string()))
+        })
+        .collect()
+}
+
+#[derive(serde::Serialize)]
+struct Verdict {
+    minutes: f64,
+    fps: f64,
+    passed: bool,
+    failures: Vec<String>,
+    /// Per process, after the settling time; null where the run was too
+    /// short to judge (less than settle + 5 min).
+    growth_mb_h: std::collections::BTreeMap<String, Option<f64>>,
+    /// Per monitored stream: arrived at the monitor / sent by its source.
+    delivered: std::collections::BTreeMap<String, f64>,
+    panics: usize,
+    command: String,
+}
+
+pub fn run(root: &Path, scenario: &Path, minutes: f64, fps: f64, every: f64, limits: &Limits, out: &Path) -> eyre::Result<()> {
     if !(minutes > 0.0 && fps > 0.0 && every > 0.0) {
         bail!("--minutes, --fps and --every must be positive");
     }
@@ -177,10 +218,61 @@ pub fn run(root: &Path, scenario: &Path, minutes: f64, fps: f64, every: f64, out
     std::fs::write(out.join(format!("{slug}.streams.csv")), csv)?;
     plot::line_plot(&out.join(format!("{slug}.age.png")), "age on arrival at the monitor, p50 per period (ms)", "seconds", &age_series)?;
     md += &queues_section(&text, &out.join(format!("{slug}.queues.csv")))?;
+    // Pass or fail.
+    let mut failures = Vec::new();
+    let mut growth_mb_h = std::collections::BTreeMap::new();
+    for (node, pts) in &mem_series {
+        let settled: Vec<(f64, f64)> = pts.iter().copied().filter(|p| p.0 >= limits.settle_s).collect();
+        let judged = settled.last().is_some_and(|l| l.0 - limits.settle_s >= 300.0);
+        if !judged && failures.is_empty() {
+            // Too short to tell a leak from start-up: no pass.
+            failures.push(format!("the run is too short to judge memory growth (needs {:.0} s + 5 min)", limits.settle_s));
+        }
+        let g = judged.then(|| slope(&settled) * 3600.0).filter(|g| g.is_finite());
+        if let Some(g) = g.filter(|g| *g > limits.max_growth_mb_h) {
+            failures.push(format!("{node}: memory grows {g:.1} MB/h after {:.0} s (limit {:.0})", limits.settle_s, limits.max_growth_mb_h));
+        }
+        growth_mb_h.insert(node.clone(), g);
+    }
+    let summaries: std::collections::BTreeMap<String, serde_json::Value> =
+        text.lines().filter_map(eyerac::telemetry::parse_summary).filter_map(|v| Some((v["node"].as_str()?.to_string(), v.clone()))).collect();
+    let mut delivered = std::collections::BTreeMap::new();
+    for (input, node, output) in monitored(&yaml) {
+        let sent = summaries.get(&node).and_then(|v| v["sent"][&output].as_u64()).unwrap_or(0);
+        let got = summaries.get("monitor").and_then(|v| v["received"][&input].as_u64()).unwrap_or(0);
+        if sent == 0 {
+            failures.push(format!("{node}/{output}: nothing sent (or no summary)"));
+            continue;
+        }
+        let share = got as f64 / sent as f64;
+        if share < limits.min_delivered {
+            failures.push(format!("{input}: {got} of {sent} sent by {node} arrived ({:.0} %, limit {:.0} %)", 100.0 * share, 100.0 * limits.min_delivered));
+        }
+        delivered.insert(input, share);
+    }
+    let panics = text.matches("panicked at").count();
+    if panics > 0 {
+        failures.push(format!("{panics} panics in the log"));
+    }
+    let verdict = Verdict { minutes, fps, passed: failures.is_empty(), failures, growth_mb_h, delivered, panics, command: std::env::args().collect::<Vec<_>>().join(" ") };
+    std::fs::write(out.join("summary.json"), serde_json::to_string_pretty(&verdict)?)?;
+    md += &format!(
+        "\n## Verdict: {}\n\nLimits: memory growth ≤ {:.0} MB/h per process after the first {:.0} s (judged on runs of at least that + 5 min), ≥ {:.0} % of what each stream's source sent arriving at the monitor, no panic.\n\n",
+        if verdict.passed { "passed" } else { "FAILED" },
+        limits.max_growth_mb_h,
+        limits.settle_s,
+        100.0 * limits.min_delivered
+    );
+    for f in &verdict.failures {
+        md += &format!("- {f}\n");
+    }
     let sel = read_records(&record).unwrap_or_default().iter().filter(|r| matches!(r, Record::Selection { .. })).count();
     md += &format!("\n{sel} selections were made during the run (decisions are not scored here; see reports/su).\n\nFiles: `{slug}.memory.csv`, `{slug}.memory.png`, `{slug}.streams.csv`, `{slug}.age.png`, `{slug}.queues.csv`, `{slug}.log`.\n");
     std::fs::write(out.join(format!("{slug}.md")), &md)?;
     println!("{md}");
+    if !verdict.passed {
+        bail!("soak failed: {}", verdict.failures.join("; "));
+    }
     Ok(())
 }
 
