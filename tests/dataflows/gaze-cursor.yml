@@ -10,10 +10,14 @@ nodes:
       selection: { source: gaze-cursor/gaze-cursor/selection, queue_policy: backpressure }
       cue: { source: gaze-cursor/gaze-cursor/cue, queue_policy: backpressure }
       cutout_ahead: { source: gaze-cursor/gaze-cursor/cutout_ahead, queue_policy: backpressure }
+      cancel: { source: gaze-cursor/gaze-cursor/cancel, queue_policy: backpressure }
+      heartbeat: { source: gaze-cursor/gaze-cursor/heartbeat, queue_policy: backpressure }
     input_types:
       selection: eyerac/v1/Selection
       cutout_ahead: eyerac/v1/Image
       cue: eyerac/v1/Cue
+      cancel: eyerac/v1/GoalCancel
+      heartbeat: eyerac/v1/Heartbeat
     outputs: [world_image, pictograms, fixation, goal_status]
     output_types:
       world_image: eyerac/v1/Image
@@ -38,9 +42,10 @@ nodes:
           pictograms: eyerac/v1/Detections
           fixation: eyerac/v1/Fixation
           goal_status: eyerac/v1/GoalStatus
-        outputs: [selection, cue, cancel, cutout_ahead]
+        outputs: [selection, cue, cancel, heartbeat, cutout_ahead]
         output_types:
           selection: eyerac/v1/Selection
+          heartbeat: eyerac/v1/Heartbeat
           # The cutout a dwell still running will select: the matcher
           # describes it before the selection comes.
           cutout_ahead: eyerac/v1/Image

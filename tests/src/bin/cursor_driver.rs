@@ -5,6 +5,8 @@
 //! each selection with its host time, the cues it got in order and its
 //! EYERAC_SUMMARY. With DRIVER_REPEAT_S the script repeats with that period
 //! (new fixation ids each time), for runs that outlast it (hot swap).
+//! With DRIVER_SILENT=1 it answers no selection (a matcher or robot that
+//! never replies) and prints the cursor's cancels and heartbeats.
 
 use arrow_buffer::Buffer;
 use dora_node_api::dora_core::config::DataId;
@@ -49,6 +51,7 @@ fn main() -> eyre::Result<()> {
     let mut ahead: Option<Image> = None;
     let t0 = host_now();
     let period: Option<f64> = std::env::var("DRIVER_REPEAT_S").ok().and_then(|s| s.parse().ok()).filter(|p: &f64| *p >= 4.0);
+    let silent = std::env::var("DRIVER_SILENT").is_ok_and(|v| v == "1");
     let send = |node: &mut DoraNode, counters: &mut Counters, id: &str, a| -> eyre::Result<()> {
         node.send_output(DataId::from(id.to_string()), MetadataParameters::default(), a)?;
         counters.sent(id);
@@ -111,9 +114,19 @@ fn main() -> eyre::Result<()> {
                         if ahead.take().is_some_and(|a| a == s.cutout) {
                             counters.event("selection-cutout-came-ahead");
                         }
-                        let g = GoalStatus { goal_id: goal_id_for(s.selection_id), status: GoalState::Accepted, message: String::new(), timestamp: now };
-                        send(&mut node, &mut counters, "goal_status", g.to_arrow())?;
-                        pending_done.push((s.selection_id, now + 0.3));
+                        if !silent {
+                            let g = GoalStatus { goal_id: goal_id_for(s.selection_id), status: GoalState::Accepted, message: String::new(), timestamp: now };
+                            send(&mut node, &mut counters, "goal_status", g.to_arrow())?;
+                            pending_done.push((s.selection_id, now + 0.3));
+                        }
+                    }
+                    "cancel" => {
+                        let c = eyerac::schema::GoalCancel::from_arrow(data.as_array().as_ref())?;
+                        println!("CURSOR_DRIVER_CANCEL {now:.3} {} {}", c.goal_id, c.reason);
+                    }
+                    "heartbeat" => {
+                        let h = eyerac::schema::Heartbeat::from_arrow(data.as_array().as_ref())?;
+                        println!("CURSOR_DRIVER_HEARTBEAT {now:.3} {}", h.goal_id);
                     }
                     "cutout_ahead" => ahead = Some(Image::from_arrow(data.as_array().as_ref())?),
                     "cue" => cues.push(Cue::from_arrow(data.as_array().as_ref())?.kind.as_str().to_string()),
