@@ -279,6 +279,9 @@ fn check_localizer_run(run: &eyerac_system_tests::DataflowRun, rrd: &std::path::
     assert_eq!(of("selection-2"), ["aborted"], "{statuses:?}");
     assert!(statuses.iter().any(|s| s.starts_with("selection-2 aborted localizer: primary bottle: bad box")), "{statuses:?}");
     assert_eq!(of("selection-3"), ["accepted", "executing", "canceled"], "{statuses:?}");
+    // A match past its selection's deadline never becomes a goal.
+    assert_eq!(of("selection-4"), ["aborted"], "{statuses:?}");
+    assert!(statuses.iter().any(|s| s.starts_with("selection-4 aborted localizer: expired")), "{statuses:?}");
     assert_eq!(run.summaries["robot-sim"]["dropped"], serde_json::json!({}));
     // The live view saw the decisions: matched boxes, the targets and their
     // point clouds in the base frame, the robot's reports.

@@ -2,7 +2,8 @@
 //! matcher and the gaze cursor. It watches the simulated robot camera's
 //! frames and, from the scenario's ground truth, sends match results for
 //! SU1's robot view: drink on the cup, a 1-px box (must fail), fill-cup
-//! bottle → cup (then cancels it). Each step waits for the previous goal
+//! bottle → cup (then cancels it), drink on the cup again past its
+//! deadline (must be refused as expired). Each step waits for the previous goal
 //! to end (a terminal status), as a user's next look would — a fixed
 //! schedule raced the robot's execution time on a loaded machine. Prints
 //! every goal (with its error against the truth) and every status it gets
@@ -85,7 +86,7 @@ fn main() -> eyre::Result<()> {
                 // second of frames lets every node (on every daemon) start
                 // and the localizer get its camera model.
                 let Some(f) = last_frame.as_ref().filter(|_| frames_seen >= 10) else { continue };
-                if !previous_ended || step > 2 {
+                if !previous_ended || step > 3 {
                     continue;
                 }
                 previous_ended = false;
@@ -99,6 +100,11 @@ fn main() -> eyre::Result<()> {
                     2 => {
                         send(&mut node, "match_result", result(3, "fill-cup", ObjectRole::Primary, bbox("bottle-1"), f).to_arrow())?;
                         send(&mut node, "match_result", result(3, "fill-cup", ObjectRole::Secondary, bbox("cup-1"), f).to_arrow())?;
+                    }
+                    3 => {
+                        // The user was told this selection is over a second ago.
+                        let late = MatchResult { deadline_host: host_now() - 1.0, ..result(4, "drink", ObjectRole::Primary, bbox("cup-1"), f) };
+                        send(&mut node, "match_result", late.to_arrow())?
                     }
                     _ => {}
                 }
