@@ -199,7 +199,8 @@ fn fmt(v: Option<f64>) -> String {
 /// Python onnxruntime on the same model and image in the same run.
 fn latency(det: &mut Detector, model: &Path, roi: u32, kind: DatasetKind, threads: usize) -> eyre::Result<serde_json::Value> {
     let (w, h) = if kind == DatasetKind::Pictograms { (roi, roi) } else { (640, 480) };
-    let px: Vec<u8> = (0..w * h * 3).map(|i| ((i * 7919) % 251) as u8).collect();
+    // u64: 640 × 480 × 3 × 7919 does not fit a u32.
+    let px: Vec<u8> = (0..u64::from(w * h * 3)).map(|i| ((i * 7919) % 251) as u8).collect();
     let img = Image { width: w, height: h, encoding: encoding::BGR8.into(), data: arrow_buffer::Buffer::from_vec(px.clone()), ..Image::default() };
     det.detect(&img).map_err(|e| eyre!(e))?;
     let mut ms: Vec<f64> = (0..100)
