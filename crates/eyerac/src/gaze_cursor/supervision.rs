@@ -18,6 +18,13 @@
 
 use crate::schema::CueKind;
 
+/// Start-up: the parts come up one after another (the Pupil source
+/// connects, a model loads) and their first gaps are no news to the user.
+/// No fault is *told* in the first seconds after the cursor heard its
+/// first message; what is still lost then is told then. The stop path's
+/// own rule (cancel, no heartbeat) has no such grace.
+pub const STARTUP_QUIET_S: f64 = 5.0;
+
 /// A part the user depends on, watched by when its messages last came.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Part {
@@ -84,6 +91,8 @@ struct Watch {
 #[derive(Debug, Clone, Default)]
 pub struct Supervision {
     watches: [Watch; 5],
+    /// When the first message of any part came.
+    first_heard: Option<f64>,
     closed_since: Option<f64>,
     /// The stop for the current closure is done: the eyes must open first.
     closed_acted: bool,
@@ -96,6 +105,7 @@ impl Supervision {
 
     /// A message of part `p` came.
     pub fn heard(&mut self, p: Part, now: f64, timeout_s: f64) {
+        self.first_heard.get_or_insert(now);
         let w = &mut self.watches[p as usize];
         if w.at.is_none_or(|t| now - t > timeout_s) {
             w.since = Some(now);
@@ -144,6 +154,9 @@ impl Supervision {
     /// is not said to be back.
     pub fn changes(&mut self, now: f64, timeout_s: f64) -> Vec<(CueKind, Part)> {
         let mut out = Vec::new();
+        if self.first_heard.is_none_or(|t| now - t < STARTUP_QUIET_S) {
+            return out;
+        }
         for p in Part::ALL {
             let lost = self.is_lost(p, now, timeout_s);
             let w = self.watches[p as usize];
@@ -220,7 +233,7 @@ mod tests {
 
     #[test]
     fn a_lost_part_is_told_once_and_its_return_once() {
-        let mut s = Supervision::default();
+        let mut s = Supervision { first_heard: Some(-10.0), ..Supervision::default() };
         s.heard(Part::EyeTracker, 0.0, 1.0);
         s.heard(Part::PictogramDetector, 0.0, 1.0);
         assert!(texts(s.changes(0.5, 1.0)).is_empty());
@@ -239,7 +252,7 @@ mod tests {
 
     #[test]
     fn the_robot_side_parts_are_told_lost_and_back_without_touching_the_stop_path() {
-        let mut s = Supervision::default();
+        let mut s = Supervision { first_heard: Some(-10.0), ..Supervision::default() };
         let t = 1.0;
         for p in [Part::EyeTracker, Part::PictogramDetector] {
             for k in 0..=32 {
@@ -267,6 +280,28 @@ mod tests {
         let mut no_arm = Supervision::default();
         no_arm.heard(Part::EyeTracker, 0.0, t);
         assert!(!no_arm.is_lost(Part::Arm, 100.0, t));
+    }
+
+    #[test]
+    fn start_up_gaps_are_not_told_and_a_part_still_lost_after_them_is() {
+        let mut s = Supervision::default();
+        s.heard(Part::EyeTracker, 0.0, 1.0);
+        // The detector's first answer comes 2 s after the first frame.
+        for k in 0..40 {
+            s.heard(Part::EyeTracker, k as f64 * 0.1, 1.0);
+        }
+        assert_eq!(s.stop_path_fault(1.5, 1.0), Some(Part::PictogramDetector), "the stop path's rule has no grace");
+        assert!(texts(s.changes(1.5, 1.0)).is_empty(), "not told during start-up");
+        s.heard(Part::PictogramDetector, 2.0, 1.0);
+        assert!(texts(s.changes(2.1, 1.0)).is_empty());
+        // The arm never came up: told once start-up is over — no, never
+        // heard is never lost; the camera, heard once and gone, is.
+        s.heard(Part::RobotCamera, 1.0, 1.0);
+        for k in 20..60 {
+            s.heard(Part::EyeTracker, k as f64 * 0.1, 1.0);
+            s.heard(Part::PictogramDetector, k as f64 * 0.1, 1.0);
+        }
+        assert_eq!(texts(s.changes(5.5, 1.0)), vec![(CueKind::Fault, "robot camera lost")]);
     }
 
     #[test]

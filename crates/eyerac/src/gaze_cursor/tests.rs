@@ -145,6 +145,12 @@ impl Sim {
             self.step(None);
         }
     }
+    /// Frames past the start-up quiet, so faults are told (supervision).
+    fn past_start_up(&mut self) {
+        for _ in 0..((supervision::STARTUP_QUIET_S + 0.5) * FPS) as usize {
+            self.step(None);
+        }
+    }
     /// A drink selection the robot is executing; its selection id.
     fn executing(&mut self) -> u64 {
         let (x, y) = centre(1280, 720, DRINK);
@@ -645,6 +651,7 @@ fn a_goal_that_may_run_gets_a_heartbeat_while_the_stop_path_lives_and_none_other
 #[test]
 fn losing_the_eye_tracker_while_a_task_runs_cancels_it_stops_the_beat_and_tells_the_user() {
     let mut s = Sim::new(1280, 720, vec![("drink", DRINK), ("stop", STOP)]);
+    s.past_start_up();
     let id = s.executing();
     s.silence(0.9);
     assert_eq!(s.cancels(), 0, "0.9 s of silence is not yet a lost tracker");
@@ -709,6 +716,7 @@ fn eyes_shut_for_the_set_time_stop_a_running_task_and_blinks_do_not() {
 #[test]
 fn a_silent_robot_camera_or_arm_is_told_to_the_user_and_an_arm_back_from_silence_ends_the_task() {
     let mut s = Sim::new(1280, 720, vec![("drink", DRINK), ("stop", STOP)]);
+    s.past_start_up();
     let now = s.now();
     s.cursor.on_robot_side(supervision::Part::RobotCamera, now);
     s.cursor.on_robot_side(supervision::Part::Arm, now);

@@ -167,6 +167,114 @@ mod fuzz {
     }
 }
 
+/// Structure-aware mutations of the messages Capture sends: each valid
+/// msgpack map decoded, one to three of its values replaced by another
+/// msgpack type or an extreme (nil, bools, negative and huge integers,
+/// NaN/inf, long and empty strings, binary, nested arrays and maps — a
+/// frame header's width and height among them), keys dropped or added, the
+/// top level swapped for a non-map, then re-encoded; the multipart frames
+/// dropped, duplicated, reordered or truncated, and a frame's blob of any
+/// length whatever its header says.
+mod structured_fuzz {
+    use super::*;
+    use rand::{Rng, SeedableRng};
+    use rand_chacha::ChaCha8Rng;
+    use rmpv::Value;
+
+    fn extreme(rng: &mut ChaCha8Rng) -> Value {
+        match rng.random_range(0..15) {
+            0 => Value::Nil,
+            1 => Value::Boolean(rng.random_bool(0.5)),
+            2 => Value::from(-1i64),
+            3 => Value::from(u64::MAX),
+            4 => Value::from(i64::MIN),
+            5 => Value::from(u32::MAX as u64 + 1),
+            6 => Value::F64(f64::NAN),
+            7 => Value::F64(if rng.random_bool(0.5) { f64::INFINITY } else { f64::NEG_INFINITY }),
+            8 => Value::F64(1e300),
+            9 => Value::from("x".repeat(rng.random_range(0..3000))),
+            10 => Value::from(""),
+            11 => Value::Binary(vec![0xFF; rng.random_range(0..64)]),
+            12 => Value::Array((0..rng.random_range(0..4)).map(|_| Value::F64(rng.random())).collect()),
+            13 => Value::Map(vec![(Value::from("k"), Value::Nil)]),
+            _ => Value::from(rng.random_range(0u64..100_000)),
+        }
+    }
+
+    fn mutate_value(v: &mut Value, rng: &mut ChaCha8Rng) {
+        match v {
+            Value::Map(entries) if !entries.is_empty() => {
+                let i = rng.random_range(0..entries.len());
+                match rng.random_range(0..5) {
+                    0 => {
+                        entries.remove(i);
+                    }
+                    1 => entries.push((Value::from("unexpected"), extreme(rng))),
+                    // Into a nested value (norm_pos, base_data) or replace it.
+                    2 => mutate_value(&mut entries[i].1, rng),
+                    _ => entries[i].1 = extreme(rng),
+                }
+            }
+            Value::Array(items) if !items.is_empty() => {
+                let i = rng.random_range(0..items.len());
+                if rng.random_bool(0.5) { mutate_value(&mut items[i], rng) } else { items[i] = extreme(rng) }
+            }
+            other => *other = extreme(rng),
+        }
+    }
+
+    #[test]
+    fn decoder_never_panics_on_10k_structure_aware_mutations() {
+        let mut rng = ChaCha8Rng::seed_from_u64(0x9A_2E);
+        let bases: [(&[u8], Vec<u8>); 3] = [(b"fixations", hex(FIXATION)), (b"frame.world", hex(FRAME_HEADER)), (b"notify.frame_publishing.set_format", hex(SET_FORMAT))];
+        let mut outcomes = std::collections::BTreeMap::<&'static str, u32>::new();
+        for _ in 0..10_000 {
+            let (topic, body) = &bases[rng.random_range(0..bases.len())];
+            let mut v = rmpv::decode::read_value(&mut body.as_slice()).unwrap();
+            if rng.random_bool(0.05) {
+                v = extreme(&mut rng); // not a map at all
+            } else {
+                for _ in 0..rng.random_range(1..=3) {
+                    mutate_value(&mut v, &mut rng);
+                }
+            }
+            let mut bytes = Vec::new();
+            rmpv::encode::write_value(&mut bytes, &v).unwrap();
+            let blob: Vec<u8> = vec![7; [0, 1, 100, 1280 * 720 * 3, 1280 * 720 * 3 - 1][rng.random_range(0..5)]];
+            let mut frames = vec![topic.to_vec(), bytes, blob];
+            match rng.random_range(0..8) {
+                0 => frames.truncate(rng.random_range(0..3)),
+                1 => frames.swap(0, 1),
+                2 => frames.push(frames[1].clone()),
+                3 => {
+                    let n = frames[1].len();
+                    frames[1].truncate(rng.random_range(0..n.max(1)));
+                }
+                _ => {}
+            }
+            let outcome = match decode(&frames) {
+                Ok(BusMessage::Frame(h, blob)) => match frames::decode(&h.format, h.width, h.height, blob) {
+                    Ok(_) => "frame",
+                    Err(e) => e.kind(),
+                },
+                Ok(BusMessage::Fixation(f)) => {
+                    // What decodes is usable: finite, as the source relies on.
+                    assert!(f.timestamp.is_finite() && f.duration.is_finite() && f.norm_pos.iter().all(|p| p.is_finite()), "{f:?}");
+                    "fixation"
+                }
+                Ok(_) => "decoded",
+                Err(e) => e.kind(),
+            };
+            *outcomes.entry(outcome).or_default() += 1;
+        }
+        assert_eq!(outcomes.values().sum::<u32>(), 10_000, "{outcomes:?}");
+        eprintln!("structure-aware Pupil fuzz: {outcomes:?}");
+        for kind in ["bad-payload", "bad-value", "too-few-frames", "fixation"] {
+            assert!(outcomes.get(kind).copied().unwrap_or(0) > 50, "{kind}: {outcomes:?}");
+        }
+    }
+}
+
 fn pattern(w: u32, h: u32) -> Vec<u8> {
     let f = sim::WorldFrames::Pattern { width: w, height: h };
     f.frame(5).unwrap().2
