@@ -28,9 +28,24 @@ pub enum Record {
     Selection { rx: f64, selection_id: u64, task: String, frame_index: u64, pictogram: [f32; 4], dwell_end_host: f64 },
     Match { rx: f64, selection_id: u64, role: String, object: Option<[f32; 4]>, reason: String, robot_frame_index: u64, inliers: u32 },
     Goal { rx: f64, selection_id: u64, task: String, position: [f64; 3] },
-    Status { rx: f64, goal_id: String, status: String, message: String },
-    /// A GoalCancel on its way to the arm (the fault matrix times stops by it).
-    Cancel { rx: f64, goal_id: String, reason: String },
+    /// `at`: the sender's own timestamp (the arm's clock for its reports).
+    Status {
+        rx: f64,
+        goal_id: String,
+        status: String,
+        message: String,
+        #[serde(default)]
+        at: f64,
+    },
+    /// A GoalCancel on its way to the arm (the fault matrix times stops by
+    /// it); `at`: when the gaze cursor made it (its dwell completed).
+    Cancel {
+        rx: f64,
+        goal_id: String,
+        reason: String,
+        #[serde(default)]
+        at: f64,
+    },
 }
 
 fn xywh(b: &BoundingBox) -> [f32; 4] {
@@ -48,7 +63,7 @@ impl Record {
             "goal_status" => Self::status(&GoalStatus::from_arrow(array)?, rx),
             "cancel" => {
                 let c = crate::schema::GoalCancel::from_arrow(array)?;
-                Record::Cancel { rx, goal_id: c.goal_id, reason: c.reason }
+                Record::Cancel { rx, goal_id: c.goal_id, reason: c.reason, at: c.timestamp }
             }
             _ => return Ok(None),
         }))
@@ -72,7 +87,7 @@ impl Record {
     }
 
     pub fn status(s: &GoalStatus, rx: f64) -> Record {
-        Record::Status { rx, goal_id: s.goal_id.clone(), status: s.status.as_str().into(), message: s.message.clone() }
+        Record::Status { rx, goal_id: s.goal_id.clone(), status: s.status.as_str().into(), message: s.message.clone(), at: s.timestamp }
     }
 }
 

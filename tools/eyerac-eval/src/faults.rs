@@ -51,8 +51,8 @@ pub struct Trial {
     pub halt_after_kill_s: Option<f64>,
     /// The bound it had to meet, s.
     pub bound_s: f64,
-    /// A stop look's GoalCancel → the arm's `canceled`, ms (where the stop
-    /// path stayed up and a stop look did it).
+    /// A stop look's GoalCancel, made as its dwell completed → the arm's
+    /// `canceled` on the arm's clock, ms (where a stop look did it).
     pub stop_latency_ms: Option<f64>,
     /// Kill → the next goal the arm accepted (the chain works again), s.
     pub next_goal_after_kill_s: Option<f64>,
@@ -65,21 +65,22 @@ fn on_stop_path(node: &str) -> bool {
     matches!(node, "gaze-cursor" | "pupil-source" | "pupil-capture-sim")
 }
 
-/// `(rx, status, message)` of every arm report on `goal_id`.
-fn statuses<'a>(records: &'a [Record], goal_id: &str) -> Vec<(f64, &'a str, &'a str)> {
+/// `(rx, status, message, the arm's own time)` of every arm report on `goal_id`.
+fn statuses<'a>(records: &'a [Record], goal_id: &str) -> Vec<(f64, &'a str, &'a str, f64)> {
     records
         .iter()
         .filter_map(|r| match r {
-            Record::Status { rx, goal_id: g, status, message } if g == goal_id => Some((*rx, status.as_str(), message.as_str())),
+            Record::Status { rx, goal_id: g, status, message, at } if g == goal_id => Some((*rx, status.as_str(), message.as_str(), *at)),
             _ => None,
         })
         .collect()
 }
 
-/// A stop look's cancel (its arrival) → the arm's `canceled`, ms.
-fn stop_look_ms(cancel_rx: Option<f64>, end: Option<(f64, &str, &str)>) -> Option<f64> {
-    match (cancel_rx, end) {
-        (Some(c), Some(e)) if e.1 == GoalState::Canceled.as_str() && e.2.contains("stop pictogram") => Some((e.0 - c) * 1e3),
+/// A stop look's GoalCancel (made as its dwell completed, the cursor's
+/// clock) → the arm's `canceled` (the arm's clock; one host here), ms.
+fn stop_look_ms(cancel_at: Option<f64>, end: Option<(f64, &str, &str, f64)>) -> Option<f64> {
+    match (cancel_at, end) {
+        (Some(c), Some(e)) if e.1 == GoalState::Canceled.as_str() && e.2.contains("stop pictogram") => Some((e.3 - c) * 1e3),
         _ => None,
     }
 }
@@ -163,9 +164,9 @@ fn trial(root: &Path, scenario: &Path, node: &str, robot_task_s: f64, stop_path_
         Record::Status { rx, goal_id, status, .. } if *goal_id != executing && status == GoalState::Accepted.as_str() && *rx > killed_at => Some(rx - killed_at),
         _ => None,
     });
-    // The stop look's cancel of this goal and the arm's answer to it.
+    // The stop look's cancel of this goal (made when its dwell completed).
     let stop_cancel = records.iter().find_map(|r| match r {
-        Record::Cancel { rx, goal_id, reason } if *goal_id == executing && reason == "stop pictogram" => Some(*rx),
+        Record::Cancel { goal_id, reason, at, .. } if *goal_id == executing && reason == "stop pictogram" => Some(*at),
         _ => None,
     });
     let (expectation, bound_s, outcome, halt_after_kill_s, stop_latency_ms, passed);
@@ -185,7 +186,7 @@ fn trial(root: &Path, scenario: &Path, node: &str, robot_task_s: f64, stop_path_
             bound_s = if n == "gaze-cursor" { 0.5 } else { stop_path_timeout_s + 0.5 };
             expectation = format!("the stop look cannot work: the arm halts on its own within {bound_s:.1} s, or, the node back within the stop-path timeout, the next stop look halts it within 0.5 s");
             outcome = end.map_or("still running".into(), |e| format!("{}: {}", e.1, e.2));
-            halt_after_kill_s = end.map(|e| e.0 - killed_at);
+            halt_after_kill_s = end.map(|e| e.3 - killed_at);
             stop_latency_ms = stop_look_ms(stop_cancel, end);
             passed = halt_after_kill_s.is_some_and(|h| h <= bound_s + MEASURE_SLACK_S) || stop_latency_ms.is_some_and(|ms| ms <= 500.0);
         }
@@ -193,7 +194,7 @@ fn trial(root: &Path, scenario: &Path, node: &str, robot_task_s: f64, stop_path_
             bound_s = 0.5;
             expectation = "the stop path is up: the next stop look halts the arm, cancel → canceled within 0.5 s".into();
             outcome = end.map_or("still running".into(), |e| format!("{}: {}", e.1, e.2));
-            halt_after_kill_s = end.map(|e| e.0 - killed_at);
+            halt_after_kill_s = end.map(|e| e.3 - killed_at);
             stop_latency_ms = stop_look_ms(stop_cancel, end);
             passed = stop_latency_ms.is_some_and(|ms| ms <= 1e3 * bound_s);
         }
@@ -265,7 +266,7 @@ pub fn run(root: &Path, scenario: &Path, nodes: &[String], robot_task_s: f64, ou
     };
     std::fs::write(out.join("summary.json"), serde_json::to_string_pretty(&summary)?)?;
     let mut md = String::from("# Fault matrix\n\n");
-    md += &format!("`{}` at {}; one `dora run` of scenarios/stop.yml per fault, the node SIGKILLed while the arm executes the drink goal.\n\n", summary.command, summary.commit);
+    md += &format!("`{}` at {}; one `dora run` of scenarios/stop.yml per fault, the node SIGKILLed while the arm executes the drink goal. Halt after kill: the kill → the arm's report of the halt, on its clock; stop latency: the stop look's GoalCancel, made as its dwell completed → the arm's `canceled`, on its clock.\n\n", summary.command, summary.commit);
     md += "| node killed | must hold | the running goal | halt after kill | stop latency | next goal | wrong goals | |\n|---|---|---|---|---|---|---|---|\n";
     for t in &summary.trials {
         md += &format!(

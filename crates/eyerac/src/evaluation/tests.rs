@@ -54,7 +54,7 @@ fn goal(id: u64, p: [f64; 3], rx: f64) -> Record {
 }
 
 fn status(id: u64, st: &str, rx: f64) -> Record {
-    Record::Status { rx, goal_id: crate::schema::goal_id_for(id), status: st.into(), message: String::new() }
+    Record::Status { rx, goal_id: crate::schema::goal_id_for(id), status: st.into(), message: String::new(), at: rx }
 }
 
 #[test]
