@@ -98,6 +98,88 @@ pub fn device_seconds(ms: f64) -> f64 {
     ms / 1e3
 }
 
+/// The live camera's connection: when to give a silent or failing device
+/// up and open it again, with a growing pause between tries. Pure (the
+/// caller passes the clock) so that a USB drop is tested without a camera;
+/// `nodes/realsense-source` drives the SDK by it.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Link {
+    /// No frame for this long: the device is gone (a USB drop stalls the
+    /// pipeline's waits rather than failing them at once).
+    pub silent_s: f64,
+    pub first_backoff_s: f64,
+    pub max_backoff_s: f64,
+    open: bool,
+    last_frame: f64,
+    next_try: f64,
+    backoff_s: f64,
+    /// Opens after the first: the reconnections.
+    pub reconnects: u64,
+}
+
+/// What the node does next.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum LinkStep {
+    /// Wait for frames on the open device.
+    Wait,
+    /// Close it (if open) and try to open it now.
+    Open,
+    /// Nothing to do before the next try.
+    Pause,
+}
+
+impl Link {
+    pub fn new(silent_s: f64, first_backoff_s: f64, max_backoff_s: f64) -> Self {
+        Self { silent_s, first_backoff_s, max_backoff_s, open: false, last_frame: f64::NEG_INFINITY, next_try: f64::NEG_INFINITY, backoff_s: first_backoff_s, reconnects: 0 }
+    }
+
+    pub fn is_open(&self) -> bool {
+        self.open
+    }
+
+    /// What to do at `now`.
+    pub fn step(&mut self, now: f64) -> LinkStep {
+        if self.open && now - self.last_frame > self.silent_s {
+            // Gone: closed, and tried again at once.
+            self.open = false;
+            self.next_try = now;
+        }
+        match (self.open, now >= self.next_try) {
+            (true, _) => LinkStep::Wait,
+            (false, true) => LinkStep::Open,
+            (false, false) => LinkStep::Pause,
+        }
+    }
+
+    /// The device opened (a first open, or a reconnection).
+    pub fn opened(&mut self, now: f64) {
+        if self.last_frame.is_finite() {
+            self.reconnects += 1;
+        }
+        self.open = true;
+        self.last_frame = now;
+        self.backoff_s = self.first_backoff_s;
+    }
+
+    /// Opening failed (no device yet): the next try after a longer pause.
+    pub fn open_failed(&mut self, now: f64) {
+        self.open = false;
+        self.next_try = now + self.backoff_s;
+        self.backoff_s = (self.backoff_s * 2.0).min(self.max_backoff_s);
+    }
+
+    pub fn frame(&mut self, now: f64) {
+        self.last_frame = now;
+    }
+}
+
+impl Default for Link {
+    /// 2 s of silence, tries 0.5 s apart doubling to 8 s.
+    fn default() -> Self {
+        Self::new(2.0, 0.5, 8.0)
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -139,5 +221,40 @@ mod tests {
         let d = depth_image(&[1, 0, 2, 0, 9, 9, 3, 0, 4, 0, 9, 9], 2, 2, 6, 0.001, FrameRef::default()).unwrap();
         assert_eq!((d.raw_at(0, 0), d.raw_at(1, 0), d.raw_at(0, 1), d.raw_at(1, 1)), (Some(1), Some(2), Some(3), Some(4)));
         assert!(camera_info("robot", &d435_color(), &d435_color(), transform_of_extrinsics([1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0], [0.0; 3]).unwrap(), 0.0, 0.0).is_err());
+    }
+
+    #[test]
+    fn a_dropped_camera_is_closed_after_its_silence_and_reopened_with_a_growing_pause() {
+        let mut l = Link::default();
+        // No device at start: tries 0.5, 1, 2, 4, 8, 8 s apart.
+        let mut t = 0.0;
+        let mut pauses = Vec::new();
+        for _ in 0..6 {
+            assert_eq!(l.step(t), LinkStep::Open);
+            l.open_failed(t);
+            let next = (0..2000).map(|k| t + k as f64 * 0.01).find(|&u| l.clone().step(u) == LinkStep::Open).unwrap();
+            pauses.push(((next - t) * 100.0).round() / 100.0);
+            t = next;
+        }
+        assert_eq!(pauses, [0.5, 1.0, 2.0, 4.0, 8.0, 8.0]);
+        // Plugged in: open, frames keep it so.
+        assert_eq!(l.step(t), LinkStep::Open);
+        l.opened(t);
+        for k in 1..=30 {
+            l.frame(t + k as f64 / 30.0);
+            assert_eq!(l.step(t + k as f64 / 30.0), LinkStep::Wait);
+        }
+        assert_eq!(l.reconnects, 0, "the first open is no reconnection");
+        // USB drop: frames stop; 2 s later it is given up and tried at once.
+        let last = t + 1.0;
+        assert_eq!(l.step(last + 1.9), LinkStep::Wait);
+        assert_eq!(l.step(last + 2.1), LinkStep::Open);
+        assert!(!l.is_open());
+        l.open_failed(last + 2.1);
+        assert_eq!(l.step(last + 2.3), LinkStep::Pause, "the pause starts short again after a good connection");
+        assert_eq!(l.step(last + 2.7), LinkStep::Open);
+        l.opened(last + 2.7);
+        assert_eq!(l.reconnects, 1);
+        assert_eq!(l.step(last + 2.8), LinkStep::Wait);
     }
 }

@@ -2,6 +2,11 @@
 //! (bgr8) and depth (z16) at the asked resolution and rate, the device's
 //! intrinsics, depth→colour extrinsics and depth scale. Conversions are
 //! `eyerac::realsense` (tested without the SDK); this is only the device.
+//! The connection follows `eyerac::realsense::Link`: a device that is not
+//! there yet, or drops off the USB (2 s without a frame), is opened again
+//! with a growing pause, and the node stays up meanwhile (no crash loop
+//! under its restart policy; the gaze cursor tells the user the robot
+//! camera is lost, and back).
 
 use std::collections::HashSet;
 use std::ffi::CString;
@@ -9,7 +14,7 @@ use std::time::Duration;
 
 use dora_node_api::{DoraNode, Event, EventStream, TryRecvError};
 use eyerac::pupil::clock::host_now;
-use eyerac::realsense::{DeviceIntrinsics, camera_info, color_image, depth_image, device_seconds, transform_of_extrinsics};
+use eyerac::realsense::{DeviceIntrinsics, Link, LinkStep, camera_info, color_image, depth_image, device_seconds, transform_of_extrinsics};
 use eyerac::schema::FrameRef;
 use eyerac::telemetry::Counters;
 use eyerac_node::send;
@@ -87,15 +92,60 @@ pub fn open(args: &LiveArgs) -> eyre::Result<Camera> {
     Ok(Camera { pipe, color_k, depth_k, depth_to_color })
 }
 
-pub fn stream(camera: Camera, args: &LiveArgs, node: &mut DoraNode, events: &mut EventStream, counters: &mut Counters) -> eyre::Result<()> {
-    let Camera { mut pipe, color_k, depth_k, depth_to_color } = camera;
+/// Streams until the dataflow stops, from `first` (the device opened
+/// before the node joined the dataflow, if it was there), opening the
+/// device when it is there and again after it drops.
+pub fn run(args: &LiveArgs, first: Option<Camera>, node: &mut DoraNode, events: &mut EventStream, counters: &mut Counters) -> eyre::Result<()> {
+    let mut link = Link::default();
+    let mut told_down = first.is_none(); // the caller said why
+    if first.is_some() {
+        link.opened(host_now());
+    } else {
+        link.open_failed(host_now());
+    }
+    let mut camera = first;
     let mut index = 0u64;
     loop {
         match events.try_recv() {
             Ok(Event::Stop(_)) | Err(TryRecvError::Closed) => break,
             Ok(_) | Err(TryRecvError::Empty) => {}
         }
-        let frames = match pipe.wait(Some(Duration::from_millis(1000))) {
+        match link.step(host_now()) {
+            LinkStep::Open => {
+                if camera.take().is_some() {
+                    eprintln!("realsense-source: no frame for {:.0} s: the device is gone; reopening", link.silent_s);
+                    counters.event("device-lost");
+                }
+                match open(args) {
+                    Ok(c) => {
+                        link.opened(host_now());
+                        if link.reconnects > 0 {
+                            eprintln!("realsense-source: reconnected ({} times so far)", link.reconnects);
+                            counters.event("reconnected");
+                        }
+                        camera = Some(c);
+                        told_down = false;
+                    }
+                    Err(e) => {
+                        link.open_failed(host_now());
+                        counters.event("open-failed");
+                        // Once per outage; the retries are quiet.
+                        if !told_down {
+                            eprintln!("realsense-source: {e:#}; retrying with backoff");
+                            told_down = true;
+                        }
+                    }
+                }
+                continue;
+            }
+            LinkStep::Pause => {
+                std::thread::sleep(Duration::from_millis(50));
+                continue;
+            }
+            LinkStep::Wait => {}
+        }
+        let Some(Camera { pipe, color_k, depth_k, depth_to_color }) = camera.as_mut() else { continue };
+        let frames = match pipe.wait(Some(Duration::from_millis(500))) {
             Ok(f) => f,
             Err(e) => {
                 counters.dropped("no-frame", &e);
@@ -103,6 +153,7 @@ pub fn stream(camera: Camera, args: &LiveArgs, node: &mut DoraNode, events: &mut
             }
         };
         let host = host_now();
+        link.frame(host);
         let (Some(color), Some(depth)) = (frames.frames_of_type::<ColorFrame>().pop(), frames.frames_of_type::<DepthFrame>().pop()) else {
             counters.dropped("incomplete-frameset", &"colour or depth missing");
             continue;
@@ -135,7 +186,7 @@ pub fn stream(camera: Camera, args: &LiveArgs, node: &mut DoraNode, events: &mut
                 continue;
             }
         };
-        let info = camera_info(&args.camera_id, &color_k, &depth_k, depth_to_color.clone(), scale, t).map_err(|e| eyre!(e))?;
+        let info = camera_info(&args.camera_id, color_k, depth_k, depth_to_color.clone(), scale, t).map_err(|e| eyre!(e))?;
         send(node, counters, "color", &image)?;
         send(node, counters, "depth", &depth_image)?;
         send(node, counters, "camera_info", &info)?;

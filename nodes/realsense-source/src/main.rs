@@ -63,10 +63,18 @@ fn resolution(s: &str) -> eyre::Result<(usize, usize)> {
 #[cfg(feature = "live")]
 fn run_live(args: &Args) -> eyre::Result<()> {
     let live = live::LiveArgs { serial: args.serial.clone(), camera_id: args.camera_id.clone(), color: resolution(&args.color)?, depth: resolution(&args.depth)?, fps: args.fps };
-    let camera = live::open(&live)?;
+    // Tried once before joining the dataflow, so that what is (not) there
+    // is said first; the node stays up and retries either way.
+    let first = match live::open(&live) {
+        Ok(c) => Some(c),
+        Err(e) => {
+            eprintln!("realsense-source: {e:#}; retrying with backoff");
+            None
+        }
+    };
     let (mut node, mut events) = DoraNode::init_from_env()?;
     let mut counters = Counters::new("realsense-source");
-    let r = live::stream(camera, &live, &mut node, &mut events, &mut counters);
+    let r = live::run(&live, first, &mut node, &mut events, &mut counters);
     println!("{}", counters.summary_line());
     r
 }
