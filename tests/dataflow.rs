@@ -223,8 +223,9 @@ fn the_distributed_variant_is_the_embedded_default_placed_on_two_machines() {
 }
 
 /// The dead-man rule through dora: while the arm works on SU1's first goal
-/// (60 s long here), the robot camera is stopped (the user hears "robot
-/// camera lost"; the task goes on), then the gaze cursor — the user's stop
+/// (60 s long here), the robot camera drops out for 3 s (the user hears
+/// "robot camera lost", then "back"; the task goes on), then the gaze
+/// cursor is stopped — the user's stop
 /// look can no longer work. Its heartbeat stops with it, and the arm halts
 /// the goal on its own within 0.5 s of the last one, and says so.
 #[test]
@@ -234,16 +235,14 @@ fn the_arm_halts_when_the_gaze_cursor_goes_silent_during_a_task() {
         eyerac_system_tests::binary(bin);
     }
     let wav = std::env::temp_dir().join(format!("eyerac-feedback-deadman-{}.wav", std::process::id()));
-    let stop = [
-        // The robot camera first: the user is told, the task goes on.
-        eyerac_system_tests::Action { at: Duration::from_secs(22), prepare: None, args: &["node", "stop", "robot-camera-sim"] },
-        eyerac_system_tests::Action { at: Duration::from_secs(25), prepare: None, args: &["node", "stop", "gaze-cursor"] },
-    ];
+    let stop = [eyerac_system_tests::Action { at: Duration::from_secs(25), prepare: None, args: &["node", "stop", "gaze-cursor"] }];
     let (run, done) = eyerac_system_tests::run_on_daemons(
         "dataflow.embedded.yml",
         &[],
         Duration::from_secs(32),
-        &[("ROBOT_TASK_S", "60"), ("FEEDBACK_AUDIO", "wav"), ("FEEDBACK_WAV", wav.to_str().unwrap()), ("LIVE_VIEW_SAVE", "")],
+        // The robot camera drops out for 3 s first (injected): the user
+        // hears it lost and back, the task goes on.
+        &[("ROBOT_TASK_S", "60"), ("ROBOT_CAMERA_DROP", "14+3"), ("FEEDBACK_AUDIO", "wav"), ("FEEDBACK_WAV", wav.to_str().unwrap()), ("LIVE_VIEW_SAVE", "")],
         &stop,
     );
     let heard = std::fs::read_to_string(eyerac::feedback::log_path(&wav)).unwrap_or_default();
@@ -251,6 +250,7 @@ fn the_arm_halts_when_the_gaze_cursor_goes_silent_during_a_task() {
         let _ = std::fs::remove_file(f);
     }
     assert!(heard.lines().any(|l| l.contains("\"fault\"") && l.contains("robot camera lost")), "the user heard no fault cue: {heard}");
+    assert!(heard.lines().any(|l| l.contains("\"recovered\"") && l.contains("robot camera back")), "the user did not hear it back: {heard}");
     let lines: Vec<&str> = run.output.lines().filter(|l| l.contains("robot-sim: selection-")).collect();
     let executing = lines.iter().position(|l| l.contains(" executing ")).unwrap_or_else(|| panic!("no goal ran before the stop: {lines:?}\n{done:?}\n{}", run.output));
     let halted = lines[executing..].iter().find(|l| l.contains("aborted halted: no heartbeat")).unwrap_or_else(|| panic!("the arm never halted: {lines:?}\n{done:?}"));

@@ -41,6 +41,21 @@ struct Args {
     detector_jitter_px: f64,
     #[arg(long, env = "ROBOT_DETECTOR_SEED", default_value_t = 1)]
     detector_seed: u64,
+    /// Fault injection: `START_S+LENGTH_S` (e.g. `12+3`): no frame at all
+    /// in that window of its run, as a camera that dropped off the USB and
+    /// came back.
+    #[arg(long, env = "ROBOT_CAMERA_DROP")]
+    drop: Option<String>,
+}
+
+/// `START_S+LENGTH_S` → (start, end) seconds.
+fn drop_window(s: &str) -> eyre::Result<(f64, f64)> {
+    let (a, b) = s.split_once('+').ok_or_else(|| eyre!("--drop {s:?}: expected START_S+LENGTH_S"))?;
+    let (a, b): (f64, f64) = (a.trim().parse()?, b.trim().parse()?);
+    if !(a.is_finite() && b.is_finite() && a >= 0.0 && b > 0.0) {
+        bail!("--drop {s:?}: start ≥ 0 and length > 0 seconds");
+    }
+    Ok((a, a + b))
 }
 
 fn main() -> eyre::Result<()> {
@@ -54,6 +69,7 @@ fn main() -> eyre::Result<()> {
     } else {
         None
     };
+    let drop = args.drop.as_deref().map(drop_window).transpose()?;
     let s = Scenario::load(&args.scenario, &repo_root_of(&args.scenario)).map_err(|e| eyre!(e))?;
     eprintln!(
         "robot-camera-sim: {} ({}), {} colour {}x{}, depth {}x{}, {} Hz",
@@ -61,6 +77,9 @@ fn main() -> eyre::Result<()> {
     );
     if let Some(d) = &detector {
         eprintln!("robot-camera-sim: sending detections from {}", d.model_name());
+    }
+    if let Some((a, b)) = drop {
+        eprintln!("robot-camera-sim: injecting a drop: no frame from {a:.1} s to {b:.1} s");
     }
     let (mut node, mut events) = DoraNode::init_from_env()?;
     let mut counters = Counters::new("robot-camera-sim");
@@ -78,6 +97,10 @@ fn main() -> eyre::Result<()> {
             counters.event("frame-dropped-behind");
         }
         let (index, t) = (tick.index, tick.t);
+        if drop.is_some_and(|(a, b)| t >= a && t < b) {
+            counters.event("frame-dropped-injected");
+            continue;
+        }
         let (color, depth, info) = s.robot_messages(index, t, host_now()).map_err(|e| eyre!(e))?;
         send(&mut node, &mut counters, "color", &color)?;
         send(&mut node, &mut counters, "depth", &depth)?;
