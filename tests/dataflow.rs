@@ -12,13 +12,19 @@ use eyerac_system_tests::{edges, repo_root, run_dataflow};
 /// default's fixed loopback port (50120): one at a time.
 static PUPIL_PORT: std::sync::Mutex<()> = std::sync::Mutex::new(());
 
+/// The embedded default's node executables, built (the operator libraries
+/// come with the workspace build).
+fn embedded_binaries() {
+    for bin in ["eyerac-pupil-capture-sim", "eyerac-pupil-source", "eyerac-monitor", "eyerac-robot-camera-sim", "eyerac-localizer", "eyerac-robot-sim", "eyerac-feedback"] {
+        eyerac_system_tests::binary(bin);
+    }
+}
+
 #[test]
 fn embedded_default_moves_data_across_every_edge() {
     let _port = PUPIL_PORT.lock().unwrap_or_else(|e| e.into_inner());
     let root = repo_root();
-    for bin in ["eyerac-pupil-capture-sim", "eyerac-pupil-source", "eyerac-monitor", "eyerac-robot-camera-sim", "eyerac-localizer", "eyerac-robot-sim", "eyerac-feedback"] {
-        eyerac_system_tests::binary(bin);
-    }
+    embedded_binaries();
     let report = std::env::temp_dir().join(format!("eyerac-monitor-{}.json", std::process::id()));
     let rrd = std::env::temp_dir().join(format!("eyerac-live-view-{}.rrd", std::process::id()));
     let wav = std::env::temp_dir().join(format!("eyerac-feedback-embedded-{}.wav", std::process::id()));
@@ -231,9 +237,7 @@ fn the_distributed_variant_is_the_embedded_default_placed_on_two_machines() {
 #[test]
 fn the_arm_halts_when_the_gaze_cursor_goes_silent_during_a_task() {
     let _port = PUPIL_PORT.lock().unwrap_or_else(|e| e.into_inner());
-    for bin in ["eyerac-pupil-capture-sim", "eyerac-pupil-source", "eyerac-monitor", "eyerac-robot-camera-sim", "eyerac-localizer", "eyerac-robot-sim", "eyerac-feedback"] {
-        eyerac_system_tests::binary(bin);
-    }
+    embedded_binaries();
     let wav = std::env::temp_dir().join(format!("eyerac-feedback-deadman-{}.wav", std::process::id()));
     let stop = [eyerac_system_tests::Action { at: Duration::from_secs(25), prepare: None, args: &["node", "stop", "gaze-cursor"] }];
     let (run, done) = eyerac_system_tests::run_on_daemons(
@@ -268,9 +272,7 @@ fn the_arm_halts_when_the_gaze_cursor_goes_silent_during_a_task() {
 #[test]
 fn a_crashed_localizer_comes_back_alone_and_the_chain_works_again() {
     let _port = PUPIL_PORT.lock().unwrap_or_else(|e| e.into_inner());
-    for bin in ["eyerac-pupil-capture-sim", "eyerac-pupil-source", "eyerac-monitor", "eyerac-robot-camera-sim", "eyerac-localizer", "eyerac-robot-sim", "eyerac-feedback"] {
-        eyerac_system_tests::binary(bin);
-    }
+    embedded_binaries();
     let wav = std::env::temp_dir().join(format!("eyerac-feedback-crash-{}.wav", std::process::id()));
     let kill = || {
         let st = std::process::Command::new("pkill").args(["-KILL", "-f", "target/release/eyerac-localizer"]).status().expect("pkill");

@@ -52,6 +52,23 @@ fn one_dataflow_at_a_time() -> std::sync::MutexGuard<'static, ()> {
     DATAFLOW.lock().unwrap_or_else(|e| e.into_inner())
 }
 
+/// `eyerac-eval run` of one scenario for one selection, the arm taking
+/// 20 s over each task: the records of the run, and their text.
+fn run_one_look(scenario: &str, slug: &str) -> (Vec<serde_json::Value>, String) {
+    let out = std::env::temp_dir().join(format!("eyerac-{slug}-{}", std::process::id()));
+    std::fs::create_dir_all(&out).unwrap();
+    let st = Command::new(binary("eyerac-eval"))
+        .current_dir(repo_root())
+        .args(["run", scenario, "--selections", "1", "--robot-task-s", "20", "--out"])
+        .arg(&out)
+        .status()
+        .expect("eyerac-eval runs");
+    assert!(st.success());
+    let text = std::fs::read_to_string(out.join(format!("{slug}.records.jsonl"))).unwrap();
+    std::fs::remove_dir_all(&out).unwrap();
+    (text.lines().map(|l| serde_json::from_str(l).unwrap()).collect(), text)
+}
+
 fn eval(args: &[&str], out: &std::path::Path) -> String {
     let o = Command::new(binary("eyerac-eval")).args(args).arg("--selections").arg(N.to_string()).arg("--out").arg(out).current_dir(repo_root()).output().unwrap();
     let text = format!("{}{}", String::from_utf8_lossy(&o.stdout), String::from_utf8_lossy(&o.stderr));
@@ -135,17 +152,7 @@ fn random_scenes_smoke_sends_nothing_wrong_and_writes_its_summary() {
 #[test]
 fn a_stop_look_through_the_dataflow_halts_the_running_goal() {
     let _dataflow = one_dataflow_at_a_time();
-    let out = std::env::temp_dir().join(format!("eyerac-stop-{}", std::process::id()));
-    std::fs::create_dir_all(&out).unwrap();
-    let st = Command::new(binary("eyerac-eval"))
-        .current_dir(repo_root())
-        .args(["run", "scenarios/stop.yml", "--selections", "1", "--robot-task-s", "20", "--out"])
-        .arg(&out)
-        .status()
-        .expect("eyerac-eval runs");
-    assert!(st.success());
-    let text = std::fs::read_to_string(out.join("stop.records.jsonl")).unwrap();
-    let recs: Vec<serde_json::Value> = text.lines().map(|l| serde_json::from_str(l).unwrap()).collect();
+    let (recs, text) = run_one_look("scenarios/stop.yml", "stop");
     let goals: Vec<&serde_json::Value> = recs.iter().filter(|r| r["kind"] == "goal").collect();
     assert_eq!(goals.len(), 1, "{text}");
     let goal_id = format!("selection-{}", goals[0]["selection_id"]);
@@ -162,7 +169,6 @@ fn a_stop_look_through_the_dataflow_halts_the_running_goal() {
     assert!(canceled - executing < 15.0, "halted {:.1} s after it started, of its 20 s", canceled - executing);
     let msg = recs.iter().find(|r| r["kind"] == "status" && r["status"] == "canceled").unwrap()["message"].as_str().unwrap().to_string();
     assert!(msg.contains("stop pictogram"), "{msg}");
-    std::fs::remove_dir_all(&out).unwrap();
 }
 
 /// The stop that needs no card, through the real dataflow: a look at the
@@ -173,17 +179,7 @@ fn a_stop_look_through_the_dataflow_halts_the_running_goal() {
 #[test]
 fn eyes_shut_through_the_dataflow_halt_the_running_goal() {
     let _dataflow = one_dataflow_at_a_time();
-    let out = std::env::temp_dir().join(format!("eyerac-eyes-closed-{}", std::process::id()));
-    std::fs::create_dir_all(&out).unwrap();
-    let st = Command::new(binary("eyerac-eval"))
-        .current_dir(repo_root())
-        .args(["run", "scenarios/eyes-closed.yml", "--selections", "1", "--robot-task-s", "20", "--out"])
-        .arg(&out)
-        .status()
-        .expect("eyerac-eval runs");
-    assert!(st.success());
-    let text = std::fs::read_to_string(out.join("eyes-closed.records.jsonl")).unwrap();
-    let recs: Vec<serde_json::Value> = text.lines().map(|l| serde_json::from_str(l).unwrap()).collect();
+    let (recs, text) = run_one_look("scenarios/eyes-closed.yml", "eyes-closed");
     let goals: Vec<&serde_json::Value> = recs.iter().filter(|r| r["kind"] == "goal").collect();
     assert_eq!(goals.len(), 1, "{text}");
     assert_eq!(goals[0]["task"], "drink");
@@ -197,7 +193,6 @@ fn eyes_shut_through_the_dataflow_halt_the_running_goal() {
     let cancel = statuses.iter().find(|s| s.1 == "canceled").unwrap_or_else(|| panic!("never cancelled: {text}"));
     assert_eq!(cancel.0, goal_id);
     assert!(cancel.2.contains("eyes closed"), "{cancel:?}");
-    std::fs::remove_dir_all(&out).unwrap();
 }
 
 /// The fault matrix's short version (`eyerac-eval faults`; the whole one
