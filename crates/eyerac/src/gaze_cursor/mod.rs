@@ -728,8 +728,7 @@ impl GazeCursor {
         let timeout = self.cfg.stop_path_timeout_s;
         let mut out = Vec::new();
         for (kind, part) in self.supervision.changes(now, timeout) {
-            let text = if kind == CueKind::Fault { part.lost_text() } else { part.back_text() };
-            out.push(self.cue(kind, "", text, 0, now));
+            out.push(self.cue(kind, "", part.cue_text(kind), 0, now));
             // An arm that went silent and is back may have restarted and
             // forgotten the goal (it will never report it done): the goal
             // is cancelled, the user told to look again.

@@ -67,6 +67,11 @@ impl Part {
             Part::Arm => "arm not responding",
         }
     }
+    /// What the user is told: its loss for a `fault` cue, else its return.
+    pub fn cue_text(self, kind: CueKind) -> &'static str {
+        if kind == CueKind::Fault { self.lost_text() } else { self.back_text() }
+    }
+
     pub fn back_text(self) -> &'static str {
         match self {
             Part::EyeTracker => "eye tracker back",
@@ -191,7 +196,7 @@ mod tests {
     use super::*;
 
     fn texts(changes: Vec<(CueKind, Part)>) -> Vec<(CueKind, &'static str)> {
-        changes.into_iter().map(|(k, p)| (k, if k == CueKind::Fault { p.lost_text() } else { p.back_text() })).collect()
+        changes.into_iter().map(|(k, p)| (k, p.cue_text(k))).collect()
     }
 
     #[test]
