@@ -50,9 +50,10 @@ fn gaze_cursor_operator_selects_once_per_look_and_follows_the_goal() {
 /// A selection nobody answers (a matcher or robot that never replies)
 /// through dora: the gaze cursor beats for its goal while it waits, and
 /// at the answer timeout (2 s here) sends a GoalCancel for that very goal
-/// at once and stops beating.
+/// at once and stops beating. A goal it never started, reported running,
+/// is cancelled by its id.
 #[test]
-fn an_unanswered_selection_is_cancelled_across_dora_at_its_answer_timeout() {
+fn an_unanswered_selection_and_a_goal_it_never_started_are_cancelled_across_dora() {
     eyerac_system_tests::binary("eyerac-test-cursor-driver");
     let wav = std::env::temp_dir().join(format!("eyerac-feedback-silent-{}.wav", std::process::id()));
     let run = run_dataflow("tests/dataflows/gaze-cursor.yml", Duration::from_secs(8), &[("DRIVER_SILENT", "1"), ("GAZE_ANSWER_TIMEOUT_S", "2"), ("FEEDBACK_WAV", wav.to_str().unwrap())]);
@@ -65,11 +66,13 @@ fn an_unanswered_selection_is_cancelled_across_dora_at_its_answer_timeout() {
     let mut w = selections[0].split_whitespace();
     let (at, id): (f64, u64) = (w.next().unwrap().parse().unwrap(), w.next().unwrap().parse().unwrap());
     let cancels = run.tagged("CURSOR_DRIVER_CANCEL ");
-    assert_eq!(cancels.len(), 1, "{}", run.output);
-    let c: Vec<&str> = cancels[0].splitn(3, ' ').collect();
+    assert_eq!(cancels.len(), 2, "{}", run.output);
+    let foreign: Vec<&str> = cancels[0].splitn(3, ' ').collect();
+    assert_eq!((foreign[1], foreign[2]), ("selection-999", "not started by this gaze cursor"), "{cancels:?}");
+    let c: Vec<&str> = cancels[1].splitn(3, ' ').collect();
     let cancelled_at: f64 = c[0].parse().unwrap();
     assert_eq!(c[1], eyerac::schema::goal_id_for(id), "the cancel names the selection's goal");
-    assert!(c[2].contains("no answer"), "{}", cancels[0]);
+    assert!(c[2].contains("no answer"), "{}", cancels[1]);
     assert!((cancelled_at - at - 2.0).abs() < 0.5, "cancelled {:.2} s after the selection", cancelled_at - at);
     let beats: Vec<f64> = run.tagged("CURSOR_DRIVER_HEARTBEAT ").iter().filter(|b| b.ends_with(&eyerac::schema::goal_id_for(id))).map(|b| b.split(' ').next().unwrap().parse().unwrap()).collect();
     assert!(beats.len() >= 10, "it beat while it waited: {beats:?}");

@@ -6,7 +6,9 @@
 //! EYERAC_SUMMARY. With DRIVER_REPEAT_S the script repeats with that period
 //! (new fixation ids each time), for runs that outlast it (hot swap).
 //! With DRIVER_SILENT=1 it answers no selection (a matcher or robot that
-//! never replies) and prints the cursor's cancels and heartbeats.
+//! never replies), reports at 0.5 s a goal the cursor never started as
+//! executing (`selection-999`: another sender's), and prints the cursor's
+//! cancels and heartbeats.
 
 use arrow_buffer::Buffer;
 use dora_node_api::dora_core::config::DataId;
@@ -52,6 +54,7 @@ fn main() -> eyre::Result<()> {
     let t0 = host_now();
     let period: Option<f64> = std::env::var("DRIVER_REPEAT_S").ok().and_then(|s| s.parse().ok()).filter(|p: &f64| *p >= 4.0);
     let silent = std::env::var("DRIVER_SILENT").is_ok_and(|v| v == "1");
+    let mut foreign_sent = false;
     let send = |node: &mut DoraNode, counters: &mut Counters, id: &str, a| -> eyre::Result<()> {
         node.send_output(DataId::from(id.to_string()), MetadataParameters::default(), a)?;
         counters.sent(id);
@@ -65,6 +68,11 @@ fn main() -> eyre::Result<()> {
                 match id.as_str() {
                     "tick" => {
                         let t = now - t0;
+                        if silent && !foreign_sent && t >= 0.5 {
+                            let g = GoalStatus { goal_id: "selection-999".into(), status: GoalState::Executing, message: "someone else's".into(), timestamp: now };
+                            send(&mut node, &mut counters, "goal_status", g.to_arrow())?;
+                            foreign_sent = true;
+                        }
                         let f = FrameRef { camera_id: "world".into(), frame_index: frame, timestamp: now - PUPIL_OFFSET, host_timestamp: now };
                         let pixels: Vec<u8> = (0..(W * H * 3) as usize).map(|i| (i % 253) as u8).collect();
                         let img = Image { width: W, height: H, encoding: "bgr8".into(), data: Buffer::from_vec(pixels), frame: f.clone() };
