@@ -810,7 +810,7 @@ fn decide(cfg: &MatcherConfig, cutout: &Cutout, allowed: &[String], robot: &Robo
     if !cfg.in_the_wild {
         return Ok(Decision::reject(why, Some(MatchMethod::Comparative)));
     }
-    let d = in_the_wild(cfg, cutout, robot, dets, exclude)?;
+    let d = in_the_wild(cfg, cutout, allowed, robot, dets, exclude)?;
     Ok(match d.object {
         Ok(_) => d,
         Err(e) => Decision { object: Err(format!("{why}; in the wild: {e}")), ..d },
@@ -1099,6 +1099,47 @@ fn with_matches(cfg: &MatcherConfig, cutout: &Cutout, robot: &RobotView, dets: &
     })
 }
 
+/// A card decision for a box whose class the task does not take, held to
+/// the comparative rule: the cutout's features verified on that box, off
+/// the card too. The same card sits on several objects; the one the robot
+/// sees may be on another object than the one looked at (a box the task
+/// takes, refused), and only the object's own features tell.
+fn object_confirms(cfg: &MatcherConfig, cutout: &Cutout, robot: &RobotView, dets: &Detections, i: usize, d: Decision) -> Result<Decision, String> {
+    let crop = robot.crop(cfg, &dets.boxes[i])?;
+    let (good, inliers, on_object, h) = match crop.as_ref() {
+        Some((f, x0, y0)) => {
+            let good = ratio_matches(cfg.matcher, cfg.detector, &cutout.features, f, cfg.ratio)?;
+            let (a, b) = pairs(&cutout.features, f, &good, *x0, *y0)?;
+            let (inliers, on_object, h) = verify(cfg, cutout, &a, &b)?;
+            (good.len(), inliers, on_object, h)
+        }
+        None => (0, 0, 0, None),
+    };
+    if cfg.verification != Verification::None && passes(cfg, cutout, good, inliers, on_object) {
+        // The cutout shows the card's neighbours too: matches on one of
+        // them place the card off it.
+        return Ok(match card_owned_by(cutout, h.as_ref(), dets, i) {
+            Ok(()) => Decision { inliers: inliers as u32, ..d },
+            Err(e) => Decision {
+                object: Err(format!("the card found by its frame is on a {} (box {i}), which the task does not take while boxes it takes are in view; its own features: {e}", dets.boxes[i].label)),
+                card: None,
+                ..d
+            },
+        });
+    }
+    Ok(Decision {
+        object: Err(format!(
+            "the card found by its frame is on a {} (box {i}), which the task does not take while boxes it takes are in view, and the object's own features do not confirm it: {good} matches, {inliers} inliers, {on_object} off the pictogram (need {}, {}, {})",
+            dets.boxes[i].label,
+            cfg.min_matches,
+            min_inliers(cfg, cutout),
+            cfg.min_object_inliers
+        )),
+        card: None,
+        ..d
+    })
+}
+
 /// Box `b` grown to hold its card (robot corners), where one was found.
 fn card_region(b: &BoundingBox, card: Option<&[[f32; 2]; 4]>) -> BoundingBox {
     let Some(q) = card else { return b.clone() };
@@ -1107,12 +1148,20 @@ fn card_region(b: &BoundingBox, card: Option<&[[f32; 2]; 4]>) -> BoundingBox {
     BoundingBox { x: x0, y: y0, width: x1 - x0, height: y1 - y0, ..b.clone() }
 }
 
-fn in_the_wild(cfg: &MatcherConfig, cutout: &Cutout, robot: &RobotView, dets: &Detections, exclude: Option<usize>) -> Result<Decision, String> {
+fn in_the_wild(cfg: &MatcherConfig, cutout: &Cutout, allowed: &[String], robot: &RobotView, dets: &Detections, exclude: Option<usize>) -> Result<Decision, String> {
     let method = Some(MatchMethod::InTheWild);
     // Any box may carry the card: the detector may have named its object
     // wrongly (the reason for going in the wild).
     if let Some(d) = by_card(cfg, cutout, robot, dets, &all_boxes(dets, exclude), method)? {
-        return with_matches(cfg, cutout, robot, dets, d);
+        let d = with_matches(cfg, cutout, robot, dets, d)?;
+        // Where boxes the task takes are in view (and comparative refused
+        // them), the card on a box it does not take may be the same card on
+        // another object than the one looked at: its object must agree too.
+        let takes_one_in_view = !candidates(dets, allowed, exclude).is_empty();
+        return match d.object {
+            Ok(i) if takes_one_in_view && !allowed.contains(&dets.boxes[i].label) => object_confirms(cfg, cutout, robot, dets, i, d),
+            _ => Ok(d),
+        };
     }
     let f = frame_features(cfg, &robot.gray)?;
     let good = ratio_matches(cfg.matcher, cfg.detector, &cutout.features, &f, cfg.ratio)?;

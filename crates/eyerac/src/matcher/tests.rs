@@ -859,3 +859,42 @@ fn every_catalog_pictogram_is_told_apart_from_every_other_by_its_face() {
     }
     assert!(worst_other.0 < cfg.card_min_face - 0.05, "{} and {} correlate at {:.2}", worst_other.1, worst_other.2, worst_other.0);
 }
+
+#[test]
+fn a_card_on_a_box_the_task_does_not_take_needs_its_object_to_agree_where_one_it_takes_is_in_view() {
+    // The same card on two objects, one the task takes: where comparative
+    // matching refuses the box the task takes, the card found in the wild
+    // on a box it does not take may be the same card on another object
+    // (a false send found by the random-scene benchmark:
+    // scenarios/regressions/card-on-an-object-its-task-does-not-take.yml).
+    let cfg = MatcherConfig::default();
+    let (robot, looks) = su_case("scenarios/su1.yml", 1);
+    let look = &looks[0];
+    assert_eq!(look.object_id, "cup-1");
+    let c = cutout_of_image(&cfg, &look.cutout, Some(&look.card)).unwrap();
+    let cup = robot.object_ids.iter().position(|id| id == "cup-1").unwrap();
+    let bottle = robot.object_ids.iter().position(|id| id == "bottle-1").unwrap();
+    // The gate itself: the cup's card decision moved to the bottle's box
+    // is refused, the bottle's own features being no cup's.
+    let view = RobotView::of(&robot.frames[0]).unwrap();
+    let chosen = Decision { object: Ok(bottle), method: Some(MatchMethod::InTheWild), good_matches: 5, inliers: 0, score: 0.95, card: None };
+    let why = object_confirms(&cfg, &c, &view, &robot.detections, bottle, chosen).unwrap().object.unwrap_err();
+    assert!(why.contains("which the task does not take") && why.contains("bottle"), "{why}");
+    // Wired in: the cup detected as a book (drink does not take books).
+    let mut dets = robot.detections.clone();
+    let cup_class = dets.class_ids[cup];
+    dets.boxes[cup].label = "book".into();
+    dets.class_ids[cup] = u32::MAX;
+    // No box drink takes in view: the card decides in the wild, as in SU2.
+    let d = find_object(&cfg, &c, &look.allowed, &robot.frames[0], &dets, None).unwrap();
+    assert_eq!((d.object.clone(), d.method), (Ok(cup), Some(MatchMethod::InTheWild)), "{d:?}");
+    // A cup box in view that comparative refuses (on the bare wall): the
+    // card on the "book" is sent only where the book's own features agree.
+    dets.boxes.push(bbox("cup", 4.0, 4.0, 40.0, 40.0));
+    dets.class_ids.push(cup_class);
+    let d = find_object(&cfg, &c, &look.allowed, &robot.frames[0], &dets, None).unwrap();
+    match &d.object {
+        Ok(i) => assert!(*i == cup && d.inliers as usize >= cfg.surround_min_inliers, "{d:?}"),
+        Err(why) => assert!(why.contains("which the task does not take"), "{why}"),
+    }
+}

@@ -14,7 +14,7 @@ use rand_chacha::ChaCha8Rng;
 
 use super::export::random_scene_with;
 use super::spec::{ArmSpec, GazeSpec, HeadSpec, Look, ObjectLibrary, PoseSpec, RobotView, ScenarioSpec, SceneSpec, UserView};
-use crate::catalog::{Action, Catalog};
+use crate::catalog::{Action, Catalog, Task};
 
 /// The hand-eye calibration of the rig's scenarios (SU1).
 const HAND_EYE: PoseSpec = PoseSpec { translation: [0.0, 0.032, 0.058], rpy_deg: [0.0, 0.0, -90.0] };
@@ -34,23 +34,39 @@ pub fn random_case(seed: u64, templates: &[SceneSpec], lib: &ObjectLibrary, cata
     let mut scene = random_scene_with(&mut rng, templates, lib, catalog, photos, 3..=8);
     // Dim to bright: the light and the cameras' gain spread further.
     scene.lighting.gain *= rng.random_range(0.55..1.25);
-    let tasks: Vec<&str> = catalog.tasks.iter().filter(|t| t.action == Action::Task).map(|t| t.name.as_str()).collect();
-    // Cards name tasks the robot does (a stop card is not a selection).
+    // Cards name tasks the robot does (a stop card is not a selection) on
+    // one object (a task that also needs a second look is not scripted),
+    // and, as a user sticks them, a task that takes its object: "drink" on
+    // a cup, never "eat" on a bottle.
+    let tasks: Vec<&Task> = catalog.tasks.iter().filter(|t| t.action == Action::Task && t.secondary.is_none()).collect();
     for o in &mut scene.objects {
+        let class = lib.types.get(&o.kind).map(|t| t.class.as_str()).unwrap_or_default();
+        let takes: Vec<&str> = tasks.iter().filter(|t| t.objects.iter().any(|c| c == class)).map(|t| t.name.as_str()).collect();
         if let Some(p) = &mut o.pictogram
-            && !tasks.contains(&p.task.as_str())
+            && !takes.contains(&p.task.as_str())
         {
-            p.task = tasks.choose(&mut rng).expect("a catalog has tasks").to_string();
+            match takes.choose(&mut rng) {
+                Some(t) => p.task = t.to_string(),
+                None => o.pictogram = None,
+            }
         }
     }
-    if scene.objects.iter().all(|o| o.pictogram.is_none())
-        && let Some(o) = scene.objects.first_mut()
-    {
-        o.pictogram = Some(super::spec::PictogramPlacement { task: tasks[0].into(), size: 0.05, facing_deg: 180.0, height: None, tilt_deg: 0.0 });
+    // One card at least: on the first object some task takes.
+    if scene.objects.iter().all(|o| o.pictogram.is_none()) {
+        let first = scene.objects.iter_mut().find_map(|o| {
+            let class = lib.types.get(&o.kind).map(|t| t.class.clone()).unwrap_or_default();
+            tasks.iter().find(|t| t.objects.contains(&class)).map(|t| (o, t.name.clone()))
+        });
+        if let Some((o, task)) = first {
+            o.pictogram = Some(super::spec::PictogramPlacement { task, size: 0.05, facing_deg: 180.0, height: None, tilt_deg: 0.0 });
+        }
     }
-    // Often two cards of one task: the matcher must tell their objects apart.
+    // Often two cards of one task (on objects it takes): the matcher must
+    // tell their objects apart.
     let carded: Vec<usize> = (0..scene.objects.len()).filter(|&i| scene.objects[i].pictogram.is_some()).collect();
-    if carded.len() >= 2 && rng.random_bool(0.4) {
+    let class_of = |i: usize| lib.types.get(&scene.objects[i].kind).map(|t| t.class.clone()).unwrap_or_default();
+    let shared = carded.len() >= 2 && catalog.task(&scene.objects[carded[0]].pictogram.as_ref().expect("carded").task).is_some_and(|t| t.objects.contains(&class_of(carded[1])));
+    if shared && rng.random_bool(0.4) {
         let task = scene.objects[carded[0]].pictogram.as_ref().map(|p| p.task.clone()).expect("carded");
         if let Some(p) = &mut scene.objects[carded[1]].pictogram {
             p.task = task;

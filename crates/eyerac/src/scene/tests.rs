@@ -455,13 +455,26 @@ fn a_random_case_is_written_as_files_that_load_as_a_scenario_and_the_same_seed_g
         assert!((3..=8).contains(&c.user_scene.objects.len()), "{} objects", c.user_scene.objects.len());
         assert!(s.spec.gaze.looks.iter().any(|l| l.target.starts_with("pictogram:")));
         assert_eq!(s.spec.user.scene == s.spec.robot.scene, !other, "the other-table case names another scene");
-        // Cards name tasks the robot does, never the stop pictogram.
+        // Cards name tasks the robot does, never the stop pictogram, each on
+        // an object its task takes, with no second look to script.
         for l in s.spec.gaze.looks.iter().filter_map(|l| l.target.strip_prefix("pictogram:")) {
             let o = c.user_scene.objects.iter().find(|o| o.id == l).unwrap();
-            assert_eq!(cat.task(&o.pictogram.as_ref().unwrap().task).unwrap().action, crate::catalog::Action::Task);
+            let task = cat.task(&o.pictogram.as_ref().unwrap().task).unwrap();
+            assert_eq!(task.action, crate::catalog::Action::Task);
+            assert!(task.objects.contains(&lib.types[&o.kind].class) && task.secondary.is_none(), "{} on a {}", task.name, o.kind);
         }
         texts.push(std::fs::read_to_string(&path).unwrap() + &std::fs::read_to_string(dir.join("user.yml")).unwrap());
     }
     assert_eq!(texts[0], texts[1], "a seed always gives the same case");
     std::fs::remove_dir_all(&base).unwrap();
+    // Over many tables: every card on an object its task takes, and one card at least.
+    for seed in 3_000_000..3_000_040 {
+        let c = random_case(seed, &templates, &lib, &cat, &photos, false, 20);
+        assert!(c.user_scene.objects.iter().any(|o| o.pictogram.is_some()), "seed {seed}: no card");
+        for o in c.user_scene.objects.iter().filter(|o| o.pictogram.is_some()) {
+            let task = cat.task(&o.pictogram.as_ref().unwrap().task).unwrap();
+            assert!(task.objects.contains(&lib.types[&o.kind].class) && task.secondary.is_none(), "seed {seed}: {} on a {}", task.name, o.kind);
+        }
+    }
 }
+
