@@ -144,6 +144,30 @@ fn random_scenes_smoke_sends_nothing_wrong_and_writes_its_summary() {
     std::fs::remove_dir_all(&out).unwrap();
 }
 
+/// The natural-viewing benchmark's smoke version (the full one is an hour
+/// of viewing): two minutes at one table of the tune range. Its summary
+/// names its fields, and the intended selections are told apart from the
+/// rest (at least one intended act, scored).
+#[test]
+fn natural_viewing_smoke_writes_its_summary() {
+    let out = std::env::temp_dir().join(format!("eyerac-natural-viewing-{}", std::process::id()));
+    let st = Command::new(binary("eyerac-eval"))
+        .current_dir(repo_root())
+        .args(["natural-viewing", "--seeds", "natural-viewing-tune", "--scenes", "1", "--minutes", "2", "--out"])
+        .arg(&out)
+        .status()
+        .expect("eyerac-eval runs");
+    assert!(st.success());
+    let s: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(out.join("summary.json")).unwrap()).unwrap();
+    for k in ["viewing_minutes", "unintended_selections_per_10min", "unintended_sends", "intended_selected_pct", "intended_time_to_sent_s_p50", "intended_time_to_sent_s_p95", "selection_rule"] {
+        assert!(s.get(k).is_some(), "summary has {k}: {s}");
+    }
+    assert_eq!(s["scenes"].as_u64(), Some(1), "{s}");
+    assert!(s["viewing_minutes"].as_f64().unwrap() >= 2.0, "{s}");
+    assert!(s["intended_looks"].as_u64().unwrap() >= 2, "{s}");
+    std::fs::remove_dir_all(&out).unwrap();
+}
+
 /// The stop pictogram through the real dataflow (`eyerac-eval run`, the
 /// embedded default under dora): a look at the cup's drink card starts a
 /// goal the arm takes 20 s over; the next look, at the stop card, sends

@@ -26,7 +26,18 @@ use crate::schema::{BoundingBox, GoalState, GoalStatus, MatchResult, Message, Ob
 #[serde(tag = "kind", rename_all = "snake_case")]
 pub enum Record {
     Selection { rx: f64, selection_id: u64, task: String, frame_index: u64, pictogram: [f32; 4], dwell_end_host: f64 },
-    Match { rx: f64, selection_id: u64, role: String, object: Option<[f32; 4]>, reason: String, robot_frame_index: u64, inliers: u32 },
+    /// `method`: comparative or in-the-wild (empty where none applied).
+    Match {
+        rx: f64,
+        selection_id: u64,
+        role: String,
+        object: Option<[f32; 4]>,
+        reason: String,
+        robot_frame_index: u64,
+        inliers: u32,
+        #[serde(default)]
+        method: String,
+    },
     Goal { rx: f64, selection_id: u64, task: String, position: [f64; 3] },
     /// `at`: the sender's own timestamp (the arm's clock for its reports).
     Status {
@@ -37,6 +48,8 @@ pub enum Record {
         #[serde(default)]
         at: f64,
     },
+    /// A cue the gaze cursor gave the user (`cue`: its kind).
+    Cue { rx: f64, cue: String, task: String, text: String, selection_id: u64 },
     /// A GoalCancel on its way to the arm (the fault matrix times stops by
     /// it); `at`: when the gaze cursor made it (its dwell completed).
     Cancel {
@@ -61,6 +74,10 @@ impl Record {
             "match_result" => Self::match_result(&MatchResult::from_arrow(array)?, rx),
             "goal" => Self::goal(&TaskGoal::from_arrow(array)?, rx),
             "goal_status" => Self::status(&GoalStatus::from_arrow(array)?, rx),
+            "cue" => {
+                let c = crate::schema::Cue::from_arrow(array)?;
+                Record::Cue { rx, cue: c.kind.as_str().into(), task: c.task, text: c.text, selection_id: c.selection_id }
+            }
             "cancel" => {
                 let c = crate::schema::GoalCancel::from_arrow(array)?;
                 Record::Cancel { rx, goal_id: c.goal_id, reason: c.reason, at: c.timestamp }
@@ -78,7 +95,7 @@ impl Record {
             Ok((b, _)) => (Some(xywh(b)), String::new()),
             Err(why) => (None, why.clone()),
         };
-        Record::Match { rx, selection_id: m.selection_id, role: m.role.as_str().into(), object, reason, robot_frame_index: m.robot_frame.frame_index, inliers: m.inliers }
+        Record::Match { rx, selection_id: m.selection_id, role: m.role.as_str().into(), object, reason, robot_frame_index: m.robot_frame.frame_index, inliers: m.inliers, method: m.method.map(|k| k.as_str().to_string()).unwrap_or_default() }
     }
 
     pub fn goal(g: &TaskGoal, rx: f64) -> Record {
@@ -105,7 +122,9 @@ pub struct Outcome {
     /// The object under the matched robot box; None when nothing matched
     /// or the box is on no object.
     pub matched: Option<String>,
-    /// The matcher's reason when it rejected; empty otherwise.
+    /// Why it was not sent: the matcher's reason when it rejected, else the
+    /// last status message of a matched selection that got no goal (the
+    /// localizer's refusal); empty when sent.
     pub rejection: String,
     /// A goal went to the robot.
     pub sent: bool,
@@ -191,15 +210,18 @@ pub fn score(s: &Scenario, records: &[Record], clocks: Clocks, mut user_truth: i
             let o = s.robot_truth(0, 0.0).objects.into_iter().find(|o| &o.id == m)?;
             Some(((p[0] - o.position[0]).powi(2) + (p[1] - o.position[1]).powi(2) + (p[2] - o.position[2]).powi(2)).sqrt() * 1e3)
         });
-        let final_status = records
+        let (final_status, final_message) = records
             .iter()
             .filter_map(|st| match st {
-                Record::Status { goal_id, status, .. } if selection_of_goal(goal_id) == Some(id) => Some(status.clone()),
+                Record::Status { goal_id, status, message, .. } if selection_of_goal(goal_id) == Some(id) => Some((status.clone(), message.clone())),
                 _ => None,
             })
             .last()
             .unwrap_or_default();
         let sent = goal.is_some();
+        if !sent && rejection.is_empty() && matched.is_some() && !final_message.is_empty() {
+            rejection = format!("{NOT_SENT}{final_message}");
+        }
         // Ids name objects within a scene: where the robot sees another
         // table (SU3), no robot box is the user's object.
         let same_scene = s.spec.user.scene == s.spec.robot.scene;
@@ -258,11 +280,17 @@ pub fn first_selections(records: &[Record], n: usize) -> Vec<Record> {
         .collect()
 }
 
+/// How a matched selection's refusal behind the matcher begins.
+const NOT_SENT: &str = "matched, not sent: ";
+
 /// A rejection's kind: the reason up to its details, figures as `n`; a
 /// comparative rejection followed by the in-the-wild one keeps both.
 fn rejection_kind(reason: &str) -> String {
     if let Some((comparative, wild)) = reason.split_once("; in the wild: ") {
         return format!("{}; in the wild: {}", rejection_kind(comparative), rejection_kind(wild));
+    }
+    if let Some(why) = reason.strip_prefix(NOT_SENT) {
+        return format!("{NOT_SENT}{}", rejection_kind(why));
     }
     let head = reason.split([':', '(', ';']).next().unwrap_or_default().trim();
     let mut out = String::new();
@@ -370,6 +398,7 @@ pub const PAPER_TABLE4: [(&str, usize, f64, f64); 4] = [("SU1", 74, 47.3, 97.1),
 
 pub mod detector;
 pub mod in_process;
+pub mod natural_viewing;
 
 #[cfg(test)]
 mod tests;

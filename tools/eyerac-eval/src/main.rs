@@ -9,6 +9,7 @@
 
 mod faults;
 mod inproc;
+mod natural_viewing;
 mod plot;
 mod procs;
 mod random_scenes;
@@ -140,6 +141,35 @@ enum Cmd {
         #[arg(long, default_value = "config/seeds.yml")]
         registry: PathBuf,
         #[arg(long, default_value = "reports/random-scenes")]
+        out: PathBuf,
+    },
+    /// Looking is not commanding (the "Midas touch"): generated tables
+    /// viewed by a person who just looks around and now and then selects on
+    /// purpose (in process, scene-truth detectors); what just looking
+    /// selected and sent per 10 minutes, and how the intended selections
+    /// fared, into OUT/summary.json, OUT/scenes.csv and OUT/unintended.csv.
+    NaturalViewing {
+        /// Seed range of config/seeds.yml: natural-viewing-tune to tune on,
+        /// natural-viewing-report for the figures (nothing is fitted there).
+        #[arg(long, default_value = "natural-viewing-report")]
+        seeds: String,
+        #[arg(long, default_value_t = 6)]
+        scenes: u64,
+        /// Minutes of viewing per table.
+        #[arg(long, default_value_t = 10.0)]
+        minutes: f64,
+        /// An intended selection about this often, s.
+        #[arg(long, default_value_t = 34.0)]
+        intended_every_s: f64,
+        #[arg(long, default_value_t = 10.0)]
+        fps: f64,
+        #[arg(long, default_value = "config/seeds.yml")]
+        registry: PathBuf,
+        /// `NODE:KEY=VALUE`: a setting for a node's `env:` (e.g.
+        /// `gaze-cursor:GAZE_SELECTION_RULE=dwell`), for comparing rules.
+        #[arg(long = "env")]
+        envs: Vec<String>,
+        #[arg(long, default_value = "reports/midas")]
         out: PathBuf,
     },
     /// Write the report folder from the cases saved there.
@@ -736,6 +766,12 @@ fn main() -> eyre::Result<()> {
             std::fs::create_dir_all(&out)?;
             let out = out.canonicalize()?;
             random_scenes::run_all(&random_scenes::Plan { root: &root, registry: &root.join(registry), range: &seeds, scenes, other_tables, selections, fps, out: &out })
+        }
+        Cmd::NaturalViewing { seeds, scenes, minutes, intended_every_s, fps, registry, envs, out } => {
+            std::fs::create_dir_all(&out)?;
+            let out = out.canonicalize()?;
+            let envs = parse_envs(&envs)?;
+            natural_viewing::run_all(&natural_viewing::Plan { root: &root, registry: &root.join(registry), range: &seeds, scenes, minutes_per_scene: minutes, intended_every_s, fps, envs: &envs, out: &out })
         }
         Cmd::Faults { scenario, nodes, robot_task_s, out } => {
             std::fs::create_dir_all(&out)?;

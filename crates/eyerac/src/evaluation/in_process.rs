@@ -1,6 +1,6 @@
 //! The chain without dora: the library code the nodes and operators run —
 //! the Capture simulator's gaze script and fixation detector, the Pupil
-//! source's fixation message, the simulated detectors, gaze cursor,
+//! source's fixation and gaze messages, the simulated detectors, gaze cursor,
 //! matcher, localizer, reference arm — stepped on a simulated clock, one
 //! world frame at a time, every message handed on at once. It records the
 //! decision messages as the dataflow's recorder does, so [`super::score`]
@@ -16,7 +16,7 @@ use crate::pupil::source::fixation_message;
 use crate::robot::{ArmConfig, SimArm};
 use crate::scene::detector::SimulatedDetector;
 use crate::scene::scenario::Scenario;
-use crate::schema::{FrameRef, GoalStatus, Image, MatchResult, encoding};
+use crate::schema::{FrameRef, Gaze, GoalStatus, Image, MatchResult, encoding};
 
 use super::{Record, answered};
 
@@ -77,6 +77,9 @@ pub fn run(s: &Scenario, chain: Chain, selections: usize, max_seconds: f64, mut 
             gaze_k += 1;
             if let Some((pos, confidence, _)) = s.gaze(gaze_t, gaze_k) {
                 fixations.push_gaze(gaze_t, pos, confidence);
+                // The Pupil source's gaze output, as the dataflow wires it.
+                let g = Gaze { topic: "gaze.2d.01.".into(), timestamp: gaze_t, host_timestamp: gaze_t, norm_x: pos[0], norm_y: pos[1], confidence };
+                to_cursor.extend(cursor.on_gaze(&g, gaze_t));
             }
             gaze_t += 1.0 / chain.gaze_hz;
         }
@@ -122,7 +125,7 @@ pub fn run(s: &Scenario, chain: Chain, selections: usize, max_seconds: f64, mut 
                     }
                     CursorOutput::Cancel(c) => statuses.extend(arm.on_cancel(&c, t)),
                     CursorOutput::Heartbeat(h) => arm.on_heartbeat(&h, t),
-                    CursorOutput::Cue(_) => {}
+                    CursorOutput::Cue(c) => records.push(Record::Cue { rx: t, cue: c.kind.as_str().into(), task: c.task, text: c.text, selection_id: c.selection_id }),
                 }
             }
             for m in std::mem::take(&mut to_route) {

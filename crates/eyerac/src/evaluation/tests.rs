@@ -46,7 +46,7 @@ fn selection(id: u64, card: [u32; 4], dwell_end: f64) -> Record {
 }
 
 fn matched(id: u64, b: Option<[f32; 4]>, reason: &str, rx: f64) -> Record {
-    Record::Match { rx, selection_id: id, role: "primary".into(), object: b, reason: reason.into(), robot_frame_index: 30, inliers: 12 }
+    Record::Match { rx, selection_id: id, role: "primary".into(), object: b, reason: reason.into(), robot_frame_index: 30, inliers: 12, method: "comparative".into() }
 }
 
 fn goal(id: u64, p: [f64; 3], rx: f64) -> Record {
@@ -180,4 +180,55 @@ fn a_run_is_done_when_its_first_selections_are_answered() {
     let first = first_selections(&done, 2);
     assert_eq!(first.iter().filter(|r| matches!(r, Record::Selection { .. })).count(), 2);
     assert_eq!(first.len(), done.len() - 1);
+}
+
+#[test]
+fn a_matched_selection_the_localizer_refused_says_why_it_was_not_sent() {
+    let s = su("su1");
+    let robot = s.robot_truth(0, 0.0);
+    let o = robot.objects.iter().find(|o| o.id == "cup-1").unwrap();
+    let refused = Record::Status { rx: 10.2, goal_id: crate::schema::goal_id_for(1), status: "aborted".into(), message: "implausible-size: 0.41 m across".into(), at: 10.2 };
+    let records = vec![selection(1, DRINK_CARD, 10.0), matched(1, Some(f4(o.bbox.unwrap())), "", 10.1), refused];
+    let out = score(&s, &records, CLOCKS, user_truth("pictogram:cup-1")).unwrap();
+    assert!(!out[0].sent && out[0].matched.as_deref() == Some("cup-1"), "{:?}", out[0]);
+    assert_eq!(out[0].rejection, "matched, not sent: implausible-size: 0.41 m across");
+    assert_eq!(rejection_kind(&out[0].rejection), "matched, not sent: implausible-size");
+}
+
+#[test]
+fn natural_viewing_tells_an_intended_act_from_a_selection_made_by_just_looking() {
+    use super::natural_viewing::{Intended, judge};
+    let o = |id: u64, t: f64, obj: &str, sent: bool| Outcome {
+        selection_id: id,
+        task: "drink".into(),
+        t,
+        intended: None,
+        selected: Some(obj.into()),
+        matched: None,
+        rejection: String::new(),
+        sent,
+        correct: false,
+        error_mm: None,
+        final_status: String::new(),
+        selection_ms: 0.0,
+        match_ms: None,
+        goal_ms: None,
+        total_ms: None,
+    };
+    let acts = vec![Intended { start_s: 10.0, object_id: "cup".into() }, Intended { start_s: 40.0, object_id: "cup".into() }, Intended { start_s: 80.0, object_id: "lamp".into() }];
+    let outcomes = vec![
+        o(1, 5.0, "cup", true),     // before the act: just looking, sent
+        o(2, 11.2, "cup", true),    // the first act's
+        o(3, 12.0, "cup", false),   // a second selection in the window: unintended
+        o(4, 41.0, "bottle", true), // another card during the second act
+        o(5, 41.5, "cup", true),    // the second act's, but sent too late
+        o(6, 90.0, "lamp", false),  // after the third act's window
+    ];
+    let goals = std::collections::BTreeMap::from([(1, 5.5), (2, 11.9), (4, 41.6), (5, 45.5)]);
+    let j = judge(&acts, &outcomes, &goals, 0.1);
+    assert_eq!((j.intended, j.intended_made, j.intended_sent), (3, 2, 1));
+    assert!((j.time_to_sent_s[0] - 1.9).abs() < 1e-9, "{:?}", j.time_to_sent_s);
+    let ids: Vec<u64> = j.unintended.iter().map(|u| u.selection_id).collect();
+    assert_eq!(ids, vec![1, 3, 4, 6]);
+    assert_eq!(j.unintended_sends(), 2);
 }

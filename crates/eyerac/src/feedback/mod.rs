@@ -35,6 +35,8 @@ pub const TONES: [f32; 8] = [440.0, 554.0, 659.0, 784.0, 988.0, 1175.0, 1319.0, 
 pub fn earcon(kind: CueKind) -> &'static [f32] {
     match kind {
         CueKind::Selected => &[659.0, 988.0],
+        // A question: rises, then holds, as if waiting.
+        CueKind::Confirm => &[659.0, 784.0, 784.0],
         CueKind::SecondarySelected => &[659.0, 988.0, 1319.0],
         CueKind::Sent => &[784.0, 1175.0, 1568.0],
         CueKind::Rejected => &[554.0, 440.0],

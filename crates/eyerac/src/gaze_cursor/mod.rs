@@ -7,7 +7,9 @@
 //! in as `now`. Nothing here blocks or reads a clock itself, so every
 //! behaviour is reproducible in tests.
 //!
-//! State machine: idle → (dwell on a pictogram) → [awaiting secondary] →
+//! State machine: idle → (dwell on a pictogram) → [awaiting confirmation:
+//! the `LookAgain` rule, until the user looks away and back] → [awaiting
+//! secondary] →
 //! pending (selection sent, waiting for the matcher and the robot) → busy
 //! (goal accepted; only the stop pictogram acts) → idle.
 //!
@@ -31,10 +33,50 @@ use supervision::{Part, Supervision};
 /// Heartbeats are sent at most this often (the cursor ticks on every event).
 pub const HEARTBEAT_PERIOD_S: f64 = 0.05;
 
+/// How a dwell on a card becomes a selection.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum SelectionRule {
+    /// The paper's: the dwell alone selects.
+    Dwell,
+    /// The dwell names the task ("drink — look again to confirm"); the
+    /// selection waits until the user looks away and back at the same card
+    /// for `confirm_dwell_s`, within `confirm_window_s`. Looking at a cup
+    /// to see whether it is empty dwells on its card as long as meaning
+    /// it does; looking away and back on purpose is a second, distinct act.
+    LookAgain,
+}
+
+impl SelectionRule {
+    pub const ALL: [SelectionRule; 2] = [Self::Dwell, Self::LookAgain];
+    pub fn as_str(self) -> &'static str {
+        match self {
+            Self::Dwell => "dwell",
+            Self::LookAgain => "look-again",
+        }
+    }
+    pub fn parse(s: &str) -> Option<Self> {
+        Self::ALL.into_iter().find(|r| r.as_str() == s)
+    }
+}
+
 #[derive(Debug, Clone, PartialEq)]
 pub struct CursorConfig {
+    pub selection_rule: SelectionRule,
     /// Dwell needed on one pictogram over one fixation id, seconds.
     pub dwell_s: f64,
+    /// `LookAgain`: the dwell of the look back at the card, s.
+    pub confirm_dwell_s: f64,
+    /// `LookAgain`: the look back must complete within this of the first
+    /// dwell's, s; else nothing is selected ("not confirmed").
+    pub confirm_window_s: f64,
+    /// `LookAgain`: confident gaze this long off the card counts as having
+    /// looked away (with the `gaze` input; a fixation elsewhere always
+    /// does), s. Longer than a saccade's landing, shorter than a look.
+    pub confirm_away_s: f64,
+    /// `LookAgain`: the look back must begin within this of leaving the
+    /// card, s: a look away on purpose is brief, where looking elsewhere
+    /// and coming back later is what just looking does.
+    pub confirm_max_away_s: f64,
     /// Boxes are grown by this many pixels for the hit test (tracker accuracy
     /// of 0.5–0.6° is ≈ 8 px on Pupil Core's world camera).
     pub hit_tolerance_px: f64,
@@ -78,7 +120,12 @@ pub struct CursorConfig {
 impl Default for CursorConfig {
     fn default() -> Self {
         Self {
+            selection_rule: SelectionRule::Dwell,
             dwell_s: 1.0,
+            confirm_dwell_s: 0.5,
+            confirm_window_s: 3.0,
+            confirm_away_s: 0.25,
+            confirm_max_away_s: 1.0,
             hit_tolerance_px: 8.0,
             cutout_scale: 2.0,
             secondary_cutout_share: 0.3,
@@ -102,8 +149,20 @@ impl CursorConfig {
     pub fn from_settings(get: impl Fn(&str) -> Option<String>) -> Result<Self, String> {
         let d = Self::default();
         let f = |key: &str, default: f64| crate::settings::number(&get, key, default);
+        let rule = match get("GAZE_SELECTION_RULE") {
+            None => d.selection_rule,
+            Some(v) => SelectionRule::parse(v.trim()).ok_or_else(|| {
+                let names: Vec<&str> = SelectionRule::ALL.iter().map(|r| r.as_str()).collect();
+                format!("GAZE_SELECTION_RULE={v:?}: expected one of {}", names.join(", "))
+            })?,
+        };
         let cfg = Self {
+            selection_rule: rule,
             dwell_s: f("GAZE_DWELL_S", d.dwell_s)?,
+            confirm_dwell_s: f("GAZE_CONFIRM_DWELL_S", d.confirm_dwell_s)?,
+            confirm_window_s: f("GAZE_CONFIRM_WINDOW_S", d.confirm_window_s)?,
+            confirm_away_s: f("GAZE_CONFIRM_AWAY_S", d.confirm_away_s)?,
+            confirm_max_away_s: f("GAZE_CONFIRM_MAX_AWAY_S", d.confirm_max_away_s)?,
             hit_tolerance_px: f("GAZE_HIT_TOLERANCE_PX", d.hit_tolerance_px)?,
             cutout_scale: f("GAZE_CUTOUT_SCALE", d.cutout_scale)?,
             secondary_cutout_share: f("GAZE_SECONDARY_CUTOUT_SHARE", d.secondary_cutout_share)?,
@@ -202,6 +261,14 @@ struct Draft {
 #[derive(Debug, Clone)]
 enum State {
     Idle,
+    /// `LookAgain`: the dwell named a task; `first` is its run (its cutout
+    /// taken), whether the gaze has since been off that card: a
+    /// fixation elsewhere, or confident gaze outside the card's box for
+    /// `confirm_away_s` since `off_since` (Pupil clock; a look away too
+    /// short to make a fixation, not a blink: shut eyes give no confident
+    /// gaze). `frame_size`: the pixels the card's box is in.
+    /// `left_at`: when the gaze left it (Pupil clock).
+    AwaitingConfirmation { task: Box<Task>, first: Box<Run>, deadline: f64, left_at: Option<f64>, off_since: Option<f64>, frame_size: (u32, u32) },
     AwaitingSecondary { draft: Box<Draft>, deadline: f64 },
     Pending { selection_id: u64, task: String, since: f64 },
     Busy { selection_id: u64, task: String, since: f64 },
@@ -246,7 +313,8 @@ pub struct GazeCursor {
 
 impl GazeCursor {
     pub fn new(cfg: CursorConfig, catalog: Catalog) -> Result<Self, String> {
-        let timeouts = cfg.answer_timeout_s > 0.0 && cfg.busy_timeout_s > 0.0 && cfg.stop_path_timeout_s > 0.0 && cfg.eyes_closed_stop_s >= 0.0;
+        let confirm = cfg.confirm_dwell_s > 0.0 && cfg.confirm_window_s > cfg.confirm_dwell_s && cfg.confirm_away_s > 0.0 && cfg.confirm_max_away_s > cfg.confirm_away_s;
+        let timeouts = confirm && cfg.answer_timeout_s > 0.0 && cfg.busy_timeout_s > 0.0 && cfg.stop_path_timeout_s > 0.0 && cfg.eyes_closed_stop_s >= 0.0;
         if !(cfg.dwell_s > 0.0 && cfg.cutout_scale >= 0.0 && cfg.hit_tolerance_px >= 0.0 && cfg.frame_buffer > 0 && cfg.cutout_at > 0.0 && cfg.cutout_at <= 1.0 && timeouts) {
             return Err(format!("invalid gaze-cursor configuration {cfg:?}"));
         }
@@ -273,10 +341,12 @@ impl GazeCursor {
         &self.cfg
     }
 
-    /// idle, awaiting-secondary, pending or busy (for the live view).
+    /// idle, awaiting-confirmation, awaiting-secondary, pending or busy
+    /// (for the live view).
     pub fn state_name(&self) -> &'static str {
         match self.state {
             State::Idle => "idle",
+            State::AwaitingConfirmation { .. } => "awaiting-confirmation",
             State::AwaitingSecondary { .. } => "awaiting-secondary",
             State::Pending { .. } => "pending",
             State::Busy { .. } => "busy",
@@ -361,6 +431,23 @@ impl GazeCursor {
             return Vec::new();
         }
         self.supervision.on_gaze(g.confidence, self.cfg.min_confidence, now);
+        if g.confidence >= self.cfg.min_confidence && g.norm_x.is_finite() && g.norm_y.is_finite() {
+            let away_s = self.cfg.confirm_away_s;
+            let tol = self.cfg.hit_tolerance_px;
+            if let State::AwaitingConfirmation { first, left_at, off_since, frame_size: (w, h), .. } = &mut self.state
+                && let Target::Pictogram { bbox, .. } = &first.target
+            {
+                let (x, y) = norm_to_px(g.norm_x, g.norm_y, *w, *h);
+                if inside(bbox, x, y, tol) {
+                    *off_since = None;
+                } else {
+                    let since = *off_since.get_or_insert(g.timestamp);
+                    if left_at.is_none() && g.timestamp - since >= away_s {
+                        *left_at = Some(since);
+                    }
+                }
+            }
+        }
         Vec::new()
     }
 
@@ -430,6 +517,10 @@ impl GazeCursor {
                 self.run.as_mut().expect("set above").taken = Some(t);
             }
         }
+        if let Some(confirmed) = self.look_again(f, now) {
+            out.extend(confirmed);
+            return out;
+        }
         let r = self.run.as_ref().expect("set above");
         if r.fired || r.end - r.start < self.cfg.dwell_s {
             return out;
@@ -443,6 +534,66 @@ impl GazeCursor {
         self.run.as_mut().expect("set").fired = true;
         out.extend(self.fire(&r, f, now));
         out
+    }
+
+    /// While a dwell awaits its confirmation: the current run off that card
+    /// marks that the gaze left it (None: the run goes on as any other); on
+    /// another card, the user is looking across the cards, not confirming:
+    /// not confirmed (that card's own dwell may name its task). On the card,
+    /// Some — nothing yet while it is still the first look, not confirmed
+    /// when the look back began more than `confirm_max_away_s` after the
+    /// gaze left, or the selection once it has dwelt `confirm_dwell_s`.
+    fn look_again(&mut self, f: &Fixation, now: f64) -> Option<Vec<Output>> {
+        let State::AwaitingConfirmation { task, first, left_at, .. } = &mut self.state else { return None };
+        let r = self.run.as_ref()?;
+        if !first.target.same_as(&r.target) {
+            if matches!(r.target, Target::Pictogram { .. }) {
+                let task = task.name.clone();
+                self.state = State::Idle;
+                return Some(vec![self.cue(CueKind::Timeout, &task, &format!("{task} — not confirmed"), 0, now)]);
+            }
+            left_at.get_or_insert(r.start);
+            return None;
+        }
+        let Some(left) = *left_at else { return Some(Vec::new()) };
+        if r.start - left > self.cfg.confirm_max_away_s {
+            let task = task.name.clone();
+            self.state = State::Idle;
+            return Some(vec![self.cue(CueKind::Timeout, &task, &format!("{task} — not confirmed"), 0, now)]);
+        }
+        if r.fired || r.end - r.start < self.cfg.confirm_dwell_s {
+            return Some(Vec::new());
+        }
+        let (start, end, fixation_id) = (r.start, r.end, r.fixation_id);
+        self.run.as_mut().expect("checked").fired = true;
+        let State::AwaitingConfirmation { task, first, .. } = std::mem::replace(&mut self.state, State::Idle) else { unreachable!("matched above") };
+        self.disarmed = Some(task.name.clone());
+        // The first look's cutout (described ahead already), the look
+        // back's timing: the decision is the confirmation.
+        let confirmed = Run { start, end, fixation_id, ..*first };
+        Some(self.select_primary(*task, &confirmed, f, now))
+    }
+
+    /// Enters `AwaitingConfirmation` for run `r`'s card, its cutout taken now
+    /// (its frame may leave the buffer before the look back comes).
+    fn await_confirmation(&mut self, task: Task, r: &Run, now: f64) -> Vec<Output> {
+        let taken = match self.cutout_of(r) {
+            Ok(t) if t.pictogram.is_some() => t,
+            Ok(_) => return Vec::new(),
+            Err(NoCutout::NoImage) => {
+                self.drop("no-image-for-frame", format!("frame {} has detections but its image is gone", r.frame_index));
+                return Vec::new();
+            }
+            Err(NoCutout::Empty) => {
+                self.drop("empty-cutout", format!("pictogram box {:?} outside the frame", r.target));
+                return Vec::new();
+            }
+        };
+        let frame_size = self.frame_entry(r.frame_index).and_then(|e| e.detections.as_ref()).map_or((taken.cutout.width, taken.cutout.height), |d| (d.image_width, d.image_height));
+        let first = Run { taken: Some(taken), ..r.clone() };
+        let cue = self.cue(CueKind::Confirm, &task.name, &format!("{} — look again to confirm", task.cue), 0, now);
+        self.state = State::AwaitingConfirmation { task: Box::new(task), first: Box::new(first), deadline: now + self.cfg.confirm_window_s, left_at: None, off_since: None, frame_size };
+        vec![cue]
     }
 
     /// Whether run `r`, once its dwell completes, makes a selection (the
@@ -459,6 +610,9 @@ impl GazeCursor {
         };
         match &self.state {
             State::Idle => action == Some(Action::Task),
+            // Another card's dwell replaces the one awaiting; the look back
+            // at it selects with the cutout already taken.
+            State::AwaitingConfirmation { first, .. } => action == Some(Action::Task) && !first.target.same_as(&r.target),
             State::AwaitingSecondary { draft, .. } => f.id != draft.fixation_id && action != Some(Action::Cancel),
             State::Pending { .. } | State::Busy { .. } => false,
         }
@@ -507,11 +661,22 @@ impl GazeCursor {
         let is_stop = task.as_ref().is_some_and(|t| t.action == Action::Cancel);
         match std::mem::replace(&mut self.state, State::Idle) {
             State::Idle => match task {
+                Some(t) if t.action == Action::Task && self.cfg.selection_rule == SelectionRule::LookAgain => self.await_confirmation(t, r, now),
                 Some(t) if t.action == Action::Task => self.select_primary(t, r, f, now),
                 // Nothing of ours runs, but this cursor may have been restarted
                 // while a goal ran: a stop never does nothing.
                 Some(_) => vec![self.cancel_all("stop pictogram, no task known", now), self.cue(CueKind::Cancelled, "stop", "stopped", 0, now)],
                 None => Vec::new(), // a plain look at a point
+            },
+            State::AwaitingConfirmation { task: waiting, first, deadline, left_at, off_since, frame_size } => match task {
+                // Nothing was selected, but this cursor may have been
+                // restarted while a goal ran: a stop never does nothing.
+                Some(_) if is_stop => vec![self.cancel_all("stop pictogram, nothing selected", now), self.cue(CueKind::Cancelled, &waiting.name, "cancelled", 0, now)],
+                Some(t) if t.action == Action::Task => self.await_confirmation(t, r, now),
+                _ => {
+                    self.state = State::AwaitingConfirmation { task: waiting, first, deadline, left_at, off_since, frame_size };
+                    Vec::new()
+                }
             },
             State::AwaitingSecondary { draft, deadline } => {
                 if is_stop {
@@ -704,6 +869,11 @@ impl GazeCursor {
         let mut out = self.process(now);
         out.extend(self.supervise(now));
         match &self.state {
+            State::AwaitingConfirmation { task, deadline, .. } if now >= *deadline => {
+                let task = task.name.clone();
+                self.state = State::Idle;
+                out.push(self.cue(CueKind::Timeout, &task, &format!("{task} — not confirmed"), 0, now));
+            }
             State::AwaitingSecondary { draft, deadline } if now >= *deadline => {
                 let (task, id) = (draft.task.name.clone(), draft.selection.selection_id);
                 self.state = State::Idle;
@@ -749,6 +919,11 @@ impl GazeCursor {
                     let (id, task) = (draft.selection.selection_id, draft.task.name.clone());
                     self.state = State::Idle;
                     out.push(self.cue(CueKind::Cancelled, &task, "eyes closed: cancelled", id, now));
+                }
+                State::AwaitingConfirmation { task, .. } => {
+                    let task = task.name.clone();
+                    self.state = State::Idle;
+                    out.push(self.cue(CueKind::Cancelled, &task, "eyes closed: cancelled", 0, now));
                 }
                 // Nothing of ours runs, but something may (this cursor was
                 // restarted): a stop never does nothing. Silent: a user

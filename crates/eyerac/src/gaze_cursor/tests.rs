@@ -136,9 +136,15 @@ impl Sim {
     }
     /// `secs` of frames with every gaze datum at `confidence` (120 Hz).
     fn gaze_for(&mut self, secs: f64, confidence: f64) {
+        self.gaze_at(secs, 0.5, 0.5, confidence);
+    }
+    /// `secs` of frames, gaze at (x, y) normalized and no fixation (a look
+    /// too short for the fixation detector, or shut eyes).
+    fn gaze_at(&mut self, secs: f64, x: f64, y: f64, confidence: f64) {
         for _ in 0..(secs * FPS).round() as usize {
-            for _ in 0..4 {
-                let g = crate::schema::Gaze { topic: "gaze.2d.01.".into(), timestamp: self.t, host_timestamp: self.now(), norm_x: 0.5, norm_y: 0.5, confidence };
+            for k in 0..4 {
+                let at = self.t + k as f64 / 120.0;
+                let g = crate::schema::Gaze { topic: "gaze.2d.01.".into(), timestamp: at, host_timestamp: at + 1000.0, norm_x: x, norm_y: y, confidence };
                 let o = self.cursor.on_gaze(&g, self.now());
                 self.out.extend(o);
             }
@@ -741,4 +747,132 @@ fn a_silent_robot_camera_or_arm_is_told_to_the_user_and_an_arm_back_from_silence
     assert_eq!(s.cancel_ids(), [goal_id_for(id)]);
     assert_eq!(s.cursor.state_name(), "idle");
     assert!(s.cue_texts().iter().any(|t| t == "arm back"));
+}
+
+fn look_again_sim(boxes: Vec<(&str, [f32; 4])>) -> Sim {
+    let mut s = Sim::new(1280, 720, boxes);
+    let cfg = CursorConfig { selection_rule: SelectionRule::LookAgain, ..CursorConfig::default() };
+    s.cursor = GazeCursor::new(cfg, catalog()).unwrap();
+    s
+}
+
+#[test]
+fn under_look_again_a_dwell_names_the_task_and_only_the_look_back_selects() {
+    let mut s = look_again_sim(vec![("drink", DRINK)]);
+    let (x, y) = centre(1280, 720, DRINK);
+    // Looking at the cup's card, however long, selects nothing.
+    s.look(1, x, y, 2.5);
+    assert!(s.selections().is_empty());
+    assert_eq!(s.cues(), [CueKind::Confirm]);
+    assert_eq!(s.cue_texts(), ["drink — look again to confirm"]);
+    assert_eq!(s.cursor.state_name(), "awaiting-confirmation");
+    // Away and back: the look back's short dwell selects, with the cutout
+    // the first look took (and sent ahead: one cutout ahead in all).
+    s.look(2, 0.1, 0.1, 0.3);
+    s.look(3, x, y, 0.7);
+    assert_eq!(s.selections().len(), 1);
+    let sel = s.selections()[0].clone();
+    assert_eq!((sel.task.as_str(), sel.fixation_id), ("drink", 3));
+    assert!(sel.dwell_ms >= 500.0 && sel.dwell_ms < 650.0, "the look back's dwell: {}", sel.dwell_ms);
+    assert_eq!(s.ahead().len(), 1);
+    assert_eq!(s.ahead()[0].1, &sel.cutout);
+    assert_eq!(s.cues(), [CueKind::Confirm, CueKind::Selected]);
+    assert_eq!(s.cursor.state_name(), "pending");
+}
+
+#[test]
+fn under_look_again_a_glance_away_too_short_for_a_fixation_counts_and_a_blink_does_not() {
+    let (x, y) = centre(1280, 720, DRINK);
+    // Eyes shut for 0.4 s on the card (no confident gaze), then the card
+    // again: no look back.
+    let mut s = look_again_sim(vec![("drink", DRINK)]);
+    s.look(1, x, y, 1.5);
+    s.gaze_at(0.4, x, y, 0.1);
+    s.look(2, x, y, 0.8);
+    assert!(s.selections().is_empty(), "a blink is no look away");
+    // Confident gaze off the card for 0.4 s, no fixation there: the look back selects.
+    let mut s = look_again_sim(vec![("drink", DRINK)]);
+    s.look(1, x, y, 1.5);
+    s.gaze_at(0.4, 0.1, 0.1, 0.95);
+    s.look(2, x, y, 0.8);
+    assert_eq!(s.selections().len(), 1);
+    // Off the card for less than GAZE_CONFIRM_AWAY_S (a saccade's landing): no.
+    let mut s = look_again_sim(vec![("drink", DRINK)]);
+    s.look(1, x, y, 1.5);
+    s.gaze_at(0.1, 0.1, 0.1, 0.95);
+    s.look(2, x, y, 0.8);
+    assert!(s.selections().is_empty());
+}
+
+#[test]
+fn under_look_again_a_look_back_too_late_or_at_another_card_selects_nothing() {
+    let pick = [300.0, 300.0, 60.0, 60.0];
+    let mut s = look_again_sim(vec![("drink", DRINK), ("pick", pick), ("stop", STOP)]);
+    let (x, y) = centre(1280, 720, DRINK);
+    let (px, py) = centre(1280, 720, pick);
+    // The window closes: "not confirmed", and the look back after it is
+    // a first look again.
+    s.look(1, x, y, 1.5);
+    s.look(2, 0.1, 0.1, 3.0);
+    assert_eq!(s.cue_texts(), ["drink — look again to confirm", "drink — not confirmed"]);
+    assert_eq!(s.cursor.state_name(), "idle");
+    s.look(3, x, y, 0.7);
+    assert!(s.selections().is_empty(), "a short look after the window is no confirmation");
+    // A fixation split on the card (a new id, the gaze never left) is no look back.
+    s.look(4, 0.1, 0.1, 0.5);
+    s.look(5, x, y, 1.2);
+    s.look(6, x, y, 0.8);
+    assert!(s.selections().is_empty());
+    // Another card's dwell replaces the one awaiting; the look back at the
+    // first card is then no confirmation of anything.
+    s.look(7, px, py, 1.2);
+    s.look(8, x, y, 0.7);
+    assert!(s.selections().is_empty());
+    assert_eq!(s.cues().iter().filter(|k| **k == CueKind::Confirm).count(), 3, "{:?}", s.cue_texts());
+    // The stop card while one awaits: cancelled, and anything running stopped.
+    let (sx, sy) = centre(1280, 720, STOP);
+    s.look(9, sx, sy, 1.2);
+    assert_eq!(s.cursor.state_name(), "idle");
+    assert_eq!(s.cancel_ids(), [CANCEL_ALL.to_string()]);
+    assert!(s.selections().is_empty());
+}
+
+#[test]
+fn the_selection_rule_is_a_setting_named_by_its_name() {
+    let get = |v: &'static str| move |k: &str| (k == "GAZE_SELECTION_RULE").then(|| v.to_string());
+    assert_eq!(CursorConfig::from_settings(get("look-again")).unwrap().selection_rule, SelectionRule::LookAgain);
+    assert_eq!(CursorConfig::from_settings(get("dwell")).unwrap().selection_rule, SelectionRule::Dwell);
+    assert_eq!(CursorConfig::from_settings(|_| None).unwrap().selection_rule, SelectionRule::Dwell);
+    let e = CursorConfig::from_settings(get("blink")).unwrap_err();
+    assert!(e.contains("GAZE_SELECTION_RULE") && e.contains("look-again"), "{e}");
+    let bad = CursorConfig { selection_rule: SelectionRule::LookAgain, confirm_window_s: 0.4, ..CursorConfig::default() };
+    assert!(GazeCursor::new(bad, catalog()).is_err(), "a window shorter than its dwell cannot be met");
+}
+
+#[test]
+fn under_look_again_a_long_look_elsewhere_or_a_glance_at_another_card_is_no_look_back() {
+    let pick = [300.0, 300.0, 60.0, 60.0];
+    let (x, y) = centre(1280, 720, DRINK);
+    let (px, py) = centre(1280, 720, pick);
+    // Away for longer than GAZE_CONFIRM_MAX_AWAY_S, back within the window:
+    // what just looking does (look elsewhere, come back later).
+    let mut s = look_again_sim(vec![("drink", DRINK), ("pick", pick)]);
+    s.look(1, x, y, 1.5);
+    s.look(2, 0.1, 0.1, 1.5);
+    s.look(3, x, y, 0.8);
+    assert!(s.selections().is_empty());
+    assert_eq!(s.cue_texts(), ["drink — look again to confirm", "drink — not confirmed"]);
+    // A glance at another card, then back: scanning the cards, not confirming.
+    let mut s = look_again_sim(vec![("drink", DRINK), ("pick", pick)]);
+    s.look(1, x, y, 1.5);
+    s.look(2, px, py, 0.5);
+    s.look(3, x, y, 0.8);
+    assert!(s.selections().is_empty());
+    assert_eq!(s.cue_texts(), ["drink — look again to confirm", "drink — not confirmed"]);
+    // The same with a brief look at a bare point: confirmed.
+    let mut s = look_again_sim(vec![("drink", DRINK), ("pick", pick)]);
+    s.look(1, x, y, 1.5);
+    s.look(2, 0.1, 0.1, 0.5);
+    s.look(3, x, y, 0.8);
+    assert_eq!(s.selections().len(), 1);
 }

@@ -478,3 +478,40 @@ fn a_random_case_is_written_as_files_that_load_as_a_scenario_and_the_same_seed_g
     }
 }
 
+#[test]
+fn a_natural_viewing_script_keeps_its_mix_and_its_intended_acts_at_known_times() {
+    use super::natural_viewing::{ActStep, CARDED_LOOK_S, GLANCE_S, Table, natural_viewing};
+    let table = Table {
+        carded: vec![("cup".into(), [0.6, 0.1, 0.05]), ("bottle".into(), [0.7, -0.1, 0.08])],
+        plain: vec!["plate".into()],
+        centre: [0.65, 0.0],
+        size: [0.8, 0.9],
+    };
+    let act = [ActStep::Card(2.0)];
+    let s = natural_viewing(4_000_001, &table, 600.0, 34.0, &act).unwrap();
+    assert_eq!(s, natural_viewing(4_000_001, &table, 600.0, 34.0, &act).unwrap(), "same seed, same script");
+    assert_ne!(s.looks, natural_viewing(4_000_002, &table, 600.0, 34.0, &act).unwrap().looks);
+    assert!(s.seconds >= 600.0 && s.seconds < 610.0, "{} s", s.seconds);
+    // Every act has its 5 s within the script (the last one too).
+    assert!(s.intended.iter().all(|i| i.start_s + super::natural_viewing::INTENDED_WITHIN_S <= s.seconds + 1e-9));
+    // One intended act every ~34 s, each at the script time it names: a
+    // look just above the card, then the act on it.
+    assert!((14..=20).contains(&s.intended.len()), "{} intended acts", s.intended.len());
+    let starts: Vec<f64> = s.looks.iter().scan(0.0, |t, l| { let at = *t; *t += l.hold_s; Some(at) }).collect();
+    let mut acts = std::collections::BTreeSet::new();
+    for i in &s.intended {
+        let k = starts.iter().position(|&t| (t - i.start_s).abs() < 1e-9).expect("an act starts a look");
+        assert_eq!((s.looks[k].target.as_str(), s.looks[k].hold_s), (format!("pictogram:{}", i.object_id).as_str(), 2.0));
+        assert!(s.looks[k - 1].target.starts_with("point:"), "{:?}", s.looks[k - 1]);
+        acts.insert(k);
+    }
+    // The natural looks: 40 % on carded objects (± sampling), half of those
+    // inside the card's box, each 0.3–2.5 s; glances at cards 0.25–0.75 s.
+    let natural: Vec<&super::spec::Look> = s.looks.iter().enumerate().filter(|(k, _)| !acts.contains(k)).map(|(_, l)| l).collect();
+    let on_card = natural.iter().filter(|l| l.target.starts_with("pictogram:") && l.hold_s >= CARDED_LOOK_S.0 && l.hold_s > GLANCE_S.1).count();
+    let long_on_card = natural.iter().filter(|l| l.target.starts_with("pictogram:") && l.hold_s > 1.0).count();
+    assert!(long_on_card >= 40, "{long_on_card} natural looks of over 1 s inside a card's box: the rule under test must meet them");
+    assert!(natural.iter().filter(|l| l.target.starts_with("pictogram:")).all(|l| (GLANCE_S.0..CARDED_LOOK_S.1).contains(&l.hold_s)));
+    assert!(on_card > 0 && natural.iter().any(|l| l.target.starts_with("object:")) && natural.iter().any(|l| l.target.starts_with("point:")));
+    assert!(natural_viewing(1, &Table { carded: vec![], ..table.clone() }, 60.0, 34.0, &act).is_err());
+}

@@ -966,6 +966,9 @@ pub fn selection_of_goal(goal_id: &str) -> Option<u64> {
 pub enum CueKind {
     /// Dwell completed on a pictogram.
     Selected,
+    /// Dwell completed on a pictogram under a rule that asks for a second
+    /// act: the task is named, nothing is selected until the user confirms.
+    Confirm,
     /// The secondary object (fill cup: the target cup) was taken.
     SecondarySelected,
     /// The robot accepted the goal.
@@ -985,8 +988,9 @@ pub enum CueKind {
     Recovered,
 }
 impl CueKind {
-    pub const ALL: [CueKind; 9] = [
+    pub const ALL: [CueKind; 10] = [
         Self::Selected,
+        Self::Confirm,
         Self::SecondarySelected,
         Self::Sent,
         Self::Rejected,
@@ -999,6 +1003,7 @@ impl CueKind {
     pub fn as_str(self) -> &'static str {
         match self {
             Self::Selected => "selected",
+            Self::Confirm => "confirm",
             Self::SecondarySelected => "secondary-selected",
             Self::Sent => "sent",
             Self::Rejected => "rejected",
