@@ -9,7 +9,6 @@
 use std::collections::BTreeMap;
 use std::path::Path;
 
-use eyerac::catalog::Catalog;
 use eyerac::evaluation::Spread;
 use eyerac::evaluation::in_process::run;
 use eyerac::evaluation::natural_viewing::{Judged, judge};
@@ -18,12 +17,12 @@ use eyerac::gaze_cursor::{CursorConfig, SelectionRule};
 use eyerac::scene::natural_viewing::{ActStep, Table, ViewingScript, natural_viewing};
 use eyerac::scene::random_case::{lookable, random_case};
 use eyerac::scene::scenario::{Scenario, repo_root_of, resolve_target};
-use eyerac::scene::spec::{ObjectLibrary, SceneSpec};
-use eyerac::seeds::SeedRegistry;
+use eyerac::scene::spec::SceneSpec;
 use eyre::eyre;
 use serde::Serialize;
 
 use crate::inproc::chain_for;
+use crate::random_scenes::Generator;
 use crate::{case_slug, dataflow_for, render_scale_of, score_case};
 
 pub struct Plan<'a> {
@@ -114,14 +113,7 @@ fn table_of(s: &Scenario, scene: &SceneSpec) -> eyre::Result<Table> {
 }
 
 pub fn run_all(p: &Plan) -> eyre::Result<()> {
-    let reg = SeedRegistry::load(p.registry)?;
-    let range = reg.range(p.range)?;
-    let photos = reg.photos_for(&range).to_vec();
-    let catalog_path = p.root.join("config/tasks.yml");
-    let objects_path = p.root.join("scenes/objects.yml");
-    let cat = Catalog::load(&catalog_path).map_err(|e| eyre!(e))?;
-    let lib = ObjectLibrary::load(&objects_path).map_err(|e| eyre!(e))?;
-    let templates: Vec<SceneSpec> = ["scenes/kitchen-a.yml", "scenes/kitchen-b.yml"].iter().map(|f| SceneSpec::load(&p.root.join(f))).collect::<Result<_, _>>().map_err(|e| eyre!(e))?;
+    let Generator { range, photos, catalog_path, objects_path, catalog: cat, library: lib, templates } = Generator::load(p.root, p.registry, p.range)?;
     std::fs::create_dir_all(p.out.join("cases"))?;
     let started = std::time::Instant::now();
     let commit = crate::commit_of(p.root);

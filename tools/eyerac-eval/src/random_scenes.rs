@@ -63,15 +63,35 @@ pub struct Plan<'a> {
     pub out: &'a Path,
 }
 
+/// What `scene::random_case` makes tables from, for a seed range of the
+/// registry: its photo pool, the catalog, the object library and the
+/// scene templates.
+pub(crate) struct Generator {
+    pub range: eyerac::seeds::SeedRange,
+    pub photos: Vec<String>,
+    pub catalog_path: std::path::PathBuf,
+    pub objects_path: std::path::PathBuf,
+    pub catalog: Catalog,
+    pub library: ObjectLibrary,
+    pub templates: Vec<SceneSpec>,
+}
+
+impl Generator {
+    pub(crate) fn load(root: &Path, registry: &Path, range: &str) -> eyre::Result<Self> {
+        let reg = SeedRegistry::load(registry)?;
+        let range = reg.range(range)?;
+        let photos = reg.photos_for(&range).to_vec();
+        let catalog_path = root.join("config/tasks.yml");
+        let objects_path = root.join("scenes/objects.yml");
+        let catalog = Catalog::load(&catalog_path).map_err(|e| eyre!(e))?;
+        let library = ObjectLibrary::load(&objects_path).map_err(|e| eyre!(e))?;
+        let templates = ["scenes/kitchen-a.yml", "scenes/kitchen-b.yml"].iter().map(|f| SceneSpec::load(&root.join(f))).collect::<Result<_, _>>().map_err(|e| eyre!(e))?;
+        Ok(Self { range, photos, catalog_path, objects_path, catalog, library, templates })
+    }
+}
+
 pub fn run_all(p: &Plan) -> eyre::Result<()> {
-    let reg = SeedRegistry::load(p.registry)?;
-    let range = reg.range(p.range)?;
-    let photos = reg.photos_for(&range).to_vec();
-    let catalog_path = p.root.join("config/tasks.yml");
-    let objects_path = p.root.join("scenes/objects.yml");
-    let cat = Catalog::load(&catalog_path).map_err(|e| eyre!(e))?;
-    let lib = ObjectLibrary::load(&objects_path).map_err(|e| eyre!(e))?;
-    let templates: Vec<SceneSpec> = ["scenes/kitchen-a.yml", "scenes/kitchen-b.yml"].iter().map(|f| SceneSpec::load(&p.root.join(f))).collect::<Result<_, _>>().map_err(|e| eyre!(e))?;
+    let Generator { range, photos, catalog_path, objects_path, catalog: cat, library: lib, templates } = Generator::load(p.root, p.registry, p.range)?;
     std::fs::create_dir_all(p.out.join("cases"))?;
     let started = std::time::Instant::now();
     // The code measured is the code at the start (a commit made meanwhile is not it).

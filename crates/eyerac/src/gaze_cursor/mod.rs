@@ -577,18 +577,7 @@ impl GazeCursor {
     /// Enters `AwaitingConfirmation` for run `r`'s card, its cutout taken now
     /// (its frame may leave the buffer before the look back comes).
     fn await_confirmation(&mut self, task: Task, r: &Run, now: f64) -> Vec<Output> {
-        let taken = match self.cutout_of(r) {
-            Ok(t) if t.pictogram.is_some() => t,
-            Ok(_) => return Vec::new(),
-            Err(NoCutout::NoImage) => {
-                self.drop("no-image-for-frame", format!("frame {} has detections but its image is gone", r.frame_index));
-                return Vec::new();
-            }
-            Err(NoCutout::Empty) => {
-                self.drop("empty-cutout", format!("pictogram box {:?} outside the frame", r.target));
-                return Vec::new();
-            }
-        };
+        let Some(taken) = self.primary_cutout(r) else { return Vec::new() };
         let frame_size = self.frame_entry(r.frame_index).and_then(|e| e.detections.as_ref()).map_or((taken.cutout.width, taken.cutout.height), |d| (d.image_width, d.image_height));
         let first = Run { taken: Some(taken), ..r.clone() };
         let cue = self.cue(CueKind::Confirm, &task.name, &format!("{} — look again to confirm", task.cue), 0, now);
@@ -727,19 +716,25 @@ impl GazeCursor {
         self.frames.iter().find(|e| e.frame.frame_index == frame_index)
     }
 
-    fn select_primary(&mut self, task: Task, r: &Run, f: &Fixation, now: f64) -> Vec<Output> {
-        let (bbox, cutout, cx, cy) = match self.cutout_of(r) {
-            Ok(Taken { pictogram: Some(p), cutout, x, y }) => (p, cutout, x, y),
-            Ok(Taken { pictogram: None, .. }) => return Vec::new(), // a point: no primary object
+    /// The cutout around run `r`'s pictogram; None for a point (no primary
+    /// object) or where none can be cut (counted).
+    fn primary_cutout(&mut self, r: &Run) -> Option<Taken> {
+        match self.cutout_of(r) {
+            Ok(t) if t.pictogram.is_some() => Some(t),
+            Ok(_) => None,
             Err(NoCutout::NoImage) => {
                 self.drop("no-image-for-frame", format!("frame {} has detections but its image is gone", r.frame_index));
-                return Vec::new();
+                None
             }
             Err(NoCutout::Empty) => {
                 self.drop("empty-cutout", format!("pictogram box {:?} outside the frame", r.target));
-                return Vec::new();
+                None
             }
-        };
+        }
+    }
+
+    fn select_primary(&mut self, task: Task, r: &Run, f: &Fixation, now: f64) -> Vec<Output> {
+        let Some(Taken { pictogram: Some(bbox), cutout, x: cx, y: cy }) = self.primary_cutout(r) else { return Vec::new() };
         let id = self.next_id;
         self.next_id += 1;
         let selection = Selection {
