@@ -599,8 +599,9 @@ impl GazeCursor {
         };
         match &self.state {
             State::Idle => action == Some(Action::Task),
-            // Another card's dwell replaces the one awaiting; the look back
-            // at it selects with the cutout already taken.
+            // Another card ends the wait (not confirmed) and may name its own
+            // task; the look back at the awaiting card selects with the
+            // cutout already taken.
             State::AwaitingConfirmation { first, .. } => action == Some(Action::Task) && !first.target.same_as(&r.target),
             State::AwaitingSecondary { draft, .. } => f.id != draft.fixation_id && action != Some(Action::Cancel),
             State::Pending { .. } | State::Busy { .. } => false,
