@@ -45,7 +45,9 @@ fn outcomes(path: &std::path::Path) -> Vec<Row> {
 }
 
 /// Runs through the embedded dataflow serve the simulated Pupil Capture on
-/// its fixed loopback port (50120): one at a time.
+/// its fixed loopback port (50120): one at a time. The in-process
+/// benchmarks' smoke runs take it too: their ray tracing beside a dataflow
+/// on two cores delays its start past the script's first look.
 static DATAFLOW: std::sync::Mutex<()> = std::sync::Mutex::new(());
 
 fn one_dataflow_at_a_time() -> std::sync::MutexGuard<'static, ()> {
@@ -124,6 +126,7 @@ fn the_dataflow_and_the_library_in_process_take_the_same_decisions() {
 /// sends nothing; the summary names its fields.
 #[test]
 fn random_scenes_smoke_sends_nothing_wrong_and_writes_its_summary() {
+    let _cores = one_dataflow_at_a_time();
     let out = std::env::temp_dir().join(format!("eyerac-random-scenes-{}", std::process::id()));
     let st = Command::new(binary("eyerac-eval"))
         .current_dir(repo_root())
@@ -150,6 +153,7 @@ fn random_scenes_smoke_sends_nothing_wrong_and_writes_its_summary() {
 /// rest (at least one intended act, scored).
 #[test]
 fn natural_viewing_smoke_writes_its_summary() {
+    let _cores = one_dataflow_at_a_time();
     let out = std::env::temp_dir().join(format!("eyerac-natural-viewing-{}", std::process::id()));
     let st = Command::new(binary("eyerac-eval"))
         .current_dir(repo_root())
