@@ -658,16 +658,13 @@ impl GazeCursor {
                 Some(_) => vec![self.cancel_all("stop pictogram, no task known", now), self.cue(CueKind::Cancelled, "stop", "stopped", 0, now)],
                 None => Vec::new(), // a plain look at a point
             },
-            State::AwaitingConfirmation { task: waiting, first, deadline, left_at, off_since, frame_size } => match task {
-                // Nothing was selected, but this cursor may have been
-                // restarted while a goal ran: a stop never does nothing.
-                Some(_) if is_stop => vec![self.cancel_all("stop pictogram, nothing selected", now), self.cue(CueKind::Cancelled, &waiting.name, "cancelled", 0, now)],
-                Some(t) if t.action == Action::Task => self.await_confirmation(t, r, now),
-                _ => {
-                    self.state = State::AwaitingConfirmation { task: waiting, first, deadline, left_at, off_since, frame_size };
-                    Vec::new()
-                }
-            },
+            // Only a bare point's dwell comes here: a fixation on any card
+            // has already confirmed the wait or ended it (`look_again`), and
+            // the stop card's dwell then acts as when idle.
+            waiting @ State::AwaitingConfirmation { .. } => {
+                self.state = waiting;
+                Vec::new()
+            }
             State::AwaitingSecondary { draft, deadline } => {
                 if is_stop {
                     return vec![self.cancel_all("stop pictogram", now), self.cue(CueKind::Cancelled, &draft.task.name, "cancelled", 0, now)];
