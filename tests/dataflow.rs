@@ -8,9 +8,10 @@ use std::time::Duration;
 
 use eyerac_system_tests::{edges, repo_root, run_dataflow};
 
-/// Both tests here run the simulated Pupil Capture on the embedded
-/// default's fixed loopback port (50120): one at a time.
-static PUPIL_PORT: std::sync::Mutex<()> = std::sync::Mutex::new(());
+/// The tests here that run the embedded default simulate Pupil Capture,
+/// each on its own port; one at a time all the same (two dataflows on two
+/// cores starve each other).
+static DATAFLOW: std::sync::Mutex<()> = std::sync::Mutex::new(());
 
 /// The embedded default's node executables, built (the operator libraries
 /// come with the workspace build).
@@ -22,7 +23,7 @@ fn embedded_binaries() {
 
 #[test]
 fn embedded_default_moves_data_across_every_edge() {
-    let _port = PUPIL_PORT.lock().unwrap_or_else(|e| e.into_inner());
+    let _dataflow = DATAFLOW.lock().unwrap_or_else(|e| e.into_inner());
     let root = repo_root();
     embedded_binaries();
     let report = std::env::temp_dir().join(format!("eyerac-monitor-{}.json", std::process::id()));
@@ -212,7 +213,7 @@ fn the_distributed_variant_is_the_embedded_default_placed_on_two_machines() {
 
     // Run on a coordinator and two daemons on loopback: the same loop
     // closes, with the matcher and localizer on the other machine.
-    let _port = PUPIL_PORT.lock().unwrap_or_else(|e| e.into_inner());
+    let _dataflow = DATAFLOW.lock().unwrap_or_else(|e| e.into_inner());
     let wav = std::env::temp_dir().join(format!("eyerac-feedback-distributed-{}.wav", std::process::id()));
     let placement: Vec<(&str, &str)> = placement.iter().map(|(n, m)| (n.as_str(), m.as_str())).collect();
     let run = eyerac_system_tests::run_distributed(
@@ -236,7 +237,7 @@ fn the_distributed_variant_is_the_embedded_default_placed_on_two_machines() {
 /// the goal on its own within 0.5 s of the last one, and says so.
 #[test]
 fn the_arm_halts_when_the_gaze_cursor_goes_silent_during_a_task() {
-    let _port = PUPIL_PORT.lock().unwrap_or_else(|e| e.into_inner());
+    let _dataflow = DATAFLOW.lock().unwrap_or_else(|e| e.into_inner());
     embedded_binaries();
     let wav = std::env::temp_dir().join(format!("eyerac-feedback-deadman-{}.wav", std::process::id()));
     let stop = [eyerac_system_tests::Action { at: Duration::from_secs(25), prepare: None, args: &["node", "stop", "gaze-cursor"] }];
@@ -271,7 +272,7 @@ fn the_arm_halts_when_the_gaze_cursor_goes_silent_during_a_task() {
 /// chain sends goals again — without restarting any other node.
 #[test]
 fn a_crashed_localizer_comes_back_alone_and_the_chain_works_again() {
-    let _port = PUPIL_PORT.lock().unwrap_or_else(|e| e.into_inner());
+    let _dataflow = DATAFLOW.lock().unwrap_or_else(|e| e.into_inner());
     embedded_binaries();
     let wav = std::env::temp_dir().join(format!("eyerac-feedback-crash-{}.wav", std::process::id()));
     let kill = || {

@@ -44,10 +44,10 @@ fn outcomes(path: &std::path::Path) -> Vec<Row> {
         .collect()
 }
 
-/// Runs through the embedded dataflow serve the simulated Pupil Capture on
-/// its fixed loopback port (50120): one at a time. The in-process
-/// benchmarks' smoke runs take it too: their ray tracing beside a dataflow
-/// on two cores delays its start past the script's first look.
+/// Runs through the embedded dataflow go one at a time (each has its own
+/// Capture port, but two dataflows on two cores starve each other), and
+/// the in-process benchmarks' smoke runs take the lock too: their ray
+/// tracing beside a dataflow delays its start past the script's first look.
 static DATAFLOW: std::sync::Mutex<()> = std::sync::Mutex::new(());
 
 fn one_dataflow_at_a_time() -> std::sync::MutexGuard<'static, ()> {
@@ -190,12 +190,14 @@ fn a_stop_look_through_the_dataflow_halts_the_running_goal() {
         .filter(|r| r["kind"] == "status")
         .map(|r| (r["goal_id"].as_str().unwrap(), r["status"].as_str().unwrap(), r["rx"].as_f64().unwrap()))
         .collect();
-    assert!(statuses.iter().all(|s| s.0 == goal_id), "only the drink goal: {statuses:?}");
+    // A stop look with nothing of its own running (the dataflow missed
+    // the first look) cancels all: "*", "nothing running".
+    assert!(statuses.iter().all(|s| s.0 == goal_id || (s.0 == "*" && s.1 == "canceled")), "only the drink goal, and stops: {statuses:?}");
     let executing = statuses.iter().find(|s| s.1 == "executing").expect("it ran").2;
-    let canceled = statuses.iter().find(|s| s.1 == "canceled").unwrap_or_else(|| panic!("never cancelled: {text}")).2;
+    let canceled = statuses.iter().find(|s| s.0 == goal_id && s.1 == "canceled").unwrap_or_else(|| panic!("never cancelled: {text}")).2;
     assert!(!statuses.iter().any(|s| s.1 == "succeeded"), "{statuses:?}");
     assert!(canceled - executing < 15.0, "halted {:.1} s after it started, of its 20 s", canceled - executing);
-    let msg = recs.iter().find(|r| r["kind"] == "status" && r["status"] == "canceled").unwrap()["message"].as_str().unwrap().to_string();
+    let msg = recs.iter().find(|r| r["kind"] == "status" && r["status"] == "canceled" && r["goal_id"] == goal_id.as_str()).unwrap()["message"].as_str().unwrap().to_string();
     assert!(msg.contains("stop pictogram"), "{msg}");
 }
 
@@ -218,9 +220,13 @@ fn eyes_shut_through_the_dataflow_halt_the_running_goal() {
         .map(|r| (r["goal_id"].as_str().unwrap(), r["status"].as_str().unwrap(), r["message"].as_str().unwrap_or("")))
         .collect();
     assert!(!statuses.iter().any(|s| s.1 == "succeeded"), "{statuses:?}");
-    let cancel = statuses.iter().find(|s| s.1 == "canceled").unwrap_or_else(|| panic!("never cancelled: {text}"));
-    assert_eq!(cancel.0, goal_id);
+    // A dataflow that missed the first look (its Pupil source still
+    // connecting) sees that look's eyes shut with nothing of its own
+    // running: it cancels all the same ("*", "nothing running"), and the
+    // script's next round makes the goal. That goal is the one to halt.
+    let cancel = statuses.iter().find(|s| s.0 == goal_id && s.1 == "canceled").unwrap_or_else(|| panic!("never cancelled: {text}"));
     assert!(cancel.2.contains("eyes closed"), "{cancel:?}");
+    assert!(statuses.iter().all(|s| s.0 == goal_id || (s.0 == "*" && s.1 == "canceled")), "only the drink goal, and stops: {statuses:?}");
 }
 
 /// The fault matrix's short version (`eyerac-eval faults`; the whole one

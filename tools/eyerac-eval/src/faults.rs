@@ -103,23 +103,6 @@ fn trial(root: &Path, scenario: &Path, node: &str, robot_task_s: f64, stop_path_
             n["input_types"]["cancel"] = "eyerac/v1/GoalCancel".into();
         }
     }
-    // The last trial's simulated Capture may still hold its port for a
-    // moment after its run ended: this one would not start.
-    let port = yaml["nodes"]
-        .as_sequence()
-        .into_iter()
-        .flatten()
-        .find(|n| n["id"].as_str() == Some("pupil-capture-sim"))
-        .and_then(|n| n["args"].as_str()?.split_whitespace().skip_while(|a| *a != "--port").nth(1)?.parse::<u16>().ok());
-    if let Some(port) = port {
-        let since = Instant::now();
-        while std::net::TcpListener::bind(("127.0.0.1", port)).is_err() {
-            if since.elapsed() > Duration::from_secs(20) {
-                bail!("{node}: port {port} is still taken 20 s after the last run");
-            }
-            std::thread::sleep(Duration::from_millis(200));
-        }
-    }
     let log_path = out.join(format!("{slug}.log"));
     let (mut child, file, mut sampler) = start_dora(root, &yaml, &slug, 120.0, &log_path)?;
     let start = Instant::now();

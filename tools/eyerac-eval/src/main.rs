@@ -299,6 +299,9 @@ input_types:
         record.display()
     );
     nodes.push(serde_yaml::from_str(&recorder)?);
+    // Each run its own Capture port: the last run's simulator may still
+    // hold the default's 50120 for a moment, and this one would not start.
+    eyerac::pupil::sim::use_free_capture_port(&mut yaml).map_err(|e| eyre!("dataflow.embedded.yml: {e}"))?;
     Ok(yaml)
 }
 

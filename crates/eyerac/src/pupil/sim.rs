@@ -21,6 +21,35 @@ use super::{BusMessage, FixationDatum, FrameHeader, GazeDatum, Notification, dec
 use crate::scene::frame_clock::FrameClock;
 use crate::scene::truth::FrameTruth;
 
+/// Points the simulated Capture of a dataflow (the `pupil-capture-sim`
+/// node's `--port`) and the Pupil source reading it (`PUPIL_PORT`) at a
+/// free loopback port, so that a run never waits on, or fails at, a port
+/// the last run's Capture still holds. Returns the port; an error where
+/// the dataflow has no simulated Capture or no free port is found.
+pub fn use_free_capture_port(dataflow: &mut serde_yaml::Value) -> Result<u16, String> {
+    // The OS hands out a port no one listens on; the instant between its
+    // release here and the simulator's bind is the only race left.
+    let port = std::net::TcpListener::bind(("127.0.0.1", 0)).and_then(|l| l.local_addr()).map_err(|e| format!("no free loopback port: {e}"))?.port();
+    let nodes = dataflow["nodes"].as_sequence_mut().ok_or("the dataflow has no nodes")?;
+    if !nodes.iter().any(|n| n["id"].as_str() == Some("pupil-capture-sim")) {
+        return Err("the dataflow has no pupil-capture-sim node".into());
+    }
+    for node in nodes.iter_mut() {
+        match node["id"].as_str() {
+            Some("pupil-capture-sim") => {
+                let args = node["args"].as_str().ok_or("pupil-capture-sim has no args")?;
+                let mut words: Vec<String> = args.split_whitespace().map(str::to_string).collect();
+                let at = words.iter().position(|w| w == "--port").ok_or("pupil-capture-sim's args have no --port")?;
+                *words.get_mut(at + 1).ok_or("pupil-capture-sim's --port has no value")? = port.to_string();
+                node["args"] = words.join(" ").into();
+            }
+            Some("pupil-source") if node["env"]["PUPIL_PORT"].is_string() => node["env"]["PUPIL_PORT"] = port.to_string().into(),
+            _ => {}
+        }
+    }
+    Ok(port)
+}
+
 /// What `v` answers.
 pub const PUPIL_VERSION: &str = "3.5.1";
 
@@ -807,6 +836,21 @@ mod tests {
 
     fn f(s: &str) -> Vec<Vec<u8>> {
         vec![s.as_bytes().to_vec()]
+    }
+
+    #[test]
+    fn a_dataflow_given_a_free_capture_port_has_its_simulator_and_source_agree_on_it() {
+        let mut yaml: serde_yaml::Value = serde_yaml::from_str(
+            "nodes:\n  - { id: pupil-capture-sim, args: --host 127.0.0.1 --port 50120 --fps 10 }\n  - { id: pupil-source, env: { PUPIL_HOST: 127.0.0.1, PUPIL_PORT: '50120' } }\n",
+        )
+        .unwrap();
+        let port = use_free_capture_port(&mut yaml).unwrap();
+        assert_ne!(port, 0);
+        assert_eq!(yaml["nodes"][0]["args"].as_str().unwrap(), format!("--host 127.0.0.1 --port {port} --fps 10"));
+        assert_eq!(yaml["nodes"][1]["env"]["PUPIL_PORT"].as_str().unwrap(), port.to_string());
+        let mut no_sim: serde_yaml::Value = serde_yaml::from_str("nodes:\n  - { id: pupil-source, env: { PUPIL_PORT: '50020' } }\n").unwrap();
+        assert!(use_free_capture_port(&mut no_sim).is_err());
+        assert_eq!(no_sim["nodes"][0]["env"]["PUPIL_PORT"].as_str(), Some("50020"), "a real Capture's port is left alone");
     }
 
     #[test]
