@@ -12,7 +12,7 @@
 # models/README.md), so the two simulators also send the boxes a trained
 # detector should find, from the scene's ground truth
 # (`--simulate-pictogram-detector`, `--simulate-object-detector`;
-# eyerac::scene::detector; their Detections say `model: scene-truth …`).
+# eyerac_sim::scene::detector; their Detections say `model: scene-truth …`).
 # Which robot box is the user's object is still the matcher's decision,
 # by feature matching, as behind YOLO. dataflow.yml (real hardware) has
 # no such stand-in.

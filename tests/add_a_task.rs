@@ -19,7 +19,7 @@ fn the_added_task_gets_its_own_plan_and_every_other_task_passes_unchanged() {
     let run = run_dataflow("tests/dataflows/hand-over.yml", Duration::from_secs(14), &[]);
     assert!(run.success, "dora run failed:\n{}", run.output);
     let root = repo_root();
-    let s = eyerac::scene::scenario::Scenario::load(&root.join("scenarios/hand-over.yml"), &root).unwrap();
+    let s = eyerac_sim::scene::scenario::Scenario::load(&root.join("scenarios/hand-over.yml"), &root).unwrap();
     let truth = s.robot_truth(0, 0.0);
     let book = truth.objects.iter().find(|o| o.id == "book-1").unwrap().position;
     // "<goal id> <task> x,y,z qx,qy,qz,qw <secondary x,y,z | ->"

@@ -110,7 +110,7 @@ fn embedded_default_moves_data_across_every_edge() {
 /// cues in the order it sent them.
 fn the_looks_became_the_right_goals_and_the_user_heard_them(run: &eyerac_system_tests::DataflowRun, wav: &std::path::Path) {
     let root = repo_root();
-    let su1 = eyerac::scene::scenario::Scenario::load(&root.join("scenarios/su1.yml"), &root).unwrap();
+    let su1 = eyerac_sim::scene::scenario::Scenario::load(&root.join("scenarios/su1.yml"), &root).unwrap();
     let truth = su1.robot_truth(0, 0.0);
     // "localizer: goal selection-N <task> at [x, y, z] (…)"
     let goals: Vec<(String, [f64; 3])> = run

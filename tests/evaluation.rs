@@ -16,8 +16,8 @@
 
 use std::process::Command;
 
-use eyerac::matcher::eval::look_times;
-use eyerac::scene::scenario::{Scenario, repo_root_of};
+use eyerac_evaluation::matcher::look_times;
+use eyerac_sim::scene::scenario::{Scenario, repo_root_of};
 use eyerac_system_tests::{binary, repo_root};
 
 const N: usize = 6;
@@ -27,7 +27,7 @@ const N: usize = 6;
 type Row = (f64, String, String, String, bool, bool);
 
 /// Each selection's outcome, from an outcomes file the tool wrote (scored
-/// against the scene truth by `eyerac::evaluation::score`, the same for
+/// against the scene truth by `eyerac_evaluation::score`, the same for
 /// both modes).
 fn outcomes(path: &std::path::Path) -> Vec<Row> {
     let text = std::fs::read_to_string(path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));

@@ -8,7 +8,7 @@ use std::thread::JoinHandle;
 use std::time::{Duration, Instant};
 
 use eyerac::pupil::frames::FrameFormat;
-use eyerac::pupil::sim::{GazeScript, ScriptedWorld, SimConfig, SimServer, WorldCamera, WorldFrames, pattern_pixel};
+use eyerac_sim::capture::{GazeScript, ScriptedWorld, SimConfig, SimServer, WorldCamera, WorldFrames, pattern_pixel};
 use eyerac::pupil::source::{PupilSource, SourceConfig, SourceEvent};
 use eyerac::schema::Image;
 use eyerac_system_tests::repo_root;

@@ -105,7 +105,7 @@ fn test_copy(dataflow: &str, placement: &[(&str, &str)]) -> PathBuf {
     // Its own Capture port where it simulates one: the last run's
     // simulator may still hold the default's for a moment.
     if yaml["nodes"].as_sequence().into_iter().flatten().any(|n| n["id"].as_str() == Some("pupil-capture-sim")) {
-        eyerac::pupil::sim::use_free_capture_port(&mut yaml).unwrap_or_else(|e| panic!("{dataflow}: {e}"));
+        eyerac_sim::capture::use_free_capture_port(&mut yaml).unwrap_or_else(|e| panic!("{dataflow}: {e}"));
     }
     let name = original.file_name().expect("a file").to_string_lossy().to_string();
     // Unique per run: dora remembers how a dataflow file was last started

@@ -7,16 +7,16 @@
 //! scores both modes alike. No transport and no waiting: its figures are
 //! decisions, not latency (every `rx` is simulated time).
 
-use crate::catalog::Catalog;
-use crate::gaze_cursor::{CursorConfig, GazeCursor, Output as CursorOutput};
-use crate::localizer::service::{LocalizerService, Output as LocalizerOutput, ServiceConfig};
-use crate::matcher::service::MatcherService;
-use crate::pupil::sim::{FixationParams, OnlineFixationDetector, WorldCamera};
-use crate::pupil::source::fixation_message;
-use crate::robot::{ArmConfig, SimArm};
-use crate::scene::detector::SimulatedDetector;
-use crate::scene::scenario::Scenario;
-use crate::schema::{FrameRef, Gaze, GoalStatus, Image, MatchResult, encoding};
+use eyerac::catalog::Catalog;
+use eyerac::gaze_cursor::{CursorConfig, GazeCursor, Output as CursorOutput};
+use eyerac::localizer::service::{LocalizerService, Output as LocalizerOutput, ServiceConfig};
+use eyerac::matcher::service::MatcherService;
+use eyerac_sim::capture::{FixationParams, OnlineFixationDetector, WorldCamera};
+use eyerac::pupil::source::fixation_message;
+use eyerac::robot::{ArmConfig, SimArm};
+use eyerac_sim::scene::detector::SimulatedDetector;
+use eyerac_sim::scene::scenario::Scenario;
+use eyerac::schema::{FrameRef, Gaze, GoalStatus, Image, MatchResult, encoding};
 
 use super::{Record, answered};
 
@@ -43,7 +43,7 @@ pub struct Chain {
 /// the selections themselves (cutouts included: a sweep matches them again).
 pub struct Run {
     pub records: Vec<Record>,
-    pub selections: Vec<crate::schema::Selection>,
+    pub selections: Vec<eyerac::schema::Selection>,
     /// Host time the matcher spent deciding each selection it answered on
     /// arrival, ms, by selection id (its only cost here: no transport).
     pub matcher_wall_ms: Vec<(u64, f64)>,

@@ -1,3 +1,10 @@
+//! EyeRAC's evaluation: what the system decided, scored against the
+//! simulator's truth. It owns the SU benchmark's records and scoring (here),
+//! the in-process chain ([`in_process`]), the detector, matcher and
+//! localizer benchmarks and the natural-viewing judge. It sits on top: it
+//! may import the production libraries (`eyerac`) and the simulators
+//! (`eyerac-sim`); nothing in production imports it.
+//!
 //! SU-case evaluation (the paper's Table 4, through the real dataflow):
 //! what the pipeline decided for each look, recorded as it happened, then
 //! scored against the scene simulator's ground truth.
@@ -14,11 +21,11 @@ use std::collections::BTreeMap;
 use arrow_array::Array;
 use serde::{Deserialize, Serialize};
 
-use crate::localizer::percentile;
-use crate::matcher::confirm::iou;
-use crate::scene::scenario::Scenario;
-use crate::scene::truth::FrameTruth;
-use crate::schema::{BoundingBox, GoalState, GoalStatus, MatchResult, Message, ObjectRole, SchemaError, Selection, TaskGoal, selection_of_goal};
+use eyerac::localizer::percentile;
+use eyerac::matcher::confirm::iou;
+use eyerac_sim::scene::scenario::Scenario;
+use eyerac_sim::scene::truth::FrameTruth;
+use eyerac::schema::{BoundingBox, GoalState, GoalStatus, MatchResult, Message, ObjectRole, SchemaError, Selection, TaskGoal, selection_of_goal};
 
 /// One decision message as the recorder saw it; `rx` is the host clock
 /// (Unix s) on arrival.
@@ -75,11 +82,11 @@ impl Record {
             "goal" => Self::goal(&TaskGoal::from_arrow(array)?, rx),
             "goal_status" => Self::status(&GoalStatus::from_arrow(array)?, rx),
             "cue" => {
-                let c = crate::schema::Cue::from_arrow(array)?;
+                let c = eyerac::schema::Cue::from_arrow(array)?;
                 Record::Cue { rx, cue: c.kind.as_str().into(), task: c.task, text: c.text, selection_id: c.selection_id }
             }
             "cancel" => {
-                let c = crate::schema::GoalCancel::from_arrow(array)?;
+                let c = eyerac::schema::GoalCancel::from_arrow(array)?;
                 Record::Cancel { rx, goal_id: c.goal_id, reason: c.reason, at: c.timestamp }
             }
             _ => return Ok(None),
@@ -398,6 +405,8 @@ pub const PAPER_TABLE4: [(&str, usize, f64, f64); 4] = [("SU1", 74, 47.3, 97.1),
 
 pub mod detector;
 pub mod in_process;
+pub mod localizer;
+pub mod matcher;
 pub mod natural_viewing;
 
 #[cfg(test)]

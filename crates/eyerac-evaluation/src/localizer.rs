@@ -9,16 +9,16 @@ use std::time::Instant;
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 
-use super::{CentreMethod, LocalizerConfig, P3, RgbdGeometry, localize, percentile};
-use crate::catalog::Catalog;
-use crate::scene::camera::{Camera, look_at};
-use crate::scene::export::random_scene;
-use crate::scene::render::{depth_image, raycast};
-use crate::scene::rig::{self, RgbdModel};
-use crate::scene::spec::{ObjectLibrary, SceneSpec};
-use crate::scene::truth::{FrameTruth, frame_truth};
-use crate::scene::world::{BuildOptions, World};
-use crate::schema::{BoundingBox, DepthImage, FrameRef};
+use eyerac::localizer::{CentreMethod, LocalizerConfig, P3, RgbdGeometry, localize, percentile};
+use eyerac::catalog::Catalog;
+use eyerac_sim::scene::camera::{Camera, look_at};
+use eyerac_sim::scene::export::random_scene;
+use eyerac_sim::scene::render::{depth_image, raycast};
+use eyerac_sim::scene::rig::{self, RgbdModel};
+use eyerac_sim::scene::spec::{ObjectLibrary, SceneSpec};
+use eyerac_sim::scene::truth::{FrameTruth, frame_truth};
+use eyerac_sim::scene::world::{BuildOptions, World};
+use eyerac::schema::{BoundingBox, DepthImage, FrameRef};
 
 /// What counts as a case: the working range and a clear view.
 pub const MIN_DEPTH_M: f64 = 0.4;
@@ -104,7 +104,7 @@ pub struct RobotView {
     pub geom: RgbdGeometry,
     pub depth: DepthImage,
     /// The colour camera's pose in the base frame.
-    pub camera_to_base: super::Iso,
+    pub camera_to_base: eyerac::localizer::Iso,
     pub truth: FrameTruth,
 }
 

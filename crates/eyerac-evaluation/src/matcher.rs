@@ -6,8 +6,8 @@
 use opencv::core::Mat;
 use opencv::prelude::*;
 
-use crate::scene::scenario::Scenario;
-use crate::schema::{BoundingBox, Detections, Image, encoding};
+use eyerac_sim::scene::scenario::Scenario;
+use eyerac::schema::{BoundingBox, Detections, Image, encoding};
 
 /// Successive robot frames of a still camera (each with its own sensor
 /// noise), their oracle detections and the object id behind each box.
@@ -32,7 +32,7 @@ pub fn oracle_robot(s: &Scenario, n: usize) -> Result<OracleRobot, String> {
     let mut truth = None;
     for j in 0..n.max(1) {
         let r = s.render_robot(j as u64, j as f64 / 15.0)?;
-        frames.push(crate::cvmat::view(&r.color_bgr, w, h, 3)?.try_clone().map_err(|e| e.message)?);
+        frames.push(eyerac::cvmat::view(&r.color_bgr, w, h, 3)?.try_clone().map_err(|e| e.message)?);
         truth.get_or_insert(r.truth);
     }
     let truth = truth.expect("n ≥ 1");
@@ -95,8 +95,8 @@ pub fn user_view(s: &Scenario, index: u64, t: f64) -> Result<Option<UserView>, S
 impl UserView {
     /// The gaze cursor's cutout at `scale`; None when nothing is left.
     pub fn look(&self, scale: f64) -> Option<Look> {
-        let (x0, y0, x1, y1) = crate::gaze_cursor::cutout_bounds(&self.card, scale);
-        let (cutout, cx, cy) = crate::gaze_cursor::crop(&self.user, x0, y0, x1, y1)?;
+        let (x0, y0, x1, y1) = eyerac::gaze_cursor::cutout_bounds(&self.card, scale);
+        let (cutout, cx, cy) = eyerac::gaze_cursor::crop(&self.user, x0, y0, x1, y1)?;
         let card = BoundingBox { x: self.card.x - cx as f32, y: self.card.y - cy as f32, ..self.card.clone() };
         Some(Look { cutout, card, object_id: self.object_id.clone(), allowed: self.allowed.clone() })
     }

@@ -9,7 +9,7 @@
 use std::collections::BTreeMap;
 
 use super::Outcome;
-pub use crate::scene::natural_viewing::{INTENDED_WITHIN_S, Intended};
+pub use eyerac_sim::scene::natural_viewing::{INTENDED_WITHIN_S, Intended};
 
 /// A selection no intended act explains.
 #[derive(Debug, Clone, PartialEq)]

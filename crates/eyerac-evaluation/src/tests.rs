@@ -1,8 +1,8 @@
 use std::path::PathBuf;
 
 use super::*;
-use crate::scene::truth::{GazeTruth, PictogramTruth};
-use crate::schema::{FrameRef, Image};
+use eyerac_sim::scene::truth::{GazeTruth, PictogramTruth};
+use eyerac::schema::{FrameRef, Image};
 
 fn su(name: &str) -> Scenario {
     let repo = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../..").canonicalize().unwrap();
@@ -54,7 +54,7 @@ fn goal(id: u64, p: [f64; 3], rx: f64) -> Record {
 }
 
 fn status(id: u64, st: &str, rx: f64) -> Record {
-    Record::Status { rx, goal_id: crate::schema::goal_id_for(id), status: st.into(), message: String::new(), at: rx }
+    Record::Status { rx, goal_id: eyerac::schema::goal_id_for(id), status: st.into(), message: String::new(), at: rx }
 }
 
 #[test]
@@ -187,7 +187,7 @@ fn a_matched_selection_the_localizer_refused_says_why_it_was_not_sent() {
     let s = su("su1");
     let robot = s.robot_truth(0, 0.0);
     let o = robot.objects.iter().find(|o| o.id == "cup-1").unwrap();
-    let refused = Record::Status { rx: 10.2, goal_id: crate::schema::goal_id_for(1), status: "aborted".into(), message: "implausible-size: 0.41 m across".into(), at: 10.2 };
+    let refused = Record::Status { rx: 10.2, goal_id: eyerac::schema::goal_id_for(1), status: "aborted".into(), message: "implausible-size: 0.41 m across".into(), at: 10.2 };
     let records = vec![selection(1, DRINK_CARD, 10.0), matched(1, Some(f4(o.bbox.unwrap())), "", 10.1), refused];
     let out = score(&s, &records, CLOCKS, user_truth("pictogram:cup-1")).unwrap();
     assert!(!out[0].sent && out[0].matched.as_deref() == Some("cup-1"), "{:?}", out[0]);

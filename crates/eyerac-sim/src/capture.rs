@@ -16,8 +16,8 @@ use rand_chacha::ChaCha8Rng;
 use rand_distr::{Distribution, Normal};
 use serde::Deserialize;
 
-use super::frames::{self, FrameFormat};
-use super::{BusMessage, FixationDatum, FrameHeader, GazeDatum, Notification, decode, encode_named};
+use eyerac::pupil::frames::{self, FrameFormat};
+use eyerac::pupil::{BusMessage, FixationDatum, FrameHeader, GazeDatum, Notification, decode, encode_named};
 use crate::scene::frame_clock::FrameClock;
 use crate::scene::truth::FrameTruth;
 
@@ -122,7 +122,7 @@ impl Default for WorldCamera {
 }
 
 impl WorldCamera {
-    pub fn from_intrinsics(k: &crate::schema::Intrinsics) -> Self {
+    pub fn from_intrinsics(k: &eyerac::schema::Intrinsics) -> Self {
         Self { width: k.width, height: k.height, fx: k.fx, fy: k.fy }
     }
 

@@ -6,6 +6,10 @@ use opencv::core::Mat;
 
 use crate::schema::{Image, encoding};
 
+/// OpenCV's sample photographs (Debian package opencv-doc, installed by
+/// scripts/setup): the matcher's tests and the simulator's textures.
+pub const OPENCV_DATA: &str = "/usr/share/doc/opencv-doc/examples/data";
+
 /// `height` rows of `width` pixels of `channels` interleaved bytes.
 pub fn view(data: &[u8], width: u32, height: u32, channels: i32) -> Result<BoxedRef<'_, Mat>, String> {
     let expected = usize::try_from(channels).ok().and_then(|c| crate::schema::buffer_len(width, height, c));

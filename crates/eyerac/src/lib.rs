@@ -1,14 +1,18 @@
 //! EyeRAC: eye-tracking-driven control for assistive robotic arms.
 //!
-//! This crate holds everything the dora nodes and operators share: the
-//! message [`schema`], the Pupil Core protocol ([`pupil`]), the task
-//! [`catalog`], the [`scene`] simulator and the counters every component
-//! reports ([`telemetry`]). Nodes stay thin adapters over it.
+//! The production libraries, everything the dora nodes and operators
+//! share: the message [`schema`], the Pupil Core protocol ([`pupil`]), the
+//! task [`catalog`], the printed [`card`], the components (gaze cursor,
+//! detector, matcher, localizer, feedback, the arm contract in [`robot`])
+//! and the counters every component reports ([`telemetry`]). Nodes stay
+//! thin adapters over it. It imports no simulator and no evaluation: those
+//! (`eyerac-sim`, `eyerac-evaluation`) sit on top of it, and
+//! tests/layers.rs fails if a production crate reaches them.
 
+pub mod card;
 pub mod catalog;
 pub mod cvmat;
 pub mod detector;
-pub mod evaluation;
 pub mod feedback;
 pub mod gaze_cursor;
 pub mod hand_over;
@@ -18,10 +22,9 @@ pub mod monitor;
 pub mod pupil;
 pub mod realsense;
 pub mod robot;
-pub mod scene;
-pub mod seeds;
 pub mod schema;
 pub mod session;
 pub mod settings;
 pub mod telemetry;
+pub mod transforms;
 pub mod workspace;

@@ -1,13 +1,13 @@
 //! dora node: records the decision messages wired to it — inputs
 //! `selection`, `match_result`, `goal`, `goal_status` — one JSON line each
-//! (`eyerac::evaluation::Record`, stamped with the host clock on arrival)
+//! (`eyerac_evaluation::Record`, stamped with the host clock on arrival)
 //! to `EVAL_RECORD`, flushed per line so a run cut short keeps what it
 //! saw. `eyerac-eval` scores the file against the scenario's truth.
 
 use std::io::Write;
 
 use dora_node_api::DoraNode;
-use eyerac::evaluation::Record;
+use eyerac_evaluation::Record;
 use eyerac::pupil::clock::host_now;
 use eyerac::telemetry::Counters;
 use eyerac_node::next_input;

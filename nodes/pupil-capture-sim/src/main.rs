@@ -4,7 +4,7 @@
 //! Capture, its frames and fixations are reached over ZMQ; its one dora
 //! output, with `--simulate-pictogram-detector` on a scenario, is
 //! `pictograms` (Detections of each world frame from the scene's ground
-//! truth: `eyerac::scene::detector`, in place of a trained pictogram model).
+//! truth: `eyerac_sim::scene::detector`, in place of a trained pictogram model).
 
 use std::path::PathBuf;
 use std::sync::Arc;
@@ -15,10 +15,10 @@ use std::time::Duration;
 use clap::Parser;
 use dora_node_api::DoraNode;
 use eyerac::pupil::clock::host_now;
-use eyerac::pupil::sim::{FixationParams, GazeScript, ScriptedWorld, SimConfig, SimServer, WorldCamera, WorldFeed, WorldFrames, WorldTruth};
-use eyerac::scene::detector::SimulatedDetector;
-use eyerac::scene::export::DatasetKind;
-use eyerac::scene::scenario::{Scenario, UserView, repo_root_of};
+use eyerac_sim::capture::{FixationParams, GazeScript, ScriptedWorld, SimConfig, SimServer, WorldCamera, WorldFeed, WorldFrames, WorldTruth};
+use eyerac_sim::scene::detector::SimulatedDetector;
+use eyerac_sim::scene::export::DatasetKind;
+use eyerac_sim::scene::scenario::{Scenario, UserView, repo_root_of};
 use eyerac::schema::FrameRef;
 use eyerac::telemetry::Counters;
 use eyre::{bail, eyre};

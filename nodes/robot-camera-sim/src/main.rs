@@ -3,7 +3,7 @@
 //! (Image), `depth` (DepthImage), `camera_info` (CameraInfo with the
 //! camera's pose in the robot base frame), every frame; with
 //! `--simulate-object-detector` also `detections` (Detections of each
-//! colour frame from the scene's ground truth: `eyerac::scene::detector`,
+//! colour frame from the scene's ground truth: `eyerac_sim::scene::detector`,
 //! in place of a trained object model).
 
 use std::path::PathBuf;
@@ -12,10 +12,10 @@ use std::time::{Duration, Instant};
 use clap::Parser;
 use dora_node_api::DoraNode;
 use eyerac::pupil::clock::host_now;
-use eyerac::scene::detector::SimulatedDetector;
-use eyerac::scene::export::DatasetKind;
-use eyerac::scene::frame_clock::FrameClock;
-use eyerac::scene::scenario::{Scenario, repo_root_of};
+use eyerac_sim::scene::detector::SimulatedDetector;
+use eyerac_sim::scene::export::DatasetKind;
+use eyerac_sim::scene::frame_clock::FrameClock;
+use eyerac_sim::scene::scenario::{Scenario, repo_root_of};
 use eyerac::telemetry::Counters;
 use eyerac_node::{send, stop_requested};
 use eyre::{bail, eyre};

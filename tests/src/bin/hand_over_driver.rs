@@ -7,14 +7,14 @@
 use std::path::Path;
 
 use dora_node_api::DoraNode;
-use eyerac::scene::scenario::Scenario;
+use eyerac_sim::scene::scenario::Scenario;
 use eyerac::schema::{BoundingBox, FrameRef, GoalStatus, Image, MatchMethod, MatchResult, Message, ObjectRole, TaskGoal};
 use eyerac::telemetry::Counters;
 use eyerac_node::{next_input, send};
 
 fn main() -> eyre::Result<()> {
     let scenario = std::env::var("DRIVER_SCENARIO")?;
-    let root = eyerac::scene::scenario::repo_root_of(Path::new(&scenario));
+    let root = eyerac_sim::scene::scenario::repo_root_of(Path::new(&scenario));
     let s = Scenario::load(Path::new(&scenario), &root).map_err(|e| eyre::eyre!(e))?;
     let truth = s.robot_truth(0, 0.0);
     let bbox = |id: &str| {

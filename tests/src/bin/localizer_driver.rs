@@ -14,12 +14,12 @@ use std::path::Path;
 use dora_node_api::dora_core::config::DataId;
 use dora_node_api::{DoraNode, Event, MetadataParameters};
 use eyerac::pupil::clock::host_now;
-use eyerac::scene::scenario::Scenario;
+use eyerac_sim::scene::scenario::Scenario;
 use eyerac::schema::{BoundingBox, FrameRef, GoalCancel, GoalStatus, Image, MatchMethod, MatchResult, Message, ObjectRole, TaskGoal};
 
 fn main() -> eyre::Result<()> {
     let scenario = std::env::var("DRIVER_SCENARIO")?;
-    let root = eyerac::scene::scenario::repo_root_of(Path::new(&scenario));
+    let root = eyerac_sim::scene::scenario::repo_root_of(Path::new(&scenario));
     let s = Scenario::load(Path::new(&scenario), &root).map_err(|e| eyre::eyre!(e))?;
     let truth = s.render_robot(0, 0.0).map_err(|e| eyre::eyre!(e))?.truth;
     let object = |id: &str| truth.objects.iter().find(|o| o.id == id).expect("object in SU1");

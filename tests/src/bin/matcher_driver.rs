@@ -13,7 +13,7 @@ use eyerac::telemetry::Counters;
 use opencv::prelude::*;
 
 fn read(name: &str) -> eyre::Result<(u32, u32, Vec<u8>)> {
-    let m = opencv::imgcodecs::imread(&format!("{}/{name}", eyerac::scene::texture::OPENCV_DATA), opencv::imgcodecs::IMREAD_COLOR)?;
+    let m = opencv::imgcodecs::imread(&format!("{}/{name}", eyerac_sim::scene::texture::OPENCV_DATA), opencv::imgcodecs::IMREAD_COLOR)?;
     Ok((m.cols() as u32, m.rows() as u32, m.data_bytes()?.to_vec()))
 }
 

@@ -12,12 +12,12 @@ use std::path::{Path, PathBuf};
 
 use eyerac::catalog::Catalog;
 use eyerac::detector::{Detector, roi_window};
-use eyerac::evaluation::detector::{Confusion, Labelled, Sample, Scored, choose_threshold, score, threshold_grid};
-use eyerac::scene::export::{DatasetKind, crop_bgr, crop_labels, labelled, render_view, sample_view};
-use eyerac::scene::spec::{ObjectLibrary, SceneSpec};
-use eyerac::scene::texture::{photo_path, read_photo};
+use eyerac_evaluation::detector::{Confusion, Labelled, Sample, Scored, choose_threshold, score, threshold_grid};
+use eyerac_sim::scene::export::{DatasetKind, crop_bgr, crop_labels, labelled, render_view, sample_view};
+use eyerac_sim::scene::spec::{ObjectLibrary, SceneSpec};
+use eyerac_sim::scene::texture::{photo_path, read_photo};
 use eyerac::schema::{Image, encoding};
-use eyerac::seeds::SeedRegistry;
+use eyerac_sim::seeds::SeedRegistry;
 use eyre::{WrapErr, eyre};
 use opencv::core::{Mat, Point2f, Scalar, Size, Vector};
 use opencv::prelude::*;
@@ -119,7 +119,7 @@ pub fn rendered_samples(s: &EvalSetup, det: &mut Detector, range: &str, instance
 /// random exposure, blur and noise, inside a region of interest around
 /// simulated gaze. Photographs from the report pool: no scene shows them.
 pub fn real_photo_samples(s: &EvalSetup, det: &mut Detector, count: u64, times_ms: &mut Vec<f64>) -> eyre::Result<Vec<Sample>> {
-    use eyerac::scene::pictogram::texture;
+    use eyerac_sim::scene::pictogram::texture;
     let cards: Vec<(u32, Mat)> = s
         .catalog
         .tasks

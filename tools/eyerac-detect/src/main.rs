@@ -14,8 +14,8 @@ use std::time::Instant;
 
 use clap::{Parser, Subcommand};
 use eyerac::catalog::Catalog;
-use eyerac::scene::export::DatasetKind;
-use eyerac::scene::spec::{ObjectLibrary, SceneSpec};
+use eyerac_sim::scene::export::DatasetKind;
+use eyerac_sim::scene::spec::{ObjectLibrary, SceneSpec};
 use eyerac::detector::{Detector, DetectorConfig};
 use eyerac::schema::{Image, encoding};
 use eyre::eyre;
@@ -149,11 +149,11 @@ fn main() -> eyre::Result<()> {
                 roi_px: roi.unwrap_or(det.input_w),
                 templates: templates.iter().map(|p| SceneSpec::load(p)).collect::<Result<_, _>>().map_err(|e| eyre!(e))?,
                 lib,
-                icons: eyerac::scene::scenario::repo_root_of(&catalog).join("assets/icons"),
+                icons: eyerac_sim::scene::scenario::repo_root_of(&catalog).join("assets/icons"),
                 catalog: cat,
-                registry: eyerac::seeds::SeedRegistry::load(&registry)?,
-                bias_deg: eyerac::pupil::sim::default_bias(),
-                jitter_deg: eyerac::pupil::sim::default_jitter(),
+                registry: eyerac_sim::seeds::SeedRegistry::load(&registry)?,
+                bias_deg: eyerac_sim::capture::default_bias(),
+                jitter_deg: eyerac_sim::capture::default_jitter(),
             };
             let t0 = Instant::now();
             let mut times = Vec::new();
@@ -216,7 +216,7 @@ fn latency(det: &mut Detector, model: &Path, roi: u32, kind: DatasetKind, thread
     let py = Path::new(".deps/train/bin/python");
     if py.is_file() {
         let file = std::env::temp_dir().join(format!("eyerac-latency-{}.png", std::process::id()));
-        eyerac::scene::export::write_png_bgr(&file, w, h, &px).map_err(|e| eyre!(e))?;
+        eyerac_sim::scene::export::write_png_bgr(&file, w, h, &px).map_err(|e| eyre!(e))?;
         let o = std::process::Command::new(py).args(["models/train/bench_ort.py"]).arg(model).arg(&file).args(["100", &threads.to_string()]).output()?;
         let text = String::from_utf8_lossy(&o.stdout).to_string();
         let num = |key: &str| text.split(key).nth(1).and_then(|r| r.trim().split(' ').next()).and_then(|v| v.parse::<f64>().ok());

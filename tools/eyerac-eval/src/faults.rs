@@ -24,8 +24,8 @@
 use std::path::Path;
 use std::time::{Duration, Instant};
 
-use eyerac::evaluation::Record;
-use eyerac::scene::scenario::{Scenario, repo_root_of};
+use eyerac_evaluation::Record;
+use eyerac_sim::scene::scenario::{Scenario, repo_root_of};
 use eyerac::schema::GoalState;
 use eyre::{bail, eyre};
 use serde::Serialize;

@@ -1,5 +1,5 @@
 //! `eyerac-eval in-process`: the same scenarios through the library code
-//! without dora (`eyerac::evaluation::in_process`), configured from the
+//! without dora (`eyerac_evaluation::in_process`), configured from the
 //! same dataflow the `run` mode starts; then a sweep of the matcher's
 //! inlier threshold over the selections it made (the matcher alone again
 //! on each selection's own robot frame): success and sent against the
@@ -8,16 +8,16 @@
 use std::path::Path;
 
 use eyerac::catalog::Catalog;
-use eyerac::evaluation::in_process::{Chain, run};
-use eyerac::evaluation::{CaseSummary, Record, first_selections, robot_object};
+use eyerac_evaluation::in_process::{Chain, run};
+use eyerac_evaluation::{CaseSummary, Record, first_selections, robot_object};
 use eyerac::gaze_cursor::CursorConfig;
 use eyerac::localizer::service::ServiceConfig;
 use eyerac::matcher::service::{Ahead, MatcherService, match_selection};
-use eyerac::pupil::sim::{FixationParams, SimConfig};
+use eyerac_sim::capture::{FixationParams, SimConfig};
 use eyerac::robot::ArmConfig;
-use eyerac::scene::detector::SimulatedDetector;
-use eyerac::scene::export::DatasetKind;
-use eyerac::scene::scenario::{Scenario, arm_poses, repo_root_of};
+use eyerac_sim::scene::detector::SimulatedDetector;
+use eyerac_sim::scene::export::DatasetKind;
+use eyerac_sim::scene::scenario::{Scenario, arm_poses, repo_root_of};
 use eyerac::schema::{ObjectRole, Selection};
 use eyerac::settings::{number, parse};
 use eyre::eyre;
@@ -108,7 +108,7 @@ pub(crate) fn run_case(root: &Path, scenario: &Path, selections: Option<usize>, 
     let chain = chain_for(root, &yaml, &s, fps)?;
     let matcher_cfg = chain.matcher.cfg.clone();
     let objects = chain.objects;
-    let last = eyerac::matcher::eval::look_times(&s, n).last().copied().unwrap_or(0.0);
+    let last = eyerac_evaluation::matcher::look_times(&s, n).last().copied().unwrap_or(0.0);
     eprintln!("{} in process: {n} selections asked", s.spec.name);
     let started = std::time::Instant::now();
     let mut last_report = 0usize;

@@ -21,9 +21,9 @@ use std::process::{Command, Stdio};
 use std::time::{Duration, Instant};
 
 use clap::{Parser, Subcommand};
-use eyerac::evaluation::{CaseSummary, Clocks, Outcome, PAPER_TABLE4, Record, answered, first_selections, score};
-use eyerac::matcher::eval::look_times;
-use eyerac::scene::scenario::{Scenario, repo_root_of};
+use eyerac_evaluation::{CaseSummary, Clocks, Outcome, PAPER_TABLE4, Record, answered, first_selections, score};
+use eyerac_evaluation::matcher::look_times;
+use eyerac_sim::scene::scenario::{Scenario, repo_root_of};
 use eyre::{Context, bail, eyre};
 use serde::{Deserialize, Serialize};
 
@@ -232,7 +232,7 @@ pub(crate) fn dataflow_for(root: &Path, scenario: &Path, fps: f64, robot_task_s:
     let rel = scenario.strip_prefix(root).unwrap_or(scenario).to_string_lossy().to_string();
     // The scenario's own catalog (SU2 breaks the class mapping there) for
     // the gaze cursor and the localizer.
-    let spec = eyerac::scene::spec::ScenarioSpec::load(scenario).map_err(|e| eyre!(e))?;
+    let spec = eyerac_sim::scene::spec::ScenarioSpec::load(scenario).map_err(|e| eyre!(e))?;
     let catalog = spec.resolve(&spec.catalog).to_string_lossy().to_string();
     let nodes = yaml["nodes"].as_sequence_mut().ok_or_else(|| eyre!("dataflow.embedded.yml: no nodes"))?;
     nodes.retain(|n| n["id"].as_str() != Some("live-view"));
@@ -301,7 +301,7 @@ input_types:
     nodes.push(serde_yaml::from_str(&recorder)?);
     // Each run its own Capture port: the last run's simulator may still
     // hold the default's 50120 for a moment, and this one would not start.
-    eyerac::pupil::sim::use_free_capture_port(&mut yaml).map_err(|e| eyre!("dataflow.embedded.yml: {e}"))?;
+    eyerac_sim::capture::use_free_capture_port(&mut yaml).map_err(|e| eyre!("dataflow.embedded.yml: {e}"))?;
     Ok(yaml)
 }
 

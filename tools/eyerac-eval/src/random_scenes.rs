@@ -12,12 +12,12 @@
 use std::path::Path;
 
 use eyerac::catalog::Catalog;
-use eyerac::evaluation::in_process::run;
-use eyerac::evaluation::{Outcome, Spread, first_selections};
-use eyerac::scene::random_case::{lookable, random_case};
-use eyerac::scene::scenario::{Scenario, repo_root_of};
-use eyerac::scene::spec::{ObjectLibrary, SceneSpec};
-use eyerac::seeds::SeedRegistry;
+use eyerac_evaluation::in_process::run;
+use eyerac_evaluation::{Outcome, Spread, first_selections};
+use eyerac_sim::scene::random_case::{lookable, random_case};
+use eyerac_sim::scene::scenario::{Scenario, repo_root_of};
+use eyerac_sim::scene::spec::{ObjectLibrary, SceneSpec};
+use eyerac_sim::seeds::SeedRegistry;
 use eyre::eyre;
 use serde::Serialize;
 
@@ -67,7 +67,7 @@ pub struct Plan<'a> {
 /// registry: its photo pool, the catalog, the object library and the
 /// scene templates.
 pub(crate) struct Generator {
-    pub range: eyerac::seeds::SeedRange,
+    pub range: eyerac_sim::seeds::SeedRange,
     pub photos: Vec<String>,
     pub catalog_path: std::path::PathBuf,
     pub objects_path: std::path::PathBuf,

@@ -8,8 +8,8 @@
 use std::path::Path;
 use std::time::{Duration, Instant};
 
-use eyerac::evaluation::Record;
-use eyerac::scene::scenario::{Scenario, repo_root_of};
+use eyerac_evaluation::Record;
+use eyerac_sim::scene::scenario::{Scenario, repo_root_of};
 use eyre::{bail, eyre};
 
 use crate::{case_slug, dataflow_for, plot, read_records, start_dora};

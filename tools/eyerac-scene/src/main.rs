@@ -9,10 +9,10 @@ use std::time::Instant;
 
 use clap::{Parser, Subcommand, ValueEnum};
 use eyerac::catalog::Catalog;
-use eyerac::scene::export::{self, DatasetKind};
-use eyerac::scene::pictogram;
-use eyerac::scene::scenario::{Scenario, repo_root_of};
-use eyerac::scene::spec::{ObjectLibrary, SceneSpec};
+use eyerac_sim::scene::export::{self, DatasetKind};
+use eyerac_sim::scene::pictogram;
+use eyerac_sim::scene::scenario::{Scenario, repo_root_of};
+use eyerac_sim::scene::spec::{ObjectLibrary, SceneSpec};
 use eyre::{bail, eyre};
 
 #[derive(Parser)]
@@ -114,7 +114,7 @@ fn main() -> eyre::Result<()> {
             println!("{}: {w} world frames, {r} robot frames → {} in {:.1} s", s.spec.name, out.display(), t0.elapsed().as_secs_f64());
         }
         Cmd::ExportYolo { kind, out, seeds, first_frame, frames, roi, registry, templates, objects, catalog } => {
-            use eyerac::seeds::{SeedRegistry, SeedUse};
+            use eyerac_sim::seeds::{SeedRegistry, SeedUse};
             let lib = ObjectLibrary::load(&objects).map_err(|e| eyre!(e))?;
             let cat = Catalog::load(&catalog).map_err(|e| eyre!(e))?;
             let temps: Vec<SceneSpec> = templates.iter().map(|p| SceneSpec::load(p)).collect::<Result<_, _>>().map_err(|e| eyre!(e))?;
@@ -148,8 +148,8 @@ fn main() -> eyre::Result<()> {
             println!("{} pictograms → {}", cat.tasks.len(), out.display());
         }
         Cmd::Bench { scenario, frames } => {
-            use eyerac::scene::render::{ColorEffects, develop, raycast};
-            use eyerac::scene::truth::frame_truth;
+            use eyerac_sim::scene::render::{ColorEffects, develop, raycast};
+            use eyerac_sim::scene::truth::frame_truth;
             let t_load = Instant::now();
             let s = load_scenario(&scenario)?;
             let load_s = t_load.elapsed().as_secs_f64();

@@ -4,7 +4,7 @@
 
 use nalgebra as na;
 
-use crate::schema::Intrinsics;
+use eyerac::schema::Intrinsics;
 
 pub type Iso = na::Isometry3<f64>;
 pub type P3 = na::Point3<f64>;
@@ -79,26 +79,19 @@ pub fn look_at(eye: P3, target: P3) -> Iso {
     Iso::from_parts(na::Translation3::from(eye.coords), na::UnitQuaternion::from_rotation_matrix(&r))
 }
 
-/// A pose from a translation (m) and roll/pitch/yaw (degrees, about x, y, z).
-pub fn pose_from(translation: [f64; 3], rpy_deg: [f64; 3]) -> Iso {
-    let [r, p, y] = rpy_deg.map(f64::to_radians);
-    Iso::from_parts(
-        na::Translation3::new(translation[0], translation[1], translation[2]),
-        na::UnitQuaternion::from_euler_angles(r, p, y),
-    )
-}
+pub use eyerac::transforms::pose_from;
 
 /// The shared schema's pose of an isometry.
-pub fn to_schema_pose(p: &Iso) -> crate::schema::Pose {
+pub fn to_schema_pose(p: &Iso) -> eyerac::schema::Pose {
     let q = p.rotation.quaternion();
-    crate::schema::Pose {
-        position: crate::schema::Vector3 { x: p.translation.x, y: p.translation.y, z: p.translation.z },
-        orientation: crate::schema::Quaternion { x: q.i, y: q.j, z: q.k, w: q.w },
+    eyerac::schema::Pose {
+        position: eyerac::schema::Vector3 { x: p.translation.x, y: p.translation.y, z: p.translation.z },
+        orientation: eyerac::schema::Quaternion { x: q.i, y: q.j, z: q.k, w: q.w },
     }
 }
 
 /// The shared schema's transform of an isometry.
-pub fn to_schema_transform(p: &Iso) -> crate::schema::Transform {
+pub fn to_schema_transform(p: &Iso) -> eyerac::schema::Transform {
     let pose = to_schema_pose(p);
-    crate::schema::Transform { translation: pose.position, rotation: pose.orientation }
+    eyerac::schema::Transform { translation: pose.position, rotation: pose.orientation }
 }

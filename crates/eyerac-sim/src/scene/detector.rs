@@ -17,7 +17,7 @@ use rand_distr::{Distribution, Normal};
 
 use super::export::{DatasetKind, labelled};
 use super::truth::FrameTruth;
-use crate::schema::{BoundingBox, Detections, FrameRef};
+use eyerac::schema::{BoundingBox, Detections, FrameRef};
 
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct SimulatedDetector {

@@ -18,7 +18,7 @@ use super::texture::{PatternKind, TextureSpec};
 use crate::seeds::SeedRange;
 use super::truth::{FrameTruth, frame_truth};
 use super::world::{BuildOptions, World};
-use crate::catalog::Catalog;
+use eyerac::catalog::Catalog;
 
 fn mkdir(p: &Path) -> Result<(), String> {
     std::fs::create_dir_all(p).map_err(|e| format!("{}: {e}", p.display()))
@@ -26,7 +26,7 @@ fn mkdir(p: &Path) -> Result<(), String> {
 
 pub fn write_png_bgr(path: &Path, width: u32, height: u32, bgr: &[u8]) -> Result<(), String> {
     use opencv::core::Vector;
-    let m = crate::cvmat::view(bgr, width, height, 3)?;
+    let m = eyerac::cvmat::view(bgr, width, height, 3)?;
     let ok = opencv::imgcodecs::imwrite(path.to_str().ok_or("path not UTF-8")?, &m, &Vector::new()).map_err(|e| e.message)?;
     if ok { Ok(()) } else { Err(format!("{}: cannot write", path.display())) }
 }
@@ -85,7 +85,7 @@ pub fn render_session(s: &Scenario, out: &Path, seconds: f64, fps: f64, robot_fp
         n_robot += 1;
     }
     let info = s.camera_info(0.0);
-    let json = crate::session::camera_info_json(&info);
+    let json = eyerac::session::camera_info_json(&info);
     std::fs::write(out.join("camera_info.json"), serde_json::to_string_pretty(&json).map_err(|e| e.to_string())?).map_err(|e| e.to_string())?;
     Ok((n_world, n_robot))
 }
@@ -341,7 +341,7 @@ pub fn export_yolo(out: &Path, plan: &ExportPlan, templates: &[SceneSpec], lib: 
         if i % 2 == 0 {
             // A negative: the first of ten random points whose crop holds no pictogram at all.
             let clear = |p: [f64; 2]| {
-                let r = crate::detector::roi_window(p, side, truth.width, truth.height);
+                let r = eyerac::detector::roi_window(p, side, truth.width, truth.height);
                 r.is_some_and(|r| truth.pictograms.iter().filter_map(|t| t.bbox).all(|b| !overlaps(b, r)))
             };
             let (w, h) = (truth.width as f64, truth.height as f64);
@@ -350,7 +350,7 @@ pub fn export_yolo(out: &Path, plan: &ExportPlan, templates: &[SceneSpec], lib: 
             }
         }
         for (k, c) in centres.into_iter().enumerate() {
-            let Some(roi) = crate::detector::roi_window(c, side, truth.width, truth.height) else { continue };
+            let Some(roi) = eyerac::detector::roi_window(c, side, truth.width, truth.height) else { continue };
             write(format!("{prefix}-{seed}-{k}"), &crop_bgr(&bgr, truth.width, roi), roi[2], roi[3], &crop_labels(&labels, roi))?;
         }
     }

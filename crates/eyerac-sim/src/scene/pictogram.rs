@@ -5,13 +5,10 @@
 use std::path::Path;
 
 use super::texture::Texture;
-use crate::catalog::{Catalog, Task};
+use eyerac::catalog::{Catalog, Task};
 
-/// The black frame of every task's card, in the card's 100 units: a
-/// square inset this far from the card's edge, drawn with this stroke
-/// (centred on it). The matcher finds cards by this frame (matcher::card).
-pub const FRAME_INSET: f64 = 5.0;
-pub const FRAME_STROKE: f64 = 7.0;
+/// The card's black frame (the matcher finds cards by it).
+pub use eyerac::card::{FRAME_INSET, FRAME_STROKE};
 
 /// Side of a rendered pictogram texture, pixels.
 pub const TEXTURE_SIZE: u32 = 256;

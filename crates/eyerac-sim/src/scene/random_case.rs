@@ -14,7 +14,7 @@ use rand_chacha::ChaCha8Rng;
 
 use super::export::random_scene_with;
 use super::spec::{ArmSpec, GazeSpec, HeadSpec, Look, ObjectLibrary, PoseSpec, RobotView, ScenarioSpec, SceneSpec, UserView};
-use crate::catalog::{Action, Catalog, Task};
+use eyerac::catalog::{Action, Catalog, Task};
 
 /// The hand-eye calibration of the rig's scenarios (SU1).
 const HAND_EYE: PoseSpec = PoseSpec { translation: [0.0, 0.032, 0.058], rpy_deg: [0.0, 0.0, -90.0] };
@@ -98,7 +98,7 @@ pub fn random_case(seed: u64, templates: &[SceneSpec], lib: &ObjectLibrary, cata
         pictogram_tasks: Default::default(),
         user: UserView { scene: "user.yml".into(), head, camera: "pupil-core-world-1280x720".into() },
         robot: RobotView { scene: if other_table { "robot.yml".into() } else { "user.yml".into() }, pictograms: true, camera: "d455-640x480".into(), arm, hand_eye: HAND_EYE },
-        gaze: GazeSpec { bias_deg: crate::pupil::sim::default_bias(), jitter_deg: crate::pupil::sim::default_jitter(), confidence: crate::pupil::sim::default_confidence(), looks, looped: true },
+        gaze: GazeSpec { bias_deg: crate::capture::default_bias(), jitter_deg: crate::capture::default_jitter(), confidence: crate::capture::default_confidence(), looks, looped: true },
         selections,
         dir: PathBuf::new(),
     };

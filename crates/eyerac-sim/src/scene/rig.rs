@@ -3,7 +3,7 @@
 //! intrinsics and the depth→colour extrinsics, as the device reports them).
 
 use super::camera::{Iso, pose_from, to_schema_pose, to_schema_transform};
-use crate::schema::{CameraInfo, Intrinsics};
+use eyerac::schema::{CameraInfo, Intrinsics};
 
 fn pinhole(width: u32, height: u32, fx: f64, fy: f64, ppx: f64, ppy: f64) -> Intrinsics {
     Intrinsics { width, height, fx, fy, ppx, ppy, model: "none".into(), coeffs: vec![0.0; 5] }

@@ -15,10 +15,10 @@ use super::rig::{self, RgbdModel};
 use super::spec::{ArmSpec, ObjectLibrary, ScenarioSpec, SceneSpec};
 use super::truth::{FrameTruth, GazeTruth, frame_truth, owner_name};
 use super::world::{BuildOptions, Owner, World};
-use crate::catalog::Catalog;
+use eyerac::catalog::Catalog;
 use arrow_buffer::Buffer;
 
-use crate::schema::{CameraInfo, DepthImage, FrameRef, Image, Intrinsics, encoding};
+use eyerac::schema::{CameraInfo, DepthImage, FrameRef, Image, Intrinsics, encoding};
 
 /// Exposure of the head camera, seconds (indoor auto-exposure).
 const HEAD_EXPOSURE_S: f64 = 1.0 / 60.0;
@@ -301,7 +301,7 @@ impl Scenario {
 pub(crate) fn upscale(bgr: &[u8], from: &Intrinsics, to: &Intrinsics) -> Result<Vec<u8>, String> {
     use opencv::core::{Mat, Size};
     use opencv::prelude::*;
-    let src = crate::cvmat::view(bgr, from.width, from.height, 3)?;
+    let src = eyerac::cvmat::view(bgr, from.width, from.height, 3)?;
     let mut dst = Mat::default();
     opencv::imgproc::resize(&src, &mut dst, Size::new(to.width as i32, to.height as i32), 0.0, 0.0, opencv::imgproc::INTER_LINEAR).map_err(|e| e.message)?;
     Ok(dst.data_bytes().map_err(|e| e.message)?.to_vec())
@@ -312,7 +312,7 @@ pub(crate) fn upscale(bgr: &[u8], from: &Intrinsics, to: &Intrinsics) -> Result<
 /// the script.
 pub struct UserView(pub Scenario);
 
-impl crate::pupil::sim::WorldFeed for UserView {
+impl crate::capture::WorldFeed for UserView {
     fn frame(&mut self, index: u64, t: f64) -> Result<(u32, u32, Vec<u8>), String> {
         let bgr = self.0.render_user_pixels(index, t)?;
         Ok((self.0.head.width, self.0.head.height, bgr))
@@ -324,8 +324,8 @@ impl crate::pupil::sim::WorldFeed for UserView {
     fn gaze(&mut self, t: f64, sample: u64) -> Option<([f64; 2], f64)> {
         self.0.gaze(t, sample).map(|(p, c, _)| (p, c))
     }
-    fn camera(&self) -> crate::pupil::sim::WorldCamera {
-        crate::pupil::sim::WorldCamera::from_intrinsics(&self.0.head)
+    fn camera(&self) -> crate::capture::WorldCamera {
+        crate::capture::WorldCamera::from_intrinsics(&self.0.head)
     }
 }
 

@@ -8,7 +8,7 @@ use std::path::{Path, PathBuf};
 use serde::{Deserialize, Serialize};
 
 use super::texture::TextureSpec;
-use crate::pupil::sim::{default_bias, default_confidence, default_jitter};
+use crate::capture::{default_bias, default_confidence, default_jitter};
 
 fn load_yaml<T: serde::de::DeserializeOwned>(path: &Path) -> Result<T, String> {
     let text = std::fs::read_to_string(path).map_err(|e| format!("{}: {e}", path.display()))?;

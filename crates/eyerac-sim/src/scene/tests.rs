@@ -261,7 +261,7 @@ fn yolo_export_writes_valid_labels_for_both_detectors() {
     use super::spec::{ObjectLibrary, SceneSpec};
     let root = repo();
     let lib = ObjectLibrary::load(&root.join("scenes/objects.yml")).unwrap();
-    let cat = crate::catalog::Catalog::load(&root.join("config/tasks.yml")).unwrap();
+    let cat = eyerac::catalog::Catalog::load(&root.join("config/tasks.yml")).unwrap();
     let templates = vec![SceneSpec::load(&root.join("scenes/kitchen-a.yml")).unwrap()];
     for (kind, classes) in [(DatasetKind::Pictograms, cat.tasks.len()), (DatasetKind::Objects, lib.classes.len())] {
         let out = std::env::temp_dir().join(format!("eyerac-yolo-{kind:?}-{}", std::process::id()));
@@ -282,7 +282,7 @@ fn pictogram_crops_are_native_squares_around_gaze_with_negatives_and_extend_with
     use super::spec::{ObjectLibrary, SceneSpec};
     let root = repo();
     let lib = ObjectLibrary::load(&root.join("scenes/objects.yml")).unwrap();
-    let cat = crate::catalog::Catalog::load(&root.join("config/tasks.yml")).unwrap();
+    let cat = eyerac::catalog::Catalog::load(&root.join("config/tasks.yml")).unwrap();
     let templates = vec![SceneSpec::load(&root.join("scenes/kitchen-a.yml")).unwrap()];
     let out = std::env::temp_dir().join(format!("eyerac-yolo-roi-{}", std::process::id()));
     let icons = root.join("assets/icons");
@@ -357,8 +357,8 @@ fn robot_truth(objects: Vec<super::truth::ObjectTruth>) -> super::truth::FrameTr
     super::truth::FrameTruth { camera: "robot".into(), frame_index: 0, t: 0.0, width: 640, height: 480, objects, pictograms: vec![], gaze: None }
 }
 
-fn frame(index: u64) -> crate::schema::FrameRef {
-    crate::schema::FrameRef { camera_id: "robot".into(), frame_index: index, timestamp: 12.5, host_timestamp: 1.7e9 }
+fn frame(index: u64) -> eyerac::schema::FrameRef {
+    eyerac::schema::FrameRef { camera_id: "robot".into(), frame_index: index, timestamp: 12.5, host_timestamp: 1.7e9 }
 }
 
 #[test]
@@ -415,7 +415,7 @@ fn simulated_detector_misses_and_jitter_are_seeded_bounded_and_as_configured() {
 fn simulated_pictogram_detections_name_the_tasks_of_the_cards_in_view() {
     use super::detector::SimulatedDetector;
     use super::export::DatasetKind;
-    let catalog = crate::catalog::Catalog::load(&repo().join("config/tasks.yml")).unwrap();
+    let catalog = eyerac::catalog::Catalog::load(&repo().join("config/tasks.yml")).unwrap();
     let mut seen = 0;
     let mut tasks = std::collections::BTreeSet::new();
     // SU1, and the scenario of the task added after the paper's set.
@@ -423,7 +423,7 @@ fn simulated_pictogram_detections_name_the_tasks_of_the_cards_in_view() {
     for (i, s) in (0..6).map(|i| (i, &su1)).chain((0..2).map(|i| (i, &hand_over))) {
         let t = 1.0 + i as f64 * 1.7;
         let (_, truth) = s.render_user(i, t).unwrap();
-        let d = SimulatedDetector::new(DatasetKind::Pictograms).detect(&truth, crate::schema::FrameRef { camera_id: "world".into(), frame_index: i, timestamp: t, host_timestamp: t });
+        let d = SimulatedDetector::new(DatasetKind::Pictograms).detect(&truth, eyerac::schema::FrameRef { camera_id: "world".into(), frame_index: i, timestamp: t, host_timestamp: t });
         for (b, c) in d.boxes.iter().zip(&d.class_ids) {
             assert_eq!(catalog.pictogram_classes()[*c as usize], b.label, "class id is the task's catalog position");
             assert!(catalog.task(&b.label).is_some());
@@ -442,7 +442,7 @@ fn a_random_case_is_written_as_files_that_load_as_a_scenario_and_the_same_seed_g
     use super::spec::{ObjectLibrary, SceneSpec};
     let root = repo();
     let lib = ObjectLibrary::load(&root.join("scenes/objects.yml")).unwrap();
-    let cat = crate::catalog::Catalog::load(&root.join("config/tasks.yml")).unwrap();
+    let cat = eyerac::catalog::Catalog::load(&root.join("config/tasks.yml")).unwrap();
     let templates = vec![SceneSpec::load(&root.join("scenes/kitchen-a.yml")).unwrap(), SceneSpec::load(&root.join("scenes/kitchen-b.yml")).unwrap()];
     let photos = vec!["opencv:fruits.jpg".to_string(), "skimage:brick.png".to_string()];
     let base = std::env::temp_dir().join(format!("eyerac-random-case-{}", std::process::id()));
@@ -460,7 +460,7 @@ fn a_random_case_is_written_as_files_that_load_as_a_scenario_and_the_same_seed_g
         for l in s.spec.gaze.looks.iter().filter_map(|l| l.target.strip_prefix("pictogram:")) {
             let o = c.user_scene.objects.iter().find(|o| o.id == l).unwrap();
             let task = cat.task(&o.pictogram.as_ref().unwrap().task).unwrap();
-            assert_eq!(task.action, crate::catalog::Action::Task);
+            assert_eq!(task.action, eyerac::catalog::Action::Task);
             assert!(task.objects.contains(&lib.types[&o.kind].class) && task.secondary.is_none(), "{} on a {}", task.name, o.kind);
         }
         texts.push(std::fs::read_to_string(&path).unwrap() + &std::fs::read_to_string(dir.join("user.yml")).unwrap());

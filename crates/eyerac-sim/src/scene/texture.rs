@@ -8,8 +8,8 @@ use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use serde::{Deserialize, Serialize};
 
-/// Where `opencv:` photo names live (Debian package opencv-doc).
-pub const OPENCV_DATA: &str = "/usr/share/doc/opencv-doc/examples/data";
+/// Where `opencv:` photo names live.
+pub use eyerac::cvmat::OPENCV_DATA;
 
 /// Colours in data files are RGB (as people write them); textures are BGR.
 #[derive(Debug, Clone, Deserialize, Serialize, PartialEq)]

@@ -10,7 +10,7 @@ use super::geometry::{Face, Hit, Shape};
 use super::pictogram;
 use super::spec::{Lighting, ObjectLibrary, SceneSpec, ShapeSpec};
 use super::texture::{self, Texture};
-use crate::catalog::Catalog;
+use eyerac::catalog::Catalog;
 
 /// Who a pixel belongs to. Encoded in id buffers as 0 (background),
 /// `OBJECT_BASE + i`, `PICTOGRAM_BASE + j`.

@@ -103,3 +103,27 @@ impl Lens {
         px[0] >= 0.0 && px[1] >= 0.0 && px[0] < self.intrinsics.width as f64 && px[1] < self.intrinsics.height as f64
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::schema::Intrinsics;
+
+    #[test]
+    fn lens_round_trips_with_each_distortion_model() {
+        let k = |model: &str, coeffs: Vec<f64>| Intrinsics { width: 640, height: 480, fx: 386.0, fy: 385.0, ppx: 321.0, ppy: 239.0, model: model.into(), coeffs };
+        let c = vec![0.08, -0.05, 0.001, -0.0015, 0.01];
+        for (model, coeffs) in [("none", vec![0.0; 5]), ("brown_conrady", c.clone()), ("inverse_brown_conrady", c.clone()), ("modified_brown_conrady", c)] {
+            let lens = Lens::new(&k(model, coeffs)).unwrap();
+            for (u, v) in [(10.5, 10.5), (320.5, 240.5), (600.5, 450.5)] {
+                let p = lens.deproject(u, v, 0.8);
+                assert!((p.z - 0.8).abs() < 1e-12);
+                let q = lens.project(&p).unwrap();
+                assert!((q[0] - u).abs() < 1e-3 && (q[1] - v).abs() < 1e-3, "{model}: ({u}, {v}) → {q:?}");
+            }
+        }
+        assert!(Lens::new(&k("kannala_brandt4", vec![0.0; 4])).unwrap_err().contains("not supported"));
+        assert!(Lens::new(&k("brown_conrady", vec![0.1; 3])).unwrap_err().contains("5 coefficients"));
+        assert!(Lens::new(&Intrinsics { fx: 0.0, ..k("none", vec![]) }).is_err());
+    }
+}

@@ -29,7 +29,6 @@
 //! Pure library: no clock, no I/O. [`service`] pairs match results with
 //! depth frames and camera poses; `nodes/localizer` is its dora adapter.
 
-pub mod eval;
 pub mod lens;
 pub mod service;
 
@@ -613,7 +612,7 @@ fn fov_share(geom: &RgbdGeometry, r: &Rect, z: f64) -> f64 {
 /// this direction. Hypotheses are scored MSAC-style (truncated squared
 /// residuals), not by inlier count: a plane tilted to take a strip of a
 /// wall beside the table would otherwise outnumber the table itself.
-fn fit_plane(ring: &[V3], min_count: usize, upright: Option<(V3, f64)>, cfg: &LocalizerConfig) -> Option<(Plane, f64)> {
+pub fn fit_plane(ring: &[V3], min_count: usize, upright: Option<(V3, f64)>, cfg: &LocalizerConfig) -> Option<(Plane, f64)> {
     const MIN_RING: usize = 30;
     // Hypotheses are scored on at most this many points, evenly spread.
     const SCORED: usize = 3000;
@@ -885,5 +884,3 @@ fn median(v: Vec<f64>) -> Option<f64> {
     (!v.is_empty()).then(|| percentile(&v, 0.5))
 }
 
-#[cfg(test)]
-mod tests;

@@ -90,7 +90,7 @@ impl ServiceConfig {
 pub fn parse_pose6(s: &str) -> Result<Iso, String> {
     let v: Vec<f64> = s.split(',').map(|p| p.trim().parse::<f64>()).collect::<Result<_, _>>().map_err(|e| e.to_string())?;
     match v.as_slice() {
-        [x, y, z, r, p, yw] if v.iter().all(|a| a.is_finite()) => Ok(crate::scene::camera::pose_from([*x, *y, *z], [*r, *p, *yw])),
+        [x, y, z, r, p, yw] if v.iter().all(|a| a.is_finite()) => Ok(crate::transforms::pose_from([*x, *y, *z], [*r, *p, *yw])),
         _ => Err("expected six finite numbers x,y,z,roll,pitch,yaw".into()),
     }
 }

@@ -1,4 +1,4 @@
-//! Pictogram cards found by their shape. Every framed card (scene::pictogram,
+//! Pictogram cards found by their shape. Every framed card (crate::card,
 //! the printed sheet) is a white square with one black frame whose inner
 //! edge runs at 8.5 % and 91.5 % of the side. That inner edge — a bright
 //! quadrilateral enclosed by dark — stays clean whatever the card is stuck
@@ -17,9 +17,9 @@ use super::features::cv;
 /// region's top-left.
 pub type Quad = [(f32, f32); 4];
 
-/// The frame's inner edge, in card sides (scene::pictogram's frame).
+/// The frame's inner edge, in card sides (crate::card's frame).
 pub const FRAME_INNER: (f32, f32) = {
-    use crate::scene::pictogram::{FRAME_INSET, FRAME_STROKE};
+    use crate::card::{FRAME_INSET, FRAME_STROKE};
     let inner = (FRAME_INSET + FRAME_STROKE / 2.0) / 100.0;
     (inner as f32, (1.0 - inner) as f32)
 };
@@ -86,7 +86,7 @@ pub fn find_cards(gray: &Mat, roi: Rect) -> Result<Vec<Quad>, String> {
 /// sides: the stroke's middle, and halfway from its inner edge to where
 /// the pictograms start (~20 %).
 const STROKE_AT: f32 = {
-    use crate::scene::pictogram::FRAME_INSET;
+    use crate::card::FRAME_INSET;
     (FRAME_INSET / 100.0) as f32
 };
 const WHITE_AT: f32 = (FRAME_INNER.0 + 0.2) / 2.0;

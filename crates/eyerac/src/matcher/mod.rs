@@ -22,7 +22,6 @@
 
 pub mod card;
 pub mod confirm;
-pub mod eval;
 pub mod features;
 pub mod service;
 
@@ -302,7 +301,7 @@ impl Cutout {
 /// The card found by its frame inside the pictogram's box (grown a little:
 /// the box may be tight), the one covering most of the box; None where no
 /// frame is found or none covers half the box.
-fn card_in_cutout(cutout: &Mat, p: &BoundingBox) -> Result<Option<card::Quad>, String> {
+pub fn card_in_cutout(cutout: &Mat, p: &BoundingBox) -> Result<Option<card::Quad>, String> {
     let area = card::signed_area;
     let box_area = p.width * p.height;
     Ok(card::find_cards(cutout, grown(p, 0.15))?
@@ -361,7 +360,7 @@ fn verify(cfg: &MatcherConfig, cutout: &Cutout, src: &[(f32, f32)], dst: &[(f32,
 /// otherwise compute twice (the card rule is tried in comparative, then in
 /// the wild; the cutout's features are detected beside it). A view serves
 /// one cutout: its framed cards were turned and compared to that cutout's.
-struct RobotView<'a> {
+pub struct RobotView<'a> {
     gray: std::borrow::Cow<'a, Mat>,
     colour: Option<&'a Mat>,
     /// Each box's framed cards, by box index.
@@ -374,7 +373,7 @@ struct RobotView<'a> {
 }
 
 impl<'a> RobotView<'a> {
-    fn of(robot: &'a Mat) -> Result<Self, String> {
+    pub fn of(robot: &'a Mat) -> Result<Self, String> {
         let (gray, colour) = if robot.channels() != 3 {
             (std::borrow::Cow::Borrowed(robot), None)
         } else {
@@ -547,7 +546,7 @@ fn similarity(src: &[(f32, f32)], dst: &[(f32, f32)], ransac_px: f64) -> Result<
 /// or without a card, e.g. a secondary object). The card is placed by the
 /// box's homography; where that cannot place it (folded, squashed), by a
 /// similarity of the same matched pairs.
-fn surround_ok(cfg: &MatcherConfig, cutout: &Cutout, robot: &RobotView, h: Option<&[f64; 9]>, src: &[(f32, f32)], dst: &[(f32, f32)]) -> Result<Result<(), String>, String> {
+pub fn surround_ok(cfg: &MatcherConfig, cutout: &Cutout, robot: &RobotView, h: Option<&[f64; 9]>, src: &[(f32, f32)], dst: &[(f32, f32)]) -> Result<Result<(), String>, String> {
     if !checks_surround(cfg, cutout) {
         return Ok(Ok(()));
     }
@@ -1104,7 +1103,7 @@ fn with_matches(cfg: &MatcherConfig, cutout: &Cutout, robot: &RobotView, dets: &
 /// the card too. The same card sits on several objects; the one the robot
 /// sees may be on another object than the one looked at (a box the task
 /// takes, refused), and only the object's own features tell.
-fn object_confirms(cfg: &MatcherConfig, cutout: &Cutout, robot: &RobotView, dets: &Detections, i: usize, d: Decision) -> Result<Decision, String> {
+pub fn object_confirms(cfg: &MatcherConfig, cutout: &Cutout, robot: &RobotView, dets: &Detections, i: usize, d: Decision) -> Result<Decision, String> {
     let crop = robot.crop(cfg, &dets.boxes[i])?;
     let (good, inliers, on_object, h) = match crop.as_ref() {
         Some((f, x0, y0)) => {

@@ -64,7 +64,7 @@ impl Ahead {
 
     /// The features of a selection's cutout if it was described ahead,
     /// counted either way.
-    pub(super) fn features_of(&self, cutout: &Image) -> Option<&Features> {
+    pub fn features_of(&self, cutout: &Image) -> Option<&Features> {
         let f = self.get(cutout);
         let n = if f.is_some() { &self.found } else { &self.missed };
         n.set(n.get() + 1);

@@ -5,7 +5,6 @@
 pub mod clock;
 pub mod frames;
 pub mod remote;
-pub mod sim;
 pub mod source;
 
 use serde::{Deserialize, Serialize};

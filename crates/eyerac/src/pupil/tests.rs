@@ -275,9 +275,10 @@ mod structured_fuzz {
     }
 }
 
+/// A smooth test image (B, G: gradients in x and y; R constant), as the
+/// Capture simulator's pattern: what JPEG and YUV keep nearly exact.
 fn pattern(w: u32, h: u32) -> Vec<u8> {
-    let f = sim::WorldFrames::Pattern { width: w, height: h };
-    f.frame(5).unwrap().2
+    (0..h).flat_map(|y| (0..w).flat_map(move |x| [(x * 255 / (w - 1).max(1)) as u8, (y * 255 / (h - 1).max(1)) as u8, 40])).collect()
 }
 
 fn mean_abs_diff(a: &[u8], b: &[u8]) -> f64 {

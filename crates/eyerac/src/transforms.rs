@@ -1,0 +1,26 @@
+//! Rigid transforms as settings write them. A transform named `a_from_b`
+//! maps coordinates in frame b to frame a.
+
+use nalgebra as na;
+
+pub type Iso = na::Isometry3<f64>;
+
+/// The transform of a translation (m) and roll/pitch/yaw (degrees, about
+/// x, y, z, applied z·y·x): what a calibration or a scenario writes.
+pub fn pose_from(translation: [f64; 3], rpy_deg: [f64; 3]) -> Iso {
+    let [r, p, y] = rpy_deg.map(f64::to_radians);
+    Iso::from_parts(na::Translation3::new(translation[0], translation[1], translation[2]), na::UnitQuaternion::from_euler_angles(r, p, y))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_pose_from_translation_and_yaw_maps_a_known_point() {
+        // Yaw 90°: the child's x axis is the parent's y; then shifted.
+        let parent_from_child = pose_from([1.0, 2.0, 3.0], [0.0, 0.0, 90.0]);
+        let p = parent_from_child * na::Point3::new(1.0, 0.0, 0.0);
+        assert!((p - na::Point3::new(1.0, 3.0, 3.0)).norm() < 1e-12, "{p}");
+    }
+}

@@ -1,0 +1,73 @@
+//! The layers hold: no production package reaches a simulator or the
+//! evaluation, through any chain of normal (non-dev) dependencies. The
+//! picture reads top-down: tools, simulator nodes and tests → simulators
+//! and evaluation (`eyerac-sim`, `eyerac-evaluation`) → production
+//! libraries, nodes and operators (`eyerac`, `eyerac-node`, …).
+
+use std::collections::{BTreeMap, BTreeSet};
+use std::process::Command;
+
+use eyerac_system_tests::repo_root;
+
+/// The simulation and evaluation layer.
+const SIMULATION: [&str; 2] = ["eyerac-sim", "eyerac-evaluation"];
+
+/// Workspace packages allowed above it: the simulators' nodes, the
+/// evaluation's recorder, the tools and the system tests. Every other
+/// workspace package is production, a new one included.
+const ABOVE: [&str; 10] = [
+    "eyerac-pupil-capture-sim",
+    "eyerac-robot-camera-sim",
+    "eyerac-robot-sim",
+    "eyerac-eval-recorder",
+    "eyerac-eval",
+    "eyerac-scene",
+    "eyerac-detect",
+    "eyerac-match",
+    "eyerac-localize",
+    "eyerac-system-tests",
+];
+
+#[test]
+fn no_production_package_depends_on_a_simulator_or_the_evaluation() {
+    // This machine's packages only: the others (other platforms') are not downloaded.
+    let rustc = String::from_utf8(Command::new("rustc").arg("-vV").output().expect("rustc runs").stdout).unwrap();
+    let host = rustc.lines().find_map(|l| l.strip_prefix("host: ")).expect("rustc -vV names the host");
+    let out = Command::new("cargo")
+        .current_dir(repo_root())
+        .args(["metadata", "--format-version", "1", "--offline", "--locked", "--filter-platform", host])
+        .output()
+        .expect("cargo runs");
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let meta: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let name_of: BTreeMap<&str, &str> = meta["packages"].as_array().unwrap().iter().map(|p| (p["id"].as_str().unwrap(), p["name"].as_str().unwrap())).collect();
+    // Each package's normal dependencies (dev and build ones left out).
+    let mut deps: BTreeMap<&str, Vec<&str>> = BTreeMap::new();
+    for node in meta["resolve"]["nodes"].as_array().unwrap() {
+        let normal = node["deps"].as_array().unwrap().iter().filter(|d| d["dep_kinds"].as_array().unwrap().iter().any(|k| k["kind"].is_null()));
+        deps.insert(node["id"].as_str().unwrap(), normal.map(|d| d["pkg"].as_str().unwrap()).collect());
+    }
+    let members: Vec<&str> = meta["workspace_members"].as_array().unwrap().iter().map(|m| m.as_str().unwrap()).collect();
+    for name in SIMULATION.iter().chain(&ABOVE) {
+        assert!(members.iter().any(|m| name_of[m] == *name), "{name} is no workspace package any more: update this test");
+    }
+    let mut production = 0;
+    for member in members.iter().filter(|m| !SIMULATION.contains(&name_of[*m]) && !ABOVE.contains(&name_of[*m])) {
+        production += 1;
+        // Every package it reaches, with the chain that reaches it.
+        let mut seen = BTreeSet::new();
+        let mut stack = vec![(*member, vec![name_of[member]])];
+        while let Some((id, chain)) = stack.pop() {
+            if !seen.insert(id) {
+                continue;
+            }
+            for dep in deps.get(id).into_iter().flatten() {
+                let mut next = chain.clone();
+                next.push(name_of[dep]);
+                assert!(!SIMULATION.contains(&name_of[dep]), "a production package reaches the simulation layer: {}", next.join(" → "));
+                stack.push((dep, next));
+            }
+        }
+    }
+    assert!(production >= 10, "{production} production packages: the classification is off");
+}
