@@ -140,6 +140,11 @@ enum Cmd {
         fps: f64,
         #[arg(long, default_value = "config/seeds.yml")]
         registry: PathBuf,
+        /// The robot's RGB-D camera mode (scene::rig): d455-640x480, or
+        /// d455-1280x720 (colour 1280×720, depth 848×480, aligned by the
+        /// camera model): more pixels on each card.
+        #[arg(long, default_value = "d455-640x480")]
+        robot_camera: String,
         #[arg(long, default_value = "reports/random-scenes")]
         out: PathBuf,
     },
@@ -765,10 +770,10 @@ fn main() -> eyre::Result<()> {
             }
             report(&out)
         }
-        Cmd::RandomScenes { seeds, scenes, other_tables, selections, fps, registry, out } => {
+        Cmd::RandomScenes { seeds, scenes, other_tables, selections, fps, registry, robot_camera, out } => {
             std::fs::create_dir_all(&out)?;
             let out = out.canonicalize()?;
-            random_scenes::run_all(&random_scenes::Plan { root: &root, registry: &root.join(registry), range: &seeds, scenes, other_tables, selections, fps, out: &out })
+            random_scenes::run_all(&random_scenes::Plan { root: &root, registry: &root.join(registry), range: &seeds, scenes, other_tables, selections, fps, robot_camera: &robot_camera, out: &out })
         }
         Cmd::NaturalViewing { seeds, scenes, minutes, intended_every_s, fps, registry, envs, out } => {
             std::fs::create_dir_all(&out)?;

@@ -60,6 +60,8 @@ pub struct Plan<'a> {
     pub other_tables: u64,
     pub selections: u32,
     pub fps: f64,
+    /// The robot's camera mode (scene::rig), for every case.
+    pub robot_camera: &'a str,
     pub out: &'a Path,
 }
 
@@ -101,6 +103,7 @@ pub fn run_all(p: &Plan) -> eyre::Result<()> {
         let other = k >= p.scenes;
         let seed = range.seed(p.range, k)?;
         let mut case = random_case(seed, &templates, &lib, &cat, &photos, other, p.selections);
+        case.scenario.robot.camera = p.robot_camera.into();
         let cards = case.user_scene.objects.iter().filter(|o| o.pictogram.is_some()).count();
         let objects = case.user_scene.objects.len();
         let dir = p.out.join("cases").join(&case.scenario.name);
@@ -195,6 +198,8 @@ pub struct Summary {
     /// Seeds whose user saw no card whole (no look could be scripted).
     pub skipped_seeds: Vec<u64>,
     pub detector: String,
+    /// The robot's camera mode (scene::rig).
+    pub robot_camera: String,
     pub fps: f64,
     pub seconds: f64,
     pub command: String,
@@ -222,6 +227,7 @@ fn summarise(results: &[SceneResult], matcher_ms: &[f64], p: &Plan, seconds: f64
         matcher_ms_p95: times.p95,
         skipped_seeds: Vec::new(),
         detector: "scene-truth (simulated detectors: only the matcher and localizer are judged)".into(),
+        robot_camera: p.robot_camera.into(),
         fps: p.fps,
         seconds: seconds.round(),
         command: std::env::args().collect::<Vec<_>>().join(" "),
