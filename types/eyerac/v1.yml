@@ -145,11 +145,12 @@ types:
       - { name: deadline_host, type: Float64 }
   ArmState:
     arrow: Struct
-    description: "Robot arm state: end-effector pose in the base frame, whether a goal is moving it"
+    description: "Robot arm state: end-effector pose in the base frame, whether a goal is moving it, which goal it executes (empty: none)"
     fields:
       - { name: frame_id, type: Utf8 }
       - { name: ee_pose, type: std/math/v1/Pose }
       - { name: moving, type: Boolean }
+      - { name: goal_id, type: Utf8 }
       - { name: timestamp, type: Float64 }
   GoalStatus:
     arrow: Struct

@@ -103,7 +103,9 @@ pub fn run(s: &Scenario, chain: Chain, selections: usize, max_seconds: f64, mut 
             robot_index += 1;
             robot_t = robot_index as f64 / chain.robot_fps;
         }
-        localizer.on_arm_state(arm.state(t));
+        let arm_state = arm.state(t);
+        to_cursor.extend(cursor.on_arm_state(&arm_state, t));
+        localizer.on_arm_state(arm_state);
         to_cursor.extend(cursor.tick(t));
         to_route.extend(matcher.tick(t));
         to_localizer.extend(localizer.tick(t));

@@ -455,7 +455,7 @@ mod service_tests {
         let mut r = rig(ServiceConfig { hand_eye: Some(parse_pose6(&he_text).unwrap()), ..Default::default() });
         r.frame(0);
         let ee = pose_of_iso(&r.s.base_to_ee);
-        r.svc.on_arm_state(ArmState { frame_id: "base".into(), ee_pose: ee, moving: false, timestamp: 1000.03 });
+        r.svc.on_arm_state(ArmState { frame_id: "base".into(), ee_pose: ee, moving: false, goal_id: String::new(), timestamp: 1000.03 });
         let out = r.svc.on_match_result(&r.result(5, "pick", "bottle-1", ObjectRole::Primary, 0), 1.0);
         let g = goal_of(&out);
         let p = V3::new(g.target.position.x, g.target.position.y, g.target.position.z);
@@ -463,7 +463,7 @@ mod service_tests {
         // An arm state too far from the frame's time does not count.
         let mut r2 = rig(ServiceConfig { hand_eye: Some(Iso::identity()), ..Default::default() });
         r2.frame(0);
-        r2.svc.on_arm_state(ArmState { frame_id: "base".into(), ee_pose: ee, moving: false, timestamp: 1003.0 });
+        r2.svc.on_arm_state(ArmState { frame_id: "base".into(), ee_pose: ee, moving: false, goal_id: String::new(), timestamp: 1003.0 });
         assert!(aborted(&r2.svc.on_match_result(&r2.result(6, "pick", "bottle-1", ObjectRole::Primary, 0), 1.0)).message.contains("within 100 ms"));
         assert!(parse_pose6("1,2,3").is_err() && parse_pose6("1,2,3,4,5,nan").is_err());
     }

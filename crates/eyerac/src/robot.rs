@@ -221,7 +221,8 @@ impl SimArm {
     /// The simulated arm holds the camera at its home pose throughout: the
     /// simulated robot camera's view is still.
     pub fn state(&self, now: f64) -> ArmState {
-        ArmState { frame_id: self.cfg.frame_id.clone(), ee_pose: pose_of_iso(&self.cfg.home), moving: self.busy(), timestamp: now }
+        let goal_id = self.running.as_ref().map_or_else(String::new, |r| r.goal_id.clone());
+        ArmState { frame_id: self.cfg.frame_id.clone(), ee_pose: pose_of_iso(&self.cfg.home), moving: self.busy(), goal_id, timestamp: now }
     }
 }
 

@@ -4,8 +4,9 @@
 //! Inputs: `world_image` (Image), `pictograms` (Detections), `fixation`
 //! (Fixation), `gaze` (Gaze, optional: its confidence drives the eyes-shut
 //! stop), `robot_camera` (CameraInfo), `objects` (Detections), `arm_state`
-//! (ArmState) — the last three optional, only their arrival counts: a
-//! silent one is cued to the user —, `match_result` (MatchResult),
+//! (ArmState) — the last three optional; a silent one is cued to the
+//! user, and an arm state naming no goal or another while a task runs ends
+//! that task —, `match_result` (MatchResult),
 //! `goal_status` (GoalStatus), `tick`
 //! (a timer of 100 ms or faster: timeouts and the heartbeat). Outputs:
 //! `selection` (Selection), `cue` (Cue), `cancel` (GoalCancel),
@@ -67,7 +68,7 @@ impl GazeCursorOperator {
             "gaze" => Gaze::from_arrow(a).map(|m| cursor.on_gaze(&m, now)),
             "robot_camera" => CameraInfo::from_arrow(a).map(|_| cursor.on_robot_side(Part::RobotCamera, now)),
             "objects" => Detections::from_arrow(a).map(|_| cursor.on_robot_side(Part::ObjectDetector, now)),
-            "arm_state" => ArmState::from_arrow(a).map(|_| cursor.on_robot_side(Part::Arm, now)),
+            "arm_state" => ArmState::from_arrow(a).map(|m| cursor.on_arm_state(&m, now)),
             "match_result" => MatchResult::from_arrow(a).map(|m| cursor.on_match_result(&m, now)),
             "goal_status" => GoalStatus::from_arrow(a).map(|m| cursor.on_goal_status(&m, now)),
             _ => Ok(cursor.tick(now)),

@@ -23,7 +23,7 @@ use std::collections::{BTreeMap, BTreeSet, VecDeque};
 
 use crate::catalog::{Action, Catalog, Task};
 use crate::schema::{
-    BoundingBox, Cue, CueKind, Detections, Fixation, FrameRef, CANCEL_ALL, Gaze, GoalCancel, GoalState, GoalStatus, Heartbeat, Image, MatchResult,
+    ArmState, BoundingBox, Cue, CueKind, Detections, Fixation, FrameRef, CANCEL_ALL, Gaze, GoalCancel, GoalState, GoalStatus, Heartbeat, Image, MatchResult,
     Selection, encoding, goal_id_for, selection_of_goal,
 };
 
@@ -112,6 +112,11 @@ pub struct CursorConfig {
     /// Eyes shut this long (gaze below `min_confidence`) cancel whatever
     /// runs; 0: off. Needs the Pupil source's `gaze` output wired in.
     pub eyes_closed_stop_s: f64,
+    /// The arm's states saying it runs no goal, or another, this long while
+    /// the task runs: the arm forgot it (restarted, however quickly): the
+    /// task is cancelled and the user told. Longer than the arm's final
+    /// status takes to come round through the localizer.
+    pub arm_lost_goal_s: f64,
     /// First selection id (the operator derives it from the host clock, so
     /// ids stay unique across restarts and swaps).
     pub first_selection_id: u64,
@@ -138,6 +143,7 @@ impl Default for CursorConfig {
             busy_timeout_s: 120.0,
             stop_path_timeout_s: 1.0,
             eyes_closed_stop_s: 1.5,
+            arm_lost_goal_s: 2.0,
             first_selection_id: 1,
         }
     }
@@ -175,6 +181,7 @@ impl CursorConfig {
             busy_timeout_s: f("GAZE_BUSY_TIMEOUT_S", d.busy_timeout_s)?,
             stop_path_timeout_s: f("GAZE_STOP_PATH_TIMEOUT_S", d.stop_path_timeout_s)?,
             eyes_closed_stop_s: f("GAZE_EYES_CLOSED_STOP_S", d.eyes_closed_stop_s)?,
+            arm_lost_goal_s: f("GAZE_ARM_LOST_GOAL_S", d.arm_lost_goal_s)?,
             first_selection_id: d.first_selection_id,
         };
         Ok(cfg)
@@ -306,6 +313,9 @@ pub struct GazeCursor {
     supervision: Supervision,
     /// When the last heartbeat went out.
     beat_at: f64,
+    /// The running selection, and since when the arm's states have named
+    /// no goal or another one.
+    arm_elsewhere: Option<(u64, f64)>,
     /// Logged, counted drops by kind.
     pub drops: BTreeMap<&'static str, u64>,
     pub last_drop: Option<String>,
@@ -314,7 +324,7 @@ pub struct GazeCursor {
 impl GazeCursor {
     pub fn new(cfg: CursorConfig, catalog: Catalog) -> Result<Self, String> {
         let confirm = cfg.confirm_dwell_s > 0.0 && cfg.confirm_window_s > cfg.confirm_dwell_s && cfg.confirm_away_s > 0.0 && cfg.confirm_max_away_s > cfg.confirm_away_s;
-        let timeouts = confirm && cfg.answer_timeout_s > 0.0 && cfg.busy_timeout_s > 0.0 && cfg.stop_path_timeout_s > 0.0 && cfg.eyes_closed_stop_s >= 0.0;
+        let timeouts = confirm && cfg.answer_timeout_s > 0.0 && cfg.busy_timeout_s > 0.0 && cfg.stop_path_timeout_s > 0.0 && cfg.eyes_closed_stop_s >= 0.0 && cfg.arm_lost_goal_s > 0.0;
         if !(cfg.dwell_s > 0.0 && cfg.cutout_scale >= 0.0 && cfg.hit_tolerance_px >= 0.0 && cfg.frame_buffer > 0 && cfg.cutout_at > 0.0 && cfg.cutout_at <= 1.0 && timeouts) {
             return Err(format!("invalid gaze-cursor configuration {cfg:?}"));
         }
@@ -332,6 +342,7 @@ impl GazeCursor {
             seen_from: None,
             supervision: Supervision::default(),
             beat_at: f64::NEG_INFINITY,
+            arm_elsewhere: None,
             drops: BTreeMap::new(),
             last_drop: None,
         })
@@ -422,6 +433,34 @@ impl GazeCursor {
     pub fn on_robot_side(&mut self, part: Part, now: f64) -> Vec<Output> {
         self.supervision.heard(part, now, self.cfg.stop_path_timeout_s);
         Vec::new()
+    }
+
+    /// An arm state: the arm is heard, and it says which goal it runs. One
+    /// that has named no goal, or another, for `arm_lost_goal_s` while this
+    /// cursor's task runs has forgotten it (restarted faster than its
+    /// silence shows): the task is cancelled and the user told to look
+    /// again, rather than waiting for a report that never comes.
+    pub fn on_arm_state(&mut self, a: &ArmState, now: f64) -> Vec<Output> {
+        self.supervision.heard(Part::Arm, now, self.cfg.stop_path_timeout_s);
+        let State::Busy { selection_id, task, .. } = &self.state else {
+            self.arm_elsewhere = None;
+            return Vec::new();
+        };
+        let (id, task) = (*selection_id, task.clone());
+        if a.goal_id == goal_id_for(id) {
+            self.arm_elsewhere = None;
+            return Vec::new();
+        }
+        let since = match self.arm_elsewhere {
+            Some((running, since)) if running == id => since,
+            _ => self.arm_elsewhere.insert((id, now)).1,
+        };
+        if now - since < self.cfg.arm_lost_goal_s {
+            return Vec::new();
+        }
+        self.arm_elsewhere = None;
+        let why = if a.goal_id.is_empty() { "the arm runs no goal".to_string() } else { format!("the arm runs {} instead", a.goal_id) };
+        self.give_up(id, &task, &why, CueKind::Cancelled, "the arm lost the task: look again", now).into()
     }
 
     /// One gaze datum: only its confidence is used (eyes shut).

@@ -749,6 +749,63 @@ fn a_silent_robot_camera_or_arm_is_told_to_the_user_and_an_arm_back_from_silence
     assert!(s.cue_texts().iter().any(|t| t == "arm back"));
 }
 
+#[test]
+fn an_arm_that_restarts_too_fast_to_fall_silent_and_forgets_the_goal_ends_the_task() {
+    let mut s = Sim::new(1280, 720, vec![("drink", DRINK), ("stop", STOP)]);
+    s.past_start_up();
+    let id = s.executing();
+    let arm = |goal: &str, now: f64| ArmState { frame_id: "base".into(), moving: !goal.is_empty(), goal_id: goal.into(), timestamp: now, ..Default::default() };
+    // Running it, as it says every 50 ms: the task goes on.
+    for _ in 0..40 {
+        let now = s.now();
+        s.out.extend(s.cursor.on_arm_state(&arm(&goal_id_for(id), now), now));
+        s.step(None);
+    }
+    assert_eq!((s.cancels(), s.cursor.state_name()), (0, "busy"));
+    // Restarted: never silent long enough to be missed, but it runs
+    // nothing now. A moment of that is the final status still on its way;
+    // past GAZE_ARM_LOST_GOAL_S the task is over and the user told.
+    let since = s.now();
+    while s.now() - since < 1.9 {
+        let now = s.now();
+        s.out.extend(s.cursor.on_arm_state(&arm("", now), now));
+        s.step(None);
+    }
+    assert_eq!((s.cancels(), s.cursor.state_name()), (0, "busy"), "not before 2 s");
+    while s.now() - since < 2.2 {
+        let now = s.now();
+        s.out.extend(s.cursor.on_arm_state(&arm("", now), now));
+        s.step(None);
+    }
+    assert_eq!(s.cancel_ids(), [goal_id_for(id)]);
+    assert_eq!(s.cursor.state_name(), "idle");
+    assert_eq!(s.cue_texts().last().map(String::as_str), Some("the arm lost the task: look again"));
+    assert!(!s.cue_texts().iter().any(|t| t == "arm not responding"), "it was never silent: {:?}", s.cue_texts());
+}
+
+#[test]
+fn an_arm_running_another_goal_than_ours_has_lost_ours_and_naming_ours_again_resets_the_wait() {
+    let mut s = Sim::new(1280, 720, vec![("drink", DRINK), ("stop", STOP)]);
+    s.past_start_up();
+    let id = s.executing();
+    let arm = |goal: &str, now: f64| ArmState { frame_id: "base".into(), moving: true, goal_id: goal.into(), timestamp: now, ..Default::default() };
+    let say = |s: &mut Sim, goal: &str, secs: f64| {
+        let since = s.now();
+        while s.now() - since < secs {
+            let now = s.now();
+            s.out.extend(s.cursor.on_arm_state(&arm(goal, now), now));
+            s.step(None);
+        }
+    };
+    say(&mut s, "selection-999", 1.5);
+    say(&mut s, &goal_id_for(id), 0.1);
+    say(&mut s, "selection-999", 1.5);
+    assert_eq!((s.cancels(), s.cursor.state_name()), (0, "busy"), "1.5 s since ours was last named");
+    say(&mut s, "selection-999", 0.6);
+    assert_eq!(s.cancel_ids(), [goal_id_for(id)]);
+    assert_eq!(s.cursor.state_name(), "idle");
+}
+
 fn look_again_sim(boxes: Vec<(&str, [f32; 4])>) -> Sim {
     let mut s = Sim::new(1280, 720, boxes);
     let cfg = CursorConfig { selection_rule: SelectionRule::LookAgain, ..CursorConfig::default() };

@@ -50,7 +50,7 @@ fn samples() -> Vec<(&'static str, ArrayRef)> {
             "TaskGoal",
             TaskGoal { goal_id: goal_id_for(5), selection_id: 5, task: "drink".into(), frame_id: "base".into(), target: pose, points: PointCloud::from_points(&[[0.5, 0.0, 0.1]]), deadline_host: 1015.0, ..TaskGoal::default() }.to_arrow(),
         ),
-        ("ArmState", ArmState { frame_id: "base".into(), ee_pose: pose, moving: false, timestamp: 1000.0 }.to_arrow()),
+        ("ArmState", ArmState { frame_id: "base".into(), ee_pose: pose, moving: true, goal_id: "selection-7".into(), timestamp: 1000.0 }.to_arrow()),
         ("GoalStatus", GoalStatus { goal_id: goal_id_for(5), status: GoalState::Executing, message: "m".into(), timestamp: 1000.0 }.to_arrow()),
         ("GoalCancel", GoalCancel { goal_id: goal_id_for(5), reason: "stop".into(), timestamp: 1000.0 }.to_arrow()),
         ("Heartbeat", Heartbeat { goal_id: goal_id_for(5), timestamp: 1000.0 }.to_arrow()),
