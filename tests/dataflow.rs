@@ -37,8 +37,7 @@ fn embedded_default_moves_data_across_every_edge() {
         &[("MONITOR_REPORT", report.to_str().unwrap()), ("LIVE_VIEW_SAVE", rrd.to_str().unwrap()), ("FEEDBACK_AUDIO", "wav"), ("FEEDBACK_WAV", wav.to_str().unwrap())],
     );
     assert!(run.success, "dora run failed:\n{}", run.output);
-    let yaml: serde_yaml::Value =
-        serde_yaml::from_str(&std::fs::read_to_string(root.join("dataflow.embedded.yml")).unwrap()).unwrap();
+    let yaml: serde_yaml::Value = serde_yaml::from_str(&std::fs::read_to_string(root.join("dataflow.embedded.yml")).unwrap()).unwrap();
     let edges = edges(&yaml);
     assert!(!edges.is_empty());
     for (node, input, src, output) in &edges {
@@ -46,12 +45,7 @@ fn embedded_default_moves_data_across_every_edge() {
             continue; // only a look at the stop pictogram sends one; SU1 has none
         }
         let received = run.summaries.get(node).map(|s| s["received"][input].as_u64().unwrap_or(0));
-        assert!(
-            received.unwrap_or(0) > 0,
-            "edge {src}/{output} -> {node}/{input}: nothing received (summary {:?})\n{}",
-            run.summaries.get(node),
-            run.output
-        );
+        assert!(received.unwrap_or(0) > 0, "edge {src}/{output} -> {node}/{input}: nothing received (summary {:?})\n{}", run.summaries.get(node), run.output);
         if let Some(s) = run.summaries.get(src) {
             assert!(s["sent"][output].as_u64().unwrap_or(0) > 0, "{src} never sent {output}");
         }

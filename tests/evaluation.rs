@@ -59,12 +59,7 @@ fn one_dataflow_at_a_time() -> std::sync::MutexGuard<'static, ()> {
 fn run_one_look(scenario: &str, slug: &str) -> (Vec<serde_json::Value>, String) {
     let out = std::env::temp_dir().join(format!("eyerac-{slug}-{}", std::process::id()));
     std::fs::create_dir_all(&out).unwrap();
-    let st = Command::new(binary("eyerac-eval"))
-        .current_dir(repo_root())
-        .args(["run", scenario, "--selections", "1", "--robot-task-s", "20", "--out"])
-        .arg(&out)
-        .status()
-        .expect("eyerac-eval runs");
+    let st = Command::new(binary("eyerac-eval")).current_dir(repo_root()).args(["run", scenario, "--selections", "1", "--robot-task-s", "20", "--out"]).arg(&out).status().expect("eyerac-eval runs");
     assert!(st.success());
     let text = std::fs::read_to_string(out.join(format!("{slug}.records.jsonl"))).unwrap();
     std::fs::remove_dir_all(&out).unwrap();
@@ -185,11 +180,7 @@ fn a_stop_look_through_the_dataflow_halts_the_running_goal() {
     assert_eq!(goals.len(), 1, "{text}");
     let goal_id = format!("selection-{}", goals[0]["selection_id"]);
     assert_eq!(goals[0]["task"], "drink");
-    let statuses: Vec<(&str, &str, f64)> = recs
-        .iter()
-        .filter(|r| r["kind"] == "status")
-        .map(|r| (r["goal_id"].as_str().unwrap(), r["status"].as_str().unwrap(), r["rx"].as_f64().unwrap()))
-        .collect();
+    let statuses: Vec<(&str, &str, f64)> = recs.iter().filter(|r| r["kind"] == "status").map(|r| (r["goal_id"].as_str().unwrap(), r["status"].as_str().unwrap(), r["rx"].as_f64().unwrap())).collect();
     // A stop look with nothing of its own running (the dataflow missed
     // the first look) cancels all: "*", "nothing running".
     assert!(statuses.iter().all(|s| s.0 == goal_id || (s.0 == "*" && s.1 == "canceled")), "only the drink goal, and stops: {statuses:?}");
@@ -214,11 +205,8 @@ fn eyes_shut_through_the_dataflow_halt_the_running_goal() {
     assert_eq!(goals.len(), 1, "{text}");
     assert_eq!(goals[0]["task"], "drink");
     let goal_id = format!("selection-{}", goals[0]["selection_id"]);
-    let statuses: Vec<(&str, &str, &str)> = recs
-        .iter()
-        .filter(|r| r["kind"] == "status")
-        .map(|r| (r["goal_id"].as_str().unwrap(), r["status"].as_str().unwrap(), r["message"].as_str().unwrap_or("")))
-        .collect();
+    let statuses: Vec<(&str, &str, &str)> =
+        recs.iter().filter(|r| r["kind"] == "status").map(|r| (r["goal_id"].as_str().unwrap(), r["status"].as_str().unwrap(), r["message"].as_str().unwrap_or(""))).collect();
     assert!(!statuses.iter().any(|s| s.1 == "succeeded"), "{statuses:?}");
     // A dataflow that missed the first look (its Pupil source still
     // connecting) sees that look's eyes shut with nothing of its own

@@ -33,11 +33,7 @@ fn no_production_package_depends_on_a_simulator_or_the_evaluation() {
     // This machine's packages only: the others (other platforms') are not downloaded.
     let rustc = String::from_utf8(Command::new("rustc").arg("-vV").output().expect("rustc runs").stdout).unwrap();
     let host = rustc.lines().find_map(|l| l.strip_prefix("host: ")).expect("rustc -vV names the host");
-    let out = Command::new("cargo")
-        .current_dir(repo_root())
-        .args(["metadata", "--format-version", "1", "--offline", "--locked", "--filter-platform", host])
-        .output()
-        .expect("cargo runs");
+    let out = Command::new("cargo").current_dir(repo_root()).args(["metadata", "--format-version", "1", "--offline", "--locked", "--filter-platform", host]).output().expect("cargo runs");
     assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
     let meta: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
     let name_of: BTreeMap<&str, &str> = meta["packages"].as_array().unwrap().iter().map(|p| (p["id"].as_str().unwrap(), p["name"].as_str().unwrap())).collect();

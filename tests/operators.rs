@@ -87,13 +87,8 @@ fn the_gaze_cursor_is_swapped_live_and_comes_back_idle() {
     eyerac_system_tests::binary("eyerac-test-cursor-driver");
     let wav = std::env::temp_dir().join(format!("eyerac-feedback-swap-{}.wav", std::process::id()));
     let restart = [eyerac_system_tests::Action { at: Duration::from_secs(6), prepare: None, args: &["node", "restart", "gaze-cursor"] }];
-    let (run, done) = eyerac_system_tests::run_on_daemons(
-        "tests/dataflows/gaze-cursor.yml",
-        &[],
-        Duration::from_secs(14),
-        &[("DRIVER_REPEAT_S", "4"), ("FEEDBACK_WAV", wav.to_str().unwrap())],
-        &restart,
-    );
+    let (run, done) =
+        eyerac_system_tests::run_on_daemons("tests/dataflows/gaze-cursor.yml", &[], Duration::from_secs(14), &[("DRIVER_REPEAT_S", "4"), ("FEEDBACK_WAV", wav.to_str().unwrap())], &restart);
     for f in [wav.clone(), eyerac::feedback::log_path(&wav)] {
         let _ = std::fs::remove_file(f);
     }
@@ -292,7 +287,9 @@ fn check_localizer_run(run: &eyerac_system_tests::DataflowRun, rrd: &std::path::
     let _ = std::fs::remove_file(rrd);
     assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
     let e: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
-    for (path, archetype) in [("/robot/image", "EncodedImage"), ("/robot/match/primary", "Boxes2D"), ("/log/matcher", "TextLog"), ("/base/target", "Transform3D"), ("/base/object", "Points3D"), ("/log/robot", "TextLog")] {
+    for (path, archetype) in
+        [("/robot/image", "EncodedImage"), ("/robot/match/primary", "Boxes2D"), ("/log/matcher", "TextLog"), ("/base/target", "Transform3D"), ("/base/object", "Points3D"), ("/log/robot", "TextLog")]
+    {
         assert!(e[path]["archetypes"].as_array().is_some_and(|a| a.iter().any(|x| x == archetype)), "{path}: no {archetype} in {e}");
     }
     assert_eq!(e["/base/target"]["rows"], 2, "two goals: {e}");

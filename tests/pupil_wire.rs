@@ -8,9 +8,9 @@ use std::thread::JoinHandle;
 use std::time::{Duration, Instant};
 
 use eyerac::pupil::frames::FrameFormat;
-use eyerac_sim::capture::{GazeScript, ScriptedWorld, SimConfig, SimServer, WorldCamera, WorldFrames, pattern_pixel};
 use eyerac::pupil::source::{PupilSource, SourceConfig, SourceEvent};
 use eyerac::schema::Image;
+use eyerac_sim::capture::{GazeScript, ScriptedWorld, SimConfig, SimServer, WorldCamera, WorldFrames, pattern_pixel};
 use eyerac_system_tests::repo_root;
 
 const W: u32 = 320;
@@ -205,11 +205,7 @@ fn source_survives_no_pupil_capture_at_all() {
 fn official_python_client_works_against_the_simulator() {
     let sim = Sim::start(0);
     let script = repo_root().join("tests/python/official_client.py");
-    let out = std::process::Command::new("python3")
-        .arg(&script)
-        .arg(sim.port.to_string())
-        .output()
-        .expect("python3");
+    let out = std::process::Command::new("python3").arg(&script).arg(sim.port.to_string()).output().expect("python3");
     let stdout = String::from_utf8_lossy(&out.stdout);
     assert!(out.status.success(), "client failed:\n{stdout}\n{}", String::from_utf8_lossy(&out.stderr));
     let result: serde_json::Value = serde_json::from_str(stdout.lines().last().unwrap_or("")).expect("JSON result");

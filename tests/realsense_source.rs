@@ -48,11 +48,7 @@ fn a_recorded_session_replays_under_dora() {
     }
     let dir = recorded_session("replay", 1);
     let report = dir.join("monitor.json");
-    let run = run_dataflow(
-        "tests/dataflows/realsense-replay.yml",
-        Duration::from_secs(4),
-        &[("REALSENSE_REPLAY", dir.to_str().unwrap()), ("MONITOR_REPORT", report.to_str().unwrap())],
-    );
+    let run = run_dataflow("tests/dataflows/realsense-replay.yml", Duration::from_secs(4), &[("REALSENSE_REPLAY", dir.to_str().unwrap()), ("MONITOR_REPORT", report.to_str().unwrap())]);
     assert!(run.success, "dora run failed:\n{}", run.output);
     let r: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(&report).unwrap()).unwrap();
     let _ = std::fs::remove_dir_all(&dir);

@@ -36,8 +36,22 @@ fn check<T: Nested>(r: &TypeRegistry, urn: &str) {
 }
 
 const RUST_TYPES: &[&str] = &[
-    "FrameRef", "Image", "DepthImage", "Intrinsics", "CameraInfo", "Detections", "Fixation", "Gaze",
-    "Selection", "MatchResult", "TaskGoal", "ArmState", "GoalStatus", "Cue", "GoalCancel", "Heartbeat",
+    "FrameRef",
+    "Image",
+    "DepthImage",
+    "Intrinsics",
+    "CameraInfo",
+    "Detections",
+    "Fixation",
+    "Gaze",
+    "Selection",
+    "MatchResult",
+    "TaskGoal",
+    "ArmState",
+    "GoalStatus",
+    "Cue",
+    "GoalCancel",
+    "Heartbeat",
 ];
 
 #[test]
@@ -65,8 +79,7 @@ fn every_declared_type_matches_the_rust_schema() {
 fn no_type_is_declared_on_one_side_only() {
     let text = std::fs::read_to_string(repo_root().join("types/eyerac/v1.yml")).unwrap();
     let yaml: serde_yaml::Value = serde_yaml::from_str(&text).unwrap();
-    let mut declared: Vec<String> =
-        yaml["types"].as_mapping().unwrap().keys().map(|k| k.as_str().unwrap().to_string()).collect();
+    let mut declared: Vec<String> = yaml["types"].as_mapping().unwrap().keys().map(|k| k.as_str().unwrap().to_string()).collect();
     declared.sort();
     let mut rust: Vec<String> = RUST_TYPES.iter().map(|s| s.to_string()).collect();
     rust.sort();
@@ -77,17 +90,12 @@ fn no_type_is_declared_on_one_side_only() {
 fn std_compatible_types_are_supersets_of_std() {
     // What `compatible with std/...` promises: a std consumer finds its fields.
     let r = registry();
-    for (ours, std) in [
-        (Image::URN, "std/media/v1/Image"),
-        (DepthImage::URN, "std/media/v1/Image"),
-        (Detections::URN, "std/vision/v1/Detection"),
-    ] {
+    for (ours, std) in [(Image::URN, "std/media/v1/Image"), (DepthImage::URN, "std/media/v1/Image"), (Detections::URN, "std/vision/v1/Detection")] {
         let ours = declared(&r, ours);
         let theirs = declared(&r, std);
         let ours_schema = arrow_schema::Schema::new(ours);
         let theirs_schema = arrow_schema::Schema::new(theirs);
-        dora_core::types::schema_compatible(&theirs_schema, &ours_schema)
-            .unwrap_or_else(|e| panic!("{std}: {e}"));
+        dora_core::types::schema_compatible(&theirs_schema, &ours_schema).unwrap_or_else(|e| panic!("{std}: {e}"));
     }
     let pc = declared(&r, "std/media/v1/PointCloud");
     assert_eq!(pc, rust_fields::<PointCloud>());

@@ -11,12 +11,12 @@ use eyerac::catalog::Catalog;
 use eyerac::gaze_cursor::{CursorConfig, GazeCursor, Output as CursorOutput};
 use eyerac::localizer::service::{LocalizerService, Output as LocalizerOutput, ServiceConfig};
 use eyerac::matcher::service::MatcherService;
-use eyerac_sim::capture::{FixationParams, OnlineFixationDetector, WorldCamera};
 use eyerac::pupil::source::fixation_message;
 use eyerac::robot::{ArmConfig, SimArm};
+use eyerac::schema::{FrameRef, Gaze, GoalStatus, Image, MatchResult, encoding};
+use eyerac_sim::capture::{FixationParams, OnlineFixationDetector, WorldCamera};
 use eyerac_sim::scene::detector::SimulatedDetector;
 use eyerac_sim::scene::scenario::Scenario;
-use eyerac::schema::{FrameRef, Gaze, GoalStatus, Image, MatchResult, encoding};
 
 use super::{Record, answered};
 

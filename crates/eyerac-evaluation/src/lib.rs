@@ -23,16 +23,23 @@ use serde::{Deserialize, Serialize};
 
 use eyerac::localizer::percentile;
 use eyerac::matcher::confirm::iou;
+use eyerac::schema::{BoundingBox, GoalState, GoalStatus, MatchResult, Message, ObjectRole, SchemaError, Selection, TaskGoal, selection_of_goal};
 use eyerac_sim::scene::scenario::Scenario;
 use eyerac_sim::scene::truth::FrameTruth;
-use eyerac::schema::{BoundingBox, GoalState, GoalStatus, MatchResult, Message, ObjectRole, SchemaError, Selection, TaskGoal, selection_of_goal};
 
 /// One decision message as the recorder saw it; `rx` is the host clock
 /// (Unix s) on arrival.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(tag = "kind", rename_all = "snake_case")]
 pub enum Record {
-    Selection { rx: f64, selection_id: u64, task: String, frame_index: u64, pictogram: [f32; 4], dwell_end_host: f64 },
+    Selection {
+        rx: f64,
+        selection_id: u64,
+        task: String,
+        frame_index: u64,
+        pictogram: [f32; 4],
+        dwell_end_host: f64,
+    },
     /// `method`: comparative or in-the-wild (empty where none applied).
     Match {
         rx: f64,
@@ -45,7 +52,12 @@ pub enum Record {
         #[serde(default)]
         method: String,
     },
-    Goal { rx: f64, selection_id: u64, task: String, position: [f64; 3] },
+    Goal {
+        rx: f64,
+        selection_id: u64,
+        task: String,
+        position: [f64; 3],
+    },
     /// `at`: the sender's own timestamp (the arm's clock for its reports).
     Status {
         rx: f64,
@@ -56,7 +68,13 @@ pub enum Record {
         at: f64,
     },
     /// A cue the gaze cursor gave the user (`cue`: its kind).
-    Cue { rx: f64, cue: String, task: String, text: String, selection_id: u64 },
+    Cue {
+        rx: f64,
+        cue: String,
+        task: String,
+        text: String,
+        selection_id: u64,
+    },
     /// A GoalCancel on its way to the arm (the fault matrix times stops by
     /// it); `at`: when the gaze cursor made it (its dwell completed).
     Cancel {
@@ -102,7 +120,16 @@ impl Record {
             Ok((b, _)) => (Some(xywh(b)), String::new()),
             Err(why) => (None, why.clone()),
         };
-        Record::Match { rx, selection_id: m.selection_id, role: m.role.as_str().into(), object, reason, robot_frame_index: m.robot_frame.frame_index, inliers: m.inliers, method: m.method.map(|k| k.as_str().to_string()).unwrap_or_default() }
+        Record::Match {
+            rx,
+            selection_id: m.selection_id,
+            role: m.role.as_str().into(),
+            object,
+            reason,
+            robot_frame_index: m.robot_frame.frame_index,
+            inliers: m.inliers,
+            method: m.method.map(|k| k.as_str().to_string()).unwrap_or_default(),
+        }
     }
 
     pub fn goal(g: &TaskGoal, rx: f64) -> Record {
@@ -160,11 +187,7 @@ fn as_box(b: [f32; 4]) -> BoundingBox {
 /// The id whose box overlaps `b` most, if by at least half (IoU ≥ 0.5).
 fn best_overlap<'a>(b: [f32; 4], candidates: impl Iterator<Item = (&'a str, Option<[u32; 4]>)>) -> Option<String> {
     let b = as_box(b);
-    candidates
-        .filter_map(|(id, c)| c.map(|c| (id, iou(&b, &as_box(c.map(|v| v as f32))))))
-        .filter(|(_, v)| *v >= 0.5)
-        .max_by(|x, y| x.1.total_cmp(&y.1))
-        .map(|(id, _)| id.to_string())
+    candidates.filter_map(|(id, c)| c.map(|c| (id, iou(&b, &as_box(c.map(|v| v as f32)))))).filter(|(_, v)| *v >= 0.5).max_by(|x, y| x.1.total_cmp(&y.1)).map(|(id, _)| id.to_string())
 }
 
 /// The object under box `b` of robot frame `index` (`(no object)` when the

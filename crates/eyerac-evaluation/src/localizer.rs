@@ -9,8 +9,9 @@ use std::time::Instant;
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 
-use eyerac::localizer::{CentreMethod, LocalizerConfig, P3, RgbdGeometry, localize, percentile};
 use eyerac::catalog::Catalog;
+use eyerac::localizer::{CentreMethod, LocalizerConfig, P3, RgbdGeometry, localize, percentile};
+use eyerac::schema::{BoundingBox, DepthImage, FrameRef};
 use eyerac_sim::scene::camera::{Camera, look_at};
 use eyerac_sim::scene::export::random_scene;
 use eyerac_sim::scene::render::{depth_image, raycast};
@@ -18,7 +19,6 @@ use eyerac_sim::scene::rig::{self, RgbdModel};
 use eyerac_sim::scene::spec::{ObjectLibrary, SceneSpec};
 use eyerac_sim::scene::truth::{FrameTruth, frame_truth};
 use eyerac_sim::scene::world::{BuildOptions, World};
-use eyerac::schema::{BoundingBox, DepthImage, FrameRef};
 
 /// What counts as a case: the working range and a clear view.
 pub const MIN_DEPTH_M: f64 = 0.4;
@@ -136,15 +136,7 @@ pub fn report(cases: &[Case]) -> String {
         let e: Vec<f64> = ok.iter().map(|r| r.1 * 1e3).collect();
         let ec: Vec<f64> = ok.iter().map(|r| r.2 * 1e3).collect();
         let f = |v: &[f64], q: f64| if v.is_empty() { "-".to_string() } else { format!("{:.1}", percentile(v, q)) };
-        format!(
-            "{name:<18} {:>5} {:>6} {:>8} {:>8} {:>8} {:>10}\n",
-            cs.len(),
-            cs.len() - ok.len(),
-            f(&e, 0.5),
-            f(&e, 0.95),
-            f(&e, 1.0),
-            f(&ec, 0.5)
-        )
+        format!("{name:<18} {:>5} {:>6} {:>8} {:>8} {:>8} {:>10}\n", cs.len(), cs.len() - ok.len(), f(&e, 0.5), f(&e, 0.95), f(&e, 1.0), f(&ec, 0.5))
     };
     out += &format!("{:<18} {:>5} {:>6} {:>8} {:>8} {:>8} {:>10}\n", "cases", "n", "failed", "p50 mm", "p95 mm", "max mm", "centroid50");
     out += &row("all", cases.iter().collect());

@@ -6,8 +6,8 @@
 use opencv::core::Mat;
 use opencv::prelude::*;
 
-use eyerac_sim::scene::scenario::Scenario;
 use eyerac::schema::{BoundingBox, Detections, Image, encoding};
+use eyerac_sim::scene::scenario::Scenario;
 
 /// Successive robot frames of a still camera (each with its own sensor
 /// noise), their oracle detections and the object id behind each box.

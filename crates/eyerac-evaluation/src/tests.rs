@@ -1,8 +1,8 @@
 use std::path::PathBuf;
 
 use super::*;
-use eyerac_sim::scene::truth::{GazeTruth, PictogramTruth};
 use eyerac::schema::{FrameRef, Image};
+use eyerac_sim::scene::truth::{GazeTruth, PictogramTruth};
 
 fn su(name: &str) -> Scenario {
     let repo = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../..").canonicalize().unwrap();
@@ -18,7 +18,15 @@ const PICK_CARD: [u32; 4] = [800, 320, 40, 40];
 fn user_truth(intended: &str) -> impl FnMut(u64, f64) -> Result<FrameTruth, String> {
     let intended = intended.to_string();
     move |index, t| {
-        let card = |object_id: &str, task: &str, b| PictogramTruth { object_id: object_id.into(), task: task.into(), class_id: 0, bbox: Some(b), corners_px: None, visible_fraction: 1.0, fully_in_view: true };
+        let card = |object_id: &str, task: &str, b| PictogramTruth {
+            object_id: object_id.into(),
+            task: task.into(),
+            class_id: 0,
+            bbox: Some(b),
+            corners_px: None,
+            visible_fraction: 1.0,
+            fully_in_view: true,
+        };
         Ok(FrameTruth {
             camera: "world".into(),
             frame_index: index,
@@ -61,7 +69,13 @@ fn status(id: u64, st: &str, rx: f64) -> Record {
 fn a_look_sent_to_its_object_is_correct_with_its_error_and_latencies() {
     let s = su("su1");
     let (cup, at) = robot_box(&s, "cup-1");
-    let records = vec![selection(1, [602, 301, 40, 40], 100.0), matched(1, Some(cup), "", 100.150), goal(1, [at[0] + 0.003, at[1] - 0.004, at[2]], 100.180), status(1, "accepted", 100.2), status(1, "succeeded", 103.0)];
+    let records = vec![
+        selection(1, [602, 301, 40, 40], 100.0),
+        matched(1, Some(cup), "", 100.150),
+        goal(1, [at[0] + 0.003, at[1] - 0.004, at[2]], 100.180),
+        status(1, "accepted", 100.2),
+        status(1, "succeeded", 103.0),
+    ];
     let o = score(&s, &records, CLOCKS, user_truth("pictogram:cup-1")).unwrap();
     assert_eq!(o.len(), 1);
     let o = &o[0];
@@ -124,10 +138,7 @@ fn rejections_and_unanswered_selections_are_not_sent_and_counted_by_kind() {
     assert_eq!((sum.measurements, sum.sent, sum.false_sends, sum.matched), (3, 0, 0, 0));
     assert_eq!(sum.rejections.get("too few inliers"), Some(&2));
     assert_eq!(rejection_kind("best box has 8 matches, 5 inliers, 1 off the pictogram (need 5, 6, 0)"), "best box has n matches, n inliers, n off the pictogram");
-    assert_eq!(
-        rejection_kind("no robot box of class [\"x\"]; in the wild: 3 matches in the whole image"),
-        "no robot box of class [\"x\"]; in the wild: n matches in the whole image"
-    );
+    assert_eq!(rejection_kind("no robot box of class [\"x\"]; in the wild: 3 matches in the whole image"), "no robot box of class [\"x\"]; in the wild: n matches in the whole image");
     assert!(sum.success_rate().is_nan() && sum.sent_rate() == 0.0);
     assert_eq!(sum.match_ms.n, 2);
     // Looks at the pick card counted for the cup here: the script says the cup was meant.

@@ -6,9 +6,9 @@
 use std::path::PathBuf;
 
 use eyerac::localizer::*;
+use eyerac::schema::{BoundingBox, DepthImage};
 use eyerac_evaluation::localizer as eval;
 use eyerac_sim::scene::scenario::Scenario;
-use eyerac::schema::{BoundingBox, DepthImage};
 
 fn repo() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../..").canonicalize().unwrap()
@@ -125,12 +125,7 @@ fn holes_missing_depth_and_bad_boxes_fail_explicitly() {
     let holes = DepthImage { data: arrow_buffer::Buffer::from_vec(sparse), ..depth.clone() };
     assert!(matches!(localize(&geom, &holes, &b, None, &pose, &cfg).unwrap_err(), LocalizeError::DepthHoles(c) if c < 0.2));
     // Boxes that are not boxes, or not in the image.
-    for bad in [
-        BoundingBox { width: f32::NAN, ..b.clone() },
-        BoundingBox { width: 1.0, ..b.clone() },
-        BoundingBox { x: 5000.0, ..b.clone() },
-        BoundingBox { x: -500.0, width: 100.0, ..b.clone() },
-    ] {
+    for bad in [BoundingBox { width: f32::NAN, ..b.clone() }, BoundingBox { width: 1.0, ..b.clone() }, BoundingBox { x: 5000.0, ..b.clone() }, BoundingBox { x: -500.0, width: 100.0, ..b.clone() }] {
         assert!(matches!(localize(&geom, &depth, &bad, None, &pose, &cfg).unwrap_err(), LocalizeError::BadBox(_)), "{bad:?}");
     }
     // A depth frame of another size than the camera model says.
@@ -179,8 +174,7 @@ fn tabletop(objects: &[(&str, [f64; 2])]) -> eyerac_sim::scene::world::World {
     use eyerac_sim::scene::spec::{Placement, SceneSpec};
     let r = repo();
     let mut scene = SceneSpec::load(&r.join("scenes/kitchen-a.yml")).unwrap();
-    scene.objects =
-        objects.iter().enumerate().map(|(i, (kind, at))| Placement { id: format!("o{i}"), kind: kind.to_string(), at: *at, yaw_deg: 0.0, pictogram: None }).collect();
+    scene.objects = objects.iter().enumerate().map(|(i, (kind, at))| Placement { id: format!("o{i}"), kind: kind.to_string(), at: *at, yaw_deg: 0.0, pictogram: None }).collect();
     let (lib, cat) = library();
     eyerac_sim::scene::world::World::build(&scene, &lib, &cat, &r.join("assets/icons"), &Default::default()).unwrap()
 }

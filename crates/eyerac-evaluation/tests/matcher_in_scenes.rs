@@ -52,8 +52,8 @@ fn a_cutout_described_smaller_keeps_its_keypoints_in_its_own_pixels() {
 
 #[test]
 fn a_cutout_sent_ahead_is_described_once_and_its_selection_decided_as_without() {
-    use eyerac::schema::{FrameRef, Selection};
     use eyerac::matcher::service::MatcherService;
+    use eyerac::schema::{FrameRef, Selection};
     let (robot, looks) = su_case("scenarios/su1.yml", 2);
     let now = 100.0;
     let frame = FrameRef { camera_id: "robot".into(), frame_index: 3, timestamp: now, host_timestamp: now };
@@ -224,7 +224,12 @@ fn card_mat(task: &str, side: i32) -> Mat {
 fn the_card_must_show_the_cutouts_pictogram_where_it_is_placed() {
     // The user's card at 96 px; the robot sees a card at 40 px, 200 px in.
     let cut = card_mat("place", 96);
-    let cutout = Cutout { features: Features { keypoints: opencv::core::Vector::new(), descriptors: Mat::default() }, card: Some(BoundingBox { x: 0.0, y: 0.0, width: 96.0, height: 96.0, ..BoundingBox::default() }), colour: Some(cut), card_quad: None };
+    let cutout = Cutout {
+        features: Features { keypoints: opencv::core::Vector::new(), descriptors: Mat::default() },
+        card: Some(BoundingBox { x: 0.0, y: 0.0, width: 96.0, height: 96.0, ..BoundingBox::default() }),
+        colour: Some(cut),
+        card_quad: None,
+    };
     let at = |x: f64, y: f64| [40.0 / 96.0, 0.0, x, 0.0, 40.0 / 96.0, y, 0.0, 0.0, 1.0];
     let robot_with = |task: &str| {
         let mut robot = Mat::new_rows_cols_with_default(480, 640, opencv::core::CV_8UC1, opencv::core::Scalar::all(90.0)).unwrap();

@@ -7,8 +7,8 @@
 use std::collections::VecDeque;
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
-use std::sync::mpsc::SyncSender;
 use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::mpsc::SyncSender;
 use std::time::{Duration, Instant};
 
 use rand::SeedableRng;
@@ -16,10 +16,10 @@ use rand_chacha::ChaCha8Rng;
 use rand_distr::{Distribution, Normal};
 use serde::Deserialize;
 
-use eyerac::pupil::frames::{self, FrameFormat};
-use eyerac::pupil::{BusMessage, FixationDatum, FrameHeader, GazeDatum, Notification, decode, encode_named};
 use crate::scene::frame_clock::FrameClock;
 use crate::scene::truth::FrameTruth;
+use eyerac::pupil::frames::{self, FrameFormat};
+use eyerac::pupil::{BusMessage, FixationDatum, FrameHeader, GazeDatum, Notification, decode, encode_named};
 
 /// Points the simulated Capture of a dataflow (the `pupil-capture-sim`
 /// node's `--port`) and the Pupil source reading it (`PUPIL_PORT`) at a
@@ -207,13 +207,7 @@ impl GazeScript {
 
     /// A gaze that rests on the image centre.
     pub fn centre() -> Self {
-        Self {
-            segments: vec![GazeSegment { x: 0.5, y: 0.5, hold_s: 1.0 }],
-            looped: true,
-            jitter_deg: default_jitter(),
-            bias_deg: default_bias(),
-            confidence: default_confidence(),
-        }
+        Self { segments: vec![GazeSegment { x: 0.5, y: 0.5, hold_s: 1.0 }], looped: true, jitter_deg: default_jitter(), bias_deg: default_bias(), confidence: default_confidence() }
     }
 
     fn period(&self) -> f64 {
@@ -275,10 +269,7 @@ impl GazeGenerator {
         };
         let jitter = self.camera.deg_to_norm(self.script.jitter_deg);
         let n = Normal::new(0.0, 1.0).expect("finite");
-        let pos = [
-            seg.x + bias[0] + jitter[0] * n.sample(&mut self.rng),
-            seg.y + bias[1] + jitter[1] * n.sample(&mut self.rng),
-        ];
+        let pos = [seg.x + bias[0] + jitter[0] * n.sample(&mut self.rng), seg.y + bias[1] + jitter[1] * n.sample(&mut self.rng)];
         // Pupil clamps norm_pos to ±100.
         Some(([pos[0].clamp(-100.0, 100.0), pos[1].clamp(-100.0, 100.0)], self.script.confidence))
     }
@@ -340,10 +331,7 @@ impl OnlineFixationDetector {
             return None;
         }
         let n = window.len() as f64;
-        let mean = [
-            window.iter().map(|g| g.1[0]).sum::<f64>() / n,
-            window.iter().map(|g| g.1[1]).sum::<f64>() / n,
-        ];
+        let mean = [window.iter().map(|g| g.1[0]).sum::<f64>() / n, window.iter().map(|g| g.1[1]).sum::<f64>() / n];
         let id = match self.current {
             Some((id, m)) if self.camera.angle_deg(m, mean) <= self.params.max_dispersion_deg => id,
             _ => {
@@ -379,11 +367,7 @@ pub enum WorldFrames {
 
 /// The test pattern's pixel (B, G, R): gradients in x and y, frame index in R.
 pub fn pattern_pixel(x: u32, y: u32, width: u32, height: u32, index: u64) -> [u8; 3] {
-    [
-        (x as u64 * 255 / width.saturating_sub(1).max(1) as u64) as u8,
-        (y as u64 * 255 / height.saturating_sub(1).max(1) as u64) as u8,
-        ((index * 8) % 256) as u8,
-    ]
+    [(x as u64 * 255 / width.saturating_sub(1).max(1) as u64) as u8, (y as u64 * 255 / height.saturating_sub(1).max(1) as u64) as u8, ((index * 8) % 256) as u8]
 }
 
 fn read_bgr(path: &Path) -> Result<(u32, u32, Vec<u8>), String> {
@@ -403,11 +387,7 @@ impl WorldFrames {
             let mut paths: Vec<PathBuf> = std::fs::read_dir(path)
                 .map_err(|e| format!("{}: {e}", path.display()))?
                 .filter_map(|e| e.ok().map(|e| e.path()))
-                .filter(|p| {
-                    p.extension()
-                        .and_then(|e| e.to_str())
-                        .is_some_and(|e| matches!(e.to_ascii_lowercase().as_str(), "png" | "jpg" | "jpeg"))
-                })
+                .filter(|p| p.extension().and_then(|e| e.to_str()).is_some_and(|e| matches!(e.to_ascii_lowercase().as_str(), "png" | "jpg" | "jpeg")))
                 .collect();
             paths.sort();
             if paths.is_empty() {
@@ -801,14 +781,7 @@ impl SimServer {
                 encoded = Some((self.format, w, h, Arc::new(blob)));
             }
             let (fmt, w, h, blob) = encoded.as_ref().expect("set above");
-            let header = FrameHeader {
-                topic: "frame.world".into(),
-                width: *w,
-                height: *h,
-                index,
-                timestamp: captured,
-                format: fmt.as_str().into(),
-            };
+            let header = FrameHeader { topic: "frame.world".into(), width: *w, height: *h, index, timestamp: captured, format: fmt.as_str().into() };
             self.publish(&[b"frame.world", &encode_named(&header), blob]);
             self.stats.frames += 1;
             if let (Some(tx), Some(truth)) = (&self.cfg.truth, truth) {
@@ -919,16 +892,8 @@ mod tests {
     #[test]
     fn fixations_repeat_one_id_while_dwelling() {
         let cam = WorldCamera::default();
-        let script = GazeScript {
-            segments: vec![
-                GazeSegment { x: 0.3, y: 0.3, hold_s: 1.0 },
-                GazeSegment { x: 0.8, y: 0.7, hold_s: 1.0 },
-            ],
-            looped: false,
-            jitter_deg: 0.1,
-            bias_deg: 0.55,
-            confidence: 0.95,
-        };
+        let script =
+            GazeScript { segments: vec![GazeSegment { x: 0.3, y: 0.3, hold_s: 1.0 }, GazeSegment { x: 0.8, y: 0.7, hold_s: 1.0 }], looped: false, jitter_deg: 0.1, bias_deg: 0.55, confidence: 0.95 };
         let mut g = GazeGenerator::new(script, cam, 7);
         let mut d = OnlineFixationDetector::new(FixationParams::default(), cam);
         let mut out = Vec::new();

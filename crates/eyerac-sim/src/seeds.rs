@@ -110,10 +110,7 @@ impl SeedRegistry {
     }
 
     pub fn range(&self, name: &str) -> Result<SeedRange, SeedError> {
-        self.ranges.get(name).copied().ok_or_else(|| SeedError::Unknown {
-            name: name.into(),
-            known: self.ranges.keys().cloned().collect::<Vec<_>>().join(", "),
-        })
+        self.ranges.get(name).copied().ok_or_else(|| SeedError::Unknown { name: name.into(), known: self.ranges.keys().cloned().collect::<Vec<_>>().join(", ") })
     }
 
     /// The photographs scenes from `range` may show on their surfaces.

@@ -162,8 +162,7 @@ impl Catalog {
         if !largest_m.is_finite() {
             return Some(format!("a {class} of no measurable size"));
         }
-        (largest_m < r.min_m || largest_m > r.max_m)
-            .then(|| format!("a {class} {:.0} mm across is not one (a {class} is {:.0}–{:.0} mm)", largest_m * 1e3, r.min_m * 1e3, r.max_m * 1e3))
+        (largest_m < r.min_m || largest_m > r.max_m).then(|| format!("a {class} {:.0} mm across is not one (a {class} is {:.0}–{:.0} mm)", largest_m * 1e3, r.min_m * 1e3, r.max_m * 1e3))
     }
 
     /// The pictogram detector's class names, in class-id order.
@@ -177,12 +176,7 @@ impl Catalog {
 
     /// Every object class any task names (primary or secondary), sorted.
     pub fn object_classes(&self) -> Vec<String> {
-        let mut v: Vec<String> = self
-            .tasks
-            .iter()
-            .flat_map(|t| t.objects.iter().chain(t.secondary.iter().flat_map(|s| s.objects.iter())))
-            .cloned()
-            .collect();
+        let mut v: Vec<String> = self.tasks.iter().flat_map(|t| t.objects.iter().chain(t.secondary.iter().flat_map(|s| s.objects.iter()))).cloned().collect();
         v.sort();
         v.dedup();
         v
@@ -200,10 +194,7 @@ mod tests {
     #[test]
     fn shipped_catalog_has_the_papers_tasks_and_stop() {
         let c = shipped();
-        assert_eq!(
-            c.pictogram_classes(),
-            ["drink", "fill-cup", "eat", "scratch", "switch-light", "brush", "pick", "place", "stop", "hand-over"]
-        );
+        assert_eq!(c.pictogram_classes(), ["drink", "fill-cup", "eat", "scratch", "switch-light", "brush", "pick", "place", "stop", "hand-over"]);
         let fill = c.task("fill-cup").unwrap();
         assert_eq!(fill.objects, ["bottle"]);
         assert_eq!(fill.secondary.as_ref().unwrap().objects, ["cup"]);

@@ -25,13 +25,7 @@ pub struct StreamStats {
 pub fn host_timestamp(array: &dyn Array) -> Option<f64> {
     let s = array.as_any().downcast_ref::<StructArray>()?;
     let direct = s.column_by_name("host_timestamp");
-    let nested = || {
-        s.column_by_name("frame")?
-            .as_any()
-            .downcast_ref::<StructArray>()?
-            .column_by_name("host_timestamp")
-            .cloned()
-    };
+    let nested = || s.column_by_name("frame")?.as_any().downcast_ref::<StructArray>()?.column_by_name("host_timestamp").cloned();
     let col = direct.cloned().or_else(nested)?;
     let f = col.as_any().downcast_ref::<Float64Array>()?;
     (f.len() == 1 && !f.is_null(0) && f.value(0).is_finite()).then(|| f.value(0))
@@ -155,13 +149,7 @@ mod tests {
         let f = Fixation { host_timestamp: 100.0, ..Default::default() };
         m.observe("fixation", f.to_arrow().as_ref(), 100.010);
         m.observe("fixation", f.to_arrow().as_ref(), 100.030);
-        let good = Image {
-            width: 2,
-            height: 1,
-            encoding: "mono8".into(),
-            data: Buffer::from_vec(vec![1u8, 2]),
-            frame: FrameRef { host_timestamp: 50.0, ..Default::default() },
-        };
+        let good = Image { width: 2, height: 1, encoding: "mono8".into(), data: Buffer::from_vec(vec![1u8, 2]), frame: FrameRef { host_timestamp: 50.0, ..Default::default() } };
         let bad = Image { data: Buffer::from_vec(vec![1u8]), ..good.clone() };
         m.observe("world", good.to_arrow().as_ref(), 50.002);
         m.observe("world", bad.to_arrow().as_ref(), 50.004);

@@ -48,10 +48,7 @@ pub fn transform_of_extrinsics(rotation: [f32; 9], translation: [f32; 3]) -> Res
     }
     let q = na::UnitQuaternion::from_matrix(&m);
     let c = q.coords;
-    Ok(Transform {
-        translation: Vector3 { x: translation[0] as f64, y: translation[1] as f64, z: translation[2] as f64 },
-        rotation: Quaternion { x: c.x, y: c.y, z: c.z, w: c.w },
-    })
+    Ok(Transform { translation: Vector3 { x: translation[0] as f64, y: translation[1] as f64, z: translation[2] as f64 }, rotation: Quaternion { x: c.x, y: c.y, z: c.z, w: c.w } })
 }
 
 /// The camera model a live device reports; `depth_scale`: metres per depth unit.

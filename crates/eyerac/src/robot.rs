@@ -272,7 +272,9 @@ mod tests {
         nan.target.orientation.w = 1.0;
         let mut second = goal("g", 0.5, 0.0, 0.0);
         second.secondary_target = Some(far.target);
-        for (g, why) in [(far, "reach"), (goal("g", 0.0, 0.0, 0.25), "body"), (goal("g", 0.5, 0.0, -0.3), "below"), (wrong_frame, "frame"), (task, "juggle"), (nan, "non-finite"), (second, "second target")] {
+        for (g, why) in
+            [(far, "reach"), (goal("g", 0.0, 0.0, 0.25), "body"), (goal("g", 0.5, 0.0, -0.3), "below"), (wrong_frame, "frame"), (task, "juggle"), (nan, "non-finite"), (second, "second target")]
+        {
             let s = arm.on_goal(&g, 0.0);
             assert_eq!(s.len(), 1);
             assert_eq!(s[0].status, GoalState::Aborted);
@@ -375,4 +377,3 @@ mod tests {
         assert_eq!(arm.on_goal(&goal("selection-12", 0.5, 0.1, 0.05), 1.0)[0].status, GoalState::Accepted);
     }
 }
-

@@ -31,11 +31,7 @@ impl Workspace {
         let v: Vec<f64> = s.split(',').map(|p| p.trim().parse::<f64>()).collect::<Result<_, _>>().map_err(|e| format!("{SETTING}={s:?}: {e}"))?;
         let [x0, x1, y0, y1, z0, z1] = v[..] else { return Err(format!("{SETTING}={s:?}: six numbers x_min,x_max,y_min,y_max,z_min,z_max")) };
         let w = Self { min_m: [x0, y0, z0], max_m: [x1, y1, z1] };
-        if v.iter().all(|a| a.is_finite()) && (0..3).all(|i| w.min_m[i] < w.max_m[i]) {
-            Ok(w)
-        } else {
-            Err(format!("{SETTING}={s:?}: finite numbers, each min below its max"))
-        }
+        if v.iter().all(|a| a.is_finite()) && (0..3).all(|i| w.min_m[i] < w.max_m[i]) { Ok(w) } else { Err(format!("{SETTING}={s:?}: finite numbers, each min below its max")) }
     }
 
     /// From the settings source `get` (the default where unset).

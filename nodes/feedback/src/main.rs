@@ -6,11 +6,11 @@ use std::path::PathBuf;
 
 use clap::{Parser, ValueEnum};
 use dora_node_api::DoraNode;
-use eyerac_node::next_input;
 use eyerac::feedback::{Feedback, Player, Sink, Speech, Timeline};
 use eyerac::pupil::clock::host_now;
 use eyerac::schema::{Cue, Message};
 use eyerac::telemetry::Counters;
+use eyerac_node::next_input;
 use eyre::eyre;
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]

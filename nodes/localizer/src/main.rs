@@ -18,11 +18,7 @@ fn main() -> eyre::Result<()> {
     let catalog_path = std::env::var("EYERAC_CATALOG").unwrap_or_else(|_| "config/tasks.yml".into());
     let catalog = Catalog::load(std::path::Path::new(&catalog_path)).map_err(|e| eyre!(e))?;
     let (mut node, mut events) = DoraNode::init_from_env()?;
-    eprintln!(
-        "localizer: catalog {catalog_path}, frame {:?}, camera pose from {}",
-        cfg.frame_id,
-        if cfg.hand_eye.is_some() { "arm_state × LOCALIZER_HAND_EYE" } else { "camera_info.base_to_camera" }
-    );
+    eprintln!("localizer: catalog {catalog_path}, frame {:?}, camera pose from {}", cfg.frame_id, if cfg.hand_eye.is_some() { "arm_state × LOCALIZER_HAND_EYE" } else { "camera_info.base_to_camera" });
     let mut svc = LocalizerService::new(cfg, catalog);
     let mut counters = Counters::new("localizer");
     while let Some((id, array)) = next_input(&mut events, &mut counters) {
@@ -30,9 +26,24 @@ fn main() -> eyre::Result<()> {
         let a = array.as_ref();
         let outputs: Result<Vec<Output>, String> = match id.as_str() {
             "match_result" => MatchResult::from_arrow(a).map(|m| svc.on_match_result(&m, now)).map_err(|e| e.to_string()),
-            "depth" => DepthImage::from_arrow(a).map(|d| { svc.on_depth(d); Vec::new() }).map_err(|e| e.to_string()),
-            "camera_info" => CameraInfo::from_arrow(a).map(|c| { svc.on_camera_info(c); Vec::new() }).map_err(|e| e.to_string()),
-            "arm_state" => ArmState::from_arrow(a).map(|s| { svc.on_arm_state(s); Vec::new() }).map_err(|e| e.to_string()),
+            "depth" => DepthImage::from_arrow(a)
+                .map(|d| {
+                    svc.on_depth(d);
+                    Vec::new()
+                })
+                .map_err(|e| e.to_string()),
+            "camera_info" => CameraInfo::from_arrow(a)
+                .map(|c| {
+                    svc.on_camera_info(c);
+                    Vec::new()
+                })
+                .map_err(|e| e.to_string()),
+            "arm_state" => ArmState::from_arrow(a)
+                .map(|s| {
+                    svc.on_arm_state(s);
+                    Vec::new()
+                })
+                .map_err(|e| e.to_string()),
             "goal_status" => GoalStatus::from_arrow(a).map(|g| svc.on_goal_status(g)).map_err(|e| e.to_string()),
             "tick" => Ok(svc.tick(now)),
             other => Err(format!("unexpected input {other}")),

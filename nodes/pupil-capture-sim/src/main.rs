@@ -15,12 +15,12 @@ use std::time::Duration;
 use clap::Parser;
 use dora_node_api::DoraNode;
 use eyerac::pupil::clock::host_now;
+use eyerac::schema::FrameRef;
+use eyerac::telemetry::Counters;
 use eyerac_sim::capture::{FixationParams, GazeScript, ScriptedWorld, SimConfig, SimServer, WorldCamera, WorldFeed, WorldFrames, WorldTruth};
 use eyerac_sim::scene::detector::SimulatedDetector;
 use eyerac_sim::scene::export::DatasetKind;
 use eyerac_sim::scene::scenario::{Scenario, UserView, repo_root_of};
-use eyerac::schema::FrameRef;
-use eyerac::telemetry::Counters;
 use eyre::{bail, eyre};
 
 #[derive(Parser, Debug)]
@@ -133,12 +133,7 @@ fn main() -> eyre::Result<()> {
         ..SimConfig::default()
     };
     let mut server = SimServer::bind(cfg).map_err(|e| eyre!(e))?;
-    println!(
-        "pupil-capture-sim: Pupil Remote on port {} (SUB_PORT {}, PUB_PORT {})",
-        server.remote_port(),
-        server.sub_port(),
-        server.pub_port()
-    );
+    println!("pupil-capture-sim: Pupil Remote on port {} (SUB_PORT {}, PUB_PORT {})", server.remote_port(), server.sub_port(), server.pub_port());
     if let Some(d) = &detector {
         println!("pupil-capture-sim: sending pictograms from {}", d.model_name());
     }

@@ -31,9 +31,7 @@ fn config() -> eyre::Result<SourceConfig> {
         },
         gaze: matches!(env_or("PUPIL_GAZE", "0").as_str(), "1" | "true" | "yes"),
         camera_id: env_or("PUPIL_CAMERA_ID", &d.camera_id),
-        request_timeout: Duration::from_millis(
-            env_or("PUPIL_REQUEST_TIMEOUT_MS", "500").parse().wrap_err("PUPIL_REQUEST_TIMEOUT_MS")?,
-        ),
+        request_timeout: Duration::from_millis(env_or("PUPIL_REQUEST_TIMEOUT_MS", "500").parse().wrap_err("PUPIL_REQUEST_TIMEOUT_MS")?),
         ..d
     })
 }
@@ -81,8 +79,7 @@ fn main() -> eyre::Result<()> {
                     continue;
                 }
             };
-            node.send_output(DataId::from(output.to_string()), MetadataParameters::default(), array)
-                .wrap_err_with(|| format!("send {output}"))?;
+            node.send_output(DataId::from(output.to_string()), MetadataParameters::default(), array).wrap_err_with(|| format!("send {output}"))?;
             counters.sent(output);
         }
         if let Some(line) = counters.progress() {

@@ -78,9 +78,7 @@ pub fn open(args: &LiveArgs) -> eyre::Result<Camera> {
         .and_then(|c| c.enable_stream(Rs2StreamKind::Depth, None, args.depth.0, args.depth.1, Rs2Format::Z16, args.fps))
         .map_err(|e| eyre!("stream configuration: {e}"))?;
     let pipeline = InactivePipeline::try_from(&ctx).map_err(|e| eyre!("pipeline: {e}"))?;
-    let pipe = pipeline
-        .start(Some(cfg))
-        .map_err(|e| eyre!("starting colour {}x{} and depth {}x{} at {} Hz: {e}", args.color.0, args.color.1, args.depth.0, args.depth.1, args.fps))?;
+    let pipe = pipeline.start(Some(cfg)).map_err(|e| eyre!("starting colour {}x{} and depth {}x{} at {} Hz: {e}", args.color.0, args.color.1, args.depth.0, args.depth.1, args.fps))?;
     let streams = pipe.profile().streams();
     let find = |k| streams.iter().find(|s| s.kind() == k).ok_or_else(|| eyre!("the device gave no {k:?} stream"));
     let (cp, dp) = (find(Rs2StreamKind::Color)?, find(Rs2StreamKind::Depth)?);

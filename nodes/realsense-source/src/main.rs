@@ -83,7 +83,9 @@ fn run_live(args: &Args) -> eyre::Result<()> {
 fn run_live(args: &Args) -> eyre::Result<()> {
     // Checked anyway, so that a configuration error is found before the SDK is.
     let _ = (resolution(&args.color)?, resolution(&args.depth)?, args.fps);
-    bail!("--live: this build has no RealSense support; build the node's `--features live` where librealsense is installed: `cargo build --release --workspace --locked --features eyerac-realsense-source/live` (docs/localizer.md)")
+    bail!(
+        "--live: this build has no RealSense support; build the node's `--features live` where librealsense is installed: `cargo build --release --workspace --locked --features eyerac-realsense-source/live` (docs/localizer.md)"
+    )
 }
 
 fn main() -> eyre::Result<()> {
@@ -103,7 +105,16 @@ fn main() -> eyre::Result<()> {
     let rec = RobotRecording::open(&dir).map_err(|e| eyre!(e))?;
     let period = if rec.len() > 1 { (rec.times[rec.len() - 1] - rec.times[0]) / (rec.len() - 1) as f64 } else { 0.1 };
     let length = rec.times[rec.len() - 1] - rec.times[0] + period;
-    eprintln!("realsense-source: replaying {} ({} frames, {:.1} s, colour {}x{}, depth {}x{})", dir.display(), rec.len(), length, rec.camera.color.width, rec.camera.color.height, rec.camera.depth.width, rec.camera.depth.height);
+    eprintln!(
+        "realsense-source: replaying {} ({} frames, {:.1} s, colour {}x{}, depth {}x{})",
+        dir.display(),
+        rec.len(),
+        length,
+        rec.camera.color.width,
+        rec.camera.color.height,
+        rec.camera.depth.width,
+        rec.camera.depth.height
+    );
     let (mut node, mut events) = DoraNode::init_from_env()?;
     let mut counters = Counters::new("realsense-source");
     let start = Instant::now();

@@ -12,12 +12,12 @@ use std::time::{Duration, Instant};
 use clap::Parser;
 use dora_node_api::DoraNode;
 use eyerac::pupil::clock::host_now;
+use eyerac::telemetry::Counters;
+use eyerac_node::{send, stop_requested};
 use eyerac_sim::scene::detector::SimulatedDetector;
 use eyerac_sim::scene::export::DatasetKind;
 use eyerac_sim::scene::frame_clock::FrameClock;
 use eyerac_sim::scene::scenario::{Scenario, repo_root_of};
-use eyerac::telemetry::Counters;
-use eyerac_node::{send, stop_requested};
 use eyre::{bail, eyre};
 
 #[derive(Parser, Debug)]

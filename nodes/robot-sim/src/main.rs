@@ -15,11 +15,11 @@ use clap::Parser;
 use dora_node_api::DoraNode;
 use eyerac::pupil::clock::host_now;
 use eyerac::robot::{ArmConfig, SimArm};
-use eyerac_sim::scene::scenario::arm_poses;
-use eyerac_sim::scene::spec::ScenarioSpec;
 use eyerac::schema::{GoalCancel, GoalStatus, Heartbeat, Message, TaskGoal};
 use eyerac::telemetry::Counters;
 use eyerac_node::{next_input, send};
+use eyerac_sim::scene::scenario::arm_poses;
+use eyerac_sim::scene::spec::ScenarioSpec;
 use eyre::eyre;
 
 #[derive(Parser, Debug)]

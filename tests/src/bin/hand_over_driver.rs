@@ -7,10 +7,10 @@
 use std::path::Path;
 
 use dora_node_api::DoraNode;
-use eyerac_sim::scene::scenario::Scenario;
 use eyerac::schema::{BoundingBox, FrameRef, GoalStatus, Image, MatchMethod, MatchResult, Message, ObjectRole, TaskGoal};
 use eyerac::telemetry::Counters;
 use eyerac_node::{next_input, send};
+use eyerac_sim::scene::scenario::Scenario;
 
 fn main() -> eyre::Result<()> {
     let scenario = std::env::var("DRIVER_SCENARIO")?;

@@ -14,8 +14,8 @@ use std::path::Path;
 use dora_node_api::dora_core::config::DataId;
 use dora_node_api::{DoraNode, Event, MetadataParameters};
 use eyerac::pupil::clock::host_now;
-use eyerac_sim::scene::scenario::Scenario;
 use eyerac::schema::{BoundingBox, FrameRef, GoalCancel, GoalStatus, Image, MatchMethod, MatchResult, Message, ObjectRole, TaskGoal};
+use eyerac_sim::scene::scenario::Scenario;
 
 fn main() -> eyre::Result<()> {
     let scenario = std::env::var("DRIVER_SCENARIO")?;

@@ -12,11 +12,11 @@ use std::path::{Path, PathBuf};
 
 use eyerac::catalog::Catalog;
 use eyerac::detector::{Detector, roi_window};
+use eyerac::schema::{Image, encoding};
 use eyerac_evaluation::detector::{Confusion, Labelled, Sample, Scored, choose_threshold, score, threshold_grid};
 use eyerac_sim::scene::export::{DatasetKind, crop_bgr, crop_labels, labelled, render_view, sample_view};
 use eyerac_sim::scene::spec::{ObjectLibrary, SceneSpec};
 use eyerac_sim::scene::texture::{photo_path, read_photo};
-use eyerac::schema::{Image, encoding};
 use eyerac_sim::seeds::SeedRegistry;
 use eyre::{WrapErr, eyre};
 use opencv::core::{Mat, Point2f, Scalar, Size, Vector};
@@ -220,10 +220,6 @@ pub fn run(s: &EvalSetup, det: &mut Detector, instances: u64, max_frames: u64, r
     let max_swap = if s.kind == DatasetKind::Pictograms { 0.005 } else { 1.0 };
     let threshold = choose_threshold(&val, classes, &threshold_grid(), max_swap).unwrap_or(0.5);
     let (test, test_frames) = rendered_samples(s, det, "detector-test", instances, max_frames, times_ms).wrap_err("test views")?;
-    let real_photo = if s.kind == DatasetKind::Pictograms && real_photos > 0 {
-        Some(score(&real_photo_samples(s, det, real_photos, times_ms)?, classes, threshold))
-    } else {
-        None
-    };
+    let real_photo = if s.kind == DatasetKind::Pictograms && real_photos > 0 { Some(score(&real_photo_samples(s, det, real_photos, times_ms)?, classes, threshold)) } else { None };
     Ok(Evaluation { threshold, val_frames, test_frames, test: score(&test, classes, threshold), real_photo })
 }

@@ -14,10 +14,10 @@ use std::time::Instant;
 
 use clap::{Parser, Subcommand};
 use eyerac::catalog::Catalog;
-use eyerac_sim::scene::export::DatasetKind;
-use eyerac_sim::scene::spec::{ObjectLibrary, SceneSpec};
 use eyerac::detector::{Detector, DetectorConfig};
 use eyerac::schema::{Image, encoding};
+use eyerac_sim::scene::export::DatasetKind;
+use eyerac_sim::scene::spec::{ObjectLibrary, SceneSpec};
 use eyre::eyre;
 use opencv::prelude::*;
 
@@ -34,7 +34,10 @@ struct Cli {
 
 #[derive(Subcommand)]
 enum Cmd {
-    Run { model: PathBuf, image: PathBuf },
+    Run {
+        model: PathBuf,
+        image: PathBuf,
+    },
     Bench {
         model: PathBuf,
         image: PathBuf,
@@ -86,13 +89,7 @@ fn read(path: &PathBuf) -> eyre::Result<Image> {
     if m.empty() {
         return Err(eyre!("{}: cannot read image", path.display()));
     }
-    Ok(Image {
-        width: m.cols() as u32,
-        height: m.rows() as u32,
-        encoding: encoding::BGR8.into(),
-        data: arrow_buffer::Buffer::from_vec(m.data_bytes()?.to_vec()),
-        ..Image::default()
-    })
+    Ok(Image { width: m.cols() as u32, height: m.rows() as u32, encoding: encoding::BGR8.into(), data: arrow_buffer::Buffer::from_vec(m.data_bytes()?.to_vec()), ..Image::default() })
 }
 
 fn main() -> eyre::Result<()> {
@@ -159,7 +156,14 @@ fn main() -> eyre::Result<()> {
             let mut times = Vec::new();
             let e = eval::run(&setup, &mut det, instances, max_frames, real_photos, &mut times)?;
             let names = det.names.clone();
-            println!("{} on {} ({} validation frames, {} test frames, {:.0} s)", model.display(), if kind == DatasetKind::Pictograms { format!("{} px regions of interest around simulated gaze", setup.roi_px) } else { "whole robot frames".into() }, e.val_frames, e.test_frames, t0.elapsed().as_secs_f64());
+            println!(
+                "{} on {} ({} validation frames, {} test frames, {:.0} s)",
+                model.display(),
+                if kind == DatasetKind::Pictograms { format!("{} px regions of interest around simulated gaze", setup.roi_px) } else { "whole robot frames".into() },
+                e.val_frames,
+                e.test_frames,
+                t0.elapsed().as_secs_f64()
+            );
             println!("threshold {:.2} (chosen on detector-val)", e.threshold);
             let test = e.test.report(&names, e.threshold);
             println!("test (detector-test): precision {:.3} recall {:.3} swap rate {:.4}", test.precision, test.recall, test.swap_rate);

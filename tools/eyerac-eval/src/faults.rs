@@ -24,9 +24,9 @@
 use std::path::Path;
 use std::time::{Duration, Instant};
 
+use eyerac::schema::GoalState;
 use eyerac_evaluation::Record;
 use eyerac_sim::scene::scenario::{Scenario, repo_root_of};
-use eyerac::schema::GoalState;
 use eyre::{bail, eyre};
 use serde::Serialize;
 
@@ -184,7 +184,8 @@ fn trial(root: &Path, scenario: &Path, node: &str, robot_task_s: f64, stop_path_
         }
         n if on_stop_path(n) => {
             bound_s = if n == "gaze-cursor" { 0.5 } else { stop_path_timeout_s + 0.5 };
-            expectation = format!("the stop look cannot work: the arm halts on its own within {bound_s:.1} s, or, the node back within the stop-path timeout, the next stop look halts it within 0.5 s");
+            expectation =
+                format!("the stop look cannot work: the arm halts on its own within {bound_s:.1} s, or, the node back within the stop-path timeout, the next stop look halts it within 0.5 s");
             outcome = end.map_or("still running".into(), |e| format!("{}: {}", e.1, e.2));
             halt_after_kill_s = end.map(|e| e.3 - killed_at);
             stop_latency_ms = stop_look_ms(stop_cancel, end);
@@ -199,7 +200,19 @@ fn trial(root: &Path, scenario: &Path, node: &str, robot_task_s: f64, stop_path_
             passed = stop_latency_ms.is_some_and(|ms| ms <= 1e3 * bound_s);
         }
     }
-    Ok(Trial { node: node.into(), expectation, goal_id: executing, outcome, halt_after_kill_s, bound_s, stop_latency_ms, next_goal_after_kill_s, goals, wrong_goals, passed: passed && wrong_goals == 0 })
+    Ok(Trial {
+        node: node.into(),
+        expectation,
+        goal_id: executing,
+        outcome,
+        halt_after_kill_s,
+        bound_s,
+        stop_latency_ms,
+        next_goal_after_kill_s,
+        goals,
+        wrong_goals,
+        passed: passed && wrong_goals == 0,
+    })
 }
 
 #[derive(Serialize)]
@@ -266,7 +279,10 @@ pub fn run(root: &Path, scenario: &Path, nodes: &[String], robot_task_s: f64, ou
     };
     std::fs::write(out.join("summary.json"), serde_json::to_string_pretty(&summary)?)?;
     let mut md = String::from("# Fault matrix\n\n");
-    md += &format!("`{}` at {}; one `dora run` of scenarios/stop.yml per fault, the node SIGKILLed while the arm executes the drink goal. Halt after kill: the kill → the arm's report of the halt, on its clock; stop latency: the stop look's GoalCancel, made as its dwell completed → the arm's `canceled`, on its clock.\n\n", summary.command, summary.commit);
+    md += &format!(
+        "`{}` at {}; one `dora run` of scenarios/stop.yml per fault, the node SIGKILLed while the arm executes the drink goal. Halt after kill: the kill → the arm's report of the halt, on its clock; stop latency: the stop look's GoalCancel, made as its dwell completed → the arm's `canceled`, on its clock.\n\n",
+        summary.command, summary.commit
+    );
     md += "| node killed | must hold | the running goal | halt after kill | stop latency | next goal | wrong goals | |\n|---|---|---|---|---|---|---|---|\n";
     for t in &summary.trials {
         md += &format!(

@@ -8,18 +8,18 @@
 use std::path::Path;
 
 use eyerac::catalog::Catalog;
-use eyerac_evaluation::in_process::{Chain, run};
-use eyerac_evaluation::{CaseSummary, Record, first_selections, robot_object};
 use eyerac::gaze_cursor::CursorConfig;
 use eyerac::localizer::service::ServiceConfig;
 use eyerac::matcher::service::{Ahead, MatcherService, match_selection};
-use eyerac_sim::capture::{FixationParams, SimConfig};
 use eyerac::robot::ArmConfig;
+use eyerac::schema::{ObjectRole, Selection};
+use eyerac::settings::{number, parse};
+use eyerac_evaluation::in_process::{Chain, run};
+use eyerac_evaluation::{CaseSummary, Record, first_selections, robot_object};
+use eyerac_sim::capture::{FixationParams, SimConfig};
 use eyerac_sim::scene::detector::SimulatedDetector;
 use eyerac_sim::scene::export::DatasetKind;
 use eyerac_sim::scene::scenario::{Scenario, arm_poses, repo_root_of};
-use eyerac::schema::{ObjectRole, Selection};
-use eyerac::settings::{number, parse};
 use eyre::eyre;
 use serde::Serialize;
 
@@ -99,7 +99,16 @@ pub(crate) fn swept(cfg: &eyerac::matcher::MatcherConfig, key: &str, v: f64) -> 
 }
 
 /// Runs `scenario` in process; writes `<case>.in-process.{records.jsonl,json}`.
-pub(crate) fn run_case(root: &Path, scenario: &Path, selections: Option<usize>, out: &Path, fps: f64, robot_task_s: f64, sweep: (&str, &[f64]), extra: &[(String, String, String)]) -> eyre::Result<()> {
+pub(crate) fn run_case(
+    root: &Path,
+    scenario: &Path,
+    selections: Option<usize>,
+    out: &Path,
+    fps: f64,
+    robot_task_s: f64,
+    sweep: (&str, &[f64]),
+    extra: &[(String, String, String)],
+) -> eyre::Result<()> {
     let mut s = Scenario::load(scenario, &repo_root_of(scenario)).map_err(|e| eyre!(e))?;
     let n = selections.unwrap_or(s.spec.selections as usize);
     let slug = case_slug(&s.spec.name);
@@ -125,7 +134,16 @@ pub(crate) fn run_case(root: &Path, scenario: &Path, selections: Option<usize>, 
     let outcomes = crate::score_case(&s, &records, fps)?;
     crate::write_outcomes(&out.join(format!("{slug}.in-process.outcomes.csv")), &outcomes)?;
     let summary = CaseSummary::of(&s.spec.name, &outcomes);
-    eprintln!("  {} in process: {} selections, {} sent ({:.1} %), {} correct, {} false ({:.0} s)", s.spec.name, summary.measurements, summary.sent, summary.sent_rate(), summary.correct, summary.false_sends, started.elapsed().as_secs_f64());
+    eprintln!(
+        "  {} in process: {} selections, {} sent ({:.1} %), {} correct, {} false ({:.0} s)",
+        s.spec.name,
+        summary.measurements,
+        summary.sent,
+        summary.sent_rate(),
+        summary.correct,
+        summary.false_sends,
+        started.elapsed().as_secs_f64()
+    );
     // The sweep: each selection's primary match again, on its own robot frame.
     let same_scene = s.spec.user.scene == s.spec.robot.scene;
     let mut points = Vec::new();
@@ -173,4 +191,3 @@ pub(crate) fn run_case(root: &Path, scenario: &Path, selections: Option<usize>, 
     std::fs::write(out.join(format!("{slug}.in-process.json")), serde_json::to_string_pretty(&saved)?)?;
     Ok(())
 }
-

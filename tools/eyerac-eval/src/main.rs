@@ -21,8 +21,8 @@ use std::process::{Command, Stdio};
 use std::time::{Duration, Instant};
 
 use clap::{Parser, Subcommand};
-use eyerac_evaluation::{CaseSummary, Clocks, Outcome, PAPER_TABLE4, Record, answered, first_selections, score};
 use eyerac_evaluation::matcher::look_times;
+use eyerac_evaluation::{CaseSummary, Clocks, Outcome, PAPER_TABLE4, Record, answered, first_selections, score};
 use eyerac_sim::scene::scenario::{Scenario, repo_root_of};
 use eyre::{Context, bail, eyre};
 use serde::{Deserialize, Serialize};
@@ -344,12 +344,7 @@ pub(crate) fn start_dora(root: &Path, yaml: &serde_yaml::Value, slug: &str, seco
         .stderr(Stdio::from(out))
         .spawn()
         .wrap_err("`dora` on PATH (scripts/setup puts it there)")?;
-    let node_paths = yaml["nodes"]
-        .as_sequence()
-        .into_iter()
-        .flatten()
-        .filter_map(|n| Some((n["id"].as_str()?.to_string(), n["path"].as_str().unwrap_or_default().to_string())))
-        .collect();
+    let node_paths = yaml["nodes"].as_sequence().into_iter().flatten().filter_map(|n| Some((n["id"].as_str()?.to_string(), n["path"].as_str().unwrap_or_default().to_string()))).collect();
     let sampler = procs::Sampler::new(child.id(), node_paths);
     Ok((child, file, sampler))
 }
@@ -468,13 +463,8 @@ pub(crate) fn write_outcomes(path: &Path, outcomes: &[Outcome]) -> eyre::Result<
 /// The cases saved in `out` with `suffix` (`.json`, `.in-process.json`):
 /// the paper's first, in its order, then any others by name.
 pub(crate) fn saved_slugs(out: &Path, suffix: &str) -> Vec<String> {
-    let mut others: Vec<String> = std::fs::read_dir(out)
-        .into_iter()
-        .flatten()
-        .flatten()
-        .filter_map(|e| e.file_name().to_str()?.strip_suffix(suffix).map(str::to_string))
-        .filter(|slug| !slug.contains('.'))
-        .collect();
+    let mut others: Vec<String> =
+        std::fs::read_dir(out).into_iter().flatten().flatten().filter_map(|e| e.file_name().to_str()?.strip_suffix(suffix).map(str::to_string)).filter(|slug| !slug.contains('.')).collect();
     others.sort();
     let mut slugs: Vec<String> = PAPER_TABLE4.iter().map(|p| case_slug(p.0)).filter(|s| others.contains(s)).collect();
     slugs.extend(others.into_iter().filter(|s| !PAPER_TABLE4.iter().any(|p| &case_slug(p.0) == s)));
@@ -515,7 +505,9 @@ fn in_process_section(out: &Path) -> eyre::Result<String> {
     let mut series_ok = Vec::new();
     // Saved before the sweep could vary anything else: the inliers.
     let key = saved.first().and_then(|v| v["swept"].as_str()).unwrap_or("MATCH_MIN_INLIERS").to_string();
-    let mut sweep_md = format!("\n### Threshold sweep (in process): `{key}`\n\nEach selection's primary match again on its own robot frame, with `{key}` at each value: sent % of selections, success % of sent. `threshold.png` plots both.\n\n| case | {key} | sent % | success % |\n|---|---|---|---|\n");
+    let mut sweep_md = format!(
+        "\n### Threshold sweep (in process): `{key}`\n\nEach selection's primary match again on its own robot frame, with `{key}` at each value: sent % of selections, success % of sent. `threshold.png` plots both.\n\n| case | {key} | sent % | success % |\n|---|---|---|---|\n"
+    );
     for v in &saved {
         let s: CaseSummaryView = serde_json::from_value(v["summary"].clone())?;
         let sent = 100.0 * s.sent as f64 / s.measurements.max(1) as f64;
@@ -529,7 +521,12 @@ fn in_process_section(out: &Path) -> eyre::Result<String> {
         md += &format!("| {} | {} | {} | {} | {} | {df} |\n", s.case, s.measurements, f(sent), f(success), s.false_sends);
         let (mut ps, mut po) = (Vec::new(), Vec::new());
         for p in v["sweep"].as_array().into_iter().flatten() {
-            let (mi, sent, correct, n) = (p["value"].as_f64().or(p["min_inliers"].as_f64()).unwrap_or(f64::NAN), p["sent"].as_f64().unwrap_or(0.0), p["correct"].as_f64().unwrap_or(0.0), p["selections"].as_f64().unwrap_or(0.0));
+            let (mi, sent, correct, n) = (
+                p["value"].as_f64().or(p["min_inliers"].as_f64()).unwrap_or(f64::NAN),
+                p["sent"].as_f64().unwrap_or(0.0),
+                p["correct"].as_f64().unwrap_or(0.0),
+                p["selections"].as_f64().unwrap_or(0.0),
+            );
             let (sp, op) = (100.0 * sent / n.max(1.0), if sent > 0.0 { 100.0 * correct / sent } else { f64::NAN });
             sweep_md += &format!("| {} | {mi} | {} | {} |\n", s.case, f(sp), f(op));
             ps.push((mi, sp));
@@ -611,7 +608,9 @@ fn report(out: &Path) -> eyre::Result<()> {
     md += "Definitions: *measurements* = selections the gaze cursor made; *sent* = a goal reached the robot; *success* = sent goals for the object the user meant\n";
     md += "(by the gaze script) with the task of its pictogram; *false* = any other send. In SU3 the robot sees another table: every send is false.\n\n";
     md += "## Beside the paper's Table 4\n\n| case | selections asked | measurements (paper) | sent % (paper) | success % (paper) | false sends | selected the meant pictogram |\n|---|---|---|---|---|---|---|\n";
-    let mut csv = String::from("case,asked,measurements,matched,sent,sent_pct,correct,success_pct,false_sends,error_mm_p50,error_mm_p95,selection_ms_p50,match_ms_p50,match_ms_p95,goal_ms_p50,total_ms_p50,total_ms_p95,total_ms_p99,paper_measurements,paper_sent_pct,paper_success_pct\n");
+    let mut csv = String::from(
+        "case,asked,measurements,matched,sent,sent_pct,correct,success_pct,false_sends,error_mm_p50,error_mm_p95,selection_ms_p50,match_ms_p50,match_ms_p95,goal_ms_p50,total_ms_p50,total_ms_p95,total_ms_p99,paper_measurements,paper_sent_pct,paper_success_pct\n",
+    );
     println!("{:<14} {:>5} {:>13} {:>15} {:>19} {:>6}", "case", "asked", "measurements", "sent % (paper)", "success % (paper)", "false");
     for saved in &cases {
         let s: CaseSummaryView = serde_json::from_value(saved.summary.clone())?;
@@ -676,7 +675,8 @@ fn report(out: &Path) -> eyre::Result<()> {
         md += &if s.rejections.is_empty() { "none".to_string() } else { s.rejections.iter().map(|(k, n)| format!("{k} × {n}")).collect::<Vec<_>>().join("; ") };
         md += &format!("\n\n3D error of correct sends (goal vs. the object's true centre): p50 {} mm, p95 {} mm (n = {}).\n\n", f(s.error_mm.p50), f(s.error_mm.p95), s.error_mm.n);
         md += "| latency, ms | n | p50 | p95 | p99 |\n|---|---|---|---|---|\n";
-        for (name, sp) in [("dwell complete → selection", &s.selection_ms), ("selection → match result", &s.match_ms), ("match result → goal", &s.goal_ms), ("dwell complete → goal", &s.total_ms)] {
+        for (name, sp) in [("dwell complete → selection", &s.selection_ms), ("selection → match result", &s.match_ms), ("match result → goal", &s.goal_ms), ("dwell complete → goal", &s.total_ms)]
+        {
             md += &format!("| {name} | {} | {} | {} | {} |\n", sp.n, f(sp.p50), f(sp.p95), f(sp.p99));
         }
         md += "\n| node | CPU s | CPU % of one core | peak RSS MB |\n|---|---|---|---|\n";
@@ -779,7 +779,17 @@ fn main() -> eyre::Result<()> {
             std::fs::create_dir_all(&out)?;
             let out = out.canonicalize()?;
             let envs = parse_envs(&envs)?;
-            natural_viewing::run_all(&natural_viewing::Plan { root: &root, registry: &root.join(registry), range: &seeds, scenes, minutes_per_scene: minutes, intended_every_s, fps, envs: &envs, out: &out })
+            natural_viewing::run_all(&natural_viewing::Plan {
+                root: &root,
+                registry: &root.join(registry),
+                range: &seeds,
+                scenes,
+                minutes_per_scene: minutes,
+                intended_every_s,
+                fps,
+                envs: &envs,
+                out: &out,
+            })
         }
         Cmd::Faults { scenario, nodes, robot_task_s, out } => {
             std::fs::create_dir_all(&out)?;

@@ -9,11 +9,11 @@
 use std::collections::BTreeMap;
 use std::path::Path;
 
+use eyerac::gaze_cursor::{CursorConfig, SelectionRule};
+use eyerac_evaluation::Record;
 use eyerac_evaluation::Spread;
 use eyerac_evaluation::in_process::run;
 use eyerac_evaluation::natural_viewing::{Judged, judge};
-use eyerac_evaluation::Record;
-use eyerac::gaze_cursor::{CursorConfig, SelectionRule};
 use eyerac_sim::scene::natural_viewing::{ActStep, Table, ViewingScript, natural_viewing};
 use eyerac_sim::scene::random_case::{lookable, random_case};
 use eyerac_sim::scene::scenario::{Scenario, repo_root_of, resolve_target};

@@ -57,12 +57,7 @@ fn status_kb(pid: u32, key: &str) -> Option<u64> {
 
 impl Sampler {
     pub fn new(dora: u32, nodes: Vec<(String, String)>) -> Self {
-        let ticks_per_s = std::process::Command::new("getconf")
-            .arg("CLK_TCK")
-            .output()
-            .ok()
-            .and_then(|o| String::from_utf8_lossy(&o.stdout).trim().parse().ok())
-            .unwrap_or(100.0);
+        let ticks_per_s = std::process::Command::new("getconf").arg("CLK_TCK").output().ok().and_then(|o| String::from_utf8_lossy(&o.stdout).trim().parse().ok()).unwrap_or(100.0);
         Self { dora, nodes, by_pid: BTreeMap::new(), ticks_per_s }
     }
 

@@ -28,10 +28,7 @@ fn slope(points: &[(f64, f64)]) -> f64 {
 
 /// The monitor's `monitor-window:` lines in a dora log: (host time, window).
 fn windows(log: &str) -> Vec<(f64, serde_json::Value)> {
-    log.lines()
-        .filter_map(|l| serde_json::from_str::<serde_json::Value>(l.split("monitor-window: ").nth(1)?.trim()).ok())
-        .filter_map(|w| Some((w["at"].as_f64()?, w)))
-        .collect()
+    log.lines().filter_map(|l| serde_json::from_str::<serde_json::Value>(l.split("monitor-window: ").nth(1)?.trim()).ok()).filter_map(|w| Some((w["at"].as_f64()?, w))).collect()
 }
 
 /// The nodes' `EYERAC_QUEUES` lines in a dora log, tabled per node and
@@ -160,7 +157,12 @@ pub fn run(root: &Path, scenario: &Path, minutes: f64, fps: f64, every: f64, lim
     let text = std::fs::read_to_string(&log_path)?;
     let wins = windows(&text);
     let t0 = wins.first().map(|w| w.0).unwrap_or(0.0);
-    let mut md = format!("# Soak: {} at {fps} fps for {:.0} min\n\nProduced by `eyerac-eval soak --scenario {} --minutes {minutes} --fps {fps}` (`scripts/eval-soak`), on this machine:\n", s.spec.name, minutes, scenario.strip_prefix(root).unwrap_or(scenario).display());
+    let mut md = format!(
+        "# Soak: {} at {fps} fps for {:.0} min\n\nProduced by `eyerac-eval soak --scenario {} --minutes {minutes} --fps {fps}` (`scripts/eval-soak`), on this machine:\n",
+        s.spec.name,
+        minutes,
+        scenario.strip_prefix(root).unwrap_or(scenario).display()
+    );
     md += "the embedded default (live view left out, the evaluation's recorder in) under `dora run`. Memory sampled from /proc every 0.5 s,\n";
     md += "tabled every {every} s; stream rates and ages are the monitor's own periods (`monitor-window:` lines of the log).\n\n";
     md = md.replace("{every}", &format!("{every}"));
@@ -176,12 +178,7 @@ pub fn run(root: &Path, scenario: &Path, minutes: f64, fps: f64, every: f64, lim
         let settled: Vec<(f64, f64)> = pts.iter().copied().filter(|p| p.0 >= 60.0).collect();
         let peak = usage.iter().find(|u| &u.node == node).map_or(f64::NAN, |u| u.peak_rss_mb);
         let cpu = usage.iter().find(|u| &u.node == node).map_or(f64::NAN, |u| 100.0 * u.cpu_s / u.wall_s.max(1e-9));
-        md += &format!(
-            "| {node} | {:.0} | {:.0} | {peak:.0} | {:.1} | {cpu:.0} |\n",
-            pts.first().map_or(f64::NAN, |p| p.1),
-            pts.last().map_or(f64::NAN, |p| p.1),
-            slope(&settled) * 3600.0
-        );
+        md += &format!("| {node} | {:.0} | {:.0} | {peak:.0} | {:.1} | {cpu:.0} |\n", pts.first().map_or(f64::NAN, |p| p.1), pts.last().map_or(f64::NAN, |p| p.1), slope(&settled) * 3600.0);
         mem_series.push((node.clone(), pts));
     }
     for m in &memory {
@@ -194,7 +191,10 @@ pub fn run(root: &Path, scenario: &Path, minutes: f64, fps: f64, every: f64, lim
     streams.sort();
     streams.dedup();
     let mut csv = String::from("t_s,stream,count,rate_hz,age_ms_p50,age_ms_p99\n");
-    md += &format!("\n## Streams at the monitor ({} periods)\n\n| stream | asked Hz | rate Hz, first → last period | age p50 ms, first → last | age p99 ms, worst period |\n|---|---|---|---|---|\n", wins.len());
+    md += &format!(
+        "\n## Streams at the monitor ({} periods)\n\n| stream | asked Hz | rate Hz, first → last period | age p50 ms, first → last | age p99 ms, worst period |\n|---|---|---|---|---|\n",
+        wins.len()
+    );
     let mut age_series = Vec::new();
     for st in &streams {
         let rows: Vec<(f64, f64, f64, f64)> = wins
@@ -267,7 +267,9 @@ pub fn run(root: &Path, scenario: &Path, minutes: f64, fps: f64, every: f64, lim
         md += &format!("- {f}\n");
     }
     let sel = read_records(&record).unwrap_or_default().iter().filter(|r| matches!(r, Record::Selection { .. })).count();
-    md += &format!("\n{sel} selections were made during the run (decisions are not scored here; see reports/su).\n\nFiles: `{slug}.memory.csv`, `{slug}.memory.png`, `{slug}.streams.csv`, `{slug}.age.png`, `{slug}.queues.csv`, `{slug}.log`.\n");
+    md += &format!(
+        "\n{sel} selections were made during the run (decisions are not scored here; see reports/su).\n\nFiles: `{slug}.memory.csv`, `{slug}.memory.png`, `{slug}.streams.csv`, `{slug}.age.png`, `{slug}.queues.csv`, `{slug}.log`.\n"
+    );
     std::fs::write(out.join(format!("{slug}.md")), &md)?;
     println!("{md}");
     if !verdict.passed {

@@ -54,7 +54,12 @@ fn main() -> eyre::Result<()> {
             let icons = repo_root_of(&catalog).join("assets/icons");
             let cfg = LocalizerConfig::from_settings(eyerac::settings::env).map_err(|e| eyre!(e))?;
             let cases = evaluate(&temps, &lib, &cat, &icons, &EvalOptions { views, seed, box_jitter, without_cards, hide_card_quads }, &cfg).map_err(|e| eyre!(e))?;
-            println!("localizer accuracy: {views} random views (seed {seed}), box jitter ±{:.0}%, objects {}–{} m, ≥60% visible, not cut by the image edge", box_jitter * 100.0, eyerac_evaluation::localizer::MIN_DEPTH_M, eyerac_evaluation::localizer::MAX_DEPTH_M);
+            println!(
+                "localizer accuracy: {views} random views (seed {seed}), box jitter ±{:.0}%, objects {}–{} m, ≥60% visible, not cut by the image edge",
+                box_jitter * 100.0,
+                eyerac_evaluation::localizer::MIN_DEPTH_M,
+                eyerac_evaluation::localizer::MAX_DEPTH_M
+            );
             print!("{}", report(&cases));
             println!("goal: p50 ≤ 10 mm, p95 ≤ 20 mm (error of the target against the object's true centre; centroid50: the visible surface's centroid, for comparison)");
         }

@@ -9,13 +9,13 @@ use std::path::PathBuf;
 use std::time::Instant;
 
 use clap::{Parser, Subcommand};
-use eyerac::matcher::features::{Detector, MatcherKind, detect, ratio_matches};
 use eyerac::matcher::confirm::{Confirmation, verdict};
-use eyerac_evaluation::matcher::{look_times, oracle_robot, user_view};
+use eyerac::matcher::features::{Detector, MatcherKind, detect, ratio_matches};
 use eyerac::matcher::{MatcherConfig, Verification, cutout_of_image, find_object, find_object_in_image, gray};
+use eyerac::schema::MatchResult;
+use eyerac_evaluation::matcher::{look_times, oracle_robot, user_view};
 use eyerac_sim::scene::scenario::{Scenario, repo_root_of};
 use eyerac_sim::scene::texture::OPENCV_DATA;
-use eyerac::schema::MatchResult;
 use eyre::eyre;
 use opencv::core::Mat;
 use opencv::prelude::*;
@@ -309,10 +309,7 @@ fn stages(paths: &[PathBuf], n: usize, cutout_px: Option<f32>) -> eyre::Result<(
     let d = MatcherConfig::default();
     let cfg = MatcherConfig { cutout_short_px: cutout_px.unwrap_or(d.cutout_short_px), ..d };
     let described = if cfg.cutout_short_px > 0.0 { format!("at most {} px short side", cfg.cutout_short_px) } else { "as it comes".into() };
-    println!(
-        "Matcher stages, default settings (the cutout described {described}), oracle robot boxes, this machine ({} threads)",
-        std::thread::available_parallelism().map_or(1, |n| n.get())
-    );
+    println!("Matcher stages, default settings (the cutout described {described}), oracle robot boxes, this machine ({} threads)", std::thread::available_parallelism().map_or(1, |n| n.get()));
     for path in paths {
         let s = Scenario::load(path, &repo_root_of(path)).map_err(|e| eyre!(e))?;
         let robot = oracle_robot(&s, 1).map_err(|e| eyre!(e))?;
@@ -422,10 +419,8 @@ fn main() -> eyre::Result<()> {
                                             cutout_short_px: px,
                                             ..MatcherConfig::default()
                                         };
-                                        let name = format!(
-                                            "ratio {r} inl {mi} cut {sc} mask {} off-card {mo} surround {sd} card {face}/{card_surround} cutout ≤ {px} px",
-                                            if mask { "on" } else { "off" }
-                                        );
+                                        let name =
+                                            format!("ratio {r} inl {mi} cut {sc} mask {} off-card {mo} surround {sd} card {face}/{card_surround} cutout ≤ {px} px", if mask { "on" } else { "off" });
                                         grid.push((name, cfg, sc, Confirmation::SINGLE));
                                     }
                                 }

@@ -182,10 +182,7 @@ fn main() -> eyre::Result<()> {
             row("  ray cast (colour, ids, depth)", &mut cast);
             row("  camera effects (blur, noise, 8-bit)", &mut dev);
             row("  ground truth (boxes, visibility)", &mut truth);
-            row(
-                &format!("robot RGB-D colour {}x{} + depth {}x{}, whole frame", s.rgbd.color.width, s.rgbd.color.height, s.rgbd.depth.width, s.rgbd.depth.height),
-                &mut robot,
-            );
+            row(&format!("robot RGB-D colour {}x{} + depth {}x{}, whole frame", s.rgbd.color.width, s.rgbd.color.height, s.rgbd.depth.width, s.rgbd.depth.height), &mut robot);
         }
     }
     Ok(())

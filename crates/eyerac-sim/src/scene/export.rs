@@ -15,9 +15,9 @@ use super::rig;
 use super::scenario::Scenario;
 use super::spec::{Lighting, ObjectLibrary, PictogramPlacement, Placement, SceneSpec};
 use super::texture::{PatternKind, TextureSpec};
-use crate::seeds::SeedRange;
 use super::truth::{FrameTruth, frame_truth};
 use super::world::{BuildOptions, World};
+use crate::seeds::SeedRange;
 use eyerac::catalog::Catalog;
 
 fn mkdir(p: &Path) -> Result<(), String> {
@@ -296,10 +296,7 @@ pub fn crop_bgr(bgr: &[u8], width: u32, roi: [u32; 4]) -> Vec<u8> {
 
 fn label_lines(boxes: &[(u32, [u32; 4])], w: u32, h: u32) -> String {
     let (w, h) = (w as f64, h as f64);
-    boxes
-        .iter()
-        .map(|(c, b)| format!("{c} {:.6} {:.6} {:.6} {:.6}\n", (b[0] as f64 + b[2] as f64 / 2.0) / w, (b[1] as f64 + b[3] as f64 / 2.0) / h, b[2] as f64 / w, b[3] as f64 / h))
-        .collect()
+    boxes.iter().map(|(c, b)| format!("{c} {:.6} {:.6} {:.6} {:.6}\n", (b[0] as f64 + b[2] as f64 / 2.0) / w, (b[1] as f64 + b[3] as f64 / 2.0) / h, b[2] as f64 / w, b[3] as f64 / h)).collect()
 }
 
 /// Writes frames of an Ultralytics YOLO data set (`images/<split>`,
@@ -387,8 +384,6 @@ pub fn labelled(t: &FrameTruth, kind: DatasetKind) -> Vec<(u32, String, [u32; 4]
 /// YOLO label lines (`class cx cy w h`, normalized) of one frame's truth.
 pub fn yolo_labels(t: &FrameTruth, kind: DatasetKind) -> Vec<String> {
     let (w, h) = (t.width as f64, t.height as f64);
-    let line = |c: u32, b: [u32; 4]| {
-        format!("{c} {:.6} {:.6} {:.6} {:.6}\n", (b[0] as f64 + b[2] as f64 / 2.0) / w, (b[1] as f64 + b[3] as f64 / 2.0) / h, b[2] as f64 / w, b[3] as f64 / h)
-    };
+    let line = |c: u32, b: [u32; 4]| format!("{c} {:.6} {:.6} {:.6} {:.6}\n", (b[0] as f64 + b[2] as f64 / 2.0) / w, (b[1] as f64 + b[3] as f64 / 2.0) / h, b[2] as f64 / w, b[3] as f64 / h);
     labelled(t, kind).into_iter().map(|(c, _, b)| line(c, b)).collect()
 }

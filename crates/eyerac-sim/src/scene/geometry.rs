@@ -173,18 +173,11 @@ impl Shape {
                 let e = rot.abs() * half;
                 (centre - e, centre + e)
             }
-            Shape::Cylinder { base, radius, height } => (
-                P3::new(base.x - radius, base.y - radius, base.z),
-                P3::new(base.x + radius, base.y + radius, base.z + height),
-            ),
+            Shape::Cylinder { base, radius, height } => (P3::new(base.x - radius, base.y - radius, base.z), P3::new(base.x + radius, base.y + radius, base.z + height)),
         };
         let mut out = [lo; 8];
         for (i, c) in out.iter_mut().enumerate() {
-            *c = P3::new(
-                if i & 1 == 0 { lo.x } else { hi.x },
-                if i & 2 == 0 { lo.y } else { hi.y },
-                if i & 4 == 0 { lo.z } else { hi.z },
-            );
+            *c = P3::new(if i & 1 == 0 { lo.x } else { hi.x }, if i & 2 == 0 { lo.y } else { hi.y }, if i & 4 == 0 { lo.z } else { hi.z });
         }
         out
     }

@@ -76,9 +76,7 @@ fn natural(rng: &mut ChaCha8Rng, t: &Table, out: &mut Vec<Look>) {
     // Fixations of free viewing: most 150–600 ms, a tail to seconds.
     let free = LogNormal::new(0.35f64.ln(), 0.55).expect("σ > 0");
     let free_s = |rng: &mut ChaCha8Rng| free.sample(rng).clamp(0.15, 4.0);
-    let on_table = |rng: &mut ChaCha8Rng| {
-        [t.centre[0] + rng.random_range(-0.4..0.4) * t.size[0], t.centre[1] + rng.random_range(-0.4..0.4) * t.size[1], 0.0]
-    };
+    let on_table = |rng: &mut ChaCha8Rng| [t.centre[0] + rng.random_range(-0.4..0.4) * t.size[0], t.centre[1] + rng.random_range(-0.4..0.4) * t.size[1], 0.0];
     let u: f64 = rng.random();
     let carded = t.carded.choose(rng);
     match (u, carded) {
@@ -157,4 +155,3 @@ pub fn natural_viewing(seed: u64, table: &Table, seconds: f64, intended_every_s:
     }
     Ok(ViewingScript { looks, intended, seconds: t })
 }
-

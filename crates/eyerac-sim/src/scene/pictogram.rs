@@ -50,13 +50,9 @@ pub fn group(task: &Task, icons_dir: &Path) -> Result<String, String> {
     };
     let placed = match (task.pictogram.layout.as_deref(), icons.as_slice()) {
         (None | Some("single"), [one]) => format!("<g transform=\"translate(20,20) scale(2.5)\">{one}</g>"),
-        (Some("pour"), [from, into]) => format!(
-            "<g transform=\"translate(14,12) scale(1.9) rotate(-50 12 12)\">{from}</g><g transform=\"translate(44,42) scale(1.75)\">{into}</g>"
-        ),
+        (Some("pour"), [from, into]) => format!("<g transform=\"translate(14,12) scale(1.9) rotate(-50 12 12)\">{from}</g><g transform=\"translate(44,42) scale(1.75)\">{into}</g>"),
         // An object held out on an open hand (hand over).
-        (Some("give"), [object, hand]) => format!(
-            "<g transform=\"translate(46,13) scale(1.6)\">{object}</g><g transform=\"translate(11,37) scale(2.15)\">{hand}</g>"
-        ),
+        (Some("give"), [object, hand]) => format!("<g transform=\"translate(46,13) scale(1.6)\">{object}</g><g transform=\"translate(11,37) scale(2.15)\">{hand}</g>"),
         (layout, _) => return Err(format!("task {:?}: layout {layout:?} with {} icons", task.name, icons.len())),
     };
     Ok(format!("{frame}<g fill=\"{ink}\">{placed}</g>"))
@@ -64,10 +60,7 @@ pub fn group(task: &Task, icons_dir: &Path) -> Result<String, String> {
 
 /// A standalone SVG document of one pictogram, `size_mm` wide.
 pub fn svg(task: &Task, icons_dir: &Path, size_mm: f64) -> Result<String, String> {
-    Ok(format!(
-        "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{size_mm}mm\" height=\"{size_mm}mm\" viewBox=\"0 0 100 100\">{}</svg>\n",
-        group(task, icons_dir)?
-    ))
+    Ok(format!("<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{size_mm}mm\" height=\"{size_mm}mm\" viewBox=\"0 0 100 100\">{}</svg>\n", group(task, icons_dir)?))
 }
 
 /// Rasterizes a pictogram to a BGR texture.

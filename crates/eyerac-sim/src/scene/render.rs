@@ -56,14 +56,7 @@ fn screen_rect(cam: &Camera, corners: &[super::camera::P3; 8]) -> Option<[i64; 4
 pub fn raycast(world: &World, cam: &Camera, shade: bool) -> Raster {
     let (w, h) = (cam.intrinsics.width as usize, cam.intrinsics.height as usize);
     let rects: Vec<Option<[i64; 4]>> = world.prims.iter().map(|p| screen_rect(cam, &p.shape.bound_corners())).collect();
-    let mut out = Raster {
-        width: w,
-        height: h,
-        color: vec![[0.0; 3]; if shade { w * h } else { 0 }],
-        ids: vec![0; w * h],
-        z: vec![f32::INFINITY; w * h],
-        incidence: vec![0.0; w * h],
-    };
+    let mut out = Raster { width: w, height: h, color: vec![[0.0; 3]; if shade { w * h } else { 0 }], ids: vec![0; w * h], z: vec![f32::INFINITY; w * h], incidence: vec![0.0; w * h] };
     let origin = cam.origin();
     let (base, du, dv) = cam.ray_basis();
     let threads = std::thread::available_parallelism().map_or(1, |n| n.get()).min(8);
@@ -128,7 +121,7 @@ const NOISE_TABLE: usize = 1 << 16;
 
 /// Applies blur and noise and quantizes to 8-bit BGR.
 pub fn develop(r: &Raster, fx: &ColorEffects, seed: u64) -> Result<Vec<u8>, String> {
-    use opencv::core::{CV_32FC3, Mat, Point, Size, BORDER_REFLECT};
+    use opencv::core::{BORDER_REFLECT, CV_32FC3, Mat, Point, Size};
     use opencv::prelude::*;
     let (w, h) = (r.width as i32, r.height as i32);
     let flat: Vec<f32> = r.color.iter().flatten().copied().collect();
@@ -156,8 +149,7 @@ pub fn develop(r: &Raster, fx: &ColorEffects, seed: u64) -> Result<Vec<u8>, Stri
     }
     if fx.optics_sigma > 0.05 {
         let mut out = Mat::default();
-        opencv::imgproc::gaussian_blur(&img, &mut out, Size::new(0, 0), fx.optics_sigma, fx.optics_sigma, BORDER_REFLECT)
-            .map_err(|e| e.message)?;
+        opencv::imgproc::gaussian_blur(&img, &mut out, Size::new(0, 0), fx.optics_sigma, fx.optics_sigma, BORDER_REFLECT).map_err(|e| e.message)?;
         img = out;
     }
     debug_assert_eq!(img.typ(), CV_32FC3);

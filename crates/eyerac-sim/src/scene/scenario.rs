@@ -15,8 +15,8 @@ use super::rig::{self, RgbdModel};
 use super::spec::{ArmSpec, ObjectLibrary, ScenarioSpec, SceneSpec};
 use super::truth::{FrameTruth, GazeTruth, frame_truth, owner_name};
 use super::world::{BuildOptions, Owner, World};
-use eyerac::catalog::Catalog;
 use arrow_buffer::Buffer;
+use eyerac::catalog::Catalog;
 
 use eyerac::schema::{CameraInfo, DepthImage, FrameRef, Image, Intrinsics, encoding};
 
@@ -72,13 +72,7 @@ impl Scenario {
         let user_scene = SceneSpec::load(&spec.resolve(&spec.user.scene))?;
         let robot_scene = SceneSpec::load(&spec.resolve(&spec.robot.scene))?;
         let user_world = World::build(&user_scene, &library, &catalog, &icons, &BuildOptions { without_pictograms: false, pictogram_tasks: spec.pictogram_tasks.clone() })?;
-        let robot_world = World::build(
-            &robot_scene,
-            &library,
-            &catalog,
-            &icons,
-            &BuildOptions { without_pictograms: !spec.robot.pictograms, pictogram_tasks: spec.pictogram_tasks.clone() },
-        )?;
+        let robot_world = World::build(&robot_scene, &library, &catalog, &icons, &BuildOptions { without_pictograms: !spec.robot.pictograms, pictogram_tasks: spec.pictogram_tasks.clone() })?;
         for l in &spec.gaze.looks {
             resolve_target(&user_world, &l.target).map_err(|e| format!("{}: {e}", path.display()))?;
         }
@@ -251,11 +245,7 @@ impl Scenario {
         }
         truth.gaze = self.gaze(t, index).map(|(norm, _, intended)| {
             let (x, y) = (norm[0] * r.width as f64, (1.0 - norm[1]) * r.height as f64);
-            let on = if x >= 0.0 && y >= 0.0 && x < r.width as f64 && y < r.height as f64 {
-                owner_name(&self.user_world, Owner::from_code(r.ids[y as usize * r.width + x as usize]))
-            } else {
-                None
-            };
+            let on = if x >= 0.0 && y >= 0.0 && x < r.width as f64 && y < r.height as f64 { owner_name(&self.user_world, Owner::from_code(r.ids[y as usize * r.width + x as usize])) } else { None };
             GazeTruth { norm, intended, on }
         });
         Ok((bgr, Some(truth)))
@@ -372,8 +362,5 @@ pub fn resolve_target(world: &World, target: &str) -> Result<Option<P3>, String>
 
 /// The repository root as seen from a scenario path (for assets/icons).
 pub fn repo_root_of(path: &Path) -> PathBuf {
-    path.canonicalize()
-        .ok()
-        .and_then(|p| p.ancestors().find(|a| a.join("config/tasks.yml").is_file() && a.join("assets/icons").is_dir()).map(Path::to_path_buf))
-        .unwrap_or_else(|| PathBuf::from("."))
+    path.canonicalize().ok().and_then(|p| p.ancestors().find(|a| a.join("config/tasks.yml").is_file() && a.join("assets/icons").is_dir()).map(Path::to_path_buf)).unwrap_or_else(|| PathBuf::from("."))
 }

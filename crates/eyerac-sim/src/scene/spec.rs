@@ -18,9 +18,14 @@ fn load_yaml<T: serde::de::DeserializeOwned>(path: &Path) -> Result<T, String> {
 #[derive(Debug, Clone, Deserialize, Serialize, PartialEq)]
 #[serde(rename_all = "lowercase", deny_unknown_fields)]
 pub enum ShapeSpec {
-    Cylinder { radius: f64, height: f64 },
+    Cylinder {
+        radius: f64,
+        height: f64,
+    },
     /// Extents along the object's x (depth), y (width), z (height), metres.
-    Box { size: [f64; 3] },
+    Box {
+        size: [f64; 3],
+    },
 }
 
 impl ShapeSpec {

@@ -331,8 +331,7 @@ fn a_rendered_session_folder_has_frames_truth_and_camera_model() {
     for f in ["world/000001.png", "robot/color/000001.png", "robot/depth/000001.png", "camera_info.json"] {
         assert!(out.join(f).is_file(), "{f}");
     }
-    let truth: Vec<super::truth::FrameTruth> =
-        std::fs::read_to_string(out.join("robot.jsonl")).unwrap().lines().map(|l| serde_json::from_str(l).unwrap()).collect();
+    let truth: Vec<super::truth::FrameTruth> = std::fs::read_to_string(out.join("robot.jsonl")).unwrap().lines().map(|l| serde_json::from_str(l).unwrap()).collect();
     assert!(truth[0].pictograms.is_empty(), "SU3.2: no cards in the robot's view");
     assert_eq!(std::fs::read_to_string(out.join("gaze.jsonl")).unwrap().lines().count(), 24);
     let depth = opencv::imgcodecs::imread(out.join("robot/depth/000000.png").to_str().unwrap(), opencv::imgcodecs::IMREAD_UNCHANGED).unwrap();
@@ -341,16 +340,7 @@ fn a_rendered_session_folder_has_frames_truth_and_camera_model() {
 }
 
 fn object(id: &str, class: &str, class_id: u32, bbox: Option<[u32; 4]>, visible_fraction: f64) -> super::truth::ObjectTruth {
-    super::truth::ObjectTruth {
-        id: id.into(),
-        class: class.into(),
-        class_id,
-        position: [0.0; 3],
-        depth_m: 0.8,
-        bbox,
-        visible_px: bbox.map_or(0, |b| b[2] * b[3]),
-        visible_fraction,
-    }
+    super::truth::ObjectTruth { id: id.into(), class: class.into(), class_id, position: [0.0; 3], depth_m: 0.8, bbox, visible_px: bbox.map_or(0, |b| b[2] * b[3]), visible_fraction }
 }
 
 fn robot_truth(objects: Vec<super::truth::ObjectTruth>) -> super::truth::FrameTruth {
@@ -481,12 +471,7 @@ fn a_random_case_is_written_as_files_that_load_as_a_scenario_and_the_same_seed_g
 #[test]
 fn a_natural_viewing_script_keeps_its_mix_and_its_intended_acts_at_known_times() {
     use super::natural_viewing::{ActStep, CARDED_LOOK_S, GLANCE_S, Table, natural_viewing};
-    let table = Table {
-        carded: vec![("cup".into(), [0.6, 0.1, 0.05]), ("bottle".into(), [0.7, -0.1, 0.08])],
-        plain: vec!["plate".into()],
-        centre: [0.65, 0.0],
-        size: [0.8, 0.9],
-    };
+    let table = Table { carded: vec![("cup".into(), [0.6, 0.1, 0.05]), ("bottle".into(), [0.7, -0.1, 0.08])], plain: vec!["plate".into()], centre: [0.65, 0.0], size: [0.8, 0.9] };
     let act = [ActStep::Card(2.0)];
     let s = natural_viewing(4_000_001, &table, 600.0, 34.0, &act).unwrap();
     assert_eq!(s, natural_viewing(4_000_001, &table, 600.0, 34.0, &act).unwrap(), "same seed, same script");
@@ -497,7 +482,15 @@ fn a_natural_viewing_script_keeps_its_mix_and_its_intended_acts_at_known_times()
     // One intended act every ~34 s, each at the script time it names: a
     // look just above the card, then the act on it.
     assert!((14..=20).contains(&s.intended.len()), "{} intended acts", s.intended.len());
-    let starts: Vec<f64> = s.looks.iter().scan(0.0, |t, l| { let at = *t; *t += l.hold_s; Some(at) }).collect();
+    let starts: Vec<f64> = s
+        .looks
+        .iter()
+        .scan(0.0, |t, l| {
+            let at = *t;
+            *t += l.hold_s;
+            Some(at)
+        })
+        .collect();
     let mut acts = std::collections::BTreeSet::new();
     for i in &s.intended {
         let k = starts.iter().position(|&t| (t - i.start_s).abs() < 1e-9).expect("an act starts a look");

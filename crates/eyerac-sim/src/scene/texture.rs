@@ -102,9 +102,7 @@ pub fn photo_path(file: &str, scene_dir: &Path) -> Result<PathBuf, String> {
         return if p.is_file() { Ok(p) } else { Err(format!("{}: missing (apt-get install opencv-doc; scripts/setup does)", p.display())) };
     }
     if let Some(name) = file.strip_prefix("skimage:") {
-        let mut roots: Vec<PathBuf> = std::env::var_os("PYTHONPATH")
-            .map(|v| std::env::split_paths(&v).collect())
-            .unwrap_or_default();
+        let mut roots: Vec<PathBuf> = std::env::var_os("PYTHONPATH").map(|v| std::env::split_paths(&v).collect()).unwrap_or_default();
         if let Some(r) = std::env::var_os("EYERAC_ROOT") {
             roots.push(Path::new(&r).join(".deps/python"));
         }
@@ -112,11 +110,7 @@ pub fn photo_path(file: &str, scene_dir: &Path) -> Result<PathBuf, String> {
         for anc in scene_dir.ancestors() {
             roots.push(anc.join(".deps/python"));
         }
-        return roots
-            .iter()
-            .map(|r| r.join("skimage/data").join(name))
-            .find(|p| p.is_file())
-            .ok_or_else(|| format!("skimage:{name}: scikit-image data not found (run scripts/setup)"));
+        return roots.iter().map(|r| r.join("skimage/data").join(name)).find(|p| p.is_file()).ok_or_else(|| format!("skimage:{name}: scikit-image data not found (run scripts/setup)"));
     }
     let p = scene_dir.join(file);
     if p.is_file() { Ok(p) } else { Err(format!("{}: missing", p.display())) }
@@ -192,17 +186,29 @@ pub fn pattern(kind: PatternKind, base: [u8; 3], accent: [u8; 3], text: Option<&
                 }
                 PatternKind::Metal => (v as f32) * 0.5 + fine.at(u * 0.2, v * 4.0) * 0.3 + noise.at(u, v) * 0.2,
                 PatternKind::Speckle => {
-                    if fine.at(u, v) > 0.78 { 1.0 } else { noise.at(u, v) * 0.25 }
+                    if fine.at(u, v) > 0.78 {
+                        1.0
+                    } else {
+                        noise.at(u, v) * 0.25
+                    }
                 }
                 PatternKind::Checks => {
                     let c = ((u * 8.0).floor() + (v * 8.0).floor()) as i64 % 2;
                     c as f32 * 0.85 + fine.at(u, v) * 0.15
                 }
                 PatternKind::Stripes => {
-                    if ((u + v) * 10.0 + noise.at(u, v) as f64 * 0.6).fract() < 0.45 { 1.0 } else { 0.0 }
+                    if ((u + v) * 10.0 + noise.at(u, v) as f64 * 0.6).fract() < 0.45 {
+                        1.0
+                    } else {
+                        0.0
+                    }
                 }
                 PatternKind::Label => {
-                    if (0.36..0.64).contains(&v) { 1.0 } else { fine.at(u, v) * 0.15 }
+                    if (0.36..0.64).contains(&v) {
+                        1.0
+                    } else {
+                        fine.at(u, v) * 0.15
+                    }
                 }
             };
             data[y * n + x] = mix(base, accent, t);
@@ -246,8 +252,7 @@ fn draw_text(tex: &mut Texture, text: &str, rgb: [u8; 3]) -> Result<(), String> 
     let tw = (size.width as f64 * scale) as i32;
     let th = (size.height as f64 * scale) as i32;
     let org = Point::new((w - tw) / 2, (h + th) / 2);
-    opencv::imgproc::put_text(&mut m, text, org, font, scale, Scalar::all(255.0), (3.0 * scale).max(2.0) as i32, opencv::imgproc::LINE_AA, false)
-        .map_err(|e| e.message)?;
+    opencv::imgproc::put_text(&mut m, text, org, font, scale, Scalar::all(255.0), (3.0 * scale).max(2.0) as i32, opencv::imgproc::LINE_AA, false).map_err(|e| e.message)?;
     let mask = m.data_bytes().map_err(|e| e.message)?;
     let ink = [rgb[2] as f32, rgb[1] as f32, rgb[0] as f32];
     for (i, px) in tex.data.iter_mut().enumerate() {

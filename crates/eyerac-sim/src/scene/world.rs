@@ -92,13 +92,7 @@ pub struct BuildOptions {
 const CARD_GAP: f64 = 0.002;
 
 impl World {
-    pub fn build(
-        scene: &SceneSpec,
-        lib: &ObjectLibrary,
-        catalog: &Catalog,
-        icons_dir: &Path,
-        opts: &BuildOptions,
-    ) -> Result<Self, String> {
+    pub fn build(scene: &SceneSpec, lib: &ObjectLibrary, catalog: &Catalog, icons_dir: &Path, opts: &BuildOptions) -> Result<Self, String> {
         let mut w = World {
             prims: Vec::new(),
             textures: Vec::new(),
@@ -122,23 +116,13 @@ impl World {
         });
         let r = &scene.room;
         let floor = tex(&mut w, &r.floor, &scene.dir, r.floor_repeat)?;
-        w.prims.push(Prim {
-            shape: Shape::Rect { centre: P3::new(0.0, 0.0, r.floor_z), u: V3::x(), v: V3::y(), hu: 20.0, hv: 20.0 },
-            owner: Owner::Background,
-            side: floor,
-            top: floor,
-        });
+        w.prims.push(Prim { shape: Shape::Rect { centre: P3::new(0.0, 0.0, r.floor_z), u: V3::x(), v: V3::y(), hu: 20.0, hv: 20.0 }, owner: Owner::Background, side: floor, top: floor });
         let wall = tex(&mut w, &r.wall, &scene.dir, r.wall_repeat)?;
         let wall_rect = |centre: P3, hu: f64, hv: f64| Shape::Rect { centre, u: -V3::y(), v: -V3::z(), hu, hv };
         w.prims.push(Prim { shape: wall_rect(P3::new(r.wall_x, 0.0, r.floor_z + 10.0), 20.0, 10.0), owner: Owner::Background, side: wall, top: wall });
         for p in &r.posters {
             let pt = tex(&mut w, &p.texture, &scene.dir, [1.0, 1.0])?;
-            w.prims.push(Prim {
-                shape: wall_rect(P3::new(r.wall_x - 0.003, p.centre[0], p.centre[1]), p.size[0] / 2.0, p.size[1] / 2.0),
-                owner: Owner::Background,
-                side: pt,
-                top: pt,
-            });
+            w.prims.push(Prim { shape: wall_rect(P3::new(r.wall_x - 0.003, p.centre[0], p.centre[1]), p.size[0] / 2.0, p.size[1] / 2.0), owner: Owner::Background, side: pt, top: pt });
         }
         for o in &scene.objects {
             let ty = lib.types.get(&o.kind).ok_or_else(|| format!("object {}: unknown type {:?}", o.id, o.kind))?;
@@ -146,9 +130,7 @@ impl World {
             let top = tex(&mut w, &ty.top, &lib.dir, [1.0, 1.0])?;
             let yaw = o.yaw_deg.to_radians();
             let (shape, centre) = match &ty.shape {
-                ShapeSpec::Cylinder { radius, height } => {
-                    (Shape::Cylinder { base: P3::new(o.at[0], o.at[1], 0.0), radius: *radius, height: *height }, P3::new(o.at[0], o.at[1], height / 2.0))
-                }
+                ShapeSpec::Cylinder { radius, height } => (Shape::Cylinder { base: P3::new(o.at[0], o.at[1], 0.0), radius: *radius, height: *height }, P3::new(o.at[0], o.at[1], height / 2.0)),
                 ShapeSpec::Box { size } => {
                     let c = P3::new(o.at[0], o.at[1], size[2] / 2.0);
                     let pose = Iso::from_parts(na::Translation3::from(c.coords), na::UnitQuaternion::from_euler_angles(0.0, 0.0, yaw));

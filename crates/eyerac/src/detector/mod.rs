@@ -226,11 +226,7 @@ pub fn parse_names(s: &str) -> Result<Vec<String>, String> {
 /// order (class id = position): a model trained on another catalog would
 /// otherwise name the wrong task. The error names the file and both lists.
 pub fn check_names(model: &Path, names: &[String], expected: &[String]) -> Result<(), String> {
-    if names == expected {
-        Ok(())
-    } else {
-        Err(format!("{}: the model's classes [{}] are not the expected [{}] (in order)", model.display(), names.join(", "), expected.join(", ")))
-    }
+    if names == expected { Ok(()) } else { Err(format!("{}: the model's classes [{}] are not the expected [{}] (in order)", model.display(), names.join(", "), expected.join(", "))) }
 }
 
 /// Letterboxes a bgr8/rgb8 image into a CHW RGB f32 tensor of `w`×`h`.

@@ -192,14 +192,7 @@ impl Played {
     /// `sound` for `cue`, its earcon starting at `start_s` — host time
     /// `start_host` (for the latency).
     fn of(cue: &Cue, sound: &Sound, start_s: f64, start_host: f64) -> Self {
-        Self {
-            kind: cue.kind.as_str().into(),
-            selection_id: cue.selection_id,
-            text: cue.text.clone(),
-            start_s,
-            duration_s: sound.duration_s(),
-            latency_ms: (start_host - cue.timestamp) * 1e3,
-        }
+        Self { kind: cue.kind.as_str().into(), selection_id: cue.selection_id, text: cue.text.clone(), start_s, duration_s: sound.duration_s(), latency_ms: (start_host - cue.timestamp) * 1e3 }
     }
 }
 
@@ -409,8 +402,7 @@ impl Player {
                     continue;
                 }
                 let r = (|| -> Result<(), String> {
-                    let mut child =
-                        Command::new(&program).args(&args).stdin(Stdio::piped()).stdout(Stdio::null()).stderr(Stdio::null()).spawn().map_err(|e| format!("{program}: {e}"))?;
+                    let mut child = Command::new(&program).args(&args).stdin(Stdio::piped()).stdout(Stdio::null()).stderr(Stdio::null()).spawn().map_err(|e| format!("{program}: {e}"))?;
                     let wav = wav_bytes(&samples)?;
                     let mut stdin = child.stdin.take().ok_or("no stdin")?;
                     // A player reads at the device's pace: write from a thread.

@@ -23,8 +23,8 @@ use std::collections::{BTreeMap, BTreeSet, VecDeque};
 
 use crate::catalog::{Action, Catalog, Task};
 use crate::schema::{
-    ArmState, BoundingBox, Cue, CueKind, Detections, Fixation, FrameRef, CANCEL_ALL, Gaze, GoalCancel, GoalState, GoalStatus, Heartbeat, Image, MatchResult,
-    Selection, encoding, goal_id_for, selection_of_goal,
+    ArmState, BoundingBox, CANCEL_ALL, Cue, CueKind, Detections, Fixation, FrameRef, Gaze, GoalCancel, GoalState, GoalStatus, Heartbeat, Image, MatchResult, Selection, encoding, goal_id_for,
+    selection_of_goal,
 };
 
 pub mod supervision;
@@ -275,10 +275,28 @@ enum State {
     /// short to make a fixation, not a blink: shut eyes give no confident
     /// gaze). `frame_size`: the pixels the card's box is in.
     /// `left_at`: when the gaze left it (Pupil clock).
-    AwaitingConfirmation { task: Box<Task>, first: Box<Run>, deadline: f64, left_at: Option<f64>, off_since: Option<f64>, frame_size: (u32, u32) },
-    AwaitingSecondary { draft: Box<Draft>, deadline: f64 },
-    Pending { selection_id: u64, task: String, since: f64 },
-    Busy { selection_id: u64, task: String, since: f64 },
+    AwaitingConfirmation {
+        task: Box<Task>,
+        first: Box<Run>,
+        deadline: f64,
+        left_at: Option<f64>,
+        off_since: Option<f64>,
+        frame_size: (u32, u32),
+    },
+    AwaitingSecondary {
+        draft: Box<Draft>,
+        deadline: f64,
+    },
+    Pending {
+        selection_id: u64,
+        task: String,
+        since: f64,
+    },
+    Busy {
+        selection_id: u64,
+        task: String,
+        since: f64,
+    },
 }
 
 struct FrameEntry {
@@ -854,10 +872,7 @@ impl GazeCursor {
             // a restart or swap, or another sender's) is running: the user
             // cannot stop what the cursor does not know, so it is stopped.
             self.drop("foreign-goal", format!("goal id {:?} is {} and not this cursor's: cancelled", g.goal_id, g.status.as_str()));
-            return vec![
-                self.cancel_goal(&g.goal_id, "not started by this gaze cursor", now),
-                self.cue(CueKind::Cancelled, "", "stopped a task this system did not start", 0, now),
-            ];
+            return vec![self.cancel_goal(&g.goal_id, "not started by this gaze cursor", now), self.cue(CueKind::Cancelled, "", "stopped a task this system did not start", 0, now)];
         }
         let Some(sel) = sel else { return Vec::new() };
         if self.abandoned.contains(&sel) {
@@ -1051,11 +1066,7 @@ pub fn crop(image: &Image, x0: f32, y0: f32, x1: f32, y1: f32) -> Option<(Image,
         let start = row as usize * stride + cx0 as usize * bpp;
         data.extend_from_slice(image.data.get(start..start + w as usize * bpp)?);
     }
-    Some((
-        Image { width: w, height: h, encoding: image.encoding.clone(), data: arrow_buffer::Buffer::from_vec(data), frame: image.frame.clone() },
-        cx0,
-        cy0,
-    ))
+    Some((Image { width: w, height: h, encoding: image.encoding.clone(), data: arrow_buffer::Buffer::from_vec(data), frame: image.frame.clone() }, cx0, cy0))
 }
 
 #[cfg(test)]

@@ -36,7 +36,19 @@ const FPS: f64 = 30.0;
 impl Sim {
     fn new(w: u32, h: u32, boxes: Vec<(&str, [f32; 4])>) -> Self {
         let boxes = boxes.into_iter().map(|(l, b)| BoundingBox { x: b[0], y: b[1], width: b[2], height: b[3], confidence: 0.9, label: l.into() }).collect();
-        Self { cursor: GazeCursor::new(CursorConfig::default(), catalog()).unwrap(), w, h, frame: 0, t: 100.0, boxes, lag: 2, pending: VecDeque::new(), image_lag: 0, pending_images: VecDeque::new(), out: Vec::new() }
+        Self {
+            cursor: GazeCursor::new(CursorConfig::default(), catalog()).unwrap(),
+            w,
+            h,
+            frame: 0,
+            t: 100.0,
+            boxes,
+            lag: 2,
+            pending: VecDeque::new(),
+            image_lag: 0,
+            pending_images: VecDeque::new(),
+            out: Vec::new(),
+        }
     }
     fn now(&self) -> f64 {
         self.t + 1000.0

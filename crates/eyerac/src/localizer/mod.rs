@@ -36,8 +36,8 @@ use nalgebra as na;
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 
-pub use lens::Lens;
 use crate::schema::{BoundingBox, CameraInfo, DepthImage, Intrinsics, Pose, Quaternion, Transform, Vector3};
+pub use lens::Lens;
 
 pub type Iso = na::Isometry3<f64>;
 pub type V3 = na::Vector3<f64>;
@@ -78,10 +78,7 @@ fn iso_of(t: &Vector3, q: &Quaternion) -> Result<Iso, String> {
 
 pub fn pose_of_iso(p: &Iso) -> Pose {
     let q = p.rotation.quaternion();
-    Pose {
-        position: Vector3 { x: p.translation.x, y: p.translation.y, z: p.translation.z },
-        orientation: Quaternion { x: q.i, y: q.j, z: q.k, w: q.w },
-    }
+    Pose { position: Vector3 { x: p.translation.x, y: p.translation.y, z: p.translation.z }, orientation: Quaternion { x: q.i, y: q.j, z: q.k, w: q.w } }
 }
 
 impl RgbdGeometry {
@@ -234,7 +231,10 @@ pub enum LocalizeError {
     /// Share of the box with valid depth.
     DepthHoles(f64),
     /// Points left on the object's surface, and how many were needed.
-    TooFewPoints { found: usize, needed: usize },
+    TooFewPoints {
+        found: usize,
+        needed: usize,
+    },
     /// The object's surface ends this share of the box below its top (1:
     /// the box's top is the image's border).
     TopNotMeasured(f64),
@@ -386,14 +386,7 @@ impl Quad {
 /// where the object's pictogram card is in the colour image (the matcher's
 /// homography), if known — a card stands in front of its object and, on a
 /// flat one (a plate, a spoon), would count as most of its height.
-pub fn localize(
-    geom: &RgbdGeometry,
-    depth: &DepthImage,
-    bbox: &BoundingBox,
-    card: Option<&[[f32; 2]; 4]>,
-    camera_to_base: &Iso,
-    cfg: &LocalizerConfig,
-) -> Result<Localization, LocalizeError> {
+pub fn localize(geom: &RgbdGeometry, depth: &DepthImage, bbox: &BoundingBox, card: Option<&[[f32; 2]; 4]>, camera_to_base: &Iso, cfg: &LocalizerConfig) -> Result<Localization, LocalizeError> {
     let ck = &geom.color.intrinsics;
     let dk = &geom.depth.intrinsics;
     if depth.width != dk.width || depth.height != dk.height {
@@ -496,11 +489,9 @@ pub fn localize(
         planes.push((pl, rms));
     }
     let candidates = in_box.len();
-    let kept: Vec<Sample> =
-        in_box.iter().copied().filter(|s| planes.iter().all(|(pl, rms)| pl.distance(&s.p) > cfg.plane_clearance_m.max(3.0 * rms))).collect();
+    let kept: Vec<Sample> = in_box.iter().copied().filter(|s| planes.iter().all(|(pl, rms)| pl.distance(&s.p) > cfg.plane_clearance_m.max(3.0 * rms))).collect();
     let background = candidates - kept.len();
-    let around: Vec<Sample> =
-        ring.iter().copied().filter(|s| planes.iter().all(|(pl, rms)| pl.distance(&s.p) > cfg.plane_clearance_m.max(3.0 * rms))).collect();
+    let around: Vec<Sample> = ring.iter().copied().filter(|s| planes.iter().all(|(pl, rms)| pl.distance(&s.p) > cfg.plane_clearance_m.max(3.0 * rms))).collect();
     let object = central_component(&kept, &around, &inner, cfg);
     if object.len() < cfg.min_points {
         return Err(LocalizeError::TooFewPoints { found: object.len(), needed: cfg.min_points });
@@ -529,8 +520,7 @@ pub fn localize(
                 None => {
                     // Its height is its top over the support: measured only
                     // if its surface reaches the box's upper side.
-                    if let Some(gap) = top_gap(geom, &object, &in_box, &card_px, density, &inner, &full, &camera_to_base.inverse_transform_vector(&s.normal))
-                        .filter(|g| *g > cfg.max_top_gap) {
+                    if let Some(gap) = top_gap(geom, &object, &in_box, &card_px, density, &inner, &full, &camera_to_base.inverse_transform_vector(&s.normal)).filter(|g| *g > cfg.max_top_gap) {
                         return Err(LocalizeError::TopNotMeasured(gap));
                     }
                     upright_centre(&points, &heights, top, &centroid, &s, &camera_origin)
@@ -883,4 +873,3 @@ pub fn percentile(v: &[f64], q: f64) -> f64 {
 fn median(v: Vec<f64>) -> Option<f64> {
     (!v.is_empty()).then(|| percentile(&v, 0.5))
 }
-

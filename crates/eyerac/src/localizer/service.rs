@@ -7,7 +7,7 @@
 
 use std::collections::{BTreeMap, VecDeque};
 
-use super::{Iso, LocalizeError, Localization, LocalizerConfig, RgbdGeometry, iso_of_pose, localize, pose_of_iso};
+use super::{Iso, Localization, LocalizeError, LocalizerConfig, RgbdGeometry, iso_of_pose, localize, pose_of_iso};
 use crate::catalog::Catalog;
 use crate::schema::{ArmState, CameraInfo, DepthImage, FrameRef, GoalState, GoalStatus, MatchResult, ObjectRole, PointCloud, TaskGoal, Vector3, goal_id_for};
 
@@ -224,12 +224,8 @@ impl LocalizerService {
     fn camera_pose(&self, frame: &FrameRef) -> Result<Iso, String> {
         match (&self.cfg.hand_eye, &self.camera) {
             (Some(he), _) => {
-                let (dt, a) = self
-                    .arm
-                    .iter()
-                    .map(|a| ((a.timestamp - frame.host_timestamp).abs(), a))
-                    .min_by(|a, b| a.0.total_cmp(&b.0))
-                    .ok_or("no arm state received (needed with LOCALIZER_HAND_EYE)")?;
+                let (dt, a) =
+                    self.arm.iter().map(|a| ((a.timestamp - frame.host_timestamp).abs(), a)).min_by(|a, b| a.0.total_cmp(&b.0)).ok_or("no arm state received (needed with LOCALIZER_HAND_EYE)")?;
                 if dt > self.cfg.max_arm_skew_s {
                     return Err(format!("no arm state within {:.0} ms of the robot frame (nearest {:.0} ms)", self.cfg.max_arm_skew_s * 1e3, dt * 1e3));
                 }
@@ -246,9 +242,7 @@ impl LocalizerService {
     fn locate(&self, m: &MatchResult) -> Result<Localization, String> {
         let (bbox, _) = m.object.as_ref().map_err(|e| format!("rejected by the matcher: {e}"))?;
         let (_, geom) = self.camera.as_ref().ok_or("no camera_info received")?;
-        let depth = self.depth_for(&m.robot_frame).ok_or_else(|| {
-            format!("no depth frame for robot frame {} (within {:.0} ms)", m.robot_frame.frame_index, self.cfg.max_depth_skew_s * 1e3)
-        })?;
+        let depth = self.depth_for(&m.robot_frame).ok_or_else(|| format!("no depth frame for robot frame {} (within {:.0} ms)", m.robot_frame.frame_index, self.cfg.max_depth_skew_s * 1e3))?;
         let pose = self.camera_pose(&m.robot_frame)?;
         if bbox.label.is_empty() {
             return Err("matched box has no class label".into());

@@ -61,9 +61,7 @@ pub fn verdict(c: Confirmation, votes: &[FrameVote]) -> Option<Vec<MatchResult>>
         return Some(last.clone());
     }
     // The largest group of frames agreeing with one frame's primary box.
-    let primary_group = |i: usize| -> Vec<usize> {
-        (0..votes.len()).filter(|&j| matches!((votes[i].first(), votes[j].first()), (Some(a), Some(b)) if same(a, b, c.min_iou))).collect()
-    };
+    let primary_group = |i: usize| -> Vec<usize> { (0..votes.len()).filter(|&j| matches!((votes[i].first(), votes[j].first()), (Some(a), Some(b)) if same(a, b, c.min_iou))).collect() };
     let best = (0..votes.len()).rev().map(primary_group).max_by_key(Vec::len).unwrap_or_default();
     let remaining = c.n - votes.len().min(c.n);
     if best.len() < c.k {
@@ -82,9 +80,7 @@ pub fn verdict(c: Confirmation, votes: &[FrameVote]) -> Option<Vec<MatchResult>>
         let newest = *best.last().expect("k ≥ 1");
         return Some(votes[newest].clone());
     }
-    let secondary_group = |i: usize| -> Vec<usize> {
-        best.iter().copied().filter(|&j| matches!((votes[i].get(1), votes[j].get(1)), (Some(a), Some(b)) if same(a, b, c.min_iou))).collect()
-    };
+    let secondary_group = |i: usize| -> Vec<usize> { best.iter().copied().filter(|&j| matches!((votes[i].get(1), votes[j].get(1)), (Some(a), Some(b)) if same(a, b, c.min_iou))).collect() };
     let both = best.iter().rev().map(|&i| secondary_group(i)).max_by_key(Vec::len).unwrap_or_default();
     if both.len() >= c.k {
         return Some(votes[*both.last().expect("k ≥ 1")].clone());

@@ -34,8 +34,8 @@ use ndarray::Array2;
 use opencv::core::{DMatch, Mat, Point2f, Rect, Vector};
 use opencv::prelude::*;
 
-use features::{Detector, Features, MatcherKind, cv, detect, ratio_matches};
 use crate::schema::{BoundingBox, Detections, Image, MatchMethod, encoding};
+use features::{Detector, Features, MatcherKind, cv, detect, ratio_matches};
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Verification {
@@ -702,14 +702,7 @@ fn pairs(q: &Features, t: &Features, ms: &[DMatch], dx: f32, dy: f32) -> Result<
 /// robot image, 8-bit gray, or bgr8 (needed for the surround check).
 /// `allowed`: class names the task accepts; `exclude`: a box already taken
 /// (the primary object, when matching the secondary).
-pub fn find_object(
-    cfg: &MatcherConfig,
-    cutout: &Cutout,
-    allowed: &[String],
-    robot: &Mat,
-    dets: &Detections,
-    exclude: Option<usize>,
-) -> Result<Decision, String> {
+pub fn find_object(cfg: &MatcherConfig, cutout: &Cutout, allowed: &[String], robot: &Mat, dets: &Detections, exclude: Option<usize>) -> Result<Decision, String> {
     decide(cfg, cutout, allowed, &RobotView::of(robot)?, dets, exclude)
 }
 
@@ -834,8 +827,7 @@ fn min_inliers(cfg: &MatcherConfig, cutout: &Cutout) -> usize {
 }
 
 fn passes(cfg: &MatcherConfig, cutout: &Cutout, good: usize, inliers: usize, object_inliers: usize) -> bool {
-    good >= cfg.min_matches
-        && (cfg.verification == Verification::None || (inliers >= min_inliers(cfg, cutout) && object_inliers >= cfg.min_object_inliers))
+    good >= cfg.min_matches && (cfg.verification == Verification::None || (inliers >= min_inliers(cfg, cutout) && object_inliers >= cfg.min_object_inliers))
 }
 
 /// Features of a robot box's crop (clamped to the image; scaled up first
@@ -1049,12 +1041,7 @@ fn comparative(cfg: &MatcherConfig, cutout: &Cutout, robot: &RobotView, dets: &D
     let object = if passes(cfg, cutout, good, inliers, on_object) {
         surround_ok(cfg, cutout, robot, h.as_ref(), &pairs.0, &pairs.1)?.and_then(|()| card_owned_by(cutout, h.as_ref(), dets, i)).map(|()| i)
     } else {
-        Err(format!(
-            "best box has {good} matches, {inliers} inliers, {on_object} off the pictogram (need {}, {}, {})",
-            cfg.min_matches,
-            min_inliers(cfg, cutout),
-            cfg.min_object_inliers
-        ))
+        Err(format!("best box has {good} matches, {inliers} inliers, {on_object} off the pictogram (need {}, {}, {})", cfg.min_matches, min_inliers(cfg, cutout), cfg.min_object_inliers))
     };
     // The card for the localizer only where the homography places it: a
     // similarity is close enough to compare the surround's colours, not to
@@ -1203,13 +1190,7 @@ fn in_the_wild(cfg: &MatcherConfig, cutout: &Cutout, allowed: &[String], robot: 
     let object = if share < cfg.wild_min_share {
         Err(format!("the box nearest the largest cluster ({n_big} matches) holds {:.0} % of {} matches (need {:.0} %)", share * 100.0, dst.len(), cfg.wild_min_share * 100.0))
     } else if !passes(cfg, cutout, inside.len(), inliers, on_object) {
-        Err(format!(
-            "nearest box has {} matches, {inliers} inliers, {on_object} off the pictogram (need {}, {}, {})",
-            inside.len(),
-            cfg.min_matches,
-            min_inliers(cfg, cutout),
-            cfg.min_object_inliers
-        ))
+        Err(format!("nearest box has {} matches, {inliers} inliers, {on_object} off the pictogram (need {}, {}, {})", inside.len(), cfg.min_matches, min_inliers(cfg, cutout), cfg.min_object_inliers))
     } else {
         surround_ok(cfg, cutout, robot, h.as_ref(), &a, &bb)?.and_then(|()| card_owned_by(cutout, h.as_ref(), dets, i)).map(|()| i)
     };

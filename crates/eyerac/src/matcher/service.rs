@@ -117,12 +117,7 @@ impl MatcherService {
         let mut s = Self::new(cfg);
         s.max_frame_age_s = number(&get, "MATCH_MAX_FRAME_AGE_S", s.max_frame_age_s)?;
         let c = s.confirmation;
-        s.confirmation = Confirmation {
-            k: parse(&get, "MATCH_CONFIRM_K", c.k)?,
-            n: parse(&get, "MATCH_CONFIRM_N", c.n)?,
-            min_iou: number(&get, "MATCH_CONFIRM_IOU", c.min_iou)?,
-        }
-        .validate()?;
+        s.confirmation = Confirmation { k: parse(&get, "MATCH_CONFIRM_K", c.k)?, n: parse(&get, "MATCH_CONFIRM_N", c.n)?, min_iou: number(&get, "MATCH_CONFIRM_IOU", c.min_iou)? }.validate()?;
         Ok(s)
     }
 
@@ -198,8 +193,7 @@ impl MatcherService {
                     0 => rejections(&p.selection, &FrameRef::default(), "no fresh robot frame with detections"),
                     // With every frame in, a verdict always comes; the
                     // fallback only keeps a logic slip from sending.
-                    n => verdict(Confirmation { n, ..self.confirmation }, &p.votes)
-                        .unwrap_or_else(|| rejections(&p.selection, &FrameRef::default(), "confirmation undecided")),
+                    n => verdict(Confirmation { n, ..self.confirmation }, &p.votes).unwrap_or_else(|| rejections(&p.selection, &FrameRef::default(), "confirmation undecided")),
                 });
             }
             match settled {
@@ -232,7 +226,15 @@ fn result(s: &Selection, role: ObjectRole, frame: &FrameRef, d: Decision, dets: 
 }
 
 fn rejections(s: &Selection, frame: &FrameRef, why: &str) -> Vec<MatchResult> {
-    let mut v = vec![MatchResult { selection_id: s.selection_id, task: s.task.clone(), role: ObjectRole::Primary, object: Err(why.into()), robot_frame: frame.clone(), deadline_host: s.deadline_host, ..MatchResult::default() }];
+    let mut v = vec![MatchResult {
+        selection_id: s.selection_id,
+        task: s.task.clone(),
+        role: ObjectRole::Primary,
+        object: Err(why.into()),
+        robot_frame: frame.clone(),
+        deadline_host: s.deadline_host,
+        ..MatchResult::default()
+    }];
     if s.secondary_cutout.is_some() {
         v.push(MatchResult { role: ObjectRole::Secondary, ..v[0].clone() });
     }

@@ -23,12 +23,7 @@ fn bbox(label: &str, x: f32, y: f32, w: f32, h: f32) -> BoundingBox {
 /// box_in_scene.png's objects, boxed by eye: the Bastoncini box (the one
 /// box.png shows), the Basmati box, the book and the bag.
 fn scene_boxes(labels: [&str; 4]) -> Detections {
-    let boxes = vec![
-        bbox(labels[0], 95.0, 160.0, 175.0, 145.0),
-        bbox(labels[1], 235.0, 155.0, 150.0, 190.0),
-        bbox(labels[2], 145.0, 5.0, 255.0, 185.0),
-        bbox(labels[3], 60.0, 260.0, 240.0, 124.0),
-    ];
+    let boxes = vec![bbox(labels[0], 95.0, 160.0, 175.0, 145.0), bbox(labels[1], 235.0, 155.0, 150.0, 190.0), bbox(labels[2], 145.0, 5.0, 255.0, 185.0), bbox(labels[3], 60.0, 260.0, 240.0, 124.0)];
     Detections { class_ids: vec![0; 4], boxes, image_width: 512, image_height: 384, ..Detections::default() }
 }
 

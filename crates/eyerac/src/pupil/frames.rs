@@ -111,8 +111,7 @@ pub fn decode(format: &str, width: u32, height: u32, blob: Vec<u8>) -> Result<Pi
             if width == 0 || height == 0 || width > MAX_SIDE || height > MAX_SIDE {
                 return Err(FrameError::Dimensions { width, height });
             }
-            let mat = opencv::imgcodecs::imdecode(&Vector::<u8>::from_slice(&blob), opencv::imgcodecs::IMREAD_COLOR)
-                .map_err(|e| FrameError::Jpeg(e.message))?;
+            let mat = opencv::imgcodecs::imdecode(&Vector::<u8>::from_slice(&blob), opencv::imgcodecs::IMREAD_COLOR).map_err(|e| FrameError::Jpeg(e.message))?;
             if mat.empty() {
                 return Err(FrameError::Jpeg("empty image".into()));
             }

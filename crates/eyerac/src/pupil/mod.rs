@@ -124,16 +124,11 @@ impl DecodeError {
 }
 
 fn payload<T: for<'de> Deserialize<'de>>(topic: &str, bytes: &[u8]) -> Result<T, DecodeError> {
-    rmp_serde::from_slice(bytes)
-        .map_err(|e| DecodeError::Payload { topic: topic.into(), reason: e.to_string() })
+    rmp_serde::from_slice(bytes).map_err(|e| DecodeError::Payload { topic: topic.into(), reason: e.to_string() })
 }
 
 fn finite(topic: &str, values: &[f64]) -> Result<(), DecodeError> {
-    if values.iter().all(|v| v.is_finite()) {
-        Ok(())
-    } else {
-        Err(DecodeError::BadValue(topic.into()))
-    }
+    if values.iter().all(|v| v.is_finite()) { Ok(()) } else { Err(DecodeError::BadValue(topic.into())) }
 }
 
 /// Decodes one multipart bus message. Never panics; every failure is a
@@ -164,8 +159,7 @@ pub fn decode(frames: &[Vec<u8>]) -> Result<BusMessage, DecodeError> {
         return Ok(BusMessage::Gaze(g));
     }
     if let Some(rest) = topic.strip_prefix("notify.") {
-        let value = rmpv::decode::read_value(&mut &body[..])
-            .map_err(|e| DecodeError::Payload { topic: topic.into(), reason: e.to_string() })?;
+        let value = rmpv::decode::read_value(&mut &body[..]).map_err(|e| DecodeError::Payload { topic: topic.into(), reason: e.to_string() })?;
         let rmpv::Value::Map(entries) = value else {
             return Err(DecodeError::Payload { topic: topic.into(), reason: "not a map".into() });
         };

@@ -75,10 +75,7 @@ impl RemoteClient {
 
     fn port(&mut self, cmd: &str) -> Result<u16, RemoteError> {
         let reply = self.request(cmd)?;
-        reply
-            .trim()
-            .parse()
-            .map_err(|_| RemoteError::Unexpected { request: cmd.into(), reply })
+        reply.trim().parse().map_err(|_| RemoteError::Unexpected { request: cmd.into(), reply })
     }
 
     pub fn sub_port(&mut self) -> Result<u16, RemoteError> {
@@ -94,12 +91,7 @@ impl RemoteClient {
         let host_send = host_now();
         let reply = self.request("t")?;
         let host_recv = host_now();
-        let pupil = reply
-            .trim()
-            .parse::<f64>()
-            .ok()
-            .filter(|v| v.is_finite())
-            .ok_or(RemoteError::Unexpected { request: "t".into(), reply })?;
+        let pupil = reply.trim().parse::<f64>().ok().filter(|v| v.is_finite()).ok_or(RemoteError::Unexpected { request: "t".into(), reply })?;
         Ok(ClockSample { host_send, pupil, host_recv })
     }
 
@@ -107,11 +99,7 @@ impl RemoteClient {
     pub fn notify(&mut self, n: &Notification) -> Result<(), RemoteError> {
         let [topic, payload] = n.to_frames();
         let reply = self.exchange(&[&topic, &payload])?;
-        if reply == "Message forwarded." {
-            Ok(())
-        } else {
-            Err(RemoteError::Unexpected { request: topic_str(&topic), reply })
-        }
+        if reply == "Message forwarded." { Ok(()) } else { Err(RemoteError::Unexpected { request: topic_str(&topic), reply }) }
     }
 }
 

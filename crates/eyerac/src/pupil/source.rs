@@ -49,10 +49,16 @@ pub enum SourceEvent {
     World(Image),
     Fixation(Fixation),
     Gaze(Gaze),
-    Connected { version: String, sub_port: u16 },
+    Connected {
+        version: String,
+        sub_port: u16,
+    },
     Disconnected(String),
     /// A message that could not be used: `kind` is the counter name.
-    Dropped { kind: &'static str, detail: String },
+    Dropped {
+        kind: &'static str,
+        detail: String,
+    },
 }
 
 struct Connection {
@@ -76,16 +82,7 @@ impl PupilSource {
     pub fn new(cfg: SourceConfig) -> Self {
         let ctx = zmq::Context::new();
         let remote = RemoteClient::new(&ctx, &cfg.host, cfg.port, cfg.request_timeout);
-        Self {
-            cfg,
-            ctx,
-            remote,
-            conn: None,
-            clock: ClockOffset::default(),
-            next_attempt: Instant::now(),
-            backoff: Duration::from_millis(100),
-            last_frame: None,
-        }
+        Self { cfg, ctx, remote, conn: None, clock: ClockOffset::default(), next_attempt: Instant::now(), backoff: Duration::from_millis(100), last_frame: None }
     }
 
     pub fn is_connected(&self) -> bool {
@@ -113,8 +110,7 @@ impl PupilSource {
         if self.cfg.gaze {
             sub.set_subscribe(b"gaze.")?;
         }
-        self.remote
-            .notify(&Notification::new("frame_publishing.set_format").with("format", self.cfg.format.as_str()))?;
+        self.remote.notify(&Notification::new("frame_publishing.set_format").with("format", self.cfg.format.as_str()))?;
         self.conn = Some(Connection { sub, sub_port, last_probe: Instant::now() });
         self.last_frame = None;
         Ok((version, sub_port))
@@ -192,12 +188,7 @@ impl PupilSource {
     }
 
     fn frame_ref(&self, index: u64, timestamp: f64) -> FrameRef {
-        FrameRef {
-            camera_id: self.cfg.camera_id.clone(),
-            frame_index: index,
-            timestamp,
-            host_timestamp: self.clock.to_host(timestamp).unwrap_or(f64::NAN),
-        }
+        FrameRef { camera_id: self.cfg.camera_id.clone(), frame_index: index, timestamp, host_timestamp: self.clock.to_host(timestamp).unwrap_or(f64::NAN) }
     }
 
     fn convert(&mut self, frames: Vec<Vec<u8>>) -> SourceEvent {
@@ -216,13 +207,9 @@ impl PupilSource {
                 }
                 self.last_frame = Some((h.index, h.timestamp));
                 match frames::decode(&h.format, h.width, h.height, blob) {
-                    Ok(px) => SourceEvent::World(Image {
-                        width: px.width,
-                        height: px.height,
-                        encoding: px.encoding.into(),
-                        data: Buffer::from_vec(px.data),
-                        frame: self.frame_ref(h.index, h.timestamp),
-                    }),
+                    Ok(px) => {
+                        SourceEvent::World(Image { width: px.width, height: px.height, encoding: px.encoding.into(), data: Buffer::from_vec(px.data), frame: self.frame_ref(h.index, h.timestamp) })
+                    }
                     Err(e) => dropped(e.kind(), format!("frame {}: {e}", h.index)),
                 }
             }

@@ -29,14 +29,7 @@ fn golden_fixation() -> FixationDatum {
 fn golden_vectors_encode_byte_exactly() {
     let n = Notification::new("frame_publishing.set_format").with("format", "bgr");
     assert_eq!(n.encode(), hex(SET_FORMAT));
-    let h = FrameHeader {
-        topic: "frame.world".into(),
-        width: 1280,
-        height: 720,
-        index: 42,
-        timestamp: 1234.5,
-        format: "bgr".into(),
-    };
+    let h = FrameHeader { topic: "frame.world".into(), width: 1280, height: 720, index: 42, timestamp: 1234.5, format: "bgr".into() };
     assert_eq!(encode_named(&h), hex(FRAME_HEADER));
     assert_eq!(encode_named(&golden_fixation()), hex(FIXATION));
 }
@@ -120,18 +113,8 @@ mod fuzz {
     /// gives every one an outcome (decoded, or an error kind the node counts).
     #[test]
     fn decoder_never_panics_on_10k_malformed_messages() {
-        let strategy = (
-            0usize..4,
-            proptest::collection::vec((any::<usize>(), any::<u8>()), 1..6),
-            any::<usize>(),
-            proptest::collection::vec(any::<u8>(), 0..64),
-            0usize..4,
-        );
-        let mut runner = proptest::test_runner::TestRunner::new(ProptestConfig {
-            cases: 10_000,
-            failure_persistence: None,
-            ..ProptestConfig::default()
-        });
+        let strategy = (0usize..4, proptest::collection::vec((any::<usize>(), any::<u8>()), 1..6), any::<usize>(), proptest::collection::vec(any::<u8>(), 0..64), 0usize..4);
+        let mut runner = proptest::test_runner::TestRunner::new(ProptestConfig { cases: 10_000, failure_persistence: None, ..ProptestConfig::default() });
         let outcomes = std::cell::RefCell::new(std::collections::BTreeMap::<&'static str, u32>::new());
         runner
             .run(&strategy, |(which, cuts, truncate, noise, nframes)| {
@@ -296,10 +279,7 @@ fn all_four_formats_round_trip() {
             FrameFormat::Bgr => assert_eq!(px.data, bgr),
             FrameFormat::Gray => {
                 assert_eq!(px.encoding, "mono8");
-                let expect: Vec<u8> = bgr
-                    .chunks(3)
-                    .map(|p| (0.114 * p[0] as f32 + 0.587 * p[1] as f32 + 0.299 * p[2] as f32).round() as u8)
-                    .collect();
+                let expect: Vec<u8> = bgr.chunks(3).map(|p| (0.114 * p[0] as f32 + 0.587 * p[1] as f32 + 0.299 * p[2] as f32).round() as u8).collect();
                 assert_eq!(px.data, expect);
             }
             FrameFormat::Yuv => {

@@ -40,15 +40,41 @@ fn samples() -> Vec<(&'static str, ArrayRef)> {
         ("DepthImage", DepthImage::from_units(4, 4, &[500u16; 16], 0.001, frame("robot", 2)).to_arrow()),
         ("CameraInfo", CameraInfo { camera_id: "robot".into(), color: intr.clone(), depth: intr, depth_scale: 0.001, base_to_camera: Some(pose), timestamp: 2.0, ..Default::default() }.to_arrow()),
         ("Detections", Detections { boxes: vec![bbox()], class_ids: vec![0], frame: frame("world", 3), image_width: 16, image_height: 12, model: "m".into() }.to_arrow()),
-        ("Fixation", Fixation { id: 4, timestamp: 1.0, host_timestamp: 1000.0, norm_x: 0.4, norm_y: 0.6, duration_ms: 300.0, dispersion_deg: 1.0, confidence: 0.9, method: "2d gaze".into() }.to_arrow()),
+        (
+            "Fixation",
+            Fixation { id: 4, timestamp: 1.0, host_timestamp: 1000.0, norm_x: 0.4, norm_y: 0.6, duration_ms: 300.0, dispersion_deg: 1.0, confidence: 0.9, method: "2d gaze".into() }.to_arrow(),
+        ),
         (
             "Selection",
-            Selection { selection_id: 5, task: "drink".into(), allowed_classes: vec!["cup".into()], pictogram: bbox(), cutout: image(16, 12), deadline_host: 1015.0, ..Selection::default() }.to_arrow(),
+            Selection { selection_id: 5, task: "drink".into(), allowed_classes: vec!["cup".into()], pictogram: bbox(), cutout: image(16, 12), deadline_host: 1015.0, ..Selection::default() }
+                .to_arrow(),
         ),
-        ("MatchResult", MatchResult { selection_id: 5, task: "drink".into(), object: Ok((bbox(), 1)), robot_frame: frame("robot", 2), deadline_host: 1015.0, card: Some([[1.0, 1.0], [5.0, 1.0], [5.0, 5.0], [1.0, 5.0]]), ..MatchResult::default() }.to_arrow()),
+        (
+            "MatchResult",
+            MatchResult {
+                selection_id: 5,
+                task: "drink".into(),
+                object: Ok((bbox(), 1)),
+                robot_frame: frame("robot", 2),
+                deadline_host: 1015.0,
+                card: Some([[1.0, 1.0], [5.0, 1.0], [5.0, 5.0], [1.0, 5.0]]),
+                ..MatchResult::default()
+            }
+            .to_arrow(),
+        ),
         (
             "TaskGoal",
-            TaskGoal { goal_id: goal_id_for(5), selection_id: 5, task: "drink".into(), frame_id: "base".into(), target: pose, points: PointCloud::from_points(&[[0.5, 0.0, 0.1]]), deadline_host: 1015.0, ..TaskGoal::default() }.to_arrow(),
+            TaskGoal {
+                goal_id: goal_id_for(5),
+                selection_id: 5,
+                task: "drink".into(),
+                frame_id: "base".into(),
+                target: pose,
+                points: PointCloud::from_points(&[[0.5, 0.0, 0.1]]),
+                deadline_host: 1015.0,
+                ..TaskGoal::default()
+            }
+            .to_arrow(),
         ),
         ("ArmState", ArmState { frame_id: "base".into(), ee_pose: pose, moving: true, goal_id: "selection-7".into(), timestamp: 1000.0 }.to_arrow()),
         ("GoalStatus", GoalStatus { goal_id: goal_id_for(5), status: GoalState::Executing, message: "m".into(), timestamp: 1000.0 }.to_arrow()),
@@ -66,7 +92,9 @@ fn extreme(dt: &DataType, rng: &mut ChaCha8Rng) -> Option<ArrayRef> {
         DataType::UInt32 => Arc::new(UInt32Array::from(vec![[0, 1, u32::MAX, u32::MAX - 1, 65_535][rng.random_range(0..5)]])),
         DataType::UInt64 => Arc::new(UInt64Array::from(vec![[0, 1, u64::MAX, u64::MAX - 1][rng.random_range(0..4)]])),
         DataType::Boolean => Arc::new(BooleanArray::from(vec![rng.random_bool(0.5)])),
-        DataType::Utf8 => Arc::new(StringArray::from(vec![["", "\u{0}", "*", "selection-18446744073709551615", "selection--1", "bgr8", "mono16", "x".repeat(10_000).as_str()][rng.random_range(0..8)].to_string()])),
+        DataType::Utf8 => {
+            Arc::new(StringArray::from(vec![["", "\u{0}", "*", "selection-18446744073709551615", "selection--1", "bgr8", "mono16", "x".repeat(10_000).as_str()][rng.random_range(0..8)].to_string()]))
+        }
         DataType::LargeBinary => {
             let n = [0usize, 1, 7, 100, 3000][rng.random_range(0..5)];
             Arc::new(LargeBinaryArray::from_vec(vec![vec![rng.random::<u8>(); n].as_slice()]))

@@ -32,19 +32,10 @@ pub struct FrameRef {
 
 impl Nested for FrameRef {
     fn to_row(&self) -> Row {
-        Row::new()
-            .str("camera_id", &self.camera_id)
-            .u64("frame_index", self.frame_index)
-            .f64("timestamp", self.timestamp)
-            .f64("host_timestamp", self.host_timestamp)
+        Row::new().str("camera_id", &self.camera_id).u64("frame_index", self.frame_index).f64("timestamp", self.timestamp).f64("host_timestamp", self.host_timestamp)
     }
     fn from_reader(r: &Reader<'_>) -> Result<Self, SchemaError> {
-        Ok(Self {
-            camera_id: r.str("camera_id")?,
-            frame_index: r.u64("frame_index")?,
-            timestamp: r.f64("timestamp")?,
-            host_timestamp: r.f64("host_timestamp")?,
-        })
+        Ok(Self { camera_id: r.str("camera_id")?, frame_index: r.u64("frame_index")?, timestamp: r.f64("timestamp")?, host_timestamp: r.f64("host_timestamp")? })
     }
 }
 
@@ -81,31 +72,14 @@ impl Image {
     /// Consumers call this before touching pixels, so a truncated frame is a
     /// logged drop, not an out-of-bounds read.
     pub fn validate(&self) -> Result<(), SchemaError> {
-        let bpp = encoding::bytes_per_pixel(&self.encoding).ok_or_else(|| SchemaError::Invalid {
-            field: "encoding".into(),
-            reason: format!("unsupported encoding `{}`", self.encoding),
-        })?;
+        let bpp = encoding::bytes_per_pixel(&self.encoding).ok_or_else(|| SchemaError::Invalid { field: "encoding".into(), reason: format!("unsupported encoding `{}`", self.encoding) })?;
         if self.width == 0 || self.height == 0 {
-            return Err(SchemaError::Invalid {
-                field: "width/height".into(),
-                reason: format!("empty image {}x{}", self.width, self.height),
-            });
+            return Err(SchemaError::Invalid { field: "width/height".into(), reason: format!("empty image {}x{}", self.width, self.height) });
         }
-        let expected = buffer_len(self.width, self.height, bpp).ok_or_else(|| SchemaError::Invalid {
-            field: "width/height".into(),
-            reason: format!("{}x{} {} does not fit in memory", self.width, self.height, self.encoding),
-        })?;
+        let expected = buffer_len(self.width, self.height, bpp)
+            .ok_or_else(|| SchemaError::Invalid { field: "width/height".into(), reason: format!("{}x{} {} does not fit in memory", self.width, self.height, self.encoding) })?;
         if self.data.len() != expected {
-            return Err(SchemaError::Invalid {
-                field: "data".into(),
-                reason: format!(
-                    "{} bytes for a {}x{} {} image, expected {expected}",
-                    self.data.len(),
-                    self.width,
-                    self.height,
-                    self.encoding
-                ),
-            });
+            return Err(SchemaError::Invalid { field: "data".into(), reason: format!("{} bytes for a {}x{} {} image, expected {expected}", self.data.len(), self.width, self.height, self.encoding) });
         }
         Ok(())
     }
@@ -113,21 +87,10 @@ impl Image {
 
 impl Nested for Image {
     fn to_row(&self) -> Row {
-        Row::new()
-            .u32("width", self.width)
-            .u32("height", self.height)
-            .str("encoding", &self.encoding)
-            .bytes("data", &self.data)
-            .child("frame", &self.frame)
+        Row::new().u32("width", self.width).u32("height", self.height).str("encoding", &self.encoding).bytes("data", &self.data).child("frame", &self.frame)
     }
     fn from_reader(r: &Reader<'_>) -> Result<Self, SchemaError> {
-        Ok(Self {
-            width: r.u32("width")?,
-            height: r.u32("height")?,
-            encoding: r.str("encoding")?,
-            data: r.bytes("data")?,
-            frame: r.child("frame")?,
-        })
+        Ok(Self { width: r.u32("width")?, height: r.u32("height")?, encoding: r.str("encoding")?, data: r.bytes("data")?, frame: r.child("frame")? })
     }
 }
 impl Message for Image {
@@ -150,31 +113,15 @@ pub struct DepthImage {
 impl DepthImage {
     pub fn validate(&self) -> Result<(), SchemaError> {
         if self.encoding != encoding::MONO16 {
-            return Err(SchemaError::Invalid {
-                field: "encoding".into(),
-                reason: format!("depth must be mono16, got `{}`", self.encoding),
-            });
+            return Err(SchemaError::Invalid { field: "encoding".into(), reason: format!("depth must be mono16, got `{}`", self.encoding) });
         }
         if !(self.depth_scale.is_finite() && self.depth_scale > 0.0) {
-            return Err(SchemaError::Invalid {
-                field: "depth_scale".into(),
-                reason: format!("{} is not a positive scale", self.depth_scale),
-            });
+            return Err(SchemaError::Invalid { field: "depth_scale".into(), reason: format!("{} is not a positive scale", self.depth_scale) });
         }
-        let expected = buffer_len(self.width, self.height, 2).ok_or_else(|| SchemaError::Invalid {
-            field: "width/height".into(),
-            reason: format!("{}x{} depth image does not fit in memory", self.width, self.height),
-        })?;
+        let expected = buffer_len(self.width, self.height, 2)
+            .ok_or_else(|| SchemaError::Invalid { field: "width/height".into(), reason: format!("{}x{} depth image does not fit in memory", self.width, self.height) })?;
         if self.data.len() != expected || expected == 0 {
-            return Err(SchemaError::Invalid {
-                field: "data".into(),
-                reason: format!(
-                    "{} bytes for a {}x{} depth image, expected {expected}",
-                    self.data.len(),
-                    self.width,
-                    self.height
-                ),
-            });
+            return Err(SchemaError::Invalid { field: "data".into(), reason: format!("{} bytes for a {}x{} depth image, expected {expected}", self.data.len(), self.width, self.height) });
         }
         Ok(())
     }
@@ -198,23 +145,10 @@ impl DepthImage {
 
 impl Nested for DepthImage {
     fn to_row(&self) -> Row {
-        Row::new()
-            .u32("width", self.width)
-            .u32("height", self.height)
-            .str("encoding", &self.encoding)
-            .bytes("data", &self.data)
-            .f32("depth_scale", self.depth_scale)
-            .child("frame", &self.frame)
+        Row::new().u32("width", self.width).u32("height", self.height).str("encoding", &self.encoding).bytes("data", &self.data).f32("depth_scale", self.depth_scale).child("frame", &self.frame)
     }
     fn from_reader(r: &Reader<'_>) -> Result<Self, SchemaError> {
-        Ok(Self {
-            width: r.u32("width")?,
-            height: r.u32("height")?,
-            encoding: r.str("encoding")?,
-            data: r.bytes("data")?,
-            depth_scale: r.f32("depth_scale")?,
-            frame: r.child("frame")?,
-        })
+        Ok(Self { width: r.u32("width")?, height: r.u32("height")?, encoding: r.str("encoding")?, data: r.bytes("data")?, depth_scale: r.f32("depth_scale")?, frame: r.child("frame")? })
     }
 }
 impl Message for DepthImage {
@@ -317,16 +251,7 @@ impl Nested for Intrinsics {
             .f64s("coeffs", &self.coeffs)
     }
     fn from_reader(r: &Reader<'_>) -> Result<Self, SchemaError> {
-        Ok(Self {
-            width: r.u32("width")?,
-            height: r.u32("height")?,
-            fx: r.f64("fx")?,
-            fy: r.f64("fy")?,
-            ppx: r.f64("ppx")?,
-            ppy: r.f64("ppy")?,
-            model: r.str("model")?,
-            coeffs: r.f64s("coeffs")?,
-        })
+        Ok(Self { width: r.u32("width")?, height: r.u32("height")?, fx: r.f64("fx")?, fy: r.f64("fy")?, ppx: r.f64("ppx")?, ppy: r.f64("ppy")?, model: r.str("model")?, coeffs: r.f64s("coeffs")? })
     }
 }
 
@@ -383,23 +308,10 @@ pub struct BoundingBox {
 }
 impl Nested for BoundingBox {
     fn to_row(&self) -> Row {
-        Row::new()
-            .f32("x", self.x)
-            .f32("y", self.y)
-            .f32("width", self.width)
-            .f32("height", self.height)
-            .f32("confidence", self.confidence)
-            .str("label", &self.label)
+        Row::new().f32("x", self.x).f32("y", self.y).f32("width", self.width).f32("height", self.height).f32("confidence", self.confidence).str("label", &self.label)
     }
     fn from_reader(r: &Reader<'_>) -> Result<Self, SchemaError> {
-        Ok(Self {
-            x: r.f32("x")?,
-            y: r.f32("y")?,
-            width: r.f32("width")?,
-            height: r.f32("height")?,
-            confidence: r.f32("confidence")?,
-            label: r.str("label")?,
-        })
+        Ok(Self { x: r.f32("x")?, y: r.f32("y")?, width: r.f32("width")?, height: r.f32("height")?, confidence: r.f32("confidence")?, label: r.str("label")? })
     }
 }
 
@@ -436,10 +348,7 @@ impl Nested for Detections {
             model: r.str("model")?,
         };
         if d.boxes.len() != d.class_ids.len() {
-            return Err(SchemaError::Invalid {
-                field: "class_ids".into(),
-                reason: format!("{} class ids for {} boxes", d.class_ids.len(), d.boxes.len()),
-            });
+            return Err(SchemaError::Invalid { field: "class_ids".into(), reason: format!("{} class ids for {} boxes", d.class_ids.len(), d.boxes.len()) });
         }
         Ok(d)
     }
@@ -774,10 +683,7 @@ impl PointCloud {
     pub fn to_points(&self) -> Result<Vec<[f32; 3]>, SchemaError> {
         let n = buffer_len(self.width, self.height, 1).unwrap_or(usize::MAX);
         if buffer_len(self.width, self.height, 12) != Some(self.points.len()) {
-            return Err(SchemaError::Invalid {
-                field: "points".into(),
-                reason: format!("{} bytes for {n} points", self.points.len()),
-            });
+            return Err(SchemaError::Invalid { field: "points".into(), reason: format!("{} bytes for {n} points", self.points.len()) });
         }
         Ok(self
             .points
@@ -870,12 +776,7 @@ pub struct ArmState {
 }
 impl Nested for ArmState {
     fn to_row(&self) -> Row {
-        Row::new()
-            .str("frame_id", &self.frame_id)
-            .child("ee_pose", &self.ee_pose)
-            .bool("moving", self.moving)
-            .str("goal_id", &self.goal_id)
-            .f64("timestamp", self.timestamp)
+        Row::new().str("frame_id", &self.frame_id).child("ee_pose", &self.ee_pose).bool("moving", self.moving).str("goal_id", &self.goal_id).f64("timestamp", self.timestamp)
     }
     fn from_reader(r: &Reader<'_>) -> Result<Self, SchemaError> {
         Ok(Self { frame_id: r.str("frame_id")?, ee_pose: r.child("ee_pose")?, moving: r.bool("moving")?, goal_id: r.str("goal_id")?, timestamp: r.f64("timestamp")? })
@@ -906,9 +807,7 @@ impl GoalState {
         }
     }
     pub fn parse(s: &str) -> Option<Self> {
-        [Self::Accepted, Self::Executing, Self::Succeeded, Self::Aborted, Self::Canceled]
-            .into_iter()
-            .find(|g| g.as_str() == s)
+        [Self::Accepted, Self::Executing, Self::Succeeded, Self::Aborted, Self::Canceled].into_iter().find(|g| g.as_str() == s)
     }
     pub fn is_terminal(self) -> bool {
         matches!(self, Self::Succeeded | Self::Aborted | Self::Canceled)
@@ -929,18 +828,13 @@ impl Default for GoalStatus {
 }
 impl Nested for GoalStatus {
     fn to_row(&self) -> Row {
-        Row::new()
-            .str("goal_id", &self.goal_id)
-            .str("status", self.status.as_str())
-            .str("message", &self.message)
-            .f64("timestamp", self.timestamp)
+        Row::new().str("goal_id", &self.goal_id).str("status", self.status.as_str()).str("message", &self.message).f64("timestamp", self.timestamp)
     }
     fn from_reader(r: &Reader<'_>) -> Result<Self, SchemaError> {
         let status = r.str("status")?;
         Ok(Self {
             goal_id: r.str("goal_id")?,
-            status: GoalState::parse(&status)
-                .ok_or_else(|| SchemaError::Invalid { field: "status".into(), reason: status })?,
+            status: GoalState::parse(&status).ok_or_else(|| SchemaError::Invalid { field: "status".into(), reason: status })?,
             message: r.str("message")?,
             timestamp: r.f64("timestamp")?,
         })
@@ -993,18 +887,7 @@ pub enum CueKind {
     Recovered,
 }
 impl CueKind {
-    pub const ALL: [CueKind; 10] = [
-        Self::Selected,
-        Self::Confirm,
-        Self::SecondarySelected,
-        Self::Sent,
-        Self::Rejected,
-        Self::Cancelled,
-        Self::RobotDone,
-        Self::Timeout,
-        Self::Fault,
-        Self::Recovered,
-    ];
+    pub const ALL: [CueKind; 10] = [Self::Selected, Self::Confirm, Self::SecondarySelected, Self::Sent, Self::Rejected, Self::Cancelled, Self::RobotDone, Self::Timeout, Self::Fault, Self::Recovered];
     pub fn as_str(self) -> &'static str {
         match self {
             Self::Selected => "selected",
@@ -1041,12 +924,7 @@ impl Default for Cue {
 }
 impl Nested for Cue {
     fn to_row(&self) -> Row {
-        Row::new()
-            .str("kind", self.kind.as_str())
-            .str("task", &self.task)
-            .str("text", &self.text)
-            .u64("selection_id", self.selection_id)
-            .f64("timestamp", self.timestamp)
+        Row::new().str("kind", self.kind.as_str()).str("task", &self.task).str("text", &self.text).u64("selection_id", self.selection_id).f64("timestamp", self.timestamp)
     }
     fn from_reader(r: &Reader<'_>) -> Result<Self, SchemaError> {
         let kind = r.str("kind")?;

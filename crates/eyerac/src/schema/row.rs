@@ -8,10 +8,7 @@
 
 use std::sync::Arc;
 
-use arrow_array::{
-    Array, ArrayRef, BooleanArray, Float32Array, Float64Array, LargeBinaryArray, LargeListArray,
-    StringArray, StructArray, UInt32Array, UInt64Array, new_null_array,
-};
+use arrow_array::{Array, ArrayRef, BooleanArray, Float32Array, Float64Array, LargeBinaryArray, LargeListArray, StringArray, StructArray, UInt32Array, UInt64Array, new_null_array};
 use arrow_buffer::{Buffer, NullBuffer, OffsetBuffer, ScalarBuffer};
 use arrow_schema::{DataType, Field, Fields};
 
@@ -25,11 +22,7 @@ pub enum SchemaError {
     #[error("missing field `{0}`")]
     Missing(String),
     #[error("field `{field}` has type {actual}, expected {expected}")]
-    WrongType {
-        field: String,
-        expected: String,
-        actual: String,
-    },
+    WrongType { field: String, expected: String, actual: String },
     #[error("field `{0}` is null but required")]
     Null(String),
     #[error("field `{field}`: {reason}")]
@@ -56,8 +49,7 @@ impl Row {
 
     fn push(mut self, name: &str, column: ArrayRef) -> Self {
         // Every field is declared nullable, as dora's registry does by default.
-        self.fields
-            .push(Field::new(name, column.data_type().clone(), true));
+        self.fields.push(Field::new(name, column.data_type().clone(), true));
         self.columns.push(column);
         self
     }
@@ -83,10 +75,7 @@ impl Row {
     /// A binary blob, wrapped without copying the buffer.
     pub fn bytes(self, name: &str, v: &Buffer) -> Self {
         let offsets = OffsetBuffer::from_lengths([v.len()]);
-        self.push(
-            name,
-            Arc::new(LargeBinaryArray::new(offsets, v.clone(), None)),
-        )
+        self.push(name, Arc::new(LargeBinaryArray::new(offsets, v.clone(), None)))
     }
     pub fn strs(self, name: &str, v: &[String]) -> Self {
         let values: ArrayRef = Arc::new(StringArray::from_iter_values(v));
@@ -148,10 +137,7 @@ pub trait Message: Nested {
     }
 
     fn from_arrow(array: &dyn Array) -> Result<Self, SchemaError> {
-        let s = array
-            .as_any()
-            .downcast_ref::<StructArray>()
-            .ok_or_else(|| SchemaError::NotStruct(array.data_type().to_string()))?;
+        let s = array.as_any().downcast_ref::<StructArray>().ok_or_else(|| SchemaError::NotStruct(array.data_type().to_string()))?;
         if s.len() != 1 {
             return Err(SchemaError::RowCount(s.len()));
         }
@@ -177,41 +163,28 @@ macro_rules! scalar {
 
 impl<'a> Reader<'a> {
     fn path_of(&self, name: &str) -> String {
-        if self.path.is_empty() {
-            name.to_string()
-        } else {
-            format!("{}.{name}", self.path)
-        }
+        if self.path.is_empty() { name.to_string() } else { format!("{}.{name}", self.path) }
     }
 
     fn raw(&self, name: &str) -> Result<(&'a ArrayRef, String), SchemaError> {
         let path = self.path_of(name);
-        let col = self
-            .s
-            .column_by_name(name)
-            .ok_or_else(|| SchemaError::Missing(path.clone()))?;
+        let col = self.s.column_by_name(name).ok_or_else(|| SchemaError::Missing(path.clone()))?;
         Ok((col, path))
     }
 
     fn column<T: 'static>(&self, name: &str, expected: &str) -> Result<(&'a T, String), SchemaError> {
         let (col, path) = self.raw(name)?;
-        let a = col
-            .as_any()
-            .downcast_ref::<T>()
-            .ok_or_else(|| SchemaError::WrongType {
-                field: path.clone(),
-                expected: expected.trim_end_matches("Array").to_string(),
-                actual: col.data_type().to_string(),
-            })?;
+        let a = col.as_any().downcast_ref::<T>().ok_or_else(|| SchemaError::WrongType {
+            field: path.clone(),
+            expected: expected.trim_end_matches("Array").to_string(),
+            actual: col.data_type().to_string(),
+        })?;
         Ok((a, path))
     }
 
     fn row_of(&self, a: &dyn Array, path: &str) -> Result<usize, SchemaError> {
         if self.row >= a.len() {
-            return Err(SchemaError::Invalid {
-                field: path.to_string(),
-                reason: "column shorter than its struct".into(),
-            });
+            return Err(SchemaError::Invalid { field: path.to_string(), reason: "column shorter than its struct".into() });
         }
         if a.is_null(self.row) {
             return Err(SchemaError::Null(path.to_string()));
@@ -248,15 +221,7 @@ impl<'a> Reader<'a> {
     pub fn strs(&self, name: &str) -> Result<Vec<String>, SchemaError> {
         let (values, path) = self.list(name)?;
         let a = downcast::<StringArray>(&values, &path, "Utf8")?;
-        (0..a.len())
-            .map(|i| {
-                if a.is_null(i) {
-                    Err(SchemaError::Null(format!("{path}[{i}]")))
-                } else {
-                    Ok(a.value(i).to_string())
-                }
-            })
-            .collect()
+        (0..a.len()).map(|i| if a.is_null(i) { Err(SchemaError::Null(format!("{path}[{i}]"))) } else { Ok(a.value(i).to_string()) }).collect()
     }
 
     pub fn f64s(&self, name: &str) -> Result<Vec<f64>, SchemaError> {
@@ -301,19 +266,10 @@ impl<'a> Reader<'a> {
 }
 
 fn downcast<'a, T: 'static>(a: &'a ArrayRef, path: &str, expected: &str) -> Result<&'a T, SchemaError> {
-    a.as_any()
-        .downcast_ref::<T>()
-        .ok_or_else(|| SchemaError::WrongType {
-            field: format!("{path}[]"),
-            expected: expected.to_string(),
-            actual: a.data_type().to_string(),
-        })
+    a.as_any().downcast_ref::<T>().ok_or_else(|| SchemaError::WrongType { field: format!("{path}[]"), expected: expected.to_string(), actual: a.data_type().to_string() })
 }
 
-fn non_null_values<T: arrow_array::ArrowPrimitiveType>(
-    a: &arrow_array::PrimitiveArray<T>,
-    path: &str,
-) -> Result<Vec<T::Native>, SchemaError> {
+fn non_null_values<T: arrow_array::ArrowPrimitiveType>(a: &arrow_array::PrimitiveArray<T>, path: &str) -> Result<Vec<T::Native>, SchemaError> {
     if let Some(nulls) = a.nulls().filter(|n: &&NullBuffer| n.null_count() > 0) {
         let i = (0..nulls.len()).find(|&i| nulls.is_null(i)).unwrap_or(0);
         return Err(SchemaError::Null(format!("{path}[{i}]")));

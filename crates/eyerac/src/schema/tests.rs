@@ -28,28 +28,9 @@ fn round_trip<T: Message + std::fmt::Debug + PartialEq>(msg: &T) {
 #[test]
 fn every_message_round_trips() {
     round_trip(&image(4, 3));
-    round_trip(&DepthImage {
-        width: 2,
-        height: 2,
-        encoding: "mono16".into(),
-        data: Buffer::from_vec(vec![1u8, 0, 2, 0, 0, 0, 255, 255]),
-        depth_scale: 0.001,
-        frame: frame("robot", 9),
-    });
-    let intr = Intrinsics {
-        width: 640,
-        height: 480,
-        fx: 380.0,
-        fy: 381.0,
-        ppx: 320.5,
-        ppy: 240.5,
-        model: "brown_conrady".into(),
-        coeffs: vec![0.1, -0.2, 0.0, 0.001, 0.0],
-    };
-    let pose = Pose {
-        position: Vector3 { x: 0.1, y: 0.2, z: 0.3 },
-        orientation: Quaternion { x: 0.0, y: 0.0, z: 0.7071, w: 0.7071 },
-    };
+    round_trip(&DepthImage { width: 2, height: 2, encoding: "mono16".into(), data: Buffer::from_vec(vec![1u8, 0, 2, 0, 0, 0, 255, 255]), depth_scale: 0.001, frame: frame("robot", 9) });
+    let intr = Intrinsics { width: 640, height: 480, fx: 380.0, fy: 381.0, ppx: 320.5, ppy: 240.5, model: "brown_conrady".into(), coeffs: vec![0.1, -0.2, 0.0, 0.001, 0.0] };
+    let pose = Pose { position: Vector3 { x: 0.1, y: 0.2, z: 0.3 }, orientation: Quaternion { x: 0.0, y: 0.0, z: 0.7071, w: 0.7071 } };
     for base_to_camera in [None, Some(pose)] {
         round_trip(&CameraInfo {
             camera_id: "robot".into(),
@@ -63,26 +44,9 @@ fn every_message_round_trips() {
     }
     for boxes in [vec![], vec![bbox("cup")], vec![bbox("cup"), bbox("bottle")]] {
         let class_ids = (0..boxes.len() as u32).collect();
-        round_trip(&Detections {
-            boxes,
-            class_ids,
-            frame: frame("robot", 1),
-            image_width: 640,
-            image_height: 480,
-            model: "objects@1".into(),
-        });
+        round_trip(&Detections { boxes, class_ids, frame: frame("robot", 1), image_width: 640, image_height: 480, model: "objects@1".into() });
     }
-    round_trip(&Fixation {
-        id: 7,
-        timestamp: 100.0,
-        host_timestamp: 1.7e9,
-        norm_x: -3.5,
-        norm_y: 1.25,
-        duration_ms: 300.5,
-        dispersion_deg: 1.2,
-        confidence: 0.95,
-        method: "2d gaze".into(),
-    });
+    round_trip(&Fixation { id: 7, timestamp: 100.0, host_timestamp: 1.7e9, norm_x: -3.5, norm_y: 1.25, duration_ms: 300.5, dispersion_deg: 1.2, confidence: 0.95, method: "2d gaze".into() });
     for kind in CueKind::ALL {
         round_trip(&Cue { kind, task: "fill-cup".into(), text: "look at the cup to fill".into(), selection_id: 4, timestamp: 9.5 });
     }
@@ -123,12 +87,7 @@ fn every_message_round_trips() {
         card: Some([[101.5, 40.0], [130.0, 41.0], [129.0, 70.25], [100.0, 69.0]]),
         producer: "eyerac-matcher 0.1.0 build 0a1b2c3d loaded 1797195437.144".into(),
     });
-    round_trip(&MatchResult {
-        role: ObjectRole::Secondary,
-        method: Some(MatchMethod::InTheWild),
-        object: Err("too few inliers (3 < 8)".into()),
-        ..Default::default()
-    });
+    round_trip(&MatchResult { role: ObjectRole::Secondary, method: Some(MatchMethod::InTheWild), object: Err("too few inliers (3 < 8)".into()), ..Default::default() });
     round_trip(&MatchResult::default());
     for secondary_target in [None, Some(pose)] {
         round_trip(&TaskGoal {
@@ -184,14 +143,7 @@ fn validate_rejects_truncated_and_unknown_images() {
 
 #[test]
 fn depth_lookup_is_bounds_checked() {
-    let d = DepthImage {
-        width: 2,
-        height: 1,
-        encoding: "mono16".into(),
-        data: Buffer::from_vec(vec![0x10u8, 0x27, 0, 0]),
-        depth_scale: 0.001,
-        frame: frame("robot", 0),
-    };
+    let d = DepthImage { width: 2, height: 1, encoding: "mono16".into(), data: Buffer::from_vec(vec![0x10u8, 0x27, 0, 0]), depth_scale: 0.001, frame: frame("robot", 0) };
     d.validate().unwrap();
     assert_eq!(d.raw_at(0, 0), Some(10_000));
     assert_eq!(d.raw_at(1, 0), Some(0));
@@ -204,32 +156,16 @@ fn foreign_arrays_are_errors_not_panics() {
     let not_struct: ArrayRef = Arc::new(UInt32Array::from(vec![1, 2]));
     assert!(matches!(Fixation::from_arrow(not_struct.as_ref()), Err(SchemaError::NotStruct(_))));
 
-    let two_rows = StructArray::new(
-        Fields::from(vec![Field::new("id", DataType::Float64, true)]),
-        vec![Arc::new(Float64Array::from(vec![1.0, 2.0])) as ArrayRef],
-        None,
-    );
+    let two_rows = StructArray::new(Fields::from(vec![Field::new("id", DataType::Float64, true)]), vec![Arc::new(Float64Array::from(vec![1.0, 2.0])) as ArrayRef], None);
     assert_eq!(Fixation::from_arrow(&two_rows), Err(SchemaError::RowCount(2)));
 
-    let missing = StructArray::new(
-        Fields::from(vec![Field::new("id", DataType::UInt64, true)]),
-        vec![Arc::new(arrow_array::UInt64Array::from(vec![1])) as ArrayRef],
-        None,
-    );
+    let missing = StructArray::new(Fields::from(vec![Field::new("id", DataType::UInt64, true)]), vec![Arc::new(arrow_array::UInt64Array::from(vec![1])) as ArrayRef], None);
     assert_eq!(Fixation::from_arrow(&missing), Err(SchemaError::Missing("timestamp".into())));
 
-    let wrong = StructArray::new(
-        Fields::from(vec![Field::new("id", DataType::Utf8, true)]),
-        vec![Arc::new(StringArray::from(vec!["7"])) as ArrayRef],
-        None,
-    );
+    let wrong = StructArray::new(Fields::from(vec![Field::new("id", DataType::Utf8, true)]), vec![Arc::new(StringArray::from(vec!["7"])) as ArrayRef], None);
     assert!(matches!(Fixation::from_arrow(&wrong), Err(SchemaError::WrongType { .. })));
 
-    let null = StructArray::new(
-        Fields::from(vec![Field::new("id", DataType::UInt64, true)]),
-        vec![Arc::new(arrow_array::UInt64Array::from(vec![None])) as ArrayRef],
-        None,
-    );
+    let null = StructArray::new(Fields::from(vec![Field::new("id", DataType::UInt64, true)]), vec![Arc::new(arrow_array::UInt64Array::from(vec![None])) as ArrayRef], None);
     assert_eq!(Fixation::from_arrow(&null), Err(SchemaError::Null("id".into())));
 }
 
@@ -245,11 +181,7 @@ fn nested_errors_name_the_path() {
     let cutout = cols[i].as_any().downcast_ref::<StructArray>().unwrap().clone();
     let (cf, mut ccols, _) = cutout.into_parts();
     let j = cf.find("frame").unwrap().0;
-    let bad_frame = StructArray::new(
-        Fields::from(vec![Field::new("camera_id", DataType::Utf8, true)]),
-        vec![Arc::new(StringArray::from(vec!["world"])) as ArrayRef],
-        None,
-    );
+    let bad_frame = StructArray::new(Fields::from(vec![Field::new("camera_id", DataType::Utf8, true)]), vec![Arc::new(StringArray::from(vec!["world"])) as ArrayRef], None);
     let mut cf: Vec<Field> = cf.iter().map(|f| f.as_ref().clone()).collect();
     cf[j] = Field::new("frame", bad_frame.data_type().clone(), true);
     ccols[j] = Arc::new(bad_frame);
@@ -258,10 +190,7 @@ fn nested_errors_name_the_path() {
     fv[i] = Field::new("cutout", cutout.data_type().clone(), true);
     cols[i] = Arc::new(cutout);
     let broken = StructArray::new(Fields::from(fv), cols, None);
-    assert_eq!(
-        Selection::from_arrow(&broken),
-        Err(SchemaError::Missing("cutout.frame.frame_index".into()))
-    );
+    assert_eq!(Selection::from_arrow(&broken), Err(SchemaError::Missing("cutout.frame.frame_index".into())));
 }
 
 #[test]
