@@ -6,7 +6,8 @@ use eyerac_system_tests::run_dataflow;
 
 #[test]
 fn gaze_cursor_operator_selects_once_per_look_and_follows_the_goal() {
-    for bin in ["eyerac-test-cursor-driver"] {
+    {
+        let bin = "eyerac-test-cursor-driver";
         eyerac_system_tests::binary(bin);
     }
     eyerac_system_tests::binary("eyerac-feedback");

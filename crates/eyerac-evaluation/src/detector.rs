@@ -258,7 +258,7 @@ mod tests {
     fn the_threshold_is_chosen_for_the_worst_class_within_the_swap_bound() {
         // Class 0 found at 0.9, a ghost of class 0 at 0.4, class 1 found at 0.6.
         let s = Sample { truth: vec![t(0, 0.0), t(1, 100.0)], detections: vec![d(0, 0.0, 0.9), d(0, 300.0, 0.4), d(1, 100.0, 0.6)] };
-        let chosen = choose_threshold(&[s.clone()], 2, &threshold_grid(), 0.005).unwrap();
+        let chosen = choose_threshold(std::slice::from_ref(&s), 2, &threshold_grid(), 0.005).unwrap();
         assert!(chosen > 0.4 && chosen <= 0.6, "{chosen}");
         // A swap above every threshold: nothing qualifies.
         let swapped = Sample { truth: vec![t(0, 0.0)], detections: vec![d(1, 0.0, 0.99)] };

@@ -220,10 +220,7 @@ pub fn score(s: &Scenario, records: &[Record], clocks: Clocks, mut user_truth: i
         let truth = user_truth(*frame_index, t)?;
         let intended = truth.gaze.as_ref().and_then(|g| g.intended.strip_prefix("pictogram:")).map(str::to_string);
         let selected = best_overlap(*pictogram, truth.pictograms.iter().map(|p| (p.object_id.as_str(), p.bbox)));
-        let primary = records.iter().find_map(|m| match m {
-            Record::Match { selection_id, role, .. } if *selection_id == id && role == ObjectRole::Primary.as_str() => Some(m),
-            _ => None,
-        });
+        let primary = records.iter().find(|m| matches!(m, Record::Match { selection_id, role, .. } if *selection_id == id && role == ObjectRole::Primary.as_str()));
         let (mut matched, mut rejection, mut match_rx) = (None, String::new(), None);
         if let Some(Record::Match { rx, object, reason, robot_frame_index, .. }) = primary {
             match_rx = Some(*rx);
@@ -246,7 +243,7 @@ pub fn score(s: &Scenario, records: &[Record], clocks: Clocks, mut user_truth: i
                 Record::Status { goal_id, status, message, .. } if selection_of_goal(goal_id) == Some(id) => Some((status.clone(), message.clone())),
                 _ => None,
             })
-            .last()
+            .next_back()
             .unwrap_or_default();
         let sent = goal.is_some();
         if !sent && rejection.is_empty() && matched.is_some() && !final_message.is_empty() {

@@ -141,7 +141,7 @@ fn a_box_outside_the_depth_view_fails() {
     let b = truth_box(cup.bbox.unwrap(), "cup");
     // Turn the depth camera 60° away: the cup's part of the colour image
     // is no longer in its view (the data still is, so only the model says so).
-    geom.depth_to_color = geom.depth_to_color * Iso::rotation(V3::new(0.0, 60f64.to_radians(), 0.0));
+    geom.depth_to_color *= Iso::rotation(V3::new(0.0, 60f64.to_radians(), 0.0));
     match localize(&geom, &depth, &b, None, &pose, &LocalizerConfig::default()) {
         Err(LocalizeError::OutsideDepthFov(share)) => assert!(share > 0.2),
         other => panic!("{other:?}"),

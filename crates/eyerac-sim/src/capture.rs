@@ -784,10 +784,10 @@ impl SimServer {
             let header = FrameHeader { topic: "frame.world".into(), width: *w, height: *h, index, timestamp: captured, format: fmt.as_str().into() };
             self.publish(&[b"frame.world", &encode_named(&header), blob]);
             self.stats.frames += 1;
-            if let (Some(tx), Some(truth)) = (&self.cfg.truth, truth) {
-                if tx.try_send(WorldTruth { index, timestamp: captured, truth }).is_err() {
-                    self.stats.truth_dropped += 1;
-                }
+            if let (Some(tx), Some(truth)) = (&self.cfg.truth, truth)
+                && tx.try_send(WorldTruth { index, timestamp: captured, truth }).is_err()
+            {
+                self.stats.truth_dropped += 1;
             }
         }
         Ok(self.stats.clone())

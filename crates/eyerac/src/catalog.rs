@@ -141,10 +141,10 @@ impl Catalog {
                 (Action::Cancel, false) => return Err(format!("task {:?}: a cancel acts on no object", t.name)),
                 _ => {}
             }
-            if let Some(s) = &t.secondary {
-                if s.objects.is_empty() || !(s.timeout_s.is_finite() && s.timeout_s > 0.0) {
-                    return Err(format!("task {:?}: secondary needs objects and timeout_s > 0", t.name));
-                }
+            if let Some(s) = &t.secondary
+                && (s.objects.is_empty() || !(s.timeout_s.is_finite() && s.timeout_s > 0.0))
+            {
+                return Err(format!("task {:?}: secondary needs objects and timeout_s > 0", t.name));
             }
         }
         for (class, r) in &self.object_sizes {

@@ -69,7 +69,7 @@ impl HandOver {
             return refuse("goal already has a second target".into());
         }
         let grasp = Pose { position: Vector3 { x: p.x, y: p.y, z: p.z + e.z / 2.0 + self.grasp_clearance_m }, orientation: TOP_DOWN };
-        Decision::Plan(TaskGoal { target: grasp, secondary_target: Some(self.handover.clone()), ..g })
+        Decision::Plan(TaskGoal { target: grasp, secondary_target: Some(self.handover), ..g })
     }
 }
 

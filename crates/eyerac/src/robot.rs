@@ -260,9 +260,7 @@ mod tests {
 
     #[test]
     fn unreachable_wrong_frame_unknown_task_and_bad_poses_are_aborted() {
-        let mut cfg = ArmConfig::default();
-        cfg.tasks = ["drink".to_string()].into();
-        let mut arm = SimArm::new(cfg);
+        let mut arm = SimArm::new(ArmConfig { tasks: ["drink".to_string()].into(), ..ArmConfig::default() });
         let far = goal("g", 1.5, 0.0, 0.0);
         let mut wrong_frame = goal("g", 0.5, 0.0, 0.0);
         wrong_frame.frame_id = "camera".into();

@@ -75,7 +75,7 @@ impl Counters {
     pub fn dropped(&mut self, reason: &str, detail: &dyn std::fmt::Display) {
         let n = self.dropped.entry(reason.into()).or_default();
         *n += 1;
-        if *n <= 5 || *n % 1000 == 0 {
+        if *n <= 5 || (*n).is_multiple_of(1000) {
             eprintln!("[{}] dropped ({reason}, #{n}): {detail}", self.node);
         }
     }
@@ -160,6 +160,52 @@ pub fn parse_summary(line: &str) -> Option<serde_json::Value> {
     serde_json::from_str(line[at + SUMMARY_PREFIX.len()..].trim()).ok()
 }
 
+/// The mapped file whose path contains `library`: its path, size and
+/// modification time (a rebuilt or replaced library differs).
+fn mapped_library(library: &str) -> Option<(String, u64, f64)> {
+    let maps = std::fs::read_to_string("/proc/self/maps").unwrap_or_default();
+    let path = maps.lines().filter_map(|l| l.split_whitespace().nth(5)).find(|p| p.contains(library))?.to_string();
+    let meta = std::fs::metadata(&path);
+    let mtime = meta.as_ref().ok().and_then(|m| m.modified().ok()).and_then(|t| t.duration_since(std::time::UNIX_EPOCH).ok()).map_or(0.0, |d| d.as_secs_f64());
+    let bytes = meta.map_or(0, |m| m.len());
+    Some((path, bytes, mtime))
+}
+
+/// An operator's start: prints the load line a hot swap is checked by
+/// (`<operator>: loaded <package> <version> from <path> (<bytes>, modified
+/// <mtime>) (pid <pid>), started <instant>`; docs/hot-swap.md) and returns
+/// the identity its messages carry (`producer`), for the same instant.
+/// `library` is the part of the mapped file's path that names it (e.g.
+/// `eyerac_matcher`).
+pub fn announce_load(operator: &str, library: &str, package: &str, version: &str) -> String {
+    let mapped = mapped_library(library);
+    let started = crate::pupil::clock::host_now();
+    let from = match &mapped {
+        Some((path, bytes, mtime)) => format!(" from {path} ({bytes} bytes, modified {mtime:.3})"),
+        None => String::new(),
+    };
+    eprintln!("{operator}: loaded {package} {version}{from} (pid {}), started {started:.3}", std::process::id());
+    producer_of(package, version, mapped.as_ref(), started)
+}
+
+/// The short identity an operator puts in its messages (`producer`): its
+/// package and version, a build fingerprint (FNV-1a of the loaded file's
+/// size and modification time) and the instant it was loaded — so data
+/// made after a hot swap names the instance that made it.
+pub fn producer(library: &str, package: &str, version: &str, loaded_at: f64) -> String {
+    producer_of(package, version, mapped_library(library).as_ref(), loaded_at)
+}
+
+fn producer_of(package: &str, version: &str, mapped: Option<&(String, u64, f64)>, loaded_at: f64) -> String {
+    let build = mapped.map_or_else(|| "unknown".to_string(), |(_, bytes, mtime)| format!("{:08x}", fnv1a(format!("{bytes}:{mtime:.3}").as_bytes()) as u32));
+    format!("{package} {version} build {build} loaded {loaded_at:.3}")
+}
+
+/// FNV-1a, 64 bits: a cheap fingerprint (model files, builds; not security).
+pub fn fnv1a(bytes: &[u8]) -> u64 {
+    bytes.iter().fold(0xcbf2_9ce4_8422_2325u64, |h, &b| (h ^ b as u64).wrapping_mul(0x0000_0100_0000_01b3))
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -219,50 +265,4 @@ mod tests {
         assert_ne!(a, b, "another load instant, another producer");
         assert!(super::producer("no-such-library", "eyerac-x", "0.1.0", 1.0).contains("build unknown"));
     }
-}
-
-/// The mapped file whose path contains `library`: its path, size and
-/// modification time (a rebuilt or replaced library differs).
-fn mapped_library(library: &str) -> Option<(String, u64, f64)> {
-    let maps = std::fs::read_to_string("/proc/self/maps").unwrap_or_default();
-    let path = maps.lines().filter_map(|l| l.split_whitespace().nth(5)).find(|p| p.contains(library))?.to_string();
-    let meta = std::fs::metadata(&path);
-    let mtime = meta.as_ref().ok().and_then(|m| m.modified().ok()).and_then(|t| t.duration_since(std::time::UNIX_EPOCH).ok()).map_or(0.0, |d| d.as_secs_f64());
-    let bytes = meta.map_or(0, |m| m.len());
-    Some((path, bytes, mtime))
-}
-
-/// An operator's start: prints the load line a hot swap is checked by
-/// (`<operator>: loaded <package> <version> from <path> (<bytes>, modified
-/// <mtime>) (pid <pid>), started <instant>`; docs/hot-swap.md) and returns
-/// the identity its messages carry (`producer`), for the same instant.
-/// `library` is the part of the mapped file's path that names it (e.g.
-/// `eyerac_matcher`).
-pub fn announce_load(operator: &str, library: &str, package: &str, version: &str) -> String {
-    let mapped = mapped_library(library);
-    let started = crate::pupil::clock::host_now();
-    let from = match &mapped {
-        Some((path, bytes, mtime)) => format!(" from {path} ({bytes} bytes, modified {mtime:.3})"),
-        None => String::new(),
-    };
-    eprintln!("{operator}: loaded {package} {version}{from} (pid {}), started {started:.3}", std::process::id());
-    producer_of(package, version, mapped.as_ref(), started)
-}
-
-/// The short identity an operator puts in its messages (`producer`): its
-/// package and version, a build fingerprint (FNV-1a of the loaded file's
-/// size and modification time) and the instant it was loaded — so data
-/// made after a hot swap names the instance that made it.
-pub fn producer(library: &str, package: &str, version: &str, loaded_at: f64) -> String {
-    producer_of(package, version, mapped_library(library).as_ref(), loaded_at)
-}
-
-fn producer_of(package: &str, version: &str, mapped: Option<&(String, u64, f64)>, loaded_at: f64) -> String {
-    let build = mapped.map_or_else(|| "unknown".to_string(), |(_, bytes, mtime)| format!("{:08x}", fnv1a(format!("{bytes}:{mtime:.3}").as_bytes()) as u32));
-    format!("{package} {version} build {build} loaded {loaded_at:.3}")
-}
-
-/// FNV-1a, 64 bits: a cheap fingerprint (model files, builds; not security).
-pub fn fnv1a(bytes: &[u8]) -> u64 {
-    bytes.iter().fold(0xcbf2_9ce4_8422_2325u64, |h, &b| (h ^ b as u64).wrapping_mul(0x0000_0100_0000_01b3))
 }

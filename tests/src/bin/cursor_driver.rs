@@ -61,89 +61,86 @@ fn main() -> eyre::Result<()> {
         Ok(())
     };
     while let Some(event) = events.recv() {
-        match event {
-            Event::Input { id, data, .. } => {
-                counters.received(id.as_str());
-                let now = host_now();
-                match id.as_str() {
-                    "tick" => {
-                        let t = now - t0;
-                        if silent && !foreign_sent && t >= 0.5 {
-                            let g = GoalStatus { goal_id: "selection-999".into(), status: GoalState::Executing, message: "someone else's".into(), timestamp: now };
-                            send(&mut node, &mut counters, "goal_status", g.to_arrow())?;
-                            foreign_sent = true;
-                        }
-                        let f = FrameRef { camera_id: "world".into(), frame_index: frame, timestamp: now - PUPIL_OFFSET, host_timestamp: now };
-                        let pixels: Vec<u8> = (0..(W * H * 3) as usize).map(|i| (i % 253) as u8).collect();
-                        let img = Image { width: W, height: H, encoding: "bgr8".into(), data: Buffer::from_vec(pixels), frame: f.clone() };
-                        send(&mut node, &mut counters, "world_image", img.to_arrow())?;
-                        let b = BoundingBox { x: BOX[0], y: BOX[1], width: BOX[2], height: BOX[3], confidence: 0.9, label: "drink".into() };
-                        lagged.push_back(Detections { boxes: vec![b], class_ids: vec![0], frame: f, image_width: W, image_height: H, model: "driver".into() });
-                        if lagged.len() > 2 {
-                            let d = lagged.pop_front().expect("len > 2");
-                            send(&mut node, &mut counters, "pictograms", d.to_arrow())?;
-                        }
-                        if let Some((fid, x, y)) = script(t, period) {
-                            let start = match start_of {
-                                Some((id, s)) if id == fid => s,
-                                _ => {
-                                    start_of = Some((fid, now));
-                                    now
-                                }
-                            };
-                            let ts = (now - 0.3).max(start);
-                            let fx = Fixation {
-                                id: fid,
-                                timestamp: ts - PUPIL_OFFSET,
-                                host_timestamp: ts,
-                                norm_x: x,
-                                norm_y: y,
-                                duration_ms: 300.0,
-                                dispersion_deg: 0.7,
-                                confidence: 0.95,
-                                method: "2d gaze".into(),
-                            };
-                            send(&mut node, &mut counters, "fixation", fx.to_arrow())?;
-                        }
-                        for (sel, at) in std::mem::take(&mut pending_done) {
-                            if now >= at {
-                                let g = GoalStatus { goal_id: goal_id_for(sel), status: GoalState::Succeeded, message: "done".into(), timestamp: now };
-                                send(&mut node, &mut counters, "goal_status", g.to_arrow())?;
-                            } else {
-                                pending_done.push((sel, at));
+        if let Event::Input { id, data, .. } = event {
+            counters.received(id.as_str());
+            let now = host_now();
+            match id.as_str() {
+                "tick" => {
+                    let t = now - t0;
+                    if silent && !foreign_sent && t >= 0.5 {
+                        let g = GoalStatus { goal_id: "selection-999".into(), status: GoalState::Executing, message: "someone else's".into(), timestamp: now };
+                        send(&mut node, &mut counters, "goal_status", g.to_arrow())?;
+                        foreign_sent = true;
+                    }
+                    let f = FrameRef { camera_id: "world".into(), frame_index: frame, timestamp: now - PUPIL_OFFSET, host_timestamp: now };
+                    let pixels: Vec<u8> = (0..(W * H * 3) as usize).map(|i| (i % 253) as u8).collect();
+                    let img = Image { width: W, height: H, encoding: "bgr8".into(), data: Buffer::from_vec(pixels), frame: f.clone() };
+                    send(&mut node, &mut counters, "world_image", img.to_arrow())?;
+                    let b = BoundingBox { x: BOX[0], y: BOX[1], width: BOX[2], height: BOX[3], confidence: 0.9, label: "drink".into() };
+                    lagged.push_back(Detections { boxes: vec![b], class_ids: vec![0], frame: f, image_width: W, image_height: H, model: "driver".into() });
+                    if lagged.len() > 2 {
+                        let d = lagged.pop_front().expect("len > 2");
+                        send(&mut node, &mut counters, "pictograms", d.to_arrow())?;
+                    }
+                    if let Some((fid, x, y)) = script(t, period) {
+                        let start = match start_of {
+                            Some((id, s)) if id == fid => s,
+                            _ => {
+                                start_of = Some((fid, now));
+                                now
                             }
-                        }
-                        frame += 1;
+                        };
+                        let ts = (now - 0.3).max(start);
+                        let fx = Fixation {
+                            id: fid,
+                            timestamp: ts - PUPIL_OFFSET,
+                            host_timestamp: ts,
+                            norm_x: x,
+                            norm_y: y,
+                            duration_ms: 300.0,
+                            dispersion_deg: 0.7,
+                            confidence: 0.95,
+                            method: "2d gaze".into(),
+                        };
+                        send(&mut node, &mut counters, "fixation", fx.to_arrow())?;
                     }
-                    "selection" => {
-                        let s = Selection::from_arrow(data.as_array().as_ref())?;
-                        eprintln!("cursor-driver: selection {} {} cutout {}x{}", s.selection_id, s.task, s.cutout.width, s.cutout.height);
-                        println!("CURSOR_DRIVER_SELECTION {now:.3} {} {}", s.selection_id, s.producer);
-                        if ahead.take().is_some_and(|a| a == s.cutout) {
-                            counters.event("selection-cutout-came-ahead");
-                        }
-                        if !silent {
-                            let g = GoalStatus { goal_id: goal_id_for(s.selection_id), status: GoalState::Accepted, message: String::new(), timestamp: now };
+                    for (sel, at) in std::mem::take(&mut pending_done) {
+                        if now >= at {
+                            let g = GoalStatus { goal_id: goal_id_for(sel), status: GoalState::Succeeded, message: "done".into(), timestamp: now };
                             send(&mut node, &mut counters, "goal_status", g.to_arrow())?;
-                            pending_done.push((s.selection_id, now + 0.3));
+                        } else {
+                            pending_done.push((sel, at));
                         }
                     }
-                    "cancel" => {
-                        let c = eyerac::schema::GoalCancel::from_arrow(data.as_array().as_ref())?;
-                        println!("CURSOR_DRIVER_CANCEL {now:.3} {} {}", c.goal_id, c.reason);
-                    }
-                    "heartbeat" => {
-                        let h = eyerac::schema::Heartbeat::from_arrow(data.as_array().as_ref())?;
-                        println!("CURSOR_DRIVER_HEARTBEAT {now:.3} {}", h.goal_id);
-                    }
-                    "cutout_ahead" => ahead = Some(Image::from_arrow(data.as_array().as_ref())?),
-                    "cue" => cues.push(Cue::from_arrow(data.as_array().as_ref())?.kind.as_str().to_string()),
-                    _ => {}
+                    frame += 1;
                 }
+                "selection" => {
+                    let s = Selection::from_arrow(data.as_array().as_ref())?;
+                    eprintln!("cursor-driver: selection {} {} cutout {}x{}", s.selection_id, s.task, s.cutout.width, s.cutout.height);
+                    println!("CURSOR_DRIVER_SELECTION {now:.3} {} {}", s.selection_id, s.producer);
+                    if ahead.take().is_some_and(|a| a == s.cutout) {
+                        counters.event("selection-cutout-came-ahead");
+                    }
+                    if !silent {
+                        let g = GoalStatus { goal_id: goal_id_for(s.selection_id), status: GoalState::Accepted, message: String::new(), timestamp: now };
+                        send(&mut node, &mut counters, "goal_status", g.to_arrow())?;
+                        pending_done.push((s.selection_id, now + 0.3));
+                    }
+                }
+                "cancel" => {
+                    let c = eyerac::schema::GoalCancel::from_arrow(data.as_array().as_ref())?;
+                    println!("CURSOR_DRIVER_CANCEL {now:.3} {} {}", c.goal_id, c.reason);
+                }
+                "heartbeat" => {
+                    let h = eyerac::schema::Heartbeat::from_arrow(data.as_array().as_ref())?;
+                    println!("CURSOR_DRIVER_HEARTBEAT {now:.3} {}", h.goal_id);
+                }
+                "cutout_ahead" => ahead = Some(Image::from_arrow(data.as_array().as_ref())?),
+                "cue" => cues.push(Cue::from_arrow(data.as_array().as_ref())?.kind.as_str().to_string()),
+                _ => {}
             }
-            // Stop too: inputs queued before it still come, then the stream ends.
-            _ => {}
         }
+        // Stop too: inputs queued before it still come, then the stream ends.
     }
     println!("CURSOR_DRIVER_CUES {}", cues.join(","));
     println!("{}", counters.summary_line());

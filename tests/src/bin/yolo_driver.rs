@@ -21,46 +21,43 @@ fn main() -> eyre::Result<()> {
     let mut last_at: Option<f64> = None;
     let mut gaps: Vec<f64> = Vec::new();
     while let Some(event) = events.recv() {
-        match event {
-            Event::Input { id, data, .. } => {
-                counters.received(id.as_str());
-                match id.as_str() {
-                    "tick" => {
-                        let now = host_now();
-                        // Every tenth frame is truncated: the operator must drop it, not fail.
-                        let n = if frame % 10 == 9 { 100 } else { 96 * 64 * 3 };
-                        let img = Image {
-                            width: 96,
-                            height: 64,
-                            encoding: "bgr8".into(),
-                            data: Buffer::from_vec(vec![80u8; n]),
-                            frame: FrameRef { camera_id: "robot".into(), frame_index: frame, timestamp: now, host_timestamp: now },
-                        };
-                        node.send_output(DataId::from("image".to_string()), MetadataParameters::default(), img.to_arrow())?;
-                        counters.sent("image");
-                        frame += 1;
-                    }
-                    "detections" => {
-                        let d = Detections::from_arrow(data.as_array().as_ref())?;
-                        let now = host_now();
-                        if d.model != model {
-                            model = d.model.clone();
-                            println!("YOLO_DRIVER_MODEL {now:.3} {model}");
-                        }
-                        if let Some(t) = last_at.replace(now) {
-                            gaps.push(now - t);
-                        }
-                        if d.image_width != 96 || d.frame.camera_id != "robot" {
-                            mismatched += 1;
-                        }
-                        last = Some(d);
-                    }
-                    _ => {}
+        if let Event::Input { id, data, .. } = event {
+            counters.received(id.as_str());
+            match id.as_str() {
+                "tick" => {
+                    let now = host_now();
+                    // Every tenth frame is truncated: the operator must drop it, not fail.
+                    let n = if frame % 10 == 9 { 100 } else { 96 * 64 * 3 };
+                    let img = Image {
+                        width: 96,
+                        height: 64,
+                        encoding: "bgr8".into(),
+                        data: Buffer::from_vec(vec![80u8; n]),
+                        frame: FrameRef { camera_id: "robot".into(), frame_index: frame, timestamp: now, host_timestamp: now },
+                    };
+                    node.send_output(DataId::from("image".to_string()), MetadataParameters::default(), img.to_arrow())?;
+                    counters.sent("image");
+                    frame += 1;
                 }
+                "detections" => {
+                    let d = Detections::from_arrow(data.as_array().as_ref())?;
+                    let now = host_now();
+                    if d.model != model {
+                        model = d.model.clone();
+                        println!("YOLO_DRIVER_MODEL {now:.3} {model}");
+                    }
+                    if let Some(t) = last_at.replace(now) {
+                        gaps.push(now - t);
+                    }
+                    if d.image_width != 96 || d.frame.camera_id != "robot" {
+                        mismatched += 1;
+                    }
+                    last = Some(d);
+                }
+                _ => {}
             }
-            // Stop too: inputs queued before it still come, then the stream ends.
-            _ => {}
         }
+        // Stop too: inputs queued before it still come, then the stream ends.
     }
     if let Some(d) = last {
         let boxes: Vec<String> = d.boxes.iter().map(|b| format!("{}@{:.1},{:.1},{:.1},{:.1}", b.label, b.x, b.y, b.width, b.height)).collect();

@@ -84,7 +84,7 @@ enum Kind {
     Objects,
 }
 
-fn read(path: &PathBuf) -> eyre::Result<Image> {
+fn read(path: &Path) -> eyre::Result<Image> {
     let m = opencv::imgcodecs::imread(path.to_str().ok_or_else(|| eyre!("path not UTF-8"))?, opencv::imgcodecs::IMREAD_COLOR)?;
     if m.empty() {
         return Err(eyre!("{}: cannot read image", path.display()));

@@ -261,7 +261,7 @@ fn top_reasons(rejections: &std::collections::BTreeMap<String, usize>, n: usize)
         let mut head = String::new();
         for c in why.split(';').next().unwrap_or(why).chars() {
             let c = if c.is_ascii_digit() { '#' } else { c };
-            if !(c == '#' && head.ends_with('#')) && !(c == '.' && head.ends_with('#')) {
+            if !((c == '#' || c == '.') && head.ends_with('#')) {
                 head.push(c);
             }
         }

@@ -102,7 +102,7 @@ enum Cmd {
 }
 
 fn read_gray(name: &str) -> eyre::Result<Mat> {
-    let m = opencv::imgcodecs::imread(&format!("{OPENCV_DATA}/{name}"), opencv::imgcodecs::IMREAD_GRAYSCALE)?;
+    let m = opencv::imgcodecs::imread(format!("{OPENCV_DATA}/{name}"), opencv::imgcodecs::IMREAD_GRAYSCALE)?;
     if m.empty() {
         return Err(eyre!("{OPENCV_DATA}/{name} missing (scripts/setup installs opencv-doc)"));
     }

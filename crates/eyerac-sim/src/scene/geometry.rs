@@ -153,7 +153,7 @@ impl Shape {
                         let (px, py) = (ox + d.x * t, oy + d.y * t);
                         if px * px + py * py <= radius * radius {
                             let uv = [(px / radius + 1.0) / 2.0, (py / radius + 1.0) / 2.0];
-                            best = Some(Hit { t, normal: V3::new(0.0, 0.0, d.z.signum() * -1.0), uv, face: Face::Top });
+                            best = Some(Hit { t, normal: V3::new(0.0, 0.0, -d.z.signum()), uv, face: Face::Top });
                         }
                     }
                 }

@@ -195,10 +195,10 @@ pub fn depth_image(r: &Raster, model: &RgbdModel, seed: u64) -> Vec<u16> {
             occluded[x] = shadow > disp + 0.5;
             shadow = (shadow - 1.0).max(disp);
         }
-        for x in 0..w {
+        for (x, &hidden) in occluded.iter().enumerate().take(w) {
             let k = y * w + x;
             let z = r.z[k] as f64;
-            if !z.is_finite() || z < model.min_z_m || z > model.max_z_m || r.incidence[k] < 0.12 || occluded[x] {
+            if !z.is_finite() || z < model.min_z_m || z > model.max_z_m || r.incidence[k] < 0.12 || hidden {
                 continue;
             }
             if rand::Rng::random::<f64>(&mut rng) < 0.004 {

@@ -209,7 +209,7 @@ fn a_pictogram_cut_by_the_image_edge_has_a_clamped_box() {
         if px[0] < 2.0 {
             break;
         }
-        cam.pose = cam.pose * nalgebra::UnitQuaternion::from_euler_angles(0.0, 0.002, 0.0);
+        cam.pose *= nalgebra::UnitQuaternion::from_euler_angles(0.0, 0.002, 0.0);
         assert!(step < 399, "never reached the edge");
     }
     let r = raycast(&s.user_world, &cam, true);

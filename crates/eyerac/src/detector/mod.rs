@@ -367,7 +367,7 @@ impl Detector {
                 let (x1, y1) = lb.to_source(c.cx + c.w / 2.0, c.cy + c.h / 2.0);
                 let (x0, y0, x1, y1) = (x0.clamp(0.0, w), y0.clamp(0.0, h), x1.clamp(0.0, w), y1.clamp(0.0, h));
                 let label = self.names.get(c.class as usize)?.clone();
-                (x1 > x0 && y1 > y0).then(|| (BoundingBox { x: x0, y: y0, width: x1 - x0, height: y1 - y0, confidence: c.score, label }, c.class))
+                (x1 > x0 && y1 > y0).then_some((BoundingBox { x: x0, y: y0, width: x1 - x0, height: y1 - y0, confidence: c.score, label }, c.class))
             })
             .collect())
     }

@@ -421,12 +421,12 @@ impl GazeCursor {
         self.supervision.heard(Part::PictogramDetector, now, self.cfg.stop_path_timeout_s);
         let frame = d.frame.clone();
         let e = self.entry(&frame);
-        if let Some(img) = &e.image {
-            if (img.width, img.height) != (d.image_width, d.image_height) {
-                let detail = format!("detections for {}x{} on a {}x{} frame", d.image_width, d.image_height, img.width, img.height);
-                self.drop("detections-size-mismatch", detail);
-                return Vec::new();
-            }
+        if let Some(img) = &e.image
+            && (img.width, img.height) != (d.image_width, d.image_height)
+        {
+            let detail = format!("detections for {}x{} on a {}x{} frame", d.image_width, d.image_height, img.width, img.height);
+            self.drop("detections-size-mismatch", detail);
+            return Vec::new();
         }
         e.detections = Some(d);
         self.process(now)
@@ -547,10 +547,10 @@ impl GazeCursor {
 
     fn observe(&mut self, f: &Fixation, frame_index: u64, target: Target, now: f64) -> Vec<Output> {
         // Leaving the last selected pictogram re-arms it.
-        if let Some(d) = &self.disarmed {
-            if !matches!(&target, Target::Pictogram { task, .. } if task == d) {
-                self.disarmed = None;
-            }
+        if let Some(d) = &self.disarmed
+            && !matches!(&target, Target::Pictogram { task, .. } if task == d)
+        {
+            self.disarmed = None;
         }
         let end = f.timestamp + f.duration_ms / 1000.0;
         let seen_from = *self.seen_from.get_or_insert(end);
@@ -582,10 +582,10 @@ impl GazeCursor {
         if r.fired || r.end - r.start < self.cfg.dwell_s {
             return out;
         }
-        if let Target::Pictogram { task, .. } = &r.target {
-            if self.disarmed.as_deref() == Some(task.as_str()) {
-                return out;
-            }
+        if let Target::Pictogram { task, .. } = &r.target
+            && self.disarmed.as_deref() == Some(task.as_str())
+        {
+            return out;
         }
         let r = r.clone();
         self.run.as_mut().expect("set").fired = true;

@@ -537,7 +537,7 @@ fn similarity(src: &[(f32, f32)], dst: &[(f32, f32)], ransac_px: f64) -> Result<
     if m.empty() {
         return Ok(None);
     }
-    let at = |r: i32, c: i32| cv(m.at_2d::<f64>(r, c)).map(|v| *v);
+    let at = |r: i32, c: i32| cv(m.at_2d::<f64>(r, c)).copied();
     Ok(Some([at(0, 0)?, at(0, 1)?, at(0, 2)?, at(1, 0)?, at(1, 1)?, at(1, 2)?, 0.0, 0.0, 1.0]))
 }
 
@@ -555,11 +555,11 @@ pub fn surround_ok(cfg: &MatcherConfig, cutout: &Cutout, robot: &RobotView, h: O
     };
     let mut placed = *h;
     let mut measured = surround_distance(cfg, cutout, bgr, h)?;
-    if let Err(by_homography) = &measured {
-        if let Some(sim) = similarity(src, dst, cfg.ransac_px)? {
-            measured = surround_distance(cfg, cutout, bgr, &sim)?.map_err(|e| format!("{by_homography}; by a similarity: {e}"));
-            placed = sim;
-        }
+    if let Err(by_homography) = &measured
+        && let Some(sim) = similarity(src, dst, cfg.ransac_px)?
+    {
+        measured = surround_distance(cfg, cutout, bgr, &sim)?.map_err(|e| format!("{by_homography}; by a similarity: {e}"));
+        placed = sim;
     }
     match measured {
         Ok(d) if d <= cfg.surround_max_distance => {}
@@ -885,10 +885,10 @@ fn best_turn(cutout: &Cutout, robot: &RobotView, cq: &card::Quad, q: &card::Quad
     for turn in 0..4 {
         let rq = card::turned(q, turn);
         let Some(h) = card::perspective(cq, &rq) else { continue };
-        if let Ok(face) = icon_correlation(cutout, &robot.gray, &h)? {
-            if best.as_ref().is_none_or(|b| face > b.0) {
-                best = Some((face, rq, h));
-            }
+        if let Ok(face) = icon_correlation(cutout, &robot.gray, &h)?
+            && best.as_ref().is_none_or(|b| face > b.0)
+        {
+            best = Some((face, rq, h));
         }
     }
     Ok(best)

@@ -11,7 +11,7 @@ use crate::schema::MatchResult;
 const DATA: &str = crate::cvmat::OPENCV_DATA;
 
 fn read_gray(name: &str) -> Mat {
-    let m = opencv::imgcodecs::imread(&format!("{DATA}/{name}"), opencv::imgcodecs::IMREAD_GRAYSCALE).unwrap();
+    let m = opencv::imgcodecs::imread(format!("{DATA}/{name}"), opencv::imgcodecs::IMREAD_GRAYSCALE).unwrap();
     assert!(!m.empty(), "{name}: install opencv-doc (scripts/setup)");
     m
 }
@@ -193,7 +193,7 @@ fn masking_the_pictogram_drops_only_its_keypoints() {
     assert!(masked.len() < all.len() && masked.len() > all.len() / 2);
     for i in 0..masked.len() {
         let (x, y) = masked.features.point(i).unwrap();
-        assert!(!(x >= 85.0 && x < 215.0 && y >= 85.0 && y < 215.0), "({x}, {y}) is on the card");
+        assert!(!((85.0..215.0).contains(&x) && (85.0..215.0).contains(&y)), "({x}, {y}) is on the card");
     }
     assert_eq!(masked.features.descriptors.rows() as usize, masked.len());
 }
@@ -213,7 +213,7 @@ fn fundamental_verification_needs_eight_pairs_and_finds_the_graffiti_inliers() {
 }
 
 fn image_of(name: &str, frame_index: u64, host: f64) -> Image {
-    let m = opencv::imgcodecs::imread(&format!("{DATA}/{name}"), opencv::imgcodecs::IMREAD_COLOR).unwrap();
+    let m = opencv::imgcodecs::imread(format!("{DATA}/{name}"), opencv::imgcodecs::IMREAD_COLOR).unwrap();
     Image {
         width: m.cols() as u32,
         height: m.rows() as u32,

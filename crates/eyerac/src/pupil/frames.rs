@@ -101,7 +101,7 @@ pub fn decode(format: &str, width: u32, height: u32, blob: Vec<u8>) -> Result<Pi
             Ok(Pixels { width, height, encoding: encoding::MONO8, data: blob })
         }
         FrameFormat::Yuv => {
-            if width % 2 != 0 {
+            if !width.is_multiple_of(2) {
                 return Err(FrameError::OddWidth(width));
             }
             check_size("yuv", width, height, blob.len(), 4)?;
@@ -156,7 +156,7 @@ pub fn encode(format: FrameFormat, width: u32, height: u32, bgr: &[u8], jpeg_qua
         FrameFormat::Bgr => bgr.to_vec(),
         FrameFormat::Gray => bgr.chunks_exact(3).map(|p| clamp_u8(luma(p[0], p[1], p[2]))).collect(),
         FrameFormat::Yuv => {
-            if width % 2 != 0 {
+            if !width.is_multiple_of(2) {
                 return Err(FrameError::OddWidth(width));
             }
             let mut out = vec![0u8; 2 * w * h];

@@ -30,7 +30,7 @@ fn every_message_round_trips() {
     round_trip(&image(4, 3));
     round_trip(&DepthImage { width: 2, height: 2, encoding: "mono16".into(), data: Buffer::from_vec(vec![1u8, 0, 2, 0, 0, 0, 255, 255]), depth_scale: 0.001, frame: frame("robot", 9) });
     let intr = Intrinsics { width: 640, height: 480, fx: 380.0, fy: 381.0, ppx: 320.5, ppy: 240.5, model: "brown_conrady".into(), coeffs: vec![0.1, -0.2, 0.0, 0.001, 0.0] };
-    let pose = Pose { position: Vector3 { x: 0.1, y: 0.2, z: 0.3 }, orientation: Quaternion { x: 0.0, y: 0.0, z: 0.7071, w: 0.7071 } };
+    let pose = Pose { position: Vector3 { x: 0.1, y: 0.2, z: 0.3 }, orientation: Quaternion { x: 0.0, y: 0.0, z: std::f64::consts::FRAC_1_SQRT_2, w: std::f64::consts::FRAC_1_SQRT_2 } };
     for base_to_camera in [None, Some(pose)] {
         round_trip(&CameraInfo {
             camera_id: "robot".into(),
