@@ -145,6 +145,16 @@ enum Cmd {
         /// camera model): more pixels on each card.
         #[arg(long, default_value = "d455-640x480")]
         robot_camera: String,
+        /// The user's head frames rendered at this share of their pixels
+        /// and scaled up, as the simulated Capture's `--render-scale`
+        /// (default: the embedded dataflow's); 1: full detail, as a real
+        /// Pupil Core world camera sees.
+        #[arg(long)]
+        user_render_scale: Option<f64>,
+        /// `NODE:KEY=VALUE`: a setting for a node's `env:` (e.g.
+        /// `matcher:MATCH_MIN_INLIERS=6`), for comparing settings.
+        #[arg(long = "env")]
+        envs: Vec<String>,
         #[arg(long, default_value = "reports/random-scenes")]
         out: PathBuf,
     },
@@ -770,10 +780,23 @@ fn main() -> eyre::Result<()> {
             }
             report(&out)
         }
-        Cmd::RandomScenes { seeds, scenes, other_tables, selections, fps, registry, robot_camera, out } => {
+        Cmd::RandomScenes { seeds, scenes, other_tables, selections, fps, registry, robot_camera, user_render_scale, envs, out } => {
             std::fs::create_dir_all(&out)?;
             let out = out.canonicalize()?;
-            random_scenes::run_all(&random_scenes::Plan { root: &root, registry: &root.join(registry), range: &seeds, scenes, other_tables, selections, fps, robot_camera: &robot_camera, out: &out })
+            let envs = parse_envs(&envs)?;
+            random_scenes::run_all(&random_scenes::Plan {
+                root: &root,
+                registry: &root.join(registry),
+                range: &seeds,
+                scenes,
+                other_tables,
+                selections,
+                fps,
+                robot_camera: &robot_camera,
+                user_render_scale,
+                envs: &envs,
+                out: &out,
+            })
         }
         Cmd::NaturalViewing { seeds, scenes, minutes, intended_every_s, fps, registry, envs, out } => {
             std::fs::create_dir_all(&out)?;

@@ -62,6 +62,10 @@ pub struct Plan<'a> {
     pub fps: f64,
     /// The robot's camera mode (scene::rig), for every case.
     pub robot_camera: &'a str,
+    /// The user's frames' render scale; None: the dataflow's.
+    pub user_render_scale: Option<f64>,
+    /// Settings given to the chain's nodes: `(node, key, value)`.
+    pub envs: &'a [(String, String, String)],
     pub out: &'a Path,
 }
 
@@ -124,8 +128,8 @@ pub fn run_all(p: &Plan) -> eyre::Result<()> {
         let mut s = first;
         s.spec.gaze.looks = case.scenario.gaze.looks.clone();
         let slug = case_slug(&s.spec.name);
-        let yaml = dataflow_for(p.root, &path, p.fps, 0.1, Path::new("/dev/null"), &dir, &slug, &[])?;
-        s.render_scale = render_scale_of(&yaml).unwrap_or(1.0);
+        let yaml = dataflow_for(p.root, &path, p.fps, 0.1, Path::new("/dev/null"), &dir, &slug, p.envs)?;
+        s.render_scale = p.user_render_scale.or_else(|| render_scale_of(&yaml)).unwrap_or(1.0);
         let chain = chain_for(p.root, &yaml, &s, p.fps)?;
         let n = p.selections as usize;
         // Each card looked at for 2.6 s a round: time for every selection twice over.
@@ -200,6 +204,9 @@ pub struct Summary {
     pub detector: String,
     /// The robot's camera mode (scene::rig).
     pub robot_camera: String,
+    /// Share of the user's head-frame pixels rendered (then scaled up);
+    /// null: the embedded dataflow's `--render-scale`.
+    pub user_render_scale: Option<f64>,
     pub fps: f64,
     pub seconds: f64,
     pub command: String,
@@ -228,6 +235,7 @@ fn summarise(results: &[SceneResult], matcher_ms: &[f64], p: &Plan, seconds: f64
         skipped_seeds: Vec::new(),
         detector: "scene-truth (simulated detectors: only the matcher and localizer are judged)".into(),
         robot_camera: p.robot_camera.into(),
+        user_render_scale: p.user_render_scale,
         fps: p.fps,
         seconds: seconds.round(),
         command: std::env::args().collect::<Vec<_>>().join(" "),

@@ -96,6 +96,13 @@ pub struct MatcherConfig {
     /// allowed box) must be in surround distance: the same card on two
     /// objects of one table differs only in its surround.
     pub card_margin: f64,
+    /// A twin (another box of the chosen card's class, no card the robot
+    /// can see) is the one looked at as far as the robot can tell, unless
+    /// it looks clearly unlike the user's object: its chromaticity that
+    /// much farther from the cutout's surround than the chosen box's
+    /// (Bhattacharyya distances, each whole box against the cutout's
+    /// ring). 0: no twin is ever ruled out by its look.
+    pub twin_min_margin: f64,
     pub in_the_wild: bool,
     /// In-the-wild: matches against the whole image needed to try at all,
     /// and the share of them the chosen box must hold.
@@ -146,6 +153,7 @@ impl Default for MatcherConfig {
             card_min_face: 0.9,
             card_max_surround: 0.4,
             card_margin: 0.1,
+            twin_min_margin: 0.0,
             in_the_wild: true,
             wild_min_matches: 12,
             wild_min_share: 0.5,
@@ -495,16 +503,10 @@ fn ab_histogram(bgr: &Mat, mask: &Mat) -> Result<(Mat, i32), String> {
 /// same surroundings in the robot image, placed by the card's homography.
 /// Ok(distance) or Err(why it could not be checked).
 pub fn surround_distance(cfg: &MatcherConfig, cutout: &Cutout, robot_bgr: &Mat, h: &[f64; 9]) -> Result<Result<f64, String>, String> {
-    let (Some(card), Some(cut)) = (&cutout.card, &cutout.colour) else {
+    let Some((inner, outer)) = cutout_ring(cfg, cutout) else {
         return Ok(Err("no card or no colour in the cutout".into()));
     };
-    let quad = |grow: f32| -> [(f32, f32); 4] {
-        let g = grow * card.width.max(card.height);
-        let (x0, y0, x1, y1) = (card.x - g, card.y - g, card.x + card.width + g, card.y + card.height + g);
-        [(x0, y0), (x1, y0), (x1, y1), (x0, y1)]
-    };
-    // The card's white border belongs to the card: the ring starts past it.
-    let (inner, outer) = (quad(0.1), quad(cfg.surround_ring));
+    let Some(cut) = &cutout.colour else { return Ok(Err("no colour in the cutout".into())) };
     let (r_inner, r_outer) = match (place_quad(h, &inner), place_quad(h, &outer)) {
         (Ok(a), Ok(b)) => (a, b),
         (Err(e), _) | (_, Err(e)) => return Ok(Err(e)),
@@ -516,11 +518,64 @@ pub fn surround_distance(cfg: &MatcherConfig, cutout: &Cutout, robot_bgr: &Mat, 
     if cn < 100 || rn < 40 {
         return Ok(Err(format!("surround too small to compare ({cn} / {rn} px)")));
     }
-    for hist in [&mut ch, &mut rh] {
-        let src = hist.try_clone().map_err(|e| e.message)?;
-        cv(opencv::core::normalize(&src, hist, 1.0, 0.0, opencv::core::NORM_L1, -1, &Mat::default()))?;
-    }
+    normalized(&mut ch)?;
+    normalized(&mut rh)?;
     Ok(Ok(cv(opencv::imgproc::compare_hist(&ch, &rh, opencv::imgproc::HISTCMP_BHATTACHARYYA))?))
+}
+
+/// The cutout's surround ring around its card (inner, outer quads, cutout
+/// pixels); None without a card or colour.
+fn cutout_ring(cfg: &MatcherConfig, cutout: &Cutout) -> Option<([(f32, f32); 4], [(f32, f32); 4])> {
+    let (Some(card), Some(_)) = (&cutout.card, &cutout.colour) else { return None };
+    let quad = |grow: f32| -> [(f32, f32); 4] {
+        let g = grow * card.width.max(card.height);
+        let (x0, y0, x1, y1) = (card.x - g, card.y - g, card.x + card.width + g, card.y + card.height + g);
+        [(x0, y0), (x1, y0), (x1, y1), (x0, y1)]
+    };
+    // The card's white border belongs to the card: the ring starts past it.
+    Some((quad(0.1), quad(cfg.surround_ring)))
+}
+
+fn normalized(hist: &mut Mat) -> Result<(), String> {
+    let src = hist.try_clone().map_err(|e| e.message)?;
+    cv(opencv::core::normalize(&src, hist, 1.0, 0.0, opencv::core::NORM_L1, -1, &Mat::default()))
+}
+
+/// How much farther box `twin` looks from the user's object than box
+/// `chosen` does: the Bhattacharyya distance of each box's chromaticity
+/// (its middle, where the object is; the chosen box's card left out) to
+/// the cutout's surround ring, twin minus chosen. Both boxes are in the
+/// same image, seen alike: only their objects differ. None where a side
+/// has too few pixels to compare.
+fn twin_margin(cfg: &MatcherConfig, cutout: &Cutout, robot_bgr: &Mat, dets: &Detections, chosen: usize, card: &card::Quad, twin: usize) -> Result<Option<f64>, String> {
+    let (Some((inner, outer)), Some(cut)) = (cutout_ring(cfg, cutout), &cutout.colour) else { return Ok(None) };
+    let (mut ring, n) = ring_histogram(cut, &outer, &inner)?;
+    if n < 100 {
+        return Ok(None);
+    }
+    normalized(&mut ring)?;
+    let box_distance = |i: usize, leave_out: Option<&card::Quad>| -> Result<Option<f64>, String> {
+        let b = &dets.boxes[i];
+        // The middle 70 % of the box: less of the table behind the object.
+        let (x0, y0) = ((b.x + 0.15 * b.width).floor().max(0.0) as i32, (b.y + 0.15 * b.height).floor().max(0.0) as i32);
+        let (x1, y1) = (((b.x + 0.85 * b.width).ceil() as i32).min(robot_bgr.cols()), ((b.y + 0.85 * b.height).ceil() as i32).min(robot_bgr.rows()));
+        if x1 - x0 < 4 || y1 - y0 < 4 {
+            return Ok(None);
+        }
+        let outer = [(x0 as f32, y0 as f32), (x1 as f32, y0 as f32), (x1 as f32, y1 as f32), (x0 as f32, y1 as f32)];
+        // A quad of no area leaves the whole region in.
+        let inner = leave_out.copied().unwrap_or([(x0 as f32, y0 as f32); 4]);
+        let (mut h, n) = ring_histogram(robot_bgr, &outer, &inner)?;
+        if n < 40 {
+            return Ok(None);
+        }
+        normalized(&mut h)?;
+        Ok(Some(cv(opencv::imgproc::compare_hist(&ring, &h, opencv::imgproc::HISTCMP_BHATTACHARYYA))?))
+    };
+    Ok(match (box_distance(chosen, Some(card))?, box_distance(twin, None)?) {
+        (Some(c), Some(t)) => Some(t - c),
+        _ => None,
+    })
 }
 
 /// A RANSAC similarity (rotation, uniform scale, shift) of matched pairs as
@@ -1001,7 +1056,15 @@ fn by_card(cfg: &MatcherConfig, cutout: &Cutout, robot: &RobotView, dets: &Detec
     let class = dets.class_ids.get(best.object).copied();
     for j in (0..dets.boxes.len()).filter(|&j| j != best.object && dets.class_ids.get(j).copied() == class) {
         if framed_cards(cfg, cutout, robot, dets, &[j])?.is_empty() {
-            return Ok(Some(reject(format!("another {} in view (box {j}) shows no card the robot can see: the one looked at may be that one", dets.boxes[j].label))));
+            let margin = match robot.colour {
+                Some(bgr) if cfg.twin_min_margin > 0.0 => twin_margin(cfg, cutout, bgr, dets, best.object, &best.quad, j)?,
+                _ => None,
+            };
+            if margin.is_some_and(|m| m >= cfg.twin_min_margin) {
+                continue;
+            }
+            let alike = margin.map_or_else(String::new, |m| format!(" and looks alike (margin {m:.2}, need {:.2})", cfg.twin_min_margin));
+            return Ok(Some(reject(format!("another {} in view (box {j}) shows no card the robot can see{alike}: the one looked at may be that one", dets.boxes[j].label))));
         }
     }
     // Not only the boxes searched: a card alike anywhere in the view.
