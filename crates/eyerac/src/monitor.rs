@@ -1,11 +1,12 @@
 //! Stream statistics for the monitor node: per input, how many messages,
-//! at what rate, how old on arrival (host clock), and how many were invalid.
+//! at what rate, how old on arrival (host clock), and how many were invalid;
+//! and [`Looks`]: what became of each selection, told in a few lines.
 
 use std::collections::BTreeMap;
 
 use arrow_array::{Array, Float64Array, StructArray};
 
-use crate::schema::{DepthImage, Image, Message};
+use crate::schema::{DepthImage, GoalState, GoalStatus, Image, MatchResult, Message, ObjectRole, Selection, TaskGoal, selection_of_goal};
 
 #[derive(Debug, Default, Clone)]
 pub struct StreamStats {
@@ -137,6 +138,109 @@ impl Monitor {
     }
 }
 
+/// What became of one selection.
+#[derive(Debug, Default, Clone)]
+struct Look {
+    task: String,
+    /// Host clock of the selection.
+    at: f64,
+    /// The primary object's match: its class, or why none.
+    matched: Option<Result<String, String>>,
+    /// The goal's target in the base frame, metres.
+    target: Option<[f64; 3]>,
+    /// The arm's last report: its state and message.
+    status: Option<(GoalState, String)>,
+}
+
+/// Each selection's way through the chain (selection → match → goal → the
+/// arm's report), from the decision streams wired to the monitor, told as
+/// a readable summary: what a person who ran the demo wants to know.
+#[derive(Debug, Default)]
+pub struct Looks {
+    looks: BTreeMap<u64, Look>,
+    first_at: Option<f64>,
+}
+
+impl Looks {
+    /// A message on `input`, by the name the dataflows give it
+    /// (`selection`, `match_result`, `goal`, `goal_status`); others are
+    /// not decisions. Undecodable ones are left to the stream counts.
+    pub fn observe(&mut self, input: &str, array: &dyn Array, arrival: f64) {
+        match input {
+            "selection" => {
+                if let Ok(sel) = Selection::from_arrow(array) {
+                    self.first_at.get_or_insert(arrival);
+                    self.looks.insert(sel.selection_id, Look { task: sel.task, at: arrival, ..Look::default() });
+                }
+            }
+            "match_result" => {
+                if let Ok(m) = MatchResult::from_arrow(array)
+                    && m.role == ObjectRole::Primary
+                    && let Some(l) = self.looks.get_mut(&m.selection_id)
+                {
+                    l.matched = Some(m.object.map(|(b, _)| b.label));
+                }
+            }
+            "goal" => {
+                if let Ok(g) = TaskGoal::from_arrow(array)
+                    && let Some(l) = self.looks.get_mut(&g.selection_id)
+                {
+                    let p = &g.target.position;
+                    l.target = Some([p.x, p.y, p.z]);
+                }
+            }
+            "goal_status" => {
+                if let Ok(st) = GoalStatus::from_arrow(array)
+                    && let Some(l) = selection_of_goal(&st.goal_id).and_then(|id| self.looks.get_mut(&id))
+                {
+                    l.status = Some((st.status, st.message));
+                }
+            }
+            _ => {}
+        }
+    }
+
+    /// One line per selection, then the totals.
+    pub fn summary(&self) -> String {
+        let start = self.first_at.unwrap_or(0.0);
+        let mut out = String::new();
+        let (mut sent, mut reached, mut stopped, mut refused) = (0, 0, 0, 0);
+        for (n, l) in self.looks.values().enumerate() {
+            let fate = match (&l.matched, &l.target, &l.status) {
+                (None, ..) => "no answer from the matcher".to_string(),
+                (Some(Err(why)), ..) => {
+                    refused += 1;
+                    format!("not sent: {why}")
+                }
+                (Some(Ok(class)), None, _) => {
+                    refused += 1;
+                    format!("{class} found, no goal (the localizer refused it)")
+                }
+                (Some(Ok(class)), Some([x, y, z]), status) => {
+                    sent += 1;
+                    let arm = match status {
+                        Some((GoalState::Succeeded, _)) => {
+                            reached += 1;
+                            "done".to_string()
+                        }
+                        Some((GoalState::Canceled, m)) => {
+                            stopped += 1;
+                            format!("stopped ({m})")
+                        }
+                        Some((state, m)) if state.is_terminal() => format!("{} ({m})", state.as_str()),
+                        Some((state, _)) => format!("{} when the run ended", state.as_str()),
+                        None => "no report from the arm".to_string(),
+                    };
+                    format!("{class} at ({x:.2}, {y:.2}, {z:.2}) m → {arm}")
+                }
+            };
+            out += &format!("look {} at {:.1} s: {} → {fate}\n", n + 1, l.at - start, l.task);
+        }
+        out += &format!("{} looks selected a task: {sent} sent to the arm ({reached} done, {stopped} stopped), {refused} not sent\n", self.looks.len());
+        out
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -171,5 +275,38 @@ mod tests {
         assert!(w["streams"]["world"]["age_ms_p50"].is_null());
         // The run's report is unchanged by windows.
         assert_eq!(m.report()["fixation"]["count"], 3);
+    }
+
+    #[test]
+    fn each_look_is_told_from_selection_to_the_arms_report() {
+        use crate::schema::{BoundingBox, Pose, Vector3};
+        let mut l = Looks::default();
+        let sel = |id: u64, task: &str| Selection { selection_id: id, task: task.into(), ..Default::default() }.to_arrow();
+        let matched = |id: u64, object: Result<(BoundingBox, u32), String>| MatchResult { selection_id: id, object, ..Default::default() }.to_arrow();
+        let cup = BoundingBox { label: "cup".into(), ..Default::default() };
+        l.observe("selection", sel(7, "drink").as_ref(), 10.0);
+        l.observe("match_result", matched(7, Ok((cup.clone(), 1))).as_ref(), 10.1);
+        let goal = TaskGoal { goal_id: "selection-7".into(), selection_id: 7, target: Pose { position: Vector3 { x: 0.5, y: 0.1, z: 0.05 }, ..Default::default() }, ..Default::default() };
+        l.observe("goal", goal.to_arrow().as_ref(), 10.2);
+        let status = |id: &str, s: GoalState, m: &str| GoalStatus { goal_id: id.into(), status: s, message: m.into(), timestamp: 0.0 }.to_arrow();
+        l.observe("goal_status", status("selection-7", GoalState::Executing, "").as_ref(), 10.3);
+        l.observe("goal_status", status("selection-7", GoalState::Succeeded, "").as_ref(), 14.0);
+        l.observe("selection", sel(8, "eat").as_ref(), 16.0);
+        l.observe("match_result", matched(8, Err("the card shows another pictogram".into())).as_ref(), 16.1);
+        l.observe("selection", sel(9, "drink").as_ref(), 20.0);
+        l.observe("match_result", matched(9, Ok((cup, 1))).as_ref(), 20.1);
+        l.observe("goal", TaskGoal { goal_id: "selection-9".into(), selection_id: 9, ..Default::default() }.to_arrow().as_ref(), 20.2);
+        l.observe("goal_status", status("selection-9", GoalState::Canceled, "cancelled: stop pictogram").as_ref(), 22.0);
+        // A status of a goal it never saw selected, a stream that is no decision, garbage: nothing.
+        l.observe("goal_status", status("*", GoalState::Canceled, "nothing running").as_ref(), 23.0);
+        l.observe("fixation", sel(10, "x").as_ref(), 23.0);
+        l.observe("selection", &Float64Array::from(vec![1.0]), 23.0);
+        let text = l.summary();
+        let lines: Vec<&str> = text.lines().collect();
+        assert_eq!(lines.len(), 4, "{text}");
+        assert_eq!(lines[0], "look 1 at 0.0 s: drink → cup at (0.50, 0.10, 0.05) m → done");
+        assert_eq!(lines[1], "look 2 at 6.0 s: eat → not sent: the card shows another pictogram");
+        assert_eq!(lines[2], "look 3 at 10.0 s: drink → cup at (0.00, 0.00, 0.00) m → stopped (cancelled: stop pictogram)");
+        assert_eq!(lines[3], "3 looks selected a task: 2 sent to the arm (1 done, 1 stopped), 1 not sent");
     }
 }

@@ -1,11 +1,13 @@
 //! dora node: watches any streams wired to it and reports, per input, count,
 //! rate, age on arrival (host clock) and invalid images. Progress every few
 //! seconds on stderr (the run so far, and the period alone as
-//! `monitor-window:`); at stop a JSON report to `MONITOR_REPORT` (if set) and
-//! the `EYERAC_SUMMARY` line.
+//! `monitor-window:`); at stop a JSON report to `MONITOR_REPORT` (if set),
+//! what became of each look (its `selection`, `match_result`, `goal` and
+//! `goal_status` inputs) in a few readable lines to `MONITOR_LOOKS` (if
+//! set) and stderr, and the `EYERAC_SUMMARY` line.
 
 use dora_node_api::DoraNode;
-use eyerac::monitor::Monitor;
+use eyerac::monitor::{Looks, Monitor};
 use eyerac::pupil::clock::host_now;
 use eyerac::telemetry::Counters;
 use eyerac_node::next_input;
@@ -13,9 +15,12 @@ use eyerac_node::next_input;
 fn main() -> eyre::Result<()> {
     let (_node, mut events) = DoraNode::init_from_env()?;
     let mut monitor = Monitor::default();
+    let mut looks = Looks::default();
     let mut counters = Counters::new("monitor");
     while let Some((id, array)) = next_input(&mut events, &mut counters) {
-        monitor.observe(&id, array.as_ref(), host_now());
+        let now = host_now();
+        monitor.observe(&id, array.as_ref(), now);
+        looks.observe(&id, array.as_ref(), now);
         if let Some(line) = counters.progress() {
             // Its own queues' line with it (the soak report tables them).
             eprintln!("{line}");
@@ -28,6 +33,11 @@ fn main() -> eyre::Result<()> {
     eprintln!("monitor: {report}");
     if let Ok(path) = std::env::var("MONITOR_REPORT") {
         std::fs::write(&path, serde_json::to_string_pretty(&report)?)?;
+    }
+    let told = looks.summary();
+    eprint!("monitor looks:\n{told}");
+    if let Ok(path) = std::env::var("MONITOR_LOOKS") {
+        std::fs::write(&path, &told)?;
     }
     println!("{}", counters.summary_line());
     Ok(())
