@@ -348,3 +348,37 @@ fn the_service_takes_its_settings_and_names_a_bad_one() {
     assert!(e.contains("MATCH_MIN_INLIERS"), "{e}");
     assert!(MatcherService::from_settings(get(&[("MATCH_CONFIRM_K", "4"), ("MATCH_CONFIRM_N", "3")])).is_err());
 }
+
+/// A bgr8 image of `w`×`h` in one colour, with white squares at `cards`.
+fn painted(w: i32, h: i32, bgr: (f64, f64, f64), rects: &[((i32, i32, i32, i32), (f64, f64, f64))]) -> Mat {
+    use opencv::core::{Rect, Scalar};
+    let mut m = Mat::new_rows_cols_with_default(h, w, opencv::core::CV_8UC3, Scalar::new(bgr.0, bgr.1, bgr.2, 0.0)).unwrap();
+    for ((x, y, rw, rh), c) in rects {
+        opencv::imgproc::rectangle(&mut m, Rect::new(*x, *y, *rw, *rh), Scalar::new(c.0, c.1, c.2, 0.0), -1, opencv::imgproc::LINE_8, 0).unwrap();
+    }
+    m
+}
+
+#[test]
+fn a_twin_is_told_apart_by_its_look_only_when_it_looks_unlike_the_users_object() {
+    let (red, blue, white) = ((30.0, 30.0, 200.0), (200.0, 60.0, 20.0), (255.0, 255.0, 255.0));
+    // The user's view: a red object around its card.
+    let cutout = Cutout { features: Features::empty(), card: Some(bbox("card", 70.0, 70.0, 60.0, 60.0)), colour: Some(painted(200, 200, red, &[((70, 70, 60, 60), white)])), card_quad: None };
+    let card: card::Quad = [(40.0, 40.0), (100.0, 40.0), (100.0, 100.0), (40.0, 100.0)];
+    let dets = |boxes: Vec<BoundingBox>| Detections { class_ids: vec![0; boxes.len()], boxes, ..Default::default() };
+    let two = dets(vec![bbox("cup", 10.0, 10.0, 120.0, 120.0), bbox("cup", 210.0, 10.0, 120.0, 120.0)]);
+    let cfg = MatcherConfig::default();
+    // The robot's view: the chosen red box with the card, and a twin of
+    // the same class in another colour, or in the same.
+    let unlike = painted(340, 140, (128.0, 128.0, 128.0), &[((10, 10, 120, 120), red), ((40, 40, 60, 60), white), ((210, 10, 120, 120), blue)]);
+    let alike = painted(340, 140, (128.0, 128.0, 128.0), &[((10, 10, 120, 120), red), ((40, 40, 60, 60), white), ((210, 10, 120, 120), red)]);
+    let m_unlike = twin_margin(&cfg, &cutout, &unlike, &two, 0, &card, 1).unwrap().unwrap();
+    let m_alike = twin_margin(&cfg, &cutout, &alike, &two, 0, &card, 1).unwrap().unwrap();
+    assert!(m_unlike > 0.5, "a blue twin of a red object: {m_unlike}");
+    assert!(m_alike.abs() < 0.1, "a red twin: {m_alike}");
+    // Nothing to compare (no colour in the cutout, a box of no pixels): no margin, the twin refuses.
+    let grey = Cutout { features: Features::empty(), card: cutout.card.clone(), colour: None, card_quad: None };
+    assert_eq!(twin_margin(&cfg, &grey, &unlike, &two, 0, &card, 1).unwrap(), None);
+    let tiny = dets(vec![bbox("cup", 10.0, 10.0, 120.0, 120.0), bbox("cup", 338.0, 10.0, 2.0, 2.0)]);
+    assert_eq!(twin_margin(&cfg, &cutout, &unlike, &tiny, 0, &card, 1).unwrap(), None);
+}
