@@ -85,7 +85,7 @@ nodes:
     # No restart_policy: dora 1.1 refuses it on operator runtime nodes.
     deploy: { machine: wheelchair }
     env:
-      GAZE_CATALOG: ../../config/tasks.yml
+      EYERAC_CATALOG: ../../config/tasks.yml
     operators:
       - id: gaze-cursor
         build: cargo build --release --workspace --locked

@@ -77,7 +77,7 @@ nodes:
   - id: gaze-cursor
     # No restart_policy: dora 1.1 refuses it on operator runtime nodes.
     env:
-      GAZE_CATALOG: config/tasks.yml
+      EYERAC_CATALOG: config/tasks.yml
     operators:
       - id: gaze-cursor
         build: cargo build --release --workspace --locked

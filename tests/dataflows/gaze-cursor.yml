@@ -27,7 +27,7 @@ nodes:
 
   - id: gaze-cursor
     env:
-      GAZE_CATALOG: ../../config/tasks.yml
+      EYERAC_CATALOG: ../../config/tasks.yml
     operators:
       - id: gaze-cursor
         shared-library: ../../target/release/eyerac_gaze_cursor

@@ -82,6 +82,24 @@ struct Variant {
     objects: std::collections::BTreeMap<String, Vec<String>>,
 }
 
+/// The one setting that names the catalog file, for every component.
+pub const SETTING: &str = "EYERAC_CATALOG";
+/// Its old name for the gaze cursor, still read for a while.
+pub const OLD_GAZE_SETTING: &str = "GAZE_CATALOG";
+/// Where the catalog is when no setting names it (the repository root).
+pub const DEFAULT_PATH: &str = "config/tasks.yml";
+
+/// The catalog file `get` names: [`SETTING`], else the old
+/// [`OLD_GAZE_SETTING`] (with a warning naming the new one, for the log),
+/// else [`DEFAULT_PATH`].
+pub fn path_from_settings(get: impl Fn(&str) -> Option<String>) -> (String, Option<String>) {
+    match (get(SETTING), get(OLD_GAZE_SETTING)) {
+        (Some(p), _) => (p, None),
+        (None, Some(p)) => (p, Some(format!("{OLD_GAZE_SETTING} is an old name: set {SETTING} instead"))),
+        (None, None) => (DEFAULT_PATH.to_string(), None),
+    }
+}
+
 impl Catalog {
     pub fn load(path: &Path) -> Result<Self, String> {
         Self::load_from(path, &mut Vec::new())
@@ -185,6 +203,16 @@ impl Catalog {
 
 #[cfg(test)]
 mod tests {
+    #[test]
+    fn the_catalog_setting_has_one_name_and_the_old_one_still_works_with_a_warning() {
+        let from = |pairs: &'static [(&'static str, &'static str)]| path_from_settings(move |k| pairs.iter().find(|p| p.0 == k).map(|p| p.1.to_string()));
+        assert_eq!(from(&[]), (DEFAULT_PATH.to_string(), None));
+        assert_eq!(from(&[("EYERAC_CATALOG", "a.yml"), ("GAZE_CATALOG", "b.yml")]), ("a.yml".to_string(), None));
+        let (path, warning) = from(&[("GAZE_CATALOG", "b.yml")]);
+        assert_eq!(path, "b.yml");
+        assert!(warning.unwrap().contains("EYERAC_CATALOG"));
+    }
+
     use super::*;
 
     fn shipped() -> Catalog {

@@ -15,7 +15,10 @@ use eyre::eyre;
 
 fn main() -> eyre::Result<()> {
     let cfg = ServiceConfig::from_settings(eyerac::settings::env).map_err(|e| eyre!(e))?;
-    let catalog_path = std::env::var("EYERAC_CATALOG").unwrap_or_else(|_| "config/tasks.yml".into());
+    let (catalog_path, warning) = eyerac::catalog::path_from_settings(eyerac::settings::env);
+    if let Some(w) = warning {
+        eprintln!("localizer: {w}");
+    }
     let catalog = Catalog::load(std::path::Path::new(&catalog_path)).map_err(|e| eyre!(e))?;
     let (mut node, mut events) = DoraNode::init_from_env()?;
     eprintln!("localizer: catalog {catalog_path}, frame {:?}, camera pose from {}", cfg.frame_id, if cfg.hand_eye.is_some() { "arm_state × LOCALIZER_HAND_EYE" } else { "camera_info.base_to_camera" });

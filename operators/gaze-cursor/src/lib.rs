@@ -14,7 +14,7 @@
 //! `cutout_ahead` (Image: the cutout a dwell still running will select,
 //! for the matcher to describe early; a dataflow that does not wire it
 //! loses only that head start).
-//! Settings (`env:` of its runtime node): `GAZE_CATALOG`
+//! Settings (`env:` of its runtime node): `EYERAC_CATALOG`
 //! (config/tasks.yml) and the `GAZE_*` numbers of
 //! `CursorConfig::from_settings`. A bad setting or catalog stops the
 //! operator at its first event with the reason.
@@ -47,7 +47,10 @@ impl Default for GazeCursorOperator {
 }
 
 fn start() -> Result<(GazeCursor, String), String> {
-    let path = std::env::var("GAZE_CATALOG").unwrap_or_else(|_| "config/tasks.yml".into());
+    let (path, warning) = eyerac::catalog::path_from_settings(eyerac::settings::env);
+    if let Some(w) = warning {
+        eprintln!("gaze-cursor: {w}");
+    }
     let catalog = Catalog::load(std::path::Path::new(&path))?;
     let mut cfg = CursorConfig::from_settings(eyerac::settings::env)?;
     // Unique across restarts and hot swaps: milliseconds since the epoch.

@@ -44,7 +44,7 @@ fn env_of(yaml: &serde_yaml::Value, id: &str) -> impl Fn(&str) -> Option<String>
 
 /// The chain as `yaml` (the evaluation's dataflow) configures its nodes.
 pub(crate) fn chain_for(root: &Path, yaml: &serde_yaml::Value, s: &Scenario, fps: f64) -> eyre::Result<Chain> {
-    let catalog = |get: &dyn Fn(&str) -> Option<String>, key: &str| Catalog::load(&root.join(get(key).unwrap_or_else(|| "config/tasks.yml".into()))).map_err(|e| eyre!(e));
+    let catalog = |get: &dyn Fn(&str) -> Option<String>| Catalog::load(&root.join(eyerac::catalog::path_from_settings(get).0)).map_err(|e| eyre!(e));
     let cursor_env = env_of(yaml, "gaze-cursor");
     let localizer_env = env_of(yaml, "localizer");
     let robot_env = env_of(yaml, "robot-sim");
@@ -59,10 +59,10 @@ pub(crate) fn chain_for(root: &Path, yaml: &serde_yaml::Value, s: &Scenario, fps
     };
     Ok(Chain {
         cursor: CursorConfig::from_settings(&cursor_env).map_err(|e| eyre!(e))?,
-        cursor_catalog: catalog(&cursor_env, "GAZE_CATALOG")?,
+        cursor_catalog: catalog(&cursor_env)?,
         matcher: MatcherService::from_settings(env_of(yaml, "matcher")).map_err(|e| eyre!(e))?,
         localizer: ServiceConfig::from_settings(&localizer_env).map_err(|e| eyre!(e))?,
-        localizer_catalog: catalog(&localizer_env, "EYERAC_CATALOG")?,
+        localizer_catalog: catalog(&localizer_env)?,
         arm,
         fps,
         robot_fps: fps,

@@ -268,10 +268,10 @@ pub(crate) fn dataflow_for(root: &Path, scenario: &Path, fps: f64, robot_task_s:
         let env = env.as_mapping_mut().ok_or_else(|| eyre!("{id}: env is not a mapping"))?;
         match id.as_str() {
             "gaze-cursor" => {
-                env.insert("GAZE_CATALOG".into(), catalog.clone().into());
+                env.insert(eyerac::catalog::SETTING.into(), catalog.clone().into());
             }
             "localizer" => {
-                env.insert("EYERAC_CATALOG".into(), catalog.clone().into());
+                env.insert(eyerac::catalog::SETTING.into(), catalog.clone().into());
             }
             "robot-sim" => {
                 env.insert("ROBOT_TASK_S".into(), robot_task_s.to_string().into());
