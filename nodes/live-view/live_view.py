@@ -175,7 +175,7 @@ class LiveView:
             return
         self.last["camera_info"] = key
         # The camera in the base frame's 3D view, where it is known.
-        pose = m["base_to_camera"]
+        pose = m["base_from_camera"]
         if pose:
             p, q = pose["position"], pose["orientation"]
             rr.log("base/camera", rr.Transform3D(translation=[p["x"], p["y"], p["z"]], quaternion=rr.Quaternion(xyzw=[q["x"], q["y"], q["z"], q["w"]])))

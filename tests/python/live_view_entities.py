@@ -48,7 +48,7 @@ view.on_input("robot_color", msg(image(64, 48, "robot")))
 depth = {"width": 4, "height": 2, "encoding": "mono16", "data": bytes(16), "depth_scale": 0.001, "frame": frame("robot", 1)}
 view.on_input("robot_depth", msg(depth))
 intr = {"width": 64, "height": 48, "fx": 50.0, "fy": 50.0, "ppx": 32.0, "ppy": 24.0, "model": "none", "coeffs": []}
-view.on_input("camera_info", msg({"camera_id": "robot", "color": intr, "depth": intr, "depth_to_color": None, "depth_scale": 0.001, "base_to_camera": None, "timestamp": 1.0}))
+view.on_input("camera_info", msg({"camera_id": "robot", "color": intr, "depth": intr, "color_from_depth": None, "depth_scale": 0.001, "base_from_camera": None, "timestamp": 1.0}))
 view.on_input("detections", msg({**dets, "boxes": [bbox("cup", 5.0), bbox("bottle", 30.0)], "class_ids": [1, 2], "frame": frame("robot", 1)}))
 match = {"selection_id": 4, "task": "drink", "role": "primary", "method": "comparative", "accepted": True, "object": bbox("cup", 5.0), "class_id": 1, "rejection": "", "good_matches": 20, "inliers": 12, "score": 12.0, "robot_frame": frame("robot", 1), "card": [6.0, 12.0, 14.0, 12.0, 14.0, 20.0, 6.0, 20.0]}
 view.on_input("match_result", msg(match))

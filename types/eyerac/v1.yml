@@ -50,9 +50,9 @@ types:
       - { name: camera_id, type: Utf8 }
       - { name: color, type: eyerac/v1/Intrinsics }
       - { name: depth, type: eyerac/v1/Intrinsics }
-      - { name: depth_to_color, type: std/math/v1/Transform }
+      - { name: color_from_depth, type: std/math/v1/Transform }
       - { name: depth_scale, type: Float32 }
-      - { name: base_to_camera, type: std/math/v1/Pose }
+      - { name: base_from_camera, type: std/math/v1/Pose }
       - { name: timestamp, type: Float64 }
   Detections:
     arrow: Struct

@@ -67,7 +67,7 @@ pub fn evaluate(templates: &[SceneSpec], lib: &ObjectLibrary, catalog: &Catalog,
         let el = rng.random_range(25.0f64..60.0).to_radians();
         let eye = target + nalgebra::Vector3::new(az.cos() * el.cos(), az.sin() * el.cos(), el.sin()) * dist;
         let roll = rng.random_range(-0.15..0.15);
-        let RobotView { geom, depth, camera_to_base, truth } = robot_view(&world, &model, eye, target, roll, view as u64, opts.seed ^ view as u64)?;
+        let RobotView { geom, depth, base_from_camera, truth } = robot_view(&world, &model, eye, target, roll, view as u64, opts.seed ^ view as u64)?;
         let (w, h) = (model.color.width, model.color.height);
         for o in &truth.objects {
             let Some(b) = o.bbox else { continue };
@@ -89,7 +89,7 @@ pub fn evaluate(templates: &[SceneSpec], lib: &ObjectLibrary, catalog: &Catalog,
                 q.map(|c| [c[0] as f32 + j(), c[1] as f32 + j()])
             });
             let t0 = Instant::now();
-            let r = localize(&geom, &depth, &bbox, card.as_ref(), &camera_to_base, cfg);
+            let r = localize(&geom, &depth, &bbox, card.as_ref(), &base_from_camera, cfg);
             let micros = t0.elapsed().as_micros();
             let truth_p = P3::from(o.position);
             let result = r.map(|l| (l.method, (l.target.translation.vector - truth_p.coords).norm(), (l.centroid - truth_p).norm())).map_err(|e| e.to_string());
@@ -104,7 +104,7 @@ pub struct RobotView {
     pub geom: RgbdGeometry,
     pub depth: DepthImage,
     /// The colour camera's pose in the base frame.
-    pub camera_to_base: eyerac::localizer::Iso,
+    pub base_from_camera: eyerac::localizer::Iso,
     pub truth: FrameTruth,
 }
 
@@ -113,13 +113,13 @@ pub struct RobotView {
 /// `model` places it, its noise seeded by `noise_seed`.
 pub fn robot_view(world: &World, model: &RgbdModel, eye: P3, target: P3, roll: f64, frame_index: u64, noise_seed: u64) -> Result<RobotView, String> {
     let color = Camera::new(model.color.clone(), look_at(eye, target) * nalgebra::UnitQuaternion::from_euler_angles(0.0, 0.0, roll));
-    let depth_cam = Camera::new(model.depth.clone(), color.pose * model.depth_to_color);
+    let depth_cam = Camera::new(model.depth.clone(), color.pose * model.color_from_depth);
     let ids = raycast(world, &color, false);
     let truth = frame_truth(world, &color, &ids, "robot", frame_index, 0.0);
     let raw = depth_image(&raycast(world, &depth_cam, false), model, noise_seed);
     let depth = DepthImage::from_units(model.depth.width, model.depth.height, &raw, model.depth_scale, FrameRef::default());
     let geom = RgbdGeometry::from_camera_info(&model.camera_info(None, 0.0))?;
-    Ok(RobotView { geom, depth, camera_to_base: color.pose, truth })
+    Ok(RobotView { geom, depth, base_from_camera: color.pose, truth })
 }
 
 /// Median and 95th percentile of the target errors of located cases.

@@ -26,7 +26,7 @@ fn truth_box(b: [u32; 4], label: &str) -> BoundingBox {
 fn robot_view(s: &Scenario, index: u64) -> (RgbdGeometry, DepthImage, Iso, eyerac_sim::scene::truth::FrameTruth) {
     let (_, depth, info) = s.robot_messages(index, index as f64 / 15.0, 0.0).unwrap();
     let geom = RgbdGeometry::from_camera_info(&info).unwrap();
-    let pose = iso_of_pose(info.base_to_camera.as_ref().unwrap()).unwrap();
+    let pose = iso_of_pose(info.base_from_camera.as_ref().unwrap()).unwrap();
     (geom, depth, pose, s.render_robot(index, 0.0).unwrap().truth)
 }
 
@@ -141,7 +141,7 @@ fn a_box_outside_the_depth_view_fails() {
     let b = truth_box(cup.bbox.unwrap(), "cup");
     // Turn the depth camera 60° away: the cup's part of the colour image
     // is no longer in its view (the data still is, so only the model says so).
-    geom.depth_to_color *= Iso::rotation(V3::new(0.0, 60f64.to_radians(), 0.0));
+    geom.color_from_depth *= Iso::rotation(V3::new(0.0, 60f64.to_radians(), 0.0));
     match localize(&geom, &depth, &b, None, &pose, &LocalizerConfig::default()) {
         Err(LocalizeError::OutsideDepthFov(share)) => assert!(share > 0.2),
         other => panic!("{other:?}"),
@@ -186,7 +186,7 @@ fn locate_first(world: &eyerac_sim::scene::world::World, eye: [f64; 3], at: [f64
     let v = eval::robot_view(world, &model, P3::from(eye), P3::from(at), 0.0, 0, 1).unwrap();
     let o = v.truth.objects.iter().find(|o| o.id == "o0").unwrap();
     let b = truth_box(o.bbox.expect("in view"), &o.class);
-    (localize(&v.geom, &v.depth, &b, None, &v.camera_to_base, cfg), P3::from(o.position))
+    (localize(&v.geom, &v.depth, &b, None, &v.base_from_camera, cfg), P3::from(o.position))
 }
 
 #[test]
@@ -448,7 +448,7 @@ mod service_tests {
         let he_text = format!("{},{},{},{},{},{}", he.translation[0], he.translation[1], he.translation[2], he.rpy_deg[0], he.rpy_deg[1], he.rpy_deg[2]);
         let mut r = rig(ServiceConfig { hand_eye: Some(parse_pose6(&he_text).unwrap()), ..Default::default() });
         r.frame(0);
-        let ee = pose_of_iso(&r.s.base_to_ee);
+        let ee = pose_of_iso(&r.s.base_from_ee);
         r.svc.on_arm_state(ArmState { frame_id: "base".into(), ee_pose: ee, moving: false, goal_id: String::new(), timestamp: 1000.03 });
         let out = r.svc.on_match_result(&r.result(5, "pick", "bottle-1", ObjectRole::Primary, 0), 1.0);
         let g = goal_of(&out);

@@ -16,8 +16,15 @@ fn camera_info_survives_the_json_round_trip_and_bad_files_are_refused() {
     let none = model.camera_info(None, 0.0);
     assert_eq!(camera_info_from_json(&camera_info_json(&none)).unwrap(), none);
     let mut broken = camera_info_json(&c);
-    broken["depth_to_color"]["translation"] = json!([1.0, 2.0]);
+    broken["color_from_depth"]["translation"] = json!([1.0, 2.0]);
     assert!(camera_info_from_json(&broken).unwrap_err().contains("translation"));
+    // A folder recorded before the transforms were named `a_from_b`.
+    let mut old = camera_info_json(&c);
+    let m = old.as_object_mut().unwrap();
+    let (e, p) = (m.remove("color_from_depth").unwrap(), m.remove("base_from_camera").unwrap());
+    m.insert("depth_to_color".into(), e);
+    m.insert("base_to_camera".into(), p);
+    assert_eq!(camera_info_from_json(&old).unwrap(), c);
     assert!(RobotRecording::open(Path::new("/nonexistent")).unwrap_err().contains("camera_info.json"));
 }
 

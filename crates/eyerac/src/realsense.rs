@@ -52,11 +52,11 @@ pub fn transform_of_extrinsics(rotation: [f32; 9], translation: [f32; 3]) -> Res
 }
 
 /// The camera model a live device reports; `depth_scale`: metres per depth unit.
-pub fn camera_info(camera_id: &str, color: &DeviceIntrinsics, depth: &DeviceIntrinsics, depth_to_color: Transform, depth_scale: f32, timestamp: f64) -> Result<CameraInfo, String> {
+pub fn camera_info(camera_id: &str, color: &DeviceIntrinsics, depth: &DeviceIntrinsics, color_from_depth: Transform, depth_scale: f32, timestamp: f64) -> Result<CameraInfo, String> {
     if !(depth_scale > 0.0 && depth_scale.is_finite()) {
         return Err(format!("depth scale {depth_scale} is not a scale"));
     }
-    Ok(CameraInfo { camera_id: camera_id.into(), color: color.to_schema(), depth: depth.to_schema(), depth_to_color, depth_scale, base_to_camera: None, timestamp })
+    Ok(CameraInfo { camera_id: camera_id.into(), color: color.to_schema(), depth: depth.to_schema(), color_from_depth, depth_scale, base_from_camera: None, timestamp })
 }
 
 /// The rows of a frame buffer (`stride` bytes apart, possibly padded) as a

@@ -25,9 +25,9 @@ pub fn camera_info_json(c: &CameraInfo) -> Value {
         "camera_id": c.camera_id,
         "color": k(&c.color),
         "depth": k(&c.depth),
-        "depth_to_color": {"translation": v(&c.depth_to_color.translation), "rotation_xyzw": q(&c.depth_to_color.rotation)},
+        "color_from_depth": {"translation": v(&c.color_from_depth.translation), "rotation_xyzw": q(&c.color_from_depth.rotation)},
         "depth_scale": c.depth_scale,
-        "base_to_camera": c.base_to_camera.as_ref().map(|p| json!({"position": v(&p.position), "orientation_xyzw": q(&p.orientation)})),
+        "base_from_camera": c.base_from_camera.as_ref().map(|p| json!({"position": v(&p.position), "orientation_xyzw": q(&p.orientation)})),
     })
 }
 
@@ -55,8 +55,11 @@ pub fn camera_info_from_json(j: &Value) -> Result<CameraInfo, String> {
     };
     let vec3 = |v: &[f64]| Vector3 { x: v[0], y: v[1], z: v[2] };
     let quat = |q: &[f64]| Quaternion { x: q[0], y: q[1], z: q[2], w: q[3] };
-    let e = &j["depth_to_color"];
-    let base_to_camera = match &j["base_to_camera"] {
+    // Folders recorded before the transforms were named `a_from_b` say
+    // `depth_to_color` and `base_to_camera` for the same transforms.
+    let field = |new: &str, old: &str| if j[new].is_null() { &j[old] } else { &j[new] };
+    let e = field("color_from_depth", "depth_to_color");
+    let base_from_camera = match field("base_from_camera", "base_to_camera") {
         Value::Null => None,
         p => Some(Pose { position: vec3(&nums(p, "position", 3)?), orientation: quat(&nums(p, "orientation_xyzw", 4)?) }),
     };
@@ -64,9 +67,9 @@ pub fn camera_info_from_json(j: &Value) -> Result<CameraInfo, String> {
         camera_id: j["camera_id"].as_str().unwrap_or("robot").into(),
         color: k(j, "color")?,
         depth: k(j, "depth")?,
-        depth_to_color: Transform { translation: vec3(&nums(e, "translation", 3)?), rotation: quat(&nums(e, "rotation_xyzw", 4)?) },
+        color_from_depth: Transform { translation: vec3(&nums(e, "translation", 3)?), rotation: quat(&nums(e, "rotation_xyzw", 4)?) },
         depth_scale: num(j, "depth_scale")? as f32,
-        base_to_camera,
+        base_from_camera,
         timestamp: 0.0,
     })
 }

@@ -21,7 +21,11 @@ fn main() -> eyre::Result<()> {
     }
     let catalog = Catalog::load(std::path::Path::new(&catalog_path)).map_err(|e| eyre!(e))?;
     let (mut node, mut events) = DoraNode::init_from_env()?;
-    eprintln!("localizer: catalog {catalog_path}, frame {:?}, camera pose from {}", cfg.frame_id, if cfg.hand_eye.is_some() { "arm_state × LOCALIZER_HAND_EYE" } else { "camera_info.base_to_camera" });
+    eprintln!(
+        "localizer: catalog {catalog_path}, frame {:?}, camera pose from {}",
+        cfg.frame_id,
+        if cfg.hand_eye.is_some() { "arm_state × LOCALIZER_HAND_EYE" } else { "camera_info.base_from_camera" }
+    );
     let mut svc = LocalizerService::new(cfg, catalog);
     let mut counters = Counters::new("localizer");
     while let Some((id, array)) = next_input(&mut events, &mut counters) {

@@ -56,7 +56,7 @@ pub struct Camera {
     pipe: realsense_rust::pipeline::ActivePipeline,
     color_k: DeviceIntrinsics,
     depth_k: DeviceIntrinsics,
-    depth_to_color: eyerac::schema::Transform,
+    color_from_depth: eyerac::schema::Transform,
 }
 
 pub fn open(args: &LiveArgs) -> eyre::Result<Camera> {
@@ -85,9 +85,9 @@ pub fn open(args: &LiveArgs) -> eyre::Result<Camera> {
     let color_k = intrinsics(&cp.intrinsics().map_err(|e| eyre!("colour intrinsics: {e}"))?).wrap_err("colour stream")?;
     let depth_k = intrinsics(&dp.intrinsics().map_err(|e| eyre!("depth intrinsics: {e}"))?).wrap_err("depth stream")?;
     let ex = dp.extrinsics(cp).map_err(|e| eyre!("depth→colour extrinsics: {e}"))?;
-    let depth_to_color = transform_of_extrinsics(ex.rotation(), ex.translation()).map_err(|e| eyre!(e))?;
+    let color_from_depth = transform_of_extrinsics(ex.rotation(), ex.translation()).map_err(|e| eyre!(e))?;
     eprintln!("realsense-source: live colour {}x{} ({}), depth {}x{} ({}), {} Hz", color_k.width, color_k.height, color_k.model, depth_k.width, depth_k.height, depth_k.model, args.fps);
-    Ok(Camera { pipe, color_k, depth_k, depth_to_color })
+    Ok(Camera { pipe, color_k, depth_k, color_from_depth })
 }
 
 /// Streams until the dataflow stops, from `first` (the device opened
@@ -142,7 +142,7 @@ pub fn run(args: &LiveArgs, first: Option<Camera>, node: &mut DoraNode, events: 
             }
             LinkStep::Wait => {}
         }
-        let Some(Camera { pipe, color_k, depth_k, depth_to_color }) = camera.as_mut() else { continue };
+        let Some(Camera { pipe, color_k, depth_k, color_from_depth }) = camera.as_mut() else { continue };
         let frames = match pipe.wait(Some(Duration::from_millis(500))) {
             Ok(f) => f,
             Err(e) => {
@@ -184,7 +184,7 @@ pub fn run(args: &LiveArgs, first: Option<Camera>, node: &mut DoraNode, events: 
                 continue;
             }
         };
-        let info = camera_info(&args.camera_id, color_k, depth_k, depth_to_color.clone(), scale, t).map_err(|e| eyre!(e))?;
+        let info = camera_info(&args.camera_id, color_k, depth_k, color_from_depth.clone(), scale, t).map_err(|e| eyre!(e))?;
         send(node, counters, "color", &image)?;
         send(node, counters, "depth", &depth_image)?;
         send(node, counters, "camera_info", &info)?;

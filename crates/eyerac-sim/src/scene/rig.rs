@@ -22,7 +22,7 @@ pub struct RgbdModel {
     pub color: Intrinsics,
     pub depth: Intrinsics,
     /// Depth camera frame → colour camera frame.
-    pub depth_to_color: Iso,
+    pub color_from_depth: Iso,
     /// Metres per depth unit.
     pub depth_scale: f32,
     /// Stereo baseline (m) and subpixel disparity noise (px), for σ(z) = z²·σd/(f·B).
@@ -47,9 +47,9 @@ impl RgbdModel {
             camera_id: "robot".into(),
             color: self.color.clone(),
             depth: self.depth.clone(),
-            depth_to_color: to_schema_transform(&self.depth_to_color),
+            color_from_depth: to_schema_transform(&self.color_from_depth),
             depth_scale: self.depth_scale,
-            base_to_camera: color_pose.map(to_schema_pose),
+            base_from_camera: color_pose.map(to_schema_pose),
             timestamp,
         }
     }
@@ -68,7 +68,7 @@ pub fn d455(name: &str) -> Result<RgbdModel, String> {
         name: name.into(),
         color,
         depth,
-        depth_to_color: pose_from([-0.0591, 0.0002, 0.0004], [0.08, -0.12, 0.05]),
+        color_from_depth: pose_from([-0.0591, 0.0002, 0.0004], [0.08, -0.12, 0.05]),
         depth_scale: 0.001,
         baseline_m: 0.095,
         subpixel_px: 0.08,

@@ -39,8 +39,8 @@ pub struct Scenario {
     pub robot_world: World,
     pub head: Intrinsics,
     pub rgbd: RgbdModel,
-    pub base_to_ee: Iso,
-    pub ee_to_camera: Iso,
+    pub base_from_ee: Iso,
+    pub ee_from_camera: Iso,
     robot_raster: Raster,
     robot_depth_raster: Raster,
     /// Head-camera frames are ray-cast at this share of the resolution and
@@ -78,16 +78,16 @@ impl Scenario {
         }
         let head = rig::head_camera(&spec.user.camera)?;
         let rgbd = rig::d455(&spec.robot.camera)?;
-        let (base_to_ee, ee_to_camera) = arm_poses(&spec);
-        let color_cam = Camera::new(rgbd.color.clone(), base_to_ee * ee_to_camera);
-        let depth_cam = Camera::new(rgbd.depth.clone(), color_cam.pose * rgbd.depth_to_color);
+        let (base_from_ee, ee_from_camera) = arm_poses(&spec);
+        let color_cam = Camera::new(rgbd.color.clone(), base_from_ee * ee_from_camera);
+        let depth_cam = Camera::new(rgbd.depth.clone(), color_cam.pose * rgbd.color_from_depth);
         // The robot's scene is still while it looks: cast once, develop each frame.
         let robot_raster = raycast(&robot_world, &color_cam, true);
         let robot_depth_raster = raycast(&robot_world, &depth_cam, false);
         let robot_truth = frame_truth(&robot_world, &color_cam, &robot_raster, "robot", 0, 0.0);
         let mut r = ChaCha8Rng::seed_from_u64(spec.seed ^ 0x4EAD);
         let sway_phase = [r.random_range(0.0..std::f64::consts::TAU), r.random_range(0.0..std::f64::consts::TAU)];
-        Ok(Self { spec, catalog, library, user_world, robot_world, head, rgbd, base_to_ee, ee_to_camera, robot_raster, robot_depth_raster, render_scale: 1.0, sway_phase, robot_truth })
+        Ok(Self { spec, catalog, library, user_world, robot_world, head, rgbd, base_from_ee, ee_from_camera, robot_raster, robot_depth_raster, render_scale: 1.0, sway_phase, robot_truth })
     }
 
     pub fn seed(&self) -> u64 {
@@ -96,12 +96,12 @@ impl Scenario {
 
     /// Robot colour camera (pose: colour camera → robot base).
     pub fn robot_color_camera(&self) -> Camera {
-        Camera::new(self.rgbd.color.clone(), self.base_to_ee * self.ee_to_camera)
+        Camera::new(self.rgbd.color.clone(), self.base_from_ee * self.ee_from_camera)
     }
 
     pub fn robot_depth_camera(&self) -> Camera {
         let c = self.robot_color_camera();
-        Camera::new(self.rgbd.depth.clone(), c.pose * self.rgbd.depth_to_color)
+        Camera::new(self.rgbd.depth.clone(), c.pose * self.rgbd.color_from_depth)
     }
 
     /// What the RealSense node reports: intrinsics, extrinsics, depth scale
@@ -323,12 +323,12 @@ impl crate::capture::WorldFeed for UserView {
 /// (end effector → colour camera) of a scenario, without building its scenes.
 pub fn arm_poses(spec: &ScenarioSpec) -> (Iso, Iso) {
     let he = &spec.robot.hand_eye;
-    let ee_to_camera = pose_from(he.translation, he.rpy_deg);
-    let base_to_ee = match &spec.robot.arm {
+    let ee_from_camera = pose_from(he.translation, he.rpy_deg);
+    let base_from_ee = match &spec.robot.arm {
         ArmSpec::BaseToEe(p) => pose_from(p.translation, p.rpy_deg),
-        ArmSpec::CameraLookAt { eye, target } => look_at(P3::from(*eye), P3::from(*target)) * ee_to_camera.inverse(),
+        ArmSpec::CameraLookAt { eye, target } => look_at(P3::from(*eye), P3::from(*target)) * ee_from_camera.inverse(),
     };
-    (base_to_ee, ee_to_camera)
+    (base_from_ee, ee_from_camera)
 }
 
 /// A look target's world point: `pictogram:<id>` (card centre),

@@ -49,7 +49,7 @@ pub struct RgbdGeometry {
     pub color: Lens,
     pub depth: Lens,
     /// Depth camera frame → colour camera frame.
-    pub depth_to_color: Iso,
+    pub color_from_depth: Iso,
     pub depth_scale: f64,
 }
 
@@ -90,7 +90,7 @@ impl RgbdGeometry {
         Ok(Self {
             color: Lens::new(&c.color).map_err(|e| format!("camera_info colour: {e}"))?,
             depth: Lens::new(&c.depth).map_err(|e| format!("camera_info depth: {e}"))?,
-            depth_to_color: iso_of_transform(&c.depth_to_color).map_err(|e| format!("camera_info depth_to_color: {e}"))?,
+            color_from_depth: iso_of_transform(&c.color_from_depth).map_err(|e| format!("camera_info color_from_depth: {e}"))?,
             depth_scale: scale,
         })
     }
@@ -382,11 +382,11 @@ impl Quad {
 }
 
 /// Locates the object in `bbox` (colour pixels) using `depth`;
-/// `camera_to_base` is the colour camera's pose in the base frame. `card`:
+/// `base_from_camera` is the colour camera's pose in the base frame. `card`:
 /// where the object's pictogram card is in the colour image (the matcher's
 /// homography), if known — a card stands in front of its object and, on a
 /// flat one (a plate, a spoon), would count as most of its height.
-pub fn localize(geom: &RgbdGeometry, depth: &DepthImage, bbox: &BoundingBox, card: Option<&[[f32; 2]; 4]>, camera_to_base: &Iso, cfg: &LocalizerConfig) -> Result<Localization, LocalizeError> {
+pub fn localize(geom: &RgbdGeometry, depth: &DepthImage, bbox: &BoundingBox, card: Option<&[[f32; 2]; 4]>, base_from_camera: &Iso, cfg: &LocalizerConfig) -> Result<Localization, LocalizeError> {
     let ck = &geom.color.intrinsics;
     let dk = &geom.depth.intrinsics;
     if depth.width != dk.width || depth.height != dk.height {
@@ -421,7 +421,7 @@ pub fn localize(geom: &RgbdGeometry, depth: &DepthImage, bbox: &BoundingBox, car
             if z < cfg.min_depth_m || z > cfg.max_depth_m {
                 continue;
             }
-            let p = geom.depth_to_color * P3::from(geom.depth.deproject(col as f64 + 0.5, row as f64 + 0.5, z));
+            let p = geom.color_from_depth * P3::from(geom.depth.deproject(col as f64 + 0.5, row as f64 + 0.5, z));
             let Some(px) = geom.color.project(&p.coords) else { continue };
             if !outer.contains(px) {
                 continue;
@@ -466,7 +466,7 @@ pub fn localize(geom: &RgbdGeometry, depth: &DepthImage, bbox: &BoundingBox, car
     // near a table's far edge the wall below it can hold more of the ring
     // than the table does. Shares are of the whole ring: a few stray points
     // left after the table are not a wall.
-    let up = camera_to_base.inverse_transform_vector(&V3::z());
+    let up = base_from_camera.inverse_transform_vector(&V3::z());
     let min_up = cfg.max_support_tilt_deg.to_radians().cos();
     let count = |share: f64| (share * ring.len() as f64).ceil() as usize;
     let mut planes: Vec<(Plane, f64)> = Vec::new();
@@ -497,17 +497,17 @@ pub fn localize(geom: &RgbdGeometry, depth: &DepthImage, bbox: &BoundingBox, car
         return Err(LocalizeError::TooFewPoints { found: object.len(), needed: cfg.min_points });
     }
 
-    let points: Vec<P3> = object.iter().map(|s| camera_to_base * P3::from(s.p)).collect();
+    let points: Vec<P3> = object.iter().map(|s| base_from_camera * P3::from(s.p)).collect();
     let centroid = P3::from(points.iter().map(|p| p.coords).sum::<V3>() / points.len() as f64);
     let axis = |i: usize| -> f64 {
         let v: Vec<f64> = points.iter().map(|p| p[i]).collect();
         percentile(&v, 0.98) - percentile(&v, 0.02)
     };
     let extent = V3::new(axis(0), axis(1), axis(2));
-    let base_planes: Vec<Plane> = planes.iter().map(|(p, _)| p.transformed(camera_to_base)).collect();
+    let base_planes: Vec<Plane> = planes.iter().map(|(p, _)| p.transformed(base_from_camera)).collect();
     let upright = base_planes.iter().copied().find(|s| s.normal.z >= min_up);
     let support = upright.or(base_planes.first().copied());
-    let camera_origin = P3::from(camera_to_base.translation.vector);
+    let camera_origin = P3::from(base_from_camera.translation.vector);
     let (target, method) = match upright {
         Some(s) => {
             let heights: Vec<f64> = points.iter().map(|p| s.distance(&p.coords)).collect();
@@ -515,12 +515,12 @@ pub fn localize(geom: &RgbdGeometry, depth: &DepthImage, bbox: &BoundingBox, car
             // From its box only when the box holds all of it: one cut by the
             // image edge says nothing about the extreme beyond.
             let whole = full.x0 > 1.0 && full.y0 > 1.0 && full.x1 < cw - 1.0 && full.y1 < ch - 1.0;
-            match (whole && top < cfg.flat_max_height_m).then(|| flat_centre(geom, &full, camera_to_base, &s, top)).flatten() {
+            match (whole && top < cfg.flat_max_height_m).then(|| flat_centre(geom, &full, base_from_camera, &s, top)).flatten() {
                 Some(t) => (t, CentreMethod::Flat),
                 None => {
                     // Its height is its top over the support: measured only
                     // if its surface reaches the box's upper side.
-                    if let Some(gap) = top_gap(geom, &object, &in_box, &card_px, density, &inner, &full, &camera_to_base.inverse_transform_vector(&s.normal)).filter(|g| *g > cfg.max_top_gap) {
+                    if let Some(gap) = top_gap(geom, &object, &in_box, &card_px, density, &inner, &full, &base_from_camera.inverse_transform_vector(&s.normal)).filter(|g| *g > cfg.max_top_gap) {
                         return Err(LocalizeError::TopNotMeasured(gap));
                     }
                     upright_centre(&points, &heights, top, &centroid, &s, &camera_origin)
@@ -581,7 +581,7 @@ fn top_gap(geom: &RgbdGeometry, object: &[Sample], in_box: &[Sample], card_px: &
 /// Share of `r` (colour pixels) whose ray at depth `z` falls inside the depth image.
 fn fov_share(geom: &RgbdGeometry, r: &Rect, z: f64) -> f64 {
     const N: usize = 12;
-    let to_depth = geom.depth_to_color.inverse();
+    let to_depth = geom.color_from_depth.inverse();
     let mut inside = 0;
     for i in 0..N {
         for j in 0..N {
@@ -789,11 +789,11 @@ fn upright_centre(points: &[P3], heights: &[f64], top: f64, centroid: &P3, suppo
 /// its top and its sides half-way up; the centre is midway between each
 /// pair — not the box centre's ray, which perspective pulls towards the
 /// camera.
-fn flat_centre(geom: &RgbdGeometry, b: &Rect, camera_to_base: &Iso, support: &Plane, height: f64) -> Option<Iso> {
-    let origin = camera_to_base.translation.vector;
+fn flat_centre(geom: &RgbdGeometry, b: &Rect, base_from_camera: &Iso, support: &Plane, height: f64) -> Option<Iso> {
+    let origin = base_from_camera.translation.vector;
     let n = support.normal;
     let hit = |u: f64, v: f64, up: f64| -> Option<V3> {
-        let dir = camera_to_base.rotation * geom.color.deproject(u, v, 1.0);
+        let dir = base_from_camera.rotation * geom.color.deproject(u, v, 1.0);
         let denom = n.dot(&dir);
         let t = -(n.dot(&origin) + support.d - up) / denom;
         (denom.abs() > 1e-6 && t > 0.0).then(|| origin + dir * t)
@@ -872,4 +872,36 @@ pub fn percentile(v: &[f64], q: f64) -> f64 {
 
 fn median(v: Vec<f64>) -> Option<f64> {
     (!v.is_empty()).then(|| percentile(&v, 0.5))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::schema::Transform;
+
+    /// The camera model's transforms on known points: `a_from_b` maps b's
+    /// coordinates into a.
+    #[test]
+    fn the_camera_infos_transforms_map_known_points_the_way_their_names_say() {
+        let k = Intrinsics { width: 640, height: 480, fx: 386.0, fy: 386.0, ppx: 320.0, ppy: 240.0, model: "none".into(), coeffs: vec![0.0; 5] };
+        // The depth camera 59 mm to the colour camera's left (−x), turned 90° about z.
+        let quarter = std::f64::consts::FRAC_1_SQRT_2;
+        let info = CameraInfo {
+            color: k.clone(),
+            depth: k,
+            color_from_depth: Transform { translation: Vector3 { x: -0.059, y: 0.0, z: 0.0 }, rotation: Quaternion { x: 0.0, y: 0.0, z: quarter, w: quarter } },
+            depth_scale: 0.001,
+            base_from_camera: Some(Pose { position: Vector3 { x: 0.1, y: 0.2, z: 0.5 }, orientation: Quaternion { x: 0.0, y: 0.0, z: 0.0, w: 1.0 } }),
+            ..Default::default()
+        };
+        let geom = RgbdGeometry::from_camera_info(&info).unwrap();
+        // The depth camera's origin is where it sits in the colour frame;
+        // its x axis is the colour frame's y (turned 90°).
+        assert!((geom.color_from_depth * P3::origin() - P3::new(-0.059, 0.0, 0.0)).norm() < 1e-12);
+        assert!((geom.color_from_depth * P3::new(1.0, 0.0, 0.0) - P3::new(-0.059, 1.0, 0.0)).norm() < 1e-12);
+        // The colour camera's origin in the base frame is its position there.
+        let base_from_camera = iso_of_pose(info.base_from_camera.as_ref().unwrap()).unwrap();
+        assert!((base_from_camera * P3::new(0.0, 0.0, 1.0) - P3::new(0.1, 0.2, 1.5)).norm() < 1e-12);
+        assert_eq!(pose_of_iso(&base_from_camera), *info.base_from_camera.as_ref().unwrap());
+    }
 }

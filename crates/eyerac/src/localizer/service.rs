@@ -22,7 +22,7 @@ pub struct ServiceConfig {
     pub max_depth_skew_s: f64,
     /// End effector → colour camera. When set, the camera pose comes from
     /// the `arm_state` closest in time; else from the camera's own
-    /// `base_to_camera` (the simulator's camera reports it).
+    /// `base_from_camera` (the simulator's camera reports it).
     pub hand_eye: Option<Iso>,
     pub arm_buffer: usize,
     pub max_arm_skew_s: f64,
@@ -231,8 +231,8 @@ impl LocalizerService {
                 }
                 Ok(iso_of_pose(&a.ee_pose)? * he)
             }
-            (None, Some((info, _))) => match &info.base_to_camera {
-                Some(p) => iso_of_pose(p).map_err(|e| format!("camera_info base_to_camera: {e}")),
+            (None, Some((info, _))) => match &info.base_from_camera {
+                Some(p) => iso_of_pose(p).map_err(|e| format!("camera_info base_from_camera: {e}")),
                 None => Err("no camera pose: the camera reports none and LOCALIZER_HAND_EYE is not set".into()),
             },
             (None, None) => Err("no camera_info received".into()),

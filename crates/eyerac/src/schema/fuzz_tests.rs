@@ -38,7 +38,7 @@ fn samples() -> Vec<(&'static str, ArrayRef)> {
     vec![
         ("Image", image(16, 12).to_arrow()),
         ("DepthImage", DepthImage::from_units(4, 4, &[500u16; 16], 0.001, frame("robot", 2)).to_arrow()),
-        ("CameraInfo", CameraInfo { camera_id: "robot".into(), color: intr.clone(), depth: intr, depth_scale: 0.001, base_to_camera: Some(pose), timestamp: 2.0, ..Default::default() }.to_arrow()),
+        ("CameraInfo", CameraInfo { camera_id: "robot".into(), color: intr.clone(), depth: intr, depth_scale: 0.001, base_from_camera: Some(pose), timestamp: 2.0, ..Default::default() }.to_arrow()),
         ("Detections", Detections { boxes: vec![bbox()], class_ids: vec![0], frame: frame("world", 3), image_width: 16, image_height: 12, model: "m".into() }.to_arrow()),
         (
             "Fixation",

@@ -263,10 +263,10 @@ pub struct CameraInfo {
     pub color: Intrinsics,
     pub depth: Intrinsics,
     /// Maps points from the depth camera frame to the colour camera frame.
-    pub depth_to_color: Transform,
+    pub color_from_depth: Transform,
     pub depth_scale: f32,
     /// Colour camera pose in the robot base frame (eye-in-hand chain), if known.
-    pub base_to_camera: Option<Pose>,
+    pub base_from_camera: Option<Pose>,
     pub timestamp: f64,
 }
 impl Nested for CameraInfo {
@@ -275,9 +275,9 @@ impl Nested for CameraInfo {
             .str("camera_id", &self.camera_id)
             .child("color", &self.color)
             .child("depth", &self.depth)
-            .child("depth_to_color", &self.depth_to_color)
+            .child("color_from_depth", &self.color_from_depth)
             .f32("depth_scale", self.depth_scale)
-            .opt_child("base_to_camera", self.base_to_camera.as_ref())
+            .opt_child("base_from_camera", self.base_from_camera.as_ref())
             .f64("timestamp", self.timestamp)
     }
     fn from_reader(r: &Reader<'_>) -> Result<Self, SchemaError> {
@@ -285,9 +285,9 @@ impl Nested for CameraInfo {
             camera_id: r.str("camera_id")?,
             color: r.child("color")?,
             depth: r.child("depth")?,
-            depth_to_color: r.child("depth_to_color")?,
+            color_from_depth: r.child("color_from_depth")?,
             depth_scale: r.f32("depth_scale")?,
-            base_to_camera: r.opt_child("base_to_camera")?,
+            base_from_camera: r.opt_child("base_from_camera")?,
             timestamp: r.f64("timestamp")?,
         })
     }

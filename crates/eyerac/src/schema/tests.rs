@@ -31,14 +31,14 @@ fn every_message_round_trips() {
     round_trip(&DepthImage { width: 2, height: 2, encoding: "mono16".into(), data: Buffer::from_vec(vec![1u8, 0, 2, 0, 0, 0, 255, 255]), depth_scale: 0.001, frame: frame("robot", 9) });
     let intr = Intrinsics { width: 640, height: 480, fx: 380.0, fy: 381.0, ppx: 320.5, ppy: 240.5, model: "brown_conrady".into(), coeffs: vec![0.1, -0.2, 0.0, 0.001, 0.0] };
     let pose = Pose { position: Vector3 { x: 0.1, y: 0.2, z: 0.3 }, orientation: Quaternion { x: 0.0, y: 0.0, z: std::f64::consts::FRAC_1_SQRT_2, w: std::f64::consts::FRAC_1_SQRT_2 } };
-    for base_to_camera in [None, Some(pose)] {
+    for base_from_camera in [None, Some(pose)] {
         round_trip(&CameraInfo {
             camera_id: "robot".into(),
             color: intr.clone(),
             depth: Intrinsics { model: "none".into(), coeffs: vec![], ..intr.clone() },
-            depth_to_color: Transform { translation: Vector3 { x: -0.059, y: 0.0, z: 0.0 }, ..Default::default() },
+            color_from_depth: Transform { translation: Vector3 { x: -0.059, y: 0.0, z: 0.0 }, ..Default::default() },
             depth_scale: 0.001,
-            base_to_camera,
+            base_from_camera,
             timestamp: 3.0,
         });
     }
