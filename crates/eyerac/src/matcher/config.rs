@@ -1,0 +1,131 @@
+//! The matcher's settings (`MATCH_*`, read by `service::MatcherService::from_settings`).
+
+use super::features::{Detector, MatcherKind};
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Verification {
+    /// The paper: ratio-test matches count.
+    None,
+    /// RANSAC homography inliers count (one plane: the card, a box face).
+    Homography,
+    /// RANSAC fundamental-matrix inliers count: any rigid scene, card and
+    /// object together (needs 8 matches).
+    Fundamental,
+}
+
+#[derive(Debug, Clone, PartialEq)]
+pub struct MatcherConfig {
+    pub detector: Detector,
+    pub matcher: MatcherKind,
+    /// Lowe's ratio (the paper: 0.75).
+    pub ratio: f32,
+    /// Ratio-test matches a box needs (the paper: 5).
+    pub min_matches: usize,
+    pub verification: Verification,
+    /// RANSAC inliers a box needs when verifying (without a surround check).
+    pub min_inliers: usize,
+    pub ransac_px: f64,
+    /// Leave the pictogram's own pixels out of the cutout's features.
+    pub mask_pictogram: bool,
+    /// Verified matches that must lie off the pictogram, on the object
+    /// itself (0: no such rule). The same card exists elsewhere; its
+    /// object does not.
+    pub min_object_inliers: usize,
+    /// Surround check (0: off): the Bhattacharyya distance (0 same … 1
+    /// disjoint) allowed between the colours around the card in the cutout
+    /// and around where the homography puts the card in the robot image.
+    /// The same card sits on other objects (SU3.1); their surface and what
+    /// stands behind them do not look alike.
+    pub surround_max_distance: f64,
+    /// The surround: a ring this many card sizes wide around the card.
+    pub surround_ring: f32,
+    /// RANSAC inliers a box needs when its surround is checked (the check
+    /// is evidence of its own); `min_inliers` otherwise.
+    pub surround_min_inliers: usize,
+    /// With the surround check: the normalized cross-correlation (at 8×8)
+    /// the inside of the card must reach against the robot's pixels where
+    /// the card is placed (0: no such check). Every card has the same frame:
+    /// matches on another card's frame place the card off its pictogram, or
+    /// on a pictogram of another shape. It does not tell apart pictograms
+    /// of similar shape (drink, eat, scratch against place: 0.7).
+    pub icon_min_correlation: f64,
+    /// Cards found by their frame (card::find_cards; 0: not used): the
+    /// normalized cross-correlation (8×8) a robot card's pictogram must reach
+    /// against the cutout's to be the same pictogram. Placed exactly by its
+    /// frame, the same pictogram correlates at 0.94–0.99 on the SU cases,
+    /// another at most 0.80.
+    pub card_min_face: f64,
+    /// The largest surround distance of the card chosen by its frame.
+    pub card_max_surround: f64,
+    /// How much farther the next card with the same pictogram (on another
+    /// allowed box) must be in surround distance: the same card on two
+    /// objects of one table differs only in its surround.
+    pub card_margin: f64,
+    /// A twin (another box of the chosen card's class, no card the robot
+    /// can see) is the one looked at as far as the robot can tell, unless
+    /// it looks clearly unlike the user's object: its chromaticity that
+    /// much farther from the cutout's surround than the chosen box's
+    /// (Bhattacharyya distances, each whole box against the cutout's
+    /// ring). 0: no twin is ever ruled out by its look.
+    pub twin_min_margin: f64,
+    pub in_the_wild: bool,
+    /// In-the-wild: matches against the whole image needed to try at all,
+    /// and the share of them the chosen box must hold.
+    pub wild_min_matches: usize,
+    pub wild_min_share: f64,
+    /// Robot boxes smaller than this (either side, px) are not matched.
+    pub min_box_px: f32,
+    /// Robot crops whose shorter side is below this are scaled up to it
+    /// before detection: an object 40 px wide in a 640×480 frame gives AKAZE
+    /// too few keypoints at its native scale.
+    pub upscale_to_px: f32,
+    /// The cutout is described at most this short side (px; 0: as it
+    /// comes): scaled down first, its keypoints put back in its own pixels.
+    /// The user's cutout shows the object 3–8 times larger than the
+    /// robot's crop does, so its finest detail has nothing to match, and
+    /// its AKAZE was the largest stage of a selection.
+    pub cutout_short_px: f32,
+    pub seed: u64,
+}
+
+impl Default for MatcherConfig {
+    fn default() -> Self {
+        Self {
+            detector: Detector::Akaze,
+            matcher: MatcherKind::Flann,
+            ratio: 0.75,
+            min_matches: 5,
+            verification: Verification::Homography,
+            // Measured with `eyerac-match su` / `calibrate` (docs/matcher.md):
+            // the card verified by ≥ 6 homography inliers and its surround
+            // checked sends in SU1 with no false send in SU3; masking the
+            // card instead sent nothing at all on the simulator's objects.
+            // Without a card to check around (a secondary object), 6
+            // inliers let a box through in the graffiti: 8 there.
+            min_inliers: 8,
+            ransac_px: 6.0,
+            mask_pictogram: false,
+            // `eyerac-eval in-process`, 30 looks each (docs/matcher.md): in
+            // SU1 a look at the fork's card went to the bottle's card (1 of
+            // 14 sends wrong); with the same card on both (same-pictogram),
+            // 2 of 10. With two inliers on the object itself and the card's
+            // inside compared (below): 10 and 8 sends, none wrong.
+            min_object_inliers: 2,
+            surround_max_distance: 0.5,
+            surround_min_inliers: 6,
+            surround_ring: 0.6,
+            icon_min_correlation: 0.3,
+            card_min_face: 0.9,
+            card_max_surround: 0.4,
+            card_margin: 0.1,
+            twin_min_margin: 0.0,
+            in_the_wild: true,
+            wild_min_matches: 12,
+            wild_min_share: 0.5,
+            min_box_px: 12.0,
+            upscale_to_px: 160.0,
+            cutout_short_px: 0.0,
+            seed: 7,
+        }
+    }
+}

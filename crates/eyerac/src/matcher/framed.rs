@@ -1,0 +1,176 @@
+//! Cards found by their frame in the robot's view: which boxes carry a card
+//! showing the cutout's pictogram, the one whose surround is the cutout's,
+//! and the rivals (another card alike, a twin whose card the robot cannot
+//! see) that stop it deciding.
+
+use opencv::core::Rect;
+
+use super::surround::*;
+use super::*;
+
+/// A card found by its frame on a robot box, turned as its pictogram
+/// correlates best with the cutout's: the evidence that box carries the
+/// card the user looked at.
+#[derive(Debug, Clone)]
+pub(super) struct FramedCard {
+    object: usize,
+    /// Corners in the robot image, turned to match the cutout's card.
+    quad: card::Quad,
+    face: f64,
+    surround: Result<f64, String>,
+}
+
+/// Tiles the whole robot image is searched in for rival cards (px) and
+/// their stride: a card up to half a tile across lies whole in one tile.
+pub(super) const RIVAL_TILE: i32 = 192;
+pub(super) const RIVAL_TILE_STRIDE: i32 = 96;
+
+pub(super) fn centre_of(q: &card::Quad) -> (f32, f32) {
+    (q.iter().map(|p| p.0).sum::<f32>() / 4.0, q.iter().map(|p| p.1).sum::<f32>() / 4.0)
+}
+
+pub(super) fn side_of(q: &card::Quad) -> f32 {
+    let (x0, y0, x1, y1) = card::bounds(q);
+    (x1 - x0).max(y1 - y0)
+}
+
+/// The card's best turn against the cutout's card: (face correlation,
+/// turned quad, cutout → robot homography).
+pub(super) fn best_turn(cutout: &Cutout, robot: &RobotView, cq: &card::Quad, q: &card::Quad) -> Result<Option<(f64, card::Quad, [f64; 9])>, String> {
+    let mut best: Option<(f64, card::Quad, [f64; 9])> = None;
+    for turn in 0..4 {
+        let rq = card::turned(q, turn);
+        let Some(h) = card::perspective(cq, &rq) else { continue };
+        if let Ok(face) = icon_correlation(cutout, &robot.gray, &h)?
+            && best.as_ref().is_none_or(|b| face > b.0)
+        {
+            best = Some((face, rq, h));
+        }
+    }
+    Ok(best)
+}
+
+/// The nearest surround distance among the cards alike (same pictogram)
+/// anywhere in the image other than `chosen`, whatever box they are on or
+/// none: the object the user meant may be one the detector missed, or one
+/// whose card lies outside the box searched. A rival whose surround cannot
+/// be measured counts as alike (0).
+pub(super) fn nearest_rival(cfg: &MatcherConfig, cutout: &Cutout, robot: &RobotView, chosen: &card::Quad) -> Result<Option<((f32, f32), f64)>, String> {
+    let (Some(cq), Some(bgr)) = (cutout.card_quad, robot.colour) else { return Ok(None) };
+    let (cx, cy) = centre_of(chosen);
+    let side = side_of(chosen);
+    let mut nearest: Option<((f32, f32), f64)> = None;
+    for q in robot.all_cards()?.iter() {
+        let (qx, qy) = centre_of(q);
+        if (qx - cx).hypot(qy - cy) < 0.5 * side.max(side_of(q)) {
+            continue; // the chosen card itself
+        }
+        let Some((face, _, h)) = best_turn(cutout, robot, &cq, q)? else { continue };
+        if face < cfg.card_min_face {
+            continue;
+        }
+        let d = surround_distance(cfg, cutout, bgr, &h)?.unwrap_or(0.0);
+        if nearest.is_none_or(|n| d < n.1) {
+            nearest = Some(((qx, qy), d));
+        }
+    }
+    Ok(nearest)
+}
+
+/// How far around a box its card is sought, in box sizes: a card stuck at
+/// an object's foot (the fork's) reaches out of the object's box.
+pub(super) const CARD_SEARCH_GROWTH: f32 = 0.35;
+
+pub(super) fn grown(b: &BoundingBox, g: f32) -> Rect {
+    let g = g * b.width.max(b.height);
+    Rect::new((b.x - g).floor() as i32, (b.y - g).floor() as i32, (b.width + 2.0 * g).ceil() as i32, (b.height + 2.0 * g).ceil() as i32)
+}
+
+/// Overlap of a quad's bounds with a box, px².
+pub(super) fn overlap(q: &card::Quad, b: &BoundingBox) -> f32 {
+    let (x0, y0, x1, y1) = card::bounds(q);
+    let w = (x1.min(b.x + b.width) - x0.max(b.x)).max(0.0);
+    let h = (y1.min(b.y + b.height) - y0.max(b.y)).max(0.0);
+    w * h
+}
+
+/// The framed cards of boxes `of`: each card found near a box and
+/// belonging to it (of all boxes, it overlaps this one most), at its best
+/// turn, with its surround distance.
+pub(super) fn framed_cards(cfg: &MatcherConfig, cutout: &Cutout, robot: &RobotView, dets: &Detections, of: &[usize]) -> Result<Vec<FramedCard>, String> {
+    let (Some(cq), Some(bgr)) = (cutout.card_quad, robot.colour) else { return Ok(Vec::new()) };
+    let mut out = Vec::new();
+    for &i in of {
+        if let Some(cards) = robot.framed.borrow().get(&i) {
+            out.extend(cards.iter().cloned());
+            continue;
+        }
+        let mut cards = Vec::new();
+        for q in card::find_cards(&robot.gray, grown(&dets.boxes[i], CARD_SEARCH_GROWTH))? {
+            // A card on no box belongs to none; ties go to the earlier box.
+            let overlaps: Vec<f32> = dets.boxes.iter().map(|b| overlap(&q, b)).collect();
+            let owner = (0..overlaps.len()).filter(|&j| overlaps[j] > 0.0).max_by(|&a, &b| overlaps[a].total_cmp(&overlaps[b]).then(b.cmp(&a)));
+            if owner != Some(i) {
+                continue;
+            }
+            if let Some((face, quad, h)) = best_turn(cutout, robot, &cq, &q)? {
+                cards.push(FramedCard { object: i, quad, face, surround: surround_distance(cfg, cutout, bgr, &h)? });
+            }
+        }
+        out.extend(cards.iter().cloned());
+        robot.framed.borrow_mut().insert(i, cards);
+    }
+    Ok(out)
+}
+
+/// The decision by framed cards among boxes `of`, where one shows the
+/// cutout's pictogram: the one whose surround is nearest, when near enough
+/// and clearly nearer than the next (another object with the same card).
+/// None where no card there shows it: the matches decide.
+pub(super) fn by_card(cfg: &MatcherConfig, cutout: &Cutout, robot: &RobotView, dets: &Detections, of: &[usize], method: Option<MatchMethod>) -> Result<Option<Decision>, String> {
+    if cfg.card_min_face <= 0.0 || !checks_surround(cfg, cutout) {
+        return Ok(None);
+    }
+    let mut same: Vec<FramedCard> = framed_cards(cfg, cutout, robot, dets, of)?.into_iter().filter(|c| c.face >= cfg.card_min_face).collect();
+    if same.is_empty() {
+        return Ok(None);
+    }
+    // Unmeasured surrounds sort last: never chosen, never hiding a rival.
+    let key = |c: &FramedCard| c.surround.as_ref().map_or(f64::INFINITY, |d| *d);
+    same.sort_by(|a, b| key(a).total_cmp(&key(b)));
+    let best = &same[0];
+    let reject = |why: String| Decision { object: Err(why), method, good_matches: 0, inliers: 0, score: best.face, card: None };
+    let d = match &best.surround {
+        Err(e) => return Ok(Some(reject(format!("the card found by its frame: surround not checked: {e}")))),
+        Ok(d) => *d,
+    };
+    if d > cfg.card_max_surround {
+        return Ok(Some(reject(format!("the card found by its frame: its surround differs (distance {d:.2}, max {:.2})", cfg.card_max_surround))));
+    }
+    if let Some(next) = same.get(1).filter(|n| key(n) - d < cfg.card_margin) {
+        return Ok(Some(reject(format!("two cards alike: surround {d:.2} on box {} and {:.2} on box {} (need {:.2} apart)", best.object, key(next), next.object, cfg.card_margin))));
+    }
+    // A twin: another box of the same class whose card the robot does not
+    // see. Two mugs alike on one table differ in nothing the card's
+    // surround shows; the one looked at may be the twin whose card is
+    // hidden from the robot.
+    let class = dets.class_ids.get(best.object).copied();
+    for j in (0..dets.boxes.len()).filter(|&j| j != best.object && dets.class_ids.get(j).copied() == class) {
+        if framed_cards(cfg, cutout, robot, dets, &[j])?.is_empty() {
+            let margin = match robot.colour {
+                Some(bgr) if cfg.twin_min_margin > 0.0 => twin_margin(cfg, cutout, bgr, dets, best.object, &best.quad, j)?,
+                _ => None,
+            };
+            if margin.is_some_and(|m| m >= cfg.twin_min_margin) {
+                continue;
+            }
+            let alike = margin.map_or_else(String::new, |m| format!(" and looks alike (margin {m:.2}, need {:.2})", cfg.twin_min_margin));
+            return Ok(Some(reject(format!("another {} in view (box {j}) shows no card the robot can see{alike}: the one looked at may be that one", dets.boxes[j].label))));
+        }
+    }
+    // Not only the boxes searched: a card alike anywhere in the view.
+    if let Some(((x, y), r)) = nearest_rival(cfg, cutout, robot, &best.quad)?.filter(|(_, r)| r - d < cfg.card_margin) {
+        return Ok(Some(reject(format!("two cards alike: surround {d:.2} on box {} and {r:.2} on a card at ({x:.0}, {y:.0}) (need {:.2} apart)", best.object, cfg.card_margin))));
+    }
+    Ok(Some(Decision { object: Ok(best.object), method, good_matches: 0, inliers: 0, score: best.face, card: Some(best.quad.map(|p| [p.0, p.1])) }))
+}
