@@ -29,7 +29,11 @@
 //! Pure library: no clock, no I/O. [`service`] pairs match results with
 //! depth frames and camera poses; `nodes/localizer` is its dora adapter.
 
+mod camera;
+mod centre;
+mod config;
 pub mod lens;
+mod plane;
 pub mod service;
 
 use nalgebra as na;
@@ -37,188 +41,15 @@ use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 
 use crate::schema::{BoundingBox, CameraInfo, DepthImage, Intrinsics, Pose, Quaternion, Transform, Vector3};
+pub use camera::{RgbdGeometry, iso_of_pose, iso_of_transform, pose_of_iso};
+use centre::*;
+pub use config::LocalizerConfig;
 pub use lens::Lens;
+pub use plane::{Plane, fit_plane};
 
 pub type Iso = na::Isometry3<f64>;
 pub type V3 = na::Vector3<f64>;
 pub type P3 = na::Point3<f64>;
-
-/// The RGB-D camera's geometry from its `CameraInfo`.
-#[derive(Debug, Clone, PartialEq)]
-pub struct RgbdGeometry {
-    pub color: Lens,
-    pub depth: Lens,
-    /// Depth camera frame → colour camera frame.
-    pub color_from_depth: Iso,
-    pub depth_scale: f64,
-}
-
-pub fn iso_of_pose(p: &Pose) -> Result<Iso, String> {
-    iso_of(&p.position, &p.orientation)
-}
-
-pub fn iso_of_transform(t: &Transform) -> Result<Iso, String> {
-    iso_of(&t.translation, &t.rotation)
-}
-
-fn iso_of(t: &Vector3, q: &Quaternion) -> Result<Iso, String> {
-    let v = [t.x, t.y, t.z, q.x, q.y, q.z, q.w];
-    if !v.iter().all(|x| x.is_finite()) {
-        return Err("pose has non-finite values".into());
-    }
-    let q = na::Quaternion::new(q.w, q.x, q.y, q.z);
-    let n = q.norm();
-    // A unit quaternion sent as f64 is within 1e-6 of norm 1; anything
-    // further off is a wrong message, not rounding.
-    if (n - 1.0).abs() > 1e-3 {
-        return Err(format!("rotation quaternion has norm {n:.4}, not 1"));
-    }
-    Ok(Iso::from_parts(na::Translation3::new(t.x, t.y, t.z), na::UnitQuaternion::new_normalize(q)))
-}
-
-pub fn pose_of_iso(p: &Iso) -> Pose {
-    let q = p.rotation.quaternion();
-    Pose { position: Vector3 { x: p.translation.x, y: p.translation.y, z: p.translation.z }, orientation: Quaternion { x: q.i, y: q.j, z: q.k, w: q.w } }
-}
-
-impl RgbdGeometry {
-    pub fn from_camera_info(c: &CameraInfo) -> Result<Self, String> {
-        let scale = c.depth_scale as f64;
-        if !(scale.is_finite() && scale > 0.0) {
-            return Err(format!("camera_info: depth_scale {scale} is not positive"));
-        }
-        Ok(Self {
-            color: Lens::new(&c.color).map_err(|e| format!("camera_info colour: {e}"))?,
-            depth: Lens::new(&c.depth).map_err(|e| format!("camera_info depth: {e}"))?,
-            color_from_depth: iso_of_transform(&c.color_from_depth).map_err(|e| format!("camera_info color_from_depth: {e}"))?,
-            depth_scale: scale,
-        })
-    }
-
-    pub fn color_intrinsics(&self) -> &Intrinsics {
-        &self.color.intrinsics
-    }
-}
-
-#[derive(Debug, Clone, PartialEq)]
-pub struct LocalizerConfig {
-    /// The box is shrunk by this share of its size on each side before
-    /// collecting points: detector boxes carry background at their rim.
-    pub box_margin: f64,
-    /// Width of the ring around the box where the support plane is sought,
-    /// as a share of the box's size.
-    pub ring: f64,
-    /// Object points needed for a result.
-    pub min_points: usize,
-    /// Share of the box (in the depth field of view) that must have depth.
-    pub min_depth_coverage: f64,
-    /// Share of the box that may lie outside the depth field of view.
-    pub max_outside_fov: f64,
-    /// RANSAC inlier distance for the support plane.
-    pub plane_inlier_m: f64,
-    /// Points closer to the support plane than this, or than 3× the plane
-    /// fit's RMS residual (the depth noise), are background. Small, so that
-    /// flat objects (a fork is 8 mm thick) stay.
-    pub plane_clearance_m: f64,
-    /// Share of the ring's points a background plane must explain to be used.
-    pub min_plane_share: f64,
-    /// Share of the ring's points the support (a near-horizontal plane)
-    /// must explain: less than another plane's, as near a table's far edge
-    /// it may show in only the ring's lower part.
-    pub min_support_share: f64,
-    pub ransac_iterations: usize,
-    /// Neighbouring depth pixels belong to one surface when their depths
-    /// differ by less than `jump_m + jump_per_m · z`.
-    pub jump_m: f64,
-    pub jump_per_m: f64,
-    /// Depth readings outside this range are ignored (metres).
-    pub min_depth_m: f64,
-    pub max_depth_m: f64,
-    /// A plane counts as a support (table) when its normal is within this
-    /// angle of the base frame's +z (robot bases are z-up).
-    pub max_support_tilt_deg: f64,
-    /// The pictogram card's quad (from the matcher) is grown by this share
-    /// of its size before its depth is left out: edge pixels mix card and
-    /// what is behind it.
-    pub card_margin: f64,
-    /// Objects whose top is lower than this over their support (a fork, a
-    /// spoon: 8 mm) are within the depth noise of the table: their centre
-    /// is where the box's centre ray meets the support, not their points'.
-    pub flat_max_height_m: f64,
-    /// An upright object's surface must reach this close to the box's top
-    /// (share of the box): its height is measured there.
-    pub max_top_gap: f64,
-    pub seed: u64,
-}
-
-impl Default for LocalizerConfig {
-    fn default() -> Self {
-        Self {
-            box_margin: 0.0,
-            ring: 0.35,
-            min_points: 40,
-            min_depth_coverage: 0.35,
-            max_outside_fov: 0.2,
-            plane_inlier_m: 0.008,
-            plane_clearance_m: 0.004,
-            min_plane_share: 0.3,
-            min_support_share: 0.1,
-            ransac_iterations: 200,
-            jump_m: 0.012,
-            jump_per_m: 0.015,
-            min_depth_m: 0.15,
-            max_depth_m: 4.0,
-            max_support_tilt_deg: 25.0,
-            card_margin: 0.1,
-            flat_max_height_m: 0.015,
-            max_top_gap: 0.15,
-            seed: 0x10CA_712E,
-        }
-    }
-}
-
-impl LocalizerConfig {
-    /// From `LOCALIZER_*` settings (a dataflow's `env:`); missing → default.
-    pub fn from_settings(get: impl Fn(&str) -> Option<String>) -> Result<Self, String> {
-        let d = Self::default();
-        let f = |key: &str, default: f64| crate::settings::number(&get, key, default);
-        let share = |key: &str, default: f64| -> Result<f64, String> {
-            let v = f(key, default)?;
-            if (0.0..=1.0).contains(&v) { Ok(v) } else { Err(format!("{key}={v}: expected a share in [0, 1]")) }
-        };
-        let cfg = Self {
-            box_margin: f("LOCALIZER_BOX_MARGIN", d.box_margin)?,
-            ring: f("LOCALIZER_RING", d.ring)?,
-            min_points: crate::settings::parse(&get, "LOCALIZER_MIN_POINTS", d.min_points)?,
-            min_depth_coverage: share("LOCALIZER_MIN_DEPTH_COVERAGE", d.min_depth_coverage)?,
-            max_outside_fov: share("LOCALIZER_MAX_OUTSIDE_FOV", d.max_outside_fov)?,
-            plane_inlier_m: f("LOCALIZER_PLANE_INLIER_M", d.plane_inlier_m)?,
-            plane_clearance_m: f("LOCALIZER_PLANE_CLEARANCE_M", d.plane_clearance_m)?,
-            min_plane_share: share("LOCALIZER_MIN_PLANE_SHARE", d.min_plane_share)?,
-            min_support_share: share("LOCALIZER_MIN_SUPPORT_SHARE", d.min_support_share)?,
-            ransac_iterations: crate::settings::parse(&get, "LOCALIZER_RANSAC_ITERATIONS", d.ransac_iterations)?,
-            jump_m: f("LOCALIZER_JUMP_M", d.jump_m)?,
-            jump_per_m: f("LOCALIZER_JUMP_PER_M", d.jump_per_m)?,
-            min_depth_m: f("LOCALIZER_MIN_DEPTH_M", d.min_depth_m)?,
-            max_depth_m: f("LOCALIZER_MAX_DEPTH_M", d.max_depth_m)?,
-            max_support_tilt_deg: f("LOCALIZER_MAX_SUPPORT_TILT_DEG", d.max_support_tilt_deg)?,
-            card_margin: share("LOCALIZER_CARD_MARGIN", d.card_margin)?,
-            flat_max_height_m: f("LOCALIZER_FLAT_MAX_HEIGHT_M", d.flat_max_height_m)?,
-            max_top_gap: share("LOCALIZER_MAX_TOP_GAP", d.max_top_gap)?,
-            seed: d.seed,
-        };
-        if !(0.0..0.5).contains(&cfg.box_margin) {
-            return Err(format!("LOCALIZER_BOX_MARGIN={}: expected [0, 0.5)", cfg.box_margin));
-        }
-        if !(cfg.min_depth_m > 0.0 && cfg.max_depth_m > cfg.min_depth_m) {
-            return Err(format!("LOCALIZER_MIN_DEPTH_M/MAX_DEPTH_M: {}..{} is not a range", cfg.min_depth_m, cfg.max_depth_m));
-        }
-        if cfg.ring < 0.0 || cfg.plane_inlier_m <= 0.0 || cfg.plane_clearance_m <= 0.0 || cfg.jump_m <= 0.0 || cfg.jump_per_m < 0.0 || cfg.min_points == 0 {
-            return Err("LOCALIZER_RING, _PLANE_INLIER_M, _PLANE_CLEARANCE_M, _JUMP_M, _JUMP_PER_M, _MIN_POINTS must be positive".into());
-        }
-        Ok(cfg)
-    }
-}
 
 /// Why no position could be given. Each is a reason to send nothing.
 #[derive(Debug, Clone, PartialEq)]
@@ -279,24 +110,6 @@ impl CentreMethod {
             Self::Flat => "flat",
             Self::Centroid => "centroid",
         }
-    }
-}
-
-/// A plane n·p + d = 0, n pointing to the camera's side.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Plane {
-    pub normal: V3,
-    pub d: f64,
-}
-
-impl Plane {
-    pub fn distance(&self, p: &V3) -> f64 {
-        self.normal.dot(p) + self.d
-    }
-    fn transformed(&self, t: &Iso) -> Plane {
-        let n = t.rotation * self.normal;
-        let p0 = t * P3::from(-self.normal * self.d);
-        Plane { normal: n, d: -n.dot(&p0.coords) }
     }
 }
 
@@ -596,75 +409,6 @@ fn fov_share(geom: &RgbdGeometry, r: &Rect, z: f64) -> f64 {
     inside as f64 / (N * N) as f64
 }
 
-/// RANSAC plane through the ring's points (seeded), refined by least squares;
-/// `None` when it explains fewer than `min_count`. Also the RMS residual.
-/// `upright`: only planes whose normal is within the angle (its cosine) of
-/// this direction. Hypotheses are scored MSAC-style (truncated squared
-/// residuals), not by inlier count: a plane tilted to take a strip of a
-/// wall beside the table would otherwise outnumber the table itself.
-pub fn fit_plane(ring: &[V3], min_count: usize, upright: Option<(V3, f64)>, cfg: &LocalizerConfig) -> Option<(Plane, f64)> {
-    const MIN_RING: usize = 30;
-    // Hypotheses are scored on at most this many points, evenly spread.
-    const SCORED: usize = 3000;
-    // The three points of a hypothesis lie within this of each other: a
-    // plane is sampled where it is, not across the gap between two.
-    const SPAN_M: f64 = 0.15;
-    if ring.len() < MIN_RING.max(min_count) {
-        return None;
-    }
-    let scored: Vec<V3> = ring.iter().step_by(ring.len().div_ceil(SCORED)).copied().collect();
-    let t2 = cfg.plane_inlier_m * cfg.plane_inlier_m;
-    let mut rng = ChaCha8Rng::seed_from_u64(cfg.seed);
-    let mut best: Option<(f64, Plane)> = None;
-    let (mut tried, mut drawn) = (0, 0);
-    while tried < cfg.ransac_iterations && drawn < 50 * cfg.ransac_iterations {
-        drawn += 1;
-        let [a, b, c] = [0, 1, 2].map(|_| ring[rng.random_range(0..ring.len())]);
-        if (b - a).norm() > SPAN_M || (c - a).norm() > SPAN_M {
-            continue;
-        }
-        let Some(n) = (b - a).cross(&(c - a)).try_normalize(1e-9) else { continue };
-        if upright.is_some_and(|(up, cos)| n.dot(&up).abs() < cos) {
-            continue;
-        }
-        tried += 1;
-        let pl = Plane { normal: n, d: -n.dot(&a) };
-        let cost: f64 = scored.iter().map(|p| pl.distance(p).powi(2).min(t2)).sum();
-        if best.is_none_or(|(k, _)| cost < k) {
-            best = Some((cost, pl));
-        }
-    }
-    let (_, rough) = best?;
-    let near = |pl: &Plane, band: f64| -> Vec<V3> { ring.iter().copied().filter(|p| pl.distance(p).abs() < band).collect() };
-    if near(&rough, cfg.plane_inlier_m).len() < min_count.max(3) {
-        return None;
-    }
-    // Least squares on narrowing bands: what else lies within the first
-    // band (the top rows of a wall below the table's edge) tilts the plane.
-    let mut plane = rough;
-    for band in [1.0, 0.5, 0.25].map(|k| k * cfg.plane_inlier_m) {
-        let inliers = near(&plane, band);
-        if inliers.len() < 3 {
-            break;
-        }
-        let mean = inliers.iter().sum::<V3>() / inliers.len() as f64;
-        let cov = inliers.iter().fold(na::Matrix3::zeros(), |m, p| m + (p - mean) * (p - mean).transpose());
-        let eig = na::SymmetricEigen::new(cov);
-        let mut n: V3 = eig.eigenvectors.column(eig.eigenvalues.imin()).into_owned();
-        // Face the camera (the colour frame's origin).
-        if n.dot(&(-mean)) < 0.0 {
-            n = -n;
-        }
-        plane = Plane { normal: n, d: -n.dot(&mean) };
-    }
-    let inliers = near(&plane, cfg.plane_inlier_m);
-    if inliers.is_empty() {
-        return None;
-    }
-    let rms = (inliers.iter().map(|p| plane.distance(p).powi(2)).sum::<f64>() / inliers.len() as f64).sqrt();
-    Some((plane, rms))
-}
-
 /// The connected surface (depth-grid neighbours without a depth jump) that
 /// is the box's object: many points, many in the middle half of the box,
 /// and few continuing outside it — a nearer object reaching into the box
@@ -728,134 +472,6 @@ fn central_component(in_box: &[Sample], around: &[Sample], inner: &Rect, cfg: &L
     };
     let best = (0..sizes.len()).max_by(|&a, &b| score(a).total_cmp(&score(b))).expect("at least one component");
     in_box.iter().zip(&label).filter(|(_, l)| **l == best).map(|(s, _)| *s).collect()
-}
-
-/// Centre of an object standing on `support`: half its height up, and
-/// horizontally a fitted circle's centre (cylinders) or the midpoint of the
-/// outermost edges (prisms).
-/// `heights`: each point's over the support; `top` their 98th percentile.
-fn upright_centre(points: &[P3], heights: &[f64], top: f64, centroid: &P3, support: &Plane, camera: &P3) -> (Iso, CentreMethod) {
-    let n = support.normal;
-    let to_obj = centroid - camera;
-    let view = to_obj - n * n.dot(&to_obj);
-    let Some(v) = view.try_normalize(1e-6) else {
-        // Looking straight down: no horizontal direction to work with.
-        return (Iso::translation(centroid.x, centroid.y, centroid.z), CentreMethod::Centroid);
-    };
-    let l = n.cross(&v);
-    // Horizontal coordinates in the plane: (lateral, along the view).
-    let xy: Vec<[f64; 2]> = points.iter().map(|p| [l.dot(&p.coords), v.dot(&p.coords)]).collect();
-    let lat: Vec<f64> = xy.iter().map(|q| q[0]).collect();
-    let (s_lo, s_hi) = (percentile(&lat, 0.02), percentile(&lat, 0.98));
-    let width = s_hi - s_lo;
-    // Seen from above, the top face shows whole: its middle is the centre.
-    let cap: Vec<[f64; 2]> = xy.iter().zip(heights).filter(|(_, h)| **h > top - CAP_BAND_M).map(|(q, _)| *q).collect();
-    let cap_lat: Vec<f64> = cap.iter().map(|q| q[0]).collect();
-    let cap_width = percentile(&cap_lat, 0.98) - percentile(&cap_lat, 0.02);
-    let side: Vec<[f64; 2]> = xy.iter().zip(heights).filter(|(_, h)| **h <= top - CAP_BAND_M).map(|(q, _)| *q).collect();
-    let (centre_xy, method) = if cap.len() >= 20 && cap_width >= 0.6 * width {
-        // The middle of its extent, not its mean: a centrally symmetric face
-        // (disc, rectangle) has its centre there whatever the pixel density,
-        // and the side wall's top rim projects inside the face's outline.
-        let cap_d: Vec<f64> = cap.iter().map(|q| q[1]).collect();
-        let mid = |v: &[f64]| (percentile(v, 0.01) + percentile(v, 0.99)) / 2.0;
-        ([mid(&cap_lat), mid(&cap_d)], CentreMethod::TopFace)
-    } else {
-        match fit_circle(&side) {
-            // A cylinder's visible arc: radius about half the silhouette width, small residual.
-            Some((c, r, rms)) if (r - width / 2.0).abs() < 0.2 * width && rms < 0.004f64.max(0.08 * r) => (c, CentreMethod::Cylinder),
-            _ => {
-                let band = 0.06 * width;
-                let mean_d = |pick: &dyn Fn(f64) -> bool| {
-                    let d: Vec<f64> = xy.iter().filter(|q| pick(q[0])).map(|q| q[1]).collect();
-                    d.iter().sum::<f64>() / d.len().max(1) as f64
-                };
-                let d_lo = mean_d(&|s| s <= s_lo + band);
-                let d_hi = mean_d(&|s| s >= s_hi - band);
-                ([(s_lo + s_hi) / 2.0, (d_lo + d_hi) / 2.0], CentreMethod::Prism)
-            }
-        }
-    };
-    // Back to 3D: the plane's foot point plus the three coordinates.
-    let foot = -n * support.d;
-    let along_n = n.dot(&foot) + top / 2.0;
-    let c = l * centre_xy[0] + v * centre_xy[1] + n * along_n;
-    (Iso::from_parts(na::Translation3::from(c), upright_rotation(&n, &v)), method)
-}
-
-/// A flat object's centre from its box alone (its surface is within the
-/// depth noise of the table): the rays through the middles of the box's
-/// four edges meet the object's near extreme on the support, its far one at
-/// its top and its sides half-way up; the centre is midway between each
-/// pair — not the box centre's ray, which perspective pulls towards the
-/// camera.
-fn flat_centre(geom: &RgbdGeometry, b: &Rect, base_from_camera: &Iso, support: &Plane, height: f64) -> Option<Iso> {
-    let origin = base_from_camera.translation.vector;
-    let n = support.normal;
-    let hit = |u: f64, v: f64, up: f64| -> Option<V3> {
-        let dir = base_from_camera.rotation * geom.color.deproject(u, v, 1.0);
-        let denom = n.dot(&dir);
-        let t = -(n.dot(&origin) + support.d - up) / denom;
-        (denom.abs() > 1e-6 && t > 0.0).then(|| origin + dir * t)
-    };
-    let (cx, cy) = ((b.x0 + b.x1) / 2.0, (b.y0 + b.y1) / 2.0);
-    let h2 = height / 2.0;
-    let [near, far, left, right] = [hit(cx, b.y1, 0.0)?, hit(cx, b.y0, height)?, hit(b.x0, cy, h2)?, hit(b.x1, cy, h2)?];
-    let mid = hit(cx, cy, h2)?;
-    let view = ((mid - origin) - n * n.dot(&(mid - origin))).try_normalize(1e-6)?;
-    let lat = n.cross(&view);
-    let c = mid + view * ((view.dot(&near) + view.dot(&far)) / 2.0 - view.dot(&mid)) + lat * ((lat.dot(&left) + lat.dot(&right)) / 2.0 - lat.dot(&mid));
-    Some(Iso::from_parts(na::Translation3::from(c), upright_rotation(&n, &view)))
-}
-
-/// The upright target frame: x the horizontal viewing direction `v`, z the
-/// support's normal `n`.
-fn upright_rotation(n: &V3, v: &V3) -> na::UnitQuaternion<f64> {
-    let l = n.cross(v);
-    na::UnitQuaternion::from_rotation_matrix(&na::Rotation3::from_matrix_unchecked(na::Matrix3::from_columns(&[*v, l, *n])))
-}
-
-/// Points this close to an object's top height are its top face.
-const CAP_BAND_M: f64 = 0.008;
-
-/// Least-squares circle (Kåsa, then Gauss–Newton on the geometric error):
-/// centre, radius, RMS residual.
-fn fit_circle(xy: &[[f64; 2]]) -> Option<([f64; 2], f64, f64)> {
-    if xy.len() < 10 {
-        return None;
-    }
-    let m = xy.len() as f64;
-    let (mx, my) = (xy.iter().map(|q| q[0]).sum::<f64>() / m, xy.iter().map(|q| q[1]).sum::<f64>() / m);
-    // Kåsa: x² + y² + D x + E y + F = 0, centred for conditioning.
-    let mut a = na::Matrix3::zeros();
-    let mut b = na::Vector3::zeros();
-    for q in xy {
-        let (x, y) = (q[0] - mx, q[1] - my);
-        let row = na::Vector3::new(x, y, 1.0);
-        a += row * row.transpose();
-        b += row * -(x * x + y * y);
-    }
-    let s = a.lu().solve(&b)?;
-    let (mut cx, mut cy) = (-s[0] / 2.0, -s[1] / 2.0);
-    let mut r = (cx * cx + cy * cy - s[2]).max(0.0).sqrt();
-    for _ in 0..10 {
-        let mut jtj = na::Matrix3::zeros();
-        let mut jtr = na::Vector3::zeros();
-        for q in xy {
-            let (dx, dy) = (q[0] - mx - cx, q[1] - my - cy);
-            let d = (dx * dx + dy * dy).sqrt().max(1e-12);
-            let j = na::Vector3::new(-dx / d, -dy / d, -1.0);
-            let res = d - r;
-            jtj += j * j.transpose();
-            jtr += j * res;
-        }
-        let step = jtj.lu().solve(&jtr)?;
-        cx -= step[0];
-        cy -= step[1];
-        r -= step[2];
-    }
-    let rms = (xy.iter().map(|q| (((q[0] - mx - cx).powi(2) + (q[1] - my - cy).powi(2)).sqrt() - r).powi(2)).sum::<f64>() / m).sqrt();
-    (r.is_finite() && r > 0.0).then_some(([cx + mx, cy + my], r, rms))
 }
 
 /// Linear-interpolated percentile `q` ∈ [0, 1] (NaN-free input).

@@ -1,0 +1,121 @@
+//! The localizer's settings.
+
+#[derive(Debug, Clone, PartialEq)]
+pub struct LocalizerConfig {
+    /// The box is shrunk by this share of its size on each side before
+    /// collecting points: detector boxes carry background at their rim.
+    pub box_margin: f64,
+    /// Width of the ring around the box where the support plane is sought,
+    /// as a share of the box's size.
+    pub ring: f64,
+    /// Object points needed for a result.
+    pub min_points: usize,
+    /// Share of the box (in the depth field of view) that must have depth.
+    pub min_depth_coverage: f64,
+    /// Share of the box that may lie outside the depth field of view.
+    pub max_outside_fov: f64,
+    /// RANSAC inlier distance for the support plane.
+    pub plane_inlier_m: f64,
+    /// Points closer to the support plane than this, or than 3× the plane
+    /// fit's RMS residual (the depth noise), are background. Small, so that
+    /// flat objects (a fork is 8 mm thick) stay.
+    pub plane_clearance_m: f64,
+    /// Share of the ring's points a background plane must explain to be used.
+    pub min_plane_share: f64,
+    /// Share of the ring's points the support (a near-horizontal plane)
+    /// must explain: less than another plane's, as near a table's far edge
+    /// it may show in only the ring's lower part.
+    pub min_support_share: f64,
+    pub ransac_iterations: usize,
+    /// Neighbouring depth pixels belong to one surface when their depths
+    /// differ by less than `jump_m + jump_per_m · z`.
+    pub jump_m: f64,
+    pub jump_per_m: f64,
+    /// Depth readings outside this range are ignored (metres).
+    pub min_depth_m: f64,
+    pub max_depth_m: f64,
+    /// A plane counts as a support (table) when its normal is within this
+    /// angle of the base frame's +z (robot bases are z-up).
+    pub max_support_tilt_deg: f64,
+    /// The pictogram card's quad (from the matcher) is grown by this share
+    /// of its size before its depth is left out: edge pixels mix card and
+    /// what is behind it.
+    pub card_margin: f64,
+    /// Objects whose top is lower than this over their support (a fork, a
+    /// spoon: 8 mm) are within the depth noise of the table: their centre
+    /// is where the box's centre ray meets the support, not their points'.
+    pub flat_max_height_m: f64,
+    /// An upright object's surface must reach this close to the box's top
+    /// (share of the box): its height is measured there.
+    pub max_top_gap: f64,
+    pub seed: u64,
+}
+
+impl Default for LocalizerConfig {
+    fn default() -> Self {
+        Self {
+            box_margin: 0.0,
+            ring: 0.35,
+            min_points: 40,
+            min_depth_coverage: 0.35,
+            max_outside_fov: 0.2,
+            plane_inlier_m: 0.008,
+            plane_clearance_m: 0.004,
+            min_plane_share: 0.3,
+            min_support_share: 0.1,
+            ransac_iterations: 200,
+            jump_m: 0.012,
+            jump_per_m: 0.015,
+            min_depth_m: 0.15,
+            max_depth_m: 4.0,
+            max_support_tilt_deg: 25.0,
+            card_margin: 0.1,
+            flat_max_height_m: 0.015,
+            max_top_gap: 0.15,
+            seed: 0x10CA_712E,
+        }
+    }
+}
+
+impl LocalizerConfig {
+    /// From `LOCALIZER_*` settings (a dataflow's `env:`); missing → default.
+    pub fn from_settings(get: impl Fn(&str) -> Option<String>) -> Result<Self, String> {
+        let d = Self::default();
+        let f = |key: &str, default: f64| crate::settings::number(&get, key, default);
+        let share = |key: &str, default: f64| -> Result<f64, String> {
+            let v = f(key, default)?;
+            if (0.0..=1.0).contains(&v) { Ok(v) } else { Err(format!("{key}={v}: expected a share in [0, 1]")) }
+        };
+        let cfg = Self {
+            box_margin: f("LOCALIZER_BOX_MARGIN", d.box_margin)?,
+            ring: f("LOCALIZER_RING", d.ring)?,
+            min_points: crate::settings::parse(&get, "LOCALIZER_MIN_POINTS", d.min_points)?,
+            min_depth_coverage: share("LOCALIZER_MIN_DEPTH_COVERAGE", d.min_depth_coverage)?,
+            max_outside_fov: share("LOCALIZER_MAX_OUTSIDE_FOV", d.max_outside_fov)?,
+            plane_inlier_m: f("LOCALIZER_PLANE_INLIER_M", d.plane_inlier_m)?,
+            plane_clearance_m: f("LOCALIZER_PLANE_CLEARANCE_M", d.plane_clearance_m)?,
+            min_plane_share: share("LOCALIZER_MIN_PLANE_SHARE", d.min_plane_share)?,
+            min_support_share: share("LOCALIZER_MIN_SUPPORT_SHARE", d.min_support_share)?,
+            ransac_iterations: crate::settings::parse(&get, "LOCALIZER_RANSAC_ITERATIONS", d.ransac_iterations)?,
+            jump_m: f("LOCALIZER_JUMP_M", d.jump_m)?,
+            jump_per_m: f("LOCALIZER_JUMP_PER_M", d.jump_per_m)?,
+            min_depth_m: f("LOCALIZER_MIN_DEPTH_M", d.min_depth_m)?,
+            max_depth_m: f("LOCALIZER_MAX_DEPTH_M", d.max_depth_m)?,
+            max_support_tilt_deg: f("LOCALIZER_MAX_SUPPORT_TILT_DEG", d.max_support_tilt_deg)?,
+            card_margin: share("LOCALIZER_CARD_MARGIN", d.card_margin)?,
+            flat_max_height_m: f("LOCALIZER_FLAT_MAX_HEIGHT_M", d.flat_max_height_m)?,
+            max_top_gap: share("LOCALIZER_MAX_TOP_GAP", d.max_top_gap)?,
+            seed: d.seed,
+        };
+        if !(0.0..0.5).contains(&cfg.box_margin) {
+            return Err(format!("LOCALIZER_BOX_MARGIN={}: expected [0, 0.5)", cfg.box_margin));
+        }
+        if !(cfg.min_depth_m > 0.0 && cfg.max_depth_m > cfg.min_depth_m) {
+            return Err(format!("LOCALIZER_MIN_DEPTH_M/MAX_DEPTH_M: {}..{} is not a range", cfg.min_depth_m, cfg.max_depth_m));
+        }
+        if cfg.ring < 0.0 || cfg.plane_inlier_m <= 0.0 || cfg.plane_clearance_m <= 0.0 || cfg.jump_m <= 0.0 || cfg.jump_per_m < 0.0 || cfg.min_points == 0 {
+            return Err("LOCALIZER_RING, _PLANE_INLIER_M, _PLANE_CLEARANCE_M, _JUMP_M, _JUMP_PER_M, _MIN_POINTS must be positive".into());
+        }
+        Ok(cfg)
+    }
+}
