@@ -50,6 +50,9 @@ pub fn use_free_capture_port(dataflow: &mut serde_yaml::Value) -> Result<u16, St
     Ok(port)
 }
 
+/// How long a taken Pupil Remote port is waited for.
+const PORT_WAIT: Duration = Duration::from_secs(10);
+
 /// What `v` answers.
 pub const PUPIL_VERSION: &str = "3.5.1";
 
@@ -624,11 +627,31 @@ impl SimServer {
     }
 
     fn bind_rep(ctx: &zmq::Context, host: &str, port: u16) -> Result<zmq::Socket, String> {
+        Self::bind_rep_waiting(ctx, host, port, PORT_WAIT)
+    }
+
+    /// Binds Pupil Remote; a port still held (the last run's simulator
+    /// on its way out) is waited for up to `wait`, said once, rather than
+    /// failing at once and being restarted by the dataflow again and again.
+    fn bind_rep_waiting(ctx: &zmq::Context, host: &str, port: u16, wait: Duration) -> Result<zmq::Socket, String> {
         let rep = ctx.socket(zmq::REP).map_err(zerr)?;
         rep.set_linger(0).map_err(zerr)?;
         let ep = if port == 0 { format!("tcp://{host}:*") } else { format!("tcp://{host}:{port}") };
-        rep.bind(&ep).map_err(|e| format!("bind Pupil Remote on {ep}: {e}"))?;
-        Ok(rep)
+        let since = Instant::now();
+        let mut said = false;
+        loop {
+            match rep.bind(&ep) {
+                Ok(()) => return Ok(rep),
+                Err(zmq::Error::EADDRINUSE) if since.elapsed() < wait => {
+                    if !said {
+                        eprintln!("pupil-capture-sim: {ep} is taken (the last run's simulator?); waiting up to {:.0} s", wait.as_secs_f64());
+                        said = true;
+                    }
+                    std::thread::sleep(Duration::from_millis(100));
+                }
+                Err(e) => return Err(format!("bind Pupil Remote on {ep}: {e}")),
+            }
+        }
     }
 
     pub fn remote_port(&self) -> u16 {
@@ -809,6 +832,29 @@ mod tests {
 
     fn f(s: &str) -> Vec<Vec<u8>> {
         vec![s.as_bytes().to_vec()]
+    }
+
+    #[test]
+    fn a_taken_remote_port_is_waited_for_then_bound_and_one_never_freed_is_an_error() {
+        let ctx = zmq::Context::new();
+        let holder = ctx.socket(zmq::REP).unwrap();
+        holder.set_linger(0).unwrap();
+        holder.bind("tcp://127.0.0.1:*").unwrap();
+        let ep = holder.get_last_endpoint().unwrap().unwrap();
+        let port: u16 = ep.rsplit(':').next().unwrap().parse().unwrap();
+        // Never freed: an error naming the endpoint once the wait is over.
+        let Err(e) = SimServer::bind_rep_waiting(&ctx, "127.0.0.1", port, Duration::from_millis(300)) else { panic!("bound a port still held") };
+        assert!(e.contains(&port.to_string()), "{e}");
+        // Freed 0.4 s later: bound.
+        let release = std::thread::spawn(move || {
+            std::thread::sleep(Duration::from_millis(400));
+            drop(holder);
+        });
+        let started = Instant::now();
+        let rep = SimServer::bind_rep_waiting(&ctx, "127.0.0.1", port, Duration::from_secs(5));
+        release.join().unwrap();
+        assert!(rep.is_ok(), "{:?}", rep.err());
+        assert!(started.elapsed() >= Duration::from_millis(300));
     }
 
     #[test]
