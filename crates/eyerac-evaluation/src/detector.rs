@@ -65,8 +65,13 @@ impl Confusion {
     /// IoU ≥ [`MATCH_IOU`], whatever its class (so a swap is one error of
     /// each kind, not a miss plus a spurious box).
     pub fn add(&mut self, s: &Sample, threshold: f64) {
+        self.add_each(s, &vec![threshold; self.classes]);
+    }
+
+    /// [`Confusion::add`] with each class at its own threshold.
+    pub fn add_each(&mut self, s: &Sample, thresholds: &[f64]) {
         let n = self.classes;
-        let mut dets: Vec<&Scored> = s.detections.iter().filter(|d| d.score >= threshold && (d.class as usize) < n).collect();
+        let mut dets: Vec<&Scored> = s.detections.iter().filter(|d| (d.class as usize) < n && thresholds.get(d.class as usize).is_some_and(|t| d.score >= *t)).collect();
         dets.sort_by(|a, b| b.score.total_cmp(&a.score));
         let mut taken = vec![false; s.truth.len()];
         for d in dets {
@@ -192,6 +197,34 @@ pub fn score(samples: &[Sample], classes: usize, threshold: f64) -> Confusion {
     c
 }
 
+/// Scores `samples`, each class at its own threshold.
+pub fn score_each(samples: &[Sample], classes: usize, thresholds: &[f64]) -> Confusion {
+    let mut c = Confusion::new(classes);
+    for s in samples {
+        c.add_each(s, thresholds);
+    }
+    c
+}
+
+/// The lowest threshold of the grid, up to `base`, for a class whose false
+/// detections are safe (the stop pictogram: a card taken for stop halts
+/// and sends nothing), the others staying at `base`: the swap rate still
+/// within `max_swap_rate` and the class's precision at least
+/// `min_precision` (a stop seen where there is none halts the user's
+/// task). `base` where no lower one holds.
+pub fn lower_threshold(samples: &[Sample], classes: usize, base: f64, class: usize, grid: &[f64], max_swap_rate: f64, min_precision: f64) -> f64 {
+    let mut best = base;
+    for &t in grid.iter().filter(|t| **t < base) {
+        let mut thresholds = vec![base; classes];
+        thresholds[class] = t;
+        let c = score_each(samples, classes, &thresholds);
+        if c.swap_rate() <= max_swap_rate && c.precision(class).is_some_and(|p| p >= min_precision) && t < best {
+            best = t;
+        }
+    }
+    best
+}
+
 /// The operating threshold, chosen on validation samples: among the grid's
 /// thresholds whose swap rate is within `max_swap_rate`, the one with the
 /// greatest worst-class min(precision, recall) (the bars hold for every
@@ -226,6 +259,24 @@ mod tests {
     }
     fn d(class: u32, x: f64, score: f64) -> Scored {
         Scored { class, bbox: [x, 10.0, 20.0, 20.0], score }
+    }
+
+    #[test]
+    fn a_safe_class_gets_a_lower_threshold_only_as_far_as_its_precision_and_the_swaps_allow() {
+        // Class 1 (stop) found at 0.42 and 0.32; a spurious class-1 box at
+        // 0.27 elsewhere; class 0 at 0.9.
+        let samples = vec![
+            Sample { truth: vec![t(1, 0.0)], detections: vec![d(1, 0.0, 0.42)] },
+            Sample { truth: vec![t(1, 0.0)], detections: vec![d(1, 0.0, 0.32)] },
+            Sample { truth: vec![t(0, 0.0)], detections: vec![d(0, 0.0, 0.9), d(1, 100.0, 0.27)] },
+        ];
+        let grid = threshold_grid();
+        let lowered = lower_threshold(&samples, 2, 0.5, 1, &grid, 0.005, 0.95);
+        assert!((lowered - 0.3).abs() < 1e-9, "down to the second stop, not to the spurious one: {lowered}");
+        let c = score_each(&samples, 2, &[0.5, lowered]);
+        assert_eq!((c.recall(1), c.precision(1)), (Some(1.0), Some(1.0)));
+        // Nothing lower holds: the base stays.
+        assert_eq!(lower_threshold(&samples, 2, 0.5, 1, &grid, 0.005, 1.01), 0.5);
     }
 
     #[test]

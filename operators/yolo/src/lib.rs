@@ -3,7 +3,8 @@
 //! that frame, boxes in its pixels, class names from the model).
 //!
 //! Settings (`env:` of its runtime node): `YOLO_MODEL` (path, required),
-//! `YOLO_CONFIDENCE` (0.5), `YOLO_IOU` (0.45), `YOLO_MAX_DETECTIONS` (100),
+//! `YOLO_CONFIDENCE` (0.5), `YOLO_CLASS_CONFIDENCE` (per class, e.g.
+//! `stop=0.4`: the model card's per-class thresholds), `YOLO_IOU` (0.45), `YOLO_MAX_DETECTIONS` (100),
 //! `YOLO_THREADS` (2), `YOLO_CATALOG` (a task catalog: the model's classes
 //! must be its pictograms, in order), `YOLO_ROI_PX` (0: the whole frame;
 //! else detect on a square of this side around the latest `fixation`, an
@@ -39,6 +40,10 @@ fn load() -> Result<(Detector, Option<GazeRegion>), String> {
     let cfg = DetectorConfig {
         model: model.into(),
         confidence: number(&env, "YOLO_CONFIDENCE", d.confidence)?,
+        class_confidence: match env("YOLO_CLASS_CONFIDENCE") {
+            Some(s) => eyerac::detector::parse_class_confidence(&s).map_err(|e| format!("YOLO_CLASS_CONFIDENCE: {e}"))?,
+            None => Vec::new(),
+        },
         iou: number(&env, "YOLO_IOU", d.iou)?,
         max_detections: parse(&env, "YOLO_MAX_DETECTIONS", d.max_detections)?,
         threads: parse(&env, "YOLO_THREADS", d.threads)?,

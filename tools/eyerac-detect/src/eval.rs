@@ -13,7 +13,7 @@ use std::path::{Path, PathBuf};
 use eyerac::catalog::Catalog;
 use eyerac::detector::{Detector, roi_window};
 use eyerac::schema::{Image, encoding};
-use eyerac_evaluation::detector::{Confusion, Labelled, Sample, Scored, choose_threshold, score, threshold_grid};
+use eyerac_evaluation::detector::{Confusion, Labelled, Sample, Scored, choose_threshold, lower_threshold, score_each, threshold_grid};
 use eyerac_sim::scene::export::{DatasetKind, crop_bgr, crop_labels, labelled, render_view, sample_view};
 use eyerac_sim::scene::spec::{ObjectLibrary, SceneSpec};
 use eyerac_sim::scene::texture::{photo_path, read_photo};
@@ -205,9 +205,18 @@ pub fn real_photo_samples(s: &EvalSetup, det: &mut Detector, count: u64, times_m
     Ok(out)
 }
 
+/// The pictogram whose false detections are safe (a card taken for it
+/// halts, it sends nothing) and whose misses are not: its threshold may go
+/// lower than the others', as far as its precision allows.
+pub const SAFE_CLASS: &str = "stop";
+/// The precision the safe class keeps at its lower threshold (validation).
+pub const SAFE_CLASS_MIN_PRECISION: f64 = 0.95;
+
 /// The threshold chosen on validation, then every figure at it.
 pub struct Evaluation {
     pub threshold: f64,
+    /// Classes with a threshold of their own (lower), by name.
+    pub per_class: Vec<(String, f64)>,
     pub val_frames: u64,
     pub test_frames: u64,
     pub test: Confusion,
@@ -219,7 +228,16 @@ pub fn run(s: &EvalSetup, det: &mut Detector, instances: u64, max_frames: u64, r
     let (val, val_frames) = rendered_samples(s, det, "detector-val", instances / 2, max_frames / 2, times_ms).wrap_err("validation views")?;
     let max_swap = if s.kind == DatasetKind::Pictograms { 0.005 } else { 1.0 };
     let threshold = choose_threshold(&val, classes, &threshold_grid(), max_swap).unwrap_or(0.5);
+    let mut thresholds = vec![threshold; classes];
+    let mut per_class = Vec::new();
+    if let Some(k) = det.names.iter().position(|n| n == SAFE_CLASS).filter(|_| s.kind == DatasetKind::Pictograms) {
+        let t = lower_threshold(&val, classes, threshold, k, &threshold_grid(), max_swap, SAFE_CLASS_MIN_PRECISION);
+        if t < threshold {
+            thresholds[k] = t;
+            per_class.push((SAFE_CLASS.to_string(), t));
+        }
+    }
     let (test, test_frames) = rendered_samples(s, det, "detector-test", instances, max_frames, times_ms).wrap_err("test views")?;
-    let real_photo = if s.kind == DatasetKind::Pictograms && real_photos > 0 { Some(score(&real_photo_samples(s, det, real_photos, times_ms)?, classes, threshold)) } else { None };
-    Ok(Evaluation { threshold, val_frames, test_frames, test: score(&test, classes, threshold), real_photo })
+    let real_photo = if s.kind == DatasetKind::Pictograms && real_photos > 0 { Some(score_each(&real_photo_samples(s, det, real_photos, times_ms)?, classes, &thresholds)) } else { None };
+    Ok(Evaluation { threshold, per_class, val_frames, test_frames, test: score_each(&test, classes, &thresholds), real_photo })
 }

@@ -165,6 +165,9 @@ fn main() -> eyre::Result<()> {
                 t0.elapsed().as_secs_f64()
             );
             println!("threshold {:.2} (chosen on detector-val)", e.threshold);
+            for (n, t) in &e.per_class {
+                println!("  {n}: {t:.2} (its own: as low as its precision {:.2} and the swap bar allow, on detector-val)", eval::SAFE_CLASS_MIN_PRECISION);
+            }
             let test = e.test.report(&names, e.threshold);
             println!("test (detector-test): precision {:.3} recall {:.3} swap rate {:.4}", test.precision, test.recall, test.swap_rate);
             for (n, c) in &test.per_class {
@@ -179,7 +182,9 @@ fn main() -> eyre::Result<()> {
             println!("latency: {latency}");
             if let Some(card) = card {
                 let mut doc: serde_json::Value = std::fs::read_to_string(&card).ok().and_then(|t| serde_json::from_str(&t).ok()).unwrap_or_else(|| serde_json::json!({}));
-                doc["threshold"] = serde_json::json!({ "confidence": e.threshold, "chosen_on": "detector-val", "max_swap_rate": if kind == DatasetKind::Pictograms { 0.005 } else { 1.0 } });
+                let per_class: serde_json::Map<String, serde_json::Value> = e.per_class.iter().map(|(n, t)| (n.clone(), serde_json::json!(t))).collect();
+                // `per_class` is what YOLO_CLASS_CONFIDENCE takes (`stop=0.40`).
+                doc["threshold"] = serde_json::json!({ "confidence": e.threshold, "per_class": per_class, "per_class_min_precision": eval::SAFE_CLASS_MIN_PRECISION, "chosen_on": "detector-val", "max_swap_rate": if kind == DatasetKind::Pictograms { 0.005 } else { 1.0 } });
                 doc["test"] = serde_json::json!({ "seeds": "detector-test", "frames": e.test_frames, "roi_px": (kind == DatasetKind::Pictograms).then_some(setup.roi_px), "precision": test.precision, "recall": test.recall, "swap_rate": test.swap_rate, "per_class": test.per_class, "confusion": test.confusion, "confusion_axes": "rows: true class in model order, then spurious; columns: detected class, then missed" });
                 if let Some(r) = real {
                     doc["real_photo"] = serde_json::json!({ "crops": real_photos, "precision": r.precision, "recall": r.recall, "swap_rate": r.swap_rate, "per_class": r.per_class });

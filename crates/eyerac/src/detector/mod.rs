@@ -15,6 +15,10 @@ pub struct DetectorConfig {
     pub model: PathBuf,
     /// Minimum class score.
     pub confidence: f32,
+    /// Per class name, a minimum score in place of `confidence` for that
+    /// class: the stop pictogram's lower, since a missed stop costs more
+    /// than a false one (a card taken for stop halts; it sends nothing).
+    pub class_confidence: Vec<(String, f32)>,
     /// IoU above which a lower-scored box of the same class is suppressed.
     pub iou: f32,
     pub max_detections: usize,
@@ -24,7 +28,7 @@ pub struct DetectorConfig {
 
 impl Default for DetectorConfig {
     fn default() -> Self {
-        Self { model: PathBuf::new(), confidence: 0.5, iou: 0.45, max_detections: 100, threads: 2 }
+        Self { model: PathBuf::new(), confidence: 0.5, class_confidence: Vec::new(), iou: 0.45, max_detections: 100, threads: 2 }
     }
 }
 
@@ -153,6 +157,23 @@ impl Candidate {
     }
 }
 
+/// `name=score,name=score` (e.g. `stop=0.4`) as per-class thresholds; each
+/// score in (0, 1].
+pub fn parse_class_confidence(s: &str) -> Result<Vec<(String, f32)>, String> {
+    s.split(',')
+        .map(str::trim)
+        .filter(|p| !p.is_empty())
+        .map(|p| {
+            let (name, v) = p.split_once('=').ok_or_else(|| format!("{p:?}: expected class=score"))?;
+            let v: f32 = v.trim().parse().map_err(|e| format!("{p:?}: {e}"))?;
+            if !(v > 0.0 && v <= 1.0) {
+                return Err(format!("{p:?}: a score in (0, 1]"));
+            }
+            Ok((name.trim().to_string(), v))
+        })
+        .collect()
+}
+
 /// Decodes a `[1, 4 + nc, n]` head output (row-major) into candidates whose
 /// best class score reaches `confidence`.
 pub fn decode(output: &[f32], shape: &[i64], confidence: f32) -> Result<Vec<Candidate>, String> {
@@ -266,6 +287,8 @@ pub fn preprocess(image: &Image, w: u32, h: u32) -> Result<(Vec<f32>, Letterbox)
 /// A loaded model.
 pub struct Detector {
     cfg: DetectorConfig,
+    /// Each class's minimum score (`confidence`, or its own).
+    thresholds: Vec<f32>,
     session: ort::session::Session,
     pub names: Vec<String>,
     pub input_w: u32,
@@ -329,7 +352,12 @@ impl Detector {
         // (a retrained model put in place) are told apart downstream.
         let digest = std::fs::read(&path).map(|b| crate::telemetry::fnv1a(&b)).map_err(|e| ctx(e.to_string()))?;
         let model_name = format!("{stem} ({}, {}) {} classes #{:08x}", description.trim(), version.trim(), names.len(), digest >> 32);
-        Ok(Self { cfg, session, names, input_w: iw as u32, input_h: ih as u32, model_name })
+        let mut thresholds = vec![cfg.confidence; names.len()];
+        for (name, v) in &cfg.class_confidence {
+            let i = names.iter().position(|n| n == name).ok_or_else(|| ctx(format!("a threshold for {name:?}, which is none of its classes {names:?}")))?;
+            thresholds[i] = *v;
+        }
+        Ok(Self { cfg, thresholds, session, names, input_w: iw as u32, input_h: ih as u32, model_name })
     }
 
     pub fn config(&self) -> &DetectorConfig {
@@ -358,7 +386,10 @@ impl Detector {
         let outputs = self.session.run(ort::inputs![input]).map_err(ort_err)?;
         let (shape, data) = outputs[0].try_extract_tensor::<f32>().map_err(ort_err)?;
         let shape: Vec<i64> = shape.iter().copied().collect();
-        let cands = nms(decode(data, &shape, self.cfg.confidence)?, self.cfg.iou, self.cfg.max_detections);
+        let lowest = self.thresholds.iter().copied().fold(self.cfg.confidence, f32::min);
+        let mut cands = decode(data, &shape, lowest)?;
+        cands.retain(|c| self.thresholds.get(c.class as usize).is_some_and(|t| c.score >= *t));
+        let cands = nms(cands, self.cfg.iou, self.cfg.max_detections);
         let (w, h) = (image.width as f32, image.height as f32);
         Ok(cands
             .into_iter()

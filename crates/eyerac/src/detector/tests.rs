@@ -165,3 +165,21 @@ fn the_gaze_region_follows_the_latest_recent_gaze_and_ignores_nan() {
     assert_eq!(g.region(1280, 720, 11.1), Some([0, 0, 192, 192]));
     assert_eq!(g.region(1280, 720, 12.5), None, "stale gaze: no region");
 }
+
+#[test]
+fn a_class_can_have_its_own_threshold_and_an_unknown_class_is_refused() {
+    let cfg = |classes: &str| DetectorConfig { model: fixture("yolo-known-output.onnx"), class_confidence: parse_class_confidence(classes).unwrap(), ..DetectorConfig::default() };
+    let labels = |d: &mut Detector| d.detect(&image(96, 64)).unwrap().into_iter().map(|(b, _)| (b.label, b.confidence)).collect::<Vec<_>>();
+    // The fixture's stop scores 0.3: under the default 0.5, over its own 0.25.
+    let mut d = Detector::load(cfg("stop=0.25")).unwrap();
+    assert!(labels(&mut d).contains(&("stop".to_string(), 0.3)), "{:?}", labels(&mut d));
+    // Drink held to 0.95: both drinks (0.9, 0.6) go, eat (0.7) stays.
+    let mut d = Detector::load(cfg("drink=0.95")).unwrap();
+    assert_eq!(labels(&mut d), [("eat".to_string(), 0.7)]);
+    let e = Detector::load(cfg("brush=0.3")).err().unwrap();
+    assert!(e.contains("brush") && e.contains("yolo-known-output"), "{e}");
+    for bad in ["stop", "stop=2", "stop=0", "stop=x"] {
+        assert!(parse_class_confidence(bad).is_err(), "{bad}");
+    }
+    assert_eq!(parse_class_confidence(" stop=0.4 , drink=0.9 ").unwrap(), [("stop".to_string(), 0.4), ("drink".to_string(), 0.9)]);
+}
