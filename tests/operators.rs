@@ -241,7 +241,10 @@ fn matcher_operator_finds_the_box_of_a_selection_in_the_robot_frame() {
 fn localizer_and_robot_turn_matches_into_goals_and_report_back() {
     eyerac_system_tests::binary("eyerac-test-localizer-driver");
     let rrd = std::env::temp_dir().join(format!("eyerac-live-view-localizer-{}.rrd", std::process::id()));
-    let run = run_dataflow("tests/dataflows/localizer.yml", Duration::from_secs(9), &[("LIVE_VIEW_SAVE", rrd.to_str().unwrap())]);
+    // As long as across two daemons (below): the live view's Python takes
+    // seconds to start on a loaded machine, and the driver's two looks
+    // need about 6 s once the dataflow runs.
+    let run = run_dataflow("tests/dataflows/localizer.yml", Duration::from_secs(14), &[("LIVE_VIEW_SAVE", rrd.to_str().unwrap())]);
     check_localizer_run(&run, &rrd);
 }
 

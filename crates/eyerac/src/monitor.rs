@@ -212,10 +212,11 @@ impl Looks {
                     refused += 1;
                     format!("not sent: {why}")
                 }
-                (Some(Ok(class)), None, _) => {
+                (Some(Ok(class)), None, Some((_, why))) => {
                     refused += 1;
-                    format!("{class} found, no goal (the localizer refused it)")
+                    format!("{class} found, no goal: {why}")
                 }
+                (Some(Ok(class)), None, None) => format!("{class} found, no goal when the run ended"),
                 (Some(Ok(class)), Some([x, y, z]), status) => {
                     sent += 1;
                     let arm = match status {
@@ -297,16 +298,20 @@ mod tests {
         l.observe("match_result", matched(9, Ok((cup, 1))).as_ref(), 20.1);
         l.observe("goal", TaskGoal { goal_id: "selection-9".into(), selection_id: 9, ..Default::default() }.to_arrow().as_ref(), 20.2);
         l.observe("goal_status", status("selection-9", GoalState::Canceled, "cancelled: stop pictogram").as_ref(), 22.0);
+        l.observe("selection", sel(11, "drink").as_ref(), 24.0);
+        l.observe("match_result", matched(11, Ok((BoundingBox { label: "cup".into(), ..Default::default() }, 1))).as_ref(), 24.1);
+        l.observe("goal_status", status("selection-11", GoalState::Aborted, "out of reach").as_ref(), 24.2);
         // A status of a goal it never saw selected, a stream that is no decision, garbage: nothing.
         l.observe("goal_status", status("*", GoalState::Canceled, "nothing running").as_ref(), 23.0);
         l.observe("fixation", sel(10, "x").as_ref(), 23.0);
         l.observe("selection", &Float64Array::from(vec![1.0]), 23.0);
         let text = l.summary();
         let lines: Vec<&str> = text.lines().collect();
-        assert_eq!(lines.len(), 4, "{text}");
+        assert_eq!(lines.len(), 5, "{text}");
         assert_eq!(lines[0], "look 1 at 0.0 s: drink → cup at (0.50, 0.10, 0.05) m → done");
         assert_eq!(lines[1], "look 2 at 6.0 s: eat → not sent: the card shows another pictogram");
         assert_eq!(lines[2], "look 3 at 10.0 s: drink → cup at (0.00, 0.00, 0.00) m → stopped (cancelled: stop pictogram)");
-        assert_eq!(lines[3], "3 looks selected a task: 2 sent to the arm (1 done, 1 stopped), 1 not sent");
+        assert_eq!(lines[3], "look 4 at 14.0 s: drink → cup found, no goal: out of reach");
+        assert_eq!(lines[4], "4 looks selected a task: 2 sent to the arm (1 done, 1 stopped), 2 not sent");
     }
 }
