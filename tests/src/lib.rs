@@ -167,7 +167,7 @@ pub fn run_dataflow(dataflow: &str, duration: Duration, env: &[(&str, &str)]) ->
 }
 
 fn free_port() -> u16 {
-    std::net::TcpListener::bind("127.0.0.1:0").and_then(|l| l.local_addr()).map(|a| a.port()).expect("a free port")
+    eyerac_sim::capture::free_loopback_port().expect("a free port")
 }
 
 /// Runs `dataflow` across a coordinator and one daemon per machine id of

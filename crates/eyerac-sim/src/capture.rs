@@ -21,15 +21,19 @@ use crate::scene::truth::FrameTruth;
 use eyerac::pupil::frames::{self, FrameFormat};
 use eyerac::pupil::{BusMessage, FixationDatum, FrameHeader, GazeDatum, Notification, decode, encode_named};
 
+/// A loopback port no one listens on, as the OS hands it out; the instant
+/// between its release here and its next bind is the only race left.
+pub fn free_loopback_port() -> Result<u16, String> {
+    std::net::TcpListener::bind(("127.0.0.1", 0)).and_then(|l| l.local_addr()).map(|a| a.port()).map_err(|e| format!("no free loopback port: {e}"))
+}
+
 /// Points the simulated Capture of a dataflow (the `pupil-capture-sim`
 /// node's `--port`) and the Pupil source reading it (`PUPIL_PORT`) at a
 /// free loopback port, so that a run never waits on, or fails at, a port
 /// the last run's Capture still holds. Returns the port; an error where
 /// the dataflow has no simulated Capture or no free port is found.
 pub fn use_free_capture_port(dataflow: &mut serde_yaml::Value) -> Result<u16, String> {
-    // The OS hands out a port no one listens on; the instant between its
-    // release here and the simulator's bind is the only race left.
-    let port = std::net::TcpListener::bind(("127.0.0.1", 0)).and_then(|l| l.local_addr()).map_err(|e| format!("no free loopback port: {e}"))?.port();
+    let port = free_loopback_port()?;
     let nodes = dataflow["nodes"].as_sequence_mut().ok_or("the dataflow has no nodes")?;
     if !nodes.iter().any(|n| n["id"].as_str() == Some("pupil-capture-sim")) {
         return Err("the dataflow has no pupil-capture-sim node".into());
