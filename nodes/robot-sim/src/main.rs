@@ -14,7 +14,7 @@ use std::path::PathBuf;
 use clap::Parser;
 use dora_node_api::DoraNode;
 use eyerac::pupil::clock::host_now;
-use eyerac::robot::{ArmConfig, SimArm};
+use eyerac::robot::{ArmConfig, Contract, SimArm};
 use eyerac::schema::{GoalCancel, GoalStatus, Heartbeat, Message, TaskGoal};
 use eyerac::telemetry::Counters;
 use eyerac_node::{next_input, send};
@@ -42,11 +42,9 @@ struct Args {
 fn main() -> eyre::Result<()> {
     let args = Args::parse();
     let workspace = eyerac::workspace::Workspace::from_env().map_err(|e| eyre!(e))?;
-    if !(args.heartbeat_timeout_s.is_finite() && args.heartbeat_timeout_s >= 0.0) {
-        return Err(eyre!("ARM_HEARTBEAT_TIMEOUT_S must be 0 (off) or a positive number of seconds"));
-    }
-    let heartbeat_timeout_s = (args.heartbeat_timeout_s > 0.0).then_some(args.heartbeat_timeout_s);
-    let mut cfg = ArmConfig { max_reach_m: args.max_reach_m, speed_m_s: args.speed_m_s, task_s: args.task_s, workspace, heartbeat_timeout_s, ..Default::default() };
+    let heartbeat_timeout_s = Contract::heartbeat_from_seconds(args.heartbeat_timeout_s).map_err(|e| eyre!(e))?;
+    let contract = Contract { workspace, heartbeat_timeout_s, ..Contract::default() };
+    let mut cfg = ArmConfig { max_reach_m: args.max_reach_m, speed_m_s: args.speed_m_s, task_s: args.task_s, contract, ..Default::default() };
     if !(cfg.max_reach_m > cfg.min_reach_m && cfg.speed_m_s > 0.0 && cfg.task_s >= 0.0) {
         return Err(eyre!("reach, speed and task time must be positive"));
     }
@@ -54,7 +52,7 @@ fn main() -> eyre::Result<()> {
         cfg.home = arm_poses(&ScenarioSpec::load(p).map_err(|e| eyre!(e))?).0;
     }
     let (mut node, mut events) = DoraNode::init_from_env()?;
-    match cfg.heartbeat_timeout_s {
+    match cfg.contract.heartbeat_timeout_s {
         Some(t) => eprintln!("robot-sim: reach {:.3} m, {:.2} m/s, task {:.1} s, halts after {t:.2} s without a heartbeat", cfg.max_reach_m, cfg.speed_m_s, cfg.task_s),
         None => eprintln!("robot-sim: reach {:.3} m, {:.2} m/s, task {:.1} s; NO dead-man heartbeat (ARM_HEARTBEAT_TIMEOUT_S=0)", cfg.max_reach_m, cfg.speed_m_s, cfg.task_s),
     }
@@ -85,7 +83,13 @@ fn main() -> eyre::Result<()> {
             eprintln!("{line}");
         }
     }
-    eprintln!("robot-sim: {} done, {} aborted ({} halted by the dead-man rule); longest heartbeat gap {:.0} ms", arm.completed, arm.aborted, arm.halted, arm.heartbeat_gap_max_s * 1e3);
+    eprintln!(
+        "robot-sim: {} done, {} aborted ({} halted by the dead-man rule); longest heartbeat gap {:.0} ms",
+        arm.gate().completed,
+        arm.gate().aborted,
+        arm.gate().halted,
+        arm.gate().heartbeat_gap_max_s * 1e3
+    );
     println!("{}", counters.summary_line());
     Ok(())
 }

@@ -54,7 +54,7 @@ pub(crate) fn chain_for(root: &Path, yaml: &serde_yaml::Value, s: &Scenario, fps
         speed_m_s: number(&robot_env, "ROBOT_SPEED_M_S", d.speed_m_s).map_err(|e| eyre!(e))?,
         task_s: number(&robot_env, "ROBOT_TASK_S", d.task_s).map_err(|e| eyre!(e))?,
         home: arm_poses(&s.spec).0,
-        workspace: eyerac::workspace::Workspace::from_settings(&robot_env).map_err(|e| eyre!(e))?,
+        contract: eyerac::robot::Contract { workspace: eyerac::workspace::Workspace::from_settings(&robot_env).map_err(|e| eyre!(e))?, ..d.contract.clone() },
         ..d
     };
     Ok(Chain {

@@ -86,14 +86,7 @@ impl ServiceConfig {
     }
 }
 
-/// `x,y,z,roll,pitch,yaw` → pose (metres; degrees about x, y, z).
-pub fn parse_pose6(s: &str) -> Result<Iso, String> {
-    let v: Vec<f64> = s.split(',').map(|p| p.trim().parse::<f64>()).collect::<Result<_, _>>().map_err(|e| e.to_string())?;
-    match v.as_slice() {
-        [x, y, z, r, p, yw] if v.iter().all(|a| a.is_finite()) => Ok(crate::transforms::pose_from([*x, *y, *z], [*r, *p, *yw])),
-        _ => Err("expected six finite numbers x,y,z,roll,pitch,yaw".into()),
-    }
-}
+pub use crate::transforms::parse_pose6;
 
 #[derive(Debug, Clone, PartialEq)]
 pub enum Output {

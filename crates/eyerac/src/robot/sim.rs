@@ -2,26 +2,21 @@
 //! real arm node must (see docs/robot-interface.md). It checks each goal
 //! (frame, known task, finite target inside its reach), runs one goal at a
 //! time, reports accepted → executing → succeeded, or aborted with the
-//! reason, and honours cancels. Pure: the caller passes the clock.
+//! reason, and honours cancels. It only keeps time: a goal "runs" for its
+//! path length / speed + the task's time. Pure: the caller passes the clock.
 //!
 //! Dead-man rule: a running goal needs the gaze cursor's [`Heartbeat`]
 //! (the user's stop path is alive); none for `heartbeat_timeout_s` halts
 //! it, reported as aborted. Call [`SimArm::tick`] at least every 50 ms so
 //! the halt comes within 0.5 s of the last heartbeat.
 
-use std::collections::BTreeSet;
-
-use crate::localizer::{Iso, iso_of_pose, pose_of_iso};
-use crate::schema::{ArmState, CANCEL_ALL, GoalCancel, GoalState, GoalStatus, Heartbeat, Pose, TaskGoal};
-
-/// The heartbeat timeout arm nodes use unless told otherwise
-/// (`ARM_HEARTBEAT_TIMEOUT_S`): three missed beats of the gaze cursor's
-/// 0.1 s tick, plus one arm tick of 50 ms, stays under the 0.5 s bound.
-pub const DEFAULT_HEARTBEAT_TIMEOUT_S: f64 = 0.35;
+use super::{Contract, GoalGate, status, targets};
+use crate::localizer::pose_of_iso;
+use crate::schema::{ArmState, GoalCancel, GoalState, GoalStatus, Heartbeat, TaskGoal};
+use crate::transforms::Iso;
 
 #[derive(Debug, Clone, PartialEq)]
 pub struct ArmConfig {
-    pub frame_id: String,
     /// Reach: targets between these distances from the shoulder, metres
     /// (Kinova Gen3: 0.902 m).
     pub max_reach_m: f64,
@@ -33,203 +28,107 @@ pub struct ArmConfig {
     /// Tool speed and the time the task itself takes once there.
     pub speed_m_s: f64,
     pub task_s: f64,
-    /// Tasks this arm can do (empty: any).
-    pub tasks: BTreeSet<String>,
     /// End effector → base while holding the camera for the user.
     pub home: Iso,
-    /// Targets outside it are refused (`EYERAC_WORKSPACE_M`, the
-    /// localizer's setting too).
-    pub workspace: crate::workspace::Workspace,
-    /// A running goal that hears no heartbeat for this long is halted;
-    /// None: no supervisor (a test rig that drives the arm directly).
-    pub heartbeat_timeout_s: Option<f64>,
+    pub contract: Contract,
 }
 
 impl Default for ArmConfig {
     fn default() -> Self {
-        Self {
-            frame_id: "base".into(),
-            max_reach_m: 0.902,
-            min_reach_m: 0.12,
-            shoulder_z_m: 0.24,
-            min_z_m: -0.02,
-            speed_m_s: 0.2,
-            task_s: 2.0,
-            tasks: BTreeSet::new(),
-            home: Iso::identity(),
-            workspace: crate::workspace::Workspace::default(),
-            heartbeat_timeout_s: Some(DEFAULT_HEARTBEAT_TIMEOUT_S),
-        }
+        Self { max_reach_m: 0.902, min_reach_m: 0.12, shoulder_z_m: 0.24, min_z_m: -0.02, speed_m_s: 0.2, task_s: 2.0, home: Iso::identity(), contract: Contract::default() }
     }
 }
 
-#[derive(Debug, Clone, PartialEq)]
-struct Running {
-    goal_id: String,
-    done_at: f64,
-    /// The last heartbeat for it (its start counts as one: the gaze cursor
-    /// beats from the selection on, before the goal arrives).
-    heartbeat_at: f64,
+impl ArmConfig {
+    /// Why the arm cannot reach `p` (base frame), or None.
+    fn unreachable(&self, p: &Iso) -> Option<String> {
+        let t = p.translation.vector;
+        let r = (t - nalgebra::Vector3::new(0.0, 0.0, self.shoulder_z_m)).norm();
+        if r > self.max_reach_m {
+            return Some(format!("{r:.2} m from the shoulder, beyond the {:.2} m reach", self.max_reach_m));
+        }
+        if r < self.min_reach_m {
+            return Some(format!("{r:.2} m from the shoulder, inside the arm's own body"));
+        }
+        (t.z < self.min_z_m).then(|| format!("{:.2} m below the base", -t.z))
+    }
 }
 
 #[derive(Debug, Clone, PartialEq)]
 pub struct SimArm {
     cfg: ArmConfig,
-    running: Option<Running>,
-    /// Goals cancelled before they arrived (a cancel can overtake its goal):
-    /// never run when they do.
-    cancelled_early: std::collections::VecDeque<String>,
-    pub completed: u64,
-    pub aborted: u64,
-    /// Goals halted by the dead-man rule.
-    pub halted: u64,
-    /// Longest wait between two heartbeats of a running goal, seconds (how
-    /// close the dataflow came to a halt).
-    pub heartbeat_gap_max_s: f64,
-}
-
-fn status(goal_id: &str, s: GoalState, message: impl Into<String>, now: f64) -> GoalStatus {
-    GoalStatus { goal_id: goal_id.into(), status: s, message: message.into(), timestamp: now }
+    gate: GoalGate,
+    /// When the running goal is done.
+    done_at: f64,
 }
 
 impl SimArm {
     pub fn new(cfg: ArmConfig) -> Self {
-        Self { cfg, running: None, cancelled_early: Default::default(), completed: 0, aborted: 0, halted: 0, heartbeat_gap_max_s: 0.0 }
-    }
-
-    /// Why the arm cannot reach `p` (None: it can).
-    fn unreachable(&self, what: &str, p: &Pose) -> Option<String> {
-        let iso = match iso_of_pose(p) {
-            Ok(i) => i,
-            Err(e) => return Some(format!("{what}: {e}")),
-        };
-        let t = iso.translation.vector;
-        let r = (t - nalgebra::Vector3::new(0.0, 0.0, self.cfg.shoulder_z_m)).norm();
-        if r > self.cfg.max_reach_m {
-            return Some(format!("{what} is {r:.2} m from the shoulder, beyond the {:.2} m reach", self.cfg.max_reach_m));
-        }
-        if r < self.cfg.min_reach_m {
-            return Some(format!("{what} is {r:.2} m from the shoulder, inside the arm's own body"));
-        }
-        if t.z < self.cfg.min_z_m {
-            return Some(format!("{what} is {:.2} m below the base", -t.z));
-        }
-        self.cfg.workspace.outside([t.x, t.y, t.z]).map(|why| format!("{what}: {why}"))
+        let gate = GoalGate::new(cfg.contract.clone());
+        Self { cfg, gate, done_at: 0.0 }
     }
 
     pub fn on_goal(&mut self, g: &TaskGoal, now: f64) -> Vec<GoalStatus> {
-        let reject = |arm: &mut Self, why: String| {
-            arm.aborted += 1;
-            vec![status(&g.goal_id, GoalState::Aborted, why, now)]
-        };
-        if self.cancelled_early.contains(&g.goal_id) {
-            return reject(self, "cancelled before it arrived".into());
-        }
-        if !(g.deadline_host.is_finite() && now <= g.deadline_host) {
-            // The user was told by then that this selection is over.
-            return reject(self, format!("expired: deadline passed {:.2} s ago", now - g.deadline_host));
-        }
-        if let Some(r) = &self.running {
-            return reject(self, format!("busy with {}", r.goal_id));
-        }
-        if g.frame_id != self.cfg.frame_id {
-            return reject(self, format!("goal in frame {:?}, the arm works in {:?}", g.frame_id, self.cfg.frame_id));
-        }
-        if !self.cfg.tasks.is_empty() && !self.cfg.tasks.contains(&g.task) {
-            return reject(self, format!("task {:?} is not one this arm does", g.task));
-        }
-        let mut checks = vec![("target", g.target)];
-        checks.extend(g.secondary_target.map(|s| ("second target", s)));
-        if let Some(why) = checks.iter().find_map(|(what, p)| self.unreachable(what, p)) {
-            return reject(self, why);
+        let cfg = &self.cfg;
+        if let Err(refused) = self.gate.admit(g, now, |p| cfg.unreachable(p)) {
+            return vec![refused];
         }
         // Out and back along straight lines, plus the task itself.
         let home = self.cfg.home.translation.vector;
         let mut path = 0.0;
         let mut at = home;
-        for (_, p) in &checks {
+        for (_, p) in targets(g) {
             let t = nalgebra::Vector3::new(p.position.x, p.position.y, p.position.z);
             path += (t - at).norm();
             at = t;
         }
         path += (home - at).norm();
-        let done_at = now + path / self.cfg.speed_m_s + self.cfg.task_s;
-        self.running = Some(Running { goal_id: g.goal_id.clone(), done_at, heartbeat_at: now });
+        self.done_at = now + path / self.cfg.speed_m_s + self.cfg.task_s;
         vec![
             status(&g.goal_id, GoalState::Accepted, format!("{} at [{:.3}, {:.3}, {:.3}]", g.task, g.target.position.x, g.target.position.y, g.target.position.z), now),
-            status(&g.goal_id, GoalState::Executing, format!("{:.1} s", done_at - now), now),
+            status(&g.goal_id, GoalState::Executing, format!("{:.1} s", self.done_at - now), now),
         ]
     }
 
     pub fn on_cancel(&mut self, c: &GoalCancel, now: f64) -> Vec<GoalStatus> {
-        match &self.running {
-            // The running goal by its id, or by the cancel-all id (a stop
-            // from a supervisor that does not know what runs).
-            Some(r) if r.goal_id == c.goal_id || c.goal_id == CANCEL_ALL => {
-                let id = r.goal_id.clone();
-                self.running = None;
-                vec![status(&id, GoalState::Canceled, format!("cancelled: {}", c.reason), now)]
-            }
-            _ if c.goal_id == CANCEL_ALL => vec![status(CANCEL_ALL, GoalState::Canceled, "nothing running", now)],
-            // Nothing of that id runs: say so (the sender may be waiting),
-            // and refuse it should it arrive later.
-            _ => {
-                self.cancelled_early.push_back(c.goal_id.clone());
-                if self.cancelled_early.len() > 64 {
-                    self.cancelled_early.pop_front();
-                }
-                vec![status(&c.goal_id, GoalState::Canceled, "not running", now)]
-            }
-        }
+        self.gate.on_cancel(c, now).0
     }
 
-    /// A heartbeat for the running goal (or for any, [`CANCEL_ALL`]) keeps
-    /// it going; one for another goal keeps nothing alive.
+    /// A heartbeat for the running goal (or for any, `*`) keeps it going;
+    /// one for another goal keeps nothing alive.
     pub fn on_heartbeat(&mut self, h: &Heartbeat, now: f64) {
-        if let Some(r) = &mut self.running
-            && (h.goal_id == r.goal_id || h.goal_id == CANCEL_ALL)
-        {
-            self.heartbeat_gap_max_s = self.heartbeat_gap_max_s.max(now - r.heartbeat_at);
-            r.heartbeat_at = r.heartbeat_at.max(now);
-        }
+        self.gate.on_heartbeat(h, now);
     }
 
     pub fn tick(&mut self, now: f64) -> Vec<GoalStatus> {
-        match &self.running {
-            Some(r) if self.cfg.heartbeat_timeout_s.is_some_and(|limit| now - r.heartbeat_at > limit) => {
-                let (id, silent) = (r.goal_id.clone(), now - r.heartbeat_at);
-                self.running = None;
-                self.halted += 1;
-                self.aborted += 1;
-                let why = format!("halted: no heartbeat for {silent:.2} s (the user's stop path is lost)");
-                vec![status(&id, GoalState::Aborted, why, now)]
-            }
-            Some(r) if now >= r.done_at => {
-                let id = r.goal_id.clone();
-                self.running = None;
-                self.completed += 1;
-                vec![status(&id, GoalState::Succeeded, "done", now)]
-            }
-            _ => Vec::new(),
+        if let Some(halt) = self.gate.halt_if_silent(now) {
+            return vec![halt.status];
         }
+        if self.gate.running().is_some() && now >= self.done_at {
+            return self.gate.finish(GoalState::Succeeded, "done", now).into_iter().map(|s| s.status).collect();
+        }
+        Vec::new()
     }
 
     pub fn busy(&self) -> bool {
-        self.running.is_some()
+        self.gate.running().is_some()
+    }
+
+    pub fn gate(&self) -> &GoalGate {
+        &self.gate
     }
 
     /// The simulated arm holds the camera at its home pose throughout: the
     /// simulated robot camera's view is still.
     pub fn state(&self, now: f64) -> ArmState {
-        let goal_id = self.running.as_ref().map_or_else(String::new, |r| r.goal_id.clone());
-        ArmState { frame_id: self.cfg.frame_id.clone(), ee_pose: pose_of_iso(&self.cfg.home), moving: self.busy(), goal_id, timestamp: now }
+        ArmState { frame_id: self.cfg.contract.frame_id.clone(), ee_pose: pose_of_iso(&self.cfg.home), moving: self.busy(), goal_id: self.gate.goal_id(), timestamp: now }
     }
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::schema::{Quaternion, Vector3};
+    use crate::schema::{CANCEL_ALL, Pose, Quaternion, Vector3};
 
     fn goal(id: &str, x: f64, y: f64, z: f64) -> TaskGoal {
         TaskGoal {
@@ -245,7 +144,7 @@ mod tests {
     #[test]
     fn a_reachable_goal_runs_to_success_and_one_at_a_time() {
         // No supervisor: the heartbeat has its own test.
-        let mut arm = SimArm::new(ArmConfig { heartbeat_timeout_s: None, ..ArmConfig::default() });
+        let mut arm = SimArm::new(ArmConfig { contract: Contract { heartbeat_timeout_s: None, ..Contract::default() }, ..ArmConfig::default() });
         let s = arm.on_goal(&goal("selection-1", 0.5, 0.1, 0.05), 10.0);
         assert_eq!(s.iter().map(|s| s.status).collect::<Vec<_>>(), [GoalState::Accepted, GoalState::Executing]);
         assert!(arm.state(10.0).moving);
@@ -255,12 +154,12 @@ mod tests {
         assert!(arm.tick(10.6).is_empty());
         let done = arm.tick(30.0);
         assert_eq!((done[0].goal_id.as_str(), done[0].status), ("selection-1", GoalState::Succeeded));
-        assert!(!arm.busy() && arm.completed == 1);
+        assert!(!arm.busy() && arm.gate().completed == 1);
     }
 
     #[test]
     fn unreachable_wrong_frame_unknown_task_and_bad_poses_are_aborted() {
-        let mut arm = SimArm::new(ArmConfig { tasks: ["drink".to_string()].into(), ..ArmConfig::default() });
+        let mut arm = SimArm::new(ArmConfig { contract: Contract { tasks: ["drink".to_string()].into(), ..Contract::default() }, ..ArmConfig::default() });
         let far = goal("g", 1.5, 0.0, 0.0);
         let mut wrong_frame = goal("g", 0.5, 0.0, 0.0);
         wrong_frame.frame_id = "camera".into();
@@ -344,8 +243,8 @@ mod tests {
         let s = arm.tick(2.40);
         assert_eq!((s[0].goal_id.as_str(), s[0].status), ("selection-13", GoalState::Aborted));
         assert!(s[0].message.starts_with("halted: no heartbeat"), "{}", s[0].message);
-        assert!(!arm.busy() && !arm.state(2.4).moving && arm.halted == 1);
-        assert!((arm.heartbeat_gap_max_s - 0.1).abs() < 1e-9);
+        assert!(!arm.busy() && !arm.state(2.4).moving && arm.gate().halted == 1);
+        assert!((arm.gate().heartbeat_gap_max_s - 0.1).abs() < 1e-9);
         // A goal whose supervisor never beats halts just after it starts.
         arm.on_goal(&goal("selection-14", 0.5, 0.1, 0.05), 3.0);
         assert!(arm.tick(3.3).is_empty());
@@ -358,7 +257,7 @@ mod tests {
 
     #[test]
     fn an_arm_without_a_supervisor_runs_goals_to_the_end() {
-        let mut arm = SimArm::new(ArmConfig { heartbeat_timeout_s: None, ..ArmConfig::default() });
+        let mut arm = SimArm::new(ArmConfig { contract: Contract { heartbeat_timeout_s: None, ..Contract::default() }, ..ArmConfig::default() });
         arm.on_goal(&goal("selection-16", 0.5, 0.1, 0.05), 0.0);
         assert!(arm.tick(1.0).is_empty());
         assert_eq!(arm.tick(100.0)[0].status, GoalState::Succeeded);
@@ -366,7 +265,7 @@ mod tests {
 
     #[test]
     fn a_target_outside_the_workspace_is_refused_even_within_reach() {
-        let cfg = ArmConfig { workspace: crate::workspace::Workspace::parse("0.3,1.0,-0.3,0.3,-0.05,0.4").unwrap(), ..ArmConfig::default() };
+        let cfg = ArmConfig { contract: Contract { workspace: crate::workspace::Workspace::parse("0.3,1.0,-0.3,0.3,-0.05,0.4").unwrap(), ..Contract::default() }, ..ArmConfig::default() };
         let mut arm = SimArm::new(cfg);
         // 0.2 m in front of the base: within the arm's reach, not the table's.
         let s = arm.on_goal(&goal("selection-11", 0.2, 0.0, 0.3), 1.0);

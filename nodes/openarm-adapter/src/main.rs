@@ -1,0 +1,131 @@
+//! dora node: the arm adapter for dora-hub's OpenArm stack. Keeps the arm
+//! contract (docs/robot-interface.md: `goal`, `cancel`, `heartbeat` in;
+//! `goal_status`, `arm_state` out) and drives `dora-openarm-ik` with a
+//! pose target each `tick` (20 ms: the IK node's 50 Hz) until
+//! `dora-openarm-fk`'s `hand_pose` shows the hand within tolerance.
+//! Logic in `eyerac::robot::openarm`; the node's README has the table.
+
+use clap::Parser;
+use dora_node_api::dora_core::config::DataId;
+use dora_node_api::{DoraNode, MetadataParameters};
+use eyerac::pupil::clock::host_now;
+use eyerac::robot::openarm::{OpenArm, OpenArmConfig, pose_from_arrow, pose_to_arrow};
+use eyerac::robot::{Contract, DEFAULT_HEARTBEAT_TIMEOUT_S};
+use eyerac::schema::{GoalCancel, GoalStatus, Heartbeat, Message, TaskGoal};
+use eyerac::telemetry::Counters;
+use eyerac_node::{next_input, send};
+use eyre::eyre;
+
+#[derive(Parser, Debug)]
+#[command(version, about = "Drives dora-hub's OpenArm IK/MuJoCo/FK stack from EyeRAC task goals")]
+struct Args {
+    /// arm_origin → base: x,y,z (m), roll,pitch,yaw (degrees): where the arm stands.
+    #[arg(long, env = "OPENARM_BASE_FROM_ARM", default_value = "0,0,0,0,0,0")]
+    base_from_arm: String,
+    /// Targets farther than this from the right shoulder are refused, metres.
+    #[arg(long, env = "OPENARM_MAX_REACH_M", default_value_t = 0.42)]
+    max_reach_m: f64,
+    /// The hand this close to the target has reached it, metres.
+    #[arg(long, env = "OPENARM_TOLERANCE_M", default_value_t = 0.01)]
+    tolerance_m: f64,
+    /// The hand's speed limit along its path, m/s.
+    #[arg(long, env = "OPENARM_MAX_SPEED_M_S", default_value_t = 0.2)]
+    max_speed_m_s: f64,
+    /// A goal not reached by then fails and the arm stops, seconds.
+    #[arg(long, env = "OPENARM_GOAL_TIMEOUT_S", default_value_t = 20.0)]
+    goal_timeout_s: f64,
+    /// Halt a running goal after this long without a heartbeat, seconds (0: never).
+    #[arg(long, env = "ARM_HEARTBEAT_TIMEOUT_S", default_value_t = DEFAULT_HEARTBEAT_TIMEOUT_S)]
+    heartbeat_timeout_s: f64,
+}
+
+fn config(args: &Args) -> eyre::Result<OpenArmConfig> {
+    let base_from_arm = eyerac::transforms::parse_pose6(&args.base_from_arm).map_err(|e| eyre!("OPENARM_BASE_FROM_ARM={:?}: {e}", args.base_from_arm))?;
+    let contract = Contract {
+        workspace: eyerac::workspace::Workspace::from_env().map_err(|e| eyre!(e))?,
+        heartbeat_timeout_s: Contract::heartbeat_from_seconds(args.heartbeat_timeout_s).map_err(|e| eyre!(e))?,
+        ..Contract::default()
+    };
+    let cfg = OpenArmConfig {
+        contract,
+        base_from_arm,
+        max_reach_m: args.max_reach_m,
+        tolerance_m: args.tolerance_m,
+        goal_timeout_s: args.goal_timeout_s,
+        max_speed_m_s: args.max_speed_m_s,
+        ..Default::default()
+    };
+    if !(cfg.max_reach_m > cfg.min_reach_m && cfg.tolerance_m > 0.0 && cfg.goal_timeout_s > 0.0 && cfg.max_speed_m_s > 0.0) {
+        return Err(eyre!("OPENARM_MAX_REACH_M, OPENARM_TOLERANCE_M, OPENARM_GOAL_TIMEOUT_S and OPENARM_MAX_SPEED_M_S must be positive (reach above {} m)", cfg.min_reach_m));
+    }
+    Ok(cfg)
+}
+
+fn main() -> eyre::Result<()> {
+    let args = Args::parse();
+    let cfg = config(&args)?;
+    let (mut node, mut events) = DoraNode::init_from_env()?;
+    let t = cfg.base_from_arm.translation;
+    eprintln!(
+        "openarm-adapter: arm origin at ({:.3}, {:.3}, {:.3}) m in the base frame, reach {:.2} m, {:.2} m/s, tolerance {:.1} cm, {}",
+        t.x,
+        t.y,
+        t.z,
+        cfg.max_reach_m,
+        cfg.max_speed_m_s,
+        cfg.tolerance_m * 100.0,
+        cfg.contract.heartbeat_timeout_s.map_or("NO dead-man heartbeat (ARM_HEARTBEAT_TIMEOUT_S=0)".to_string(), |s| format!("halts after {s:.2} s without a heartbeat"))
+    );
+    let mut arm = OpenArm::new(cfg);
+    let mut counters = Counters::new("openarm-adapter");
+    while let Some((id, array)) = next_input(&mut events, &mut counters) {
+        let now = host_now();
+        let statuses: Result<Vec<GoalStatus>, String> = match id.as_str() {
+            "goal" => TaskGoal::from_arrow(array.as_ref()).map(|g| arm.on_goal(&g, now)).map_err(|e| e.to_string()),
+            "cancel" => GoalCancel::from_arrow(array.as_ref()).map(|c| arm.on_cancel(&c, now)).map_err(|e| e.to_string()),
+            "heartbeat" => Heartbeat::from_arrow(array.as_ref()).map(|h| arm.on_heartbeat(&h, now)).map(|()| Vec::new()).map_err(|e| e.to_string()),
+            "hand_pose" => pose_from_arrow(array.as_ref()).and_then(|p| arm.on_hand_pose(p, now)),
+            "tick" => {
+                let tick = arm.tick(now);
+                if let Some(target) = tick.target {
+                    node.send_output(DataId::from("target_right".to_string()), MetadataParameters::default(), pose_to_arrow(target))?;
+                    counters.sent("target_right");
+                }
+                if let Some(state) = arm.state(now) {
+                    send(&mut node, &mut counters, "arm_state", &state)?;
+                }
+                Ok(tick.statuses)
+            }
+            other => Err(format!("unexpected input {other}")),
+        };
+        match statuses {
+            Err(e) => counters.dropped("bad-input", &format!("{id}: {e}")),
+            Ok(list) => {
+                for s in list {
+                    eprintln!("openarm-adapter: {} {} {}", s.goal_id, s.status.as_str(), s.message);
+                    send(&mut node, &mut counters, "goal_status", &s)?;
+                }
+            }
+        }
+        if let Some(line) = counters.progress() {
+            eprintln!("{line}");
+        }
+    }
+    for r in &arm.reached {
+        let [tx, ty, tz] = r.target_base_m;
+        let [hx, hy, hz] = r.hand_base_m;
+        eprintln!("openarm-adapter: {} target ({tx:.3}, {ty:.3}, {tz:.3}) hand ({hx:.3}, {hy:.3}, {hz:.3}) m: {:.1} cm", r.goal_id, r.error_m * 100.0);
+    }
+    let g = arm.gate();
+    let stop_ms = arm.cancel_stops_s.iter().fold(f64::NAN, |m, s| m.max(s * 1e3));
+    eprintln!(
+        "openarm-adapter: {} reached, {} aborted ({} halted by the dead-man rule); {} cancels, hand still {stop_ms:.0} ms after the cancel at most; {} stops not confirmed",
+        g.completed,
+        g.aborted,
+        g.halted,
+        arm.cancel_stops_s.len(),
+        arm.stops_unconfirmed
+    );
+    println!("{}", counters.summary_line());
+    Ok(())
+}
