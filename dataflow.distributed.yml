@@ -98,7 +98,7 @@ nodes:
           # Only their arrival counts: a silent one is cued to the user.
           robot_camera: { source: robot-camera-sim/camera_info, queue_size: 1, queue_policy: drop_oldest }
           objects: { source: robot-camera-sim/detections, queue_size: 1, queue_policy: drop_oldest }
-          arm_state: { source: robot-sim/arm_state, queue_size: 1, queue_policy: drop_oldest }
+          arm_state: { source: arm/arm_state, queue_size: 1, queue_policy: drop_oldest }
           match_result: { source: matcher/matcher/match_result, queue_policy: backpressure }
           goal_status: { source: localizer/goal_status, queue_policy: backpressure }
           tick: dora/timer/millis/100
@@ -159,8 +159,8 @@ nodes:
       match_result: { source: matcher/matcher/match_result, queue_policy: backpressure }
       depth: { source: robot-camera-sim/depth, queue_size: 4, queue_policy: drop_oldest }
       camera_info: { source: robot-camera-sim/camera_info, queue_size: 1, queue_policy: drop_oldest }
-      goal_status: { source: robot-sim/goal_status, queue_policy: backpressure }
-      arm_state: { source: robot-sim/arm_state, queue_size: 4, queue_policy: drop_oldest }
+      goal_status: { source: arm/goal_status, queue_policy: backpressure }
+      arm_state: { source: arm/arm_state, queue_size: 4, queue_policy: drop_oldest }
       tick: dora/timer/millis/200
     input_types:
       match_result: eyerac/v1/MatchResult
@@ -173,27 +173,84 @@ nodes:
       goal: eyerac/v1/TaskGoal
       goal_status: eyerac/v1/GoalStatus
 
-  # The reference arm (docs/robot-interface.md): a real arm node takes its place.
-  - id: robot-sim
+  # The arm: dora-hub's OpenArm stack, its MuJoCo model headless as the
+  # arm's digital twin (docs/openarm.md), behind EyeRAC's arm contract
+  # (docs/robot-interface.md). The arm stands by SU1's table: its origin
+  # 0.45 m in front of the base, the right shoulder above the table's
+  # middle, 0.30 m up. The robot camera stays where the scenario puts it
+  # (it does not follow the simulated arm).
+  - id: arm
     restart_policy: on-failure
     deploy: { machine: wheelchair }
     build: cargo build --release --workspace --locked
-    path: target/release/eyerac-robot-sim
-    args: --scenario ../../scenarios/su1.yml
+    path: target/release/eyerac-openarm-adapter
+    env:
+      OPENARM_BASE_FROM_ARM: "0.45,0.134,0.30,0,0,0"
     inputs:
       goal: { source: localizer/goal, queue_policy: backpressure }
       cancel: { source: gaze-cursor/gaze-cursor/cancel, queue_policy: backpressure }
       heartbeat: { source: gaze-cursor/gaze-cursor/heartbeat, queue_size: 8, queue_policy: backpressure }
-      # 50 ms: a lost heartbeat halts the arm within 0.35 + 0.05 s.
-      tick: dora/timer/millis/50
+      hand_pose: { source: openarm-fk/pose_right, queue_size: 4, queue_policy: drop_oldest }
+      # 20 ms: the IK node's 50 Hz; a lost heartbeat halts within 0.35 + 0.02 s.
+      tick: dora/timer/millis/20
     input_types:
       goal: eyerac/v1/TaskGoal
       cancel: eyerac/v1/GoalCancel
       heartbeat: eyerac/v1/Heartbeat
-    outputs: [goal_status, arm_state]
+      hand_pose: openarm/v1/PoseTarget
+    outputs: [goal_status, arm_state, target_right]
     output_types:
       goal_status: eyerac/v1/GoalStatus
       arm_state: eyerac/v1/ArmState
+      target_right: openarm/v1/PoseTarget
+
+  # dora-hub's OpenArm nodes (pinned: nodes/openarm-adapter/openarm-stack.txt,
+  # installed by scripts/setup into .deps/arm).
+  - id: openarm-ik
+    restart_policy: on-failure
+    deploy: { machine: wheelchair }
+    path: .deps/arm/bin/dora-openarm-ik
+    # Position is what a goal asks; the hand pointing down is a
+    # preference: orientation cost 0.5 (default 1.5) lets IK reach the
+    # whole table (docs/openarm.md).
+    args: --mode right --xml ../../.deps/arm/share/openarm_mujoco/v2/pedestal/pedestal.xml --tick-hz 50 --limit-velocity --ori-cost 0.5
+    inputs:
+      target_right: { source: arm/target_right, queue_size: 1, queue_policy: drop_oldest }
+    input_types:
+      target_right: openarm/v1/PoseTarget
+    outputs: [position_right, position_left]
+    output_types:
+      position_right: openarm/v1/Qpos
+      position_left: openarm/v1/Qpos
+
+  # The arm's digital twin. A real OpenArm: its driver node in this place,
+  # taking `move_position_right` and sending `position_right` (docs/openarm.md).
+  - id: openarm-mujoco
+    restart_policy: on-failure
+    deploy: { machine: wheelchair }
+    path: .deps/arm/bin/dora-openarm-mujoco
+    args: --xml ../../.deps/arm/share/openarm_mujoco/v2/pedestal/pedestal.xml
+    inputs:
+      move_position_right: { source: openarm-ik/position_right, queue_size: 1, queue_policy: drop_oldest }
+      request_position: dora/timer/millis/20
+    input_types:
+      move_position_right: openarm/v1/Qpos
+    outputs: [position_right]
+    output_types:
+      position_right: openarm/v1/Qpos
+
+  - id: openarm-fk
+    restart_policy: on-failure
+    deploy: { machine: wheelchair }
+    path: .deps/arm/bin/dora-openarm-fk
+    args: --mode right --xml ../../.deps/arm/share/openarm_mujoco/v2/pedestal/pedestal.xml
+    inputs:
+      position_right: { source: openarm-mujoco/position_right, queue_size: 1, queue_policy: drop_oldest }
+    input_types:
+      position_right: openarm/v1/Qpos
+    outputs: [pose_right]
+    output_types:
+      pose_right: openarm/v1/PoseTarget
 
   # What the user hears: an earcon and a spoken phrase per cue, on the
   # sound card where there is one (FEEDBACK_AUDIO=auto), else recorded to
@@ -225,6 +282,8 @@ nodes:
       match_result: { source: matcher/matcher/match_result, queue_policy: backpressure }
       goal: { source: localizer/goal, queue_policy: backpressure }
       goal_status: { source: localizer/goal_status, queue_policy: backpressure }
+      # Where the hand ended, per goal done (the looks summary).
+      arm_state: { source: arm/arm_state, queue_size: 8, queue_policy: drop_oldest }
     input_types:
       world_image: eyerac/v1/Image
       fixation: eyerac/v1/Fixation
@@ -237,6 +296,7 @@ nodes:
       match_result: eyerac/v1/MatchResult
       goal: eyerac/v1/TaskGoal
       goal_status: eyerac/v1/GoalStatus
+      arm_state: eyerac/v1/ArmState
 
   # The researcher's live view (rerun): saved to out/live-view.rrd
   # (LIVE_VIEW_SAVE); set LIVE_VIEW_CONNECT to stream to a running viewer

@@ -16,7 +16,7 @@ static DATAFLOW: std::sync::Mutex<()> = std::sync::Mutex::new(());
 /// The embedded default's node executables, built (the operator libraries
 /// come with the workspace build).
 fn embedded_binaries() {
-    for bin in ["eyerac-pupil-capture-sim", "eyerac-pupil-source", "eyerac-monitor", "eyerac-robot-camera-sim", "eyerac-localizer", "eyerac-robot-sim", "eyerac-feedback"] {
+    for bin in ["eyerac-pupil-capture-sim", "eyerac-pupil-source", "eyerac-monitor", "eyerac-robot-camera-sim", "eyerac-localizer", "eyerac-openarm-adapter", "eyerac-feedback"] {
         eyerac_system_tests::binary(bin);
     }
 }
@@ -41,8 +41,13 @@ fn embedded_default_moves_data_across_every_edge() {
     let edges = edges(&yaml);
     assert!(!edges.is_empty());
     for (node, input, src, output) in &edges {
-        if (node.as_str(), input.as_str()) == ("robot-sim", "cancel") {
+        if (node.as_str(), input.as_str()) == ("arm", "cancel") {
             continue; // only a look at the stop pictogram sends one; SU1 has none
+        }
+        if node.starts_with("openarm-") {
+            // dora-hub's nodes print no summary: the adapter's hand_pose
+            // (from FK, from MuJoCo) and its targets sent show their edges.
+            continue;
         }
         let received = run.summaries.get(node).map(|s| s["received"][input].as_u64().unwrap_or(0));
         assert!(received.unwrap_or(0) > 0, "edge {src}/{output} -> {node}/{input}: nothing received (summary {:?})\n{}", run.summaries.get(node), run.output);
@@ -173,7 +178,10 @@ fn the_distributed_variant_is_the_embedded_default_placed_on_two_machines() {
     let placement = placement_of(&distributed);
     let on = |m: &str| placement.iter().filter(|p| p.1 == m).map(|p| p.0.as_str()).collect::<Vec<_>>();
     assert_eq!(on("gpu"), ["matcher", "localizer"], "{placement:?}");
-    assert!(["pupil-capture-sim", "pupil-source", "robot-camera-sim", "gaze-cursor", "robot-sim", "feedback"].iter().all(|n| on("wheelchair").contains(n)), "{placement:?}");
+    assert!(
+        ["pupil-capture-sim", "pupil-source", "robot-camera-sim", "gaze-cursor", "arm", "openarm-ik", "openarm-mujoco", "openarm-fk", "feedback"].iter().all(|n| on("wheelchair").contains(n)),
+        "{placement:?}"
+    );
     // Its data paths and operator libraries are given from the daemon's
     // working folder (`../../`).
     let from_root = |v: &mut serde_yaml::Value| {
@@ -217,7 +225,7 @@ fn the_distributed_variant_is_the_embedded_default_placed_on_two_machines() {
         &[("FEEDBACK_AUDIO", "wav"), ("FEEDBACK_WAV", wav.to_str().unwrap()), ("LIVE_VIEW_SAVE", "")],
     );
     assert!(run.success, "dataflow failed:\n{}", run.output);
-    for (node, input) in [("matcher", "selection"), ("localizer", "match_result"), ("gaze-cursor", "match_result"), ("robot-sim", "goal"), ("localizer", "goal_status")] {
+    for (node, input) in [("matcher", "selection"), ("localizer", "match_result"), ("gaze-cursor", "match_result"), ("arm", "goal"), ("localizer", "goal_status")] {
         assert!(run.summaries.get(node).and_then(|s| s["received"][input].as_u64()).unwrap_or(0) > 0, "{node}/{input}: nothing crossed\n{}", run.output);
     }
     the_looks_became_the_right_goals_and_the_user_heard_them(&run, &wav);
@@ -241,7 +249,7 @@ fn the_arm_halts_when_the_gaze_cursor_goes_silent_during_a_task() {
         Duration::from_secs(32),
         // The robot camera drops out for 3 s first (injected): the user
         // hears it lost and back, the task goes on.
-        &[("ROBOT_TASK_S", "60"), ("ROBOT_CAMERA_DROP", "14+3"), ("FEEDBACK_AUDIO", "wav"), ("FEEDBACK_WAV", wav.to_str().unwrap()), ("LIVE_VIEW_SAVE", "")],
+        &[("OPENARM_TASK_S", "60"), ("ROBOT_CAMERA_DROP", "14+3"), ("FEEDBACK_AUDIO", "wav"), ("FEEDBACK_WAV", wav.to_str().unwrap()), ("LIVE_VIEW_SAVE", "")],
         &stop,
     );
     let heard = std::fs::read_to_string(eyerac::feedback::log_path(&wav)).unwrap_or_default();
@@ -250,7 +258,7 @@ fn the_arm_halts_when_the_gaze_cursor_goes_silent_during_a_task() {
     }
     assert!(heard.lines().any(|l| l.contains("\"fault\"") && l.contains("robot camera lost")), "the user heard no fault cue: {heard}");
     assert!(heard.lines().any(|l| l.contains("\"recovered\"") && l.contains("robot camera back")), "the user did not hear it back: {heard}");
-    let lines: Vec<&str> = run.output.lines().filter(|l| l.contains("robot-sim: selection-")).collect();
+    let lines: Vec<&str> = run.output.lines().filter(|l| l.contains("openarm-adapter: selection-")).collect();
     let executing = lines.iter().position(|l| l.contains(" executing ")).unwrap_or_else(|| panic!("no goal ran before the stop: {lines:?}\n{done:?}\n{}", run.output));
     let halted = lines[executing..].iter().find(|l| l.contains("aborted halted: no heartbeat")).unwrap_or_else(|| panic!("the arm never halted: {lines:?}\n{done:?}"));
     // "… no heartbeat for 0.37 s …": how long it ran deaf.
@@ -291,7 +299,7 @@ fn a_crashed_localizer_comes_back_alone_and_the_chain_works_again() {
     let goals_after = lines[starts[1]..].iter().filter(|l| l.contains("localizer: goal selection-")).count();
     assert!(goals_after >= 1, "no goal after the restart:\n{}", run.output);
     // Nobody else restarted.
-    for once in ["robot-sim: reach ", "connected to Pupil Capture", "gaze-cursor: catalog "] {
+    for once in ["openarm-adapter: arm origin ", "connected to Pupil Capture", "gaze-cursor: catalog "] {
         assert_eq!(lines.iter().filter(|l| l.contains(once)).count(), 1, "{once}:\n{}", run.output);
     }
 }

@@ -1,7 +1,9 @@
-//! The OpenArm arm adapter under dora, driving dora-hub's real OpenArm
-//! stack (IK → MuJoCo headless → FK, installed by scripts/setup in
-//! .deps/arm): SU1's objects reached within 2 cm, an out-of-reach one
-//! refused, a cancel that stops the hand, a lost heartbeat that halts it.
+//! Arm nodes under dora against a scripted localizer + gaze cursor
+//! (tests/src/bin/arm_driver.rs): the OpenArm adapter driving dora-hub's
+//! real OpenArm stack (IK → MuJoCo headless → FK, installed by
+//! scripts/setup in .deps/arm), and the example arm node in Python. Each
+//! must reach SU1's objects within 2 cm, refuse an out-of-reach one, stop
+//! the hand on cancel and halt on a lost heartbeat.
 
 use std::time::Duration;
 
@@ -12,9 +14,21 @@ fn the_openarm_stack_reaches_su1s_objects_refuses_the_unreachable_and_stops_on_c
     let ik = eyerac_system_tests::repo_root().join(".deps/arm/bin/dora-openarm-ik");
     assert!(ik.exists(), "{} missing: run `. scripts/setup` (it installs the OpenArm stack)", ik.display());
     let run = eyerac_system_tests::run_dataflow("tests/dataflows/openarm.yml", Duration::from_secs(35), &[]);
+    check_arm_run(&run);
+}
+
+#[test]
+fn the_python_example_arm_keeps_the_same_contract() {
+    eyerac_system_tests::binary("eyerac-test-arm-driver");
+    let run = eyerac_system_tests::run_dataflow("tests/dataflows/python-arm.yml", Duration::from_secs(25), &[]);
+    check_arm_run(&run);
+}
+
+/// What the arm driver's script must show of any arm.
+fn check_arm_run(run: &eyerac_system_tests::DataflowRun) {
     let statuses = run.tagged("ARM_DRIVER_STATUS ");
     let reached = run.tagged("ARM_DRIVER_REACHED ");
-    let report = || format!("statuses {statuses:#?}\nreached {reached:#?}\n{}", run.output.lines().filter(|l| l.contains("openarm")).collect::<Vec<_>>().join("\n"));
+    let report = || format!("statuses {statuses:#?}\nreached {reached:#?}\n{}", run.output.lines().filter(|l| l.contains("arm")).collect::<Vec<_>>().join("\n"));
     for goal in ["selection-1", "selection-2", "selection-3"] {
         assert!(statuses.iter().any(|s| s.starts_with(&format!("{goal} succeeded reached: hand"))), "{goal} not reached: {}", report());
         // The driver's own judgement: the arm's last state against the target.

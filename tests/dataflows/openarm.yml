@@ -26,6 +26,7 @@ nodes:
     env:
       # As dataflow.embedded.yml places the arm by SU1's table.
       OPENARM_BASE_FROM_ARM: "0.45,0.134,0.30,0,0,0"
+      OPENARM_TASK_S: "0.5"
     inputs:
       goal: { source: driver/goal, queue_policy: backpressure }
       cancel: { source: driver/cancel, queue_policy: backpressure }

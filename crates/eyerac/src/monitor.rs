@@ -6,7 +6,7 @@ use std::collections::BTreeMap;
 
 use arrow_array::{Array, Float64Array, StructArray};
 
-use crate::schema::{DepthImage, GoalState, GoalStatus, Image, MatchResult, Message, ObjectRole, Selection, TaskGoal, selection_of_goal};
+use crate::schema::{ArmState, DepthImage, GoalState, GoalStatus, Image, MatchResult, Message, ObjectRole, Selection, TaskGoal, selection_of_goal};
 
 #[derive(Debug, Default, Clone)]
 pub struct StreamStats {
@@ -150,6 +150,9 @@ struct Look {
     target: Option<[f64; 3]>,
     /// The arm's last report: its state and message.
     status: Option<(GoalState, String)>,
+    /// Where the hand ended (the arm's first state after it reported the
+    /// goal done), base frame, metres.
+    hand: Option<[f64; 3]>,
 }
 
 /// Each selection's way through the chain (selection → match → goal → the
@@ -159,12 +162,15 @@ struct Look {
 pub struct Looks {
     looks: BTreeMap<u64, Look>,
     first_at: Option<f64>,
+    /// A look whose goal the arm reported done: its hand is in the next
+    /// arm state.
+    hand_of: Option<u64>,
 }
 
 impl Looks {
     /// A message on `input`, by the name the dataflows give it
-    /// (`selection`, `match_result`, `goal`, `goal_status`); others are
-    /// not decisions. Undecodable ones are left to the stream counts.
+    /// (`selection`, `match_result`, `goal`, `goal_status`, `arm_state`);
+    /// others are not decisions. Undecodable ones are left to the stream counts.
     pub fn observe(&mut self, input: &str, array: &dyn Array, arrival: f64) {
         match input {
             "selection" => {
@@ -193,7 +199,18 @@ impl Looks {
                 if let Ok(st) = GoalStatus::from_arrow(array)
                     && let Some(l) = selection_of_goal(&st.goal_id).and_then(|id| self.looks.get_mut(&id))
                 {
+                    if st.status == GoalState::Succeeded {
+                        self.hand_of = selection_of_goal(&st.goal_id);
+                    }
                     l.status = Some((st.status, st.message));
+                }
+            }
+            "arm_state" => {
+                if let Ok(a) = ArmState::from_arrow(array)
+                    && let Some(l) = self.hand_of.take().and_then(|id| self.looks.get_mut(&id))
+                {
+                    let p = &a.ee_pose.position;
+                    l.hand = Some([p.x, p.y, p.z]);
                 }
             }
             _ => {}
@@ -204,7 +221,7 @@ impl Looks {
     pub fn summary(&self) -> String {
         let start = self.first_at.unwrap_or(0.0);
         let mut out = String::new();
-        let (mut sent, mut reached, mut stopped, mut refused) = (0, 0, 0, 0);
+        let (mut sent, mut reached, mut stopped, mut refused, mut within_2cm) = (0, 0, 0, 0, 0);
         for (n, l) in self.looks.values().enumerate() {
             let fate = match (&l.matched, &l.target, &l.status) {
                 (None, ..) => "no answer from the matcher".to_string(),
@@ -222,7 +239,14 @@ impl Looks {
                     let arm = match status {
                         Some((GoalState::Succeeded, _)) => {
                             reached += 1;
-                            "done".to_string()
+                            match l.hand {
+                                Some(h) => {
+                                    let error_m = ((h[0] - x).powi(2) + (h[1] - y).powi(2) + (h[2] - z).powi(2)).sqrt();
+                                    within_2cm += usize::from(error_m <= 0.02);
+                                    format!("done, hand at ({:.2}, {:.2}, {:.2}) m, {:.1} cm from the target", h[0], h[1], h[2], error_m * 100.0)
+                                }
+                                None => "done".to_string(),
+                            }
                         }
                         Some((GoalState::Canceled, m)) => {
                             stopped += 1;
@@ -237,7 +261,8 @@ impl Looks {
             };
             out += &format!("look {} at {:.1} s: {} → {fate}\n", n + 1, l.at - start, l.task);
         }
-        out += &format!("{} looks selected a task: {sent} sent to the arm ({reached} done, {stopped} stopped), {refused} not sent\n", self.looks.len());
+        let hands = if self.looks.values().any(|l| l.hand.is_some()) { format!(", {within_2cm} with the hand within 2 cm") } else { String::new() };
+        out += &format!("{} looks selected a task: {sent} sent to the arm ({reached} done{hands}, {stopped} stopped), {refused} not sent\n", self.looks.len());
         out
     }
 }
@@ -292,6 +317,10 @@ mod tests {
         let status = |id: &str, s: GoalState, m: &str| GoalStatus { goal_id: id.into(), status: s, message: m.into(), timestamp: 0.0 }.to_arrow();
         l.observe("goal_status", status("selection-7", GoalState::Executing, "").as_ref(), 10.3);
         l.observe("goal_status", status("selection-7", GoalState::Succeeded, "").as_ref(), 14.0);
+        let hand = ArmState { ee_pose: Pose { position: Vector3 { x: 0.5, y: 0.1, z: 0.058 }, ..Default::default() }, ..Default::default() };
+        l.observe("arm_state", hand.to_arrow().as_ref(), 14.02);
+        // Later states (the hand moved on) change nothing.
+        l.observe("arm_state", ArmState::default().to_arrow().as_ref(), 14.04);
         l.observe("selection", sel(8, "eat").as_ref(), 16.0);
         l.observe("match_result", matched(8, Err("the card shows another pictogram".into())).as_ref(), 16.1);
         l.observe("selection", sel(9, "drink").as_ref(), 20.0);
@@ -308,10 +337,10 @@ mod tests {
         let text = l.summary();
         let lines: Vec<&str> = text.lines().collect();
         assert_eq!(lines.len(), 5, "{text}");
-        assert_eq!(lines[0], "look 1 at 0.0 s: drink → cup at (0.50, 0.10, 0.05) m → done");
+        assert_eq!(lines[0], "look 1 at 0.0 s: drink → cup at (0.50, 0.10, 0.05) m → done, hand at (0.50, 0.10, 0.06) m, 0.8 cm from the target");
         assert_eq!(lines[1], "look 2 at 6.0 s: eat → not sent: the card shows another pictogram");
         assert_eq!(lines[2], "look 3 at 10.0 s: drink → cup at (0.00, 0.00, 0.00) m → stopped (cancelled: stop pictogram)");
         assert_eq!(lines[3], "look 4 at 14.0 s: drink → cup found, no goal: out of reach");
-        assert_eq!(lines[4], "4 looks selected a task: 2 sent to the arm (1 done, 1 stopped), 2 not sent");
+        assert_eq!(lines[4], "4 looks selected a task: 2 sent to the arm (1 done, 1 with the hand within 2 cm, 1 stopped), 2 not sent");
     }
 }

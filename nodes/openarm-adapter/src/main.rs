@@ -31,6 +31,9 @@ struct Args {
     /// The hand's speed limit along its path, m/s.
     #[arg(long, env = "OPENARM_MAX_SPEED_M_S", default_value_t = 0.2)]
     max_speed_m_s: f64,
+    /// Once at the target, the task's own time (the hand holds; the goal runs), seconds.
+    #[arg(long, env = "OPENARM_TASK_S", default_value_t = 2.0)]
+    task_s: f64,
     /// A goal not reached by then fails and the arm stops, seconds.
     #[arg(long, env = "OPENARM_GOAL_TIMEOUT_S", default_value_t = 20.0)]
     goal_timeout_s: f64,
@@ -55,7 +58,7 @@ fn config(args: &Args) -> eyre::Result<OpenArmConfig> {
         max_speed_m_s: args.max_speed_m_s,
         ..Default::default()
     };
-    if !(cfg.max_reach_m > cfg.min_reach_m && cfg.tolerance_m > 0.0 && cfg.goal_timeout_s > 0.0 && cfg.max_speed_m_s > 0.0) {
+    if !(cfg.max_reach_m > cfg.min_reach_m && cfg.tolerance_m > 0.0 && cfg.goal_timeout_s > 0.0 && cfg.max_speed_m_s > 0.0 && cfg.task_s >= 0.0) {
         return Err(eyre!("OPENARM_MAX_REACH_M, OPENARM_TOLERANCE_M, OPENARM_GOAL_TIMEOUT_S and OPENARM_MAX_SPEED_M_S must be positive (reach above {} m)", cfg.min_reach_m));
     }
     Ok(cfg)
@@ -77,7 +80,8 @@ fn main() -> eyre::Result<()> {
         cfg.contract.heartbeat_timeout_s.map_or("NO dead-man heartbeat (ARM_HEARTBEAT_TIMEOUT_S=0)".to_string(), |s| format!("halts after {s:.2} s without a heartbeat"))
     );
     let mut arm = OpenArm::new(cfg);
-    let mut counters = Counters::new("openarm-adapter");
+    // Its telemetry under its dataflow id (`arm` in the shipped dataflows).
+    let mut counters = Counters::new(&node.id().to_string());
     while let Some((id, array)) = next_input(&mut events, &mut counters) {
         let now = host_now();
         let statuses: Result<Vec<GoalStatus>, String> = match id.as_str() {

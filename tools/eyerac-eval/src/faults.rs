@@ -34,7 +34,7 @@ use crate::{case_slug, dataflow_for, read_records, render_scale_of, score_case, 
 
 /// Every node a fault is injected into, in order (the recorder is the
 /// measurement, the live view is not in the evaluated dataflow).
-pub const NODES: [&str; 9] = ["gaze-cursor", "pupil-source", "pupil-capture-sim", "matcher", "localizer", "robot-camera-sim", "robot-sim", "feedback", "monitor"];
+pub const NODES: [&str; 9] = ["gaze-cursor", "pupil-source", "pupil-capture-sim", "matcher", "localizer", "robot-camera-sim", "arm", "feedback", "monitor"];
 
 /// Slack for the kill itself and the recorder's own hop, s.
 const MEASURE_SLACK_S: f64 = 0.1;
@@ -98,7 +98,7 @@ fn trial(root: &Path, scenario: &Path, node: &str, robot_task_s: f64, stop_path_
     // killed) and the cursor's cancels.
     for n in yaml["nodes"].as_sequence_mut().into_iter().flatten() {
         if n["id"].as_str() == Some("eval-recorder") {
-            n["inputs"]["goal_status"] = serde_yaml::from_str("{ source: robot-sim/goal_status, queue_policy: backpressure }")?;
+            n["inputs"]["goal_status"] = serde_yaml::from_str("{ source: arm/goal_status, queue_policy: backpressure }")?;
             n["inputs"]["cancel"] = serde_yaml::from_str("{ source: gaze-cursor/gaze-cursor/cancel, queue_policy: backpressure }")?;
             n["input_types"]["cancel"] = "eyerac/v1/GoalCancel".into();
         }
@@ -171,7 +171,7 @@ fn trial(root: &Path, scenario: &Path, node: &str, robot_task_s: f64, stop_path_
     });
     let (expectation, bound_s, outcome, halt_after_kill_s, stop_latency_ms, passed);
     match node {
-        "robot-sim" => {
+        "arm" => {
             // The arm's process is the motion: gone with it. It must come
             // back running nothing, and the cursor must not wait for it.
             expectation = "the arm process (the motion) dies with the kill; restarted idle; the gaze cursor ends the task it waited on".to_string();

@@ -47,12 +47,14 @@ pub(crate) fn chain_for(root: &Path, yaml: &serde_yaml::Value, s: &Scenario, fps
     let catalog = |get: &dyn Fn(&str) -> Option<String>| Catalog::load(&root.join(eyerac::catalog::path_from_settings(get).0)).map_err(|e| eyre!(e));
     let cursor_env = env_of(yaml, "gaze-cursor");
     let localizer_env = env_of(yaml, "localizer");
-    let robot_env = env_of(yaml, "robot-sim");
+    // The dataflow's arm is the OpenArm stack; without dora there is no
+    // MuJoCo to drive, so the reference arm keeps its time (its speed and
+    // task time; its reach is its own, Kinova's: wider than OpenArm's).
+    let robot_env = env_of(yaml, "arm");
     let d = ArmConfig::default();
     let arm = ArmConfig {
-        max_reach_m: number(&robot_env, "ROBOT_MAX_REACH_M", d.max_reach_m).map_err(|e| eyre!(e))?,
-        speed_m_s: number(&robot_env, "ROBOT_SPEED_M_S", d.speed_m_s).map_err(|e| eyre!(e))?,
-        task_s: number(&robot_env, "ROBOT_TASK_S", d.task_s).map_err(|e| eyre!(e))?,
+        speed_m_s: number(&robot_env, "OPENARM_MAX_SPEED_M_S", d.speed_m_s).map_err(|e| eyre!(e))?,
+        task_s: number(&robot_env, "OPENARM_TASK_S", d.task_s).map_err(|e| eyre!(e))?,
         home: arm_poses(&s.spec).0,
         contract: eyerac::robot::Contract { workspace: eyerac::workspace::Workspace::from_settings(&robot_env).map_err(|e| eyre!(e))?, ..d.contract.clone() },
         ..d

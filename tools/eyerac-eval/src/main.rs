@@ -273,9 +273,10 @@ pub(crate) fn dataflow_for(root: &Path, scenario: &Path, fps: f64, robot_task_s:
             "localizer" => {
                 env.insert(eyerac::catalog::SETTING.into(), catalog.clone().into());
             }
-            "robot-sim" => {
-                env.insert("ROBOT_TASK_S".into(), robot_task_s.to_string().into());
-                env.insert("ROBOT_SPEED_M_S".into(), "1.0".into());
+            "arm" => {
+                env.insert("OPENARM_TASK_S".into(), robot_task_s.to_string().into());
+                // As fast as the IK goes: the next look comes sooner.
+                env.insert("OPENARM_MAX_SPEED_M_S".into(), "1.0".into());
             }
             "feedback" => {
                 env.insert("FEEDBACK_AUDIO".into(), "wav".into());

@@ -64,6 +64,10 @@ pub struct OpenArmConfig {
     /// toward the waypoint at this speed (the IK node's own limit is
     /// 0.6–0.9 m/s, too fast beside a user).
     pub max_speed_m_s: f64,
+    /// Once at the target, the task itself (grasp, bring, pour: the task
+    /// operators' part) takes this long; the hand holds meanwhile and the
+    /// goal still runs (cancel and the heartbeat still stop it).
+    pub task_s: f64,
 }
 
 impl Default for OpenArmConfig {
@@ -81,6 +85,7 @@ impl Default for OpenArmConfig {
             hand_pose_timeout_s: 0.5,
             still_m_s: 0.01,
             max_speed_m_s: 0.2,
+            task_s: 2.0,
         }
     }
 }
@@ -164,6 +169,8 @@ pub struct OpenArm {
     /// The point the IK node is sent to (base frame), moving toward the
     /// waypoint at `max_speed_m_s`, and when it last moved.
     carrot: Option<(Point3<f64>, f64)>,
+    /// Every target reached: the task runs until then (the last error, m).
+    task_until: Option<(f64, f64)>,
     stop: Option<PendingStop>,
     /// Seconds from each cancel message to a still hand.
     pub cancel_stops_s: Vec<f64>,
@@ -175,7 +182,7 @@ pub struct OpenArm {
 impl OpenArm {
     pub fn new(cfg: OpenArmConfig) -> Self {
         let gate = GoalGate::new(cfg.contract.clone());
-        Self { cfg, gate, hand: None, waypoint: 0, carrot: None, stop: None, cancel_stops_s: Vec::new(), stops_unconfirmed: 0, reached: Vec::new() }
+        Self { cfg, gate, hand: None, waypoint: 0, carrot: None, task_until: None, stop: None, cancel_stops_s: Vec::new(), stops_unconfirmed: 0, reached: Vec::new() }
     }
 
     pub fn gate(&self) -> &GoalGate {
@@ -193,6 +200,7 @@ impl OpenArm {
             return stopped.into_iter().map(|s| s.status).collect();
         }
         self.waypoint = 0;
+        self.task_until = None;
         self.carrot = self.hand.map(|h| (Point3::from(h.base_from_hand.translation.vector), now));
         let t = g.target.position;
         vec![
@@ -275,9 +283,16 @@ impl OpenArm {
             self.reached.push(Reached { goal_id: goal.goal_id.clone(), target_base_m: target.coords.into(), hand_base_m: hand.coords.into(), error_m });
         }
         self.waypoint += 1;
-        if self.waypoint < all.len() {
-            return Vec::new();
+        if self.waypoint == all.len() {
+            self.task_until = Some((now + self.cfg.task_s, error_m));
+            return self.task_done(now);
         }
+        Vec::new()
+    }
+
+    fn task_done(&mut self, now: f64) -> Vec<GoalStatus> {
+        let Some((_, error_m)) = self.task_until.filter(|(until, _)| now >= *until) else { return Vec::new() };
+        self.task_until = None;
         let done = self.gate.finish(GoalState::Succeeded, format!("reached: hand {:.1} cm from the target", error_m * 100.0), now);
         done.into_iter().map(|s| s.status).collect()
     }
@@ -293,6 +308,10 @@ impl OpenArm {
             // Forward kinematics went silent: nobody can say it stopped.
             self.stop = None;
             self.stops_unconfirmed += 1;
+        }
+        if self.gate.running().is_some() && self.task_until.is_some() {
+            // At the target, the task running: nothing to command.
+            return Tick { target: None, statuses: self.task_done(now) };
         }
         let Some(r) = self.gate.running() else { return Tick::default() };
         let goal = r.goal.clone();

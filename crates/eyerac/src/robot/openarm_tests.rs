@@ -4,7 +4,7 @@ use crate::transforms::pose_from;
 
 /// The arm placed by SU1's table as the embedded default places it.
 fn cfg() -> OpenArmConfig {
-    OpenArmConfig { base_from_arm: pose_from([0.45, 0.134, 0.30], [0.0; 3]), contract: Contract { heartbeat_timeout_s: None, ..Contract::default() }, ..OpenArmConfig::default() }
+    OpenArmConfig { base_from_arm: pose_from([0.45, 0.134, 0.30], [0.0; 3]), task_s: 0.0, contract: Contract { heartbeat_timeout_s: None, ..Contract::default() }, ..OpenArmConfig::default() }
 }
 
 fn goal(id: &str, x: f64, y: f64, z: f64) -> TaskGoal {
@@ -266,4 +266,26 @@ fn each_goal_takes_the_hand_through_the_ready_pose_first_no_faster_than_the_spee
     assert!(fastest_m_s <= c.max_speed_m_s + 1e-6 && fastest_m_s > 0.19, "{fastest_m_s}");
     // Only the goal's own target counts as reached.
     assert_eq!(arm.reached.len(), 1);
+}
+
+#[test]
+fn at_the_target_the_task_runs_its_time_and_can_still_be_cancelled() {
+    let c = OpenArmConfig { task_s: 3.0, ..cfg() };
+    let mut arm = OpenArm::new(c.clone());
+    let mut stack = Stack::new(&c, [0.6, 0.0, 0.2]);
+    started(&mut arm, &mut stack, 0.0);
+    arm.on_goal(&goal("selection-18", 0.56, 0.16, 0.05), 0.01);
+    assert!(run(&mut arm, &mut stack, 0.02, 2.5).is_empty());
+    // There (the record says so), holding: the goal runs, nothing is commanded.
+    assert_eq!(arm.reached.len(), 1);
+    assert_eq!(arm.tick(2.6).target, None);
+    assert_eq!(arm.state(2.6).unwrap().goal_id, "selection-18");
+    let s = arm.on_cancel(&GoalCancel { goal_id: "selection-18".into(), reason: "stop pictogram".into(), timestamp: 2.7 }, 2.7);
+    assert_eq!(s[0].status, GoalState::Canceled);
+    // Another goal holds its task time, then succeeds.
+    arm.on_goal(&goal("selection-19", 0.66, -0.22, 0.1), 3.0);
+    let s = run(&mut arm, &mut stack, 3.0, 8.0);
+    assert_eq!(s.iter().map(|s| s.status).collect::<Vec<_>>(), [GoalState::Succeeded], "{s:?}");
+    // 0.46 m at 0.2 m/s, then the 3 s task.
+    assert!(s[0].timestamp > 3.0 + 2.0 + 3.0, "{s:?}");
 }
