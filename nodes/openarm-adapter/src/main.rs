@@ -81,7 +81,7 @@ fn main() -> eyre::Result<()> {
     );
     let mut arm = OpenArm::new(cfg);
     // Its telemetry under its dataflow id (`arm` in the shipped dataflows).
-    let mut counters = Counters::new(&node.id().to_string());
+    let mut counters = Counters::new(node.id().as_ref());
     while let Some((id, array)) = next_input(&mut events, &mut counters) {
         let now = host_now();
         let statuses: Result<Vec<GoalStatus>, String> = match id.as_str() {
