@@ -84,6 +84,15 @@ pub enum Record {
         #[serde(default)]
         at: f64,
     },
+    /// An arm state: the hand in the base frame, whether it moves, the
+    /// goal it runs; `at`: the arm's own timestamp.
+    Arm {
+        rx: f64,
+        goal_id: String,
+        hand: [f64; 3],
+        moving: bool,
+        at: f64,
+    },
 }
 
 fn xywh(b: &BoundingBox) -> [f32; 4] {
@@ -92,7 +101,7 @@ fn xywh(b: &BoundingBox) -> [f32; 4] {
 
 impl Record {
     /// The record of input `id` (`selection`, `match_result`, `goal`,
-    /// `goal_status`, `cancel`); None for other inputs.
+    /// `goal_status`, `cue`, `cancel`, `arm_state`); None for other inputs.
     pub fn from_input(id: &str, array: &dyn Array, rx: f64) -> Result<Option<Record>, SchemaError> {
         Ok(Some(match id {
             "selection" => Self::selection(&Selection::from_arrow(array)?, rx),
@@ -106,6 +115,11 @@ impl Record {
             "cancel" => {
                 let c = eyerac::schema::GoalCancel::from_arrow(array)?;
                 Record::Cancel { rx, goal_id: c.goal_id, reason: c.reason, at: c.timestamp }
+            }
+            "arm_state" => {
+                let a = eyerac::schema::ArmState::from_arrow(array)?;
+                let p = a.ee_pose.position;
+                Record::Arm { rx, goal_id: a.goal_id, hand: [p.x, p.y, p.z], moving: a.moving, at: a.timestamp }
             }
             _ => return Ok(None),
         }))

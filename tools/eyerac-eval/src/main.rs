@@ -7,6 +7,7 @@
 //! scores each selection against the scenario's truth. `report` writes
 //! the report folder (markdown, CSV, PNG) from the saved cases.
 
+mod arm;
 mod faults;
 mod inproc;
 mod natural_viewing;
@@ -185,6 +186,17 @@ enum Cmd {
         #[arg(long = "env")]
         envs: Vec<String>,
         #[arg(long, default_value = "reports/midas")]
+        out: PathBuf,
+    },
+    /// The arm through the whole chain (the embedded default's OpenArm
+    /// stack): SU1's goals reached within 2 cm, an out-of-reach card
+    /// refused and cued, the stop card's cancel timed to a still hand;
+    /// into OUT/summary.json.
+    Arm {
+        /// Selections per case (SU1, arm-reach).
+        #[arg(long, default_value_t = 6)]
+        selections: usize,
+        #[arg(long, default_value = "reports/arm")]
         out: PathBuf,
     },
     /// Write the report folder from the cases saved there.
@@ -814,6 +826,10 @@ fn main() -> eyre::Result<()> {
                 envs: &envs,
                 out: &out,
             })
+        }
+        Cmd::Arm { selections, out } => {
+            std::fs::create_dir_all(&out)?;
+            arm::run(&arm::Plan { root: &root, selections, out: &out.canonicalize()? })
         }
         Cmd::Faults { scenario, nodes, robot_task_s, out } => {
             std::fs::create_dir_all(&out)?;
