@@ -1,8 +1,10 @@
 //! The docs cannot go stale silently: every repository path, `eyerac-*`
 //! program or crate and every setting (`GAZE_DWELL_S`, …) that README.md,
-//! ARCHITECTURE.md, TESTING.md, docs/ and models/ name in backticks exists:
-//! the path in the repository, the program built, the setting read
-//! somewhere in the code, a dataflow or a script.
+//! ARCHITECTURE.md, TESTING.md, docs/, models/ and the packages' READMEs
+//! name in backticks exists: the path in the repository, the program
+//! built, the setting read somewhere in the code, a dataflow or a script.
+//! And each package a shipped dataflow runs has a README whose tables name
+//! every input, output and setting the dataflows give it.
 
 use std::path::Path;
 
@@ -18,6 +20,11 @@ fn docs(root: &Path) -> Vec<(String, String)> {
     for dir in ["docs", "models", "models/checkpoints"] {
         let mut more: Vec<String> =
             std::fs::read_dir(root.join(dir)).unwrap().filter_map(|e| e.ok()?.file_name().into_string().ok()).filter(|n| n.ends_with(".md")).map(|n| format!("{dir}/{n}")).collect();
+        more.sort();
+        files.extend(more);
+    }
+    for dir in ["nodes", "operators"] {
+        let mut more: Vec<String> = std::fs::read_dir(root.join(dir)).unwrap().filter_map(|e| Some(format!("{dir}/{}/README.md", e.ok()?.file_name().into_string().ok()?))).filter(|f| root.join(f).exists()).collect();
         more.sort();
         files.extend(more);
     }
@@ -68,4 +75,50 @@ fn every_path_program_and_setting_the_docs_name_exists() {
         }
     }
     assert!(stale.is_empty(), "the docs name what does not exist:\n{}", stale.join("\n"));
+}
+
+/// The package folder of a dataflow node or operator of this repository
+/// (`target/release/eyerac-localizer` → `nodes/localizer`,
+/// `target/release/eyerac_matcher` → `operators/matcher`), if it is one.
+fn package_of(root: &Path, program: &str) -> Option<String> {
+    let name = program.rsplit('/').next()?;
+    if let Some(node) = name.strip_prefix("eyerac-") {
+        return Some(format!("nodes/{node}")).filter(|d| root.join(d).is_dir());
+    }
+    if let Some(op) = name.strip_prefix("eyerac_") {
+        return Some(format!("operators/{}", op.replace('_', "-"))).filter(|d| root.join(d).is_dir());
+    }
+    program.strip_prefix("nodes/").map(|p| format!("nodes/{}", p.split('/').next().unwrap_or(p)))
+}
+
+#[test]
+fn every_package_a_shipped_dataflow_runs_documents_its_inputs_outputs_and_settings() {
+    let root = repo_root();
+    let mut missing = Vec::new();
+    for file in ["dataflow.yml", "dataflow.embedded.yml"] {
+        let yaml: serde_yaml::Value = serde_yaml::from_str(&std::fs::read_to_string(root.join(file)).unwrap()).unwrap();
+        for node in yaml["nodes"].as_sequence().unwrap() {
+            let ops = node["operators"].as_sequence().cloned().unwrap_or_else(|| vec![node.clone()]);
+            for op in &ops {
+                let program = op["path"].as_str().or(op["shared-library"].as_str()).unwrap_or_default();
+                let Some(package) = package_of(&root, program) else { continue };
+                let readme = std::fs::read_to_string(root.join(&package).join("README.md")).unwrap_or_default();
+                if readme.is_empty() {
+                    missing.push(format!("{file}: {package}/README.md is missing"));
+                    continue;
+                }
+                let named: Vec<&str> = spans(&readme);
+                let ids = op["inputs"].as_mapping().into_iter().flatten().filter_map(|(k, _)| k.as_str());
+                let outputs = op["outputs"].as_sequence().into_iter().flatten().filter_map(|o| o.as_str());
+                let env = [&node["env"], &op["env"]].into_iter().filter_map(|e| e.as_mapping()).flatten().filter_map(|(k, _)| k.as_str()).collect::<Vec<_>>();
+                for id in ids.chain(outputs).chain(env) {
+                    if !named.contains(&id) {
+                        missing.push(format!("{file}: {package}/README.md does not name `{id}`"));
+                    }
+                }
+            }
+        }
+    }
+    missing.dedup();
+    assert!(missing.is_empty(), "{}", missing.join("\n"));
 }
