@@ -24,7 +24,8 @@ fn docs(root: &Path) -> Vec<(String, String)> {
         files.extend(more);
     }
     for dir in ["nodes", "operators"] {
-        let mut more: Vec<String> = std::fs::read_dir(root.join(dir)).unwrap().filter_map(|e| Some(format!("{dir}/{}/README.md", e.ok()?.file_name().into_string().ok()?))).filter(|f| root.join(f).exists()).collect();
+        let mut more: Vec<String> =
+            std::fs::read_dir(root.join(dir)).unwrap().filter_map(|e| Some(format!("{dir}/{}/README.md", e.ok()?.file_name().into_string().ok()?))).filter(|f| root.join(f).exists()).collect();
         more.sort();
         files.extend(more);
     }

@@ -56,10 +56,14 @@ fn config(args: &Args) -> eyre::Result<OpenArmConfig> {
         tolerance_m: args.tolerance_m,
         goal_timeout_s: args.goal_timeout_s,
         max_speed_m_s: args.max_speed_m_s,
+        task_s: args.task_s,
         ..Default::default()
     };
     if !(cfg.max_reach_m > cfg.min_reach_m && cfg.tolerance_m > 0.0 && cfg.goal_timeout_s > 0.0 && cfg.max_speed_m_s > 0.0 && cfg.task_s >= 0.0) {
-        return Err(eyre!("OPENARM_MAX_REACH_M, OPENARM_TOLERANCE_M, OPENARM_GOAL_TIMEOUT_S and OPENARM_MAX_SPEED_M_S must be positive (reach above {} m)", cfg.min_reach_m));
+        return Err(eyre!(
+            "OPENARM_MAX_REACH_M, OPENARM_TOLERANCE_M, OPENARM_GOAL_TIMEOUT_S and OPENARM_MAX_SPEED_M_S must be positive, OPENARM_TASK_S not negative (reach above {} m)",
+            cfg.min_reach_m
+        ));
     }
     Ok(cfg)
 }
@@ -70,13 +74,14 @@ fn main() -> eyre::Result<()> {
     let (mut node, mut events) = DoraNode::init_from_env()?;
     let t = cfg.base_from_arm.translation;
     eprintln!(
-        "openarm-adapter: arm origin at ({:.3}, {:.3}, {:.3}) m in the base frame, reach {:.2} m, {:.2} m/s, tolerance {:.1} cm, {}",
+        "openarm-adapter: arm origin at ({:.3}, {:.3}, {:.3}) m in the base frame, reach {:.2} m, {:.2} m/s, tolerance {:.1} cm, task {:.1} s, {}",
         t.x,
         t.y,
         t.z,
         cfg.max_reach_m,
         cfg.max_speed_m_s,
         cfg.tolerance_m * 100.0,
+        cfg.task_s,
         cfg.contract.heartbeat_timeout_s.map_or("NO dead-man heartbeat (ARM_HEARTBEAT_TIMEOUT_S=0)".to_string(), |s| format!("halts after {s:.2} s without a heartbeat"))
     );
     let mut arm = OpenArm::new(cfg);
@@ -132,4 +137,39 @@ fn main() -> eyre::Result<()> {
     );
     println!("{}", counters.summary_line());
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn every_setting_reaches_the_adapters_config() {
+        let args = Args::parse_from([
+            "eyerac-openarm-adapter",
+            "--base-from-arm",
+            "0.45,0.134,0.30,0,0,90",
+            "--max-reach-m",
+            "0.4",
+            "--tolerance-m",
+            "0.02",
+            "--max-speed-m-s",
+            "0.1",
+            "--task-s",
+            "7",
+            "--goal-timeout-s",
+            "9",
+            "--heartbeat-timeout-s",
+            "0",
+        ]);
+        let cfg = config(&args).unwrap();
+        assert!((cfg.base_from_arm.translation.vector - nalgebra::Vector3::new(0.45, 0.134, 0.30)).norm() < 1e-12);
+        assert!((cfg.base_from_arm.rotation.euler_angles().2 - std::f64::consts::FRAC_PI_2).abs() < 1e-9);
+        assert_eq!((cfg.max_reach_m, cfg.tolerance_m, cfg.max_speed_m_s, cfg.task_s, cfg.goal_timeout_s), (0.4, 0.02, 0.1, 7.0, 9.0));
+        assert_eq!(cfg.contract.heartbeat_timeout_s, None);
+        for bad in [["--task-s=-1"], ["--max-speed-m-s=0"], ["--base-from-arm=1,2,3"]] {
+            let a = Args::parse_from(["eyerac-openarm-adapter", bad[0]]);
+            assert!(config(&a).is_err(), "{bad:?}");
+        }
+    }
 }
