@@ -146,13 +146,15 @@ fn run_case(plan: &Plan, scenario: &Path, n: usize, extra: &[(String, String, St
     Ok((s, read_records(&record)?, yaml))
 }
 
-/// Every goal of a case's records, judged.
-fn goals_of(case: &str, s: &Scenario, records: &[Record], cfg: &OpenArmConfig) -> Vec<GoalOutcome> {
+/// The goal of each of the case's first `n` selections, judged (a later
+/// one may have been cut off by the end of the run).
+fn goals_of(case: &str, s: &Scenario, records: &[Record], n: usize, cfg: &OpenArmConfig) -> Vec<GoalOutcome> {
     let truth = s.robot_truth(0, 0.0);
+    let first: Vec<u64> = records.iter().filter_map(|r| if let Record::Selection { selection_id, .. } = r { Some(*selection_id) } else { None }).take(n).collect();
     records
         .iter()
         .filter_map(|r| match r {
-            Record::Goal { selection_id, task, position, .. } => Some((*selection_id, task.clone(), *position)),
+            Record::Goal { selection_id, task, position, .. } if first.contains(selection_id) => Some((*selection_id, task.clone(), *position)),
             _ => None,
         })
         .map(|(selection_id, task, target_m)| {
@@ -211,7 +213,7 @@ pub fn run(plan: &Plan) -> eyre::Result<()> {
         let (s, records, yaml) = run_case(plan, &path, n, extra, 60.0 + 12.0 * n as f64)?;
         let (cfg, p) = arm_config(&yaml)?;
         placement = p;
-        let case_goals = goals_of(&s.spec.name, &s, &records, &cfg);
+        let case_goals = goals_of(&s.spec.name, &s, &records, n, &cfg);
         for g in &case_goals {
             eprintln!("  {} {} {}: {} {} {}", g.case, g.goal_id, g.task, g.final_status, g.message, g.error_cm.map_or(String::new(), |e| format!("(hand {e:.1} cm from the target)")));
         }
