@@ -303,3 +303,47 @@ fn a_crashed_localizer_comes_back_alone_and_the_chain_works_again() {
         assert_eq!(lines.iter().filter(|l| l.contains(once)).count(), 1, "{once}:\n{}", run.output);
     }
 }
+
+/// `dataflow.yml` (real hardware) and the embedded default are one
+/// description: the embedded default is dataflow.yml with the cameras
+/// simulated and the detectors taken from the scene's truth. Node by node,
+/// nothing else may differ but the Pupil port (the simulator's own, so a
+/// real Capture is never disturbed).
+#[test]
+fn dataflow_yml_is_the_embedded_default_with_the_hardware_sources() {
+    let root = repo_root();
+    let read = |f: &str| -> serde_yaml::Value { serde_yaml::from_str(&std::fs::read_to_string(root.join(f)).unwrap()).unwrap() };
+    let (real, embedded) = (read("dataflow.yml"), read("dataflow.embedded.yml"));
+    let ids = |y: &serde_yaml::Value| y["nodes"].as_sequence().unwrap().iter().map(|n| n["id"].as_str().unwrap().to_string()).collect::<Vec<_>>();
+    let (real_ids, embedded_ids) = (ids(&real), ids(&embedded));
+    // Every part of the system, on hardware.
+    for id in ["pupil-source", "realsense", "yolo-pictograms", "yolo-objects", "gaze-cursor", "matcher", "localizer", "arm", "openarm-ik", "openarm-mujoco", "openarm-fk", "feedback", "monitor", "live-view"] {
+        assert!(real_ids.iter().any(|r| r == id), "dataflow.yml has no {id}: {real_ids:?}");
+    }
+    let hardware = ["realsense", "yolo-pictograms", "yolo-objects"];
+    let simulated = ["pupil-capture-sim", "robot-camera-sim"];
+    assert_eq!(
+        real_ids.iter().filter(|i| !hardware.contains(&i.as_str())).collect::<Vec<_>>(),
+        embedded_ids.iter().filter(|i| !simulated.contains(&i.as_str())).collect::<Vec<_>>(),
+        "the same nodes, in the same order"
+    );
+    // The simulators' streams, named as the hardware's.
+    let renamed = |v: &serde_yaml::Value| -> serde_yaml::Value {
+        let text = serde_yaml::to_string(v).unwrap();
+        let text = text.replace("pupil-capture-sim/pictograms", "yolo-pictograms/yolo/detections").replace("robot-camera-sim/detections", "yolo-objects/yolo/detections").replace("robot-camera-sim/", "realsense/");
+        serde_yaml::from_str(&text).unwrap()
+    };
+    let node = |y: &serde_yaml::Value, id: &str| y["nodes"].as_sequence().unwrap().iter().find(|n| n["id"].as_str() == Some(id)).cloned().unwrap();
+    for id in real_ids.iter().filter(|i| !hardware.contains(&i.as_str())) {
+        let (mut r, mut e) = (node(&real, id), renamed(&node(&embedded, id)));
+        for n in [&mut r, &mut e] {
+            if let Some(env) = n.get_mut("env").and_then(|v| v.as_mapping_mut()) {
+                env.remove("PUPIL_PORT");
+            }
+        }
+        assert_eq!(r, e, "node {id} differs between dataflow.yml and dataflow.embedded.yml");
+    }
+    // Real hardware on the standard Pupil Remote port; the simulator elsewhere.
+    assert_eq!(node(&real, "pupil-source")["env"]["PUPIL_PORT"].as_str(), Some("50020"));
+    assert_ne!(node(&embedded, "pupil-source")["env"]["PUPIL_PORT"].as_str(), Some("50020"));
+}

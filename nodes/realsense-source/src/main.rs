@@ -27,7 +27,7 @@ struct Args {
     /// Capture from a RealSense device (needs a build with `--features live`).
     #[arg(long, env = "REALSENSE_LIVE", default_value_t = false)]
     live: bool,
-    /// Serial number of the device to open (default: the first found).
+    /// Serial number of the device to open (default, or empty: the first found).
     #[arg(long, env = "REALSENSE_SERIAL")]
     serial: Option<String>,
     /// `camera_id` of every frame.
@@ -62,7 +62,7 @@ fn resolution(s: &str) -> eyre::Result<(usize, usize)> {
 
 #[cfg(feature = "live")]
 fn run_live(args: &Args) -> eyre::Result<()> {
-    let live = live::LiveArgs { serial: args.serial.clone(), camera_id: args.camera_id.clone(), color: resolution(&args.color)?, depth: resolution(&args.depth)?, fps: args.fps };
+    let live = live::LiveArgs { serial: args.serial.clone().filter(|s| !s.trim().is_empty()), camera_id: args.camera_id.clone(), color: resolution(&args.color)?, depth: resolution(&args.depth)?, fps: args.fps };
     // Tried once before joining the dataflow, so that what is (not) there
     // is said first; the node stays up and retries either way.
     let first = match live::open(&live) {
