@@ -317,7 +317,9 @@ fn dataflow_yml_is_the_embedded_default_with_the_hardware_sources() {
     let ids = |y: &serde_yaml::Value| y["nodes"].as_sequence().unwrap().iter().map(|n| n["id"].as_str().unwrap().to_string()).collect::<Vec<_>>();
     let (real_ids, embedded_ids) = (ids(&real), ids(&embedded));
     // Every part of the system, on hardware.
-    for id in ["pupil-source", "realsense", "yolo-pictograms", "yolo-objects", "gaze-cursor", "matcher", "localizer", "arm", "openarm-ik", "openarm-mujoco", "openarm-fk", "feedback", "monitor", "live-view"] {
+    for id in
+        ["pupil-source", "realsense", "yolo-pictograms", "yolo-objects", "gaze-cursor", "matcher", "localizer", "arm", "openarm-ik", "openarm-mujoco", "openarm-fk", "feedback", "monitor", "live-view"]
+    {
         assert!(real_ids.iter().any(|r| r == id), "dataflow.yml has no {id}: {real_ids:?}");
     }
     let hardware = ["realsense", "yolo-pictograms", "yolo-objects"];
@@ -330,7 +332,10 @@ fn dataflow_yml_is_the_embedded_default_with_the_hardware_sources() {
     // The simulators' streams, named as the hardware's.
     let renamed = |v: &serde_yaml::Value| -> serde_yaml::Value {
         let text = serde_yaml::to_string(v).unwrap();
-        let text = text.replace("pupil-capture-sim/pictograms", "yolo-pictograms/yolo/detections").replace("robot-camera-sim/detections", "yolo-objects/yolo/detections").replace("robot-camera-sim/", "realsense/");
+        let text = text
+            .replace("pupil-capture-sim/pictograms", "yolo-pictograms/yolo/detections")
+            .replace("robot-camera-sim/detections", "yolo-objects/yolo/detections")
+            .replace("robot-camera-sim/", "realsense/");
         serde_yaml::from_str(&text).unwrap()
     };
     let node = |y: &serde_yaml::Value, id: &str| y["nodes"].as_sequence().unwrap().iter().find(|n| n["id"].as_str() == Some(id)).cloned().unwrap();

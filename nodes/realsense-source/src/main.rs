@@ -62,7 +62,13 @@ fn resolution(s: &str) -> eyre::Result<(usize, usize)> {
 
 #[cfg(feature = "live")]
 fn run_live(args: &Args) -> eyre::Result<()> {
-    let live = live::LiveArgs { serial: args.serial.clone().filter(|s| !s.trim().is_empty()), camera_id: args.camera_id.clone(), color: resolution(&args.color)?, depth: resolution(&args.depth)?, fps: args.fps };
+    let live = live::LiveArgs {
+        serial: args.serial.clone().filter(|s| !s.trim().is_empty()),
+        camera_id: args.camera_id.clone(),
+        color: resolution(&args.color)?,
+        depth: resolution(&args.depth)?,
+        fps: args.fps,
+    };
     // Tried once before joining the dataflow, so that what is (not) there
     // is said first; the node stays up and retries either way.
     let first = match live::open(&live) {
