@@ -242,11 +242,14 @@ fn the_arm_halts_when_the_gaze_cursor_goes_silent_during_a_task() {
     let _dataflow = DATAFLOW.lock().unwrap_or_else(|e| e.into_inner());
     embedded_binaries();
     let wav = std::env::temp_dir().join(format!("eyerac-feedback-deadman-{}.wav", std::process::id()));
-    let stop = [eyerac_system_tests::Action { at: Duration::from_secs(25), prepare: None, args: &["node", "stop", "gaze-cursor"] }];
+    // 30 s: the arm stack's Python nodes (MuJoCo, IK, FK) take 10-15 s to
+    // start beside the rest, so the first look, and the camera's dropout,
+    // come late; the cursor stops after the camera is back.
+    let stop = [eyerac_system_tests::Action { at: Duration::from_secs(30), prepare: None, args: &["node", "stop", "gaze-cursor"] }];
     let (run, done) = eyerac_system_tests::run_on_daemons(
         "dataflow.embedded.yml",
         &[],
-        Duration::from_secs(32),
+        Duration::from_secs(37),
         // The robot camera drops out for 3 s first (injected): the user
         // hears it lost and back, the task goes on.
         &[("OPENARM_TASK_S", "60"), ("ROBOT_CAMERA_DROP", "14+3"), ("FEEDBACK_AUDIO", "wav"), ("FEEDBACK_WAV", wav.to_str().unwrap()), ("LIVE_VIEW_SAVE", "")],
@@ -270,7 +273,8 @@ fn the_arm_halts_when_the_gaze_cursor_goes_silent_during_a_task() {
 
 /// A node that crashes comes back alone (`restart_policy: on-failure` on
 /// every node of the shipped dataflows, tests/dataflow_edges.rs): the
-/// localizer is killed (SIGKILL) 12 s into SU1, dora restarts it, and the
+/// localizer is killed (SIGKILL) 20 s into SU1 (once every node has
+/// started: the arm stack's Python nodes take 10-15 s), dora restarts it, and the
 /// chain sends goals again — without restarting any other node.
 #[test]
 fn a_crashed_localizer_comes_back_alone_and_the_chain_works_again() {
@@ -281,11 +285,11 @@ fn a_crashed_localizer_comes_back_alone_and_the_chain_works_again() {
         let st = std::process::Command::new("pkill").args(["-KILL", "-f", "target/release/eyerac-localizer"]).status().expect("pkill");
         assert!(st.success(), "no localizer process to kill");
     };
-    let crash = [eyerac_system_tests::Action { at: Duration::from_secs(12), prepare: Some(&kill), args: &["node", "list"] }];
+    let crash = [eyerac_system_tests::Action { at: Duration::from_secs(20), prepare: Some(&kill), args: &["node", "list"] }];
     let (run, _) = eyerac_system_tests::run_on_daemons(
         "dataflow.embedded.yml",
         &[],
-        Duration::from_secs(40),
+        Duration::from_secs(48),
         &[("FEEDBACK_AUDIO", "wav"), ("FEEDBACK_WAV", wav.to_str().unwrap()), ("LIVE_VIEW_SAVE", "")],
         &crash,
     );
