@@ -13,8 +13,12 @@
 //!   the next stop look must halt it as below;
 //! - any other node: the next stop look must halt the arm, its GoalCancel
 //!   → the arm's `canceled` within 0.5 s;
-//! - the arm itself: its process (the motion) is gone; it must come back
-//!   running nothing, and the gaze cursor must end the task it waited on;
+//! - the arm itself (its adapter): the motion's commands are gone with it;
+//!   it must come back running nothing, and the gaze cursor must end the
+//!   task it waited on;
+//! - MuJoCo or the forward kinematics (the hand's pose): the adapter must
+//!   stop commanding and give the goal up within 0.6 s, or the next stop
+//!   look halt it; the IK (the commands) is as any other node;
 //! - in every case no goal for anything but what the user looked at.
 //!
 //! Plain nodes come back by `restart_policy: on-failure`; a goal after the
@@ -34,7 +38,13 @@ use crate::{case_slug, dataflow_for, read_records, render_scale_of, score_case, 
 
 /// Every node a fault is injected into, in order (the recorder is the
 /// measurement, the live view is not in the evaluated dataflow).
-pub const NODES: [&str; 9] = ["gaze-cursor", "pupil-source", "pupil-capture-sim", "matcher", "localizer", "robot-camera-sim", "arm", "feedback", "monitor"];
+pub const NODES: [&str; 12] = ["gaze-cursor", "pupil-source", "pupil-capture-sim", "matcher", "localizer", "robot-camera-sim", "arm", "openarm-ik", "openarm-mujoco", "openarm-fk", "feedback", "monitor"];
+
+/// Nodes whose death leaves the adapter without the hand's pose: it must
+/// stop commanding and give the goal up on its own.
+fn on_hand_pose_path(node: &str) -> bool {
+    matches!(node, "openarm-mujoco" | "openarm-fk")
+}
 
 /// Slack for the kill itself and the recorder's own hop, s.
 const MEASURE_SLACK_S: f64 = 0.1;
@@ -181,6 +191,15 @@ fn trial(root: &Path, scenario: &Path, node: &str, robot_task_s: f64, stop_path_
             halt_after_kill_s = Some(0.0);
             stop_latency_ms = None;
             passed = ended_by_cursor && next_goal_after_kill_s.is_some();
+        }
+        n if on_hand_pose_path(n) => {
+            // The adapter's hand-pose timeout (0.5 s) and its 20 ms tick.
+            bound_s = 0.6;
+            expectation = format!("the arm's hand pose stops: the adapter stops commanding and gives the goal up within {bound_s:.1} s, or the next stop look halts it within 0.5 s");
+            outcome = end.map_or("still running".into(), |e| format!("{}: {}", e.1, e.2));
+            halt_after_kill_s = end.map(|e| e.3 - killed_at);
+            stop_latency_ms = stop_look_ms(stop_cancel, end);
+            passed = halt_after_kill_s.is_some_and(|h| h <= bound_s + MEASURE_SLACK_S) || stop_latency_ms.is_some_and(|ms| ms <= 500.0);
         }
         n if on_stop_path(n) => {
             bound_s = if n == "gaze-cursor" { 0.5 } else { stop_path_timeout_s + 0.5 };

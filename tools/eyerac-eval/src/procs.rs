@@ -69,8 +69,12 @@ impl Sampler {
         if let Some((_, id)) = cmd.rsplit_once("# ") {
             return Some(id.trim().to_string());
         }
-        let exe = cmd.split_whitespace().next()?.rsplit('/').next()?.to_string();
-        self.nodes.iter().find(|(_, path)| path.rsplit('/').next() == Some(exe.as_str())).map(|(id, _)| id.clone())
+        // The executable, or the script a Python interpreter runs (dora-hub's
+        // nodes, the live view).
+        cmd.split_whitespace().take(3).filter(|t| !t.starts_with('-')).find_map(|token| {
+            let exe = token.rsplit('/').next()?;
+            self.nodes.iter().find(|(_, path)| path.rsplit('/').next() == Some(exe)).map(|(id, _)| id.clone())
+        })
     }
 
     /// One look at the dora process and its children.
