@@ -11,9 +11,8 @@ use dora_node_api::{DoraNode, MetadataParameters};
 use eyerac::pupil::clock::host_now;
 use eyerac::robot::openarm::{OpenArm, OpenArmConfig, pose_from_arrow, pose_to_arrow};
 use eyerac::robot::{Contract, DEFAULT_HEARTBEAT_TIMEOUT_S};
-use eyerac::schema::{GoalCancel, GoalStatus, Heartbeat, Message, TaskGoal};
 use eyerac::telemetry::Counters;
-use eyerac_node::{next_input, send};
+use eyerac_node::{next_input, send, send_goal_statuses};
 use eyre::eyre;
 
 #[derive(Parser, Debug)]
@@ -89,33 +88,25 @@ fn main() -> eyre::Result<()> {
     let mut counters = Counters::new(node.id().as_ref());
     while let Some((id, array)) = next_input(&mut events, &mut counters) {
         let now = host_now();
-        let statuses: Result<Vec<GoalStatus>, String> = match id.as_str() {
-            "goal" => TaskGoal::from_arrow(array.as_ref()).map(|g| arm.on_goal(&g, now)).map_err(|e| e.to_string()),
-            "cancel" => GoalCancel::from_arrow(array.as_ref()).map(|c| arm.on_cancel(&c, now)).map_err(|e| e.to_string()),
-            "heartbeat" => Heartbeat::from_arrow(array.as_ref()).map(|h| arm.on_heartbeat(&h, now)).map(|()| Vec::new()).map_err(|e| e.to_string()),
-            "hand_pose" => pose_from_arrow(array.as_ref()).and_then(|p| arm.on_hand_pose(p, now)),
-            "tick" => {
-                let tick = arm.tick(now);
-                if let Some(target) = tick.target {
-                    node.send_output(DataId::from("target_right".to_string()), MetadataParameters::default(), pose_to_arrow(target))?;
-                    counters.sent("target_right");
+        let statuses = match eyerac::robot::on_contract_input(&mut arm, &id, array.as_ref(), now) {
+            Some(statuses) => statuses,
+            None => match id.as_str() {
+                "hand_pose" => pose_from_arrow(array.as_ref()).and_then(|p| arm.on_hand_pose(p, now)),
+                "tick" => {
+                    let tick = arm.tick(now);
+                    if let Some(target) = tick.target {
+                        node.send_output(DataId::from("target_right".to_string()), MetadataParameters::default(), pose_to_arrow(target))?;
+                        counters.sent("target_right");
+                    }
+                    if let Some(state) = arm.state(now) {
+                        send(&mut node, &mut counters, "arm_state", &state)?;
+                    }
+                    Ok(tick.statuses)
                 }
-                if let Some(state) = arm.state(now) {
-                    send(&mut node, &mut counters, "arm_state", &state)?;
-                }
-                Ok(tick.statuses)
-            }
-            other => Err(format!("unexpected input {other}")),
+                other => Err(format!("unexpected input {other}")),
+            },
         };
-        match statuses {
-            Err(e) => counters.dropped("bad-input", &format!("{id}: {e}")),
-            Ok(list) => {
-                for s in list {
-                    eprintln!("openarm-adapter: {} {} {}", s.goal_id, s.status.as_str(), s.message);
-                    send(&mut node, &mut counters, "goal_status", &s)?;
-                }
-            }
-        }
+        send_goal_statuses(&mut node, &mut counters, "openarm-adapter", &id, statuses)?;
         if let Some(line) = counters.progress() {
             eprintln!("{line}");
         }

@@ -15,9 +15,8 @@ use clap::Parser;
 use dora_node_api::DoraNode;
 use eyerac::pupil::clock::host_now;
 use eyerac::robot::{ArmConfig, Contract, SimArm};
-use eyerac::schema::{GoalCancel, GoalStatus, Heartbeat, Message, TaskGoal};
 use eyerac::telemetry::Counters;
-use eyerac_node::{next_input, send};
+use eyerac_node::{next_input, send, send_goal_statuses};
 use eyerac_sim::scene::scenario::arm_poses;
 use eyerac_sim::scene::spec::ScenarioSpec;
 use eyre::eyre;
@@ -60,25 +59,15 @@ fn main() -> eyre::Result<()> {
     let mut counters = Counters::new("robot-sim");
     while let Some((id, array)) = next_input(&mut events, &mut counters) {
         let now = host_now();
-        let statuses: Result<Vec<GoalStatus>, String> = match id.as_str() {
-            "goal" => TaskGoal::from_arrow(array.as_ref()).map(|g| arm.on_goal(&g, now)).map_err(|e| e.to_string()),
-            "cancel" => GoalCancel::from_arrow(array.as_ref()).map(|c| arm.on_cancel(&c, now)).map_err(|e| e.to_string()),
-            "heartbeat" => Heartbeat::from_arrow(array.as_ref()).map(|h| arm.on_heartbeat(&h, now)).map(|()| Vec::new()).map_err(|e| e.to_string()),
-            "tick" => {
+        let statuses = match eyerac::robot::on_contract_input(&mut arm, &id, array.as_ref(), now) {
+            Some(statuses) => statuses,
+            None if id == "tick" => {
                 send(&mut node, &mut counters, "arm_state", &arm.state(now))?;
                 Ok(arm.tick(now))
             }
-            other => Err(format!("unexpected input {other}")),
+            None => Err(format!("unexpected input {id}")),
         };
-        match statuses {
-            Err(e) => counters.dropped("bad-input", &format!("{id}: {e}")),
-            Ok(list) => {
-                for s in list {
-                    eprintln!("robot-sim: {} {} {}", s.goal_id, s.status.as_str(), s.message);
-                    send(&mut node, &mut counters, "goal_status", &s)?;
-                }
-            }
-        }
+        send_goal_statuses(&mut node, &mut counters, "robot-sim", &id, statuses)?;
         if let Some(line) = counters.progress() {
             eprintln!("{line}");
         }

@@ -38,7 +38,8 @@ use crate::{case_slug, dataflow_for, read_records, render_scale_of, score_case, 
 
 /// Every node a fault is injected into, in order (the recorder is the
 /// measurement, the live view is not in the evaluated dataflow).
-pub const NODES: [&str; 12] = ["gaze-cursor", "pupil-source", "pupil-capture-sim", "matcher", "localizer", "robot-camera-sim", "arm", "openarm-ik", "openarm-mujoco", "openarm-fk", "feedback", "monitor"];
+pub const NODES: [&str; 12] =
+    ["gaze-cursor", "pupil-source", "pupil-capture-sim", "matcher", "localizer", "robot-camera-sim", "arm", "openarm-ik", "openarm-mujoco", "openarm-fk", "feedback", "monitor"];
 
 /// Nodes whose death leaves the adapter without the hand's pose: it must
 /// stop commanding and give the goal up on its own.

@@ -1,8 +1,8 @@
 //! `eyerac-eval`: the SU cases (the paper's Table 4) through the real
 //! dataflow. `run` starts the embedded default on each scenario with
 //! `dora run` — simulated Pupil Capture over ZMQ → Pupil source → gaze
-//! cursor → matcher → localizer → reference arm, detectors simulated from
-//! the scene truth (no trained YOLO model yet, issue 5) — adds a recorder
+//! cursor → matcher → localizer → the OpenArm arm, detectors simulated
+//! from the scene truth (no object model yet) — adds a recorder
 //! node on the decision edges, samples every node's CPU and memory, then
 //! scores each selection against the scenario's truth. `report` writes
 //! the report folder (markdown, CSV, PNG) from the saved cases.
@@ -49,7 +49,7 @@ struct Cases {
     /// World and robot frame rate of the simulated cameras.
     #[arg(long, default_value_t = 10.0)]
     fps: f64,
-    /// The reference arm's time per task: short, so that it is free for the next look.
+    /// The arm's time per task (`OPENARM_TASK_S`): short, so that it is free for the next look.
     #[arg(long, default_value_t = 0.1)]
     robot_task_s: f64,
     /// `NODE:KEY=VALUE`: a setting for a node's `env:` (e.g.
@@ -624,9 +624,9 @@ fn report(out: &Path) -> eyre::Result<()> {
     }
     let mut md = String::from("# SU cases through the real dataflow\n\n");
     md += "Produced by `eyerac-eval run` (`scripts/eval-su`), on this machine, from `dataflow.embedded.yml` with each scenario:\n";
-    md += "simulated Pupil Capture over ZMQ → Pupil source → gaze cursor → matcher → localizer → reference arm, with feedback and monitor;\n";
+    md += "simulated Pupil Capture over ZMQ → Pupil source → gaze cursor → matcher → localizer → the arm (dora-hub's OpenArm IK → MuJoCo → FK, headless), with feedback and monitor;\n";
     md += "the live view left out, a recorder node added on the decision edges, and the arm's task time shortened so it is free for the next look.\n";
-    md += "**Detectors are simulated** (the boxes a trained detector should find, from the scene truth): no trained YOLO model exists yet (issue 5).\n";
+    md += "**Detectors are simulated** (the boxes a trained detector should find, from the scene truth): the object model is not trained to its bars yet (models/README.md).\n";
     md += "Which robot box is the user's object is the matcher's own decision.\n\n";
     md += "Definitions: *measurements* = selections the gaze cursor made; *sent* = a goal reached the robot; *success* = sent goals for the object the user meant\n";
     md += "(by the gaze script) with the task of its pictogram; *false* = any other send. In SU3 the robot sees another table: every send is false.\n\n";

@@ -207,6 +207,27 @@ impl GoalGate {
     }
 }
 
+/// The contract's inputs every arm takes the same way.
+pub trait Arm {
+    fn on_goal(&mut self, g: &TaskGoal, now: f64) -> Vec<GoalStatus>;
+    fn on_cancel(&mut self, c: &GoalCancel, now: f64) -> Vec<GoalStatus>;
+    fn on_heartbeat(&mut self, h: &Heartbeat, now: f64);
+}
+
+/// An arm node's `goal`, `cancel` or `heartbeat` input, decoded and given
+/// to `arm`: the statuses to send, or why the message was bad. None: not
+/// one of the contract's inputs (the node's own, e.g. its tick).
+pub fn on_contract_input(arm: &mut impl Arm, input: &str, array: &dyn arrow_array::Array, now: f64) -> Option<Result<Vec<GoalStatus>, String>> {
+    use crate::schema::Message;
+    let e = |e: crate::schema::SchemaError| e.to_string();
+    Some(match input {
+        "goal" => TaskGoal::from_arrow(array).map(|g| arm.on_goal(&g, now)).map_err(e),
+        "cancel" => GoalCancel::from_arrow(array).map(|c| arm.on_cancel(&c, now)).map_err(e),
+        "heartbeat" => Heartbeat::from_arrow(array).map(|h| arm.on_heartbeat(&h, now)).map(|()| Vec::new()).map_err(e),
+        _ => return None,
+    })
+}
+
 /// The poses a goal sends the arm to, in order: its target, then the
 /// second object of a two-object task.
 pub fn targets(g: &TaskGoal) -> Vec<(&'static str, Pose)> {

@@ -33,6 +33,10 @@ pub const RIGHT_SHOULDER_IN_ARM_M: [f64; 3] = [0.0, -0.154, 0.0];
 /// 0.15 m below it.
 pub const READY_IN_ARM_M: [f64; 3] = [0.25, -0.154, -0.15];
 
+/// The ready pose's name among a goal's waypoints (the others are the
+/// goal's own targets, named as [`targets`] names them).
+pub const READY_POSE: &str = "ready pose";
+
 #[derive(Debug, Clone, PartialEq)]
 pub struct OpenArmConfig {
     pub contract: Contract,
@@ -122,7 +126,7 @@ impl OpenArmConfig {
     /// Where a goal takes the hand, in order (base frame): the ready pose,
     /// then the goal's targets (labelled as [`targets`] does).
     pub fn waypoints(&self, g: &TaskGoal) -> Vec<(&'static str, Point3<f64>)> {
-        let ready = self.ready_in_arm_m.map(|r| ("ready pose", self.base_from_arm * Point3::from(r)));
+        let ready = self.ready_in_arm_m.map(|r| (READY_POSE, self.base_from_arm * Point3::from(r)));
         ready.into_iter().chain(targets(g).into_iter().map(|(what, p)| (what, Point3::new(p.position.x, p.position.y, p.position.z)))).collect()
     }
 }
@@ -279,7 +283,7 @@ impl OpenArm {
         if error_m > self.cfg.tolerance_m {
             return Vec::new();
         }
-        if what != "ready pose" {
+        if what != READY_POSE {
             self.reached.push(Reached { goal_id: goal.goal_id.clone(), target_base_m: target.coords.into(), hand_base_m: hand.coords.into(), error_m });
         }
         self.waypoint += 1;
@@ -379,6 +383,18 @@ pub fn pose_from_arrow(a: &dyn Array) -> Result<[f32; 8], String> {
     let mut out = [0f32; 8];
     out.iter_mut().zip(f.values().iter()).for_each(|(o, v)| *o = *v);
     Ok(out)
+}
+
+impl super::Arm for OpenArm {
+    fn on_goal(&mut self, g: &TaskGoal, now: f64) -> Vec<GoalStatus> {
+        OpenArm::on_goal(self, g, now)
+    }
+    fn on_cancel(&mut self, c: &GoalCancel, now: f64) -> Vec<GoalStatus> {
+        OpenArm::on_cancel(self, c, now)
+    }
+    fn on_heartbeat(&mut self, h: &Heartbeat, now: f64) {
+        OpenArm::on_heartbeat(self, h, now)
+    }
 }
 
 #[cfg(test)]

@@ -245,7 +245,7 @@ fn each_goal_takes_the_hand_through_the_ready_pose_first_no_faster_than_the_spee
     let c = cfg();
     let ready_base = c.base_from_arm * Point3::from(READY_IN_ARM_M);
     let w = c.waypoints(&goal("selection-17", 0.56, 0.16, 0.05));
-    assert_eq!(w.iter().map(|(what, _)| *what).collect::<Vec<_>>(), ["ready pose", "target"]);
+    assert_eq!(w.iter().map(|(what, _)| *what).collect::<Vec<_>>(), [READY_POSE, "target"]);
     let mut arm = OpenArm::new(c.clone());
     let mut stack = Stack::new(&c, [0.6, 0.0, 0.2]);
     started(&mut arm, &mut stack, 0.0);

@@ -125,6 +125,18 @@ impl SimArm {
     }
 }
 
+impl super::Arm for SimArm {
+    fn on_goal(&mut self, g: &TaskGoal, now: f64) -> Vec<GoalStatus> {
+        SimArm::on_goal(self, g, now)
+    }
+    fn on_cancel(&mut self, c: &GoalCancel, now: f64) -> Vec<GoalStatus> {
+        SimArm::on_cancel(self, c, now)
+    }
+    fn on_heartbeat(&mut self, h: &Heartbeat, now: f64) {
+        SimArm::on_heartbeat(self, h, now)
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
