@@ -235,3 +235,18 @@ pub fn targets(g: &TaskGoal) -> Vec<(&'static str, Pose)> {
     v.extend(g.secondary_target.map(|s| ("second target", s)));
     v
 }
+
+/// A drink goal at `(x, y, z)` in the base frame, due in the far future:
+/// the arms' tests' goal.
+#[cfg(test)]
+pub(crate) fn test_goal(id: &str, x: f64, y: f64, z: f64) -> TaskGoal {
+    use crate::schema::{Quaternion, Vector3};
+    TaskGoal {
+        goal_id: id.into(),
+        task: "drink".into(),
+        frame_id: "base".into(),
+        target: Pose { position: Vector3 { x, y, z }, orientation: Quaternion::default() },
+        deadline_host: 1e6,
+        ..Default::default()
+    }
+}

@@ -1,5 +1,5 @@
 use super::*;
-use crate::schema::{CANCEL_ALL, Pose, Quaternion, Vector3 as V3};
+use crate::schema::CANCEL_ALL;
 use crate::transforms::pose_from;
 
 /// The arm placed by SU1's table as the embedded default places it.
@@ -7,16 +7,7 @@ fn cfg() -> OpenArmConfig {
     OpenArmConfig { base_from_arm: pose_from([0.45, 0.134, 0.30], [0.0; 3]), task_s: 0.0, contract: Contract { heartbeat_timeout_s: None, ..Contract::default() }, ..OpenArmConfig::default() }
 }
 
-fn goal(id: &str, x: f64, y: f64, z: f64) -> TaskGoal {
-    TaskGoal {
-        goal_id: id.into(),
-        task: "drink".into(),
-        frame_id: "base".into(),
-        target: Pose { position: V3 { x, y, z }, orientation: Quaternion::default() },
-        deadline_host: 1e6,
-        ..Default::default()
-    }
-}
+use crate::robot::test_goal as goal;
 
 /// A stand-in for IK → MuJoCo → FK: each target moves the hand a bounded
 /// step toward it (as `dora-openarm-ik --limit-velocity` does); no target,

@@ -140,18 +140,8 @@ impl super::Arm for SimArm {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::schema::{CANCEL_ALL, Pose, Quaternion, Vector3};
-
-    fn goal(id: &str, x: f64, y: f64, z: f64) -> TaskGoal {
-        TaskGoal {
-            goal_id: id.into(),
-            task: "drink".into(),
-            frame_id: "base".into(),
-            target: Pose { position: Vector3 { x, y, z }, orientation: Quaternion::default() },
-            deadline_host: 1e6,
-            ..Default::default()
-        }
-    }
+    use crate::robot::test_goal as goal;
+    use crate::schema::CANCEL_ALL;
 
     #[test]
     fn a_reachable_goal_runs_to_success_and_one_at_a_time() {
