@@ -239,3 +239,32 @@ fn fault_matrix_smoke_the_arm_halts_or_the_stop_look_works_and_nothing_wrong_is_
     assert!(s["trials"][1]["next_goal_after_kill_s"].as_f64().is_some(), "the localizer came back: {s}");
     std::fs::remove_dir_all(&out).unwrap();
 }
+
+/// The arm benchmark's short version (`eyerac-eval arm`; the committed
+/// figures come from `--selections 6`, reports/arm): one look per case
+/// through the embedded default and its OpenArm stack. Every goal whose
+/// object is within reach ends with the hand within 2 cm; nothing out of
+/// reach is reached; the stop look's cancel stills the hand within 200 ms.
+#[test]
+fn arm_benchmark_smoke_reaches_what_is_in_reach_and_stops_on_the_stop_look() {
+    let _dataflow = one_dataflow_at_a_time();
+    let out = std::env::temp_dir().join(format!("eyerac-arm-{}", std::process::id()));
+    std::fs::create_dir_all(&out).unwrap();
+    let o = Command::new(binary("eyerac-eval")).current_dir(repo_root()).args(["arm", "--selections", "1", "--out"]).arg(&out).output().unwrap();
+    let text = format!("{}{}", String::from_utf8_lossy(&o.stdout), String::from_utf8_lossy(&o.stderr));
+    assert!(o.status.success(), "{text}");
+    let s: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(out.join("summary.json")).unwrap()).unwrap();
+    for k in ["goals_sent", "reached_within_2cm", "refused_unreachable", "cancel_stop_ms_max", "packages"] {
+        assert!(s.get(k).is_some(), "summary has {k}: {s}");
+    }
+    let reachable = s["reachable_goals"].as_u64().unwrap();
+    assert!(reachable >= 1, "no goal within reach was sent: {text}");
+    assert_eq!(s["reachable_reached_within_2cm"].as_u64(), Some(reachable), "{text}");
+    for g in s["goals"].as_array().unwrap() {
+        assert!(!(g["truth_out_of_reach"].as_bool().unwrap() && g["final_status"] == "succeeded"), "reached what is out of reach: {g}");
+    }
+    let stop_ms = s["cancel_stop_ms_max"].as_f64().unwrap_or_else(|| panic!("no stop measured: {text}"));
+    assert!(stop_ms <= 200.0, "hand still {stop_ms} ms after the cancel: {text}");
+    assert!(s["packages"].as_array().unwrap().iter().any(|p| p.as_str().unwrap().starts_with("dora-openarm-kinematics==")), "{s}");
+    std::fs::remove_dir_all(&out).unwrap();
+}
