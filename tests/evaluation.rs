@@ -66,6 +66,19 @@ fn run_one_look(scenario: &str, slug: &str) -> (Vec<serde_json::Value>, String) 
     (text.lines().map(|l| serde_json::from_str(l).unwrap()).collect(), text)
 }
 
+/// `eyerac-eval <args> --out <a fresh folder>`, which must succeed: its
+/// `summary.json` and its output (the folder removed).
+fn eval_summary(args: &[&str], slug: &str) -> (serde_json::Value, String) {
+    let out = std::env::temp_dir().join(format!("eyerac-{slug}-{}", std::process::id()));
+    std::fs::create_dir_all(&out).unwrap();
+    let o = Command::new(binary("eyerac-eval")).current_dir(repo_root()).args(args).arg("--out").arg(&out).output().unwrap();
+    let text = format!("{}{}", String::from_utf8_lossy(&o.stdout), String::from_utf8_lossy(&o.stderr));
+    assert!(o.status.success(), "eyerac-eval {args:?} failed:\n{text}");
+    let summary = serde_json::from_str(&std::fs::read_to_string(out.join("summary.json")).unwrap()).unwrap();
+    std::fs::remove_dir_all(&out).unwrap();
+    (summary, text)
+}
+
 fn eval(args: &[&str], out: &std::path::Path) -> String {
     let o = Command::new(binary("eyerac-eval")).args(args).arg("--selections").arg(N.to_string()).arg("--out").arg(out).current_dir(repo_root()).output().unwrap();
     let text = format!("{}{}", String::from_utf8_lossy(&o.stdout), String::from_utf8_lossy(&o.stderr));
@@ -224,12 +237,7 @@ fn eyes_shut_through_the_dataflow_halt_the_running_goal() {
 #[test]
 fn fault_matrix_smoke_the_arm_halts_or_the_stop_look_works_and_nothing_wrong_is_sent() {
     let _dataflow = one_dataflow_at_a_time();
-    let out = std::env::temp_dir().join(format!("eyerac-faults-{}", std::process::id()));
-    std::fs::create_dir_all(&out).unwrap();
-    let o = Command::new(binary("eyerac-eval")).current_dir(repo_root()).args(["faults", "--nodes", "gaze-cursor,localizer", "--out"]).arg(&out).output().unwrap();
-    let text = format!("{}{}", String::from_utf8_lossy(&o.stdout), String::from_utf8_lossy(&o.stderr));
-    assert!(o.status.success(), "{text}");
-    let s: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(out.join("summary.json")).unwrap()).unwrap();
+    let (s, _) = eval_summary(&["faults", "--nodes", "gaze-cursor,localizer"], "faults");
     for k in ["faults_injected", "wrong_goals", "stop_latency_ms_max", "fuzz_messages", "panics", "soak_minutes", "soak_passed"] {
         assert!(s.get(k).is_some(), "summary has {k}: {s}");
     }
@@ -237,7 +245,6 @@ fn fault_matrix_smoke_the_arm_halts_or_the_stop_look_works_and_nothing_wrong_is_
     let cursor = &s["trials"][0];
     assert!(cursor["outcome"].as_str().unwrap().contains("no heartbeat") && cursor["halt_after_kill_s"].as_f64().unwrap() <= 0.6, "{cursor}");
     assert!(s["trials"][1]["next_goal_after_kill_s"].as_f64().is_some(), "the localizer came back: {s}");
-    std::fs::remove_dir_all(&out).unwrap();
 }
 
 /// The arm benchmark's short version (`eyerac-eval arm`; the committed
@@ -248,12 +255,7 @@ fn fault_matrix_smoke_the_arm_halts_or_the_stop_look_works_and_nothing_wrong_is_
 #[test]
 fn arm_benchmark_smoke_reaches_what_is_in_reach_and_stops_on_the_stop_look() {
     let _dataflow = one_dataflow_at_a_time();
-    let out = std::env::temp_dir().join(format!("eyerac-arm-{}", std::process::id()));
-    std::fs::create_dir_all(&out).unwrap();
-    let o = Command::new(binary("eyerac-eval")).current_dir(repo_root()).args(["arm", "--selections", "1", "--out"]).arg(&out).output().unwrap();
-    let text = format!("{}{}", String::from_utf8_lossy(&o.stdout), String::from_utf8_lossy(&o.stderr));
-    assert!(o.status.success(), "{text}");
-    let s: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(out.join("summary.json")).unwrap()).unwrap();
+    let (s, text) = eval_summary(&["arm", "--selections", "1"], "arm");
     for k in ["goals_sent", "reached_within_2cm", "refused_unreachable", "cancel_stop_ms_max", "packages"] {
         assert!(s.get(k).is_some(), "summary has {k}: {s}");
     }
@@ -266,5 +268,4 @@ fn arm_benchmark_smoke_reaches_what_is_in_reach_and_stops_on_the_stop_look() {
     let stop_ms = s["cancel_stop_ms_max"].as_f64().unwrap_or_else(|| panic!("no stop measured: {text}"));
     assert!(stop_ms <= 200.0, "hand still {stop_ms} ms after the cancel: {text}");
     assert!(s["packages"].as_array().unwrap().iter().any(|p| p.as_str().unwrap().starts_with("dora-openarm-kinematics==")), "{s}");
-    std::fs::remove_dir_all(&out).unwrap();
 }
