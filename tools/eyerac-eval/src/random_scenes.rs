@@ -37,6 +37,11 @@ pub struct SceneResult {
     pub sent: usize,
     pub correct: usize,
     pub false_sends: usize,
+    /// Selections whose card the robot's camera sees (in view, ≥ 90 %
+    /// unoccluded, by the scene's truth): the rest no matcher could send.
+    pub robot_sees_card: usize,
+    /// Sends among those.
+    pub sent_of_seen: usize,
     /// The matcher's reasons for the selections it rejected, with counts.
     pub rejections: std::collections::BTreeMap<String, usize>,
 }
@@ -45,6 +50,17 @@ impl SceneResult {
     fn sent_pct(&self) -> f64 {
         if self.selections == 0 { 0.0 } else { 100.0 * self.sent as f64 / self.selections as f64 }
     }
+
+    /// Sent % of the selections whose card the robot sees; None where it sees none.
+    fn sent_pct_of_seen(&self) -> Option<f64> {
+        (self.robot_sees_card > 0).then(|| 100.0 * self.sent_of_seen as f64 / self.robot_sees_card as f64)
+    }
+}
+
+/// Whether the robot's camera sees a card: in view and at most 10 %
+/// hidden (any size: the robot's cards are 20–40 px).
+fn robot_sees(t: &eyerac_sim::scene::truth::PictogramTruth) -> bool {
+    t.fully_in_view && t.visible_fraction >= 0.9
 }
 
 /// The send is for the object meant, with its task, at its place.
@@ -142,6 +158,8 @@ pub fn run_all(p: &Plan) -> eyre::Result<()> {
             // Frames waited for, in scenario time, plus the decision's own time.
             matcher_ms.push(o.match_ms.unwrap_or(0.0) + wall);
         }
+        let robot_seen: std::collections::HashSet<String> = s.robot_truth(0, 0.0).pictograms.iter().filter(|t| robot_sees(t)).map(|t| t.object_id.clone()).collect();
+        let seen_by_robot = |o: &&Outcome| o.intended.as_ref().is_some_and(|id| robot_seen.contains(id));
         let mut rejections = std::collections::BTreeMap::new();
         for o in outcomes.iter().filter(|o| !o.rejection.is_empty()) {
             *rejections.entry(o.rejection.clone()).or_insert(0) += 1;
@@ -155,6 +173,8 @@ pub fn run_all(p: &Plan) -> eyre::Result<()> {
             sent: outcomes.iter().filter(|o| o.sent).count(),
             correct: outcomes.iter().filter(|o| correct(o)).count(),
             false_sends: outcomes.iter().filter(|o| o.sent && !correct(o)).count(),
+            robot_sees_card: outcomes.iter().filter(seen_by_robot).count(),
+            sent_of_seen: outcomes.iter().filter(seen_by_robot).filter(|o| o.sent).count(),
             rejections,
         };
         eprintln!(
@@ -174,10 +194,23 @@ pub fn run_all(p: &Plan) -> eyre::Result<()> {
     let mut summary = summarise(&results, &matcher_ms, p, started.elapsed().as_secs_f64(), &commit);
     summary.skipped_seeds = skipped;
     std::fs::write(p.out.join("summary.json"), serde_json::to_string_pretty(&summary)? + "\n")?;
-    let mut csv = String::from("seed,other_table,objects,cards,selections,sent,correct,false_sends,top_rejection\n");
+    let mut csv = String::from("seed,other_table,objects,cards,selections,sent,correct,false_sends,robot_sees_card,sent_of_seen,top_rejection\n");
     for r in &results {
         let top = r.rejections.iter().max_by_key(|(_, n)| **n).map(|(k, n)| format!("{n}x {k}")).unwrap_or_default();
-        csv += &format!("{},{},{},{},{},{},{},{},\"{}\"\n", r.seed, r.other_table, r.objects, r.cards, r.selections, r.sent, r.correct, r.false_sends, top.replace('"', "'"));
+        csv += &format!(
+            "{},{},{},{},{},{},{},{},{},{},\"{}\"\n",
+            r.seed,
+            r.other_table,
+            r.objects,
+            r.cards,
+            r.selections,
+            r.sent,
+            r.correct,
+            r.false_sends,
+            r.robot_sees_card,
+            r.sent_of_seen,
+            top.replace('"', "'")
+        );
     }
     std::fs::write(p.out.join("scenes.csv"), csv)?;
     print_summary(&summary, &results);
@@ -195,6 +228,13 @@ pub struct Summary {
     /// Correct sends over all sends, %.
     pub success_pct: f64,
     pub false_sends: usize,
+    /// Selections whose card the robot's camera sees, % of all: the rest
+    /// no matcher could send (hidden behind another object, out of view).
+    pub robot_sees_card_pct: f64,
+    /// Sent % per scene of those selections only (scenes where the robot
+    /// sees none left out): the matcher's share of what it could send.
+    pub sent_pct_of_seen_p10: f64,
+    pub sent_pct_of_seen_median: f64,
     /// Sends where the robot saw another table (each one false).
     pub other_table_sends: usize,
     pub matcher_ms_p50: f64,
@@ -220,15 +260,21 @@ fn summarise(results: &[SceneResult], matcher_ms: &[f64], p: &Plan, seconds: f64
     let sent: usize = own.iter().map(|r| r.sent).sum();
     let correct: usize = own.iter().map(|r| r.correct).sum();
     let times = Spread::of(matcher_ms);
+    let of_seen: Vec<f64> = own.iter().filter_map(|r| r.sent_pct_of_seen()).collect();
+    let selections: usize = own.iter().map(|r| r.selections).sum();
+    let seen: usize = own.iter().map(|r| r.robot_sees_card).sum();
     Summary {
         seeds: p.range.into(),
         scenes: own.len(),
         other_table_scenes: results.len() - own.len(),
-        selections: own.iter().map(|r| r.selections).sum(),
+        selections,
         sent_pct_p10: eyerac::localizer::percentile(&pcts, 0.1),
         sent_pct_median: spread.p50,
         success_pct: if sent > 0 { 100.0 * correct as f64 / sent as f64 } else { 0.0 },
         false_sends: results.iter().map(|r| r.false_sends).sum(),
+        robot_sees_card_pct: if selections > 0 { 100.0 * seen as f64 / selections as f64 } else { 0.0 },
+        sent_pct_of_seen_p10: eyerac::localizer::percentile(&of_seen, 0.1),
+        sent_pct_of_seen_median: Spread::of(&of_seen).p50,
         other_table_sends: results.iter().filter(|r| r.other_table).map(|r| r.sent).sum(),
         matcher_ms_p50: times.p50,
         matcher_ms_p95: times.p95,
@@ -248,11 +294,12 @@ fn print_summary(s: &Summary, results: &[SceneResult]) {
         "{} scenes ({}), {} selections: sent p10 {:.0} %, median {:.0} %; success {:.1} % of sent; {} false sends ({} with the robot at another table over {} such scenes); matcher ms p50 {:.1}, p95 {:.1}",
         s.scenes, s.seeds, s.selections, s.sent_pct_p10, s.sent_pct_median, s.success_pct, s.false_sends, s.other_table_sends, s.other_table_scenes, s.matcher_ms_p50, s.matcher_ms_p95
     );
+    println!("the robot sees the card of {:.0} % of the selections; of those, sent per scene p10 {:.0} %, median {:.0} %", s.robot_sees_card_pct, s.sent_pct_of_seen_p10, s.sent_pct_of_seen_median);
     let mut worst: Vec<&SceneResult> = results.iter().filter(|r| !r.other_table).collect();
     worst.sort_by(|a, b| a.sent_pct().total_cmp(&b.sent_pct()));
     println!("worst scenes:");
     for r in worst.iter().take(5) {
-        println!("  seed {}: {} of {} sent ({} objects, {} cards); most frequent reasons:", r.seed, r.sent, r.selections, r.objects, r.cards);
+        println!("  seed {}: {} of {} sent ({} objects, {} cards; the robot sees the card of {}); most frequent reasons:", r.seed, r.sent, r.selections, r.objects, r.cards, r.robot_sees_card);
         for (n, why) in top_reasons(&r.rejections, 3) {
             println!("    {n}x {why}");
         }
