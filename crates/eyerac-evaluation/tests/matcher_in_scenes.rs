@@ -374,6 +374,12 @@ fn a_card_found_by_its_frame_decides_and_is_placed_exactly() {
 /// cutout, the cup's box index, the frame with the copy, and the copy's
 /// box (not added to the detections: each test says what the detector saw).
 fn su1_cup_and_a_copy(cfg: &MatcherConfig, hide_card: bool) -> (Cutout, Vec<String>, usize, Mat, eval::OracleRobot, BoundingBox) {
+    su1_cup_and_a_copy_coloured(cfg, hide_card, false)
+}
+
+/// As `su1_cup_and_a_copy`, the copy's colours turned (blue for red)
+/// where `recolour`: another cup of another colour.
+fn su1_cup_and_a_copy_coloured(cfg: &MatcherConfig, hide_card: bool, recolour: bool) -> (Cutout, Vec<String>, usize, Mat, eval::OracleRobot, BoundingBox) {
     let (robot, looks) = su_case("scenarios/su1.yml", 1);
     let look = &looks[0];
     let c = cutout_of_image(cfg, &look.cutout, Some(&look.card)).unwrap();
@@ -387,6 +393,11 @@ fn su1_cup_and_a_copy(cfg: &MatcherConfig, hide_card: bool) -> (Cutout, Vec<Stri
         let card = truth.pictograms.iter().find(|p| p.object_id == "cup-1").unwrap().bbox.unwrap();
         let hide = opencv::core::Rect::new(card[0] as i32 - region.x - 2, card[1] as i32 - region.y - 2, card[2] as i32 + 4, card[3] as i32 + 4);
         opencv::imgproc::rectangle(&mut src, hide, opencv::core::Scalar::new(60.0, 60.0, 160.0, 0.0), -1, opencv::imgproc::LINE_8, 0).unwrap();
+    }
+    if recolour {
+        let mut turned = Mat::default();
+        opencv::imgproc::cvt_color_def(&src, &mut turned, opencv::imgproc::COLOR_BGR2RGB).unwrap();
+        src = turned;
     }
     let (dx, dy) = (300, -150);
     let mut dst = Mat::roi_mut(&mut img, opencv::core::Rect::new(region.x + dx, region.y + dy, region.width, region.height)).unwrap();
@@ -443,6 +454,24 @@ fn a_twin_of_the_chosen_object_whose_card_the_robot_cannot_see_is_no_send() {
     *dets.class_ids.last_mut().unwrap() = other;
     dets.boxes.last_mut().unwrap().label = "other".into();
     assert_eq!(find_object(&cfg, &c, &allowed, &img, &dets, None).unwrap().object, Ok(cup));
+}
+
+#[test]
+fn a_twin_unlike_the_chosen_object_in_the_robots_image_does_not_refuse_it() {
+    // A cup of another colour whose card the robot cannot see: the user's
+    // view shows the chosen cup's colour around the card, so that one is
+    // not the one looked at. An identical copy still refuses (above).
+    let cfg = MatcherConfig::default();
+    assert!(cfg.twin_min_unlikeness > 0.0, "the look rule is on by default");
+    let (c, allowed, cup, img, robot, copy) = su1_cup_and_a_copy_coloured(&cfg, true, true);
+    let mut dets = robot.detections.clone();
+    dets.boxes.push(copy);
+    dets.class_ids.push(dets.class_ids[cup]);
+    assert_eq!(find_object(&cfg, &c, &allowed, &img, &dets, None).unwrap().object, Ok(cup));
+    // With the rule off, the same twin refuses.
+    let off = MatcherConfig { twin_min_unlikeness: 0.0, ..cfg };
+    let why = find_object(&off, &c, &allowed, &img, &dets, None).unwrap().object.unwrap_err();
+    assert!(why.contains("shows no card the robot can see"), "{why}");
 }
 
 #[test]
@@ -561,5 +590,50 @@ fn a_card_on_a_box_the_task_does_not_take_needs_its_object_to_agree_where_one_it
     match &d.object {
         Ok(i) => assert!(*i == cup && d.inliers as usize >= cfg.surround_min_inliers, "{d:?}"),
         Err(why) => assert!(why.contains("which the task does not take"), "{why}"),
+    }
+}
+
+#[test]
+fn a_card_found_by_its_frame_is_refused_where_the_matches_place_the_card_on_another_box() {
+    // The pick card on a fork and on a white mug; the robot finds the
+    // mug's card by its frame, not the fork's, and the surrounds do not
+    // tell them apart (scenarios/regressions/a-card-its-frame-finder-misses.yml).
+    // A look at the fork: its matches place the card on the fork, so the
+    // mug's card does not decide.
+    let cfg = MatcherConfig::default();
+    let (robot, looks) = su_case("scenarios/regressions/a-card-its-frame-finder-misses.yml", 9);
+    let look = &looks[2];
+    assert_eq!(look.object_id, "o2");
+    let (chosen, d) = decide(&cfg, look, &robot, 0);
+    assert_eq!(chosen, None, "{d:?}");
+    let why = d.object.unwrap_err();
+    assert!(why.contains("the cutout's matches place its card on box"), "{why}");
+    // No look at the fork goes to another object on any robot frame (some
+    // by the second clause: the matches verify on the fork, none lies off
+    // the card on the mug); looks at the mug itself are still sent to it.
+    for (i, look) in looks.iter().enumerate() {
+        for frame in 0..robot.frames.len() {
+            let (chosen, d) = decide(&cfg, look, &robot, frame);
+            if look.object_id == "o2" {
+                assert!(chosen.is_none() || chosen.as_deref() == Some("o2"), "look {i} at the fork, frame {frame}: {d:?}");
+            }
+        }
+    }
+    let (chosen, d) = decide(&cfg, &looks[0], &robot, 0);
+    assert_eq!((looks[0].object_id.as_str(), chosen.as_deref()), ("o0", Some("o0")), "{d:?}");
+}
+
+#[test]
+fn matches_landing_on_another_pictograms_card_do_not_refuse_the_card_found_by_its_frame() {
+    // Every card has the same frame: the cutout's matches verify on a
+    // card of another pictogram too and place the card there. Only a
+    // placement showing the cutout's pictogram refuses
+    // (scenarios/regressions/another-pictogram-where-the-matches-land.yml).
+    let cfg = MatcherConfig::default();
+    let (robot, looks) = su_case("scenarios/regressions/another-pictogram-where-the-matches-land.yml", 2);
+    for look in &looks {
+        assert_eq!(look.object_id, "o0");
+        let (chosen, d) = decide(&cfg, look, &robot, 0);
+        assert_eq!(chosen.as_deref(), Some("o0"), "{d:?}");
     }
 }

@@ -408,6 +408,7 @@ fn main() -> eyre::Result<()> {
                                         let cfg = MatcherConfig {
                                             ratio: r,
                                             min_matches: mm,
+                                            card_min_matches: mm,
                                             // With or without the surround check.
                                             min_inliers: mi,
                                             surround_min_inliers: mi,

@@ -61,12 +61,18 @@ pub struct MatcherConfig {
     /// allowed box) must be in surround distance: the same card on two
     /// objects of one table differs only in its surround.
     pub card_margin: f64,
+    /// Ratio-test matches the box of a card decided by its frame needs
+    /// (the paper's rule, `min_matches`, kept as the object's own say).
+    pub card_min_matches: usize,
     /// A twin (another box of the chosen card's class, no card the robot
     /// can see) is the one looked at as far as the robot can tell, unless
-    /// it looks clearly unlike the user's object: its chromaticity that
-    /// much farther from the cutout's surround than the chosen box's
-    /// (Bhattacharyya distances, each whole box against the cutout's
-    /// ring). 0: no twin is ever ruled out by its look.
+    /// it looks clearly unlike the chosen object in the robot's own image:
+    /// the Bhattacharyya distance of their Lab histograms (each box's
+    /// middle, the card left out) at least this. 0: no twin is ever ruled
+    /// out by its look.
+    pub twin_min_unlikeness: f64,
+    /// And the cutout's surround ring must be at least this much nearer
+    /// the chosen box than the twin's (chromaticity, twin minus chosen).
     pub twin_min_margin: f64,
     pub in_the_wild: bool,
     /// In-the-wild: matches against the whole image needed to try at all,
@@ -118,6 +124,10 @@ impl Default for MatcherConfig {
             card_min_face: 0.9,
             card_max_surround: 0.4,
             card_margin: 0.1,
+            card_min_matches: 5,
+            // Tune ranges (docs/matcher.md): identical twins 0.07–0.47 (thin
+            // objects: mostly the table), unlike ones 0.73–1.0.
+            twin_min_unlikeness: 0.65,
             twin_min_margin: 0.0,
             in_the_wild: true,
             wild_min_matches: 12,

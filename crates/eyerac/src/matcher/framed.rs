@@ -157,14 +157,22 @@ pub(super) fn by_card(cfg: &MatcherConfig, cutout: &Cutout, robot: &RobotView, d
     let class = dets.class_ids.get(best.object).copied();
     for j in (0..dets.boxes.len()).filter(|&j| j != best.object && dets.class_ids.get(j).copied() == class) {
         if framed_cards(cfg, cutout, robot, dets, &[j])?.is_empty() {
-            let margin = match robot.colour {
-                Some(bgr) if cfg.twin_min_margin > 0.0 => twin_margin(cfg, cutout, bgr, dets, best.object, &best.quad, j)?,
+            let look = match robot.colour {
+                Some(bgr) if cfg.twin_min_unlikeness > 0.0 => Some((twin_unlikeness(bgr, dets, best.object, &best.quad, j)?, twin_margin(cfg, cutout, bgr, dets, best.object, &best.quad, j)?)),
                 _ => None,
             };
-            if margin.is_some_and(|m| m >= cfg.twin_min_margin) {
+            // Ruled out only by both: unlike the chosen object in the
+            // robot's own image, and not nearer the user's view of it.
+            if let Some((Some(u), Some(m))) = look
+                && u >= cfg.twin_min_unlikeness
+                && m >= cfg.twin_min_margin
+            {
                 continue;
             }
-            let alike = margin.map_or_else(String::new, |m| format!(" and looks alike (margin {m:.2}, need {:.2})", cfg.twin_min_margin));
+            let alike = match look {
+                Some((u, m)) => format!(" and is not told apart by its look (unlike {}, need {:.2}; margin {}, need {:.2})", shown(u), cfg.twin_min_unlikeness, shown(m), cfg.twin_min_margin),
+                None => String::new(),
+            };
             return Ok(Some(reject(format!("another {} in view (box {j}) shows no card the robot can see{alike}: the one looked at may be that one", dets.boxes[j].label))));
         }
     }
@@ -173,4 +181,9 @@ pub(super) fn by_card(cfg: &MatcherConfig, cutout: &Cutout, robot: &RobotView, d
         return Ok(Some(reject(format!("two cards alike: surround {d:.2} on box {} and {r:.2} on a card at ({x:.0}, {y:.0}) (need {:.2} apart)", best.object, cfg.card_margin))));
     }
     Ok(Some(Decision { object: Ok(best.object), method, good_matches: 0, inliers: 0, score: best.face, card: Some(best.quad.map(|p| [p.0, p.1])) }))
+}
+
+/// A measure for a reason: two decimals, or "-" where it was not measured.
+fn shown(v: Option<f64>) -> String {
+    v.map_or_else(|| "-".into(), |v| format!("{v:.2}"))
 }

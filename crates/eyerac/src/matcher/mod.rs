@@ -527,7 +527,7 @@ fn comparative(cfg: &MatcherConfig, cutout: &Cutout, robot: &RobotView, dets: &D
     // off the card (docs/matcher.md). Its box still needs the paper's
     // matches.
     if let Some(d) = by_card(cfg, cutout, robot, dets, candidates, method)? {
-        return with_matches(cfg, cutout, robot, dets, d);
+        return with_matches(cfg, cutout, robot, dets, d, candidates);
     }
     let mut best: Option<(usize, usize, usize, usize, f64, Option<[f64; 9]>, Pairs)> = None;
     for &i in candidates {
@@ -576,21 +576,76 @@ fn card_owned_by(cutout: &Cutout, h: Option<&[f64; 9]>, dets: &Detections, i: us
     }
 }
 
-/// A card decision held to the paper's rule: ≥ `min_matches` ratio-test
+/// A card decision held to the paper's rule: ≥ `card_min_matches` ratio-test
 /// matches between the cutout and the chosen box, grown to hold its card
 /// (the cutout holds the card and its object; a fork's card stands half
-/// out of the fork's box).
-fn with_matches(cfg: &MatcherConfig, cutout: &Cutout, robot: &RobotView, dets: &Detections, d: Decision) -> Result<Decision, String> {
+/// out of the fork's box). And no other box of `of` whose card the frame
+/// finder missed may hold the matches' own placement of the card.
+fn with_matches(cfg: &MatcherConfig, cutout: &Cutout, robot: &RobotView, dets: &Detections, d: Decision, of: &[usize]) -> Result<Decision, String> {
     let Ok(i) = d.object else { return Ok(d) };
     let good = match robot.crop(cfg, &card_region(&dets.boxes[i], d.card.as_ref()))?.as_ref() {
         Some((f, _, _)) => ratio_matches(cfg.matcher, cfg.detector, &cutout.features, f, cfg.ratio)?.len(),
         None => 0,
     };
-    Ok(if good >= cfg.min_matches {
-        Decision { good_matches: good as u32, ..d }
-    } else {
-        Decision { object: Err(format!("the card found by its frame is on a box with {good} matches (need {})", cfg.min_matches)), good_matches: good as u32, card: None, ..d }
-    })
+    if good < cfg.card_min_matches {
+        return Ok(Decision { object: Err(format!("the card found by its frame is on a box with {good} matches (need {})", cfg.card_min_matches)), good_matches: good as u32, card: None, ..d });
+    }
+    if let Some(why) = card_placed_elsewhere(cfg, cutout, robot, dets, i, of)? {
+        return Ok(Decision { object: Err(format!("the card found by its frame is on box {i}, but {why}")), good_matches: good as u32, card: None, ..d });
+    }
+    Ok(Decision { good_matches: good as u32, ..d })
+}
+
+/// A box of `of` other than `chosen`, with no card found by its frame,
+/// where the cutout's matches say the card looked at may be: the frame
+/// finder missed a card there (a fork's, low at its foot), and the one
+/// looked at may be that one. Why, where one is.
+///
+/// Either the matches verify there (≥ `min_inliers`) and place a card
+/// showing the cutout's pictogram; or they verify there at all (≥
+/// `surround_min_inliers`) while on the chosen box none lies off its card
+/// (< `min_object_inliers`): the card matches, its object does not.
+fn card_placed_elsewhere(cfg: &MatcherConfig, cutout: &Cutout, robot: &RobotView, dets: &Detections, chosen: usize, of: &[usize]) -> Result<Option<String>, String> {
+    if cutout.card.is_none() || cfg.verification == Verification::None {
+        return Ok(None);
+    }
+    let verified = |i: usize| -> Result<(usize, usize, Option<[f64; 9]>), String> {
+        let crop = robot.crop(cfg, &dets.boxes[i])?;
+        let Some((f, x0, y0)) = crop.as_ref() else { return Ok((0, 0, None)) };
+        let good = ratio_matches(cfg.matcher, cfg.detector, &cutout.features, f, cfg.ratio)?;
+        let (a, b) = pairs(&cutout.features, f, &good, *x0, *y0)?;
+        verify(cfg, cutout, &a, &b)
+    };
+    let mut chosen_on_object = None;
+    for &j in of.iter().filter(|&&j| j != chosen) {
+        if !framed_cards(cfg, cutout, robot, dets, &[j])?.is_empty() {
+            // Its card was found and read: a rival (weighed by its
+            // surround) or another pictogram, whose frame alone gives the
+            // cutout's matches a placement of their own.
+            continue;
+        }
+        let (inliers, _, h) = verified(j)?;
+        if inliers < cfg.surround_min_inliers.min(cfg.min_inliers) {
+            continue;
+        }
+        if let Some(h) = h.filter(|h| inliers >= cfg.min_inliers && card_owned_by(cutout, Some(h), dets, j).is_ok())
+            // Every card's frame gives the matches a placement: the placed
+            // card must also show the cutout's pictogram (the face rule's
+            // threshold; a flat square there is no card showing it).
+            && let Ok(face) = icon_correlation(cutout, &robot.gray, &h)?
+            && face >= cfg.icon_min_correlation
+        {
+            return Ok(Some(format!("the cutout's matches place its card on box {j} ({inliers} inliers, face {face:.2}), where no card was found by its frame")));
+        }
+        let on_object = match chosen_on_object {
+            Some(n) => n,
+            None => *chosen_on_object.insert(verified(chosen)?.1),
+        };
+        if on_object < cfg.min_object_inliers {
+            return Ok(Some(format!("the cutout's matches verify on box {j} ({inliers} inliers), where no card was found by its frame, and none lies off the card on box {chosen} ({on_object})")));
+        }
+    }
+    Ok(None)
 }
 
 /// A card decision for a box whose class the task does not take, held to
@@ -647,7 +702,7 @@ fn in_the_wild(cfg: &MatcherConfig, cutout: &Cutout, allowed: &[String], robot: 
     // Any box may carry the card: the detector may have named its object
     // wrongly (the reason for going in the wild).
     if let Some(d) = by_card(cfg, cutout, robot, dets, &all_boxes(dets, exclude), method)? {
-        let d = with_matches(cfg, cutout, robot, dets, d)?;
+        let d = with_matches(cfg, cutout, robot, dets, d, &all_boxes(dets, exclude))?;
         // Where boxes the task takes are in view (and comparative refused
         // them), the card on a box it does not take may be the same card on
         // another object than the one looked at: its object must agree too.

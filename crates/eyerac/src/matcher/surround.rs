@@ -113,6 +113,56 @@ pub(super) fn normalized(hist: &mut Mat) -> Result<(), String> {
     cv(opencv::core::normalize(&src, hist, 1.0, 0.0, opencv::core::NORM_L1, -1, &Mat::default()))
 }
 
+/// How unlike box `twin` looks from box `chosen` in the robot's own image:
+/// the Bhattacharyya distance of their Lab histograms (lightness coarse,
+/// chromaticity fine) over each box's middle, the chosen box's card left
+/// out. One camera, one light, one moment: only the objects differ, where
+/// the cutout's ring against a robot box also differs by camera and by the
+/// table behind. None where a box has too few pixels to compare.
+pub(super) fn twin_unlikeness(robot_bgr: &Mat, dets: &Detections, chosen: usize, card: &card::Quad, twin: usize) -> Result<Option<f64>, String> {
+    let hist = |i: usize, leave_out: Option<&card::Quad>| -> Result<Option<Mat>, String> {
+        let Some((outer, (x0, y0))) = box_middle(&dets.boxes[i], robot_bgr, 0.2) else { return Ok(None) };
+        let inner = leave_out.copied().unwrap_or([(x0, y0); 4]);
+        let (x0, y0, x1, y1) = card::bounds(&outer);
+        let region = cv(Mat::roi(robot_bgr, Rect::new(x0 as i32, y0 as i32, (x1 - x0) as i32, (y1 - y0) as i32)))?.try_clone().map_err(|e| e.message)?;
+        let shift = |q: &[(f32, f32); 4]| q.map(|p| (p.0 - x0, p.1 - y0));
+        let mask = ring_mask(region.rows(), region.cols(), &shift(&outer), &shift(&inner))?;
+        let (mut h, n) = lab_histogram(&region, &mask)?;
+        if n < 40 {
+            return Ok(None);
+        }
+        normalized(&mut h)?;
+        Ok(Some(h))
+    };
+    Ok(match (hist(chosen, Some(card))?, hist(twin, None)?) {
+        (Some(c), Some(t)) => Some(cv(opencv::imgproc::compare_hist(&c, &t, opencv::imgproc::HISTCMP_BHATTACHARYYA))?),
+        _ => None,
+    })
+}
+
+/// A box's middle (`margin` of its width and height off each side) as a
+/// quad clamped to the image, with its top-left corner; None where under
+/// 4 px a side.
+fn box_middle(b: &BoundingBox, img: &Mat, margin: f32) -> Option<(card::Quad, (f32, f32))> {
+    let (x0, y0) = ((b.x + margin * b.width).floor().max(0.0), (b.y + margin * b.height).floor().max(0.0));
+    let (x1, y1) = ((b.x + (1.0 - margin) * b.width).ceil().min(img.cols() as f32), (b.y + (1.0 - margin) * b.height).ceil().min(img.rows() as f32));
+    (x1 - x0 >= 4.0 && y1 - y0 >= 4.0).then_some(([(x0, y0), (x1, y0), (x1, y1), (x0, y1)], (x0, y0)))
+}
+
+/// Lab histogram (L 4 bins, a* and b* 16 each) of the masked pixels, and
+/// how many: a white mug and a grey one share their chromaticity.
+fn lab_histogram(bgr: &Mat, mask: &Mat) -> Result<(Mat, i32), String> {
+    let mut lab = Mat::default();
+    cv(opencv::imgproc::cvt_color_def(bgr, &mut lab, opencv::imgproc::COLOR_BGR2Lab))?;
+    let images: Vector<Mat> = Vector::from_iter([lab]);
+    let mut hist = Mat::default();
+    let channels = Vector::<i32>::from_slice(&[0, 1, 2]);
+    let sizes = Vector::<i32>::from_slice(&[4, 16, 16]);
+    let ranges = Vector::<f32>::from_slice(&[0.0, 256.0, 0.0, 256.0, 0.0, 256.0]);
+    cv(opencv::imgproc::calc_hist(&images, &channels, mask, &mut hist, &sizes, &ranges, false))?;
+    Ok((hist, cv(opencv::core::count_non_zero(mask))?))
+}
+
 /// How much farther box `twin` looks from the user's object than box
 /// `chosen` does: the Bhattacharyya distance of each box's chromaticity
 /// (its middle, where the object is; the chosen box's card left out) to

@@ -381,4 +381,10 @@ fn a_twin_is_told_apart_by_its_look_only_when_it_looks_unlike_the_users_object()
     assert_eq!(twin_margin(&cfg, &grey, &unlike, &two, 0, &card, 1).unwrap(), None);
     let tiny = dets(vec![bbox("cup", 10.0, 10.0, 120.0, 120.0), bbox("cup", 338.0, 10.0, 2.0, 2.0)]);
     assert_eq!(twin_margin(&cfg, &cutout, &unlike, &tiny, 0, &card, 1).unwrap(), None);
+    // In the robot's own image: the blue twin is unlike the red object, the red one alike.
+    let u_unlike = twin_unlikeness(&unlike, &two, 0, &card, 1).unwrap().unwrap();
+    let u_alike = twin_unlikeness(&alike, &two, 0, &card, 1).unwrap().unwrap();
+    assert!(u_unlike > 0.9, "a blue twin of a red object: {u_unlike}");
+    assert!(u_alike < 0.1, "a red twin: {u_alike}");
+    assert_eq!(twin_unlikeness(&unlike, &tiny, 0, &card, 1).unwrap(), None);
 }
