@@ -13,10 +13,9 @@
 # Before a first run: set the localizer's LOCALIZER_HAND_EYE (camera → hand)
 # from a hand-eye calibration; without it the live camera sends no pose and
 # the localizer refuses every match (the user hears why).
-# The detectors are the shipped YOLOv12n models (models/README.md). The
-# object model is not trained to its bars yet and models/objects.onnx is not
-# shipped: until it is, the object detector answers nothing, the gaze cursor
-# tells the user it is not responding, and no task is sent.
+# The detectors are the shipped YOLOv12n models (models/README.md), both
+# below their bars: the object model finds a third of the forks and spoons,
+# each at the operating threshold its card chose on validation views.
 # dataflow.embedded.yml is this file with the two cameras simulated and the
 # detectors replaced by the scene's truth; tests/dataflow.rs checks that
 # nothing else differs, node by node.
@@ -93,6 +92,8 @@ nodes:
     # No restart_policy: dora 1.1 refuses it on operator runtime nodes.
     env:
       YOLO_MODEL: models/objects.onnx
+      # models/objects.json: threshold.confidence
+      YOLO_CONFIDENCE: "0.10"
     operators:
       - id: yolo
         build: cargo build --release --workspace --locked

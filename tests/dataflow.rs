@@ -314,6 +314,38 @@ fn a_crashed_localizer_comes_back_alone_and_the_chain_works_again() {
 /// nothing else may differ but the Pupil port (the simulator's own, so a
 /// real Capture is never disturbed).
 #[test]
+fn dataflow_yml_runs_each_shipped_model_at_the_thresholds_its_card_chose() {
+    // The card (models/<kind>.json) is the one place the operating
+    // thresholds are chosen (on validation views); the dataflow must say
+    // the same, and every model it names must be shipped.
+    let root = repo_root();
+    let flow: serde_yaml::Value = serde_yaml::from_str(&std::fs::read_to_string(root.join("dataflow.yml")).unwrap()).unwrap();
+    let mut seen = 0;
+    for node in flow["nodes"].as_sequence().unwrap() {
+        let Some(model) = node["env"]["YOLO_MODEL"].as_str() else { continue };
+        seen += 1;
+        assert!(root.join(model).is_file(), "{model} is not shipped");
+        let card: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(root.join(model.replace(".onnx", ".json"))).unwrap()).unwrap();
+        let threshold = &card["threshold"];
+        let said: f64 = node["env"]["YOLO_CONFIDENCE"].as_str().unwrap_or("0.5").parse().unwrap();
+        assert!((said - threshold["confidence"].as_f64().unwrap()).abs() < 1e-9, "{model}: YOLO_CONFIDENCE {said}, card {threshold}");
+        let per_class: std::collections::BTreeMap<String, f64> = threshold["per_class"].as_object().unwrap().iter().map(|(k, v)| (k.clone(), v.as_f64().unwrap())).collect();
+        let said: std::collections::BTreeMap<String, f64> = node["env"]["YOLO_CLASS_CONFIDENCE"]
+            .as_str()
+            .unwrap_or("")
+            .split(',')
+            .filter(|p| !p.is_empty())
+            .map(|p| {
+                let (k, v) = p.split_once('=').unwrap();
+                (k.trim().to_string(), v.trim().parse().unwrap())
+            })
+            .collect();
+        assert_eq!(said, per_class, "{model}: YOLO_CLASS_CONFIDENCE against its card");
+    }
+    assert_eq!(seen, 2, "both detectors");
+}
+
+#[test]
 fn dataflow_yml_is_the_embedded_default_with_the_hardware_sources() {
     let root = repo_root();
     let read = |f: &str| -> serde_yaml::Value { serde_yaml::from_str(&std::fs::read_to_string(root.join(f)).unwrap()).unwrap() };
