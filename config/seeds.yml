@@ -17,7 +17,7 @@ ranges:
   random-scenes-tune:     { first: 3000000, last: 3009999, use: tune }
   natural-viewing-tune:   { first: 4000000, last: 4009999, use: tune }
   detector-test:          { first: 9000000, last: 9099999, use: report }
-  random-scenes-report:   { first: 9500000, last: 9509999, use: report }
+  random-scenes-report:   { first: 9600000, last: 9609999, use: report }
   # The first random-scenes report ranges: their false sends were looked at
   # to find matcher faults (2026-12-18: two; then the card on an object its
   # task does not take), so they report nothing any more.
@@ -26,6 +26,9 @@ ranges:
   # Reported from until 2026-12-18 (session 19), when one of its tables was
   # read to choose the matcher's next rule (the twin told apart by its look).
   random-scenes-seen-3:   { first: 9400000, last: 9409999, use: tune }
+  # Reported from at 4cb2073 (reports/random-scenes, session 19); then its
+  # other-table false send was looked at.
+  random-scenes-seen-4:   { first: 9500000, last: 9509999, use: tune }
   natural-viewing-report: { first: 9200000, last: 9209999, use: report }
 
 # Real photographs for tables, walls and posters of generated scenes
