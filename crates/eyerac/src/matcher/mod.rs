@@ -579,8 +579,9 @@ fn card_owned_by(cutout: &Cutout, h: Option<&[f64; 9]>, dets: &Detections, i: us
 /// A card decision held to the paper's rule: ≥ `card_min_matches` ratio-test
 /// matches between the cutout and the chosen box, grown to hold its card
 /// (the cutout holds the card and its object; a fork's card stands half
-/// out of the fork's box). And no other box of `of` whose card the frame
-/// finder missed may hold the matches' own placement of the card.
+/// out of the fork's box). And the cutout's matches must not point to
+/// another box of `of` whose card the frame finder missed
+/// ([`card_placed_elsewhere`]).
 fn with_matches(cfg: &MatcherConfig, cutout: &Cutout, robot: &RobotView, dets: &Detections, d: Decision, of: &[usize]) -> Result<Decision, String> {
     let Ok(i) = d.object else { return Ok(d) };
     let good = match robot.crop(cfg, &card_region(&dets.boxes[i], d.card.as_ref()))?.as_ref() {
