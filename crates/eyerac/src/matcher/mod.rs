@@ -519,8 +519,27 @@ pub fn frame_features(cfg: &MatcherConfig, gray: &Mat) -> Result<Features, Strin
     detect(cfg.detector, gray)
 }
 
+/// The cutout's matches on one box's crop: ratio-test matches, their
+/// pairs (cutout, robot pixels) and their verification.
+struct OnBox {
+    good: usize,
+    pairs: (Vec<(f32, f32)>, Vec<(f32, f32)>),
+    inliers: usize,
+    on_object: usize,
+    h: Option<[f64; 9]>,
+}
+
+/// [`OnBox`] for box `i`; None where it is too small to match.
+fn matches_on(cfg: &MatcherConfig, cutout: &Cutout, robot: &RobotView, dets: &Detections, i: usize) -> Result<Option<OnBox>, String> {
+    let crop = robot.crop(cfg, &dets.boxes[i])?;
+    let Some((f, x0, y0)) = crop.as_ref() else { return Ok(None) };
+    let good = ratio_matches(cfg.matcher, cfg.detector, &cutout.features, f, cfg.ratio)?;
+    let (a, b) = pairs(&cutout.features, f, &good, *x0, *y0)?;
+    let (inliers, on_object, h) = verify(cfg, cutout, &a, &b)?;
+    Ok(Some(OnBox { good: good.len(), pairs: (a, b), inliers, on_object, h }))
+}
+
 fn comparative(cfg: &MatcherConfig, cutout: &Cutout, robot: &RobotView, dets: &Detections, candidates: &[usize]) -> Result<Decision, String> {
-    type Pairs = (Vec<(f32, f32)>, Vec<(f32, f32)>);
     let method = Some(MatchMethod::Comparative);
     // A card found by its frame, showing the cutout's pictogram, decides
     // over the matches' placement: 4–8 matches on a 40 px card place it
@@ -529,20 +548,16 @@ fn comparative(cfg: &MatcherConfig, cutout: &Cutout, robot: &RobotView, dets: &D
     if let Some(d) = by_card(cfg, cutout, robot, dets, candidates, method)? {
         return with_matches(cfg, cutout, robot, dets, d, candidates);
     }
-    let mut best: Option<(usize, usize, usize, usize, f64, Option<[f64; 9]>, Pairs)> = None;
+    let mut best: Option<(usize, f64, OnBox)> = None;
     for &i in candidates {
-        let crop = robot.crop(cfg, &dets.boxes[i])?;
-        let Some((f, x0, y0)) = crop.as_ref() else { continue };
-        let good = ratio_matches(cfg.matcher, cfg.detector, &cutout.features, f, cfg.ratio)?;
-        let (a, b) = pairs(&cutout.features, f, &good, *x0, *y0)?;
-        let (inliers, on_object, h) = verify(cfg, cutout, &a, &b)?;
-        let s = score(cfg, good.len(), inliers);
+        let Some(m) = matches_on(cfg, cutout, robot, dets, i)? else { continue };
+        let s = score(cfg, m.good, m.inliers);
         // Ties go to the earlier box: deterministic.
-        if best.as_ref().is_none_or(|b| s > b.4) {
-            best = Some((i, good.len(), inliers, on_object, s, h, (a, b)));
+        if best.as_ref().is_none_or(|b| s > b.1) {
+            best = Some((i, s, m));
         }
     }
-    let Some((i, good, inliers, on_object, s, h, pairs)) = best else {
+    let Some((i, s, OnBox { good, pairs, inliers, on_object, h })) = best else {
         return Ok(Decision::reject("every allowed robot box is too small to match".into(), method));
     };
     // The best box only: a runner-up is never promoted when it fails.
@@ -610,13 +625,6 @@ fn card_placed_elsewhere(cfg: &MatcherConfig, cutout: &Cutout, robot: &RobotView
     if cutout.card.is_none() || cfg.verification == Verification::None {
         return Ok(None);
     }
-    let verified = |i: usize| -> Result<(usize, usize, Option<[f64; 9]>), String> {
-        let crop = robot.crop(cfg, &dets.boxes[i])?;
-        let Some((f, x0, y0)) = crop.as_ref() else { return Ok((0, 0, None)) };
-        let good = ratio_matches(cfg.matcher, cfg.detector, &cutout.features, f, cfg.ratio)?;
-        let (a, b) = pairs(&cutout.features, f, &good, *x0, *y0)?;
-        verify(cfg, cutout, &a, &b)
-    };
     let mut chosen_on_object = None;
     for &j in of.iter().filter(|&&j| j != chosen) {
         if !framed_cards(cfg, cutout, robot, dets, &[j])?.is_empty() {
@@ -625,10 +633,7 @@ fn card_placed_elsewhere(cfg: &MatcherConfig, cutout: &Cutout, robot: &RobotView
             // cutout's matches a placement of their own.
             continue;
         }
-        let (inliers, _, h) = verified(j)?;
-        if inliers < cfg.surround_min_inliers.min(cfg.min_inliers) {
-            continue;
-        }
+        let Some(OnBox { inliers, h, .. }) = matches_on(cfg, cutout, robot, dets, j)?.filter(|m| m.inliers >= cfg.surround_min_inliers.min(cfg.min_inliers)) else { continue };
         if let Some(h) = h.filter(|h| inliers >= cfg.min_inliers && card_owned_by(cutout, Some(h), dets, j).is_ok())
             // Every card's frame gives the matches a placement: the placed
             // card must also show the cutout's pictogram (the face rule's
@@ -640,7 +645,7 @@ fn card_placed_elsewhere(cfg: &MatcherConfig, cutout: &Cutout, robot: &RobotView
         }
         let on_object = match chosen_on_object {
             Some(n) => n,
-            None => *chosen_on_object.insert(verified(chosen)?.1),
+            None => *chosen_on_object.insert(matches_on(cfg, cutout, robot, dets, chosen)?.map_or(0, |m| m.on_object)),
         };
         if on_object < cfg.min_object_inliers {
             return Ok(Some(format!("the cutout's matches verify on box {j} ({inliers} inliers), where no card was found by its frame, and none lies off the card on box {chosen} ({on_object})")));
@@ -655,14 +660,8 @@ fn card_placed_elsewhere(cfg: &MatcherConfig, cutout: &Cutout, robot: &RobotView
 /// sees may be on another object than the one looked at (a box the task
 /// takes, refused), and only the object's own features tell.
 pub fn object_confirms(cfg: &MatcherConfig, cutout: &Cutout, robot: &RobotView, dets: &Detections, i: usize, d: Decision) -> Result<Decision, String> {
-    let crop = robot.crop(cfg, &dets.boxes[i])?;
-    let (good, inliers, on_object, h) = match crop.as_ref() {
-        Some((f, x0, y0)) => {
-            let good = ratio_matches(cfg.matcher, cfg.detector, &cutout.features, f, cfg.ratio)?;
-            let (a, b) = pairs(&cutout.features, f, &good, *x0, *y0)?;
-            let (inliers, on_object, h) = verify(cfg, cutout, &a, &b)?;
-            (good.len(), inliers, on_object, h)
-        }
+    let (good, inliers, on_object, h) = match matches_on(cfg, cutout, robot, dets, i)? {
+        Some(m) => (m.good, m.inliers, m.on_object, m.h),
         None => (0, 0, 0, None),
     };
     if cfg.verification != Verification::None && passes(cfg, cutout, good, inliers, on_object) {

@@ -37,6 +37,11 @@ pub(super) fn card_in_robot(cutout: &Cutout, h: Option<&[f64; 9]>) -> Option<[[f
 /// bgr8 image, and its pixel count; only the ring's bounds are converted
 /// (a whole 640×480 frame per card took milliseconds).
 pub(super) fn ring_histogram(bgr: &Mat, outer: &[(f32, f32); 4], inner: &[(f32, f32); 4]) -> Result<(Mat, i32), String> {
+    ring_histogram_by(bgr, outer, inner, ab_histogram)
+}
+
+/// As [`ring_histogram`], with `histogram` of the ring's pixels.
+fn ring_histogram_by(bgr: &Mat, outer: &[(f32, f32); 4], inner: &[(f32, f32); 4], histogram: fn(&Mat, &Mat) -> Result<(Mat, i32), String>) -> Result<(Mat, i32), String> {
     let (x0, y0, x1, y1) = card::bounds(outer);
     let (x0, y0) = ((x0.floor() as i32).max(0), (y0.floor() as i32).max(0));
     let (x1, y1) = ((x1.ceil() as i32 + 1).min(bgr.cols()), (y1.ceil() as i32 + 1).min(bgr.rows()));
@@ -45,7 +50,7 @@ pub(super) fn ring_histogram(bgr: &Mat, outer: &[(f32, f32); 4], inner: &[(f32, 
     }
     let shift = |q: &[(f32, f32); 4]| q.map(|p| (p.0 - x0 as f32, p.1 - y0 as f32));
     let region = cv(Mat::roi(bgr, Rect::new(x0, y0, x1 - x0, y1 - y0)))?;
-    ab_histogram(&region.try_clone().map_err(|e| e.message)?, &ring_mask(y1 - y0, x1 - x0, &shift(outer), &shift(inner))?)
+    histogram(&region.try_clone().map_err(|e| e.message)?, &ring_mask(y1 - y0, x1 - x0, &shift(outer), &shift(inner))?)
 }
 
 /// A ring mask (`outer` minus `inner` quadrilaterals) of an image's size.
@@ -121,13 +126,10 @@ pub(super) fn normalized(hist: &mut Mat) -> Result<(), String> {
 /// table behind. None where a box has too few pixels to compare.
 pub(super) fn twin_unlikeness(robot_bgr: &Mat, dets: &Detections, chosen: usize, card: &card::Quad, twin: usize) -> Result<Option<f64>, String> {
     let hist = |i: usize, leave_out: Option<&card::Quad>| -> Result<Option<Mat>, String> {
-        let Some((outer, (x0, y0))) = box_middle(&dets.boxes[i], robot_bgr, 0.2) else { return Ok(None) };
-        let inner = leave_out.copied().unwrap_or([(x0, y0); 4]);
-        let (x0, y0, x1, y1) = card::bounds(&outer);
-        let region = cv(Mat::roi(robot_bgr, Rect::new(x0 as i32, y0 as i32, (x1 - x0) as i32, (y1 - y0) as i32)))?.try_clone().map_err(|e| e.message)?;
-        let shift = |q: &[(f32, f32); 4]| q.map(|p| (p.0 - x0, p.1 - y0));
-        let mask = ring_mask(region.rows(), region.cols(), &shift(&outer), &shift(&inner))?;
-        let (mut h, n) = lab_histogram(&region, &mask)?;
+        let Some(outer) = box_middle(&dets.boxes[i], robot_bgr, 0.2) else { return Ok(None) };
+        // A quad of no area leaves the whole middle in.
+        let inner = leave_out.copied().unwrap_or([outer[0]; 4]);
+        let (mut h, n) = ring_histogram_by(robot_bgr, &outer, &inner, lab_histogram)?;
         if n < 40 {
             return Ok(None);
         }
@@ -141,12 +143,11 @@ pub(super) fn twin_unlikeness(robot_bgr: &Mat, dets: &Detections, chosen: usize,
 }
 
 /// A box's middle (`margin` of its width and height off each side) as a
-/// quad clamped to the image, with its top-left corner; None where under
-/// 4 px a side.
-fn box_middle(b: &BoundingBox, img: &Mat, margin: f32) -> Option<(card::Quad, (f32, f32))> {
+/// quad clamped to the image, top-left first; None where under 4 px a side.
+fn box_middle(b: &BoundingBox, img: &Mat, margin: f32) -> Option<card::Quad> {
     let (x0, y0) = ((b.x + margin * b.width).floor().max(0.0), (b.y + margin * b.height).floor().max(0.0));
     let (x1, y1) = ((b.x + (1.0 - margin) * b.width).ceil().min(img.cols() as f32), (b.y + (1.0 - margin) * b.height).ceil().min(img.rows() as f32));
-    (x1 - x0 >= 4.0 && y1 - y0 >= 4.0).then_some(([(x0, y0), (x1, y0), (x1, y1), (x0, y1)], (x0, y0)))
+    (x1 - x0 >= 4.0 && y1 - y0 >= 4.0).then_some([(x0, y0), (x1, y0), (x1, y1), (x0, y1)])
 }
 
 /// Lab histogram (L 4 bins, a* and b* 16 each) of the masked pixels, and
@@ -177,16 +178,10 @@ pub(super) fn twin_margin(cfg: &MatcherConfig, cutout: &Cutout, robot_bgr: &Mat,
     }
     normalized(&mut ring)?;
     let box_distance = |i: usize, leave_out: Option<&card::Quad>| -> Result<Option<f64>, String> {
-        let b = &dets.boxes[i];
         // The middle 70 % of the box: less of the table behind the object.
-        let (x0, y0) = ((b.x + 0.15 * b.width).floor().max(0.0) as i32, (b.y + 0.15 * b.height).floor().max(0.0) as i32);
-        let (x1, y1) = (((b.x + 0.85 * b.width).ceil() as i32).min(robot_bgr.cols()), ((b.y + 0.85 * b.height).ceil() as i32).min(robot_bgr.rows()));
-        if x1 - x0 < 4 || y1 - y0 < 4 {
-            return Ok(None);
-        }
-        let outer = [(x0 as f32, y0 as f32), (x1 as f32, y0 as f32), (x1 as f32, y1 as f32), (x0 as f32, y1 as f32)];
+        let Some(outer) = box_middle(&dets.boxes[i], robot_bgr, 0.15) else { return Ok(None) };
         // A quad of no area leaves the whole region in.
-        let inner = leave_out.copied().unwrap_or([(x0 as f32, y0 as f32); 4]);
+        let inner = leave_out.copied().unwrap_or([outer[0]; 4]);
         let (mut h, n) = ring_histogram(robot_bgr, &outer, &inner)?;
         if n < 40 {
             return Ok(None);
