@@ -21,7 +21,7 @@ use eyerac::robot::openarm::OpenArmConfig;
 use eyerac::schema::{GoalState, selection_of_goal};
 use eyerac_evaluation::{Record, answered};
 use eyerac_sim::scene::scenario::{Scenario, repo_root_of};
-use eyre::{Context, bail, eyre};
+use eyre::{Context, eyre};
 use serde::Serialize;
 
 use crate::{case_slug, commit_of, dataflow_for, read_records, render_scale_of, start_dora};
@@ -141,7 +141,7 @@ fn run_case(plan: &Plan, scenario: &Path, n: usize, extra: &[(String, String, St
     };
     let _ = std::fs::remove_file(&file);
     if !status.success() && stopping.is_none() {
-        bail!("{}: dora run failed ({status}); see {}", s.spec.name, log.display());
+        return Err(crate::dora_failed(&s.spec.name, status, &log));
     }
     Ok((s, read_records(&record)?, yaml))
 }

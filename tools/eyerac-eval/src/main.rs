@@ -350,6 +350,30 @@ pub(crate) fn read_records(path: &Path) -> eyre::Result<Vec<Record>> {
     text.lines().filter(|l| !l.trim().is_empty()).map(|l| serde_json::from_str(l).wrap_err_with(|| format!("{}: {l}", path.display()))).collect()
 }
 
+/// The error for a `dora run` that failed: its status and the last lines
+/// of its log (a CI run keeps no log file; the lines naming a failed node
+/// say why).
+pub(crate) fn dora_failed(what: &str, status: std::process::ExitStatus, log: &Path) -> eyre::Report {
+    const LINES: usize = 40;
+    let text = std::fs::read_to_string(log).unwrap_or_default();
+    let lines: Vec<&str> = text.lines().collect();
+    let failed: Vec<&str> = lines.iter().filter(|l| l.contains("failed") || l.contains("panicked") || l.contains("ERROR")).take(10).copied().collect();
+    let tail = &lines[lines.len().saturating_sub(LINES)..];
+    eyre!("{what}: dora run failed ({status}); see {}\n{}\nits lines that name a failure:\n{}\nits last {} lines:\n{}", log.display(), start_of(&text), failed.join("\n"), tail.len(), tail.join("\n"))
+}
+
+/// Whether a `dora run` log shows its dataflow started, and if not, the
+/// nodes the daemon spawned that never said they were ready (dora starts
+/// the dataflow only once every node is).
+fn start_of(log: &str) -> String {
+    if log.contains("all nodes are ready, starting dataflow") {
+        return "the dataflow started".into();
+    }
+    let spawned: Vec<&str> = log.lines().filter_map(|l| l.split_once(": daemon::spawner spawning node")).filter_map(|(head, _)| head.split_whitespace().last()).collect();
+    let waiting: Vec<&str> = spawned.into_iter().filter(|id| !log.contains(&format!("{id}: daemon node is ready"))).collect();
+    format!("the dataflow never started; nodes spawned that never said they were ready: {waiting:?}")
+}
+
 /// Writes `yaml` next to the embedded default and starts it with `dora run`
 /// for at most `seconds`, its output to `log`: the child, the file (to
 /// remove when done) and a sampler of its nodes' processes.
@@ -372,6 +396,61 @@ pub(crate) fn start_dora(root: &Path, yaml: &serde_yaml::Value, slug: &str, seco
     Ok((child, file, sampler))
 }
 
+/// How a case's `dora run` ended: by itself or stopped once its selections
+/// were answered (its status and seconds), or stalled (stopped here).
+enum Watched {
+    Exited { status: std::process::ExitStatus, seconds: f64, sampler: procs::Sampler },
+    Stalled,
+}
+
+/// Watches a case's `dora run` until it ends: stops it as Ctrl-C would once
+/// the first `n` selections are answered (or 30 s after the `n`-th), kills
+/// it 60 s after that, prints progress every 15 s; stops it as stalled
+/// where no selection came within `stall_after`.
+fn watch_case(name: &str, mut child: std::process::Child, mut sampler: procs::Sampler, record: &Path, n: usize, stall_after: Duration) -> eyre::Result<Watched> {
+    let start = Instant::now();
+    let mut last_progress = Instant::now();
+    let mut stopping: Option<Instant> = None;
+    let mut n_th_at: Option<Instant> = None;
+    let status = loop {
+        if let Some(st) = child.try_wait()? {
+            break st;
+        }
+        sampler.sample();
+        let recs = read_records(record).unwrap_or_default();
+        let (made, done) = answered(&recs, n);
+        if made == 0 && stopping.is_none() && start.elapsed() > stall_after {
+            let _ = Command::new("kill").arg("-INT").arg(child.id().to_string()).status();
+            let asked = Instant::now();
+            while child.try_wait()?.is_none() && asked.elapsed() < Duration::from_secs(20) {
+                std::thread::sleep(Duration::from_millis(200));
+            }
+            let _ = child.kill();
+            let _ = child.wait();
+            return Ok(Watched::Stalled);
+        }
+        if made >= n {
+            n_th_at.get_or_insert_with(Instant::now);
+        }
+        // All answered, or the last one given 30 s: stop as Ctrl-C would.
+        if stopping.is_none() && (done >= n || n_th_at.is_some_and(|t| t.elapsed() > Duration::from_secs(30))) {
+            eprintln!("  {name}: {made} selections, the first {n}: {done} answered — stopping");
+            let _ = Command::new("kill").arg("-INT").arg(child.id().to_string()).status();
+            stopping = Some(Instant::now());
+        }
+        if stopping.is_some_and(|t| t.elapsed() > Duration::from_secs(60)) {
+            let _ = child.kill();
+        }
+        if last_progress.elapsed() >= Duration::from_secs(15) {
+            last_progress = Instant::now();
+            let goals = recs.iter().filter(|r| matches!(r, Record::Goal { .. })).count();
+            eprintln!("  {name}: {:>4.0} s, {made} / {n} selections, {done} answered, {goals} goals", start.elapsed().as_secs_f64());
+        }
+        std::thread::sleep(Duration::from_millis(500));
+    };
+    Ok(Watched::Exited { status, seconds: start.elapsed().as_secs_f64().round(), sampler })
+}
+
 fn run_case(root: &Path, scenario: &Path, selections: Option<usize>, out: &Path, fps: f64, robot_task_s: f64, extra: &[(String, String, String)]) -> eyre::Result<()> {
     let mut s = Scenario::load(scenario, &repo_root_of(scenario)).map_err(|e| eyre!(e))?;
     let n = selections.unwrap_or(s.spec.selections as usize);
@@ -389,41 +468,39 @@ fn run_case(root: &Path, scenario: &Path, selections: Option<usize>, out: &Path,
     s.render_scale = render_scale_of(&yaml).unwrap_or(1.0);
     let log_path = out.join(format!("{slug}.log"));
     eprintln!("{}: {n} selections asked, through dora (at most {seconds:.0} s; log: {})", s.spec.name, log_path.display());
-    let (mut child, file, mut sampler) = start_dora(root, &yaml, &slug, seconds, &log_path)?;
-    let start = Instant::now();
-    let mut last_progress = Instant::now();
-    let mut stopping: Option<Instant> = None;
-    let mut n_th_at: Option<Instant> = None;
-    let status = loop {
-        if let Some(st) = child.try_wait()? {
-            break st;
+    // A run that makes no selection at all a minute past the first look
+    // stalled (seen once on CI: a dataflow that never made one in 90 s; the
+    // log says whether it started): it is started again, once, its
+    // diagnosis printed.
+    let stall_after = Duration::from_secs_f64(looks[0] + 60.0);
+    let mut tries = 0;
+    let (status, seconds, sampler) = loop {
+        tries += 1;
+        let _ = std::fs::remove_file(&record);
+        let (child, file, sampler) = start_dora(root, &yaml, &slug, seconds, &log_path)?;
+        let watched = watch_case(&s.spec.name, child, sampler, &record, n, stall_after);
+        let _ = std::fs::remove_file(&file);
+        match watched? {
+            Watched::Exited { status, seconds, sampler } => break (status, seconds, sampler),
+            Watched::Stalled if tries < 2 => {
+                let text = std::fs::read_to_string(&log_path).unwrap_or_default();
+                let tail: Vec<&str> = text.lines().rev().take(20).collect::<Vec<_>>().into_iter().rev().collect();
+                eprintln!(
+                    "  {}: no selection {:.0} s in ({}); its log's last lines:\n{}\n  {}: starting it again",
+                    s.spec.name,
+                    stall_after.as_secs_f64(),
+                    start_of(&text),
+                    tail.join("\n"),
+                    s.spec.name
+                );
+            }
+            Watched::Stalled => {
+                bail!("{}: no selection {:.0} s in, twice; {}; see {}", s.spec.name, stall_after.as_secs_f64(), start_of(&std::fs::read_to_string(&log_path).unwrap_or_default()), log_path.display())
+            }
         }
-        sampler.sample();
-        let recs = read_records(&record).unwrap_or_default();
-        let (made, done) = answered(&recs, n);
-        if made >= n {
-            n_th_at.get_or_insert_with(Instant::now);
-        }
-        // All answered, or the last one given 30 s: stop as Ctrl-C would.
-        if stopping.is_none() && (done >= n || n_th_at.is_some_and(|t| t.elapsed() > Duration::from_secs(30))) {
-            eprintln!("  {}: {made} selections, the first {n}: {done} answered — stopping", s.spec.name);
-            let _ = Command::new("kill").arg("-INT").arg(child.id().to_string()).status();
-            stopping = Some(Instant::now());
-        }
-        if stopping.is_some_and(|t| t.elapsed() > Duration::from_secs(60)) {
-            let _ = child.kill();
-        }
-        if last_progress.elapsed() >= Duration::from_secs(15) {
-            last_progress = Instant::now();
-            let goals = recs.iter().filter(|r| matches!(r, Record::Goal { .. })).count();
-            eprintln!("  {}: {:>4.0} s, {made} / {n} selections, {done} answered, {goals} goals", s.spec.name, start.elapsed().as_secs_f64());
-        }
-        std::thread::sleep(Duration::from_millis(500));
     };
-    let seconds = start.elapsed().as_secs_f64().round();
-    let _ = std::fs::remove_file(&file);
     if !status.success() {
-        bail!("{}: dora run failed ({status}); see {}", s.spec.name, log_path.display());
+        return Err(dora_failed(&s.spec.name, status, &log_path));
     }
     let records = first_selections(&read_records(&record)?, n);
     let outcomes = score_case(&s, &records, fps)?;
@@ -841,5 +918,34 @@ fn main() -> eyre::Result<()> {
             let limits = soak::Limits { max_growth_mb_h, settle_s, min_delivered };
             soak::run(&root, &scenario.canonicalize()?, minutes, fps, every, &limits, &out.canonicalize()?)
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use std::time::{Duration, Instant};
+
+    use super::{Watched, procs, start_of, watch_case};
+
+    #[test]
+    fn a_run_that_makes_no_selection_is_stopped_as_stalled() {
+        let child = std::process::Command::new("sleep").arg("60").spawn().unwrap();
+        let pid = child.id();
+        let sampler = procs::Sampler::new(pid, Vec::new());
+        let record = std::env::temp_dir().join(format!("eyerac-stall-{}.jsonl", std::process::id()));
+        let t = Instant::now();
+        let watched = watch_case("stall", child, sampler, &record, 1, Duration::from_millis(300)).unwrap();
+        assert!(matches!(watched, Watched::Stalled));
+        assert!(t.elapsed() < Duration::from_secs(20), "stopped in {:?}", t.elapsed());
+        // The stalled run is gone, not left behind.
+        assert!(!std::path::Path::new(&format!("/proc/{pid}")).exists());
+    }
+
+    #[test]
+    fn a_log_of_a_dataflow_that_never_started_names_the_nodes_not_ready() {
+        let log = "06:22:07 DEBUG  matcher: daemon::spawner spawning node\n06:22:07 DEBUG  openarm-mujoco: daemon::spawner spawning node\n06:22:08 INFO   matcher: daemon node is ready\n";
+        assert_eq!(start_of(log), r#"the dataflow never started; nodes spawned that never said they were ready: ["openarm-mujoco"]"#);
+        let started = format!("{log}06:22:15 INFO   [dora]: daemon all nodes are ready, starting dataflow\n");
+        assert_eq!(start_of(&started), "the dataflow started");
     }
 }

@@ -152,7 +152,7 @@ pub fn run(root: &Path, scenario: &Path, minutes: f64, fps: f64, every: f64, lim
     };
     let _ = std::fs::remove_file(&file);
     if !status.success() {
-        bail!("soak: dora run failed ({status}); see {}", log_path.display());
+        return Err(crate::dora_failed("soak", status, &log_path));
     }
     let text = std::fs::read_to_string(&log_path)?;
     let wins = windows(&text);
