@@ -6,6 +6,8 @@ AGPL-3.0 and a training-time tool only: the runtime reads the ONNX file.
 Run through scripts/train-models, which prepares the environment and data,
 limits the time and exports the result (card.py).
 
+With `--start`, a new run begins from a finished run's weights instead
+(the object model, trained at 320 px, trained on at 640 px).
 A run whose `weights/last.pt` exists resumes it (Ultralytics saves it at
 every epoch's end, optimizer included), so a run that is stopped loses at
 most the epoch under way. One line per epoch goes to stdout:
@@ -27,6 +29,11 @@ p.add_argument("--batch", type=int, default=16)
 p.add_argument("--device", default="cpu")
 p.add_argument("--threads", type=int, default=1)
 p.add_argument("--workdir", default="out/train")
+p.add_argument(
+    "--start",
+    help="weights a new run starts from (a finished run's, for training on at another input size); "
+    "without it a new run starts from scratch",
+)
 a = p.parse_args()
 torch.set_num_threads(a.threads)
 
@@ -58,7 +65,7 @@ if os.path.exists(last):
     model.add_callback("on_fit_epoch_end", on_fit_epoch_end)
     model.train(resume=True, data=a.data, device=a.device)
 else:
-    model = YOLO("yolo12n.yaml")
+    model = YOLO(a.start or "yolo12n.yaml")
     model.add_callback("on_train_epoch_start", on_train_epoch_start)
     model.add_callback("on_fit_epoch_end", on_fit_epoch_end)
     model.train(
@@ -71,7 +78,7 @@ else:
         project=a.workdir,
         name=a.name,
         exist_ok=True,
-        pretrained=False,
+        pretrained=bool(a.start),
         amp=False,
         plots=False,  # plots try to download a font
         seed=1,
