@@ -242,7 +242,7 @@ struct Summary {
     wrong_goals: usize,
     /// The longest stop: a stop look's GoalCancel → the arm's `canceled`, ms.
     stop_latency_ms_max: Option<f64>,
-    /// The in-process fuzz suite's figures (crates/eyerac/src/schema/fuzz_tests.rs),
+    /// The in-process fuzz suite's figures (crates/eyerac-evaluation/tests/fuzz.rs),
     /// not run here: see docs/reliability.md.
     fuzz_messages: Option<u64>,
     panics: usize,

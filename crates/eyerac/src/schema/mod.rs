@@ -34,6 +34,3 @@ pub use row::{Message, Nested, Reader, Row, SchemaError};
 
 #[cfg(test)]
 mod tests;
-
-#[cfg(test)]
-mod fuzz_tests;

@@ -1,23 +1,19 @@
-//! Structure-aware fuzzing of every message a node or operator takes: a
-//! valid message's Arrow row with one or more of its fields (at any depth)
-//! dropped, nulled, given another type, or set to an extreme (NaN, ±inf,
-//! the integer limits, huge sizes, truncated or empty bytes, odd strings);
-//! then decoded and, where it decodes, handed to the library code that
-//! consumes it (gaze cursor, matcher service, localizer, reference arm).
-//! No input may panic; every one is either accepted or an error.
+//! Structure-aware mutations of every message a node or operator takes:
+//! a valid message's Arrow row with one or more of its fields (at any
+//! depth) dropped, nulled, given another type, or set to an extreme (NaN,
+//! ±inf, the integer limits, huge sizes, truncated or empty bytes, odd
+//! strings). The in-process fuzz suite (tests/fuzz.rs) feeds them to the
+//! library code; the fuzz peer (eyerac-test-fuzz-peer) sends them through
+//! a running dataflow.
 
-use std::panic::{AssertUnwindSafe, catch_unwind};
 use std::sync::Arc;
 
 use arrow_array::{Array, ArrayRef, BooleanArray, Float64Array, LargeBinaryArray, StringArray, StructArray, UInt32Array, UInt64Array, new_null_array};
 use arrow_buffer::Buffer;
 use arrow_schema::{DataType, Field, Fields};
+use eyerac::schema::*;
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
-
-use super::*;
-
-const PER_TYPE: usize = 10_000;
 
 fn frame(cam: &str, i: u64) -> FrameRef {
     FrameRef { camera_id: cam.into(), frame_index: i, timestamp: 1.0 + i as f64, host_timestamp: 1000.0 + i as f64 }
@@ -32,7 +28,7 @@ fn bbox() -> BoundingBox {
 }
 
 /// One valid instance of each message a node takes, as Arrow.
-fn samples() -> Vec<(&'static str, ArrayRef)> {
+pub fn samples() -> Vec<(&'static str, ArrayRef)> {
     let pose = Pose { position: Vector3 { x: 0.5, y: 0.0, z: 0.1 }, orientation: Quaternion { x: 0.0, y: 0.0, z: 0.0, w: 1.0 } };
     let intr = Intrinsics { width: 4, height: 4, fx: 3.0, fy: 3.0, ppx: 2.0, ppy: 2.0, model: "none".into(), coeffs: vec![0.0; 5] };
     vec![
@@ -114,7 +110,7 @@ fn wrong_type(rng: &mut ChaCha8Rng) -> ArrayRef {
 }
 
 /// `a` (a one-row struct) with one field, at some depth, mutated.
-fn mutate(a: &ArrayRef, rng: &mut ChaCha8Rng) -> ArrayRef {
+pub fn mutate(a: &ArrayRef, rng: &mut ChaCha8Rng) -> ArrayRef {
     let Some(s) = a.as_any().downcast_ref::<StructArray>() else {
         let dt = a.data_type().clone();
         return match rng.random_range(0..3) {
@@ -145,125 +141,27 @@ fn mutate(a: &ArrayRef, rng: &mut ChaCha8Rng) -> ArrayRef {
     }
 }
 
-/// The library code that consumes each message, fed one decoded message.
-struct Consumers {
-    cursor: crate::gaze_cursor::GazeCursor,
-    matcher: crate::matcher::service::MatcherService,
-    localizer: crate::localizer::service::LocalizerService,
-    arm: crate::robot::SimArm,
+/// The `k`-th mutated message of a stream of `valid`'s kind: one to three
+/// mutations; every 50th also empty (no row) or doubled (two rows).
+pub fn mutated(valid: &ArrayRef, k: usize, rng: &mut ChaCha8Rng) -> ArrayRef {
+    let mut a = valid.clone();
+    for _ in 0..rng.random_range(1..=3) {
+        a = mutate(&a, rng);
+    }
+    if k % 50 == 0 {
+        a = if k % 100 == 0 {
+            a.slice(0, 0)
+        } else {
+            match arrow_select::concat::concat(&[a.as_ref(), a.as_ref()]) {
+                Ok(two) => two,
+                Err(_) => a,
+            }
+        };
+    }
+    a
 }
 
-impl Consumers {
-    fn new() -> Self {
-        let cat = crate::catalog::Catalog::load(&std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../config/tasks.yml")).unwrap();
-        Self {
-            cursor: crate::gaze_cursor::GazeCursor::new(Default::default(), cat.clone()).unwrap(),
-            matcher: crate::matcher::service::MatcherService::new(Default::default()),
-            localizer: crate::localizer::service::LocalizerService::new(Default::default(), cat),
-            arm: crate::robot::SimArm::new(Default::default()),
-        }
-    }
-
-    /// Decodes `a` as `kind` and hands it on; whether it decoded.
-    fn feed(&mut self, kind: &str, a: &dyn Array, now: f64) -> bool {
-        macro_rules! decoded {
-            ($t:ty) => {
-                match <$t>::from_arrow(a) {
-                    Ok(m) => m,
-                    Err(_) => return false,
-                }
-            };
-        }
-        match kind {
-            "Image" => {
-                let m = decoded!(Image);
-                let _ = m.validate();
-                self.cursor.on_world_image(m.clone(), now);
-                self.matcher.on_robot_image(m.clone(), now);
-                let _ = self.matcher.on_cutout_ahead(m);
-            }
-            "DepthImage" => {
-                let m = decoded!(DepthImage);
-                let _ = m.validate();
-                let _ = m.raw_at(1, 1);
-                self.localizer.on_depth(m);
-            }
-            "CameraInfo" => self.localizer.on_camera_info(decoded!(CameraInfo)),
-            "Detections" => {
-                let m = decoded!(Detections);
-                self.cursor.on_detections(m.clone(), now);
-                self.matcher.on_robot_detections(m, now);
-            }
-            "Fixation" => {
-                self.cursor.on_fixation(decoded!(Fixation), now);
-            }
-            "Selection" => {
-                self.matcher.on_selection(decoded!(Selection), now);
-            }
-            "MatchResult" => {
-                let m = decoded!(MatchResult);
-                self.cursor.on_match_result(&m, now);
-                self.localizer.on_match_result(&m, now);
-            }
-            "TaskGoal" => {
-                let m = decoded!(TaskGoal);
-                let _ = m.points.to_points();
-                self.arm.on_goal(&m, now);
-            }
-            "ArmState" => self.localizer.on_arm_state(decoded!(ArmState)),
-            "GoalStatus" => {
-                let m = decoded!(GoalStatus);
-                self.cursor.on_goal_status(&m, now);
-                self.localizer.on_goal_status(m);
-            }
-            "GoalCancel" => {
-                self.arm.on_cancel(&decoded!(GoalCancel), now);
-            }
-            "Heartbeat" => {
-                self.arm.on_heartbeat(&decoded!(Heartbeat), now);
-            }
-            "Gaze" => {
-                self.cursor.on_gaze(&decoded!(Gaze), now);
-            }
-            other => panic!("no consumer for {other}"),
-        }
-        self.cursor.tick(now);
-        self.matcher.tick(now);
-        self.localizer.tick(now);
-        self.arm.tick(now);
-        true
-    }
-}
-
-#[test]
-fn ten_thousand_mutated_messages_of_each_type_never_panic_a_consumer() {
-    let mut rng = ChaCha8Rng::seed_from_u64(0xF0_22);
-    let mut c = Consumers::new();
-    let (mut total, mut accepted, mut panics) = (0usize, 0usize, Vec::new());
-    for (kind, valid) in samples() {
-        assert!(c.feed(kind, valid.as_ref(), 1000.0), "the valid {kind} decodes");
-        for k in 0..PER_TYPE {
-            // One to three mutations; now and then a second row or none.
-            let mut a = valid.clone();
-            for _ in 0..rng.random_range(1..=3) {
-                a = mutate(&a, &mut rng);
-            }
-            if k % 50 == 0 {
-                a = if k % 100 == 0 { a.slice(0, 0) } else { arrow_select::concat::concat(&[a.as_ref(), a.as_ref()]).unwrap() };
-            }
-            total += 1;
-            let now = 1000.0 + k as f64 * 0.01;
-            match catch_unwind(AssertUnwindSafe(|| c.feed(kind, a.as_ref(), now))) {
-                Ok(true) => accepted += 1,
-                Ok(false) => {}
-                Err(_) => {
-                    panics.push(format!("{kind} #{k}: {:?}", a.data_type()));
-                    c = Consumers::new();
-                }
-            }
-        }
-    }
-    eprintln!("fuzz: {total} messages, {accepted} decoded and consumed, {} rejected, {} panics", total - accepted, panics.len());
-    assert!(panics.is_empty(), "{} panics, first: {:?}", panics.len(), &panics[..panics.len().min(5)]);
-    assert!(accepted > 0 && accepted < total, "the mutations both keep and break messages");
+/// The generator of one seed.
+pub fn rng(seed: u64) -> ChaCha8Rng {
+    ChaCha8Rng::seed_from_u64(seed)
 }
