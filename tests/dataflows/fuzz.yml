@@ -2,8 +2,8 @@
 # dora to every typed input of the gaze cursor and matcher operators, the
 # localizer, the OpenArm adapter and the reference arm, by one peer
 # (tests/src/bin/fuzz_peer.rs). Every consumer must stay up and count
-# what it dropped. Run by tests/fuzz_through_dora.rs. Not strict: the
-# peer's outputs claim their types and break them.
+# what it dropped. Run by tests/fuzz_through_dora.rs. No types declared:
+# the peer's outputs break the types they carry.
 nodes:
   - id: fuzz-peer
     path: ../../target/release/eyerac-test-fuzz-peer
