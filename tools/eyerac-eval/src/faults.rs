@@ -242,8 +242,9 @@ struct Summary {
     wrong_goals: usize,
     /// The longest stop: a stop look's GoalCancel → the arm's `canceled`, ms.
     stop_latency_ms_max: Option<f64>,
-    /// The in-process fuzz suite's figures (crates/eyerac-evaluation/tests/fuzz.rs),
-    /// not run here: see docs/reliability.md.
+    /// Messages the fuzz through dora sent (`eyerac-eval fuzz`, its
+    /// reports/fuzz/summary.json), where it was run; its panics are in
+    /// `panics`. The in-process suite: crates/eyerac-evaluation/tests/fuzz.rs.
     fuzz_messages: Option<u64>,
     panics: usize,
     soak_minutes: Option<f64>,
@@ -276,7 +277,7 @@ pub fn run(root: &Path, scenario: &Path, nodes: &[String], robot_task_s: f64, ou
         );
         trials.push(t);
     }
-    let panics = std::fs::read_dir(&runs)?
+    let panics: usize = std::fs::read_dir(&runs)?
         .flatten()
         .filter(|e| e.path().extension().is_some_and(|x| x == "log"))
         .map(|e| std::fs::read_to_string(e.path()).unwrap_or_default().matches("panicked at").count())
@@ -284,12 +285,15 @@ pub fn run(root: &Path, scenario: &Path, nodes: &[String], robot_task_s: f64, ou
     let stop_latency_ms_max = trials.iter().filter_map(|t| t.stop_latency_ms).reduce(f64::max);
     // The soak's verdict, where one was run (`eyerac-eval soak`).
     let soak: Option<serde_json::Value> = std::fs::read_to_string(root.join("reports/soak/summary.json")).ok().and_then(|t| serde_json::from_str(&t).ok());
+    // The fuzz through dora's, where one was run (`eyerac-eval fuzz`).
+    let fuzz: Option<serde_json::Value> = std::fs::read_to_string(root.join("reports/fuzz/summary.json")).ok().and_then(|t| serde_json::from_str(&t).ok());
+    let panics = panics + fuzz.as_ref().and_then(|v| v["panics"].as_u64()).unwrap_or(0) as usize;
     let summary = Summary {
         faults_injected: trials.len(),
         faults_passed: trials.iter().filter(|t| t.passed).count(),
         wrong_goals: trials.iter().map(|t| t.wrong_goals).sum(),
         stop_latency_ms_max,
-        fuzz_messages: None,
+        fuzz_messages: fuzz.as_ref().and_then(|v| v["messages"].as_u64()),
         panics,
         soak_minutes: soak.as_ref().and_then(|v| v["minutes"].as_f64()),
         soak_passed: soak.as_ref().and_then(|v| v["passed"].as_bool()),

@@ -9,6 +9,7 @@
 
 mod arm;
 mod faults;
+mod fuzz;
 mod inproc;
 mod natural_viewing;
 mod plot;
@@ -108,6 +109,16 @@ enum Cmd {
     /// task (scenarios/stop.yml); whether the arm halted in time and no
     /// wrong goal was sent, into OUT/summary.json and OUT/report.md. Fails
     /// when a fault did not hold.
+    /// Mutated messages through a running dataflow to every typed input of
+    /// the gaze cursor, matcher, localizer and both arms: no node may fail
+    /// or panic, each counts its drops (tests/dataflows/fuzz.yml).
+    Fuzz {
+        /// Messages on each of the peer's outputs (every tenth valid).
+        #[arg(long, default_value_t = 300)]
+        messages: usize,
+        #[arg(long, default_value = "reports/fuzz")]
+        out: PathBuf,
+    },
     Faults {
         #[arg(long, default_value = "scenarios/stop.yml")]
         scenario: PathBuf,
@@ -912,6 +923,10 @@ fn main() -> eyre::Result<()> {
             std::fs::create_dir_all(&out)?;
             let nodes = if nodes.is_empty() { faults::NODES.iter().map(|n| n.to_string()).collect() } else { nodes };
             faults::run(&root, &scenario.canonicalize()?, &nodes, robot_task_s, &out.canonicalize()?)
+        }
+        Cmd::Fuzz { messages, out } => {
+            std::fs::create_dir_all(&out)?;
+            fuzz::run(&root, messages, &out.canonicalize()?)
         }
         Cmd::Soak { scenario, minutes, fps, every, max_growth_mb_h, settle_s, min_delivered, out } => {
             std::fs::create_dir_all(&out)?;
