@@ -204,11 +204,36 @@ fn best_overlap<'a>(b: [f32; 4], candidates: impl Iterator<Item = (&'a str, Opti
     candidates.filter_map(|(id, c)| c.map(|c| (id, iou(&b, &as_box(c.map(|v| v as f32)))))).filter(|(_, v)| *v >= 0.5).max_by(|x, y| x.1.total_cmp(&y.1)).map(|(id, _)| id.to_string())
 }
 
+/// What a robot box on no object is scored as.
+pub const NO_OBJECT: &str = "(no object)";
+
 /// The object under box `b` of robot frame `index` (`(no object)` when the
 /// box is on none).
 pub fn robot_object(s: &Scenario, index: u64, robot_fps: f64, b: [f32; 4]) -> String {
     let robot = s.robot_truth(index, index as f64 / robot_fps);
-    best_overlap(b, robot.objects.iter().map(|o| (o.id.as_str(), o.bbox))).unwrap_or_else(|| "(no object)".into())
+    best_overlap(b, robot.objects.iter().map(|o| (o.id.as_str(), o.bbox))).unwrap_or_else(|| NO_OBJECT.into())
+}
+
+/// How near its centre a goal must be to count as sent to an object its
+/// box only partly covers.
+pub const GOAL_ON_OBJECT_MM: f64 = 50.0;
+
+/// For a box on no object by half its union (a trained detector's loose
+/// box on a thin fork): the object it overlaps at all whose true centre is
+/// within [`GOAL_ON_OBJECT_MM`] of the goal `p` (base frame, m) — the robot
+/// was sent to it. None where there is none.
+pub fn object_of_goal(s: &Scenario, index: u64, robot_fps: f64, b: [f32; 4], p: [f64; 3]) -> Option<String> {
+    let robot = s.robot_truth(index, index as f64 / robot_fps);
+    let bb = as_box(b);
+    let mm = |o: &[f64; 3]| ((p[0] - o[0]).powi(2) + (p[1] - o[1]).powi(2) + (p[2] - o[2]).powi(2)).sqrt() * 1e3;
+    robot
+        .objects
+        .iter()
+        .filter(|o| o.bbox.is_some_and(|c| iou(&bb, &as_box(c.map(|v| v as f32))) > 0.0))
+        .map(|o| (o, mm(&o.position)))
+        .filter(|(_, d)| *d <= GOAL_ON_OBJECT_MM)
+        .min_by(|a, b| a.1.total_cmp(&b.1))
+        .map(|(o, _)| o.id.clone())
 }
 
 /// The simulated frames a run's messages name: frame index → scenario time
@@ -247,6 +272,12 @@ pub fn score(s: &Scenario, records: &[Record], clocks: Clocks, mut user_truth: i
             Record::Goal { rx, selection_id, position, .. } if *selection_id == id => Some((*rx, *position)),
             _ => None,
         });
+        if matched.as_deref() == Some(NO_OBJECT)
+            && let (Some((_, p)), Some(Record::Match { object: Some(b), robot_frame_index, .. })) = (goal, primary)
+            && let Some(o) = object_of_goal(s, *robot_frame_index, clocks.robot_fps, *b, p)
+        {
+            matched = Some(o);
+        }
         let error_mm = goal.zip(matched.as_ref()).and_then(|((_, p), m)| {
             let o = s.robot_truth(0, 0.0).objects.into_iter().find(|o| &o.id == m)?;
             Some(((p[0] - o.position[0]).powi(2) + (p[1] - o.position[1]).powi(2) + (p[2] - o.position[2]).powi(2)).sqrt() * 1e3)

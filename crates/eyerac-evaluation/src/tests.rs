@@ -110,6 +110,25 @@ fn a_send_to_another_object_or_for_a_pictogram_not_meant_is_false() {
 }
 
 #[test]
+fn a_loose_box_on_part_of_the_object_counts_where_the_goal_is_on_it() {
+    let s = su("su1");
+    let (cup, at) = robot_box(&s, "cup-1");
+    // A box twice the cup's height, reaching above it: IoU under a half.
+    let loose = [cup[0], cup[1] - cup[3] * 1.2, cup[2], cup[3] * 2.2];
+    let sent_to = |p: [f64; 3]| {
+        let r = vec![selection(1, DRINK_CARD, 10.0), matched(1, Some(loose), "", 10.1), goal(1, p, 10.2)];
+        score(&s, &r, CLOCKS, user_truth("pictogram:cup-1")).unwrap().remove(0)
+    };
+    // The goal 1 cm from the cup's centre: the robot was sent to the cup.
+    let o = sent_to([at[0] + 0.01, at[1], at[2]]);
+    assert!(o.sent && o.correct && o.matched.as_deref() == Some("cup-1"), "{o:?}");
+    assert!((o.error_mm.unwrap() - 10.0).abs() < 1e-6, "{o:?}");
+    // 8 cm off: on no object, false.
+    let o = sent_to([at[0] + 0.08, at[1], at[2]]);
+    assert!(o.sent && !o.correct && o.matched.as_deref() == Some(NO_OBJECT), "{o:?}");
+}
+
+#[test]
 fn the_same_ids_in_another_scene_are_never_correct() {
     // SU3.1: the robot's table is another scene; an id equal to the user's is another object.
     let s = su("su3-1");

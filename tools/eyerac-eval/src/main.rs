@@ -36,6 +36,13 @@ struct Cli {
     cmd: Cmd,
 }
 
+/// Where the chain's boxes come from in a run through dora.
+#[derive(clap::ValueEnum, Clone, Copy, PartialEq, Debug)]
+pub(crate) enum Detectors {
+    Truth,
+    Trained,
+}
+
 /// What `run` and `in-process` both take.
 #[derive(clap::Args)]
 struct Cases {
@@ -62,7 +69,15 @@ struct Cases {
 #[derive(Subcommand)]
 enum Cmd {
     /// Run each scenario through `dora run` and score it; then write the report.
-    Run(Cases),
+    Run {
+        #[command(flatten)]
+        cases: Cases,
+        /// The boxes the chain sees: `truth` (the simulators' scene-truth
+        /// detectors) or `trained` (the YOLO operators with the shipped
+        /// models at their thresholds, as dataflow.yml declares them).
+        #[arg(long, value_enum, default_value_t = Detectors::Truth)]
+        detectors: Detectors,
+    },
     /// The same scenarios through the library code without dora (decisions
     /// only, no latency), and a sweep of one matcher threshold over the
     /// selections made; then the report (with both modes).
@@ -236,6 +251,13 @@ struct SavedCase {
     /// The commit the binaries were built from (`-dirty`: with changes).
     #[serde(default)]
     commit: String,
+    /// Where the chain's boxes came from (runs before this field: scene truth).
+    #[serde(default = "scene_truth")]
+    detector: String,
+}
+
+fn scene_truth() -> String {
+    "scene truth (the simulators' detectors)".into()
 }
 
 /// `git describe` of the working tree, for the report.
@@ -342,6 +364,76 @@ input_types:
     // hold the default's 50120 for a moment, and this one would not start.
     eyerac_sim::capture::use_free_capture_port(&mut yaml).map_err(|e| eyre!("dataflow.embedded.yml: {e}"))?;
     Ok(yaml)
+}
+
+/// The embedded dataflow `yaml` with the trained detectors in place of the
+/// simulators' scene truth: the two YOLO operators as dataflow.yml declares
+/// them (models, thresholds, region of interest: one place for those), on
+/// the simulated cameras' frames, every consumer of the simulated boxes fed
+/// theirs. What they run, for the report.
+pub(crate) fn with_trained_detectors(root: &Path, yaml: &mut serde_yaml::Value) -> eyre::Result<String> {
+    const SOURCES: [(&str, &str); 2] = [("pupil-capture-sim/pictograms", "yolo-pictograms/yolo/detections"), ("robot-camera-sim/detections", "yolo-objects/yolo/detections")];
+    let real: serde_yaml::Value = serde_yaml::from_str(&std::fs::read_to_string(root.join("dataflow.yml"))?)?;
+    let take = |id: &str| real["nodes"].as_sequence().into_iter().flatten().find(|n| n["id"].as_str() == Some(id)).cloned().ok_or_else(|| eyre!("dataflow.yml has no {id}"));
+    let (mut pictograms, mut objects) = (take("yolo-pictograms")?, take("yolo-objects")?);
+    for node in [&mut pictograms, &mut objects] {
+        for op in node["operators"].as_sequence_mut().into_iter().flatten() {
+            if let Some(op) = op.as_mapping_mut() {
+                op.remove("build");
+            }
+        }
+    }
+    // The robot's colour frames come from its simulated camera here.
+    let image = objects.get_mut("operators").and_then(|o| o.get_mut(0)).and_then(|o| o.get_mut("inputs")).and_then(|i| i.get_mut("image")).and_then(|i| i.get_mut("source"));
+    match image {
+        Some(source) if source.as_str() == Some("realsense/color") => *source = "robot-camera-sim/color".into(),
+        other => bail!("dataflow.yml: yolo-objects' image is not from realsense/color ({other:?})"),
+    }
+    let describe = |n: &serde_yaml::Value| format!("{} at confidence {}", n["env"]["YOLO_MODEL"].as_str().unwrap_or("?"), n["env"]["YOLO_CONFIDENCE"].as_str().unwrap_or("its default"));
+    let what = format!("trained: {}, {}", describe(&pictograms), describe(&objects));
+    let nodes = yaml["nodes"].as_sequence_mut().ok_or_else(|| eyre!("the dataflow has no nodes"))?;
+    let mut rewired = 0;
+    for node in nodes.iter_mut() {
+        if let Some(args) = node["args"].as_str() {
+            let kept: Vec<&str> = args.split_whitespace().filter(|a| !matches!(*a, "--simulate-pictogram-detector" | "--simulate-object-detector")).collect();
+            node["args"] = kept.join(" ").into();
+        }
+        for op in node.get_mut("operators").and_then(|o| o.as_sequence_mut()).into_iter().flatten() {
+            if let Some(ins) = op.get_mut("inputs") {
+                rewired += rewire(ins, &SOURCES);
+            }
+        }
+        if let Some(ins) = node.get_mut("inputs") {
+            rewired += rewire(ins, &SOURCES);
+        }
+    }
+    if rewired == 0 {
+        bail!("no input took the simulated detectors' boxes");
+    }
+    nodes.push(pictograms);
+    nodes.push(objects);
+    Ok(what)
+}
+
+/// Each input of `inputs` (`name: source` or `name: {source: …}`) from a
+/// source of `map` fed from its replacement instead; how many.
+fn rewire(inputs: &mut serde_yaml::Value, map: &[(&str, &str)]) -> usize {
+    let mut n = 0;
+    for (_, spec) in inputs.as_mapping_mut().into_iter().flatten() {
+        let source = if spec.is_string() {
+            spec
+        } else {
+            match spec.get_mut("source") {
+                Some(s) => s,
+                None => continue,
+            }
+        };
+        if let Some((_, to)) = map.iter().find(|(from, _)| source.as_str() == Some(*from)) {
+            *source = (*to).into();
+            n += 1;
+        }
+    }
+    n
 }
 
 /// `records` scored against `s`'s truth, its user frames rendered as the
@@ -462,7 +554,8 @@ fn watch_case(name: &str, mut child: std::process::Child, mut sampler: procs::Sa
     Ok(Watched::Exited { status, seconds: start.elapsed().as_secs_f64().round(), sampler })
 }
 
-fn run_case(root: &Path, scenario: &Path, selections: Option<usize>, out: &Path, fps: f64, robot_task_s: f64, extra: &[(String, String, String)]) -> eyre::Result<()> {
+#[allow(clippy::too_many_arguments)]
+fn run_case(root: &Path, scenario: &Path, selections: Option<usize>, out: &Path, fps: f64, robot_task_s: f64, extra: &[(String, String, String)], detectors: Detectors) -> eyre::Result<()> {
     let mut s = Scenario::load(scenario, &repo_root_of(scenario)).map_err(|e| eyre!(e))?;
     let n = selections.unwrap_or(s.spec.selections as usize);
     let slug = case_slug(&s.spec.name);
@@ -474,7 +567,11 @@ fn run_case(root: &Path, scenario: &Path, selections: Option<usize>, out: &Path,
     let seconds = (2.0 * last_look + 60.0).ceil();
     let record = out.join(format!("{slug}.records.jsonl"));
     let _ = std::fs::remove_file(&record);
-    let yaml = dataflow_for(root, scenario, fps, robot_task_s, &record, out, &slug, extra)?;
+    let mut yaml = dataflow_for(root, scenario, fps, robot_task_s, &record, out, &slug, extra)?;
+    let detector = match detectors {
+        Detectors::Truth => "scene truth (the simulators' detectors)".to_string(),
+        Detectors::Trained => with_trained_detectors(root, &mut yaml)?,
+    };
     // The user's frames as the Capture simulator renders them (its --render-scale).
     s.render_scale = render_scale_of(&yaml).unwrap_or(1.0);
     let log_path = out.join(format!("{slug}.log"));
@@ -526,6 +623,7 @@ fn run_case(root: &Path, scenario: &Path, selections: Option<usize>, out: &Path,
         total_ms: outcomes.iter().filter_map(|o| o.total_ms).collect(),
         command: std::env::args().collect::<Vec<_>>().join(" "),
         commit: commit_of(root),
+        detector,
     };
     std::fs::write(out.join(format!("{slug}.json")), serde_json::to_string_pretty(&saved)?)?;
     eprintln!(
@@ -714,7 +812,12 @@ fn report(out: &Path) -> eyre::Result<()> {
     md += "Produced by `eyerac-eval run` (`scripts/eval-su`), on this machine, from `dataflow.embedded.yml` with each scenario:\n";
     md += "simulated Pupil Capture over ZMQ → Pupil source → gaze cursor → matcher → localizer → the arm (dora-hub's OpenArm IK → MuJoCo → FK, headless), with feedback and monitor;\n";
     md += "the live view left out, a recorder node added on the decision edges, and the arm's task time shortened so it is free for the next look.\n";
-    md += "**Detectors are simulated** (the boxes a trained detector should find, from the scene truth): the object model is not trained to its bars yet (models/README.md).\n";
+    let detectors: std::collections::BTreeSet<&str> = cases.iter().map(|c| c.detector.as_str()).collect();
+    if detectors.iter().all(|d| *d == scene_truth()) {
+        md += "**Detectors are simulated** (the boxes a trained detector should find, from the scene truth; `eyerac-eval run --detectors trained` runs the shipped models instead, below their bars: models/README.md).\n";
+    } else {
+        md += &format!("**Detectors**: {} (`--detectors`; per case in its json).\n", detectors.into_iter().collect::<Vec<_>>().join("; "));
+    }
     md += "Which robot box is the user's object is the matcher's own decision.\n\n";
     md += "Definitions: *measurements* = selections the gaze cursor made; *sent* = a goal reached the robot; *success* = sent goals for the object the user meant\n";
     md += "(by the gaze script) with the task of its pictogram; *false* = any other send. In SU3 the robot sees another table: every send is false.\n\n";
@@ -858,10 +961,10 @@ fn main() -> eyre::Result<()> {
         bail!("run from the repository root (dataflow.embedded.yml is not in {})", root.display());
     }
     match Cli::parse().cmd {
-        Cmd::Run(c) => {
+        Cmd::Run { cases: c, detectors } => {
             let (extra, out) = (parse_envs(&c.envs)?, prepare(&c.out)?);
             for sc in &default_cases(&root, c.scenarios) {
-                run_case(&root, &sc.canonicalize().wrap_err_with(|| format!("{}", sc.display()))?, c.selections, &out, c.fps, c.robot_task_s, &extra)?;
+                run_case(&root, &sc.canonicalize().wrap_err_with(|| format!("{}", sc.display()))?, c.selections, &out, c.fps, c.robot_task_s, &extra, detectors)?;
             }
             report(&out)
         }
