@@ -269,3 +269,26 @@ fn arm_benchmark_smoke_reaches_what_is_in_reach_and_stops_on_the_stop_look() {
     assert!(stop_ms <= 200.0, "hand still {stop_ms} ms after the cancel: {text}");
     assert!(s["packages"].as_array().unwrap().iter().any(|p| p.as_str().unwrap().starts_with("dora-openarm-kinematics==")), "{s}");
 }
+
+/// The whole chain through dora with the shipped models in place of the
+/// simulators' scene truth (`--detectors trained`, the YOLO operators as
+/// dataflow.yml declares them): the trained pictogram detector makes the
+/// selections, the trained object detector gives the matcher its boxes,
+/// and whatever is sent is the object the user looked at. (How many are
+/// sent is not judged here: two cores also run both ray tracers.)
+#[test]
+fn trained_detectors_through_the_dataflow_select_and_send_nothing_wrong() {
+    let _dataflow = one_dataflow_at_a_time();
+    for bin in ["eyerac-eval", "eyerac-eval-recorder", "eyerac-pupil-capture-sim", "eyerac-robot-camera-sim", "eyerac-localizer"] {
+        binary(bin);
+    }
+    let out = std::env::temp_dir().join(format!("eyerac-trained-detectors-{}", std::process::id()));
+    let text = eval(&["run", "scenarios/su1.yml", "--detectors", "trained"], &out);
+    let case: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(out.join("su1.json")).unwrap()).unwrap();
+    let summary = &case["summary"];
+    assert!(summary["measurements"].as_u64().unwrap() >= 3, "the trained pictogram detector made the selections: {summary}\n{text}");
+    assert_eq!(summary["false_sends"], 0, "{summary}\n{text}");
+    let detector = case["detector"].as_str().unwrap();
+    assert!(detector.contains("models/pictograms.onnx") && detector.contains("models/objects.onnx"), "{detector}");
+    let _ = std::fs::remove_dir_all(&out);
+}
