@@ -637,3 +637,38 @@ fn matches_landing_on_another_pictograms_card_do_not_refuse_the_card_found_by_it
         assert_eq!(chosen.as_deref(), Some("o0"), "{d:?}");
     }
 }
+
+#[test]
+fn a_second_box_around_the_chosen_object_does_not_refuse_its_card() {
+    // A trained detector boxes one object twice (class-aware NMS keeps a
+    // cup and a larger box around it): the cutout's matches verify on the
+    // second box too, where no card is found (the card is the first box's),
+    // yet it is the same object. Seen in every refusal of the trained
+    // detectors' SU1 run through dora (reports/su-trained).
+    let cfg = MatcherConfig::default();
+    let (robot, looks) = su_case("scenarios/su1.yml", 9);
+    let cup = robot.object_ids.iter().position(|id| id == "cup-1").unwrap();
+    let mut dets = robot.detections.clone();
+    let b = dets.boxes[cup].clone();
+    let (gx, gy) = (0.15 * b.width, 0.15 * b.height);
+    dets.boxes.push(bbox(&b.label, b.x - gx, b.y - gy, b.width + 2.0 * gx, b.height + 2.0 * gy));
+    dets.class_ids.push(dets.class_ids[cup]);
+    // The same box under another class id (named as the task takes it):
+    // the twin rule (same class) leaves it to the missed-card rule.
+    let mut other_id = dets.clone();
+    *other_id.class_ids.last_mut().unwrap() = u32::MAX;
+    let mut sent = 0;
+    for look in looks.iter().filter(|l| l.object_id == "cup-1") {
+        let c = cutout_of_image(&cfg, &look.cutout, Some(&look.card)).unwrap();
+        let alone = find_object(&cfg, &c, &look.allowed, &robot.frames[0], &robot.detections, None).unwrap();
+        // Sent to one of the cup's boxes wherever it was sent alone.
+        if alone.object == Ok(cup) {
+            for dets in [&dets, &other_id] {
+                let twice = find_object(&cfg, &c, &look.allowed, &robot.frames[0], dets, None).unwrap();
+                assert!(matches!(twice.object, Ok(i) if i == cup || i == dets.boxes.len() - 1), "{twice:?}");
+            }
+            sent += 1;
+        }
+    }
+    assert!(sent >= 2, "{sent} cup looks sent");
+}

@@ -29,6 +29,14 @@ pub(super) fn centre_of(q: &card::Quad) -> (f32, f32) {
     (q.iter().map(|p| p.0).sum::<f32>() / 4.0, q.iter().map(|p| p.1).sum::<f32>() / 4.0)
 }
 
+/// Whether box `b` holds the card `q` (its centre): a second box on the
+/// card's object (a trained detector's duplicate of another class, or a
+/// box around it) rather than another object.
+pub(super) fn holds_card(b: &BoundingBox, q: &card::Quad) -> bool {
+    let (cx, cy) = centre_of(q);
+    cx >= b.x && cx <= b.x + b.width && cy >= b.y && cy <= b.y + b.height
+}
+
 pub(super) fn side_of(q: &card::Quad) -> f32 {
     let (x0, y0, x1, y1) = card::bounds(q);
     (x1 - x0).max(y1 - y0)
@@ -151,11 +159,11 @@ pub(super) fn by_card(cfg: &MatcherConfig, cutout: &Cutout, robot: &RobotView, d
         return Ok(Some(reject(format!("two cards alike: surround {d:.2} on box {} and {:.2} on box {} (need {:.2} apart)", best.object, key(next), next.object, cfg.card_margin))));
     }
     // A twin: another box of the same class whose card the robot does not
-    // see. Two mugs alike on one table differ in nothing the card's
+    // see (a box holding this card is this object's own second box). Two mugs alike on one table differ in nothing the card's
     // surround shows; the one looked at may be the twin whose card is
     // hidden from the robot.
     let class = dets.class_ids.get(best.object).copied();
-    for j in (0..dets.boxes.len()).filter(|&j| j != best.object && dets.class_ids.get(j).copied() == class) {
+    for j in (0..dets.boxes.len()).filter(|&j| j != best.object && dets.class_ids.get(j).copied() == class && !holds_card(&dets.boxes[j], &best.quad)) {
         if framed_cards(cfg, cutout, robot, dets, &[j])?.is_empty() {
             let look = match robot.colour {
                 Some(bgr) if cfg.twin_min_unlikeness > 0.0 => Some((twin_unlikeness(bgr, dets, best.object, &best.quad, j)?, twin_margin(cfg, cutout, bgr, dets, best.object, &best.quad, j)?)),

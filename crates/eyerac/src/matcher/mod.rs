@@ -282,13 +282,13 @@ fn with_matches(cfg: &MatcherConfig, cutout: &Cutout, robot: &RobotView, dets: &
     if good < cfg.card_min_matches {
         return Ok(Decision { object: Err(format!("the card found by its frame is on a box with {good} matches (need {})", cfg.card_min_matches)), good_matches: good as u32, card: None, ..d });
     }
-    if let Some(why) = card_placed_elsewhere(cfg, cutout, robot, dets, i, of)? {
+    if let Some(why) = card_placed_elsewhere(cfg, cutout, robot, dets, i, d.card.as_ref(), of)? {
         return Ok(Decision { object: Err(format!("the card found by its frame is on box {i}, but {why}")), good_matches: good as u32, card: None, ..d });
     }
     Ok(Decision { good_matches: good as u32, ..d })
 }
 
-/// A box of `of` other than `chosen`, with no card found by its frame,
+/// A box of `of` other than `chosen` and not holding its `card`, with no card found by its frame,
 /// where the cutout's matches say the card looked at may be: the frame
 /// finder missed a card there (a fork's, low at its foot), and the one
 /// looked at may be that one. Why, where one is.
@@ -297,12 +297,16 @@ fn with_matches(cfg: &MatcherConfig, cutout: &Cutout, robot: &RobotView, dets: &
 /// showing the cutout's pictogram; or they verify there at all (≥
 /// `surround_min_inliers`) while on the chosen box none lies off its card
 /// (< `min_object_inliers`): the card matches, its object does not.
-fn card_placed_elsewhere(cfg: &MatcherConfig, cutout: &Cutout, robot: &RobotView, dets: &Detections, chosen: usize, of: &[usize]) -> Result<Option<String>, String> {
+fn card_placed_elsewhere(cfg: &MatcherConfig, cutout: &Cutout, robot: &RobotView, dets: &Detections, chosen: usize, card: Option<&[[f32; 2]; 4]>, of: &[usize]) -> Result<Option<String>, String> {
     if cutout.card.is_none() || cfg.verification == Verification::None {
         return Ok(None);
     }
+    // A box that holds the deciding card is a second box on the chosen
+    // object, not one where the frame finder missed a card: the cutout's
+    // matches on it are that card's and its object's.
+    let holds = |j: usize| card.is_some_and(|q| holds_card(&dets.boxes[j], &q.map(|p| (p[0], p[1]))));
     let mut chosen_on_object = None;
-    for &j in of.iter().filter(|&&j| j != chosen) {
+    for &j in of.iter().filter(|&&j| j != chosen && !holds(j)) {
         if !framed_cards(cfg, cutout, robot, dets, &[j])?.is_empty() {
             // Its card was found and read: a rival (weighed by its
             // surround) or another pictogram, whose frame alone gives the
