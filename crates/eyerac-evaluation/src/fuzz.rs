@@ -148,8 +148,8 @@ pub fn mutated(valid: &ArrayRef, k: usize, rng: &mut ChaCha8Rng) -> ArrayRef {
     for _ in 0..rng.random_range(1..=3) {
         a = mutate(&a, rng);
     }
-    if k % 50 == 0 {
-        a = if k % 100 == 0 {
+    if k.is_multiple_of(50) {
+        a = if k.is_multiple_of(100) {
             a.slice(0, 0)
         } else {
             match arrow_select::concat::concat(&[a.as_ref(), a.as_ref()]) {

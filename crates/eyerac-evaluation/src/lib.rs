@@ -214,6 +214,11 @@ pub fn robot_object(s: &Scenario, index: u64, robot_fps: f64, b: [f32; 4]) -> St
     best_overlap(b, robot.objects.iter().map(|o| (o.id.as_str(), o.bbox))).unwrap_or_else(|| NO_OBJECT.into())
 }
 
+/// The distance between two points in metres, in mm.
+fn mm_apart(a: &[f64; 3], b: &[f64; 3]) -> f64 {
+    nalgebra::Vector3::from(*a).metric_distance(&nalgebra::Vector3::from(*b)) * 1e3
+}
+
 /// How near its centre a goal must be to count as sent to an object its
 /// box only partly covers.
 pub const GOAL_ON_OBJECT_MM: f64 = 50.0;
@@ -225,12 +230,11 @@ pub const GOAL_ON_OBJECT_MM: f64 = 50.0;
 pub fn object_of_goal(s: &Scenario, index: u64, robot_fps: f64, b: [f32; 4], p: [f64; 3]) -> Option<String> {
     let robot = s.robot_truth(index, index as f64 / robot_fps);
     let bb = as_box(b);
-    let mm = |o: &[f64; 3]| ((p[0] - o[0]).powi(2) + (p[1] - o[1]).powi(2) + (p[2] - o[2]).powi(2)).sqrt() * 1e3;
     robot
         .objects
         .iter()
         .filter(|o| o.bbox.is_some_and(|c| iou(&bb, &as_box(c.map(|v| v as f32))) > 0.0))
-        .map(|o| (o, mm(&o.position)))
+        .map(|o| (o, mm_apart(&p, &o.position)))
         .filter(|(_, d)| *d <= GOAL_ON_OBJECT_MM)
         .min_by(|a, b| a.1.total_cmp(&b.1))
         .map(|(o, _)| o.id.clone())
@@ -280,7 +284,7 @@ pub fn score(s: &Scenario, records: &[Record], clocks: Clocks, mut user_truth: i
         }
         let error_mm = goal.zip(matched.as_ref()).and_then(|((_, p), m)| {
             let o = s.robot_truth(0, 0.0).objects.into_iter().find(|o| &o.id == m)?;
-            Some(((p[0] - o.position[0]).powi(2) + (p[1] - o.position[1]).powi(2) + (p[2] - o.position[2]).powi(2)).sqrt() * 1e3)
+            Some(mm_apart(&p, &o.position))
         });
         let (final_status, final_message) = records
             .iter()
