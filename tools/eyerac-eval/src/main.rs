@@ -120,10 +120,6 @@ enum Cmd {
         #[arg(long, default_value = "reports/soak")]
         out: PathBuf,
     },
-    /// The fault matrix: each node SIGKILLed in turn while the arm runs a
-    /// task (scenarios/stop.yml); whether the arm halted in time and no
-    /// wrong goal was sent, into OUT/summary.json and OUT/report.md. Fails
-    /// when a fault did not hold.
     /// Mutated messages through a running dataflow to every typed input of
     /// the gaze cursor, matcher, localizer and both arms: no node may fail
     /// or panic, each counts its drops (tests/dataflows/fuzz.yml).
@@ -134,6 +130,10 @@ enum Cmd {
         #[arg(long, default_value = "reports/fuzz")]
         out: PathBuf,
     },
+    /// The fault matrix: each node SIGKILLed in turn while the arm runs a
+    /// task (scenarios/stop.yml); whether the arm halted in time and no
+    /// wrong goal was sent, into OUT/summary.json and OUT/report.md. Fails
+    /// when a fault did not hold.
     Faults {
         #[arg(long, default_value = "scenarios/stop.yml")]
         scenario: PathBuf,
