@@ -73,6 +73,9 @@ nodes:
       YOLO_ROI_PX: "192"
       YOLO_CONFIDENCE: "0.75"
       YOLO_CLASS_CONFIDENCE: "stop=0.25"
+      # One thread: two detectors and the chain share two cores. Not niced:
+      # it carries the stop pictogram.
+      YOLO_THREADS: "1"
     operators:
       - id: yolo
         build: cargo build --release --workspace --locked
@@ -94,14 +97,28 @@ nodes:
       YOLO_MODEL: models/objects.onnx
       # models/objects.json: threshold.confidence
       YOLO_CONFIDENCE: "0.10"
+      # Two detectors and the chain share two cores: one thread each, and
+      # this one yields to the decision's nodes (the matcher waits on none
+      # of its backlog, only on its newest frame).
+      YOLO_THREADS: "1"
+      YOLO_NICE: "10"
+      # Every frame for 1.5 s after the gaze cursor's cutout_ahead (half
+      # way through a dwell: the selection and its match fall inside), four
+      # a second otherwise (the gaze cursor's fault watch hears it).
+      YOLO_TRIGGER_HOLD_S: "1.5"
+      YOLO_IDLE_PERIOD_S: "0.25"
     operators:
       - id: yolo
         build: cargo build --release --workspace --locked
         shared-library: target/release/eyerac_yolo
         inputs:
-          image: { source: realsense/color, queue_size: 2, queue_policy: drop_oldest }
+          # The newest frame only: a decision wants the freshest boxes, not a backlog.
+          image: { source: realsense/color, queue_size: 1, queue_policy: drop_oldest }
+          # A dwell under way: its decision will want the newest boxes.
+          trigger: { source: gaze-cursor/gaze-cursor/cutout_ahead, queue_size: 1, queue_policy: drop_oldest }
         input_types:
           image: eyerac/v1/Image
+          trigger: eyerac/v1/Image
         outputs: [detections]
         output_types:
           detections: eyerac/v1/Detections

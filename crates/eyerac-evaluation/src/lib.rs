@@ -48,6 +48,10 @@ pub enum Record {
         object: Option<[f32; 4]>,
         reason: String,
         robot_frame_index: u64,
+        /// Host time the robot frame matched on was taken (0 in records
+        /// written before it was kept).
+        #[serde(default)]
+        robot_frame_host: f64,
         inliers: u32,
         #[serde(default)]
         method: String,
@@ -141,6 +145,7 @@ impl Record {
             object,
             reason,
             robot_frame_index: m.robot_frame.frame_index,
+            robot_frame_host: m.robot_frame.host_timestamp,
             inliers: m.inliers,
             method: m.method.map(|k| k.as_str().to_string()).unwrap_or_default(),
         }

@@ -59,7 +59,7 @@ pub struct Look {
 /// The middle of the first `n` pictogram looks of the gaze script (s).
 pub fn look_times(s: &Scenario, n: usize) -> Vec<f64> {
     let looks = &s.spec.gaze.looks;
-    let period: f64 = looks.iter().map(|l| l.hold_s).sum();
+    let period = s.spec.gaze.period_s();
     let mut times = Vec::new();
     let mut k = 0;
     while times.len() < n && k < 10 * n && !looks.is_empty() {

@@ -54,7 +54,7 @@ fn selection(id: u64, card: [u32; 4], dwell_end: f64) -> Record {
 }
 
 fn matched(id: u64, b: Option<[f32; 4]>, reason: &str, rx: f64) -> Record {
-    Record::Match { rx, selection_id: id, role: "primary".into(), object: b, reason: reason.into(), robot_frame_index: 30, inliers: 12, method: "comparative".into() }
+    Record::Match { rx, selection_id: id, role: "primary".into(), object: b, reason: reason.into(), robot_frame_index: 30, robot_frame_host: 0.0, inliers: 12, method: "comparative".into() }
 }
 
 fn goal(id: u64, p: [f64; 3], rx: f64) -> Record {

@@ -20,7 +20,7 @@ use eyerac::telemetry::Counters;
 use eyerac_sim::capture::{FixationParams, GazeScript, ScriptedWorld, SimConfig, SimServer, WorldCamera, WorldFeed, WorldFrames, WorldTruth};
 use eyerac_sim::scene::detector::SimulatedDetector;
 use eyerac_sim::scene::export::DatasetKind;
-use eyerac_sim::scene::scenario::{Scenario, UserView, repo_root_of};
+use eyerac_sim::scene::scenario::{Prerendered, Scenario, UserView, repo_root_of};
 use eyre::{bail, eyre};
 
 #[derive(Parser, Debug)]
@@ -51,6 +51,12 @@ struct Args {
     /// before scaling up (full-resolution frames cost ~160 ms on 2 cores).
     #[arg(long, env = "SIM_RENDER_SCALE", default_value_t = 0.5)]
     render_scale: f64,
+    /// With a scenario: cast the frames of this many passes of its gaze
+    /// script before serving, then serve them in a loop (head, gaze and
+    /// truth repeat with them); 0: cast every frame live. At 30 fps the
+    /// live ray tracing alone would take the chain's cores.
+    #[arg(long, env = "SIM_PRERENDER_PASSES", default_value_t = 0, requires = "scenario")]
+    prerender_passes: u32,
     #[arg(long, env = "SIM_FPS", default_value_t = 30.0)]
     fps: f64,
     #[arg(long, env = "SIM_SEED", default_value_t = 1)]
@@ -84,6 +90,9 @@ struct Args {
 
 fn main() -> eyre::Result<()> {
     let args = Args::parse();
+    if !(args.fps > 0.0 && args.fps <= 240.0) {
+        bail!("--fps {} out of range (0, 240]", args.fps);
+    }
     let world: Box<dyn WorldFeed> = match &args.scenario {
         Some(p) => {
             let mut s = Scenario::load(p, &repo_root_of(p)).map_err(|e| eyre!(e))?;
@@ -92,7 +101,14 @@ fn main() -> eyre::Result<()> {
             }
             s.render_scale = args.render_scale;
             println!("pupil-capture-sim: scenario {} ({})", s.spec.name, s.spec.description);
-            Box::new(UserView(s))
+            if args.prerender_passes > 0 {
+                let started = std::time::Instant::now();
+                let p = Prerendered::new(s, args.prerender_passes, args.fps).map_err(|e| eyre!(e))?;
+                println!("pupil-capture-sim: {} frames ({} passes of the gaze script) cast ahead in {:.1} s, served in a loop", p.len(), args.prerender_passes, started.elapsed().as_secs_f64());
+                Box::new(p)
+            } else {
+                Box::new(UserView(s))
+            }
         }
         None => {
             let frames = match &args.world {
@@ -106,9 +122,6 @@ fn main() -> eyre::Result<()> {
             Box::new(ScriptedWorld::new(frames, gaze, WorldCamera::default(), args.seed))
         }
     };
-    if !(args.fps > 0.0 && args.fps <= 240.0) {
-        bail!("--fps {} out of range (0, 240]", args.fps);
-    }
     let under_dora = std::env::var_os("DORA_NODE_CONFIG").is_some();
     let detector = if args.simulate_pictogram_detector {
         if !under_dora {

@@ -12,6 +12,7 @@ use std::time::{Duration, Instant};
 use clap::Parser;
 use dora_node_api::DoraNode;
 use eyerac::pupil::clock::host_now;
+use eyerac::schema::FrameRef;
 use eyerac::telemetry::Counters;
 use eyerac_node::{send, stop_requested};
 use eyerac_sim::scene::detector::SimulatedDetector;
@@ -46,6 +47,11 @@ struct Args {
     /// came back.
     #[arg(long, env = "ROBOT_CAMERA_DROP")]
     drop: Option<String>,
+    /// Develop this many frames (colour and depth, each its own sensor
+    /// noise) before starting and send them in turn (0: develop every
+    /// frame): at 30 fps the developing would cost the chain's cores.
+    #[arg(long, env = "ROBOT_PRERENDER_FRAMES", default_value_t = 0)]
+    prerender_frames: u64,
 }
 
 /// `START_S+LENGTH_S` → (start, end) seconds.
@@ -81,6 +87,10 @@ fn main() -> eyre::Result<()> {
     if let Some((a, b)) = drop {
         eprintln!("robot-camera-sim: injecting a drop: no frame from {a:.1} s to {b:.1} s");
     }
+    let prerendered = (0..args.prerender_frames).map(|k| s.robot_messages(k, 0.0, 0.0).map(|(c, d, _)| (c, d))).collect::<Result<Vec<_>, _>>().map_err(|e| eyre!(e))?;
+    if !prerendered.is_empty() {
+        eprintln!("robot-camera-sim: {} frames developed ahead, sent in turn", prerendered.len());
+    }
     let (mut node, mut events) = DoraNode::init_from_env()?;
     let mut counters = Counters::new("robot-camera-sim");
     let mut clock = FrameClock::new(args.fps).map_err(|e| eyre!("--fps: {e}"))?;
@@ -101,7 +111,14 @@ fn main() -> eyre::Result<()> {
             counters.event("frame-dropped-injected");
             continue;
         }
-        let (color, depth, info) = s.robot_messages(index, t, host_now()).map_err(|e| eyre!(e))?;
+        let (color, depth, info) = if prerendered.is_empty() {
+            s.robot_messages(index, t, host_now()).map_err(|e| eyre!(e))?
+        } else {
+            let (mut color, mut depth) = prerendered[(index % prerendered.len() as u64) as usize].clone();
+            color.frame = FrameRef { camera_id: color.frame.camera_id.clone(), frame_index: index, timestamp: t, host_timestamp: host_now() };
+            depth.frame = color.frame.clone();
+            (color, depth, s.camera_info(t))
+        };
         send(&mut node, &mut counters, "color", &color)?;
         send(&mut node, &mut counters, "depth", &depth)?;
         send(&mut node, &mut counters, "camera_info", &info)?;

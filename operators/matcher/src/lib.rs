@@ -94,11 +94,13 @@ impl DoraOperator for MatcherOperator {
             }
             _ => Vec::new(),
         };
+        // What deciding took, in this event (the frames' matching and verifying).
+        let took_ms = (host_now() - now) * 1e3;
         for mut r in results {
             r.producer.clone_from(&self.producer);
             match &r.object {
-                Ok((b, _)) => eprintln!("matcher: selection {} {} {}: {} box at ({:.0}, {:.0}), {} inliers", r.selection_id, r.task, r.role.as_str(), b.label, b.x, b.y, r.inliers),
-                Err(why) => eprintln!("matcher: selection {} {} {}: rejected: {why}", r.selection_id, r.task, r.role.as_str()),
+                Ok((b, _)) => eprintln!("matcher: selection {} {} {}: {} box at ({:.0}, {:.0}), {} inliers ({took_ms:.0} ms)", r.selection_id, r.task, r.role.as_str(), b.label, b.x, b.y, r.inliers),
+                Err(why) => eprintln!("matcher: selection {} {} {}: rejected ({took_ms:.0} ms): {why}", r.selection_id, r.task, r.role.as_str()),
             }
             sender.send("match_result", r.to_arrow())?;
             self.counters.sent("match_result");

@@ -5,7 +5,17 @@
 //! Settings (`env:` of its runtime node): `YOLO_MODEL` (path, required),
 //! `YOLO_CONFIDENCE` (0.5), `YOLO_CLASS_CONFIDENCE` (per class, e.g.
 //! `stop=0.4`: the model card's per-class thresholds), `YOLO_IOU` (0.45), `YOLO_MAX_DETECTIONS` (100),
-//! `YOLO_THREADS` (2), `YOLO_CATALOG` (a task catalog: the model's classes
+//! `YOLO_THREADS` (2), `YOLO_SPINNING` (false: ONNX Runtime's threads
+//! sleep between runs rather than spin, leaving the cores to the chain),
+//! `YOLO_TRIGGER_HOLD_S` (0: off; with the optional `trigger` input wired
+//! — any message, e.g. the gaze cursor's `cutout_ahead`, sent while a dwell
+//! runs — every frame is detected for this long after each trigger, and
+//! otherwise one frame every `YOLO_IDLE_PERIOD_S`, 0.25, so that the gaze
+//! cursor still hears the detector; the frames skipped are counted
+//! `frame-not-needed` and answered with nothing, never with an empty list),
+//! `YOLO_NICE` (0: the thread that runs the model at this nice value, so
+//! that on a loaded host the decision's nodes come first; never on the
+//! pictogram detector, which carries the stop), `YOLO_CATALOG` (a task catalog: the model's classes
 //! must be its pictograms, in order), `YOLO_ROI_PX` (0: the whole frame;
 //! else detect on a square of this side around the latest `fixation`, an
 //! optional input; while none is younger than `YOLO_ROI_MAX_AGE_S`, 1.0,
@@ -21,7 +31,7 @@
 
 use arrow_array::Array;
 use dora_operator_api::{DoraOperator, DoraOutputSender, DoraStatus, Event, register_operator};
-use eyerac::detector::{Detector, DetectorConfig, GazeRegion, check_names};
+use eyerac::detector::{Detector, DetectorConfig, GazeRegion, OnDemand, check_names};
 use eyerac::pupil::clock::host_now;
 use eyerac::schema::{Detections, Fixation, Image, Message};
 use eyerac::settings::{env, number, parse};
@@ -30,11 +40,21 @@ use eyerac::telemetry::Counters;
 register_operator!(YoloOperator);
 
 pub struct YoloOperator {
-    detector: Result<(Detector, Option<GazeRegion>), String>,
+    detector: Result<(Detector, Option<GazeRegion>, Option<OnDemand>), String>,
     counters: Counters,
+    /// `YOLO_NICE`, applied on the first event (the thread that runs the
+    /// model is the one that delivers events).
+    nice: Option<i32>,
 }
 
-fn load() -> Result<(Detector, Option<GazeRegion>), String> {
+/// The calling thread at nice value `n` (Linux: nice is per thread).
+fn set_thread_nice(n: i32) -> Result<(), String> {
+    // SAFETY: setpriority takes plain integers and touches no memory of ours.
+    let rc = unsafe { libc::setpriority(libc::PRIO_PROCESS, 0, n) };
+    if rc == 0 { Ok(()) } else { Err(format!("setpriority({n}): {}", std::io::Error::last_os_error())) }
+}
+
+fn load() -> Result<(Detector, Option<GazeRegion>, Option<OnDemand>), String> {
     let d = DetectorConfig::default();
     let model = std::env::var("YOLO_MODEL").map_err(|_| "YOLO_MODEL is not set".to_string())?;
     let cfg = DetectorConfig {
@@ -47,6 +67,7 @@ fn load() -> Result<(Detector, Option<GazeRegion>), String> {
         iou: number(&env, "YOLO_IOU", d.iou)?,
         max_detections: parse(&env, "YOLO_MAX_DETECTIONS", d.max_detections)?,
         threads: parse(&env, "YOLO_THREADS", d.threads)?,
+        spinning: parse(&env, "YOLO_SPINNING", d.spinning)?,
     };
     let det = Detector::load(cfg)?;
     if let Ok(path) = std::env::var("YOLO_CATALOG") {
@@ -55,8 +76,10 @@ fn load() -> Result<(Detector, Option<GazeRegion>), String> {
     }
     let roi_px: u32 = parse(&env, "YOLO_ROI_PX", 0)?;
     let region = (roi_px > 0).then(|| number(&env, "YOLO_ROI_MAX_AGE_S", 1.0f64).map(|age| GazeRegion::new(roi_px, age))).transpose()?;
-    eprintln!("yolo: {} — {} classes, input {}x{}, {:?}, region {region:?}", det.model_name, det.names.len(), det.input_w, det.input_h, det.config());
-    Ok((det, region))
+    let hold_s = number(&env, "YOLO_TRIGGER_HOLD_S", 0.0f64)?;
+    let on_demand = (hold_s != 0.0).then(|| OnDemand::new(hold_s, number(&env, "YOLO_IDLE_PERIOD_S", 0.25f64)?)).transpose()?;
+    eprintln!("yolo: {} — {} classes, input {}x{}, {:?}, region {region:?}, on demand {on_demand:?}", det.model_name, det.names.len(), det.input_w, det.input_h, det.config());
+    Ok((det, region, on_demand))
 }
 
 impl Default for YoloOperator {
@@ -65,13 +88,21 @@ impl Default for YoloOperator {
         if let Err(e) = &detector {
             eprintln!("yolo: cannot start: {e}");
         }
-        Self { detector, counters: Counters::new("yolo") }
+        let nice = match parse(&env, "YOLO_NICE", 0i32) {
+            Ok(0) => None,
+            Ok(n) => Some(n),
+            Err(e) => {
+                eprintln!("yolo: {e}; the model runs at its default priority");
+                None
+            }
+        };
+        Self { detector, counters: Counters::new("yolo"), nice }
     }
 }
 
 impl YoloOperator {
     fn on_fixation(&mut self, array: &dyn Array) {
-        let Ok((_, Some(region))) = self.detector.as_mut() else { return };
+        let Ok((_, Some(region), _)) = self.detector.as_mut() else { return };
         match Fixation::from_arrow(array) {
             Ok(f) if region.on_gaze([f.norm_x, f.norm_y], f.host_timestamp) => {}
             Ok(f) => self.counters.dropped("invalid-fixation", &format!("fixation {}: position ({}, {})", f.id, f.norm_x, f.norm_y)),
@@ -80,7 +111,12 @@ impl YoloOperator {
     }
 
     fn detect(&mut self, array: &dyn Array) -> Result<Option<Detections>, String> {
-        let (det, region) = self.detector.as_mut().map_err(|e| e.clone())?;
+        let (det, region, on_demand) = self.detector.as_mut().map_err(|e| e.clone())?;
+        if on_demand.as_mut().is_some_and(|d| !d.wants(host_now())) {
+            // Nobody is about to decide: this frame is not needed.
+            self.counters.event("frame-not-needed");
+            return Ok(None);
+        }
         let image = match Image::from_arrow(array) {
             Ok(i) => i,
             Err(e) => {
@@ -116,11 +152,25 @@ impl YoloOperator {
 
 impl DoraOperator for YoloOperator {
     fn on_event(&mut self, event: &Event, sender: &mut DoraOutputSender) -> Result<DoraStatus, String> {
+        if let Some(n) = self.nice.take() {
+            match set_thread_nice(n) {
+                Ok(()) => eprintln!("yolo: the model runs at nice {n}"),
+                Err(e) => self.counters.dropped("nice-not-set", &e),
+            }
+        }
         match event {
-            Event::Input { id, .. } if self.detector.is_err() && *id != "fixation" => {
+            Event::Input { id, .. } if self.detector.is_err() && !matches!(*id, "fixation" | "trigger") => {
                 self.counters.received(id);
                 let why = self.detector.as_ref().err().cloned().unwrap_or_default();
                 self.counters.dropped("model-not-loaded", &why);
+            }
+            Event::Input { id, .. } if *id == "trigger" => {
+                self.counters.received(id);
+                if let Ok((_, _, Some(d))) = self.detector.as_mut()
+                    && !d.trigger(host_now())
+                {
+                    self.counters.dropped("invalid-trigger", &"host clock not finite");
+                }
             }
             Event::Input { id, data, .. } if *id == "fixation" => {
                 self.counters.received(id);

@@ -11,6 +11,7 @@ mod arm;
 mod faults;
 mod fuzz;
 mod inproc;
+mod latency;
 mod natural_viewing;
 mod plot;
 mod procs;
@@ -118,6 +119,37 @@ enum Cmd {
         #[arg(long, default_value_t = 0.9)]
         min_delivered: f64,
         #[arg(long, default_value = "reports/soak")]
+        out: PathBuf,
+    },
+    /// Decision → goal at camera rate with the trained detectors in the
+    /// loop, the simulators out of the measurement (both pre-render, then
+    /// serve from memory): each stage's p50/p95/p99, the robot frame's age,
+    /// CPU cores and peak memory per node, into OUT/summary.json,
+    /// OUT/report.md and OUT/latency.png.
+    Latency {
+        /// Scenario files (default: SU1, SU2 and same-pictogram; SU3 sends nothing by design).
+        scenarios: Vec<PathBuf>,
+        /// Selections per case.
+        #[arg(long, default_value_t = 80)]
+        selections: usize,
+        /// World and robot frame rate.
+        #[arg(long, default_value_t = 30.0)]
+        fps: f64,
+        /// Passes of each gaze script the Capture simulator casts ahead and loops.
+        #[arg(long, default_value_t = 2)]
+        passes: u32,
+        /// Robot frames developed ahead and sent in turn.
+        #[arg(long, default_value_t = 30)]
+        robot_frames: u64,
+        #[arg(long, value_enum, default_value_t = Detectors::Trained)]
+        detectors: Detectors,
+        /// The arm's time per task: short, so that it is free for the next look.
+        #[arg(long, default_value_t = 0.1)]
+        robot_task_s: f64,
+        /// `NODE:KEY=VALUE`: a setting for a node's `env:`.
+        #[arg(long = "env")]
+        envs: Vec<String>,
+        #[arg(long, default_value = "reports/latency")]
         out: PathBuf,
     },
     /// Mutated messages through a running dataflow to every typed input of
@@ -238,7 +270,7 @@ enum Cmd {
 
 /// What one case run leaves in the report folder (`<case>.json`).
 #[derive(Serialize, Deserialize)]
-struct SavedCase {
+pub(crate) struct SavedCase {
     summary: serde_json::Value,
     /// Selections asked for (the run stops once they are answered).
     asked: usize,
@@ -254,6 +286,10 @@ struct SavedCase {
     /// Where the chain's boxes came from (runs before this field: scene truth).
     #[serde(default = "scene_truth")]
     detector: String,
+    /// The user's frames pre-rendered and replayed every this many passes
+    /// of the gaze script (`SIM_PRERENDER_PASSES`); None: cast live.
+    #[serde(default)]
+    replay_passes: Option<u32>,
 }
 
 fn scene_truth() -> String {
@@ -499,6 +535,27 @@ pub(crate) fn start_dora(root: &Path, yaml: &serde_yaml::Value, slug: &str, seco
     Ok((child, file, sampler))
 }
 
+/// Seconds a run's start may take where the Capture simulator casts its
+/// frames ahead (a few hundred frames on two cores).
+const PRERENDER_ALLOWANCE_S: f64 = 120.0;
+
+/// The passes of the gaze script the Capture simulator pre-renders in `yaml`
+/// (its `SIM_PRERENDER_PASSES`), None where it casts live.
+pub(crate) fn prerender_passes_of(yaml: &serde_yaml::Value) -> eyre::Result<Option<u32>> {
+    let node = yaml["nodes"].as_sequence().into_iter().flatten().find(|n| n["id"].as_str() == Some("pupil-capture-sim"));
+    let Some(v) = node.map(|n| &n["env"]["SIM_PRERENDER_PASSES"]).filter(|v| !v.is_null()) else { return Ok(None) };
+    let text = v.as_str().map(str::to_string).or_else(|| v.as_u64().map(|n| n.to_string())).unwrap_or_default();
+    let passes: u32 = text.parse().map_err(|_| eyre!("pupil-capture-sim: SIM_PRERENDER_PASSES {v:?} is not a whole number"))?;
+    Ok((passes > 0).then_some(passes))
+}
+
+/// One case run through dora: its scored selections, its records and what was saved.
+pub(crate) struct RunCase {
+    pub outcomes: Vec<Outcome>,
+    pub records: Vec<Record>,
+    pub saved: SavedCase,
+}
+
 /// How a case's `dora run` ended: by itself or stopped once its selections
 /// were answered (its status and seconds), or stalled (stopped here).
 enum Watched {
@@ -532,12 +589,16 @@ fn watch_case(name: &str, mut child: std::process::Child, mut sampler: procs::Sa
             let _ = child.wait();
             return Ok(Watched::Stalled);
         }
+        if made >= 1 {
+            sampler.mark_start();
+        }
         if made >= n {
             n_th_at.get_or_insert_with(Instant::now);
         }
         // All answered, or the last one given 30 s: stop as Ctrl-C would.
         if stopping.is_none() && (done >= n || n_th_at.is_some_and(|t| t.elapsed() > Duration::from_secs(30))) {
             eprintln!("  {name}: {made} selections, the first {n}: {done} answered — stopping");
+            sampler.mark_end();
             let _ = Command::new("kill").arg("-INT").arg(child.id().to_string()).status();
             stopping = Some(Instant::now());
         }
@@ -555,7 +616,7 @@ fn watch_case(name: &str, mut child: std::process::Child, mut sampler: procs::Sa
 }
 
 #[allow(clippy::too_many_arguments)]
-fn run_case(root: &Path, scenario: &Path, selections: Option<usize>, out: &Path, fps: f64, robot_task_s: f64, extra: &[(String, String, String)], detectors: Detectors) -> eyre::Result<()> {
+fn run_case(root: &Path, scenario: &Path, selections: Option<usize>, out: &Path, fps: f64, robot_task_s: f64, extra: &[(String, String, String)], detectors: Detectors) -> eyre::Result<RunCase> {
     let mut s = Scenario::load(scenario, &repo_root_of(scenario)).map_err(|e| eyre!(e))?;
     let n = selections.unwrap_or(s.spec.selections as usize);
     let slug = case_slug(&s.spec.name);
@@ -574,13 +635,20 @@ fn run_case(root: &Path, scenario: &Path, selections: Option<usize>, out: &Path,
     };
     // The user's frames as the Capture simulator renders them (its --render-scale).
     s.render_scale = render_scale_of(&yaml).unwrap_or(1.0);
+    let replay_passes = prerender_passes_of(&yaml)?;
+    if let Some(p) = replay_passes {
+        s.replay_every(p, fps).map_err(|e| eyre!(e))?;
+    }
+    // Casting the frames ahead delays the dataflow's start.
+    let prerender_s = if replay_passes.is_some() { PRERENDER_ALLOWANCE_S } else { 0.0 };
+    let seconds = seconds + prerender_s;
     let log_path = out.join(format!("{slug}.log"));
     eprintln!("{}: {n} selections asked, through dora (at most {seconds:.0} s; log: {})", s.spec.name, log_path.display());
     // A run that makes no selection at all a minute past the first look
     // stalled (seen once on CI: a dataflow that never made one in 90 s; the
     // log says whether it started): it is started again, once, its
     // diagnosis printed.
-    let stall_after = Duration::from_secs_f64(looks[0] + 60.0);
+    let stall_after = Duration::from_secs_f64(looks[0] + 60.0 + prerender_s);
     let mut tries = 0;
     let (status, seconds, sampler) = loop {
         tries += 1;
@@ -624,6 +692,7 @@ fn run_case(root: &Path, scenario: &Path, selections: Option<usize>, out: &Path,
         command: std::env::args().collect::<Vec<_>>().join(" "),
         commit: commit_of(root),
         detector,
+        replay_passes,
     };
     std::fs::write(out.join(format!("{slug}.json")), serde_json::to_string_pretty(&saved)?)?;
     eprintln!(
@@ -636,7 +705,7 @@ fn run_case(root: &Path, scenario: &Path, selections: Option<usize>, out: &Path,
         summary.false_sends,
         summary.total_ms.p50
     );
-    Ok(())
+    Ok(RunCase { outcomes, records, saved })
 }
 
 fn opt(v: Option<f64>) -> String {
@@ -768,7 +837,7 @@ fn rescore(root: &Path, out: &Path) -> eyre::Result<()> {
     let embedded: serde_yaml::Value = serde_yaml::from_str(&std::fs::read_to_string(root.join("dataflow.embedded.yml"))?)?;
     // Loaded once, each with the user's frames as the Capture simulator renders them.
     let render_scale = render_scale_of(&embedded).unwrap_or(1.0);
-    let scenarios: Vec<Scenario> = std::fs::read_dir(root.join("scenarios"))?
+    let mut scenarios: Vec<Scenario> = std::fs::read_dir(root.join("scenarios"))?
         .flatten()
         .map(|e| e.path())
         .filter(|p| p.extension().is_some_and(|x| x == "yml"))
@@ -783,12 +852,16 @@ fn rescore(root: &Path, out: &Path) -> eyre::Result<()> {
             let path = out.join(format!("{slug}{suffix}"));
             let mut saved: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(&path)?)?;
             let name = saved["summary"]["case"].as_str().unwrap_or_default().to_string();
-            let Some(s) = scenarios.iter().find(|s| s.spec.name == name) else {
+            let Some(s) = scenarios.iter_mut().find(|s| s.spec.name == name) else {
                 bail!("{}: no scenario named {name:?} in scenarios/", path.display());
             };
             let fps = saved["fps"].as_f64().unwrap_or(10.0);
             let n = saved["asked"].as_u64().unwrap_or(100) as usize;
             let records = first_selections(&read_records(&out.join(format!("{slug}{records_suffix}")))?, n);
+            s.loop_s = None;
+            if let Some(p) = saved["replay_passes"].as_u64() {
+                s.replay_every(p as u32, fps).map_err(|e| eyre!(e))?;
+            }
             let outcomes = score_case(s, &records, fps)?;
             let csv = if suffix == ".json" { format!("{slug}.outcomes.csv") } else { format!("{slug}.in-process.outcomes.csv") };
             write_outcomes(&out.join(csv), &outcomes)?;
@@ -1026,6 +1099,12 @@ fn main() -> eyre::Result<()> {
             std::fs::create_dir_all(&out)?;
             let nodes = if nodes.is_empty() { faults::NODES.iter().map(|n| n.to_string()).collect() } else { nodes };
             faults::run(&root, &scenario.canonicalize()?, &nodes, robot_task_s, &out.canonicalize()?)
+        }
+        Cmd::Latency { scenarios, selections, fps, passes, robot_frames, detectors, robot_task_s, envs, out } => {
+            let out = prepare(&out)?;
+            let scenarios = if scenarios.is_empty() { ["su1", "su2", "same-pictogram"].iter().map(|n| root.join(format!("scenarios/{n}.yml"))).collect() } else { scenarios };
+            latency::run(&latency::Plan { root: &root, scenarios, selections, fps, passes, robot_frames, detectors, robot_task_s, extra: parse_envs(&envs)?, out: &out })?;
+            Ok(())
         }
         Cmd::Fuzz { messages, out } => {
             std::fs::create_dir_all(&out)?;

@@ -16,6 +16,10 @@ pub struct NodeUsage {
     pub wall_s: f64,
     /// The kernel's high-water mark of resident memory (VmHWM), MB.
     pub peak_rss_mb: f64,
+    /// CPU cores used in the run's steady window (`Sampler::mark_start` to
+    /// `mark_end`: the first selection to the stop), not its start-up.
+    #[serde(default)]
+    pub cores_steady: Option<f64>,
 }
 
 struct Seen {
@@ -34,6 +38,8 @@ pub struct Sampler {
     nodes: Vec<(String, String)>,
     by_pid: BTreeMap<u32, Seen>,
     ticks_per_s: f64,
+    /// CPU seconds per process at the steady window's start and end, and when.
+    window: [Option<(Instant, BTreeMap<u32, f64>)>; 2],
 }
 
 fn read(path: String) -> Option<String> {
@@ -58,7 +64,7 @@ fn status_kb(pid: u32, key: &str) -> Option<u64> {
 impl Sampler {
     pub fn new(dora: u32, nodes: Vec<(String, String)>) -> Self {
         let ticks_per_s = std::process::Command::new("getconf").arg("CLK_TCK").output().ok().and_then(|o| String::from_utf8_lossy(&o.stdout).trim().parse().ok()).unwrap_or(100.0);
-        Self { dora, nodes, by_pid: BTreeMap::new(), ticks_per_s }
+        Self { dora, nodes, by_pid: BTreeMap::new(), ticks_per_s, window: [None, None] }
     }
 
     fn node_of(&self, pid: u32) -> Option<String> {
@@ -100,6 +106,38 @@ impl Sampler {
         }
     }
 
+    /// Starts the steady window (once) at the last sample.
+    pub fn mark_start(&mut self) {
+        if self.window[0].is_none() {
+            self.window[0] = Some(self.cpu_now());
+        }
+    }
+
+    /// Ends the steady window (once, after its start) at the last sample.
+    pub fn mark_end(&mut self) {
+        if self.window[0].is_some() && self.window[1].is_none() {
+            self.window[1] = Some(self.cpu_now());
+        }
+    }
+
+    fn cpu_now(&self) -> (Instant, BTreeMap<u32, f64>) {
+        let at = self.by_pid.values().map(|s| s.last).max().unwrap_or_else(Instant::now);
+        (at, self.by_pid.iter().map(|(pid, s)| (*pid, s.cpu_s)).collect())
+    }
+
+    /// CPU cores `node`'s processes used over the steady window (to the
+    /// last sample where it was not ended); None without a window.
+    fn cores_steady(&self, node: &str) -> Option<f64> {
+        let (t0, start) = self.window[0].as_ref()?;
+        let (t1, end) = self.window[1].clone().unwrap_or_else(|| self.cpu_now());
+        let span = (t1 - *t0).as_secs_f64();
+        if span <= 0.0 {
+            return None;
+        }
+        let cpu: f64 = self.by_pid.iter().filter(|(_, s)| s.node == node).map(|(pid, _)| end.get(pid).copied().unwrap_or(0.0) - start.get(pid).copied().unwrap_or(0.0)).sum();
+        Some(cpu / span)
+    }
+
     /// The live processes of `node` (seen in the last sample).
     pub fn pids_of(&self, node: &str) -> Vec<u32> {
         let newest = self.by_pid.values().map(|s| s.last).max();
@@ -123,7 +161,7 @@ impl Sampler {
     pub fn usage(&self) -> Vec<NodeUsage> {
         let mut out: BTreeMap<String, NodeUsage> = BTreeMap::new();
         for s in self.by_pid.values() {
-            let u = out.entry(s.node.clone()).or_insert_with(|| NodeUsage { node: s.node.clone(), cpu_s: 0.0, wall_s: 0.0, peak_rss_mb: 0.0 });
+            let u = out.entry(s.node.clone()).or_insert_with(|| NodeUsage { node: s.node.clone(), cpu_s: 0.0, wall_s: 0.0, peak_rss_mb: 0.0, cores_steady: self.cores_steady(&s.node) });
             u.cpu_s += s.cpu_s;
             u.wall_s = u.wall_s.max((s.last - s.first).as_secs_f64());
             u.peak_rss_mb = u.peak_rss_mb.max(s.hwm_kb as f64 / 1024.0);

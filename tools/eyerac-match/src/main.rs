@@ -4,6 +4,7 @@
 //!           scene truth), the paper's rule against this project's
 //!   stages  the matcher's time per selection and per stage on SU looks
 //!   calibrate  threshold sweeps on SU scenarios
+//!   scaling the time per selection against the number of candidate boxes
 
 use std::path::PathBuf;
 use std::time::Instant;
@@ -62,6 +63,28 @@ enum Cmd {
         /// comes; default: the matcher's default).
         #[arg(long)]
         cutout_px: Option<f32>,
+        /// The robot's boxes from this object model (e.g. models/objects.onnx,
+        /// at `--confidence`) instead of the scene truth: the candidates a
+        /// trained detector hands the matcher, spurious ones included.
+        #[arg(long)]
+        model: Option<PathBuf>,
+        #[arg(long, default_value_t = 0.10)]
+        confidence: f32,
+    },
+    /// The time per selection against the number of candidate boxes in the
+    /// robot view (the cutout described ahead, as in the operator): the
+    /// scene's boxes of the classes the task takes, then decoys — windows of
+    /// the frame off every object, labelled with a class the task takes —
+    /// up to each count. Prints p50 / p95 per count, the growth per box, and
+    /// how many decisions differ from those on the scene's boxes alone
+    /// (a decoy must never be chosen).
+    Scaling {
+        #[arg(default_value = "scenarios/su1.yml")]
+        scenario: PathBuf,
+        #[arg(long, default_value_t = 12)]
+        selections: usize,
+        #[arg(long, value_delimiter = ',', default_value = "1,2,4,8,16")]
+        boxes: Vec<usize>,
     },
     /// Sweeps the thresholds (every combination of the lists) on SU
     /// scenarios and prints success / sent / false-send rates per setting:
@@ -305,14 +328,26 @@ fn p50_p95(ms: &mut [f64]) -> String {
     format!("p50 {:>6.1} ms, p95 {:>6.1} ms (n {})", percentile(ms, 0.5), percentile(ms, 0.95), ms.len())
 }
 
-fn stages(paths: &[PathBuf], n: usize, cutout_px: Option<f32>) -> eyre::Result<()> {
+fn stages(paths: &[PathBuf], n: usize, cutout_px: Option<f32>, model: Option<(PathBuf, f32)>) -> eyre::Result<()> {
     let d = MatcherConfig::default();
     let cfg = MatcherConfig { cutout_short_px: cutout_px.unwrap_or(d.cutout_short_px), ..d };
     let described = if cfg.cutout_short_px > 0.0 { format!("at most {} px short side", cfg.cutout_short_px) } else { "as it comes".into() };
-    println!("Matcher stages, default settings (the cutout described {described}), oracle robot boxes, this machine ({} threads)", std::thread::available_parallelism().map_or(1, |n| n.get()));
+    let mut detector = match &model {
+        Some((m, confidence)) => {
+            Some(eyerac::detector::Detector::load(eyerac::detector::DetectorConfig { model: m.clone(), confidence: *confidence, threads: 1, ..Default::default() }).map_err(|e| eyre!(e))?)
+        }
+        None => None,
+    };
+    let boxes = model.as_ref().map_or("oracle robot boxes".to_string(), |(m, c)| format!("robot boxes from {} at confidence {c}", m.display()));
+    println!("Matcher stages, default settings (the cutout described {described}), {boxes}, this machine ({} threads)", std::thread::available_parallelism().map_or(1, |n| n.get()));
     for path in paths {
         let s = Scenario::load(path, &repo_root_of(path)).map_err(|e| eyre!(e))?;
-        let robot = oracle_robot(&s, 1).map_err(|e| eyre!(e))?;
+        let mut robot = oracle_robot(&s, 1).map_err(|e| eyre!(e))?;
+        if let Some(det) = detector.as_mut() {
+            let (color, ..) = s.robot_messages(0, 0.0, 0.0).map_err(|e| eyre!(e))?;
+            let (boxes, class_ids) = det.detect(&color).map_err(|e| eyre!(e))?.into_iter().unzip();
+            robot.detections = eyerac::schema::Detections { boxes, class_ids, ..robot.detections };
+        }
         let frame = &robot.frames[0];
         let mut robot_gray = Mat::default();
         opencv::imgproc::cvt_color_def(frame, &mut robot_gray, opencv::imgproc::COLOR_BGR2GRAY)?;
@@ -371,7 +406,7 @@ fn stages(paths: &[PathBuf], n: usize, cutout_px: Option<f32>) -> eyre::Result<(
         }
         let span = |v: Vec<u32>| format!("{}–{}", v.iter().min().unwrap_or(&0), v.iter().max().unwrap_or(&0));
         let (ws, hs) = sizes.into_iter().unzip();
-        println!("\n{} ({}x{} robot frame; cutouts {} × {} px)", s.spec.name, frame.cols(), frame.rows(), span(ws), span(hs));
+        println!("\n{} ({}x{} robot frame, {} boxes; cutouts {} × {} px)", s.spec.name, frame.cols(), frame.rows(), robot.detections.boxes.len(), span(ws), span(hs));
         println!("  cutout features          {}", p50_p95(&mut cut));
         println!("  one candidate crop       {}", p50_p95(&mut crops));
         println!("  its FLANN ratio matches  {}", p50_p95(&mut matching));
@@ -383,10 +418,87 @@ fn stages(paths: &[PathBuf], n: usize, cutout_px: Option<f32>) -> eyre::Result<(
     Ok(())
 }
 
+/// Windows of `side` px tiling a `w`×`h` frame, each off every box of `avoid`.
+fn decoys(w: u32, h: u32, side: f32, avoid: &[eyerac::schema::BoundingBox]) -> Vec<eyerac::schema::BoundingBox> {
+    let mut out = Vec::new();
+    let overlaps = |x: f32, y: f32| avoid.iter().any(|b| x < b.x + b.width && b.x < x + side && y < b.y + b.height && b.y < y + side);
+    let mut y = 4.0;
+    while y + side <= h as f32 {
+        let mut x = 4.0;
+        while x + side <= w as f32 {
+            if !overlaps(x, y) {
+                out.push(eyerac::schema::BoundingBox { x, y, width: side, height: side, ..Default::default() });
+            }
+            x += side + 4.0;
+        }
+        y += side + 4.0;
+    }
+    out
+}
+
+fn scaling(path: &std::path::Path, n: usize, counts: &[usize]) -> eyre::Result<()> {
+    let cfg = MatcherConfig::default();
+    let s = Scenario::load(path, &repo_root_of(path)).map_err(|e| eyre!(e))?;
+    let robot = oracle_robot(&s, 1).map_err(|e| eyre!(e))?;
+    let frame = &robot.frames[0];
+    let all = &robot.detections.boxes;
+    let windows = decoys(frame.cols() as u32, frame.rows() as u32, 72.0, all);
+    println!(
+        "Matcher time per selection against candidate boxes, {} ({} looks, the cutout described ahead), this machine ({} threads)",
+        s.spec.name,
+        n,
+        std::thread::available_parallelism().map_or(1, |n| n.get())
+    );
+    println!("{:>6} {:>10} {:>10} {:>12}", "boxes", "p50 ms", "p95 ms", "decisions ≠");
+    let mut rows = Vec::new();
+    for &count in counts {
+        let (mut ms, mut differ) = (Vec::new(), 0);
+        for (i, &t) in look_times(&s, n).iter().enumerate() {
+            let Some(look) = user_view(&s, i as u64, t).map_err(|e| eyre!(e))?.and_then(|v| v.look(default_scale())) else { continue };
+            let label = look.allowed.first().cloned().unwrap_or_default();
+            // The meant object's box first, then the scene's others the task takes, then decoys.
+            let mut order: Vec<usize> = (0..all.len()).filter(|&k| look.allowed.contains(&all[k].label)).collect();
+            order.sort_by_key(|&k| robot.object_ids[k] != look.object_id);
+            let real: Vec<_> = order.iter().map(|&k| (all[k].clone(), robot.detections.class_ids[k])).collect();
+            let mut cands: Vec<_> = real.iter().take(count).cloned().collect();
+            for w in windows.iter().take(count.saturating_sub(cands.len())) {
+                cands.push((eyerac::schema::BoundingBox { label: label.clone(), ..w.clone() }, 0));
+            }
+            let dets = |c: &[(eyerac::schema::BoundingBox, u32)]| eyerac::schema::Detections {
+                boxes: c.iter().map(|b| b.0.clone()).collect(),
+                class_ids: c.iter().map(|b| b.1).collect(),
+                ..robot.detections.clone()
+            };
+            let ready = eyerac::matcher::describe_cutout(&cfg, &look.cutout).map_err(|e| eyre!(e))?;
+            let decide = |d: &eyerac::schema::Detections| find_object_in_image(&cfg, &look.cutout, Some(&ready), Some(&look.card), &look.allowed, frame, d, None).map_err(|e| eyre!(e));
+            let with = dets(&cands);
+            let t0 = Instant::now();
+            let d = decide(&with)?;
+            ms.push(ms_since(t0));
+            // The same look on the scene's boxes alone (up to the count): a decoy chosen differs.
+            let alone = decide(&dets(&real[..real.len().min(count)]))?;
+            let chose = |d: &eyerac::matcher::Decision, c: &[(eyerac::schema::BoundingBox, u32)]| d.object.as_ref().ok().map(|&k| (c[k].0.x, c[k].0.y));
+            if chose(&d, &cands) != chose(&alone, &real) {
+                differ += 1;
+            }
+        }
+        let (p50, p95) = (percentile(&mut ms.clone(), 0.5), percentile(&mut ms, 0.95));
+        println!("{count:>6} {p50:>10.1} {p95:>10.1} {differ:>12}");
+        rows.push((count as f64, p50));
+    }
+    if let (Some(a), Some(b)) = (rows.first(), rows.last())
+        && b.0 > a.0
+    {
+        println!("growth: {:.2} ms per box from {} to {} boxes (p50)", (b.1 - a.1) / (b.0 - a.0), a.0, b.0);
+    }
+    Ok(())
+}
+
 fn main() -> eyre::Result<()> {
     match Cli::parse().cmd {
         Cmd::Table3 { repeats } => table3(repeats),
-        Cmd::Stages { scenarios, selections, cutout_px } => stages(&scenarios, selections, cutout_px),
+        Cmd::Scaling { scenario, selections, boxes } => scaling(&scenario, selections, &boxes),
+        Cmd::Stages { scenarios, selections, cutout_px, model, confidence } => stages(&scenarios, selections, cutout_px, model.map(|m| (m, confidence))),
         Cmd::Su { scenarios, selections, detail } => su(&scenarios, selections, &variants(), detail),
         Cmd::Calibrate { scenarios, selections, ratio, min_matches, min_inliers, cutout_scale, mask_pictogram, min_object_inliers, surround, card_face, card_surround, cutout_px } => {
             let mut cards = Vec::new();

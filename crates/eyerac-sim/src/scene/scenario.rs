@@ -30,6 +30,8 @@ const AWAY_DEG: f64 = 16.0;
 /// Gaze confidence while a `closed` look keeps the eyes shut: Pupil's
 /// pupil detector finds no pupil and reports near 0.
 pub const CLOSED_EYES_CONFIDENCE: f64 = 0.02;
+/// The most frames `Prerendered` keeps: three minutes at 30 fps.
+const MAX_PRERENDERED_FRAMES: u64 = 5400;
 
 pub struct Scenario {
     pub spec: ScenarioSpec,
@@ -47,6 +49,11 @@ pub struct Scenario {
     /// scaled up (1.0 for data sets and checks; less for live simulation on
     /// two cores, where a full-resolution frame costs ~160 ms).
     pub render_scale: f64,
+    /// Where a run replays pre-rendered frames (`Prerendered`): the scene's
+    /// period, seconds, a whole number of gaze-script passes. Head, gaze and
+    /// truth at run time `t` are those at `t` modulo it, so the frames of
+    /// one period serve the whole run; None: the script runs on.
+    pub loop_s: Option<f64>,
     /// Seeded phases of the head's sway (yaw, pitch).
     sway_phase: [f64; 2],
     /// The robot's view is still: its truth is computed once.
@@ -87,7 +94,23 @@ impl Scenario {
         let robot_truth = frame_truth(&robot_world, &color_cam, &robot_raster, "robot", 0, 0.0);
         let mut r = ChaCha8Rng::seed_from_u64(spec.seed ^ 0x4EAD);
         let sway_phase = [r.random_range(0.0..std::f64::consts::TAU), r.random_range(0.0..std::f64::consts::TAU)];
-        Ok(Self { spec, catalog, library, user_world, robot_world, head, rgbd, base_from_ee, ee_from_camera, robot_raster, robot_depth_raster, render_scale: 1.0, sway_phase, robot_truth })
+        Ok(Self {
+            spec,
+            catalog,
+            library,
+            user_world,
+            robot_world,
+            head,
+            rgbd,
+            base_from_ee,
+            ee_from_camera,
+            robot_raster,
+            robot_depth_raster,
+            render_scale: 1.0,
+            loop_s: None,
+            sway_phase,
+            robot_truth,
+        })
     }
 
     pub fn seed(&self) -> u64 {
@@ -110,10 +133,32 @@ impl Scenario {
         self.rgbd.camera_info(Some(&self.robot_color_camera().pose), timestamp)
     }
 
+    /// Replays the scene every `passes` passes of the gaze script, as a run
+    /// at `fps` on pre-rendered frames does: the frames of one period
+    /// (returned) then serve every later one. A period that is not a whole
+    /// number of frames is refused: its frames would drift off the gaze.
+    pub fn replay_every(&mut self, passes: u32, fps: f64) -> Result<u64, String> {
+        let period_s = self.spec.gaze.period_s() * passes as f64;
+        let frames = period_s * fps;
+        if passes == 0 || !(frames >= 1.0) || (frames - frames.round()).abs() > 1e-6 {
+            return Err(format!("{}: {passes} passes of its gaze script ({period_s} s) are not a whole number of frames at {fps} fps", self.spec.name));
+        }
+        self.loop_s = Some(period_s);
+        Ok(frames.round() as u64)
+    }
+
+    /// Scene time of run time `t` (see `loop_s`).
+    fn scene_t(&self, t: f64) -> f64 {
+        match self.loop_s {
+            Some(p) if t >= 0.0 => t.rem_euclid(p),
+            _ => t,
+        }
+    }
+
     /// The look active at `t` and the number of looks begun before it (visits, counting loops).
     pub fn look_at(&self, t: f64) -> Option<(usize, u64, f64)> {
         let looks = &self.spec.gaze.looks;
-        let period: f64 = looks.iter().map(|l| l.hold_s).sum();
+        let period = self.spec.gaze.period_s();
         if t < 0.0 || (!self.spec.gaze.looped && t >= period) {
             return None;
         }
@@ -155,6 +200,7 @@ impl Scenario {
     /// Head pose (camera → world) at `t`: turns part way towards each new
     /// target (min-jerk), plus a slow seeded sway.
     pub fn head_pose(&self, t: f64) -> Iso {
+        let t = self.scene_t(t);
         let eye = P3::from(self.spec.user.head.eye);
         let base = self.base_aim();
         let aim_for = |i: usize, visit: u64| base + (self.eye_target(i, visit) - base) * HEAD_FOLLOW;
@@ -189,6 +235,7 @@ impl Scenario {
     /// allowed), confidence, and what the scenario meant. Accuracy offset
     /// fixed per visit, jitter per sample, both seeded.
     pub fn gaze(&self, t: f64, sample: u64) -> Option<([f64; 2], f64, String)> {
+        let t = self.scene_t(t);
         let (i, visit, _) = self.look_at(t)?;
         let g = &self.spec.gaze;
         let cam = self.head_camera(t);
@@ -219,6 +266,13 @@ impl Scenario {
     }
 
     fn render_user_inner(&self, index: u64, t: f64, with_truth: bool) -> Result<(Vec<u8>, Option<FrameTruth>), String> {
+        let (bgr, truth) = self.cast_user(index, t, with_truth)?;
+        Ok((self.full_resolution(bgr)?, truth))
+    }
+
+    /// Frame `index` at `t` as cast, at `render_scale` (not yet scaled up),
+    /// and its truth where asked (boxes in full-resolution pixels).
+    fn cast_user(&self, index: u64, t: f64, with_truth: bool) -> Result<(Vec<u8>, Option<FrameTruth>), String> {
         let full = self.head_camera(t);
         let k = self.render_scale.clamp(0.1, 1.0);
         let cam = if k < 1.0 { full.scaled(k) } else { full.clone() };
@@ -232,10 +286,7 @@ impl Scenario {
             _ => [0.0, 0.0],
         };
         let fx = ColorEffects { optics_sigma: 0.7 * k, motion_px, noise: 3.0 };
-        let mut bgr = develop(&r, &fx, self.spec.seed ^ index.wrapping_mul(31) ^ 0x05E4)?;
-        if k < 1.0 {
-            bgr = upscale(&bgr, &cam.intrinsics, &full.intrinsics)?;
-        }
+        let bgr = develop(&r, &fx, self.spec.seed ^ index.wrapping_mul(31) ^ 0x05E4)?;
         if !with_truth {
             return Ok((bgr, None));
         }
@@ -249,6 +300,17 @@ impl Scenario {
             GazeTruth { norm, intended, on }
         });
         Ok((bgr, Some(truth)))
+    }
+
+    /// A frame cast at `render_scale`, scaled up to the head camera's resolution.
+    fn full_resolution(&self, bgr: Vec<u8>) -> Result<Vec<u8>, String> {
+        let k = self.render_scale.clamp(0.1, 1.0);
+        if k < 1.0 {
+            let cast = Camera::new(self.head.clone(), Iso::identity()).scaled(k);
+            upscale(&bgr, &cast.intrinsics, &self.head)
+        } else {
+            Ok(bgr)
+        }
     }
 
     /// Robot camera frame `index`: fresh sensor noise, same still scene.
@@ -316,6 +378,72 @@ impl crate::capture::WorldFeed for UserView {
     }
     fn camera(&self) -> crate::capture::WorldCamera {
         crate::capture::WorldCamera::from_intrinsics(&self.0.head)
+    }
+}
+
+/// The user's side of a scenario pre-rendered: the frames of one replay
+/// period (`Scenario::replay_every`), cast once before the run and served in
+/// a loop, so that a run at camera rate measures the chain, not the ray
+/// tracer. Gaze and truth follow the same period, so they stay those of the
+/// frame served.
+pub struct Prerendered {
+    scenario: Scenario,
+    /// Each frame of the period as cast (at `render_scale`) and its truth.
+    frames: Vec<(Vec<u8>, FrameTruth)>,
+}
+
+impl Prerendered {
+    /// Casts the `passes` passes of the gaze script at `fps`, on every core.
+    pub fn new(mut scenario: Scenario, passes: u32, fps: f64) -> Result<Self, String> {
+        let n = scenario.replay_every(passes, fps)?;
+        if n > MAX_PRERENDERED_FRAMES {
+            return Err(format!("{}: {n} frames to pre-render, more than {MAX_PRERENDERED_FRAMES} (≈ 0.7 MB each): fewer passes", scenario.spec.name));
+        }
+        let threads = std::thread::available_parallelism().map_or(1, |n| n.get()) as u64;
+        let s = &scenario;
+        let mut frames: Vec<(u64, Vec<u8>, FrameTruth)> = std::thread::scope(|scope| {
+            let workers: Vec<_> = (0..threads)
+                .map(|w| {
+                    scope.spawn(move || {
+                        (w..n).step_by(threads as usize).map(|i| s.cast_user(i, i as f64 / fps, true).map(|(bgr, truth)| (i, bgr, truth.expect("asked for")))).collect::<Result<Vec<_>, String>>()
+                    })
+                })
+                .collect();
+            workers.into_iter().map(|w| w.join().map_err(|_| "a pre-render thread panicked".to_string())?).collect::<Result<Vec<_>, String>>().map(|v| v.into_iter().flatten().collect())
+        })?;
+        frames.sort_by_key(|f| f.0);
+        Ok(Self { scenario, frames: frames.into_iter().map(|(_, bgr, truth)| (bgr, truth)).collect() })
+    }
+
+    /// Frames in one period.
+    pub fn len(&self) -> usize {
+        self.frames.len()
+    }
+
+    pub fn is_empty(&self) -> bool {
+        self.frames.is_empty()
+    }
+
+    fn at(&self, index: u64) -> &(Vec<u8>, FrameTruth) {
+        &self.frames[(index % self.frames.len() as u64) as usize]
+    }
+}
+
+impl crate::capture::WorldFeed for Prerendered {
+    fn frame(&mut self, index: u64, _t: f64) -> Result<(u32, u32, Vec<u8>), String> {
+        let bgr = self.scenario.full_resolution(self.at(index).0.clone())?;
+        Ok((self.scenario.head.width, self.scenario.head.height, bgr))
+    }
+    fn frame_with_truth(&mut self, index: u64, t: f64) -> Result<(u32, u32, Vec<u8>, Option<FrameTruth>), String> {
+        let (w, h, bgr) = self.frame(index, t)?;
+        let truth = FrameTruth { frame_index: index, t, ..self.at(index).1.clone() };
+        Ok((w, h, bgr, Some(truth)))
+    }
+    fn gaze(&mut self, t: f64, sample: u64) -> Option<([f64; 2], f64)> {
+        self.scenario.gaze(t, sample).map(|(p, c, _)| (p, c))
+    }
+    fn camera(&self) -> crate::capture::WorldCamera {
+        crate::capture::WorldCamera::from_intrinsics(&self.scenario.head)
     }
 }
 

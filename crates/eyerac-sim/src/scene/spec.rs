@@ -303,6 +303,13 @@ pub struct GazeSpec {
     pub looped: bool,
 }
 
+impl GazeSpec {
+    /// One pass through the looks, seconds.
+    pub fn period_s(&self) -> f64 {
+        self.looks.iter().map(|l| l.hold_s).sum()
+    }
+}
+
 /// A set-up case: both views, the gaze behaviour and the catalog in force.
 #[derive(Debug, Clone, Deserialize, Serialize, PartialEq)]
 #[serde(deny_unknown_fields)]

@@ -508,3 +508,65 @@ fn a_natural_viewing_script_keeps_its_mix_and_its_intended_acts_at_known_times()
     assert!(on_card > 0 && natural.iter().any(|l| l.target.starts_with("object:")) && natural.iter().any(|l| l.target.starts_with("point:")));
     assert!(natural_viewing(1, &Table { carded: vec![], ..table.clone() }, 60.0, 34.0, &act).is_err());
 }
+
+#[test]
+fn a_replayed_scene_repeats_head_gaze_and_truth_every_period_and_refuses_a_period_off_the_frames() {
+    let mut s = su("su1");
+    let period = s.spec.gaze.period_s();
+    // 8.8 s at 10 fps is 88 frames; at 7 fps it is 61.6: no whole frame count.
+    assert!(s.replay_every(1, 7.0).unwrap_err().contains("not a whole number of frames"));
+    assert!(s.loop_s.is_none(), "a refused period changes nothing");
+    let live = s.gaze(1.0 + period, 5).unwrap();
+    assert_eq!(s.replay_every(1, 10.0).unwrap(), 88);
+    for t in [1.0, 3.3, 6.1] {
+        assert!(same_gaze(s.gaze(t + period, 5), s.gaze(t, 5)), "gaze at {t} s and a period later");
+        let (a, b) = (s.head_pose(t + 2.0 * period), s.head_pose(t));
+        assert!((a.translation.vector - b.translation.vector).norm() < 1e-9 && a.rotation.angle_to(&b.rotation) < 1e-9, "head at {t} s and two periods later");
+    }
+    // Without the loop the second pass differs (each visit its own accuracy
+    // offset, the sway runs on): the replay is what makes them equal.
+    assert!(!same_gaze(Some(live), s.gaze(1.0, 5)));
+}
+
+#[test]
+fn prerendered_frames_are_the_replayed_scene_as_rendered_and_loop_with_its_truth() {
+    use crate::capture::WorldFeed;
+    let mut s = su("su1");
+    s.render_scale = 0.1;
+    // 8.8 s at 5 fps: 44 frames, each 128x72 before scaling up.
+    let mut p = super::scenario::Prerendered::new(su_scaled("su1", 0.1), 1, 5.0).unwrap();
+    assert_eq!(p.len(), 44);
+    s.replay_every(1, 5.0).unwrap();
+    for i in [0u64, 17, 43] {
+        let t = i as f64 / 5.0;
+        let (w, h, bgr, truth) = p.frame_with_truth(i, t).unwrap();
+        let (bgr_later, truth_later) = {
+            let (_, _, b, tr) = p.frame_with_truth(i + 44, t + 8.8).unwrap();
+            (b, tr.unwrap())
+        };
+        let (rendered, rendered_truth) = s.render_user(i, t).unwrap();
+        assert_eq!((w, h), (1280, 720));
+        assert!(bgr == rendered && bgr_later == rendered, "frame {i}: as rendered, and again a period later");
+        let truth = truth.unwrap();
+        assert_eq!(truth.pictograms.iter().map(|p| p.bbox).collect::<Vec<_>>(), rendered_truth.pictograms.iter().map(|p| p.bbox).collect::<Vec<_>>());
+        assert_eq!(truth_later.pictograms.iter().map(|p| p.bbox).collect::<Vec<_>>(), rendered_truth.pictograms.iter().map(|p| p.bbox).collect::<Vec<_>>());
+        assert_eq!((truth_later.frame_index, truth_later.t), (i + 44, t + 8.8), "the truth names the frame served");
+        let (served, meant) = (p.gaze(t + 8.8, 3).unwrap(), s.gaze(t, 3).unwrap());
+        assert!((served.0[0] - meant.0[0]).abs() < 1e-9 && (served.0[1] - meant.0[1]).abs() < 1e-9 && served.1 == meant.1);
+    }
+    assert!(super::scenario::Prerendered::new(su_scaled("su1", 0.1), 1, 7.0).is_err());
+}
+
+/// Two gaze samples alike to within float rounding (the looped time is taken modulo the period).
+fn same_gaze(a: Option<([f64; 2], f64, String)>, b: Option<([f64; 2], f64, String)>) -> bool {
+    match (a, b) {
+        (Some(a), Some(b)) => (a.0[0] - b.0[0]).abs() < 1e-9 && (a.0[1] - b.0[1]).abs() < 1e-9 && a.1 == b.1 && a.2 == b.2,
+        (a, b) => a.is_none() && b.is_none(),
+    }
+}
+
+fn su_scaled(name: &str, k: f64) -> Scenario {
+    let mut s = su(name);
+    s.render_scale = k;
+    s
+}

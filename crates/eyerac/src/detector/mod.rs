@@ -24,11 +24,15 @@ pub struct DetectorConfig {
     pub max_detections: usize,
     /// ONNX Runtime intra-op threads (0: its default).
     pub threads: usize,
+    /// Let those threads spin-wait for work between runs (ONNX Runtime's
+    /// default). Off here: on two cores a spinning detector takes the
+    /// cycles every other node of the chain needs.
+    pub spinning: bool,
 }
 
 impl Default for DetectorConfig {
     fn default() -> Self {
-        Self { model: PathBuf::new(), confidence: 0.5, class_confidence: Vec::new(), iou: 0.45, max_detections: 100, threads: 2 }
+        Self { model: PathBuf::new(), confidence: 0.5, class_confidence: Vec::new(), iou: 0.45, max_detections: 100, threads: 2, spinning: false }
     }
 }
 
@@ -93,6 +97,51 @@ pub fn crop_image(image: &Image, roi: [u32; 4]) -> Result<Image, String> {
         data.extend_from_slice(&image.data[start..start + w as usize * bpp]);
     }
     Ok(Image { width: w, height: h, encoding: image.encoding.clone(), data: arrow_buffer::Buffer::from_vec(data), frame: image.frame.clone() })
+}
+
+/// Which frames a detector runs on when it runs on demand: every frame for
+/// `hold_s` after each trigger (a dwell under way: the decision will want
+/// the newest boxes), else one frame every `idle_period_s` (so whoever
+/// watches the detector still hears it). Host clock, seconds.
+#[derive(Debug, Clone, PartialEq)]
+pub struct OnDemand {
+    pub hold_s: f64,
+    pub idle_period_s: f64,
+    /// Every frame until then.
+    until: f64,
+    /// When a frame was last run on.
+    last_run: Option<f64>,
+}
+
+impl OnDemand {
+    /// Refuses a hold or an idle period that is not a positive finite time.
+    pub fn new(hold_s: f64, idle_period_s: f64) -> Result<Self, String> {
+        for (name, v) in [("hold", hold_s), ("idle period", idle_period_s)] {
+            if !(v > 0.0 && v.is_finite()) {
+                return Err(format!("on-demand detection: {name} {v} s is not a positive time"));
+            }
+        }
+        Ok(Self { hold_s, idle_period_s, until: f64::NEG_INFINITY, last_run: None })
+    }
+
+    /// A trigger at `now` (a non-finite time is ignored: false).
+    pub fn trigger(&mut self, now: f64) -> bool {
+        if !now.is_finite() {
+            return false;
+        }
+        self.until = self.until.max(now + self.hold_s);
+        true
+    }
+
+    /// Whether the frame arriving at `now` is run on (and if so, counted as run).
+    pub fn wants(&mut self, now: f64) -> bool {
+        // A clock that went back runs too: the detector is never silent for good.
+        let run = now <= self.until || self.last_run.is_none_or(|t| !(0.0..self.idle_period_s).contains(&(now - t)));
+        if run {
+            self.last_run = Some(now);
+        }
+        run
+    }
 }
 
 /// Where the pictogram detector looks: the region of interest around the
@@ -328,6 +377,7 @@ impl Detector {
         if cfg.threads > 0 {
             b = b.with_intra_threads(cfg.threads).map_err(ort_err)?;
         }
+        b = b.with_intra_op_spinning(cfg.spinning).map_err(ort_err)?.with_inter_op_spinning(cfg.spinning).map_err(ort_err)?;
         let session = b.commit_from_file(&path).map_err(|e| ctx(e.to_string()))?;
         let (inputs, outputs) = (session.inputs(), session.outputs());
         if inputs.len() != 1 || outputs.len() != 1 {

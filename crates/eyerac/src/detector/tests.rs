@@ -183,3 +183,23 @@ fn a_class_can_have_its_own_threshold_and_an_unknown_class_is_refused() {
     }
     assert_eq!(parse_class_confidence(" stop=0.4 , drink=0.9 ").unwrap(), [("stop".to_string(), 0.4), ("drink".to_string(), 0.9)]);
 }
+
+#[test]
+fn on_demand_runs_every_frame_while_triggered_and_a_few_a_second_otherwise() {
+    use super::OnDemand;
+    assert!(OnDemand::new(0.0, 0.25).is_err() && OnDemand::new(1.5, f64::NAN).is_err());
+    let mut d = OnDemand::new(1.5, 0.25).unwrap();
+    // 30 fps with no trigger: the first frame, then one every 0.25 s.
+    let frames = |d: &mut OnDemand, from: f64, to: f64| (0..).map(|i| from + i as f64 / 30.0).take_while(|t| *t < to).filter(|t| d.wants(*t)).count();
+    assert_eq!(frames(&mut d, 0.0, 1.0), 4);
+    // A dwell: every frame for the hold, then back to the idle rate.
+    assert!(d.trigger(1.0));
+    assert_eq!(frames(&mut d, 1.0, 2.5), 45);
+    assert!(frames(&mut d, 2.5, 3.5) <= 5);
+    // A second trigger within the hold extends it; a NaN one is ignored.
+    assert!(d.trigger(4.0) && d.trigger(5.0) && !d.trigger(f64::NAN));
+    assert_eq!(frames(&mut d, 4.0, 6.5), 75);
+    // A clock that jumps back still runs frames (never silent for good).
+    let mut d = OnDemand::new(1.5, 0.25).unwrap();
+    assert!(d.wants(10.0) && d.wants(5.0) && !d.wants(5.1));
+}

@@ -17,7 +17,9 @@ use crate::schema::{BoundingBox, Detections, FrameRef, Image, MatchResult, Objec
 
 pub struct MatcherService {
     pub cfg: MatcherConfig,
-    /// Robot frames kept for pairing.
+    /// Robot frames kept for pairing, at most (those past `max_frame_age_s`
+    /// go first): at 30 fps the detections of a frame come several frames
+    /// after its image, more on a loaded host.
     capacity: usize,
     /// A robot frame older than this (host clock) is not used.
     pub max_frame_age_s: f64,
@@ -88,7 +90,7 @@ struct Pending {
 
 impl MatcherService {
     pub fn new(cfg: MatcherConfig) -> Self {
-        Self { cfg, capacity: 8, max_frame_age_s: 1.0, max_wait_s: 1.0, confirmation: Confirmation::SINGLE, frames: VecDeque::new(), waiting: Vec::new(), ahead: Ahead::default() }
+        Self { cfg, capacity: 64, max_frame_age_s: 1.0, max_wait_s: 1.0, confirmation: Confirmation::SINGLE, frames: VecDeque::new(), waiting: Vec::new(), ahead: Ahead::default() }
     }
 
     /// The service from `MATCH_*` settings (a dataflow's `env:`; the
@@ -128,6 +130,9 @@ impl MatcherService {
         match self.frames.iter().position(|e| e.0.camera_id == f.camera_id && e.0.frame_index == f.frame_index) {
             Some(i) => &mut self.frames[i],
             None => {
+                // A frame past the age limit is never used: it goes first.
+                let (newest, max_age) = (f.host_timestamp, self.max_frame_age_s);
+                self.frames.retain(|e| newest - e.0.host_timestamp <= max_age);
                 if self.frames.len() >= self.capacity {
                     self.frames.pop_front();
                 }

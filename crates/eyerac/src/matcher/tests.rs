@@ -265,6 +265,29 @@ fn the_service_pairs_image_and_detections_of_one_frame_and_matches_both_objects(
     assert!(late.iter().all(|r| r.object.as_ref().unwrap_err().contains("no fresh robot frame")));
 }
 
+#[test]
+fn detections_that_come_a_dozen_frames_after_their_image_still_find_it() {
+    use crate::schema::Selection;
+    use service::MatcherService;
+    let cfg = MatcherConfig { surround_max_distance: 0.0, ..MatcherConfig::default() };
+    let mut svc = MatcherService::new(cfg);
+    let (t0, period) = (100.0, 1.0 / 30.0);
+    let cutout = image_of("box.png", 0, t0);
+    let sel = Selection { selection_id: 8, task: "fill-cup".into(), allowed_classes: vec!["box".into()], pictogram: bbox("fill-cup", 0.0, 0.0, 4.0, 4.0), cutout, ..Selection::default() };
+    // 30 fps images; the detector, behind on a loaded host, answers frame 3
+    // when frame 15 is in: 400 ms later, still fresh.
+    for i in 0..16u64 {
+        assert!(svc.on_robot_image(image_of("box_in_scene.png", i, t0 + i as f64 * period), t0 + i as f64 * period).is_empty());
+    }
+    let now = t0 + 15.0 * period;
+    assert!(svc.on_selection(sel, now).is_empty());
+    let mut dets = scene_boxes(["box"; 4]);
+    dets.frame = crate::schema::FrameRef { camera_id: "robot".into(), frame_index: 3, timestamp: t0 + 3.0 * period, host_timestamp: t0 + 3.0 * period };
+    let out = svc.on_robot_detections(dets, now + 0.01);
+    assert_eq!(out.len(), 1, "{out:?}");
+    assert_eq!((out[0].robot_frame.frame_index, out[0].object.as_ref().map(|o| o.0.x)), (3, Ok(95.0)));
+}
+
 fn vote(x: f32, class: u32) -> Vec<MatchResult> {
     vec![MatchResult { object: Ok((bbox("cup", x, 10.0, 40.0, 40.0), class)), ..MatchResult::default() }]
 }
