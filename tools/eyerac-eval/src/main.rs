@@ -1122,7 +1122,18 @@ fn main() -> eyre::Result<()> {
 mod tests {
     use std::time::{Duration, Instant};
 
-    use super::{Watched, procs, start_of, watch_case};
+    use super::{Watched, prerender_passes_of, procs, start_of, watch_case};
+
+    #[test]
+    fn the_capture_simulators_prerender_setting_is_read_and_a_bad_one_named() {
+        let with = |v: &str| serde_yaml::from_str::<serde_yaml::Value>(&format!("nodes:\n  - id: pupil-capture-sim\n    env: {{ SIM_PRERENDER_PASSES: {v} }}\n  - id: matcher\n")).unwrap();
+        assert_eq!(prerender_passes_of(&with("\"2\"")).unwrap(), Some(2));
+        assert_eq!(prerender_passes_of(&with("3")).unwrap(), Some(3));
+        assert_eq!(prerender_passes_of(&with("\"0\"")).unwrap(), None, "0 casts live");
+        assert!(prerender_passes_of(&with("two")).unwrap_err().to_string().contains("SIM_PRERENDER_PASSES"));
+        let none: serde_yaml::Value = serde_yaml::from_str("nodes:\n  - id: pupil-capture-sim\n").unwrap();
+        assert_eq!(prerender_passes_of(&none).unwrap(), None);
+    }
 
     #[test]
     fn a_run_that_makes_no_selection_is_stopped_as_stalled() {
