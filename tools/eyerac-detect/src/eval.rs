@@ -114,14 +114,10 @@ pub fn rendered_samples(s: &EvalSetup, det: &mut Detector, range: &str, instance
     Ok((samples, frames))
 }
 
-/// The printed pictograms warped onto real photographs: `count` crops, each
-/// one card of a random task seen at up to 60° and 35–110 px wide, under a
-/// random exposure, blur and noise, inside a region of interest around
-/// simulated gaze. Photographs from the report pool: no scene shows them.
-pub fn real_photo_samples(s: &EvalSetup, det: &mut Detector, count: u64, times_ms: &mut Vec<f64>) -> eyre::Result<Vec<Sample>> {
+/// Each catalog task's printed card (its class id and BGR image).
+fn card_mats(s: &EvalSetup) -> eyre::Result<Vec<(u32, Mat)>> {
     use eyerac_sim::scene::pictogram::texture;
-    let cards: Vec<(u32, Mat)> = s
-        .catalog
+    s.catalog
         .tasks
         .iter()
         .enumerate()
@@ -131,10 +127,13 @@ pub fn real_photo_samples(s: &EvalSetup, det: &mut Detector, count: u64, times_m
             let m = Mat::new_rows_cols_with_data(tex.height as i32, (tex.width * 3) as i32, &bgr)?.reshape(3, tex.height as i32)?.try_clone()?;
             Ok((i as u32, m))
         })
-        .collect::<eyre::Result<_>>()?;
+        .collect()
+}
+
+/// The report range's photographs (surfaces no training scene shows), at 1280×720.
+fn report_photos(s: &EvalSetup) -> eyre::Result<Vec<Mat>> {
     let report = s.registry.range("detector-test")?;
-    let photos: Vec<Mat> = s
-        .registry
+    s.registry
         .photos_for(&report)
         .iter()
         .map(|p| {
@@ -146,7 +145,60 @@ pub fn real_photo_samples(s: &EvalSetup, det: &mut Detector, count: u64, times_m
             opencv::imgproc::resize(&m, &mut big, Size::new(1280, 720), 0.0, 0.0, opencv::imgproc::INTER_LINEAR)?;
             Ok(big)
         })
-        .collect::<eyre::Result<_>>()?;
+        .collect()
+}
+
+/// Pictogram detection time against the cards in view: for each count,
+/// `repeats` squares of `s.roi_px` cut from report photographs, each with
+/// that many catalog cards of `CROWD_CARD_PX` pasted on a grid. Per count:
+/// (count, p50 ms, p95 ms, share of the cards found at IoU ≥ 0.5 with their class).
+pub fn crowd(s: &EvalSetup, det: &mut Detector, counts: &[usize], repeats: usize) -> eyre::Result<Vec<(usize, f64, f64, f64)>> {
+    const CROWD_CARD_PX: i32 = 44;
+    let (cards, photos) = (card_mats(s)?, report_photos(s)?);
+    let side = s.roi_px as i32;
+    let mut rng = ChaCha8Rng::seed_from_u64(0xC20D);
+    let mut out = Vec::new();
+    for &n in counts {
+        let cols = (n as f64).sqrt().ceil().max(1.0) as i32;
+        let cell = side / cols;
+        if cell < CROWD_CARD_PX {
+            return Err(eyre!("{n} cards of {CROWD_CARD_PX} px do not fit a {side} px square"));
+        }
+        let (mut ms, mut found, mut placed) = (Vec::new(), 0u64, 0u64);
+        for _ in 0..repeats {
+            let photo = &photos[rng.random_range(0..photos.len())];
+            let (x0, y0) = (rng.random_range(0..1280 - side), rng.random_range(0..720 - side));
+            let mut square = Mat::roi(photo, opencv::core::Rect::new(x0, y0, side, side))?.try_clone()?;
+            let mut truth = Vec::new();
+            for k in 0..n as i32 {
+                let (class, card) = &cards[rng.random_range(0..cards.len())];
+                let (cx, cy) = ((k % cols) * cell + (cell - CROWD_CARD_PX) / 2, (k / cols) * cell + (cell - CROWD_CARD_PX) / 2);
+                let mut small = Mat::default();
+                opencv::imgproc::resize(card, &mut small, Size::new(CROWD_CARD_PX, CROWD_CARD_PX), 0.0, 0.0, opencv::imgproc::INTER_AREA)?;
+                small.copy_to(&mut Mat::roi_mut(&mut square, opencv::core::Rect::new(cx, cy, CROWD_CARD_PX, CROWD_CARD_PX))?)?;
+                truth.push((*class, [cx as f64, cy as f64, CROWD_CARD_PX as f64, CROWD_CARD_PX as f64]));
+            }
+            let img = bgr_image(side as u32, side as u32, square.data_bytes()?.to_vec());
+            let t0 = std::time::Instant::now();
+            let dets = det.detect(&img).map_err(|e| eyre!(e))?;
+            ms.push(t0.elapsed().as_secs_f64() * 1e3);
+            placed += truth.len() as u64;
+            found += truth.iter().filter(|(c, b)| dets.iter().any(|(d, dc)| dc == c && eyerac_evaluation::detector::iou([d.x as f64, d.y as f64, d.width as f64, d.height as f64], *b) >= 0.5)).count()
+                as u64;
+        }
+        ms.sort_by(f64::total_cmp);
+        out.push((n, ms[ms.len() / 2], ms[((ms.len() - 1) as f64 * 0.95) as usize], found as f64 / placed.max(1) as f64));
+    }
+    Ok(out)
+}
+
+/// The printed pictograms warped onto real photographs: `count` crops, each
+/// one card of a random task seen at up to 60° and 35–110 px wide, under a
+/// random exposure, blur and noise, inside a region of interest around
+/// simulated gaze. Photographs from the report pool: no scene shows them.
+pub fn real_photo_samples(s: &EvalSetup, det: &mut Detector, count: u64, times_ms: &mut Vec<f64>) -> eyre::Result<Vec<Sample>> {
+    let (cards, photos) = (card_mats(s)?, report_photos(s)?);
+    let report = s.registry.range("detector-test")?;
     let mut rng = ChaCha8Rng::seed_from_u64(report.first ^ 0x0EA1_F070);
     let mut out = Vec::new();
     for _ in 0..count {

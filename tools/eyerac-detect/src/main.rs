@@ -44,6 +44,25 @@ enum Cmd {
         #[arg(long, default_value_t = 50)]
         frames: usize,
     },
+    /// Pictogram detection time against the cards in view: squares of
+    /// `--roi` px from report photographs with each count of catalog cards
+    /// pasted on a grid; p50 / p95 per count and the share found.
+    Crowd {
+        #[arg(long, default_value = "models/pictograms.onnx")]
+        model: PathBuf,
+        #[arg(long, value_delimiter = ',', default_value = "1,4,8")]
+        counts: Vec<usize>,
+        #[arg(long, default_value_t = 60)]
+        repeats: usize,
+        #[arg(long, default_value_t = 192)]
+        roi: u32,
+        #[arg(long, default_value = "config/seeds.yml")]
+        registry: PathBuf,
+        #[arg(long, default_value = "config/tasks.yml")]
+        catalog: PathBuf,
+        #[arg(long, default_value = "scenes/objects.yml")]
+        objects: PathBuf,
+    },
     Eval {
         #[arg(long, value_enum)]
         kind: Kind,
@@ -126,6 +145,27 @@ fn main() -> eyre::Result<()> {
                 ms[((ms.len() - 1) as f64 * 0.95) as usize],
                 ms.len()
             );
+        }
+        Cmd::Crowd { model, counts, repeats, roi, registry, catalog, objects } => {
+            let cat = Catalog::load(&catalog).map_err(|e| eyre!(e))?;
+            let mut det = Detector::load(cfg(model.clone())).map_err(|e| eyre!(e))?;
+            eyerac::detector::check_names(&model, &det.names, &cat.pictogram_classes()).map_err(|e| eyre!(e))?;
+            let setup = eval::EvalSetup {
+                kind: DatasetKind::Pictograms,
+                roi_px: roi,
+                templates: Vec::new(),
+                lib: ObjectLibrary::load(&objects).map_err(|e| eyre!(e))?,
+                icons: eyerac_sim::scene::scenario::repo_root_of(&catalog).join("assets/icons"),
+                catalog: cat,
+                registry: eyerac_sim::seeds::SeedRegistry::load(&registry)?,
+                bias_deg: eyerac_sim::capture::default_bias(),
+                jitter_deg: eyerac_sim::capture::default_jitter(),
+            };
+            println!("{} on {roi} px squares of report photographs, cards of 44 px, confidence {}, {} threads, {repeats} squares a count", model.display(), cli.confidence, cli.threads);
+            println!("{:>6} {:>9} {:>9} {:>8}", "cards", "p50 ms", "p95 ms", "found");
+            for (n, p50, p95, found) in eval::crowd(&setup, &mut det, &counts, repeats)? {
+                println!("{n:>6} {p50:>9.1} {p95:>9.1} {:>7.0} %", 100.0 * found);
+            }
         }
         Cmd::Eval { kind, model, instances, max_frames, real_photos, roi, card, registry, templates, objects, catalog } => {
             let kind = match kind {

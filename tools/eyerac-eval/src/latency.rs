@@ -89,6 +89,10 @@ pub struct Summary {
     /// Every node's counted drops and skipped frames (its `EYERAC_SUMMARY`
     /// line's `dropped` and `events`), summed over the cases, by dora node id.
     pub counted: BTreeMap<String, BTreeMap<String, u64>>,
+    /// Each node input's queue as its node took from it (the nodes that
+    /// can see it: `EYERAC_QUEUES` lines), summed over the cases: events
+    /// taken, taken with others waiting behind, dropped by dora on overflow.
+    pub queues: BTreeMap<String, BTreeMap<String, eyerac::telemetry::QueueStats>>,
     pub cases: Vec<CaseLatency>,
     pub paper_selection_to_message_ms: f64,
     pub command: String,
@@ -152,10 +156,32 @@ pub fn counted_in_log(log: &str) -> BTreeMap<String, BTreeMap<String, u64>> {
     out
 }
 
+/// Each node input's queue totals over the `EYERAC_QUEUES` lines of a log
+/// (one line a period), by the node's own name.
+pub fn queues_in_log(log: &str) -> BTreeMap<String, BTreeMap<String, eyerac::telemetry::QueueStats>> {
+    let mut out: BTreeMap<String, BTreeMap<String, eyerac::telemetry::QueueStats>> = BTreeMap::new();
+    for v in log.lines().filter_map(eyerac::telemetry::parse_queues) {
+        let Some(node) = v["node"].as_str() else { continue };
+        for (input, q) in v["inputs"].as_object().into_iter().flatten() {
+            let e = out.entry(node.to_string()).or_default().entry(input.clone()).or_default();
+            let n = |k: &str| q[k].as_u64().unwrap_or(0);
+            (e.taken, e.behind, e.dropped) = (e.taken + n("taken"), e.behind + n("behind"), e.dropped + n("dropped"));
+        }
+    }
+    out
+}
+
 /// The figures of the cases run (`logs`: each case's `dora run` log).
 pub fn summarize(runs: &[RunCase], logs: &[String], fps: f64, command: String, commit: String) -> Summary {
     let mut counted: BTreeMap<String, BTreeMap<String, u64>> = BTreeMap::new();
+    let mut queues: BTreeMap<String, BTreeMap<String, eyerac::telemetry::QueueStats>> = BTreeMap::new();
     for log in logs {
+        for (node, inputs) in queues_in_log(log) {
+            for (input, q) in inputs {
+                let e = queues.entry(node.clone()).or_default().entry(input).or_default();
+                (e.taken, e.behind, e.dropped) = (e.taken + q.taken, e.behind + q.behind, e.dropped + q.dropped);
+            }
+        }
         for (node, m) in counted_in_log(log) {
             let e = counted.entry(node).or_default();
             for (reason, n) in m {
@@ -188,6 +214,7 @@ pub fn summarize(runs: &[RunCase], logs: &[String], fps: f64, command: String, c
         dropped_needed_frames: ages.iter().filter(|a| **a > stale_ms).count(),
         nodes,
         counted,
+        queues,
         cases: runs
             .iter()
             .map(|r| CaseLatency {
@@ -243,7 +270,59 @@ pub fn markdown(s: &Summary) -> String {
         let counted = s.counted.get(&n.node).map_or(String::new(), |m| m.iter().map(|(k, v)| format!("{k} {v}")).collect::<Vec<_>>().join(", "));
         md += &format!("| {} | {} | {:.2} | {:.0} | {counted} |\n", n.node, if n.in_chain { "yes" } else { "no" }, n.cores, n.peak_rss_mb);
     }
+    md += "\nInputs whose node took a tenth or more of their events with others waiting, or that dora dropped on overflow (the nodes that see their queues; the operators do not):\n\n";
+    md += "| node | input | taken | taken behind others | dropped by dora |\n|---|---|---|---|---|\n";
+    for (node, inputs) in &s.queues {
+        for (input, q) in inputs.iter().filter(|(_, q)| q.dropped > 0 || q.behind * 10 >= q.taken.max(1)) {
+            md += &format!("| {node} | {input} | {} | {} | {} |\n", q.taken, q.behind, q.dropped);
+        }
+    }
     md
+}
+
+/// The saved case of `scenario` in `out` again, as `run_case` left it: its
+/// records rescored against the scene as it was replayed.
+fn saved_case(root: &Path, scenario: &Path, out: &Path) -> eyre::Result<RunCase> {
+    use eyerac_sim::scene::scenario::{Scenario, repo_root_of};
+    let mut s = Scenario::load(scenario, &repo_root_of(scenario)).map_err(|e| eyre::eyre!(e))?;
+    let slug = crate::case_slug(&s.spec.name);
+    let path = out.join(format!("{slug}.json"));
+    let saved: crate::SavedCase = serde_json::from_str(&std::fs::read_to_string(&path).wrap_err_with(|| format!("{}", path.display()))?)?;
+    let embedded: serde_yaml::Value = serde_yaml::from_str(&std::fs::read_to_string(root.join("dataflow.embedded.yml"))?)?;
+    s.render_scale = crate::render_scale_of(&embedded).unwrap_or(1.0);
+    if let Some(p) = saved.replay_passes {
+        s.replay_every(p, saved.fps).map_err(|e| eyre::eyre!(e))?;
+    }
+    let records = eyerac_evaluation::first_selections(&crate::read_records(&out.join(format!("{slug}.records.jsonl")))?, saved.asked);
+    let outcomes = crate::score_case(&s, &records, saved.fps)?;
+    Ok(RunCase { outcomes, records, saved })
+}
+
+/// Writes the summary, report and plot of `runs` into `out`.
+fn write(plan: &Plan, runs: &[RunCase], logs: &[String], command: String, commit: String) -> eyre::Result<Summary> {
+    let fps = runs.first().map_or(plan.fps, |r| r.saved.fps);
+    let summary = summarize(runs, logs, fps, command, commit);
+    std::fs::write(plan.out.join("summary.json"), serde_json::to_string_pretty(&summary)?)?;
+    std::fs::write(plan.out.join("report.md"), markdown(&summary))?;
+    let series: Vec<(String, Vec<f64>)> = runs.iter().map(|r| (r.saved.summary["case"].as_str().unwrap_or_default().to_string(), r.outcomes.iter().filter_map(|o| o.total_ms).collect())).collect();
+    plot::latency_histogram(&plan.out.join("latency.png"), &series)?;
+    println!("{}", markdown(&summary));
+    Ok(summary)
+}
+
+/// The summary again from the cases saved in `plan.out` (after a change to
+/// what it reports): nothing is run; the command that ran them is kept.
+pub fn from_saved(plan: &Plan) -> eyre::Result<Summary> {
+    let (mut runs, mut logs) = (Vec::new(), Vec::new());
+    for sc in &plan.scenarios {
+        let run = saved_case(plan.root, &sc.canonicalize().wrap_err_with(|| format!("{}", sc.display()))?, plan.out)?;
+        let slug = crate::case_slug(run.saved.summary["case"].as_str().unwrap_or_default());
+        logs.push(std::fs::read_to_string(plan.out.join(format!("{slug}.log"))).unwrap_or_default());
+        runs.push(run);
+    }
+    // The figures are those of the run: its command and commit, not this one's.
+    let (command, commit) = runs.first().map(|r| (r.saved.command.clone(), r.saved.commit.clone())).unwrap_or_default();
+    write(plan, &runs, &logs, command, commit)
 }
 
 pub fn run(plan: &Plan) -> eyre::Result<Summary> {
@@ -258,13 +337,7 @@ pub fn run(plan: &Plan) -> eyre::Result<Summary> {
         logs.push(std::fs::read_to_string(plan.out.join(format!("{slug}.log"))).unwrap_or_default());
         runs.push(run);
     }
-    let summary = summarize(&runs, &logs, plan.fps, std::env::args().collect::<Vec<_>>().join(" "), commit_of(plan.root));
-    std::fs::write(plan.out.join("summary.json"), serde_json::to_string_pretty(&summary)?)?;
-    std::fs::write(plan.out.join("report.md"), markdown(&summary))?;
-    let series: Vec<(String, Vec<f64>)> = runs.iter().map(|r| (r.saved.summary["case"].as_str().unwrap_or_default().to_string(), r.outcomes.iter().filter_map(|o| o.total_ms).collect())).collect();
-    plot::latency_histogram(&plan.out.join("latency.png"), &series)?;
-    println!("{}", markdown(&summary));
-    Ok(summary)
+    write(plan, &runs, &logs, std::env::args().collect::<Vec<_>>().join(" "), commit_of(plan.root))
 }
 
 #[cfg(test)]
@@ -297,6 +370,14 @@ mod tests {
         assert_eq!(c.len(), 1, "{c:?}");
         assert_eq!(c["yolo-objects"]["frame-not-needed"], 142);
         assert_eq!(c["yolo-objects"]["rejected-image"], 2);
+    }
+
+    #[test]
+    fn queue_periods_add_up_per_node_and_input() {
+        let log = "09:13:46 stdout localizer: EYERAC_QUEUES {\"node\":\"localizer\",\"at\":1.0,\"inputs\":{\"depth\":{\"taken\":133,\"behind\":43,\"dropped\":0}}}\n\
+                   09:13:51 stdout localizer: EYERAC_QUEUES {\"node\":\"localizer\",\"at\":6.0,\"inputs\":{\"depth\":{\"taken\":150,\"behind\":7,\"dropped\":2}}}\n";
+        let q = queues_in_log(log);
+        assert_eq!(q["localizer"]["depth"], eyerac::telemetry::QueueStats { taken: 283, behind: 50, dropped: 2 });
     }
 
     #[test]

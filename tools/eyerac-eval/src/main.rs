@@ -151,6 +151,10 @@ enum Cmd {
         envs: Vec<String>,
         #[arg(long, default_value = "reports/latency")]
         out: PathBuf,
+        /// Run nothing: the summary, report and plot again from the cases
+        /// saved in OUT (after a change to what they report).
+        #[arg(long)]
+        from_saved: bool,
     },
     /// Mutated messages through a running dataflow to every typed input of
     /// the gaze cursor, matcher, localizer and both arms: no node may fail
@@ -1100,11 +1104,11 @@ fn main() -> eyre::Result<()> {
             let nodes = if nodes.is_empty() { faults::NODES.iter().map(|n| n.to_string()).collect() } else { nodes };
             faults::run(&root, &scenario.canonicalize()?, &nodes, robot_task_s, &out.canonicalize()?)
         }
-        Cmd::Latency { scenarios, selections, fps, passes, robot_frames, detectors, robot_task_s, envs, out } => {
+        Cmd::Latency { scenarios, selections, fps, passes, robot_frames, detectors, robot_task_s, envs, out, from_saved } => {
             let out = prepare(&out)?;
             let scenarios = if scenarios.is_empty() { ["su1", "su2", "same-pictogram"].iter().map(|n| root.join(format!("scenarios/{n}.yml"))).collect() } else { scenarios };
-            latency::run(&latency::Plan { root: &root, scenarios, selections, fps, passes, robot_frames, detectors, robot_task_s, extra: parse_envs(&envs)?, out: &out })?;
-            Ok(())
+            let plan = latency::Plan { root: &root, scenarios, selections, fps, passes, robot_frames, detectors, robot_task_s, extra: parse_envs(&envs)?, out: &out };
+            if from_saved { latency::from_saved(&plan) } else { latency::run(&plan) }.map(|_| ())
         }
         Cmd::Fuzz { messages, out } => {
             std::fs::create_dir_all(&out)?;
