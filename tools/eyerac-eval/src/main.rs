@@ -1141,7 +1141,19 @@ mod tests {
 
     #[test]
     fn a_run_that_makes_no_selection_is_stopped_as_stalled() {
-        let child = std::process::Command::new("sleep").arg("60").spawn().unwrap();
+        use std::os::unix::process::CommandExt;
+        let mut sleep = std::process::Command::new("sleep");
+        sleep.arg("60");
+        // A test run as a background job inherits SIGINT ignored (so does
+        // `sleep`); `dora run` sets its own handler, the stand-in must too.
+        // SAFETY: signal() is async-signal-safe; the closure touches nothing else.
+        unsafe {
+            sleep.pre_exec(|| {
+                libc::signal(libc::SIGINT, libc::SIG_DFL);
+                Ok(())
+            });
+        }
+        let child = sleep.spawn().unwrap();
         let pid = child.id();
         let sampler = procs::Sampler::new(pid, Vec::new());
         let record = std::env::temp_dir().join(format!("eyerac-stall-{}.jsonl", std::process::id()));
