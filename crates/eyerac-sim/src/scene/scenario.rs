@@ -267,7 +267,7 @@ impl Scenario {
 
     fn render_user_inner(&self, index: u64, t: f64, with_truth: bool) -> Result<(Vec<u8>, Option<FrameTruth>), String> {
         let (bgr, truth) = self.cast_user(index, t, with_truth)?;
-        Ok((self.full_resolution(bgr)?, truth))
+        Ok((self.full_resolution(std::borrow::Cow::Owned(bgr))?, truth))
     }
 
     /// Frame `index` at `t` as cast, at `render_scale` (not yet scaled up),
@@ -302,14 +302,15 @@ impl Scenario {
         Ok((bgr, Some(truth)))
     }
 
-    /// A frame cast at `render_scale`, scaled up to the head camera's resolution.
-    fn full_resolution(&self, bgr: Vec<u8>) -> Result<Vec<u8>, String> {
+    /// A frame cast at `render_scale`, scaled up to the head camera's
+    /// resolution (copied only where it is already at full resolution and borrowed).
+    fn full_resolution(&self, bgr: std::borrow::Cow<'_, [u8]>) -> Result<Vec<u8>, String> {
         let k = self.render_scale.clamp(0.1, 1.0);
         if k < 1.0 {
             let cast = Camera::new(self.head.clone(), Iso::identity()).scaled(k);
             upscale(&bgr, &cast.intrinsics, &self.head)
         } else {
-            Ok(bgr)
+            Ok(bgr.into_owned())
         }
     }
 
@@ -431,7 +432,7 @@ impl Prerendered {
 
 impl crate::capture::WorldFeed for Prerendered {
     fn frame(&mut self, index: u64, _t: f64) -> Result<(u32, u32, Vec<u8>), String> {
-        let bgr = self.scenario.full_resolution(self.at(index).0.clone())?;
+        let bgr = self.scenario.full_resolution(std::borrow::Cow::Borrowed(&self.at(index).0))?;
         Ok((self.scenario.head.width, self.scenario.head.height, bgr))
     }
     fn frame_with_truth(&mut self, index: u64, t: f64) -> Result<(u32, u32, Vec<u8>, Option<FrameTruth>), String> {
