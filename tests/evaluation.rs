@@ -79,6 +79,14 @@ fn eval_summary(args: &[&str], slug: &str) -> (serde_json::Value, String) {
     (summary, text)
 }
 
+/// The binaries `eyerac-eval run` starts the embedded chain with: each
+/// built (`binary` fails naming the one missing).
+fn embedded_chain_binaries() {
+    for bin in ["eyerac-eval", "eyerac-eval-recorder", "eyerac-pupil-capture-sim", "eyerac-robot-camera-sim", "eyerac-localizer"] {
+        binary(bin);
+    }
+}
+
 fn eval(args: &[&str], out: &std::path::Path) -> String {
     let o = Command::new(binary("eyerac-eval")).args(args).arg("--selections").arg(N.to_string()).arg("--out").arg(out).current_dir(repo_root()).output().unwrap();
     let text = format!("{}{}", String::from_utf8_lossy(&o.stdout), String::from_utf8_lossy(&o.stderr));
@@ -89,9 +97,7 @@ fn eval(args: &[&str], out: &std::path::Path) -> String {
 #[test]
 fn the_dataflow_and_the_library_in_process_take_the_same_decisions() {
     let _dataflow = one_dataflow_at_a_time();
-    for bin in ["eyerac-eval", "eyerac-eval-recorder", "eyerac-pupil-capture-sim", "eyerac-robot-camera-sim", "eyerac-localizer"] {
-        binary(bin);
-    }
+    embedded_chain_binaries();
     let out = std::env::temp_dir().join(format!("eyerac-eval-modes-{}", std::process::id()));
     let _ = std::fs::remove_dir_all(&out);
     for (scenario, slug) in [("scenarios/su1.yml", "su1"), ("scenarios/su3-2.yml", "su3-2")] {
@@ -279,9 +285,7 @@ fn arm_benchmark_smoke_reaches_what_is_in_reach_and_stops_on_the_stop_look() {
 #[test]
 fn trained_detectors_through_the_dataflow_select_and_send_nothing_wrong() {
     let _dataflow = one_dataflow_at_a_time();
-    for bin in ["eyerac-eval", "eyerac-eval-recorder", "eyerac-pupil-capture-sim", "eyerac-robot-camera-sim", "eyerac-localizer"] {
-        binary(bin);
-    }
+    embedded_chain_binaries();
     let out = std::env::temp_dir().join(format!("eyerac-trained-detectors-{}", std::process::id()));
     let text = eval(&["run", "scenarios/su1.yml", "--detectors", "trained"], &out);
     let case: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(out.join("su1.json")).unwrap()).unwrap();
@@ -300,9 +304,7 @@ fn trained_detectors_through_the_dataflow_select_and_send_nothing_wrong() {
 #[test]
 fn the_latency_benchmark_breaks_decision_to_goal_down_and_writes_its_summary() {
     let _dataflow = one_dataflow_at_a_time();
-    for bin in ["eyerac-eval", "eyerac-eval-recorder", "eyerac-pupil-capture-sim", "eyerac-robot-camera-sim", "eyerac-localizer"] {
-        binary(bin);
-    }
+    embedded_chain_binaries();
     let (summary, text) = eval_summary(&["latency", "scenarios/su1.yml", "--selections", "3", "--passes", "1"], "latency-smoke");
     assert!(text.contains("decision → goal") && text.contains("selection → match"), "the breakdown is printed:\n{text}");
     assert!(summary["decision_to_goal_ms"]["n"].as_u64().unwrap() >= 1, "a sent selection was timed: {summary}\n{text}");

@@ -26,7 +26,8 @@ pub struct QueueStats {
 }
 
 impl QueueStats {
-    fn add(&mut self, o: &QueueStats) {
+    /// Adds another period's (or run's) counts to these.
+    pub fn add(&mut self, o: &QueueStats) {
         self.taken += o.taken;
         self.behind += o.behind;
         self.dropped += o.dropped;

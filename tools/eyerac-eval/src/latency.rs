@@ -163,9 +163,8 @@ pub fn queues_in_log(log: &str) -> BTreeMap<String, BTreeMap<String, eyerac::tel
     for v in log.lines().filter_map(eyerac::telemetry::parse_queues) {
         let Some(node) = v["node"].as_str() else { continue };
         for (input, q) in v["inputs"].as_object().into_iter().flatten() {
-            let e = out.entry(node.to_string()).or_default().entry(input.clone()).or_default();
             let n = |k: &str| q[k].as_u64().unwrap_or(0);
-            (e.taken, e.behind, e.dropped) = (e.taken + n("taken"), e.behind + n("behind"), e.dropped + n("dropped"));
+            out.entry(node.to_string()).or_default().entry(input.clone()).or_default().add(&eyerac::telemetry::QueueStats { taken: n("taken"), behind: n("behind"), dropped: n("dropped") });
         }
     }
     out
@@ -178,8 +177,7 @@ pub fn summarize(runs: &[RunCase], logs: &[String], fps: f64, command: String, c
     for log in logs {
         for (node, inputs) in queues_in_log(log) {
             for (input, q) in inputs {
-                let e = queues.entry(node.clone()).or_default().entry(input).or_default();
-                (e.taken, e.behind, e.dropped) = (e.taken + q.taken, e.behind + q.behind, e.dropped + q.dropped);
+                queues.entry(node.clone()).or_default().entry(input).or_default().add(&q);
             }
         }
         for (node, m) in counted_in_log(log) {
