@@ -186,7 +186,12 @@ fn a_new_model_file_is_swapped_in_without_stopping_the_dataflow() {
     std::fs::create_dir_all(&dir).unwrap();
     let model = dir.join("objects.onnx");
     std::fs::copy(fixtures.join("yolo-known-output.onnx"), &model).unwrap();
+    // When the new file was put in place: the old model must be heard
+    // before it and the new one only after (not a fixed delay after the
+    // first: under load the first is heard late).
+    let swapped_at = std::cell::Cell::new(f64::NAN);
     let put_new_model = || {
+        swapped_at.set(eyerac::pupil::clock::host_now());
         std::fs::copy(fixtures.join("yolo-coco80.onnx"), &model).unwrap();
     };
     let swap = [eyerac_system_tests::Action { at: Duration::from_secs(4), prepare: Some(&put_new_model), args: &["node", "restart", "yolo"] }];
@@ -201,11 +206,12 @@ fn a_new_model_file_is_swapped_in_without_stopping_the_dataflow() {
             Some((t.parse().ok()?, m.to_string()))
         })
         .collect();
-    eprintln!("models heard: {models:?}; restart returned at {:.3}", done[0].0);
+    let swapped_at = swapped_at.get();
+    eprintln!("models heard: {models:?}; model file swapped at {swapped_at:.3}, restart returned at {:.3}", done[0].0);
     assert_eq!(models.len(), 2, "the old model, then the new one: {models:?}\n{}", run.output);
     // Same file name and metadata: the class count and the file's digest differ.
     assert!(models[0].1.contains(" 3 classes #") && models[1].1.contains(" 80 classes #"), "{models:?}");
-    assert!(models[1].0 > models[0].0 + 3.0, "{models:?}");
+    assert!(models[0].0 < swapped_at && models[1].0 > swapped_at, "{models:?} swapped at {swapped_at:.3}");
     // Detections stopped at most once (the swap), and not for long.
     let silences = run.tagged("YOLO_DRIVER_SILENCES ").first().expect("driver printed its silences").trim().to_string();
     let long: Vec<f64> = if silences == "none" { vec![] } else { silences.split(',').map(|g| g.parse().unwrap()).collect() };
