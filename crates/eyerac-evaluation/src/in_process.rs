@@ -56,7 +56,7 @@ pub fn run(s: &Scenario, chain: Chain, selections: usize, max_seconds: f64, mut 
     if !(chain.fps > 0.0 && chain.robot_fps > 0.0 && chain.gaze_hz > 0.0) {
         return Err("frame and gaze rates must be positive".into());
     }
-    let mut cursor = GazeCursor::new(chain.cursor, chain.cursor_catalog)?;
+    let mut cursor = GazeCursor::new(chain.cursor, chain.cursor_catalog).map_err(|e| e.to_string())?;
     let mut matcher = chain.matcher;
     let mut localizer = LocalizerService::new(chain.localizer, chain.localizer_catalog);
     let mut arm = SimArm::new(chain.arm);

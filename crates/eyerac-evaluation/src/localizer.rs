@@ -118,7 +118,7 @@ pub fn robot_view(world: &World, model: &RgbdModel, eye: P3, target: P3, roll: f
     let truth = frame_truth(world, &color, &ids, "robot", frame_index, 0.0);
     let raw = depth_image(&raycast(world, &depth_cam, false), model, noise_seed);
     let depth = DepthImage::from_units(model.depth.width, model.depth.height, &raw, model.depth_scale, FrameRef::default());
-    let geom = RgbdGeometry::from_camera_info(&model.camera_info(None, 0.0))?;
+    let geom = RgbdGeometry::from_camera_info(&model.camera_info(None, 0.0)).map_err(|e| e.to_string())?;
     Ok(RobotView { geom, depth, base_from_camera: color.pose, truth })
 }
 

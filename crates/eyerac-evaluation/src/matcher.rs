@@ -32,7 +32,7 @@ pub fn oracle_robot(s: &Scenario, n: usize) -> Result<OracleRobot, String> {
     let mut truth = None;
     for j in 0..n.max(1) {
         let r = s.render_robot(j as u64, j as f64 / 15.0)?;
-        frames.push(eyerac::cvmat::view(&r.color_bgr, w, h, 3)?.try_clone().map_err(|e| e.message)?);
+        frames.push(eyerac::cvmat::view(&r.color_bgr, w, h, 3).map_err(|e| e.to_string())?.try_clone().map_err(|e| e.message)?);
         truth.get_or_insert(r.truth);
     }
     let truth = truth.expect("n ≥ 1");

@@ -17,7 +17,7 @@ fn camera_info_survives_the_json_round_trip_and_bad_files_are_refused() {
     assert_eq!(camera_info_from_json(&camera_info_json(&none)).unwrap(), none);
     let mut broken = camera_info_json(&c);
     broken["color_from_depth"]["translation"] = json!([1.0, 2.0]);
-    assert!(camera_info_from_json(&broken).unwrap_err().contains("translation"));
+    assert!(matches!(camera_info_from_json(&broken), Err(SessionError::CameraInfo(why)) if why.contains("translation")));
     // A folder recorded before the transforms were named `a_from_b`.
     let mut old = camera_info_json(&c);
     let m = old.as_object_mut().unwrap();
@@ -25,7 +25,7 @@ fn camera_info_survives_the_json_round_trip_and_bad_files_are_refused() {
     m.insert("depth_to_color".into(), e);
     m.insert("base_to_camera".into(), p);
     assert_eq!(camera_info_from_json(&old).unwrap(), c);
-    assert!(RobotRecording::open(Path::new("/nonexistent")).unwrap_err().contains("camera_info.json"));
+    assert!(matches!(RobotRecording::open(Path::new("/nonexistent")), Err(SessionError::Read { path, .. }) if path.ends_with("camera_info.json")));
 }
 
 #[test]
@@ -45,6 +45,6 @@ fn a_rendered_session_replays_the_frames_it_wrote() {
     depth.validate().unwrap();
     // A missing frame is an error naming the file.
     std::fs::remove_file(dir.join("robot/depth/000001.png")).unwrap();
-    assert!(rec.frame(1, FrameRef::default()).unwrap_err().contains("000001.png"));
+    assert!(rec.frame(1, FrameRef::default()).unwrap_err().to_string().contains("000001.png"));
     std::fs::remove_dir_all(&dir).unwrap();
 }

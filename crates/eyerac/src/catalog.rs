@@ -2,7 +2,7 @@
 //! classes each accepts, secondary objects and cue texts. The pictogram
 //! detector's class ids are the tasks' positions in the file.
 
-use std::path::Path;
+use std::path::{Path, PathBuf};
 
 use serde::Deserialize;
 
@@ -100,74 +100,100 @@ pub fn path_from_settings(get: impl Fn(&str) -> Option<String>) -> (String, Opti
     }
 }
 
+/// A catalog that cannot be used: unreadable, not YAML, a rule it breaks
+/// (each with the file it is in), or variants that extend each other.
+#[derive(Debug, thiserror::Error)]
+pub enum CatalogError {
+    #[error("{}: {source}", path.display())]
+    Read { path: PathBuf, source: std::io::Error },
+    #[error("{0}")]
+    Yaml(serde_yaml::Error),
+    #[error("{0}")]
+    Invalid(String),
+    #[error("catalog variants extend each other in a loop: {}", .0.iter().map(|p| p.display().to_string()).collect::<Vec<_>>().join(" → "))]
+    Loop(Vec<PathBuf>),
+    #[error("{}: {error}", path.display())]
+    InFile { path: PathBuf, error: Box<CatalogError> },
+}
+
+impl CatalogError {
+    /// The error as found in `path` (a read error and a loop name their files already).
+    fn in_file(self, path: &Path) -> Self {
+        match self {
+            e @ (Self::Read { .. } | Self::Loop(_) | Self::InFile { .. }) => e,
+            e => Self::InFile { path: path.to_path_buf(), error: Box::new(e) },
+        }
+    }
+}
+
 impl Catalog {
-    pub fn load(path: &Path) -> Result<Self, String> {
+    pub fn load(path: &Path) -> Result<Self, CatalogError> {
         Self::load_from(path, &mut Vec::new())
     }
 
     /// `chain`: the files being loaded, outermost first, so a variant that
     /// extends itself (directly or through others) is an error, not an
     /// endless recursion.
-    fn load_from(path: &Path, chain: &mut Vec<std::path::PathBuf>) -> Result<Self, String> {
+    fn load_from(path: &Path, chain: &mut Vec<PathBuf>) -> Result<Self, CatalogError> {
         let key = path.canonicalize().unwrap_or_else(|_| path.to_path_buf());
         if chain.contains(&key) {
-            let names: Vec<String> = chain.iter().chain([&key]).map(|p| p.display().to_string()).collect();
-            return Err(format!("catalog variants extend each other in a loop: {}", names.join(" → ")));
+            return Err(CatalogError::Loop(chain.iter().cloned().chain([key]).collect()));
         }
         chain.push(key);
-        let text = std::fs::read_to_string(path).map_err(|e| format!("{}: {e}", path.display()))?;
-        let doc: serde_yaml::Value = serde_yaml::from_str(&text).map_err(|e| format!("{}: {e}", path.display()))?;
+        let text = std::fs::read_to_string(path).map_err(|source| CatalogError::Read { path: path.to_path_buf(), source })?;
+        let doc: serde_yaml::Value = serde_yaml::from_str(&text).map_err(|e| CatalogError::Yaml(e).in_file(path))?;
         if doc.get("extends").is_none() {
-            return Self::parse(&text).map_err(|e| format!("{}: {e}", path.display()));
+            return Self::parse(&text).map_err(|e| e.in_file(path));
         }
-        let v: Variant = serde_yaml::from_value(doc).map_err(|e| format!("{}: {e}", path.display()))?;
+        let v: Variant = serde_yaml::from_value(doc).map_err(|e| CatalogError::Yaml(e).in_file(path))?;
         let base_path = path.parent().unwrap_or(Path::new(".")).join(&v.extends);
         let mut c = Self::load_from(&base_path, chain)?;
         for (task, objects) in v.objects {
-            let t = c.tasks.iter_mut().find(|t| t.name == task).ok_or_else(|| format!("{}: no task {task:?} in {}", path.display(), base_path.display()))?;
+            let t = c.tasks.iter_mut().find(|t| t.name == task).ok_or_else(|| CatalogError::Invalid(format!("no task {task:?} in {}", base_path.display())).in_file(path))?;
             t.objects = objects;
         }
-        c.validate().map_err(|e| format!("{}: {e}", path.display()))?;
+        c.validate().map_err(|e| e.in_file(path))?;
         Ok(c)
     }
 
-    pub fn parse(text: &str) -> Result<Self, String> {
-        let c: Self = serde_yaml::from_str(text).map_err(|e| e.to_string())?;
+    pub fn parse(text: &str) -> Result<Self, CatalogError> {
+        let c: Self = serde_yaml::from_str(text).map_err(CatalogError::Yaml)?;
         c.validate()?;
         Ok(c)
     }
 
-    fn validate(&self) -> Result<(), String> {
+    fn validate(&self) -> Result<(), CatalogError> {
+        let invalid = |why: String| Err(CatalogError::Invalid(why));
         if self.version != 1 {
-            return Err(format!("catalog version {} (this build reads 1)", self.version));
+            return invalid(format!("catalog version {} (this build reads 1)", self.version));
         }
         if self.tasks.is_empty() {
-            return Err("catalog has no tasks".into());
+            return invalid("catalog has no tasks".into());
         }
         for (i, t) in self.tasks.iter().enumerate() {
             if t.name.is_empty() || t.name.chars().any(|c| !(c.is_ascii_lowercase() || c.is_ascii_digit() || c == '-')) {
-                return Err(format!("task {i}: name {:?} must be lowercase letters, digits and '-'", t.name));
+                return invalid(format!("task {i}: name {:?} must be lowercase letters, digits and '-'", t.name));
             }
             if self.tasks[..i].iter().any(|o| o.name == t.name) {
-                return Err(format!("task {:?} appears twice", t.name));
+                return invalid(format!("task {:?} appears twice", t.name));
             }
             if t.pictogram.icons.is_empty() {
-                return Err(format!("task {:?}: pictogram has no icon", t.name));
+                return invalid(format!("task {:?}: pictogram has no icon", t.name));
             }
             match (t.action, t.objects.is_empty()) {
-                (Action::Task, true) => return Err(format!("task {:?}: no object classes", t.name)),
-                (Action::Cancel, false) => return Err(format!("task {:?}: a cancel acts on no object", t.name)),
+                (Action::Task, true) => return invalid(format!("task {:?}: no object classes", t.name)),
+                (Action::Cancel, false) => return invalid(format!("task {:?}: a cancel acts on no object", t.name)),
                 _ => {}
             }
             if let Some(s) = &t.secondary
                 && (s.objects.is_empty() || !(s.timeout_s.is_finite() && s.timeout_s > 0.0))
             {
-                return Err(format!("task {:?}: secondary needs objects and timeout_s > 0", t.name));
+                return invalid(format!("task {:?}: secondary needs objects and timeout_s > 0", t.name));
             }
         }
         for (class, r) in &self.object_sizes {
             if !(r.min_m.is_finite() && r.max_m.is_finite() && r.min_m > 0.0 && r.max_m > r.min_m) {
-                return Err(format!("object_sizes.{class}: needs 0 < min_m < max_m"));
+                return invalid(format!("object_sizes.{class}: needs 0 < min_m < max_m"));
             }
         }
         Ok(())
@@ -250,7 +276,7 @@ mod tests {
         std::fs::write(dir.join("b.yml"), "extends: a.yml\nobjects: {}\n").unwrap();
         for f in ["self.yml", "a.yml"] {
             let e = Catalog::load(&dir.join(f)).unwrap_err();
-            assert!(e.contains("loop"), "{f}: {e}");
+            assert!(matches!(e, CatalogError::Loop(_)) && e.to_string().contains("loop"), "{f}: {e}");
         }
         std::fs::remove_dir_all(&dir).unwrap();
     }
@@ -267,7 +293,7 @@ mod tests {
             (format!("{ok}  - {{name: drink, pictogram: {{icons: [a]}}, objects: [cup], cue: d}}\n"), "twice"),
             (ok.replace("cue: d", "cue: d, colour: red"), "unknown field"),
         ] {
-            let e = Catalog::parse(&bad).unwrap_err();
+            let e = Catalog::parse(&bad).unwrap_err().to_string();
             assert!(e.contains(why), "{why}: {e}");
         }
     }
@@ -287,6 +313,6 @@ mod tests {
             }
         }
         let bad = "version: 1\ntasks:\n  - { name: drink, pictogram: { icons: [a] }, objects: [cup], cue: d }\nobject_sizes:\n  cup: { min_m: 0.3, max_m: 0.1 }\n";
-        assert!(Catalog::parse(bad).unwrap_err().contains("object_sizes.cup"));
+        assert!(Catalog::parse(bad).unwrap_err().to_string().contains("object_sizes.cup"));
     }
 }

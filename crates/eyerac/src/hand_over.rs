@@ -10,7 +10,7 @@
 //! sent on half-planned.
 
 use crate::schema::{GoalState, GoalStatus, Pose, Quaternion, TaskGoal, Vector3};
-use crate::settings::number;
+use crate::settings::{SettingError, number};
 
 #[derive(Debug, Clone, PartialEq)]
 pub struct HandOver {
@@ -40,12 +40,12 @@ impl HandOver {
     /// Settings: `HANDOVER_TASK` (hand-over), `HANDOVER_X/Y/Z` (the
     /// hand-over position, m; 0.30, 0.25, 0.30: in front of a user seated at
     /// the arm's left), `HANDOVER_CLEARANCE_M` (0.0).
-    pub fn from_settings(get: impl Fn(&str) -> Option<String>) -> Result<Self, String> {
+    pub fn from_settings(get: impl Fn(&str) -> Option<String>) -> Result<Self, SettingError> {
         let task = get("HANDOVER_TASK").unwrap_or_else(|| "hand-over".into());
         let position = Vector3 { x: number(&get, "HANDOVER_X", 0.30)?, y: number(&get, "HANDOVER_Y", 0.25)?, z: number(&get, "HANDOVER_Z", 0.30)? };
         let grasp_clearance_m = number(&get, "HANDOVER_CLEARANCE_M", 0.0)?;
         if !(0.0..=0.2).contains(&grasp_clearance_m) {
-            return Err(format!("HANDOVER_CLEARANCE_M={grasp_clearance_m}: expected 0–0.2 m"));
+            return Err(SettingError::new("HANDOVER_CLEARANCE_M", grasp_clearance_m, "expected 0–0.2 m"));
         }
         Ok(Self { task, handover: Pose { position, orientation: Quaternion::default() }, grasp_clearance_m })
     }
@@ -146,8 +146,8 @@ mod tests {
         let o = HandOver::from_settings(get).unwrap();
         assert_eq!((o.task.as_str(), o.handover.position.x), ("give", 0.2));
         let bad = HandOver::from_settings(|k: &str| (k == "HANDOVER_Z").then(|| "high".to_string())).unwrap_err();
-        assert!(bad.contains("HANDOVER_Z"), "{bad}");
+        assert_eq!(bad.key, "HANDOVER_Z", "{bad}");
         let far = HandOver::from_settings(|k: &str| (k == "HANDOVER_CLEARANCE_M").then(|| "0.5".to_string())).unwrap_err();
-        assert!(far.contains("CLEARANCE"), "{far}");
+        assert_eq!(far.key, "HANDOVER_CLEARANCE_M", "{far}");
     }
 }

@@ -39,12 +39,25 @@ impl DeviceIntrinsics {
     }
 }
 
+/// What a live device gave that cannot become a message.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum DeviceError {
+    #[error("extrinsic rotation {0:?} is not a rotation")]
+    NotARotation([f32; 9]),
+    #[error("depth scale {0} is not a scale")]
+    DepthScale(f32),
+    #[error("{len} bytes for {width}x{height} with stride {stride} (need {need:?})")]
+    ShortBuffer { len: usize, width: u32, height: u32, stride: usize, need: Option<usize> },
+    #[error(transparent)]
+    Image(#[from] crate::schema::SchemaError),
+}
+
 /// `rs2_extrinsics` (rotation column-major, translation in metres) as the
 /// transform that maps points of the first stream's frame into the second's.
-pub fn transform_of_extrinsics(rotation: [f32; 9], translation: [f32; 3]) -> Result<Transform, String> {
+pub fn transform_of_extrinsics(rotation: [f32; 9], translation: [f32; 3]) -> Result<Transform, DeviceError> {
     let m = na::Matrix3::from_column_slice(&rotation.map(|v| v as f64));
     if !m.iter().all(|v| v.is_finite()) || (m.transpose() * m - na::Matrix3::identity()).norm() > 1e-3 || m.determinant() < 0.0 {
-        return Err(format!("extrinsic rotation {rotation:?} is not a rotation"));
+        return Err(DeviceError::NotARotation(rotation));
     }
     let q = na::UnitQuaternion::from_matrix(&m);
     let c = q.coords;
@@ -52,24 +65,26 @@ pub fn transform_of_extrinsics(rotation: [f32; 9], translation: [f32; 3]) -> Res
 }
 
 /// The camera model a live device reports; `depth_scale`: metres per depth unit.
-pub fn camera_info(camera_id: &str, color: &DeviceIntrinsics, depth: &DeviceIntrinsics, color_from_depth: Transform, depth_scale: f32, timestamp: f64) -> Result<CameraInfo, String> {
+pub fn camera_info(camera_id: &str, color: &DeviceIntrinsics, depth: &DeviceIntrinsics, color_from_depth: Transform, depth_scale: f32, timestamp: f64) -> Result<CameraInfo, DeviceError> {
     if !(depth_scale > 0.0 && depth_scale.is_finite()) {
-        return Err(format!("depth scale {depth_scale} is not a scale"));
+        return Err(DeviceError::DepthScale(depth_scale));
     }
     Ok(CameraInfo { camera_id: camera_id.into(), color: color.to_schema(), depth: depth.to_schema(), color_from_depth, depth_scale, base_from_camera: None, timestamp })
 }
 
 /// The rows of a frame buffer (`stride` bytes apart, possibly padded) as a
-/// tightly packed image of `bytes_per_pixel`; an error for a short buffer.
-pub fn packed_rows(data: &[u8], width: u32, height: u32, stride: usize, bytes_per_pixel: usize) -> Result<Vec<u8>, String> {
-    let row = width as usize * bytes_per_pixel;
-    if stride < row {
-        return Err(format!("stride {stride} < row of {row} bytes"));
-    }
-    let need = if height == 0 { 0 } else { stride * (height as usize - 1) + row };
-    if data.len() < need {
-        return Err(format!("{} bytes for {width}x{height} with stride {stride} (need {need})", data.len()));
-    }
+/// tightly packed image of `bytes_per_pixel`; an error for a short buffer
+/// or a stride shorter than a row (sizes no buffer can hold are short).
+pub fn packed_rows(data: &[u8], width: u32, height: u32, stride: usize, bytes_per_pixel: usize) -> Result<Vec<u8>, DeviceError> {
+    let row = (width as usize).checked_mul(bytes_per_pixel);
+    let need = match (row, height) {
+        (Some(_), 0) => Some(0),
+        (Some(row), h) if stride >= row => stride.checked_mul(h as usize - 1).and_then(|n| n.checked_add(row)),
+        _ => None,
+    };
+    let (Some(row), Some(_)) = (row, need.filter(|&n| data.len() >= n)) else {
+        return Err(DeviceError::ShortBuffer { len: data.len(), width, height, stride, need });
+    };
     if stride == row {
         return Ok(data[..row * height as usize].to_vec());
     }
@@ -77,16 +92,16 @@ pub fn packed_rows(data: &[u8], width: u32, height: u32, stride: usize, bytes_pe
 }
 
 /// A bgr8 colour frame.
-pub fn color_image(data: &[u8], width: u32, height: u32, stride: usize, frame: FrameRef) -> Result<Image, String> {
+pub fn color_image(data: &[u8], width: u32, height: u32, stride: usize, frame: FrameRef) -> Result<Image, DeviceError> {
     let data = packed_rows(data, width, height, stride, 3)?;
     Ok(Image { width, height, encoding: encoding::BGR8.into(), data: arrow_buffer::Buffer::from_vec(data), frame })
 }
 
 /// A z16 depth frame (little-endian units of `depth_scale` metres).
-pub fn depth_image(data: &[u8], width: u32, height: u32, stride: usize, depth_scale: f32, frame: FrameRef) -> Result<DepthImage, String> {
+pub fn depth_image(data: &[u8], width: u32, height: u32, stride: usize, depth_scale: f32, frame: FrameRef) -> Result<DepthImage, DeviceError> {
     let data = packed_rows(data, width, height, stride, 2)?;
     let d = DepthImage { width, height, encoding: encoding::MONO16.into(), data: arrow_buffer::Buffer::from_vec(data), depth_scale, frame };
-    d.validate().map_err(|e| e.to_string())?;
+    d.validate()?;
     Ok(d)
 }
 
@@ -213,6 +228,9 @@ mod tests {
         assert_eq!(packed_rows(&data, 2, 2, 8, 3).unwrap(), vec![0, 1, 2, 3, 4, 5, 8, 9, 10, 11, 12, 13]);
         assert!(packed_rows(&data[..10], 2, 2, 8, 3).is_err());
         assert!(packed_rows(&data, 3, 2, 8, 3).is_err(), "stride shorter than a row");
+        // Sizes no buffer holds are a short buffer, not an overflow.
+        assert!(matches!(packed_rows(&data, u32::MAX, u32::MAX, usize::MAX, 3), Err(DeviceError::ShortBuffer { need: None, .. })));
+        assert!(matches!(packed_rows(&data, 2, u32::MAX, usize::MAX / 2, 3), Err(DeviceError::ShortBuffer { need: None, .. })));
         let img = color_image(&data[..12], 2, 2, 6, FrameRef::default()).unwrap();
         img.validate().unwrap();
         let d = depth_image(&[1, 0, 2, 0, 9, 9, 3, 0, 4, 0, 9, 9], 2, 2, 6, 0.001, FrameRef::default()).unwrap();

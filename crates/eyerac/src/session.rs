@@ -31,17 +31,39 @@ pub fn camera_info_json(c: &CameraInfo) -> Value {
     })
 }
 
+/// A session folder that cannot be replayed: which file, where, and why.
+#[derive(Debug, thiserror::Error)]
+pub enum SessionError {
+    #[error("{}: {source}", path.display())]
+    Read { path: PathBuf, source: std::io::Error },
+    #[error("{}{}: {source}", path.display(), line.map(|l| format!(":{l}")).unwrap_or_default())]
+    Json { path: PathBuf, line: Option<usize>, source: serde_json::Error },
+    /// A field of `camera_info.json` missing or of the wrong kind.
+    #[error("camera_info.json: {0}")]
+    CameraInfo(String),
+    #[error("{}:{line}: {why}", path.display())]
+    Log { path: PathBuf, line: usize, why: String },
+    #[error("{}: no frames", .0.display())]
+    NoFrames(PathBuf),
+    /// A recorded frame missing, unreadable or not of the camera model.
+    #[error("{0}")]
+    Frame(String),
+    #[error("OpenCV: {}", .0.message)]
+    OpenCv(#[from] opencv::Error),
+}
+
 /// The CameraInfo of a `camera_info.json`.
-pub fn camera_info_from_json(j: &Value) -> Result<CameraInfo, String> {
-    let num = |v: &Value, key: &str| v[key].as_f64().ok_or_else(|| format!("camera_info.json: {key} missing or not a number"));
-    let nums = |v: &Value, key: &str, n: usize| -> Result<Vec<f64>, String> {
-        let a = v[key].as_array().ok_or_else(|| format!("camera_info.json: {key} missing"))?;
+pub fn camera_info_from_json(j: &Value) -> Result<CameraInfo, SessionError> {
+    let bad = SessionError::CameraInfo;
+    let num = |v: &Value, key: &str| v[key].as_f64().ok_or_else(|| bad(format!("{key} missing or not a number")));
+    let nums = |v: &Value, key: &str, n: usize| -> Result<Vec<f64>, SessionError> {
+        let a = v[key].as_array().ok_or_else(|| bad(format!("{key} missing")))?;
         let out: Vec<f64> = a.iter().filter_map(Value::as_f64).collect();
-        if out.len() == n && a.len() == n { Ok(out) } else { Err(format!("camera_info.json: {key} needs {n} numbers")) }
+        if out.len() == n && a.len() == n { Ok(out) } else { Err(bad(format!("{key} needs {n} numbers"))) }
     };
-    let k = |v: &Value, name: &str| -> Result<Intrinsics, String> {
+    let k = |v: &Value, name: &str| -> Result<Intrinsics, SessionError> {
         let v = &v[name];
-        let dim = |key: &str| v[key].as_u64().and_then(|x| u32::try_from(x).ok()).ok_or_else(|| format!("camera_info.json: {name}.{key} missing"));
+        let dim = |key: &str| v[key].as_u64().and_then(|x| u32::try_from(x).ok()).ok_or_else(|| bad(format!("{name}.{key} missing")));
         Ok(Intrinsics {
             width: dim("width")?,
             height: dim("height")?,
@@ -84,23 +106,25 @@ pub struct RobotRecording {
 }
 
 impl RobotRecording {
-    pub fn open(dir: &Path) -> Result<Self, String> {
+    pub fn open(dir: &Path) -> Result<Self, SessionError> {
+        let read = |path: &Path| std::fs::read_to_string(path).map_err(|source| SessionError::Read { path: path.to_path_buf(), source });
         let info_path = dir.join("camera_info.json");
-        let text = std::fs::read_to_string(&info_path).map_err(|e| format!("{}: {e}", info_path.display()))?;
-        let camera = camera_info_from_json(&serde_json::from_str(&text).map_err(|e| format!("{}: {e}", info_path.display()))?)?;
+        let text = read(&info_path)?;
+        let camera = camera_info_from_json(&serde_json::from_str(&text).map_err(|source| SessionError::Json { path: info_path.clone(), line: None, source })?)?;
         let mut times = Vec::new();
         let log = dir.join("robot.jsonl");
-        let text = std::fs::read_to_string(&log).map_err(|e| format!("{}: {e}", log.display()))?;
+        let text = read(&log)?;
         for (i, line) in text.lines().enumerate().filter(|(_, l)| !l.trim().is_empty()) {
-            let v: Value = serde_json::from_str(line).map_err(|e| format!("{}:{}: {e}", log.display(), i + 1))?;
-            let t = v["t"].as_f64().ok_or_else(|| format!("{}:{}: no `t`", log.display(), i + 1))?;
+            let v: Value = serde_json::from_str(line).map_err(|source| SessionError::Json { path: log.clone(), line: Some(i + 1), source })?;
+            let bad = |why: String| SessionError::Log { path: log.clone(), line: i + 1, why };
+            let t = v["t"].as_f64().ok_or_else(|| bad("no `t`".into()))?;
             if times.last().is_some_and(|&p| t <= p) {
-                return Err(format!("{}:{}: time {t} does not increase", log.display(), i + 1));
+                return Err(bad(format!("time {t} does not increase")));
             }
             times.push(t);
         }
         if times.is_empty() {
-            return Err(format!("{}: no frames", log.display()));
+            return Err(SessionError::NoFrames(log));
         }
         Ok(Self { dir: dir.to_path_buf(), camera, times })
     }
@@ -114,24 +138,24 @@ impl RobotRecording {
     }
 
     /// Frame `i`'s colour and depth, checked against the camera model, tagged with `frame`.
-    pub fn frame(&self, i: usize, frame: FrameRef) -> Result<(Image, DepthImage), String> {
+    pub fn frame(&self, i: usize, frame: FrameRef) -> Result<(Image, DepthImage), SessionError> {
         use opencv::prelude::*;
-        let read = |sub: &str, flags: i32| -> Result<opencv::core::Mat, String> {
+        let read = |sub: &str, flags: i32| -> Result<opencv::core::Mat, SessionError> {
             let p = self.dir.join(format!("robot/{sub}/{i:06}.png"));
-            let m = opencv::imgcodecs::imread(p.to_str().ok_or("path not UTF-8")?, flags).map_err(|e| e.message)?;
-            if m.empty() { Err(format!("{}: missing or unreadable", p.display())) } else { Ok(m) }
+            let m = opencv::imgcodecs::imread(p.to_str().ok_or_else(|| SessionError::Frame(format!("{}: path not UTF-8", p.display())))?, flags)?;
+            if m.empty() { Err(SessionError::Frame(format!("{}: missing or unreadable", p.display()))) } else { Ok(m) }
         };
         let c = read("color", opencv::imgcodecs::IMREAD_COLOR)?;
         let d = read("depth", opencv::imgcodecs::IMREAD_UNCHANGED)?;
         let (ck, dk) = (&self.camera.color, &self.camera.depth);
         if (c.cols() as u32, c.rows() as u32) != (ck.width, ck.height) {
-            return Err(format!("colour frame {i} is {}x{}, the camera model {}x{}", c.cols(), c.rows(), ck.width, ck.height));
+            return Err(SessionError::Frame(format!("colour frame {i} is {}x{}, the camera model {}x{}", c.cols(), c.rows(), ck.width, ck.height)));
         }
         if (d.cols() as u32, d.rows() as u32) != (dk.width, dk.height) || d.typ() != opencv::core::CV_16UC1 {
-            return Err(format!("depth frame {i} is {}x{} type {}, expected {}x{} 16-bit", d.cols(), d.rows(), d.typ(), dk.width, dk.height));
+            return Err(SessionError::Frame(format!("depth frame {i} is {}x{} type {}, expected {}x{} 16-bit", d.cols(), d.rows(), d.typ(), dk.width, dk.height)));
         }
-        let color = Image { width: ck.width, height: ck.height, encoding: encoding::BGR8.into(), data: Buffer::from_vec(c.data_bytes().map_err(|e| e.message)?.to_vec()), frame: frame.clone() };
-        let depth = DepthImage::from_units(dk.width, dk.height, d.data_typed::<u16>().map_err(|e| e.message)?, self.camera.depth_scale, frame);
+        let color = Image { width: ck.width, height: ck.height, encoding: encoding::BGR8.into(), data: Buffer::from_vec(c.data_bytes()?.to_vec()), frame: frame.clone() };
+        let depth = DepthImage::from_units(dk.width, dk.height, d.data_typed::<u16>()?, self.camera.depth_scale, frame);
         Ok((color, depth))
     }
 }

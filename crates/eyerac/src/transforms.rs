@@ -12,12 +12,17 @@ pub fn pose_from(translation: [f64; 3], rpy_deg: [f64; 3]) -> Iso {
     Iso::from_parts(na::Translation3::new(translation[0], translation[1], translation[2]), na::UnitQuaternion::from_euler_angles(r, p, y))
 }
 
+/// A pose setting that is not six finite numbers.
+#[derive(Debug, Clone, Copy, PartialEq, thiserror::Error)]
+#[error("expected six finite numbers x,y,z,roll,pitch,yaw (metres; degrees about x, y, z)")]
+pub struct Pose6Error;
+
 /// `x,y,z,roll,pitch,yaw` → pose (metres; degrees about x, y, z).
-pub fn parse_pose6(s: &str) -> Result<Iso, String> {
-    let v: Vec<f64> = s.split(',').map(|p| p.trim().parse::<f64>()).collect::<Result<_, _>>().map_err(|e| e.to_string())?;
+pub fn parse_pose6(s: &str) -> Result<Iso, Pose6Error> {
+    let v: Vec<f64> = s.split(',').map(|p| p.trim().parse::<f64>()).collect::<Result<_, _>>().map_err(|_| Pose6Error)?;
     match v.as_slice() {
         [x, y, z, r, p, yw] if v.iter().all(|a| a.is_finite()) => Ok(pose_from([*x, *y, *z], [*r, *p, *yw])),
-        _ => Err("expected six finite numbers x,y,z,roll,pitch,yaw".into()),
+        _ => Err(Pose6Error),
     }
 }
 

@@ -4,7 +4,7 @@
 //! refuses to move outside it): a bad depth reading can put a target
 //! metres away, and the localizer alone accepts any depth in 0.15–4 m.
 
-use crate::settings::env;
+use crate::settings::{SettingError, env};
 
 /// The setting's name: `x_min,x_max,y_min,y_max,z_min,z_max`, metres.
 pub const SETTING: &str = "EYERAC_WORKSPACE_M";
@@ -27,20 +27,21 @@ impl Default for Workspace {
 
 impl Workspace {
     /// `x_min,x_max,y_min,y_max,z_min,z_max`, finite, each min below its max.
-    pub fn parse(s: &str) -> Result<Self, String> {
-        let v: Vec<f64> = s.split(',').map(|p| p.trim().parse::<f64>()).collect::<Result<_, _>>().map_err(|e| format!("{SETTING}={s:?}: {e}"))?;
-        let [x0, x1, y0, y1, z0, z1] = v[..] else { return Err(format!("{SETTING}={s:?}: six numbers x_min,x_max,y_min,y_max,z_min,z_max")) };
+    pub fn parse(s: &str) -> Result<Self, SettingError> {
+        let bad = |expected: &str| SettingError::new(SETTING, s, expected);
+        let v: Vec<f64> = s.split(',').map(|p| p.trim().parse::<f64>()).collect::<Result<_, _>>().map_err(|e| bad(&e.to_string()))?;
+        let [x0, x1, y0, y1, z0, z1] = v[..] else { return Err(bad("six numbers x_min,x_max,y_min,y_max,z_min,z_max")) };
         let w = Self { min_m: [x0, y0, z0], max_m: [x1, y1, z1] };
-        if v.iter().all(|a| a.is_finite()) && (0..3).all(|i| w.min_m[i] < w.max_m[i]) { Ok(w) } else { Err(format!("{SETTING}={s:?}: finite numbers, each min below its max")) }
+        if v.iter().all(|a| a.is_finite()) && (0..3).all(|i| w.min_m[i] < w.max_m[i]) { Ok(w) } else { Err(bad("finite numbers, each min below its max")) }
     }
 
     /// From the settings source `get` (the default where unset).
-    pub fn from_settings(get: impl Fn(&str) -> Option<String>) -> Result<Self, String> {
+    pub fn from_settings(get: impl Fn(&str) -> Option<String>) -> Result<Self, SettingError> {
         get(SETTING).map_or(Ok(Self::default()), |s| Self::parse(&s))
     }
 
     /// From the process environment.
-    pub fn from_env() -> Result<Self, String> {
+    pub fn from_env() -> Result<Self, SettingError> {
         Self::from_settings(env)
     }
 
@@ -66,7 +67,7 @@ mod tests {
         let w = Workspace::parse("0.1, 1.0, -0.5, 0.5, 0, 0.4").unwrap();
         assert_eq!(w, Workspace { min_m: [0.1, -0.5, 0.0], max_m: [1.0, 0.5, 0.4] });
         for bad in ["1,2,3", "0.1,1,-0.5,0.5,0,nan", "1,0.1,-0.5,0.5,0,0.4", "a,b,c,d,e,f"] {
-            assert!(Workspace::parse(bad).unwrap_err().contains(SETTING), "{bad}");
+            assert_eq!(Workspace::parse(bad).unwrap_err().key, SETTING, "{bad}");
         }
         let get = |k: &str| (k == SETTING).then(|| "0,1,0,1,0,1".to_string());
         assert_eq!(Workspace::from_settings(get).unwrap().max_m, [1.0, 1.0, 1.0]);

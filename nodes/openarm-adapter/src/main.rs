@@ -89,9 +89,9 @@ fn main() -> eyre::Result<()> {
     while let Some((id, array)) = next_input(&mut events, &mut counters) {
         let now = host_now();
         let statuses = match eyerac::robot::on_contract_input(&mut arm, &id, array.as_ref(), now) {
-            Some(statuses) => statuses,
+            Some(statuses) => statuses.map_err(|e| e.to_string()),
             None => match id.as_str() {
-                "hand_pose" => pose_from_arrow(array.as_ref()).and_then(|p| arm.on_hand_pose(p, now)),
+                "hand_pose" => pose_from_arrow(array.as_ref()).and_then(|p| arm.on_hand_pose(p, now)).map_err(|e| e.to_string()),
                 "tick" => {
                     let tick = arm.tick(now);
                     if let Some(target) = tick.target {

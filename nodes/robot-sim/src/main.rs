@@ -60,7 +60,7 @@ fn main() -> eyre::Result<()> {
     while let Some((id, array)) = next_input(&mut events, &mut counters) {
         let now = host_now();
         let statuses = match eyerac::robot::on_contract_input(&mut arm, &id, array.as_ref(), now) {
-            Some(statuses) => statuses,
+            Some(statuses) => statuses.map_err(|e| e.to_string()),
             None if id == "tick" => {
                 send(&mut node, &mut counters, "arm_state", &arm.state(now))?;
                 Ok(arm.tick(now))

@@ -46,7 +46,7 @@ impl Default for GazeCursorOperator {
     }
 }
 
-fn start() -> Result<(GazeCursor, String), String> {
+fn start() -> eyre::Result<(GazeCursor, String)> {
     let (path, warning) = eyerac::catalog::path_from_settings(eyerac::settings::env);
     if let Some(w) = warning {
         eprintln!("gaze-cursor: {w}");

@@ -16,7 +16,7 @@ use eyerac::telemetry::Counters;
 register_operator!(HandOverOperator);
 
 pub struct HandOverOperator {
-    task: Result<HandOver, String>,
+    task: Result<HandOver, eyerac::settings::SettingError>,
     counters: Counters,
 }
 

@@ -33,7 +33,7 @@ pub struct MatcherOperator {
     counters: Counters,
 }
 
-fn start() -> Result<(MatcherService, String), String> {
+fn start() -> eyre::Result<(MatcherService, String)> {
     let s = MatcherService::from_settings(env)?;
     eprintln!("matcher: {:?}", s.cfg);
     // Which build answers from when: the load line and the messages' producer.
@@ -42,7 +42,7 @@ fn start() -> Result<(MatcherService, String), String> {
 
 impl Default for MatcherOperator {
     fn default() -> Self {
-        let started = start();
+        let started = start().map_err(|e| e.to_string());
         if let Err(e) = &started {
             eprintln!("matcher: cannot start: {e}");
         }

@@ -54,14 +54,14 @@ fn set_thread_nice(n: i32) -> Result<(), String> {
     if rc == 0 { Ok(()) } else { Err(format!("setpriority({n}): {}", std::io::Error::last_os_error())) }
 }
 
-fn load() -> Result<(Detector, Option<GazeRegion>, Option<OnDemand>), String> {
+fn load() -> eyre::Result<(Detector, Option<GazeRegion>, Option<OnDemand>)> {
     let d = DetectorConfig::default();
-    let model = std::env::var("YOLO_MODEL").map_err(|_| "YOLO_MODEL is not set".to_string())?;
+    let model = std::env::var("YOLO_MODEL").map_err(|_| eyre::eyre!("YOLO_MODEL is not set"))?;
     let cfg = DetectorConfig {
         model: model.into(),
         confidence: number(&env, "YOLO_CONFIDENCE", d.confidence)?,
         class_confidence: match env("YOLO_CLASS_CONFIDENCE") {
-            Some(s) => eyerac::detector::parse_class_confidence(&s).map_err(|e| format!("YOLO_CLASS_CONFIDENCE: {e}"))?,
+            Some(s) => eyerac::detector::parse_class_confidence(&s)?,
             None => Vec::new(),
         },
         iou: number(&env, "YOLO_IOU", d.iou)?,
@@ -84,7 +84,7 @@ fn load() -> Result<(Detector, Option<GazeRegion>, Option<OnDemand>), String> {
 
 impl Default for YoloOperator {
     fn default() -> Self {
-        let detector = load();
+        let detector = load().map_err(|e| e.to_string());
         if let Err(e) = &detector {
             eprintln!("yolo: cannot start: {e}");
         }

@@ -26,7 +26,7 @@ fn mkdir(p: &Path) -> Result<(), String> {
 
 pub fn write_png_bgr(path: &Path, width: u32, height: u32, bgr: &[u8]) -> Result<(), String> {
     use opencv::core::Vector;
-    let m = eyerac::cvmat::view(bgr, width, height, 3)?;
+    let m = eyerac::cvmat::view(bgr, width, height, 3).map_err(|e| e.to_string())?;
     let ok = opencv::imgcodecs::imwrite(path.to_str().ok_or("path not UTF-8")?, &m, &Vector::new()).map_err(|e| e.message)?;
     if ok { Ok(()) } else { Err(format!("{}: cannot write", path.display())) }
 }

@@ -70,7 +70,7 @@ pub struct RobotFrame {
 impl Scenario {
     pub fn load(path: &Path, repo_root: &Path) -> Result<Self, String> {
         let spec = ScenarioSpec::load(path)?;
-        let catalog = Catalog::load(&spec.resolve(&spec.catalog))?;
+        let catalog = Catalog::load(&spec.resolve(&spec.catalog)).map_err(|e| e.to_string())?;
         let library = ObjectLibrary::load(&spec.resolve(&spec.objects))?;
         let icons = repo_root.join("assets/icons");
         for t in spec.pictogram_tasks.values() {
@@ -354,7 +354,7 @@ impl Scenario {
 pub(crate) fn upscale(bgr: &[u8], from: &Intrinsics, to: &Intrinsics) -> Result<Vec<u8>, String> {
     use opencv::core::{Mat, Size};
     use opencv::prelude::*;
-    let src = eyerac::cvmat::view(bgr, from.width, from.height, 3)?;
+    let src = eyerac::cvmat::view(bgr, from.width, from.height, 3).map_err(|e| e.to_string())?;
     let mut dst = Mat::default();
     opencv::imgproc::resize(&src, &mut dst, Size::new(to.width as i32, to.height as i32), 0.0, 0.0, opencv::imgproc::INTER_LINEAR).map_err(|e| e.message)?;
     Ok(dst.data_bytes().map_err(|e| e.message)?.to_vec())

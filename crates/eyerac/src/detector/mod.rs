@@ -8,7 +8,37 @@ use std::path::{Path, PathBuf};
 use opencv::core::{BORDER_CONSTANT, Mat, Scalar, Size};
 use opencv::prelude::*;
 
-use crate::schema::{BoundingBox, Image, encoding};
+use crate::schema::{BoundingBox, Image, SchemaError, encoding};
+use crate::settings::SettingError;
+
+/// Why a model could not be loaded or a frame not detected on.
+#[derive(Debug, thiserror::Error)]
+pub enum DetectorError {
+    #[error(transparent)]
+    Image(#[from] SchemaError),
+    #[error(transparent)]
+    Pixels(#[from] crate::cvmat::MatError),
+    #[error("OpenCV: {}", .0.message)]
+    OpenCv(#[from] opencv::Error),
+    #[error("region {roi:?} is not inside the {width}x{height} image")]
+    RegionOutside { roi: [u32; 4], width: u32, height: u32 },
+    #[error("cannot detect on a {0} image (bgr8 or rgb8)")]
+    Encoding(String),
+    /// ONNX Runtime itself: not found, or a run that failed.
+    #[error("ONNX Runtime: {0}")]
+    Runtime(String),
+    #[error("output shape {shape:?}: {why}")]
+    OutputShape { shape: Vec<i64>, why: String },
+    #[error("names: {0}")]
+    Names(String),
+    #[error("{}: model file not found", .0.display())]
+    ModelNotFound(PathBuf),
+    /// A model file that is not a detector this crate can run.
+    #[error("{}: {why}", model.display())]
+    Model { model: PathBuf, why: String },
+    #[error("{}: the model's classes [{}] are not the expected [{}] (in order)", model.display(), names.join(", "), expected.join(", "))]
+    Classes { model: PathBuf, names: Vec<String>, expected: Vec<String> },
+}
 
 #[derive(Debug, Clone, PartialEq)]
 pub struct DetectorConfig {
@@ -82,13 +112,13 @@ pub fn roi_window(centre_px: [f64; 2], side_px: u32, width: u32, height: u32) ->
 
 /// Region `roi` (`[x, y, w, h]`, inside the image) of a validated image, as
 /// an image of its own (same encoding and frame).
-pub fn crop_image(image: &Image, roi: [u32; 4]) -> Result<Image, String> {
-    image.validate().map_err(|e| e.to_string())?;
-    let bpp = encoding::bytes_per_pixel(&image.encoding).ok_or_else(|| format!("unsupported encoding {}", image.encoding))?;
+pub fn crop_image(image: &Image, roi: [u32; 4]) -> Result<Image, DetectorError> {
+    image.validate()?;
+    let bpp = encoding::bytes_per_pixel(&image.encoding).ok_or_else(|| DetectorError::Encoding(image.encoding.clone()))?;
     let [x, y, w, h] = roi;
     let fits = x.checked_add(w).is_some_and(|r| r <= image.width) && y.checked_add(h).is_some_and(|b| b <= image.height);
     if w == 0 || h == 0 || !fits {
-        return Err(format!("region {roi:?} is not inside the {}x{} image", image.width, image.height));
+        return Err(DetectorError::RegionOutside { roi, width: image.width, height: image.height });
     }
     let stride = image.width as usize * bpp;
     let mut data = Vec::with_capacity(w as usize * h as usize * bpp);
@@ -114,11 +144,12 @@ pub struct OnDemand {
 }
 
 impl OnDemand {
-    /// Refuses a hold or an idle period that is not a positive finite time.
-    pub fn new(hold_s: f64, idle_period_s: f64) -> Result<Self, String> {
-        for (name, v) in [("hold", hold_s), ("idle period", idle_period_s)] {
+    /// Refuses a hold or an idle period that is not a positive finite time
+    /// (the settings they come from: `YOLO_TRIGGER_HOLD_S`, `YOLO_IDLE_PERIOD_S`).
+    pub fn new(hold_s: f64, idle_period_s: f64) -> Result<Self, SettingError> {
+        for (key, v) in [("YOLO_TRIGGER_HOLD_S", hold_s), ("YOLO_IDLE_PERIOD_S", idle_period_s)] {
             if !(v > 0.0 && v.is_finite()) {
-                return Err(format!("on-demand detection: {name} {v} s is not a positive time"));
+                return Err(SettingError::new(key, v, "a positive time, seconds"));
             }
         }
         Ok(Self { hold_s, idle_period_s, until: f64::NEG_INFINITY, last_run: None })
@@ -207,16 +238,17 @@ impl Candidate {
 }
 
 /// `name=score,name=score` (e.g. `stop=0.4`) as per-class thresholds; each
-/// score in (0, 1].
-pub fn parse_class_confidence(s: &str) -> Result<Vec<(String, f32)>, String> {
+/// score in (0, 1]. The setting: `YOLO_CLASS_CONFIDENCE`.
+pub fn parse_class_confidence(s: &str) -> Result<Vec<(String, f32)>, SettingError> {
+    let bad = |p: &str| SettingError::new("YOLO_CLASS_CONFIDENCE", p, "class=score, each score in (0, 1]");
     s.split(',')
         .map(str::trim)
         .filter(|p| !p.is_empty())
         .map(|p| {
-            let (name, v) = p.split_once('=').ok_or_else(|| format!("{p:?}: expected class=score"))?;
-            let v: f32 = v.trim().parse().map_err(|e| format!("{p:?}: {e}"))?;
+            let (name, v) = p.split_once('=').ok_or_else(|| bad(p))?;
+            let v: f32 = v.trim().parse().map_err(|_| bad(p))?;
             if !(v > 0.0 && v <= 1.0) {
-                return Err(format!("{p:?}: a score in (0, 1]"));
+                return Err(bad(p));
             }
             Ok((name.trim().to_string(), v))
         })
@@ -225,11 +257,12 @@ pub fn parse_class_confidence(s: &str) -> Result<Vec<(String, f32)>, String> {
 
 /// Decodes a `[1, 4 + nc, n]` head output (row-major) into candidates whose
 /// best class score reaches `confidence`.
-pub fn decode(output: &[f32], shape: &[i64], confidence: f32) -> Result<Vec<Candidate>, String> {
-    let [1, rows, n] = shape else { return Err(format!("output shape {shape:?}: expected [1, 4 + classes, candidates]")) };
-    let (rows, n) = (*rows as usize, *n as usize);
-    if rows < 5 || output.len() != rows * n {
-        return Err(format!("output shape {shape:?} with {} values", output.len()));
+pub fn decode(output: &[f32], shape: &[i64], confidence: f32) -> Result<Vec<Candidate>, DetectorError> {
+    let bad = |why: String| DetectorError::OutputShape { shape: shape.to_vec(), why };
+    let [1, rows, n] = shape else { return Err(bad("expected [1, 4 + classes, candidates]".into())) };
+    let (rows, n) = (usize::try_from(*rows).unwrap_or(0), usize::try_from(*n).unwrap_or(0));
+    if rows < 5 || rows.checked_mul(n) != Some(output.len()) {
+        return Err(bad(format!("{} values", output.len())));
     }
     let at = |r: usize, i: usize| output[r * n + i];
     let mut out = Vec::new();
@@ -270,24 +303,25 @@ pub fn nms(mut c: Vec<Candidate>, iou: f32, max: usize) -> Vec<Candidate> {
 
 /// Class names from Ultralytics' `names` metadata, a Python dict literal
 /// such as `{0: 'person', 1: 'bicycle'}`; ids must be 0..n in order.
-pub fn parse_names(s: &str) -> Result<Vec<String>, String> {
-    let body = s.trim().strip_prefix('{').and_then(|b| b.strip_suffix('}')).ok_or_else(|| format!("names {s:?}: not a dict"))?;
+pub fn parse_names(s: &str) -> Result<Vec<String>, DetectorError> {
+    let bad = DetectorError::Names;
+    let body = s.trim().strip_prefix('{').and_then(|b| b.strip_suffix('}')).ok_or_else(|| bad(format!("{s:?}: not a dict")))?;
     let mut names = Vec::new();
     let mut rest = body.trim();
     while !rest.is_empty() {
-        let (id, after) = rest.split_once(':').ok_or_else(|| format!("names: bad entry near {rest:?}"))?;
-        let id: usize = id.trim().parse().map_err(|_| format!("names: bad id {id:?}"))?;
+        let (id, after) = rest.split_once(':').ok_or_else(|| bad(format!("bad entry near {rest:?}")))?;
+        let id: usize = id.trim().parse().map_err(|_| bad(format!("bad id {id:?}")))?;
         let after = after.trim_start();
-        let q = after.chars().next().filter(|c| *c == '\'' || *c == '"').ok_or_else(|| format!("names: unquoted name near {after:?}"))?;
-        let end = after[1..].find(q).ok_or_else(|| format!("names: unterminated name near {after:?}"))? + 1;
+        let q = after.chars().next().filter(|c| *c == '\'' || *c == '"').ok_or_else(|| bad(format!("unquoted name near {after:?}")))?;
+        let end = after[1..].find(q).ok_or_else(|| bad(format!("unterminated name near {after:?}")))? + 1;
         if id != names.len() {
-            return Err(format!("names: id {id} out of order (expected {})", names.len()));
+            return Err(bad(format!("id {id} out of order (expected {})", names.len())));
         }
         names.push(after[1..end].to_string());
         rest = after[end + 1..].trim_start().trim_start_matches(',').trim_start();
     }
     if names.is_empty() {
-        return Err("names: empty".into());
+        return Err(bad("empty".into()));
     }
     Ok(names)
 }
@@ -295,19 +329,19 @@ pub fn parse_names(s: &str) -> Result<Vec<String>, String> {
 /// A model's class names must be the ones the dataflow expects, in the same
 /// order (class id = position): a model trained on another catalog would
 /// otherwise name the wrong task. The error names the file and both lists.
-pub fn check_names(model: &Path, names: &[String], expected: &[String]) -> Result<(), String> {
-    if names == expected { Ok(()) } else { Err(format!("{}: the model's classes [{}] are not the expected [{}] (in order)", model.display(), names.join(", "), expected.join(", "))) }
+pub fn check_names(model: &Path, names: &[String], expected: &[String]) -> Result<(), DetectorError> {
+    if names == expected { Ok(()) } else { Err(DetectorError::Classes { model: model.to_path_buf(), names: names.to_vec(), expected: expected.to_vec() }) }
 }
 
 /// Letterboxes a bgr8/rgb8 image into a CHW RGB f32 tensor of `w`×`h`.
-pub fn preprocess(image: &Image, w: u32, h: u32) -> Result<(Vec<f32>, Letterbox), String> {
-    image.validate().map_err(|e| e.to_string())?;
+pub fn preprocess(image: &Image, w: u32, h: u32) -> Result<(Vec<f32>, Letterbox), DetectorError> {
+    image.validate()?;
     let code = match image.encoding.as_str() {
         encoding::BGR8 => opencv::imgproc::COLOR_BGR2RGB,
         encoding::RGB8 => -1,
-        other => return Err(format!("cannot detect on a {other} image (bgr8 or rgb8)")),
+        other => return Err(DetectorError::Encoding(other.to_string())),
     };
-    let cv = |e: opencv::Error| e.message;
+    let cv = DetectorError::OpenCv;
     let src = crate::cvmat::image_view(image)?;
     let (lb, nw, nh) = Letterbox::fit(image.width, image.height, w, h);
     let mut resized = Mat::default();
@@ -346,31 +380,33 @@ pub struct Detector {
     pub model_name: String,
 }
 
-fn ort_err(e: impl std::fmt::Display) -> String {
-    e.to_string()
+fn ort_err(e: impl std::fmt::Display) -> DetectorError {
+    DetectorError::Runtime(e.to_string())
 }
 
 /// ONNX Runtime, loaded once per process from `ORT_DYLIB_PATH` (it allows
 /// one environment per process; every detector shares it).
-fn runtime() -> Result<ort::environment::Environment, String> {
+fn runtime() -> Result<ort::environment::Environment, DetectorError> {
+    // Kept as text: the first failure is told to every later load alike.
     static ENV: std::sync::OnceLock<Result<ort::environment::Environment, String>> = std::sync::OnceLock::new();
     ENV.get_or_init(|| {
         let dylib = std::env::var_os("ORT_DYLIB_PATH").ok_or_else(|| "ORT_DYLIB_PATH is not set (scripts/setup sets it)".to_string())?;
         let path = Path::new(&dylib);
-        ort::init_from(path).map_err(|e| format!("ONNX Runtime at {}: {e}", path.display()))?.build().map_err(ort_err)
+        ort::init_from(path).map_err(|e| format!("at {}: {e}", path.display()))?.build().map_err(|e| e.to_string())
     })
     .clone()
+    .map_err(DetectorError::Runtime)
 }
 
 impl Detector {
     /// Loads and checks a model; every problem is an error naming the file:
     /// no ONNX Runtime, missing or malformed file, unexpected inputs or
     /// outputs, class names missing or inconsistent with the head.
-    pub fn load(cfg: DetectorConfig) -> Result<Self, String> {
+    pub fn load(cfg: DetectorConfig) -> Result<Self, DetectorError> {
         let path = cfg.model.clone();
-        let ctx = |e: String| format!("{}: {e}", path.display());
+        let ctx = |why: String| DetectorError::Model { model: path.clone(), why };
         if !path.is_file() {
-            return Err(ctx("model file not found".into()));
+            return Err(DetectorError::ModelNotFound(path));
         }
         let env = runtime()?;
         let mut b = ort::session::Session::builder(&env).map_err(ort_err)?;
@@ -392,7 +428,7 @@ impl Detector {
             let meta = session.metadata().map_err(ort_err)?;
             (meta.custom("names"), meta.custom("description").unwrap_or_default(), meta.custom("version").unwrap_or_default())
         };
-        let names = parse_names(&names_meta.ok_or_else(|| ctx("no `names` metadata (not an Ultralytics export?)".into()))?).map_err(ctx)?;
+        let names = parse_names(&names_meta.ok_or_else(|| ctx("no `names` metadata (not an Ultralytics export?)".into()))?).map_err(|e| ctx(e.to_string()))?;
         let oshape: Vec<i64> = outputs[0].dtype().tensor_shape().map(|s| s.iter().copied().collect()).unwrap_or_default();
         if oshape.len() != 3 || oshape[1] != 4 + names.len() as i64 {
             return Err(ctx(format!("output shape {oshape:?} does not fit {} class names", names.len())));
@@ -418,7 +454,7 @@ impl Detector {
     /// boxes put back in the whole image's pixels: consumers see no
     /// difference between a frame detected whole and one detected around
     /// the gaze.
-    pub fn detect_in(&mut self, image: &Image, roi: Option<[u32; 4]>) -> Result<Vec<(BoundingBox, u32)>, String> {
+    pub fn detect_in(&mut self, image: &Image, roi: Option<[u32; 4]>) -> Result<Vec<(BoundingBox, u32)>, DetectorError> {
         let Some(r) = roi else { return self.detect(image) };
         let crop = crop_image(image, r)?;
         let mut found = self.detect(&crop)?;
@@ -430,7 +466,7 @@ impl Detector {
     }
 
     /// Boxes (source pixels, clamped, label = class name) and class ids.
-    pub fn detect(&mut self, image: &Image) -> Result<Vec<(BoundingBox, u32)>, String> {
+    pub fn detect(&mut self, image: &Image) -> Result<Vec<(BoundingBox, u32)>, DetectorError> {
         let (tensor, lb) = preprocess(image, self.input_w, self.input_h)?;
         let input = ort::value::Tensor::from_array(([1usize, 3, self.input_h as usize, self.input_w as usize], tensor)).map_err(ort_err)?;
         let outputs = self.session.run(ort::inputs![input]).map_err(ort_err)?;

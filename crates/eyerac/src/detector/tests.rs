@@ -48,11 +48,13 @@ fn an_export_with_the_80_coco_names_decodes_unchanged() {
 #[test]
 fn missing_or_malformed_models_fail_at_load_with_the_file_named() {
     let e = Detector::load(DetectorConfig { model: "/nonexistent/pictograms.onnx".into(), ..DetectorConfig::default() }).err().unwrap();
-    assert!(e.contains("/nonexistent/pictograms.onnx") && e.contains("not found"), "{e}");
+    assert!(matches!(&e, DetectorError::ModelNotFound(p) if p.to_str() == Some("/nonexistent/pictograms.onnx")), "{e}");
+    assert!(e.to_string().contains("/nonexistent/pictograms.onnx") && e.to_string().contains("not found"), "{e}");
     let bad = std::env::temp_dir().join(format!("eyerac-bad-{}.onnx", std::process::id()));
     std::fs::write(&bad, b"this is not a protobuf").unwrap();
     let e = Detector::load(DetectorConfig { model: bad.clone(), ..DetectorConfig::default() }).err().unwrap();
-    assert!(e.contains(bad.to_str().unwrap()), "{e}");
+    assert!(matches!(&e, DetectorError::Model { model, .. } if *model == bad), "{e}");
+    assert!(e.to_string().contains(bad.to_str().unwrap()), "{e}");
     std::fs::remove_file(bad).unwrap();
 }
 
@@ -60,10 +62,10 @@ fn missing_or_malformed_models_fail_at_load_with_the_file_named() {
 fn unexpected_images_are_rejected_with_a_reason() {
     let mut d = Detector::load(DetectorConfig { model: fixture("yolo-known-output.onnx"), ..DetectorConfig::default() }).unwrap();
     let mono = Image { width: 4, height: 4, encoding: "mono8".into(), data: Buffer::from_vec(vec![0u8; 16]), ..Image::default() };
-    assert!(d.detect(&mono).unwrap_err().contains("mono8"));
+    assert!(matches!(d.detect(&mono), Err(DetectorError::Encoding(e)) if e == "mono8"));
     let mut truncated = image(8, 8);
     truncated.data = Buffer::from_vec(vec![0u8; 10]);
-    assert!(d.detect(&truncated).unwrap_err().contains("bytes"));
+    assert!(matches!(d.detect(&truncated), Err(DetectorError::Image(e)) if e.to_string().contains("bytes")));
 }
 
 #[test]
@@ -80,6 +82,9 @@ fn decode_checks_shapes_and_skips_bad_values() {
     assert!(decode(&[0.0; 10], &[1, 5, 3], 0.5).is_err(), "length mismatch");
     assert!(decode(&[0.0; 12], &[1, 4, 3], 0.5).is_err(), "no class rows");
     assert!(decode(&[0.0; 12], &[6, 2], 0.5).is_err(), "rank");
+    // A shape no buffer can hold is refused, not multiplied into an overflow.
+    assert!(decode(&[0.0; 10], &[1, -5, 3], 0.5).is_err(), "negative");
+    assert!(decode(&[0.0; 10], &[1, i64::MAX, 4], 0.5).is_err(), "overflow");
     // One candidate with NaN width, one fine.
     let out = [10.0, 20.0, f32::NAN, 5.0, 5.0, 5.0, 5.0, 5.0, 0.9, 0.9];
     let d = decode(&out, &[1, 5, 2], 0.5).unwrap();
@@ -90,7 +95,7 @@ fn decode_checks_shapes_and_skips_bad_values() {
 #[test]
 fn names_metadata_parses_like_python_reprs() {
     assert_eq!(parse_names("{0: 'drink', 1: \"fill-cup\"}").unwrap(), ["drink", "fill-cup"]);
-    assert!(parse_names("{1: 'a'}").unwrap_err().contains("out of order"));
+    assert!(parse_names("{1: 'a'}").unwrap_err().to_string().contains("out of order"));
     assert!(parse_names("['a', 'b']").is_err());
     assert!(parse_names("{}").is_err());
 }
@@ -127,7 +132,7 @@ fn a_region_of_interest_is_centred_on_the_gaze_and_moved_inside_the_frame() {
 fn a_model_whose_classes_differ_from_the_catalog_is_refused_naming_both() {
     let d = Detector::load(DetectorConfig { model: fixture("yolo-known-output.onnx"), ..DetectorConfig::default() }).unwrap();
     let catalog = ["drink".to_string(), "stop".to_string(), "eat".to_string()];
-    let e = check_names(&fixture("yolo-known-output.onnx"), &d.names, &catalog).unwrap_err();
+    let e = check_names(&fixture("yolo-known-output.onnx"), &d.names, &catalog).unwrap_err().to_string();
     assert!(e.contains("yolo-known-output.onnx") && e.contains("[drink, eat, stop]") && e.contains("[drink, stop, eat]"), "{e}");
     check_names(&fixture("yolo-known-output.onnx"), &d.names, &d.names).unwrap();
 }
@@ -146,7 +151,7 @@ fn detections_in_a_region_come_back_in_the_whole_frames_pixels() {
     }
     assert_eq!(d.detect_in(&whole, None).unwrap(), in_crop);
     // A region outside the frame is an error, not a panic.
-    assert!(d.detect_in(&big, Some([150, 30, 96, 64])).unwrap_err().contains("not inside"));
+    assert!(matches!(d.detect_in(&big, Some([150, 30, 96, 64])), Err(DetectorError::RegionOutside { .. })));
     assert!(crop_image(&big, [u32::MAX, 0, 2, 2]).is_err());
 }
 
@@ -176,7 +181,7 @@ fn a_class_can_have_its_own_threshold_and_an_unknown_class_is_refused() {
     // Drink held to 0.95: both drinks (0.9, 0.6) go, eat (0.7) stays.
     let mut d = Detector::load(cfg("drink=0.95")).unwrap();
     assert_eq!(labels(&mut d), [("eat".to_string(), 0.7)]);
-    let e = Detector::load(cfg("brush=0.3")).err().unwrap();
+    let e = Detector::load(cfg("brush=0.3")).err().unwrap().to_string();
     assert!(e.contains("brush") && e.contains("yolo-known-output"), "{e}");
     for bad in ["stop", "stop=2", "stop=0", "stop=x"] {
         assert!(parse_class_confidence(bad).is_err(), "{bad}");
@@ -187,7 +192,8 @@ fn a_class_can_have_its_own_threshold_and_an_unknown_class_is_refused() {
 #[test]
 fn on_demand_runs_every_frame_while_triggered_and_a_few_a_second_otherwise() {
     use super::OnDemand;
-    assert!(OnDemand::new(0.0, 0.25).is_err() && OnDemand::new(1.5, f64::NAN).is_err());
+    assert_eq!(OnDemand::new(0.0, 0.25).err().map(|e| e.key), Some("YOLO_TRIGGER_HOLD_S".into()));
+    assert_eq!(OnDemand::new(1.5, f64::NAN).err().map(|e| e.key), Some("YOLO_IDLE_PERIOD_S".into()));
     let mut d = OnDemand::new(1.5, 0.25).unwrap();
     // 30 fps with no trigger: the first frame, then one every 0.25 s.
     let frames = |d: &mut OnDemand, from: f64, to: f64| (0..).map(|i| from + i as f64 / 30.0).take_while(|t| *t < to).filter(|t| d.wants(*t)).count();

@@ -16,6 +16,29 @@ use std::process::{Command, Stdio};
 
 use crate::schema::{Cue, CueKind};
 
+/// A sound that could not be made, recorded or played. The earcon of a cue
+/// is never lost to a phrase's problem ([`Sound::of`] reports that apart).
+#[derive(Debug, thiserror::Error)]
+pub enum FeedbackError {
+    #[error("text-to-speech engine {engine:?}: {why}")]
+    Speech { engine: String, why: String },
+    #[error("{}: {source}", path.display())]
+    Wav { path: PathBuf, source: hound::Error },
+    #[error("{}: {found}, expected {expected}", path.display())]
+    WavFormat { path: PathBuf, found: String, expected: String },
+    #[error("{}: {source}", path.display())]
+    Io { path: PathBuf, source: std::io::Error },
+    /// An in-memory WAV or the recording's log line.
+    #[error("writing a sound: {0}")]
+    Encode(String),
+    #[error("audio player {program:?}: {why}")]
+    Player { program: String, why: String },
+    #[error("empty audio player command")]
+    NoPlayer,
+    #[error("audio player thread ended")]
+    PlayerGone,
+}
+
 /// Samples per second: espeak-ng's own rate, so speech needs no resampling.
 pub const SAMPLE_RATE: u32 = 22_050;
 /// One earcon tone, and the silence between its tones.
@@ -97,7 +120,8 @@ pub struct Speech {
 impl Speech {
     /// Speaks `text` to samples at [`SAMPLE_RATE`]; an error names the
     /// engine and what went wrong.
-    pub fn say(&self, text: &str, scratch: &Path) -> Result<Vec<i16>, String> {
+    pub fn say(&self, text: &str, scratch: &Path) -> Result<Vec<i16>, FeedbackError> {
+        let engine = |why: String| FeedbackError::Speech { engine: self.engine.clone(), why };
         let out = Command::new(&self.engine)
             .args(["-v", &self.voice, "-s", &self.rate.to_string(), "-w"])
             .arg(scratch)
@@ -105,16 +129,17 @@ impl Speech {
             .arg(text)
             .stdin(Stdio::null())
             .output()
-            .map_err(|e| format!("text-to-speech engine {:?}: {e}", self.engine))?;
+            .map_err(|e| engine(e.to_string()))?;
         if !out.status.success() {
-            return Err(format!("{} failed ({}): {}", self.engine, out.status, String::from_utf8_lossy(&out.stderr).trim()));
+            return Err(engine(format!("failed ({}): {}", out.status, String::from_utf8_lossy(&out.stderr).trim())));
         }
-        let mut r = hound::WavReader::open(scratch).map_err(|e| format!("{}: unreadable WAV from {}: {e}", scratch.display(), self.engine))?;
+        let wav = |source| FeedbackError::Wav { path: scratch.to_path_buf(), source };
+        let mut r = hound::WavReader::open(scratch).map_err(wav)?;
         let spec = r.spec();
         if spec.channels != 1 || spec.bits_per_sample != 16 || spec.sample_format != hound::SampleFormat::Int {
-            return Err(format!("{}: {spec:?}, expected 16-bit mono", self.engine));
+            return Err(FeedbackError::WavFormat { path: scratch.to_path_buf(), found: format!("{spec:?} from {}", self.engine), expected: "16-bit mono".into() });
         }
-        let s: Vec<i16> = r.samples::<i16>().collect::<Result<_, _>>().map_err(|e| format!("{}: {e}", scratch.display()))?;
+        let s: Vec<i16> = r.samples::<i16>().collect::<Result<_, _>>().map_err(wav)?;
         Ok(resample(&s, spec.sample_rate))
     }
 }
@@ -146,7 +171,7 @@ pub struct Sound {
 }
 
 impl Sound {
-    pub fn of(cue: &Cue, speech: Option<(&Speech, &Path)>) -> (Self, Option<String>) {
+    pub fn of(cue: &Cue, speech: Option<(&Speech, &Path)>) -> (Self, Option<FeedbackError>) {
         let earcon = synthesize(cue.kind);
         let mut problem = None;
         let mut phrase_samples = Vec::new();
@@ -204,6 +229,7 @@ impl Played {
 pub struct Timeline {
     writer: hound::WavWriter<std::io::BufWriter<std::fs::File>>,
     log: std::fs::File,
+    log_path: PathBuf,
     /// Host time of sample 0.
     origin: f64,
     written: usize,
@@ -216,15 +242,15 @@ pub struct Timeline {
 impl Timeline {
     /// A recording at `path` (and its log at `path` + `.jsonl`) starting at
     /// host time `origin`.
-    pub fn create(path: &Path, origin: f64) -> Result<Self, String> {
-        let writer = hound::WavWriter::create(path, wav_spec()).map_err(|e| format!("{}: {e}", path.display()))?;
+    pub fn create(path: &Path, origin: f64) -> Result<Self, FeedbackError> {
+        let writer = hound::WavWriter::create(path, wav_spec()).map_err(|source| FeedbackError::Wav { path: path.to_path_buf(), source })?;
         let log_path = log_path(path);
-        let log = std::fs::File::create(&log_path).map_err(|e| format!("{}: {e}", log_path.display()))?;
-        Ok(Self { writer, log, origin, written: 0, pending: None, cut_phrases: 0 })
+        let log = std::fs::File::create(&log_path).map_err(|source| FeedbackError::Io { path: log_path.clone(), source })?;
+        Ok(Self { writer, log, log_path, origin, written: 0, pending: None, cut_phrases: 0 })
     }
 
-    fn write(&mut self, from: usize, samples: &[i16]) -> Result<(), String> {
-        let io = |e: hound::Error| e.to_string();
+    fn write(&mut self, from: usize, samples: &[i16]) -> Result<(), FeedbackError> {
+        let io = |e: hound::Error| FeedbackError::Encode(e.to_string());
         for _ in self.written..from {
             self.writer.write_sample(0i16).map_err(io)?;
         }
@@ -236,7 +262,7 @@ impl Timeline {
     }
 
     /// The pending phrase, up to sample `until` (faded out where cut).
-    fn flush_phrase(&mut self, until: usize) -> Result<(), String> {
+    fn flush_phrase(&mut self, until: usize) -> Result<(), FeedbackError> {
         let Some((at, mut words)) = self.pending.take() else { return Ok(()) };
         let keep = until.saturating_sub(at).min(words.len());
         if keep == 0 {
@@ -256,7 +282,7 @@ impl Timeline {
     }
 
     /// Places `sound` for `cue`, arrived at host time `now`.
-    pub fn place(&mut self, cue: &Cue, sound: &Sound, now: f64) -> Result<Played, String> {
+    pub fn place(&mut self, cue: &Cue, sound: &Sound, now: f64) -> Result<Played, FeedbackError> {
         let at = (((now - self.origin).max(0.0)) * SAMPLE_RATE as f64).round() as usize;
         // The previous phrase stops a gap before this earcon.
         self.flush_phrase(at.saturating_sub(ms(CUE_GAP_MS)))?;
@@ -265,18 +291,18 @@ impl Timeline {
         if !sound.phrase.is_empty() {
             self.pending = Some((self.written + sound.phrase_offset(), sound.phrase.clone()));
         }
-        self.writer.flush().map_err(|e| e.to_string())?;
+        self.writer.flush().map_err(|e| FeedbackError::Encode(e.to_string()))?;
         let start_s = start as f64 / SAMPLE_RATE as f64;
         let played = Played::of(cue, sound, start_s, self.origin + start_s);
-        let line = serde_json::to_string(&played).map_err(|e| e.to_string())?;
-        writeln!(self.log, "{line}").map_err(|e| e.to_string())?;
+        let line = serde_json::to_string(&played).map_err(|e| FeedbackError::Encode(e.to_string()))?;
+        writeln!(self.log, "{line}").map_err(|source| FeedbackError::Io { path: self.log_path.clone(), source })?;
         Ok(played)
     }
 
     /// Writes the last phrase whole and closes the file.
-    pub fn finish(mut self) -> Result<(), String> {
+    pub fn finish(mut self) -> Result<(), FeedbackError> {
         self.flush_phrase(usize::MAX)?;
-        self.writer.finalize().map_err(|e| e.to_string())
+        self.writer.finalize().map_err(|e| FeedbackError::Encode(e.to_string()))
     }
 }
 
@@ -362,12 +388,13 @@ pub fn identify(samples: &[i16]) -> Vec<Heard> {
 }
 
 /// The samples of a WAV file written by [`Timeline`].
-pub fn read_wav(path: &Path) -> Result<Vec<i16>, String> {
-    let mut r = hound::WavReader::open(path).map_err(|e| format!("{}: {e}", path.display()))?;
+pub fn read_wav(path: &Path) -> Result<Vec<i16>, FeedbackError> {
+    let wav = |source| FeedbackError::Wav { path: path.to_path_buf(), source };
+    let mut r = hound::WavReader::open(path).map_err(wav)?;
     if r.spec().sample_rate != SAMPLE_RATE || r.spec().channels != 1 {
-        return Err(format!("{}: {:?}, expected mono at {SAMPLE_RATE} Hz", path.display(), r.spec()));
+        return Err(FeedbackError::WavFormat { path: path.to_path_buf(), found: format!("{:?}", r.spec()), expected: format!("mono at {SAMPLE_RATE} Hz") });
     }
-    r.samples::<i16>().collect::<Result<_, _>>().map_err(|e| format!("{}: {e}", path.display()))
+    r.samples::<i16>().collect::<Result<_, _>>().map_err(wav)
 }
 
 /// Plays sounds through an audio player command (`aplay -q`, `paplay`)
@@ -376,13 +403,13 @@ pub fn read_wav(path: &Path) -> Result<Vec<i16>, String> {
 /// a phrase is skipped or stopped when a newer sound is waiting.
 pub struct Player {
     tx: std::sync::mpsc::Sender<(bool, Vec<i16>)>,
-    errors: std::sync::mpsc::Receiver<String>,
+    errors: std::sync::mpsc::Receiver<FeedbackError>,
 }
 
 impl Player {
-    pub fn spawn(command: &str) -> Result<Self, String> {
+    pub fn spawn(command: &str) -> Result<Self, FeedbackError> {
         let words: Vec<String> = command.split_whitespace().map(String::from).collect();
-        let Some((program, args)) = words.split_first() else { return Err("empty audio player command".into()) };
+        let Some((program, args)) = words.split_first() else { return Err(FeedbackError::NoPlayer) };
         let (program, args) = (program.clone(), args.to_vec());
         // (is a phrase, samples)
         let (tx, rx) = std::sync::mpsc::channel::<(bool, Vec<i16>)>();
@@ -401,16 +428,17 @@ impl Player {
                 if is_phrase && !queue.is_empty() {
                     continue;
                 }
-                let r = (|| -> Result<(), String> {
-                    let mut child = Command::new(&program).args(&args).stdin(Stdio::piped()).stdout(Stdio::null()).stderr(Stdio::null()).spawn().map_err(|e| format!("{program}: {e}"))?;
+                let player = |why: String| FeedbackError::Player { program: program.clone(), why };
+                let r = (|| -> Result<(), FeedbackError> {
+                    let mut child = Command::new(&program).args(&args).stdin(Stdio::piped()).stdout(Stdio::null()).stderr(Stdio::null()).spawn().map_err(|e| player(e.to_string()))?;
                     let wav = wav_bytes(&samples)?;
-                    let mut stdin = child.stdin.take().ok_or("no stdin")?;
+                    let mut stdin = child.stdin.take().ok_or_else(|| player("no stdin".into()))?;
                     // A player reads at the device's pace: write from a thread.
                     let writer = std::thread::spawn(move || stdin.write_all(&wav));
                     loop {
-                        if let Some(status) = child.try_wait().map_err(|e| format!("{program}: {e}"))? {
+                        if let Some(status) = child.try_wait().map_err(|e| player(e.to_string()))? {
                             let _ = writer.join();
-                            return if status.success() { Ok(()) } else { Err(format!("{program}: {status}")) };
+                            return if status.success() { Ok(()) } else { Err(player(status.to_string())) };
                         }
                         queue.extend(rx.try_iter());
                         if is_phrase && !queue.is_empty() {
@@ -431,11 +459,11 @@ impl Player {
     }
 
     /// Queues a sound; errors of earlier sounds come back here.
-    pub fn play(&self, sound: &Sound) -> Result<(), String> {
+    pub fn play(&self, sound: &Sound) -> Result<(), FeedbackError> {
         if let Ok(e) = self.errors.try_recv() {
             return Err(e);
         }
-        let gone = |_| "audio player thread ended".to_string();
+        let gone = |_| FeedbackError::PlayerGone;
         self.tx.send((false, sound.earcon.clone())).map_err(gone)?;
         if !sound.phrase.is_empty() {
             let mut p = vec![0; sound.phrase_offset()];
@@ -447,13 +475,14 @@ impl Player {
 }
 
 /// A complete in-memory WAV of `samples`.
-pub fn wav_bytes(samples: &[i16]) -> Result<Vec<u8>, String> {
+pub fn wav_bytes(samples: &[i16]) -> Result<Vec<u8>, FeedbackError> {
+    let encode = |e: hound::Error| FeedbackError::Encode(e.to_string());
     let mut buf = std::io::Cursor::new(Vec::new());
-    let mut w = hound::WavWriter::new(&mut buf, wav_spec()).map_err(|e| e.to_string())?;
+    let mut w = hound::WavWriter::new(&mut buf, wav_spec()).map_err(encode)?;
     for &s in samples {
-        w.write_sample(s).map_err(|e| e.to_string())?;
+        w.write_sample(s).map_err(encode)?;
     }
-    w.finalize().map_err(|e| e.to_string())?;
+    w.finalize().map_err(encode)?;
     Ok(buf.into_inner())
 }
 
@@ -484,7 +513,7 @@ impl Feedback {
 
     /// Plays `cue` (arrived at host time `now`). Ok: what was played and,
     /// if the phrase could not be spoken, why (the earcon still sounds).
-    pub fn on_cue(&mut self, cue: &Cue, now: f64) -> Result<(Played, Option<String>), String> {
+    pub fn on_cue(&mut self, cue: &Cue, now: f64) -> Result<(Played, Option<FeedbackError>), FeedbackError> {
         let (sound, speech_problem) = Sound::of(cue, self.speech.as_ref().map(|s| (s, self.scratch.as_path())));
         // Placed after synthesis (speech takes tens of milliseconds), which
         // is part of the latency the user hears.
@@ -502,7 +531,7 @@ impl Feedback {
         Ok((played, speech_problem))
     }
 
-    pub fn finish(self) -> Result<(), String> {
+    pub fn finish(self) -> Result<(), FeedbackError> {
         let _ = std::fs::remove_file(&self.scratch);
         match self.sink {
             Sink::Wav(t) => t.finish(),

@@ -86,7 +86,7 @@ fn spoken_phrases_follow_the_earcon() {
     let tmp = scratch("say.wav");
     let c = cue(CueKind::Selected, "drink", 0.0);
     let (sound, problem) = Sound::of(&c, Some((&espeak(), &tmp)));
-    assert_eq!(problem, None);
+    assert!(problem.is_none(), "{problem:?}");
     assert_eq!(sound.earcon, synthesize(CueKind::Selected));
     assert!(sound.phrase.len() > ms(200), "a spoken word is longer than 200 ms");
     let heard = identify(&sound.phrase);
@@ -95,7 +95,7 @@ fn spoken_phrases_follow_the_earcon() {
     let none = Speech { engine: "no-such-tts-engine".into(), ..espeak() };
     let (sound, problem) = Sound::of(&c, Some((&none, &tmp)));
     assert!(sound.phrase.is_empty() && sound.earcon == synthesize(CueKind::Selected));
-    assert!(problem.unwrap().contains("no-such-tts-engine"));
+    assert!(matches!(problem, Some(FeedbackError::Speech { engine, .. }) if engine == "no-such-tts-engine"));
     let _ = std::fs::remove_file(&tmp);
 }
 
@@ -145,7 +145,7 @@ fn a_player_command_gets_a_whole_wav() {
     let missing = Player::spawn("no-such-player").unwrap();
     missing.play(&earcon_only(CueKind::Sent)).unwrap();
     std::thread::sleep(std::time::Duration::from_millis(200));
-    assert!(missing.play(&earcon_only(CueKind::Sent)).unwrap_err().contains("no-such-player"));
+    assert!(matches!(missing.play(&earcon_only(CueKind::Sent)), Err(FeedbackError::Player { program, .. }) if program == "no-such-player"));
     for f in [out, script] {
         let _ = std::fs::remove_file(f);
     }

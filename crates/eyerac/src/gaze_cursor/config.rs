@@ -117,16 +117,41 @@ impl Default for CursorConfig {
 }
 
 impl CursorConfig {
+    /// The rules between settings a cursor needs to run by; the first
+    /// broken one names its setting.
+    pub fn validate(&self) -> Result<(), crate::settings::SettingError> {
+        let rules = [
+            ("GAZE_DWELL_S", self.dwell_s, self.dwell_s > 0.0, "a positive time"),
+            ("GAZE_CUTOUT_SCALE", self.cutout_scale, self.cutout_scale >= 0.0, "not negative"),
+            ("GAZE_HIT_TOLERANCE_PX", self.hit_tolerance_px, self.hit_tolerance_px >= 0.0, "not negative"),
+            ("GAZE_FRAME_BUFFER", self.frame_buffer as f64, self.frame_buffer > 0, "at least 1"),
+            ("GAZE_CUTOUT_AT", self.cutout_at, self.cutout_at > 0.0 && self.cutout_at <= 1.0, "a share of the dwell in (0, 1]"),
+            ("GAZE_CONFIRM_DWELL_S", self.confirm_dwell_s, self.confirm_dwell_s > 0.0, "a positive time"),
+            ("GAZE_CONFIRM_WINDOW_S", self.confirm_window_s, self.confirm_window_s > self.confirm_dwell_s, "longer than GAZE_CONFIRM_DWELL_S"),
+            ("GAZE_CONFIRM_AWAY_S", self.confirm_away_s, self.confirm_away_s > 0.0, "a positive time"),
+            ("GAZE_CONFIRM_MAX_AWAY_S", self.confirm_max_away_s, self.confirm_max_away_s > self.confirm_away_s, "longer than GAZE_CONFIRM_AWAY_S"),
+            ("GAZE_ANSWER_TIMEOUT_S", self.answer_timeout_s, self.answer_timeout_s > 0.0, "a positive time"),
+            ("GAZE_BUSY_TIMEOUT_S", self.busy_timeout_s, self.busy_timeout_s > 0.0, "a positive time"),
+            ("GAZE_STOP_PATH_TIMEOUT_S", self.stop_path_timeout_s, self.stop_path_timeout_s > 0.0, "a positive time"),
+            ("GAZE_EYES_CLOSED_STOP_S", self.eyes_closed_stop_s, self.eyes_closed_stop_s >= 0.0, "0 (off) or a positive time"),
+            ("GAZE_ARM_LOST_GOAL_S", self.arm_lost_goal_s, self.arm_lost_goal_s > 0.0, "a positive time"),
+        ];
+        match rules.iter().find(|r| !r.2) {
+            Some((key, v, _, expected)) => Err(crate::settings::SettingError::new(*key, v, *expected)),
+            None => Ok(()),
+        }
+    }
+
     /// The configuration from `GAZE_*` settings (a dataflow's `env:`), any
     /// missing one at its default; a malformed one is an error naming it.
-    pub fn from_settings(get: impl Fn(&str) -> Option<String>) -> Result<Self, String> {
+    pub fn from_settings(get: impl Fn(&str) -> Option<String>) -> Result<Self, crate::settings::SettingError> {
         let d = Self::default();
         let f = |key: &str, default: f64| crate::settings::number(&get, key, default);
         let rule = match get("GAZE_SELECTION_RULE") {
             None => d.selection_rule,
             Some(v) => SelectionRule::parse(v.trim()).ok_or_else(|| {
                 let names: Vec<&str> = SelectionRule::ALL.iter().map(|r| r.as_str()).collect();
-                format!("GAZE_SELECTION_RULE={v:?}: expected one of {}", names.join(", "))
+                crate::settings::SettingError::new("GAZE_SELECTION_RULE", &v, format!("expected one of {}", names.join(", ")))
             })?,
         };
         let cfg = Self {

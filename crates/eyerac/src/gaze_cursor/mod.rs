@@ -198,12 +198,9 @@ pub struct GazeCursor {
 }
 
 impl GazeCursor {
-    pub fn new(cfg: CursorConfig, catalog: Catalog) -> Result<Self, String> {
-        let confirm = cfg.confirm_dwell_s > 0.0 && cfg.confirm_window_s > cfg.confirm_dwell_s && cfg.confirm_away_s > 0.0 && cfg.confirm_max_away_s > cfg.confirm_away_s;
-        let timeouts = confirm && cfg.answer_timeout_s > 0.0 && cfg.busy_timeout_s > 0.0 && cfg.stop_path_timeout_s > 0.0 && cfg.eyes_closed_stop_s >= 0.0 && cfg.arm_lost_goal_s > 0.0;
-        if !(cfg.dwell_s > 0.0 && cfg.cutout_scale >= 0.0 && cfg.hit_tolerance_px >= 0.0 && cfg.frame_buffer > 0 && cfg.cutout_at > 0.0 && cfg.cutout_at <= 1.0 && timeouts) {
-            return Err(format!("invalid gaze-cursor configuration {cfg:?}"));
-        }
+    /// Refuses a configuration it cannot run by, naming the setting.
+    pub fn new(cfg: CursorConfig, catalog: Catalog) -> Result<Self, crate::settings::SettingError> {
+        cfg.validate()?;
         let next_id = cfg.first_selection_id.max(1);
         Ok(Self {
             cfg,

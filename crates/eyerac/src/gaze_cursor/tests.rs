@@ -483,13 +483,13 @@ fn settings_override_defaults_and_bad_ones_are_named() {
     assert_eq!(c.dwell_s, 0.8);
     assert_eq!(c.cutout_scale, CursorConfig::default().cutout_scale);
     let e = CursorConfig::from_settings(|k| (k == "GAZE_CUTOUT_SCALE").then(|| "two".to_string())).unwrap_err();
-    assert!(e.contains("GAZE_CUTOUT_SCALE"), "{e}");
+    assert_eq!(e.key, "GAZE_CUTOUT_SCALE", "{e}");
     let bad = CursorConfig { dwell_s: 0.0, ..CursorConfig::default() };
-    assert!(GazeCursor::new(bad, catalog()).is_err());
+    assert_eq!(GazeCursor::new(bad, catalog()).err().map(|e| e.key), Some("GAZE_DWELL_S".into()));
     let c = CursorConfig::from_settings(|k| (k == "GAZE_CUTOUT_AT").then(|| "0.7".to_string())).unwrap();
     assert_eq!(c.cutout_at, 0.7);
     for at in [0.0, 1.5, -0.2] {
-        assert!(GazeCursor::new(CursorConfig { cutout_at: at, ..CursorConfig::default() }, catalog()).is_err(), "{at}");
+        assert_eq!(GazeCursor::new(CursorConfig { cutout_at: at, ..CursorConfig::default() }, catalog()).err().map(|e| e.key), Some("GAZE_CUTOUT_AT".into()), "{at}");
     }
 }
 
@@ -913,9 +913,9 @@ fn the_selection_rule_is_a_setting_named_by_its_name() {
     assert_eq!(CursorConfig::from_settings(get("dwell")).unwrap().selection_rule, SelectionRule::Dwell);
     assert_eq!(CursorConfig::from_settings(|_| None).unwrap().selection_rule, SelectionRule::Dwell);
     let e = CursorConfig::from_settings(get("blink")).unwrap_err();
-    assert!(e.contains("GAZE_SELECTION_RULE") && e.contains("look-again"), "{e}");
+    assert!(e.key == "GAZE_SELECTION_RULE" && e.expected.contains("look-again"), "{e}");
     let bad = CursorConfig { selection_rule: SelectionRule::LookAgain, confirm_window_s: 0.4, ..CursorConfig::default() };
-    assert!(GazeCursor::new(bad, catalog()).is_err(), "a window shorter than its dwell cannot be met");
+    assert_eq!(GazeCursor::new(bad, catalog()).err().map(|e| e.key), Some("GAZE_CONFIRM_WINDOW_S".into()), "a window shorter than its dwell cannot be met");
 }
 
 #[test]

@@ -1,5 +1,7 @@
 //! The localizer's settings.
 
+use crate::settings::SettingError;
+
 #[derive(Debug, Clone, PartialEq)]
 pub struct LocalizerConfig {
     /// The box is shrunk by this share of its size on each side before
@@ -79,12 +81,12 @@ impl Default for LocalizerConfig {
 
 impl LocalizerConfig {
     /// From `LOCALIZER_*` settings (a dataflow's `env:`); missing → default.
-    pub fn from_settings(get: impl Fn(&str) -> Option<String>) -> Result<Self, String> {
+    pub fn from_settings(get: impl Fn(&str) -> Option<String>) -> Result<Self, SettingError> {
         let d = Self::default();
         let f = |key: &str, default: f64| crate::settings::number(&get, key, default);
-        let share = |key: &str, default: f64| -> Result<f64, String> {
+        let share = |key: &str, default: f64| -> Result<f64, SettingError> {
             let v = f(key, default)?;
-            if (0.0..=1.0).contains(&v) { Ok(v) } else { Err(format!("{key}={v}: expected a share in [0, 1]")) }
+            if (0.0..=1.0).contains(&v) { Ok(v) } else { Err(SettingError::new(key, v, "expected a share in [0, 1]")) }
         };
         let cfg = Self {
             box_margin: f("LOCALIZER_BOX_MARGIN", d.box_margin)?,
@@ -108,13 +110,21 @@ impl LocalizerConfig {
             seed: d.seed,
         };
         if !(0.0..0.5).contains(&cfg.box_margin) {
-            return Err(format!("LOCALIZER_BOX_MARGIN={}: expected [0, 0.5)", cfg.box_margin));
+            return Err(SettingError::new("LOCALIZER_BOX_MARGIN", cfg.box_margin, "expected [0, 0.5)"));
         }
         if !(cfg.min_depth_m > 0.0 && cfg.max_depth_m > cfg.min_depth_m) {
-            return Err(format!("LOCALIZER_MIN_DEPTH_M/MAX_DEPTH_M: {}..{} is not a range", cfg.min_depth_m, cfg.max_depth_m));
+            return Err(SettingError::new("LOCALIZER_MIN_DEPTH_M/MAX_DEPTH_M", format!("{}..{}", cfg.min_depth_m, cfg.max_depth_m), "a range above 0 m"));
         }
-        if cfg.ring < 0.0 || cfg.plane_inlier_m <= 0.0 || cfg.plane_clearance_m <= 0.0 || cfg.jump_m <= 0.0 || cfg.jump_per_m < 0.0 || cfg.min_points == 0 {
-            return Err("LOCALIZER_RING, _PLANE_INLIER_M, _PLANE_CLEARANCE_M, _JUMP_M, _JUMP_PER_M, _MIN_POINTS must be positive".into());
+        let positive = [
+            ("LOCALIZER_RING", cfg.ring >= 0.0, cfg.ring),
+            ("LOCALIZER_PLANE_INLIER_M", cfg.plane_inlier_m > 0.0, cfg.plane_inlier_m),
+            ("LOCALIZER_PLANE_CLEARANCE_M", cfg.plane_clearance_m > 0.0, cfg.plane_clearance_m),
+            ("LOCALIZER_JUMP_M", cfg.jump_m > 0.0, cfg.jump_m),
+            ("LOCALIZER_JUMP_PER_M", cfg.jump_per_m >= 0.0, cfg.jump_per_m),
+            ("LOCALIZER_MIN_POINTS", cfg.min_points > 0, cfg.min_points as f64),
+        ];
+        if let Some((key, _, v)) = positive.iter().find(|(_, ok, _)| !ok) {
+            return Err(SettingError::new(*key, v, "must be positive"));
         }
         Ok(cfg)
     }

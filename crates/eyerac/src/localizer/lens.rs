@@ -17,6 +17,34 @@ enum Distortion {
     InverseBrownConrady([f64; 5]),
 }
 
+/// A camera model a peer sent that no pixel can be mapped through.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum GeometryError {
+    #[error("intrinsics {width}x{height} fx {fx} fy {fy}: not a camera")]
+    NotACamera { width: u32, height: u32, fx: f64, fy: f64 },
+    #[error("distortion {model:?} needs 5 coefficients, got {got}")]
+    CoefficientCount { model: String, got: usize },
+    #[error("distortion {0:?}: coefficients not finite")]
+    CoefficientsNotFinite(String),
+    #[error("distortion model {0:?} is not supported (none, brown_conrady, modified_brown_conrady, inverse_brown_conrady)")]
+    UnsupportedModel(String),
+    #[error("pose has non-finite values")]
+    PoseNotFinite,
+    #[error("rotation quaternion has norm {0:.4}, not 1")]
+    NotARotation(f64),
+    #[error("camera_info: depth_scale {0} is not positive")]
+    DepthScale(f64),
+    /// Which part of a `CameraInfo` was wrong.
+    #[error("camera_info {part}: {error}")]
+    In { part: &'static str, error: Box<GeometryError> },
+}
+
+impl GeometryError {
+    pub(super) fn in_part(part: &'static str) -> impl Fn(Self) -> Self {
+        move |e| Self::In { part, error: Box::new(e) }
+    }
+}
+
 /// One stream's intrinsics, checked once.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Lens {
@@ -46,14 +74,14 @@ fn invert_brown(c: &[f64; 5], xd: f64, yd: f64) -> (f64, f64) {
 }
 
 impl Lens {
-    pub fn new(k: &Intrinsics) -> Result<Self, String> {
+    pub fn new(k: &Intrinsics) -> Result<Self, GeometryError> {
         let finite = [k.fx, k.fy, k.ppx, k.ppy].iter().all(|v| v.is_finite());
         if !(finite && k.fx > 0.0 && k.fy > 0.0 && k.width > 0 && k.height > 0) {
-            return Err(format!("intrinsics {}x{} fx {} fy {}: not a camera", k.width, k.height, k.fx, k.fy));
+            return Err(GeometryError::NotACamera { width: k.width, height: k.height, fx: k.fx, fy: k.fy });
         }
-        let coeffs = || -> Result<[f64; 5], String> {
-            let c: [f64; 5] = k.coeffs.as_slice().try_into().map_err(|_| format!("distortion {:?} needs 5 coefficients, got {}", k.model, k.coeffs.len()))?;
-            if c.iter().all(|v| v.is_finite()) { Ok(c) } else { Err(format!("distortion {:?}: coefficients not finite", k.model)) }
+        let coeffs = || -> Result<[f64; 5], GeometryError> {
+            let c: [f64; 5] = k.coeffs.as_slice().try_into().map_err(|_| GeometryError::CoefficientCount { model: k.model.clone(), got: k.coeffs.len() })?;
+            if c.iter().all(|v| v.is_finite()) { Ok(c) } else { Err(GeometryError::CoefficientsNotFinite(k.model.clone())) }
         };
         let distortion = match k.model.as_str() {
             "none" | "" => Distortion::None,
@@ -66,7 +94,7 @@ impl Lens {
                 c if c == [0.0; 5] => Distortion::None,
                 c => Distortion::InverseBrownConrady(c),
             },
-            other => return Err(format!("distortion model {other:?} is not supported (none, brown_conrady, modified_brown_conrady, inverse_brown_conrady)")),
+            other => return Err(GeometryError::UnsupportedModel(other.to_string())),
         };
         Ok(Self { intrinsics: k.clone(), distortion })
     }
@@ -122,8 +150,8 @@ mod tests {
                 assert!((q[0] - u).abs() < 1e-3 && (q[1] - v).abs() < 1e-3, "{model}: ({u}, {v}) → {q:?}");
             }
         }
-        assert!(Lens::new(&k("kannala_brandt4", vec![0.0; 4])).unwrap_err().contains("not supported"));
-        assert!(Lens::new(&k("brown_conrady", vec![0.1; 3])).unwrap_err().contains("5 coefficients"));
-        assert!(Lens::new(&Intrinsics { fx: 0.0, ..k("none", vec![]) }).is_err());
+        assert_eq!(Lens::new(&k("kannala_brandt4", vec![0.0; 4])).unwrap_err(), GeometryError::UnsupportedModel("kannala_brandt4".into()));
+        assert!(Lens::new(&k("brown_conrady", vec![0.1; 3])).unwrap_err().to_string().contains("5 coefficients"));
+        assert!(matches!(Lens::new(&Intrinsics { fx: 0.0, ..k("none", vec![]) }), Err(GeometryError::NotACamera { .. })));
     }
 }

@@ -44,7 +44,7 @@ use crate::schema::{BoundingBox, CameraInfo, DepthImage, Intrinsics, Pose, Quate
 pub use camera::{RgbdGeometry, iso_of_pose, iso_of_transform, pose_of_iso};
 use centre::*;
 pub use config::LocalizerConfig;
-pub use lens::Lens;
+pub use lens::{GeometryError, Lens};
 pub use plane::{Plane, fit_plane};
 
 pub type Iso = na::Isometry3<f64>;

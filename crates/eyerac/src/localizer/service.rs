@@ -10,6 +10,7 @@ use std::collections::{BTreeMap, VecDeque};
 use super::{Iso, Localization, LocalizeError, LocalizerConfig, RgbdGeometry, iso_of_pose, localize, pose_of_iso};
 use crate::catalog::Catalog;
 use crate::schema::{ArmState, CameraInfo, DepthImage, FrameRef, GoalState, GoalStatus, MatchResult, ObjectRole, PointCloud, TaskGoal, Vector3, goal_id_for};
+use crate::settings::SettingError;
 
 #[derive(Debug, Clone, PartialEq)]
 pub struct ServiceConfig {
@@ -59,12 +60,12 @@ impl Default for ServiceConfig {
 impl ServiceConfig {
     /// From `LOCALIZER_*` settings. `LOCALIZER_HAND_EYE` is
     /// `x,y,z,roll,pitch,yaw` (metres, degrees about x, y, z).
-    pub fn from_settings(get: impl Fn(&str) -> Option<String>) -> Result<Self, String> {
+    pub fn from_settings(get: impl Fn(&str) -> Option<String>) -> Result<Self, SettingError> {
         let d = Self::default();
         let f = |key: &str, default: f64| crate::settings::number(&get, key, default);
         let hand_eye = match get("LOCALIZER_HAND_EYE") {
             None => None,
-            Some(s) => Some(parse_pose6(&s).map_err(|e| format!("LOCALIZER_HAND_EYE={s:?}: {e}"))?),
+            Some(s) => Some(parse_pose6(&s).map_err(|e| SettingError::new("LOCALIZER_HAND_EYE", &s, e.to_string()))?),
         };
         let cfg = Self {
             localizer: LocalizerConfig::from_settings(&get)?,
@@ -79,8 +80,10 @@ impl ServiceConfig {
             max_cloud_points: crate::settings::parse(&get, "LOCALIZER_MAX_CLOUD_POINTS", d.max_cloud_points)?,
             workspace: crate::workspace::Workspace::from_settings(&get)?,
         };
-        if cfg.depth_buffer == 0 || cfg.arm_buffer == 0 || cfg.max_cloud_points == 0 {
-            return Err("LOCALIZER_DEPTH_BUFFER, _ARM_BUFFER and _MAX_CLOUD_POINTS must be at least 1".into());
+        for (key, n) in [("LOCALIZER_DEPTH_BUFFER", cfg.depth_buffer), ("LOCALIZER_ARM_BUFFER", cfg.arm_buffer), ("LOCALIZER_MAX_CLOUD_POINTS", cfg.max_cloud_points)] {
+            if n == 0 {
+                return Err(SettingError::new(key, n, "must be at least 1"));
+            }
         }
         Ok(cfg)
     }
@@ -152,7 +155,7 @@ impl LocalizerService {
         }
         match RgbdGeometry::from_camera_info(&c) {
             Ok(g) => self.camera = Some((c, g)),
-            Err(e) => self.drop("bad-camera-info", e),
+            Err(e) => self.drop("bad-camera-info", e.to_string()),
         }
     }
 
@@ -171,7 +174,7 @@ impl LocalizerService {
             return self.drop("arm-frame", format!("arm state in frame {:?}, goals are in {:?}", a.frame_id, self.cfg.frame_id));
         }
         if let Err(e) = iso_of_pose(&a.ee_pose) {
-            return self.drop("bad-arm-state", e);
+            return self.drop("bad-arm-state", e.to_string());
         }
         self.arm.push_back(a);
         while self.arm.len() > self.cfg.arm_buffer {
@@ -222,7 +225,7 @@ impl LocalizerService {
                 if dt > self.cfg.max_arm_skew_s {
                     return Err(format!("no arm state within {:.0} ms of the robot frame (nearest {:.0} ms)", self.cfg.max_arm_skew_s * 1e3, dt * 1e3));
                 }
-                Ok(iso_of_pose(&a.ee_pose)? * he)
+                Ok(iso_of_pose(&a.ee_pose).map_err(|e| e.to_string())? * he)
             }
             (None, Some((info, _))) => match &info.base_from_camera {
                 Some(p) => iso_of_pose(p).map_err(|e| format!("camera_info base_from_camera: {e}")),

@@ -11,7 +11,7 @@ use opencv::core::{Mat, Point, Point2f, Rect, Size, Vector};
 use opencv::imgproc;
 use opencv::prelude::*;
 
-use super::features::cv;
+use super::features::{MatchError, cv};
 
 /// Corners in image pixels, clockwise (y down), the first nearest the
 /// region's top-left.
@@ -38,7 +38,7 @@ const WORK_PX: f32 = 240.0;
 /// The cards in `roi` of an 8-bit gray image: each card's outer quad,
 /// extrapolated from its frame's inner edge. Empty where there is none (a
 /// card too small, washed out, cut by the region's border, a stop card).
-pub fn find_cards(gray: &Mat, roi: Rect) -> Result<Vec<Quad>, String> {
+pub fn find_cards(gray: &Mat, roi: Rect) -> Result<Vec<Quad>, MatchError> {
     let r = roi & Rect::new(0, 0, gray.cols(), gray.rows());
     if (r.width as f32) < MIN_INNER_PX || (r.height as f32) < MIN_INNER_PX {
         return Ok(Vec::new());
@@ -94,10 +94,10 @@ const WHITE_AT: f32 = (FRAME_INNER.0 + 0.2) / 2.0;
 /// Whether `inner` (work pixels) is a frame's inner edge: along its four
 /// sides (their middle 60 %, clear of the rounded corners), the card's
 /// white just inside is clearly brighter than the stroke just outside.
-fn frame_inside(img: &Mat, inner: &Quad) -> Result<bool, String> {
+fn frame_inside(img: &Mat, inner: &Quad) -> Result<bool, MatchError> {
     let (a, b) = FRAME_INNER;
     let Some(h) = perspective(&[(a, a), (b, a), (b, b), (a, b)], inner) else { return Ok(false) };
-    let sample = |u: f32, v: f32| -> Result<Option<f32>, String> {
+    let sample = |u: f32, v: f32| -> Result<Option<f32>, MatchError> {
         let Some((x, y)) = apply(&h, (u, v)) else { return Ok(None) };
         let (xi, yi) = (x.round() as i32, y.round() as i32);
         if xi < 0 || yi < 0 || xi >= img.cols() || yi >= img.rows() {
@@ -128,7 +128,7 @@ fn frame_inside(img: &Mat, inner: &Quad) -> Result<bool, String> {
 }
 
 /// How many contours enclose contour `i` (RETR_TREE hierarchy).
-fn depth(hierarchy: &Vector<opencv::core::Vec4i>, i: usize) -> Result<usize, String> {
+fn depth(hierarchy: &Vector<opencv::core::Vec4i>, i: usize) -> Result<usize, MatchError> {
     let (mut d, mut at) = (0, cv(hierarchy.get(i))?[3]);
     while at >= 0 {
         d += 1;
@@ -143,7 +143,7 @@ const MIN_INK_SHARE: f64 = 0.04;
 
 /// Whether the hole `i` (a frame's inside, `inner`) holds dark shapes away
 /// from its border: its pictogram.
-fn holds_ink(contours: &Vector<Vector<Point>>, hierarchy: &Vector<opencv::core::Vec4i>, i: usize, inner: &Quad) -> Result<bool, String> {
+fn holds_ink(contours: &Vector<Vector<Point>>, hierarchy: &Vector<opencv::core::Vec4i>, i: usize, inner: &Quad) -> Result<bool, MatchError> {
     let mut ink = 0.0;
     let mut child = cv(hierarchy.get(i))?[2];
     while child >= 0 {
@@ -156,7 +156,7 @@ fn holds_ink(contours: &Vector<Vector<Point>>, hierarchy: &Vector<opencv::core::
 /// A contour as a convex quadrilateral of sides ≥ `min_side` whose shortest
 /// side is at least a third of its longest (a card seen at up to ~70°),
 /// clockwise from the corner nearest the top-left; None otherwise.
-fn quad_of(c: &Vector<Point>, min_side: f32) -> Result<Option<Quad>, String> {
+fn quad_of(c: &Vector<Point>, min_side: f32) -> Result<Option<Quad>, MatchError> {
     let perimeter = cv(imgproc::arc_length(c, true))?;
     if (perimeter as f32) < 4.0 * min_side {
         return Ok(None);

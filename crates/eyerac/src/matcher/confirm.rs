@@ -20,11 +20,13 @@ impl Confirmation {
     /// No confirmation: the first frame decides (the paper).
     pub const SINGLE: Confirmation = Confirmation { k: 1, n: 1, min_iou: 0.5 };
 
-    pub fn validate(self) -> Result<Self, String> {
+    /// The settings it comes from: `MATCH_CONFIRM_K`, `_N`, `_IOU`.
+    pub fn validate(self) -> Result<Self, crate::settings::SettingError> {
         // A majority (2k > n): two different objects can never both be
         // confirmed, so agreement is never ambiguous.
         if self.k == 0 || self.k > self.n || 2 * self.k <= self.n || !(self.min_iou > 0.0 && self.min_iou <= 1.0) {
-            return Err(format!("confirmation needs n/2 < k ≤ n and 0 < IoU ≤ 1, not k {} n {} IoU {}", self.k, self.n, self.min_iou));
+            let given = format!("k {} n {} IoU {}", self.k, self.n, self.min_iou);
+            return Err(crate::settings::SettingError::new("MATCH_CONFIRM_K/N/IOU", given, "n/2 < k ≤ n and 0 < IoU ≤ 1"));
         }
         Ok(self)
     }

@@ -9,27 +9,27 @@ use super::*;
 use crate::schema::{BoundingBox, Image, encoding};
 
 /// An 8-bit gray copy of an image (bgr8, rgb8, mono8).
-pub fn gray(image: &Image) -> Result<Mat, String> {
+pub fn gray(image: &Image) -> Result<Mat, MatchError> {
     let m = crate::cvmat::image_view(image)?;
     let mut out = Mat::default();
     match image.encoding.as_str() {
         encoding::BGR8 => cv(opencv::imgproc::cvt_color_def(&m, &mut out, opencv::imgproc::COLOR_BGR2GRAY))?,
         encoding::RGB8 => cv(opencv::imgproc::cvt_color_def(&m, &mut out, opencv::imgproc::COLOR_RGB2GRAY))?,
         encoding::MONO8 => out = cv(m.try_clone())?,
-        other => return Err(format!("cannot match on a {other} image")),
+        other => return Err(MatchError::Encoding(other.to_string())),
     }
     Ok(out)
 }
 
 /// A bgr8 copy of a colour image (bgr8, rgb8); None for mono8.
-pub fn bgr(image: &Image) -> Result<Option<Mat>, String> {
+pub fn bgr(image: &Image) -> Result<Option<Mat>, MatchError> {
     let m = crate::cvmat::image_view(image)?;
     let mut out = Mat::default();
     match image.encoding.as_str() {
         encoding::BGR8 => out = cv(m.try_clone())?,
         encoding::RGB8 => cv(opencv::imgproc::cvt_color_def(&m, &mut out, opencv::imgproc::COLOR_RGB2BGR))?,
         encoding::MONO8 => return Ok(None),
-        other => return Err(format!("cannot match on a {other} image")),
+        other => return Err(MatchError::Encoding(other.to_string())),
     }
     Ok(Some(out))
 }
@@ -67,13 +67,13 @@ impl Cutout {
 
 /// Features of the cutout; the pictogram's keypoints are dropped when the
 /// configuration masks it (`pictogram` in cutout pixels).
-pub fn cutout_features(cfg: &MatcherConfig, cutout: &Mat, pictogram: Option<&BoundingBox>) -> Result<Cutout, String> {
+pub fn cutout_features(cfg: &MatcherConfig, cutout: &Mat, pictogram: Option<&BoundingBox>) -> Result<Cutout, MatchError> {
     Cutout::card_of(cutout, pictogram)?.with_features(cfg, detect_cutout(cfg, cutout)?)
 }
 
 /// The cutout's keypoints and descriptors (gray, in its own pixels), at
 /// most `cutout_short_px` short side.
-pub(super) fn detect_cutout(cfg: &MatcherConfig, gray: &Mat) -> Result<Features, String> {
+pub(super) fn detect_cutout(cfg: &MatcherConfig, gray: &Mat) -> Result<Features, MatchError> {
     let short = gray.cols().min(gray.rows()) as f32;
     if cfg.cutout_short_px <= 0.0 || short <= cfg.cutout_short_px {
         return detect(cfg.detector, gray);
@@ -86,7 +86,7 @@ pub(super) fn detect_cutout(cfg: &MatcherConfig, gray: &Mat) -> Result<Features,
 
 impl Cutout {
     /// The cutout before its features: where its card is.
-    pub(super) fn card_of(cutout: &Mat, pictogram: Option<&BoundingBox>) -> Result<Self, String> {
+    pub(super) fn card_of(cutout: &Mat, pictogram: Option<&BoundingBox>) -> Result<Self, MatchError> {
         let card_quad = match pictogram {
             Some(p) => card_in_cutout(cutout, p)?,
             None => None,
@@ -96,7 +96,7 @@ impl Cutout {
 
     /// With its features `f`, less the card's where the configuration
     /// masks it.
-    pub(super) fn with_features(self, cfg: &MatcherConfig, f: Features) -> Result<Self, String> {
+    pub(super) fn with_features(self, cfg: &MatcherConfig, f: Features) -> Result<Self, MatchError> {
         let c = Cutout { features: f, ..self };
         if !cfg.mask_pictogram || c.card.is_none() {
             return Ok(c);
@@ -117,7 +117,7 @@ impl Cutout {
 /// The card found by its frame inside the pictogram's box (grown a little:
 /// the box may be tight), the one covering most of the box; None where no
 /// frame is found or none covers half the box.
-pub fn card_in_cutout(cutout: &Mat, p: &BoundingBox) -> Result<Option<card::Quad>, String> {
+pub fn card_in_cutout(cutout: &Mat, p: &BoundingBox) -> Result<Option<card::Quad>, MatchError> {
     let area = card::signed_area;
     let box_area = p.width * p.height;
     Ok(card::find_cards(cutout, grown(p, 0.15))?
@@ -131,7 +131,7 @@ pub fn card_in_cutout(cutout: &Mat, p: &BoundingBox) -> Result<Option<card::Quad
 
 /// The cutout of a selection: features of its gray copy, and its colour
 /// where it has one (the surround check needs it).
-pub fn cutout_of_image(cfg: &MatcherConfig, image: &Image, pictogram: Option<&BoundingBox>) -> Result<Cutout, String> {
+pub fn cutout_of_image(cfg: &MatcherConfig, image: &Image, pictogram: Option<&BoundingBox>) -> Result<Cutout, MatchError> {
     let c = cutout_features(cfg, &gray(image)?, pictogram)?;
     Ok(match bgr(image)? {
         Some(colour) => c.with_colour(colour),
@@ -142,6 +142,6 @@ pub fn cutout_of_image(cfg: &MatcherConfig, image: &Image, pictogram: Option<&Bo
 /// The features of a selection's cutout, described before the selection
 /// comes (the gaze cursor sends the cutout while its dwell still runs), for
 /// `find_object_in_image`.
-pub fn describe_cutout(cfg: &MatcherConfig, cutout: &Image) -> Result<Features, String> {
+pub fn describe_cutout(cfg: &MatcherConfig, cutout: &Image) -> Result<Features, MatchError> {
     detect_cutout(cfg, &gray(cutout)?)
 }

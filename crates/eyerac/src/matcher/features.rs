@@ -5,9 +5,28 @@ use opencv::core::{DMatch, KeyPoint, Mat, Ptr, Vector};
 use opencv::features2d;
 use opencv::prelude::*;
 
-/// OpenCV errors as strings (this crate's error style).
-pub fn cv<T>(r: opencv::Result<T>) -> Result<T, String> {
-    r.map_err(|e| e.message)
+/// The matcher could not run (not a refusal: a refusal is a reason in its
+/// decision, and this is a fault in its inputs or in OpenCV).
+#[derive(Debug, thiserror::Error)]
+pub enum MatchError {
+    #[error("OpenCV: {}", .0.message)]
+    OpenCv(#[from] opencv::Error),
+    #[error(transparent)]
+    Pixels(#[from] crate::cvmat::MatError),
+    #[error(transparent)]
+    Image(#[from] crate::schema::SchemaError),
+    #[error("cannot match on a {0} image")]
+    Encoding(String),
+    #[error("the cutout's feature detection panicked")]
+    Panicked,
+    /// The in-the-wild clustering of match points.
+    #[error("clustering: {0}")]
+    Clustering(String),
+}
+
+/// An OpenCV result as the matcher's.
+pub fn cv<T>(r: opencv::Result<T>) -> Result<T, MatchError> {
+    r.map_err(MatchError::from)
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -40,7 +59,7 @@ impl Detector {
     fn binary(self) -> bool {
         self != Detector::Sift
     }
-    fn create(self) -> Result<Ptr<features2d::Feature2D>, String> {
+    fn create(self) -> Result<Ptr<features2d::Feature2D>, MatchError> {
         // OpenCV's defaults throughout, as the paper used them.
         Ok(match self {
             Detector::Akaze => cv(features2d::AKAZE::create_def())?.into(),
@@ -73,7 +92,7 @@ impl Features {
         Self { keypoints: Vector::new(), descriptors: Mat::default() }
     }
     /// A copy (OpenCV's `Mat` is shared, not copied, by `clone`).
-    pub fn try_clone(&self) -> Result<Self, String> {
+    pub fn try_clone(&self) -> Result<Self, MatchError> {
         Ok(Self { keypoints: self.keypoints.iter().collect(), descriptors: cv(self.descriptors.try_clone())? })
     }
     pub fn len(&self) -> usize {
@@ -82,14 +101,14 @@ impl Features {
     pub fn is_empty(&self) -> bool {
         self.keypoints.is_empty()
     }
-    pub fn point(&self, i: usize) -> Result<(f32, f32), String> {
+    pub fn point(&self, i: usize) -> Result<(f32, f32), MatchError> {
         let k = cv(self.keypoints.get(i))?;
         Ok((k.pt().x, k.pt().y))
     }
 }
 
 /// Detects and describes features of an 8-bit gray image.
-pub fn detect(det: Detector, gray: &Mat) -> Result<Features, String> {
+pub fn detect(det: Detector, gray: &Mat) -> Result<Features, MatchError> {
     let mut f = det.create()?;
     let Features { mut keypoints, mut descriptors } = Features::empty();
     if gray.rows() > 0 && gray.cols() > 0 {
@@ -98,7 +117,7 @@ pub fn detect(det: Detector, gray: &Mat) -> Result<Features, String> {
     Ok(Features { keypoints, descriptors })
 }
 
-fn matcher(kind: MatcherKind, det: Detector) -> Result<Ptr<features2d::DescriptorMatcher>, String> {
+fn matcher(kind: MatcherKind, det: Detector) -> Result<Ptr<features2d::DescriptorMatcher>, MatchError> {
     use opencv::core::{NORM_HAMMING, NORM_L2};
     Ok(match (kind, det.binary()) {
         (MatcherKind::Bf, binary) => cv(features2d::BFMatcher::create(if binary { NORM_HAMMING } else { NORM_L2 }, false))?.into(),
@@ -117,7 +136,7 @@ fn matcher(kind: MatcherKind, det: Detector) -> Result<Ptr<features2d::Descripto
 
 /// Matches `query` against `train` (k = 2) and keeps the matches that pass
 /// Lowe's ratio test. Empty inputs give no matches, not an error.
-pub fn ratio_matches(kind: MatcherKind, det: Detector, query: &Features, train: &Features, ratio: f32) -> Result<Vec<DMatch>, String> {
+pub fn ratio_matches(kind: MatcherKind, det: Detector, query: &Features, train: &Features, ratio: f32) -> Result<Vec<DMatch>, MatchError> {
     // FLANN-LSH needs a few train descriptors to build its tables; k = 2 needs two.
     if query.len() < 2 || train.len() < 2 {
         return Ok(Vec::new());

@@ -44,7 +44,7 @@ pub(super) fn side_of(q: &card::Quad) -> f32 {
 
 /// The card's best turn against the cutout's card: (face correlation,
 /// turned quad, cutout → robot homography).
-pub(super) fn best_turn(cutout: &Cutout, robot: &RobotView, cq: &card::Quad, q: &card::Quad) -> Result<Option<(f64, card::Quad, [f64; 9])>, String> {
+pub(super) fn best_turn(cutout: &Cutout, robot: &RobotView, cq: &card::Quad, q: &card::Quad) -> Result<Option<(f64, card::Quad, [f64; 9])>, MatchError> {
     let mut best: Option<(f64, card::Quad, [f64; 9])> = None;
     for turn in 0..4 {
         let rq = card::turned(q, turn);
@@ -63,7 +63,7 @@ pub(super) fn best_turn(cutout: &Cutout, robot: &RobotView, cq: &card::Quad, q: 
 /// none: the object the user meant may be one the detector missed, or one
 /// whose card lies outside the box searched. A rival whose surround cannot
 /// be measured counts as alike (0).
-pub(super) fn nearest_rival(cfg: &MatcherConfig, cutout: &Cutout, robot: &RobotView, chosen: &card::Quad) -> Result<Option<((f32, f32), f64)>, String> {
+pub(super) fn nearest_rival(cfg: &MatcherConfig, cutout: &Cutout, robot: &RobotView, chosen: &card::Quad) -> Result<Option<((f32, f32), f64)>, MatchError> {
     let (Some(cq), Some(bgr)) = (cutout.card_quad, robot.colour) else { return Ok(None) };
     let (cx, cy) = centre_of(chosen);
     let side = side_of(chosen);
@@ -105,7 +105,7 @@ pub(super) fn overlap(q: &card::Quad, b: &BoundingBox) -> f32 {
 /// The framed cards of boxes `of`: each card found near a box and
 /// belonging to it (of all boxes, it overlaps this one most), at its best
 /// turn, with its surround distance.
-pub(super) fn framed_cards(cfg: &MatcherConfig, cutout: &Cutout, robot: &RobotView, dets: &Detections, of: &[usize]) -> Result<Vec<FramedCard>, String> {
+pub(super) fn framed_cards(cfg: &MatcherConfig, cutout: &Cutout, robot: &RobotView, dets: &Detections, of: &[usize]) -> Result<Vec<FramedCard>, MatchError> {
     let (Some(cq), Some(bgr)) = (cutout.card_quad, robot.colour) else { return Ok(Vec::new()) };
     let mut out = Vec::new();
     for &i in of {
@@ -135,7 +135,7 @@ pub(super) fn framed_cards(cfg: &MatcherConfig, cutout: &Cutout, robot: &RobotVi
 /// cutout's pictogram: the one whose surround is nearest, when near enough
 /// and clearly nearer than the next (another object with the same card).
 /// None where no card there shows it: the matches decide.
-pub(super) fn by_card(cfg: &MatcherConfig, cutout: &Cutout, robot: &RobotView, dets: &Detections, of: &[usize], method: Option<MatchMethod>) -> Result<Option<Decision>, String> {
+pub(super) fn by_card(cfg: &MatcherConfig, cutout: &Cutout, robot: &RobotView, dets: &Detections, of: &[usize], method: Option<MatchMethod>) -> Result<Option<Decision>, MatchError> {
     if cfg.card_min_face <= 0.0 || !checks_surround(cfg, cutout) {
         return Ok(None);
     }

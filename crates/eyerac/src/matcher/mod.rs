@@ -35,6 +35,7 @@ mod wild;
 use opencv::core::Mat;
 
 use crate::schema::{BoundingBox, Detections, Image, MatchMethod};
+pub use features::MatchError;
 use features::{Features, cv, detect, ratio_matches};
 
 pub use config::{MatcherConfig, Verification};
@@ -74,7 +75,7 @@ impl Decision {
 /// robot image, 8-bit gray, or bgr8 (needed for the surround check).
 /// `allowed`: class names the task accepts; `exclude`: a box already taken
 /// (the primary object, when matching the secondary).
-pub fn find_object(cfg: &MatcherConfig, cutout: &Cutout, allowed: &[String], robot: &Mat, dets: &Detections, exclude: Option<usize>) -> Result<Decision, String> {
+pub fn find_object(cfg: &MatcherConfig, cutout: &Cutout, allowed: &[String], robot: &Mat, dets: &Detections, exclude: Option<usize>) -> Result<Decision, MatchError> {
     decide(cfg, cutout, allowed, &RobotView::of(robot)?, dets, exclude)
 }
 
@@ -94,11 +95,11 @@ pub fn find_object_in_image(
     robot: &Mat,
     dets: &Detections,
     exclude: Option<usize>,
-) -> Result<Decision, String> {
+) -> Result<Decision, MatchError> {
     let cut_gray = gray(cutout)?;
     let of_cutout = || {
         let c = Cutout::card_of(&cut_gray, pictogram)?;
-        Ok::<_, String>(match bgr(cutout)? {
+        Ok::<_, MatchError>(match bgr(cutout)? {
             Some(colour) => c.with_colour(colour),
             None => c,
         })
@@ -113,9 +114,9 @@ pub fn find_object_in_image(
             let c = of_cutout()?;
             let view = RobotView::of(robot)?;
             card_side(cfg, &c, &view, dets, allowed, exclude)?;
-            Ok::<_, String>((c, view))
+            Ok::<_, MatchError>((c, view))
         })();
-        let features = job.join().map_err(|_| "the cutout's feature detection panicked".to_string());
+        let features = job.join().map_err(|_| MatchError::Panicked);
         let (c, view) = ahead?;
         decide(cfg, &c.with_features(cfg, features??)?, allowed, &view, dets, exclude)
     })
@@ -134,7 +135,7 @@ fn all_boxes(dets: &Detections, exclude: Option<usize>) -> Vec<usize> {
 /// The part of `decide` that needs only the cutout's card, not its
 /// features, run into `robot`'s caches: the card rule on the allowed boxes
 /// (then, in the wild, on all) and the crop its box is matched on.
-fn card_side(cfg: &MatcherConfig, cutout: &Cutout, robot: &RobotView, dets: &Detections, allowed: &[String], exclude: Option<usize>) -> Result<(), String> {
+fn card_side(cfg: &MatcherConfig, cutout: &Cutout, robot: &RobotView, dets: &Detections, allowed: &[String], exclude: Option<usize>) -> Result<(), MatchError> {
     let mut sets = vec![candidates(dets, allowed, exclude)];
     if cfg.in_the_wild {
         sets.push(all_boxes(dets, exclude));
@@ -148,7 +149,7 @@ fn card_side(cfg: &MatcherConfig, cutout: &Cutout, robot: &RobotView, dets: &Det
     Ok(())
 }
 
-fn decide(cfg: &MatcherConfig, cutout: &Cutout, allowed: &[String], robot: &RobotView, dets: &Detections, exclude: Option<usize>) -> Result<Decision, String> {
+fn decide(cfg: &MatcherConfig, cutout: &Cutout, allowed: &[String], robot: &RobotView, dets: &Detections, exclude: Option<usize>) -> Result<Decision, MatchError> {
     if dets.boxes.is_empty() {
         return Ok(Decision::reject("no objects detected in the robot's view".into(), None));
     }
@@ -206,7 +207,7 @@ struct OnBox {
 }
 
 /// [`OnBox`] for box `i`; None where it is too small to match.
-fn matches_on(cfg: &MatcherConfig, cutout: &Cutout, robot: &RobotView, dets: &Detections, i: usize) -> Result<Option<OnBox>, String> {
+fn matches_on(cfg: &MatcherConfig, cutout: &Cutout, robot: &RobotView, dets: &Detections, i: usize) -> Result<Option<OnBox>, MatchError> {
     let crop = robot.crop(cfg, &dets.boxes[i])?;
     let Some((f, x0, y0)) = crop.as_ref() else { return Ok(None) };
     let good = ratio_matches(cfg.matcher, cfg.detector, &cutout.features, f, cfg.ratio)?;
@@ -215,7 +216,7 @@ fn matches_on(cfg: &MatcherConfig, cutout: &Cutout, robot: &RobotView, dets: &De
     Ok(Some(OnBox { good: good.len(), pairs: (a, b), inliers, on_object, h }))
 }
 
-fn comparative(cfg: &MatcherConfig, cutout: &Cutout, robot: &RobotView, dets: &Detections, candidates: &[usize]) -> Result<Decision, String> {
+fn comparative(cfg: &MatcherConfig, cutout: &Cutout, robot: &RobotView, dets: &Detections, candidates: &[usize]) -> Result<Decision, MatchError> {
     let method = Some(MatchMethod::Comparative);
     // A card found by its frame, showing the cutout's pictogram, decides
     // over the matches' placement: 4–8 matches on a 40 px card place it
@@ -273,7 +274,7 @@ fn card_owned_by(cutout: &Cutout, h: Option<&[f64; 9]>, dets: &Detections, i: us
 /// out of the fork's box). And the cutout's matches must not point to
 /// another box of `of` whose card the frame finder missed
 /// ([`card_placed_elsewhere`]).
-fn with_matches(cfg: &MatcherConfig, cutout: &Cutout, robot: &RobotView, dets: &Detections, d: Decision, of: &[usize]) -> Result<Decision, String> {
+fn with_matches(cfg: &MatcherConfig, cutout: &Cutout, robot: &RobotView, dets: &Detections, d: Decision, of: &[usize]) -> Result<Decision, MatchError> {
     let Ok(i) = d.object else { return Ok(d) };
     let good = match robot.crop(cfg, &card_region(&dets.boxes[i], d.card.as_ref()))?.as_ref() {
         Some((f, _, _)) => ratio_matches(cfg.matcher, cfg.detector, &cutout.features, f, cfg.ratio)?.len(),
@@ -297,7 +298,7 @@ fn with_matches(cfg: &MatcherConfig, cutout: &Cutout, robot: &RobotView, dets: &
 /// showing the cutout's pictogram; or they verify there at all (≥
 /// `surround_min_inliers`) while on the chosen box none lies off its card
 /// (< `min_object_inliers`): the card matches, its object does not.
-fn card_placed_elsewhere(cfg: &MatcherConfig, cutout: &Cutout, robot: &RobotView, dets: &Detections, chosen: usize, card: Option<&[[f32; 2]; 4]>, of: &[usize]) -> Result<Option<String>, String> {
+fn card_placed_elsewhere(cfg: &MatcherConfig, cutout: &Cutout, robot: &RobotView, dets: &Detections, chosen: usize, card: Option<&[[f32; 2]; 4]>, of: &[usize]) -> Result<Option<String>, MatchError> {
     if cutout.card.is_none() || cfg.verification == Verification::None {
         return Ok(None);
     }
@@ -339,7 +340,7 @@ fn card_placed_elsewhere(cfg: &MatcherConfig, cutout: &Cutout, robot: &RobotView
 /// the card too. The same card sits on several objects; the one the robot
 /// sees may be on another object than the one looked at (a box the task
 /// takes, refused), and only the object's own features tell.
-pub fn object_confirms(cfg: &MatcherConfig, cutout: &Cutout, robot: &RobotView, dets: &Detections, i: usize, d: Decision) -> Result<Decision, String> {
+pub fn object_confirms(cfg: &MatcherConfig, cutout: &Cutout, robot: &RobotView, dets: &Detections, i: usize, d: Decision) -> Result<Decision, MatchError> {
     let (good, inliers, on_object, h) = match matches_on(cfg, cutout, robot, dets, i)? {
         Some(m) => (m.good, m.inliers, m.on_object, m.h),
         None => (0, 0, 0, None),

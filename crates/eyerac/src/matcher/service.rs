@@ -11,7 +11,7 @@ use std::cell::Cell;
 use std::collections::VecDeque;
 
 use super::confirm::{Confirmation, FrameVote, verdict};
-use super::features::Features;
+use super::features::{Features, MatchError};
 use super::{Decision, MatcherConfig, bgr, describe_cutout, find_object_in_image, gray};
 use crate::schema::{BoundingBox, Detections, FrameRef, Image, MatchResult, ObjectRole, Selection};
 
@@ -47,8 +47,8 @@ impl Ahead {
     const KEPT: usize = 4;
 
     /// Describes `cutout` now and keeps it.
-    pub fn describe(&mut self, cfg: &MatcherConfig, cutout: Image) -> Result<(), String> {
-        cutout.validate().map_err(|e| e.to_string())?;
+    pub fn describe(&mut self, cfg: &MatcherConfig, cutout: Image) -> Result<(), MatchError> {
+        cutout.validate()?;
         if self.get(&cutout).is_some() {
             return Ok(());
         }
@@ -96,7 +96,7 @@ impl MatcherService {
     /// The service from `MATCH_*` settings (a dataflow's `env:`; the
     /// operator's doc lists them), any missing one at its default; a
     /// malformed one is an error naming it.
-    pub fn from_settings(get: impl Fn(&str) -> Option<String>) -> Result<Self, String> {
+    pub fn from_settings(get: impl Fn(&str) -> Option<String>) -> Result<Self, crate::settings::SettingError> {
         use crate::settings::{number, parse};
         let d = MatcherConfig::default();
         let cfg = MatcherConfig {
@@ -155,7 +155,7 @@ impl MatcherService {
     }
 
     /// A cutout the gaze cursor sent ahead of its selection: described now.
-    pub fn on_cutout_ahead(&mut self, cutout: Image) -> Result<(), String> {
+    pub fn on_cutout_ahead(&mut self, cutout: Image) -> Result<(), MatchError> {
         self.ahead.describe(&self.cfg, cutout)
     }
 
@@ -261,7 +261,7 @@ pub fn match_selection(cfg: &MatcherConfig, ahead: &Ahead, s: &Selection, robot:
         Ok(m) => m,
         Err(e) => return rejections(s, frame, &format!("matcher error: {e}")),
     };
-    let decide = |cutout: &Image, card: Option<&BoundingBox>, allowed: &[String], exclude: Option<usize>| -> Result<Decision, String> {
+    let decide = |cutout: &Image, card: Option<&BoundingBox>, allowed: &[String], exclude: Option<usize>| -> Result<Decision, MatchError> {
         find_object_in_image(cfg, cutout, ahead.features_of(cutout), card, allowed, &robot, dets, exclude)
     };
     // The card in cutout pixels, for masking.

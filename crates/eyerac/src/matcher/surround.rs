@@ -36,12 +36,12 @@ pub(super) fn card_in_robot(cutout: &Cutout, h: Option<&[f64; 9]>) -> Option<[[f
 /// Chromaticity histogram of the ring between `outer` and `inner` in a
 /// bgr8 image, and its pixel count; only the ring's bounds are converted
 /// (a whole 640×480 frame per card took milliseconds).
-pub(super) fn ring_histogram(bgr: &Mat, outer: &[(f32, f32); 4], inner: &[(f32, f32); 4]) -> Result<(Mat, i32), String> {
+pub(super) fn ring_histogram(bgr: &Mat, outer: &[(f32, f32); 4], inner: &[(f32, f32); 4]) -> Result<(Mat, i32), MatchError> {
     ring_histogram_by(bgr, outer, inner, ab_histogram)
 }
 
 /// As [`ring_histogram`], with `histogram` of the ring's pixels.
-fn ring_histogram_by(bgr: &Mat, outer: &[(f32, f32); 4], inner: &[(f32, f32); 4], histogram: fn(&Mat, &Mat) -> Result<(Mat, i32), String>) -> Result<(Mat, i32), String> {
+fn ring_histogram_by(bgr: &Mat, outer: &[(f32, f32); 4], inner: &[(f32, f32); 4], histogram: fn(&Mat, &Mat) -> Result<(Mat, i32), MatchError>) -> Result<(Mat, i32), MatchError> {
     let (x0, y0, x1, y1) = card::bounds(outer);
     let (x0, y0) = ((x0.floor() as i32).max(0), (y0.floor() as i32).max(0));
     let (x1, y1) = ((x1.ceil() as i32 + 1).min(bgr.cols()), (y1.ceil() as i32 + 1).min(bgr.rows()));
@@ -50,13 +50,13 @@ fn ring_histogram_by(bgr: &Mat, outer: &[(f32, f32); 4], inner: &[(f32, f32); 4]
     }
     let shift = |q: &[(f32, f32); 4]| q.map(|p| (p.0 - x0 as f32, p.1 - y0 as f32));
     let region = cv(Mat::roi(bgr, Rect::new(x0, y0, x1 - x0, y1 - y0)))?;
-    histogram(&region.try_clone().map_err(|e| e.message)?, &ring_mask(y1 - y0, x1 - x0, &shift(outer), &shift(inner))?)
+    histogram(&cv(region.try_clone())?, &ring_mask(y1 - y0, x1 - x0, &shift(outer), &shift(inner))?)
 }
 
 /// A ring mask (`outer` minus `inner` quadrilaterals) of an image's size.
-pub(super) fn ring_mask(rows: i32, cols: i32, outer: &[(f32, f32); 4], inner: &[(f32, f32); 4]) -> Result<Mat, String> {
+pub(super) fn ring_mask(rows: i32, cols: i32, outer: &[(f32, f32); 4], inner: &[(f32, f32); 4]) -> Result<Mat, MatchError> {
     use opencv::core::{Point, Scalar};
-    let mut m = cv(Mat::zeros(rows, cols, opencv::core::CV_8UC1))?.to_mat().map_err(|e| e.message)?;
+    let mut m = cv(Mat::zeros(rows, cols, opencv::core::CV_8UC1))?.to_mat()?;
     let poly = |q: &[(f32, f32); 4]| -> Vector<Point> { q.iter().map(|p| Point::new(p.0.round() as i32, p.1.round() as i32)).collect() };
     cv(opencv::imgproc::fill_convex_poly(&mut m, &poly(outer), Scalar::all(255.0), opencv::imgproc::LINE_8, 0))?;
     cv(opencv::imgproc::fill_convex_poly(&mut m, &poly(inner), Scalar::all(0.0), opencv::imgproc::LINE_8, 0))?;
@@ -64,7 +64,7 @@ pub(super) fn ring_mask(rows: i32, cols: i32, outer: &[(f32, f32); 4], inner: &[
 }
 
 /// Chromaticity (Lab a*, b*) histogram of the masked pixels, and how many.
-pub(super) fn ab_histogram(bgr: &Mat, mask: &Mat) -> Result<(Mat, i32), String> {
+pub(super) fn ab_histogram(bgr: &Mat, mask: &Mat) -> Result<(Mat, i32), MatchError> {
     let mut lab = Mat::default();
     cv(opencv::imgproc::cvt_color_def(bgr, &mut lab, opencv::imgproc::COLOR_BGR2Lab))?;
     let images: Vector<Mat> = Vector::from_iter([lab]);
@@ -79,7 +79,7 @@ pub(super) fn ab_histogram(bgr: &Mat, mask: &Mat) -> Result<(Mat, i32), String> 
 /// The surround check: the card's surroundings in the cutout against the
 /// same surroundings in the robot image, placed by the card's homography.
 /// Ok(distance) or Err(why it could not be checked).
-pub fn surround_distance(cfg: &MatcherConfig, cutout: &Cutout, robot_bgr: &Mat, h: &[f64; 9]) -> Result<Result<f64, String>, String> {
+pub fn surround_distance(cfg: &MatcherConfig, cutout: &Cutout, robot_bgr: &Mat, h: &[f64; 9]) -> Result<Result<f64, String>, MatchError> {
     let Some((inner, outer)) = cutout_ring(cfg, cutout) else {
         return Ok(Err("no card or no colour in the cutout".into()));
     };
@@ -113,8 +113,8 @@ pub(super) fn cutout_ring(cfg: &MatcherConfig, cutout: &Cutout) -> Option<([(f32
     Some((quad(0.1), quad(cfg.surround_ring)))
 }
 
-pub(super) fn normalized(hist: &mut Mat) -> Result<(), String> {
-    let src = hist.try_clone().map_err(|e| e.message)?;
+pub(super) fn normalized(hist: &mut Mat) -> Result<(), MatchError> {
+    let src = cv(hist.try_clone())?;
     cv(opencv::core::normalize(&src, hist, 1.0, 0.0, opencv::core::NORM_L1, -1, &Mat::default()))
 }
 
@@ -124,8 +124,8 @@ pub(super) fn normalized(hist: &mut Mat) -> Result<(), String> {
 /// out. One camera, one light, one moment: only the objects differ, where
 /// the cutout's ring against a robot box also differs by camera and by the
 /// table behind. None where a box has too few pixels to compare.
-pub(super) fn twin_unlikeness(robot_bgr: &Mat, dets: &Detections, chosen: usize, card: &card::Quad, twin: usize) -> Result<Option<f64>, String> {
-    let hist = |i: usize, leave_out: Option<&card::Quad>| -> Result<Option<Mat>, String> {
+pub(super) fn twin_unlikeness(robot_bgr: &Mat, dets: &Detections, chosen: usize, card: &card::Quad, twin: usize) -> Result<Option<f64>, MatchError> {
+    let hist = |i: usize, leave_out: Option<&card::Quad>| -> Result<Option<Mat>, MatchError> {
         let Some(outer) = box_middle(&dets.boxes[i], robot_bgr, 0.2) else { return Ok(None) };
         // A quad of no area leaves the whole middle in.
         let inner = leave_out.copied().unwrap_or([outer[0]; 4]);
@@ -152,7 +152,7 @@ fn box_middle(b: &BoundingBox, img: &Mat, margin: f32) -> Option<card::Quad> {
 
 /// Lab histogram (L 4 bins, a* and b* 16 each) of the masked pixels, and
 /// how many: a white mug and a grey one share their chromaticity.
-fn lab_histogram(bgr: &Mat, mask: &Mat) -> Result<(Mat, i32), String> {
+fn lab_histogram(bgr: &Mat, mask: &Mat) -> Result<(Mat, i32), MatchError> {
     let mut lab = Mat::default();
     cv(opencv::imgproc::cvt_color_def(bgr, &mut lab, opencv::imgproc::COLOR_BGR2Lab))?;
     let images: Vector<Mat> = Vector::from_iter([lab]);
@@ -170,14 +170,14 @@ fn lab_histogram(bgr: &Mat, mask: &Mat) -> Result<(Mat, i32), String> {
 /// the cutout's surround ring, twin minus chosen. Both boxes are in the
 /// same image, seen alike: only their objects differ. None where a side
 /// has too few pixels to compare.
-pub(super) fn twin_margin(cfg: &MatcherConfig, cutout: &Cutout, robot_bgr: &Mat, dets: &Detections, chosen: usize, card: &card::Quad, twin: usize) -> Result<Option<f64>, String> {
+pub(super) fn twin_margin(cfg: &MatcherConfig, cutout: &Cutout, robot_bgr: &Mat, dets: &Detections, chosen: usize, card: &card::Quad, twin: usize) -> Result<Option<f64>, MatchError> {
     let (Some((inner, outer)), Some(cut)) = (cutout_ring(cfg, cutout), &cutout.colour) else { return Ok(None) };
     let (mut ring, n) = ring_histogram(cut, &outer, &inner)?;
     if n < 100 {
         return Ok(None);
     }
     normalized(&mut ring)?;
-    let box_distance = |i: usize, leave_out: Option<&card::Quad>| -> Result<Option<f64>, String> {
+    let box_distance = |i: usize, leave_out: Option<&card::Quad>| -> Result<Option<f64>, MatchError> {
         // The middle 70 % of the box: less of the table behind the object.
         let Some(outer) = box_middle(&dets.boxes[i], robot_bgr, 0.15) else { return Ok(None) };
         // A quad of no area leaves the whole region in.
@@ -198,7 +198,7 @@ pub(super) fn twin_margin(cfg: &MatcherConfig, cutout: &Cutout, robot_bgr: &Mat,
 /// A RANSAC similarity (rotation, uniform scale, shift) of matched pairs as
 /// a 3×3 matrix: it cannot mirror or fold, where a homography fitted on a
 /// few clustered inliers can.
-pub(super) fn similarity(src: &[(f32, f32)], dst: &[(f32, f32)], ransac_px: f64) -> Result<Option<[f64; 9]>, String> {
+pub(super) fn similarity(src: &[(f32, f32)], dst: &[(f32, f32)], ransac_px: f64) -> Result<Option<[f64; 9]>, MatchError> {
     if src.len() < 3 {
         return Ok(None);
     }
@@ -218,7 +218,7 @@ pub(super) fn similarity(src: &[(f32, f32)], dst: &[(f32, f32)], ransac_px: f64)
 /// or without a card, e.g. a secondary object). The card is placed by the
 /// box's homography; where that cannot place it (folded, squashed), by a
 /// similarity of the same matched pairs.
-pub fn surround_ok(cfg: &MatcherConfig, cutout: &Cutout, robot: &RobotView, h: Option<&[f64; 9]>, src: &[(f32, f32)], dst: &[(f32, f32)]) -> Result<Result<(), String>, String> {
+pub fn surround_ok(cfg: &MatcherConfig, cutout: &Cutout, robot: &RobotView, h: Option<&[f64; 9]>, src: &[(f32, f32)], dst: &[(f32, f32)]) -> Result<Result<(), String>, MatchError> {
     if !checks_surround(cfg, cutout) {
         return Ok(Ok(()));
     }
@@ -255,7 +255,7 @@ pub(super) const ICON_SIDE: i32 = 8;
 /// Normalized cross-correlation of the pictogram inside the cutout's card
 /// (past its frame, which every card shares) with the robot's pixels where
 /// `h` (cutout → robot) puts it.
-pub fn icon_correlation(cutout: &Cutout, robot_gray: &Mat, h: &[f64; 9]) -> Result<Result<f64, String>, String> {
+pub fn icon_correlation(cutout: &Cutout, robot_gray: &Mat, h: &[f64; 9]) -> Result<Result<f64, String>, MatchError> {
     use opencv::core::{BORDER_CONSTANT, Scalar, Size};
     use opencv::imgproc::{INTER_AREA, INTER_LINEAR, WARP_INVERSE_MAP};
     let (Some(card), Some(cut)) = (&cutout.card, &cutout.colour) else {
@@ -288,7 +288,7 @@ pub fn icon_correlation(cutout: &Cutout, robot_gray: &Mat, h: &[f64; 9]) -> Resu
     cv(opencv::imgproc::cvt_color_def(cut, &mut cut_gray, opencv::imgproc::COLOR_BGR2GRAY))?;
     let sm = cv(Mat::from_slice_2d(&[&s[0..3], &s[3..6], &s[6..9]]))?;
     cv(opencv::imgproc::warp_perspective(&cut_gray, &mut cut_sq, &sm, Size::new(big, big), INTER_LINEAR | WARP_INVERSE_MAP, BORDER_CONSTANT, Scalar::all(0.0)))?;
-    let small = |m: &Mat| -> Result<Vec<f64>, String> {
+    let small = |m: &Mat| -> Result<Vec<f64>, MatchError> {
         let mut out = Mat::default();
         cv(opencv::imgproc::resize(m, &mut out, Size::new(ICON_SIDE, ICON_SIDE), 0.0, 0.0, INTER_AREA))?;
         Ok(cv(out.data_bytes())?.iter().map(|&v| v as f64).collect())

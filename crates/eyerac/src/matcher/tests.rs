@@ -368,8 +368,9 @@ fn the_service_takes_its_settings_and_names_a_bad_one() {
     let d = MatcherService::from_settings(get(&[])).unwrap();
     assert_eq!(d.cfg, MatcherConfig::default());
     let e = MatcherService::from_settings(get(&[("MATCH_MIN_INLIERS", "many")])).err().unwrap();
-    assert!(e.contains("MATCH_MIN_INLIERS"), "{e}");
-    assert!(MatcherService::from_settings(get(&[("MATCH_CONFIRM_K", "4"), ("MATCH_CONFIRM_N", "3")])).is_err());
+    assert_eq!((e.key.as_str(), e.value.as_str()), ("MATCH_MIN_INLIERS", "many"), "{e}");
+    let e = MatcherService::from_settings(get(&[("MATCH_CONFIRM_K", "4"), ("MATCH_CONFIRM_N", "3")])).err().unwrap();
+    assert!(e.key.starts_with("MATCH_CONFIRM_K") && e.value.contains("k 4 n 3"), "{e}");
 }
 
 /// A bgr8 image of `w`×`h` in one colour, with white squares at `cards`.

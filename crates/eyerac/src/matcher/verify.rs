@@ -7,7 +7,7 @@ use opencv::prelude::*;
 use super::*;
 
 /// RANSAC fundamental-matrix inliers of matched pairs (None under 8 pairs).
-pub fn fundamental_inliers(src: &[(f32, f32)], dst: &[(f32, f32)], ransac_px: f64) -> Result<Option<Vec<bool>>, String> {
+pub fn fundamental_inliers(src: &[(f32, f32)], dst: &[(f32, f32)], ransac_px: f64) -> Result<Option<Vec<bool>>, MatchError> {
     if src.len() < 8 {
         return Ok(None);
     }
@@ -23,7 +23,7 @@ pub fn fundamental_inliers(src: &[(f32, f32)], dst: &[(f32, f32)], ransac_px: f6
 
 /// Verified matches of a candidate: all inliers, inliers off the card, and
 /// the homography (cutout → robot pixels) where one was fitted.
-pub(super) fn verify(cfg: &MatcherConfig, cutout: &Cutout, src: &[(f32, f32)], dst: &[(f32, f32)]) -> Result<(usize, usize, Option<[f64; 9]>), String> {
+pub(super) fn verify(cfg: &MatcherConfig, cutout: &Cutout, src: &[(f32, f32)], dst: &[(f32, f32)]) -> Result<(usize, usize, Option<[f64; 9]>), MatchError> {
     let (mask, h) = match cfg.verification {
         Verification::None => return Ok((0, 0, None)),
         Verification::Homography => match homography(src, dst, cfg.ransac_px)? {
@@ -40,7 +40,7 @@ pub(super) fn verify(cfg: &MatcherConfig, cutout: &Cutout, src: &[(f32, f32)], d
 
 /// RANSAC homography of matched point pairs: the 3×3 matrix (row-major)
 /// and which pairs are inliers; None with fewer than 4 pairs or no model.
-pub fn homography(src: &[(f32, f32)], dst: &[(f32, f32)], ransac_px: f64) -> Result<Option<([f64; 9], Vec<bool>)>, String> {
+pub fn homography(src: &[(f32, f32)], dst: &[(f32, f32)], ransac_px: f64) -> Result<Option<([f64; 9], Vec<bool>)>, MatchError> {
     if src.len() < 4 {
         return Ok(None);
     }
@@ -60,11 +60,11 @@ pub fn homography(src: &[(f32, f32)], dst: &[(f32, f32)], ransac_px: f64) -> Res
 }
 
 /// How many matched pairs a RANSAC homography explains (0 with fewer than 4).
-pub fn homography_inliers(src: &[(f32, f32)], dst: &[(f32, f32)], ransac_px: f64) -> Result<usize, String> {
+pub fn homography_inliers(src: &[(f32, f32)], dst: &[(f32, f32)], ransac_px: f64) -> Result<usize, MatchError> {
     Ok(homography(src, dst, ransac_px)?.map_or(0, |(_, m)| m.iter().filter(|&&b| b).count()))
 }
 
-pub(super) fn pairs(q: &Features, t: &Features, ms: &[DMatch], dx: f32, dy: f32) -> Result<(Vec<(f32, f32)>, Vec<(f32, f32)>), String> {
+pub(super) fn pairs(q: &Features, t: &Features, ms: &[DMatch], dx: f32, dy: f32) -> Result<(Vec<(f32, f32)>, Vec<(f32, f32)>), MatchError> {
     let mut a = Vec::with_capacity(ms.len());
     let mut b = Vec::with_capacity(ms.len());
     for m in ms {

@@ -12,7 +12,7 @@ use opencv::prelude::*;
 use super::*;
 
 /// The part of `img` inside `b`, clamped; None when too small.
-pub(super) fn crop(img: &Mat, b: &BoundingBox, min_px: f32) -> Result<Option<(Mat, f32, f32)>, String> {
+pub(super) fn crop(img: &Mat, b: &BoundingBox, min_px: f32) -> Result<Option<(Mat, f32, f32)>, MatchError> {
     let (w, h) = (img.cols() as f32, img.rows() as f32);
     let x0 = b.x.max(0.0).floor();
     let y0 = b.y.max(0.0).floor();
@@ -43,7 +43,7 @@ pub struct RobotView<'a> {
 }
 
 impl<'a> RobotView<'a> {
-    pub fn of(robot: &'a Mat) -> Result<Self, String> {
+    pub fn of(robot: &'a Mat) -> Result<Self, MatchError> {
         let (gray, colour) = if robot.channels() != 3 {
             (std::borrow::Cow::Borrowed(robot), None)
         } else {
@@ -56,7 +56,7 @@ impl<'a> RobotView<'a> {
 
     /// The cards of the whole image, found tile by tile (a card's frame is
     /// too thin to find at the native scale of the whole image), each once.
-    pub(super) fn all_cards(&self) -> Result<Rc<Vec<card::Quad>>, String> {
+    pub(super) fn all_cards(&self) -> Result<Rc<Vec<card::Quad>>, MatchError> {
         if let Some(c) = self.all_cards.borrow().as_ref() {
             return Ok(c.clone());
         }
@@ -87,7 +87,7 @@ impl<'a> RobotView<'a> {
     }
 
     /// `crop_features` of region `b`, once per region.
-    pub(super) fn crop(&self, cfg: &MatcherConfig, b: &BoundingBox) -> Result<Rc<Option<(Features, f32, f32)>>, String> {
+    pub(super) fn crop(&self, cfg: &MatcherConfig, b: &BoundingBox) -> Result<Rc<Option<(Features, f32, f32)>>, MatchError> {
         let key = [b.x, b.y, b.width, b.height].map(f32::to_bits);
         if let Some(f) = self.crops.borrow().get(&key) {
             return Ok(f.clone());
@@ -99,7 +99,7 @@ impl<'a> RobotView<'a> {
 }
 
 /// Keypoints found on a scaled image, back in the original's pixels.
-pub(super) fn scale_keypoints(f: Features, k: f32) -> Result<Features, String> {
+pub(super) fn scale_keypoints(f: Features, k: f32) -> Result<Features, MatchError> {
     let mut kps = Vector::new();
     for kp in f.keypoints.iter() {
         let mut kp = kp;
@@ -113,7 +113,7 @@ pub(super) fn scale_keypoints(f: Features, k: f32) -> Result<Features, String> {
 /// Features of a robot box's crop (clamped to the image; scaled up first
 /// when small), in crop pixels, and the crop's origin; None when the box is
 /// too small to match.
-pub fn crop_features(cfg: &MatcherConfig, gray: &Mat, b: &BoundingBox) -> Result<Option<(Features, f32, f32)>, String> {
+pub fn crop_features(cfg: &MatcherConfig, gray: &Mat, b: &BoundingBox) -> Result<Option<(Features, f32, f32)>, MatchError> {
     let Some((img, x0, y0)) = crop(gray, b, cfg.min_box_px)? else { return Ok(None) };
     let short = img.cols().min(img.rows()) as f32;
     let k = if short < cfg.upscale_to_px { cfg.upscale_to_px / short } else { 1.0 };
@@ -128,6 +128,6 @@ pub fn crop_features(cfg: &MatcherConfig, gray: &Mat, b: &BoundingBox) -> Result
 }
 
 /// Features of the whole robot image, for the in-the-wild fallback.
-pub fn frame_features(cfg: &MatcherConfig, gray: &Mat) -> Result<Features, String> {
+pub fn frame_features(cfg: &MatcherConfig, gray: &Mat) -> Result<Features, MatchError> {
     detect(cfg.detector, gray)
 }

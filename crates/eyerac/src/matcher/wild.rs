@@ -7,7 +7,7 @@ use ndarray::Array2;
 
 use super::*;
 
-pub(super) fn in_the_wild(cfg: &MatcherConfig, cutout: &Cutout, allowed: &[String], robot: &RobotView, dets: &Detections, exclude: Option<usize>) -> Result<Decision, String> {
+pub(super) fn in_the_wild(cfg: &MatcherConfig, cutout: &Cutout, allowed: &[String], robot: &RobotView, dets: &Detections, exclude: Option<usize>) -> Result<Decision, MatchError> {
     let method = Some(MatchMethod::InTheWild);
     // Any box may carry the card: the detector may have named its object
     // wrongly (the reason for going in the wild).
@@ -30,10 +30,10 @@ pub(super) fn in_the_wild(cfg: &MatcherConfig, cutout: &Cutout, allowed: &[Strin
     let (src, dst) = pairs(&cutout.features, &f, &good, 0.0, 0.0)?;
     // Seeded k-means, k = boxes + 1 (one cluster for the background).
     let k = (dets.boxes.len() + 1).min(dst.len());
-    let data = Array2::from_shape_vec((dst.len(), 2), dst.iter().flat_map(|p| [p.0 as f64, p.1 as f64]).collect()).map_err(|e| e.to_string())?;
+    let data = Array2::from_shape_vec((dst.len(), 2), dst.iter().flat_map(|p| [p.0 as f64, p.1 as f64]).collect()).map_err(|e| MatchError::Clustering(e.to_string()))?;
     let ds = linfa::DatasetBase::from(data);
     let rng = <rand_xoshiro::Xoshiro256Plus as rand_xoshiro::rand_core::SeedableRng>::seed_from_u64(cfg.seed);
-    let model = linfa_clustering::KMeans::params_with_rng(k, rng).max_n_iterations(100).tolerance(1e-4).fit(&ds).map_err(|e| e.to_string())?;
+    let model = linfa_clustering::KMeans::params_with_rng(k, rng).max_n_iterations(100).tolerance(1e-4).fit(&ds).map_err(|e| MatchError::Clustering(e.to_string()))?;
     let labels = model.predict(&ds);
     let mut counts = vec![0usize; k];
     for &l in labels.iter() {

@@ -181,7 +181,7 @@ pub fn encode(format: FrameFormat, width: u32, height: u32, bgr: &[u8], jpeg_qua
             out
         }
         FrameFormat::Jpeg => {
-            let mat = crate::cvmat::view(bgr, width, height, 3).map_err(FrameError::Jpeg)?;
+            let mat = crate::cvmat::view(bgr, width, height, 3).map_err(|e| FrameError::Jpeg(e.to_string()))?;
             let mut buf = Vector::<u8>::new();
             let params = Vector::<i32>::from_slice(&[opencv::imgcodecs::IMWRITE_JPEG_QUALITY, jpeg_quality]);
             opencv::imgcodecs::imencode(".jpg", &mat, &mut buf, &params).map_err(|e| FrameError::Jpeg(e.message))?;

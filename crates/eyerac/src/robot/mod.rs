@@ -44,8 +44,8 @@ impl Default for Contract {
 
 impl Contract {
     /// `ARM_HEARTBEAT_TIMEOUT_S` as seconds (0: no supervisor).
-    pub fn heartbeat_from_seconds(s: f64) -> Result<Option<f64>, String> {
-        if s.is_finite() && s >= 0.0 { Ok((s > 0.0).then_some(s)) } else { Err("ARM_HEARTBEAT_TIMEOUT_S must be 0 (off) or a positive number of seconds".into()) }
+    pub fn heartbeat_from_seconds(s: f64) -> Result<Option<f64>, crate::settings::SettingError> {
+        if s.is_finite() && s >= 0.0 { Ok((s > 0.0).then_some(s)) } else { Err(crate::settings::SettingError::new("ARM_HEARTBEAT_TIMEOUT_S", s, "0 (off) or a positive number of seconds")) }
     }
 }
 
@@ -217,13 +217,12 @@ pub trait Arm {
 /// An arm node's `goal`, `cancel` or `heartbeat` input, decoded and given
 /// to `arm`: the statuses to send, or why the message was bad. None: not
 /// one of the contract's inputs (the node's own, e.g. its tick).
-pub fn on_contract_input(arm: &mut impl Arm, input: &str, array: &dyn arrow_array::Array, now: f64) -> Option<Result<Vec<GoalStatus>, String>> {
+pub fn on_contract_input(arm: &mut impl Arm, input: &str, array: &dyn arrow_array::Array, now: f64) -> Option<Result<Vec<GoalStatus>, crate::schema::SchemaError>> {
     use crate::schema::Message;
-    let e = |e: crate::schema::SchemaError| e.to_string();
     Some(match input {
-        "goal" => TaskGoal::from_arrow(array).map(|g| arm.on_goal(&g, now)).map_err(e),
-        "cancel" => GoalCancel::from_arrow(array).map(|c| arm.on_cancel(&c, now)).map_err(e),
-        "heartbeat" => Heartbeat::from_arrow(array).map(|h| arm.on_heartbeat(&h, now)).map(|()| Vec::new()).map_err(e),
+        "goal" => TaskGoal::from_arrow(array).map(|g| arm.on_goal(&g, now)),
+        "cancel" => GoalCancel::from_arrow(array).map(|c| arm.on_cancel(&c, now)),
+        "heartbeat" => Heartbeat::from_arrow(array).map(|h| arm.on_heartbeat(&h, now)).map(|()| Vec::new()),
         _ => return None,
     })
 }

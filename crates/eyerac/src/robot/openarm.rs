@@ -22,7 +22,7 @@ use nalgebra::{Point3, Quaternion as NaQuaternion, UnitQuaternion, Vector3};
 
 use super::{Contract, GoalGate, Stopped, status, targets};
 use crate::localizer::pose_of_iso;
-use crate::schema::{ArmState, GoalCancel, GoalState, GoalStatus, Heartbeat, TaskGoal};
+use crate::schema::{ArmState, GoalCancel, GoalState, GoalStatus, Heartbeat, SchemaError, TaskGoal};
 use crate::transforms::Iso;
 
 /// OpenArm v2's right shoulder (joint 2's axis) in `arm_origin`, metres:
@@ -246,14 +246,14 @@ impl OpenArm {
 
     /// Forward kinematics' hand pose (`[px, py, pz, qw, qx, qy, qz,
     /// gripper]` in the arm frame) arrived.
-    pub fn on_hand_pose(&mut self, pose: [f32; 8], now: f64) -> Result<Vec<GoalStatus>, String> {
+    pub fn on_hand_pose(&mut self, pose: [f32; 8], now: f64) -> Result<Vec<GoalStatus>, SchemaError> {
         if !pose.iter().all(|v| v.is_finite()) {
-            return Err("hand pose has non-finite values".into());
+            return Err(hand_pose_invalid("non-finite values".into()));
         }
         let [x, y, z, qw, qx, qy, qz, _] = pose.map(f64::from);
         let q = NaQuaternion::new(qw, qx, qy, qz);
         if q.norm() < 1e-6 {
-            return Err("hand pose has a zero quaternion".into());
+            return Err(hand_pose_invalid("a zero quaternion".into()));
         }
         let arm_from_hand = Iso::from_parts(Vector3::new(x, y, z).into(), UnitQuaternion::from_quaternion(q));
         let base_from_hand = self.cfg.base_from_arm * arm_from_hand;
@@ -360,25 +360,30 @@ pub fn pose_to_arrow(pose: [f32; 8]) -> ArrayRef {
     std::sync::Arc::new(StructArray::new(fields, vec![std::sync::Arc::new(list)], None))
 }
 
+/// A forward-kinematics hand pose that is no pose.
+fn hand_pose_invalid(reason: String) -> SchemaError {
+    SchemaError::Invalid { field: "pose".into(), reason }
+}
+
 /// Reads `[px, py, pz, qw, qx, qy, qz, gripper]` from `{pose: list<float32>}`
 /// (or a flat float32 array, as the OpenArm nodes also accept).
-pub fn pose_from_arrow(a: &dyn Array) -> Result<[f32; 8], String> {
+pub fn pose_from_arrow(a: &dyn Array) -> Result<[f32; 8], SchemaError> {
     let values = if let Some(s) = a.as_any().downcast_ref::<StructArray>() {
         if s.len() != 1 {
-            return Err(format!("pose: {} rows, expected 1", s.len()));
+            return Err(SchemaError::RowCount(s.len()));
         }
-        let col = s.column_by_name("pose").ok_or("pose: no `pose` field")?;
-        let list = col.as_any().downcast_ref::<ListArray>().ok_or_else(|| format!("pose: `pose` is {}, expected List<Float32>", col.data_type()))?;
+        let col = s.column_by_name("pose").ok_or_else(|| SchemaError::Missing("pose".into()))?;
+        let list = col.as_any().downcast_ref::<ListArray>().ok_or_else(|| SchemaError::WrongType { field: "pose".into(), expected: "List<Float32>".into(), actual: col.data_type().to_string() })?;
         if list.is_null(0) {
-            return Err("pose: null".into());
+            return Err(SchemaError::Null("pose".into()));
         }
         list.value(0)
     } else {
         std::sync::Arc::new(arrow_array::make_array(a.to_data()))
     };
-    let f = values.as_any().downcast_ref::<Float32Array>().ok_or_else(|| format!("pose: values are {}, expected Float32", values.data_type()))?;
+    let f = values.as_any().downcast_ref::<Float32Array>().ok_or_else(|| SchemaError::WrongType { field: "pose".into(), expected: "Float32 values".into(), actual: values.data_type().to_string() })?;
     if f.len() != 8 || f.null_count() > 0 {
-        return Err(format!("pose: {} values ({} null), expected 8", f.len(), f.null_count()));
+        return Err(hand_pose_invalid(format!("{} values ({} null), expected 8", f.len(), f.null_count())));
     }
     let mut out = [0f32; 8];
     out.iter_mut().zip(f.values().iter()).for_each(|(o, v)| *o = *v);

@@ -223,11 +223,11 @@ fn pose_messages_round_trip_and_malformed_ones_are_errors() {
     let p = [0.1, -0.2, 0.3, 1.0, 0.0, 0.0, 0.0, 0.5];
     assert_eq!(pose_from_arrow(pose_to_arrow(p).as_ref()).unwrap(), p);
     assert_eq!(pose_from_arrow(&Float32Array::from(p.to_vec())).unwrap(), p);
-    assert!(pose_from_arrow(&Float32Array::from(vec![1.0; 7])).unwrap_err().contains("7 values"));
-    assert!(pose_from_arrow(&arrow_array::Int32Array::from(vec![1; 8])).unwrap_err().contains("Float32"));
+    assert!(pose_from_arrow(&Float32Array::from(vec![1.0; 7])).unwrap_err().to_string().contains("7 values"));
+    assert!(matches!(pose_from_arrow(&arrow_array::Int32Array::from(vec![1; 8])), Err(SchemaError::WrongType { .. })));
     let mut arm = OpenArm::new(cfg());
     assert!(arm.on_hand_pose([f32::NAN; 8], 0.0).is_err());
-    assert!(arm.on_hand_pose([0.0; 8], 0.0).unwrap_err().contains("zero quaternion"));
+    assert!(arm.on_hand_pose([0.0; 8], 0.0).unwrap_err().to_string().contains("zero quaternion"));
     assert!(arm.state(0.0).is_none());
 }
 
