@@ -388,3 +388,75 @@ fn dataflow_yml_is_the_embedded_default_with_the_hardware_sources() {
     assert_eq!(node(&real, "pupil-source")["env"]["PUPIL_PORT"].as_str(), Some("50020"));
     assert_ne!(node(&embedded, "pupil-source")["env"]["PUPIL_PORT"].as_str(), Some("50020"));
 }
+
+/// `dataflow.yml` itself, as a person starts it — the shipped YOLO models,
+/// gaze cursor, matcher, localizer, dora-hub's OpenArm stack, feedback,
+/// monitor, live view — with simulators behind its two hardware endpoints
+/// and nothing else of the file changed: the Capture simulator serves
+/// SU1's head camera on the Pupil Remote port its pupil-source reads (the
+/// port moved to a free one), and its realsense node plays a session
+/// rendered from the same scenario (its other endpoint, `--replay`, in
+/// place of `--live`). The user's looks become goals on the right objects,
+/// the arm does them, the user hears it.
+#[test]
+fn dataflow_yml_itself_turns_looks_into_goals_with_simulators_behind_its_hardware_endpoints() {
+    let _dataflow = DATAFLOW.lock().unwrap_or_else(|e| e.into_inner());
+    let root = repo_root();
+    embedded_binaries();
+    eyerac_system_tests::binary("eyerac-realsense-source");
+    let id = std::process::id();
+    let session = std::env::temp_dir().join(format!("eyerac-dataflow-yml-session-{id}"));
+    let _ = std::fs::remove_dir_all(&session);
+    let su1 = eyerac_sim::scene::scenario::Scenario::load(&root.join("scenarios/su1.yml"), &root).unwrap();
+    // 3 s of the robot's camera at 10 Hz, looped (the table stands still).
+    eyerac_sim::scene::export::render_session(&su1, &session, 3.0, 1.0, 10.0, 10.0).unwrap();
+    let read = |f: &str| -> serde_yaml::Value { serde_yaml::from_str(&std::fs::read_to_string(root.join(f)).unwrap()).unwrap() };
+    let (real, embedded) = (read("dataflow.yml"), read("dataflow.embedded.yml"));
+    let mut flow = real.clone();
+    let nodes = flow["nodes"].as_sequence_mut().unwrap();
+    let camera = nodes.iter_mut().find(|n| n["id"].as_str() == Some("realsense")).unwrap();
+    assert_eq!(camera["args"].as_str(), Some("--live"), "dataflow.yml's camera is live");
+    camera["args"] = format!("--replay {} --loop", session.display()).into();
+    // The embedded default's simulated Capture, its boxes left to the
+    // shipped pictogram detector.
+    let mut capture = embedded["nodes"].as_sequence().unwrap().iter().find(|n| n["id"].as_str() == Some("pupil-capture-sim")).cloned().unwrap();
+    let args: Vec<&str> = capture["args"].as_str().unwrap().split_whitespace().filter(|a| *a != "--simulate-pictogram-detector").collect();
+    capture["args"] = args.join(" ").into();
+    for key in ["outputs", "output_types"] {
+        capture.as_mapping_mut().unwrap().remove(key);
+    }
+    nodes.insert(0, capture);
+    // Nothing else differs from the file a person starts.
+    let strip = |y: &serde_yaml::Value| -> Vec<serde_yaml::Value> {
+        y["nodes"].as_sequence().unwrap().iter().filter(|n| !matches!(n["id"].as_str(), Some("realsense" | "pupil-capture-sim"))).cloned().collect()
+    };
+    assert_eq!(strip(&flow), strip(&real));
+    let file = format!(".test-{id}-dataflow-yml-behind-simulators.yml");
+    std::fs::write(root.join(&file), serde_yaml::to_string(&flow).unwrap()).unwrap();
+    let report = std::env::temp_dir().join(format!("eyerac-monitor-yml-{id}.json"));
+    let wav = std::env::temp_dir().join(format!("eyerac-feedback-yml-{id}.wav"));
+    // 45 s: the arm stack's Python nodes and the live view take 10-15 s to
+    // start, and a look's task about 9 s.
+    let run = run_dataflow(
+        &file,
+        Duration::from_secs(45),
+        &[("MONITOR_REPORT", report.to_str().unwrap()), ("LIVE_VIEW_SAVE", ""), ("FEEDBACK_AUDIO", "wav"), ("FEEDBACK_WAV", wav.to_str().unwrap())],
+    );
+    let _ = std::fs::remove_file(root.join(&file));
+    let _ = std::fs::remove_dir_all(&session);
+    assert!(run.success, "dora run failed:\n{}", run.output);
+    // The shipped models answered, not the scene's truth.
+    for (node, model) in [("yolo-pictograms", "pictograms ("), ("yolo-objects", "objects (")] {
+        let loaded = run.output.lines().filter(|l| l.contains(&format!("{node}: yolo: {model}"))).count();
+        assert!(loaded >= 1, "{node} did not load its shipped model:\n{}", run.output);
+    }
+    assert!(!run.output.contains("scene-truth"), "a simulated detector answered");
+    let r: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(&report).unwrap()).unwrap();
+    let _ = std::fs::remove_file(&report);
+    for stream in ["world_image", "robot_color", "robot_depth", "pictograms", "robot_detections"] {
+        assert_eq!(r[stream]["invalid"], 0, "{stream}: {r}");
+        assert!(r[stream]["count"].as_u64().unwrap_or(0) > 20, "{stream}: {r}");
+    }
+    the_looks_became_the_right_goals_and_the_user_heard_them(&run, &wav);
+    assert!(run.tagged("gaze-cursor: cue ").iter().any(|c| c.starts_with("robot-done")), "the arm did no task:\n{}", run.output);
+}

@@ -76,6 +76,12 @@ pub struct CursorConfig {
     /// lost after this long without them: a running goal is cancelled and
     /// its heartbeat stops.
     pub stop_path_timeout_s: f64,
+    /// The object detector is told lost after this long without an answer
+    /// while its camera sends. Longer than the stop path's: it is not on
+    /// it, it runs on demand (a few frames a second between dwells) and
+    /// niced, so a loaded machine stretches its gaps past a second — and a
+    /// decision never takes stale boxes anyway (the matcher refuses them).
+    pub object_detector_timeout_s: f64,
     /// Eyes shut this long (gaze below `min_confidence`) cancel whatever
     /// runs; 0: off. Needs the Pupil source's `gaze` output wired in.
     pub eyes_closed_stop_s: f64,
@@ -109,6 +115,7 @@ impl Default for CursorConfig {
             answer_timeout_s: 15.0,
             busy_timeout_s: 120.0,
             stop_path_timeout_s: 1.0,
+            object_detector_timeout_s: 3.0,
             eyes_closed_stop_s: 1.5,
             arm_lost_goal_s: 2.0,
             first_selection_id: 1,
@@ -133,6 +140,7 @@ impl CursorConfig {
             ("GAZE_ANSWER_TIMEOUT_S", self.answer_timeout_s, self.answer_timeout_s > 0.0, "a positive time"),
             ("GAZE_BUSY_TIMEOUT_S", self.busy_timeout_s, self.busy_timeout_s > 0.0, "a positive time"),
             ("GAZE_STOP_PATH_TIMEOUT_S", self.stop_path_timeout_s, self.stop_path_timeout_s > 0.0, "a positive time"),
+            ("GAZE_OBJECT_DETECTOR_TIMEOUT_S", self.object_detector_timeout_s, self.object_detector_timeout_s > 0.0, "a positive time"),
             ("GAZE_EYES_CLOSED_STOP_S", self.eyes_closed_stop_s, self.eyes_closed_stop_s >= 0.0, "0 (off) or a positive time"),
             ("GAZE_ARM_LOST_GOAL_S", self.arm_lost_goal_s, self.arm_lost_goal_s > 0.0, "a positive time"),
         ];
@@ -172,6 +180,7 @@ impl CursorConfig {
             answer_timeout_s: f("GAZE_ANSWER_TIMEOUT_S", d.answer_timeout_s)?,
             busy_timeout_s: f("GAZE_BUSY_TIMEOUT_S", d.busy_timeout_s)?,
             stop_path_timeout_s: f("GAZE_STOP_PATH_TIMEOUT_S", d.stop_path_timeout_s)?,
+            object_detector_timeout_s: f("GAZE_OBJECT_DETECTOR_TIMEOUT_S", d.object_detector_timeout_s)?,
             eyes_closed_stop_s: f("GAZE_EYES_CLOSED_STOP_S", d.eyes_closed_stop_s)?,
             arm_lost_goal_s: f("GAZE_ARM_LOST_GOAL_S", d.arm_lost_goal_s)?,
             first_selection_id: d.first_selection_id,

@@ -45,7 +45,7 @@ impl GazeCursor {
     pub(super) fn supervise(&mut self, now: f64) -> Vec<Output> {
         let timeout = self.cfg.stop_path_timeout_s;
         let mut out = Vec::new();
-        for (kind, part) in self.supervision.changes(now, timeout) {
+        for (kind, part) in self.supervision.changes(now, timeout, self.cfg.object_detector_timeout_s) {
             out.push(self.cue(kind, "", part.cue_text(kind), 0, now));
             // An arm that went silent and is back may have restarted and
             // forgotten the goal (it will never report it done): the goal

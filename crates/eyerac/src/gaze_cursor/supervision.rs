@@ -156,13 +156,15 @@ impl Supervision {
 
     /// Cues for what changed since the last call: a part lost, a part
     /// back; each once. A detector that goes quiet because its camera did
-    /// is not said to be back.
-    pub fn changes(&mut self, now: f64, timeout_s: f64) -> Vec<(CueKind, Part)> {
+    /// is not said to be back. Every part is lost after `timeout_s` of
+    /// silence but the object detector, after `object_detector_timeout_s`.
+    pub fn changes(&mut self, now: f64, timeout_s: f64, object_detector_timeout_s: f64) -> Vec<(CueKind, Part)> {
         let mut out = Vec::new();
         if self.first_heard.is_none_or(|t| now - t < STARTUP_QUIET_S) {
             return out;
         }
         for p in Part::ALL {
+            let timeout_s = if p == Part::ObjectDetector { object_detector_timeout_s } else { timeout_s };
             let lost = self.is_lost(p, now, timeout_s);
             let w = self.watches[p as usize];
             if lost && !w.told_lost {
@@ -241,18 +243,18 @@ mod tests {
         let mut s = Supervision { first_heard: Some(-10.0), ..Supervision::default() };
         s.heard(Part::EyeTracker, 0.0, 1.0);
         s.heard(Part::PictogramDetector, 0.0, 1.0);
-        assert!(texts(s.changes(0.5, 1.0)).is_empty());
-        assert_eq!(texts(s.changes(1.5, 1.0)), vec![(CueKind::Fault, "eye tracker lost")]);
-        assert!(texts(s.changes(2.0, 1.0)).is_empty(), "told once");
+        assert!(texts(s.changes(0.5, 1.0, 1.0)).is_empty());
+        assert_eq!(texts(s.changes(1.5, 1.0, 1.0)), vec![(CueKind::Fault, "eye tracker lost")]);
+        assert!(texts(s.changes(2.0, 1.0, 1.0)).is_empty(), "told once");
         s.heard(Part::EyeTracker, 2.5, 1.0);
         s.heard(Part::PictogramDetector, 2.5, 1.0);
-        assert_eq!(texts(s.changes(2.6, 1.0)), vec![(CueKind::Recovered, "eye tracker back")]);
-        assert!(texts(s.changes(2.7, 1.0)).is_empty());
+        assert_eq!(texts(s.changes(2.6, 1.0, 1.0)), vec![(CueKind::Recovered, "eye tracker back")]);
+        assert!(texts(s.changes(2.7, 1.0, 1.0)).is_empty());
         // The detector goes quiet, then the tracker too: the detector is not "back".
         s.heard(Part::EyeTracker, 3.5, 1.0);
         s.heard(Part::EyeTracker, 4.0, 1.0);
-        assert_eq!(texts(s.changes(4.0, 1.0)), vec![(CueKind::Fault, "pictogram detector not answering")]);
-        assert_eq!(texts(s.changes(5.5, 1.0)), vec![(CueKind::Fault, "eye tracker lost")]);
+        assert_eq!(texts(s.changes(4.0, 1.0, 1.0)), vec![(CueKind::Fault, "pictogram detector not answering")]);
+        assert_eq!(texts(s.changes(5.5, 1.0, 1.0)), vec![(CueKind::Fault, "eye tracker lost")]);
     }
 
     #[test]
@@ -267,20 +269,20 @@ mod tests {
         s.heard(Part::RobotCamera, 0.0, t);
         s.heard(Part::ObjectDetector, 0.0, t);
         s.heard(Part::Arm, 0.0, t);
-        assert!(texts(s.changes(0.5, t)).is_empty());
+        assert!(texts(s.changes(0.5, t, t)).is_empty());
         // Camera and arm go silent; the stop path does not.
-        let cues = texts(s.changes(1.5, t));
+        let cues = texts(s.changes(1.5, t, t));
         assert_eq!(cues, vec![(CueKind::Fault, "robot camera lost"), (CueKind::Fault, "arm not responding")]);
         assert_eq!(s.stop_path_fault(1.5, t), None);
         // The camera comes back, its detector does not answer: lost, once.
         for k in 0..12 {
             s.heard(Part::RobotCamera, 2.0 + k as f64 * 0.1, t);
         }
-        assert_eq!(texts(s.changes(2.5, t)), vec![(CueKind::Recovered, "robot camera back")]);
-        assert_eq!(texts(s.changes(3.1, t)), vec![(CueKind::Fault, "object detector not answering")]);
+        assert_eq!(texts(s.changes(2.5, t, t)), vec![(CueKind::Recovered, "robot camera back")]);
+        assert_eq!(texts(s.changes(3.1, t, t)), vec![(CueKind::Fault, "object detector not answering")]);
         s.heard(Part::ObjectDetector, 3.15, t);
         s.heard(Part::Arm, 3.15, t);
-        assert_eq!(texts(s.changes(3.2, t)), vec![(CueKind::Recovered, "object detector back"), (CueKind::Recovered, "arm back")]);
+        assert_eq!(texts(s.changes(3.2, t, t)), vec![(CueKind::Recovered, "object detector back"), (CueKind::Recovered, "arm back")]);
         // A dataflow that never sends arm states is never told it lost one.
         let mut no_arm = Supervision::default();
         no_arm.heard(Part::EyeTracker, 0.0, t);
@@ -296,9 +298,9 @@ mod tests {
             s.heard(Part::EyeTracker, k as f64 * 0.1, 1.0);
         }
         assert_eq!(s.stop_path_fault(1.5, 1.0), Some(Part::PictogramDetector), "the stop path's rule has no grace");
-        assert!(texts(s.changes(1.5, 1.0)).is_empty(), "not told during start-up");
+        assert!(texts(s.changes(1.5, 1.0, 1.0)).is_empty(), "not told during start-up");
         s.heard(Part::PictogramDetector, 2.0, 1.0);
-        assert!(texts(s.changes(2.1, 1.0)).is_empty());
+        assert!(texts(s.changes(2.1, 1.0, 1.0)).is_empty());
         // The arm never came up: told once start-up is over — no, never
         // heard is never lost; the camera, heard once and gone, is.
         s.heard(Part::RobotCamera, 1.0, 1.0);
@@ -306,7 +308,45 @@ mod tests {
             s.heard(Part::EyeTracker, k as f64 * 0.1, 1.0);
             s.heard(Part::PictogramDetector, k as f64 * 0.1, 1.0);
         }
-        assert_eq!(texts(s.changes(5.5, 1.0)), vec![(CueKind::Fault, "robot camera lost")]);
+        assert_eq!(texts(s.changes(5.5, 1.0, 1.0)), vec![(CueKind::Fault, "robot camera lost")]);
+    }
+
+    #[test]
+    fn the_object_detector_is_told_lost_only_after_its_own_longer_silence() {
+        // Everything answers every 0.1 s but the object detector, which
+        // falls behind its camera for 1.5 s (on demand and niced, on a
+        // loaded machine), then for 3.5 s.
+        let (t, detector_t) = (1.0, 3.0);
+        let mut s = Supervision::default();
+        let mut told = Vec::new();
+        for k in 0..=150 {
+            let now = k as f64 * 0.1;
+            for p in [Part::EyeTracker, Part::PictogramDetector, Part::RobotCamera, Part::Arm] {
+                s.heard(p, now, t);
+            }
+            let gap = (6.0..7.5).contains(&now) || (9.0..12.5).contains(&now);
+            if !gap {
+                s.heard(Part::ObjectDetector, now, t);
+            }
+            told.extend(texts(s.changes(now, t, detector_t)).into_iter().map(|c| (now, c)));
+        }
+        let at: Vec<(i64, &str)> = told.iter().map(|(now, (_, text))| ((now * 10.0).round() as i64, *text)).collect();
+        // Silent from 9.0 (last heard 8.9): lost past 11.9, back at 12.5.
+        assert_eq!(at, vec![(120, "object detector not answering"), (125, "object detector back")], "{told:?}");
+        // The same gaps with the stop path's timeout: both told.
+        let mut strict = Supervision::default();
+        let mut n = 0;
+        for k in 0..=150 {
+            let now = k as f64 * 0.1;
+            for p in [Part::EyeTracker, Part::PictogramDetector, Part::RobotCamera, Part::Arm] {
+                strict.heard(p, now, t);
+            }
+            if !((6.0..7.5).contains(&now) || (9.0..12.5).contains(&now)) {
+                strict.heard(Part::ObjectDetector, now, t);
+            }
+            n += strict.changes(now, t, t).iter().filter(|(k, _)| *k == CueKind::Fault).count();
+        }
+        assert_eq!(n, 2);
     }
 
     #[test]
