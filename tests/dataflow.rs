@@ -459,4 +459,9 @@ fn dataflow_yml_itself_turns_looks_into_goals_with_simulators_behind_its_hardwar
     }
     the_looks_became_the_right_goals_and_the_user_heard_them(&run, &wav);
     assert!(run.tagged("gaze-cursor: cue ").iter().any(|c| c.starts_with("robot-done")), "the arm did no task:\n{}", run.output);
+    // "openarm-adapter: selection-N target (x, y, z) hand (x, y, z) m: 0.4 cm":
+    // MuJoCo's hand, by forward kinematics, where each goal it did asked.
+    let reached: Vec<f64> = run.tagged("openarm-adapter: selection-").iter().filter_map(|l| l.rsplit_once("m: ")?.1.strip_suffix(" cm")?.parse().ok()).collect();
+    assert!(!reached.is_empty(), "no goal reached:\n{}", run.output);
+    assert!(reached.iter().all(|cm| *cm <= 2.0), "the hand ended {reached:?} cm from the goals' targets");
 }
