@@ -437,11 +437,7 @@ fn dataflow_yml_itself_turns_looks_into_goals_with_simulators_behind_its_hardwar
     let wav = std::env::temp_dir().join(format!("eyerac-feedback-yml-{id}.wav"));
     // 45 s: the arm stack's Python nodes and the live view take 10-15 s to
     // start, and a look's task about 9 s.
-    let run = run_dataflow(
-        &file,
-        Duration::from_secs(45),
-        &[("MONITOR_REPORT", report.to_str().unwrap()), ("LIVE_VIEW_SAVE", ""), ("FEEDBACK_AUDIO", "wav"), ("FEEDBACK_WAV", wav.to_str().unwrap())],
-    );
+    let run = run_dataflow(&file, Duration::from_secs(45), &[("MONITOR_REPORT", report.to_str().unwrap()), ("LIVE_VIEW_SAVE", ""), ("FEEDBACK_AUDIO", "wav"), ("FEEDBACK_WAV", wav.to_str().unwrap())]);
     let _ = std::fs::remove_file(root.join(&file));
     let _ = std::fs::remove_dir_all(&session);
     assert!(run.success, "dora run failed:\n{}", run.output);

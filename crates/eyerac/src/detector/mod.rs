@@ -341,22 +341,21 @@ pub fn preprocess(image: &Image, w: u32, h: u32) -> Result<(Vec<f32>, Letterbox)
         encoding::RGB8 => -1,
         other => return Err(DetectorError::Encoding(other.to_string())),
     };
-    let cv = DetectorError::OpenCv;
     let src = crate::cvmat::image_view(image)?;
     let (lb, nw, nh) = Letterbox::fit(image.width, image.height, w, h);
     let mut resized = Mat::default();
-    opencv::imgproc::resize(&src, &mut resized, Size::new(nw as i32, nh as i32), 0.0, 0.0, opencv::imgproc::INTER_LINEAR).map_err(cv)?;
+    opencv::imgproc::resize(&src, &mut resized, Size::new(nw as i32, nh as i32), 0.0, 0.0, opencv::imgproc::INTER_LINEAR)?;
     let (top, left) = (lb.pad_y as i32, lb.pad_x as i32);
     let mut padded = Mat::default();
-    opencv::core::copy_make_border(&resized, &mut padded, top, h as i32 - nh as i32 - top, left, w as i32 - nw as i32 - left, BORDER_CONSTANT, Scalar::all(114.0)).map_err(cv)?;
+    opencv::core::copy_make_border(&resized, &mut padded, top, h as i32 - nh as i32 - top, left, w as i32 - nw as i32 - left, BORDER_CONSTANT, Scalar::all(114.0))?;
     let rgb = if code >= 0 {
         let mut m = Mat::default();
-        opencv::imgproc::cvt_color_def(&padded, &mut m, code).map_err(cv)?;
+        opencv::imgproc::cvt_color_def(&padded, &mut m, code)?;
         m
     } else {
         padded
     };
-    let px = rgb.data_bytes().map_err(cv)?;
+    let px = rgb.data_bytes()?;
     let plane = (w * h) as usize;
     let mut t = vec![0f32; 3 * plane];
     for (i, p) in px.chunks_exact(3).enumerate() {

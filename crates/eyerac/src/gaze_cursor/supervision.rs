@@ -316,37 +316,27 @@ mod tests {
         // Everything answers every 0.1 s but the object detector, which
         // falls behind its camera for 1.5 s (on demand and niced, on a
         // loaded machine), then for 3.5 s.
-        let (t, detector_t) = (1.0, 3.0);
-        let mut s = Supervision::default();
-        let mut told = Vec::new();
-        for k in 0..=150 {
-            let now = k as f64 * 0.1;
-            for p in [Part::EyeTracker, Part::PictogramDetector, Part::RobotCamera, Part::Arm] {
-                s.heard(p, now, t);
+        let t = 1.0;
+        // What is told, at which tenth of a second.
+        let told = |detector_t: f64| -> Vec<(i64, &'static str)> {
+            let mut s = Supervision::default();
+            let mut told = Vec::new();
+            for k in 0..=150 {
+                let now = k as f64 * 0.1;
+                for p in [Part::EyeTracker, Part::PictogramDetector, Part::RobotCamera, Part::Arm] {
+                    s.heard(p, now, t);
+                }
+                if !((6.0..7.5).contains(&now) || (9.0..12.5).contains(&now)) {
+                    s.heard(Part::ObjectDetector, now, t);
+                }
+                told.extend(texts(s.changes(now, t, detector_t)).into_iter().map(|(_, text)| (k, text)));
             }
-            let gap = (6.0..7.5).contains(&now) || (9.0..12.5).contains(&now);
-            if !gap {
-                s.heard(Part::ObjectDetector, now, t);
-            }
-            told.extend(texts(s.changes(now, t, detector_t)).into_iter().map(|c| (now, c)));
-        }
-        let at: Vec<(i64, &str)> = told.iter().map(|(now, (_, text))| ((now * 10.0).round() as i64, *text)).collect();
+            told
+        };
         // Silent from 9.0 (last heard 8.9): lost past 11.9, back at 12.5.
-        assert_eq!(at, vec![(120, "object detector not answering"), (125, "object detector back")], "{told:?}");
-        // The same gaps with the stop path's timeout: both told.
-        let mut strict = Supervision::default();
-        let mut n = 0;
-        for k in 0..=150 {
-            let now = k as f64 * 0.1;
-            for p in [Part::EyeTracker, Part::PictogramDetector, Part::RobotCamera, Part::Arm] {
-                strict.heard(p, now, t);
-            }
-            if !((6.0..7.5).contains(&now) || (9.0..12.5).contains(&now)) {
-                strict.heard(Part::ObjectDetector, now, t);
-            }
-            n += strict.changes(now, t, t).iter().filter(|(k, _)| *k == CueKind::Fault).count();
-        }
-        assert_eq!(n, 2);
+        assert_eq!(told(3.0), vec![(120, "object detector not answering"), (125, "object detector back")]);
+        // The same gaps judged by the stop path's timeout: both told.
+        assert_eq!(told(t).iter().filter(|(_, text)| *text == "object detector not answering").count(), 2);
     }
 
     #[test]

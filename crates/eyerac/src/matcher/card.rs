@@ -11,7 +11,7 @@ use opencv::core::{Mat, Point, Point2f, Rect, Size, Vector};
 use opencv::imgproc;
 use opencv::prelude::*;
 
-use super::features::{MatchError, cv};
+use super::features::MatchError;
 
 /// Corners in image pixels, clockwise (y down), the first nearest the
 /// region's top-left.
@@ -44,17 +44,17 @@ pub fn find_cards(gray: &Mat, roi: Rect) -> Result<Vec<Quad>, MatchError> {
         return Ok(Vec::new());
     }
     let k = (WORK_PX / r.width.min(r.height) as f32).clamp(1.0, 6.0);
-    let region = cv(Mat::roi(gray, r))?;
+    let region = Mat::roi(gray, r)?;
     let mut big = Mat::default();
-    cv(imgproc::resize(&region, &mut big, Size::new(0, 0), k as f64, k as f64, imgproc::INTER_LINEAR))?;
+    imgproc::resize(&region, &mut big, Size::new(0, 0), k as f64, k as f64, imgproc::INTER_LINEAR)?;
     // Dark strokes → 255, against the local mean: lighting varies across a
     // crop, and the card's white is only a few pixels wide at its border.
     let block = ((big.cols().min(big.rows()) / 8) | 1).max(11);
     let mut ink = Mat::default();
-    cv(imgproc::adaptive_threshold(&big, &mut ink, 255.0, imgproc::ADAPTIVE_THRESH_MEAN_C, imgproc::THRESH_BINARY_INV, block, 7.0))?;
+    imgproc::adaptive_threshold(&big, &mut ink, 255.0, imgproc::ADAPTIVE_THRESH_MEAN_C, imgproc::THRESH_BINARY_INV, block, 7.0)?;
     let mut contours = Vector::<Vector<Point>>::new();
     let mut hierarchy = Vector::<opencv::core::Vec4i>::new();
-    cv(imgproc::find_contours_with_hierarchy(&ink, &mut contours, &mut hierarchy, imgproc::RETR_TREE, imgproc::CHAIN_APPROX_SIMPLE, Point::new(0, 0)))?;
+    imgproc::find_contours_with_hierarchy(&ink, &mut contours, &mut hierarchy, imgproc::RETR_TREE, imgproc::CHAIN_APPROX_SIMPLE, Point::new(0, 0))?;
     let min_side = MIN_INNER_PX * k;
     let mut cards = Vec::new();
     for (i, c) in contours.iter().enumerate() {
@@ -103,7 +103,7 @@ fn frame_inside(img: &Mat, inner: &Quad) -> Result<bool, MatchError> {
         if xi < 0 || yi < 0 || xi >= img.cols() || yi >= img.rows() {
             return Ok(None);
         }
-        Ok(Some(*cv(img.at_2d::<u8>(yi, xi))? as f32))
+        Ok(Some(*img.at_2d::<u8>(yi, xi)? as f32))
     };
     let (mut stroke, mut white) = (Vec::new(), Vec::new());
     for k in 0..12 {
@@ -129,10 +129,10 @@ fn frame_inside(img: &Mat, inner: &Quad) -> Result<bool, MatchError> {
 
 /// How many contours enclose contour `i` (RETR_TREE hierarchy).
 fn depth(hierarchy: &Vector<opencv::core::Vec4i>, i: usize) -> Result<usize, MatchError> {
-    let (mut d, mut at) = (0, cv(hierarchy.get(i))?[3]);
+    let (mut d, mut at) = (0, hierarchy.get(i)?[3]);
     while at >= 0 {
         d += 1;
-        at = cv(hierarchy.get(at as usize))?[3];
+        at = hierarchy.get(at as usize)?[3];
     }
     Ok(d)
 }
@@ -145,10 +145,10 @@ const MIN_INK_SHARE: f64 = 0.04;
 /// from its border: its pictogram.
 fn holds_ink(contours: &Vector<Vector<Point>>, hierarchy: &Vector<opencv::core::Vec4i>, i: usize, inner: &Quad) -> Result<bool, MatchError> {
     let mut ink = 0.0;
-    let mut child = cv(hierarchy.get(i))?[2];
+    let mut child = hierarchy.get(i)?[2];
     while child >= 0 {
-        ink += cv(imgproc::contour_area(&cv(contours.get(child as usize))?, false))?;
-        child = cv(hierarchy.get(child as usize))?[0];
+        ink += imgproc::contour_area(&contours.get(child as usize)?, false)?;
+        child = hierarchy.get(child as usize)?[0];
     }
     Ok(ink >= MIN_INK_SHARE * signed_area(inner).abs() as f64)
 }
@@ -157,13 +157,13 @@ fn holds_ink(contours: &Vector<Vector<Point>>, hierarchy: &Vector<opencv::core::
 /// side is at least a third of its longest (a card seen at up to ~70°),
 /// clockwise from the corner nearest the top-left; None otherwise.
 fn quad_of(c: &Vector<Point>, min_side: f32) -> Result<Option<Quad>, MatchError> {
-    let perimeter = cv(imgproc::arc_length(c, true))?;
+    let perimeter = imgproc::arc_length(c, true)?;
     if (perimeter as f32) < 4.0 * min_side {
         return Ok(None);
     }
     let mut approx = Vector::<Point>::new();
-    cv(imgproc::approx_poly_dp(c, &mut approx, 0.05 * perimeter, true))?;
-    if approx.len() != 4 || !cv(imgproc::is_contour_convex(&approx))? {
+    imgproc::approx_poly_dp(c, &mut approx, 0.05 * perimeter, true)?;
+    if approx.len() != 4 || !imgproc::is_contour_convex(&approx)? {
         return Ok(None);
     }
     let mut q: Quad = [(0.0, 0.0); 4];

@@ -13,9 +13,9 @@ pub fn gray(image: &Image) -> Result<Mat, MatchError> {
     let m = crate::cvmat::image_view(image)?;
     let mut out = Mat::default();
     match image.encoding.as_str() {
-        encoding::BGR8 => cv(opencv::imgproc::cvt_color_def(&m, &mut out, opencv::imgproc::COLOR_BGR2GRAY))?,
-        encoding::RGB8 => cv(opencv::imgproc::cvt_color_def(&m, &mut out, opencv::imgproc::COLOR_RGB2GRAY))?,
-        encoding::MONO8 => out = cv(m.try_clone())?,
+        encoding::BGR8 => opencv::imgproc::cvt_color_def(&m, &mut out, opencv::imgproc::COLOR_BGR2GRAY)?,
+        encoding::RGB8 => opencv::imgproc::cvt_color_def(&m, &mut out, opencv::imgproc::COLOR_RGB2GRAY)?,
+        encoding::MONO8 => out = m.try_clone()?,
         other => return Err(MatchError::Encoding(other.to_string())),
     }
     Ok(out)
@@ -26,8 +26,8 @@ pub fn bgr(image: &Image) -> Result<Option<Mat>, MatchError> {
     let m = crate::cvmat::image_view(image)?;
     let mut out = Mat::default();
     match image.encoding.as_str() {
-        encoding::BGR8 => out = cv(m.try_clone())?,
-        encoding::RGB8 => cv(opencv::imgproc::cvt_color_def(&m, &mut out, opencv::imgproc::COLOR_RGB2BGR))?,
+        encoding::BGR8 => out = m.try_clone()?,
+        encoding::RGB8 => opencv::imgproc::cvt_color_def(&m, &mut out, opencv::imgproc::COLOR_RGB2BGR)?,
         encoding::MONO8 => return Ok(None),
         other => return Err(MatchError::Encoding(other.to_string())),
     }
@@ -80,7 +80,7 @@ pub(super) fn detect_cutout(cfg: &MatcherConfig, gray: &Mat) -> Result<Features,
     }
     let k = cfg.cutout_short_px / short;
     let mut small = Mat::default();
-    cv(opencv::imgproc::resize(gray, &mut small, opencv::core::Size::new(0, 0), k as f64, k as f64, opencv::imgproc::INTER_AREA))?;
+    opencv::imgproc::resize(gray, &mut small, opencv::core::Size::new(0, 0), k as f64, k as f64, opencv::imgproc::INTER_AREA)?;
     scale_keypoints(detect(cfg.detector, &small)?, 1.0 / k)
 }
 
@@ -107,8 +107,8 @@ impl Cutout {
             if c.on_card(x, y) {
                 continue;
             }
-            kept.keypoints.push(cv(c.features.keypoints.get(i))?);
-            cv(kept.descriptors.push_back(&cv(c.features.descriptors.row(i as i32))?))?;
+            kept.keypoints.push(c.features.keypoints.get(i)?);
+            kept.descriptors.push_back(&c.features.descriptors.row(i as i32)?)?;
         }
         Ok(Cutout { features: kept, ..c })
     }

@@ -24,11 +24,6 @@ pub enum MatchError {
     Clustering(String),
 }
 
-/// An OpenCV result as the matcher's.
-pub fn cv<T>(r: opencv::Result<T>) -> Result<T, MatchError> {
-    r.map_err(MatchError::from)
-}
-
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Detector {
     Akaze,
@@ -62,10 +57,10 @@ impl Detector {
     fn create(self) -> Result<Ptr<features2d::Feature2D>, MatchError> {
         // OpenCV's defaults throughout, as the paper used them.
         Ok(match self {
-            Detector::Akaze => cv(features2d::AKAZE::create_def())?.into(),
-            Detector::Brisk => cv(features2d::BRISK::create_def())?.into(),
-            Detector::Orb => cv(features2d::ORB::create_def())?.into(),
-            Detector::Sift => cv(features2d::SIFT::create_def())?.into(),
+            Detector::Akaze => features2d::AKAZE::create_def()?.into(),
+            Detector::Brisk => features2d::BRISK::create_def()?.into(),
+            Detector::Orb => features2d::ORB::create_def()?.into(),
+            Detector::Sift => features2d::SIFT::create_def()?.into(),
         })
     }
 }
@@ -93,7 +88,7 @@ impl Features {
     }
     /// A copy (OpenCV's `Mat` is shared, not copied, by `clone`).
     pub fn try_clone(&self) -> Result<Self, MatchError> {
-        Ok(Self { keypoints: self.keypoints.iter().collect(), descriptors: cv(self.descriptors.try_clone())? })
+        Ok(Self { keypoints: self.keypoints.iter().collect(), descriptors: self.descriptors.try_clone()? })
     }
     pub fn len(&self) -> usize {
         self.keypoints.len()
@@ -102,7 +97,7 @@ impl Features {
         self.keypoints.is_empty()
     }
     pub fn point(&self, i: usize) -> Result<(f32, f32), MatchError> {
-        let k = cv(self.keypoints.get(i))?;
+        let k = self.keypoints.get(i)?;
         Ok((k.pt().x, k.pt().y))
     }
 }
@@ -112,7 +107,7 @@ pub fn detect(det: Detector, gray: &Mat) -> Result<Features, MatchError> {
     let mut f = det.create()?;
     let Features { mut keypoints, mut descriptors } = Features::empty();
     if gray.rows() > 0 && gray.cols() > 0 {
-        cv(f.detect_and_compute(gray, &Mat::default(), &mut keypoints, &mut descriptors, false))?;
+        f.detect_and_compute(gray, &Mat::default(), &mut keypoints, &mut descriptors, false)?;
     }
     Ok(Features { keypoints, descriptors })
 }
@@ -120,16 +115,16 @@ pub fn detect(det: Detector, gray: &Mat) -> Result<Features, MatchError> {
 fn matcher(kind: MatcherKind, det: Detector) -> Result<Ptr<features2d::DescriptorMatcher>, MatchError> {
     use opencv::core::{NORM_HAMMING, NORM_L2};
     Ok(match (kind, det.binary()) {
-        (MatcherKind::Bf, binary) => cv(features2d::BFMatcher::create(if binary { NORM_HAMMING } else { NORM_L2 }, false))?.into(),
+        (MatcherKind::Bf, binary) => features2d::BFMatcher::create(if binary { NORM_HAMMING } else { NORM_L2 }, false)?.into(),
         (MatcherKind::Flann, true) => {
-            let index: opencv::flann::IndexParams = cv(opencv::flann::LshIndexParams::new(6, 12, 1))?.into();
-            let search: opencv::flann::SearchParams = cv(opencv::flann::SearchParams::new(50, 0.0, true, false))?;
-            Ptr::new(cv(features2d::FlannBasedMatcher::new(&Ptr::new(index), &Ptr::new(search)))?).into()
+            let index: opencv::flann::IndexParams = opencv::flann::LshIndexParams::new(6, 12, 1)?.into();
+            let search: opencv::flann::SearchParams = opencv::flann::SearchParams::new(50, 0.0, true, false)?;
+            Ptr::new(features2d::FlannBasedMatcher::new(&Ptr::new(index), &Ptr::new(search))?).into()
         }
         (MatcherKind::Flann, false) => {
-            let index: opencv::flann::IndexParams = cv(opencv::flann::KDTreeIndexParams::new(5))?.into();
-            let search: opencv::flann::SearchParams = cv(opencv::flann::SearchParams::new(50, 0.0, true, false))?;
-            Ptr::new(cv(features2d::FlannBasedMatcher::new(&Ptr::new(index), &Ptr::new(search)))?).into()
+            let index: opencv::flann::IndexParams = opencv::flann::KDTreeIndexParams::new(5)?.into();
+            let search: opencv::flann::SearchParams = opencv::flann::SearchParams::new(50, 0.0, true, false)?;
+            Ptr::new(features2d::FlannBasedMatcher::new(&Ptr::new(index), &Ptr::new(search))?).into()
         }
     })
 }
@@ -143,15 +138,15 @@ pub fn ratio_matches(kind: MatcherKind, det: Detector, query: &Features, train: 
     }
     // FLANN's LSH tables are drawn from OpenCV's thread RNG: seed it, so the
     // same input gives the same matches (and the same decision).
-    cv(opencv::core::set_rng_seed(0x5EED))?;
+    opencv::core::set_rng_seed(0x5EED)?;
     let m = matcher(kind, det)?;
     let mut knn = Vector::<Vector<DMatch>>::new();
-    cv(m.knn_train_match(&query.descriptors, &train.descriptors, &mut knn, 2, &Mat::default(), false))?;
+    m.knn_train_match(&query.descriptors, &train.descriptors, &mut knn, 2, &Mat::default(), false)?;
     let mut good = Vec::new();
     for pair in knn.iter() {
         // LSH may find fewer than two neighbours: no ratio, no match.
         if pair.len() == 2 {
-            let (a, b) = (cv(pair.get(0))?, cv(pair.get(1))?);
+            let (a, b) = (pair.get(0)?, pair.get(1)?);
             if a.distance < ratio * b.distance {
                 good.push(a);
             }

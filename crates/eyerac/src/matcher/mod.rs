@@ -36,7 +36,7 @@ use opencv::core::Mat;
 
 use crate::schema::{BoundingBox, Detections, Image, MatchMethod};
 pub use features::MatchError;
-use features::{Features, cv, detect, ratio_matches};
+use features::{Features, detect, ratio_matches};
 
 pub use config::{MatcherConfig, Verification};
 use cutout::*;

@@ -5,7 +5,6 @@
 use opencv::core::{Mat, Point2f, Rect, Vector};
 use opencv::prelude::*;
 
-use super::features::cv;
 use super::*;
 
 /// `q` (clockwise in image coordinates, y down) moved by `h`, or why it
@@ -49,31 +48,31 @@ fn ring_histogram_by(bgr: &Mat, outer: &[(f32, f32); 4], inner: &[(f32, f32); 4]
         return Ok((Mat::default(), 0));
     }
     let shift = |q: &[(f32, f32); 4]| q.map(|p| (p.0 - x0 as f32, p.1 - y0 as f32));
-    let region = cv(Mat::roi(bgr, Rect::new(x0, y0, x1 - x0, y1 - y0)))?;
-    histogram(&cv(region.try_clone())?, &ring_mask(y1 - y0, x1 - x0, &shift(outer), &shift(inner))?)
+    let region = Mat::roi(bgr, Rect::new(x0, y0, x1 - x0, y1 - y0))?;
+    histogram(&region.try_clone()?, &ring_mask(y1 - y0, x1 - x0, &shift(outer), &shift(inner))?)
 }
 
 /// A ring mask (`outer` minus `inner` quadrilaterals) of an image's size.
 pub(super) fn ring_mask(rows: i32, cols: i32, outer: &[(f32, f32); 4], inner: &[(f32, f32); 4]) -> Result<Mat, MatchError> {
     use opencv::core::{Point, Scalar};
-    let mut m = cv(Mat::zeros(rows, cols, opencv::core::CV_8UC1))?.to_mat()?;
+    let mut m = Mat::zeros(rows, cols, opencv::core::CV_8UC1)?.to_mat()?;
     let poly = |q: &[(f32, f32); 4]| -> Vector<Point> { q.iter().map(|p| Point::new(p.0.round() as i32, p.1.round() as i32)).collect() };
-    cv(opencv::imgproc::fill_convex_poly(&mut m, &poly(outer), Scalar::all(255.0), opencv::imgproc::LINE_8, 0))?;
-    cv(opencv::imgproc::fill_convex_poly(&mut m, &poly(inner), Scalar::all(0.0), opencv::imgproc::LINE_8, 0))?;
+    opencv::imgproc::fill_convex_poly(&mut m, &poly(outer), Scalar::all(255.0), opencv::imgproc::LINE_8, 0)?;
+    opencv::imgproc::fill_convex_poly(&mut m, &poly(inner), Scalar::all(0.0), opencv::imgproc::LINE_8, 0)?;
     Ok(m)
 }
 
 /// Chromaticity (Lab a*, b*) histogram of the masked pixels, and how many.
 pub(super) fn ab_histogram(bgr: &Mat, mask: &Mat) -> Result<(Mat, i32), MatchError> {
     let mut lab = Mat::default();
-    cv(opencv::imgproc::cvt_color_def(bgr, &mut lab, opencv::imgproc::COLOR_BGR2Lab))?;
+    opencv::imgproc::cvt_color_def(bgr, &mut lab, opencv::imgproc::COLOR_BGR2Lab)?;
     let images: Vector<Mat> = Vector::from_iter([lab]);
     let mut hist = Mat::default();
     let channels = Vector::<i32>::from_slice(&[1, 2]);
     let sizes = Vector::<i32>::from_slice(&[16, 16]);
     let ranges = Vector::<f32>::from_slice(&[0.0, 256.0, 0.0, 256.0]);
-    cv(opencv::imgproc::calc_hist(&images, &channels, mask, &mut hist, &sizes, &ranges, false))?;
-    Ok((hist, cv(opencv::core::count_non_zero(mask))?))
+    opencv::imgproc::calc_hist(&images, &channels, mask, &mut hist, &sizes, &ranges, false)?;
+    Ok((hist, opencv::core::count_non_zero(mask)?))
 }
 
 /// The surround check: the card's surroundings in the cutout against the
@@ -97,7 +96,7 @@ pub fn surround_distance(cfg: &MatcherConfig, cutout: &Cutout, robot_bgr: &Mat, 
     }
     normalized(&mut ch)?;
     normalized(&mut rh)?;
-    Ok(Ok(cv(opencv::imgproc::compare_hist(&ch, &rh, opencv::imgproc::HISTCMP_BHATTACHARYYA))?))
+    Ok(Ok(opencv::imgproc::compare_hist(&ch, &rh, opencv::imgproc::HISTCMP_BHATTACHARYYA)?))
 }
 
 /// The cutout's surround ring around its card (inner, outer quads, cutout
@@ -114,8 +113,8 @@ pub(super) fn cutout_ring(cfg: &MatcherConfig, cutout: &Cutout) -> Option<([(f32
 }
 
 pub(super) fn normalized(hist: &mut Mat) -> Result<(), MatchError> {
-    let src = cv(hist.try_clone())?;
-    cv(opencv::core::normalize(&src, hist, 1.0, 0.0, opencv::core::NORM_L1, -1, &Mat::default()))
+    let src = hist.try_clone()?;
+    Ok(opencv::core::normalize(&src, hist, 1.0, 0.0, opencv::core::NORM_L1, -1, &Mat::default())?)
 }
 
 /// How unlike box `twin` looks from box `chosen` in the robot's own image:
@@ -137,7 +136,7 @@ pub(super) fn twin_unlikeness(robot_bgr: &Mat, dets: &Detections, chosen: usize,
         Ok(Some(h))
     };
     Ok(match (hist(chosen, Some(card))?, hist(twin, None)?) {
-        (Some(c), Some(t)) => Some(cv(opencv::imgproc::compare_hist(&c, &t, opencv::imgproc::HISTCMP_BHATTACHARYYA))?),
+        (Some(c), Some(t)) => Some(opencv::imgproc::compare_hist(&c, &t, opencv::imgproc::HISTCMP_BHATTACHARYYA)?),
         _ => None,
     })
 }
@@ -154,14 +153,14 @@ fn box_middle(b: &BoundingBox, img: &Mat, margin: f32) -> Option<card::Quad> {
 /// how many: a white mug and a grey one share their chromaticity.
 fn lab_histogram(bgr: &Mat, mask: &Mat) -> Result<(Mat, i32), MatchError> {
     let mut lab = Mat::default();
-    cv(opencv::imgproc::cvt_color_def(bgr, &mut lab, opencv::imgproc::COLOR_BGR2Lab))?;
+    opencv::imgproc::cvt_color_def(bgr, &mut lab, opencv::imgproc::COLOR_BGR2Lab)?;
     let images: Vector<Mat> = Vector::from_iter([lab]);
     let mut hist = Mat::default();
     let channels = Vector::<i32>::from_slice(&[0, 1, 2]);
     let sizes = Vector::<i32>::from_slice(&[4, 16, 16]);
     let ranges = Vector::<f32>::from_slice(&[0.0, 256.0, 0.0, 256.0, 0.0, 256.0]);
-    cv(opencv::imgproc::calc_hist(&images, &channels, mask, &mut hist, &sizes, &ranges, false))?;
-    Ok((hist, cv(opencv::core::count_non_zero(mask))?))
+    opencv::imgproc::calc_hist(&images, &channels, mask, &mut hist, &sizes, &ranges, false)?;
+    Ok((hist, opencv::core::count_non_zero(mask)?))
 }
 
 /// How much farther box `twin` looks from the user's object than box
@@ -187,7 +186,7 @@ pub(super) fn twin_margin(cfg: &MatcherConfig, cutout: &Cutout, robot_bgr: &Mat,
             return Ok(None);
         }
         normalized(&mut h)?;
-        Ok(Some(cv(opencv::imgproc::compare_hist(&ring, &h, opencv::imgproc::HISTCMP_BHATTACHARYYA))?))
+        Ok(Some(opencv::imgproc::compare_hist(&ring, &h, opencv::imgproc::HISTCMP_BHATTACHARYYA)?))
     };
     Ok(match (box_distance(chosen, Some(card))?, box_distance(twin, None)?) {
         (Some(c), Some(t)) => Some(t - c),
@@ -205,11 +204,11 @@ pub(super) fn similarity(src: &[(f32, f32)], dst: &[(f32, f32)], ransac_px: f64)
     let s: Vector<Point2f> = src.iter().map(|p| Point2f::new(p.0, p.1)).collect();
     let d: Vector<Point2f> = dst.iter().map(|p| Point2f::new(p.0, p.1)).collect();
     let mut mask = Mat::default();
-    let m = cv(opencv::calib3d::estimate_affine_partial_2d(&s, &d, &mut mask, opencv::calib3d::RANSAC, ransac_px, 2000, 0.99, 10))?;
+    let m = opencv::calib3d::estimate_affine_partial_2d(&s, &d, &mut mask, opencv::calib3d::RANSAC, ransac_px, 2000, 0.99, 10)?;
     if m.empty() {
         return Ok(None);
     }
-    let at = |r: i32, c: i32| cv(m.at_2d::<f64>(r, c)).copied();
+    let at = |r: i32, c: i32| m.at_2d::<f64>(r, c).copied();
     Ok(Some([at(0, 0)?, at(0, 1)?, at(0, 2)?, at(1, 0)?, at(1, 1)?, at(1, 2)?, 0.0, 0.0, 1.0]))
 }
 
@@ -282,16 +281,16 @@ pub fn icon_correlation(cutout: &Cutout, robot_gray: &Mat, h: &[f64; 9]) -> Resu
         }
     };
     let hs = compose(h, &s);
-    let hm = cv(Mat::from_slice_2d(&[&hs[0..3], &hs[3..6], &hs[6..9]]))?;
+    let hm = Mat::from_slice_2d(&[&hs[0..3], &hs[3..6], &hs[6..9]])?;
     let (mut robot_sq, mut cut_gray, mut cut_sq) = (Mat::default(), Mat::default(), Mat::default());
-    cv(opencv::imgproc::warp_perspective(robot_gray, &mut robot_sq, &hm, Size::new(big, big), INTER_LINEAR | WARP_INVERSE_MAP, BORDER_CONSTANT, Scalar::all(0.0)))?;
-    cv(opencv::imgproc::cvt_color_def(cut, &mut cut_gray, opencv::imgproc::COLOR_BGR2GRAY))?;
-    let sm = cv(Mat::from_slice_2d(&[&s[0..3], &s[3..6], &s[6..9]]))?;
-    cv(opencv::imgproc::warp_perspective(&cut_gray, &mut cut_sq, &sm, Size::new(big, big), INTER_LINEAR | WARP_INVERSE_MAP, BORDER_CONSTANT, Scalar::all(0.0)))?;
+    opencv::imgproc::warp_perspective(robot_gray, &mut robot_sq, &hm, Size::new(big, big), INTER_LINEAR | WARP_INVERSE_MAP, BORDER_CONSTANT, Scalar::all(0.0))?;
+    opencv::imgproc::cvt_color_def(cut, &mut cut_gray, opencv::imgproc::COLOR_BGR2GRAY)?;
+    let sm = Mat::from_slice_2d(&[&s[0..3], &s[3..6], &s[6..9]])?;
+    opencv::imgproc::warp_perspective(&cut_gray, &mut cut_sq, &sm, Size::new(big, big), INTER_LINEAR | WARP_INVERSE_MAP, BORDER_CONSTANT, Scalar::all(0.0))?;
     let small = |m: &Mat| -> Result<Vec<f64>, MatchError> {
         let mut out = Mat::default();
-        cv(opencv::imgproc::resize(m, &mut out, Size::new(ICON_SIDE, ICON_SIDE), 0.0, 0.0, INTER_AREA))?;
-        Ok(cv(out.data_bytes())?.iter().map(|&v| v as f64).collect())
+        opencv::imgproc::resize(m, &mut out, Size::new(ICON_SIDE, ICON_SIDE), 0.0, 0.0, INTER_AREA)?;
+        Ok(out.data_bytes()?.iter().map(|&v| v as f64).collect())
     };
     let (a, b) = (small(&cut_sq)?, small(&robot_sq)?);
     let mean = |v: &[f64]| v.iter().sum::<f64>() / v.len() as f64;

@@ -14,11 +14,11 @@ pub fn fundamental_inliers(src: &[(f32, f32)], dst: &[(f32, f32)], ransac_px: f6
     let s: Vector<Point2f> = src.iter().map(|p| Point2f::new(p.0, p.1)).collect();
     let d: Vector<Point2f> = dst.iter().map(|p| Point2f::new(p.0, p.1)).collect();
     let mut mask = Mat::default();
-    let f = cv(opencv::calib3d::find_fundamental_mat(&s, &d, opencv::calib3d::FM_RANSAC, ransac_px, 0.99, 1000, &mut mask))?;
+    let f = opencv::calib3d::find_fundamental_mat(&s, &d, opencv::calib3d::FM_RANSAC, ransac_px, 0.99, 1000, &mut mask)?;
     if f.empty() {
         return Ok(None);
     }
-    Ok(Some(cv(mask.data_bytes())?.iter().map(|&b| b != 0).collect()))
+    Ok(Some(mask.data_bytes()?.iter().map(|&b| b != 0).collect()))
 }
 
 /// Verified matches of a candidate: all inliers, inliers off the card, and
@@ -47,15 +47,15 @@ pub fn homography(src: &[(f32, f32)], dst: &[(f32, f32)], ransac_px: f64) -> Res
     let s: Vector<Point2f> = src.iter().map(|p| Point2f::new(p.0, p.1)).collect();
     let d: Vector<Point2f> = dst.iter().map(|p| Point2f::new(p.0, p.1)).collect();
     let mut mask = Mat::default();
-    let h = cv(opencv::calib3d::find_homography(&s, &d, &mut mask, opencv::calib3d::RANSAC, ransac_px))?;
+    let h = opencv::calib3d::find_homography(&s, &d, &mut mask, opencv::calib3d::RANSAC, ransac_px)?;
     if h.empty() {
         return Ok(None);
     }
     let mut m = [0.0; 9];
     for (i, v) in m.iter_mut().enumerate() {
-        *v = *cv(h.at_2d::<f64>(i as i32 / 3, i as i32 % 3))?;
+        *v = *h.at_2d::<f64>(i as i32 / 3, i as i32 % 3)?;
     }
-    let inliers = cv(mask.data_bytes())?.iter().map(|&b| b != 0).collect();
+    let inliers = mask.data_bytes()?.iter().map(|&b| b != 0).collect();
     Ok(Some((m, inliers)))
 }
 

@@ -21,8 +21,8 @@ pub(super) fn crop(img: &Mat, b: &BoundingBox, min_px: f32) -> Result<Option<(Ma
     if !(x1 - x0 >= min_px && y1 - y0 >= min_px) {
         return Ok(None);
     }
-    let roi = cv(Mat::roi(img, Rect::new(x0 as i32, y0 as i32, (x1 - x0) as i32, (y1 - y0) as i32)))?;
-    Ok(Some((cv(roi.try_clone())?, x0, y0)))
+    let roi = Mat::roi(img, Rect::new(x0 as i32, y0 as i32, (x1 - x0) as i32, (y1 - y0) as i32))?;
+    Ok(Some((roi.try_clone()?, x0, y0)))
 }
 
 /// The robot image as the matcher needs it: gray for features, colour (when
@@ -48,7 +48,7 @@ impl<'a> RobotView<'a> {
             (std::borrow::Cow::Borrowed(robot), None)
         } else {
             let mut g = Mat::default();
-            cv(opencv::imgproc::cvt_color_def(robot, &mut g, opencv::imgproc::COLOR_BGR2GRAY))?;
+            opencv::imgproc::cvt_color_def(robot, &mut g, opencv::imgproc::COLOR_BGR2GRAY)?;
             (std::borrow::Cow::Owned(g), Some(robot))
         };
         Ok(Self { gray, colour, framed: RefCell::default(), all_cards: RefCell::default(), crops: RefCell::default() })
@@ -119,7 +119,7 @@ pub fn crop_features(cfg: &MatcherConfig, gray: &Mat, b: &BoundingBox) -> Result
     let k = if short < cfg.upscale_to_px { cfg.upscale_to_px / short } else { 1.0 };
     let f = if k > 1.0 {
         let mut big = Mat::default();
-        cv(opencv::imgproc::resize(&img, &mut big, opencv::core::Size::new(0, 0), k as f64, k as f64, opencv::imgproc::INTER_LINEAR))?;
+        opencv::imgproc::resize(&img, &mut big, opencv::core::Size::new(0, 0), k as f64, k as f64, opencv::imgproc::INTER_LINEAR)?;
         scale_keypoints(detect(cfg.detector, &big)?, 1.0 / k)?
     } else {
         detect(cfg.detector, &img)?
