@@ -78,7 +78,7 @@ pub struct Catalog {
 #[derive(Debug, Clone, Deserialize)]
 #[serde(deny_unknown_fields)]
 struct Variant {
-    extends: std::path::PathBuf,
+    extends: PathBuf,
     objects: std::collections::BTreeMap<String, Vec<String>>,
 }
 
