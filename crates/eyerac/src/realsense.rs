@@ -46,6 +46,9 @@ pub enum DeviceError {
     NotARotation([f32; 9]),
     #[error("depth scale {0} is not a scale")]
     DepthScale(f32),
+    #[error("stride {stride} < row of {row} bytes")]
+    StrideShorterThanRow { stride: usize, row: usize },
+    /// `need`: None where no buffer could hold the frame (its size overflows).
     #[error("{len} bytes for {width}x{height} with stride {stride} (need {need:?})")]
     ShortBuffer { len: usize, width: u32, height: u32, stride: usize, need: Option<usize> },
     #[error(transparent)]
@@ -76,15 +79,15 @@ pub fn camera_info(camera_id: &str, color: &DeviceIntrinsics, depth: &DeviceIntr
 /// tightly packed image of `bytes_per_pixel`; an error for a short buffer
 /// or a stride shorter than a row (sizes no buffer can hold are short).
 pub fn packed_rows(data: &[u8], width: u32, height: u32, stride: usize, bytes_per_pixel: usize) -> Result<Vec<u8>, DeviceError> {
-    let row = (width as usize).checked_mul(bytes_per_pixel);
-    let need = match (row, height) {
-        (Some(_), 0) => Some(0),
-        (Some(row), h) if stride >= row => stride.checked_mul(h as usize - 1).and_then(|n| n.checked_add(row)),
-        _ => None,
-    };
-    let (Some(row), Some(_)) = (row, need.filter(|&n| data.len() >= n)) else {
-        return Err(DeviceError::ShortBuffer { len: data.len(), width, height, stride, need });
-    };
+    let short = |need| DeviceError::ShortBuffer { len: data.len(), width, height, stride, need };
+    let row = (width as usize).checked_mul(bytes_per_pixel).ok_or(short(None))?;
+    if stride < row {
+        return Err(DeviceError::StrideShorterThanRow { stride, row });
+    }
+    let need = if height == 0 { Some(0) } else { stride.checked_mul(height as usize - 1).and_then(|n| n.checked_add(row)) };
+    if need.is_none_or(|n| data.len() < n) {
+        return Err(short(need));
+    }
     if stride == row {
         return Ok(data[..row * height as usize].to_vec());
     }
@@ -227,7 +230,7 @@ mod tests {
         let data: Vec<u8> = (0..2 * 8).map(|i| i as u8).collect();
         assert_eq!(packed_rows(&data, 2, 2, 8, 3).unwrap(), vec![0, 1, 2, 3, 4, 5, 8, 9, 10, 11, 12, 13]);
         assert!(packed_rows(&data[..10], 2, 2, 8, 3).is_err());
-        assert!(packed_rows(&data, 3, 2, 8, 3).is_err(), "stride shorter than a row");
+        assert_eq!(packed_rows(&data, 3, 2, 8, 3), Err(DeviceError::StrideShorterThanRow { stride: 8, row: 9 }));
         // Sizes no buffer holds are a short buffer, not an overflow.
         assert!(matches!(packed_rows(&data, u32::MAX, u32::MAX, usize::MAX, 3), Err(DeviceError::ShortBuffer { need: None, .. })));
         assert!(matches!(packed_rows(&data, 2, u32::MAX, usize::MAX / 2, 3), Err(DeviceError::ShortBuffer { need: None, .. })));
