@@ -477,6 +477,7 @@ impl CaseSummary {
 /// sent %, success % (SU3: every send was false).
 pub const PAPER_TABLE4: [(&str, usize, f64, f64); 4] = [("SU1", 74, 47.3, 97.1), ("SU2", 102, 57.8, 92.8), ("SU3.1", 95, 47.4, 0.0), ("SU3.2", 98, 57.4, 0.0)];
 
+pub mod card_finder;
 pub mod detector;
 pub mod fuzz;
 pub mod in_process;

@@ -305,6 +305,94 @@ fn cards_are_found_by_their_frame_where_the_robot_sees_them() {
     assert!(card::find_cards(&Mat::default(), opencv::core::Rect::new(0, 0, 50, 50)).unwrap().is_empty());
 }
 
+/// A plain gray robot image (640×480) with the card of `task`, `side` px,
+/// at `at`, blurred as the robot's optics blur.
+fn robot_with_card(task: &str, side: i32, at: (i32, i32)) -> Mat {
+    let mut card = Mat::default();
+    opencv::imgproc::cvt_color_def(&card_mat(task, side), &mut card, opencv::imgproc::COLOR_BGR2GRAY).unwrap();
+    let mut robot = Mat::new_rows_cols_with_default(480, 640, opencv::core::CV_8UC1, opencv::core::Scalar::all(90.0)).unwrap();
+    card.copy_to(&mut Mat::roi_mut(&mut robot, opencv::core::Rect::new(at.0, at.1, side, side)).unwrap()).unwrap();
+    let mut blurred = Mat::default();
+    opencv::imgproc::gaussian_blur_def(&robot, &mut blurred, opencv::core::Size::new(3, 3), 0.8).unwrap();
+    blurred
+}
+
+/// The square card's true corners at `at`, `side` px.
+fn square(at: (i32, i32), side: i32) -> [[f64; 2]; 4] {
+    let (x, y, s) = (at.0 as f64, at.1 as f64, side as f64);
+    [[x, y], [x + s, y], [x + s, y + s], [x, y + s]]
+}
+
+#[test]
+fn a_small_card_in_a_large_region_is_found_tile_by_tile() {
+    // A 36 px card in the whole 640×480 image, or in a near object's large
+    // box: scaled as one region its frame is 2–3 px, found in tiles.
+    // (Within 3 px: this synthetic card, resized to 36 px, is found 2.5 px
+    // off at a tile's scale whatever the finder's rules; SU1's rendered
+    // cards within 2, cards_are_found_by_their_frame_where_the_robot_sees_them.)
+    let robot = robot_with_card("drink", 36, (301, 203));
+    let truth = square((301, 203), 36);
+    for found in [card::find_cards_in_image(&robot).unwrap(), card::find_cards_tiled(&robot, opencv::core::Rect::new(150, 100, 400, 320)).unwrap()] {
+        assert_eq!(found.len(), 1, "{found:?}");
+        let e = corner_error(&found[0], &truth);
+        assert!(e < 3.0, "corners {:?} ({e:.1} px off)", found[0]);
+    }
+    // A card larger than a tile is found in the region itself (its quad
+    // turned by ~1° off the rounded inner corners: 6 px at 200 px).
+    let robot = robot_with_card("pick", 200, (200, 150));
+    let found = card::find_cards_in_image(&robot).unwrap();
+    assert_eq!(found.len(), 1, "{found:?}");
+    assert!(corner_error(&found[0], &square((200, 150), 200)) < 8.0, "{found:?}");
+}
+
+#[test]
+fn cards_the_robot_sees_on_generated_tables_are_found_by_their_frame() {
+    // The first 30 tables of the tune range (config/seeds.yml), as the
+    // random-scene benchmark generates them; `eyerac-eval card-finder`
+    // prints the same by size, slant and light. Measured there when this
+    // test was written: around the boxes 86.7 %, in the whole image 92.0 %,
+    // 7 spurious quads, the user 88.2 % — before the convex hull, the
+    // stroke sampled across its width and large boxes searched in tiles:
+    // 82.7 %, 81.3 %, 1 and 88.2 %.
+    use eyerac_evaluation::card_finder::{cards_of_case, found_pct};
+    use eyerac_sim::scene::random_case::random_case;
+    use eyerac_sim::scene::scenario::Scenario;
+    use eyerac_sim::scene::spec::{ObjectLibrary, SceneSpec};
+    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../..").canonicalize().unwrap();
+    let reg = eyerac_sim::seeds::SeedRegistry::load(&root.join("config/seeds.yml")).unwrap();
+    let range = reg.range("random-scenes-tune").unwrap();
+    let photos = reg.photos_for(&range).to_vec();
+    let (catalog, objects) = (root.join("config/tasks.yml"), root.join("scenes/objects.yml"));
+    let cat = eyerac::catalog::Catalog::load(&catalog).unwrap();
+    let lib = ObjectLibrary::load(&objects).unwrap();
+    let templates = vec![SceneSpec::load(&root.join("scenes/kitchen-a.yml")).unwrap(), SceneSpec::load(&root.join("scenes/kitchen-b.yml")).unwrap()];
+    let dir = std::env::temp_dir().join(format!("eyerac-card-finder-{}", std::process::id()));
+    let (mut cards, mut spurious) = (Vec::new(), 0);
+    for k in 0..30 {
+        let seed = range.seed("random-scenes-tune", k).unwrap();
+        let mut case = random_case(seed, &templates, &lib, &cat, &photos, false, 1);
+        let path = case.write(&dir.join(k.to_string()), &catalog, &objects).unwrap();
+        let mut s = Scenario::load(&path, &root).unwrap();
+        s.render_scale = 0.5; // the embedded dataflow's user frames
+        let found = cards_of_case(&s).unwrap();
+        spurious += found.robot_spurious;
+        cards.extend(found.cards);
+    }
+    std::fs::remove_dir_all(&dir).ok();
+    let pct = |v| found_pct(&cards, v).unwrap();
+    assert!(cards.iter().filter(|c| c.view == "robot-box").count() >= 60, "{} cards", cards.len());
+    assert!(pct("robot-box") >= 85.0, "around their boxes: {:.1} %", pct("robot-box"));
+    assert!(pct("robot-image") >= 90.0, "in the whole image: {:.1} %", pct("robot-image"));
+    assert!(pct("user") >= 85.0, "the user's: {:.1} %", pct("user"));
+    assert!(spurious <= 10, "{spurious} quads where no card is");
+    // Found cards are placed: corners within a tenth of the card's side
+    // for all but a few (a slanted card's quad is now and then fitted off:
+    // its face and surround then refuse; 9 of 209 when this was written).
+    let found: Vec<_> = cards.iter().filter(|c| c.found).collect();
+    let off: Vec<_> = found.iter().filter(|c| c.corner_err_px.unwrap() > 0.1 * c.side_px + 1.0).collect();
+    assert!(off.len() * 12 <= found.len(), "{} of {} found cards placed off: {off:?}", off.len(), found.len());
+}
+
 #[test]
 fn no_card_is_found_where_there_is_none() {
     // SU3.2's robot view has no pictogram: its books, boxes and lamps are

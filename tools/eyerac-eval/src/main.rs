@@ -8,6 +8,7 @@
 //! the report folder (markdown, CSV, PNG) from the saved cases.
 
 mod arm;
+mod card_finder;
 mod faults;
 mod fuzz;
 mod inproc;
@@ -180,6 +181,26 @@ enum Cmd {
         #[arg(long, default_value_t = 30.0)]
         robot_task_s: f64,
         #[arg(long, default_value = "reports/faults")]
+        out: PathBuf,
+    },
+    /// The matcher's card finder alone on the generated tables of
+    /// `random-scenes`: the share of the cards a camera sees whole that it
+    /// finds by their frame — in the robot's whole image and around the
+    /// pictogram's box in the user's view — by card size, slant and light,
+    /// into OUT/summary.json and OUT/cards.csv.
+    CardFinder {
+        #[arg(long, default_value = "random-scenes-tune")]
+        seeds: String,
+        #[arg(long, default_value_t = 30)]
+        scenes: u64,
+        #[arg(long, default_value = "config/seeds.yml")]
+        registry: PathBuf,
+        #[arg(long, default_value = "d455-640x480")]
+        robot_camera: String,
+        /// The user's frames' render scale (default: the embedded dataflow's).
+        #[arg(long)]
+        user_render_scale: Option<f64>,
+        #[arg(long, default_value = "out/card-finder")]
         out: PathBuf,
     },
     /// The matcher on generated tables nobody tuned it on (in process,
@@ -1060,6 +1081,20 @@ fn main() -> eyre::Result<()> {
                 inproc::run_case(&root, &sc.canonicalize().wrap_err_with(|| format!("{}", sc.display()))?, c.selections, &out, c.fps, c.robot_task_s, (&sweep_key, &sweep), &extra)?;
             }
             report(&out)
+        }
+        Cmd::CardFinder { seeds, scenes, registry, robot_camera, user_render_scale, out } => {
+            std::fs::create_dir_all(&out)?;
+            let out = out.canonicalize()?;
+            let embedded: serde_yaml::Value = serde_yaml::from_str(&std::fs::read_to_string(root.join("dataflow.embedded.yml"))?)?;
+            card_finder::run_all(&card_finder::Plan {
+                root: &root,
+                registry: &root.join(registry),
+                range: &seeds,
+                scenes,
+                robot_camera: &robot_camera,
+                user_render_scale: user_render_scale.or_else(|| render_scale_of(&embedded)).unwrap_or(1.0),
+                out: &out,
+            })
         }
         Cmd::RandomScenes { seeds, scenes, other_tables, selections, fps, registry, robot_camera, user_render_scale, envs, out } => {
             std::fs::create_dir_all(&out)?;

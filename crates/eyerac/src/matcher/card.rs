@@ -62,7 +62,11 @@ pub fn find_cards(gray: &Mat, roi: Rect) -> Result<Vec<Quad>, MatchError> {
         if depth(&hierarchy, i)? % 2 == 0 {
             continue;
         }
-        let Some(inner) = quad_of(&c, min_side)? else { continue };
+        // Its convex hull: the pictogram's ink where it touches the frame
+        // notches the hole, and at 2–3 px a frame's stroke often does.
+        let mut hull = Vector::<Point>::new();
+        imgproc::convex_hull(&c, &mut hull, false, true)?;
+        let Some(inner) = quad_of(&hull, min_side)? else { continue };
         // A card holds its pictogram: ink inside the frame. A bright tile
         // between dark joints holds none.
         if !holds_ink(&contours, &hierarchy, i, &inner)? {
@@ -82,13 +86,72 @@ pub fn find_cards(gray: &Mat, roi: Rect) -> Result<Vec<Quad>, MatchError> {
     Ok(cards)
 }
 
-/// Where the frame's stroke and the white inside it are sampled, in card
-/// sides: the stroke's middle, and halfway from its inner edge to where
-/// the pictograms start (~20 %).
-const STROKE_AT: f32 = {
-    use crate::card::FRAME_INSET;
-    (FRAME_INSET / 100.0) as f32
+/// Tiles a large region is searched in (px) and their stride: a card up to
+/// half a tile across lies whole in one tile, and a tile is scaled to
+/// `WORK_PX` as a box's region is (a whole image or a near object's box,
+/// scaled as one, leaves a small card's frame too thin to find).
+const TILE_PX: i32 = 192;
+const TILE_STRIDE_PX: i32 = 96;
+
+/// The cards anywhere in an 8-bit gray image, each once.
+pub fn find_cards_in_image(gray: &Mat) -> Result<Vec<Quad>, MatchError> {
+    find_cards_tiled(gray, Rect::new(0, 0, gray.cols(), gray.rows()))
+}
+
+/// The cards in `roi`, each once: in the whole region (a card larger than
+/// half a tile) and, where the region is larger than a tile, tile by tile.
+pub fn find_cards_tiled(gray: &Mat, roi: Rect) -> Result<Vec<Quad>, MatchError> {
+    let r = roi & Rect::new(0, 0, gray.cols(), gray.rows());
+    let starts = |from: i32, len: i32| {
+        let mut v: Vec<i32> = (0..).map(|k| from + k * TILE_STRIDE_PX).take_while(|&x| x + TILE_PX < from + len).collect();
+        v.push(from + (len - TILE_PX).max(0));
+        v
+    };
+    let mut regions = vec![r];
+    if r.width > TILE_PX || r.height > TILE_PX {
+        for y in starts(r.y, r.height) {
+            for x in starts(r.x, r.width) {
+                regions.push(Rect::new(x, y, TILE_PX.min(r.width), TILE_PX.min(r.height)));
+            }
+        }
+    }
+    let mut found: Vec<Quad> = Vec::new();
+    for region in regions {
+        for q in find_cards(gray, region)? {
+            let (cx, cy) = centre_of(&q);
+            let side = side_of(&q);
+            if !found.iter().any(|f| {
+                let (fx, fy) = centre_of(f);
+                (fx - cx).hypot(fy - cy) < 0.3 * side.max(side_of(f))
+            }) {
+                found.push(q);
+            }
+        }
+    }
+    Ok(found)
+}
+
+pub fn centre_of(q: &Quad) -> (f32, f32) {
+    (q.iter().map(|p| p.0).sum::<f32>() / 4.0, q.iter().map(|p| p.1).sum::<f32>() / 4.0)
+}
+
+/// The longer side of the quad's bounds, px.
+pub fn side_of(q: &Quad) -> f32 {
+    let (x0, y0, x1, y1) = bounds(q);
+    (x1 - x0).max(y1 - y0)
+}
+
+/// Where the frame's stroke is sampled, in card sides: across its width,
+/// the darkest of these. A thresholded hole's edge lies a pixel or two
+/// off the frame's true inner edge, and a 2 px stroke sampled at one
+/// depth is often its blurred border.
+const STROKE_AT: [f32; 5] = {
+    use crate::card::{FRAME_INSET, FRAME_STROKE};
+    let (mid, half) = ((FRAME_INSET / 100.0) as f32, (FRAME_STROKE / 200.0) as f32);
+    [mid - 0.8 * half, mid - 0.4 * half, mid, mid + 0.4 * half, mid + 0.8 * half]
 };
+/// Where the card's white is sampled: halfway from the frame's inner edge
+/// to where the pictograms start (~20 %).
 const WHITE_AT: f32 = (FRAME_INNER.0 + 0.2) / 2.0;
 
 /// Whether `inner` (work pixels) is a frame's inner edge: along its four
@@ -108,12 +171,24 @@ fn frame_inside(img: &Mat, inner: &Quad) -> Result<bool, MatchError> {
     let (mut stroke, mut white) = (Vec::new(), Vec::new());
     for k in 0..12 {
         let t = 0.2 + 0.6 * k as f32 / 11.0;
-        for (out, at) in [(&mut stroke, STROKE_AT), (&mut white, WHITE_AT)] {
-            for p in [(t, at), (1.0 - at, t), (t, 1.0 - at), (at, t)] {
-                if let Some(v) = sample(p.0, p.1)? {
-                    out.push(v);
+        // (u, v) of the point `t` along side `side` at depth `d` into the card.
+        let on_side = |side: usize, d: f32| match side {
+            0 => (t, d),
+            1 => (1.0 - d, t),
+            2 => (t, 1.0 - d),
+            _ => (d, t),
+        };
+        for side in 0..4 {
+            let mut darkest: Option<f32> = None;
+            for d in STROKE_AT {
+                let (u, v) = on_side(side, d);
+                if let Some(s) = sample(u, v)? {
+                    darkest = Some(darkest.map_or(s, |m| m.min(s)));
                 }
             }
+            stroke.extend(darkest);
+            let (u, v) = on_side(side, WHITE_AT);
+            white.extend(sample(u, v)?);
         }
     }
     if stroke.len() < 24 || white.len() < 24 {

@@ -20,14 +20,7 @@ pub(super) struct FramedCard {
     surround: Result<f64, String>,
 }
 
-/// Tiles the whole robot image is searched in for rival cards (px) and
-/// their stride: a card up to half a tile across lies whole in one tile.
-pub(super) const RIVAL_TILE: i32 = 192;
-pub(super) const RIVAL_TILE_STRIDE: i32 = 96;
-
-pub(super) fn centre_of(q: &card::Quad) -> (f32, f32) {
-    (q.iter().map(|p| p.0).sum::<f32>() / 4.0, q.iter().map(|p| p.1).sum::<f32>() / 4.0)
-}
+pub(super) use card::{centre_of, side_of};
 
 /// Whether box `b` holds the card `q` (its centre): a second box on the
 /// card's object (a trained detector's duplicate of another class, or a
@@ -35,11 +28,6 @@ pub(super) fn centre_of(q: &card::Quad) -> (f32, f32) {
 pub(super) fn holds_card(b: &BoundingBox, q: &card::Quad) -> bool {
     let (cx, cy) = centre_of(q);
     cx >= b.x && cx <= b.x + b.width && cy >= b.y && cy <= b.y + b.height
-}
-
-pub(super) fn side_of(q: &card::Quad) -> f32 {
-    let (x0, y0, x1, y1) = card::bounds(q);
-    (x1 - x0).max(y1 - y0)
 }
 
 /// The card's best turn against the cutout's card: (face correlation,
@@ -94,6 +82,12 @@ pub(super) fn grown(b: &BoundingBox, g: f32) -> Rect {
     Rect::new((b.x - g).floor() as i32, (b.y - g).floor() as i32, (b.width + 2.0 * g).ceil() as i32, (b.height + 2.0 * g).ceil() as i32)
 }
 
+/// The cards found by their frame around robot box `b` (the search of
+/// every box the task takes).
+pub fn cards_near_box(gray: &opencv::core::Mat, b: &BoundingBox) -> Result<Vec<card::Quad>, MatchError> {
+    card::find_cards_tiled(gray, grown(b, CARD_SEARCH_GROWTH))
+}
+
 /// Overlap of a quad's bounds with a box, px².
 pub(super) fn overlap(q: &card::Quad, b: &BoundingBox) -> f32 {
     let (x0, y0, x1, y1) = card::bounds(q);
@@ -114,7 +108,7 @@ pub(super) fn framed_cards(cfg: &MatcherConfig, cutout: &Cutout, robot: &RobotVi
             continue;
         }
         let mut cards = Vec::new();
-        for q in card::find_cards(&robot.gray, grown(&dets.boxes[i], CARD_SEARCH_GROWTH))? {
+        for q in cards_near_box(&robot.gray, &dets.boxes[i])? {
             // A card on no box belongs to none; ties go to the earlier box.
             let overlaps: Vec<f32> = dets.boxes.iter().map(|b| overlap(&q, b)).collect();
             let owner = (0..overlaps.len()).filter(|&j| overlaps[j] > 0.0).max_by(|&a, &b| overlaps[a].total_cmp(&overlaps[b]).then(b.cmp(&a)));

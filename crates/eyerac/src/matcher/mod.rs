@@ -37,6 +37,7 @@ use opencv::core::Mat;
 use crate::schema::{BoundingBox, Detections, Image, MatchMethod};
 pub use features::MatchError;
 use features::{Features, detect, ratio_matches};
+pub use framed::cards_near_box;
 
 pub use config::{MatcherConfig, Verification};
 use cutout::*;

@@ -60,28 +60,7 @@ impl<'a> RobotView<'a> {
         if let Some(c) = self.all_cards.borrow().as_ref() {
             return Ok(c.clone());
         }
-        let (w, h) = (self.gray.cols(), self.gray.rows());
-        let starts = |len: i32| {
-            let mut v: Vec<i32> = (0..).map(|k| k * RIVAL_TILE_STRIDE).take_while(|&x| x + RIVAL_TILE < len).collect();
-            v.push((len - RIVAL_TILE).max(0));
-            v
-        };
-        let mut found: Vec<card::Quad> = Vec::new();
-        for y in starts(h) {
-            for x in starts(w) {
-                for q in card::find_cards(&self.gray, Rect::new(x, y, RIVAL_TILE, RIVAL_TILE))? {
-                    let (cx, cy) = centre_of(&q);
-                    let side = side_of(&q);
-                    if !found.iter().any(|f| {
-                        let (fx, fy) = centre_of(f);
-                        (fx - cx).hypot(fy - cy) < 0.3 * side.max(side_of(f))
-                    }) {
-                        found.push(q);
-                    }
-                }
-            }
-        }
-        let found = Rc::new(found);
+        let found = Rc::new(card::find_cards_in_image(&self.gray)?);
         *self.all_cards.borrow_mut() = Some(found.clone());
         Ok(found)
     }
