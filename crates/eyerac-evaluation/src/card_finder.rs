@@ -41,6 +41,8 @@ pub struct CardSeen {
 pub struct CardsOfCase {
     pub cards: Vec<CardSeen>,
     pub robot_spurious: usize,
+    /// The search of the robot's whole image, ms.
+    pub image_search_ms: f64,
     pub robot_gray: Mat,
     pub user_gray: Mat,
 }
@@ -108,7 +110,9 @@ pub fn cards_of_case(s: &Scenario) -> Result<CardsOfCase, String> {
     let err = |e: eyerac::matcher::MatchError| e.to_string();
     let robot = s.render_robot(0, 0.0)?;
     let robot_gray = gray_of(&robot.color_bgr, robot.truth.width, robot.truth.height)?;
+    let t0 = std::time::Instant::now();
     let found = card::find_cards_in_image(&robot_gray).map_err(err)?;
+    let image_search_ms = t0.elapsed().as_secs_f64() * 1e3;
     let truths: Vec<Quad> = robot.truth.pictograms.iter().filter_map(quad_of).collect();
     let robot_spurious = found.iter().filter(|f| !truths.iter().any(|t| same_card(f, t))).count();
     let mut cards = Vec::new();
@@ -129,7 +133,7 @@ pub fn cards_of_case(s: &Scenario) -> Result<CardsOfCase, String> {
         let near = card::find_cards(&user_gray, roi).map_err(err)?;
         cards.push(seen("user", t, &q, near.iter().find(|f| same_card(f, &q))));
     }
-    Ok(CardsOfCase { cards, robot_spurious, robot_gray, user_gray })
+    Ok(CardsOfCase { cards, robot_spurious, image_search_ms, robot_gray, user_gray })
 }
 
 /// The share of `view`'s cards found, %; None where there is none.

@@ -49,6 +49,8 @@ pub struct Summary {
     pub robot_image_found_pct: Option<f64>,
     /// Quads found in the robot's images where no card is.
     pub robot_spurious: usize,
+    /// The whole image's search, per robot frame, ms (p50).
+    pub image_search_ms_p50: Option<f64>,
     pub user_cards: usize,
     pub user_found_pct: Option<f64>,
     pub robot_camera: String,
@@ -76,7 +78,7 @@ fn write_miss(dir: &Path, c: &CardSeen, gray: &Mat) -> eyre::Result<()> {
 pub fn run_all(p: &Plan) -> eyre::Result<()> {
     let g = Generator::load(p.root, p.registry, p.range)?;
     std::fs::create_dir_all(p.out.join("cases"))?;
-    let (mut rows, mut spurious) = (Vec::new(), 0usize);
+    let (mut rows, mut spurious, mut image_ms) = (Vec::new(), 0usize, Vec::new());
     for k in 0..p.scenes {
         let seed = g.range.seed(p.range, k)?;
         let mut case = random_case(seed, &g.templates, &g.library, &g.catalog, &g.photos, false, 1);
@@ -88,6 +90,7 @@ pub fn run_all(p: &Plan) -> eyre::Result<()> {
         s.render_scale = p.user_render_scale;
         let found = cards_of_case(&s).map_err(|e| eyre!(e))?;
         spurious += found.robot_spurious;
+        image_ms.push(found.image_search_ms);
         for c in found.cards.iter().filter(|c| !c.found) {
             write_miss(&dir, c, if c.view == "user" { &found.user_gray } else { &found.robot_gray })?;
         }
@@ -97,6 +100,7 @@ pub fn run_all(p: &Plan) -> eyre::Result<()> {
         rows.extend(found.cards.into_iter().map(|card| Row { seed, light_gain, card }));
     }
     let cards: Vec<CardSeen> = rows.iter().map(|r| r.card.clone()).collect();
+    image_ms.sort_by(f64::total_cmp);
     let summary = Summary {
         seeds: p.range.into(),
         scenes: p.scenes,
@@ -104,6 +108,7 @@ pub fn run_all(p: &Plan) -> eyre::Result<()> {
         robot_box_found_pct: found_pct(&cards, "robot-box"),
         robot_image_found_pct: found_pct(&cards, "robot-image"),
         robot_spurious: spurious,
+        image_search_ms_p50: image_ms.get(image_ms.len() / 2).copied(),
         user_cards: cards.iter().filter(|c| c.view == "user").count(),
         user_found_pct: found_pct(&cards, "user"),
         robot_camera: p.robot_camera.into(),
@@ -135,13 +140,14 @@ pub fn run_all(p: &Plan) -> eyre::Result<()> {
 fn print_summary(s: &Summary, rows: &[Row]) {
     let pct = |v: Option<f64>| v.map_or("-".to_string(), |v| format!("{v:.1} %"));
     println!(
-        "card finder on {} ({} tables): the robot sees {} cards, finds {} around their boxes and {} in its whole image ({} spurious quads); the user {} of {}",
+        "card finder on {} ({} tables): the robot sees {} cards, finds {} around their boxes and {} in its whole image ({} spurious quads, {:.1} ms p50 a frame); the user {} of {}",
         s.seeds,
         s.scenes,
         s.robot_cards,
         pct(s.robot_box_found_pct),
         pct(s.robot_image_found_pct),
         s.robot_spurious,
+        s.image_search_ms_p50.unwrap_or(f64::NAN),
         pct(s.user_found_pct),
         s.user_cards
     );
