@@ -24,7 +24,7 @@ use std::path::{Path, PathBuf};
 use std::process::{Command, Stdio};
 use std::time::{Duration, Instant};
 
-use clap::{Parser, Subcommand};
+use clap::{Args, Parser, Subcommand};
 use eyerac_evaluation::matcher::look_times;
 use eyerac_evaluation::{CaseSummary, Clocks, Outcome, PAPER_TABLE4, Record, answered, first_selections, score};
 use eyerac_sim::scene::scenario::{Scenario, repo_root_of};
@@ -66,6 +66,24 @@ struct Cases {
     /// `matcher:MATCH_ICON_MIN_CORRELATION=0`), for comparing settings.
     #[arg(long = "env")]
     envs: Vec<String>,
+}
+
+/// How the generated tables of `random-scenes` and `card-finder` are seen.
+#[derive(Args)]
+struct Tables {
+    #[arg(long, default_value = "config/seeds.yml")]
+    registry: PathBuf,
+    /// The robot's RGB-D camera mode (scene::rig): d455-640x480, or
+    /// d455-1280x720 (colour 1280×720, depth 848×480, aligned by the
+    /// camera model): more pixels on each card.
+    #[arg(long, default_value = "d455-640x480")]
+    robot_camera: String,
+    /// The user's head frames rendered at this share of their pixels
+    /// and scaled up, as the simulated Capture's `--render-scale`
+    /// (default: the embedded dataflow's); 1: full detail, as a real
+    /// Pupil Core world camera sees.
+    #[arg(long)]
+    user_render_scale: Option<f64>,
 }
 
 #[derive(Subcommand)]
@@ -193,13 +211,8 @@ enum Cmd {
         seeds: String,
         #[arg(long, default_value_t = 30)]
         scenes: u64,
-        #[arg(long, default_value = "config/seeds.yml")]
-        registry: PathBuf,
-        #[arg(long, default_value = "d455-640x480")]
-        robot_camera: String,
-        /// The user's frames' render scale (default: the embedded dataflow's).
-        #[arg(long)]
-        user_render_scale: Option<f64>,
+        #[command(flatten)]
+        tables: Tables,
         #[arg(long, default_value = "out/card-finder")]
         out: PathBuf,
     },
@@ -222,19 +235,8 @@ enum Cmd {
         selections: u32,
         #[arg(long, default_value_t = 10.0)]
         fps: f64,
-        #[arg(long, default_value = "config/seeds.yml")]
-        registry: PathBuf,
-        /// The robot's RGB-D camera mode (scene::rig): d455-640x480, or
-        /// d455-1280x720 (colour 1280×720, depth 848×480, aligned by the
-        /// camera model): more pixels on each card.
-        #[arg(long, default_value = "d455-640x480")]
-        robot_camera: String,
-        /// The user's head frames rendered at this share of their pixels
-        /// and scaled up, as the simulated Capture's `--render-scale`
-        /// (default: the embedded dataflow's); 1: full detail, as a real
-        /// Pupil Core world camera sees.
-        #[arg(long)]
-        user_render_scale: Option<f64>,
+        #[command(flatten)]
+        tables: Tables,
         /// `NODE:KEY=VALUE`: a setting for a node's `env:` (e.g.
         /// `matcher:MATCH_MIN_INLIERS=6`), for comparing settings.
         #[arg(long = "env")]
@@ -1082,7 +1084,7 @@ fn main() -> eyre::Result<()> {
             }
             report(&out)
         }
-        Cmd::CardFinder { seeds, scenes, registry, robot_camera, user_render_scale, out } => {
+        Cmd::CardFinder { seeds, scenes, tables: Tables { registry, robot_camera, user_render_scale }, out } => {
             std::fs::create_dir_all(&out)?;
             let out = out.canonicalize()?;
             let embedded: serde_yaml::Value = serde_yaml::from_str(&std::fs::read_to_string(root.join("dataflow.embedded.yml"))?)?;
@@ -1096,7 +1098,7 @@ fn main() -> eyre::Result<()> {
                 out: &out,
             })
         }
-        Cmd::RandomScenes { seeds, scenes, other_tables, selections, fps, registry, robot_camera, user_render_scale, envs, out } => {
+        Cmd::RandomScenes { seeds, scenes, other_tables, selections, fps, tables: Tables { registry, robot_camera, user_render_scale }, envs, out } => {
             std::fs::create_dir_all(&out)?;
             let out = out.canonicalize()?;
             let envs = parse_envs(&envs)?;
