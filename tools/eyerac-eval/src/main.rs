@@ -203,9 +203,9 @@ enum Cmd {
     },
     /// The matcher's card finder alone on the generated tables of
     /// `random-scenes`: the share of the cards a camera sees whole that it
-    /// finds by their frame — in the robot's whole image and around the
-    /// pictogram's box in the user's view — by card size, slant and light,
-    /// into OUT/summary.json and OUT/cards.csv.
+    /// finds by their frame — around its object's box and in the robot's
+    /// whole image, and around the pictogram's box in the user's view — by
+    /// card size, slant and light, into OUT/summary.json and OUT/cards.csv.
     CardFinder {
         #[arg(long, default_value = "random-scenes-tune")]
         seeds: String,
