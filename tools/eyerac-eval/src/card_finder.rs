@@ -29,12 +29,10 @@ pub struct Plan<'a> {
 }
 
 /// A card seen, with its table.
-#[derive(Serialize)]
 struct Row {
     seed: u64,
     /// The scene's light gain (dim < 1 < bright).
     light_gain: f64,
-    #[serde(flatten)]
     card: CardSeen,
 }
 
