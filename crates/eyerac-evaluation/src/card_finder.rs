@@ -8,12 +8,12 @@
 
 use eyerac::cvmat;
 use eyerac::matcher::card::{self, Quad};
-use eyerac::matcher::cards_near_box;
+use eyerac::matcher::{card_in_cutout, cards_near_box};
 use eyerac::schema::BoundingBox;
 use eyerac_sim::scene::random_case::lookable;
 use eyerac_sim::scene::scenario::Scenario;
 use eyerac_sim::scene::truth::PictogramTruth;
-use opencv::core::{Mat, Rect};
+use opencv::core::Mat;
 use serde::Serialize;
 
 /// One card the camera sees whole, and whether the finder found it.
@@ -104,8 +104,9 @@ fn seen(view: &'static str, t: &PictogramTruth, q: &Quad, hit: Option<&Quad>) ->
 /// The finder on robot frame 0 and user frame 0 of `s`: every framed card
 /// the robot sees whole (in view, ≥ 90 % unoccluded), searched around its
 /// object's box (the scene truth's, as the simulated detector gives it)
-/// and in the whole image; every card the user can look at, around its
-/// pictogram's box grown by 15 % (the cutout's search).
+/// and in the whole image; every card the user can look at, as the
+/// matcher finds the cutout's card around its pictogram's box
+/// (`card_in_cutout`: the box grown by 15 %, a quad of 0.5–1.5 × its area).
 pub fn cards_of_case(s: &Scenario) -> Result<CardsOfCase, String> {
     let err = |e: eyerac::matcher::MatchError| e.to_string();
     let robot = s.render_robot(0, 0.0)?;
@@ -120,20 +121,21 @@ pub fn cards_of_case(s: &Scenario) -> Result<CardsOfCase, String> {
         let Some(q) = quad_of(t) else { continue };
         cards.push(seen("robot-image", t, &q, found.iter().find(|f| same_card(f, &q))));
         let Some(b) = robot.truth.objects.iter().find(|o| o.id == t.object_id).and_then(|o| o.bbox) else { continue };
-        let bb = BoundingBox { x: b[0] as f32, y: b[1] as f32, width: b[2] as f32, height: b[3] as f32, label: String::new(), confidence: 1.0 };
-        let near = cards_near_box(&robot_gray, &bb).map_err(err)?;
+        let near = cards_near_box(&robot_gray, &box_of(b)).map_err(err)?;
         cards.push(seen("robot-box", t, &q, near.iter().find(|f| same_card(f, &q))));
     }
     let (bgr, truth) = s.render_user(0, 0.0)?;
     let user_gray = gray_of(&bgr, truth.width, truth.height)?;
     for t in truth.pictograms.iter().filter(|t| framed(t) && lookable(t)) {
         let (Some(q), Some(b)) = (quad_of(t), t.bbox) else { continue };
-        let m = (0.15 * b[2].max(b[3]) as f64) as i32;
-        let roi = Rect::new(b[0] as i32 - m, b[1] as i32 - m, b[2] as i32 + 2 * m, b[3] as i32 + 2 * m);
-        let near = card::find_cards(&user_gray, roi).map_err(err)?;
-        cards.push(seen("user", t, &q, near.iter().find(|f| same_card(f, &q))));
+        let card = card_in_cutout(&user_gray, &box_of(b)).map_err(err)?;
+        cards.push(seen("user", t, &q, card.as_ref().filter(|f| same_card(f, &q))));
     }
     Ok(CardsOfCase { cards, robot_spurious, image_search_ms, robot_gray, user_gray })
+}
+
+fn box_of(b: [u32; 4]) -> BoundingBox {
+    BoundingBox { x: b[0] as f32, y: b[1] as f32, width: b[2] as f32, height: b[3] as f32, label: String::new(), confidence: 1.0 }
 }
 
 /// The share of `view`'s cards found, %; None where there is none.
