@@ -13,6 +13,8 @@
 # - `object_sizes`: how big each object detector class can look to the
 #   robot (largest side of what its camera sees, metres): the localizer
 #   refuses a target outside (a box that took in the table, a speck).
+#   `max_height_m`: how high a flat thing's surface can rise over the table
+#   (a plate, cutlery): a taller one in its box stands in front of it.
 # - `pictogram.icons`: SVG icons from assets/icons (licence recorded there),
 #   drawn inside the common frame; `frame`: black (task) or stop (red octagon);
 #   `layout` for two icons: pour (fill cup) or give (hand over).
@@ -67,11 +69,11 @@ tasks:
 # Physical sizes of real objects, not of the simulator's: a partial view
 # can be half an object's size, a leak into the background is larger.
 object_sizes:
-  cup: { min_m: 0.03, max_m: 0.25 }
+  cup: { min_m: 0.03, max_m: 0.25, max_height_m: 0.20 }
   bottle: { min_m: 0.05, max_m: 0.45 }
-  fork: { min_m: 0.04, max_m: 0.30 }
-  spoon: { min_m: 0.04, max_m: 0.30 }
-  plate: { min_m: 0.06, max_m: 0.40 }
+  fork: { min_m: 0.04, max_m: 0.30, max_height_m: 0.04 }
+  spoon: { min_m: 0.04, max_m: 0.30, max_height_m: 0.04 }
+  plate: { min_m: 0.06, max_m: 0.40, max_height_m: 0.06 }
   brush: { min_m: 0.04, max_m: 0.40 }
   lamp: { min_m: 0.08, max_m: 0.90 }
   box: { min_m: 0.02, max_m: 0.60 }

@@ -23,16 +23,32 @@ use eyerac_sim::scene::world::{BuildOptions, World};
 /// What counts as a case: the working range and a clear view.
 pub const MIN_DEPTH_M: f64 = 0.4;
 pub const MAX_DEPTH_M: f64 = 1.2;
-const MIN_VISIBLE: f64 = 0.6;
+/// The share of an object the camera must see for it to be a case, by default.
+pub const MIN_VISIBLE: f64 = 0.6;
 
 #[derive(Debug, Clone)]
 pub struct Case {
     pub view: usize,
     pub class: String,
     pub depth_m: f64,
-    /// Target error and the plain visible-surface centroid's error, metres.
-    pub result: Result<(CentreMethod, f64, f64), String>,
+    /// Share of the object the camera sees.
+    pub visible: f64,
+    pub result: Result<Located, String>,
     pub micros: u128,
+}
+
+/// A case the localizer located.
+#[derive(Debug, Clone, Copy)]
+pub struct Located {
+    pub method: CentreMethod,
+    /// Target error against the true centre, and the plain visible-surface
+    /// centroid's error, metres.
+    pub error_m: f64,
+    pub centroid_error_m: f64,
+    /// The chosen surface's share outside the box (`Localization::spill`).
+    pub spill: f64,
+    /// Its surface's height over the support (`Localization::height_m`).
+    pub height_m: Option<f64>,
 }
 
 pub struct EvalOptions {
@@ -45,6 +61,9 @@ pub struct EvalOptions {
     /// Do not tell the localizer where the cards are (as without a
     /// matcher homography: a secondary object, an in-the-wild match).
     pub hide_card_quads: bool,
+    /// Objects seen less than this share are left out (`MIN_VISIBLE`);
+    /// lower, the cases include objects behind others.
+    pub min_visible: f64,
 }
 
 pub fn evaluate(templates: &[SceneSpec], lib: &ObjectLibrary, catalog: &Catalog, icons: &Path, opts: &EvalOptions, cfg: &LocalizerConfig) -> Result<Vec<Case>, String> {
@@ -73,7 +92,7 @@ pub fn evaluate(templates: &[SceneSpec], lib: &ObjectLibrary, catalog: &Catalog,
             let Some(b) = o.bbox else { continue };
             // Objects cut by the image edge are left out: their box shows part of them.
             let inside = b[0] > 0 && b[1] > 0 && b[0] + b[2] < w && b[1] + b[3] < h;
-            if !inside || o.visible_fraction < MIN_VISIBLE || !(MIN_DEPTH_M..=MAX_DEPTH_M).contains(&o.depth_m) {
+            if !inside || o.visible_fraction < opts.min_visible || !(MIN_DEPTH_M..=MAX_DEPTH_M).contains(&o.depth_m) {
                 continue;
             }
             let mut j = |size: u32| rng.random_range(-opts.box_jitter..=opts.box_jitter) * size as f64;
@@ -92,8 +111,15 @@ pub fn evaluate(templates: &[SceneSpec], lib: &ObjectLibrary, catalog: &Catalog,
             let r = localize(&geom, &depth, &bbox, card.as_ref(), &base_from_camera, cfg);
             let micros = t0.elapsed().as_micros();
             let truth_p = P3::from(o.position);
-            let result = r.map(|l| (l.method, (l.target.translation.vector - truth_p.coords).norm(), (l.centroid - truth_p).norm())).map_err(|e| e.to_string());
-            cases.push(Case { view, class: o.class.clone(), depth_m: o.depth_m, result, micros });
+            // The localizer as the system applies it: the catalog's sizes
+            // refuse what no object of the class measures (an occluder).
+            let r = r.map_err(|e| e.to_string()).and_then(|l| match catalog.implausible_size(&o.class, l.extent.max(), l.height_m) {
+                Some(why) => Err(why),
+                None => Ok(l),
+            });
+            let result = r
+                .map(|l| Located { method: l.method, error_m: (l.target.translation.vector - truth_p.coords).norm(), centroid_error_m: (l.centroid - truth_p).norm(), spill: l.spill, height_m: l.height_m });
+            cases.push(Case { view, class: o.class.clone(), depth_m: o.depth_m, visible: o.visible_fraction, result, micros });
         }
     }
     Ok(cases)
@@ -124,7 +150,7 @@ pub fn robot_view(world: &World, model: &RgbdModel, eye: P3, target: P3, roll: f
 
 /// Median and 95th percentile of the target errors of located cases.
 pub fn error_stats(cases: &[&Case]) -> Option<(f64, f64)> {
-    let e: Vec<f64> = cases.iter().filter_map(|c| c.result.as_ref().ok().map(|r| r.1)).collect();
+    let e: Vec<f64> = cases.iter().filter_map(|c| c.result.as_ref().ok().map(|r| r.error_m)).collect();
     (!e.is_empty()).then(|| (percentile(&e, 0.5), percentile(&e, 0.95)))
 }
 
@@ -132,9 +158,9 @@ pub fn error_stats(cases: &[&Case]) -> Option<(f64, f64)> {
 pub fn report(cases: &[Case]) -> String {
     let mut out = String::new();
     let row = |name: &str, cs: Vec<&Case>| -> String {
-        let ok: Vec<&(CentreMethod, f64, f64)> = cs.iter().filter_map(|c| c.result.as_ref().ok()).collect();
-        let e: Vec<f64> = ok.iter().map(|r| r.1 * 1e3).collect();
-        let ec: Vec<f64> = ok.iter().map(|r| r.2 * 1e3).collect();
+        let ok: Vec<&Located> = cs.iter().filter_map(|c| c.result.as_ref().ok()).collect();
+        let e: Vec<f64> = ok.iter().map(|r| r.error_m * 1e3).collect();
+        let ec: Vec<f64> = ok.iter().map(|r| r.centroid_error_m * 1e3).collect();
         let f = |v: &[f64], q: f64| if v.is_empty() { "-".to_string() } else { format!("{:.1}", percentile(v, q)) };
         format!("{name:<18} {:>5} {:>6} {:>8} {:>8} {:>8} {:>10}\n", cs.len(), cs.len() - ok.len(), f(&e, 0.5), f(&e, 0.95), f(&e, 1.0), f(&ec, 0.5))
     };
@@ -150,7 +176,7 @@ pub fn report(cases: &[Case]) -> String {
         out += &row(&format!("class {k}"), cases.iter().filter(|c| c.class == k).collect());
     }
     for m in [CentreMethod::TopFace, CentreMethod::Cylinder, CentreMethod::Prism, CentreMethod::Flat, CentreMethod::Centroid] {
-        out += &row(&format!("method {}", m.as_str()), cases.iter().filter(|c| c.result.as_ref().is_ok_and(|r| r.0 == m)).collect());
+        out += &row(&format!("method {}", m.as_str()), cases.iter().filter(|c| c.result.as_ref().is_ok_and(|r| r.method == m)).collect());
     }
     let mut reasons: Vec<String> = cases.iter().filter_map(|c| c.result.as_ref().err().map(|e| e.split(':').next().unwrap_or(e).to_string())).collect();
     reasons.sort();
@@ -164,12 +190,42 @@ pub fn report(cases: &[Case]) -> String {
         out += &format!("failed: {} × {}\n", r.1, r.0);
     }
     let mut worst: Vec<&Case> = cases.iter().filter(|c| c.result.is_ok()).collect();
-    worst.sort_by(|a, b| b.result.as_ref().map_or(0.0, |r| r.1).total_cmp(&a.result.as_ref().map_or(0.0, |r| r.1)));
+    let err = |c: &Case| c.result.as_ref().map_or(0.0, |r| r.error_m);
+    worst.sort_by(|a, b| err(b).total_cmp(&err(a)));
     for c in worst.iter().take(5) {
-        if let Ok((m, e, _)) = &c.result {
-            out += &format!("worst: view {} {} at {:.2} m, {} {:.1} mm\n", c.view, c.class, c.depth_m, m.as_str(), e * 1e3);
+        if let Ok(r) = &c.result {
+            let height = r.height_m.map_or("-".into(), |h| format!("{:.0} mm", h * 1e3));
+            out += &format!("worst: view {} {} at {:.2} m, {:.0} % visible, {} {:.1} mm, spill {:.2}, height {height}\n", c.view, c.class, c.depth_m, c.visible * 100.0, r.method.as_str(), r.error_m * 1e3, r.spill);
         }
     }
+    // What an occluder taken for the object looks like: its surface spills
+    // out of the box. The spill of the well located against the far off.
+    let spills = |good: bool| -> Vec<f64> { cases.iter().filter_map(|c| c.result.as_ref().ok()).filter(|r| (r.error_m <= 0.02) == good).map(|r| r.spill).collect() };
+    let (good, bad) = (spills(true), spills(false));
+    let q = |v: &[f64], p: f64| if v.is_empty() { "-".to_string() } else { format!("{:.2}", percentile(v, p)) };
+    out += &format!(
+        "spill (surface share outside the box): within 20 mm n {} p50 {} p99 {} max {}; beyond 20 mm n {} p50 {} min {}\n",
+        good.len(),
+        q(&good, 0.5),
+        q(&good, 0.99),
+        q(&good, 1.0),
+        bad.len(),
+        q(&bad, 0.5),
+        q(&bad, 0.0)
+    );
+    // How high each class's well located surfaces rise over their support
+    // (the catalog's `max_height_m` must stay above it).
+    let mut classes: Vec<&str> = cases.iter().map(|c| c.class.as_str()).collect();
+    classes.sort();
+    classes.dedup();
+    let heights: Vec<String> = classes
+        .iter()
+        .filter_map(|k| {
+            let h: Vec<f64> = cases.iter().filter(|c| c.class == *k).filter_map(|c| c.result.as_ref().ok()).filter(|r| r.error_m <= 0.02).filter_map(|r| r.height_m).collect();
+            (!h.is_empty()).then(|| format!("{k} {:.0}", percentile(&h, 1.0) * 1e3))
+        })
+        .collect();
+    out += &format!("highest surface over the support within 20 mm, mm: {}\n", heights.join(", "));
     let t: Vec<f64> = cases.iter().map(|c| c.micros as f64 / 1e3).collect();
     out += &format!("localize time per object: p50 {:.2} ms, p95 {:.2} ms\n", percentile(&t, 0.5), percentile(&t, 0.95));
     out

@@ -262,8 +262,34 @@ fn bench_cases(views: usize, seed: u64, hide_card_quads: bool) -> Vec<eval::Case
     let r = repo();
     let temps = [SceneSpec::load(&r.join("scenes/kitchen-a.yml")).unwrap(), SceneSpec::load(&r.join("scenes/kitchen-b.yml")).unwrap()];
     let (lib, cat) = library();
-    let opts = eval::EvalOptions { views, seed, box_jitter: 0.03, without_cards: false, hide_card_quads };
+    let opts = eval::EvalOptions { views, seed, box_jitter: 0.03, without_cards: false, hide_card_quads, min_visible: eval::MIN_VISIBLE };
     eval::evaluate(&temps, &lib, &cat, &r.join("assets/icons"), &opts, &LocalizerConfig::default()).unwrap()
+}
+
+#[test]
+fn a_tall_thing_in_front_of_a_plate_is_not_taken_for_the_plate() {
+    // Seed 31 of `eyerac-localize bench --min-visible 0.2` (objects mostly
+    // hidden are cases too): a plate 36 % visible behind a 20 cm object.
+    // The plate's 2 cm go with the table; what is left in its box is the
+    // other object's surface, whose top would be the plate's target,
+    // 256 mm off. The catalog says how high a plate rises over the table.
+    let r = repo();
+    let temps = [eyerac_sim::scene::spec::SceneSpec::load(&r.join("scenes/kitchen-a.yml")).unwrap(), eyerac_sim::scene::spec::SceneSpec::load(&r.join("scenes/kitchen-b.yml")).unwrap()];
+    let (lib, cat) = library();
+    let opts = eval::EvalOptions { views: 60, seed: 31, box_jitter: 0.03, without_cards: false, hide_card_quads: false, min_visible: 0.2 };
+    let flat = ["plate", "fork", "spoon"];
+    let run = |cat: &eyerac::catalog::Catalog| eval::evaluate(&temps, &lib, cat, &r.join("assets/icons"), &opts, &LocalizerConfig::default()).unwrap();
+    let mut unchecked = cat.clone();
+    unchecked.object_sizes.values_mut().for_each(|s| s.max_height_m = None);
+    let far_off = |cases: &[eval::Case]| cases.iter().filter(|c| flat.contains(&c.class.as_str()) && c.result.as_ref().is_ok_and(|l| l.error_m > 0.1)).count();
+    let (with, without) = (run(&cat), run(&unchecked));
+    assert!(far_off(&without) >= 1, "the occluded plate is a case");
+    assert_eq!(far_off(&with), 0);
+    let refused: Vec<&String> = with.iter().filter(|c| c.class == "plate").filter_map(|c| c.result.as_ref().err()).collect();
+    assert!(refused.iter().any(|e| e.contains("over the table")), "{refused:?}");
+    // What lies flat and is seen is still located: only the occluded plate is lost.
+    let located = |cases: &[eval::Case]| cases.iter().filter(|c| flat.contains(&c.class.as_str()) && c.result.as_ref().is_ok_and(|l| l.error_m <= 0.02)).count();
+    assert_eq!(located(&with), located(&without));
 }
 
 #[test]
@@ -379,7 +405,7 @@ mod service_tests {
         // The shipped catalog's cup range holds SU1's cup (the first test);
         // one that says cups are 0.2–0.3 m across does not.
         let mut cat = eyerac::catalog::Catalog::load(&repo().join("config/tasks.yml")).unwrap();
-        cat.object_sizes.insert("cup".into(), eyerac::catalog::SizeRange { min_m: 0.2, max_m: 0.3 });
+        cat.object_sizes.insert("cup".into(), eyerac::catalog::SizeRange { min_m: 0.2, max_m: 0.3, max_height_m: None });
         let mut r = Rig { s: su("su1"), svc: LocalizerService::new(ServiceConfig::default(), cat) };
         for i in 0..5 {
             r.frame(i);

@@ -58,6 +58,11 @@ pub struct Task {
 pub struct SizeRange {
     pub min_m: f64,
     pub max_m: f64,
+    /// How high its surface can rise over the table it lies on, metres
+    /// (flat things: a plate, cutlery). A taller surface in its box is
+    /// something in front of it, measured instead. None: not checked.
+    #[serde(default)]
+    pub max_height_m: Option<f64>,
 }
 
 #[derive(Debug, Clone, Deserialize, PartialEq)]
@@ -195,18 +200,26 @@ impl Catalog {
             if !(r.min_m.is_finite() && r.max_m.is_finite() && r.min_m > 0.0 && r.max_m > r.min_m) {
                 return invalid(format!("object_sizes.{class}: needs 0 < min_m < max_m"));
             }
+            if r.max_height_m.is_some_and(|h| !(h.is_finite() && h > 0.0)) {
+                return invalid(format!("object_sizes.{class}: max_height_m must be above 0"));
+            }
         }
         Ok(())
     }
 
-    /// Why an object of `class` measured `largest_m` across cannot be one
+    /// Why an object of `class` measured `largest_m` across, its surface
+    /// rising `height_m` over its support (if one was found), cannot be one
     /// (None: it can, or its class has no range).
-    pub fn implausible_size(&self, class: &str, largest_m: f64) -> Option<String> {
+    pub fn implausible_size(&self, class: &str, largest_m: f64, height_m: Option<f64>) -> Option<String> {
         let r = self.object_sizes.get(class)?;
         if !largest_m.is_finite() {
             return Some(format!("a {class} of no measurable size"));
         }
-        (largest_m < r.min_m || largest_m > r.max_m).then(|| format!("a {class} {:.0} mm across is not one (a {class} is {:.0}–{:.0} mm)", largest_m * 1e3, r.min_m * 1e3, r.max_m * 1e3))
+        if largest_m < r.min_m || largest_m > r.max_m {
+            return Some(format!("a {class} {:.0} mm across is not one (a {class} is {:.0}–{:.0} mm)", largest_m * 1e3, r.min_m * 1e3, r.max_m * 1e3));
+        }
+        let (h, max) = (height_m?, r.max_height_m?);
+        (!(h <= max)).then(|| format!("a {class} whose surface rises {:.0} mm over the table is not one (at most {:.0} mm): something in front of it", h * 1e3, max * 1e3))
     }
 
     /// The pictogram detector's class names, in class-id order.
@@ -301,11 +314,17 @@ mod tests {
     #[test]
     fn object_sizes_refuse_what_no_object_of_the_class_measures_and_check_their_ranges() {
         let c = Catalog::load(&std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../config/tasks.yml")).unwrap();
-        assert_eq!(c.implausible_size("cup", 0.08), None);
-        assert!(c.implausible_size("cup", 0.62).unwrap().contains("620 mm"));
-        assert!(c.implausible_size("cup", 0.01).is_some());
-        assert!(c.implausible_size("cup", f64::NAN).is_some());
-        assert_eq!(c.implausible_size("teapot", 3.0), None, "no range: not checked");
+        assert_eq!(c.implausible_size("cup", 0.08, Some(0.09)), None);
+        assert!(c.implausible_size("cup", 0.62, None).unwrap().contains("620 mm"));
+        assert!(c.implausible_size("cup", 0.01, None).is_some());
+        assert!(c.implausible_size("cup", f64::NAN, None).is_some());
+        assert_eq!(c.implausible_size("teapot", 3.0, Some(3.0)), None, "no range: not checked");
+        // A plate lies flat: a surface 20 cm over the table in its box is
+        // what stands in front of it. Without a support, no height to check.
+        assert_eq!(c.implausible_size("plate", 0.22, Some(0.02)), None);
+        assert!(c.implausible_size("plate", 0.22, Some(0.20)).unwrap().contains("200 mm over the table"));
+        assert!(c.implausible_size("plate", 0.22, Some(f64::NAN)).is_some());
+        assert_eq!(c.implausible_size("plate", 0.22, None), None);
         // Every class a shipped task acts on has a range.
         for t in &c.tasks {
             for class in t.objects.iter().chain(t.secondary.iter().flat_map(|s| &s.objects)) {
@@ -314,5 +333,7 @@ mod tests {
         }
         let bad = "version: 1\ntasks:\n  - { name: drink, pictogram: { icons: [a] }, objects: [cup], cue: d }\nobject_sizes:\n  cup: { min_m: 0.3, max_m: 0.1 }\n";
         assert!(Catalog::parse(bad).unwrap_err().to_string().contains("object_sizes.cup"));
+        let bad = bad.replace("min_m: 0.3, max_m: 0.1", "min_m: 0.03, max_m: 0.25, max_height_m: 0");
+        assert!(Catalog::parse(&bad).unwrap_err().to_string().contains("max_height_m"));
     }
 }

@@ -36,6 +36,10 @@ enum Cmd {
         /// Do not tell the localizer where the cards are (no homography).
         #[arg(long)]
         hide_card_quads: bool,
+        /// Leave out objects seen less than this share (lower: objects
+        /// behind others are cases too).
+        #[arg(long, default_value_t = eyerac_evaluation::localizer::MIN_VISIBLE)]
+        min_visible: f64,
         #[arg(long = "template", default_values = ["scenes/kitchen-a.yml", "scenes/kitchen-b.yml"])]
         templates: Vec<PathBuf>,
         #[arg(long, default_value = "scenes/objects.yml")]
@@ -47,18 +51,19 @@ enum Cmd {
 
 fn main() -> eyre::Result<()> {
     match Cli::parse().cmd {
-        Cmd::Bench { views, seed, box_jitter, without_cards, hide_card_quads, templates, objects, catalog } => {
+        Cmd::Bench { views, seed, box_jitter, without_cards, hide_card_quads, min_visible, templates, objects, catalog } => {
             let lib = ObjectLibrary::load(&objects).map_err(|e| eyre!(e))?;
             let cat = Catalog::load(&catalog).map_err(|e| eyre!(e))?;
             let temps: Vec<SceneSpec> = templates.iter().map(|p| SceneSpec::load(p)).collect::<Result<_, _>>().map_err(|e| eyre!(e))?;
             let icons = repo_root_of(&catalog).join("assets/icons");
             let cfg = LocalizerConfig::from_settings(eyerac::settings::env).map_err(|e| eyre!(e))?;
-            let cases = evaluate(&temps, &lib, &cat, &icons, &EvalOptions { views, seed, box_jitter, without_cards, hide_card_quads }, &cfg).map_err(|e| eyre!(e))?;
+            let cases = evaluate(&temps, &lib, &cat, &icons, &EvalOptions { views, seed, box_jitter, without_cards, hide_card_quads, min_visible }, &cfg).map_err(|e| eyre!(e))?;
             println!(
-                "localizer accuracy: {views} random views (seed {seed}), box jitter ±{:.0}%, objects {}–{} m, ≥60% visible, not cut by the image edge",
+                "localizer accuracy: {views} random views (seed {seed}), box jitter ±{:.0}%, objects {}–{} m, ≥{:.0}% visible, not cut by the image edge",
                 box_jitter * 100.0,
                 eyerac_evaluation::localizer::MIN_DEPTH_M,
-                eyerac_evaluation::localizer::MAX_DEPTH_M
+                eyerac_evaluation::localizer::MAX_DEPTH_M,
+                min_visible * 100.0
             );
             print!("{}", report(&cases));
             println!("goal: p50 ≤ 10 mm, p95 ≤ 20 mm (error of the target against the object's true centre; centroid50: the visible surface's centroid, for comparison)");

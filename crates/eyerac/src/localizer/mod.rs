@@ -135,6 +135,13 @@ pub struct Localization {
     pub background: usize,
     /// Depth points on the pictogram card, left out.
     pub card_points: usize,
+    /// Share of the chosen surface's points that lie in the ring around the
+    /// box, not in it: a diagnostic (`eyerac-localize bench` prints it); no
+    /// bound on it tells an occluder from the object (docs/localizer.md).
+    pub spill: f64,
+    /// How high the surface rises over its upright support (its 98th
+    /// percentile), metres; None without one.
+    pub height_m: Option<f64>,
 }
 
 #[derive(Debug, Clone, Copy)]
@@ -305,7 +312,7 @@ pub fn localize(geom: &RgbdGeometry, depth: &DepthImage, bbox: &BoundingBox, car
     let kept: Vec<Sample> = in_box.iter().copied().filter(|s| planes.iter().all(|(pl, rms)| pl.distance(&s.p) > cfg.plane_clearance_m.max(3.0 * rms))).collect();
     let background = candidates - kept.len();
     let around: Vec<Sample> = ring.iter().copied().filter(|s| planes.iter().all(|(pl, rms)| pl.distance(&s.p) > cfg.plane_clearance_m.max(3.0 * rms))).collect();
-    let object = central_component(&kept, &around, &inner, cfg);
+    let (object, spill) = central_component(&kept, &around, &inner, cfg);
     if object.len() < cfg.min_points {
         return Err(LocalizeError::TooFewPoints { found: object.len(), needed: cfg.min_points });
     }
@@ -321,10 +328,14 @@ pub fn localize(geom: &RgbdGeometry, depth: &DepthImage, bbox: &BoundingBox, car
     let upright = base_planes.iter().copied().find(|s| s.normal.z >= min_up);
     let support = upright.or(base_planes.first().copied());
     let camera_origin = P3::from(base_from_camera.translation.vector);
-    let (target, method) = match upright {
-        Some(s) => {
-            let heights: Vec<f64> = points.iter().map(|p| s.distance(&p.coords)).collect();
-            let top = percentile(&heights, 0.98);
+    let over_support = upright.map(|s| {
+        let heights: Vec<f64> = points.iter().map(|p| s.distance(&p.coords)).collect();
+        let top = percentile(&heights, 0.98);
+        (s, heights, top)
+    });
+    let height_m = over_support.as_ref().map(|(_, _, top)| *top);
+    let (target, method) = match over_support {
+        Some((s, heights, top)) => {
             // From its box only when the box holds all of it: one cut by the
             // image edge says nothing about the extreme beyond.
             let whole = full.x0 > 1.0 && full.y0 > 1.0 && full.x1 < cw - 1.0 && full.y1 < ch - 1.0;
@@ -342,7 +353,7 @@ pub fn localize(geom: &RgbdGeometry, depth: &DepthImage, bbox: &BoundingBox, car
         }
         None => (Iso::translation(centroid.x, centroid.y, centroid.z), CentreMethod::Centroid),
     };
-    Ok(Localization { target, method, centroid, extent, points, support, depth_coverage: coverage, candidates, background, card_points })
+    Ok(Localization { target, method, centroid, extent, points, support, depth_coverage: coverage, candidates, background, card_points, spill, height_m })
 }
 
 /// How far short of the box's upper side — the side the image direction of
@@ -412,10 +423,11 @@ fn fov_share(geom: &RgbdGeometry, r: &Rect, z: f64) -> f64 {
 /// The connected surface (depth-grid neighbours without a depth jump) that
 /// is the box's object: many points, many in the middle half of the box,
 /// and few continuing outside it — a nearer object reaching into the box
-/// (an occluder) spills over its edge, the boxed object does not.
-fn central_component(in_box: &[Sample], around: &[Sample], inner: &Rect, cfg: &LocalizerConfig) -> Vec<Sample> {
+/// (an occluder) spills over its edge, the boxed object does not. With the
+/// chosen surface's spill: its points in the ring over all its points.
+fn central_component(in_box: &[Sample], around: &[Sample], inner: &Rect, cfg: &LocalizerConfig) -> (Vec<Sample>, f64) {
     if in_box.is_empty() {
-        return Vec::new();
+        return (Vec::new(), 0.0);
     }
     let samples: Vec<Sample> = in_box.iter().chain(around).copied().collect();
     let n_in = in_box.len();
@@ -471,7 +483,9 @@ fn central_component(in_box: &[Sample], around: &[Sample], inner: &Rect, cfg: &L
         (inside + central) as f64 * share * share
     };
     let best = (0..sizes.len()).max_by(|&a, &b| score(a).total_cmp(&score(b))).expect("at least one component");
-    in_box.iter().zip(&label).filter(|(_, l)| **l == best).map(|(s, _)| *s).collect()
+    let (inside, _, outside) = sizes[best];
+    let spill = outside as f64 / (inside + outside).max(1) as f64;
+    (in_box.iter().zip(&label).filter(|(_, l)| **l == best).map(|(s, _)| *s).collect(), spill)
 }
 
 /// Linear-interpolated percentile `q` ∈ [0, 1] (NaN-free input).

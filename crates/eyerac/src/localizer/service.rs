@@ -278,7 +278,7 @@ impl LocalizerService {
             return self.abort(id, why, now);
         }
         let class = m.object.as_ref().map(|(b, _)| b.label.as_str()).unwrap_or_default();
-        if let Some(why) = self.catalog.implausible_size(class, loc.extent.max()) {
+        if let Some(why) = self.catalog.implausible_size(class, loc.extent.max(), loc.height_m) {
             self.drop("implausible-size", format!("selection {id}: {why}"));
             return self.abort(id, format!("{why}: the wrong thing was measured"), now);
         }
