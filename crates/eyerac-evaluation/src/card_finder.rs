@@ -106,7 +106,7 @@ fn seen(view: &'static str, t: &PictogramTruth, q: &Quad, hit: Option<&Quad>) ->
 /// object's box (the scene truth's, as the simulated detector gives it)
 /// and in the whole image; every card the user can look at, as the
 /// matcher finds the cutout's card around its pictogram's box
-/// (`card_in_cutout`: the box grown by 15 %, a quad of 0.5–1.5 × its area).
+/// (`card_in_cutout`: the box grown by 15 %, a quad of 0.3–1.5 × its area).
 pub fn cards_of_case(s: &Scenario) -> Result<CardsOfCase, String> {
     let err = |e: eyerac::matcher::MatchError| e.to_string();
     let robot = s.render_robot(0, 0.0)?;

@@ -351,7 +351,8 @@ fn cards_the_robot_sees_on_generated_tables_are_found_by_their_frame() {
     // random-scene benchmark generates them; `eyerac-eval card-finder`
     // prints the same by size, slant and light. Measured there when this
     // test was written: around the boxes 86.7 %, in the whole image 92.0 %,
-    // 7 spurious quads, the user 84.7 % (as `card_in_cutout` finds it) —
+    // 7 spurious quads, the user 88.2 % (as `card_in_cutout` finds it; 84.7
+    // when it wanted a quad of half the pictogram's box) —
     // before the convex hull, the stroke sampled across its width and large
     // boxes searched in tiles: 82.7 %, 81.3 % and 1 quad.
     use eyerac_evaluation::card_finder::{cards_of_case, found_pct};
@@ -383,7 +384,7 @@ fn cards_the_robot_sees_on_generated_tables_are_found_by_their_frame() {
     assert!(cards.iter().filter(|c| c.view == "robot-box").count() >= 60, "{} cards", cards.len());
     assert!(pct("robot-box") >= 85.0, "around their boxes: {:.1} %", pct("robot-box"));
     assert!(pct("robot-image") >= 90.0, "in the whole image: {:.1} %", pct("robot-image"));
-    assert!(pct("user") >= 82.0, "the user's: {:.1} %", pct("user"));
+    assert!(pct("user") >= 86.0, "the user's: {:.1} %", pct("user"));
     assert!(spurious <= 10, "{spurious} quads where no card is");
     // Found cards are placed: corners within a tenth of the card's side
     // for all but a few (a slanted card's quad is now and then fitted off:

@@ -116,7 +116,8 @@ impl Cutout {
 
 /// The card found by its frame inside the pictogram's box (grown a little:
 /// the box may be tight), the one covering most of the box; None where no
-/// frame is found or none covers half the box.
+/// frame is found or none covers a third of the box (a card turned in its
+/// plane covers half its upright box, less seen slanted).
 pub fn card_in_cutout(cutout: &Mat, p: &BoundingBox) -> Result<Option<card::Quad>, MatchError> {
     let area = card::signed_area;
     let box_area = p.width * p.height;
@@ -124,7 +125,7 @@ pub fn card_in_cutout(cutout: &Mat, p: &BoundingBox) -> Result<Option<card::Quad
         .into_iter()
         .filter(|q| {
             let a = area(q);
-            a >= 0.5 * box_area && a <= 1.5 * box_area
+            a >= 0.3 * box_area && a <= 1.5 * box_area
         })
         .max_by(|a, b| area(a).total_cmp(&area(b))))
 }
