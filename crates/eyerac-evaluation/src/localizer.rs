@@ -117,8 +117,13 @@ pub fn evaluate(templates: &[SceneSpec], lib: &ObjectLibrary, catalog: &Catalog,
                 Some(why) => Err(why),
                 None => Ok(l),
             });
-            let result = r
-                .map(|l| Located { method: l.method, error_m: (l.target.translation.vector - truth_p.coords).norm(), centroid_error_m: (l.centroid - truth_p).norm(), spill: l.spill, height_m: l.height_m });
+            let result = r.map(|l| Located {
+                method: l.method,
+                error_m: (l.target.translation.vector - truth_p.coords).norm(),
+                centroid_error_m: (l.centroid - truth_p).norm(),
+                spill: l.spill,
+                height_m: l.height_m,
+            });
             cases.push(Case { view, class: o.class.clone(), depth_m: o.depth_m, visible: o.visible_fraction, result, micros });
         }
     }
@@ -195,7 +200,16 @@ pub fn report(cases: &[Case]) -> String {
     for c in worst.iter().take(5) {
         if let Ok(r) = &c.result {
             let height = r.height_m.map_or("-".into(), |h| format!("{:.0} mm", h * 1e3));
-            out += &format!("worst: view {} {} at {:.2} m, {:.0} % visible, {} {:.1} mm, spill {:.2}, height {height}\n", c.view, c.class, c.depth_m, c.visible * 100.0, r.method.as_str(), r.error_m * 1e3, r.spill);
+            out += &format!(
+                "worst: view {} {} at {:.2} m, {:.0} % visible, {} {:.1} mm, spill {:.2}, height {height}\n",
+                c.view,
+                c.class,
+                c.depth_m,
+                c.visible * 100.0,
+                r.method.as_str(),
+                r.error_m * 1e3,
+                r.spill
+            );
         }
     }
     // What an occluder taken for the object looks like: its surface spills
