@@ -68,7 +68,7 @@ enum Cmd {
         /// trained detector hands the matcher, spurious ones included.
         #[arg(long)]
         model: Option<PathBuf>,
-        #[arg(long, default_value_t = 0.10)]
+        #[arg(long, default_value_t = 0.25)]
         confidence: f32,
     },
     /// The time per selection against the number of candidate boxes in the
