@@ -177,8 +177,8 @@ pub fn report(cases: &[Case]) -> String {
     let mut classes: Vec<&str> = cases.iter().map(|c| c.class.as_str()).collect();
     classes.sort();
     classes.dedup();
-    for k in classes {
-        out += &row(&format!("class {k}"), cases.iter().filter(|c| c.class == k).collect());
+    for k in &classes {
+        out += &row(&format!("class {k}"), cases.iter().filter(|c| c.class == *k).collect());
     }
     for m in [CentreMethod::TopFace, CentreMethod::Cylinder, CentreMethod::Prism, CentreMethod::Flat, CentreMethod::Centroid] {
         out += &row(&format!("method {}", m.as_str()), cases.iter().filter(|c| c.result.as_ref().is_ok_and(|r| r.method == m)).collect());
@@ -229,9 +229,6 @@ pub fn report(cases: &[Case]) -> String {
     );
     // How high each class's well located surfaces rise over their support
     // (the catalog's `max_height_m` must stay above it).
-    let mut classes: Vec<&str> = cases.iter().map(|c| c.class.as_str()).collect();
-    classes.sort();
-    classes.dedup();
     let heights: Vec<String> = classes
         .iter()
         .filter_map(|k| {
