@@ -141,10 +141,23 @@ fn the_dataflow_and_the_library_in_process_take_the_same_decisions() {
 #[test]
 fn random_scenes_smoke_sends_nothing_wrong_and_writes_its_summary() {
     let _cores = one_dataflow_at_a_time();
-    let out = std::env::temp_dir().join(format!("eyerac-random-scenes-{}", std::process::id()));
+    let s = random_scenes_smoke("truth", &[]);
+    assert!(s["detector"].as_str().unwrap().starts_with("scene-truth"));
+    // The same with the robot's boxes from the shipped object model.
+    let s = random_scenes_smoke("trained", &["--trained-objects"]);
+    assert!(s["detector"].as_str().unwrap().starts_with("objects: trained, models/objects.onnx at confidence"), "{s}");
+}
+
+/// `eyerac-eval random-scenes` on the tune range's first table and one
+/// other table, 6 selections each, with `extra` arguments: its summary,
+/// checked for what must hold whatever the detector.
+fn random_scenes_smoke(name: &str, extra: &[&str]) -> serde_json::Value {
+    let out = std::env::temp_dir().join(format!("eyerac-random-scenes-{name}-{}", std::process::id()));
     let st = Command::new(binary("eyerac-eval"))
         .current_dir(repo_root())
-        .args(["random-scenes", "--seeds", "random-scenes-tune", "--scenes", "1", "--other-tables", "1", "--selections", "6", "--out"])
+        .args(["random-scenes", "--seeds", "random-scenes-tune", "--scenes", "1", "--other-tables", "1", "--selections", "6"])
+        .args(extra)
+        .arg("--out")
         .arg(&out)
         .status()
         .expect("eyerac-eval runs");
@@ -157,8 +170,8 @@ fn random_scenes_smoke_sends_nothing_wrong_and_writes_its_summary() {
     assert!(s["selections"].as_u64().unwrap() >= 4, "{s}");
     assert_eq!(s["false_sends"].as_u64(), Some(0), "{s}");
     assert_eq!(s["other_table_sends"].as_u64(), Some(0), "{s}");
-    assert!(s["detector"].as_str().unwrap().starts_with("scene-truth"));
     std::fs::remove_dir_all(&out).unwrap();
+    s
 }
 
 /// The natural-viewing benchmark's smoke version (the full one is an hour

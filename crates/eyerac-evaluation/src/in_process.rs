@@ -8,12 +8,13 @@
 //! decisions, not latency (every `rx` is simulated time).
 
 use eyerac::catalog::Catalog;
+use eyerac::detector::Detector;
 use eyerac::gaze_cursor::{CursorConfig, GazeCursor, Output as CursorOutput};
 use eyerac::localizer::service::{LocalizerService, Output as LocalizerOutput, ServiceConfig};
 use eyerac::matcher::service::MatcherService;
 use eyerac::pupil::source::fixation_message;
 use eyerac::robot::{ArmConfig, SimArm};
-use eyerac::schema::{FrameRef, Gaze, GoalStatus, Image, MatchResult, encoding};
+use eyerac::schema::{Detections, FrameRef, Gaze, GoalStatus, Image, MatchResult, encoding};
 use eyerac_sim::capture::{FixationParams, OnlineFixationDetector, WorldCamera};
 use eyerac_sim::scene::detector::SimulatedDetector;
 use eyerac_sim::scene::scenario::Scenario;
@@ -35,6 +36,9 @@ pub struct Chain {
     pub fixation: FixationParams,
     pub pictograms: SimulatedDetector,
     pub objects: SimulatedDetector,
+    /// A trained object model run on every robot frame, as the YOLO
+    /// operator runs it, in place of `objects`' scene truth.
+    pub object_model: Option<Detector>,
     /// World frames' camera id (the Pupil source's `PUPIL_CAMERA_ID`).
     pub world_camera_id: String,
 }
@@ -60,6 +64,7 @@ pub fn run(s: &Scenario, chain: Chain, selections: usize, max_seconds: f64, mut 
     let mut matcher = chain.matcher;
     let mut localizer = LocalizerService::new(chain.localizer, chain.localizer_catalog);
     let mut arm = SimArm::new(chain.arm);
+    let mut object_model = chain.object_model;
     let mut fixations = OnlineFixationDetector::new(chain.fixation, WorldCamera::from_intrinsics(&s.head));
     let mut records = Vec::new();
     let mut made = Vec::new();
@@ -95,7 +100,10 @@ pub fn run(s: &Scenario, chain: Chain, selections: usize, max_seconds: f64, mut 
         to_cursor.extend(cursor.on_detections(chain.pictograms.detect(&truth, frame), t));
         while robot_t <= t {
             let (color, depth, info) = s.robot_messages(robot_index, robot_t, robot_t)?;
-            let detections = chain.objects.detect(&s.robot_truth(robot_index, robot_t), color.frame.clone());
+            let detections = match object_model.as_mut() {
+                Some(model) => trained_detections(model, &color)?,
+                None => chain.objects.detect(&s.robot_truth(robot_index, robot_t), color.frame.clone()),
+            };
             to_route.extend(matcher.on_robot_image(color, t));
             to_route.extend(matcher.on_robot_detections(detections, t));
             localizer.on_depth(depth);
@@ -158,4 +166,11 @@ pub fn run(s: &Scenario, chain: Chain, selections: usize, max_seconds: f64, mut 
         }
     }
     Ok(Run { records, selections: made, matcher_wall_ms })
+}
+
+/// A trained model's boxes on `image`, as the YOLO operator sends them.
+fn trained_detections(model: &mut Detector, image: &Image) -> Result<Detections, String> {
+    let (boxes, class_ids) = model.detect(image).map_err(|e| format!("object model: {e}"))?.into_iter().unzip();
+    let name = model.config().model.display().to_string();
+    Ok(Detections { boxes, class_ids, frame: image.frame.clone(), image_width: image.width, image_height: image.height, model: name })
 }

@@ -72,6 +72,7 @@ pub(crate) fn chain_for(root: &Path, yaml: &serde_yaml::Value, s: &Scenario, fps
         fixation: FixationParams::default(),
         pictograms: SimulatedDetector::new(DatasetKind::Pictograms),
         objects: SimulatedDetector::new(DatasetKind::Objects),
+        object_model: None,
         world_camera_id: parse(&env_of(yaml, "pupil-source"), "PUPIL_CAMERA_ID", "world".to_string()).map_err(|e| eyre!(e))?,
     })
 }

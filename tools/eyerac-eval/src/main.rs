@@ -217,7 +217,7 @@ enum Cmd {
         out: PathBuf,
     },
     /// The matcher on generated tables nobody tuned it on (in process,
-    /// scene-truth detectors): per scene selections, sent, correct, false;
+    /// scene-truth detectors, or `--trained-objects`): per scene selections, sent, correct, false;
     /// the distribution over scenes and the worst scenes' reasons, into
     /// OUT/summary.json and OUT/scenes.csv (each case's files in OUT/cases).
     RandomScenes {
@@ -241,6 +241,11 @@ enum Cmd {
         /// `matcher:MATCH_MIN_INLIERS=6`), for comparing settings.
         #[arg(long = "env")]
         envs: Vec<String>,
+        /// The robot's boxes from the trained object model as dataflow.yml
+        /// runs it (its yolo-objects' model and threshold), on every robot
+        /// frame, instead of the scene truth (the pictograms stay truth).
+        #[arg(long)]
+        trained_objects: bool,
         #[arg(long, default_value = "reports/random-scenes")]
         out: PathBuf,
     },
@@ -1098,7 +1103,7 @@ fn main() -> eyre::Result<()> {
                 out: &out,
             })
         }
-        Cmd::RandomScenes { seeds, scenes, other_tables, selections, fps, tables: Tables { registry, robot_camera, user_render_scale }, envs, out } => {
+        Cmd::RandomScenes { seeds, scenes, other_tables, selections, fps, tables: Tables { registry, robot_camera, user_render_scale }, envs, trained_objects, out } => {
             std::fs::create_dir_all(&out)?;
             let out = out.canonicalize()?;
             let envs = parse_envs(&envs)?;
@@ -1113,6 +1118,7 @@ fn main() -> eyre::Result<()> {
                 robot_camera: &robot_camera,
                 user_render_scale,
                 envs: &envs,
+                trained_objects: trained_objects.then(|| random_scenes::TrainedObjects::of_dataflow(&root)).transpose()?,
                 out: &out,
             })
         }

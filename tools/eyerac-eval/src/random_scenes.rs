@@ -2,8 +2,10 @@
 //! Cases generated from a seed range of config/seeds.yml
 //! (`scene::random_case`), each run in process through the chain the
 //! embedded default configures, with scene-truth detectors so that only the
-//! matcher (and the localizer behind it) is judged; a few "other table"
-//! cases, where the robot sees another table, must send nothing.
+//! matcher (and the localizer behind it) is judged — or, with
+//! `--trained-objects`, the robot's boxes from the shipped object model; a
+//! few "other table" cases, where the robot sees another table, must send
+//! nothing.
 //!
 //! A send is correct when its goal is for the very object instance the user
 //! looked at, with that card's task, within 2 cm of the object's centre;
@@ -82,7 +84,36 @@ pub struct Plan<'a> {
     pub user_render_scale: Option<f64>,
     /// Settings given to the chain's nodes: `(node, key, value)`.
     pub envs: &'a [(String, String, String)],
+    /// The robot's boxes from this trained model; None: the scene truth.
+    pub trained_objects: Option<TrainedObjects>,
     pub out: &'a Path,
+}
+
+/// The object model and threshold dataflow.yml's yolo-objects runs (one
+/// place for them), loaded per scene on one thread.
+pub struct TrainedObjects {
+    pub model: std::path::PathBuf,
+    pub confidence: f32,
+}
+
+impl TrainedObjects {
+    pub fn of_dataflow(root: &Path) -> eyre::Result<Self> {
+        let yaml: serde_yaml::Value = serde_yaml::from_str(&std::fs::read_to_string(root.join("dataflow.yml"))?)?;
+        let node = yaml["nodes"].as_sequence().into_iter().flatten().find(|n| n["id"].as_str() == Some("yolo-objects")).ok_or_else(|| eyre!("dataflow.yml has no yolo-objects"))?;
+        let model = node["env"]["YOLO_MODEL"].as_str().ok_or_else(|| eyre!("dataflow.yml: yolo-objects has no YOLO_MODEL"))?;
+        let confidence = node["env"]["YOLO_CONFIDENCE"].as_str().ok_or_else(|| eyre!("dataflow.yml: yolo-objects has no YOLO_CONFIDENCE"))?.parse()?;
+        Ok(Self { model: root.join(model), confidence })
+    }
+
+    fn load(&self) -> eyre::Result<eyerac::detector::Detector> {
+        let cfg = eyerac::detector::DetectorConfig { model: self.model.clone(), confidence: self.confidence, threads: 1, ..Default::default() };
+        eyerac::detector::Detector::load(cfg).map_err(|e| eyre!(e))
+    }
+
+    fn describe(&self, root: &Path) -> String {
+        let model = self.model.strip_prefix(root).unwrap_or(&self.model);
+        format!("objects: trained, {} at confidence {} (dataflow.yml's yolo-objects) on every robot frame; pictograms: scene truth", model.display(), self.confidence)
+    }
 }
 
 /// What `scene::random_case` makes tables from, for a seed range of the
@@ -146,7 +177,10 @@ pub fn run_all(p: &Plan) -> eyre::Result<()> {
         let slug = case_slug(&s.spec.name);
         let yaml = dataflow_for(p.root, &path, p.fps, 0.1, Path::new("/dev/null"), &dir, &slug, p.envs)?;
         s.render_scale = p.user_render_scale.or_else(|| render_scale_of(&yaml)).unwrap_or(1.0);
-        let chain = chain_for(p.root, &yaml, &s, p.fps)?;
+        let mut chain = chain_for(p.root, &yaml, &s, p.fps)?;
+        if let Some(t) = &p.trained_objects {
+            chain.object_model = Some(t.load()?);
+        }
         let n = p.selections as usize;
         // Each card looked at for 2.6 s a round: time for every selection twice over.
         let max_s = 2.0 * (n as f64 * 2.6) + 30.0;
@@ -279,7 +313,10 @@ fn summarise(results: &[SceneResult], matcher_ms: &[f64], p: &Plan, seconds: f64
         matcher_ms_p50: times.p50,
         matcher_ms_p95: times.p95,
         skipped_seeds: Vec::new(),
-        detector: "scene-truth (simulated detectors: only the matcher and localizer are judged)".into(),
+        detector: match &p.trained_objects {
+            Some(t) => t.describe(p.root),
+            None => "scene-truth (simulated detectors: only the matcher and localizer are judged)".into(),
+        },
         robot_camera: p.robot_camera.into(),
         user_render_scale: p.user_render_scale,
         fps: p.fps,
