@@ -434,6 +434,12 @@ input_types:
     Ok(yaml)
 }
 
+/// The node `id` as dataflow.yml (the system on real hardware) declares it.
+pub(crate) fn shipped_node(root: &Path, id: &str) -> eyre::Result<serde_yaml::Value> {
+    let real: serde_yaml::Value = serde_yaml::from_str(&std::fs::read_to_string(root.join("dataflow.yml"))?)?;
+    real["nodes"].as_sequence().into_iter().flatten().find(|n| n["id"].as_str() == Some(id)).cloned().ok_or_else(|| eyre!("dataflow.yml has no {id}"))
+}
+
 /// The embedded dataflow `yaml` with the trained detectors in place of the
 /// simulators' scene truth: the two YOLO operators as dataflow.yml declares
 /// them (models, thresholds, region of interest: one place for those), on
@@ -441,9 +447,7 @@ input_types:
 /// theirs. What they run, for the report.
 pub(crate) fn with_trained_detectors(root: &Path, yaml: &mut serde_yaml::Value) -> eyre::Result<String> {
     const SOURCES: [(&str, &str); 2] = [("pupil-capture-sim/pictograms", "yolo-pictograms/yolo/detections"), ("robot-camera-sim/detections", "yolo-objects/yolo/detections")];
-    let real: serde_yaml::Value = serde_yaml::from_str(&std::fs::read_to_string(root.join("dataflow.yml"))?)?;
-    let take = |id: &str| real["nodes"].as_sequence().into_iter().flatten().find(|n| n["id"].as_str() == Some(id)).cloned().ok_or_else(|| eyre!("dataflow.yml has no {id}"));
-    let (mut pictograms, mut objects) = (take("yolo-pictograms")?, take("yolo-objects")?);
+    let (mut pictograms, mut objects) = (shipped_node(root, "yolo-pictograms")?, shipped_node(root, "yolo-objects")?);
     for node in [&mut pictograms, &mut objects] {
         for op in node["operators"].as_sequence_mut().into_iter().flatten() {
             if let Some(op) = op.as_mapping_mut() {

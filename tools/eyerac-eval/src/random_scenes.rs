@@ -98,8 +98,7 @@ pub struct TrainedObjects {
 
 impl TrainedObjects {
     pub fn of_dataflow(root: &Path) -> eyre::Result<Self> {
-        let yaml: serde_yaml::Value = serde_yaml::from_str(&std::fs::read_to_string(root.join("dataflow.yml"))?)?;
-        let node = yaml["nodes"].as_sequence().into_iter().flatten().find(|n| n["id"].as_str() == Some("yolo-objects")).ok_or_else(|| eyre!("dataflow.yml has no yolo-objects"))?;
+        let node = crate::shipped_node(root, "yolo-objects")?;
         let model = node["env"]["YOLO_MODEL"].as_str().ok_or_else(|| eyre!("dataflow.yml: yolo-objects has no YOLO_MODEL"))?;
         let confidence = node["env"]["YOLO_CONFIDENCE"].as_str().ok_or_else(|| eyre!("dataflow.yml: yolo-objects has no YOLO_CONFIDENCE"))?.parse()?;
         Ok(Self { model: root.join(model), confidence })
