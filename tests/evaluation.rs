@@ -133,6 +133,22 @@ fn the_dataflow_and_the_library_in_process_take_the_same_decisions() {
     let _ = std::fs::remove_dir_all(&out);
 }
 
+/// `in-process --trained-objects`: the robot's boxes from the shipped
+/// object model, in the run and its sweep; the case's summary says so,
+/// and nothing it sends is for another object.
+#[test]
+fn in_process_with_the_trained_object_model_says_so_and_sends_nothing_wrong() {
+    let _cores = one_dataflow_at_a_time();
+    let out = std::env::temp_dir().join(format!("eyerac-in-process-trained-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&out);
+    eval(&["in-process", "scenarios/su1.yml", "--trained-objects", "--sweep", "0.4"], &out);
+    let s: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(out.join("su1.in-process.json")).unwrap()).unwrap();
+    assert!(s["detector"].as_str().unwrap().starts_with("objects: trained, models/objects.onnx"), "{s}");
+    assert_eq!(s["summary"]["false_sends"].as_u64(), Some(0), "{s}");
+    assert_eq!(s["sweep"][0]["selections"].as_u64(), s["summary"]["measurements"].as_u64(), "{s}");
+    let _ = std::fs::remove_dir_all(&out);
+}
+
 /// The random-scene benchmark's smoke version (the full one is a command
 /// of tens of minutes): one generated table of the tune range and one
 /// where the robot sees another table, a few selections each. Whatever it

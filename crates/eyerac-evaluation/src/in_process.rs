@@ -169,7 +169,7 @@ pub fn run(s: &Scenario, chain: Chain, selections: usize, max_seconds: f64, mut 
 }
 
 /// A trained model's boxes on `image`, as the YOLO operator sends them.
-fn trained_detections(model: &mut Detector, image: &Image) -> Result<Detections, String> {
+pub fn trained_detections(model: &mut Detector, image: &Image) -> Result<Detections, String> {
     let (boxes, class_ids) = model.detect(image).map_err(|e| format!("object model: {e}"))?.into_iter().unzip();
     let name = model.config().model.display().to_string();
     Ok(Detections { boxes, class_ids, frame: image.frame.clone(), image_width: image.width, image_height: image.height, model: name })

@@ -525,6 +525,53 @@ fn a_card_alike_on_an_object_the_detector_missed_is_no_send_either() {
     assert!(why.contains("two cards alike") && why.contains("on a card at"), "{why}");
 }
 
+/// The best face (any turn) of the cards found by their frame in `roi` of
+/// the robot image against the cutout's card.
+fn best_face_in(c: &Cutout, robot_bgr: &Mat, roi: opencv::core::Rect) -> f64 {
+    let mut g = Mat::default();
+    opencv::imgproc::cvt_color_def(robot_bgr, &mut g, opencv::imgproc::COLOR_BGR2GRAY).unwrap();
+    let cq = c.card_quad.unwrap();
+    card::find_cards(&g, roi)
+        .unwrap()
+        .iter()
+        .flat_map(|q| (0..4).filter_map(|t| card::perspective(&cq, &card::turned(q, t))))
+        .filter_map(|h| icon_correlation(c, &g, &h).unwrap().ok())
+        .fold(f64::MIN, f64::max)
+}
+
+#[test]
+fn a_card_alike_seen_too_poorly_to_be_chosen_still_stops_the_decision() {
+    // A false send at random-scenes-tune 3000010 (trained boxes): two
+    // twins' cards, the one looked at seen worse by the robot (face 0.86,
+    // under card_min_face): read as another pictogram, it let the other
+    // twin be sent. SU1's cup region copied, half the copy's card in shadow.
+    let cfg = MatcherConfig::default();
+    let (c, allowed, cup, mut img, robot, copy) = su1_cup_and_a_copy(&cfg, false);
+    let (_, truth) = robot_truth("scenarios/su1.yml");
+    let card = truth.pictograms.iter().find(|p| p.object_id == "cup-1").unwrap().bbox.unwrap();
+    let (dx, dy) = ((copy.x - robot.detections.boxes[cup].x) as i32, (copy.y - robot.detections.boxes[cup].y) as i32);
+    let r = opencv::core::Rect::new(card[0] as i32 + dx - 3, card[1] as i32 + dy - 3, card[2] as i32 + 6, card[3] as i32 + 6);
+    // The left half of the copy's card in shadow.
+    let half = opencv::core::Rect::new(r.x, r.y, r.width / 2, r.height);
+    let lit = Mat::roi(&img, half).unwrap().try_clone().unwrap();
+    let mut shaded = Mat::default();
+    lit.convert_to(&mut shaded, -1, 0.55, 0.0).unwrap();
+    shaded.copy_to(&mut Mat::roi_mut(&mut img, half).unwrap()).unwrap();
+    let face = best_face_in(&c, &img, opencv::core::Rect::new(r.x - 20, r.y - 20, r.width + 40, r.height + 40));
+    assert!(face >= cfg.card_rival_face && face < cfg.card_min_face, "the copy's card face {face:.2}");
+    let mut with_box = robot.detections.clone();
+    with_box.boxes.push(copy);
+    with_box.class_ids.push(with_box.class_ids[cup]);
+    for dets in [&robot.detections, &with_box] {
+        let why = find_object(&cfg, &c, &allowed, &img, dets, None).unwrap().object.unwrap_err();
+        assert!(why.contains("two cards alike"), "{why}");
+    }
+    // Rivals held to the chooser's face, the shaded twin's card is no
+    // rival and the wrong cup goes: the case the rule is for.
+    let lax = MatcherConfig { card_rival_face: cfg.card_min_face, ..cfg.clone() };
+    assert_eq!(find_object(&lax, &c, &allowed, &img, &robot.detections, None).unwrap().object, Ok(cup));
+}
+
 #[test]
 fn a_twin_of_the_chosen_object_whose_card_the_robot_cannot_see_is_no_send() {
     // Two mugs alike: the one looked at may be the one whose card is hidden
@@ -725,6 +772,61 @@ fn matches_landing_on_another_pictograms_card_do_not_refuse_the_card_found_by_it
         let (chosen, d) = decide(&cfg, look, &robot, 0);
         assert_eq!(chosen.as_deref(), Some("o0"), "{d:?}");
     }
+}
+
+#[test]
+fn a_neighbours_second_box_that_holds_its_card_does_not_refuse_the_chosen_card() {
+    // A trained detector boxes SU1's bottle twice, once as a cup (a class
+    // the task takes); the bottle's card is read for the bottle's own box.
+    // The cutout of the cup shows the bottle, its matches verify on the
+    // second box, and the trained cup box is tight (none of its inliers
+    // off the card): a card was found there all the same, and read — no
+    // card the frame finder missed (reports/su-trained, 2026-12-23). The
+    // missed-card rule one inlier laxer, as SU1's bottle verifies (5).
+    let cfg = MatcherConfig { surround_min_inliers: 5, ..MatcherConfig::default() };
+    let (robot, looks) = su_case("scenarios/su1.yml", 9);
+    let (_, truth) = robot_truth("scenarios/su1.yml");
+    let id = |name: &str| robot.object_ids.iter().position(|i| i == name).unwrap();
+    let (cup, bottle) = (id("cup-1"), id("bottle-1"));
+    let mut dets = robot.detections.clone();
+    let card_of = |name: &str| truth.pictograms.iter().find(|p| p.object_id == name).unwrap().bbox.unwrap().map(|v| v as f32);
+    let [x, y, w, h] = card_of("cup-1");
+    dets.boxes[cup] = bbox(&dets.boxes[cup].label, x - 4.0, y - 4.0, w + 8.0, h + 8.0);
+    // The second box looser than the first, as trained boxes come.
+    let b = dets.boxes[bottle].clone();
+    let (gx, gy) = (0.3 * b.width, 0.3 * b.height);
+    dets.boxes.push(bbox(&dets.boxes[cup].label, b.x - gx, b.y - gy, b.width + 2.0 * gx, b.height + 2.0 * gy));
+    dets.class_ids.push(u32::MAX);
+    let second = dets.boxes.len() - 1;
+    // The bottle's card hidden: a card the frame finder cannot find.
+    let mut hidden = robot.frames[0].clone();
+    let [bx, by, bw, bh] = card_of("bottle-1");
+    opencv::imgproc::rectangle(
+        &mut hidden,
+        opencv::core::Rect::new(bx as i32 - 2, by as i32 - 2, bw as i32 + 4, bh as i32 + 4),
+        opencv::core::Scalar::new(60.0, 60.0, 160.0, 0.0),
+        -1,
+        opencv::imgproc::LINE_8,
+        0,
+    )
+    .unwrap();
+    let (mut sent, mut refused_hidden) = (0, 0);
+    let cup_looks: Vec<_> = looks.iter().filter(|l| l.object_id == "cup-1").collect();
+    for look in &cup_looks {
+        let c = cutout_of_image(&cfg, &look.cutout, Some(&look.card)).unwrap();
+        let d = find_object(&cfg, &c, &look.allowed, &robot.frames[0], &dets, None).unwrap();
+        let h = find_object(&cfg, &c, &look.allowed, &hidden, &dets, None).unwrap();
+        if d.object == Ok(cup) {
+            sent += 1;
+        }
+        if h.object.as_ref().is_err_and(|why| why.contains(&format!("verify on box {second}"))) {
+            refused_hidden += 1;
+        }
+    }
+    // Every look sent with the bottle's card in view; hidden, the look
+    // whose tight cup box holds no inlier off its card is refused.
+    assert_eq!(sent, cup_looks.len(), "{sent} of {} cup looks sent", cup_looks.len());
+    assert!(cup_looks.len() >= 3 && refused_hidden >= 1, "{refused_hidden} refused with the bottle's card hidden");
 }
 
 #[test]

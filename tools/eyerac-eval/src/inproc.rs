@@ -14,7 +14,7 @@ use eyerac::matcher::service::{Ahead, MatcherService, match_selection};
 use eyerac::robot::ArmConfig;
 use eyerac::schema::{ObjectRole, Selection};
 use eyerac::settings::{number, parse};
-use eyerac_evaluation::in_process::{Chain, run};
+use eyerac_evaluation::in_process::{Chain, run, trained_detections};
 use eyerac_evaluation::{CaseSummary, Record, first_selections, robot_object};
 use eyerac_sim::capture::{FixationParams, SimConfig};
 use eyerac_sim::scene::detector::SimulatedDetector;
@@ -23,6 +23,7 @@ use eyerac_sim::scene::scenario::{Scenario, arm_poses, repo_root_of};
 use eyre::eyre;
 use serde::Serialize;
 
+use crate::random_scenes::TrainedObjects;
 use crate::{case_slug, dataflow_for, render_scale_of};
 
 /// The `env:` of node `id` (and of its operators) in `yaml`.
@@ -101,23 +102,34 @@ pub(crate) fn swept(cfg: &eyerac::matcher::MatcherConfig, key: &str, v: f64) -> 
     })
 }
 
+/// What `in-process` runs each scenario with.
+pub(crate) struct Plan<'a> {
+    pub root: &'a Path,
+    /// Selections per case (None: the scenario's).
+    pub selections: Option<usize>,
+    pub out: &'a Path,
+    pub fps: f64,
+    pub robot_task_s: f64,
+    /// The setting swept and its values.
+    pub sweep: (&'a str, &'a [f64]),
+    /// Settings given to the chain's nodes: `(node, key, value)`.
+    pub extra: &'a [(String, String, String)],
+    /// The robot's boxes from this trained model; None: the scene truth.
+    pub trained_objects: Option<&'a TrainedObjects>,
+}
+
 /// Runs `scenario` in process; writes `<case>.in-process.{records.jsonl,json}`.
-pub(crate) fn run_case(
-    root: &Path,
-    scenario: &Path,
-    selections: Option<usize>,
-    out: &Path,
-    fps: f64,
-    robot_task_s: f64,
-    sweep: (&str, &[f64]),
-    extra: &[(String, String, String)],
-) -> eyre::Result<()> {
+pub(crate) fn run_case(p: &Plan, scenario: &Path) -> eyre::Result<()> {
+    let Plan { root, selections, out, fps, robot_task_s, sweep, extra, trained_objects } = *p;
     let mut s = Scenario::load(scenario, &repo_root_of(scenario)).map_err(|e| eyre!(e))?;
     let n = selections.unwrap_or(s.spec.selections as usize);
     let slug = case_slug(&s.spec.name);
     let yaml = dataflow_for(root, scenario, fps, robot_task_s, Path::new("/dev/null"), out, &slug, extra)?;
     s.render_scale = render_scale_of(&yaml).unwrap_or(1.0);
-    let chain = chain_for(root, &yaml, &s, fps)?;
+    let mut chain = chain_for(root, &yaml, &s, fps)?;
+    chain.object_model = trained_objects.map(TrainedObjects::load).transpose()?;
+    // The sweep decides again on the boxes the run had: its own model.
+    let mut sweep_model = trained_objects.map(TrainedObjects::load).transpose()?;
     let matcher_cfg = chain.matcher.cfg.clone();
     let objects = chain.objects;
     let last = eyerac_evaluation::matcher::look_times(&s, n).last().copied().unwrap_or(0.0);
@@ -169,7 +181,10 @@ pub(crate) fn run_case(
         for (sel, robot_index) in &sels {
             let t = *robot_index as f64 / fps;
             let (color, _, _) = s.robot_messages(*robot_index, t, t).map_err(|e| eyre!(e))?;
-            let dets = objects.detect(&s.robot_truth(*robot_index, t), color.frame.clone());
+            let dets = match sweep_model.as_mut() {
+                Some(m) => trained_detections(m, &color).map_err(|e| eyre!(e))?,
+                None => objects.detect(&s.robot_truth(*robot_index, t), color.frame.clone()),
+            };
             let r = match_selection(&cfg, &Ahead::default(), sel, &color, &dets, &color.frame);
             let Some(Ok((b, _))) = r.iter().find(|m| m.role == ObjectRole::Primary).map(|m| m.object.clone()) else { continue };
             sent += 1;
@@ -185,6 +200,7 @@ pub(crate) fn run_case(
         "summary": summary,
         "asked": n,
         "fps": fps,
+        "detector": trained_objects.map_or_else(|| "scene truth".to_string(), |t| t.describe(root)),
         "swept": key,
         "sweep": points,
         "seconds": started.elapsed().as_secs_f64().round(),

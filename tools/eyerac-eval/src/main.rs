@@ -68,6 +68,22 @@ struct Cases {
     envs: Vec<String>,
 }
 
+/// Where the in-process chain's robot boxes come from.
+#[derive(Args)]
+struct ObjectBoxes {
+    /// The robot's boxes from the trained object model as dataflow.yml
+    /// runs it (its yolo-objects' model and threshold), on every robot
+    /// frame, instead of the scene truth (the pictograms stay truth).
+    #[arg(long)]
+    trained_objects: bool,
+}
+
+impl ObjectBoxes {
+    fn trained(&self, root: &Path) -> eyre::Result<Option<random_scenes::TrainedObjects>> {
+        self.trained_objects.then(|| random_scenes::TrainedObjects::of_dataflow(root)).transpose()
+    }
+}
+
 /// How the generated tables of `random-scenes` and `card-finder` are seen.
 #[derive(Args)]
 struct Tables {
@@ -112,6 +128,8 @@ enum Cmd {
         /// Its values.
         #[arg(long, value_delimiter = ',', default_value = "0.2,0.25,0.3,0.35,0.4,0.5,0.6")]
         sweep: Vec<f64>,
+        #[command(flatten)]
+        boxes: ObjectBoxes,
     },
     /// Run one scenario for a long time at camera rate and report memory
     /// per node and every stream's rate and age on arrival over time.
@@ -241,11 +259,8 @@ enum Cmd {
         /// `matcher:MATCH_MIN_INLIERS=6`), for comparing settings.
         #[arg(long = "env")]
         envs: Vec<String>,
-        /// The robot's boxes from the trained object model as dataflow.yml
-        /// runs it (its yolo-objects' model and threshold), on every robot
-        /// frame, instead of the scene truth (the pictograms stay truth).
-        #[arg(long)]
-        trained_objects: bool,
+        #[command(flatten)]
+        boxes: ObjectBoxes,
         #[arg(long, default_value = "reports/random-scenes")]
         out: PathBuf,
     },
@@ -1083,13 +1098,24 @@ fn main() -> eyre::Result<()> {
             }
             report(&out)
         }
-        Cmd::InProcess { cases: c, sweep_key, sweep } => {
+        Cmd::InProcess { cases: c, sweep_key, sweep, boxes } => {
             for &v in &sweep {
                 inproc::swept(&eyerac::matcher::MatcherConfig::default(), &sweep_key, v)?;
             }
             let (extra, out) = (parse_envs(&c.envs)?, prepare(&c.out)?);
+            let trained = boxes.trained(&root)?;
+            let plan = inproc::Plan {
+                root: &root,
+                selections: c.selections,
+                out: &out,
+                fps: c.fps,
+                robot_task_s: c.robot_task_s,
+                sweep: (&sweep_key, &sweep),
+                extra: &extra,
+                trained_objects: trained.as_ref(),
+            };
             for sc in &default_cases(&root, c.scenarios) {
-                inproc::run_case(&root, &sc.canonicalize().wrap_err_with(|| format!("{}", sc.display()))?, c.selections, &out, c.fps, c.robot_task_s, (&sweep_key, &sweep), &extra)?;
+                inproc::run_case(&plan, &sc.canonicalize().wrap_err_with(|| format!("{}", sc.display()))?)?;
             }
             report(&out)
         }
@@ -1107,7 +1133,7 @@ fn main() -> eyre::Result<()> {
                 out: &out,
             })
         }
-        Cmd::RandomScenes { seeds, scenes, other_tables, selections, fps, tables: Tables { registry, robot_camera, user_render_scale }, envs, trained_objects, out } => {
+        Cmd::RandomScenes { seeds, scenes, other_tables, selections, fps, tables: Tables { registry, robot_camera, user_render_scale }, envs, boxes, out } => {
             std::fs::create_dir_all(&out)?;
             let out = out.canonicalize()?;
             let envs = parse_envs(&envs)?;
@@ -1122,7 +1148,7 @@ fn main() -> eyre::Result<()> {
                 robot_camera: &robot_camera,
                 user_render_scale,
                 envs: &envs,
-                trained_objects: trained_objects.then(|| random_scenes::TrainedObjects::of_dataflow(&root)).transpose()?,
+                trained_objects: boxes.trained(&root)?,
                 out: &out,
             })
         }

@@ -104,12 +104,12 @@ impl TrainedObjects {
         Ok(Self { model: root.join(model), confidence })
     }
 
-    fn load(&self) -> eyre::Result<eyerac::detector::Detector> {
+    pub(crate) fn load(&self) -> eyre::Result<eyerac::detector::Detector> {
         let cfg = eyerac::detector::DetectorConfig { model: self.model.clone(), confidence: self.confidence, threads: 1, ..Default::default() };
         eyerac::detector::Detector::load(cfg).map_err(|e| eyre!(e))
     }
 
-    fn describe(&self, root: &Path) -> String {
+    pub(crate) fn describe(&self, root: &Path) -> String {
         let model = self.model.strip_prefix(root).unwrap_or(&self.model);
         format!("objects: trained, {} at confidence {} (dataflow.yml's yolo-objects) on every robot frame; pictograms: scene truth", model.display(), self.confidence)
     }

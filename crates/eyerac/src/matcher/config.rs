@@ -55,6 +55,14 @@ pub struct MatcherConfig {
     /// frame, the same pictogram correlates at 0.94–0.99 on the SU cases,
     /// another at most 0.80.
     pub card_min_face: f64,
+    /// A card whose face correlates at least this with the cutout's may be
+    /// the card looked at, seen worse (blurred, grazing, dim): never chosen
+    /// below `card_min_face`, it still stops a decision as a card alike
+    /// would (a false send at random-scenes-tune 3000010: a twin's card at
+    /// 0.86 let the other twin be sent). Under `card_min_face`; other
+    /// pictograms of a similar shape reach it too, and must then differ
+    /// in their surround.
+    pub card_rival_face: f64,
     /// The largest surround distance of the card chosen by its frame.
     pub card_max_surround: f64,
     /// How much farther the next card with the same pictogram (on another
@@ -122,6 +130,7 @@ impl Default for MatcherConfig {
             surround_ring: 0.6,
             icon_min_correlation: 0.3,
             card_min_face: 0.9,
+            card_rival_face: 0.6,
             card_max_surround: 0.4,
             card_margin: 0.1,
             card_min_matches: 5,

@@ -49,8 +49,9 @@ pub(super) fn best_turn(cutout: &Cutout, robot: &RobotView, cq: &card::Quad, q: 
 /// The nearest surround distance among the cards alike (same pictogram)
 /// anywhere in the image other than `chosen`, whatever box they are on or
 /// none: the object the user meant may be one the detector missed, or one
-/// whose card lies outside the box searched. A rival whose surround cannot
-/// be measured counts as alike (0).
+/// whose card lies outside the box searched. Alike from `card_rival_face`:
+/// the card looked at may be seen worse than the chosen one. A rival whose
+/// surround cannot be measured counts as alike (0).
 pub(super) fn nearest_rival(cfg: &MatcherConfig, cutout: &Cutout, robot: &RobotView, chosen: &card::Quad) -> Result<Option<((f32, f32), f64)>, MatchError> {
     let (Some(cq), Some(bgr)) = (cutout.card_quad, robot.colour) else { return Ok(None) };
     let (cx, cy) = centre_of(chosen);
@@ -62,7 +63,7 @@ pub(super) fn nearest_rival(cfg: &MatcherConfig, cutout: &Cutout, robot: &RobotV
             continue; // the chosen card itself
         }
         let Some((face, _, h)) = best_turn(cutout, robot, &cq, q)? else { continue };
-        if face < cfg.card_min_face {
+        if face < cfg.card_rival_face {
             continue;
         }
         let d = surround_distance(cfg, cutout, bgr, &h)?.unwrap_or(0.0);
@@ -133,14 +134,12 @@ pub(super) fn by_card(cfg: &MatcherConfig, cutout: &Cutout, robot: &RobotView, d
     if cfg.card_min_face <= 0.0 || !checks_surround(cfg, cutout) {
         return Ok(None);
     }
-    let mut same: Vec<FramedCard> = framed_cards(cfg, cutout, robot, dets, of)?.into_iter().filter(|c| c.face >= cfg.card_min_face).collect();
-    if same.is_empty() {
-        return Ok(None);
-    }
+    let framed = framed_cards(cfg, cutout, robot, dets, of)?;
     // Unmeasured surrounds sort last: never chosen, never hiding a rival.
     let key = |c: &FramedCard| c.surround.as_ref().map_or(f64::INFINITY, |d| *d);
-    same.sort_by(|a, b| key(a).total_cmp(&key(b)));
-    let best = &same[0];
+    // The card of nearest surround from `min_face`, other than `not`.
+    let nearest = |min_face: f64, not: Option<&FramedCard>| framed.iter().filter(|c| c.face >= min_face && not.is_none_or(|n| !std::ptr::eq(*c, n))).min_by(|a, b| key(a).total_cmp(&key(b)));
+    let Some(best) = nearest(cfg.card_min_face, None) else { return Ok(None) };
     let reject = |why: String| Decision { object: Err(why), method, good_matches: 0, inliers: 0, score: best.face, card: None };
     let d = match &best.surround {
         Err(e) => return Ok(Some(reject(format!("the card found by its frame: surround not checked: {e}")))),
@@ -149,7 +148,8 @@ pub(super) fn by_card(cfg: &MatcherConfig, cutout: &Cutout, robot: &RobotView, d
     if d > cfg.card_max_surround {
         return Ok(Some(reject(format!("the card found by its frame: its surround differs (distance {d:.2}, max {:.2})", cfg.card_max_surround))));
     }
-    if let Some(next) = same.get(1).filter(|n| key(n) - d < cfg.card_margin) {
+    // The next card that may show the cutout's pictogram, seen well or not.
+    if let Some(next) = nearest(cfg.card_rival_face, Some(best)).filter(|n| key(n) - d < cfg.card_margin) {
         return Ok(Some(reject(format!("two cards alike: surround {d:.2} on box {} and {:.2} on box {} (need {:.2} apart)", best.object, key(next), next.object, cfg.card_margin))));
     }
     // A twin: another box of the same class whose card the robot does not

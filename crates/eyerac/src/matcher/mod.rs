@@ -309,7 +309,10 @@ fn card_placed_elsewhere(cfg: &MatcherConfig, cutout: &Cutout, robot: &RobotView
     let holds = |j: usize| card.is_some_and(|q| holds_card(&dets.boxes[j], &q.map(|p| (p[0], p[1]))));
     let mut chosen_on_object = None;
     for &j in of.iter().filter(|&&j| j != chosen && !holds(j)) {
-        if !framed_cards(cfg, cutout, robot, dets, &[j])?.is_empty() {
+        // A card found in the box, whichever box it was read for (a
+        // trained detector's second box on an object, of another class,
+        // shares its card with the first).
+        if !framed_cards(cfg, cutout, robot, dets, &[j])?.is_empty() || robot.all_cards()?.iter().any(|q| holds_card(&dets.boxes[j], q)) {
             // Its card was found and read: a rival (weighed by its
             // surround) or another pictogram, whose frame alone gives the
             // cutout's matches a placement of their own.
