@@ -11,8 +11,9 @@
 #                  registry package drives a real arm; a real OpenArm's driver
 #                  replaces that one node (docs/openarm.md)
 # Before a first run: set the localizer's LOCALIZER_HAND_EYE (camera → hand)
-# from a hand-eye calibration; without it the live camera sends no pose and
-# the localizer refuses every match (the user hears why).
+# with the hand-eye calibration (`eyerac-localize hand-eye <views> --write
+# dataflow.yml`, docs/localizer.md); without it the live camera sends no
+# pose and the localizer refuses every match (the user hears why).
 # The detectors are the shipped YOLOv12n models (models/README.md), both
 # below their bars: the object model finds a third of the forks and spoons,
 # each at the operating threshold its card chose on validation views.

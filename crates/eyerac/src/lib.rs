@@ -15,6 +15,7 @@ pub mod cvmat;
 pub mod detector;
 pub mod feedback;
 pub mod gaze_cursor;
+pub mod hand_eye;
 pub mod hand_over;
 pub mod localizer;
 pub mod matcher;

@@ -41,6 +41,30 @@ pub fn env(key: &str) -> Option<String> {
     std::env::var(key).ok()
 }
 
+/// A dataflow file's text with node `node`'s `env:` setting `key` set to
+/// `value` (replaced where it is, else added first): one line changes, the
+/// comments and the rest stay as written. An error where the node or its
+/// `env:` block is not found.
+pub fn with_node_env(dataflow: &str, node: &str, key: &str, value: &str) -> Result<String, String> {
+    let indent = |l: &str| l.len() - l.trim_start().len();
+    let lines: Vec<&str> = dataflow.lines().collect();
+    let start = lines.iter().position(|l| l.trim_start().strip_prefix("- id:").is_some_and(|id| id.trim() == node)).ok_or_else(|| format!("no node {node:?}"))?;
+    let item = indent(lines[start]);
+    // The node's lines: up to the next item at its level or less.
+    let end = (start + 1..lines.len()).find(|&i| !lines[i].trim().is_empty() && !lines[i].trim_start().starts_with('#') && indent(lines[i]) <= item).unwrap_or(lines.len());
+    let env = (start + 1..end).find(|&i| lines[i].trim() == "env:").ok_or_else(|| format!("node {node:?} has no `env:` block"))?;
+    let block = (env + 1..end).take_while(|&i| lines[i].trim().is_empty() || lines[i].trim_start().starts_with('#') || indent(lines[i]) > indent(lines[env]));
+    let entries: Vec<usize> = block.filter(|&i| !lines[i].trim().is_empty() && !lines[i].trim_start().starts_with('#')).collect();
+    let child = entries.first().map_or(indent(lines[env]) + 2, |&i| indent(lines[i]));
+    let line = format!("{}{key}: {}", " ".repeat(child), serde_json::Value::from(value));
+    let mut out: Vec<String> = lines.iter().map(|l| l.to_string()).collect();
+    match entries.iter().find(|&&i| indent(lines[i]) == child && lines[i].trim_start().strip_prefix(key).is_some_and(|r| r.starts_with(':'))) {
+        Some(&i) => out[i] = line,
+        None => out.insert(env + 1, line),
+    }
+    Ok(out.join("\n") + if dataflow.ends_with('\n') { "\n" } else { "" })
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -59,5 +83,24 @@ mod tests {
         assert_eq!(number(&get, "C", 1.0f32).unwrap_err().to_string(), r#"C="yes": expected a number"#);
         assert_eq!(parse(&get, "C", true).unwrap_err().key, "C");
         assert_eq!(parse(&get, "Z", 5usize), Ok(5));
+    }
+
+    #[test]
+    fn a_nodes_setting_is_set_in_the_dataflow_text_and_nothing_else_changes() {
+        let text = "nodes:\n  - id: a\n    env:\n      K: \"1\"\n  - id: localizer\n    # why\n    env:\n      EYERAC_CATALOG: config/tasks.yml\n    inputs:\n      x: a/y\n";
+        let added = with_node_env(text, "localizer", "LOCALIZER_HAND_EYE", "0,0.032,0.058,0,0,-90").unwrap();
+        let v: serde_yaml::Value = serde_yaml::from_str(&added).unwrap();
+        assert_eq!(v["nodes"][1]["env"]["LOCALIZER_HAND_EYE"].as_str(), Some("0,0.032,0.058,0,0,-90"));
+        assert_eq!(v["nodes"][1]["env"]["EYERAC_CATALOG"].as_str(), Some("config/tasks.yml"));
+        assert_eq!(added.lines().count(), text.lines().count() + 1);
+        assert!(added.contains("    # why\n"));
+        // Set again: replaced in place, not added twice.
+        let replaced = with_node_env(&added, "localizer", "LOCALIZER_HAND_EYE", "1,2,3,0,0,0").unwrap();
+        assert_eq!(replaced.lines().count(), added.lines().count());
+        let v: serde_yaml::Value = serde_yaml::from_str(&replaced).unwrap();
+        assert_eq!(v["nodes"][1]["env"]["LOCALIZER_HAND_EYE"].as_str(), Some("1,2,3,0,0,0"));
+        assert_eq!(v["nodes"][0]["env"]["K"].as_str(), Some("1"));
+        assert!(with_node_env(text, "arm", "K", "v").unwrap_err().contains("no node"));
+        assert!(with_node_env("nodes:\n  - id: b\n    path: x\n", "b", "K", "v").unwrap_err().contains("no `env:`"));
     }
 }

@@ -26,9 +26,24 @@ pub fn parse_pose6(s: &str) -> Result<Iso, Pose6Error> {
     }
 }
 
+/// Pose → `x,y,z,roll,pitch,yaw` (metres; degrees about x, y, z, as
+/// [`pose_from`] takes them), to 0.1 mm and 0.001°: a setting's text.
+pub fn format_pose6(p: &Iso) -> String {
+    let t = p.translation.vector;
+    let (r, pitch, y) = p.rotation.euler_angles();
+    format!("{:.4},{:.4},{:.4},{:.3},{:.3},{:.3}", t.x, t.y, t.z, r.to_degrees(), pitch.to_degrees(), y.to_degrees())
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_formatted_pose_parses_back_to_itself() {
+        let p = pose_from([0.01, -0.032, 0.058], [12.5, -40.0, -90.0]);
+        let q = parse_pose6(&format_pose6(&p)).unwrap();
+        assert!((p.inverse() * q).translation.vector.norm() < 1e-4 && (p.inverse() * q).rotation.angle() < 1e-4, "{}", format_pose6(&p));
+    }
 
     #[test]
     fn a_pose_from_translation_and_yaw_maps_a_known_point() {

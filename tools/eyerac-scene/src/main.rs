@@ -83,6 +83,17 @@ enum Cmd {
         #[arg(long, default_value_t = 50.0)]
         size_mm: f64,
     },
+    /// Views for `eyerac-localize hand-eye`: the default ChArUco board on
+    /// the scenario's table, seen by its robot camera from arm poses
+    /// around it; its true camera mount in OUT/truth.json.
+    HandEyeViews {
+        #[arg(default_value = "scenarios/su1.yml")]
+        scenario: PathBuf,
+        #[arg(long, default_value_t = 12)]
+        views: usize,
+        #[arg(long)]
+        out: PathBuf,
+    },
     /// Time rendering of both cameras of a scenario.
     Bench {
         #[arg(default_value = "scenarios/su1.yml")]
@@ -103,6 +114,11 @@ fn percentile(v: &mut [f64], q: f64) -> f64 {
 
 fn main() -> eyre::Result<()> {
     match Cli::parse().cmd {
+        Cmd::HandEyeViews { scenario, views, out } => {
+            let s = load_scenario(&scenario)?;
+            let truth = eyerac_sim::scene::hand_eye_views::render_hand_eye_views(&s, &eyerac::hand_eye::BoardSpec::default(), views, &out).map_err(|e| eyre!(e))?;
+            println!("{views} views of the board → {}; true LOCALIZER_HAND_EYE={}", out.display(), eyerac::transforms::format_pose6(&truth));
+        }
         Cmd::Render { scenario, out, seconds, fps, robot_fps, gaze_hz } => {
             if !(fps > 0.0 && robot_fps > 0.0 && gaze_hz > 0.0 && seconds > 0.0) {
                 bail!("--seconds, --fps, --robot-fps and --gaze-hz must be > 0");

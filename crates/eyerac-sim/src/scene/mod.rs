@@ -11,6 +11,7 @@ pub mod detector;
 pub mod export;
 pub mod frame_clock;
 pub mod geometry;
+pub mod hand_eye_views;
 pub mod natural_viewing;
 pub mod pictogram;
 pub mod random_case;
