@@ -149,6 +149,33 @@ fn in_process_with_the_trained_object_model_says_so_and_sends_nothing_wrong() {
     let _ = std::fs::remove_dir_all(&out);
 }
 
+/// Two tea boxes alike, "pick" on one, "place" on the other
+/// (scenarios/regressions/a-twin-with-another-tasks-card.yml): a look at
+/// "pick" whose cutout does not show its card's frame is decided by the
+/// matches, which verify on the twin as well and place the card on its
+/// "place" card. Through the chain in process (the frames and cutouts of
+/// the random-scene run that sent it there, before the card found by its
+/// frame at the placement refused it): nothing sent to the twin.
+#[test]
+fn a_look_at_one_of_two_twins_is_never_sent_to_the_twin_carrying_another_task() {
+    let _cores = one_dataflow_at_a_time();
+    let out = std::env::temp_dir().join(format!("eyerac-twin-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&out);
+    let o = Command::new(binary("eyerac-eval"))
+        .current_dir(repo_root())
+        .args(["in-process", "scenarios/regressions/a-twin-with-another-tasks-card.yml", "--selections", "20", "--sweep", "0.4", "--out"])
+        .arg(&out)
+        .output()
+        .unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let csv = std::fs::read_to_string(out.join("a-twin-with-another-tasks-card.in-process.outcomes.csv")).unwrap();
+    let s: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(out.join("a-twin-with-another-tasks-card.in-process.json")).unwrap()).unwrap();
+    assert_eq!(s["summary"]["false_sends"].as_u64(), Some(0), "{csv}");
+    assert!(s["summary"]["sent"].as_u64().unwrap() >= 3, "{csv}");
+    assert!(csv.contains("that shows another pictogram (face"), "the refusal that keeps the twin out: {csv}");
+    let _ = std::fs::remove_dir_all(&out);
+}
+
 /// The random-scene benchmark's smoke version (the full one is a command
 /// of tens of minutes): one generated table of the tune range and one
 /// where the robot sees another table, a few selections each. Whatever it

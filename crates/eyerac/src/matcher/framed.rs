@@ -74,6 +74,40 @@ pub(super) fn nearest_rival(cfg: &MatcherConfig, cutout: &Cutout, robot: &RobotV
     Ok(nearest)
 }
 
+/// Why not, where the matches place the cutout's card (homography
+/// `placed`) on a card found by its frame that does not show the cutout's
+/// pictogram (face under `card_min_face`): placed exactly by its own frame,
+/// that card's face says more than the 8×8 check at the matches' placement,
+/// which takes pictograms of a similar shape for the same one. A twin
+/// carrying another task's card is matched as well as the one looked at
+/// (a false send on a generated table: two tea boxes alike, "pick" on one,
+/// "place" on the other; the matches chose the other box). Where the
+/// cutout's own card frame was not found, its pictogram box stands in for
+/// it, less exactly: a face under `card_rival_face` then.
+pub(super) fn other_card_where_placed(cfg: &MatcherConfig, cutout: &Cutout, robot: &RobotView, placed: &[f64; 9]) -> Result<Option<String>, MatchError> {
+    let (Some(c), Some(p)) = (&cutout.card, card_in_robot(cutout, Some(placed))) else { return Ok(None) };
+    let (cq, min_face) = match cutout.card_quad {
+        Some(q) => (q, cfg.card_min_face),
+        None => ([(c.x, c.y), (c.x + c.width, c.y), (c.x + c.width, c.y + c.height), (c.x, c.y + c.height)], cfg.card_rival_face),
+    };
+    if cfg.card_min_face <= 0.0 {
+        return Ok(None);
+    }
+    let p = p.map(|c| (c[0], c[1]));
+    let ((px, py), side) = (centre_of(&p), side_of(&p));
+    for q in robot.all_cards()?.iter() {
+        let (qx, qy) = centre_of(q);
+        if (qx - px).hypot(qy - py) >= 0.5 * side.max(side_of(q)) {
+            continue;
+        }
+        let face = best_turn(cutout, robot, &cq, q)?.map_or(f64::NEG_INFINITY, |b| b.0);
+        if face < min_face {
+            return Ok(Some(format!("the matches place the card on a card found by its frame at ({qx:.0}, {qy:.0}) that shows another pictogram (face {face:.2}, need {min_face:.2})")));
+        }
+    }
+    Ok(None)
+}
+
 /// How far around a box its card is sought, in box sizes: a card stuck at
 /// an object's foot (the fork's) reaches out of the object's box.
 pub(super) const CARD_SEARCH_GROWTH: f32 = 0.35;

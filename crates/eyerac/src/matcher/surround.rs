@@ -240,10 +240,14 @@ pub fn surround_ok(cfg: &MatcherConfig, cutout: &Cutout, robot: &RobotView, h: O
     if cfg.icon_min_correlation <= 0.0 {
         return Ok(Ok(()));
     }
-    Ok(match icon_correlation(cutout, &robot.gray, &placed)? {
-        Ok(c) if c >= cfg.icon_min_correlation => Ok(()),
-        Ok(c) => Err(format!("the card shows another pictogram (correlation {c:.2}, min {:.2})", cfg.icon_min_correlation)),
-        Err(e) => Err(format!("pictogram not compared: {e}")),
+    match icon_correlation(cutout, &robot.gray, &placed)? {
+        Ok(c) if c >= cfg.icon_min_correlation => {}
+        Ok(c) => return Ok(Err(format!("the card shows another pictogram (correlation {c:.2}, min {:.2})", cfg.icon_min_correlation))),
+        Err(e) => return Ok(Err(format!("pictogram not compared: {e}"))),
+    }
+    Ok(match super::framed::other_card_where_placed(cfg, cutout, robot, &placed)? {
+        Some(why) => Err(why),
+        None => Ok(()),
     })
 }
 
