@@ -687,7 +687,9 @@ fn every_catalog_pictogram_is_told_apart_from_every_other_by_its_face() {
             }
         }
     }
-    assert!(worst_other.0 < cfg.card_min_face - 0.05, "{} and {} correlate at {:.2}", worst_other.1, worst_other.2, worst_other.0);
+    // Under the face at which a card found where the matches place the
+    // cutout's is read as another pictogram.
+    assert!(worst_other.0 < cfg.card_other_face && cfg.card_other_face <= cfg.card_min_face - 0.05, "{} and {} correlate at {:.2}", worst_other.1, worst_other.2, worst_other.0);
 }
 
 #[test]

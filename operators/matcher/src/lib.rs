@@ -10,7 +10,9 @@
 //! (6), `MATCH_ICON_MIN_CORRELATION` (0.3; 0: off), `MATCH_MIN_OBJECT_INLIERS`
 //! (2), `MATCH_CARD_MIN_FACE` (0.9; 0: cards found by their frame not used),
 //! `MATCH_CARD_RIVAL_FACE` (0.6: a card from this face stops a decision as
-//! a card alike), `MATCH_CARD_MAX_SURROUND` (0.4), `MATCH_CARD_MARGIN` (0.1),
+//! a card alike), `MATCH_CARD_OTHER_FACE` (0.85: a card under this where
+//! the matches place the cutout's shows another pictogram),
+//! `MATCH_CARD_MAX_SURROUND` (0.4), `MATCH_CARD_MARGIN` (0.1),
 //! `MATCH_CARD_MIN_MATCHES` (5), `MATCH_TWIN_MIN_UNLIKENESS` (0.65; 0: a
 //! twin always refuses), `MATCH_TWIN_MIN_MARGIN` (0),
 //! `MATCH_IN_THE_WILD` (true), `MATCH_MAX_FRAME_AGE_S` (1.0),

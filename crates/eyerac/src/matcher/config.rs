@@ -63,6 +63,12 @@ pub struct MatcherConfig {
     /// pictograms of a similar shape reach it too, and must then differ
     /// in their surround.
     pub card_rival_face: f64,
+    /// A card found by its frame correlating under this with the cutout's
+    /// shows another pictogram: the catalog lint keeps every pair of
+    /// pictograms under it (matcher_in_scenes, `every_catalog_pictogram_…`),
+    /// while the same card seen a little worse reaches it (SU1's bottle at
+    /// 0.89 in one look).
+    pub card_other_face: f64,
     /// The largest surround distance of the card chosen by its frame.
     pub card_max_surround: f64,
     /// How much farther the next card with the same pictogram (on another
@@ -131,6 +137,7 @@ impl Default for MatcherConfig {
             icon_min_correlation: 0.3,
             card_min_face: 0.9,
             card_rival_face: 0.6,
+            card_other_face: 0.85,
             card_max_surround: 0.4,
             card_margin: 0.1,
             card_min_matches: 5,

@@ -76,7 +76,7 @@ pub(super) fn nearest_rival(cfg: &MatcherConfig, cutout: &Cutout, robot: &RobotV
 
 /// Why not, where the matches place the cutout's card (homography
 /// `placed`) on a card found by its frame that does not show the cutout's
-/// pictogram (face under `card_min_face`): placed exactly by its own frame,
+/// pictogram (face under `card_other_face`): placed exactly by its own frame,
 /// that card's face says more than the 8×8 check at the matches' placement,
 /// which takes pictograms of a similar shape for the same one. A twin
 /// carrying another task's card is matched as well as the one looked at
@@ -87,7 +87,7 @@ pub(super) fn nearest_rival(cfg: &MatcherConfig, cutout: &Cutout, robot: &RobotV
 pub(super) fn other_card_where_placed(cfg: &MatcherConfig, cutout: &Cutout, robot: &RobotView, placed: &[f64; 9]) -> Result<Option<String>, MatchError> {
     let (Some(c), Some(p)) = (&cutout.card, card_in_robot(cutout, Some(placed))) else { return Ok(None) };
     let (cq, min_face) = match cutout.card_quad {
-        Some(q) => (q, cfg.card_min_face),
+        Some(q) => (q, cfg.card_other_face),
         None => ([(c.x, c.y), (c.x + c.width, c.y), (c.x + c.width, c.y + c.height), (c.x, c.y + c.height)], cfg.card_rival_face),
     };
     if cfg.card_min_face <= 0.0 {

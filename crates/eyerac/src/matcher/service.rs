@@ -111,6 +111,7 @@ impl MatcherService {
             icon_min_correlation: number(&get, "MATCH_ICON_MIN_CORRELATION", d.icon_min_correlation)?,
             card_min_face: number(&get, "MATCH_CARD_MIN_FACE", d.card_min_face)?,
             card_rival_face: number(&get, "MATCH_CARD_RIVAL_FACE", d.card_rival_face)?,
+            card_other_face: number(&get, "MATCH_CARD_OTHER_FACE", d.card_other_face)?,
             card_max_surround: number(&get, "MATCH_CARD_MAX_SURROUND", d.card_max_surround)?,
             card_margin: number(&get, "MATCH_CARD_MARGIN", d.card_margin)?,
             card_min_matches: parse(&get, "MATCH_CARD_MIN_MATCHES", d.card_min_matches)?,
