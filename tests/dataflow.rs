@@ -151,7 +151,11 @@ fn the_looks_became_the_right_goals_and_the_user_heard_them(run: &eyerac_system_
             _ => panic!("cue order {cues:?}"),
         }
     }
-    assert_eq!(cues.iter().filter(|&&c| c == "sent").count(), goals.len(), "one sent cue per goal: {cues:?}");
+    // One sent cue per goal; where the run stopped mid-selection, that
+    // selection's goal may be logged before its cue comes back.
+    let sent = cues.iter().filter(|&&c| c == "sent").count();
+    let last_goal_in_flight = cues.last() == Some(&"selected") && goals.len() == sent + 1;
+    assert!(goals.len() == sent || last_goal_in_flight, "one sent cue per goal ({} goals): {cues:?}", goals.len());
     // What the user heard, read back from the recording: the same cues.
     let heard = eyerac::feedback::identify(&eyerac::feedback::read_wav(wav).unwrap());
     let earcons: Vec<&str> = heard.iter().filter_map(|h| h.kind.map(|k| k.as_str())).collect();
