@@ -72,27 +72,27 @@ impl BoardSpec {
         (self.squares_x as f64 * self.square_m, self.squares_y as f64 * self.square_m)
     }
 
-    fn board(&self) -> Result<Ptr<opencv::aruco::CharucoBoard>, HandEyeError> {
+    /// The board, and the dictionary its markers come from.
+    fn board(&self) -> Result<(Ptr<opencv::aruco::CharucoBoard>, Ptr<opencv::aruco::Dictionary>), HandEyeError> {
         if self.squares_x < 3 || self.squares_y < 3 || !(self.square_m > 0.0 && self.marker_m > 0.0 && self.marker_m < self.square_m) {
             return Err(HandEyeError::Board(format!("{self:?}: at least 3 × 3 squares, markers smaller than squares")));
         }
         let dictionary = opencv::aruco::get_predefined_dictionary(DICTIONARY)?;
-        Ok(opencv::aruco::CharucoBoard::create(self.squares_x, self.squares_y, self.square_m as f32, self.marker_m as f32, &dictionary)?)
+        Ok((opencv::aruco::CharucoBoard::create(self.squares_x, self.squares_y, self.square_m as f32, self.marker_m as f32, &dictionary)?, dictionary))
     }
 
     /// The board to print, `px_per_m` pixels per metre, no margin (8-bit gray).
     pub fn image(&self, px_per_m: f64) -> Result<Mat, HandEyeError> {
         let (w, h) = self.size_m();
         let mut img = Mat::default();
-        self.board()?.draw(Size::new((w * px_per_m).round() as i32, (h * px_per_m).round() as i32), &mut img, 0, 1)?;
+        self.board()?.0.draw(Size::new((w * px_per_m).round() as i32, (h * px_per_m).round() as i32), &mut img, 0, 1)?;
         Ok(img)
     }
 
     /// The board in an 8-bit gray image seen through `k`: its pose, where
     /// at least 6 inner corners are found (None where too few are).
     pub fn detect(&self, gray: &Mat, k: &Intrinsics) -> Result<Option<BoardView>, HandEyeError> {
-        let board = self.board()?;
-        let dictionary = opencv::aruco::get_predefined_dictionary(DICTIONARY)?;
+        let (board, dictionary) = self.board()?;
         let (mut markers, mut ids) = (Vector::<Mat>::new(), Mat::default());
         opencv::aruco::detect_markers_def(gray, &dictionary, &mut markers, &mut ids)?;
         if markers.len() < 2 {
@@ -109,26 +109,27 @@ impl BoardSpec {
             return Ok(None);
         }
         let camera_from_board = iso_of(&rvec, &tvec)?;
-        Ok(Some(BoardView { rms_px: self.reprojection_rms(&board, &corners, &corner_ids, &camera, &dist, &rvec, &tvec)?, camera_from_board, corners: n as usize }))
+        Ok(Some(BoardView { rms_px: reprojection_rms(&board, &corners, &corner_ids, &camera, &dist, &rvec, &tvec)?, camera_from_board, corners: n as usize }))
     }
+}
 
-    #[allow(clippy::too_many_arguments)]
-    fn reprojection_rms(&self, board: &Ptr<opencv::aruco::CharucoBoard>, corners: &Mat, ids: &Mat, camera: &Mat, dist: &Mat, rvec: &Mat, tvec: &Mat) -> Result<f64, HandEyeError> {
-        let all = board.chessboard_corners();
-        let mut object = Vector::<opencv::core::Point3f>::new();
-        for i in 0..ids.rows() {
-            let id = *ids.at_2d::<i32>(i, 0)?;
-            object.push(all.get(id as usize).map_err(|_| HandEyeError::Board(format!("corner id {id} not on the board")))?);
-        }
-        let mut projected = Vector::<opencv::core::Point2f>::new();
-        opencv::calib3d::project_points_def(&object, rvec, tvec, camera, dist, &mut projected)?;
-        let mut sum = 0.0;
-        for (i, p) in projected.iter().enumerate() {
-            let c = corners.at_2d::<opencv::core::Point2f>(i as i32, 0)?;
-            sum += ((p.x - c.x) as f64).powi(2) + ((p.y - c.y) as f64).powi(2);
-        }
-        Ok((sum / projected.len().max(1) as f64).sqrt())
+/// RMS distance, px, between the board's inner corners found (`corners`,
+/// `ids`) and where its pose (`rvec`, `tvec`) projects them.
+fn reprojection_rms(board: &Ptr<opencv::aruco::CharucoBoard>, corners: &Mat, ids: &Mat, camera: &Mat, dist: &Mat, rvec: &Mat, tvec: &Mat) -> Result<f64, HandEyeError> {
+    let all = board.chessboard_corners();
+    let mut object = Vector::<opencv::core::Point3f>::new();
+    for i in 0..ids.rows() {
+        let id = *ids.at_2d::<i32>(i, 0)?;
+        object.push(all.get(id as usize).map_err(|_| HandEyeError::Board(format!("corner id {id} not on the board")))?);
     }
+    let mut projected = Vector::<opencv::core::Point2f>::new();
+    opencv::calib3d::project_points_def(&object, rvec, tvec, camera, dist, &mut projected)?;
+    let mut sum = 0.0;
+    for (i, p) in projected.iter().enumerate() {
+        let c = corners.at_2d::<opencv::core::Point2f>(i as i32, 0)?;
+        sum += ((p.x - c.x) as f64).powi(2) + ((p.y - c.y) as f64).powi(2);
+    }
+    Ok((sum / projected.len().max(1) as f64).sqrt())
 }
 
 /// OpenCV's camera matrix and distortion vector of `k`: Brown–Conrady
