@@ -46,6 +46,12 @@ pub(super) fn best_turn(cutout: &Cutout, robot: &RobotView, cq: &card::Quad, q: 
     Ok(best)
 }
 
+/// Whether two quads are one card: centres within half the larger side.
+fn same_place(a: &card::Quad, b: &card::Quad) -> bool {
+    let ((ax, ay), (bx, by)) = (centre_of(a), centre_of(b));
+    (ax - bx).hypot(ay - by) < 0.5 * side_of(a).max(side_of(b))
+}
+
 /// The nearest surround distance among the cards alike (same pictogram)
 /// anywhere in the image other than `chosen`, whatever box they are on or
 /// none: the object the user meant may be one the detector missed, or one
@@ -54,14 +60,10 @@ pub(super) fn best_turn(cutout: &Cutout, robot: &RobotView, cq: &card::Quad, q: 
 /// surround cannot be measured counts as alike (0).
 pub(super) fn nearest_rival(cfg: &MatcherConfig, cutout: &Cutout, robot: &RobotView, chosen: &card::Quad) -> Result<Option<((f32, f32), f64)>, MatchError> {
     let (Some(cq), Some(bgr)) = (cutout.card_quad, robot.colour) else { return Ok(None) };
-    let (cx, cy) = centre_of(chosen);
-    let side = side_of(chosen);
     let mut nearest: Option<((f32, f32), f64)> = None;
-    for q in robot.all_cards()?.iter() {
+    // Every card but the chosen one itself.
+    for q in robot.all_cards()?.iter().filter(|q| !same_place(chosen, q)) {
         let (qx, qy) = centre_of(q);
-        if (qx - cx).hypot(qy - cy) < 0.5 * side.max(side_of(q)) {
-            continue; // the chosen card itself
-        }
         let Some((face, _, h)) = best_turn(cutout, robot, &cq, q)? else { continue };
         if face < cfg.card_rival_face {
             continue;
@@ -85,21 +87,14 @@ pub(super) fn nearest_rival(cfg: &MatcherConfig, cutout: &Cutout, robot: &RobotV
 /// cutout's own card frame was not found, its pictogram box stands in for
 /// it, less exactly: a face under `card_rival_face` then.
 pub(super) fn other_card_where_placed(cfg: &MatcherConfig, cutout: &Cutout, robot: &RobotView, placed: &[f64; 9]) -> Result<Option<String>, MatchError> {
-    let (Some(c), Some(p)) = (&cutout.card, card_in_robot(cutout, Some(placed))) else { return Ok(None) };
-    let (cq, min_face) = match cutout.card_quad {
-        Some(q) => (q, cfg.card_other_face),
-        None => ([(c.x, c.y), (c.x + c.width, c.y), (c.x + c.width, c.y + c.height), (c.x, c.y + c.height)], cfg.card_rival_face),
-    };
+    let (Some(cq), Some(p)) = (card_corners(cutout), card_in_robot(cutout, Some(placed))) else { return Ok(None) };
     if cfg.card_min_face <= 0.0 {
         return Ok(None);
     }
+    let min_face = if cutout.card_quad.is_some() { cfg.card_other_face } else { cfg.card_rival_face };
     let p = p.map(|c| (c[0], c[1]));
-    let ((px, py), side) = (centre_of(&p), side_of(&p));
-    for q in robot.all_cards()?.iter() {
+    for q in robot.all_cards()?.iter().filter(|q| same_place(&p, q)) {
         let (qx, qy) = centre_of(q);
-        if (qx - px).hypot(qy - py) >= 0.5 * side.max(side_of(q)) {
-            continue;
-        }
         let face = best_turn(cutout, robot, &cq, q)?.map_or(f64::NEG_INFINITY, |b| b.0);
         if face < min_face {
             return Ok(Some(format!("the matches place the card on a card found by its frame at ({qx:.0}, {qy:.0}) that shows another pictogram (face {face:.2}, need {min_face:.2})")));

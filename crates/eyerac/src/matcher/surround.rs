@@ -27,9 +27,13 @@ pub(super) fn place_quad(h: &[f64; 9], q: &[(f32, f32); 4]) -> Result<[(f32, f32
 /// the verified homography places it plausibly — for the localizer, which
 /// must not count the card's depth as the object's.
 pub(super) fn card_in_robot(cutout: &Cutout, h: Option<&[f64; 9]>) -> Option<[[f32; 2]; 4]> {
-    let (c, h) = (cutout.card.as_ref()?, h?);
-    let q = cutout.card_quad.unwrap_or([(c.x, c.y), (c.x + c.width, c.y), (c.x + c.width, c.y + c.height), (c.x, c.y + c.height)]);
-    place_quad(h, &q).ok().map(|r| r.map(|p| [p.0, p.1]))
+    place_quad(h?, &card_corners(cutout)?).ok().map(|r| r.map(|p| [p.0, p.1]))
+}
+
+/// The cutout's card corners: its frame where found, else its pictogram box.
+pub(super) fn card_corners(cutout: &Cutout) -> Option<card::Quad> {
+    let c = cutout.card.as_ref()?;
+    Some(cutout.card_quad.unwrap_or([(c.x, c.y), (c.x + c.width, c.y), (c.x + c.width, c.y + c.height), (c.x, c.y + c.height)]))
 }
 
 /// Chromaticity histogram of the ring between `outer` and `inner` in a
