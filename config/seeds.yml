@@ -17,7 +17,7 @@ ranges:
   random-scenes-tune:     { first: 3000000, last: 3009999, use: tune }
   natural-viewing-tune:   { first: 4000000, last: 4009999, use: tune }
   detector-test:          { first: 9000000, last: 9099999, use: report }
-  random-scenes-report:   { first: 9700000, last: 9709999, use: report }
+  random-scenes-report:   { first: 9800000, last: 9809999, use: report }
   # The first random-scenes report ranges: their false sends were looked at
   # to find matcher faults (2026-12-18: two; then the card on an object its
   # task does not take), so they report nothing any more.
@@ -33,6 +33,10 @@ ranges:
   # its false sends were looked at (9600016: a twin carrying another task's
   # card, scenarios/regressions/a-twin-with-another-tasks-card.yml).
   random-scenes-seen-5:   { first: 9600000, last: 9609999, use: tune }
+  # Reported from until 2026-12-23 (reports/random-scenes at d3ce51b); then
+  # its false sends were read: the wrong-object ones (9700023, 9700024)
+  # and the localizer's (a lamp, a water bottle, a plate over 2 cm off).
+  random-scenes-seen-6:   { first: 9700000, last: 9709999, use: tune }
   natural-viewing-report: { first: 9200000, last: 9209999, use: report }
 
 # Real photographs for tables, walls and posters of generated scenes
