@@ -15,6 +15,8 @@
 #   refuses a target outside (a box that took in the table, a speck).
 #   `max_height_m`: how high a flat thing's surface can rise over the table
 #   (a plate, cutlery): a taller one in its box stands in front of it.
+#   `round_top`: the top face is a disc; where the centre is taken from
+#   its middle, it must be seen whole (about as deep as wide).
 # - `pictogram.icons`: SVG icons from assets/icons (licence recorded there),
 #   drawn inside the common frame; `frame`: black (task) or stop (red octagon);
 #   `layout` for two icons: pour (fill cup) or give (hand over).
@@ -69,13 +71,13 @@ tasks:
 # Physical sizes of real objects, not of the simulator's: a partial view
 # can be half an object's size, a leak into the background is larger.
 object_sizes:
-  cup: { min_m: 0.03, max_m: 0.25, max_height_m: 0.20 }
-  bottle: { min_m: 0.05, max_m: 0.45 }
+  cup: { min_m: 0.03, max_m: 0.25, max_height_m: 0.20, round_top: true }
+  bottle: { min_m: 0.05, max_m: 0.45, round_top: true }
   fork: { min_m: 0.04, max_m: 0.30, max_height_m: 0.04 }
   spoon: { min_m: 0.04, max_m: 0.30, max_height_m: 0.04 }
-  plate: { min_m: 0.06, max_m: 0.40, max_height_m: 0.06 }
+  plate: { min_m: 0.06, max_m: 0.40, max_height_m: 0.06, round_top: true }
   brush: { min_m: 0.04, max_m: 0.40 }
-  lamp: { min_m: 0.08, max_m: 0.90 }
+  lamp: { min_m: 0.08, max_m: 0.90, round_top: true }
   box: { min_m: 0.02, max_m: 0.60 }
   book: { min_m: 0.05, max_m: 0.50 }
-  apple: { min_m: 0.03, max_m: 0.15 }
+  apple: { min_m: 0.03, max_m: 0.15, round_top: true }

@@ -9,7 +9,7 @@ use std::time::Instant;
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 
-use eyerac::catalog::Catalog;
+use eyerac::catalog::{Catalog, Measured};
 use eyerac::localizer::{CentreMethod, LocalizerConfig, P3, RgbdGeometry, localize, percentile};
 use eyerac::schema::{BoundingBox, DepthImage, FrameRef};
 use eyerac_sim::scene::camera::{Camera, look_at};
@@ -113,7 +113,7 @@ pub fn evaluate(templates: &[SceneSpec], lib: &ObjectLibrary, catalog: &Catalog,
             let truth_p = P3::from(o.position);
             // The localizer as the system applies it: the catalog's sizes
             // refuse what no object of the class measures (an occluder).
-            let r = r.map_err(|e| e.to_string()).and_then(|l| match catalog.implausible_size(&o.class, l.extent.max(), l.height_m) {
+            let r = r.map_err(|e| e.to_string()).and_then(|l| match catalog.implausible(&o.class, &Measured { largest_m: l.extent.max(), height_m: l.height_m, top_aspect: l.top_aspect }) {
                 Some(why) => Err(why),
                 None => Ok(l),
             });
@@ -180,7 +180,7 @@ pub fn report(cases: &[Case]) -> String {
     for k in &classes {
         out += &row(&format!("class {k}"), cases.iter().filter(|c| c.class == *k).collect());
     }
-    for m in [CentreMethod::TopFace, CentreMethod::Cylinder, CentreMethod::Prism, CentreMethod::Flat, CentreMethod::Centroid] {
+    for m in [CentreMethod::TopFace, CentreMethod::Cylinder, CentreMethod::Prism, CentreMethod::Flat] {
         out += &row(&format!("method {}", m.as_str()), cases.iter().filter(|c| c.result.as_ref().is_ok_and(|r| r.method == m)).collect());
     }
     let mut reasons: Vec<String> = cases.iter().filter_map(|c| c.result.as_ref().err().map(|e| e.split(':').next().unwrap_or(e).to_string())).collect();

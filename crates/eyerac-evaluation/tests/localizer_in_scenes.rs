@@ -256,6 +256,38 @@ fn a_top_too_near_for_the_depth_camera_fails_instead_of_a_short_object() {
     assert!((r.unwrap().target.translation.vector - truth.coords).norm() < 0.01);
 }
 
+#[test]
+fn a_lamp_seen_just_above_its_top_is_refused_by_its_round_top_not_sent_centimetres_short() {
+    // At its top's height the camera sees the lamp's near rim only: the top
+    // face's middle lies 3–4 cm in front of the centre.
+    let world = tabletop(&[("lamp", [0.6, 0.0])]);
+    let cat = library().1;
+    let measured = |l: &Localization| eyerac::catalog::Measured { largest_m: l.extent.max(), height_m: l.height_m, top_aspect: l.top_aspect };
+    for eye in [[0.15, 0.0, 0.31], [0.1, 0.0, 0.30]] {
+        let (r, truth) = locate_first(&world, eye, [0.6, 0.0, 0.2], &LocalizerConfig::default());
+        let l = r.unwrap();
+        assert_eq!(l.method, CentreMethod::TopFace);
+        assert!((l.target.translation.vector - truth.coords).norm() > 0.03, "{eye:?}: the rim's middle");
+        assert!(cat.implausible("lamp", &measured(&l)).is_some_and(|e| e.contains("not seen whole")), "{eye:?}: {:?}", l.top_aspect);
+    }
+    // From above, the same lamp's top is seen whole and passes.
+    let (r, truth) = locate_first(&world, [0.1, 0.0, 0.45], [0.6, 0.0, 0.1], &LocalizerConfig::default());
+    let l = r.unwrap();
+    assert!((l.target.translation.vector - truth.coords).norm() < 0.01);
+    assert_eq!(cat.implausible("lamp", &measured(&l)), None, "{:?}", l.top_aspect);
+}
+
+#[test]
+fn an_object_with_no_table_seen_around_it_gets_no_target() {
+    // The camera at the table top's height sees the table edge-on: no
+    // support around the box, only the lamp's front and the wall. The
+    // visible surface's centroid lies centimetres in front of the centre.
+    let world = tabletop(&[("lamp", [0.6, 0.0])]);
+    for eye in [[0.1, 0.0, 0.03], [0.1, 0.0, 0.0]] {
+        assert_eq!(locate_first(&world, eye, [0.6, 0.0, 0.1], &LocalizerConfig::default()).0.unwrap_err(), LocalizeError::NoSupport, "{eye:?}");
+    }
+}
+
 /// `eyerac-localize bench` in small: random tabletops, `views` views.
 fn bench_cases(views: usize, seed: u64, hide_card_quads: bool) -> Vec<eval::Case> {
     use eyerac_sim::scene::spec::SceneSpec;
@@ -279,6 +311,9 @@ fn a_tall_thing_in_front_of_a_plate_is_not_taken_for_the_plate() {
     let opts = eval::EvalOptions { views: 60, seed: 31, box_jitter: 0.03, without_cards: false, hide_card_quads: false, min_visible: 0.2 };
     let flat = ["plate", "fork", "spoon"];
     let run = |cat: &eyerac::catalog::Catalog| eval::evaluate(&temps, &lib, cat, &r.join("assets/icons"), &opts, &LocalizerConfig::default()).unwrap();
+    // The height bound alone: the round-top check refuses the plate's slice too.
+    let mut cat = cat;
+    cat.object_sizes.values_mut().for_each(|s| s.round_top = false);
     let mut unchecked = cat.clone();
     unchecked.object_sizes.values_mut().for_each(|s| s.max_height_m = None);
     let far_off = |cases: &[eval::Case]| cases.iter().filter(|c| flat.contains(&c.class.as_str()) && c.result.as_ref().is_ok_and(|l| l.error_m > 0.1)).count();
@@ -311,13 +346,15 @@ fn knowing_the_card_locates_flat_objects_behind_it() {
 fn simulated_tabletops_meet_the_accuracy_goal() {
     // `eyerac-localize bench` with 40 views (the full run: 60, several
     // seeds). Seed 11 was the worst before the support was sought among
-    // near-horizontal planes and unmeasured tops refused: p95 25 mm.
+    // near-horizontal planes and unmeasured tops refused: p95 25 mm. Round
+    // tops not seen whole are refused since (p95 13 → 11 mm; of the 7 so
+    // refused 4 were 22–31 mm off, 3 bottles 10–14 mm): located ≥ 90 %.
     let cases = bench_cases(40, 11, false);
     let all: Vec<&eval::Case> = cases.iter().collect();
     let (p50, p95) = eval::error_stats(&all).unwrap();
     let located = cases.iter().filter(|c| c.result.is_ok()).count();
     eprintln!("{located} of {} located: p50 {:.1} mm, p95 {:.1} mm", cases.len(), p50 * 1e3, p95 * 1e3);
-    assert!(cases.len() >= 100 && located * 100 >= cases.len() * 95, "{located} of {}", cases.len());
+    assert!(cases.len() >= 100 && located * 100 >= cases.len() * 90, "{located} of {}", cases.len());
     assert!(p50 <= 0.01 && p95 <= 0.02, "p50 {p50}, p95 {p95}");
 }
 
@@ -405,7 +442,7 @@ mod service_tests {
         // The shipped catalog's cup range holds SU1's cup (the first test);
         // one that says cups are 0.2–0.3 m across does not.
         let mut cat = eyerac::catalog::Catalog::load(&repo().join("config/tasks.yml")).unwrap();
-        cat.object_sizes.insert("cup".into(), eyerac::catalog::SizeRange { min_m: 0.2, max_m: 0.3, max_height_m: None });
+        cat.object_sizes.insert("cup".into(), eyerac::catalog::SizeRange { min_m: 0.2, max_m: 0.3, max_height_m: None, round_top: false });
         let mut r = Rig { s: su("su1"), svc: LocalizerService::new(ServiceConfig::default(), cat) };
         for i in 0..5 {
             r.frame(i);

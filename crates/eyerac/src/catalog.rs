@@ -63,6 +63,32 @@ pub struct SizeRange {
     /// something in front of it, measured instead. None: not checked.
     #[serde(default)]
     pub max_height_m: Option<f64>,
+    /// Its top face is a disc (a cup, a bottle, a plate): where the
+    /// localizer took the centre from the middle of the top face, the face
+    /// must measure about as deep as it is wide (within
+    /// [`ROUND_TOP_MAX_ASPECT`]); else it was not seen whole — at a grazing
+    /// angle the near rim alone, or half hidden — and its middle is not the
+    /// object's centre.
+    #[serde(default)]
+    pub round_top: bool,
+}
+
+/// How far a round top seen whole may measure from as deep as wide (either
+/// way). On the localizer benchmark (`eyerac-localize bench --seed 7|11
+/// --min-visible 0.2`) well located round tops measured 0.74–1.26, those
+/// 24–51 mm off 0.71 and 1.26–2.45; a lamp seen just above its top on a
+/// generated table (38 mm off) 0.38.
+pub const ROUND_TOP_MAX_ASPECT: f64 = 1.25;
+
+/// What the localizer measured of an object, to be held against its class.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Measured {
+    /// The largest side of its points' extent, metres.
+    pub largest_m: f64,
+    /// How high its surface rises over its support, where one was found.
+    pub height_m: Option<f64>,
+    /// Its top face's depth over width, where the centre is the face's middle.
+    pub top_aspect: Option<f64>,
 }
 
 #[derive(Debug, Clone, Deserialize, PartialEq)]
@@ -207,19 +233,26 @@ impl Catalog {
         Ok(())
     }
 
-    /// Why an object of `class` measured `largest_m` across, its surface
-    /// rising `height_m` over its support (if one was found), cannot be one
-    /// (None: it can, or its class has no range).
-    pub fn implausible_size(&self, class: &str, largest_m: f64, height_m: Option<f64>) -> Option<String> {
+    /// Why an object of `class` measured as `m` cannot be one, or cannot
+    /// have been located from what was seen of it (None: it can, or its
+    /// class has no range).
+    pub fn implausible(&self, class: &str, m: &Measured) -> Option<String> {
         let r = self.object_sizes.get(class)?;
+        let largest_m = m.largest_m;
         if !largest_m.is_finite() {
             return Some(format!("a {class} of no measurable size"));
         }
         if largest_m < r.min_m || largest_m > r.max_m {
             return Some(format!("a {class} {:.0} mm across is not one (a {class} is {:.0}–{:.0} mm)", largest_m * 1e3, r.min_m * 1e3, r.max_m * 1e3));
         }
-        let (h, max) = (height_m?, r.max_height_m?);
-        (!(h <= max)).then(|| format!("a {class} whose surface rises {:.0} mm over the table is not one (at most {:.0} mm): something in front of it", h * 1e3, max * 1e3))
+        if let (Some(h), Some(max)) = (m.height_m, r.max_height_m)
+            && !(h <= max)
+        {
+            return Some(format!("a {class} whose surface rises {:.0} mm over the table is not one (at most {:.0} mm): something in front of it", h * 1e3, max * 1e3));
+        }
+        let a = m.top_aspect.filter(|_| r.round_top)?;
+        (!(a <= ROUND_TOP_MAX_ASPECT && a * ROUND_TOP_MAX_ASPECT >= 1.0))
+            .then(|| format!("a {class}'s round top measured {a:.2} times as deep as wide: not seen whole (at a grazing angle, or partly hidden), so its middle is not the {class}'s centre"))
     }
 
     /// The pictogram detector's class names, in class-id order.
@@ -314,17 +347,18 @@ mod tests {
     #[test]
     fn object_sizes_refuse_what_no_object_of_the_class_measures_and_check_their_ranges() {
         let c = Catalog::load(&std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../config/tasks.yml")).unwrap();
-        assert_eq!(c.implausible_size("cup", 0.08, Some(0.09)), None);
-        assert!(c.implausible_size("cup", 0.62, None).unwrap().contains("620 mm"));
-        assert!(c.implausible_size("cup", 0.01, None).is_some());
-        assert!(c.implausible_size("cup", f64::NAN, None).is_some());
-        assert_eq!(c.implausible_size("teapot", 3.0, Some(3.0)), None, "no range: not checked");
+        let size = |largest_m: f64, height_m: Option<f64>| Measured { largest_m, height_m, top_aspect: None };
+        assert_eq!(c.implausible("cup", &size(0.08, Some(0.09))), None);
+        assert!(c.implausible("cup", &size(0.62, None)).unwrap().contains("620 mm"));
+        assert!(c.implausible("cup", &size(0.01, None)).is_some());
+        assert!(c.implausible("cup", &size(f64::NAN, None)).is_some());
+        assert_eq!(c.implausible("teapot", &size(3.0, Some(3.0))), None, "no range: not checked");
         // A plate lies flat: a surface 20 cm over the table in its box is
         // what stands in front of it. Without a support, no height to check.
-        assert_eq!(c.implausible_size("plate", 0.22, Some(0.02)), None);
-        assert!(c.implausible_size("plate", 0.22, Some(0.20)).unwrap().contains("200 mm over the table"));
-        assert!(c.implausible_size("plate", 0.22, Some(f64::NAN)).is_some());
-        assert_eq!(c.implausible_size("plate", 0.22, None), None);
+        assert_eq!(c.implausible("plate", &size(0.22, Some(0.02))), None);
+        assert!(c.implausible("plate", &size(0.22, Some(0.20))).unwrap().contains("200 mm over the table"));
+        assert!(c.implausible("plate", &size(0.22, Some(f64::NAN))).is_some());
+        assert_eq!(c.implausible("plate", &size(0.22, None)), None);
         // Every class a shipped task acts on has a range.
         for t in &c.tasks {
             for class in t.objects.iter().chain(t.secondary.iter().flat_map(|s| &s.objects)) {
@@ -335,5 +369,24 @@ mod tests {
         assert!(Catalog::parse(bad).unwrap_err().to_string().contains("object_sizes.cup"));
         let bad = bad.replace("min_m: 0.3, max_m: 0.1", "min_m: 0.03, max_m: 0.25, max_height_m: 0");
         assert!(Catalog::parse(&bad).unwrap_err().to_string().contains("max_height_m"));
+    }
+
+    #[test]
+    fn a_round_top_not_seen_about_as_deep_as_wide_gives_no_centre_and_other_tops_are_not_held_to_it() {
+        let c = Catalog::load(&std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../config/tasks.yml")).unwrap();
+        let top = |top_aspect: f64| Measured { largest_m: 0.12, height_m: Some(0.03), top_aspect: Some(top_aspect) };
+        for seen_whole in [1.0, 0.85, 1.2, 1.0 / ROUND_TOP_MAX_ASPECT] {
+            assert_eq!(c.implausible("cup", &top(seen_whole)), None, "{seen_whole}");
+        }
+        // A lamp seen just above its top: the near rim only (38 mm off on a
+        // generated table); a plate half hidden by its neighbour.
+        assert!(c.implausible("lamp", &top(0.38)).unwrap().contains("not seen whole"));
+        assert!(c.implausible("plate", &top(1.8)).unwrap().contains("not seen whole"));
+        assert!(c.implausible("cup", &top(f64::NAN)).is_some(), "NaN is no top seen whole");
+        // A box's or a book's top is a rectangle of any proportion.
+        assert_eq!(c.implausible("book", &top(4.0)), None);
+        assert_eq!(c.implausible("box", &top(0.3)), None);
+        // The centre taken another way: no top face to hold.
+        assert_eq!(c.implausible("cup", &Measured { top_aspect: None, ..top(1.0) }), None);
     }
 }

@@ -7,13 +7,19 @@ use super::*;
 /// horizontally a fitted circle's centre (cylinders) or the midpoint of the
 /// outermost edges (prisms).
 /// `heights`: each point's over the support; `top` their 98th percentile.
-pub(super) fn upright_centre(points: &[P3], heights: &[f64], top: f64, centroid: &P3, support: &Plane, camera: &P3) -> (Iso, CentreMethod) {
+/// With the method, the top face's aspect where its middle is the centre
+/// ([`Localization::top_aspect`]).
+pub(super) fn upright_centre(points: &[P3], heights: &[f64], top: f64, centroid: &P3, support: &Plane, camera: &P3) -> (Iso, CentreMethod, Option<f64>) {
     let n = support.normal;
+    let foot = -n * support.d;
+    let along_n = n.dot(&foot) + top / 2.0;
     let to_obj = centroid - camera;
     let view = to_obj - n * n.dot(&to_obj);
     let Some(v) = view.try_normalize(1e-6) else {
-        // Looking straight down: no horizontal direction to work with.
-        return (Iso::translation(centroid.x, centroid.y, centroid.z), CentreMethod::Centroid);
+        // Looking straight down: the camera sees the top face alone, whose
+        // centroid is the centre's horizontally; half the height up.
+        let c = centroid.coords + n * (along_n - n.dot(&centroid.coords));
+        return (Iso::translation(c.x, c.y, c.z), CentreMethod::TopFace, None);
     };
     let l = n.cross(&v);
     // Horizontal coordinates in the plane: (lateral, along the view).
@@ -26,17 +32,18 @@ pub(super) fn upright_centre(points: &[P3], heights: &[f64], top: f64, centroid:
     let cap_lat: Vec<f64> = cap.iter().map(|q| q[0]).collect();
     let cap_width = percentile(&cap_lat, 0.98) - percentile(&cap_lat, 0.02);
     let side: Vec<[f64; 2]> = xy.iter().zip(heights).filter(|(_, h)| **h <= top - CAP_BAND_M).map(|(q, _)| *q).collect();
-    let (centre_xy, method) = if cap.len() >= 20 && cap_width >= 0.6 * width {
+    let (centre_xy, method, top_aspect) = if cap.len() >= 20 && cap_width >= 0.6 * width {
         // The middle of its extent, not its mean: a centrally symmetric face
         // (disc, rectangle) has its centre there whatever the pixel density,
         // and the side wall's top rim projects inside the face's outline.
         let cap_d: Vec<f64> = cap.iter().map(|q| q[1]).collect();
         let mid = |v: &[f64]| (percentile(v, 0.01) + percentile(v, 0.99)) / 2.0;
-        ([mid(&cap_lat), mid(&cap_d)], CentreMethod::TopFace)
+        let aspect = (percentile(&cap_d, 0.98) - percentile(&cap_d, 0.02)) / cap_width.max(1e-6);
+        ([mid(&cap_lat), mid(&cap_d)], CentreMethod::TopFace, Some(aspect))
     } else {
         match fit_circle(&side) {
             // A cylinder's visible arc: radius about half the silhouette width, small residual.
-            Some((c, r, rms)) if (r - width / 2.0).abs() < 0.2 * width && rms < 0.004f64.max(0.08 * r) => (c, CentreMethod::Cylinder),
+            Some((c, r, rms)) if (r - width / 2.0).abs() < 0.2 * width && rms < 0.004f64.max(0.08 * r) => (c, CentreMethod::Cylinder, None),
             _ => {
                 let band = 0.06 * width;
                 let mean_d = |pick: &dyn Fn(f64) -> bool| {
@@ -45,15 +52,13 @@ pub(super) fn upright_centre(points: &[P3], heights: &[f64], top: f64, centroid:
                 };
                 let d_lo = mean_d(&|s| s <= s_lo + band);
                 let d_hi = mean_d(&|s| s >= s_hi - band);
-                ([(s_lo + s_hi) / 2.0, (d_lo + d_hi) / 2.0], CentreMethod::Prism)
+                ([(s_lo + s_hi) / 2.0, (d_lo + d_hi) / 2.0], CentreMethod::Prism, None)
             }
         }
     };
     // Back to 3D: the plane's foot point plus the three coordinates.
-    let foot = -n * support.d;
-    let along_n = n.dot(&foot) + top / 2.0;
     let c = l * centre_xy[0] + v * centre_xy[1] + n * along_n;
-    (Iso::from_parts(na::Translation3::from(c), upright_rotation(&n, &v)), method)
+    (Iso::from_parts(na::Translation3::from(c), upright_rotation(&n, &v)), method, top_aspect)
 }
 
 /// A flat object's centre from its box alone (its surface is within the

@@ -69,6 +69,10 @@ pub enum LocalizeError {
     /// The object's surface ends this share of the box below its top (1:
     /// the box's top is the image's border).
     TopNotMeasured(f64),
+    /// No table (near-horizontal plane) around the box: the visible
+    /// surface's centroid is all there is, centimetres in front of the
+    /// object's centre (p50 34 mm on the benchmark).
+    NoSupport,
 }
 
 impl std::fmt::Display for LocalizeError {
@@ -82,6 +86,7 @@ impl std::fmt::Display for LocalizeError {
             Self::TooFewPoints { found, needed } => write!(f, "{found} object points after background removal, {needed} needed"),
             Self::TopNotMeasured(g) if *g >= 1.0 => write!(f, "top not measured: the box ends at the image's border on its upper side"),
             Self::TopNotMeasured(g) => write!(f, "top not measured: the object's depth ends {:.0}% of the box below its top (too near for the depth camera, or hidden)", g * 100.0),
+            Self::NoSupport => write!(f, "no table found around the box: only the visible surface was measured, not the object's centre"),
         }
     }
 }
@@ -97,8 +102,6 @@ pub enum CentreMethod {
     Prism,
     /// Flat on a support plane: the box centre's ray on the plane.
     Flat,
-    /// No support plane: the visible surface's centroid.
-    Centroid,
 }
 
 impl CentreMethod {
@@ -108,7 +111,6 @@ impl CentreMethod {
             Self::Cylinder => "cylinder",
             Self::Prism => "prism",
             Self::Flat => "flat",
-            Self::Centroid => "centroid",
         }
     }
 }
@@ -142,6 +144,11 @@ pub struct Localization {
     /// How high the surface rises over its upright support (its 98th
     /// percentile), metres; None without one.
     pub height_m: Option<f64>,
+    /// Where the centre is the top face's middle: the face's depth along
+    /// the view over its width across it, on the support. A round top seen
+    /// whole measures about 1; seen at a grazing angle, or partly hidden,
+    /// far from it (the catalog's `round_top` check).
+    pub top_aspect: Option<f64>,
 }
 
 #[derive(Debug, Clone, Copy)]
@@ -334,13 +341,13 @@ pub fn localize(geom: &RgbdGeometry, depth: &DepthImage, bbox: &BoundingBox, car
         (s, heights, top)
     });
     let height_m = over_support.as_ref().map(|(_, _, top)| *top);
-    let (target, method) = match over_support {
+    let (target, method, top_aspect) = match over_support {
         Some((s, heights, top)) => {
             // From its box only when the box holds all of it: one cut by the
             // image edge says nothing about the extreme beyond.
             let whole = full.x0 > 1.0 && full.y0 > 1.0 && full.x1 < cw - 1.0 && full.y1 < ch - 1.0;
             match (whole && top < cfg.flat_max_height_m).then(|| flat_centre(geom, &full, base_from_camera, &s, top)).flatten() {
-                Some(t) => (t, CentreMethod::Flat),
+                Some(t) => (t, CentreMethod::Flat, None),
                 None => {
                     // Its height is its top over the support: measured only
                     // if its surface reaches the box's upper side.
@@ -351,9 +358,11 @@ pub fn localize(geom: &RgbdGeometry, depth: &DepthImage, bbox: &BoundingBox, car
                 }
             }
         }
-        None => (Iso::translation(centroid.x, centroid.y, centroid.z), CentreMethod::Centroid),
+        // The visible surface's centroid lies in front of the object's
+        // centre (a goal 85 mm off on a generated table): no target.
+        None => return Err(LocalizeError::NoSupport),
     };
-    Ok(Localization { target, method, centroid, extent, points, support, depth_coverage: coverage, candidates, background, card_points, spill, height_m })
+    Ok(Localization { target, method, centroid, extent, points, support, depth_coverage: coverage, candidates, background, card_points, spill, height_m, top_aspect })
 }
 
 /// How far short of the box's upper side — the side the image direction of
