@@ -9,7 +9,7 @@ use std::time::Instant;
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 
-use eyerac::catalog::{Catalog, Measured};
+use eyerac::catalog::Catalog;
 use eyerac::localizer::{CentreMethod, LocalizerConfig, P3, RgbdGeometry, localize, percentile};
 use eyerac::schema::{BoundingBox, DepthImage, FrameRef};
 use eyerac_sim::scene::camera::{Camera, look_at};
@@ -113,7 +113,7 @@ pub fn evaluate(templates: &[SceneSpec], lib: &ObjectLibrary, catalog: &Catalog,
             let truth_p = P3::from(o.position);
             // The localizer as the system applies it: the catalog's sizes
             // refuse what no object of the class measures (an occluder).
-            let r = r.map_err(|e| e.to_string()).and_then(|l| match catalog.implausible(&o.class, &Measured { largest_m: l.extent.max(), height_m: l.height_m, top_aspect: l.top_aspect }) {
+            let r = r.map_err(|e| e.to_string()).and_then(|l| match catalog.implausible(&o.class, &l.measured()) {
                 Some(why) => Err(why),
                 None => Ok(l),
             });

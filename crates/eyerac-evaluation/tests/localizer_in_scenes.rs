@@ -262,19 +262,18 @@ fn a_lamp_seen_just_above_its_top_is_refused_by_its_round_top_not_sent_centimetr
     // face's middle lies 3–4 cm in front of the centre.
     let world = tabletop(&[("lamp", [0.6, 0.0])]);
     let cat = library().1;
-    let measured = |l: &Localization| eyerac::catalog::Measured { largest_m: l.extent.max(), height_m: l.height_m, top_aspect: l.top_aspect };
     for eye in [[0.15, 0.0, 0.31], [0.1, 0.0, 0.30]] {
         let (r, truth) = locate_first(&world, eye, [0.6, 0.0, 0.2], &LocalizerConfig::default());
         let l = r.unwrap();
         assert_eq!(l.method, CentreMethod::TopFace);
         assert!((l.target.translation.vector - truth.coords).norm() > 0.03, "{eye:?}: the rim's middle");
-        assert!(cat.implausible("lamp", &measured(&l)).is_some_and(|e| e.contains("not seen whole")), "{eye:?}: {:?}", l.top_aspect);
+        assert!(cat.implausible("lamp", &l.measured()).is_some_and(|e| e.contains("not seen whole")), "{eye:?}: {:?}", l.top_aspect);
     }
     // From above, the same lamp's top is seen whole and passes.
     let (r, truth) = locate_first(&world, [0.1, 0.0, 0.45], [0.6, 0.0, 0.1], &LocalizerConfig::default());
     let l = r.unwrap();
     assert!((l.target.translation.vector - truth.coords).norm() < 0.01);
-    assert_eq!(cat.implausible("lamp", &measured(&l)), None, "{:?}", l.top_aspect);
+    assert_eq!(cat.implausible("lamp", &l.measured()), None, "{:?}", l.top_aspect);
 }
 
 #[test]

@@ -74,10 +74,11 @@ pub struct SizeRange {
 }
 
 /// How far a round top seen whole may measure from as deep as wide (either
-/// way). On the localizer benchmark (`eyerac-localize bench --seed 7|11
-/// --min-visible 0.2`) well located round tops measured 0.74–1.26, those
-/// 24–51 mm off 0.71 and 1.26–2.45; a lamp seen just above its top on a
-/// generated table (38 mm off) 0.38.
+/// way). On the localizer benchmark (`eyerac-localize bench --views 40
+/// --seed 7|11|23|31 --min-visible 0.2`, 678 round tops) this bound refused
+/// 34, 22 of them more than 20 mm off and 12 within (bottles 10–19 mm),
+/// and passed 5 over 20 mm; a lamp seen just above its top on a generated
+/// table (38 mm off) measured 0.38.
 pub const ROUND_TOP_MAX_ASPECT: f64 = 1.25;
 
 /// What the localizer measured of an object, to be held against its class.

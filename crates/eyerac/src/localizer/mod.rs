@@ -151,6 +151,13 @@ pub struct Localization {
     pub top_aspect: Option<f64>,
 }
 
+impl Localization {
+    /// What the catalog holds against the object's class.
+    pub fn measured(&self) -> crate::catalog::Measured {
+        crate::catalog::Measured { largest_m: self.extent.max(), height_m: self.height_m, top_aspect: self.top_aspect }
+    }
+}
+
 #[derive(Debug, Clone, Copy)]
 struct Sample {
     /// Depth-grid position.

@@ -8,7 +8,7 @@
 use std::collections::{BTreeMap, VecDeque};
 
 use super::{Iso, Localization, LocalizeError, LocalizerConfig, RgbdGeometry, iso_of_pose, localize, pose_of_iso};
-use crate::catalog::{Catalog, Measured};
+use crate::catalog::Catalog;
 use crate::schema::{ArmState, CameraInfo, DepthImage, FrameRef, GoalState, GoalStatus, MatchResult, ObjectRole, PointCloud, TaskGoal, Vector3, goal_id_for};
 use crate::settings::SettingError;
 
@@ -278,7 +278,7 @@ impl LocalizerService {
             return self.abort(id, why, now);
         }
         let class = m.object.as_ref().map(|(b, _)| b.label.as_str()).unwrap_or_default();
-        if let Some(why) = self.catalog.implausible(class, &Measured { largest_m: loc.extent.max(), height_m: loc.height_m, top_aspect: loc.top_aspect }) {
+        if let Some(why) = self.catalog.implausible(class, &loc.measured()) {
             self.drop("implausible-size", format!("selection {id}: {why}"));
             return self.abort(id, format!("{why}: the wrong thing was measured"), now);
         }
