@@ -57,7 +57,7 @@ fn the_live_view_streams_to_a_viewer_and_saves_at_once() {
     let dir = std::env::temp_dir().join(format!("eyerac-live-view-stream-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
     let (saved, streamed) = (dir.join("saved.rrd"), dir.join("streamed.rrd"));
-    let port = std::net::TcpListener::bind("127.0.0.1:0").unwrap().local_addr().unwrap().port();
+    let port = eyerac_sim::capture::free_loopback_port().unwrap();
     // The server finishes its file on SIGINT. A shell that starts the tests
     // in the background without job control leaves SIGINT ignored, and an
     // ignored signal is inherited (the test then hung): Python resets it

@@ -21,10 +21,24 @@ use crate::scene::truth::FrameTruth;
 use eyerac::pupil::frames::{self, FrameFormat};
 use eyerac::pupil::{BusMessage, FixationDatum, FrameHeader, GazeDatum, Notification, decode, encode_named};
 
-/// A loopback port no one listens on, as the OS hands it out; the instant
-/// between its release here and its next bind is the only race left.
+/// A loopback port no one listens on, drawn at random from below the OS's
+/// ephemeral range: a port the OS hands out (for a bind to port 0 or an
+/// outgoing connection, e.g. a dora daemon's) can be taken again in the
+/// instant between its release here and the simulator's bind; one below
+/// that range is only ever taken by a bind to it by number.
 pub fn free_loopback_port() -> Result<u16, String> {
-    std::net::TcpListener::bind(("127.0.0.1", 0)).and_then(|l| l.local_addr()).map(|a| a.port()).map_err(|e| format!("no free loopback port: {e}"))
+    use rand::Rng;
+    let ephemeral_from = std::fs::read_to_string("/proc/sys/net/ipv4/ip_local_port_range").ok().and_then(|s| s.split_whitespace().next().and_then(|p| p.parse::<u16>().ok())).unwrap_or(32768);
+    // Above the well-known and most registered services' ports.
+    const LOWEST: u16 = 20000;
+    let mut rng = rand::rng();
+    for _ in 0..200 {
+        let port = if ephemeral_from > LOWEST + 1000 { rng.random_range(LOWEST..ephemeral_from) } else { rng.random_range(1024..ephemeral_from.max(1025)) };
+        if std::net::TcpListener::bind(("127.0.0.1", port)).is_ok() {
+            return Ok(port);
+        }
+    }
+    Err(format!("no free loopback port below {ephemeral_from} after 200 tries"))
 }
 
 /// Points the simulated Capture of a dataflow (the `pupil-capture-sim`
@@ -836,6 +850,16 @@ mod tests {
 
     fn f(s: &str) -> Vec<Vec<u8>> {
         vec![s.as_bytes().to_vec()]
+    }
+
+    #[test]
+    fn a_free_loopback_port_is_bindable_and_never_one_the_os_hands_to_connections() {
+        let ephemeral_from: u16 = std::fs::read_to_string("/proc/sys/net/ipv4/ip_local_port_range").unwrap().split_whitespace().next().unwrap().parse().unwrap();
+        for _ in 0..50 {
+            let port = free_loopback_port().unwrap();
+            assert!(port < ephemeral_from, "{port} is in the ephemeral range from {ephemeral_from}");
+            assert!(std::net::TcpListener::bind(("127.0.0.1", port)).is_ok(), "{port} not bindable");
+        }
     }
 
     #[test]
