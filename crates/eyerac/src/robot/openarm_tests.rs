@@ -1,6 +1,7 @@
 use super::*;
 use crate::schema::CANCEL_ALL;
 use crate::transforms::pose_from;
+use arrow_array::Float32Array;
 
 /// The arm placed by SU1's table as the embedded default places it.
 fn cfg() -> OpenArmConfig {

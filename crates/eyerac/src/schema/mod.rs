@@ -16,14 +16,18 @@
 
 mod arm;
 mod camera;
+mod cues;
 mod decisions;
+mod goals;
 mod images;
 mod math;
 mod perception;
 mod row;
 pub use arm::*;
 pub use camera::*;
+pub use cues::*;
 pub use decisions::*;
+pub use goals::*;
 pub use images::*;
 pub use math::*;
 pub use perception::*;
