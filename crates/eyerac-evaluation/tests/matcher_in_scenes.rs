@@ -865,3 +865,30 @@ fn a_second_box_around_the_chosen_object_does_not_refuse_its_card() {
     }
     assert!(sent >= 2, "{sent} cup looks sent");
 }
+
+#[test]
+fn a_card_two_boxes_cover_alike_sends_neither_object() {
+    // The place card at a white mug's edge (o1), seen nearly edge-on; the
+    // juice bottle (o3) beside and behind it covers a little more of the
+    // card than the mug's box does. Boxes alone do not say which object
+    // carries it (scenarios/regressions/a-card-on-two-boxes-alike.yml).
+    let (robot, looks) = su_case("scenarios/regressions/a-card-on-two-boxes-alike.yml", 12);
+    let at_mug: Vec<&eval::Look> = looks.iter().filter(|l| l.object_id == "o1").collect();
+    assert!(!at_mug.is_empty());
+    let uncontested = MatcherConfig { card_contest_share: 0.0, ..MatcherConfig::default() };
+    let (mut to_bottle_without, mut refused) = (0, 0);
+    for look in &at_mug {
+        for frame in 0..robot.frames.len() {
+            let (chosen, d) = decide(&MatcherConfig::default(), look, &robot, frame);
+            assert!(chosen.is_none() || chosen.as_deref() == Some("o1"), "a look at the mug sent to {chosen:?}: {d:?}");
+            if d.object.as_ref().is_err_and(|why| why.contains("the card lies on box 3 and box 1 alike")) {
+                refused += 1;
+            }
+            if decide(&uncontested, look, &robot, frame).0.as_deref() == Some("o3") {
+                to_bottle_without += 1;
+            }
+        }
+    }
+    // The rule is what refuses them: without it they go to the bottle.
+    assert!(to_bottle_without > 0 && refused >= to_bottle_without, "{to_bottle_without} sent to the bottle without the rule, {refused} refused by it");
+}

@@ -15,6 +15,8 @@
 //! `MATCH_CARD_MAX_SURROUND` (0.4), `MATCH_CARD_MARGIN` (0.1),
 //! `MATCH_CARD_MIN_MATCHES` (5), `MATCH_TWIN_MIN_UNLIKENESS` (0.65; 0: a
 //! twin always refuses), `MATCH_TWIN_MIN_MARGIN` (0),
+//! `MATCH_CARD_CONTEST_SHARE` (0.5: a card another box covers this much of
+//! as its owner does is on neither; 0: off),
 //! `MATCH_IN_THE_WILD` (true), `MATCH_MAX_FRAME_AGE_S` (1.0),
 //! `MATCH_CONFIRM_K` / `MATCH_CONFIRM_N` / `MATCH_CONFIRM_IOU` (k-of-n
 //! robot-frame confirmation; 1 / 1 / 0.5: off).

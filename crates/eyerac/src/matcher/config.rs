@@ -88,6 +88,13 @@ pub struct MatcherConfig {
     /// And the cutout's surround ring must be at least this much nearer
     /// the chosen box than the twin's (chromaticity, twin minus chosen).
     pub twin_min_margin: f64,
+    /// A card lies on two objects alike where another box (not a second
+    /// box of the same object: overlapping it less than half) covers at
+    /// least this share of what the owning box covers: boxes alone do not
+    /// say which object carries it, and none is chosen by it (a card at a
+    /// mug's edge seen edge-on, the juice bottle behind covering more of
+    /// it, sent the bottle: random-scenes-seen-6 9700024). 0: off.
+    pub card_contest_share: f32,
     pub in_the_wild: bool,
     /// In-the-wild: matches against the whole image needed to try at all,
     /// and the share of them the chosen box must hold.
@@ -145,6 +152,7 @@ impl Default for MatcherConfig {
             // objects: mostly the table), unlike ones 0.73–1.0.
             twin_min_unlikeness: 0.65,
             twin_min_margin: 0.0,
+            card_contest_share: 0.5,
             in_the_wild: true,
             wild_min_matches: 12,
             wild_min_share: 0.5,

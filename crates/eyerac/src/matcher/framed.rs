@@ -103,6 +103,30 @@ pub(super) fn other_card_where_placed(cfg: &MatcherConfig, cutout: &Cutout, robo
     Ok(None)
 }
 
+/// The box a card belongs to: of all boxes, the one it overlaps most (ties
+/// to the earlier box); None on no box.
+fn owner(dets: &Detections, q: &card::Quad) -> Option<usize> {
+    let overlaps: Vec<f32> = dets.boxes.iter().map(|b| overlap(q, b)).collect();
+    (0..overlaps.len()).filter(|&j| overlaps[j] > 0.0).max_by(|&a, &b| overlaps[a].total_cmp(&overlaps[b]).then(b.cmp(&a)))
+}
+
+/// Another box claiming card `q` nearly as much as its owner `i` does (at
+/// least `card_contest_share` of its overlap), and not a second box of
+/// `i`'s object (that overlaps `i` by half its IoU or more): why, where
+/// one does.
+pub(super) fn contested(cfg: &MatcherConfig, dets: &Detections, q: &card::Quad, i: usize) -> Option<String> {
+    if cfg.card_contest_share <= 0.0 {
+        return None;
+    }
+    let own = overlap(q, &dets.boxes[i]);
+    (0..dets.boxes.len())
+        .filter(|&j| j != i && super::confirm::iou(&dets.boxes[i], &dets.boxes[j]) < 0.5)
+        .map(|j| (j, overlap(q, &dets.boxes[j])))
+        .filter(|&(_, o)| o > 0.0 && o >= cfg.card_contest_share * own)
+        .max_by(|a, b| a.1.total_cmp(&b.1))
+        .map(|(j, o)| format!("the card lies on box {i} and box {j} alike ({own:.0} and {o:.0} px² of it): which object carries it is not known"))
+}
+
 /// How far around a box its card is sought, in box sizes: a card stuck at
 /// an object's foot (the fork's) reaches out of the object's box.
 pub(super) const CARD_SEARCH_GROWTH: f32 = 0.35;
@@ -139,10 +163,8 @@ pub(super) fn framed_cards(cfg: &MatcherConfig, cutout: &Cutout, robot: &RobotVi
         }
         let mut cards = Vec::new();
         for q in cards_near_box(&robot.gray, &dets.boxes[i])? {
-            // A card on no box belongs to none; ties go to the earlier box.
-            let overlaps: Vec<f32> = dets.boxes.iter().map(|b| overlap(&q, b)).collect();
-            let owner = (0..overlaps.len()).filter(|&j| overlaps[j] > 0.0).max_by(|&a, &b| overlaps[a].total_cmp(&overlaps[b]).then(b.cmp(&a)));
-            if owner != Some(i) {
+            // A card on no box belongs to none.
+            if owner(dets, &q) != Some(i) {
                 continue;
             }
             if let Some((face, quad, h)) = best_turn(cutout, robot, &cq, &q)? {
@@ -176,6 +198,9 @@ pub(super) fn by_card(cfg: &MatcherConfig, cutout: &Cutout, robot: &RobotView, d
     };
     if d > cfg.card_max_surround {
         return Ok(Some(reject(format!("the card found by its frame: its surround differs (distance {d:.2}, max {:.2})", cfg.card_max_surround))));
+    }
+    if let Some(why) = contested(cfg, dets, &best.quad, best.object) {
+        return Ok(Some(reject(format!("the card found by its frame: {why}"))));
     }
     // The next card that may show the cutout's pictogram, seen well or not.
     if let Some(next) = nearest(cfg.card_rival_face, Some(best)).filter(|n| key(n) - d < cfg.card_margin) {

@@ -240,7 +240,7 @@ fn comparative(cfg: &MatcherConfig, cutout: &Cutout, robot: &RobotView, dets: &D
     };
     // The best box only: a runner-up is never promoted when it fails.
     let object = if passes(cfg, cutout, good, inliers, on_object) {
-        surround_ok(cfg, cutout, robot, h.as_ref(), &pairs.0, &pairs.1)?.and_then(|()| card_owned_by(cutout, h.as_ref(), dets, i)).map(|()| i)
+        surround_ok(cfg, cutout, robot, h.as_ref(), &pairs.0, &pairs.1)?.and_then(|()| card_owned_alone_by(cfg, cutout, h.as_ref(), dets, i)).map(|()| i)
     } else {
         Err(format!("best box has {good} matches, {inliers} inliers, {on_object} off the pictogram (need {}, {}, {})", cfg.min_matches, min_inliers(cfg, cutout), cfg.min_object_inliers))
     };
@@ -266,6 +266,16 @@ fn card_owned_by(cutout: &Cutout, h: Option<&[f64; 9]>, dets: &Detections, i: us
         Some(owner) if owner == i => Ok(()),
         Some(owner) => Err(format!("the matches are on box {i} but place the card on box {owner}")),
         None => Err(format!("the matches are on box {i} but place the card on no box")),
+    }
+}
+
+/// [`card_owned_by`], and by box `i` alone ([`contested`]): the object to
+/// send.
+fn card_owned_alone_by(cfg: &MatcherConfig, cutout: &Cutout, h: Option<&[f64; 9]>, dets: &Detections, i: usize) -> Result<(), String> {
+    card_owned_by(cutout, h, dets, i)?;
+    match card_in_robot(cutout, h) {
+        Some(q) if cutout.card.is_some() => contested(cfg, dets, &q.map(|p| (p[0], p[1])), i).map_or(Ok(()), |why| Err(format!("the matches place the card where {why}"))),
+        _ => Ok(()),
     }
 }
 

@@ -65,7 +65,7 @@ pub(super) fn in_the_wild(cfg: &MatcherConfig, cutout: &Cutout, allowed: &[Strin
     } else if !passes(cfg, cutout, inside.len(), inliers, on_object) {
         Err(format!("nearest box has {} matches, {inliers} inliers, {on_object} off the pictogram (need {}, {}, {})", inside.len(), cfg.min_matches, min_inliers(cfg, cutout), cfg.min_object_inliers))
     } else {
-        surround_ok(cfg, cutout, robot, h.as_ref(), &a, &bb)?.and_then(|()| card_owned_by(cutout, h.as_ref(), dets, i)).map(|()| i)
+        surround_ok(cfg, cutout, robot, h.as_ref(), &a, &bb)?.and_then(|()| card_owned_alone_by(cfg, cutout, h.as_ref(), dets, i)).map(|()| i)
     };
     Ok(Decision { object, method, good_matches: inside.len() as u32, inliers: inliers as u32, score: s, card: None })
 }
