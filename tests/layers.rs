@@ -67,3 +67,35 @@ fn no_production_package_depends_on_a_simulator_or_the_evaluation() {
     }
     assert!(production >= 10, "{production} production packages: the classification is off");
 }
+
+/// Production sources (the library crates, the production nodes and the
+/// operators; tests beside them left out) split at their seams: no file
+/// over 400 lines, each a job a reader takes in at once.
+#[test]
+fn no_production_source_file_is_over_400_lines() {
+    let root = repo_root();
+    let simulators = ["pupil-capture-sim", "robot-camera-sim", "robot-sim", "eval-recorder"];
+    let mut dirs = vec![root.join("crates/eyerac/src"), root.join("crates/eyerac-node/src")];
+    for parent in ["nodes", "operators"] {
+        for e in std::fs::read_dir(root.join(parent)).unwrap().flatten() {
+            if e.path().is_dir() && !simulators.contains(&e.file_name().to_str().unwrap_or("")) {
+                dirs.push(e.path().join("src"));
+            }
+        }
+    }
+    let mut long = Vec::new();
+    while let Some(dir) = dirs.pop() {
+        for e in std::fs::read_dir(&dir).into_iter().flatten().flatten() {
+            let (path, name) = (e.path(), e.file_name().to_string_lossy().into_owned());
+            if path.is_dir() {
+                dirs.push(path);
+            } else if name.ends_with(".rs") && name != "tests.rs" && !name.ends_with("_tests.rs") {
+                let lines = std::fs::read_to_string(&path).unwrap().lines().count();
+                if lines > 400 {
+                    long.push(format!("{} ({lines} lines)", path.strip_prefix(&root).unwrap().display()));
+                }
+            }
+        }
+    }
+    assert!(long.is_empty(), "split at its seams: {long:?}");
+}

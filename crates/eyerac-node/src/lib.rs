@@ -54,6 +54,38 @@ pub fn send<M: Message>(node: &mut DoraNode, counters: &mut Counters, output: &s
     Ok(())
 }
 
+/// Runs `component` as this process's dora node until the dataflow stops:
+/// each input handed to it with the host time, its messages sent, its log
+/// lines printed under its name, its drops and a bad input counted; the
+/// summary line printed at the end.
+pub fn run<C: eyerac::component::Component>(mut component: C) -> eyre::Result<()> {
+    let (mut node, mut events) = DoraNode::init_from_env()?;
+    let name = component.name();
+    let mut counters = Counters::new(name);
+    while let Some((id, array)) = next_input(&mut events, &mut counters) {
+        match component.on_input(&id, array.as_ref(), eyerac::pupil::clock::host_now()) {
+            Err(d) => counters.dropped(d.kind, &d.why),
+            Ok(r) => {
+                for line in &r.log {
+                    eprintln!("{name}: {line}");
+                }
+                for (output, data) in r.sent {
+                    node.send_output(DataId::from(output.to_string()), MetadataParameters::default(), data).wrap_err_with(|| format!("send {output}"))?;
+                    counters.sent(output);
+                }
+                for d in &r.dropped {
+                    counters.dropped(d.kind, &d.why);
+                }
+            }
+        }
+        if let Some(line) = counters.progress() {
+            eprintln!("{line}");
+        }
+    }
+    println!("{}", counters.summary_line());
+    Ok(())
+}
+
 /// An arm node's answer to one input: each goal status logged
 /// (`<program>: <goal> <status> <message>`) and sent on `goal_status`, or
 /// the bad message counted and logged as a drop.

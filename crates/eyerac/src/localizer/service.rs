@@ -330,3 +330,51 @@ impl LocalizerService {
         }
     }
 }
+
+/// The localizer node's inputs: `match_result`, `depth`, `camera_info`,
+/// `arm_state`, `goal_status` (the robot's, relayed), `tick`; outputs
+/// `goal` and `goal_status`.
+impl crate::component::Component for LocalizerService {
+    fn name(&self) -> &'static str {
+        "localizer"
+    }
+
+    fn on_input(&mut self, input: &str, data: &dyn arrow_array::Array, now: f64) -> Result<crate::component::Reaction, crate::component::Dropped> {
+        use crate::component::{Dropped, Reaction};
+        use crate::schema::Message;
+        let bad = |e: crate::schema::SchemaError| Dropped::bad_input(input, e);
+        let outputs = match input {
+            "match_result" => self.on_match_result(&MatchResult::from_arrow(data).map_err(bad)?, now),
+            "depth" => {
+                self.on_depth(DepthImage::from_arrow(data).map_err(bad)?);
+                Vec::new()
+            }
+            "camera_info" => {
+                self.on_camera_info(CameraInfo::from_arrow(data).map_err(bad)?);
+                Vec::new()
+            }
+            "arm_state" => {
+                self.on_arm_state(ArmState::from_arrow(data).map_err(bad)?);
+                Vec::new()
+            }
+            "goal_status" => self.on_goal_status(GoalStatus::from_arrow(data).map_err(bad)?),
+            "tick" => self.tick(now),
+            other => return Err(Dropped::bad_input(other, "unexpected input")),
+        };
+        let mut r = Reaction::default();
+        for o in outputs {
+            match &o {
+                Output::Goal(g) => {
+                    let p = &g.target.position;
+                    r.log.push(format!("goal {} {} at [{:.3}, {:.3}, {:.3}] ({} points)", g.goal_id, g.task, p.x, p.y, p.z, g.points.width));
+                    r.send("goal", g);
+                }
+                Output::Status(s) => r.send("goal_status", s),
+            }
+        }
+        for (kind, n) in std::mem::take(&mut self.drops) {
+            r.dropped.extend((0..n).map(|_| Dropped { kind, why: self.last_drop.clone() }));
+        }
+        Ok(r)
+    }
+}

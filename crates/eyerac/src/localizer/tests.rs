@@ -26,3 +26,24 @@ fn the_camera_infos_transforms_map_known_points_the_way_their_names_say() {
     assert!((base_from_camera * P3::new(0.0, 0.0, 1.0) - P3::new(0.1, 0.2, 1.5)).norm() < 1e-12);
     assert_eq!(pose_of_iso(&base_from_camera), *info.base_from_camera.as_ref().unwrap());
 }
+
+/// The localizer as a dataflow component: a malformed message or an
+/// unknown input is a counted drop naming it, never a goal; inputs that
+/// only feed its buffers send nothing.
+#[test]
+fn the_localizer_component_drops_what_it_cannot_read_and_sends_nothing_unasked() {
+    use crate::component::Component;
+    use crate::schema::{Message, Selection};
+    let catalog = crate::catalog::Catalog::load(&std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../config/tasks.yml")).unwrap();
+    let mut c = service::LocalizerService::new(service::ServiceConfig::default(), catalog);
+    // A Selection where a match result belongs.
+    let wrong = Selection::default().to_arrow();
+    let e = c.on_input("match_result", wrong.as_ref(), 1.0).unwrap_err();
+    assert_eq!(e.kind, "bad-input");
+    assert!(e.why.starts_with("match_result: "), "{}", e.why);
+    let e = c.on_input("elsewhere", wrong.as_ref(), 1.0).unwrap_err();
+    assert!(e.why.contains("elsewhere") && e.why.contains("unexpected"), "{}", e.why);
+    // A tick with nothing waiting sends nothing.
+    let r = c.on_input("tick", wrong.as_ref(), 2.0).unwrap();
+    assert!(r.sent.is_empty() && r.log.is_empty() && r.dropped.is_empty(), "{r:?}");
+}

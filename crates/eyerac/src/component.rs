@@ -1,0 +1,50 @@
+//! The one shape of a dataflow component: named inputs in; messages on
+//! named outputs, log lines and counted drops out. A production library
+//! implements [`Component`] over its pure logic; `eyerac_node::run` is the
+//! dora node around any component, so a node's `main.rs` only reads its
+//! settings, builds the component and runs it (docs/adding-a-task.md).
+
+use arrow_array::{Array, ArrayRef};
+
+use crate::schema::Message;
+
+/// An input the component could not use, or one it set aside: counted
+/// under `kind` in the node's telemetry, logged with `why`.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[error("{why}")]
+pub struct Dropped {
+    pub kind: &'static str,
+    pub why: String,
+}
+
+impl Dropped {
+    /// A malformed message on `input` (the schema's or the component's own
+    /// validation said why).
+    pub fn bad_input(input: &str, why: impl std::fmt::Display) -> Self {
+        Self { kind: "bad-input", why: format!("{input}: {why}") }
+    }
+}
+
+/// What one input made the component do.
+#[derive(Debug, Default)]
+pub struct Reaction {
+    /// Messages, each on its output id, in the order they go out.
+    pub sent: Vec<(&'static str, ArrayRef)>,
+    /// Lines for the node's log (`<name>: ` is put in front).
+    pub log: Vec<String>,
+    /// What it set aside on its own (a stale frame, a duplicate result).
+    pub dropped: Vec<Dropped>,
+}
+
+impl Reaction {
+    pub fn send<M: Message>(&mut self, output: &'static str, msg: &M) {
+        self.sent.push((output, msg.to_arrow()));
+    }
+}
+
+pub trait Component {
+    /// Its name: the log lines' prefix and the telemetry's node.
+    fn name(&self) -> &'static str;
+    /// Input `input` with `data`, arrived at host time `now` (seconds).
+    fn on_input(&mut self, input: &str, data: &dyn Array, now: f64) -> Result<Reaction, Dropped>;
+}
