@@ -89,7 +89,7 @@ pub struct MatcherConfig {
     /// the chosen box than the twin's (chromaticity, twin minus chosen).
     pub twin_min_margin: f64,
     /// A card lies on two objects alike where another box (not a second
-    /// box of the same object: overlapping it less than half) covers at
+    /// box of the same object: its IoU with the owner's under 0.5) covers at
     /// least this share of what the owning box covers: boxes alone do not
     /// say which object carries it, and none is chosen by it (a card at a
     /// mug's edge seen edge-on, the juice bottle behind covering more of

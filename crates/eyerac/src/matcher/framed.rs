@@ -105,15 +105,15 @@ pub(super) fn other_card_where_placed(cfg: &MatcherConfig, cutout: &Cutout, robo
 
 /// The box a card belongs to: of all boxes, the one it overlaps most (ties
 /// to the earlier box); None on no box.
-fn owner(dets: &Detections, q: &card::Quad) -> Option<usize> {
+pub(super) fn owner(dets: &Detections, q: &card::Quad) -> Option<usize> {
     let overlaps: Vec<f32> = dets.boxes.iter().map(|b| overlap(q, b)).collect();
     (0..overlaps.len()).filter(|&j| overlaps[j] > 0.0).max_by(|&a, &b| overlaps[a].total_cmp(&overlaps[b]).then(b.cmp(&a)))
 }
 
 /// Another box claiming card `q` nearly as much as its owner `i` does (at
 /// least `card_contest_share` of its overlap), and not a second box of
-/// `i`'s object (that overlaps `i` by half its IoU or more): why, where
-/// one does.
+/// `i`'s object (one whose IoU with `i` is 0.5 or more): why, where one
+/// does.
 pub(super) fn contested(cfg: &MatcherConfig, dets: &Detections, q: &card::Quad, i: usize) -> Option<String> {
     if cfg.card_contest_share <= 0.0 {
         return None;

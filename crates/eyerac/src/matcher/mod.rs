@@ -260,9 +260,7 @@ fn card_owned_by(cutout: &Cutout, h: Option<&[f64; 9]>, dets: &Detections, i: us
         return Ok(()); // a secondary object's cutout: no card to place
     }
     let Some(q) = card_in_robot(cutout, h) else { return Err(format!("the matches on box {i} do not place the card")) };
-    let q = q.map(|p| (p[0], p[1]));
-    let overlaps: Vec<f32> = dets.boxes.iter().map(|b| overlap(&q, b)).collect();
-    match (0..overlaps.len()).filter(|&j| overlaps[j] > 0.0).max_by(|&a, &b| overlaps[a].total_cmp(&overlaps[b]).then(b.cmp(&a))) {
+    match owner(dets, &q.map(|p| (p[0], p[1]))) {
         Some(owner) if owner == i => Ok(()),
         Some(owner) => Err(format!("the matches are on box {i} but place the card on box {owner}")),
         None => Err(format!("the matches are on box {i} but place the card on no box")),
