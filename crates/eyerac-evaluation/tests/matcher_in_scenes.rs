@@ -892,3 +892,25 @@ fn a_card_two_boxes_cover_alike_sends_neither_object() {
     // The rule is what refuses them: without it they go to the bottle.
     assert!(to_bottle_without > 0 && refused >= to_bottle_without, "{to_bottle_without} sent to the bottle without the rule, {refused} refused by it");
 }
+
+#[test]
+fn two_cards_alike_on_twin_lamps_are_told_apart_by_the_lamps_own_features() {
+    // Two identical lamps (o0, o4), a switch-light card on each, both seen
+    // by the robot about as large; their surrounds are within the card
+    // margin (scenarios/regressions/two-cards-alike-on-twin-lamps.yml).
+    let (robot, looks) = su_case("scenarios/regressions/two-cards-alike-on-twin-lamps.yml", 12);
+    let never_apart = MatcherConfig { card_alike_seen_ratio: 0.0, ..MatcherConfig::default() };
+    let (mut sent, mut sent_without) = (0, 0);
+    for look in looks.iter().filter(|l| l.object_id == "o0" || l.object_id == "o4") {
+        for frame in 0..robot.frames.len() {
+            let (chosen, d) = decide(&MatcherConfig::default(), look, &robot, frame);
+            assert!(chosen.is_none() || chosen.as_deref() == Some(look.object_id.as_str()), "a look at {} sent to {chosen:?}: {d:?}", look.object_id);
+            sent += usize::from(chosen.is_some());
+            let (without, d) = decide(&never_apart, look, &robot, frame);
+            assert!(without.is_none() || without.as_deref() == Some(look.object_id.as_str()), "{d:?}");
+            sent_without += usize::from(without.is_some());
+        }
+    }
+    // The rule is what sends them: without it two cards alike send nothing.
+    assert!(sent > sent_without, "{sent} sent with the rule, {sent_without} without");
+}

@@ -95,6 +95,15 @@ pub struct MatcherConfig {
     /// mug's edge seen edge-on, the juice bottle behind covering more of
     /// it, sent the bottle: random-scenes-seen-6 9700024). 0: off.
     pub card_contest_share: f32,
+    /// Two cards alike (surrounds within `card_margin`) on two boxes are
+    /// told apart by their objects' own features where one box passes the
+    /// paper's test whole (matches, verified inliers, some off the card,
+    /// the card placed on its own card) and the other has fewer than
+    /// `min_matches` although its card is seen at least this large (its
+    /// side against the first's): seen as well, matched far worse, it is
+    /// not the one looked at. A rival seen smaller may be the one looked at,
+    /// matched badly for being small. 0: off (two cards alike never decide).
+    pub card_alike_seen_ratio: f32,
     pub in_the_wild: bool,
     /// In-the-wild: matches against the whole image needed to try at all,
     /// and the share of them the chosen box must hold.
@@ -153,6 +162,7 @@ impl Default for MatcherConfig {
             twin_min_unlikeness: 0.65,
             twin_min_margin: 0.0,
             card_contest_share: 0.5,
+            card_alike_seen_ratio: 0.8,
             in_the_wild: true,
             wild_min_matches: 12,
             wild_min_share: 0.5,

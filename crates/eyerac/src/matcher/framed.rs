@@ -58,11 +58,11 @@ fn same_place(a: &card::Quad, b: &card::Quad) -> bool {
 /// whose card lies outside the box searched. Alike from `card_rival_face`:
 /// the card looked at may be seen worse than the chosen one. A rival whose
 /// surround cannot be measured counts as alike (0).
-pub(super) fn nearest_rival(cfg: &MatcherConfig, cutout: &Cutout, robot: &RobotView, chosen: &card::Quad) -> Result<Option<((f32, f32), f64)>, MatchError> {
+pub(super) fn nearest_rival(cfg: &MatcherConfig, cutout: &Cutout, robot: &RobotView, chosen: &card::Quad, ruled_out: Option<&card::Quad>) -> Result<Option<((f32, f32), f64)>, MatchError> {
     let (Some(cq), Some(bgr)) = (cutout.card_quad, robot.colour) else { return Ok(None) };
     let mut nearest: Option<((f32, f32), f64)> = None;
-    // Every card but the chosen one itself.
-    for q in robot.all_cards()?.iter().filter(|q| !same_place(chosen, q)) {
+    // Every card but the chosen one itself and one its object's features ruled out.
+    for q in robot.all_cards()?.iter().filter(|q| !same_place(chosen, q) && ruled_out.is_none_or(|r| !same_place(r, q))) {
         let (qx, qy) = centre_of(q);
         let Some((face, _, h)) = best_turn(cutout, robot, &cq, q)? else { continue };
         if face < cfg.card_rival_face {
@@ -188,9 +188,9 @@ pub(super) fn by_card(cfg: &MatcherConfig, cutout: &Cutout, robot: &RobotView, d
     let framed = framed_cards(cfg, cutout, robot, dets, of)?;
     // Unmeasured surrounds sort last: never chosen, never hiding a rival.
     let key = |c: &FramedCard| c.surround.as_ref().map_or(f64::INFINITY, |d| *d);
-    // The card of nearest surround from `min_face`, other than `not`.
-    let nearest = |min_face: f64, not: Option<&FramedCard>| framed.iter().filter(|c| c.face >= min_face && not.is_none_or(|n| !std::ptr::eq(*c, n))).min_by(|a, b| key(a).total_cmp(&key(b)));
-    let Some(best) = nearest(cfg.card_min_face, None) else { return Ok(None) };
+    // The card of nearest surround from `min_face`, other than those `not`.
+    let nearest = |min_face: f64, not: &[&FramedCard]| framed.iter().filter(|c| c.face >= min_face && !not.iter().any(|n| std::ptr::eq(*c, *n))).min_by(|a, b| key(a).total_cmp(&key(b)));
+    let Some(best) = nearest(cfg.card_min_face, &[]) else { return Ok(None) };
     let reject = |why: String| Decision { object: Err(why), method, good_matches: 0, inliers: 0, score: best.face, card: None };
     let d = match &best.surround {
         Err(e) => return Ok(Some(reject(format!("the card found by its frame: surround not checked: {e}")))),
@@ -202,10 +202,29 @@ pub(super) fn by_card(cfg: &MatcherConfig, cutout: &Cutout, robot: &RobotView, d
     if let Some(why) = contested(cfg, dets, &best.quad, best.object) {
         return Ok(Some(reject(format!("the card found by its frame: {why}"))));
     }
-    // The next card that may show the cutout's pictogram, seen well or not.
-    if let Some(next) = nearest(cfg.card_rival_face, Some(best)).filter(|n| key(n) - d < cfg.card_margin) {
-        return Ok(Some(reject(format!("two cards alike: surround {d:.2} on box {} and {:.2} on box {} (need {:.2} apart)", best.object, key(next), next.object, cfg.card_margin))));
-    }
+    // The next card that may show the cutout's pictogram, seen well or not:
+    // two cards alike, unless their objects' own features tell them apart.
+    let (best, ruled_out) = match nearest(cfg.card_rival_face, &[best]).filter(|n| key(n) - d < cfg.card_margin) {
+        None => (best, None),
+        Some(next) => {
+            let alike = format!("two cards alike: surround {d:.2} on box {} and {:.2} on box {} (need {:.2} apart)", best.object, key(next), next.object, cfg.card_margin);
+            let Some((winner, loser)) = told_apart(cfg, cutout, robot, dets, best, next)? else { return Ok(Some(reject(alike))) };
+            // The winner decides as the nearest would have: its face, its
+            // surround, its card its box's alone, no third card alike.
+            let dw = match winner.surround {
+                Ok(dw) if winner.face >= cfg.card_min_face && dw <= cfg.card_max_surround => dw,
+                _ => return Ok(Some(reject(alike))),
+            };
+            if let Some(why) = contested(cfg, dets, &winner.quad, winner.object) {
+                return Ok(Some(reject(format!("the card found by its frame: {why}"))));
+            }
+            if let Some(third) = nearest(cfg.card_rival_face, &[best, next]).filter(|t| key(t) - dw < cfg.card_margin) {
+                return Ok(Some(reject(format!("{alike}, and {:.2} on box {}", key(third), third.object))));
+            }
+            (winner, Some(loser))
+        }
+    };
+    let d = key(best);
     // A twin: another box of the same class whose card the robot does not
     // see (a box holding this card is this object's own second box). Two mugs alike on one table differ in nothing the card's
     // surround shows; the one looked at may be the twin whose card is
@@ -233,10 +252,39 @@ pub(super) fn by_card(cfg: &MatcherConfig, cutout: &Cutout, robot: &RobotView, d
         }
     }
     // Not only the boxes searched: a card alike anywhere in the view.
-    if let Some(((x, y), r)) = nearest_rival(cfg, cutout, robot, &best.quad)?.filter(|(_, r)| r - d < cfg.card_margin) {
+    if let Some(((x, y), r)) = nearest_rival(cfg, cutout, robot, &best.quad, ruled_out.map(|c| &c.quad))?.filter(|(_, r)| r - d < cfg.card_margin) {
         return Ok(Some(reject(format!("two cards alike: surround {d:.2} on box {} and {r:.2} on a card at ({x:.0}, {y:.0}) (need {:.2} apart)", best.object, cfg.card_margin))));
     }
     Ok(Some(Decision { object: Ok(best.object), method, good_matches: 0, inliers: 0, score: best.face, card: Some(best.quad.map(|p| [p.0, p.1])) }))
+}
+
+/// Of two cards alike on two boxes, the one whose object's own features
+/// decide (`card_alike_seen_ratio`), and the other: its box passes the
+/// paper's test whole, its matches placing the cutout's card on this very
+/// card, while the other box, its card seen at least about as large, has
+/// fewer than `min_matches`. None where they do not tell them apart.
+fn told_apart<'a>(cfg: &MatcherConfig, cutout: &Cutout, robot: &RobotView, dets: &Detections, a: &'a FramedCard, b: &'a FramedCard) -> Result<Option<(&'a FramedCard, &'a FramedCard)>, MatchError> {
+    if cfg.card_alike_seen_ratio <= 0.0 || cfg.verification == Verification::None || a.object == b.object {
+        return Ok(None);
+    }
+    // (passes whole, ratio-test matches) of a card's box.
+    let verdict = |c: &FramedCard| -> Result<(bool, usize), MatchError> {
+        let Some(m) = matches_on(cfg, cutout, robot, dets, c.object)? else { return Ok((false, 0)) };
+        let placed_here = card_in_robot(cutout, m.h.as_ref()).is_some_and(|p| same_place(&p.map(|p| (p[0], p[1])), &c.quad));
+        Ok((passes(cfg, cutout, m.good, m.inliers, m.on_object) && placed_here && card_owned_by(cutout, m.h.as_ref(), dets, c.object).is_ok(), m.good))
+    };
+    let (va, vb) = (verdict(a)?, verdict(b)?);
+    // Seen size: the side of a square of the card's bounds' area, px.
+    let seen = |q: &card::Quad| {
+        let (x0, y0, x1, y1) = card::bounds(q);
+        ((x1 - x0) * (y1 - y0)).max(0.0).sqrt()
+    };
+    for (w, l, vw, vl) in [(a, b, va, vb), (b, a, vb, va)] {
+        if vw.0 && vl.1 < cfg.min_matches && seen(&l.quad) >= cfg.card_alike_seen_ratio * seen(&w.quad) {
+            return Ok(Some((w, l)));
+        }
+    }
+    Ok(None)
 }
 
 /// A measure for a reason: two decimals, or "-" where it was not measured.

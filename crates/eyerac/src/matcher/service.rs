@@ -118,6 +118,7 @@ impl MatcherService {
             twin_min_unlikeness: number(&get, "MATCH_TWIN_MIN_UNLIKENESS", d.twin_min_unlikeness)?,
             twin_min_margin: number(&get, "MATCH_TWIN_MIN_MARGIN", d.twin_min_margin)?,
             card_contest_share: number(&get, "MATCH_CARD_CONTEST_SHARE", d.card_contest_share)?,
+            card_alike_seen_ratio: number(&get, "MATCH_CARD_ALIKE_SEEN_RATIO", d.card_alike_seen_ratio)?,
             in_the_wild: parse(&get, "MATCH_IN_THE_WILD", d.in_the_wild)?,
             cutout_short_px: number(&get, "MATCH_CUTOUT_SHORT_PX", d.cutout_short_px)?,
             ..d
