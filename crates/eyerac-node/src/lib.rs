@@ -62,26 +62,15 @@ pub fn run<C: eyerac::component::Component>(mut component: C) -> eyre::Result<()
     let (mut node, mut events) = DoraNode::init_from_env()?;
     let name = component.name();
     let mut counters = Counters::new(name);
+    let mut send = |output: &'static str, data| node.send_output(DataId::from(output.to_string()), MetadataParameters::default(), data).wrap_err_with(|| format!("send {output}"));
     while let Some((id, array)) = next_input(&mut events, &mut counters) {
-        match component.on_input(&id, array.as_ref(), eyerac::pupil::clock::host_now()) {
-            Err(d) => counters.dropped(d.kind, &d.why),
-            Ok(r) => {
-                for line in &r.log {
-                    eprintln!("{name}: {line}");
-                }
-                for (output, data) in r.sent {
-                    node.send_output(DataId::from(output.to_string()), MetadataParameters::default(), data).wrap_err_with(|| format!("send {output}"))?;
-                    counters.sent(output);
-                }
-                for d in &r.dropped {
-                    counters.dropped(d.kind, &d.why);
-                }
-            }
-        }
+        let outcome = component.on_input(&id, array.as_ref(), eyerac::pupil::clock::host_now());
+        eyerac::component::deliver(name, &mut counters, outcome, &mut send)?;
         if let Some(line) = counters.progress() {
             eprintln!("{line}");
         }
     }
+    eyerac::component::deliver(name, &mut counters, Ok(component.finish()), &mut send)?;
     println!("{}", counters.summary_line());
     Ok(())
 }

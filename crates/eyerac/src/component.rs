@@ -7,6 +7,7 @@
 use arrow_array::{Array, ArrayRef};
 
 use crate::schema::Message;
+use crate::telemetry::Counters;
 
 /// An input the component could not use, or one it set aside: counted
 /// under `kind` in the node's telemetry, logged with `why`.
@@ -34,12 +35,47 @@ pub struct Reaction {
     pub log: Vec<String>,
     /// What it set aside on its own (a stale frame, a duplicate result).
     pub dropped: Vec<Dropped>,
+    /// Named occurrences counted in the telemetry (a goal planned, one
+    /// refused), each with how many.
+    pub events: Vec<(&'static str, u64)>,
 }
 
 impl Reaction {
     pub fn send<M: Message>(&mut self, output: &'static str, msg: &M) {
         self.sent.push((output, msg.to_arrow()));
     }
+
+    pub fn event(&mut self, name: &'static str) {
+        self.events.push((name, 1));
+    }
+}
+
+/// What a node or an operator does with one input's outcome, whichever
+/// runtime carries it: a drop counted; else each message handed to `send`
+/// and counted (the first failing send ends it), the log lines printed under
+/// `name`, the drops and events counted.
+pub fn deliver<E>(name: &str, counters: &mut Counters, outcome: Result<Reaction, Dropped>, mut send: impl FnMut(&'static str, ArrayRef) -> Result<(), E>) -> Result<(), E> {
+    let r = match outcome {
+        Err(d) => {
+            counters.dropped(d.kind, &d.why);
+            return Ok(());
+        }
+        Ok(r) => r,
+    };
+    for line in &r.log {
+        eprintln!("{name}: {line}");
+    }
+    for (output, data) in r.sent {
+        send(output, data)?;
+        counters.sent(output);
+    }
+    for d in &r.dropped {
+        counters.dropped(d.kind, &d.why);
+    }
+    for (e, n) in r.events {
+        counters.add_event(e, n);
+    }
+    Ok(())
 }
 
 pub trait Component {
@@ -47,4 +83,9 @@ pub trait Component {
     fn name(&self) -> &'static str;
     /// Input `input` with `data`, arrived at host time `now` (seconds).
     fn on_input(&mut self, input: &str, data: &dyn Array, now: f64) -> Result<Reaction, Dropped>;
+    /// When the dataflow stops, before the summary line: its last log lines
+    /// and counts (messages sent here may find no one to take them).
+    fn finish(&mut self) -> Reaction {
+        Reaction::default()
+    }
 }

@@ -9,7 +9,10 @@
 //! refused with a reason (an aborted status back to the gaze cursor), never
 //! sent on half-planned.
 
-use crate::schema::{GoalState, GoalStatus, Pose, Quaternion, TaskGoal, Vector3};
+use arrow_array::Array;
+
+use crate::component::{Component, Dropped, Reaction};
+use crate::schema::{GoalState, GoalStatus, Message, Pose, Quaternion, TaskGoal, Vector3};
 use crate::settings::{SettingError, number};
 
 #[derive(Debug, Clone, PartialEq)]
@@ -70,6 +73,39 @@ impl HandOver {
         }
         let grasp = Pose { position: Vector3 { x: p.x, y: p.y, z: p.z + e.z / 2.0 + self.grasp_clearance_m }, orientation: TOP_DOWN };
         Decision::Plan(TaskGoal { target: grasp, secondary_target: Some(self.handover), ..g })
+    }
+}
+
+/// On the goal path: inputs `goal` (from the localizer) and `goal_status`
+/// (from the arm, relayed as it came); outputs `goal` (its plan, or any
+/// other task's goal unchanged) and `goal_status` (the arm's, and its own
+/// refusals, which go back to the localizer as the arm's would).
+impl Component for HandOver {
+    fn name(&self) -> &'static str {
+        "hand-over"
+    }
+
+    fn on_input(&mut self, input: &str, data: &dyn Array, now: f64) -> Result<Reaction, Dropped> {
+        let bad = |e: crate::schema::SchemaError| Dropped::bad_input(input, e);
+        let mut r = Reaction::default();
+        match input {
+            "goal" => match self.on_goal(TaskGoal::from_arrow(data).map_err(bad)?, now) {
+                Decision::Pass(g) => r.send("goal", &g),
+                Decision::Plan(g) => {
+                    r.log.push(format!("{} planned: grasp at {:?}, hand over at {:?}", g.goal_id, g.target.position, g.secondary_target.as_ref().map(|p| p.position)));
+                    r.send("goal", &g);
+                    r.event("planned");
+                }
+                Decision::Refuse(s) => {
+                    r.log.push(format!("{} refused: {}", s.goal_id, s.message));
+                    r.send("goal_status", &s);
+                    r.event("refused");
+                }
+            },
+            "goal_status" => r.send("goal_status", &GoalStatus::from_arrow(data).map_err(bad)?),
+            other => return Err(Dropped::bad_input(other, "unexpected input")),
+        }
+        Ok(r)
     }
 }
 
@@ -134,6 +170,30 @@ mod tests {
                 d => panic!("{why}: {d:?}"),
             }
         }
+    }
+
+    #[test]
+    fn the_hand_over_component_plans_relays_refuses_and_drops_what_it_cannot_read() {
+        let mut c = op();
+        let planned = c.on_input("goal", goal("hand-over").to_arrow().as_ref(), 6.0).unwrap();
+        assert_eq!((planned.sent.len(), planned.sent[0].0, planned.events.as_slice()), (1, "goal", [("planned", 1)].as_slice()));
+        assert!(TaskGoal::from_arrow(planned.sent[0].1.as_ref()).unwrap().secondary_target.is_some());
+        let passed = c.on_input("goal", goal("drink").to_arrow().as_ref(), 6.0).unwrap();
+        assert_eq!(TaskGoal::from_arrow(passed.sent[0].1.as_ref()).unwrap(), goal("drink"));
+        assert!(passed.events.is_empty() && passed.log.is_empty());
+        let mut lost = goal("hand-over");
+        lost.target.position.z = f64::NAN;
+        let refused = c.on_input("goal", lost.to_arrow().as_ref(), 6.0).unwrap();
+        assert_eq!((refused.sent[0].0, refused.events.as_slice()), ("goal_status", [("refused", 1)].as_slice()));
+        assert_eq!(GoalStatus::from_arrow(refused.sent[0].1.as_ref()).unwrap().status, GoalState::Aborted);
+        let status = GoalStatus { goal_id: "selection-7".into(), status: GoalState::Executing, message: String::new(), timestamp: 6.5 };
+        let relayed = c.on_input("goal_status", status.to_arrow().as_ref(), 7.0).unwrap();
+        assert_eq!(GoalStatus::from_arrow(relayed.sent[0].1.as_ref()).unwrap(), status);
+        // A status where a goal belongs, and an input it does not declare:
+        // dropped, named, nothing sent.
+        let wrong = c.on_input("goal", status.to_arrow().as_ref(), 7.0).unwrap_err();
+        assert!(wrong.kind == "bad-input" && wrong.why.starts_with("goal: "), "{wrong:?}");
+        assert_eq!(c.on_input("tick", status.to_arrow().as_ref(), 7.0).unwrap_err().kind, "bad-input");
     }
 
     #[test]

@@ -103,7 +103,10 @@ impl Counters {
         Some(format!("{QUEUES_PREFIX}{}", serde_json::json!({ "node": self.node, "at": now, "inputs": period })))
     }
     pub fn event(&mut self, name: &str) {
-        *self.events.entry(name.into()).or_default() += 1;
+        self.add_event(name, 1);
+    }
+    pub fn add_event(&mut self, name: &str, n: u64) {
+        *self.events.entry(name.into()).or_default() += n;
     }
     pub fn dropped_total(&self) -> u64 {
         self.dropped.values().sum()

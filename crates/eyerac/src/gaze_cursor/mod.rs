@@ -32,6 +32,7 @@ use crate::schema::{
 };
 
 mod answers;
+pub mod component;
 mod config;
 mod dwell;
 mod geometry;

@@ -29,6 +29,9 @@ pub struct MatcherService {
     frames: VecDeque<(FrameRef, Option<Image>, Option<Detections>)>,
     waiting: Vec<Pending>,
     pub ahead: Ahead,
+    /// The identity every result carries (the operator's load line; empty
+    /// where no operator loaded it).
+    pub producer: String,
 }
 
 /// Cutouts described ahead of their selection: the newest few, each with
@@ -90,7 +93,17 @@ struct Pending {
 
 impl MatcherService {
     pub fn new(cfg: MatcherConfig) -> Self {
-        Self { cfg, capacity: 64, max_frame_age_s: 1.0, max_wait_s: 1.0, confirmation: Confirmation::SINGLE, frames: VecDeque::new(), waiting: Vec::new(), ahead: Ahead::default() }
+        Self {
+            cfg,
+            capacity: 64,
+            max_frame_age_s: 1.0,
+            max_wait_s: 1.0,
+            confirmation: Confirmation::SINGLE,
+            frames: VecDeque::new(),
+            waiting: Vec::new(),
+            ahead: Ahead::default(),
+            producer: String::new(),
+        }
     }
 
     /// The service from `MATCH_*` settings (a dataflow's `env:`; the
@@ -171,7 +184,56 @@ impl MatcherService {
     pub fn tick(&mut self, now: f64) -> Vec<MatchResult> {
         self.process(now)
     }
+}
 
+/// Inputs `selection`, `color`, `detections`, `tick`, `cutout_ahead`;
+/// output `match_result`, each logged with what deciding took in its input.
+impl crate::component::Component for MatcherService {
+    fn name(&self) -> &'static str {
+        "matcher"
+    }
+
+    fn on_input(&mut self, input: &str, data: &dyn arrow_array::Array, now: f64) -> Result<crate::component::Reaction, crate::component::Dropped> {
+        use crate::component::{Dropped, Reaction};
+        use crate::schema::Message;
+        let bad = |e: crate::schema::SchemaError| Dropped::bad_input(input, e);
+        let started = std::time::Instant::now();
+        let mut r = Reaction::default();
+        let results = match input {
+            "selection" => self.on_selection(Selection::from_arrow(data).map_err(bad)?, now),
+            "color" => self.on_robot_image(Image::from_arrow(data).map_err(bad)?, now),
+            "detections" => self.on_robot_detections(Detections::from_arrow(data).map_err(bad)?, now),
+            "cutout_ahead" => {
+                // Not described now: described when its selection comes.
+                if let Err(e) = self.on_cutout_ahead(Image::from_arrow(data).map_err(bad)?) {
+                    r.dropped.push(Dropped { kind: "cutout-not-described", why: e.to_string() });
+                }
+                Vec::new()
+            }
+            "tick" => self.tick(now),
+            other => return Err(Dropped::bad_input(other, "unexpected input")),
+        };
+        // What deciding took, in this input (the frames' matching and verifying).
+        let took_ms = started.elapsed().as_secs_f64() * 1e3;
+        for mut m in results {
+            m.producer.clone_from(&self.producer);
+            r.log.push(match &m.object {
+                Ok((b, _)) => format!("selection {} {} {}: {} box at ({:.0}, {:.0}), {} inliers ({took_ms:.0} ms)", m.selection_id, m.task, m.role.as_str(), b.label, b.x, b.y, m.inliers),
+                Err(why) => format!("selection {} {} {}: rejected ({took_ms:.0} ms): {why}", m.selection_id, m.task, m.role.as_str()),
+            });
+            r.send("match_result", &m);
+        }
+        Ok(r)
+    }
+
+    /// How many decisions found their cutout described ahead.
+    fn finish(&mut self) -> crate::component::Reaction {
+        let (ahead, late) = self.ahead.counts();
+        crate::component::Reaction { events: vec![("cutout-described-ahead", ahead), ("cutout-described-late", late)], ..Default::default() }
+    }
+}
+
+impl MatcherService {
     /// The frame to decide on next: the newest complete, fresh frame at
     /// first, then the oldest complete one after the last frame used.
     fn next_frame(&self, after: Option<u64>, now: f64) -> Option<usize> {

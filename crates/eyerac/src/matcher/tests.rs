@@ -266,6 +266,43 @@ fn the_service_pairs_image_and_detections_of_one_frame_and_matches_both_objects(
 }
 
 #[test]
+fn the_matcher_component_answers_with_its_producer_and_counts_what_it_set_aside() {
+    use crate::component::Component;
+    use crate::schema::{Message, Selection};
+    use service::MatcherService;
+    let mut svc = MatcherService::new(MatcherConfig { surround_max_distance: 0.0, ..MatcherConfig::default() });
+    svc.producer = "eyerac-matcher 0.1.0 test".into();
+    let now = 100.0;
+    let sel = Selection {
+        selection_id: 9,
+        task: "fill-cup".into(),
+        allowed_classes: vec!["box".into()],
+        pictogram: bbox("fill-cup", 0.0, 0.0, 4.0, 4.0),
+        cutout: image_of("box.png", 0, now),
+        ..Selection::default()
+    };
+    let mut dets = scene_boxes(["box"; 4]);
+    dets.frame = crate::schema::FrameRef { camera_id: "robot".into(), frame_index: 5, timestamp: now, host_timestamp: now };
+    assert!(svc.on_input("color", image_of("box_in_scene.png", 5, now).to_arrow().as_ref(), now).unwrap().sent.is_empty());
+    assert!(svc.on_input("detections", dets.to_arrow().as_ref(), now).unwrap().sent.is_empty());
+    let r = svc.on_input("selection", sel.to_arrow().as_ref(), now).unwrap();
+    assert_eq!(r.sent.len(), 1, "{:?}", r.log);
+    let m = MatchResult::from_arrow(r.sent[0].1.as_ref()).unwrap();
+    assert_eq!((r.sent[0].0, m.selection_id, m.producer.as_str()), ("match_result", 9, "eyerac-matcher 0.1.0 test"));
+    assert!(r.log[0].starts_with("selection 9 fill-cup primary: box box at"), "{:?}", r.log);
+    // A cutout sent ahead that cannot be described is set aside, counted.
+    let mut broken = image_of("box.png", 1, now);
+    broken.width += 1;
+    let r = svc.on_input("cutout_ahead", broken.to_arrow().as_ref(), now).unwrap();
+    assert_eq!(r.dropped.iter().map(|d| d.kind).collect::<Vec<_>>(), ["cutout-not-described"]);
+    // A message of another type, and an input it does not declare.
+    assert!(svc.on_input("selection", dets.to_arrow().as_ref(), now).unwrap_err().why.starts_with("selection: "));
+    assert_eq!(svc.on_input("gaze", dets.to_arrow().as_ref(), now).unwrap_err().kind, "bad-input");
+    // At the end: how many selections found their cutout described ahead.
+    assert_eq!(svc.finish().events, [("cutout-described-ahead", 0), ("cutout-described-late", 1)]);
+}
+
+#[test]
 fn detections_that_come_a_dozen_frames_after_their_image_still_find_it() {
     use crate::schema::Selection;
     use service::MatcherService;
