@@ -33,6 +33,12 @@ impl<C: Component> Operator<C> {
         self.component.as_ref().ok()
     }
 
+    /// Its telemetry, for what the operator does around the component
+    /// (a thread setting that failed).
+    pub fn counters(&mut self) -> &mut Counters {
+        &mut self.counters
+    }
+
     pub fn on_event(&mut self, event: &Event, sender: &mut DoraOutputSender) -> Result<DoraStatus, String> {
         let name = self.name;
         let component = self.component.as_mut().map_err(|e| format!("{name}: {e}"))?;

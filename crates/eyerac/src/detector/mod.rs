@@ -11,6 +11,7 @@ use opencv::prelude::*;
 use crate::schema::{BoundingBox, Image, SchemaError, encoding};
 use crate::settings::SettingError;
 
+pub mod component;
 mod decode;
 mod letterbox;
 mod roi;

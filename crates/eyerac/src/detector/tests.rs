@@ -209,3 +209,31 @@ fn on_demand_runs_every_frame_while_triggered_and_a_few_a_second_otherwise() {
     let mut d = OnDemand::new(1.5, 0.25).unwrap();
     assert!(d.wants(10.0) && d.wants(5.0) && !d.wants(5.1));
 }
+
+#[test]
+fn the_detector_component_answers_each_image_and_without_a_model_counts_every_frame() {
+    use crate::component::Component;
+    use crate::schema::{Detections, Message};
+    let model = fixture("yolo-known-output.onnx").to_string_lossy().into_owned();
+    let (mut c, line) = component::DetectorComponent::from_settings(|k: &str| (k == "YOLO_MODEL").then(|| model.clone()));
+    assert!(c.is_loaded() && line.contains("3 classes"), "{line}");
+    let r = c.on_input("image", image(96, 64).to_arrow().as_ref(), 1.0).unwrap();
+    assert_eq!(r.sent.len(), 1);
+    let d = Detections::from_arrow(r.sent[0].1.as_ref()).unwrap();
+    assert_eq!((r.sent[0].0, d.boxes.len(), d.image_width), ("detections", 3, 96));
+    // An image it cannot read is a drop with its reason, never a reply.
+    let mut truncated = image(8, 8);
+    truncated.data = Buffer::from_vec(vec![0u8; 10]);
+    assert_eq!(c.on_input("image", truncated.to_arrow().as_ref(), 1.1).unwrap_err().kind, "rejected-image");
+    assert_eq!(c.on_input("image", d.to_arrow().as_ref(), 1.2).unwrap_err().kind, "bad-input");
+    // Wired, unused by these settings: no answer, no drop.
+    assert!(c.on_input("trigger", image(4, 4).to_arrow().as_ref(), 1.3).unwrap().sent.is_empty());
+    assert_eq!(c.on_input("world", image(4, 4).to_arrow().as_ref(), 1.4).unwrap_err().kind, "bad-input");
+    // No model: it stays, says why, and each frame is a counted drop.
+    let (mut none, line) = component::DetectorComponent::from_settings(|k: &str| (k == "YOLO_MODEL").then(|| "/nonexistent/pictograms.onnx".to_string()));
+    assert!(!none.is_loaded() && line.starts_with("cannot start: ") && line.contains("/nonexistent/pictograms.onnx"), "{line}");
+    let why = none.on_input("image", image(96, 64).to_arrow().as_ref(), 2.0).unwrap_err();
+    assert_eq!(why.kind, "model-not-loaded");
+    let (_, unset) = component::DetectorComponent::from_settings(|_| None);
+    assert!(unset.contains("YOLO_MODEL is not set"), "{unset}");
+}
