@@ -70,7 +70,8 @@ pub fn run<C: eyerac::component::Component>(mut component: C) -> eyre::Result<()
             eprintln!("{line}");
         }
     }
-    eyerac::component::deliver(name, &mut counters, Ok(component.finish()), &mut send)?;
+    let last = component.finish().map_err(|e| eyre::eyre!("{name}: {e}"))?;
+    eyerac::component::deliver(name, &mut counters, Ok(last), &mut send)?;
     println!("{}", counters.summary_line());
     Ok(())
 }

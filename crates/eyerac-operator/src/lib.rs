@@ -50,7 +50,8 @@ impl<C: Component> Operator<C> {
             }
             Event::InputParseError { id, error } => self.counters.dropped("unparsable-input", &format!("{id}: {error}")),
             Event::Stop => {
-                deliver(name, &mut self.counters, Ok(component.finish()), |output, data| sender.send(output, data))?;
+                let last = component.finish().map_err(|e| format!("{name}: {e}"))?;
+                deliver(name, &mut self.counters, Ok(last), |output, data| sender.send(output, data))?;
                 println!("{}", self.counters.summary_line());
                 return Ok(DoraStatus::Stop);
             }

@@ -37,7 +37,7 @@ pub struct Reaction {
     pub dropped: Vec<Dropped>,
     /// Named occurrences counted in the telemetry (a goal planned, one
     /// refused), each with how many.
-    pub events: Vec<(&'static str, u64)>,
+    pub events: Vec<(String, u64)>,
 }
 
 impl Reaction {
@@ -45,8 +45,8 @@ impl Reaction {
         self.sent.push((output, msg.to_arrow()));
     }
 
-    pub fn event(&mut self, name: &'static str) {
-        self.events.push((name, 1));
+    pub fn event(&mut self, name: impl Into<String>) {
+        self.events.push((name.into(), 1));
     }
 }
 
@@ -73,7 +73,7 @@ pub fn deliver<E>(name: &str, counters: &mut Counters, outcome: Result<Reaction,
         counters.dropped(d.kind, &d.why);
     }
     for (e, n) in r.events {
-        counters.add_event(e, n);
+        counters.add_event(&e, n);
     }
     Ok(())
 }
@@ -84,8 +84,10 @@ pub trait Component {
     /// Input `input` with `data`, arrived at host time `now` (seconds).
     fn on_input(&mut self, input: &str, data: &dyn Array, now: f64) -> Result<Reaction, Dropped>;
     /// When the dataflow stops, before the summary line: its last log lines
-    /// and counts (messages sent here may find no one to take them).
-    fn finish(&mut self) -> Reaction {
-        Reaction::default()
+    /// and counts (messages sent here may find no one to take them), or
+    /// why it could not finish its work (a recording not written): the
+    /// node then fails.
+    fn finish(&mut self) -> Result<Reaction, String> {
+        Ok(Reaction::default())
     }
 }

@@ -176,7 +176,7 @@ mod tests {
     fn the_hand_over_component_plans_relays_refuses_and_drops_what_it_cannot_read() {
         let mut c = op();
         let planned = c.on_input("goal", goal("hand-over").to_arrow().as_ref(), 6.0).unwrap();
-        assert_eq!((planned.sent.len(), planned.sent[0].0, planned.events.as_slice()), (1, "goal", [("planned", 1)].as_slice()));
+        assert_eq!((planned.sent.len(), planned.sent[0].0, planned.events.as_slice()), (1, "goal", [("planned".to_string(), 1)].as_slice()));
         assert!(TaskGoal::from_arrow(planned.sent[0].1.as_ref()).unwrap().secondary_target.is_some());
         let passed = c.on_input("goal", goal("drink").to_arrow().as_ref(), 6.0).unwrap();
         assert_eq!(TaskGoal::from_arrow(passed.sent[0].1.as_ref()).unwrap(), goal("drink"));
@@ -184,7 +184,7 @@ mod tests {
         let mut lost = goal("hand-over");
         lost.target.position.z = f64::NAN;
         let refused = c.on_input("goal", lost.to_arrow().as_ref(), 6.0).unwrap();
-        assert_eq!((refused.sent[0].0, refused.events.as_slice()), ("goal_status", [("refused", 1)].as_slice()));
+        assert_eq!((refused.sent[0].0, refused.events.as_slice()), ("goal_status", [("refused".to_string(), 1)].as_slice()));
         assert_eq!(GoalStatus::from_arrow(refused.sent[0].1.as_ref()).unwrap().status, GoalState::Aborted);
         let status = GoalStatus { goal_id: "selection-7".into(), status: GoalState::Executing, message: String::new(), timestamp: 6.5 };
         let relayed = c.on_input("goal_status", status.to_arrow().as_ref(), 7.0).unwrap();

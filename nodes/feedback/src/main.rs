@@ -1,16 +1,13 @@
 //! dora node: feedback to the user. Input `cue` (eyerac/v1/Cue, from the
 //! gaze cursor); each cue plays its earcon and, with a text-to-speech
-//! engine, its phrase. No outputs. Logic in `eyerac::feedback`.
+//! engine, its phrase. No outputs. Logic in `eyerac::feedback` (its
+//! `Component`); this file picks the audio sink and the speech engine.
 
 use std::path::PathBuf;
 
 use clap::{Parser, ValueEnum};
-use dora_node_api::DoraNode;
 use eyerac::feedback::{Feedback, Player, Sink, Speech, Timeline};
 use eyerac::pupil::clock::host_now;
-use eyerac::schema::{Cue, Message};
-use eyerac::telemetry::Counters;
-use eyerac_node::next_input;
 use eyre::eyre;
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
@@ -84,42 +81,5 @@ fn main() -> eyre::Result<()> {
         _ => "no audio".into(),
     };
     eprintln!("feedback: {target}, speech {}", speech.as_ref().map_or("off".to_string(), |s| format!("{} ({})", s.engine, s.voice)));
-    let (_node, mut events) = DoraNode::init_from_env()?;
-    let mut feedback = Feedback::new(sink, speech);
-    let mut counters = Counters::new("feedback");
-    while let Some((id, array)) = next_input(&mut events, &mut counters) {
-        if id != "cue" {
-            counters.dropped("bad-input", &format!("unexpected input {id}"));
-            continue;
-        }
-        let cue = match Cue::from_arrow(array.as_ref()) {
-            Ok(c) => c,
-            Err(e) => {
-                counters.dropped("bad-input", &format!("cue: {e}"));
-                continue;
-            }
-        };
-        match feedback.on_cue(&cue, host_now()) {
-            Ok((played, problem)) => {
-                counters.event(&format!("played-{}", played.kind));
-                eprintln!("feedback: {} {:?} (selection {}), {:.0} ms after the cue", played.kind, played.text, played.selection_id, played.latency_ms);
-                if let Some(p) = problem {
-                    counters.event("speech-failed");
-                    eprintln!("feedback: phrase not spoken: {p}");
-                }
-            }
-            Err(e) => counters.dropped("audio-error", &e),
-        }
-        if let Some(line) = counters.progress() {
-            eprintln!("{line}");
-        }
-    }
-    let l = &feedback.latencies_ms;
-    if !l.is_empty() {
-        let p = |q| eyerac::localizer::percentile(l, q);
-        eprintln!("feedback: cue → sound start p50 {:.1} ms, p95 {:.1} ms, max {:.1} ms over {} cues", p(0.5), p(0.95), p(1.0), l.len());
-    }
-    feedback.finish().map_err(|e| eyre!(e))?;
-    println!("{}", counters.summary_line());
-    Ok(())
+    eyerac_node::run(Feedback::new(sink, speech))
 }

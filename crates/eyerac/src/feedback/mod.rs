@@ -12,7 +12,10 @@
 
 use std::path::{Path, PathBuf};
 
-use crate::schema::{Cue, CueKind};
+use arrow_array::Array;
+
+use crate::component::{Component, Dropped, Reaction};
+use crate::schema::{Cue, CueKind, Message};
 
 mod earcon;
 mod player;
@@ -153,12 +156,50 @@ impl Feedback {
         Ok((played, speech_problem))
     }
 
-    pub fn finish(self) -> Result<(), FeedbackError> {
+    /// The end: the recording written out (a WAV sink), the scratch file
+    /// removed; silent from then on.
+    pub fn close(&mut self) -> Result<(), FeedbackError> {
         let _ = std::fs::remove_file(&self.scratch);
-        match self.sink {
+        match std::mem::replace(&mut self.sink, Sink::Silent) {
             Sink::Wav(t) => t.finish(),
             _ => Ok(()),
         }
+    }
+}
+
+/// Input `cue`; no outputs: each cue heard, what was played logged and
+/// counted (`played-<kind>`, `speech-failed`), and at the end the cue →
+/// sound latencies and the recording closed.
+impl Component for Feedback {
+    fn name(&self) -> &'static str {
+        "feedback"
+    }
+
+    fn on_input(&mut self, input: &str, data: &dyn Array, now: f64) -> Result<Reaction, Dropped> {
+        if input != "cue" {
+            return Err(Dropped::bad_input(input, "unexpected input"));
+        }
+        let cue = Cue::from_arrow(data).map_err(|e| Dropped::bad_input(input, e))?;
+        let (played, problem) = self.on_cue(&cue, now).map_err(|e| Dropped { kind: "audio-error", why: e.to_string() })?;
+        let mut r = Reaction::default();
+        r.event(format!("played-{}", played.kind));
+        r.log.push(format!("{} {:?} (selection {}), {:.0} ms after the cue", played.kind, played.text, played.selection_id, played.latency_ms));
+        if let Some(p) = problem {
+            r.event("speech-failed");
+            r.log.push(format!("phrase not spoken: {p}"));
+        }
+        Ok(r)
+    }
+
+    fn finish(&mut self) -> Result<Reaction, String> {
+        let mut r = Reaction::default();
+        let l = &self.latencies_ms;
+        if !l.is_empty() {
+            let p = |q| crate::localizer::percentile(l, q);
+            r.log.push(format!("cue → sound start p50 {:.1} ms, p95 {:.1} ms, max {:.1} ms over {} cues", p(0.5), p(0.95), p(1.0), l.len()));
+        }
+        self.close().map_err(|e| e.to_string())?;
+        Ok(r)
     }
 }
 

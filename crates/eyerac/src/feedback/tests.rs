@@ -150,3 +150,24 @@ fn a_player_command_gets_a_whole_wav() {
         let _ = std::fs::remove_file(f);
     }
 }
+
+#[test]
+fn the_feedback_component_records_each_cue_and_closes_the_recording_at_the_end() {
+    use crate::component::Component;
+    let path = scratch("component.wav");
+    let now = crate::pupil::clock::host_now();
+    let mut f = Feedback::new(Sink::Wav(Timeline::create(&path, now).unwrap()), None);
+    let r = f.on_input("cue", cue(CueKind::Selected, "drink", now).to_arrow().as_ref(), now).unwrap();
+    assert_eq!(r.events, [("played-selected".to_string(), 1)]);
+    assert!(r.sent.is_empty() && r.log[0].starts_with("selected \"drink\" (selection 3)"), "{:?}", r.log);
+    // Another message where a cue belongs, and an input it does not declare.
+    let wrong = f.on_input("cue", crate::schema::Heartbeat::default().to_arrow().as_ref(), now).unwrap_err();
+    assert!(wrong.kind == "bad-input" && wrong.why.starts_with("cue: "), "{wrong:?}");
+    assert_eq!(f.on_input("tick", cue(CueKind::Sent, "x", now).to_arrow().as_ref(), now).unwrap_err().kind, "bad-input");
+    // The end: the latencies said, the recording written and heard back.
+    let end = f.finish().unwrap();
+    assert!(end.log[0].starts_with("cue → sound start p50") && end.log[0].ends_with("over 1 cues"), "{:?}", end.log);
+    let heard = identify(&read_wav(&path).unwrap());
+    assert_eq!(heard.iter().map(|h| h.kind).collect::<Vec<_>>(), [Some(CueKind::Selected)]);
+    let _ = std::fs::remove_file(&path);
+}

@@ -227,9 +227,9 @@ impl crate::component::Component for MatcherService {
     }
 
     /// How many decisions found their cutout described ahead.
-    fn finish(&mut self) -> crate::component::Reaction {
+    fn finish(&mut self) -> Result<crate::component::Reaction, String> {
         let (ahead, late) = self.ahead.counts();
-        crate::component::Reaction { events: vec![("cutout-described-ahead", ahead), ("cutout-described-late", late)], ..Default::default() }
+        Ok(crate::component::Reaction { events: vec![("cutout-described-ahead".into(), ahead), ("cutout-described-late".into(), late)], ..Default::default() })
     }
 }
 

@@ -299,7 +299,7 @@ fn the_matcher_component_answers_with_its_producer_and_counts_what_it_set_aside(
     assert!(svc.on_input("selection", dets.to_arrow().as_ref(), now).unwrap_err().why.starts_with("selection: "));
     assert_eq!(svc.on_input("gaze", dets.to_arrow().as_ref(), now).unwrap_err().kind, "bad-input");
     // At the end: how many selections found their cutout described ahead.
-    assert_eq!(svc.finish().events, [("cutout-described-ahead", 0), ("cutout-described-late", 1)]);
+    assert_eq!(svc.finish().unwrap().events, [("cutout-described-ahead".to_string(), 0), ("cutout-described-late".to_string(), 1)]);
 }
 
 #[test]
