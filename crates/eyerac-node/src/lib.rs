@@ -61,7 +61,9 @@ pub fn send<M: Message>(node: &mut DoraNode, counters: &mut Counters, output: &s
 pub fn run<C: eyerac::component::Component>(mut component: C) -> eyre::Result<()> {
     let (mut node, mut events) = DoraNode::init_from_env()?;
     let name = component.name();
-    let mut counters = Counters::new(name);
+    // Telemetry under the node's dataflow id (`arm` for any arm), log lines
+    // under the component's name.
+    let mut counters = Counters::new(node.id().as_ref());
     let mut send = |output: &'static str, data| node.send_output(DataId::from(output.to_string()), MetadataParameters::default(), data).wrap_err_with(|| format!("send {output}"));
     while let Some((id, array)) = next_input(&mut events, &mut counters) {
         let outcome = component.on_input(&id, array.as_ref(), eyerac::pupil::clock::host_now());

@@ -3,16 +3,12 @@
 //! `goal_status`, `arm_state` out) and drives `dora-openarm-ik` with a
 //! pose target each `tick` (20 ms: the IK node's 50 Hz) until
 //! `dora-openarm-fk`'s `hand_pose` shows the hand within tolerance.
-//! Logic in `eyerac::robot::openarm`; the node's README has the table.
+//! Logic in `eyerac::robot::openarm` (its `Component`); this file reads the
+//! settings. The node's README has the table.
 
 use clap::Parser;
-use dora_node_api::dora_core::config::DataId;
-use dora_node_api::{DoraNode, MetadataParameters};
-use eyerac::pupil::clock::host_now;
-use eyerac::robot::openarm::{OpenArm, OpenArmConfig, pose_from_arrow, pose_to_arrow};
+use eyerac::robot::openarm::{OpenArm, OpenArmConfig};
 use eyerac::robot::{Contract, DEFAULT_HEARTBEAT_TIMEOUT_S};
-use eyerac::telemetry::Counters;
-use eyerac_node::{next_input, send, send_goal_statuses};
 use eyre::eyre;
 
 #[derive(Parser, Debug)]
@@ -70,7 +66,6 @@ fn config(args: &Args) -> eyre::Result<OpenArmConfig> {
 fn main() -> eyre::Result<()> {
     let args = Args::parse();
     let cfg = config(&args)?;
-    let (mut node, mut events) = DoraNode::init_from_env()?;
     let t = cfg.base_from_arm.translation;
     eprintln!(
         "openarm-adapter: arm origin at ({:.3}, {:.3}, {:.3}) m in the base frame, reach {:.2} m, {:.2} m/s, tolerance {:.1} cm, task {:.1} s, {}",
@@ -83,51 +78,7 @@ fn main() -> eyre::Result<()> {
         cfg.task_s,
         cfg.contract.heartbeat_timeout_s.map_or("NO dead-man heartbeat (ARM_HEARTBEAT_TIMEOUT_S=0)".to_string(), |s| format!("halts after {s:.2} s without a heartbeat"))
     );
-    let mut arm = OpenArm::new(cfg);
-    // Its telemetry under its dataflow id (`arm` in the shipped dataflows).
-    let mut counters = Counters::new(node.id().as_ref());
-    while let Some((id, array)) = next_input(&mut events, &mut counters) {
-        let now = host_now();
-        let statuses = match eyerac::robot::on_contract_input(&mut arm, &id, array.as_ref(), now) {
-            Some(statuses) => statuses.map_err(|e| e.to_string()),
-            None => match id.as_str() {
-                "hand_pose" => pose_from_arrow(array.as_ref()).and_then(|p| arm.on_hand_pose(p, now)).map_err(|e| e.to_string()),
-                "tick" => {
-                    let tick = arm.tick(now);
-                    if let Some(target) = tick.target {
-                        node.send_output(DataId::from("target_right".to_string()), MetadataParameters::default(), pose_to_arrow(target))?;
-                        counters.sent("target_right");
-                    }
-                    if let Some(state) = arm.state(now) {
-                        send(&mut node, &mut counters, "arm_state", &state)?;
-                    }
-                    Ok(tick.statuses)
-                }
-                other => Err(format!("unexpected input {other}")),
-            },
-        };
-        send_goal_statuses(&mut node, &mut counters, "openarm-adapter", &id, statuses)?;
-        if let Some(line) = counters.progress() {
-            eprintln!("{line}");
-        }
-    }
-    for r in &arm.reached {
-        let [tx, ty, tz] = r.target_base_m;
-        let [hx, hy, hz] = r.hand_base_m;
-        eprintln!("openarm-adapter: {} target ({tx:.3}, {ty:.3}, {tz:.3}) hand ({hx:.3}, {hy:.3}, {hz:.3}) m: {:.1} cm", r.goal_id, r.error_m * 100.0);
-    }
-    let g = arm.gate();
-    let stop_ms = arm.cancel_stops_s.iter().fold(f64::NAN, |m, s| m.max(s * 1e3));
-    eprintln!(
-        "openarm-adapter: {} reached, {} aborted ({} halted by the dead-man rule); {} cancels, hand still {stop_ms:.0} ms after the cancel at most; {} stops not confirmed",
-        g.completed,
-        g.aborted,
-        g.halted,
-        arm.cancel_stops_s.len(),
-        arm.stops_unconfirmed
-    );
-    println!("{}", counters.summary_line());
-    Ok(())
+    eyerac_node::run(OpenArm::new(cfg))
 }
 
 #[cfg(test)]

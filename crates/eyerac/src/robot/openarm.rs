@@ -22,6 +22,8 @@ use crate::localizer::pose_of_iso;
 use crate::schema::{ArmState, GoalCancel, GoalState, GoalStatus, Heartbeat, SchemaError, TaskGoal};
 use crate::transforms::Iso;
 
+#[path = "openarm_component.rs"]
+mod component;
 #[path = "openarm_wire.rs"]
 mod wire;
 use wire::hand_pose_invalid;

@@ -281,3 +281,40 @@ fn at_the_target_the_task_runs_its_time_and_can_still_be_cancelled() {
     // 0.46 m at 0.2 m/s, then the 3 s task.
     assert!(s[0].timestamp > 3.0 + 2.0 + 3.0, "{s:?}");
 }
+
+#[test]
+fn the_openarm_component_drives_the_stack_on_its_tick_and_a_cancel_through_it_stops_the_hand() {
+    use crate::component::Component;
+    use crate::schema::Message;
+    let c = cfg();
+    let mut arm = OpenArm::new(c.clone());
+    let mut stack = Stack::new(&c, [0.6, 0.0, 0.2]);
+    let statuses = |r: &crate::component::Reaction| -> Vec<(String, GoalState)> {
+        r.sent.iter().filter(|(o, _)| *o == "goal_status").map(|(_, a)| GoalStatus::from_arrow(a.as_ref()).unwrap()).map(|s| (s.goal_id, s.status)).collect()
+    };
+    assert!(arm.on_input("hand_pose", pose_to_arrow(stack.follow(None)).as_ref(), 0.0).unwrap().sent.is_empty());
+    let r = arm.on_input("goal", goal("selection-1", 0.56, 0.16, 0.05).to_arrow().as_ref(), 0.01).unwrap();
+    assert_eq!(statuses(&r), [("selection-1".to_string(), GoalState::Accepted), ("selection-1".to_string(), GoalState::Executing)]);
+    assert!(r.log[0].starts_with("selection-1 accepted"), "{:?}", r.log);
+    // Each tick sends the IK a target and the arm's state.
+    let tick = arm.on_input("tick", pose_to_arrow(stack.follow(None)).as_ref(), 0.02).unwrap();
+    let outputs: Vec<&str> = tick.sent.iter().map(|(o, _)| *o).collect();
+    assert_eq!(outputs, ["target_right", "arm_state"]);
+    let target = pose_from_arrow(tick.sent[0].1.as_ref()).unwrap();
+    arm.on_input("hand_pose", pose_to_arrow(stack.follow(Some(target))).as_ref(), 0.03).unwrap();
+    // A cancel for this goal: canceled at once, and no target from then on.
+    let cancel = GoalCancel { goal_id: "selection-1".into(), reason: "stop look".into(), timestamp: 0.04 };
+    let r = arm.on_input("cancel", cancel.to_arrow().as_ref(), 0.04).unwrap();
+    assert_eq!(statuses(&r), [("selection-1".to_string(), GoalState::Canceled)]);
+    for k in 0..10 {
+        let tick = arm.on_input("tick", pose_to_arrow(stack.follow(None)).as_ref(), 0.06 + k as f64 * 0.02).unwrap();
+        assert!(tick.sent.iter().all(|(o, _)| *o != "target_right"), "a target after the cancel");
+        arm.on_input("hand_pose", pose_to_arrow(stack.follow(None)).as_ref(), 0.07 + k as f64 * 0.02).unwrap();
+    }
+    // A malformed goal and an input it does not have: dropped, nothing moves.
+    let bad = arm.on_input("goal", cancel.to_arrow().as_ref(), 0.3).unwrap_err();
+    assert!(bad.kind == "bad-input" && bad.why.starts_with("goal: "), "{bad:?}");
+    assert_eq!(arm.on_input("joint_state", cancel.to_arrow().as_ref(), 0.3).unwrap_err().kind, "bad-input");
+    let end = arm.finish().unwrap();
+    assert!(end.log.last().unwrap().contains("1 cancels"), "{:?}", end.log);
+}
