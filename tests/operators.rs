@@ -290,7 +290,7 @@ fn check_localizer_run(run: &eyerac_system_tests::DataflowRun, rrd: &std::path::
     // A match past its selection's deadline never becomes a goal.
     assert_eq!(of("selection-4"), ["aborted"], "{statuses:?}");
     assert!(statuses.iter().any(|s| s.starts_with("selection-4 aborted localizer: expired")), "{statuses:?}");
-    assert_eq!(run.summaries["robot-sim"]["dropped"], serde_json::json!({}));
+    assert_eq!(run.summaries["robot"]["dropped"], serde_json::json!({}));
     // The live view saw the decisions: matched boxes, the targets and their
     // point clouds in the base frame, the robot's reports.
     let out = std::process::Command::new("python3").arg(eyerac_system_tests::repo_root().join("tests/python/rrd_entities.py")).arg(rrd).output().expect("python3");

@@ -77,19 +77,3 @@ pub fn run<C: eyerac::component::Component>(mut component: C) -> eyre::Result<()
     println!("{}", counters.summary_line());
     Ok(())
 }
-
-/// An arm node's answer to one input: each goal status logged
-/// (`<program>: <goal> <status> <message>`) and sent on `goal_status`, or
-/// the bad message counted and logged as a drop.
-pub fn send_goal_statuses(node: &mut DoraNode, counters: &mut Counters, program: &str, input: &str, statuses: Result<Vec<eyerac::schema::GoalStatus>, String>) -> eyre::Result<()> {
-    match statuses {
-        Err(e) => counters.dropped("bad-input", &format!("{input}: {e}")),
-        Ok(list) => {
-            for s in list {
-                eprintln!("{program}: {} {} {}", s.goal_id, s.status.as_str(), s.message);
-                send(node, counters, "goal_status", &s)?;
-            }
-        }
-    }
-    Ok(())
-}

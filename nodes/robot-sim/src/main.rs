@@ -6,17 +6,14 @@
 //! `ARM_HEARTBEAT_TIMEOUT_S` (0.35 s; 0: no supervisor, for test rigs that
 //! drive the arm without a gaze cursor) is halted and reported aborted.
 //! A real arm node replaces it by keeping these ids and types
-//! (docs/robot-interface.md). Logic in `eyerac::robot`. Targets outside
+//! (docs/robot-interface.md). Logic in `eyerac::robot` (`SimArm`, its
+//! `Component`). Targets outside
 //! `EYERAC_WORKSPACE_M` (the localizer's workspace too) are refused.
 
 use std::path::PathBuf;
 
 use clap::Parser;
-use dora_node_api::DoraNode;
-use eyerac::pupil::clock::host_now;
 use eyerac::robot::{ArmConfig, Contract, SimArm};
-use eyerac::telemetry::Counters;
-use eyerac_node::{next_input, send, send_goal_statuses};
 use eyerac_sim::scene::scenario::arm_poses;
 use eyerac_sim::scene::spec::ScenarioSpec;
 use eyre::eyre;
@@ -50,35 +47,9 @@ fn main() -> eyre::Result<()> {
     if let Some(p) = &args.scenario {
         cfg.home = arm_poses(&ScenarioSpec::load(p).map_err(|e| eyre!(e))?).0;
     }
-    let (mut node, mut events) = DoraNode::init_from_env()?;
     match cfg.contract.heartbeat_timeout_s {
         Some(t) => eprintln!("robot-sim: reach {:.3} m, {:.2} m/s, task {:.1} s, halts after {t:.2} s without a heartbeat", cfg.max_reach_m, cfg.speed_m_s, cfg.task_s),
         None => eprintln!("robot-sim: reach {:.3} m, {:.2} m/s, task {:.1} s; NO dead-man heartbeat (ARM_HEARTBEAT_TIMEOUT_S=0)", cfg.max_reach_m, cfg.speed_m_s, cfg.task_s),
     }
-    let mut arm = SimArm::new(cfg);
-    let mut counters = Counters::new("robot-sim");
-    while let Some((id, array)) = next_input(&mut events, &mut counters) {
-        let now = host_now();
-        let statuses = match eyerac::robot::on_contract_input(&mut arm, &id, array.as_ref(), now) {
-            Some(statuses) => statuses.map_err(|e| e.to_string()),
-            None if id == "tick" => {
-                send(&mut node, &mut counters, "arm_state", &arm.state(now))?;
-                Ok(arm.tick(now))
-            }
-            None => Err(format!("unexpected input {id}")),
-        };
-        send_goal_statuses(&mut node, &mut counters, "robot-sim", &id, statuses)?;
-        if let Some(line) = counters.progress() {
-            eprintln!("{line}");
-        }
-    }
-    eprintln!(
-        "robot-sim: {} done, {} aborted ({} halted by the dead-man rule); longest heartbeat gap {:.0} ms",
-        arm.gate().completed,
-        arm.gate().aborted,
-        arm.gate().halted,
-        arm.gate().heartbeat_gap_max_s * 1e3
-    );
-    println!("{}", counters.summary_line());
-    Ok(())
+    eyerac_node::run(SimArm::new(cfg))
 }

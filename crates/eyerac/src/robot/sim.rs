@@ -137,6 +137,39 @@ impl super::Arm for SimArm {
     }
 }
 
+/// The reference arm as a dataflow component (`nodes/robot-sim`): the
+/// contract's inputs and `tick` in; `arm_state` each tick and every
+/// `goal_status` (logged) out.
+impl crate::component::Component for SimArm {
+    fn name(&self) -> &'static str {
+        "robot-sim"
+    }
+
+    fn on_input(&mut self, input: &str, data: &dyn arrow_array::Array, now: f64) -> Result<crate::component::Reaction, crate::component::Dropped> {
+        use crate::component::{Dropped, Reaction};
+        let mut r = Reaction::default();
+        let statuses = match super::on_contract_input(self, input, data, now) {
+            Some(statuses) => statuses.map_err(|e| Dropped::bad_input(input, e))?,
+            None if input == "tick" => {
+                r.send("arm_state", &self.state(now));
+                self.tick(now)
+            }
+            None => return Err(Dropped::bad_input(input, "unexpected input")),
+        };
+        for s in statuses {
+            r.log.push(format!("{} {} {}", s.goal_id, s.status.as_str(), s.message));
+            r.send("goal_status", &s);
+        }
+        Ok(r)
+    }
+
+    fn finish(&mut self) -> Result<crate::component::Reaction, String> {
+        let g = self.gate();
+        let line = format!("{} done, {} aborted ({} halted by the dead-man rule); longest heartbeat gap {:.0} ms", g.completed, g.aborted, g.halted, g.heartbeat_gap_max_s * 1e3);
+        Ok(crate::component::Reaction { log: vec![line], ..Default::default() })
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
