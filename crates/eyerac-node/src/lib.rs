@@ -54,6 +54,27 @@ pub fn send<M: Message>(node: &mut DoraNode, counters: &mut Counters, output: &s
     Ok(())
 }
 
+/// Runs `source` as this process's dora node until the dataflow stops:
+/// polled (waiting up to `wait` each time), its messages sent, its log
+/// lines printed under its name, its drops and events counted; the
+/// summary line printed at the end.
+pub fn run_source<S: eyerac::component::Source>(mut source: S, wait: Duration) -> eyre::Result<()> {
+    let (mut node, mut events) = DoraNode::init_from_env()?;
+    let name = source.name();
+    let mut counters = Counters::new(node.id().as_ref());
+    let mut send = |output: &'static str, data| node.send_output(DataId::from(output.to_string()), MetadataParameters::default(), data).wrap_err_with(|| format!("send {output}"));
+    while !stop_requested(&mut events, Duration::ZERO) {
+        eyerac::component::deliver(name, &mut counters, Ok(source.poll(wait)), &mut send)?;
+        if let Some(line) = counters.progress() {
+            eprintln!("{line}");
+        }
+    }
+    let last = source.finish().map_err(|e| eyre::eyre!("{name}: {e}"))?;
+    eyerac::component::deliver(name, &mut counters, Ok(last), &mut send)?;
+    println!("{}", counters.summary_line());
+    Ok(())
+}
+
 /// Runs `component` as this process's dora node until the dataflow stops:
 /// each input handed to it with the host time, its messages sent, its log
 /// lines printed under its name, its drops and a bad input counted; the

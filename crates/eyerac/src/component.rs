@@ -78,6 +78,18 @@ pub fn deliver<E>(name: &str, counters: &mut Counters, outcome: Result<Reaction,
     Ok(())
 }
 
+/// A component that runs on its own clock rather than on inputs (the
+/// Pupil connection, a camera): each poll hands over what came, waiting up
+/// to `wait` for it. `eyerac_node::run_source` is its dora node.
+pub trait Source {
+    fn name(&self) -> &'static str;
+    fn poll(&mut self, wait: std::time::Duration) -> Reaction;
+    /// When the dataflow stops, as [`Component::finish`].
+    fn finish(&mut self) -> Result<Reaction, String> {
+        Ok(Reaction::default())
+    }
+}
+
 pub trait Component {
     /// Its name: the log lines' prefix and the telemetry's node.
     fn name(&self) -> &'static str;

@@ -36,6 +36,18 @@ pub fn number<T: FromStr + Into<f64> + Copy>(get: &impl Fn(&str) -> Option<Strin
     if v.into().is_finite() { Ok(v) } else { Err(SettingError::new(key, given(), "expected a finite number")) }
 }
 
+/// A yes/no setting: `1`, `true`, `yes`, `on` or `0`, `false`, `no`, `off`
+/// (any case), or `default` when absent. Every boolean setting is read
+/// by this one rule.
+pub fn flag(get: &impl Fn(&str) -> Option<String>, key: &str, default: bool) -> Result<bool, SettingError> {
+    let Some(v) = get(key) else { return Ok(default) };
+    match v.trim().to_ascii_lowercase().as_str() {
+        "1" | "true" | "yes" | "on" => Ok(true),
+        "0" | "false" | "no" | "off" => Ok(false),
+        _ => Err(SettingError::new(key, &v, "expected 1/0, true/false, yes/no or on/off")),
+    }
+}
+
 /// The process environment as a settings source.
 pub fn env(key: &str) -> Option<String> {
     std::env::var(key).ok()
@@ -81,7 +93,14 @@ mod tests {
         assert_eq!(number(&get, "Z", 1.0f64), Ok(1.0));
         assert_eq!(number(&get, "B", 1.0f64).unwrap_err(), SettingError::new("B", "inf", "expected a finite number"));
         assert_eq!(number(&get, "C", 1.0f32).unwrap_err().to_string(), r#"C="yes": expected a number"#);
-        assert_eq!(parse(&get, "C", true).unwrap_err().key, "C");
+        assert_eq!(parse(&get, "C", 1u32).unwrap_err().key, "C");
+        // One rule for every yes/no setting.
+        let yes_no = |k: &str| Some(k.to_string());
+        for (v, want) in [("1", true), ("TRUE", true), ("yes", true), ("On", true), ("0", false), ("false", false), ("no", false), ("OFF", false)] {
+            assert_eq!(flag(&yes_no, v, !want), Ok(want), "{v}");
+        }
+        assert_eq!(flag(&get, "Z", true), Ok(true));
+        assert_eq!(flag(&get, "A", true).unwrap_err().key, "A");
         assert_eq!(parse(&get, "Z", 5usize), Ok(5));
     }
 

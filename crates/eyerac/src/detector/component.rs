@@ -11,7 +11,7 @@ use arrow_array::Array;
 use super::{Detector, DetectorConfig, GazeRegion, OnDemand, check_names};
 use crate::component::{Component, Dropped, Reaction};
 use crate::schema::{Detections, Fixation, Image, Message};
-use crate::settings::{number, parse};
+use crate::settings::{flag, number, parse};
 
 struct Loaded {
     detector: Detector,
@@ -87,7 +87,7 @@ fn load(get: &impl Fn(&str) -> Option<String>) -> Result<Loaded, String> {
         iou: number(get, "YOLO_IOU", d.iou).map_err(s)?,
         max_detections: parse(get, "YOLO_MAX_DETECTIONS", d.max_detections).map_err(s)?,
         threads: parse(get, "YOLO_THREADS", d.threads).map_err(s)?,
-        spinning: parse(get, "YOLO_SPINNING", d.spinning).map_err(s)?,
+        spinning: flag(get, "YOLO_SPINNING", d.spinning).map_err(s)?,
     };
     let detector = Detector::load(cfg).map_err(|e| e.to_string())?;
     if let Some(path) = get("YOLO_CATALOG") {

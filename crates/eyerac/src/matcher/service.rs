@@ -110,7 +110,7 @@ impl MatcherService {
     /// operator's doc lists them), any missing one at its default; a
     /// malformed one is an error naming it.
     pub fn from_settings(get: impl Fn(&str) -> Option<String>) -> Result<Self, crate::settings::SettingError> {
-        use crate::settings::{number, parse};
+        use crate::settings::{flag, number, parse};
         let d = MatcherConfig::default();
         let cfg = MatcherConfig {
             ratio: number(&get, "MATCH_RATIO", d.ratio)?,
@@ -118,7 +118,7 @@ impl MatcherService {
             min_inliers: parse(&get, "MATCH_MIN_INLIERS", d.min_inliers)?,
             min_object_inliers: parse(&get, "MATCH_MIN_OBJECT_INLIERS", d.min_object_inliers)?,
             ransac_px: number(&get, "MATCH_RANSAC_PX", d.ransac_px)?,
-            mask_pictogram: parse(&get, "MATCH_MASK_PICTOGRAM", d.mask_pictogram)?,
+            mask_pictogram: flag(&get, "MATCH_MASK_PICTOGRAM", d.mask_pictogram)?,
             surround_max_distance: number(&get, "MATCH_SURROUND_MAX", d.surround_max_distance)?,
             surround_min_inliers: parse(&get, "MATCH_SURROUND_MIN_INLIERS", d.surround_min_inliers)?,
             icon_min_correlation: number(&get, "MATCH_ICON_MIN_CORRELATION", d.icon_min_correlation)?,
@@ -132,7 +132,7 @@ impl MatcherService {
             twin_min_margin: number(&get, "MATCH_TWIN_MIN_MARGIN", d.twin_min_margin)?,
             card_contest_share: number(&get, "MATCH_CARD_CONTEST_SHARE", d.card_contest_share)?,
             card_alike_seen_ratio: number(&get, "MATCH_CARD_ALIKE_SEEN_RATIO", d.card_alike_seen_ratio)?,
-            in_the_wild: parse(&get, "MATCH_IN_THE_WILD", d.in_the_wild)?,
+            in_the_wild: flag(&get, "MATCH_IN_THE_WILD", d.in_the_wild)?,
             cutout_short_px: number(&get, "MATCH_CUTOUT_SHORT_PX", d.cutout_short_px)?,
             ..d
         };

@@ -6,6 +6,7 @@ pub mod clock;
 pub mod frames;
 pub mod remote;
 pub mod source;
+pub mod source_component;
 
 use serde::{Deserialize, Serialize};
 
