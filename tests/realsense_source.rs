@@ -57,7 +57,7 @@ fn a_recorded_session_replays_under_dora() {
         assert_eq!(r[s]["count"], 5, "{s}: {r}");
         assert_eq!(r[s]["invalid"], 0, "{s}: {r}");
     }
-    assert_eq!(run.summaries["realsense-source"]["dropped"], serde_json::json!({}), "{}", run.summaries["realsense-source"]);
+    assert_eq!(run.summaries["realsense"]["dropped"], serde_json::json!({}), "{}", run.summaries["realsense"]);
 }
 
 #[test]

@@ -63,7 +63,7 @@ pub fn run_source<S: eyerac::component::Source>(mut source: S, wait: Duration) -
     let name = source.name();
     let mut counters = Counters::new(node.id().as_ref());
     let mut send = |output: &'static str, data| node.send_output(DataId::from(output.to_string()), MetadataParameters::default(), data).wrap_err_with(|| format!("send {output}"));
-    while !stop_requested(&mut events, Duration::ZERO) {
+    while !source.is_done() && !stop_requested(&mut events, Duration::ZERO) {
         eyerac::component::deliver(name, &mut counters, Ok(source.poll(wait)), &mut send)?;
         if let Some(line) = counters.progress() {
             eprintln!("{line}");

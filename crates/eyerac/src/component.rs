@@ -84,6 +84,11 @@ pub fn deliver<E>(name: &str, counters: &mut Counters, outcome: Result<Reaction,
 pub trait Source {
     fn name(&self) -> &'static str;
     fn poll(&mut self, wait: std::time::Duration) -> Reaction;
+    /// Whether it has nothing more to give (a replay at its end): its
+    /// node then ends as if stopped.
+    fn is_done(&self) -> bool {
+        false
+    }
     /// When the dataflow stops, as [`Component::finish`].
     fn finish(&mut self) -> Result<Reaction, String> {
         Ok(Reaction::default())

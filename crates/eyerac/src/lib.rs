@@ -26,6 +26,7 @@ pub mod realsense;
 pub mod robot;
 pub mod schema;
 pub mod session;
+pub mod session_replay;
 pub mod settings;
 pub mod telemetry;
 pub mod transforms;

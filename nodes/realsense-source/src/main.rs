@@ -10,15 +10,11 @@
 mod live;
 
 use std::path::PathBuf;
-use std::time::{Duration, Instant};
+use std::time::Duration;
 
 use clap::Parser;
-use dora_node_api::DoraNode;
-use eyerac::pupil::clock::host_now;
-use eyerac::schema::FrameRef;
 use eyerac::session::RobotRecording;
-use eyerac::telemetry::Counters;
-use eyerac_node::send;
+use eyerac::session_replay::RobotReplay;
 use eyre::{Context, bail, eyre};
 
 #[derive(Parser, Debug)]
@@ -78,8 +74,8 @@ fn run_live(args: &Args) -> eyre::Result<()> {
             None
         }
     };
-    let (mut node, mut events) = DoraNode::init_from_env()?;
-    let mut counters = Counters::new("realsense-source");
+    let (mut node, mut events) = dora_node_api::DoraNode::init_from_env()?;
+    let mut counters = eyerac::telemetry::Counters::new("realsense-source");
     let r = live::run(&live, first, &mut node, &mut events, &mut counters);
     println!("{}", counters.summary_line());
     r
@@ -105,55 +101,10 @@ fn main() -> eyre::Result<()> {
     let Some(dir) = args.replay else {
         bail!("give --live (a RealSense device) or --replay DIR (a recorded session folder)");
     };
-    if !(args.speed > 0.0 && args.speed.is_finite()) {
-        bail!("--speed {} must be positive", args.speed);
-    }
-    let rec = RobotRecording::open(&dir).map_err(|e| eyre!(e))?;
-    let period = if rec.len() > 1 { (rec.times[rec.len() - 1] - rec.times[0]) / (rec.len() - 1) as f64 } else { 0.1 };
-    let length = rec.times[rec.len() - 1] - rec.times[0] + period;
-    eprintln!(
-        "realsense-source: replaying {} ({} frames, {:.1} s, colour {}x{}, depth {}x{})",
-        dir.display(),
-        rec.len(),
-        length,
-        rec.camera.color.width,
-        rec.camera.color.height,
-        rec.camera.depth.width,
-        rec.camera.depth.height
-    );
-    let (mut node, mut events) = DoraNode::init_from_env()?;
-    let mut counters = Counters::new("realsense-source");
-    let start = Instant::now();
-    let mut index = 0u64;
-    loop {
-        let (lap, i) = ((index as usize / rec.len()) as f64, index as usize % rec.len());
-        if lap > 0.0 && !args.r#loop {
-            break;
-        }
-        let t = rec.times[i] - rec.times[0] + lap * length;
-        let due = start + Duration::from_secs_f64(t / args.speed);
-        if eyerac_node::stop_requested(&mut events, due.saturating_duration_since(Instant::now())) {
-            break;
-        }
-        if Instant::now() < due {
-            continue;
-        }
-        let frame = FrameRef { camera_id: rec.camera.camera_id.clone(), frame_index: index, timestamp: t, host_timestamp: host_now() };
-        match rec.frame(i, frame) {
-            Ok((color, depth)) => {
-                let info = eyerac::schema::CameraInfo { timestamp: t, ..rec.camera.clone() };
-                send(&mut node, &mut counters, "color", &color)?;
-                send(&mut node, &mut counters, "depth", &depth)?;
-                send(&mut node, &mut counters, "camera_info", &info)?;
-            }
-            // A damaged frame is skipped, not the end of the replay.
-            Err(e) => counters.dropped("bad-frame", &e),
-        }
-        index += 1;
-        if let Some(line) = counters.progress() {
-            eprintln!("{line}");
-        }
-    }
-    println!("{}", counters.summary_line());
-    Ok(())
+    let replay = RobotReplay::new(RobotRecording::open(&dir).map_err(|e| eyre!(e))?, args.speed, args.r#loop).map_err(|e| eyre!("--{e}"))?;
+    let (rec, length_s) = (replay.recording(), replay.length_s());
+    let (c, d) = (&rec.camera.color, &rec.camera.depth);
+    eprintln!("realsense-source: replaying {} ({} frames, {length_s:.1} s, colour {}x{}, depth {}x{})", dir.display(), rec.len(), c.width, c.height, d.width, d.height);
+    // Each poll waits at most 20 ms, so a stop is seen within that.
+    eyerac_node::run_source(replay, Duration::from_millis(20))
 }
