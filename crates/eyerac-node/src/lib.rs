@@ -54,25 +54,52 @@ pub fn send<M: Message>(node: &mut DoraNode, counters: &mut Counters, output: &s
     Ok(())
 }
 
-/// Runs `source` as this process's dora node until the dataflow stops:
-/// polled (waiting up to `wait` each time), its messages sent, its log
-/// lines printed under its name, its drops and events counted; the
-/// summary line printed at the end.
-pub fn run_source<S: eyerac::component::Source>(mut source: S, wait: Duration) -> eyre::Result<()> {
-    let (mut node, mut events) = DoraNode::init_from_env()?;
-    let name = source.name();
-    let mut counters = Counters::new(node.id().as_ref());
-    let mut send = |output: &'static str, data| node.send_output(DataId::from(output.to_string()), MetadataParameters::default(), data).wrap_err_with(|| format!("send {output}"));
-    while !source.is_done() && !stop_requested(&mut events, Duration::ZERO) {
-        eyerac::component::deliver(name, &mut counters, Ok(source.poll(wait)), &mut send)?;
-        if let Some(line) = counters.progress() {
+/// A component's side of its node: its messages to dora, its telemetry
+/// (under the node's dataflow id: `arm` for any arm), its log lines (under
+/// the component's name).
+struct Outlet {
+    node: DoraNode,
+    counters: Counters,
+    name: &'static str,
+}
+
+impl Outlet {
+    fn new(node: DoraNode, name: &'static str) -> Self {
+        let counters = Counters::new(node.id().as_ref());
+        Self { node, counters, name }
+    }
+
+    fn deliver(&mut self, outcome: Result<eyerac::component::Reaction, eyerac::component::Dropped>) -> eyre::Result<()> {
+        let node = &mut self.node;
+        eyerac::component::deliver(self.name, &mut self.counters, outcome, |output, data| {
+            node.send_output(DataId::from(output.to_string()), MetadataParameters::default(), data).wrap_err_with(|| format!("send {output}"))
+        })?;
+        if let Some(line) = self.counters.progress() {
             eprintln!("{line}");
         }
+        Ok(())
     }
-    let last = source.finish().map_err(|e| eyre::eyre!("{name}: {e}"))?;
-    eyerac::component::deliver(name, &mut counters, Ok(last), &mut send)?;
-    println!("{}", counters.summary_line());
-    Ok(())
+
+    /// The component's last word, then the summary line.
+    fn end(mut self, last: Result<eyerac::component::Reaction, String>) -> eyre::Result<()> {
+        let last = last.map_err(|e| eyre::eyre!("{}: {e}", self.name))?;
+        self.deliver(Ok(last))?;
+        println!("{}", self.counters.summary_line());
+        Ok(())
+    }
+}
+
+/// Runs `source` as this process's dora node until the dataflow stops or
+/// it is done: polled (waiting up to `wait` each time), its messages sent,
+/// its log lines printed under its name, its drops and events counted; the
+/// summary line printed at the end.
+pub fn run_source<S: eyerac::component::Source>(mut source: S, wait: Duration) -> eyre::Result<()> {
+    let (node, mut events) = DoraNode::init_from_env()?;
+    let mut out = Outlet::new(node, source.name());
+    while !source.is_done() && !stop_requested(&mut events, Duration::ZERO) {
+        out.deliver(Ok(source.poll(wait)))?;
+    }
+    out.end(source.finish())
 }
 
 /// Runs `component` as this process's dora node until the dataflow stops:
@@ -80,21 +107,11 @@ pub fn run_source<S: eyerac::component::Source>(mut source: S, wait: Duration) -
 /// lines printed under its name, its drops and a bad input counted; the
 /// summary line printed at the end.
 pub fn run<C: eyerac::component::Component>(mut component: C) -> eyre::Result<()> {
-    let (mut node, mut events) = DoraNode::init_from_env()?;
-    let name = component.name();
-    // Telemetry under the node's dataflow id (`arm` for any arm), log lines
-    // under the component's name.
-    let mut counters = Counters::new(node.id().as_ref());
-    let mut send = |output: &'static str, data| node.send_output(DataId::from(output.to_string()), MetadataParameters::default(), data).wrap_err_with(|| format!("send {output}"));
-    while let Some((id, array)) = next_input(&mut events, &mut counters) {
+    let (node, mut events) = DoraNode::init_from_env()?;
+    let mut out = Outlet::new(node, component.name());
+    while let Some((id, array)) = next_input(&mut events, &mut out.counters) {
         let outcome = component.on_input(&id, array.as_ref(), eyerac::pupil::clock::host_now());
-        eyerac::component::deliver(name, &mut counters, outcome, &mut send)?;
-        if let Some(line) = counters.progress() {
-            eprintln!("{line}");
-        }
+        out.deliver(outcome)?;
     }
-    let last = component.finish().map_err(|e| eyre::eyre!("{name}: {e}"))?;
-    eyerac::component::deliver(name, &mut counters, Ok(last), &mut send)?;
-    println!("{}", counters.summary_line());
-    Ok(())
+    out.end(component.finish())
 }
