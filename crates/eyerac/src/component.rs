@@ -1,7 +1,9 @@
 //! The one shape of a dataflow component: named inputs in; messages on
-//! named outputs, log lines and counted drops out. A production library
-//! implements [`Component`] over its pure logic; `eyerac_node::run` is the
-//! dora node around any component, so a node's `main.rs` only reads its
+//! named outputs, log lines, counted drops and events out. A production
+//! library implements [`Component`] (or [`Source`], where it runs on its own
+//! clock) over its pure logic; `eyerac_node::run` / `run_source` are the
+//! dora node around any of them and `eyerac_operator::Operator` the dora
+//! operator, so a node's `main.rs` or an operator's `lib.rs` only reads its
 //! settings, builds the component and runs it (docs/adding-a-task.md).
 
 use arrow_array::{Array, ArrayRef};
