@@ -15,7 +15,9 @@ pub struct RobotReplay {
     looped: bool,
     /// The recording's length, a frame period past its last frame.
     length_s: f64,
-    start: Instant,
+    /// When frame 0 went out: the clock starts with the first poll, not
+    /// while the node is still joining its dataflow.
+    start: Option<Instant>,
     index: u64,
 }
 
@@ -29,7 +31,7 @@ impl RobotReplay {
         let n = rec.len();
         let period = if n > 1 { (rec.times[n - 1] - rec.times[0]) / (n - 1) as f64 } else { 0.1 };
         let length_s = rec.times[n - 1] - rec.times[0] + period;
-        Ok(Self { rec, speed, looped, length_s, start: Instant::now(), index: 0 })
+        Ok(Self { rec, speed, looped, length_s, start: None, index: 0 })
     }
 
     pub fn recording(&self) -> &RobotRecording {
@@ -60,8 +62,8 @@ impl Source for RobotReplay {
             std::thread::sleep(wait);
             return r;
         };
-        let due = self.start + Duration::from_secs_f64(t / self.speed);
         let now = Instant::now();
+        let due = *self.start.get_or_insert(now) + Duration::from_secs_f64(t / self.speed);
         if now < due {
             std::thread::sleep(wait.min(due - now));
             return r;

@@ -215,7 +215,10 @@ pub(super) fn by_card(cfg: &MatcherConfig, cutout: &Cutout, robot: &RobotView, d
                 Ok(dw) if winner.face >= cfg.card_min_face && dw <= cfg.card_max_surround => dw,
                 _ => return Ok(Some(reject(alike))),
             };
-            if let Some(why) = contested(cfg, dets, &winner.quad, winner.object) {
+            // (The nearest's own card was checked above.)
+            if !std::ptr::eq(winner, best)
+                && let Some(why) = contested(cfg, dets, &winner.quad, winner.object)
+            {
                 return Ok(Some(reject(format!("the card found by its frame: {why}"))));
             }
             if let Some(third) = nearest(cfg.card_rival_face, &[best, next]).filter(|t| key(t) - dw < cfg.card_margin) {

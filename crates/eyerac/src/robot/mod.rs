@@ -227,6 +227,15 @@ pub fn on_contract_input(arm: &mut impl Arm, input: &str, array: &dyn arrow_arra
     })
 }
 
+/// An arm component's goal statuses, each logged and sent on `goal_status`
+/// (the localizer and the gaze cursor follow the goal by them).
+pub(crate) fn report_statuses(r: &mut crate::component::Reaction, statuses: Vec<GoalStatus>) {
+    for s in statuses {
+        r.log.push(format!("{} {} {}", s.goal_id, s.status.as_str(), s.message));
+        r.send("goal_status", &s);
+    }
+}
+
 /// The poses a goal sends the arm to, in order: its target, then the
 /// second object of a two-object task.
 pub fn targets(g: &TaskGoal) -> Vec<(&'static str, Pose)> {

@@ -34,10 +34,7 @@ impl Component for OpenArm {
                 other => return Err(Dropped::bad_input(other, "unexpected input")),
             },
         };
-        for s in statuses {
-            r.log.push(format!("{} {} {}", s.goal_id, s.status.as_str(), s.message));
-            r.send("goal_status", &s);
-        }
+        super::super::report_statuses(&mut r, statuses);
         Ok(r)
     }
 

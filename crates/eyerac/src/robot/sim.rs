@@ -156,10 +156,7 @@ impl crate::component::Component for SimArm {
             }
             None => return Err(Dropped::bad_input(input, "unexpected input")),
         };
-        for s in statuses {
-            r.log.push(format!("{} {} {}", s.goal_id, s.status.as_str(), s.message));
-            r.send("goal_status", &s);
-        }
+        super::report_statuses(&mut r, statuses);
         Ok(r)
     }
 
