@@ -123,3 +123,76 @@ fn every_package_a_shipped_dataflow_runs_documents_its_inputs_outputs_and_settin
     missing.dedup();
     assert!(missing.is_empty(), "{}", missing.join("\n"));
 }
+
+/// Each production package and the settings its library declares (the
+/// node's `main.rs` / the operator's `lib.rs` reads exactly these).
+fn declared_settings() -> Vec<(&'static str, Vec<eyerac::settings::Declared>)> {
+    vec![
+        ("operators/gaze-cursor", eyerac::gaze_cursor::component::CursorComponent::settings()),
+        ("operators/matcher", eyerac::matcher::service::MatcherService::settings()),
+        ("operators/yolo", eyerac::detector::component::DetectorComponent::settings()),
+        ("operators/hand-over", eyerac::hand_over::HandOver::settings()),
+        ("nodes/localizer", eyerac::localizer::service::LocalizerService::settings()),
+        ("nodes/pupil-source", eyerac::pupil::source::SourceConfig::settings()),
+        ("nodes/openarm-adapter", eyerac::robot::openarm::OpenArmConfig::settings()),
+        ("nodes/feedback", eyerac::feedback::Feedback::settings()),
+        ("nodes/realsense-source", eyerac::realsense::SourceMode::settings()),
+        ("nodes/monitor", eyerac::monitor::ReportPaths::settings()),
+    ]
+}
+
+const TABLE_START: &str =
+    "<!-- settings: the table below is generated from the settings the code declares; `EYERAC_BLESS=1 cargo test --release --locked -p eyerac-system-tests --test docs` rewrites it -->\n";
+const TABLE_END: &str = "<!-- /settings -->";
+
+/// The one list of a package's settings is the one its code reads: each
+/// production package's README holds the table generated from its
+/// declarations, word for word (`EYERAC_BLESS=1` rewrites the tables).
+#[test]
+fn each_package_readme_holds_the_settings_table_its_code_declares() {
+    let root = repo_root();
+    let bless = std::env::var_os("EYERAC_BLESS").is_some();
+    let mut stale = Vec::new();
+    for (package, declared) in declared_settings() {
+        assert!(!declared.is_empty(), "{package} declares no settings");
+        let mut names: Vec<&str> = declared.iter().map(|s| s.name).collect();
+        names.sort();
+        names.dedup();
+        assert_eq!(names.len(), declared.len(), "{package}: a setting declared twice");
+        for s in &declared {
+            assert!(!s.doc.trim().is_empty(), "{package}: {} has no doc", s.name);
+        }
+        let path = root.join(package).join("README.md");
+        let readme = std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+        let block = format!("{TABLE_START}\n{}{TABLE_END}", eyerac::settings::markdown_table(&declared));
+        let (Some(start), Some(end)) = (readme.find(TABLE_START), readme.find(TABLE_END)) else {
+            stale.push(format!("{package}/README.md has no generated settings table (its markers)"));
+            continue;
+        };
+        let current = &readme[start..end + TABLE_END.len()];
+        if current != block {
+            if bless {
+                std::fs::write(&path, readme.replacen(current, &block, 1)).unwrap();
+            } else {
+                stale.push(format!("{package}/README.md: its settings table is not the one its code declares; expected:\n{block}"));
+            }
+        }
+    }
+    assert!(stale.is_empty(), "{}", stale.join("\n\n"));
+}
+
+/// A node's `--help` lists every setting it reads, each as a flag and a
+/// variable.
+#[test]
+fn each_production_nodes_help_lists_its_settings() {
+    for (package, declared) in declared_settings() {
+        let Some(node) = package.strip_prefix("nodes/") else { continue };
+        let out = std::process::Command::new(eyerac_system_tests::binary(&format!("eyerac-{node}"))).arg("--help").output().unwrap();
+        let help = String::from_utf8_lossy(&out.stdout);
+        assert!(out.status.success(), "{node} --help: {}", String::from_utf8_lossy(&out.stderr));
+        for s in &declared {
+            let flag = format!("--{}", eyerac_node::args::flag_of(s.name));
+            assert!(help.contains(s.name) && help.contains(&flag), "{node} --help does not list {} ({flag}):\n{help}", s.name);
+        }
+    }
+}

@@ -35,7 +35,7 @@ fn the_hand_eye_command_finds_the_simulated_camera_mount_and_sets_it_for_the_loc
     let node = yaml["nodes"].as_sequence().unwrap().iter().find(|n| n["id"].as_str() == Some("localizer")).unwrap();
     let env = |k: &str| node["env"][k].as_str().map(str::to_string);
     let cfg = eyerac::localizer::service::ServiceConfig::from_settings(env).unwrap();
-    let mount = cfg.hand_eye.expect("the localizer takes the mount from arm_state now");
+    let mount = cfg.ee_from_camera.expect("the localizer takes the mount from arm_state now");
     assert!((mount.inverse() * found).translation.vector.norm() < 1e-9);
     std::fs::remove_dir_all(&dir).unwrap();
 }

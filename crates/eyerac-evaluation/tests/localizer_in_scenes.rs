@@ -495,7 +495,7 @@ mod service_tests {
         assert_eq!(s.goal_id, "selection-2");
         assert!(s.message.contains("no depth frame for robot frame 9"), "{}", s.message);
         // A hand-eye setting without arm states: no pose, no goal.
-        let mut r = rig(ServiceConfig { hand_eye: Some(Iso::identity()), ..Default::default() });
+        let mut r = rig(ServiceConfig { ee_from_camera: Some(Iso::identity()), ..Default::default() });
         r.frame(0);
         let m = r.result(3, "drink", "cup-1", ObjectRole::Primary, 0);
         assert!(aborted(&r.svc.on_match_result(&m, 1.0)).message.contains("no arm state"));
@@ -508,7 +508,7 @@ mod service_tests {
     fn the_camera_pose_can_come_from_the_arm_and_the_hand_eye_calibration() {
         let he = &su("su1").spec.robot.hand_eye.clone();
         let he_text = format!("{},{},{},{},{},{}", he.translation[0], he.translation[1], he.translation[2], he.rpy_deg[0], he.rpy_deg[1], he.rpy_deg[2]);
-        let mut r = rig(ServiceConfig { hand_eye: Some(parse_pose6(&he_text).unwrap()), ..Default::default() });
+        let mut r = rig(ServiceConfig { ee_from_camera: Some(parse_pose6(&he_text).unwrap()), ..Default::default() });
         r.frame(0);
         let ee = pose_of_iso(&r.s.base_from_ee);
         r.svc.on_arm_state(ArmState { frame_id: "base".into(), ee_pose: ee, moving: false, goal_id: String::new(), timestamp: 1000.03 });
@@ -517,7 +517,7 @@ mod service_tests {
         let p = V3::new(g.target.position.x, g.target.position.y, g.target.position.z);
         assert!((p - r.truth("bottle-1")).norm() < 0.015);
         // An arm state too far from the frame's time does not count.
-        let mut r2 = rig(ServiceConfig { hand_eye: Some(Iso::identity()), ..Default::default() });
+        let mut r2 = rig(ServiceConfig { ee_from_camera: Some(Iso::identity()), ..Default::default() });
         r2.frame(0);
         r2.svc.on_arm_state(ArmState { frame_id: "base".into(), ee_pose: ee, moving: false, goal_id: String::new(), timestamp: 1003.0 });
         assert!(aborted(&r2.svc.on_match_result(&r2.result(6, "pick", "bottle-1", ObjectRole::Primary, 0), 1.0)).message.contains("within 100 ms"));

@@ -3,6 +3,8 @@
 //! and send a schema message on an output (counted). The library crate
 //! `eyerac` stays free of dora; this one is the thin layer between.
 
+pub mod args;
+
 use dora_node_api::arrow_v59::array::ArrayRef;
 use dora_node_api::dora_core::config::DataId;
 use std::time::Duration;

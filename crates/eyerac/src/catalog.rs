@@ -121,15 +121,16 @@ pub const OLD_GAZE_SETTING: &str = "GAZE_CATALOG";
 /// Where the catalog is when no setting names it (the repository root).
 pub const DEFAULT_PATH: &str = "config/tasks.yml";
 
-/// The catalog file `get` names: [`SETTING`], else the old
+/// The catalog file `s` names: [`SETTING`], else the old
 /// [`OLD_GAZE_SETTING`] (with a warning naming the new one, for the log),
 /// else [`DEFAULT_PATH`].
+pub fn path_from(s: &crate::settings::Settings) -> (String, Option<String>) {
+    s.text_renamed(SETTING, OLD_GAZE_SETTING, DEFAULT_PATH, "the task catalog")
+}
+
+/// [`path_from`] a settings source.
 pub fn path_from_settings(get: impl Fn(&str) -> Option<String>) -> (String, Option<String>) {
-    match (get(SETTING), get(OLD_GAZE_SETTING)) {
-        (Some(p), _) => (p, None),
-        (None, Some(p)) => (p, Some(format!("{OLD_GAZE_SETTING} is an old name: set {SETTING} instead"))),
-        (None, None) => (DEFAULT_PATH.to_string(), None),
-    }
+    path_from(&crate::settings::Settings::new(get))
 }
 
 /// A catalog that cannot be used: unreadable, not YAML, a rule it breaks

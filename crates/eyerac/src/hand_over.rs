@@ -13,7 +13,7 @@ use arrow_array::Array;
 
 use crate::component::{Component, Dropped, Reaction};
 use crate::schema::{GoalState, GoalStatus, Message, Pose, Quaternion, TaskGoal, Vector3};
-use crate::settings::{SettingError, number};
+use crate::settings::SettingError;
 
 #[derive(Debug, Clone, PartialEq)]
 pub struct HandOver {
@@ -40,13 +40,24 @@ pub enum Decision {
 const TOP_DOWN: Quaternion = Quaternion { x: 1.0, y: 0.0, z: 0.0, w: 0.0 };
 
 impl HandOver {
-    /// Settings: `HANDOVER_TASK` (hand-over), `HANDOVER_X/Y/Z` (the
-    /// hand-over position, m; 0.30, 0.25, 0.30: in front of a user seated at
-    /// the arm's left), `HANDOVER_CLEARANCE_M` (0.0).
+    /// From the `HANDOVER_*` settings (operators/hand-over's README table).
     pub fn from_settings(get: impl Fn(&str) -> Option<String>) -> Result<Self, SettingError> {
-        let task = get("HANDOVER_TASK").unwrap_or_else(|| "hand-over".into());
-        let position = Vector3 { x: number(&get, "HANDOVER_X", 0.30)?, y: number(&get, "HANDOVER_Y", 0.25)?, z: number(&get, "HANDOVER_Z", 0.30)? };
-        let grasp_clearance_m = number(&get, "HANDOVER_CLEARANCE_M", 0.0)?;
+        Self::read(&crate::settings::Settings::new(get))
+    }
+
+    /// The settings it reads.
+    pub fn settings() -> Vec<crate::settings::Declared> {
+        crate::settings::declared_by(Self::read)
+    }
+
+    fn read(s: &crate::settings::Settings) -> Result<Self, SettingError> {
+        let task = s.text("HANDOVER_TASK", "hand-over", "the catalog task this operator carries out");
+        // In front of a user seated at the arm's left.
+        let position =
+            Vector3 {
+                x: s.number("HANDOVER_X", 0.30, "the hand-over position in the base frame, x (m)")?, y: s.number("HANDOVER_Y", 0.25, "… y (m)")?, z: s.number("HANDOVER_Z", 0.30, "… z (m)")?
+            };
+        let grasp_clearance_m = s.number("HANDOVER_CLEARANCE_M", 0.0, "the grasp this far above the object's top (0–0.2)")?;
         if !(0.0..=0.2).contains(&grasp_clearance_m) {
             return Err(SettingError::new("HANDOVER_CLEARANCE_M", grasp_clearance_m, "expected 0–0.2 m"));
         }

@@ -267,6 +267,31 @@ impl Looks {
     }
 }
 
+/// Where the monitor writes at stop (`MONITOR_*`, nodes/monitor's README).
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct ReportPaths {
+    pub report: Option<std::path::PathBuf>,
+    pub looks: Option<std::path::PathBuf>,
+}
+
+impl ReportPaths {
+    pub fn from_settings(get: impl Fn(&str) -> Option<String>) -> Self {
+        Self::read(&crate::settings::Settings::new(get))
+    }
+
+    /// The settings it reads.
+    pub fn settings() -> Vec<crate::settings::Declared> {
+        crate::settings::declared_by(Self::read)
+    }
+
+    fn read(s: &crate::settings::Settings) -> Self {
+        Self {
+            report: s.optional("MONITOR_REPORT", "the JSON report written at stop (per input: count, rate, age on arrival, invalid images)").map(Into::into),
+            looks: s.optional("MONITOR_LOOKS", "what became of each look, in a few readable lines, written at stop (also on stderr)").map(Into::into),
+        }
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -195,6 +195,71 @@ impl Default for Link {
     }
 }
 
+/// What the RealSense source node is asked to do (`REALSENSE_*`,
+/// nodes/realsense-source's README table).
+#[derive(Debug, Clone, PartialEq)]
+pub enum SourceMode {
+    /// Capture from a device.
+    Live(LiveSettings),
+    /// Play a recorded session folder at its recorded pace × `speed`,
+    /// again from the start at its end where `looped`.
+    Replay { dir: std::path::PathBuf, speed: f64, looped: bool },
+}
+
+/// A live capture's settings.
+#[derive(Debug, Clone, PartialEq)]
+pub struct LiveSettings {
+    /// The device to open (None: the first found).
+    pub serial: Option<String>,
+    pub camera_id: String,
+    pub color: (usize, usize),
+    pub depth: (usize, usize),
+    pub fps: usize,
+}
+
+fn resolution(name: &'static str, v: &str) -> Result<(usize, usize), crate::settings::SettingError> {
+    let bad = || crate::settings::SettingError::new(name, v, "expected WIDTHxHEIGHT, both above 0");
+    let (w, h) = v.trim().split_once('x').ok_or_else(bad)?;
+    match (w.parse::<usize>(), h.parse::<usize>()) {
+        (Ok(w), Ok(h)) if w > 0 && h > 0 => Ok((w, h)),
+        _ => Err(bad()),
+    }
+}
+
+impl SourceMode {
+    /// The settings it reads.
+    pub fn settings() -> Vec<crate::settings::Declared> {
+        crate::settings::declared_by(Self::read)
+    }
+
+    pub fn from_settings(get: impl Fn(&str) -> Option<String>) -> Result<Self, crate::settings::SettingError> {
+        Self::read(&crate::settings::Settings::new(get))
+    }
+
+    /// Every setting is read (and checked) in either mode, so that a
+    /// configuration error is found before the device or the folder is.
+    fn read(s: &crate::settings::Settings) -> Result<Self, crate::settings::SettingError> {
+        use crate::settings::SettingError;
+        let live = s.flag("REALSENSE_LIVE", false, "capture from a RealSense device (a build with `--features live`)")?;
+        let settings = LiveSettings {
+            serial: s.optional("REALSENSE_SERIAL", "the serial number of the device to open (unset: the first found)"),
+            camera_id: s.text("REALSENSE_CAMERA_ID", "robot", "`camera_id` of every frame"),
+            color: s.custom("REALSENSE_COLOR", "WIDTHxHEIGHT", "640x480", "the colour stream's resolution", |v| resolution("REALSENSE_COLOR", v))?.unwrap_or((640, 480)),
+            depth: s.custom("REALSENSE_DEPTH", "WIDTHxHEIGHT", "640x480", "the depth stream's resolution", |v| resolution("REALSENSE_DEPTH", v))?.unwrap_or((640, 480)),
+            fps: s.integer("REALSENSE_FPS", 30usize, "both streams' rate (Hz)")?,
+        };
+        let replay = s.optional("REALSENSE_REPLAY", "a session folder to play (camera_info.json, robot/color, robot/depth, robot.jsonl)");
+        let looped = s.flag("REALSENSE_LOOP", false, "replay: start again at the end (device time and frame index keep increasing)")?;
+        let speed = s.number("REALSENSE_SPEED", 1.0, "replay: playback speed against the recording")?;
+        match (live, replay) {
+            (true, Some(_)) => Err(SettingError::new("REALSENSE_LIVE/REALSENSE_REPLAY", "both", "choose one")),
+            (true, None) => Ok(Self::Live(settings)),
+            (false, Some(dir)) => Ok(Self::Replay { dir: dir.into(), speed, looped }),
+            (false, None) => Err(SettingError::new("REALSENSE_LIVE/REALSENSE_REPLAY", "neither", "give --live (a RealSense device) or --replay DIR (a recorded session folder)")),
+        }
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -274,5 +339,24 @@ mod tests {
         l.opened(last + 2.7);
         assert_eq!(l.reconnects, 1);
         assert_eq!(l.step(last + 2.8), LinkStep::Wait);
+    }
+
+    #[test]
+    fn the_source_is_asked_for_one_mode_and_a_bad_resolution_is_named() {
+        let from = |given: &'static [(&'static str, &'static str)]| SourceMode::from_settings(move |k| given.iter().find(|g| g.0 == k).map(|g| g.1.to_string()));
+        let live = from(&[("REALSENSE_LIVE", "yes"), ("REALSENSE_COLOR", "1280x720"), ("REALSENSE_SERIAL", " ")]).unwrap();
+        assert_eq!(live, SourceMode::Live(LiveSettings { serial: None, camera_id: "robot".into(), color: (1280, 720), depth: (640, 480), fps: 30 }));
+        assert_eq!(from(&[("REALSENSE_REPLAY", "/s"), ("REALSENSE_LOOP", "1")]).unwrap(), SourceMode::Replay { dir: "/s".into(), speed: 1.0, looped: true });
+        assert!(from(&[]).unwrap_err().expected.contains("--replay"));
+        assert!(from(&[("REALSENSE_LIVE", "1"), ("REALSENSE_REPLAY", "/s")]).is_err());
+        for bad in ["640", "0x480", "axb"] {
+            let e = SourceMode::from_settings(|k| match k {
+                "REALSENSE_REPLAY" => Some("/s".into()),
+                "REALSENSE_DEPTH" => Some(bad.into()),
+                _ => None,
+            })
+            .unwrap_err();
+            assert_eq!(e.key, "REALSENSE_DEPTH", "{bad}: checked in replay too");
+        }
     }
 }

@@ -37,7 +37,13 @@ impl Workspace {
 
     /// From the settings source `get` (the default where unset).
     pub fn from_settings(get: impl Fn(&str) -> Option<String>) -> Result<Self, SettingError> {
-        get(SETTING).map_or(Ok(Self::default()), |s| Self::parse(&s))
+        Self::read(&crate::settings::Settings::new(get))
+    }
+
+    pub fn read(s: &crate::settings::Settings) -> Result<Self, SettingError> {
+        let d = Self::default();
+        let shown = format!("{},{},{},{},{},{}", d.min_m[0], d.max_m[0], d.min_m[1], d.max_m[1], d.min_m[2], d.max_m[2]);
+        Ok(s.custom(SETTING, "x_min,x_max,y_min,y_max,z_min,z_max", &shown, "the box in the base frame no goal is made or run outside", Self::parse)?.unwrap_or(d))
     }
 
     /// From the process environment.

@@ -7,12 +7,14 @@
 //! set) and stderr, and the `EYERAC_SUMMARY` line.
 
 use dora_node_api::DoraNode;
-use eyerac::monitor::{Looks, Monitor};
+use eyerac::monitor::{Looks, Monitor, ReportPaths};
 use eyerac::pupil::clock::host_now;
 use eyerac::telemetry::Counters;
 use eyerac_node::next_input;
 
 fn main() -> eyre::Result<()> {
+    let about = "Watches the streams wired to it: rates, ages, and what became of each look";
+    let paths = ReportPaths::from_settings(eyerac_node::args::from_process(env!("CARGO_PKG_NAME"), about, &ReportPaths::settings()));
     let (_node, mut events) = DoraNode::init_from_env()?;
     let mut monitor = Monitor::default();
     let mut looks = Looks::default();
@@ -31,13 +33,13 @@ fn main() -> eyre::Result<()> {
     }
     let report = monitor.report();
     eprintln!("monitor: {report}");
-    if let Ok(path) = std::env::var("MONITOR_REPORT") {
-        std::fs::write(&path, serde_json::to_string_pretty(&report)?)?;
+    if let Some(path) = &paths.report {
+        std::fs::write(path, serde_json::to_string_pretty(&report)?)?;
     }
     let told = looks.summary();
     eprint!("monitor looks:\n{told}");
-    if let Ok(path) = std::env::var("MONITOR_LOOKS") {
-        std::fs::write(&path, &told)?;
+    if let Some(path) = &paths.looks {
+        std::fs::write(path, &told)?;
     }
     println!("{}", counters.summary_line());
     Ok(())

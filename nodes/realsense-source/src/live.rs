@@ -14,7 +14,7 @@ use std::time::Duration;
 
 use dora_node_api::{DoraNode, Event, EventStream, TryRecvError};
 use eyerac::pupil::clock::host_now;
-use eyerac::realsense::{DeviceIntrinsics, Link, LinkStep, camera_info, color_image, depth_image, device_seconds, transform_of_extrinsics};
+use eyerac::realsense::{DeviceIntrinsics, Link, LinkStep, LiveSettings, camera_info, color_image, depth_image, device_seconds, transform_of_extrinsics};
 use eyerac::schema::FrameRef;
 use eyerac::telemetry::Counters;
 use eyerac_node::send;
@@ -25,14 +25,6 @@ use realsense_rust::context::Context;
 use realsense_rust::frame::{ColorFrame, DepthFrame, FrameEx};
 use realsense_rust::kind::{Rs2CameraInfo, Rs2DistortionModel, Rs2Format, Rs2StreamKind};
 use realsense_rust::pipeline::InactivePipeline;
-
-pub struct LiveArgs {
-    pub serial: Option<String>,
-    pub camera_id: String,
-    pub color: (usize, usize),
-    pub depth: (usize, usize),
-    pub fps: usize,
-}
 
 /// The stream's intrinsics; an unknown distortion model (a newer SDK) is
 /// an error, not a panic (`Rs2Intrinsics::distortion` would unwrap it).
@@ -59,7 +51,7 @@ pub struct Camera {
     color_from_depth: eyerac::schema::Transform,
 }
 
-pub fn open(args: &LiveArgs) -> eyre::Result<Camera> {
+pub fn open(args: &LiveSettings) -> eyre::Result<Camera> {
     let ctx = Context::new().map_err(|e| eyre!("RealSense context: {e}"))?;
     let devices = ctx.query_devices(HashSet::new());
     if devices.is_empty() {
@@ -93,7 +85,7 @@ pub fn open(args: &LiveArgs) -> eyre::Result<Camera> {
 /// Streams until the dataflow stops, from `first` (the device opened
 /// before the node joined the dataflow, if it was there), opening the
 /// device when it is there and again after it drops.
-pub fn run(args: &LiveArgs, first: Option<Camera>, node: &mut DoraNode, events: &mut EventStream, counters: &mut Counters) -> eyre::Result<()> {
+pub fn run(args: &LiveSettings, first: Option<Camera>, node: &mut DoraNode, events: &mut EventStream, counters: &mut Counters) -> eyre::Result<()> {
     let mut link = Link::default();
     let mut told_down = first.is_none(); // the caller said why
     if first.is_some() {
@@ -193,4 +185,22 @@ pub fn run(args: &LiveArgs, first: Option<Camera>, node: &mut DoraNode, events: 
         }
     }
     Ok(())
+}
+
+/// The node's whole life with a device: tried once before joining the
+/// dataflow, so that what is (not) there is said first; the node stays up
+/// and retries either way.
+pub fn run_node(settings: &LiveSettings) -> eyre::Result<()> {
+    let first = match open(settings) {
+        Ok(c) => Some(c),
+        Err(e) => {
+            eprintln!("realsense-source: {e:#}; retrying with backoff");
+            None
+        }
+    };
+    let (mut node, mut events) = DoraNode::init_from_env()?;
+    let mut counters = Counters::new("realsense-source");
+    let r = run(settings, first, &mut node, &mut events, &mut counters);
+    println!("{}", counters.summary_line());
+    r
 }

@@ -11,7 +11,7 @@ use arrow_array::Array;
 use super::{Detector, DetectorConfig, GazeRegion, OnDemand, check_names};
 use crate::component::{Component, Dropped, Reaction};
 use crate::schema::{Detections, Fixation, Image, Message};
-use crate::settings::{flag, number, parse};
+use crate::settings::{Declared, SettingError, Settings};
 
 struct Loaded {
     detector: Detector,
@@ -21,6 +21,7 @@ struct Loaded {
 
 pub struct DetectorComponent {
     loaded: Result<Loaded, String>,
+    nice: Option<i32>,
 }
 
 impl DetectorComponent {
@@ -30,13 +31,24 @@ impl DetectorComponent {
     /// cannot.
     pub fn from_settings(get: impl Fn(&str) -> Option<String>) -> (Self, String) {
         match load(&get) {
-            Ok(l) => {
+            Ok((l, nice)) => {
                 let (d, region, on_demand) = (&l.detector, &l.region, &l.on_demand);
                 let line = format!("{} — {} classes, input {}x{}, {:?}, region {region:?}, on demand {on_demand:?}", d.model_name, d.names.len(), d.input_w, d.input_h, d.config());
-                (Self { loaded: Ok(l) }, line)
+                (Self { loaded: Ok(l), nice: (nice != 0).then_some(nice) }, line)
             }
-            Err(e) => (Self { loaded: Err(e.clone()) }, format!("cannot start: {e}")),
+            Err(e) => (Self { loaded: Err(e.clone()), nice: None }, format!("cannot start: {e}")),
         }
+    }
+
+    /// The settings it reads (operators/yolo's README table).
+    pub fn settings() -> Vec<Declared> {
+        crate::settings::declared_by(read)
+    }
+
+    /// `YOLO_NICE`, once: for the thread that delivers events (the one that
+    /// runs the model), to apply on its first event.
+    pub fn take_nice(&mut self) -> Option<i32> {
+        self.nice.take()
     }
 
     pub fn is_loaded(&self) -> bool {
@@ -74,31 +86,56 @@ impl DetectorComponent {
     }
 }
 
-fn load(get: &impl Fn(&str) -> Option<String>) -> Result<Loaded, String> {
+/// What the settings ask for, read before anything is loaded (so that
+/// listing them needs no model).
+struct Asked {
+    cfg: DetectorConfig,
+    catalog: Option<String>,
+    roi_px: u32,
+    roi_max_age_s: f64,
+    hold_s: f64,
+    idle_period_s: f64,
+    nice: i32,
+}
+
+fn read(s: &Settings) -> Result<Asked, SettingError> {
     let d = DetectorConfig::default();
-    let s = |e: crate::settings::SettingError| e.to_string();
     let cfg = DetectorConfig {
-        model: get("YOLO_MODEL").ok_or("YOLO_MODEL is not set")?.into(),
-        confidence: number(get, "YOLO_CONFIDENCE", d.confidence).map_err(s)?,
-        class_confidence: match get("YOLO_CLASS_CONFIDENCE") {
-            Some(v) => super::parse_class_confidence(&v).map_err(s)?,
-            None => Vec::new(),
-        },
-        iou: number(get, "YOLO_IOU", d.iou).map_err(s)?,
-        max_detections: parse(get, "YOLO_MAX_DETECTIONS", d.max_detections).map_err(s)?,
-        threads: parse(get, "YOLO_THREADS", d.threads).map_err(s)?,
-        spinning: flag(get, "YOLO_SPINNING", d.spinning).map_err(s)?,
+        model: s.required("YOLO_MODEL", "the ONNX file (its model card beside it: models/README.md)")?.into(),
+        confidence: s.number("YOLO_CONFIDENCE", d.confidence, "the threshold (the model card's `threshold.confidence`)")?,
+        class_confidence: s
+            .custom("YOLO_CLASS_CONFIDENCE", "class=threshold,…", "none", "per class, e.g. `stop=0.25` (the card's `threshold.per_class`)", super::parse_class_confidence)?
+            .unwrap_or_default(),
+        iou: s.number("YOLO_IOU", d.iou, "non-maximum suppression's overlap")?,
+        max_detections: s.integer("YOLO_MAX_DETECTIONS", d.max_detections, "boxes per frame at most")?,
+        threads: s.integer("YOLO_THREADS", d.threads, "ONNX Runtime's threads (`dataflow.yml`: 1 each; two detectors and the chain share two cores)")?,
+        spinning: s.flag("YOLO_SPINNING", d.spinning, "let ONNX Runtime's threads spin between runs (its own default; here they sleep, leaving the cores to the chain)")?,
     };
-    let detector = Detector::load(cfg).map_err(|e| e.to_string())?;
-    if let Some(path) = get("YOLO_CATALOG") {
+    Ok(Asked {
+        cfg,
+        catalog: s.optional("YOLO_CATALOG", "a task catalog: the model's classes must be its pictograms, in order"),
+        roi_px: s.integer("YOLO_ROI_PX", 0, "0: the whole frame; else the square of this side around the latest `fixation`")?,
+        roi_max_age_s: s.number("YOLO_ROI_MAX_AGE_S", 1.0, "no fixation this recent: the model is not run and the frame is answered with no boxes")?,
+        hold_s: s.number(
+            "YOLO_TRIGGER_HOLD_S",
+            0.0,
+            "0: every frame; else every frame for this long after each `trigger`, one every `YOLO_IDLE_PERIOD_S` otherwise (skipped frames counted `frame-not-needed`, never answered with an empty list)",
+        )?,
+        idle_period_s: s.number("YOLO_IDLE_PERIOD_S", 0.25, "between triggers; under the gaze cursor's fault timeout, so it still hears the detector")?,
+        nice: s.integer("YOLO_NICE", 0, "the thread that runs the model at this nice value (`dataflow.yml`: 10 for the object detector; never the pictogram detector, which carries the stop)")?,
+    })
+}
+
+fn load(get: &impl Fn(&str) -> Option<String>) -> Result<(Loaded, i32), String> {
+    let a = read(&Settings::new(get)).map_err(|e| e.to_string())?;
+    let detector = Detector::load(a.cfg).map_err(|e| e.to_string())?;
+    if let Some(path) = a.catalog {
         let catalog = crate::catalog::Catalog::load(std::path::Path::new(&path)).map_err(|e| e.to_string())?;
         check_names(&detector.config().model, &detector.names, &catalog.pictogram_classes()).map_err(|e| e.to_string())?;
     }
-    let roi_px: u32 = parse(get, "YOLO_ROI_PX", 0).map_err(s)?;
-    let region = if roi_px > 0 { Some(GazeRegion::new(roi_px, number(get, "YOLO_ROI_MAX_AGE_S", 1.0f64).map_err(s)?)) } else { None };
-    let hold_s = number(get, "YOLO_TRIGGER_HOLD_S", 0.0f64).map_err(s)?;
-    let on_demand = if hold_s != 0.0 { Some(OnDemand::new(hold_s, number(get, "YOLO_IDLE_PERIOD_S", 0.25f64).map_err(s)?).map_err(s)?) } else { None };
-    Ok(Loaded { detector, region, on_demand })
+    let region = (a.roi_px > 0).then(|| GazeRegion::new(a.roi_px, a.roi_max_age_s));
+    let on_demand = if a.hold_s != 0.0 { Some(OnDemand::new(a.hold_s, a.idle_period_s).map_err(|e| e.to_string())?) } else { None };
+    Ok((Loaded { detector, region, on_demand }, a.nice))
 }
 
 /// Inputs `image` (detected), `fixation` and `trigger` (optional); output

@@ -235,5 +235,5 @@ fn the_detector_component_answers_each_image_and_without_a_model_counts_every_fr
     let why = none.on_input("image", image(96, 64).to_arrow().as_ref(), 2.0).unwrap_err();
     assert_eq!(why.kind, "model-not-loaded");
     let (_, unset) = component::DetectorComponent::from_settings(|_| None);
-    assert!(unset.contains("YOLO_MODEL is not set"), "{unset}");
+    assert!(unset.contains("YOLO_MODEL") && unset.contains("required, and not set"), "{unset}");
 }

@@ -19,6 +19,7 @@ use crate::schema::{Cue, CueKind, Message};
 
 mod earcon;
 mod player;
+mod setup;
 mod speech;
 mod timeline;
 
@@ -48,6 +49,9 @@ pub enum FeedbackError {
     NoPlayer,
     #[error("audio player thread ended")]
     PlayerGone,
+    /// A setting that cannot be used (its name, value and what it must be).
+    #[error(transparent)]
+    Setting(#[from] crate::settings::SettingError),
 }
 
 /// Samples per second: espeak-ng's own rate, so speech needs no resampling.

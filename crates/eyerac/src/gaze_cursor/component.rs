@@ -12,6 +12,7 @@ use super::{CursorConfig, GazeCursor, Output};
 use crate::catalog::Catalog;
 use crate::component::{Component, Dropped, Reaction};
 use crate::schema::{ArmState, CameraInfo, Detections, Fixation, Gaze, GoalStatus, Image, MatchResult, Message, Selection};
+use crate::settings::{Declared, Settings};
 
 pub struct CursorComponent {
     pub cursor: GazeCursor,
@@ -27,14 +28,20 @@ impl CursorComponent {
     /// (unique across restarts and hot swaps), and the lines that say what
     /// it runs by. A bad setting or catalog: why.
     pub fn from_settings(get: impl Fn(&str) -> Option<String>, now: f64) -> Result<(Self, Vec<String>), String> {
-        let (path, warning) = crate::catalog::path_from_settings(&get);
+        let s = Settings::new(get);
+        let (path, warning) = crate::catalog::path_from(&s);
+        let mut cfg = CursorConfig::read(&s).map_err(|e| e.to_string())?;
         let catalog = Catalog::load(std::path::Path::new(&path)).map_err(|e| e.to_string())?;
-        let mut cfg = CursorConfig::from_settings(&get).map_err(|e| e.to_string())?;
         cfg.first_selection_id = (now * 1000.0) as u64;
         let mut lines: Vec<String> = warning.into_iter().collect();
         lines.push(format!("catalog {path} ({} tasks), {cfg:?}", catalog.tasks.len()));
         let cursor = GazeCursor::new(cfg, catalog).map_err(|e| e.to_string())?;
         Ok((Self { cursor, producer: String::new(), counted_drops: BTreeMap::new() }, lines))
+    }
+
+    /// The settings it reads (operators/gaze-cursor's README table).
+    pub fn settings() -> Vec<Declared> {
+        crate::settings::declared_by(|s| (crate::catalog::path_from(s), CursorConfig::read(s)))
     }
 }
 

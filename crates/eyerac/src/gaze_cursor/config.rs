@@ -153,36 +153,35 @@ impl CursorConfig {
     /// The configuration from `GAZE_*` settings (a dataflow's `env:`), any
     /// missing one at its default; a malformed one is an error naming it.
     pub fn from_settings(get: impl Fn(&str) -> Option<String>) -> Result<Self, crate::settings::SettingError> {
+        Self::read(&crate::settings::Settings::new(get))
+    }
+
+    /// The configuration from `s`, each setting declared where it is read.
+    pub fn read(s: &crate::settings::Settings) -> Result<Self, crate::settings::SettingError> {
         let d = Self::default();
-        let f = |key: &str, default: f64| crate::settings::number(&get, key, default);
-        let rule = match get("GAZE_SELECTION_RULE") {
-            None => d.selection_rule,
-            Some(v) => SelectionRule::parse(v.trim()).ok_or_else(|| {
-                let names: Vec<&str> = SelectionRule::ALL.iter().map(|r| r.as_str()).collect();
-                crate::settings::SettingError::new("GAZE_SELECTION_RULE", &v, format!("expected one of {}", names.join(", ")))
-            })?,
-        };
+        let names = SelectionRule::ALL.map(|r| r.as_str());
+        let rule = s.choice("GAZE_SELECTION_RULE", d.selection_rule.as_str(), &names, "`dwell` (the paper's) or `look-again`: confirm by a brief look away and back")?;
         let cfg = Self {
-            selection_rule: rule,
-            dwell_s: f("GAZE_DWELL_S", d.dwell_s)?,
-            confirm_dwell_s: f("GAZE_CONFIRM_DWELL_S", d.confirm_dwell_s)?,
-            confirm_window_s: f("GAZE_CONFIRM_WINDOW_S", d.confirm_window_s)?,
-            confirm_away_s: f("GAZE_CONFIRM_AWAY_S", d.confirm_away_s)?,
-            confirm_max_away_s: f("GAZE_CONFIRM_MAX_AWAY_S", d.confirm_max_away_s)?,
-            hit_tolerance_px: f("GAZE_HIT_TOLERANCE_PX", d.hit_tolerance_px)?,
-            cutout_scale: f("GAZE_CUTOUT_SCALE", d.cutout_scale)?,
-            secondary_cutout_share: f("GAZE_SECONDARY_CUTOUT_SHARE", d.secondary_cutout_share)?,
-            cutout_at: f("GAZE_CUTOUT_AT", d.cutout_at)?,
-            max_pair_gap_s: f("GAZE_MAX_PAIR_GAP_S", d.max_pair_gap_s)?,
-            max_fixation_age_s: f("GAZE_MAX_FIXATION_AGE_S", d.max_fixation_age_s)?,
-            min_confidence: f("GAZE_MIN_CONFIDENCE", d.min_confidence)?,
-            frame_buffer: crate::settings::parse(&get, "GAZE_FRAME_BUFFER", d.frame_buffer)?,
-            answer_timeout_s: f("GAZE_ANSWER_TIMEOUT_S", d.answer_timeout_s)?,
-            busy_timeout_s: f("GAZE_BUSY_TIMEOUT_S", d.busy_timeout_s)?,
-            stop_path_timeout_s: f("GAZE_STOP_PATH_TIMEOUT_S", d.stop_path_timeout_s)?,
-            object_detector_timeout_s: f("GAZE_OBJECT_DETECTOR_TIMEOUT_S", d.object_detector_timeout_s)?,
-            eyes_closed_stop_s: f("GAZE_EYES_CLOSED_STOP_S", d.eyes_closed_stop_s)?,
-            arm_lost_goal_s: f("GAZE_ARM_LOST_GOAL_S", d.arm_lost_goal_s)?,
+            selection_rule: SelectionRule::parse(rule).expect("one of ALL"),
+            dwell_s: s.number("GAZE_DWELL_S", d.dwell_s, "dwell on a card that selects it")?,
+            confirm_dwell_s: s.number("GAZE_CONFIRM_DWELL_S", d.confirm_dwell_s, "`look-again`: the look back's dwell")?,
+            confirm_window_s: s.number("GAZE_CONFIRM_WINDOW_S", d.confirm_window_s, "`look-again`: the look back completes within this of the first dwell")?,
+            confirm_away_s: s.number("GAZE_CONFIRM_AWAY_S", d.confirm_away_s, "`look-again`: confident gaze this long off the card is a look away")?,
+            confirm_max_away_s: s.number("GAZE_CONFIRM_MAX_AWAY_S", d.confirm_max_away_s, "`look-again`: the look back begins within this of leaving the card")?,
+            hit_tolerance_px: s.number("GAZE_HIT_TOLERANCE_PX", d.hit_tolerance_px, "boxes grown by this for the hit test (the tracker's accuracy)")?,
+            cutout_scale: s.number("GAZE_CUTOUT_SCALE", d.cutout_scale, "the cutout grows the pictogram's box by this × its size on each side")?,
+            secondary_cutout_share: s.number("GAZE_SECONDARY_CUTOUT_SHARE", d.secondary_cutout_share, "a second object without a card: a square cutout of this share of the image height")?,
+            cutout_at: s.number("GAZE_CUTOUT_AT", d.cutout_at, "the cutout taken (and sent ahead) once this share of the dwell is done")?,
+            max_pair_gap_s: s.number("GAZE_MAX_PAIR_GAP_S", d.max_pair_gap_s, "a fixation pairs with the detection frame nearest its end within this")?,
+            max_fixation_age_s: s.number("GAZE_MAX_FIXATION_AGE_S", d.max_fixation_age_s, "a fixation that ended longer ago never selects")?,
+            min_confidence: s.number("GAZE_MIN_CONFIDENCE", d.min_confidence, "gaze and fixations below this confidence are not looks")?,
+            frame_buffer: s.integer("GAZE_FRAME_BUFFER", d.frame_buffer, "world frames (image and boxes) kept for pairing")?,
+            answer_timeout_s: s.number("GAZE_ANSWER_TIMEOUT_S", d.answer_timeout_s, "a selection unanswered this long is over (and each goal's deadline)")?,
+            busy_timeout_s: s.number("GAZE_BUSY_TIMEOUT_S", d.busy_timeout_s, "a task not reported done this long after it started is cancelled")?,
+            stop_path_timeout_s: s.number("GAZE_STOP_PATH_TIMEOUT_S", d.stop_path_timeout_s, "the stop path silent this long: cancel, cue, no heartbeat")?,
+            object_detector_timeout_s: s.number("GAZE_OBJECT_DETECTOR_TIMEOUT_S", d.object_detector_timeout_s, "the object detector silent this long (its camera sending): a fault cue")?,
+            eyes_closed_stop_s: s.number("GAZE_EYES_CLOSED_STOP_S", d.eyes_closed_stop_s, "eyes shut this long stop the arm (0: off)")?,
+            arm_lost_goal_s: s.number("GAZE_ARM_LOST_GOAL_S", d.arm_lost_goal_s, "the arm naming no goal this long while one runs: task over")?,
             first_selection_id: d.first_selection_id,
         };
         Ok(cfg)

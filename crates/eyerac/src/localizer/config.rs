@@ -82,31 +82,34 @@ impl Default for LocalizerConfig {
 impl LocalizerConfig {
     /// From `LOCALIZER_*` settings (a dataflow's `env:`); missing → default.
     pub fn from_settings(get: impl Fn(&str) -> Option<String>) -> Result<Self, SettingError> {
+        Self::read(&crate::settings::Settings::new(get))
+    }
+
+    pub fn read(s: &crate::settings::Settings) -> Result<Self, SettingError> {
         let d = Self::default();
-        let f = |key: &str, default: f64| crate::settings::number(&get, key, default);
-        let share = |key: &str, default: f64| -> Result<f64, SettingError> {
-            let v = f(key, default)?;
+        let share = |key: &'static str, default: f64, doc: &'static str| -> Result<f64, SettingError> {
+            let v = s.number(key, default, doc)?;
             if (0.0..=1.0).contains(&v) { Ok(v) } else { Err(SettingError::new(key, v, "expected a share in [0, 1]")) }
         };
         let cfg = Self {
-            box_margin: f("LOCALIZER_BOX_MARGIN", d.box_margin)?,
-            ring: f("LOCALIZER_RING", d.ring)?,
-            min_points: crate::settings::parse(&get, "LOCALIZER_MIN_POINTS", d.min_points)?,
-            min_depth_coverage: share("LOCALIZER_MIN_DEPTH_COVERAGE", d.min_depth_coverage)?,
-            max_outside_fov: share("LOCALIZER_MAX_OUTSIDE_FOV", d.max_outside_fov)?,
-            plane_inlier_m: f("LOCALIZER_PLANE_INLIER_M", d.plane_inlier_m)?,
-            plane_clearance_m: f("LOCALIZER_PLANE_CLEARANCE_M", d.plane_clearance_m)?,
-            min_plane_share: share("LOCALIZER_MIN_PLANE_SHARE", d.min_plane_share)?,
-            min_support_share: share("LOCALIZER_MIN_SUPPORT_SHARE", d.min_support_share)?,
-            ransac_iterations: crate::settings::parse(&get, "LOCALIZER_RANSAC_ITERATIONS", d.ransac_iterations)?,
-            jump_m: f("LOCALIZER_JUMP_M", d.jump_m)?,
-            jump_per_m: f("LOCALIZER_JUMP_PER_M", d.jump_per_m)?,
-            min_depth_m: f("LOCALIZER_MIN_DEPTH_M", d.min_depth_m)?,
-            max_depth_m: f("LOCALIZER_MAX_DEPTH_M", d.max_depth_m)?,
-            max_support_tilt_deg: f("LOCALIZER_MAX_SUPPORT_TILT_DEG", d.max_support_tilt_deg)?,
-            card_margin: share("LOCALIZER_CARD_MARGIN", d.card_margin)?,
-            flat_max_height_m: f("LOCALIZER_FLAT_MAX_HEIGHT_M", d.flat_max_height_m)?,
-            max_top_gap: share("LOCALIZER_MAX_TOP_GAP", d.max_top_gap)?,
+            box_margin: s.number("LOCALIZER_BOX_MARGIN", d.box_margin, "the box shrunk by this share of its size on each side before its points are taken")?,
+            ring: s.number("LOCALIZER_RING", d.ring, "the ring around the box where the support plane is sought, a share of the box")?,
+            min_points: s.integer("LOCALIZER_MIN_POINTS", d.min_points, "object points needed for a result")?,
+            min_depth_coverage: share("LOCALIZER_MIN_DEPTH_COVERAGE", d.min_depth_coverage, "share of the box (in the depth field of view) that must have depth")?,
+            max_outside_fov: share("LOCALIZER_MAX_OUTSIDE_FOV", d.max_outside_fov, "share of the box that may lie outside the depth field of view")?,
+            plane_inlier_m: s.number("LOCALIZER_PLANE_INLIER_M", d.plane_inlier_m, "the support plane fit's RANSAC inlier distance")?,
+            plane_clearance_m: s.number("LOCALIZER_PLANE_CLEARANCE_M", d.plane_clearance_m, "points nearer a background plane than this (or 3× its fit's residual) are background")?,
+            min_plane_share: share("LOCALIZER_MIN_PLANE_SHARE", d.min_plane_share, "share of the ring's points a background plane must explain")?,
+            min_support_share: share("LOCALIZER_MIN_SUPPORT_SHARE", d.min_support_share, "share of the ring's points the support (a near-horizontal plane) must explain")?,
+            ransac_iterations: s.integer("LOCALIZER_RANSAC_ITERATIONS", d.ransac_iterations, "the plane fit's RANSAC iterations")?,
+            jump_m: s.number("LOCALIZER_JUMP_M", d.jump_m, "neighbouring depths closer than this (+ `LOCALIZER_JUMP_PER_M` × depth) are one surface")?,
+            jump_per_m: s.number("LOCALIZER_JUMP_PER_M", d.jump_per_m, "the surface step allowed per metre of depth")?,
+            min_depth_m: s.number("LOCALIZER_MIN_DEPTH_M", d.min_depth_m, "depth readings nearer than this are ignored")?,
+            max_depth_m: s.number("LOCALIZER_MAX_DEPTH_M", d.max_depth_m, "depth readings farther than this are ignored")?,
+            max_support_tilt_deg: s.number("LOCALIZER_MAX_SUPPORT_TILT_DEG", d.max_support_tilt_deg, "a plane is a support (table) with its normal this near the base's +z")?,
+            card_margin: share("LOCALIZER_CARD_MARGIN", d.card_margin, "the card's quad grown by this share of its size before its depth is left out")?,
+            flat_max_height_m: s.number("LOCALIZER_FLAT_MAX_HEIGHT_M", d.flat_max_height_m, "an object lower than this (a fork) is flat: its centre on the support")?,
+            max_top_gap: share("LOCALIZER_MAX_TOP_GAP", d.max_top_gap, "an upright object's surface must reach this near the box's top (share of the box)")?,
             seed: d.seed,
         };
         if !(0.0..0.5).contains(&cfg.box_margin) {

@@ -21,10 +21,11 @@ pub struct ServiceConfig {
     /// A depth frame further than this from the colour frame (device clock)
     /// does not show the same scene.
     pub max_depth_skew_s: f64,
-    /// End effector → colour camera. When set, the camera pose comes from
-    /// the `arm_state` closest in time; else from the camera's own
-    /// `base_from_camera` (the simulator's camera reports it).
-    pub hand_eye: Option<Iso>,
+    /// The colour camera's pose on the end effector (`LOCALIZER_HAND_EYE`).
+    /// When set, the camera pose comes from the `arm_state` closest in
+    /// time; else from the camera's own `base_from_camera` (the
+    /// simulator's camera reports it).
+    pub ee_from_camera: Option<Iso>,
     pub arm_buffer: usize,
     pub max_arm_skew_s: f64,
     /// The base frame's name in goals (and the arm state's, when given).
@@ -45,7 +46,7 @@ impl Default for ServiceConfig {
             localizer: LocalizerConfig::default(),
             depth_buffer: 30,
             max_depth_skew_s: 0.04,
-            hand_eye: None,
+            ee_from_camera: None,
             arm_buffer: 200,
             max_arm_skew_s: 0.1,
             frame_id: "base".into(),
@@ -58,27 +59,34 @@ impl Default for ServiceConfig {
 }
 
 impl ServiceConfig {
-    /// From `LOCALIZER_*` settings. `LOCALIZER_HAND_EYE` is
-    /// `x,y,z,roll,pitch,yaw` (metres, degrees about x, y, z).
+    /// From `LOCALIZER_*` settings (and `EYERAC_WORKSPACE_M`), any missing
+    /// one at its default; a malformed one is an error naming it.
     pub fn from_settings(get: impl Fn(&str) -> Option<String>) -> Result<Self, SettingError> {
+        Self::read(&crate::settings::Settings::new(get))
+    }
+
+    pub fn read(s: &crate::settings::Settings) -> Result<Self, SettingError> {
         let d = Self::default();
-        let f = |key: &str, default: f64| crate::settings::number(&get, key, default);
-        let hand_eye = match get("LOCALIZER_HAND_EYE") {
-            None => None,
-            Some(s) => Some(parse_pose6(&s).map_err(|e| SettingError::new("LOCALIZER_HAND_EYE", &s, e.to_string()))?),
-        };
+        let pose = |v: &str| parse_pose6(v).map_err(|e| SettingError::new("LOCALIZER_HAND_EYE", v, e.to_string()));
+        let ee_from_camera = s.custom(
+            "LOCALIZER_HAND_EYE",
+            "x,y,z,roll,pitch,yaw",
+            "none",
+            "the colour camera's pose on the end effector (m, degrees about x, y, z), for a camera on the arm: the camera pose then comes from `arm_state` (`eyerac-localize hand-eye` measures it)",
+            pose,
+        )?;
         let cfg = Self {
-            localizer: LocalizerConfig::from_settings(&get)?,
-            depth_buffer: crate::settings::parse(&get, "LOCALIZER_DEPTH_BUFFER", d.depth_buffer)?,
-            max_depth_skew_s: f("LOCALIZER_MAX_DEPTH_SKEW_S", d.max_depth_skew_s)?,
-            hand_eye,
-            arm_buffer: crate::settings::parse(&get, "LOCALIZER_ARM_BUFFER", d.arm_buffer)?,
-            max_arm_skew_s: f("LOCALIZER_MAX_ARM_SKEW_S", d.max_arm_skew_s)?,
-            frame_id: get("LOCALIZER_FRAME_ID").unwrap_or(d.frame_id),
-            secondary_wait_s: f("LOCALIZER_SECONDARY_WAIT_S", d.secondary_wait_s)?,
-            min_secondary_distance_m: f("LOCALIZER_MIN_SECONDARY_DISTANCE_M", d.min_secondary_distance_m)?,
-            max_cloud_points: crate::settings::parse(&get, "LOCALIZER_MAX_CLOUD_POINTS", d.max_cloud_points)?,
-            workspace: crate::workspace::Workspace::from_settings(&get)?,
+            localizer: LocalizerConfig::read(s)?,
+            depth_buffer: s.integer("LOCALIZER_DEPTH_BUFFER", d.depth_buffer, "depth frames kept to pair with")?,
+            max_depth_skew_s: s.number("LOCALIZER_MAX_DEPTH_SKEW_S", d.max_depth_skew_s, "depth frame ↔ colour frame, device clock")?,
+            ee_from_camera,
+            arm_buffer: s.integer("LOCALIZER_ARM_BUFFER", d.arm_buffer, "arm states kept to pair with")?,
+            max_arm_skew_s: s.number("LOCALIZER_MAX_ARM_SKEW_S", d.max_arm_skew_s, "arm state ↔ colour frame, host clock")?,
+            frame_id: s.text("LOCALIZER_FRAME_ID", &d.frame_id, "the base frame's name in goals (arm states in another frame are dropped)"),
+            secondary_wait_s: s.number("LOCALIZER_SECONDARY_WAIT_S", d.secondary_wait_s, "how long a two-object task's first target waits for its second")?,
+            min_secondary_distance_m: s.number("LOCALIZER_MIN_SECONDARY_DISTANCE_M", d.min_secondary_distance_m, "two targets closer than this are one object")?,
+            max_cloud_points: s.integer("LOCALIZER_MAX_CLOUD_POINTS", d.max_cloud_points, "points sent with a goal at most (evenly thinned beyond)")?,
+            workspace: crate::workspace::Workspace::read(s)?,
         };
         for (key, n) in [("LOCALIZER_DEPTH_BUFFER", cfg.depth_buffer), ("LOCALIZER_ARM_BUFFER", cfg.arm_buffer), ("LOCALIZER_MAX_CLOUD_POINTS", cfg.max_cloud_points)] {
             if n == 0 {
@@ -124,6 +132,25 @@ pub struct LocalizerService {
 const ANSWERED_KEPT: usize = 256;
 
 impl LocalizerService {
+    /// From its settings (`EYERAC_CATALOG`, `EYERAC_WORKSPACE_M`,
+    /// `LOCALIZER_*`: nodes/localizer's README table), with the lines that
+    /// say what it runs by.
+    pub fn from_settings(get: impl Fn(&str) -> Option<String>) -> Result<(Self, Vec<String>), String> {
+        let s = crate::settings::Settings::new(get);
+        let (path, warning) = crate::catalog::path_from(&s);
+        let cfg = ServiceConfig::read(&s).map_err(|e| e.to_string())?;
+        let catalog = Catalog::load(std::path::Path::new(&path)).map_err(|e| e.to_string())?;
+        let pose_from = if cfg.ee_from_camera.is_some() { "arm_state × LOCALIZER_HAND_EYE" } else { "camera_info.base_from_camera" };
+        let mut lines: Vec<String> = warning.into_iter().collect();
+        lines.push(format!("catalog {path}, frame {:?}, camera pose from {pose_from}", cfg.frame_id));
+        Ok((Self::new(cfg, catalog), lines))
+    }
+
+    /// The settings it reads.
+    pub fn settings() -> Vec<crate::settings::Declared> {
+        crate::settings::declared_by(|s| (crate::catalog::path_from(s), ServiceConfig::read(s)))
+    }
+
     pub fn new(cfg: ServiceConfig, catalog: Catalog) -> Self {
         Self {
             cfg,
@@ -216,16 +243,17 @@ impl LocalizerService {
         })
     }
 
-    /// Colour camera → base at the instant of `frame`.
+    /// `base_from_camera` (the colour camera's) at the instant of `frame`.
     fn camera_pose(&self, frame: &FrameRef) -> Result<Iso, String> {
-        match (&self.cfg.hand_eye, &self.camera) {
-            (Some(he), _) => {
+        match (&self.cfg.ee_from_camera, &self.camera) {
+            (Some(ee_from_camera), _) => {
                 let (dt, a) =
                     self.arm.iter().map(|a| ((a.timestamp - frame.host_timestamp).abs(), a)).min_by(|a, b| a.0.total_cmp(&b.0)).ok_or("no arm state received (needed with LOCALIZER_HAND_EYE)")?;
                 if dt > self.cfg.max_arm_skew_s {
                     return Err(format!("no arm state within {:.0} ms of the robot frame (nearest {:.0} ms)", self.cfg.max_arm_skew_s * 1e3, dt * 1e3));
                 }
-                Ok(iso_of_pose(&a.ee_pose).map_err(|e| e.to_string())? * he)
+                let base_from_ee = iso_of_pose(&a.ee_pose).map_err(|e| e.to_string())?;
+                Ok(base_from_ee * ee_from_camera)
             }
             (None, Some((info, _))) => match &info.base_from_camera {
                 Some(p) => iso_of_pose(p).map_err(|e| format!("camera_info base_from_camera: {e}")),

@@ -106,41 +106,58 @@ impl MatcherService {
         }
     }
 
-    /// The service from `MATCH_*` settings (a dataflow's `env:`; the
-    /// operator's doc lists them), any missing one at its default; a
-    /// malformed one is an error naming it.
+    /// The service from `MATCH_*` settings (a dataflow's `env:`;
+    /// operators/matcher's README lists them), any missing one at its
+    /// default; a malformed one is an error naming it.
     pub fn from_settings(get: impl Fn(&str) -> Option<String>) -> Result<Self, crate::settings::SettingError> {
-        use crate::settings::{flag, number, parse};
+        Self::read(&crate::settings::Settings::new(get))
+    }
+
+    /// The settings it reads (operators/matcher's README table).
+    pub fn settings() -> Vec<crate::settings::Declared> {
+        crate::settings::declared_by(Self::read)
+    }
+
+    fn read(s: &crate::settings::Settings) -> Result<Self, crate::settings::SettingError> {
         let d = MatcherConfig::default();
         let cfg = MatcherConfig {
-            ratio: number(&get, "MATCH_RATIO", d.ratio)?,
-            min_matches: parse(&get, "MATCH_MIN_MATCHES", d.min_matches)?,
-            min_inliers: parse(&get, "MATCH_MIN_INLIERS", d.min_inliers)?,
-            min_object_inliers: parse(&get, "MATCH_MIN_OBJECT_INLIERS", d.min_object_inliers)?,
-            ransac_px: number(&get, "MATCH_RANSAC_PX", d.ransac_px)?,
-            mask_pictogram: flag(&get, "MATCH_MASK_PICTOGRAM", d.mask_pictogram)?,
-            surround_max_distance: number(&get, "MATCH_SURROUND_MAX", d.surround_max_distance)?,
-            surround_min_inliers: parse(&get, "MATCH_SURROUND_MIN_INLIERS", d.surround_min_inliers)?,
-            icon_min_correlation: number(&get, "MATCH_ICON_MIN_CORRELATION", d.icon_min_correlation)?,
-            card_min_face: number(&get, "MATCH_CARD_MIN_FACE", d.card_min_face)?,
-            card_rival_face: number(&get, "MATCH_CARD_RIVAL_FACE", d.card_rival_face)?,
-            card_other_face: number(&get, "MATCH_CARD_OTHER_FACE", d.card_other_face)?,
-            card_max_surround: number(&get, "MATCH_CARD_MAX_SURROUND", d.card_max_surround)?,
-            card_margin: number(&get, "MATCH_CARD_MARGIN", d.card_margin)?,
-            card_min_matches: parse(&get, "MATCH_CARD_MIN_MATCHES", d.card_min_matches)?,
-            twin_min_unlikeness: number(&get, "MATCH_TWIN_MIN_UNLIKENESS", d.twin_min_unlikeness)?,
-            twin_min_margin: number(&get, "MATCH_TWIN_MIN_MARGIN", d.twin_min_margin)?,
-            card_contest_share: number(&get, "MATCH_CARD_CONTEST_SHARE", d.card_contest_share)?,
-            card_alike_seen_ratio: number(&get, "MATCH_CARD_ALIKE_SEEN_RATIO", d.card_alike_seen_ratio)?,
-            in_the_wild: flag(&get, "MATCH_IN_THE_WILD", d.in_the_wild)?,
-            cutout_short_px: number(&get, "MATCH_CUTOUT_SHORT_PX", d.cutout_short_px)?,
+            ratio: s.number("MATCH_RATIO", d.ratio, "Lowe's ratio test (the paper's 0.75)")?,
+            min_matches: s.integer("MATCH_MIN_MATCHES", d.min_matches, "ratio-test matches a box needs (the paper's 5)")?,
+            min_inliers: s.integer("MATCH_MIN_INLIERS", d.min_inliers, "homography inliers a verified match needs (without the surround check)")?,
+            min_object_inliers: s.integer("MATCH_MIN_OBJECT_INLIERS", d.min_object_inliers, "verified matches that must lie off the card, on the object (0: no such rule)")?,
+            ransac_px: s.number("MATCH_RANSAC_PX", d.ransac_px, "the homography's RANSAC reprojection threshold")?,
+            mask_pictogram: s.flag("MATCH_MASK_PICTOGRAM", d.mask_pictogram, "leave the pictogram's own pixels out of the cutout's features")?,
+            surround_max_distance: s.number("MATCH_SURROUND_MAX", d.surround_max_distance, "surround check (0: off): the colour distance allowed around the placed card")?,
+            surround_min_inliers: s.integer("MATCH_SURROUND_MIN_INLIERS", d.surround_min_inliers, "homography inliers a box needs when its surround is checked")?,
+            icon_min_correlation: s.number("MATCH_ICON_MIN_CORRELATION", d.icon_min_correlation, "the placed card's inside must correlate this with the robot's pixels (0: off)")?,
+            card_min_face: s.number("MATCH_CARD_MIN_FACE", d.card_min_face, "a card found by its frame is the same pictogram at this correlation (0: cards not used)")?,
+            card_rival_face: s.number("MATCH_CARD_RIVAL_FACE", d.card_rival_face, "a card correlating this may be the one looked at, seen worse: it stops a decision")?,
+            card_other_face: s.number("MATCH_CARD_OTHER_FACE", d.card_other_face, "a card correlating under this shows another pictogram")?,
+            card_max_surround: s.number("MATCH_CARD_MAX_SURROUND", d.card_max_surround, "the largest surround distance of the card chosen by its frame")?,
+            card_margin: s.number("MATCH_CARD_MARGIN", d.card_margin, "the next card alike must be this much farther in surround distance")?,
+            card_min_matches: s.integer("MATCH_CARD_MIN_MATCHES", d.card_min_matches, "ratio-test matches the box of a card decided by its frame needs")?,
+            twin_min_unlikeness: s.number("MATCH_TWIN_MIN_UNLIKENESS", d.twin_min_unlikeness, "a twin box is ruled out only looking at least this unlike the chosen (0: never)")?,
+            twin_min_margin: s.number("MATCH_TWIN_MIN_MARGIN", d.twin_min_margin, "and the cutout's surround this much nearer the chosen box than the twin's")?,
+            card_contest_share: s.number("MATCH_CARD_CONTEST_SHARE", d.card_contest_share, "another box covering this share of the card's owner's: no object chosen by it (0: off)")?,
+            card_alike_seen_ratio: s.number(
+                "MATCH_CARD_ALIKE_SEEN_RATIO",
+                d.card_alike_seen_ratio,
+                "two cards alike told apart by their objects' features where the other is seen this large (0: off)",
+            )?,
+            in_the_wild: s.flag("MATCH_IN_THE_WILD", d.in_the_wild, "a match with no card in view (the robot sees the object, not its card)")?,
+            cutout_short_px: s.number("MATCH_CUTOUT_SHORT_PX", d.cutout_short_px, "the cutout described at most this short side (0: as it comes)")?,
             ..d
         };
-        let mut s = Self::new(cfg);
-        s.max_frame_age_s = number(&get, "MATCH_MAX_FRAME_AGE_S", s.max_frame_age_s)?;
-        let c = s.confirmation;
-        s.confirmation = Confirmation { k: parse(&get, "MATCH_CONFIRM_K", c.k)?, n: parse(&get, "MATCH_CONFIRM_N", c.n)?, min_iou: number(&get, "MATCH_CONFIRM_IOU", c.min_iou)? }.validate()?;
-        Ok(s)
+        let mut m = Self::new(cfg);
+        m.max_frame_age_s = s.number("MATCH_MAX_FRAME_AGE_S", m.max_frame_age_s, "the robot frame matched against must be this fresh")?;
+        let c = m.confirmation;
+        m.confirmation = Confirmation {
+            k: s.integer("MATCH_CONFIRM_K", c.k, "k-of-n confirmation: the same box in k of n robot frames (1: one frame decides)")?,
+            n: s.integer("MATCH_CONFIRM_N", c.n, "k-of-n confirmation: of this many frames")?,
+            min_iou: s.number("MATCH_CONFIRM_IOU", c.min_iou, "k-of-n confirmation: boxes this alike (IoU) are the same")?,
+        }
+        .validate()?;
+        Ok(m)
     }
 
     fn slot(&mut self, f: &FrameRef) -> &mut (FrameRef, Option<Image>, Option<Detections>) {

@@ -8,25 +8,31 @@ use std::time::Duration;
 use super::frames::FrameFormat;
 use super::source::{PupilSource, SourceConfig, SourceEvent};
 use crate::component::{Dropped, Reaction, Source};
-use crate::settings::{SettingError, flag, parse};
+use crate::settings::{Declared, SettingError, Settings};
 
 impl SourceConfig {
-    /// From `PUPIL_HOST`, `PUPIL_PORT`, `PUPIL_FRAME_FORMAT`, `PUPIL_GAZE`,
-    /// `PUPIL_CAMERA_ID`, `PUPIL_REQUEST_TIMEOUT_MS` (nodes/pupil-source's
-    /// README); any missing one at its default.
+    /// From the `PUPIL_*` settings (nodes/pupil-source's README table);
+    /// any missing one at its default.
     pub fn from_settings(get: impl Fn(&str) -> Option<String>) -> Result<Self, SettingError> {
+        Self::read(&Settings::new(get))
+    }
+
+    /// The settings it reads.
+    pub fn settings() -> Vec<Declared> {
+        crate::settings::declared_by(Self::read)
+    }
+
+    fn read(s: &Settings) -> Result<Self, SettingError> {
         let d = SourceConfig::default();
-        let format = match get("PUPIL_FRAME_FORMAT") {
-            None => d.format,
-            Some(f) => FrameFormat::parse(&f).ok_or_else(|| SettingError::new("PUPIL_FRAME_FORMAT", &f, "expected jpeg, bgr, gray or yuv"))?,
-        };
-        let timeout_ms: u64 = parse(&get, "PUPIL_REQUEST_TIMEOUT_MS", d.request_timeout.as_millis() as u64)?;
+        let formats = FrameFormat::ALL.map(FrameFormat::as_str);
+        let format = s.choice("PUPIL_FRAME_FORMAT", d.format.as_str(), &formats, "the frames asked of Pupil Capture")?;
+        let timeout_ms: u64 = s.integer("PUPIL_REQUEST_TIMEOUT_MS", d.request_timeout.as_millis() as u64, "Pupil Remote's request timeout")?;
         Ok(SourceConfig {
-            host: get("PUPIL_HOST").unwrap_or(d.host.clone()),
-            port: parse(&get, "PUPIL_PORT", d.port)?,
-            format,
-            gaze: flag(&get, "PUPIL_GAZE", d.gaze)?,
-            camera_id: get("PUPIL_CAMERA_ID").unwrap_or(d.camera_id.clone()),
+            host: s.text("PUPIL_HOST", &d.host, "Pupil Capture's host"),
+            port: s.integer("PUPIL_PORT", d.port, "Pupil Remote's port (the embedded default's simulator: 50120)")?,
+            format: FrameFormat::parse(format).expect("one of ALL"),
+            gaze: s.flag("PUPIL_GAZE", d.gaze, "also subscribe to `gaze.` and send `gaze` (eyes shut stop the arm)")?,
+            camera_id: s.text("PUPIL_CAMERA_ID", &d.camera_id, "`camera_id` written into every frame"),
             request_timeout: Duration::from_millis(timeout_ms),
             ..d
         })

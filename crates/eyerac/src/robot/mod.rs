@@ -43,6 +43,14 @@ impl Default for Contract {
 }
 
 impl Contract {
+    /// The settings every arm reads: `EYERAC_WORKSPACE_M`,
+    /// `ARM_HEARTBEAT_TIMEOUT_S`.
+    pub fn read(s: &crate::settings::Settings) -> Result<Self, crate::settings::SettingError> {
+        let heartbeat_s =
+            s.number("ARM_HEARTBEAT_TIMEOUT_S", DEFAULT_HEARTBEAT_TIMEOUT_S, "the dead-man rule: a running goal without the gaze cursor's heartbeat this long halts (0: off, test rigs only)")?;
+        Ok(Self { workspace: crate::workspace::Workspace::read(s)?, heartbeat_timeout_s: Self::heartbeat_from_seconds(heartbeat_s)?, ..Self::default() })
+    }
+
     /// `ARM_HEARTBEAT_TIMEOUT_S` as seconds (0: no supervisor).
     pub fn heartbeat_from_seconds(s: f64) -> Result<Option<f64>, crate::settings::SettingError> {
         if s.is_finite() && s >= 0.0 { Ok((s > 0.0).then_some(s)) } else { Err(crate::settings::SettingError::new("ARM_HEARTBEAT_TIMEOUT_S", s, "0 (off) or a positive number of seconds")) }

@@ -318,3 +318,26 @@ fn the_openarm_component_drives_the_stack_on_its_tick_and_a_cancel_through_it_st
     let end = arm.finish().unwrap();
     assert!(end.log.last().unwrap().contains("1 cancels"), "{:?}", end.log);
 }
+
+#[test]
+fn every_setting_reaches_the_adapters_config_and_a_broken_rule_is_named() {
+    let given = [
+        ("OPENARM_BASE_FROM_ARM", "0.45,0.134,0.30,0,0,90"),
+        ("OPENARM_MAX_REACH_M", "0.4"),
+        ("OPENARM_TOLERANCE_M", "0.02"),
+        ("OPENARM_MAX_SPEED_M_S", "0.1"),
+        ("OPENARM_TASK_S", "7"),
+        ("OPENARM_GOAL_TIMEOUT_S", "9"),
+        ("ARM_HEARTBEAT_TIMEOUT_S", "0"),
+    ];
+    let cfg = OpenArmConfig::from_settings(|k| given.iter().find(|g| g.0 == k).map(|g| g.1.to_string())).unwrap();
+    assert!((cfg.base_from_arm.translation.vector - nalgebra::Vector3::new(0.45, 0.134, 0.30)).norm() < 1e-12);
+    assert!((cfg.base_from_arm.rotation.euler_angles().2 - std::f64::consts::FRAC_PI_2).abs() < 1e-9);
+    assert_eq!((cfg.max_reach_m, cfg.tolerance_m, cfg.max_speed_m_s, cfg.task_s, cfg.goal_timeout_s), (0.4, 0.02, 0.1, 7.0, 9.0));
+    assert_eq!(cfg.contract.heartbeat_timeout_s, None);
+    assert_eq!(OpenArmConfig::from_settings(|_| None).unwrap(), OpenArmConfig::default(), "nothing set: the defaults");
+    for (key, bad) in [("OPENARM_TASK_S", "-1"), ("OPENARM_MAX_SPEED_M_S", "0"), ("OPENARM_BASE_FROM_ARM", "1,2,3"), ("ARM_HEARTBEAT_TIMEOUT_S", "-1"), ("OPENARM_MAX_REACH_M", "0.05")] {
+        let e = OpenArmConfig::from_settings(|k| (k == key).then(|| bad.to_string())).unwrap_err();
+        assert_eq!(e.key, key, "{e}");
+    }
+}
