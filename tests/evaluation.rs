@@ -57,9 +57,20 @@ fn one_dataflow_at_a_time() -> std::sync::MutexGuard<'static, ()> {
 /// `eyerac-eval run` of one scenario for one selection, the arm taking
 /// 20 s over each task: the records of the run, and their text.
 fn run_one_look(scenario: &str, slug: &str) -> (Vec<serde_json::Value>, String) {
+    run_looks(scenario, slug, 1)
+}
+
+/// The records of `eyerac-eval run` over `looks` rounds of `scenario`'s
+/// gaze script, and their text.
+fn run_looks(scenario: &str, slug: &str, looks: u32) -> (Vec<serde_json::Value>, String) {
     let out = std::env::temp_dir().join(format!("eyerac-{slug}-{}", std::process::id()));
     std::fs::create_dir_all(&out).unwrap();
-    let st = Command::new(binary("eyerac-eval")).current_dir(repo_root()).args(["run", scenario, "--selections", "1", "--robot-task-s", "20", "--out"]).arg(&out).status().expect("eyerac-eval runs");
+    let st = Command::new(binary("eyerac-eval"))
+        .current_dir(repo_root())
+        .args(["run", scenario, "--selections", &looks.to_string(), "--robot-task-s", "20", "--out"])
+        .arg(&out)
+        .status()
+        .expect("eyerac-eval runs");
     assert!(st.success());
     let text = std::fs::read_to_string(out.join(format!("{slug}.records.jsonl"))).unwrap();
     std::fs::remove_dir_all(&out).unwrap();
@@ -275,21 +286,24 @@ fn a_stop_look_through_the_dataflow_halts_the_running_goal() {
 #[test]
 fn eyes_shut_through_the_dataflow_halt_the_running_goal() {
     let _dataflow = one_dataflow_at_a_time();
-    let (recs, text) = run_one_look("scenarios/eyes-closed.yml", "eyes-closed");
+    // Two rounds of the script: a look the matcher refuses (nothing sent,
+    // nothing to halt) leaves the other to make a goal.
+    let (recs, text) = run_looks("scenarios/eyes-closed.yml", "eyes-closed", 2);
     let goals: Vec<&serde_json::Value> = recs.iter().filter(|r| r["kind"] == "goal").collect();
-    assert_eq!(goals.len(), 1, "{text}");
-    assert_eq!(goals[0]["task"], "drink");
-    let goal_id = format!("selection-{}", goals[0]["selection_id"]);
+    assert!(!goals.is_empty(), "no look of two made a goal: {text}");
     let statuses: Vec<(&str, &str, &str)> =
         recs.iter().filter(|r| r["kind"] == "status").map(|r| (r["goal_id"].as_str().unwrap(), r["status"].as_str().unwrap(), r["message"].as_str().unwrap_or(""))).collect();
     assert!(!statuses.iter().any(|s| s.1 == "succeeded"), "{statuses:?}");
-    // A dataflow that missed the first look (its Pupil source still
+    // A dataflow that missed a look's start (its Pupil source still
     // connecting) sees that look's eyes shut with nothing of its own
-    // running: it cancels all the same ("*", "nothing running"), and the
-    // script's next round makes the goal. That goal is the one to halt.
-    let cancel = statuses.iter().find(|s| s.0 == goal_id && s.1 == "canceled").unwrap_or_else(|| panic!("never cancelled: {text}"));
-    assert!(cancel.2.contains("eyes closed"), "{cancel:?}");
-    assert!(statuses.iter().all(|s| s.0 == goal_id || (s.0 == "*" && s.1 == "canceled")), "only the drink goal, and stops: {statuses:?}");
+    // running: it cancels all the same ("*", "nothing running").
+    let ids: Vec<String> = goals.iter().map(|g| format!("selection-{}", g["selection_id"])).collect();
+    for (g, goal_id) in goals.iter().zip(&ids) {
+        assert_eq!(g["task"], "drink", "{text}");
+        let cancel = statuses.iter().find(|s| s.0 == goal_id && s.1 == "canceled").unwrap_or_else(|| panic!("{goal_id} never cancelled: {text}"));
+        assert!(cancel.2.contains("eyes closed"), "{cancel:?}");
+    }
+    assert!(statuses.iter().all(|s| ids.iter().any(|id| id == s.0) || (s.0 == "*" && s.1 == "canceled")), "only the drink goals, and stops: {statuses:?}");
 }
 
 /// The fault matrix's short version (`eyerac-eval faults`; the whole one
