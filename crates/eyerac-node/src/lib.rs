@@ -83,7 +83,7 @@ impl Outlet {
     }
 
     /// The component's last word, then the summary line.
-    fn end(mut self, last: Result<eyerac::component::Reaction, String>) -> eyre::Result<()> {
+    fn end(mut self, last: Result<eyerac::component::Reaction, eyerac::component::FinishError>) -> eyre::Result<()> {
         let last = last.map_err(|e| eyre::eyre!("{}: {e}", self.name))?;
         self.deliver(Ok(last))?;
         println!("{}", self.counters.summary_line());

@@ -21,11 +21,18 @@ impl<C: Component> Operator<C> {
     /// could not be built. A component that could not be built fails the
     /// operator on its first event, with the reason: an operator that
     /// cannot do its job must not look as if it ran.
-    pub fn new(name: &'static str, component: Result<C, String>) -> Self {
+    pub fn new<E: std::fmt::Display>(name: &'static str, component: Result<C, E>) -> Self {
+        let component = component.map_err(|e| e.to_string());
         if let Err(e) = &component {
             eprintln!("{name}: cannot start: {e}");
         }
         Self { name, component, counters: Counters::new(name) }
+    }
+
+    /// A component built whatever its settings (it reports what it lacks
+    /// through its own drops).
+    pub fn built(name: &'static str, component: C) -> Self {
+        Self { name, component: Ok(component), counters: Counters::new(name) }
     }
 
     /// The component, where it was built.

@@ -20,6 +20,19 @@ pub struct Dropped {
     pub why: String,
 }
 
+/// Why a component could not finish its work when the dataflow stopped
+/// (a recording not written): its own error, boxed.
+pub type FinishError = Box<dyn std::error::Error + Send + Sync>;
+
+/// Why a component cannot start: a setting, or the catalog it names.
+#[derive(Debug, thiserror::Error)]
+pub enum StartError {
+    #[error(transparent)]
+    Setting(#[from] crate::settings::SettingError),
+    #[error(transparent)]
+    Catalog(#[from] crate::catalog::CatalogError),
+}
+
 impl Dropped {
     /// A malformed message on `input` (the schema's or the component's own
     /// validation said why).
@@ -92,7 +105,7 @@ pub trait Source {
         false
     }
     /// When the dataflow stops, as [`Component::finish`].
-    fn finish(&mut self) -> Result<Reaction, String> {
+    fn finish(&mut self) -> Result<Reaction, FinishError> {
         Ok(Reaction::default())
     }
 }
@@ -106,7 +119,7 @@ pub trait Component {
     /// and counts (messages sent here may find no one to take them), or
     /// why it could not finish its work (a recording not written): the
     /// node then fails.
-    fn finish(&mut self) -> Result<Reaction, String> {
+    fn finish(&mut self) -> Result<Reaction, FinishError> {
         Ok(Reaction::default())
     }
 }

@@ -21,12 +21,17 @@ pub struct RobotReplay {
     index: u64,
 }
 
+/// A playback speed that is not a positive number.
+#[derive(Debug, Clone, Copy, PartialEq, thiserror::Error)]
+#[error("playback speed {0} must be positive")]
+pub struct ReplaySpeedError(pub f64);
+
 impl RobotReplay {
     /// `speed`: relative to the recording, positive; `looped`: start again
     /// at the end (device time and frame index keep increasing).
-    pub fn new(rec: RobotRecording, speed: f64, looped: bool) -> Result<Self, String> {
+    pub fn new(rec: RobotRecording, speed: f64, looped: bool) -> Result<Self, ReplaySpeedError> {
         if !(speed > 0.0 && speed.is_finite()) {
-            return Err(format!("speed {speed} must be positive"));
+            return Err(ReplaySpeedError(speed));
         }
         let n = rec.len();
         let period = if n > 1 { (rec.times[n - 1] - rec.times[0]) / (n - 1) as f64 } else { 0.1 };

@@ -209,18 +209,27 @@ pub fn env(key: &str) -> Option<String> {
     std::env::var(key).ok()
 }
 
+/// Why a dataflow's text could not be edited.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum DataflowEditError {
+    #[error("no node {0:?}")]
+    NoNode(String),
+    #[error("node {0:?} has no `env:` block")]
+    NoEnv(String),
+}
+
 /// A dataflow file's text with node `node`'s `env:` setting `key` set to
 /// `value` (replaced where it is, else added first): one line changes, the
 /// comments and the rest stay as written. An error where the node or its
 /// `env:` block is not found.
-pub fn with_node_env(dataflow: &str, node: &str, key: &str, value: &str) -> Result<String, String> {
+pub fn with_node_env(dataflow: &str, node: &str, key: &str, value: &str) -> Result<String, DataflowEditError> {
     let indent = |l: &str| l.len() - l.trim_start().len();
     let lines: Vec<&str> = dataflow.lines().collect();
-    let start = lines.iter().position(|l| l.trim_start().strip_prefix("- id:").is_some_and(|id| id.trim() == node)).ok_or_else(|| format!("no node {node:?}"))?;
+    let start = lines.iter().position(|l| l.trim_start().strip_prefix("- id:").is_some_and(|id| id.trim() == node)).ok_or_else(|| DataflowEditError::NoNode(node.into()))?;
     let item = indent(lines[start]);
     // The node's lines: up to the next item at its level or less.
     let end = (start + 1..lines.len()).find(|&i| !lines[i].trim().is_empty() && !lines[i].trim_start().starts_with('#') && indent(lines[i]) <= item).unwrap_or(lines.len());
-    let env = (start + 1..end).find(|&i| lines[i].trim() == "env:").ok_or_else(|| format!("node {node:?} has no `env:` block"))?;
+    let env = (start + 1..end).find(|&i| lines[i].trim() == "env:").ok_or_else(|| DataflowEditError::NoEnv(node.into()))?;
     let block = (env + 1..end).take_while(|&i| lines[i].trim().is_empty() || lines[i].trim_start().starts_with('#') || indent(lines[i]) > indent(lines[env]));
     let entries: Vec<usize> = block.filter(|&i| !lines[i].trim().is_empty() && !lines[i].trim_start().starts_with('#')).collect();
     let child = entries.first().map_or(indent(lines[env]) + 2, |&i| indent(lines[i]));
@@ -321,7 +330,7 @@ mod tests {
         let v: serde_yaml::Value = serde_yaml::from_str(&replaced).unwrap();
         assert_eq!(v["nodes"][1]["env"]["LOCALIZER_HAND_EYE"].as_str(), Some("1,2,3,0,0,0"));
         assert_eq!(v["nodes"][0]["env"]["K"].as_str(), Some("1"));
-        assert!(with_node_env(text, "arm", "K", "v").unwrap_err().contains("no node"));
-        assert!(with_node_env("nodes:\n  - id: b\n    path: x\n", "b", "K", "v").unwrap_err().contains("no `env:`"));
+        assert_eq!(with_node_env(text, "arm", "K", "v").unwrap_err(), DataflowEditError::NoNode("arm".into()));
+        assert!(with_node_env("nodes:\n  - id: b\n    path: x\n", "b", "K", "v").unwrap_err().to_string().contains("no `env:`"));
     }
 }

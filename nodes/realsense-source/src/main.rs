@@ -29,7 +29,7 @@ fn main() -> eyre::Result<()> {
         ),
         SourceMode::Replay { dir, speed, looped } => (dir, speed, looped),
     };
-    let replay = RobotReplay::new(RobotRecording::open(&dir).map_err(|e| eyre!(e))?, speed, looped).map_err(|e| eyre!("--{e}"))?;
+    let replay = RobotReplay::new(RobotRecording::open(&dir).map_err(|e| eyre!(e))?, speed, looped)?;
     let (rec, length_s) = (replay.recording(), replay.length_s());
     let (c, d) = (&rec.camera.color, &rec.camera.depth);
     eprintln!("realsense-source: replaying {} ({} frames, {length_s:.1} s, colour {}x{}, depth {}x{})", dir.display(), rec.len(), c.width, c.height, d.width, d.height);

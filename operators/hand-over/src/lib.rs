@@ -17,7 +17,7 @@ pub struct HandOverOperator(Operator<HandOver>);
 
 impl Default for HandOverOperator {
     fn default() -> Self {
-        let op = Operator::new("hand-over", HandOver::from_settings(eyerac::settings::env).map_err(|e| e.to_string()));
+        let op = Operator::new("hand-over", HandOver::from_settings(eyerac::settings::env));
         if let Some(t) = op.component() {
             eprintln!("hand-over: task {:?}, hand-over at {:?}", t.task, t.handover.position);
             // Its goals carry no producer field: the load line only.

@@ -39,7 +39,7 @@ impl Default for MatcherOperator {
             s.producer = eyerac::telemetry::announce_load("matcher", "eyerac_matcher", env!("CARGO_PKG_NAME"), env!("CARGO_PKG_VERSION"));
             s
         });
-        Self(Operator::new("matcher", service.map_err(|e| e.to_string())))
+        Self(Operator::new("matcher", service))
     }
 }
 

@@ -38,7 +38,7 @@ impl Default for YoloOperator {
         let (mut component, line) = DetectorComponent::from_settings(env);
         eprintln!("yolo: {line}");
         let nice = component.take_nice();
-        Self { op: Operator::new("yolo", Ok(component)), nice }
+        Self { op: Operator::built("yolo", component), nice }
     }
 }
 

@@ -10,7 +10,7 @@ use arrow_array::Array;
 use super::supervision::Part;
 use super::{CursorConfig, GazeCursor, Output};
 use crate::catalog::Catalog;
-use crate::component::{Component, Dropped, Reaction};
+use crate::component::{Component, Dropped, Reaction, StartError};
 use crate::schema::{ArmState, CameraInfo, Detections, Fixation, Gaze, GoalStatus, Image, MatchResult, Message, Selection};
 use crate::settings::{Declared, Settings};
 
@@ -27,15 +27,15 @@ impl CursorComponent {
     /// selection ids starting at `now` in milliseconds since the epoch
     /// (unique across restarts and hot swaps), and the lines that say what
     /// it runs by. A bad setting or catalog: why.
-    pub fn from_settings(get: impl Fn(&str) -> Option<String>, now: f64) -> Result<(Self, Vec<String>), String> {
+    pub fn from_settings(get: impl Fn(&str) -> Option<String>, now: f64) -> Result<(Self, Vec<String>), StartError> {
         let s = Settings::new(get);
         let (path, warning) = crate::catalog::path_from(&s);
-        let mut cfg = CursorConfig::read(&s).map_err(|e| e.to_string())?;
-        let catalog = Catalog::load(std::path::Path::new(&path)).map_err(|e| e.to_string())?;
+        let mut cfg = CursorConfig::read(&s)?;
+        let catalog = Catalog::load(std::path::Path::new(&path))?;
         cfg.first_selection_id = (now * 1000.0) as u64;
         let mut lines: Vec<String> = warning.into_iter().collect();
         lines.push(format!("catalog {path} ({} tasks), {cfg:?}", catalog.tasks.len()));
-        let cursor = GazeCursor::new(cfg, catalog).map_err(|e| e.to_string())?;
+        let cursor = GazeCursor::new(cfg, catalog)?;
         Ok((Self { cursor, producer: String::new(), counted_drops: BTreeMap::new() }, lines))
     }
 
@@ -126,6 +126,6 @@ mod tests {
         assert_eq!(c.on_input("gaze_point", fixation(0.9).to_arrow().as_ref(), 1010.8).unwrap_err().kind, "bad-input");
         // A bad setting names itself.
         let bad = CursorComponent::from_settings(|k: &str| if k == "GAZE_DWELL_S" { Some("long".into()) } else { settings(k) }, 0.0).err().unwrap();
-        assert!(bad.contains("GAZE_DWELL_S"), "{bad}");
+        assert!(matches!(&bad, StartError::Setting(e) if e.key == "GAZE_DWELL_S"), "{bad}");
     }
 }

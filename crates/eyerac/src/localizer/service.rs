@@ -135,11 +135,11 @@ impl LocalizerService {
     /// From its settings (`EYERAC_CATALOG`, `EYERAC_WORKSPACE_M`,
     /// `LOCALIZER_*`: nodes/localizer's README table), with the lines that
     /// say what it runs by.
-    pub fn from_settings(get: impl Fn(&str) -> Option<String>) -> Result<(Self, Vec<String>), String> {
+    pub fn from_settings(get: impl Fn(&str) -> Option<String>) -> Result<(Self, Vec<String>), crate::component::StartError> {
         let s = crate::settings::Settings::new(get);
         let (path, warning) = crate::catalog::path_from(&s);
-        let cfg = ServiceConfig::read(&s).map_err(|e| e.to_string())?;
-        let catalog = Catalog::load(std::path::Path::new(&path)).map_err(|e| e.to_string())?;
+        let cfg = ServiceConfig::read(&s)?;
+        let catalog = Catalog::load(std::path::Path::new(&path))?;
         let pose_from = if cfg.ee_from_camera.is_some() { "arm_state × LOCALIZER_HAND_EYE" } else { "camera_info.base_from_camera" };
         let mut lines: Vec<String> = warning.into_iter().collect();
         lines.push(format!("catalog {path}, frame {:?}, camera pose from {pose_from}", cfg.frame_id));

@@ -244,7 +244,7 @@ impl crate::component::Component for MatcherService {
     }
 
     /// How many decisions found their cutout described ahead.
-    fn finish(&mut self) -> Result<crate::component::Reaction, String> {
+    fn finish(&mut self) -> Result<crate::component::Reaction, crate::component::FinishError> {
         let (ahead, late) = self.ahead.counts();
         Ok(crate::component::Reaction { events: vec![("cutout-described-ahead".into(), ahead), ("cutout-described-late".into(), late)], ..Default::default() })
     }

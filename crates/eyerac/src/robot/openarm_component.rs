@@ -38,7 +38,7 @@ impl Component for OpenArm {
         Ok(r)
     }
 
-    fn finish(&mut self) -> Result<Reaction, String> {
+    fn finish(&mut self) -> Result<Reaction, crate::component::FinishError> {
         let mut r = Reaction::default();
         for g in &self.reached {
             let ([tx, ty, tz], [hx, hy, hz]) = (g.target_base_m, g.hand_base_m);

@@ -160,7 +160,7 @@ impl crate::component::Component for SimArm {
         Ok(r)
     }
 
-    fn finish(&mut self) -> Result<crate::component::Reaction, String> {
+    fn finish(&mut self) -> Result<crate::component::Reaction, crate::component::FinishError> {
         let g = self.gate();
         let line = format!("{} done, {} aborted ({} halted by the dead-man rule); longest heartbeat gap {:.0} ms", g.completed, g.aborted, g.halted, g.heartbeat_gap_max_s * 1e3);
         Ok(crate::component::Reaction { log: vec![line], ..Default::default() })
