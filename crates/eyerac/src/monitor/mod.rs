@@ -4,6 +4,10 @@
 
 use std::collections::BTreeMap;
 
+pub mod component;
+
+pub use component::{MonitorComponent, ReportPaths};
+
 use arrow_array::{Array, Float64Array, StructArray};
 
 use crate::schema::{ArmState, DepthImage, GoalState, GoalStatus, Image, MatchResult, Message, ObjectRole, Selection, TaskGoal, selection_of_goal};
@@ -264,31 +268,6 @@ impl Looks {
         let hands = if self.looks.values().any(|l| l.hand.is_some()) { format!(", {within_2cm} with the hand within 2 cm") } else { String::new() };
         out += &format!("{} looks selected a task: {sent} sent to the arm ({reached} done{hands}, {stopped} stopped), {refused} not sent\n", self.looks.len());
         out
-    }
-}
-
-/// Where the monitor writes at stop (`MONITOR_*`, nodes/monitor's README).
-#[derive(Debug, Clone, Default, PartialEq)]
-pub struct ReportPaths {
-    pub report: Option<std::path::PathBuf>,
-    pub looks: Option<std::path::PathBuf>,
-}
-
-impl ReportPaths {
-    pub fn from_settings(get: impl Fn(&str) -> Option<String>) -> Self {
-        Self::read(&crate::settings::Settings::new(get))
-    }
-
-    /// The settings it reads.
-    pub fn settings() -> Vec<crate::settings::Declared> {
-        crate::settings::declared_by(Self::read)
-    }
-
-    fn read(s: &crate::settings::Settings) -> Self {
-        Self {
-            report: s.optional("MONITOR_REPORT", "the JSON report written at stop (per input: count, rate, age on arrival, invalid images)").map(Into::into),
-            looks: s.optional("MONITOR_LOOKS", "what became of each look, in a few readable lines, written at stop (also on stderr)").map(Into::into),
-        }
     }
 }
 
