@@ -90,3 +90,39 @@ impl Component for MonitorComponent {
         Ok(r)
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::schema::{Fixation, Message};
+
+    #[test]
+    fn the_monitor_reports_every_period_and_writes_its_files_at_stop() {
+        let dir = std::env::temp_dir().join(format!("eyerac-monitor-component-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let paths = ReportPaths::from_settings(|k| match k {
+            "MONITOR_REPORT" => Some(dir.join("report.json").display().to_string()),
+            "MONITOR_LOOKS" => Some(dir.join("looks.txt").display().to_string()),
+            _ => None,
+        });
+        let mut m = MonitorComponent::new(paths);
+        let f = Fixation { host_timestamp: 100.0, ..Default::default() };
+        assert!(m.on_input("fixation", f.to_arrow().as_ref(), 100.0).unwrap().log.is_empty());
+        assert!(m.on_input("fixation", f.to_arrow().as_ref(), 104.9).unwrap().log.is_empty(), "within the period: quiet");
+        let r = m.on_input("fixation", f.to_arrow().as_ref(), 105.0).unwrap();
+        assert_eq!(r.log.len(), 2, "{:?}", r.log);
+        assert!(r.log[1].starts_with("monitor-window: "), "{:?}", r.log);
+        assert!(m.on_input("fixation", f.to_arrow().as_ref(), 106.0).unwrap().log.is_empty(), "the next period starts at the report");
+        // Anything it is wired, decodable or not, is observed, never dropped.
+        assert!(m.on_input("anything", arrow_array::new_empty_array(&arrow_schema::DataType::Int8).as_ref(), 106.5).is_ok());
+        let last = m.finish().unwrap();
+        assert!(last.log.iter().any(|l| l == "looks:"), "{:?}", last.log);
+        let report: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(dir.join("report.json")).unwrap()).unwrap();
+        assert_eq!(report["fixation"]["count"], 4);
+        assert!(std::fs::read_to_string(dir.join("looks.txt")).unwrap().contains("looks selected a task"));
+        std::fs::remove_dir_all(&dir).unwrap();
+        // Nowhere to write: the node fails, saying where.
+        let mut unwritable = MonitorComponent::new(ReportPaths { report: Some("/nonexistent-dir/report.json".into()), looks: None });
+        assert!(unwritable.finish().unwrap_err().to_string().contains("/nonexistent-dir/report.json"));
+    }
+}
