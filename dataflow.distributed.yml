@@ -42,7 +42,7 @@ nodes:
     deploy: { machine: wheelchair }
     build: cargo build --release --workspace --locked
     path: target/release/eyerac-robot-camera-sim
-    args: --scenario ../../scenarios/su1.yml --fps 10 --simulate-object-detector
+    args: --scenario ../../scenarios/su1.yml --fps 10 --object-detector
     shared_memory_pool_size: 32MB
     # dora 1.1 restarts only a node with an open input: a source gets
     # this timer (ignored) so that its restart_policy works.

@@ -124,8 +124,8 @@ fn every_package_a_shipped_dataflow_runs_documents_its_inputs_outputs_and_settin
     assert!(missing.is_empty(), "{}", missing.join("\n"));
 }
 
-/// Each production package and the settings its library declares (the
-/// node's `main.rs` / the operator's `lib.rs` reads exactly these).
+/// Each package and the settings its library declares (the node's
+/// `main.rs` / the operator's `lib.rs` reads exactly these).
 fn declared_settings() -> Vec<(&'static str, Vec<eyerac::settings::Declared>)> {
     vec![
         ("operators/gaze-cursor", eyerac::gaze_cursor::component::CursorComponent::settings()),
@@ -138,6 +138,7 @@ fn declared_settings() -> Vec<(&'static str, Vec<eyerac::settings::Declared>)> {
         ("nodes/feedback", eyerac::feedback::Feedback::settings()),
         ("nodes/realsense-source", eyerac::realsense::SourceMode::settings()),
         ("nodes/monitor", eyerac::monitor::ReportPaths::settings()),
+        ("nodes/robot-camera-sim", eyerac_sim::scene::robot_camera::RobotCameraSettings::settings()),
     ]
 }
 
@@ -184,7 +185,7 @@ fn each_package_readme_holds_the_settings_table_its_code_declares() {
 /// A node's `--help` lists every setting it reads, each as a flag and a
 /// variable.
 #[test]
-fn each_production_nodes_help_lists_its_settings() {
+fn each_nodes_help_lists_its_settings() {
     for (package, declared) in declared_settings() {
         let Some(node) = package.strip_prefix("nodes/") else { continue };
         let out = std::process::Command::new(eyerac_system_tests::binary(&format!("eyerac-{node}"))).arg("--help").output().unwrap();

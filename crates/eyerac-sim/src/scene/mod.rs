@@ -17,6 +17,7 @@ pub mod pictogram;
 pub mod random_case;
 pub mod render;
 pub mod rig;
+pub mod robot_camera;
 pub mod scenario;
 pub mod spec;
 pub mod texture;
