@@ -28,7 +28,7 @@ nodes:
     deploy: { machine: wheelchair }
     build: cargo build --release --workspace --locked
     path: target/release/eyerac-pupil-capture-sim
-    args: --host 127.0.0.1 --port 50120 --scenario ../../scenarios/su1.yml --fps 10 --render-scale 0.5 --simulate-pictogram-detector --publish-gaze
+    args: --host 127.0.0.1 --port 50120 --scenario ../../scenarios/su1.yml --fps 10 --render-scale 0.5 --pictogram-detector --publish-gaze
     # dora 1.1 restarts only a node with an open input: a source gets
     # this timer (ignored) so that its restart_policy works.
     inputs:

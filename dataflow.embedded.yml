@@ -11,7 +11,7 @@
 # cameras is the *detectors*: no trained YOLO model exists yet (issue 5,
 # models/README.md), so the two simulators also send the boxes a trained
 # detector should find, from the scene's ground truth
-# (`--simulate-pictogram-detector`, `--object-detector`;
+# (`--pictogram-detector`, `--object-detector`;
 # eyerac_sim::scene::detector; their Detections say `model: scene-truth …`).
 # Which robot box is the user's object is still the matcher's decision,
 # by feature matching, as behind YOLO. dataflow.yml (real hardware) has
@@ -23,7 +23,7 @@ nodes:
     restart_policy: on-failure
     build: cargo build --release --workspace --locked
     path: target/release/eyerac-pupil-capture-sim
-    args: --host 127.0.0.1 --port 50120 --scenario scenarios/su1.yml --fps 10 --render-scale 0.5 --simulate-pictogram-detector --publish-gaze
+    args: --host 127.0.0.1 --port 50120 --scenario scenarios/su1.yml --fps 10 --render-scale 0.5 --pictogram-detector --publish-gaze
     # dora 1.1 restarts only a node with an open input: a source gets
     # this timer (ignored) so that its restart_policy works.
     inputs:

@@ -424,7 +424,7 @@ fn dataflow_yml_itself_turns_looks_into_goals_with_simulators_behind_its_hardwar
     // The embedded default's simulated Capture, its boxes left to the
     // shipped pictogram detector.
     let mut capture = embedded["nodes"].as_sequence().unwrap().iter().find(|n| n["id"].as_str() == Some("pupil-capture-sim")).cloned().unwrap();
-    let args: Vec<&str> = capture["args"].as_str().unwrap().split_whitespace().filter(|a| *a != "--simulate-pictogram-detector").collect();
+    let args: Vec<&str> = capture["args"].as_str().unwrap().split_whitespace().filter(|a| *a != "--pictogram-detector").collect();
     capture["args"] = args.join(" ").into();
     for key in ["outputs", "output_types"] {
         capture.as_mapping_mut().unwrap().remove(key);

@@ -139,6 +139,7 @@ fn declared_settings() -> Vec<(&'static str, Vec<eyerac::settings::Declared>)> {
         ("nodes/realsense-source", eyerac::realsense::SourceMode::settings()),
         ("nodes/monitor", eyerac::monitor::ReportPaths::settings()),
         ("nodes/robot-camera-sim", eyerac_sim::scene::robot_camera::RobotCameraSettings::settings()),
+        ("nodes/pupil-capture-sim", eyerac_sim::capture_node::CaptureSettings::settings()),
     ]
 }
 

@@ -7,5 +7,6 @@
 //! metadata` says so).
 
 pub mod capture;
+pub mod capture_node;
 pub mod scene;
 pub mod seeds;

@@ -482,7 +482,7 @@ pub(crate) fn with_trained_detectors(root: &Path, yaml: &mut serde_yaml::Value) 
     let mut rewired = 0;
     for node in nodes.iter_mut() {
         if let Some(args) = node["args"].as_str() {
-            let kept: Vec<&str> = args.split_whitespace().filter(|a| !matches!(*a, "--simulate-pictogram-detector" | "--object-detector")).collect();
+            let kept: Vec<&str> = args.split_whitespace().filter(|a| !matches!(*a, "--pictogram-detector" | "--object-detector")).collect();
             node["args"] = kept.join(" ").into();
         }
         for op in node.get_mut("operators").and_then(|o| o.as_sequence_mut()).into_iter().flatten() {
