@@ -99,3 +99,26 @@ fn no_production_source_file_is_over_400_lines() {
     }
     assert!(long.is_empty(), "split at its seams: {long:?}");
 }
+
+/// Every node's `main.rs` and every operator's `lib.rs` is a thin adapter
+/// (its settings, its component, the runtime around it) over a library
+/// that holds the logic and its tests: 60 lines at most.
+#[test]
+fn every_node_and_operator_is_a_thin_adapter_over_its_library() {
+    let root = repo_root();
+    let mut thick = Vec::new();
+    let mut seen = 0;
+    for (parent, file) in [("nodes", "src/main.rs"), ("operators", "src/lib.rs")] {
+        for e in std::fs::read_dir(root.join(parent)).unwrap().flatten() {
+            let path = e.path().join(file);
+            let Ok(text) = std::fs::read_to_string(&path) else { continue };
+            seen += 1;
+            let lines = text.lines().count();
+            if lines > 60 {
+                thick.push(format!("{} ({lines} lines)", path.strip_prefix(&root).unwrap().display()));
+            }
+        }
+    }
+    assert!(seen >= 14, "{seen} adapters found: the layout changed");
+    assert!(thick.is_empty(), "move the logic into its library: {thick:?}");
+}
