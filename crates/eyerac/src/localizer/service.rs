@@ -7,96 +7,11 @@
 
 use std::collections::{BTreeMap, VecDeque};
 
-use super::{Iso, Localization, LocalizeError, LocalizerConfig, RgbdGeometry, iso_of_pose, localize, pose_of_iso};
+use super::{Iso, Localization, LocalizeError, RgbdGeometry, iso_of_pose, localize, pose_of_iso};
 use crate::catalog::Catalog;
 use crate::schema::{ArmState, CameraInfo, DepthImage, FrameRef, GoalState, GoalStatus, MatchResult, ObjectRole, PointCloud, TaskGoal, Vector3, goal_id_for};
-use crate::settings::SettingError;
 
-#[derive(Debug, Clone, PartialEq)]
-pub struct ServiceConfig {
-    pub localizer: LocalizerConfig,
-    /// Depth frames kept to pair with (a match result lags its frame by the
-    /// detector and matcher: ~0.3 s at 15 fps is 5 frames).
-    pub depth_buffer: usize,
-    /// A depth frame further than this from the colour frame (device clock)
-    /// does not show the same scene.
-    pub max_depth_skew_s: f64,
-    /// The colour camera's pose on the end effector (`LOCALIZER_HAND_EYE`).
-    /// When set, the camera pose comes from the `arm_state` closest in
-    /// time; else from the camera's own `base_from_camera` (the
-    /// simulator's camera reports it).
-    pub ee_from_camera: Option<Iso>,
-    pub arm_buffer: usize,
-    pub max_arm_skew_s: f64,
-    /// The base frame's name in goals (and the arm state's, when given).
-    pub frame_id: String,
-    /// How long a two-object task's primary waits for its secondary.
-    pub secondary_wait_s: f64,
-    /// Two targets closer than this are one object, not two.
-    pub min_secondary_distance_m: f64,
-    /// Points sent with a goal at most (evenly thinned beyond).
-    pub max_cloud_points: usize,
-    /// No goal is made for a target outside it (`EYERAC_WORKSPACE_M`).
-    pub workspace: crate::workspace::Workspace,
-}
-
-impl Default for ServiceConfig {
-    fn default() -> Self {
-        Self {
-            localizer: LocalizerConfig::default(),
-            depth_buffer: 30,
-            max_depth_skew_s: 0.04,
-            ee_from_camera: None,
-            arm_buffer: 200,
-            max_arm_skew_s: 0.1,
-            frame_id: "base".into(),
-            secondary_wait_s: 3.0,
-            min_secondary_distance_m: 0.04,
-            max_cloud_points: 20_000,
-            workspace: crate::workspace::Workspace::default(),
-        }
-    }
-}
-
-impl ServiceConfig {
-    /// From `LOCALIZER_*` settings (and `EYERAC_WORKSPACE_M`), any missing
-    /// one at its default; a malformed one is an error naming it.
-    pub fn from_settings(get: impl Fn(&str) -> Option<String>) -> Result<Self, SettingError> {
-        Self::read(&crate::settings::Settings::new(get))
-    }
-
-    pub fn read(s: &crate::settings::Settings) -> Result<Self, SettingError> {
-        let d = Self::default();
-        let pose = |v: &str| parse_pose6(v).map_err(|e| SettingError::new("LOCALIZER_HAND_EYE", v, e.to_string()));
-        let ee_from_camera = s.custom(
-            "LOCALIZER_HAND_EYE",
-            "x,y,z,roll,pitch,yaw",
-            "none",
-            "the colour camera's pose on the end effector (m, degrees about x, y, z), for a camera on the arm: the camera pose then comes from `arm_state` (`eyerac-localize hand-eye` measures it)",
-            pose,
-        )?;
-        let cfg = Self {
-            localizer: LocalizerConfig::read(s)?,
-            depth_buffer: s.integer("LOCALIZER_DEPTH_BUFFER", d.depth_buffer, "depth frames kept to pair with")?,
-            max_depth_skew_s: s.number("LOCALIZER_MAX_DEPTH_SKEW_S", d.max_depth_skew_s, "depth frame ↔ colour frame, device clock")?,
-            ee_from_camera,
-            arm_buffer: s.integer("LOCALIZER_ARM_BUFFER", d.arm_buffer, "arm states kept to pair with")?,
-            max_arm_skew_s: s.number("LOCALIZER_MAX_ARM_SKEW_S", d.max_arm_skew_s, "arm state ↔ colour frame, host clock")?,
-            frame_id: s.text("LOCALIZER_FRAME_ID", &d.frame_id, "the base frame's name in goals (arm states in another frame are dropped)"),
-            secondary_wait_s: s.number("LOCALIZER_SECONDARY_WAIT_S", d.secondary_wait_s, "how long a two-object task's first target waits for its second")?,
-            min_secondary_distance_m: s.number("LOCALIZER_MIN_SECONDARY_DISTANCE_M", d.min_secondary_distance_m, "two targets closer than this are one object")?,
-            max_cloud_points: s.integer("LOCALIZER_MAX_CLOUD_POINTS", d.max_cloud_points, "points sent with a goal at most (evenly thinned beyond)")?,
-            workspace: crate::workspace::Workspace::read(s)?,
-        };
-        for (key, n) in [("LOCALIZER_DEPTH_BUFFER", cfg.depth_buffer), ("LOCALIZER_ARM_BUFFER", cfg.arm_buffer), ("LOCALIZER_MAX_CLOUD_POINTS", cfg.max_cloud_points)] {
-            if n == 0 {
-                return Err(SettingError::new(key, n, "must be at least 1"));
-            }
-        }
-        Ok(cfg)
-    }
-}
-
+pub use super::config::ServiceConfig;
 pub use crate::transforms::parse_pose6;
 
 #[derive(Debug, Clone, PartialEq)]
