@@ -40,6 +40,30 @@ impl Default for ArmConfig {
 }
 
 impl ArmConfig {
+    /// From the `ROBOT_*` settings and the arm contract's (the reference
+    /// arm's node: nodes/robot-sim), any missing one at its default; its
+    /// `home` is the caller's (a scenario's arm pose).
+    pub fn read(s: &crate::settings::Settings) -> Result<Self, crate::settings::SettingError> {
+        use crate::settings::SettingError;
+        let d = Self::default();
+        let cfg = Self {
+            max_reach_m: s.number("ROBOT_MAX_REACH_M", d.max_reach_m, "targets farther than this from the shoulder are refused (a Kinova Gen3's reach)")?,
+            speed_m_s: s.number("ROBOT_SPEED_M_S", d.speed_m_s, "the tool's speed along its path (a goal runs for its path length / speed + the task's time)")?,
+            task_s: s.number("ROBOT_TASK_S", d.task_s, "once at the target, the task's own time")?,
+            contract: Contract::read(s)?,
+            ..d
+        };
+        let rules = [
+            ("ROBOT_MAX_REACH_M", cfg.max_reach_m, cfg.max_reach_m > cfg.min_reach_m, "above the arm's least reach"),
+            ("ROBOT_SPEED_M_S", cfg.speed_m_s, cfg.speed_m_s > 0.0, "positive"),
+            ("ROBOT_TASK_S", cfg.task_s, cfg.task_s >= 0.0, "not negative"),
+        ];
+        match rules.into_iter().find(|r| !r.2) {
+            Some((key, v, _, expected)) => Err(SettingError::new(key, v, expected)),
+            None => Ok(cfg),
+        }
+    }
+
     /// Why the arm cannot reach `p` (base frame), or None.
     fn unreachable(&self, p: &Iso) -> Option<String> {
         let t = p.translation.vector;
