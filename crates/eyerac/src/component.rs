@@ -33,6 +33,54 @@ pub enum StartError {
     Catalog(#[from] crate::catalog::CatalogError),
 }
 
+/// The drops a library makes inside itself (a stale fixation, a
+/// duplicate result): counted by kind for good, and each kept with its own
+/// reason until its component takes it into a [`Reaction`] — one way for
+/// every component. Kept drops are bounded: a library run without a
+/// component (the in-process evaluation) never takes them.
+#[derive(Debug, Default, Clone, PartialEq)]
+pub struct Drops {
+    totals: std::collections::BTreeMap<&'static str, u64>,
+    new: Vec<Dropped>,
+}
+
+const DROPS_KEPT: usize = 1024;
+
+impl Drops {
+    pub fn record(&mut self, kind: &'static str, why: impl Into<String>) {
+        *self.totals.entry(kind).or_default() += 1;
+        if self.new.len() < DROPS_KEPT {
+            self.new.push(Dropped { kind, why: why.into() });
+        }
+    }
+
+    /// How many of `kind` so far.
+    pub fn get(&self, kind: &str) -> Option<&u64> {
+        self.totals.get(kind)
+    }
+
+    pub fn is_empty(&self) -> bool {
+        self.totals.is_empty()
+    }
+
+    /// The last drop's reason, if one is still kept.
+    pub fn last(&self) -> Option<&Dropped> {
+        self.new.last()
+    }
+
+    /// The drops since the last take, each with its reason, into `r`.
+    pub fn take_into(&mut self, r: &mut Reaction) {
+        r.dropped.append(&mut self.new);
+    }
+}
+
+impl std::ops::Index<&str> for Drops {
+    type Output = u64;
+    fn index(&self, kind: &str) -> &u64 {
+        &self.totals[kind]
+    }
+}
+
 impl Dropped {
     /// A malformed message on `input` (the schema's or the component's own
     /// validation said why).
@@ -121,5 +169,34 @@ pub trait Component {
     /// node then fails.
     fn finish(&mut self) -> Result<Reaction, FinishError> {
         Ok(Reaction::default())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn drops_are_counted_for_good_and_each_taken_once_with_its_own_reason() {
+        let mut d = Drops::default();
+        assert!(d.is_empty());
+        d.record("stale-fixation", "fixation 3: 1.2 s old");
+        d.record("stale-fixation", "fixation 4: 1.5 s old");
+        d.record("foreign-goal", "goal 9");
+        let mut r = Reaction::default();
+        d.take_into(&mut r);
+        let whys: Vec<&str> = r.dropped.iter().map(|x| x.why.as_str()).collect();
+        assert_eq!(whys, ["fixation 3: 1.2 s old", "fixation 4: 1.5 s old", "goal 9"]);
+        assert_eq!((d["stale-fixation"], d.get("foreign-goal"), d.get("bad-input")), (2, Some(&1), None));
+        let mut again = Reaction::default();
+        d.take_into(&mut again);
+        assert!(again.dropped.is_empty(), "taken once");
+        // Never taken (a library run alone): counted, the kept ones bounded.
+        for i in 0..5000 {
+            d.record("stale-fixation", format!("{i}"));
+        }
+        assert_eq!(d["stale-fixation"], 5002);
+        d.take_into(&mut again);
+        assert_eq!(again.dropped.len(), DROPS_KEPT);
     }
 }

@@ -3,8 +3,6 @@
 //! after every input, its outputs sent with this instance's identity, and
 //! the drops inside it counted as they happen.
 
-use std::collections::BTreeMap;
-
 use arrow_array::Array;
 
 use super::supervision::Part;
@@ -18,8 +16,6 @@ pub struct CursorComponent {
     pub cursor: GazeCursor,
     /// The identity every selection carries (the operator's load line).
     pub producer: String,
-    /// The cursor's drops already counted, by kind.
-    counted_drops: BTreeMap<&'static str, u64>,
 }
 
 impl CursorComponent {
@@ -36,7 +32,7 @@ impl CursorComponent {
         let mut lines: Vec<String> = warning.into_iter().collect();
         lines.push(format!("catalog {path} ({} tasks), {cfg:?}", catalog.tasks.len()));
         let cursor = GazeCursor::new(cfg, catalog)?;
-        Ok((Self { cursor, producer: String::new(), counted_drops: BTreeMap::new() }, lines))
+        Ok((Self { cursor, producer: String::new() }, lines))
     }
 
     /// The settings it reads (operators/gaze-cursor's README table).
@@ -86,12 +82,7 @@ impl Component for CursorComponent {
             }
         }
         // New drops inside the cursor, counted like any node's.
-        let why = self.cursor.last_drop.clone().unwrap_or_default();
-        for (kind, n) in &self.cursor.drops {
-            let counted = self.counted_drops.entry(kind).or_default();
-            r.dropped.extend((*counted..*n).map(|_| Dropped { kind, why: why.clone() }));
-            *counted = *n;
-        }
+        self.cursor.drops.take_into(&mut r);
         Ok(r)
     }
 }

@@ -23,7 +23,7 @@
 //! `dwell.rs`, making a selection in `select.rs`, following it to its end
 //! in `answers.rs`, what keeps a running task safe in `safety.rs`.
 
-use std::collections::{BTreeMap, BTreeSet, VecDeque};
+use std::collections::{BTreeSet, VecDeque};
 
 use crate::catalog::{Action, Catalog, Task};
 use crate::schema::{
@@ -193,9 +193,8 @@ pub struct GazeCursor {
     /// The running selection, and since when the arm's states have named
     /// no goal or another one.
     arm_elsewhere: Option<(u64, f64)>,
-    /// Logged, counted drops by kind.
-    pub drops: BTreeMap<&'static str, u64>,
-    pub last_drop: Option<String>,
+    /// Logged, counted drops.
+    pub drops: crate::component::Drops,
 }
 
 impl GazeCursor {
@@ -217,8 +216,7 @@ impl GazeCursor {
             supervision: Supervision::default(),
             beat_at: f64::NEG_INFINITY,
             arm_elsewhere: None,
-            drops: BTreeMap::new(),
-            last_drop: None,
+            drops: Default::default(),
         })
     }
 
@@ -239,8 +237,7 @@ impl GazeCursor {
     }
 
     fn drop(&mut self, kind: &'static str, detail: String) {
-        *self.drops.entry(kind).or_default() += 1;
-        self.last_drop = Some(format!("{kind}: {detail}"));
+        self.drops.record(kind, detail);
     }
 
     fn entry(&mut self, frame: &FrameRef) -> &mut FrameEntry {

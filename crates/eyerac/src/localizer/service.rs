@@ -38,8 +38,7 @@ pub struct LocalizerService {
     /// Selections already answered (goal or failure): later results for
     /// them are duplicates.
     answered: VecDeque<u64>,
-    pub drops: BTreeMap<&'static str, u64>,
-    pub last_drop: String,
+    pub drops: crate::component::Drops,
     /// The last localization, for logs and benchmarks.
     pub last: Option<Localization>,
 }
@@ -67,18 +66,7 @@ impl LocalizerService {
     }
 
     pub fn new(cfg: ServiceConfig, catalog: Catalog) -> Self {
-        Self {
-            cfg,
-            catalog,
-            depth: VecDeque::new(),
-            camera: None,
-            arm: VecDeque::new(),
-            waiting: BTreeMap::new(),
-            answered: VecDeque::new(),
-            drops: BTreeMap::new(),
-            last_drop: String::new(),
-            last: None,
-        }
+        Self { cfg, catalog, depth: VecDeque::new(), camera: None, arm: VecDeque::new(), waiting: BTreeMap::new(), answered: VecDeque::new(), drops: Default::default(), last: None }
     }
 
     pub fn config(&self) -> &ServiceConfig {
@@ -86,8 +74,7 @@ impl LocalizerService {
     }
 
     fn drop(&mut self, kind: &'static str, detail: String) {
-        *self.drops.entry(kind).or_default() += 1;
-        self.last_drop = detail;
+        self.drops.record(kind, detail);
     }
 
     pub fn on_camera_info(&mut self, c: CameraInfo) {
@@ -315,9 +302,7 @@ impl crate::component::Component for LocalizerService {
                 Output::Status(s) => r.send("goal_status", s),
             }
         }
-        for (kind, n) in std::mem::take(&mut self.drops) {
-            r.dropped.extend((0..n).map(|_| Dropped { kind, why: self.last_drop.clone() }));
-        }
+        self.drops.take_into(&mut r);
         Ok(r)
     }
 }
