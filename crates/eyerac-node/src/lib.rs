@@ -75,11 +75,7 @@ impl Outlet {
         let node = &mut self.node;
         eyerac::component::deliver(self.name, &mut self.counters, outcome, |output, data| {
             node.send_output(DataId::from(output.to_string()), MetadataParameters::default(), data).wrap_err_with(|| format!("send {output}"))
-        })?;
-        if let Some(line) = self.counters.progress() {
-            eprintln!("{line}");
-        }
-        Ok(())
+        })
     }
 
     /// The component's last word, then the summary line.

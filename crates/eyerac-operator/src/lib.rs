@@ -64,9 +64,6 @@ impl<C: Component> Operator<C> {
             }
             _ => {}
         }
-        if let Some(line) = self.counters.progress() {
-            eprintln!("{line}");
-        }
         Ok(DoraStatus::Continue)
     }
 }

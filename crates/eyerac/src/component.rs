@@ -116,15 +116,23 @@ impl Reaction {
 /// What a node or an operator does with one input's outcome, whichever
 /// runtime carries it: a drop counted; else each message handed to `send`
 /// and counted (the first failing send ends it), the log lines printed under
-/// `name`, the drops and events counted.
-pub fn deliver<E>(name: &str, counters: &mut Counters, outcome: Result<Reaction, Dropped>, mut send: impl FnMut(&'static str, ArrayRef) -> Result<(), E>) -> Result<(), E> {
-    let r = match outcome {
+/// `name`, the drops and events counted; the telemetry's progress line
+/// printed when one is due.
+pub fn deliver<E>(name: &str, counters: &mut Counters, outcome: Result<Reaction, Dropped>, send: impl FnMut(&'static str, ArrayRef) -> Result<(), E>) -> Result<(), E> {
+    let delivered = match outcome {
         Err(d) => {
             counters.dropped(d.kind, &d.why);
-            return Ok(());
+            Ok(())
         }
-        Ok(r) => r,
+        Ok(r) => deliver_reaction(name, counters, r, send),
     };
+    if let Some(line) = counters.progress() {
+        eprintln!("{line}");
+    }
+    delivered
+}
+
+fn deliver_reaction<E>(name: &str, counters: &mut Counters, r: Reaction, mut send: impl FnMut(&'static str, ArrayRef) -> Result<(), E>) -> Result<(), E> {
     for line in &r.log {
         eprintln!("{name}: {line}");
     }
