@@ -75,7 +75,7 @@ fn no_production_package_depends_on_a_simulator_or_the_evaluation() {
 fn no_production_source_file_is_over_400_lines() {
     let root = repo_root();
     let simulators = ["pupil-capture-sim", "robot-camera-sim", "robot-sim", "eval-recorder"];
-    let mut dirs = vec![root.join("crates/eyerac/src"), root.join("crates/eyerac-node/src")];
+    let mut dirs = vec![root.join("crates/eyerac-schema/src"), root.join("crates/eyerac/src"), root.join("crates/eyerac-node/src"), root.join("crates/eyerac-operator/src")];
     for parent in ["nodes", "operators"] {
         for e in std::fs::read_dir(root.join(parent)).unwrap().flatten() {
             if e.path().is_dir() && !simulators.contains(&e.file_name().to_str().unwrap_or("")) {
@@ -121,4 +121,35 @@ fn every_node_and_operator_is_a_thin_adapter_over_its_library() {
     }
     assert!(seen >= 14, "{seen} adapters found: the layout changed");
     assert!(thick.is_empty(), "move the logic into its library: {thick:?}");
+}
+
+/// The schema is the bottom layer: it depends on arrow (and thiserror)
+/// only, never on another workspace crate, so any node in any language's
+/// dataflow can take it.
+#[test]
+fn the_schema_crate_depends_on_arrow_only() {
+    let text = std::fs::read_to_string(repo_root().join("crates/eyerac-schema/Cargo.toml")).unwrap();
+    let manifest: toml_like::Deps = toml_like::dependencies(&text);
+    for dep in &manifest {
+        assert!(dep.starts_with("arrow-") || dep == "thiserror", "eyerac-schema depends on {dep}");
+    }
+    assert!(manifest.iter().any(|d| d == "arrow-array"), "{manifest:?}");
+}
+
+/// The `[dependencies]` names of a Cargo manifest (no TOML parser in the
+/// tests' dependencies; the manifest is ours and plain).
+mod toml_like {
+    pub type Deps = Vec<String>;
+    pub fn dependencies(text: &str) -> Deps {
+        let mut inside = false;
+        let mut deps = Vec::new();
+        for line in text.lines().map(str::trim) {
+            if line.starts_with('[') {
+                inside = line == "[dependencies]";
+            } else if inside && !line.is_empty() && !line.starts_with('#') {
+                deps.push(line.split(['.', '=', ' ']).next().unwrap_or("").to_string());
+            }
+        }
+        deps
+    }
 }

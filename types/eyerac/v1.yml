@@ -1,5 +1,5 @@
 # EyeRAC message types (URNs eyerac/v1/<Name>). The Rust side is
-# crates/eyerac/src/schema; tests/schema_contract.rs checks the two agree.
+# crates/eyerac-schema; tests/schema_contract.rs checks the two agree.
 # Every message is one row of an Arrow Struct; boxes are in pixels of the
 # frame the message names (origin top-left); `timestamp` is the source
 # device's clock in seconds, `host_timestamp` the host's Unix clock.

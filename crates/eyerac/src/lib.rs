@@ -24,10 +24,12 @@ pub mod monitor;
 pub mod pupil;
 pub mod realsense;
 pub mod robot;
-pub mod schema;
 pub mod session;
 pub mod session_replay;
 pub mod settings;
 pub mod telemetry;
 pub mod transforms;
 pub mod workspace;
+
+/// The message schema, its own crate at the bottom of the layers.
+pub use eyerac_schema as schema;
