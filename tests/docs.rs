@@ -161,6 +161,10 @@ fn each_package_readme_holds_the_settings_table_its_code_declares() {
         names.sort();
         names.dedup();
         assert_eq!(names.len(), declared.len(), "{package}: a setting declared twice");
+        let mut flags: Vec<String> = declared.iter().map(|s| eyerac_node::args::flag_of(s.name)).collect();
+        flags.sort();
+        flags.dedup();
+        assert_eq!(flags.len(), declared.len(), "{package}: two settings make the same flag");
         for s in &declared {
             assert!(!s.doc.trim().is_empty(), "{package}: {} has no doc", s.name);
         }
