@@ -21,9 +21,9 @@ use std::collections::BTreeMap;
 use arrow_array::Array;
 use serde::{Deserialize, Serialize};
 
-use eyerac::localizer::percentile;
 use eyerac::matcher::confirm::iou;
 use eyerac::schema::{BoundingBox, GoalState, GoalStatus, MatchResult, Message, ObjectRole, SchemaError, Selection, TaskGoal, selection_of_goal};
+use eyerac::stats::percentile;
 use eyerac_sim::scene::scenario::Scenario;
 use eyerac_sim::scene::truth::FrameTruth;
 

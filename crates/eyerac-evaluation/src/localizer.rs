@@ -10,8 +10,9 @@ use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 
 use eyerac::catalog::Catalog;
-use eyerac::localizer::{CentreMethod, LocalizerConfig, P3, RgbdGeometry, localize, percentile};
+use eyerac::localizer::{CentreMethod, LocalizerConfig, P3, RgbdGeometry, localize};
 use eyerac::schema::{BoundingBox, DepthImage, FrameRef};
+use eyerac::stats::percentile;
 use eyerac_sim::scene::camera::{Camera, look_at};
 use eyerac_sim::scene::export::random_scene;
 use eyerac_sim::scene::render::{depth_image, raycast};

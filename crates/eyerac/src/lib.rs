@@ -27,6 +27,7 @@ pub mod robot;
 pub mod session;
 pub mod session_replay;
 pub mod settings;
+pub mod stats;
 pub mod telemetry;
 pub mod transforms;
 pub mod workspace;

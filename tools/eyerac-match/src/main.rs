@@ -6,6 +6,7 @@
 //!   calibrate  threshold sweeps on SU scenarios
 //!   scaling the time per selection against the number of candidate boxes
 
+use eyerac::stats::percentile;
 use std::path::PathBuf;
 use std::time::Instant;
 
@@ -135,11 +136,6 @@ fn read_gray(name: &str) -> eyre::Result<Mat> {
 fn median(v: &mut [f64]) -> f64 {
     v.sort_by(f64::total_cmp);
     v[v.len() / 2]
-}
-
-fn percentile(v: &mut [f64], q: f64) -> f64 {
-    v.sort_by(f64::total_cmp);
-    v[((v.len() - 1) as f64 * q).round() as usize]
 }
 
 fn default_scale() -> f64 {
@@ -482,7 +478,7 @@ fn scaling(path: &std::path::Path, n: usize, counts: &[usize]) -> eyre::Result<(
                 differ += 1;
             }
         }
-        let (p50, p95) = (percentile(&mut ms.clone(), 0.5), percentile(&mut ms, 0.95));
+        let (p50, p95) = (percentile(&ms, 0.5), percentile(&ms, 0.95));
         println!("{count:>6} {p50:>10.1} {p95:>10.1} {differ:>12}");
         rows.push((count as f64, p50));
     }

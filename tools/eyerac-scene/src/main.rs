@@ -4,6 +4,7 @@
 //!   pictograms   the printable sheet and one SVG per pictogram
 //!   bench        render cost per frame, per camera
 
+use eyerac::stats::percentile;
 use std::path::{Path, PathBuf};
 use std::time::Instant;
 
@@ -105,11 +106,6 @@ enum Cmd {
 
 fn load_scenario(p: &Path) -> eyre::Result<Scenario> {
     Scenario::load(p, &repo_root_of(p)).map_err(|e| eyre!(e))
-}
-
-fn percentile(v: &mut [f64], q: f64) -> f64 {
-    v.sort_by(f64::total_cmp);
-    v[((v.len() - 1) as f64 * q).round() as usize]
 }
 
 fn main() -> eyre::Result<()> {

@@ -199,7 +199,7 @@ impl Component for Feedback {
         let mut r = Reaction::default();
         let l = &self.latencies_ms;
         if !l.is_empty() {
-            let p = |q| crate::localizer::percentile(l, q);
+            let p = |q| crate::stats::percentile(l, q);
             r.log.push(format!("cue → sound start p50 {:.1} ms, p95 {:.1} ms, max {:.1} ms over {} cues", p(0.5), p(0.95), p(1.0), l.len()));
         }
         self.close()?;

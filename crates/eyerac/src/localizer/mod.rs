@@ -319,17 +319,7 @@ pub fn localize(geom: &RgbdGeometry, depth: &DepthImage, bbox: &BoundingBox, car
     Ok(Localization { target, method, centroid, extent, points, support, depth_coverage: coverage, candidates, background, card_points, spill, height_m, top_aspect })
 }
 
-/// Linear-interpolated percentile `q` ∈ [0, 1] (NaN-free input).
-pub fn percentile(v: &[f64], q: f64) -> f64 {
-    if v.is_empty() {
-        return f64::NAN;
-    }
-    let mut s = v.to_vec();
-    s.sort_by(f64::total_cmp);
-    let pos = q.clamp(0.0, 1.0) * (s.len() - 1) as f64;
-    let (i, f) = (pos.floor() as usize, pos.fract());
-    if i + 1 < s.len() { s[i] * (1.0 - f) + s[i + 1] * f } else { s[i] }
-}
+pub use crate::stats::percentile;
 
 fn median(v: Vec<f64>) -> Option<f64> {
     (!v.is_empty()).then(|| percentile(&v, 0.5))

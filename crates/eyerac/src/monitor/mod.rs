@@ -51,12 +51,8 @@ fn image_kind(array: &dyn Array) -> Option<ImageKind> {
     Some(if s.column_by_name("depth_scale").is_some() { ImageKind::Depth } else { ImageKind::Color })
 }
 
-fn percentile(sorted: &[f64], p: f64) -> Option<f64> {
-    if sorted.is_empty() {
-        return None;
-    }
-    let i = ((sorted.len() - 1) as f64 * p).round() as usize;
-    Some(sorted[i])
+fn percentile(v: &[f64], q: f64) -> Option<f64> {
+    (!v.is_empty()).then(|| crate::stats::percentile(v, q))
 }
 
 #[derive(Debug, Default)]
@@ -290,13 +286,13 @@ mod tests {
         let r = m.report();
         assert_eq!(r["fixation"]["count"], 2);
         assert!((r["fixation"]["rate_hz"].as_f64().unwrap() - 50.0).abs() < 1e-6);
-        assert!((r["fixation"]["age_ms_p99"].as_f64().unwrap() - 30.0).abs() < 1e-6);
+        assert!((r["fixation"]["age_ms_p99"].as_f64().unwrap() - 29.8).abs() < 1e-6);
         assert_eq!(r["world"]["invalid"], 1);
         assert!(r["world"]["last_error"].as_str().unwrap().contains("bytes"));
         // The window holds what came since the first message, then starts again.
         let w = m.window(100.050);
         assert_eq!(w["streams"]["fixation"]["count"], 2);
-        assert!((w["streams"]["fixation"]["age_ms_p99"].as_f64().unwrap() - 30.0).abs() < 1e-6);
+        assert!((w["streams"]["fixation"]["age_ms_p99"].as_f64().unwrap() - 29.8).abs() < 1e-6);
         m.observe("fixation", f.to_arrow().as_ref(), 100.150);
         let w = m.window(101.050);
         assert_eq!((w["streams"]["fixation"]["count"].as_u64(), w["streams"]["world"]["count"].as_u64()), (Some(1), Some(0)));
