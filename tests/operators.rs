@@ -191,7 +191,7 @@ fn a_new_model_file_is_swapped_in_without_stopping_the_dataflow() {
     // first: under load the first is heard late).
     let swapped_at = std::cell::Cell::new(f64::NAN);
     let put_new_model = || {
-        swapped_at.set(eyerac::pupil::clock::host_now());
+        swapped_at.set(eyerac::clock::host_now());
         std::fs::copy(fixtures.join("yolo-coco80.onnx"), &model).unwrap();
     };
     let swap = [eyerac_system_tests::Action { at: Duration::from_secs(4), prepare: Some(&put_new_model), args: &["node", "restart", "yolo"] }];

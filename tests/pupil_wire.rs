@@ -145,7 +145,7 @@ fn source_decodes_all_four_formats_with_monotonic_timestamps() {
             assert_eq!((img.width, img.height, img.frame.camera_id.as_str()), (W, H, "world"));
             let bgr = expected_bgr(img.frame.frame_index);
             // Host time of a frame is close to now (the offset estimate works).
-            let age = eyerac::pupil::clock::host_now() - img.frame.host_timestamp;
+            let age = eyerac::clock::host_now() - img.frame.host_timestamp;
             assert!((-0.05..5.0).contains(&age), "{format:?}: age {age}");
             match format {
                 FrameFormat::Bgr => assert_eq!(img.data.as_slice(), &bgr[..]),

@@ -108,7 +108,7 @@ pub fn run<C: eyerac::component::Component>(mut component: C) -> eyre::Result<()
     let (node, mut events) = DoraNode::init_from_env()?;
     let mut out = Outlet::new(node, component.name());
     while let Some((id, array)) = next_input(&mut events, &mut out.counters) {
-        let outcome = component.on_input(&id, array.as_ref(), eyerac::pupil::clock::host_now());
+        let outcome = component.on_input(&id, array.as_ref(), eyerac::clock::host_now());
         out.deliver(outcome)?;
     }
     out.end(component.finish())

@@ -52,7 +52,7 @@ impl<C: Component> Operator<C> {
         match event {
             Event::Input { id, data, .. } => {
                 self.counters.received(id);
-                let outcome = component.on_input(id, data.as_array().as_ref(), eyerac::pupil::clock::host_now());
+                let outcome = component.on_input(id, data.as_array().as_ref(), eyerac::clock::host_now());
                 deliver(name, &mut self.counters, outcome, |output, data| sender.send(output, data))?;
             }
             Event::InputParseError { id, error } => self.counters.dropped("unparsable-input", &format!("{id}: {error}")),

@@ -12,8 +12,8 @@ use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::mpsc::{Receiver, sync_channel};
 use std::time::Duration;
 
+use eyerac::clock::host_now;
 use eyerac::component::{Reaction, Source};
-use eyerac::pupil::clock::host_now;
 use eyerac::schema::FrameRef;
 use eyerac::settings::{Declared, SettingError, Settings};
 

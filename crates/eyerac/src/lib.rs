@@ -11,6 +11,7 @@
 
 pub mod card;
 pub mod catalog;
+pub mod clock;
 pub mod component;
 pub mod cvmat;
 pub mod detector;

@@ -73,7 +73,7 @@ impl Source for RobotReplay {
             std::thread::sleep(wait.min(due - now));
             return r;
         }
-        let frame = FrameRef { camera_id: self.rec.camera.camera_id.clone(), frame_index: self.index, timestamp: t, host_timestamp: crate::pupil::clock::host_now() };
+        let frame = FrameRef { camera_id: self.rec.camera.camera_id.clone(), frame_index: self.index, timestamp: t, host_timestamp: crate::clock::host_now() };
         match self.rec.frame(i, frame) {
             Ok((color, depth)) => {
                 r.send("color", &color);

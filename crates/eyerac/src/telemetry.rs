@@ -145,7 +145,7 @@ impl Counters {
         }
         self.last_report = Instant::now();
         let line = format!("[{}] received {:?} sent {:?} dropped {:?}", self.node, self.received, self.sent, self.dropped);
-        Some(match self.queue_period(crate::pupil::clock::host_now()) {
+        Some(match self.queue_period(crate::clock::host_now()) {
             Some(q) => format!("{line}\n{q}"),
             None => line,
         })
@@ -183,7 +183,7 @@ fn mapped_library(library: &str) -> Option<(String, u64, f64)> {
 /// `eyerac_matcher`).
 pub fn announce_load(operator: &str, library: &str, package: &str, version: &str) -> String {
     let mapped = mapped_library(library);
-    let started = crate::pupil::clock::host_now();
+    let started = crate::clock::host_now();
     let from = match &mapped {
         Some((path, bytes, mtime)) => format!(" from {path} ({bytes} bytes, modified {mtime:.3})"),
         None => String::new(),

@@ -7,7 +7,7 @@
 use std::io::Write;
 
 use dora_node_api::DoraNode;
-use eyerac::pupil::clock::host_now;
+use eyerac::clock::host_now;
 use eyerac::telemetry::Counters;
 use eyerac_evaluation::Record;
 use eyerac_node::next_input;

@@ -3,8 +3,8 @@
 //! engine, its phrase. No outputs. Logic and settings (declared there: this
 //! node's flags and the README's table) in `eyerac::feedback`.
 
+use eyerac::clock::host_now;
 use eyerac::feedback::Feedback;
-use eyerac::pupil::clock::host_now;
 
 fn main() -> eyre::Result<()> {
     let about = "Earcons and spoken phrases for the gaze cursor's cues";

@@ -13,7 +13,7 @@ use std::ffi::CString;
 use std::time::Duration;
 
 use dora_node_api::{DoraNode, Event, EventStream, TryRecvError};
-use eyerac::pupil::clock::host_now;
+use eyerac::clock::host_now;
 use eyerac::realsense::{DeviceIntrinsics, Link, LinkStep, LiveSettings, camera_info, color_image, depth_image, device_seconds, transform_of_extrinsics};
 use eyerac::schema::FrameRef;
 use eyerac::telemetry::Counters;

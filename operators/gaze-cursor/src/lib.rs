@@ -30,7 +30,7 @@ pub struct GazeCursorOperator(Operator<CursorComponent>);
 
 impl Default for GazeCursorOperator {
     fn default() -> Self {
-        let cursor = CursorComponent::from_settings(eyerac::settings::env, eyerac::pupil::clock::host_now()).map(|(mut c, lines)| {
+        let cursor = CursorComponent::from_settings(eyerac::settings::env, eyerac::clock::host_now()).map(|(mut c, lines)| {
             for line in lines {
                 eprintln!("gaze-cursor: {line}");
             }

@@ -18,7 +18,7 @@ use std::path::Path;
 
 use dora_node_api::dora_core::config::DataId;
 use dora_node_api::{DoraNode, Event, MetadataParameters};
-use eyerac::pupil::clock::host_now;
+use eyerac::clock::host_now;
 use eyerac::schema::{ArmState, GoalCancel, GoalState, GoalStatus, Heartbeat, Message, Pose, Quaternion, TaskGoal, Vector3};
 use eyerac_sim::scene::scenario::Scenario;
 

@@ -13,7 +13,7 @@
 use arrow_buffer::Buffer;
 use dora_node_api::dora_core::config::DataId;
 use dora_node_api::{DoraNode, Event, MetadataParameters};
-use eyerac::pupil::clock::host_now;
+use eyerac::clock::host_now;
 use eyerac::schema::{BoundingBox, Cue, Detections, Fixation, FrameRef, GoalState, GoalStatus, Image, Message, Selection, goal_id_for};
 use eyerac::telemetry::Counters;
 

@@ -66,7 +66,7 @@ fn main() -> eyre::Result<()> {
                     score: 12.0,
                     robot_frame: f.clone(),
                     producer: "hand-over-driver".into(),
-                    deadline_host: eyerac::pupil::clock::host_now() + 15.0,
+                    deadline_host: eyerac::clock::host_now() + 15.0,
                     ..MatchResult::default()
                 };
                 send(&mut node, &mut counters, "match_result", &m)?;

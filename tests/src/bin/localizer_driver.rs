@@ -13,7 +13,7 @@ use std::path::Path;
 
 use dora_node_api::dora_core::config::DataId;
 use dora_node_api::{DoraNode, Event, MetadataParameters};
-use eyerac::pupil::clock::host_now;
+use eyerac::clock::host_now;
 use eyerac::schema::{BoundingBox, FrameRef, GoalCancel, GoalStatus, Image, MatchMethod, MatchResult, Message, ObjectRole, TaskGoal};
 use eyerac_sim::scene::scenario::Scenario;
 
@@ -45,7 +45,7 @@ fn main() -> eyre::Result<()> {
         inliers: 12,
         score: 12.0,
         robot_frame: f.clone(),
-        deadline_host: eyerac::pupil::clock::host_now() + 15.0,
+        deadline_host: eyerac::clock::host_now() + 15.0,
         // As an in-the-wild match: no homography, so no card placement.
         card: None,
         producer: "localizer-driver".into(),

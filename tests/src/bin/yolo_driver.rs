@@ -7,7 +7,7 @@
 use arrow_buffer::Buffer;
 use dora_node_api::dora_core::config::DataId;
 use dora_node_api::{DoraNode, Event, MetadataParameters};
-use eyerac::pupil::clock::host_now;
+use eyerac::clock::host_now;
 use eyerac::schema::{Detections, FrameRef, Image, Message};
 use eyerac::telemetry::Counters;
 

@@ -143,7 +143,7 @@ fn trial(root: &Path, scenario: &Path, node: &str, robot_task_s: f64, stop_path_
     for pid in &pids {
         let _ = std::process::Command::new("kill").arg("-KILL").arg(pid.to_string()).status();
     }
-    let killed_at = eyerac::pupil::clock::host_now();
+    let killed_at = eyerac::clock::host_now();
     eprintln!("  {node}: killed {pids:?} while {executing} ran");
     // Watch: the goal's end, then the next goal (or give up).
     let watch = Instant::now();

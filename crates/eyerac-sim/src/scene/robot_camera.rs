@@ -9,8 +9,8 @@
 use std::path::PathBuf;
 use std::time::{Duration, Instant};
 
+use eyerac::clock::host_now;
 use eyerac::component::{Dropped, Reaction, Source};
-use eyerac::pupil::clock::host_now;
 use eyerac::schema::{DepthImage, FrameRef, Image};
 use eyerac::settings::{Declared, SettingError, Settings};
 

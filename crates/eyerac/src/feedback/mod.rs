@@ -146,7 +146,7 @@ impl Feedback {
         let (sound, speech_problem) = Sound::of(cue, self.speech.as_ref().map(|s| (s, self.scratch.as_path())));
         // Placed after synthesis (speech takes tens of milliseconds), which
         // is part of the latency the user hears.
-        let at = crate::pupil::clock::host_now().max(now);
+        let at = crate::clock::host_now().max(now);
         let played = match &mut self.sink {
             Sink::Wav(t) => t.place(cue, &sound, at)?,
             Sink::Player(p) => {

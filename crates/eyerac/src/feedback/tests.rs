@@ -155,7 +155,7 @@ fn a_player_command_gets_a_whole_wav() {
 fn the_feedback_component_records_each_cue_and_closes_the_recording_at_the_end() {
     use crate::component::Component;
     let path = scratch("component.wav");
-    let now = crate::pupil::clock::host_now();
+    let now = crate::clock::host_now();
     let mut f = Feedback::new(Sink::Wav(Timeline::create(&path, now).unwrap()), None);
     let r = f.on_input("cue", cue(CueKind::Selected, "drink", now).to_arrow().as_ref(), now).unwrap();
     assert_eq!(r.events, [("played-selected".to_string(), 1)]);

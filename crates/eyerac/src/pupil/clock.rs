@@ -5,12 +5,8 @@
 //! the tightest offset (Cristian's algorithm over a sliding window).
 
 use std::collections::VecDeque;
-use std::time::{SystemTime, UNIX_EPOCH};
 
-/// Host Unix time in seconds.
-pub fn host_now() -> f64 {
-    SystemTime::now().duration_since(UNIX_EPOCH).map(|d| d.as_secs_f64()).unwrap_or(0.0)
-}
+pub use crate::clock::host_now;
 
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct ClockSample {
