@@ -136,6 +136,16 @@ impl<'a> Settings<'a> {
     }
 }
 
+/// The first of `rules` (setting, its value, whether it holds, what it
+/// must be) that is broken, as its setting's error: the rules between a
+/// component's settings, checked after they are read.
+pub fn check_rules<V: ToString, E: Into<String>>(rules: impl IntoIterator<Item = (&'static str, V, bool, E)>) -> Result<(), SettingError> {
+    match rules.into_iter().find(|r| !r.2) {
+        Some((key, v, _, expected)) => Err(SettingError::new(key, v, expected)),
+        None => Ok(()),
+    }
+}
+
 /// The settings `read` declares (read from nothing: each at its default),
 /// in the order read: a component's list, for its `--help` and README.
 pub fn declared_by<R>(read: impl FnOnce(&Settings) -> R) -> Vec<Declared> {

@@ -144,10 +144,7 @@ impl CursorConfig {
             ("GAZE_EYES_CLOSED_STOP_S", self.eyes_closed_stop_s, self.eyes_closed_stop_s >= 0.0, "0 (off) or a positive time"),
             ("GAZE_ARM_LOST_GOAL_S", self.arm_lost_goal_s, self.arm_lost_goal_s > 0.0, "a positive time"),
         ];
-        match rules.iter().find(|r| !r.2) {
-            Some((key, v, _, expected)) => Err(crate::settings::SettingError::new(*key, v, *expected)),
-            None => Ok(()),
-        }
+        crate::settings::check_rules(rules)
     }
 
     /// The configuration from `GAZE_*` settings (a dataflow's `env:`), any

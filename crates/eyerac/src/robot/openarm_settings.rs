@@ -39,9 +39,7 @@ impl OpenArmConfig {
             ("OPENARM_MAX_SPEED_M_S", cfg.max_speed_m_s, cfg.max_speed_m_s > 0.0, "positive".into()),
             ("OPENARM_TASK_S", cfg.task_s, cfg.task_s >= 0.0, "not negative".into()),
         ];
-        match rules.into_iter().find(|r| !r.2) {
-            Some((key, v, _, expected)) => Err(SettingError::new(key, v, expected)),
-            None => Ok(cfg),
-        }
+        crate::settings::check_rules(rules)?;
+        Ok(cfg)
     }
 }

@@ -44,7 +44,6 @@ impl ArmConfig {
     /// arm's node: nodes/robot-sim), any missing one at its default; its
     /// `home` is the caller's (a scenario's arm pose).
     pub fn read(s: &crate::settings::Settings) -> Result<Self, crate::settings::SettingError> {
-        use crate::settings::SettingError;
         let d = Self::default();
         let cfg = Self {
             max_reach_m: s.number("ROBOT_MAX_REACH_M", d.max_reach_m, "targets farther than this from the shoulder are refused (a Kinova Gen3's reach)")?,
@@ -58,10 +57,8 @@ impl ArmConfig {
             ("ROBOT_SPEED_M_S", cfg.speed_m_s, cfg.speed_m_s > 0.0, "positive"),
             ("ROBOT_TASK_S", cfg.task_s, cfg.task_s >= 0.0, "not negative"),
         ];
-        match rules.into_iter().find(|r| !r.2) {
-            Some((key, v, _, expected)) => Err(SettingError::new(key, v, expected)),
-            None => Ok(cfg),
-        }
+        crate::settings::check_rules(rules)?;
+        Ok(cfg)
     }
 
     /// Why the arm cannot reach `p` (base frame), or None.
