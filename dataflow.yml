@@ -72,8 +72,8 @@ nodes:
       YOLO_MODEL: models/pictograms.onnx
       YOLO_CATALOG: config/tasks.yml
       YOLO_ROI_PX: "192"
-      YOLO_CONFIDENCE: "0.75"
-      YOLO_CLASS_CONFIDENCE: "stop=0.25"
+      YOLO_CONFIDENCE: "0.70"
+      YOLO_CLASS_CONFIDENCE: "stop=0.05"
       # One thread: two detectors and the chain share two cores. Not niced:
       # it carries the stop pictogram.
       YOLO_THREADS: "1"
