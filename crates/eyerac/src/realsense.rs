@@ -217,6 +217,9 @@ pub struct LiveSettings {
     pub fps: usize,
 }
 
+/// Both streams' resolution unless set.
+const DEFAULT_RESOLUTION: (usize, usize) = (640, 480);
+
 fn resolution(name: &'static str, v: &str) -> Result<(usize, usize), crate::settings::SettingError> {
     let bad = || crate::settings::SettingError::new(name, v, "expected WIDTHxHEIGHT, both above 0");
     let (w, h) = v.trim().split_once('x').ok_or_else(bad)?;
@@ -241,11 +244,13 @@ impl SourceMode {
     fn read(s: &crate::settings::Settings) -> Result<Self, crate::settings::SettingError> {
         use crate::settings::SettingError;
         let live = s.flag("REALSENSE_LIVE", false, "capture from a RealSense device (a build with `--features live`)")?;
+        let (w, h) = DEFAULT_RESOLUTION;
+        let shown = format!("{w}x{h}");
         let settings = LiveSettings {
             serial: s.optional("REALSENSE_SERIAL", "the serial number of the device to open (unset: the first found)"),
             camera_id: s.text("REALSENSE_CAMERA_ID", "robot", "`camera_id` of every frame"),
-            color: s.custom("REALSENSE_COLOR", "WIDTHxHEIGHT", "640x480", "the colour stream's resolution", |v| resolution("REALSENSE_COLOR", v))?.unwrap_or((640, 480)),
-            depth: s.custom("REALSENSE_DEPTH", "WIDTHxHEIGHT", "640x480", "the depth stream's resolution", |v| resolution("REALSENSE_DEPTH", v))?.unwrap_or((640, 480)),
+            color: s.custom("REALSENSE_COLOR", "WIDTHxHEIGHT", &shown, "the colour stream's resolution", |v| resolution("REALSENSE_COLOR", v))?.unwrap_or(DEFAULT_RESOLUTION),
+            depth: s.custom("REALSENSE_DEPTH", "WIDTHxHEIGHT", &shown, "the depth stream's resolution", |v| resolution("REALSENSE_DEPTH", v))?.unwrap_or(DEFAULT_RESOLUTION),
             fps: s.integer("REALSENSE_FPS", 30usize, "both streams' rate (Hz)")?,
         };
         let replay = s.optional("REALSENSE_REPLAY", "a session folder to play (camera_info.json, robot/color, robot/depth, robot.jsonl)");

@@ -22,7 +22,13 @@ impl OpenArmConfig {
         let pose = |v: &str| crate::transforms::parse_pose6(v).map_err(|e| SettingError::new("OPENARM_BASE_FROM_ARM", v, e.to_string()));
         let cfg = Self {
             base_from_arm: s
-                .custom("OPENARM_BASE_FROM_ARM", "x,y,z,roll,pitch,yaw", "0,0,0,0,0,0", "where the arm stands: its origin in the base frame (m, degrees about x, y, z)", pose)?
+                .custom(
+                    "OPENARM_BASE_FROM_ARM",
+                    "x,y,z,roll,pitch,yaw",
+                    &crate::transforms::format_pose6(&d.base_from_arm),
+                    "where the arm stands: its origin in the base frame (m, degrees about x, y, z)",
+                    pose,
+                )?
                 .unwrap_or(d.base_from_arm),
             max_reach_m: s.number("OPENARM_MAX_REACH_M", d.max_reach_m, "targets farther than this from the right shoulder are refused (`unreachable`)")?,
             tolerance_m: s.number("OPENARM_TOLERANCE_M", d.tolerance_m, "the hand this near the target has reached it")?,
