@@ -153,3 +153,78 @@ mod toml_like {
         deps
     }
 }
+
+/// The top-level modules of `src` and, for each, the others it names as
+/// `crate::<module>` outside its tests.
+fn module_imports(src: &std::path::Path) -> BTreeMap<String, BTreeSet<String>> {
+    fn sources(p: &std::path::Path, out: &mut Vec<std::path::PathBuf>) {
+        if p.is_dir() {
+            for e in std::fs::read_dir(p).unwrap().flatten() {
+                sources(&e.path(), out);
+            }
+        } else if p.extension().is_some_and(|x| x == "rs") {
+            let name = p.file_name().unwrap().to_string_lossy();
+            if name != "tests.rs" && !name.ends_with("_tests.rs") {
+                out.push(p.to_path_buf());
+            }
+        }
+    }
+    let mut modules: BTreeMap<String, Vec<std::path::PathBuf>> = BTreeMap::new();
+    for e in std::fs::read_dir(src).unwrap().flatten() {
+        let name = e.file_name().to_string_lossy().trim_end_matches(".rs").to_string();
+        if name != "lib" && name != "main" {
+            let mut files = Vec::new();
+            sources(&e.path(), &mut files);
+            modules.insert(name, files);
+        }
+    }
+    let mut imports = BTreeMap::new();
+    for (name, files) in &modules {
+        let mut named = BTreeSet::new();
+        for f in files {
+            let text = std::fs::read_to_string(f).unwrap();
+            let code = text.split("#[cfg(test)]").next().unwrap_or("");
+            for part in code.split("crate::").skip(1) {
+                let m: String = part.chars().take_while(|c| c.is_ascii_lowercase() || *c == '_' || c.is_ascii_digit()).collect();
+                if m != *name && modules.contains_key(&m) {
+                    named.insert(m);
+                }
+            }
+        }
+        imports.insert(name.clone(), named);
+    }
+    imports
+}
+
+/// No two modules of a library import each other, directly or through
+/// others: each crate's modules read top-down too.
+#[test]
+fn no_two_modules_of_a_library_import_each_other() {
+    for krate in ["crates/eyerac/src", "crates/eyerac-sim/src", "crates/eyerac-evaluation/src"] {
+        let imports = module_imports(&repo_root().join(krate));
+        assert!(imports.len() >= 3, "{krate}: {imports:?}");
+        // Depth-first: a module met again while still on the path closes a loop.
+        fn visit<'a>(m: &'a str, imports: &'a BTreeMap<String, BTreeSet<String>>, path: &mut Vec<&'a str>, done: &mut BTreeSet<&'a str>) -> Option<Vec<&'a str>> {
+            if let Some(i) = path.iter().position(|p| *p == m) {
+                return Some(path[i..].iter().copied().chain([m]).collect());
+            }
+            if !done.insert(m) {
+                return None;
+            }
+            path.push(m);
+            for next in imports.get(m).into_iter().flatten() {
+                if let Some(cycle) = visit(next, imports, path, done) {
+                    return Some(cycle);
+                }
+            }
+            path.pop();
+            None
+        }
+        let mut done = BTreeSet::new();
+        for m in imports.keys() {
+            if let Some(cycle) = visit(m, &imports, &mut Vec::new(), &mut done) {
+                panic!("{krate}: modules import each other: {}", cycle.join(" → "));
+            }
+        }
+    }
+}

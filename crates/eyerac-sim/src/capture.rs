@@ -17,6 +17,7 @@ use rand_distr::{Distribution, Normal};
 use serde::Deserialize;
 
 use crate::scene::frame_clock::FrameClock;
+pub use crate::scene::spec::{default_bias, default_confidence, default_jitter};
 use crate::scene::truth::FrameTruth;
 use eyerac::pupil::frames::{self, FrameFormat};
 use eyerac::pupil::{BusMessage, FixationDatum, FrameHeader, GazeDatum, Notification, decode, encode_named};
@@ -193,17 +194,6 @@ pub struct GazeScript {
 
 fn yes() -> bool {
     true
-}
-// The simulated tracker's noise, shared with the scene simulator's scenarios:
-// precision (jitter) and accuracy (bias) of Pupil Core, degrees.
-pub fn default_jitter() -> f64 {
-    0.1
-}
-pub fn default_bias() -> f64 {
-    0.55
-}
-pub fn default_confidence() -> f64 {
-    0.95
 }
 
 impl GazeScript {

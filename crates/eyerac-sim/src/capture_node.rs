@@ -21,6 +21,7 @@ use crate::capture::{FixationParams, GazeScript, ScriptedWorld, SimConfig, World
 use crate::scene::detector::SimulatedDetector;
 use crate::scene::export::DatasetKind;
 use crate::scene::scenario::{Prerendered, Scenario, UserView, repo_root_of};
+use crate::scene::truth::FrameTruth;
 
 /// What its settings ask for, before anything is loaded or bound.
 #[derive(Debug, Clone, PartialEq)]
@@ -189,6 +190,43 @@ impl Source for PictogramTruth {
 
     fn is_done(&self) -> bool {
         self.stopped.load(Ordering::Relaxed)
+    }
+}
+
+// The scene's user view as the Capture simulator's world: here, above
+// both, so that the scene never imports the simulator that serves it.
+impl WorldFeed for UserView {
+    fn frame(&mut self, index: u64, t: f64) -> Result<(u32, u32, Vec<u8>), String> {
+        let bgr = self.0.render_user_pixels(index, t)?;
+        Ok((self.0.head.width, self.0.head.height, bgr))
+    }
+    fn frame_with_truth(&mut self, index: u64, t: f64) -> Result<(u32, u32, Vec<u8>, Option<FrameTruth>), String> {
+        let (bgr, truth) = self.0.render_user(index, t)?;
+        Ok((self.0.head.width, self.0.head.height, bgr, Some(truth)))
+    }
+    fn gaze(&mut self, t: f64, sample: u64) -> Option<([f64; 2], f64)> {
+        self.0.gaze(t, sample).map(|(p, c, _)| (p, c))
+    }
+    fn camera(&self) -> WorldCamera {
+        WorldCamera::from_intrinsics(&self.0.head)
+    }
+}
+
+impl WorldFeed for Prerendered {
+    fn frame(&mut self, index: u64, _t: f64) -> Result<(u32, u32, Vec<u8>), String> {
+        let bgr = self.scenario.full_resolution(std::borrow::Cow::Borrowed(&self.at(index).0))?;
+        Ok((self.scenario.head.width, self.scenario.head.height, bgr))
+    }
+    fn frame_with_truth(&mut self, index: u64, t: f64) -> Result<(u32, u32, Vec<u8>, Option<FrameTruth>), String> {
+        let (w, h, bgr) = self.frame(index, t)?;
+        let truth = FrameTruth { frame_index: index, t, ..self.at(index).1.clone() };
+        Ok((w, h, bgr, Some(truth)))
+    }
+    fn gaze(&mut self, t: f64, sample: u64) -> Option<([f64; 2], f64)> {
+        self.scenario.gaze(t, sample).map(|(p, c, _)| (p, c))
+    }
+    fn camera(&self) -> WorldCamera {
+        WorldCamera::from_intrinsics(&self.scenario.head)
     }
 }
 

@@ -98,7 +98,7 @@ pub fn random_case(seed: u64, templates: &[SceneSpec], lib: &ObjectLibrary, cata
         pictogram_tasks: Default::default(),
         user: UserView { scene: "user.yml".into(), head, camera: "pupil-core-world-1280x720".into() },
         robot: RobotView { scene: if other_table { "robot.yml".into() } else { "user.yml".into() }, pictograms: true, camera: "d455-640x480".into(), arm, hand_eye: HAND_EYE },
-        gaze: GazeSpec { bias_deg: crate::capture::default_bias(), jitter_deg: crate::capture::default_jitter(), confidence: crate::capture::default_confidence(), looks, looped: true },
+        gaze: GazeSpec { bias_deg: super::spec::default_bias(), jitter_deg: super::spec::default_jitter(), confidence: super::spec::default_confidence(), looks, looped: true },
         selections,
         dir: PathBuf::new(),
     };

@@ -304,7 +304,7 @@ impl Scenario {
 
     /// A frame cast at `render_scale`, scaled up to the head camera's
     /// resolution (copied only where it is already at full resolution and borrowed).
-    fn full_resolution(&self, bgr: std::borrow::Cow<'_, [u8]>) -> Result<Vec<u8>, String> {
+    pub(crate) fn full_resolution(&self, bgr: std::borrow::Cow<'_, [u8]>) -> Result<Vec<u8>, String> {
         let k = self.render_scale.clamp(0.1, 1.0);
         if k < 1.0 {
             let cast = Camera::new(self.head.clone(), Iso::identity()).scaled(k);
@@ -365,30 +365,13 @@ pub(crate) fn upscale(bgr: &[u8], from: &Intrinsics, to: &Intrinsics) -> Result<
 /// the script.
 pub struct UserView(pub Scenario);
 
-impl crate::capture::WorldFeed for UserView {
-    fn frame(&mut self, index: u64, t: f64) -> Result<(u32, u32, Vec<u8>), String> {
-        let bgr = self.0.render_user_pixels(index, t)?;
-        Ok((self.0.head.width, self.0.head.height, bgr))
-    }
-    fn frame_with_truth(&mut self, index: u64, t: f64) -> Result<(u32, u32, Vec<u8>, Option<FrameTruth>), String> {
-        let (bgr, truth) = self.0.render_user(index, t)?;
-        Ok((self.0.head.width, self.0.head.height, bgr, Some(truth)))
-    }
-    fn gaze(&mut self, t: f64, sample: u64) -> Option<([f64; 2], f64)> {
-        self.0.gaze(t, sample).map(|(p, c, _)| (p, c))
-    }
-    fn camera(&self) -> crate::capture::WorldCamera {
-        crate::capture::WorldCamera::from_intrinsics(&self.0.head)
-    }
-}
-
 /// The user's side of a scenario pre-rendered: the frames of one replay
 /// period (`Scenario::replay_every`), cast once before the run and served in
 /// a loop, so that a run at camera rate measures the chain, not the ray
 /// tracer. Gaze and truth follow the same period, so they stay those of the
 /// frame served.
 pub struct Prerendered {
-    scenario: Scenario,
+    pub(crate) scenario: Scenario,
     /// Each frame of the period as cast (at `render_scale`) and its truth.
     frames: Vec<(Vec<u8>, FrameTruth)>,
 }
@@ -425,26 +408,8 @@ impl Prerendered {
         self.frames.is_empty()
     }
 
-    fn at(&self, index: u64) -> &(Vec<u8>, FrameTruth) {
+    pub(crate) fn at(&self, index: u64) -> &(Vec<u8>, FrameTruth) {
         &self.frames[(index % self.frames.len() as u64) as usize]
-    }
-}
-
-impl crate::capture::WorldFeed for Prerendered {
-    fn frame(&mut self, index: u64, _t: f64) -> Result<(u32, u32, Vec<u8>), String> {
-        let bgr = self.scenario.full_resolution(std::borrow::Cow::Borrowed(&self.at(index).0))?;
-        Ok((self.scenario.head.width, self.scenario.head.height, bgr))
-    }
-    fn frame_with_truth(&mut self, index: u64, t: f64) -> Result<(u32, u32, Vec<u8>, Option<FrameTruth>), String> {
-        let (w, h, bgr) = self.frame(index, t)?;
-        let truth = FrameTruth { frame_index: index, t, ..self.at(index).1.clone() };
-        Ok((w, h, bgr, Some(truth)))
-    }
-    fn gaze(&mut self, t: f64, sample: u64) -> Option<([f64; 2], f64)> {
-        self.scenario.gaze(t, sample).map(|(p, c, _)| (p, c))
-    }
-    fn camera(&self) -> crate::capture::WorldCamera {
-        crate::capture::WorldCamera::from_intrinsics(&self.scenario.head)
     }
 }
 

@@ -8,7 +8,6 @@ use std::path::{Path, PathBuf};
 use serde::{Deserialize, Serialize};
 
 use super::texture::TextureSpec;
-use crate::capture::{default_bias, default_confidence, default_jitter};
 
 fn load_yaml<T: serde::de::DeserializeOwned>(path: &Path) -> Result<T, String> {
     let text = std::fs::read_to_string(path).map_err(|e| format!("{}: {e}", path.display()))?;
@@ -356,4 +355,17 @@ impl ScenarioSpec {
     pub fn resolve(&self, p: &Path) -> PathBuf {
         self.dir.join(p)
     }
+}
+
+// The simulated tracker's noise, for the scenarios' gaze and the Capture
+// simulator's scripts alike: precision (jitter) and accuracy (bias) of
+// Pupil Core, degrees.
+pub fn default_jitter() -> f64 {
+    0.1
+}
+pub fn default_bias() -> f64 {
+    0.55
+}
+pub fn default_confidence() -> f64 {
+    0.95
 }
