@@ -324,14 +324,16 @@ fn fault_matrix_smoke_the_arm_halts_or_the_stop_look_works_and_nothing_wrong_is_
 }
 
 /// The arm benchmark's short version (`eyerac-eval arm`; the committed
-/// figures come from `--selections 6`, reports/arm): one look per case
-/// through the embedded default and its OpenArm stack. Every goal whose
+/// figures come from `--selections 6`, reports/arm): two looks per case
+/// through the embedded default and its OpenArm stack (with one, a look
+/// the matcher refused in both reachable cases left nothing to reach,
+/// once under the full test run's load). Every goal whose
 /// object is within reach ends with the hand within 2 cm; nothing out of
 /// reach is reached; the stop look's cancel stills the hand within 200 ms.
 #[test]
 fn arm_benchmark_smoke_reaches_what_is_in_reach_and_stops_on_the_stop_look() {
     let _dataflow = one_dataflow_at_a_time();
-    let (s, text) = eval_summary(&["arm", "--selections", "1"], "arm");
+    let (s, text) = eval_summary(&["arm", "--selections", "2"], "arm");
     for k in ["goals_sent", "reached_within_2cm", "refused_unreachable", "cancel_stop_ms_max", "packages"] {
         assert!(s.get(k).is_some(), "summary has {k}: {s}");
     }
