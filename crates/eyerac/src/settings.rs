@@ -43,11 +43,6 @@ impl<'a> Settings<'a> {
         Self { get: Box::new(get), describing: false, declared: RefCell::new(Vec::new()) }
     }
 
-    /// The process environment.
-    pub fn from_env() -> Self {
-        Self::new(env)
-    }
-
     /// A reader of nothing, for listing: see [`Settings::declared`].
     pub fn describing() -> Self {
         Self { get: Box::new(|_| None), describing: true, declared: RefCell::new(Vec::new()) }

@@ -4,7 +4,7 @@
 //! refuses to move outside it): a bad depth reading can put a target
 //! metres away, and the localizer alone accepts any depth in 0.15–4 m.
 
-use crate::settings::{SettingError, env};
+use crate::settings::SettingError;
 
 /// The setting's name: `x_min,x_max,y_min,y_max,z_min,z_max`, metres.
 pub const SETTING: &str = "EYERAC_WORKSPACE_M";
@@ -44,11 +44,6 @@ impl Workspace {
         let d = Self::default();
         let shown = format!("{},{},{},{},{},{}", d.min_m[0], d.max_m[0], d.min_m[1], d.max_m[1], d.min_m[2], d.max_m[2]);
         Ok(s.custom(SETTING, "x_min,x_max,y_min,y_max,z_min,z_max", &shown, "the box in the base frame no goal is made or run outside", Self::parse)?.unwrap_or(d))
-    }
-
-    /// From the process environment.
-    pub fn from_env() -> Result<Self, SettingError> {
-        Self::from_settings(env)
     }
 
     /// Why `p` (base frame, metres) is outside, or None inside. A NaN is
