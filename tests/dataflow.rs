@@ -186,6 +186,15 @@ fn the_distributed_variant_is_the_embedded_default_placed_on_two_machines() {
         ["pupil-capture-sim", "pupil-source", "robot-camera-sim", "gaze-cursor", "arm", "openarm-ik", "openarm-mujoco", "openarm-fk", "feedback"].iter().all(|n| on("wheelchair").contains(n)),
         "{placement:?}"
     );
+    // The stop path never crosses machines: dora 1.1 publishes between
+    // daemons with Zenoh's drop-on-congestion, so a cancel sent across
+    // could be lost under the cameras' traffic (docs/distributed.md).
+    let machine_of = |node: &str| placement.iter().find(|p| p.0 == node.split('/').next().unwrap_or(node)).map(|p| p.1.clone());
+    let stop_path: Vec<_> = eyerac_system_tests::inputs(&distributed).into_iter().filter(|(_, id, _, _)| id == "cancel" || id == "heartbeat").collect();
+    assert!(stop_path.iter().any(|(target, id, _, _)| target == "arm" && id == "cancel"), "{stop_path:?}");
+    for (target, id, source, _) in &stop_path {
+        assert!(machine_of(target).is_some() && machine_of(target) == machine_of(source), "{target}/{id} from {source} crosses machines: {placement:?}");
+    }
     // Its data paths and operator libraries are given from the daemon's
     // working folder (`../../`).
     let from_root = |v: &mut serde_yaml::Value| {

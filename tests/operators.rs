@@ -261,16 +261,37 @@ fn the_localizer_dataflow_takes_the_same_decisions_across_two_daemons() {
     eyerac_system_tests::binary("eyerac-test-localizer-driver");
     let rrd = std::env::temp_dir().join(format!("eyerac-live-view-2d-{}.rrd", std::process::id()));
     let placement = [("robot-camera", "wheelchair"), ("driver", "wheelchair"), ("robot", "wheelchair"), ("localizer", "gpu"), ("live-view", "gpu")];
-    let run = eyerac_system_tests::run_distributed("tests/dataflows/localizer.yml", &placement, Duration::from_secs(14), &[("LIVE_VIEW_SAVE", rrd.to_str().unwrap())]);
+    let run_once = || eyerac_system_tests::run_distributed("tests/dataflows/localizer.yml", &placement, Duration::from_secs(14), &[("LIVE_VIEW_SAVE", rrd.to_str().unwrap())]);
+    let mut run = run_once();
+    // dora 1.1 publishes between daemons with Zenoh's drop-on-congestion
+    // (docs/distributed.md): under a loaded machine's camera traffic a
+    // small message can be lost on the way. Such a run says nothing about
+    // the localizer's decisions (it decided on other inputs), so it runs
+    // once more; a second loss, or any wrong decision, fails.
+    if lost_in_transport(&run) > 0 {
+        eprintln!("{} match result(s) lost between the daemons; running again", lost_in_transport(&run));
+        run = run_once();
+    }
+    assert_eq!(lost_in_transport(&run), 0, "match results lost between the daemons twice running:\n{}", run.output);
     for machine in ["wheelchair", "gpu"] {
         assert!(run.output.contains(&format!("on daemon `{machine}`")), "no node ran on {machine}:\n{}", run.output);
     }
     check_localizer_run(&run, &rrd);
 }
 
+/// How many of the driver's match results never reached the localizer.
+fn lost_in_transport(run: &eyerac_system_tests::DataflowRun) -> u64 {
+    let sent = run.tagged("LOCALIZER_DRIVER_SENT ").first().and_then(|n| n.trim().parse::<u64>().ok()).unwrap_or(0);
+    let received = run.summaries.get("localizer").and_then(|l| l["received"]["match_result"].as_u64()).unwrap_or(0);
+    sent.saturating_sub(received)
+}
+
 /// What the localizer test dataflow must show, wherever its nodes ran.
 fn check_localizer_run(run: &eyerac_system_tests::DataflowRun, rrd: &std::path::Path) {
     assert!(run.success, "dora run failed:\n{}", run.output);
+    // All four selections' results (two for fill-cup) sent, and all taken.
+    assert_eq!(run.tagged("LOCALIZER_DRIVER_SENT "), ["5"], "{}", run.output);
+    assert_eq!(lost_in_transport(run), 0, "{}", run.output);
     let goals = run.tagged("LOCALIZER_DRIVER_GOAL ");
     let statuses = run.tagged("LOCALIZER_DRIVER_STATUS ");
     assert_eq!(goals.len(), 2, "{}", run.output);

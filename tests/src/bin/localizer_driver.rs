@@ -34,6 +34,9 @@ fn main() -> eyre::Result<()> {
     let mut step = 0;
     let mut previous_ended = true;
     let mut frames_seen = 0u32;
+    // Match results sent, printed at the end: across two daemons dora may
+    // lose a message under load, and the test must tell that from a decision.
+    let mut sent_results = 0u32;
     let send = |node: &mut DoraNode, id: &str, array| node.send_output(DataId::from(id.to_string()), MetadataParameters::default(), array);
     let result = |sel: u64, task: &str, role: ObjectRole, b: (BoundingBox, u32), f: &FrameRef| MatchResult {
         selection_id: sel,
@@ -108,10 +111,12 @@ fn main() -> eyre::Result<()> {
                     }
                     _ => {}
                 }
+                sent_results += if step == 2 { 2 } else { 1 };
                 step += 1;
             }
             _ => {}
         }
     }
+    println!("LOCALIZER_DRIVER_SENT {sent_results}");
     Ok(())
 }
