@@ -31,14 +31,6 @@ pub struct Scored {
     pub score: f64,
 }
 
-pub fn iou(a: [f64; 4], b: [f64; 4]) -> f64 {
-    let ix = ((a[0] + a[2]).min(b[0] + b[2]) - a[0].max(b[0])).max(0.0);
-    let iy = ((a[1] + a[3]).min(b[1] + b[3]) - a[1].max(b[1])).max(0.0);
-    let inter = ix * iy;
-    let union = a[2] * a[3] + b[2] * b[3] - inter;
-    if union > 0.0 { inter / union } else { 0.0 }
-}
-
 /// One image's truth and detections (all of them, at a low confidence).
 #[derive(Debug, Clone, Default)]
 pub struct Sample {
@@ -75,7 +67,8 @@ impl Confusion {
         dets.sort_by(|a, b| b.score.total_cmp(&a.score));
         let mut taken = vec![false; s.truth.len()];
         for d in dets {
-            let best = s.truth.iter().enumerate().filter(|(i, _)| !taken[*i]).map(|(i, t)| (i, iou(t.bbox, d.bbox))).filter(|(_, v)| *v >= MATCH_IOU).max_by(|a, b| a.1.total_cmp(&b.1));
+            let best =
+                s.truth.iter().enumerate().filter(|(i, _)| !taken[*i]).map(|(i, t)| (i, eyerac::schema::iou_xywh(t.bbox, d.bbox))).filter(|(_, v)| *v >= MATCH_IOU).max_by(|a, b| a.1.total_cmp(&b.1));
             match best {
                 Some((i, _)) => {
                     taken[i] = true;
@@ -314,12 +307,5 @@ mod tests {
         // A swap above every threshold: nothing qualifies.
         let swapped = Sample { truth: vec![t(0, 0.0)], detections: vec![d(1, 0.0, 0.99)] };
         assert_eq!(choose_threshold(&[swapped], 2, &threshold_grid(), 0.005), None);
-    }
-
-    #[test]
-    fn iou_of_boxes() {
-        assert!((iou([0.0, 0.0, 10.0, 10.0], [5.0, 0.0, 10.0, 10.0]) - 50.0 / 150.0).abs() < 1e-12);
-        assert_eq!(iou([0.0, 0.0, 10.0, 10.0], [20.0, 0.0, 10.0, 10.0]), 0.0);
-        assert_eq!(iou([0.0, 0.0, 0.0, 0.0], [0.0, 0.0, 0.0, 0.0]), 0.0);
     }
 }

@@ -21,7 +21,7 @@ use std::collections::BTreeMap;
 use arrow_array::Array;
 use serde::{Deserialize, Serialize};
 
-use eyerac::matcher::confirm::iou;
+use eyerac::schema::iou_xywh;
 use eyerac::schema::{BoundingBox, GoalState, GoalStatus, MatchResult, Message, ObjectRole, SchemaError, Selection, TaskGoal, selection_of_goal};
 use eyerac::stats::percentile;
 use eyerac_sim::scene::scenario::Scenario;
@@ -199,14 +199,10 @@ pub struct Outcome {
 }
 
 /// `[x, y, w, h]` as a box, for the matcher's IoU.
-fn as_box(b: [f32; 4]) -> BoundingBox {
-    BoundingBox { x: b[0], y: b[1], width: b[2], height: b[3], ..BoundingBox::default() }
-}
-
 /// The id whose box overlaps `b` most, if by at least half (IoU ≥ 0.5).
 fn best_overlap<'a>(b: [f32; 4], candidates: impl Iterator<Item = (&'a str, Option<[u32; 4]>)>) -> Option<String> {
-    let b = as_box(b);
-    candidates.filter_map(|(id, c)| c.map(|c| (id, iou(&b, &as_box(c.map(|v| v as f32)))))).filter(|(_, v)| *v >= 0.5).max_by(|x, y| x.1.total_cmp(&y.1)).map(|(id, _)| id.to_string())
+    let b = b.map(f64::from);
+    candidates.filter_map(|(id, c)| c.map(|c| (id, iou_xywh(b, c.map(f64::from))))).filter(|(_, v)| *v >= 0.5).max_by(|x, y| x.1.total_cmp(&y.1)).map(|(id, _)| id.to_string())
 }
 
 /// What a robot box on no object is scored as.
@@ -234,11 +230,11 @@ pub const GOAL_ON_OBJECT_MM: f64 = 50.0;
 /// was sent to it. None where there is none.
 pub fn object_of_goal(s: &Scenario, index: u64, robot_fps: f64, b: [f32; 4], p: [f64; 3]) -> Option<String> {
     let robot = s.robot_truth(index, index as f64 / robot_fps);
-    let bb = as_box(b);
+    let bb = b.map(f64::from);
     robot
         .objects
         .iter()
-        .filter(|o| o.bbox.is_some_and(|c| iou(&bb, &as_box(c.map(|v| v as f32))) > 0.0))
+        .filter(|o| o.bbox.is_some_and(|c| iou_xywh(bb, c.map(f64::from)) > 0.0))
         .map(|o| (o, mm_apart(&p, &o.position)))
         .filter(|(_, d)| *d <= GOAL_ON_OBJECT_MM)
         .min_by(|a, b| a.1.total_cmp(&b.1))

@@ -14,6 +14,29 @@ pub struct BoundingBox {
     pub label: String,
 }
 
+impl BoundingBox {
+    /// `[x, y, width, height]`, as [`iou_xywh`] takes boxes.
+    pub fn xywh(&self) -> [f64; 4] {
+        [self.x, self.y, self.width, self.height].map(f64::from)
+    }
+
+    pub fn iou(&self, other: &BoundingBox) -> f32 {
+        iou_xywh(self.xywh(), other.xywh()) as f32
+    }
+}
+
+/// Intersection over union of two `[x, y, width, height]` boxes (top-left
+/// corner and size); 0 where neither has an area. The one IoU of the
+/// project: the detector's NMS, the matcher's frame-to-frame agreement and
+/// the evaluation's scoring all use it.
+pub fn iou_xywh(a: [f64; 4], b: [f64; 4]) -> f64 {
+    let ix = ((a[0] + a[2]).min(b[0] + b[2]) - a[0].max(b[0])).max(0.0);
+    let iy = ((a[1] + a[3]).min(b[1] + b[3]) - a[1].max(b[1])).max(0.0);
+    let inter = ix * iy;
+    let union = a[2] * a[3] + b[2] * b[3] - inter;
+    if union > 0.0 { inter / union } else { 0.0 }
+}
+
 impl Nested for BoundingBox {
     fn to_row(&self) -> Row {
         Row::new().f32("x", self.x).f32("y", self.y).f32("width", self.width).f32("height", self.height).f32("confidence", self.confidence).str("label", &self.label)

@@ -237,3 +237,14 @@ fn a_header_claiming_a_huge_size_is_an_error_not_a_panic() {
     assert_eq!(buffer_len(u32::MAX, u32::MAX, 1), Some((u32::MAX as usize).pow(2)));
     assert_eq!(buffer_len(u32::MAX, u32::MAX, 2), None);
 }
+
+#[test]
+fn iou_of_boxes_by_corner_and_size() {
+    assert!((iou_xywh([0.0, 0.0, 10.0, 10.0], [5.0, 0.0, 10.0, 10.0]) - 50.0 / 150.0).abs() < 1e-12);
+    assert_eq!(iou_xywh([0.0, 0.0, 10.0, 10.0], [20.0, 0.0, 10.0, 10.0]), 0.0);
+    assert_eq!(iou_xywh([0.0, 0.0, 0.0, 0.0], [0.0, 0.0, 0.0, 0.0]), 0.0);
+    // A box inside another: its area over the other's.
+    let (outer, inner) = (BoundingBox { width: 84.0, height: 165.0, ..bbox("bottle") }, BoundingBox { width: 60.0, height: 89.0, ..bbox("cup") });
+    assert!((outer.iou(&inner) - (60.0 * 89.0) / (84.0 * 165.0)).abs() < 1e-6);
+    assert_eq!(outer.iou(&inner), inner.iou(&outer));
+}

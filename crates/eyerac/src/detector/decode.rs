@@ -15,12 +15,12 @@ pub struct Candidate {
 }
 
 impl Candidate {
+    fn xywh(&self) -> [f64; 4] {
+        [self.cx - self.w / 2.0, self.cy - self.h / 2.0, self.w, self.h].map(f64::from)
+    }
+
     fn iou(&self, o: &Candidate) -> f32 {
-        let ix = ((self.cx + self.w / 2.0).min(o.cx + o.w / 2.0) - (self.cx - self.w / 2.0).max(o.cx - o.w / 2.0)).max(0.0);
-        let iy = ((self.cy + self.h / 2.0).min(o.cy + o.h / 2.0) - (self.cy - self.h / 2.0).max(o.cy - o.h / 2.0)).max(0.0);
-        let inter = ix * iy;
-        let union = self.w * self.h + o.w * o.h - inter;
-        if union > 0.0 { inter / union } else { 0.0 }
+        crate::schema::iou_xywh(self.xywh(), o.xywh()) as f32
     }
 }
 

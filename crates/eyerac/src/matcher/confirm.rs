@@ -4,7 +4,7 @@
 //! alike. A chance match rarely survives a new frame's sensor noise; a real
 //! one does. Pure: the service and the SU benchmark share it.
 
-use crate::schema::{BoundingBox, MatchResult};
+use crate::schema::MatchResult;
 
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Confirmation {
@@ -32,21 +32,13 @@ impl Confirmation {
     }
 }
 
-pub fn iou(a: &BoundingBox, b: &BoundingBox) -> f32 {
-    let w = ((a.x + a.width).min(b.x + b.width) - a.x.max(b.x)).max(0.0);
-    let h = ((a.y + a.height).min(b.y + b.height) - a.y.max(b.y)).max(0.0);
-    let inter = w * h;
-    let union = a.width * a.height + b.width * b.height - inter;
-    if union > 0.0 { inter / union } else { 0.0 }
-}
-
 /// One frame's results for a selection: the primary, and the secondary
 /// where the task has one (as `service::match_selection` returns them).
 pub type FrameVote = Vec<MatchResult>;
 
 fn same(a: &MatchResult, b: &MatchResult, min_iou: f32) -> bool {
     match (&a.object, &b.object) {
-        (Ok((x, cx)), Ok((y, cy))) => cx == cy && iou(x, y) >= min_iou,
+        (Ok((x, cx)), Ok((y, cy))) => cx == cy && x.iou(y) >= min_iou,
         _ => false,
     }
 }

@@ -120,7 +120,7 @@ pub(super) fn contested(cfg: &MatcherConfig, dets: &Detections, q: &card::Quad, 
     }
     let own = overlap(q, &dets.boxes[i]);
     (0..dets.boxes.len())
-        .filter(|&j| j != i && super::confirm::iou(&dets.boxes[i], &dets.boxes[j]) < 0.5)
+        .filter(|&j| j != i && dets.boxes[i].iou(&dets.boxes[j]) < 0.5)
         .map(|j| (j, overlap(q, &dets.boxes[j])))
         .filter(|&(_, o)| o > 0.0 && o >= cfg.card_contest_share * own)
         .max_by(|a, b| a.1.total_cmp(&b.1))
