@@ -6,6 +6,7 @@
 //! is found). Where the robot misses the card it sees, no card decides and
 //! the looser match rules refuse most looks (docs/matcher.md).
 
+use crate::EvalError;
 use eyerac::cvmat;
 use eyerac::matcher::card::{self, Quad};
 use eyerac::matcher::{card_in_cutout, cards_near_box};
@@ -76,10 +77,10 @@ fn aspect_of(q: &Quad) -> f64 {
     if hi > 0.0 { (lo / hi) as f64 } else { 0.0 }
 }
 
-fn gray_of(bgr: &[u8], width: u32, height: u32) -> Result<Mat, String> {
-    let view = cvmat::view(bgr, width, height, 3).map_err(|e| e.to_string())?;
+fn gray_of(bgr: &[u8], width: u32, height: u32) -> Result<Mat, EvalError> {
+    let view = cvmat::view(bgr, width, height, 3)?;
     let mut gray = Mat::default();
-    opencv::imgproc::cvt_color_def(&view, &mut gray, opencv::imgproc::COLOR_BGR2GRAY).map_err(|e| e.to_string())?;
+    opencv::imgproc::cvt_color_def(&view, &mut gray, opencv::imgproc::COLOR_BGR2GRAY)?;
     Ok(gray)
 }
 
@@ -107,12 +108,11 @@ fn seen(view: &'static str, t: &PictogramTruth, q: &Quad, hit: Option<&Quad>) ->
 /// and in the whole image; every card the user can look at, as the
 /// matcher finds the cutout's card around its pictogram's box
 /// (`card_in_cutout`: the box grown by 15 %, a quad of 0.3–1.5 × its area).
-pub fn cards_of_case(s: &Scenario) -> Result<CardsOfCase, String> {
-    let err = |e: eyerac::matcher::MatchError| e.to_string();
+pub fn cards_of_case(s: &Scenario) -> Result<CardsOfCase, EvalError> {
     let robot = s.render_robot(0, 0.0)?;
     let robot_gray = gray_of(&robot.color_bgr, robot.truth.width, robot.truth.height)?;
     let t0 = std::time::Instant::now();
-    let found = card::find_cards_in_image(&robot_gray).map_err(err)?;
+    let found = card::find_cards_in_image(&robot_gray)?;
     let image_search_ms = t0.elapsed().as_secs_f64() * 1e3;
     let truths: Vec<Quad> = robot.truth.pictograms.iter().filter_map(quad_of).collect();
     let robot_spurious = found.iter().filter(|f| !truths.iter().any(|t| same_card(f, t))).count();
@@ -121,14 +121,14 @@ pub fn cards_of_case(s: &Scenario) -> Result<CardsOfCase, String> {
         let Some(q) = quad_of(t) else { continue };
         cards.push(seen("robot-image", t, &q, found.iter().find(|f| same_card(f, &q))));
         let Some(b) = robot.truth.objects.iter().find(|o| o.id == t.object_id).and_then(|o| o.bbox) else { continue };
-        let near = cards_near_box(&robot_gray, &box_of(b)).map_err(err)?;
+        let near = cards_near_box(&robot_gray, &box_of(b))?;
         cards.push(seen("robot-box", t, &q, near.iter().find(|f| same_card(f, &q))));
     }
     let (bgr, truth) = s.render_user(0, 0.0)?;
     let user_gray = gray_of(&bgr, truth.width, truth.height)?;
     for t in truth.pictograms.iter().filter(|t| framed(t) && lookable(t)) {
         let (Some(q), Some(b)) = (quad_of(t), t.bbox) else { continue };
-        let card = card_in_cutout(&user_gray, &box_of(b)).map_err(err)?;
+        let card = card_in_cutout(&user_gray, &box_of(b))?;
         cards.push(seen("user", t, &q, card.as_ref().filter(|f| same_card(f, &q))));
     }
     Ok(CardsOfCase { cards, robot_spurious, image_search_ms, robot_gray, user_gray })

@@ -7,6 +7,7 @@
 //! scores both modes alike. No transport and no waiting: its figures are
 //! decisions, not latency (every `rx` is simulated time).
 
+use crate::EvalError;
 use eyerac::catalog::Catalog;
 use eyerac::detector::Detector;
 use eyerac::gaze_cursor::{CursorConfig, GazeCursor, Output as CursorOutput};
@@ -56,11 +57,11 @@ pub struct Run {
 /// Runs `s` until the first `selections` are answered or `max_seconds` of
 /// scenario time have passed; `progress(selections so far, t)` after each
 /// world frame.
-pub fn run(s: &Scenario, chain: Chain, selections: usize, max_seconds: f64, mut progress: impl FnMut(usize, f64)) -> Result<Run, String> {
+pub fn run(s: &Scenario, chain: Chain, selections: usize, max_seconds: f64, mut progress: impl FnMut(usize, f64)) -> Result<Run, EvalError> {
     if !(chain.fps > 0.0 && chain.robot_fps > 0.0 && chain.gaze_hz > 0.0) {
-        return Err("frame and gaze rates must be positive".into());
+        return Err(EvalError::invalid("the in-process run", "frame and gaze rates must be positive"));
     }
-    let mut cursor = GazeCursor::new(chain.cursor, chain.cursor_catalog).map_err(|e| e.to_string())?;
+    let mut cursor = GazeCursor::new(chain.cursor, chain.cursor_catalog)?;
     let mut matcher = chain.matcher;
     let mut localizer = LocalizerService::new(chain.localizer, chain.localizer_catalog);
     let mut arm = SimArm::new(chain.arm);
@@ -169,8 +170,8 @@ pub fn run(s: &Scenario, chain: Chain, selections: usize, max_seconds: f64, mut 
 }
 
 /// A trained model's boxes on `image`, as the YOLO operator sends them.
-pub fn trained_detections(model: &mut Detector, image: &Image) -> Result<Detections, String> {
-    let (boxes, class_ids) = model.detect(image).map_err(|e| format!("object model: {e}"))?.into_iter().unzip();
+pub fn trained_detections(model: &mut Detector, image: &Image) -> Result<Detections, EvalError> {
+    let (boxes, class_ids) = model.detect(image)?.into_iter().unzip();
     let name = model.config().model.display().to_string();
     Ok(Detections { boxes, class_ids, frame: image.frame.clone(), image_width: image.width, image_height: image.height, model: name })
 }

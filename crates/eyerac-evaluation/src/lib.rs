@@ -27,6 +27,8 @@ use eyerac::stats::percentile;
 use eyerac_sim::scene::scenario::Scenario;
 use eyerac_sim::scene::truth::FrameTruth;
 
+pub use error::EvalError;
+
 /// One decision message as the recorder saw it; `rx` is the host clock
 /// (Unix s) on arrival.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -255,7 +257,7 @@ pub struct Clocks {
 /// Pairs `records` per selection and scores them against `s`'s truth.
 /// `user_truth` gives the user's frame truth at (index, t) — the scenario's
 /// render, passed in so tests can stand in for it.
-pub fn score(s: &Scenario, records: &[Record], clocks: Clocks, mut user_truth: impl FnMut(u64, f64) -> Result<FrameTruth, String>) -> Result<Vec<Outcome>, String> {
+pub fn score(s: &Scenario, records: &[Record], clocks: Clocks, mut user_truth: impl FnMut(u64, f64) -> Result<FrameTruth, EvalError>) -> Result<Vec<Outcome>, EvalError> {
     let mut out = Vec::new();
     for r in records {
         let Record::Selection { rx, selection_id, task, frame_index, pictogram, dwell_end_host } = r else { continue };
@@ -475,6 +477,7 @@ pub const PAPER_TABLE4: [(&str, usize, f64, f64); 4] = [("SU1", 74, 47.3, 97.1),
 
 pub mod card_finder;
 pub mod detector;
+mod error;
 pub mod fuzz;
 pub mod in_process;
 pub mod localizer;

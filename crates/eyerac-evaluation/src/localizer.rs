@@ -3,6 +3,7 @@
 //! well-visible object localized from its (jittered) box, the result
 //! compared with the object's true centre in the base frame.
 
+use crate::EvalError;
 use std::path::Path;
 use std::time::Instant;
 
@@ -67,9 +68,9 @@ pub struct EvalOptions {
     pub min_visible: f64,
 }
 
-pub fn evaluate(templates: &[SceneSpec], lib: &ObjectLibrary, catalog: &Catalog, icons: &Path, opts: &EvalOptions, cfg: &LocalizerConfig) -> Result<Vec<Case>, String> {
+pub fn evaluate(templates: &[SceneSpec], lib: &ObjectLibrary, catalog: &Catalog, icons: &Path, opts: &EvalOptions, cfg: &LocalizerConfig) -> Result<Vec<Case>, EvalError> {
     if templates.is_empty() {
-        return Err("no scene templates".into());
+        return Err(EvalError::invalid("the localizer benchmark", "no scene templates"));
     }
     let mut rng = ChaCha8Rng::seed_from_u64(opts.seed);
     // The cards' jitter from its own stream: the scenes stay the same with
@@ -143,14 +144,14 @@ pub struct RobotView {
 /// The robot's colour camera at `eye` looking at `target` (base frame),
 /// rolled by `roll` radians about its axis; the depth camera beside it as
 /// `model` places it, its noise seeded by `noise_seed`.
-pub fn robot_view(world: &World, model: &RgbdModel, eye: P3, target: P3, roll: f64, frame_index: u64, noise_seed: u64) -> Result<RobotView, String> {
+pub fn robot_view(world: &World, model: &RgbdModel, eye: P3, target: P3, roll: f64, frame_index: u64, noise_seed: u64) -> Result<RobotView, EvalError> {
     let color = Camera::new(model.color.clone(), look_at(eye, target) * nalgebra::UnitQuaternion::from_euler_angles(0.0, 0.0, roll));
     let depth_cam = Camera::new(model.depth.clone(), color.pose * model.color_from_depth);
     let ids = raycast(world, &color, false);
     let truth = frame_truth(world, &color, &ids, "robot", frame_index, 0.0);
     let raw = depth_image(&raycast(world, &depth_cam, false), model, noise_seed);
     let depth = DepthImage::from_units(model.depth.width, model.depth.height, &raw, model.depth_scale, FrameRef::default());
-    let geom = RgbdGeometry::from_camera_info(&model.camera_info(None, 0.0)).map_err(|e| e.to_string())?;
+    let geom = RgbdGeometry::from_camera_info(&model.camera_info(None, 0.0))?;
     Ok(RobotView { geom, depth, base_from_camera: color.pose, truth })
 }
 

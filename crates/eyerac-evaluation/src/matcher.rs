@@ -3,6 +3,7 @@
 //! mid-look), robot frames with **oracle detections** (the scene truth's
 //! boxes). Shared by `eyerac-match su` / `calibrate` and the tests.
 
+use crate::EvalError;
 use opencv::core::Mat;
 use opencv::prelude::*;
 
@@ -26,13 +27,13 @@ fn bbox(b: [u32; 4], label: &str) -> BoundingBox {
 }
 
 /// `n` robot frames; boxes of objects at least 30 % visible.
-pub fn oracle_robot(s: &Scenario, n: usize) -> Result<OracleRobot, String> {
+pub fn oracle_robot(s: &Scenario, n: usize) -> Result<OracleRobot, EvalError> {
     let (w, h) = (s.rgbd.color.width, s.rgbd.color.height);
     let mut frames = Vec::new();
     let mut truth = None;
     for j in 0..n.max(1) {
         let r = s.render_robot(j as u64, j as f64 / 15.0)?;
-        frames.push(eyerac::cvmat::view(&r.color_bgr, w, h, 3).map_err(|e| e.to_string())?.try_clone().map_err(|e| e.message)?);
+        frames.push(eyerac::cvmat::view(&r.color_bgr, w, h, 3)?.try_clone()?);
         truth.get_or_insert(r.truth);
     }
     let truth = truth.expect("n ≥ 1");
@@ -82,13 +83,13 @@ pub struct UserView {
     allowed: Vec<String>,
 }
 
-pub fn user_view(s: &Scenario, index: u64, t: f64) -> Result<Option<UserView>, String> {
+pub fn user_view(s: &Scenario, index: u64, t: f64) -> Result<Option<UserView>, EvalError> {
     let (pixels, truth) = s.render_user(index, t)?;
     let intended = truth.gaze.as_ref().map(|g| g.intended.clone()).unwrap_or_default();
     let id = intended.trim_start_matches("pictogram:");
     let Some(p) = truth.pictograms.iter().find(|p| p.object_id == id) else { return Ok(None) };
     let Some(b) = p.bbox else { return Ok(None) };
-    let task = s.catalog.task(&p.task).ok_or_else(|| format!("task {} not in the catalog", p.task))?;
+    let task = s.catalog.task(&p.task).ok_or_else(|| EvalError::invalid(format!("task {}", p.task), "not in the catalog"))?;
     Ok(Some(UserView { user: bgr_image(truth.width, truth.height, pixels), card: bbox(b, &p.task), object_id: id.to_string(), allowed: task.objects.clone() }))
 }
 

@@ -15,7 +15,7 @@ const PICK_CARD: [u32; 4] = [800, 320, 40, 40];
 
 /// A user frame whose gaze script looks at `intended`, with the cards of
 /// cup-1 (drink) and bottle-1 (pick).
-fn user_truth(intended: &str) -> impl FnMut(u64, f64) -> Result<FrameTruth, String> {
+fn user_truth(intended: &str) -> impl FnMut(u64, f64) -> Result<FrameTruth, EvalError> {
     let intended = intended.to_string();
     move |index, t| {
         let card = |object_id: &str, task: &str, b| PictogramTruth {

@@ -4,6 +4,7 @@
 //! every world frame while dwelling, duration ≈ min_duration, timestamp =
 //! window start). Driven by a world-frame source and a scripted gaze path.
 
+use crate::SimError;
 use std::collections::VecDeque;
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
@@ -27,7 +28,7 @@ use eyerac::pupil::{BusMessage, FixationDatum, FrameHeader, GazeDatum, Notificat
 /// outgoing connection, e.g. a dora daemon's) can be taken again in the
 /// instant between its release here and the simulator's bind; one below
 /// that range is only ever taken by a bind to it by number.
-pub fn free_loopback_port() -> Result<u16, String> {
+pub fn free_loopback_port() -> Result<u16, SimError> {
     use rand::Rng;
     let ephemeral_from = std::fs::read_to_string("/proc/sys/net/ipv4/ip_local_port_range").ok().and_then(|s| s.split_whitespace().next().and_then(|p| p.parse::<u16>().ok())).unwrap_or(32768);
     // Above the well-known and most registered services' ports.
@@ -39,7 +40,7 @@ pub fn free_loopback_port() -> Result<u16, String> {
             return Ok(port);
         }
     }
-    Err(format!("no free loopback port below {ephemeral_from} after 200 tries"))
+    Err(SimError::invalid("a free loopback port", format!("none below {ephemeral_from} after 200 tries")))
 }
 
 /// Points the simulated Capture of a dataflow (the `pupil-capture-sim`
@@ -47,19 +48,20 @@ pub fn free_loopback_port() -> Result<u16, String> {
 /// free loopback port, so that a run never waits on, or fails at, a port
 /// the last run's Capture still holds. Returns the port; an error where
 /// the dataflow has no simulated Capture or no free port is found.
-pub fn use_free_capture_port(dataflow: &mut serde_yaml::Value) -> Result<u16, String> {
+pub fn use_free_capture_port(dataflow: &mut serde_yaml::Value) -> Result<u16, SimError> {
     let port = free_loopback_port()?;
-    let nodes = dataflow["nodes"].as_sequence_mut().ok_or("the dataflow has no nodes")?;
+    let bad = |why: &str| SimError::invalid("the dataflow", why);
+    let nodes = dataflow["nodes"].as_sequence_mut().ok_or_else(|| bad("has no nodes"))?;
     if !nodes.iter().any(|n| n["id"].as_str() == Some("pupil-capture-sim")) {
-        return Err("the dataflow has no pupil-capture-sim node".into());
+        return Err(bad("has no pupil-capture-sim node"));
     }
     for node in nodes.iter_mut() {
         match node["id"].as_str() {
             Some("pupil-capture-sim") => {
-                let args = node["args"].as_str().ok_or("pupil-capture-sim has no args")?;
+                let args = node["args"].as_str().ok_or_else(|| bad("pupil-capture-sim has no args"))?;
                 let mut words: Vec<String> = args.split_whitespace().map(str::to_string).collect();
-                let at = words.iter().position(|w| w == "--port").ok_or("pupil-capture-sim's args have no --port")?;
-                *words.get_mut(at + 1).ok_or("pupil-capture-sim's --port has no value")? = port.to_string();
+                let at = words.iter().position(|w| w == "--port").ok_or_else(|| bad("pupil-capture-sim's args have no --port"))?;
+                *words.get_mut(at + 1).ok_or_else(|| bad("pupil-capture-sim's --port has no value"))? = port.to_string();
                 node["args"] = words.join(" ").into();
             }
             Some("pupil-source") if node["env"]["PUPIL_PORT"].is_string() => node["env"]["PUPIL_PORT"] = port.to_string().into(),
@@ -197,20 +199,20 @@ fn yes() -> bool {
 }
 
 impl GazeScript {
-    pub fn load(path: &Path) -> Result<Self, String> {
-        let text = std::fs::read_to_string(path).map_err(|e| format!("{}: {e}", path.display()))?;
-        let script: Self = serde_yaml::from_str(&text).map_err(|e| format!("{}: {e}", path.display()))?;
-        script.validate().map_err(|e| format!("{}: {e}", path.display()))?;
+    pub fn load(path: &Path) -> Result<Self, SimError> {
+        let text = std::fs::read_to_string(path).map_err(SimError::io(path))?;
+        let script: Self = serde_yaml::from_str(&text).map_err(SimError::yaml(path))?;
+        script.validate().map_err(|e| e.of(path.display()))?;
         Ok(script)
     }
 
-    pub fn validate(&self) -> Result<(), String> {
+    pub fn validate(&self) -> Result<(), SimError> {
         if self.segments.is_empty() {
-            return Err("gaze script has no segments".into());
+            return Err(SimError::invalid("the gaze script", "has no segments"));
         }
         for (i, s) in self.segments.iter().enumerate() {
             if !(s.hold_s.is_finite() && s.hold_s > 0.0 && s.x.is_finite() && s.y.is_finite()) {
-                return Err(format!("segment {i}: needs finite x, y and hold_s > 0"));
+                return Err(SimError::invalid(format!("gaze script segment {i}"), "needs finite x, y and hold_s > 0"));
             }
         }
         Ok(())
@@ -381,28 +383,28 @@ pub fn pattern_pixel(x: u32, y: u32, width: u32, height: u32, index: u64) -> [u8
     [(x as u64 * 255 / width.saturating_sub(1).max(1) as u64) as u8, (y as u64 * 255 / height.saturating_sub(1).max(1) as u64) as u8, ((index * 8) % 256) as u8]
 }
 
-fn read_bgr(path: &Path) -> Result<(u32, u32, Vec<u8>), String> {
+fn read_bgr(path: &Path) -> Result<(u32, u32, Vec<u8>), SimError> {
     use opencv::prelude::*;
-    let name = path.to_str().ok_or_else(|| format!("{}: not UTF-8", path.display()))?;
-    let m = opencv::imgcodecs::imread(name, opencv::imgcodecs::IMREAD_COLOR).map_err(|e| e.message)?;
+    let name = path.to_str().ok_or_else(|| SimError::invalid(path.display(), "not UTF-8"))?;
+    let m = opencv::imgcodecs::imread(name, opencv::imgcodecs::IMREAD_COLOR)?;
     if m.empty() {
-        return Err(format!("{}: cannot read image", path.display()));
+        return Err(SimError::invalid(path.display(), "cannot read image"));
     }
-    let data = m.data_bytes().map_err(|e| e.message)?.to_vec();
+    let data = m.data_bytes()?.to_vec();
     Ok((m.cols() as u32, m.rows() as u32, data))
 }
 
 impl WorldFrames {
-    pub fn from_path(path: &Path) -> Result<Self, String> {
+    pub fn from_path(path: &Path) -> Result<Self, SimError> {
         if path.is_dir() {
             let mut paths: Vec<PathBuf> = std::fs::read_dir(path)
-                .map_err(|e| format!("{}: {e}", path.display()))?
+                .map_err(SimError::io(path))?
                 .filter_map(|e| e.ok().map(|e| e.path()))
                 .filter(|p| p.extension().and_then(|e| e.to_str()).is_some_and(|e| matches!(e.to_ascii_lowercase().as_str(), "png" | "jpg" | "jpeg")))
                 .collect();
             paths.sort();
             if paths.is_empty() {
-                return Err(format!("{}: no png/jpg frames", path.display()));
+                return Err(SimError::invalid(path.display(), "no png/jpg frames"));
             }
             Ok(Self::Folder { paths })
         } else {
@@ -412,7 +414,7 @@ impl WorldFrames {
     }
 
     /// BGR pixels of frame `index`.
-    pub fn frame(&self, index: u64) -> Result<(u32, u32, Vec<u8>), String> {
+    pub fn frame(&self, index: u64) -> Result<(u32, u32, Vec<u8>), SimError> {
         match self {
             Self::Pattern { width, height } => {
                 let (w, h) = (*width, *height);
@@ -434,10 +436,10 @@ impl WorldFrames {
 /// publishes and the gaze its detectors are fed.
 pub trait WorldFeed: Send {
     /// BGR frame `index`, captured `t` seconds into the run.
-    fn frame(&mut self, index: u64, t: f64) -> Result<(u32, u32, Vec<u8>), String>;
+    fn frame(&mut self, index: u64, t: f64) -> Result<(u32, u32, Vec<u8>), SimError>;
     /// The same frame with its ground truth, where the feed has one (a
     /// simulated scene); the default has none.
-    fn frame_with_truth(&mut self, index: u64, t: f64) -> Result<(u32, u32, Vec<u8>, Option<FrameTruth>), String> {
+    fn frame_with_truth(&mut self, index: u64, t: f64) -> Result<(u32, u32, Vec<u8>, Option<FrameTruth>), SimError> {
         self.frame(index, t).map(|(w, h, bgr)| (w, h, bgr, None))
     }
     /// Gaze sample `sample` at `t`: (norm_pos, confidence), None: no gaze.
@@ -463,7 +465,7 @@ impl ScriptedWorld {
 }
 
 impl WorldFeed for ScriptedWorld {
-    fn frame(&mut self, index: u64, _t: f64) -> Result<(u32, u32, Vec<u8>), String> {
+    fn frame(&mut self, index: u64, _t: f64) -> Result<(u32, u32, Vec<u8>), SimError> {
         self.frames.frame(index)
     }
     fn gaze(&mut self, t: f64, _sample: u64) -> Option<([f64; 2], f64)> {
@@ -555,13 +557,9 @@ pub struct SimServer {
     stats: SimStats,
 }
 
-fn bound_port(s: &zmq::Socket) -> Result<u16, String> {
-    let ep = s.get_last_endpoint().map_err(|e| e.to_string())?.map_err(|_| "endpoint not UTF-8".to_string())?;
-    ep.rsplit(':').next().and_then(|p| p.parse().ok()).ok_or_else(|| format!("no port in {ep}"))
-}
-
-fn zerr(e: zmq::Error) -> String {
-    e.to_string()
+fn bound_port(s: &zmq::Socket) -> Result<u16, SimError> {
+    let ep = s.get_last_endpoint()?.map_err(|_| SimError::invalid("a bound endpoint", "not UTF-8"))?;
+    ep.rsplit(':').next().and_then(|p| p.parse().ok()).ok_or_else(|| SimError::invalid(&ep, "no port in it"))
 }
 
 /// Subject of the notification [`wait_for_bus`] sends itself.
@@ -572,33 +570,33 @@ const BUS_PROBE: &str = "eyerac_sim.bus_ready";
 /// connecting (ZeroMQ's slow joiner); a client's first request — the Pupil
 /// source's `frame_publishing.set_format` — sent before that was lost, and
 /// the sim published its default format for good (seen under CI load).
-fn wait_for_bus(publisher: &zmq::Socket, sub: &zmq::Socket) -> Result<(), String> {
+fn wait_for_bus(publisher: &zmq::Socket, sub: &zmq::Socket) -> Result<(), SimError> {
     let [topic, payload] = Notification::new(BUS_PROBE).to_frames();
     let deadline = Instant::now() + Duration::from_secs(10);
     while Instant::now() < deadline {
         let _ = publisher.send_multipart([&topic[..], &payload[..]], zmq::DONTWAIT);
-        if sub.poll(zmq::POLLIN, 20).map_err(zerr)? > 0 {
+        if sub.poll(zmq::POLLIN, 20)? > 0 {
             // Drain the probes: they are not the client's notifications.
             while sub.recv_multipart(zmq::DONTWAIT).is_ok() {}
             return Ok(());
         }
     }
-    Err("the sim's notification bus did not connect within 10 s".into())
+    Err(SimError::invalid("the sim's notification bus", "did not connect within 10 s"))
 }
 
 impl SimServer {
-    pub fn bind(cfg: SimConfig) -> Result<Self, String> {
+    pub fn bind(cfg: SimConfig) -> Result<Self, SimError> {
         let ctx = zmq::Context::new();
-        let xsub = ctx.socket(zmq::XSUB).map_err(zerr)?;
-        let xpub = ctx.socket(zmq::XPUB).map_err(zerr)?;
+        let xsub = ctx.socket(zmq::XSUB)?;
+        let xpub = ctx.socket(zmq::XPUB)?;
         // A slow subscriber must not make the backbone buffer gigabytes of frames.
-        xpub.set_sndhwm(64).map_err(zerr)?;
-        xsub.bind(&format!("tcp://{}:*", cfg.host)).map_err(zerr)?;
-        xpub.bind(&format!("tcp://{}:*", cfg.host)).map_err(zerr)?;
+        xpub.set_sndhwm(64)?;
+        xsub.bind(&format!("tcp://{}:*", cfg.host))?;
+        xpub.bind(&format!("tcp://{}:*", cfg.host))?;
         let (pub_port, sub_port) = (bound_port(&xsub)?, bound_port(&xpub)?);
         let control_ep = format!("inproc://proxy-control-{}", std::process::id());
-        let proxy_control = ctx.socket(zmq::PAIR).map_err(zerr)?;
-        proxy_control.bind(&control_ep).map_err(zerr)?;
+        let proxy_control = ctx.socket(zmq::PAIR)?;
+        proxy_control.bind(&control_ep)?;
         let ctx2 = ctx.clone();
         let (mut xsub, mut xpub) = (xsub, xpub);
         let proxy = std::thread::spawn(move || {
@@ -609,12 +607,12 @@ impl SimServer {
         });
         let rep = Self::bind_rep(&ctx, &cfg.host, cfg.remote_port)?;
         let remote_port = bound_port(&rep)?;
-        let publisher = ctx.socket(zmq::PUB).map_err(zerr)?;
-        publisher.set_sndhwm(64).map_err(zerr)?;
-        publisher.connect(&format!("tcp://{}:{pub_port}", cfg.host)).map_err(zerr)?;
-        let notify_sub = ctx.socket(zmq::SUB).map_err(zerr)?;
-        notify_sub.connect(&format!("tcp://{}:{sub_port}", cfg.host)).map_err(zerr)?;
-        notify_sub.set_subscribe(b"notify.").map_err(zerr)?;
+        let publisher = ctx.socket(zmq::PUB)?;
+        publisher.set_sndhwm(64)?;
+        publisher.connect(&format!("tcp://{}:{pub_port}", cfg.host))?;
+        let notify_sub = ctx.socket(zmq::SUB)?;
+        notify_sub.connect(&format!("tcp://{}:{sub_port}", cfg.host))?;
+        notify_sub.set_subscribe(b"notify.")?;
         wait_for_bus(&publisher, &notify_sub)?;
         Ok(Self {
             ctx,
@@ -634,16 +632,16 @@ impl SimServer {
         })
     }
 
-    fn bind_rep(ctx: &zmq::Context, host: &str, port: u16) -> Result<zmq::Socket, String> {
+    fn bind_rep(ctx: &zmq::Context, host: &str, port: u16) -> Result<zmq::Socket, SimError> {
         Self::bind_rep_waiting(ctx, host, port, PORT_WAIT)
     }
 
     /// Binds Pupil Remote; a port still held (the last run's simulator
     /// on its way out) is waited for up to `wait`, said once, rather than
     /// failing at once and being restarted by the dataflow again and again.
-    fn bind_rep_waiting(ctx: &zmq::Context, host: &str, port: u16, wait: Duration) -> Result<zmq::Socket, String> {
-        let rep = ctx.socket(zmq::REP).map_err(zerr)?;
-        rep.set_linger(0).map_err(zerr)?;
+    fn bind_rep_waiting(ctx: &zmq::Context, host: &str, port: u16, wait: Duration) -> Result<zmq::Socket, SimError> {
+        let rep = ctx.socket(zmq::REP)?;
+        rep.set_linger(0)?;
         let ep = if port == 0 { format!("tcp://{host}:*") } else { format!("tcp://{host}:{port}") };
         let since = Instant::now();
         let mut said = false;
@@ -657,7 +655,7 @@ impl SimServer {
                     }
                     std::thread::sleep(Duration::from_millis(100));
                 }
-                Err(e) => return Err(format!("bind Pupil Remote on {ep}: {e}")),
+                Err(e) => return Err(SimError::invalid(format!("bind Pupil Remote on {ep}"), e)),
             }
         }
     }
@@ -689,11 +687,11 @@ impl SimServer {
         self.publish(&[&topic, &payload]);
     }
 
-    fn handle_remote(&mut self) -> Result<(), String> {
+    fn handle_remote(&mut self) -> Result<(), SimError> {
         let frames = match self.rep.recv_multipart(zmq::DONTWAIT) {
             Ok(f) => f,
             Err(zmq::Error::EAGAIN) => return Ok(()),
-            Err(e) => return Err(e.to_string()),
+            Err(e) => return Err(e.into()),
         };
         self.stats.remote_requests += 1;
         let (reply, effect) = remote_reply(&frames, self.sub_port, self.pub_port, self.pupil_now());
@@ -708,7 +706,7 @@ impl SimServer {
             RemoteEffect::StartRecording(_) | RemoteEffect::StopRecording | RemoteEffect::Calibration(_) | RemoteEffect::None => {}
         }
         match reply {
-            Some(r) => self.rep.send(r.as_bytes(), 0).map_err(zerr),
+            Some(r) => Ok(self.rep.send(r.as_bytes(), 0)?),
             None => {
                 // Pupil raises and never answers; REP lockstep needs a fresh socket.
                 self.rep = Self::bind_rep(&self.ctx, &self.cfg.host, self.remote_port)?;
@@ -751,7 +749,7 @@ impl SimServer {
     /// World frames follow a `FrameClock`: frame `i` is taken within
     /// `[i / fps, (i + 1) / fps)`; frames whose slot passed while it was
     /// behind are dropped.
-    pub fn run(&mut self, stop: &AtomicBool) -> Result<SimStats, String> {
+    pub fn run(&mut self, stop: &AtomicBool) -> Result<SimStats, SimError> {
         let mut detector = OnlineFixationDetector::new(self.cfg.fixation, self.cfg.world.camera());
         let mut gaze_k: u64 = 0;
         let mut clock = FrameClock::new(self.cfg.fps)?;
@@ -763,7 +761,7 @@ impl SimServer {
             let next_frame = start + Duration::from_secs_f64(clock.next_due_s());
             let wait = next_frame.saturating_duration_since(Instant::now());
             let mut items = [self.rep.as_poll_item(zmq::POLLIN), self.notify_sub.as_poll_item(zmq::POLLIN)];
-            zmq::poll(&mut items, (wait.as_millis() as i64).clamp(0, 50)).map_err(zerr)?;
+            zmq::poll(&mut items, (wait.as_millis() as i64).clamp(0, 50))?;
             let (remote_ready, notify_ready) = (items[0].is_readable(), items[1].is_readable());
             if remote_ready {
                 self.handle_remote()?;
@@ -808,7 +806,7 @@ impl SimServer {
                 } else {
                     self.cfg.world.frame(index, script_now)?
                 };
-                let blob = frames::encode(self.format, w, h, &bgr, self.cfg.jpeg_quality).map_err(|e| e.to_string())?;
+                let blob = frames::encode(self.format, w, h, &bgr, self.cfg.jpeg_quality)?;
                 encoded = Some((self.format, w, h, Arc::new(blob)));
             }
             let (fmt, w, h, blob) = encoded.as_ref().expect("set above");
@@ -862,7 +860,7 @@ mod tests {
         let port: u16 = ep.rsplit(':').next().unwrap().parse().unwrap();
         // Never freed: an error naming the endpoint once the wait is over.
         let Err(e) = SimServer::bind_rep_waiting(&ctx, "127.0.0.1", port, Duration::from_millis(300)) else { panic!("bound a port still held") };
-        assert!(e.contains(&port.to_string()), "{e}");
+        assert!(e.to_string().contains(&port.to_string()), "{e}");
         // Freed 0.4 s later: bound.
         let release = std::thread::spawn(move || {
             std::thread::sleep(Duration::from_millis(400));
@@ -917,7 +915,7 @@ mod tests {
         // cannot be sent in time.
         struct Slow(Arc<std::sync::Mutex<Vec<(u64, f64)>>>);
         impl WorldFeed for Slow {
-            fn frame(&mut self, index: u64, t: f64) -> Result<(u32, u32, Vec<u8>), String> {
+            fn frame(&mut self, index: u64, t: f64) -> Result<(u32, u32, Vec<u8>), SimError> {
                 self.0.lock().unwrap().push((index, t));
                 std::thread::sleep(Duration::from_millis(120));
                 Ok((8, 8, vec![128; 8 * 8 * 3]))

@@ -6,6 +6,7 @@
 //! frames and fixations go over ZMQ, as the real Capture's do
 //! ([`crate::capture`]).
 
+use crate::SimError;
 use std::path::PathBuf;
 use std::sync::Arc;
 use std::sync::atomic::{AtomicBool, Ordering};
@@ -102,7 +103,12 @@ impl CaptureSettings {
             return Err(SettingError::new("SIM_PRERENDER_PASSES/SIM_PICTOGRAM_DETECTOR", "without SIM_SCENARIO", "need a scenario"));
         }
         Ok(Self {
-            detector: c.detector.map(|d| SimulatedDetector { seed: c.seed, ..d }).map(|d| d.validate()).transpose().map_err(|e| SettingError::new("SIM_DETECTOR_MISS_RATE/JITTER_PX", "", e))?,
+            detector: c
+                .detector
+                .map(|d| SimulatedDetector { seed: c.seed, ..d })
+                .map(|d| d.validate())
+                .transpose()
+                .map_err(|e| SettingError::new("SIM_DETECTOR_MISS_RATE/JITTER_PX", "", e.to_string()))?,
             ..c
         })
     }
@@ -110,7 +116,7 @@ impl CaptureSettings {
     /// The simulator's configuration (its world loaded, cast ahead where
     /// asked) and, with the simulated detector, where each frame's truth
     /// arrives; with the lines that say what it serves.
-    pub fn build(&self) -> Result<(SimConfig, Option<Receiver<WorldTruth>>, Vec<String>), String> {
+    pub fn build(&self) -> Result<(SimConfig, Option<Receiver<WorldTruth>>, Vec<String>), SimError> {
         let mut lines = Vec::new();
         let world: Box<dyn WorldFeed> = match &self.scenario {
             Some(p) => {
@@ -196,11 +202,11 @@ impl Source for PictogramTruth {
 // The scene's user view as the Capture simulator's world: here, above
 // both, so that the scene never imports the simulator that serves it.
 impl WorldFeed for UserView {
-    fn frame(&mut self, index: u64, t: f64) -> Result<(u32, u32, Vec<u8>), String> {
+    fn frame(&mut self, index: u64, t: f64) -> Result<(u32, u32, Vec<u8>), SimError> {
         let bgr = self.0.render_user_pixels(index, t)?;
         Ok((self.0.head.width, self.0.head.height, bgr))
     }
-    fn frame_with_truth(&mut self, index: u64, t: f64) -> Result<(u32, u32, Vec<u8>, Option<FrameTruth>), String> {
+    fn frame_with_truth(&mut self, index: u64, t: f64) -> Result<(u32, u32, Vec<u8>, Option<FrameTruth>), SimError> {
         let (bgr, truth) = self.0.render_user(index, t)?;
         Ok((self.0.head.width, self.0.head.height, bgr, Some(truth)))
     }
@@ -213,11 +219,11 @@ impl WorldFeed for UserView {
 }
 
 impl WorldFeed for Prerendered {
-    fn frame(&mut self, index: u64, _t: f64) -> Result<(u32, u32, Vec<u8>), String> {
+    fn frame(&mut self, index: u64, _t: f64) -> Result<(u32, u32, Vec<u8>), SimError> {
         let bgr = self.scenario.full_resolution(std::borrow::Cow::Borrowed(&self.at(index).0))?;
         Ok((self.scenario.head.width, self.scenario.head.height, bgr))
     }
-    fn frame_with_truth(&mut self, index: u64, t: f64) -> Result<(u32, u32, Vec<u8>, Option<FrameTruth>), String> {
+    fn frame_with_truth(&mut self, index: u64, t: f64) -> Result<(u32, u32, Vec<u8>, Option<FrameTruth>), SimError> {
         let (w, h, bgr) = self.frame(index, t)?;
         let truth = FrameTruth { frame_index: index, t, ..self.at(index).1.clone() };
         Ok((w, h, bgr, Some(truth)))

@@ -8,5 +8,8 @@
 
 pub mod capture;
 pub mod capture_node;
+mod error;
 pub mod scene;
 pub mod seeds;
+
+pub use error::SimError;

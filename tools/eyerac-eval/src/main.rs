@@ -526,7 +526,7 @@ fn rewire(inputs: &mut serde_yaml::Value, map: &[(&str, &str)]) -> usize {
 /// `records` scored against `s`'s truth, its user frames rendered as the
 /// Capture simulator rendered them; both cameras at `fps`.
 pub(crate) fn score_case(s: &Scenario, records: &[Record], fps: f64) -> eyre::Result<Vec<Outcome>> {
-    score(s, records, Clocks { user_fps: fps, robot_fps: fps }, |i, t| s.render_user(i, t).map(|(_, truth)| truth)).map_err(|e| eyre!(e))
+    score(s, records, Clocks { user_fps: fps, robot_fps: fps }, |i, t| s.render_user(i, t).map(|(_, truth)| truth).map_err(Into::into)).map_err(|e| eyre!(e))
 }
 
 pub(crate) fn render_scale_of(yaml: &serde_yaml::Value) -> Option<f64> {

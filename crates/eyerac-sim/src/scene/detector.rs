@@ -11,6 +11,7 @@
 //! (`Detections.model` starts with `scene-truth`), and it never runs on
 //! real hardware: it needs the simulator's ground truth.
 
+use crate::SimError;
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use rand_distr::{Distribution, Normal};
@@ -36,12 +37,12 @@ impl SimulatedDetector {
         Self { kind, miss_rate: 0.0, jitter_px: 0.0, seed: 1 }
     }
 
-    pub fn validate(self) -> Result<Self, String> {
+    pub fn validate(self) -> Result<Self, SimError> {
         if !(0.0..1.0).contains(&self.miss_rate) {
-            return Err(format!("miss rate {} out of [0, 1)", self.miss_rate));
+            return Err(SimError::invalid(format!("miss rate {}", self.miss_rate), "out of [0, 1)"));
         }
         if !(self.jitter_px.is_finite() && self.jitter_px >= 0.0) {
-            return Err(format!("box jitter {} px must be finite and ≥ 0", self.jitter_px));
+            return Err(SimError::invalid(format!("box jitter {} px", self.jitter_px), "must be finite and ≥ 0"));
         }
         Ok(self)
     }

@@ -2,6 +2,7 @@
 //! frame (the recorded-session layout the replay sources read), and
 //! Ultralytics-YOLO training sets for the pictogram and object detectors.
 
+use crate::SimError;
 use std::io::Write;
 use std::path::Path;
 
@@ -20,38 +21,38 @@ use super::world::{BuildOptions, World};
 use crate::seeds::SeedRange;
 use eyerac::catalog::Catalog;
 
-fn mkdir(p: &Path) -> Result<(), String> {
-    std::fs::create_dir_all(p).map_err(|e| format!("{}: {e}", p.display()))
+fn mkdir(p: &Path) -> Result<(), SimError> {
+    std::fs::create_dir_all(p).map_err(SimError::io(p))
 }
 
-pub fn write_png_bgr(path: &Path, width: u32, height: u32, bgr: &[u8]) -> Result<(), String> {
+pub fn write_png_bgr(path: &Path, width: u32, height: u32, bgr: &[u8]) -> Result<(), SimError> {
     use opencv::core::Vector;
-    let m = eyerac::cvmat::view(bgr, width, height, 3).map_err(|e| e.to_string())?;
-    let ok = opencv::imgcodecs::imwrite(path.to_str().ok_or("path not UTF-8")?, &m, &Vector::new()).map_err(|e| e.message)?;
-    if ok { Ok(()) } else { Err(format!("{}: cannot write", path.display())) }
+    let m = eyerac::cvmat::view(bgr, width, height, 3)?;
+    let ok = opencv::imgcodecs::imwrite(path.to_str().ok_or_else(|| SimError::invalid(path.display(), "not UTF-8"))?, &m, &Vector::new())?;
+    if ok { Ok(()) } else { Err(SimError::invalid(path.display(), "cannot write")) }
 }
 
-pub fn write_png_u16(path: &Path, width: u32, height: u32, data: &[u16]) -> Result<(), String> {
+pub fn write_png_u16(path: &Path, width: u32, height: u32, data: &[u16]) -> Result<(), SimError> {
     use opencv::core::{Mat, Vector};
-    let m = Mat::new_rows_cols_with_data(height as i32, width as i32, data).map_err(|e| e.message)?;
-    let ok = opencv::imgcodecs::imwrite(path.to_str().ok_or("path not UTF-8")?, &m, &Vector::new()).map_err(|e| e.message)?;
-    if ok { Ok(()) } else { Err(format!("{}: cannot write", path.display())) }
+    let m = Mat::new_rows_cols_with_data(height as i32, width as i32, data)?;
+    let ok = opencv::imgcodecs::imwrite(path.to_str().ok_or_else(|| SimError::invalid(path.display(), "not UTF-8"))?, &m, &Vector::new())?;
+    if ok { Ok(()) } else { Err(SimError::invalid(path.display(), "cannot write")) }
 }
 
-fn jsonl<T: serde::Serialize>(f: &mut std::fs::File, v: &T) -> Result<(), String> {
-    let line = serde_json::to_string(v).map_err(|e| e.to_string())?;
-    writeln!(f, "{line}").map_err(|e| e.to_string())
+fn jsonl<T: serde::Serialize>(f: &mut std::fs::File, v: &T) -> Result<(), SimError> {
+    let line = serde_json::to_string(v).map_err(SimError::serialise("a JSON line"))?;
+    writeln!(f, "{line}").map_err(SimError::io(Path::new("a JSON lines file")))
 }
 
-fn create(p: &Path) -> Result<std::fs::File, String> {
-    std::fs::File::create(p).map_err(|e| format!("{}: {e}", p.display()))
+fn create(p: &Path) -> Result<std::fs::File, SimError> {
+    std::fs::File::create(p).map_err(SimError::io(p))
 }
 
 /// Renders `seconds` of a scenario into `out`:
 /// `world/NNNNNN.png` + `world.jsonl` (truth incl. gaze), `gaze.jsonl`
 /// (every gaze sample), `robot/color/`, `robot/depth/` (16-bit PNG, depth
 /// units) + `robot.jsonl`, and `camera_info.json`.
-pub fn render_session(s: &Scenario, out: &Path, seconds: f64, fps: f64, robot_fps: f64, gaze_hz: f64) -> Result<(u64, u64), String> {
+pub fn render_session(s: &Scenario, out: &Path, seconds: f64, fps: f64, robot_fps: f64, gaze_hz: f64) -> Result<(u64, u64), SimError> {
     for d in ["world", "robot/color", "robot/depth"] {
         mkdir(&out.join(d))?;
     }
@@ -86,7 +87,8 @@ pub fn render_session(s: &Scenario, out: &Path, seconds: f64, fps: f64, robot_fp
     }
     let info = s.camera_info(0.0);
     let json = eyerac::session::camera_info_json(&info);
-    std::fs::write(out.join("camera_info.json"), serde_json::to_string_pretty(&json).map_err(|e| e.to_string())?).map_err(|e| e.to_string())?;
+    let info = out.join("camera_info.json");
+    std::fs::write(&info, serde_json::to_string_pretty(&json).map_err(SimError::serialise("camera_info.json"))?).map_err(SimError::io(&info))?;
     Ok((n_world, n_robot))
 }
 
@@ -204,9 +206,9 @@ pub struct SampledView {
 
 /// The view a data-set frame or test frame shows: a random tabletop seen
 /// from the user's or the robot's side, 0.4–1.2 m away, 25–60° down.
-pub fn sample_view(seed: u64, kind: DatasetKind, templates: &[SceneSpec], lib: &ObjectLibrary, catalog: &Catalog, icons_dir: &Path, photos: &[String]) -> Result<SampledView, String> {
+pub fn sample_view(seed: u64, kind: DatasetKind, templates: &[SceneSpec], lib: &ObjectLibrary, catalog: &Catalog, icons_dir: &Path, photos: &[String]) -> Result<SampledView, SimError> {
     if templates.is_empty() || lib.types.is_empty() {
-        return Err("a view needs at least one scene template and one object type".into());
+        return Err(SimError::invalid("a view", "needs at least one scene template and one object type"));
     }
     let mut rng = ChaCha8Rng::seed_from_u64(seed);
     let scene = random_scene_with(&mut rng, templates, lib, catalog, photos, 3..=7);
@@ -228,7 +230,7 @@ pub fn sample_view(seed: u64, kind: DatasetKind, templates: &[SceneSpec], lib: &
 /// Renders a sampled view: BGR pixels at the camera's full resolution and
 /// the truth in its pixels. Head-camera frames are rendered at half scale
 /// and scaled up half the time, as the embedded default sends them.
-pub fn render_view(v: &mut SampledView, kind: DatasetKind, seed: u64) -> Result<(Vec<u8>, FrameTruth), String> {
+pub fn render_view(v: &mut SampledView, kind: DatasetKind, seed: u64) -> Result<(Vec<u8>, FrameTruth), SimError> {
     let full = v.camera.clone();
     let half = kind == DatasetKind::Pictograms && v.rng.random_bool(0.5);
     let cam = if half { full.scaled(0.5) } else { full.clone() };
@@ -305,24 +307,25 @@ fn label_lines(boxes: &[(u32, [u32; 4])], w: u32, h: u32) -> String {
 /// pictogram frame gives up to two crops around simulated gaze on its
 /// pictograms and, every other frame, one crop away from them all (a
 /// negative). Returns (images written, boxes labelled).
-pub fn export_yolo(out: &Path, plan: &ExportPlan, templates: &[SceneSpec], lib: &ObjectLibrary, catalog: &Catalog, icons_dir: &Path) -> Result<(usize, usize), String> {
+pub fn export_yolo(out: &Path, plan: &ExportPlan, templates: &[SceneSpec], lib: &ObjectLibrary, catalog: &Catalog, icons_dir: &Path) -> Result<(usize, usize), SimError> {
     for d in ["images", "labels"] {
         mkdir(&out.join(d).join(&plan.split))?;
     }
     if plan.roi_px.is_some() && plan.kind != DatasetKind::Pictograms {
-        return Err("a region of interest is for the pictogram detector only".into());
+        return Err(SimError::invalid("a region of interest", "is for the pictogram detector only"));
     }
     let (mut images, mut boxes) = (0, 0);
     let prefix = format!("{:?}", plan.kind).to_lowercase();
-    let mut write = |name: String, bgr: &[u8], w: u32, h: u32, labels: &[(u32, [u32; 4])]| -> Result<(), String> {
+    let mut write = |name: String, bgr: &[u8], w: u32, h: u32, labels: &[(u32, [u32; 4])]| -> Result<(), SimError> {
         write_png_bgr(&out.join(format!("images/{}/{name}.png", plan.split)), w, h, bgr)?;
-        std::fs::write(out.join(format!("labels/{}/{name}.txt", plan.split)), label_lines(labels, w, h)).map_err(|e| e.to_string())?;
+        let labels_file = out.join(format!("labels/{}/{name}.txt", plan.split));
+        std::fs::write(&labels_file, label_lines(labels, w, h)).map_err(SimError::io(&labels_file))?;
         images += 1;
         boxes += labels.len();
         Ok(())
     };
     for i in plan.first_frame..plan.first_frame + plan.frames {
-        let seed = plan.range.seed(&plan.range_name, i).map_err(|e| e.to_string())?;
+        let seed = plan.range.seed(&plan.range_name, i)?;
         let mut v = sample_view(seed, plan.kind, templates, lib, catalog, icons_dir, &plan.photos)?;
         let (bgr, truth) = render_view(&mut v, plan.kind, seed)?;
         let labels = labelled(&truth, plan.kind);
@@ -356,12 +359,13 @@ pub fn export_yolo(out: &Path, plan: &ExportPlan, templates: &[SceneSpec], lib: 
         DatasetKind::Objects => lib.classes.clone(),
     };
     // An absolute path: Ultralytics resolves a relative one against its working directory.
-    let root = out.canonicalize().map_err(|e| format!("{}: {e}", out.display()))?;
+    let root = out.canonicalize().map_err(SimError::io(out))?;
     let mut yaml = format!("# Written by eyerac-scene export-yolo; classes from config/tasks.yml or scenes/objects.yml.\npath: {}\ntrain: images/train\nval: images/val\nnames:\n", root.display());
     for (i, n) in names.iter().enumerate() {
         yaml += &format!("  {i}: {n}\n");
     }
-    std::fs::write(out.join("data.yaml"), yaml).map_err(|e| e.to_string())?;
+    let data_yaml = out.join("data.yaml");
+    std::fs::write(&data_yaml, yaml).map_err(SimError::io(&data_yaml))?;
     Ok((images, boxes))
 }
 

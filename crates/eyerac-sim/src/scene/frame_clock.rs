@@ -11,6 +11,8 @@
 //! The frame shows the instant it is taken, not its slot's start: a
 //! simulator's own rendering lag is not the pipeline's latency.
 
+use crate::SimError;
+
 /// One frame to capture now.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Tick {
@@ -29,9 +31,9 @@ pub struct FrameClock {
 }
 
 impl FrameClock {
-    pub fn new(fps: f64) -> Result<Self, String> {
+    pub fn new(fps: f64) -> Result<Self, SimError> {
         if !(fps.is_finite() && fps > 0.0) {
-            return Err(format!("frame rate {fps} is not a positive number"));
+            return Err(SimError::invalid(format!("frame rate {fps}"), "not a positive number"));
         }
         Ok(Self { fps, next: 0 })
     }

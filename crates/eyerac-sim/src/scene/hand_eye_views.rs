@@ -4,6 +4,7 @@
 //! calibration command reads (`eyerac::hand_eye::read_views`), with the
 //! scenario's true camera mount beside it to check the result against.
 
+use crate::SimError;
 use std::path::Path;
 
 use eyerac::hand_eye::{BoardSpec, ViewRecord, write_views};
@@ -29,13 +30,13 @@ const BOARD_PX_PER_M: f64 = 4000.0;
 /// The arm stands 0.35–0.55 m from the board, 15–40° off its normal, the
 /// camera turned about its axis by up to ±40°: the turns a calibration
 /// needs. Returns the true end effector ← camera.
-pub fn render_hand_eye_views(s: &Scenario, board: &BoardSpec, views: usize, out: &Path) -> Result<Iso, String> {
-    std::fs::create_dir_all(out.join("views")).map_err(|e| format!("{}: {e}", out.display()))?;
-    let centre = table_point_looked_at(s.base_from_ee * s.ee_from_camera).ok_or("the scenario's robot camera does not look down at the table")?;
+pub fn render_hand_eye_views(s: &Scenario, board: &BoardSpec, views: usize, out: &Path) -> Result<Iso, SimError> {
+    std::fs::create_dir_all(out.join("views")).map_err(SimError::io(out))?;
+    let centre = table_point_looked_at(s.base_from_ee * s.ee_from_camera).ok_or_else(|| SimError::invalid("the scenario's robot camera", "does not look down at the table"))?;
     let paper = paper_texture(board)?;
     let texture_file = out.join("board-texture.png");
-    if !opencv::imgcodecs::imwrite_def(&texture_file, &paper).map_err(|e| e.message)? {
-        return Err(format!("{}: not written", texture_file.display()));
+    if !opencv::imgcodecs::imwrite_def(&texture_file, &paper)? {
+        return Err(SimError::invalid(texture_file.display(), "not written"));
     }
     let mut scene = SceneSpec::load(&s.spec.resolve(&s.spec.robot.scene))?;
     let (w, h) = board.size_m();
@@ -61,15 +62,16 @@ pub fn render_hand_eye_views(s: &Scenario, board: &BoardSpec, views: usize, out:
         let r = raycast(&world, &Camera::new(s.rgbd.color.clone(), base_from_camera), true);
         let bgr = develop(&r, &ColorEffects { optics_sigma: 0.5, motion_px: [0.0, 0.0], noise: 2.0 }, s.spec.seed ^ i as u64)?;
         let image = format!("views/{i:03}.png");
-        let m = eyerac::cvmat::view(&bgr, s.rgbd.color.width, s.rgbd.color.height, 3).map_err(|e| e.to_string())?;
-        if !opencv::imgcodecs::imwrite_def(out.join(&image), &m).map_err(|e| e.message)? {
-            return Err(format!("{image}: not written"));
+        let m = eyerac::cvmat::view(&bgr, s.rgbd.color.width, s.rgbd.color.height, 3)?;
+        if !opencv::imgcodecs::imwrite_def(out.join(&image), &m)? {
+            return Err(SimError::invalid(image, "not written"));
         }
         records.push(ViewRecord { image, base_from_ee: base_from_camera * s.ee_from_camera.inverse() });
     }
-    write_views(out, &s.rgbd.camera_info(None, 0.0), &records).map_err(|e| e.to_string())?;
+    write_views(out, &s.rgbd.camera_info(None, 0.0), &records)?;
     let truth = serde_json::json!({ "ee_from_camera": format_pose6(&s.ee_from_camera), "board": format!("{board:?}") });
-    std::fs::write(out.join("truth.json"), serde_json::to_string_pretty(&truth).map_err(|e| e.to_string())?).map_err(|e| e.to_string())?;
+    let truth_file = out.join("truth.json");
+    std::fs::write(&truth_file, serde_json::to_string_pretty(&truth).map_err(SimError::serialise("truth.json"))?).map_err(SimError::io(&truth_file))?;
     Ok(s.ee_from_camera)
 }
 
@@ -81,14 +83,14 @@ fn table_point_looked_at(base_from_camera: Iso) -> Option<P3> {
 }
 
 /// The board on white paper, as the texture of the table top.
-fn paper_texture(board: &BoardSpec) -> Result<opencv::core::Mat, String> {
-    let img = board.image(BOARD_PX_PER_M).map_err(|e| e.to_string())?;
+fn paper_texture(board: &BoardSpec) -> Result<opencv::core::Mat, SimError> {
+    let img = board.image(BOARD_PX_PER_M)?;
     let m = (PAPER_MARGIN_M * BOARD_PX_PER_M).round() as i32;
     let mut paper = opencv::core::Mat::default();
-    opencv::core::copy_make_border(&img, &mut paper, m, m, m, m, opencv::core::BORDER_CONSTANT, opencv::core::Scalar::all(255.0)).map_err(|e| e.message)?;
+    opencv::core::copy_make_border(&img, &mut paper, m, m, m, m, opencv::core::BORDER_CONSTANT, opencv::core::Scalar::all(255.0))?;
     // A table top shows its texture mirrored, seen from above: mirrored
     // again, the board lies printed side up (its markers read).
     let mut flipped = opencv::core::Mat::default();
-    opencv::core::flip(&paper, &mut flipped, 1).map_err(|e| e.message)?;
+    opencv::core::flip(&paper, &mut flipped, 1)?;
     Ok(flipped)
 }

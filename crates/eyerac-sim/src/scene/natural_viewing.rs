@@ -9,6 +9,7 @@
 //! natural looks, [`CARDED_SHARE`] fall on objects that carry a card, half
 //! of those inside the card's box, each for 0.3–2.5 s.
 
+use crate::SimError;
 use rand::seq::IndexedRandom;
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
@@ -118,12 +119,12 @@ fn natural(rng: &mut ChaCha8Rng, t: &Table, out: &mut Vec<Look>) {
 /// `intended_every_s` (±15 %) the act `act` at a card chosen at random,
 /// preceded by a short look just above it (the person turns to the card) and
 /// followed by a rest while the robot works. Same seed, same script.
-pub fn natural_viewing(seed: u64, table: &Table, seconds: f64, intended_every_s: f64, act: &[ActStep]) -> Result<ViewingScript, String> {
+pub fn natural_viewing(seed: u64, table: &Table, seconds: f64, intended_every_s: f64, act: &[ActStep]) -> Result<ViewingScript, SimError> {
     if table.carded.is_empty() {
-        return Err("natural viewing needs a card the user sees".into());
+        return Err(SimError::invalid("natural viewing", "needs a card the user sees"));
     }
     if !(seconds > 0.0 && intended_every_s > 0.0) || act.is_empty() {
-        return Err("natural viewing needs a duration, an interval and an act".into());
+        return Err(SimError::invalid("natural viewing", "needs a duration, an interval and an act"));
     }
     let mut rng = ChaCha8Rng::seed_from_u64(seed ^ 0x4E41_5455_5241_4C00);
     let (mut looks, mut intended) = (Vec::new(), Vec::new());

@@ -2,6 +2,7 @@
 //! Icons, assets/icons/mdi/LICENSE) drawn in one high-contrast frame, as SVG
 //! for print and as raster textures for the simulator.
 
+use crate::SimError;
 use std::path::Path;
 
 use super::texture::Texture;
@@ -13,20 +14,20 @@ pub use eyerac::card::{FRAME_INSET, FRAME_STROKE};
 /// Side of a rendered pictogram texture, pixels.
 pub const TEXTURE_SIZE: u32 = 256;
 
-fn icon_body(icons_dir: &Path, name: &str) -> Result<String, String> {
+fn icon_body(icons_dir: &Path, name: &str) -> Result<String, SimError> {
     let path = icons_dir.join(format!("{name}.svg"));
-    let svg = std::fs::read_to_string(&path).map_err(|e| format!("{}: {e}", path.display()))?;
+    let svg = std::fs::read_to_string(&path).map_err(SimError::io(&path))?;
     // Material Design Icons: one <svg viewBox="0 0 24 24"> around <path> elements.
     if !svg.contains("viewBox=\"0 0 24 24\"") {
-        return Err(format!("{}: expected a 24×24 icon", path.display()));
+        return Err(SimError::invalid(path.display(), "expected a 24×24 icon"));
     }
-    let start = svg.find('>').map(|i| i + 1).ok_or_else(|| format!("{}: not SVG", path.display()))?;
-    let end = svg.rfind("</svg>").ok_or_else(|| format!("{}: not SVG", path.display()))?;
+    let start = svg.find('>').map(|i| i + 1).ok_or_else(|| SimError::invalid(path.display(), "not SVG"))?;
+    let end = svg.rfind("</svg>").ok_or_else(|| SimError::invalid(path.display(), "not SVG"))?;
     Ok(svg[start..end].to_string())
 }
 
 /// The pictogram of `task` as an SVG group in a 100×100 box (no <svg> wrapper).
-pub fn group(task: &Task, icons_dir: &Path) -> Result<String, String> {
+pub fn group(task: &Task, icons_dir: &Path) -> Result<String, SimError> {
     let icons: Vec<String> = task.pictogram.icons.iter().map(|i| icon_body(icons_dir, i)).collect::<Result<_, _>>()?;
     let stop = task.pictogram.frame.as_deref() == Some("stop");
     let (frame, ink) = if stop {
@@ -53,21 +54,21 @@ pub fn group(task: &Task, icons_dir: &Path) -> Result<String, String> {
         (Some("pour"), [from, into]) => format!("<g transform=\"translate(14,12) scale(1.9) rotate(-50 12 12)\">{from}</g><g transform=\"translate(44,42) scale(1.75)\">{into}</g>"),
         // An object held out on an open hand (hand over).
         (Some("give"), [object, hand]) => format!("<g transform=\"translate(46,13) scale(1.6)\">{object}</g><g transform=\"translate(11,37) scale(2.15)\">{hand}</g>"),
-        (layout, _) => return Err(format!("task {:?}: layout {layout:?} with {} icons", task.name, icons.len())),
+        (layout, _) => return Err(SimError::invalid(format!("task {:?}", task.name), format!("layout {layout:?} with {} icons", icons.len()))),
     };
     Ok(format!("{frame}<g fill=\"{ink}\">{placed}</g>"))
 }
 
 /// A standalone SVG document of one pictogram, `size_mm` wide.
-pub fn svg(task: &Task, icons_dir: &Path, size_mm: f64) -> Result<String, String> {
+pub fn svg(task: &Task, icons_dir: &Path, size_mm: f64) -> Result<String, SimError> {
     Ok(format!("<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{size_mm}mm\" height=\"{size_mm}mm\" viewBox=\"0 0 100 100\">{}</svg>\n", group(task, icons_dir)?))
 }
 
 /// Rasterizes a pictogram to a BGR texture.
-pub fn texture(task: &Task, icons_dir: &Path) -> Result<Texture, String> {
+pub fn texture(task: &Task, icons_dir: &Path) -> Result<Texture, SimError> {
     let doc = svg(task, icons_dir, 50.0)?;
-    let tree = resvg::usvg::Tree::from_str(&doc, &resvg::usvg::Options::default()).map_err(|e| format!("pictogram {}: {e}", task.name))?;
-    let mut pix = resvg::tiny_skia::Pixmap::new(TEXTURE_SIZE, TEXTURE_SIZE).ok_or("pixmap")?;
+    let tree = resvg::usvg::Tree::from_str(&doc, &resvg::usvg::Options::default()).map_err(|e| SimError::invalid(format!("pictogram {}", task.name), e))?;
+    let mut pix = resvg::tiny_skia::Pixmap::new(TEXTURE_SIZE, TEXTURE_SIZE).ok_or_else(|| SimError::invalid(format!("pictogram {}", task.name), "no pixmap"))?;
     let s = TEXTURE_SIZE as f32 / tree.size().width();
     resvg::render(&tree, resvg::tiny_skia::Transform::from_scale(s, s), &mut pix.as_mut());
     // Opaque everywhere (white card), so premultiplied RGBA is plain RGB.
@@ -77,7 +78,7 @@ pub fn texture(task: &Task, icons_dir: &Path) -> Result<Texture, String> {
 
 /// A printable A4 sheet with every pictogram at `size_mm`, names underneath,
 /// and a 50 mm scale bar to check the print scale.
-pub fn sheet(catalog: &Catalog, icons_dir: &Path, size_mm: f64) -> Result<String, String> {
+pub fn sheet(catalog: &Catalog, icons_dir: &Path, size_mm: f64) -> Result<String, SimError> {
     let (page_w, page_h, margin, gap) = (210.0, 297.0, 15.0, 12.0);
     let cols = ((page_w - 2.0 * margin + gap) / (size_mm + gap)).floor().max(1.0) as usize;
     let mut body = String::new();
@@ -86,7 +87,7 @@ pub fn sheet(catalog: &Catalog, icons_dir: &Path, size_mm: f64) -> Result<String
         let x = margin + c as f64 * (size_mm + gap);
         let y = margin + 12.0 + r as f64 * (size_mm + gap + 6.0);
         if y + size_mm > page_h - margin {
-            return Err(format!("{} pictograms of {size_mm} mm do not fit one A4 page", catalog.tasks.len()));
+            return Err(SimError::invalid(format!("{} pictograms of {size_mm} mm", catalog.tasks.len()), "do not fit one A4 page"));
         }
         let k = size_mm / 100.0;
         body += &format!(
@@ -142,6 +143,6 @@ mod tests {
     fn unknown_icon_is_an_error() {
         let mut t = Catalog::load(&repo().join("config/tasks.yml")).unwrap().tasks[0].clone();
         t.pictogram.icons = vec!["mdi/no-such-icon".into()];
-        assert!(texture(&t, &repo().join("assets/icons")).unwrap_err().contains("no-such-icon"));
+        assert!(texture(&t, &repo().join("assets/icons")).unwrap_err().to_string().contains("no-such-icon"));
     }
 }

@@ -6,6 +6,7 @@
 //! files, so a failing one can be opened, rendered and rerun like any
 //! scenario.
 
+use crate::SimError;
 use std::path::{Path, PathBuf};
 
 use rand::seq::IndexedRandom;
@@ -128,12 +129,12 @@ impl RandomCase {
     /// Writes `dir/scenario.yml`, `dir/user.yml` (and `dir/robot.yml`),
     /// naming the catalog and object library by absolute path; returns the
     /// scenario file.
-    pub fn write(&mut self, dir: &Path, catalog: &Path, objects: &Path) -> Result<PathBuf, String> {
-        std::fs::create_dir_all(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
-        let abs = |p: &Path| p.canonicalize().map_err(|e| format!("{}: {e}", p.display()));
+    pub fn write(&mut self, dir: &Path, catalog: &Path, objects: &Path) -> Result<PathBuf, SimError> {
+        std::fs::create_dir_all(dir).map_err(SimError::io(dir))?;
+        let abs = |p: &Path| p.canonicalize().map_err(SimError::io(p));
         self.scenario.catalog = abs(catalog)?;
         self.scenario.objects = abs(objects)?;
-        let write = |name: &str, text: String| std::fs::write(dir.join(name), text).map_err(|e| format!("{}: {e}", dir.join(name).display()));
+        let write = |name: &str, text: String| std::fs::write(dir.join(name), text).map_err(SimError::io(&dir.join(name)));
         write("user.yml", to_yaml(&self.user_scene)?)?;
         if let Some(r) = &self.robot_scene {
             write("robot.yml", to_yaml(r)?)?;
@@ -144,6 +145,6 @@ impl RandomCase {
 }
 
 /// A spec as YAML (enums as one-key maps, as the files are read).
-fn to_yaml<T: serde::Serialize>(v: &T) -> Result<String, String> {
-    serde_yaml::to_string(v).map_err(|e| e.to_string())
+fn to_yaml<T: serde::Serialize>(v: &T) -> Result<String, SimError> {
+    serde_yaml::to_string(v).map_err(SimError::serialise("a generated case"))
 }

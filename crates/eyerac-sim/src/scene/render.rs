@@ -3,6 +3,7 @@
 //! construction. Camera effects (sensor noise, optics and motion blur, depth
 //! noise and holes) are applied afterwards, seeded.
 
+use crate::SimError;
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 use rand_distr::{Distribution, Normal};
@@ -120,45 +121,45 @@ pub struct ColorEffects {
 const NOISE_TABLE: usize = 1 << 16;
 
 /// Applies blur and noise and quantizes to 8-bit BGR.
-pub fn develop(r: &Raster, fx: &ColorEffects, seed: u64) -> Result<Vec<u8>, String> {
+pub fn develop(r: &Raster, fx: &ColorEffects, seed: u64) -> Result<Vec<u8>, SimError> {
     use opencv::core::{BORDER_REFLECT, CV_32FC3, Mat, Point, Size};
     use opencv::prelude::*;
     let (w, h) = (r.width as i32, r.height as i32);
     let flat: Vec<f32> = r.color.iter().flatten().copied().collect();
-    let src = Mat::new_rows_cols_with_data(h, w * 3, &flat).map_err(|e| e.message)?;
-    let src = src.reshape(3, h).map_err(|e| e.message)?.try_clone().map_err(|e| e.message)?;
+    let src = Mat::new_rows_cols_with_data(h, w * 3, &flat)?;
+    let src = src.reshape(3, h)?.try_clone()?;
     let mut img = src;
     let len = fx.motion_px[0].hypot(fx.motion_px[1]);
     if len >= 0.75 {
         // A line kernel along the motion, normalized.
         let n = (len.ceil() as i32) | 1;
-        let mut k = Mat::new_rows_cols_with_default(n, n, opencv::core::CV_32F, 0.0.into()).map_err(|e| e.message)?;
+        let mut k = Mat::new_rows_cols_with_default(n, n, opencv::core::CV_32F, 0.0.into())?;
         let c = (n / 2) as f64;
         let steps = 4 * n;
         for s in 0..=steps {
             let t = s as f64 / steps as f64 - 0.5;
             let (x, y) = ((c + t * fx.motion_px[0]).round() as i32, (c + t * fx.motion_px[1]).round() as i32);
-            *k.at_2d_mut::<f32>(y.clamp(0, n - 1), x.clamp(0, n - 1)).map_err(|e| e.message)? += 1.0;
+            *k.at_2d_mut::<f32>(y.clamp(0, n - 1), x.clamp(0, n - 1))? += 1.0;
         }
-        let sum = opencv::core::sum_elems(&k).map_err(|e| e.message)?[0];
+        let sum = opencv::core::sum_elems(&k)?[0];
         let mut kn = Mat::default();
-        k.convert_to(&mut kn, opencv::core::CV_32F, 1.0 / sum, 0.0).map_err(|e| e.message)?;
+        k.convert_to(&mut kn, opencv::core::CV_32F, 1.0 / sum, 0.0)?;
         let mut out = Mat::default();
-        opencv::imgproc::filter_2d(&img, &mut out, -1, &kn, Point::new(-1, -1), 0.0, BORDER_REFLECT).map_err(|e| e.message)?;
+        opencv::imgproc::filter_2d(&img, &mut out, -1, &kn, Point::new(-1, -1), 0.0, BORDER_REFLECT)?;
         img = out;
     }
     if fx.optics_sigma > 0.05 {
         let mut out = Mat::default();
-        opencv::imgproc::gaussian_blur(&img, &mut out, Size::new(0, 0), fx.optics_sigma, fx.optics_sigma, BORDER_REFLECT).map_err(|e| e.message)?;
+        opencv::imgproc::gaussian_blur(&img, &mut out, Size::new(0, 0), fx.optics_sigma, fx.optics_sigma, BORDER_REFLECT)?;
         img = out;
     }
     debug_assert_eq!(img.typ(), CV_32FC3);
-    let data: &[opencv::core::Vec3f] = img.data_typed().map_err(|e| e.message)?;
+    let data: &[opencv::core::Vec3f] = img.data_typed()?;
     // Sensor noise from a seeded table of normal deviates walked with a
     // per-frame offset and odd stride: the same statistics as drawing each
     // sample, at a fraction of the cost.
     let mut rng = ChaCha8Rng::seed_from_u64(seed);
-    let noise = Normal::new(0.0, fx.noise.max(0.0) as f32).map_err(|e| e.to_string())?;
+    let noise = Normal::new(0.0, fx.noise.max(0.0) as f32).map_err(|e| SimError::invalid(format!("sensor noise {}", fx.noise), e))?;
     let table: Vec<f32> = (0..NOISE_TABLE).map(|_| noise.sample(&mut rng)).collect();
     let (mut k, stride) = (rand::Rng::random_range(&mut rng, 0..NOISE_TABLE), rand::Rng::random_range(&mut rng, 0..NOISE_TABLE / 2) * 2 + 1);
     Ok(data

@@ -3,6 +3,7 @@
 //! intrinsics and the depth→colour extrinsics, as the device reports them).
 
 use super::camera::{Iso, pose_from, to_schema_pose, to_schema_transform};
+use crate::SimError;
 use eyerac::schema::{CameraInfo, Intrinsics};
 
 fn pinhole(width: u32, height: u32, fx: f64, fy: f64, ppx: f64, ppy: f64) -> Intrinsics {
@@ -58,11 +59,11 @@ impl RgbdModel {
 /// Intel RealSense D455 at the two colour resolutions the issue asks for.
 /// Values are typical of a factory-calibrated unit (the colour sensor sits
 /// 59 mm from the left imager, which is the depth frame's origin).
-pub fn d455(name: &str) -> Result<RgbdModel, String> {
+pub fn d455(name: &str) -> Result<RgbdModel, SimError> {
     let (color, depth) = match name {
         "d455-640x480" => (pinhole(640, 480, 386.2, 385.8, 321.4, 238.6), pinhole(640, 480, 390.4, 390.4, 319.2, 241.3)),
         "d455-1280x720" => (pinhole(1280, 720, 643.7, 643.0, 642.3, 357.8), pinhole(848, 480, 424.6, 424.6, 423.1, 240.9)),
-        other => return Err(format!("unknown RGB-D camera {other:?} (d455-640x480, d455-1280x720)")),
+        other => return Err(SimError::invalid(format!("RGB-D camera {other:?}"), "unknown (d455-640x480, d455-1280x720)")),
     };
     Ok(RgbdModel {
         name: name.into(),
@@ -78,9 +79,9 @@ pub fn d455(name: &str) -> Result<RgbdModel, String> {
 }
 
 /// The user's head camera by name.
-pub fn head_camera(name: &str) -> Result<Intrinsics, String> {
+pub fn head_camera(name: &str) -> Result<Intrinsics, SimError> {
     match name {
         "pupil-core-world-1280x720" => Ok(pupil_core_world()),
-        other => Err(format!("unknown head camera {other:?} (pupil-core-world-1280x720)")),
+        other => Err(SimError::invalid(format!("head camera {other:?}"), "unknown (pupil-core-world-1280x720)")),
     }
 }

@@ -6,6 +6,7 @@
 //! developed is a counted drop; a drop window can be injected (a camera
 //! that fell off the USB and came back).
 
+use crate::SimError;
 use std::path::PathBuf;
 use std::time::{Duration, Instant};
 
@@ -66,7 +67,7 @@ impl RobotCameraSettings {
         };
         let drop = s.custom("ROBOT_CAMERA_DROP", "START_S+LENGTH_S", "none", "fault injection: no frame at all in that window of its run (e.g. `12+3`)", drop_window)?;
         let prerender_frames = s.integer("ROBOT_PRERENDER_FRAMES", 0u64, "develop this many frames (each its own sensor noise) before starting and send them in turn; 0: develop every frame")?;
-        let detector = if simulate { Some(d.validate().map_err(|e| SettingError::new("ROBOT_DETECTOR_MISS_RATE/JITTER_PX", "", e))?) } else { None };
+        let detector = if simulate { Some(d.validate().map_err(|e| SettingError::new("ROBOT_DETECTOR_MISS_RATE/JITTER_PX", "", e.to_string()))?) } else { None };
         Ok(Self { scenario, fps, detector, drop, prerender_frames })
     }
 }
@@ -82,7 +83,7 @@ pub struct RobotCamera {
 impl RobotCamera {
     /// The scenario loaded and the frames developed ahead, with the lines
     /// that say what it sends.
-    pub fn new(settings: RobotCameraSettings) -> Result<(Self, Vec<String>), String> {
+    pub fn new(settings: RobotCameraSettings) -> Result<(Self, Vec<String>), SimError> {
         let s = Scenario::load(&settings.scenario, &repo_root_of(&settings.scenario))?;
         let (c, d) = (&s.rgbd.color, &s.rgbd.depth);
         let mut lines = vec![format!("{} ({}), {} colour {}x{}, depth {}x{}, {} Hz", s.spec.name, s.spec.description, s.rgbd.name, c.width, c.height, d.width, d.height, settings.fps)];
@@ -144,7 +145,7 @@ impl Source for RobotCamera {
                     r.send("detections", &d.detect(&s.robot_truth(index, t), color.frame.clone()));
                 }
             }
-            Err(why) => r.dropped.push(Dropped { kind: "bad-frame", why }),
+            Err(why) => r.dropped.push(Dropped { kind: "bad-frame", why: why.to_string() }),
         }
         r
     }

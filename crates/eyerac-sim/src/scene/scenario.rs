@@ -2,6 +2,7 @@
 //! script in the user's scene, and the robot's eye-in-hand RGB-D camera in
 //! the robot's scene. Everything is a deterministic function of (seed, t).
 
+use crate::SimError;
 use std::path::{Path, PathBuf};
 
 use nalgebra as na;
@@ -68,20 +69,20 @@ pub struct RobotFrame {
 }
 
 impl Scenario {
-    pub fn load(path: &Path, repo_root: &Path) -> Result<Self, String> {
+    pub fn load(path: &Path, repo_root: &Path) -> Result<Self, SimError> {
         let spec = ScenarioSpec::load(path)?;
-        let catalog = Catalog::load(&spec.resolve(&spec.catalog)).map_err(|e| e.to_string())?;
+        let catalog = Catalog::load(&spec.resolve(&spec.catalog))?;
         let library = ObjectLibrary::load(&spec.resolve(&spec.objects))?;
         let icons = repo_root.join("assets/icons");
         for t in spec.pictogram_tasks.values() {
-            catalog.task(t).ok_or_else(|| format!("{}: pictogram_tasks: {t:?} is not in the catalog", path.display()))?;
+            catalog.task(t).ok_or_else(|| SimError::invalid(path.display(), format!("pictogram_tasks: {t:?} is not in the catalog")))?;
         }
         let user_scene = SceneSpec::load(&spec.resolve(&spec.user.scene))?;
         let robot_scene = SceneSpec::load(&spec.resolve(&spec.robot.scene))?;
         let user_world = World::build(&user_scene, &library, &catalog, &icons, &BuildOptions { without_pictograms: false, pictogram_tasks: spec.pictogram_tasks.clone() })?;
         let robot_world = World::build(&robot_scene, &library, &catalog, &icons, &BuildOptions { without_pictograms: !spec.robot.pictograms, pictogram_tasks: spec.pictogram_tasks.clone() })?;
         for l in &spec.gaze.looks {
-            resolve_target(&user_world, &l.target).map_err(|e| format!("{}: {e}", path.display()))?;
+            resolve_target(&user_world, &l.target).map_err(|e| e.of(path.display()))?;
         }
         let head = rig::head_camera(&spec.user.camera)?;
         let rgbd = rig::d455(&spec.robot.camera)?;
@@ -137,11 +138,11 @@ impl Scenario {
     /// at `fps` on pre-rendered frames does: the frames of one period
     /// (returned) then serve every later one. A period that is not a whole
     /// number of frames is refused: its frames would drift off the gaze.
-    pub fn replay_every(&mut self, passes: u32, fps: f64) -> Result<u64, String> {
+    pub fn replay_every(&mut self, passes: u32, fps: f64) -> Result<u64, SimError> {
         let period_s = self.spec.gaze.period_s() * passes as f64;
         let frames = period_s * fps;
         if passes == 0 || !(frames >= 1.0) || (frames - frames.round()).abs() > 1e-6 {
-            return Err(format!("{}: {passes} passes of its gaze script ({period_s} s) are not a whole number of frames at {fps} fps", self.spec.name));
+            return Err(SimError::invalid(&self.spec.name, format!("{passes} passes of its gaze script ({period_s} s) are not a whole number of frames at {fps} fps")));
         }
         self.loop_s = Some(period_s);
         Ok(frames.round() as u64)
@@ -256,23 +257,23 @@ impl Scenario {
 
     /// The user's world-camera frame at `t`: BGR pixels and ground truth
     /// (boxes in full-resolution pixels whatever the render scale).
-    pub fn render_user(&self, index: u64, t: f64) -> Result<(Vec<u8>, FrameTruth), String> {
+    pub fn render_user(&self, index: u64, t: f64) -> Result<(Vec<u8>, FrameTruth), SimError> {
         self.render_user_inner(index, t, true).map(|(bgr, truth)| (bgr, truth.expect("asked for")))
     }
 
     /// Pixels only: what a live simulation needs (the truth costs ~18 ms).
-    pub fn render_user_pixels(&self, index: u64, t: f64) -> Result<Vec<u8>, String> {
+    pub fn render_user_pixels(&self, index: u64, t: f64) -> Result<Vec<u8>, SimError> {
         self.render_user_inner(index, t, false).map(|(bgr, _)| bgr)
     }
 
-    fn render_user_inner(&self, index: u64, t: f64, with_truth: bool) -> Result<(Vec<u8>, Option<FrameTruth>), String> {
+    fn render_user_inner(&self, index: u64, t: f64, with_truth: bool) -> Result<(Vec<u8>, Option<FrameTruth>), SimError> {
         let (bgr, truth) = self.cast_user(index, t, with_truth)?;
         Ok((self.full_resolution(std::borrow::Cow::Owned(bgr))?, truth))
     }
 
     /// Frame `index` at `t` as cast, at `render_scale` (not yet scaled up),
     /// and its truth where asked (boxes in full-resolution pixels).
-    fn cast_user(&self, index: u64, t: f64, with_truth: bool) -> Result<(Vec<u8>, Option<FrameTruth>), String> {
+    fn cast_user(&self, index: u64, t: f64, with_truth: bool) -> Result<(Vec<u8>, Option<FrameTruth>), SimError> {
         let full = self.head_camera(t);
         let k = self.render_scale.clamp(0.1, 1.0);
         let cam = if k < 1.0 { full.scaled(k) } else { full.clone() };
@@ -304,7 +305,7 @@ impl Scenario {
 
     /// A frame cast at `render_scale`, scaled up to the head camera's
     /// resolution (copied only where it is already at full resolution and borrowed).
-    pub(crate) fn full_resolution(&self, bgr: std::borrow::Cow<'_, [u8]>) -> Result<Vec<u8>, String> {
+    pub(crate) fn full_resolution(&self, bgr: std::borrow::Cow<'_, [u8]>) -> Result<Vec<u8>, SimError> {
         let k = self.render_scale.clamp(0.1, 1.0);
         if k < 1.0 {
             let cast = Camera::new(self.head.clone(), Iso::identity()).scaled(k);
@@ -315,7 +316,7 @@ impl Scenario {
     }
 
     /// Robot camera frame `index`: fresh sensor noise, same still scene.
-    pub fn render_robot(&self, index: u64, t: f64) -> Result<RobotFrame, String> {
+    pub fn render_robot(&self, index: u64, t: f64) -> Result<RobotFrame, SimError> {
         let (color_bgr, depth) = self.robot_pixels(index)?;
         Ok(RobotFrame { color_bgr, depth, truth: self.robot_truth(index, t) })
     }
@@ -327,7 +328,7 @@ impl Scenario {
     }
 
     /// Colour (bgr8) and depth (device units) of robot frame `index`.
-    fn robot_pixels(&self, index: u64) -> Result<(Vec<u8>, Vec<u16>), String> {
+    fn robot_pixels(&self, index: u64) -> Result<(Vec<u8>, Vec<u16>), SimError> {
         let seed = self.spec.seed ^ index.wrapping_mul(0x2545_F491_4F6C_DD1D);
         let fx = ColorEffects { optics_sigma: 0.5, motion_px: [0.0, 0.0], noise: 2.0 };
         Ok((develop(&self.robot_raster, &fx, seed)?, depth_image(&self.robot_depth_raster, &self.rgbd, seed ^ 0xDE97)))
@@ -336,7 +337,7 @@ impl Scenario {
     /// Robot frame `index` as the RealSense source's messages: colour
     /// (bgr8), depth (mono16, little-endian) and the camera model, all
     /// tagged with one frame reference (device clock `t`, host clock `host_t`).
-    pub fn robot_messages(&self, index: u64, t: f64, host_t: f64) -> Result<(Image, DepthImage, CameraInfo), String> {
+    pub fn robot_messages(&self, index: u64, t: f64, host_t: f64) -> Result<(Image, DepthImage, CameraInfo), SimError> {
         let (color_bgr, depth) = self.robot_pixels(index)?;
         let frame = FrameRef { camera_id: "robot".into(), frame_index: index, timestamp: t, host_timestamp: host_t };
         let (c, d) = (&self.rgbd.color, &self.rgbd.depth);
@@ -351,13 +352,13 @@ impl Scenario {
     }
 }
 
-pub(crate) fn upscale(bgr: &[u8], from: &Intrinsics, to: &Intrinsics) -> Result<Vec<u8>, String> {
+pub(crate) fn upscale(bgr: &[u8], from: &Intrinsics, to: &Intrinsics) -> Result<Vec<u8>, SimError> {
     use opencv::core::{Mat, Size};
     use opencv::prelude::*;
-    let src = eyerac::cvmat::view(bgr, from.width, from.height, 3).map_err(|e| e.to_string())?;
+    let src = eyerac::cvmat::view(bgr, from.width, from.height, 3)?;
     let mut dst = Mat::default();
-    opencv::imgproc::resize(&src, &mut dst, Size::new(to.width as i32, to.height as i32), 0.0, 0.0, opencv::imgproc::INTER_LINEAR).map_err(|e| e.message)?;
-    Ok(dst.data_bytes().map_err(|e| e.message)?.to_vec())
+    opencv::imgproc::resize(&src, &mut dst, Size::new(to.width as i32, to.height as i32), 0.0, 0.0, opencv::imgproc::INTER_LINEAR)?;
+    Ok(dst.data_bytes()?.to_vec())
 }
 
 /// The user's side of a scenario as the Pupil Capture simulator's world:
@@ -378,10 +379,10 @@ pub struct Prerendered {
 
 impl Prerendered {
     /// Casts the `passes` passes of the gaze script at `fps`, on every core.
-    pub fn new(mut scenario: Scenario, passes: u32, fps: f64) -> Result<Self, String> {
+    pub fn new(mut scenario: Scenario, passes: u32, fps: f64) -> Result<Self, SimError> {
         let n = scenario.replay_every(passes, fps)?;
         if n > MAX_PRERENDERED_FRAMES {
-            return Err(format!("{}: {n} frames to pre-render, more than {MAX_PRERENDERED_FRAMES} (≈ 0.7 MB each): fewer passes", scenario.spec.name));
+            return Err(SimError::invalid(&scenario.spec.name, format!("{n} frames to pre-render, more than {MAX_PRERENDERED_FRAMES} (≈ 0.7 MB each): fewer passes")));
         }
         let threads = std::thread::available_parallelism().map_or(1, |n| n.get()) as u64;
         let s = &scenario;
@@ -389,11 +390,15 @@ impl Prerendered {
             let workers: Vec<_> = (0..threads)
                 .map(|w| {
                     scope.spawn(move || {
-                        (w..n).step_by(threads as usize).map(|i| s.cast_user(i, i as f64 / fps, true).map(|(bgr, truth)| (i, bgr, truth.expect("asked for")))).collect::<Result<Vec<_>, String>>()
+                        (w..n).step_by(threads as usize).map(|i| s.cast_user(i, i as f64 / fps, true).map(|(bgr, truth)| (i, bgr, truth.expect("asked for")))).collect::<Result<Vec<_>, SimError>>()
                     })
                 })
                 .collect();
-            workers.into_iter().map(|w| w.join().map_err(|_| "a pre-render thread panicked".to_string())?).collect::<Result<Vec<_>, String>>().map(|v| v.into_iter().flatten().collect())
+            workers
+                .into_iter()
+                .map(|w| w.join().map_err(|_| SimError::invalid(&scenario.spec.name, "a pre-render thread panicked"))?)
+                .collect::<Result<Vec<_>, SimError>>()
+                .map(|v| v.into_iter().flatten().collect())
         })?;
         frames.sort_by_key(|f| f.0);
         Ok(Self { scenario, frames: frames.into_iter().map(|(_, bgr, truth)| (bgr, truth)).collect() })
@@ -428,29 +433,30 @@ pub fn arm_poses(spec: &ScenarioSpec) -> (Iso, Iso) {
 /// A look target's world point: `pictogram:<id>` (card centre),
 /// `object:<id>` (its centre), `point:x,y,z`; `away` and `closed` (eyes
 /// shut) → None.
-pub fn resolve_target(world: &World, target: &str) -> Result<Option<P3>, String> {
+pub fn resolve_target(world: &World, target: &str) -> Result<Option<P3>, SimError> {
     if target == "away" || target == "closed" {
         return Ok(None);
     }
-    let (kind, arg) = target.split_once(':').ok_or_else(|| format!("look target {target:?}: expected kind:argument"))?;
+    let bad = |why: String| SimError::invalid(format!("look target {target:?}"), why);
+    let (kind, arg) = target.split_once(':').ok_or_else(|| bad("expected kind:argument".into()))?;
     match kind {
         "pictogram" => {
-            let o = world.object_by_id(arg).ok_or_else(|| format!("look target {target:?}: no object {arg:?}"))?;
-            let p = world.pictogram_of(o).ok_or_else(|| format!("look target {target:?}: object has no pictogram"))?;
+            let o = world.object_by_id(arg).ok_or_else(|| bad(format!("no object {arg:?}")))?;
+            let p = world.pictogram_of(o).ok_or_else(|| bad("object has no pictogram".into()))?;
             Ok(Some(world.pictograms[p].centre))
         }
         "object" => {
-            let o = world.object_by_id(arg).ok_or_else(|| format!("look target {target:?}: no object {arg:?}"))?;
+            let o = world.object_by_id(arg).ok_or_else(|| bad(format!("no object {arg:?}")))?;
             Ok(Some(world.objects[o].centre))
         }
         "point" => {
-            let v: Vec<f64> = arg.split(',').map(|s| s.trim().parse::<f64>()).collect::<Result<_, _>>().map_err(|e| format!("look target {target:?}: {e}"))?;
+            let v: Vec<f64> = arg.split(',').map(|s| s.trim().parse::<f64>()).collect::<Result<_, _>>().map_err(|e| bad(e.to_string()))?;
             match v.as_slice() {
                 [x, y, z] => Ok(Some(P3::new(*x, *y, *z))),
-                _ => Err(format!("look target {target:?}: needs x,y,z")),
+                _ => Err(bad("needs x,y,z".into())),
             }
         }
-        _ => Err(format!("look target {target:?}: kind must be pictogram, object, point, away or closed")),
+        _ => Err(bad("kind must be pictogram, object, point, away or closed".into())),
     }
 }
 

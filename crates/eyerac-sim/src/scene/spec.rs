@@ -8,10 +8,11 @@ use std::path::{Path, PathBuf};
 use serde::{Deserialize, Serialize};
 
 use super::texture::TextureSpec;
+use crate::SimError;
 
-fn load_yaml<T: serde::de::DeserializeOwned>(path: &Path) -> Result<T, String> {
-    let text = std::fs::read_to_string(path).map_err(|e| format!("{}: {e}", path.display()))?;
-    serde_yaml::from_str(&text).map_err(|e| format!("{}: {e}", path.display()))
+fn load_yaml<T: serde::de::DeserializeOwned>(path: &Path) -> Result<T, SimError> {
+    let text = std::fs::read_to_string(path).map_err(SimError::io(path))?;
+    serde_yaml::from_str(&text).map_err(SimError::yaml(path))
 }
 
 #[derive(Debug, Clone, Deserialize, Serialize, PartialEq)]
@@ -65,12 +66,12 @@ pub struct ObjectLibrary {
 }
 
 impl ObjectLibrary {
-    pub fn load(path: &Path) -> Result<Self, String> {
+    pub fn load(path: &Path) -> Result<Self, SimError> {
         let mut lib: Self = load_yaml(path)?;
         lib.dir = path.parent().unwrap_or(Path::new(".")).to_path_buf();
         for (name, t) in &lib.types {
             if !lib.classes.contains(&t.class) {
-                return Err(format!("{}: type {name}: class {:?} is not in classes", path.display(), t.class));
+                return Err(SimError::invalid(path.display(), format!("type {name}: class {:?} is not in classes", t.class)));
             }
         }
         Ok(lib)
@@ -195,12 +196,12 @@ pub struct SceneSpec {
 }
 
 impl SceneSpec {
-    pub fn load(path: &Path) -> Result<Self, String> {
+    pub fn load(path: &Path) -> Result<Self, SimError> {
         let mut s: Self = load_yaml(path)?;
         s.dir = path.parent().unwrap_or(Path::new(".")).to_path_buf();
         for (i, o) in s.objects.iter().enumerate() {
             if s.objects[..i].iter().any(|p| p.id == o.id) {
-                return Err(format!("{}: object id {:?} appears twice", path.display(), o.id));
+                return Err(SimError::invalid(path.display(), format!("object id {:?} appears twice", o.id)));
             }
         }
         Ok(s)
@@ -338,15 +339,15 @@ fn default_selections() -> u32 {
 }
 
 impl ScenarioSpec {
-    pub fn load(path: &Path) -> Result<Self, String> {
+    pub fn load(path: &Path) -> Result<Self, SimError> {
         let mut s: Self = load_yaml(path)?;
         s.dir = path.parent().unwrap_or(Path::new(".")).to_path_buf();
         if s.gaze.looks.is_empty() {
-            return Err(format!("{}: gaze.looks is empty", path.display()));
+            return Err(SimError::invalid(path.display(), "gaze.looks is empty"));
         }
         for l in &s.gaze.looks {
             if !(l.hold_s.is_finite() && l.hold_s > 0.0) {
-                return Err(format!("{}: look at {}: hold_s must be > 0", path.display(), l.target));
+                return Err(SimError::invalid(path.display(), format!("look at {}: hold_s must be > 0", l.target)));
             }
         }
         Ok(s)

@@ -514,7 +514,7 @@ fn a_replayed_scene_repeats_head_gaze_and_truth_every_period_and_refuses_a_perio
     let mut s = su("su1");
     let period = s.spec.gaze.period_s();
     // 8.8 s at 10 fps is 88 frames; at 7 fps it is 61.6: no whole frame count.
-    assert!(s.replay_every(1, 7.0).unwrap_err().contains("not a whole number of frames"));
+    assert!(s.replay_every(1, 7.0).unwrap_err().to_string().contains("not a whole number of frames"));
     assert!(s.loop_s.is_none(), "a refused period changes nothing");
     let live = s.gaze(1.0 + period, 5).unwrap();
     assert_eq!(s.replay_every(1, 10.0).unwrap(), 88);

@@ -2,6 +2,7 @@
 //! scikit-image wheel's data, both installed by scripts/setup), project-made
 //! procedural patterns seeded from the scene file, and pictogram cards.
 
+use crate::SimError;
 use std::path::{Path, PathBuf};
 
 use rand::{Rng, SeedableRng};
@@ -96,10 +97,10 @@ impl Texture {
 }
 
 /// Resolves a photo name to a file.
-pub fn photo_path(file: &str, scene_dir: &Path) -> Result<PathBuf, String> {
+pub fn photo_path(file: &str, scene_dir: &Path) -> Result<PathBuf, SimError> {
     if let Some(name) = file.strip_prefix("opencv:") {
         let p = Path::new(OPENCV_DATA).join(name);
-        return if p.is_file() { Ok(p) } else { Err(format!("{}: missing (apt-get install opencv-doc; scripts/setup does)", p.display())) };
+        return if p.is_file() { Ok(p) } else { Err(SimError::invalid(p.display(), "missing (apt-get install opencv-doc; scripts/setup does)")) };
     }
     if let Some(name) = file.strip_prefix("skimage:") {
         let mut roots: Vec<PathBuf> = std::env::var_os("PYTHONPATH").map(|v| std::env::split_paths(&v).collect()).unwrap_or_default();
@@ -110,24 +111,28 @@ pub fn photo_path(file: &str, scene_dir: &Path) -> Result<PathBuf, String> {
         for anc in scene_dir.ancestors() {
             roots.push(anc.join(".deps/python"));
         }
-        return roots.iter().map(|r| r.join("skimage/data").join(name)).find(|p| p.is_file()).ok_or_else(|| format!("skimage:{name}: scikit-image data not found (run scripts/setup)"));
+        return roots
+            .iter()
+            .map(|r| r.join("skimage/data").join(name))
+            .find(|p| p.is_file())
+            .ok_or_else(|| SimError::invalid(format!("skimage:{name}"), "scikit-image data not found (run scripts/setup)"));
     }
     let p = scene_dir.join(file);
-    if p.is_file() { Ok(p) } else { Err(format!("{}: missing", p.display())) }
+    if p.is_file() { Ok(p) } else { Err(SimError::invalid(p.display(), "missing")) }
 }
 
-pub fn read_photo(path: &Path, crop: Option<[u32; 4]>) -> Result<Texture, String> {
+pub fn read_photo(path: &Path, crop: Option<[u32; 4]>) -> Result<Texture, SimError> {
     use opencv::prelude::*;
-    let name = path.to_str().ok_or_else(|| format!("{}: not UTF-8", path.display()))?;
-    let m = opencv::imgcodecs::imread(name, opencv::imgcodecs::IMREAD_COLOR).map_err(|e| e.message)?;
+    let name = path.to_str().ok_or_else(|| SimError::invalid(path.display(), "not UTF-8"))?;
+    let m = opencv::imgcodecs::imread(name, opencv::imgcodecs::IMREAD_COLOR)?;
     if m.empty() {
-        return Err(format!("{}: cannot read image", path.display()));
+        return Err(SimError::invalid(path.display(), "cannot read image"));
     }
     let (w, h) = (m.cols() as u32, m.rows() as u32);
-    let bytes = m.data_bytes().map_err(|e| e.message)?;
+    let bytes = m.data_bytes()?;
     let [cx, cy, cw, ch] = crop.unwrap_or([0, 0, w, h]);
     if cw == 0 || ch == 0 || cx + cw > w || cy + ch > h {
-        return Err(format!("{}: crop {:?} outside the {w}×{h} image", path.display(), [cx, cy, cw, ch]));
+        return Err(SimError::invalid(path.display(), format!("crop {:?} outside the {w}×{h} image", [cx, cy, cw, ch])));
     }
     let mut out = Vec::with_capacity((cw * ch * 3) as usize);
     for y in cy..cy + ch {
@@ -170,7 +175,7 @@ fn mix(a: [u8; 3], b: [u8; 3], t: f32) -> [f32; 3] {
 pub const PATTERN_SIZE: usize = 256;
 
 /// A project-made pattern, deterministic from its seed.
-pub fn pattern(kind: PatternKind, base: [u8; 3], accent: [u8; 3], text: Option<&str>, seed: u64) -> Result<Texture, String> {
+pub fn pattern(kind: PatternKind, base: [u8; 3], accent: [u8; 3], text: Option<&str>, seed: u64) -> Result<Texture, SimError> {
     let n = PATTERN_SIZE;
     let mut rng = ChaCha8Rng::seed_from_u64(seed ^ 0x5EED_7E47);
     let noise = ValueNoise::new(&mut rng, 16);
@@ -240,20 +245,20 @@ pub fn pattern(kind: PatternKind, base: [u8; 3], accent: [u8; 3], text: Option<&
 
 /// Writes `text` across the middle of a texture (opencv's Hershey font, so
 /// no font files are needed).
-fn draw_text(tex: &mut Texture, text: &str, rgb: [u8; 3]) -> Result<(), String> {
+fn draw_text(tex: &mut Texture, text: &str, rgb: [u8; 3]) -> Result<(), SimError> {
     use opencv::core::{CV_8UC3, Mat, Point, Scalar};
     use opencv::prelude::*;
     let (w, h) = (tex.width as i32, tex.height as i32);
-    let mut m = Mat::new_rows_cols_with_default(h, w, CV_8UC3, Scalar::all(0.0)).map_err(|e| e.message)?;
+    let mut m = Mat::new_rows_cols_with_default(h, w, CV_8UC3, Scalar::all(0.0))?;
     let font = opencv::imgproc::FONT_HERSHEY_DUPLEX;
     let mut base = 0;
-    let size = opencv::imgproc::get_text_size(text, font, 1.0, 2, &mut base).map_err(|e| e.message)?;
+    let size = opencv::imgproc::get_text_size(text, font, 1.0, 2, &mut base)?;
     let scale = (w as f64 * 0.85 / size.width.max(1) as f64).min(h as f64 * 0.22 / size.height.max(1) as f64);
     let tw = (size.width as f64 * scale) as i32;
     let th = (size.height as f64 * scale) as i32;
     let org = Point::new((w - tw) / 2, (h + th) / 2);
-    opencv::imgproc::put_text(&mut m, text, org, font, scale, Scalar::all(255.0), (3.0 * scale).max(2.0) as i32, opencv::imgproc::LINE_AA, false).map_err(|e| e.message)?;
-    let mask = m.data_bytes().map_err(|e| e.message)?;
+    opencv::imgproc::put_text(&mut m, text, org, font, scale, Scalar::all(255.0), (3.0 * scale).max(2.0) as i32, opencv::imgproc::LINE_AA, false)?;
+    let mask = m.data_bytes()?;
     let ink = [rgb[2] as f32, rgb[1] as f32, rgb[0] as f32];
     for (i, px) in tex.data.iter_mut().enumerate() {
         let a = mask[i * 3] as f32 / 255.0;
@@ -265,7 +270,7 @@ fn draw_text(tex: &mut Texture, text: &str, rgb: [u8; 3]) -> Result<(), String> 
 }
 
 /// Loads a texture from its spec.
-pub fn load(spec: &TextureSpec, scene_dir: &Path) -> Result<Texture, String> {
+pub fn load(spec: &TextureSpec, scene_dir: &Path) -> Result<Texture, SimError> {
     match spec {
         TextureSpec::Solid(rgb) => Ok(Texture::solid(*rgb)),
         TextureSpec::Photo { file, crop } => read_photo(&photo_path(file, scene_dir)?, *crop),
@@ -298,12 +303,12 @@ mod tests {
     #[test]
     fn photos_resolve_with_clear_errors() {
         let e = photo_path("opencv:no-such.png", Path::new(".")).unwrap_err();
-        assert!(e.contains("opencv-doc"), "{e}");
+        assert!(e.to_string().contains("opencv-doc"), "{e}");
         let e = photo_path("nothing-here.png", Path::new("/nonexistent")).unwrap_err();
-        assert!(e.contains("missing"), "{e}");
+        assert!(e.to_string().contains("missing"), "{e}");
         let p = photo_path("opencv:box.png", Path::new(".")).unwrap();
         let t = read_photo(&p, Some([10, 10, 50, 40])).unwrap();
         assert_eq!((t.width, t.height), (50, 40));
-        assert!(read_photo(&p, Some([0, 0, 5000, 10])).unwrap_err().contains("outside"));
+        assert!(read_photo(&p, Some([0, 0, 5000, 10])).unwrap_err().to_string().contains("outside"));
     }
 }

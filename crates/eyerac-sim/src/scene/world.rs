@@ -1,6 +1,7 @@
 //! A scene built for rendering: shapes with their textures, and the facts
 //! the ground truth needs (object identities, classes, pictogram corners).
 
+use crate::SimError;
 use std::path::Path;
 
 use nalgebra as na;
@@ -92,16 +93,16 @@ pub struct BuildOptions {
 const CARD_GAP: f64 = 0.002;
 
 impl World {
-    pub fn build(scene: &SceneSpec, lib: &ObjectLibrary, catalog: &Catalog, icons_dir: &Path, opts: &BuildOptions) -> Result<Self, String> {
+    pub fn build(scene: &SceneSpec, lib: &ObjectLibrary, catalog: &Catalog, icons_dir: &Path, opts: &BuildOptions) -> Result<Self, SimError> {
         let mut w = World {
             prims: Vec::new(),
             textures: Vec::new(),
             objects: Vec::new(),
             pictograms: Vec::new(),
             lighting: scene.lighting,
-            light_dir: V3::from(scene.lighting.direction).try_normalize(1e-9).ok_or("lighting.direction is zero")?,
+            light_dir: V3::from(scene.lighting.direction).try_normalize(1e-9).ok_or_else(|| SimError::invalid("lighting.direction", "is zero"))?,
         };
-        let tex = |w: &mut World, spec: &texture::TextureSpec, dir: &Path, repeat: [f64; 2]| -> Result<usize, String> {
+        let tex = |w: &mut World, spec: &texture::TextureSpec, dir: &Path, repeat: [f64; 2]| -> Result<usize, SimError> {
             w.textures.push(texture::load(spec, dir)?.with_repeat(repeat));
             Ok(w.textures.len() - 1)
         };
@@ -125,7 +126,7 @@ impl World {
             w.prims.push(Prim { shape: wall_rect(P3::new(r.wall_x - 0.003, p.centre[0], p.centre[1]), p.size[0] / 2.0, p.size[1] / 2.0), owner: Owner::Background, side: pt, top: pt });
         }
         for o in &scene.objects {
-            let ty = lib.types.get(&o.kind).ok_or_else(|| format!("object {}: unknown type {:?}", o.id, o.kind))?;
+            let ty = lib.types.get(&o.kind).ok_or_else(|| SimError::invalid(format!("object {}", o.id), format!("unknown type {:?}", o.kind)))?;
             let side = tex(&mut w, &ty.side, &lib.dir, [1.0, 1.0])?;
             let top = tex(&mut w, &ty.top, &lib.dir, [1.0, 1.0])?;
             let yaw = o.yaw_deg.to_radians();
@@ -145,7 +146,7 @@ impl World {
                 continue;
             }
             let task_name = opts.pictogram_tasks.get(&o.id).or_else(|| opts.pictogram_tasks.get("*")).unwrap_or(&card.task).as_str();
-            let class_id = catalog.tasks.iter().position(|t| t.name == task_name).ok_or_else(|| format!("object {}: task {task_name:?} is not in the catalog", o.id))?;
+            let class_id = catalog.tasks.iter().position(|t| t.name == task_name).ok_or_else(|| SimError::invalid(format!("object {}", o.id), format!("task {task_name:?} is not in the catalog")))?;
             let object = w.objects.len() - 1;
             w.add_card(object, &ty.shape, o, card, task_name, class_id as u32, catalog, icons_dir)?;
         }
@@ -163,7 +164,7 @@ impl World {
         class_id: u32,
         catalog: &Catalog,
         icons_dir: &Path,
-    ) -> Result<(), String> {
+    ) -> Result<(), SimError> {
         let face = card.facing_deg.to_radians();
         let n_flat = V3::new(face.cos(), face.sin(), 0.0);
         // Distance from the object's axis to its surface along the card normal.
