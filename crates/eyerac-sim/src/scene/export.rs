@@ -4,7 +4,7 @@
 
 use crate::SimError;
 use std::io::Write;
-use std::path::Path;
+use std::path::{Path, PathBuf};
 
 use rand::seq::{IndexedRandom, SliceRandom};
 use rand::{Rng, SeedableRng};
@@ -39,13 +39,22 @@ pub fn write_png_u16(path: &Path, width: u32, height: u32, data: &[u16]) -> Resu
     if ok { Ok(()) } else { Err(SimError::invalid(path.display(), "cannot write")) }
 }
 
-fn jsonl<T: serde::Serialize>(f: &mut std::fs::File, v: &T) -> Result<(), SimError> {
-    let line = serde_json::to_string(v).map_err(SimError::serialise("a JSON line"))?;
-    writeln!(f, "{line}").map_err(SimError::io(Path::new("a JSON lines file")))
+/// A JSON-lines file being written; its errors name it.
+struct JsonLines {
+    path: PathBuf,
+    file: std::fs::File,
 }
 
-fn create(p: &Path) -> Result<std::fs::File, SimError> {
-    std::fs::File::create(p).map_err(SimError::io(p))
+impl JsonLines {
+    fn create(path: PathBuf) -> Result<Self, SimError> {
+        let file = std::fs::File::create(&path).map_err(SimError::io(&path))?;
+        Ok(Self { path, file })
+    }
+
+    fn write<T: serde::Serialize>(&mut self, v: &T) -> Result<(), SimError> {
+        let line = serde_json::to_string(v).map_err(SimError::serialise(self.path.display()))?;
+        writeln!(self.file, "{line}").map_err(SimError::io(&self.path))
+    }
 }
 
 /// Renders `seconds` of a scenario into `out`:
@@ -56,25 +65,25 @@ pub fn render_session(s: &Scenario, out: &Path, seconds: f64, fps: f64, robot_fp
     for d in ["world", "robot/color", "robot/depth"] {
         mkdir(&out.join(d))?;
     }
-    let mut world_log = create(&out.join("world.jsonl"))?;
+    let mut world_log = JsonLines::create(out.join("world.jsonl"))?;
     let mut n_world = 0;
     while (n_world as f64) / fps < seconds {
         let t = n_world as f64 / fps;
         let (bgr, truth) = s.render_user(n_world, t)?;
         write_png_bgr(&out.join(format!("world/{n_world:06}.png")), truth.width, truth.height, &bgr)?;
-        jsonl(&mut world_log, &truth)?;
+        world_log.write(&truth)?;
         n_world += 1;
     }
-    let mut gaze_log = create(&out.join("gaze.jsonl"))?;
+    let mut gaze_log = JsonLines::create(out.join("gaze.jsonl"))?;
     let mut k = 0u64;
     while (k as f64) / gaze_hz < seconds {
         let t = k as f64 / gaze_hz;
         if let Some((norm, conf, intended)) = s.gaze(t, k) {
-            jsonl(&mut gaze_log, &serde_json::json!({"t": t, "norm": norm, "confidence": conf, "intended": intended}))?;
+            gaze_log.write(&serde_json::json!({"t": t, "norm": norm, "confidence": conf, "intended": intended}))?;
         }
         k += 1;
     }
-    let mut robot_log = create(&out.join("robot.jsonl"))?;
+    let mut robot_log = JsonLines::create(out.join("robot.jsonl"))?;
     let mut n_robot = 0;
     while (n_robot as f64) / robot_fps < seconds {
         let t = n_robot as f64 / robot_fps;
@@ -82,7 +91,7 @@ pub fn render_session(s: &Scenario, out: &Path, seconds: f64, fps: f64, robot_fp
         let (c, d) = (&s.rgbd.color, &s.rgbd.depth);
         write_png_bgr(&out.join(format!("robot/color/{n_robot:06}.png")), c.width, c.height, &f.color_bgr)?;
         write_png_u16(&out.join(format!("robot/depth/{n_robot:06}.png")), d.width, d.height, &f.depth)?;
-        jsonl(&mut robot_log, &f.truth)?;
+        robot_log.write(&f.truth)?;
         n_robot += 1;
     }
     let info = s.camera_info(0.0);
