@@ -22,7 +22,7 @@ use arrow_array::Array;
 use serde::{Deserialize, Serialize};
 
 use eyerac::schema::iou_xywh;
-use eyerac::schema::{BoundingBox, GoalState, GoalStatus, MatchResult, Message, ObjectRole, SchemaError, Selection, TaskGoal, selection_of_goal};
+use eyerac::schema::{GoalState, GoalStatus, MatchResult, Message, ObjectRole, SchemaError, Selection, TaskGoal, selection_of_goal};
 use eyerac::stats::percentile;
 use eyerac_sim::scene::scenario::Scenario;
 use eyerac_sim::scene::truth::FrameTruth;
@@ -101,10 +101,6 @@ pub enum Record {
     },
 }
 
-fn xywh(b: &BoundingBox) -> [f32; 4] {
-    [b.x, b.y, b.width, b.height]
-}
-
 impl Record {
     /// The record of input `id` (`selection`, `match_result`, `goal`,
     /// `goal_status`, `cue`, `cancel`, `arm_state`); None for other inputs.
@@ -132,12 +128,12 @@ impl Record {
     }
 
     pub fn selection(s: &Selection, rx: f64) -> Record {
-        Record::Selection { rx, selection_id: s.selection_id, task: s.task.clone(), frame_index: s.cutout.frame.frame_index, pictogram: xywh(&s.pictogram), dwell_end_host: s.dwell_end_host }
+        Record::Selection { rx, selection_id: s.selection_id, task: s.task.clone(), frame_index: s.cutout.frame.frame_index, pictogram: s.pictogram.xywh(), dwell_end_host: s.dwell_end_host }
     }
 
     pub fn match_result(m: &MatchResult, rx: f64) -> Record {
         let (object, reason) = match &m.object {
-            Ok((b, _)) => (Some(xywh(b)), String::new()),
+            Ok((b, _)) => (Some(b.xywh()), String::new()),
             Err(why) => (None, why.clone()),
         };
         Record::Match {

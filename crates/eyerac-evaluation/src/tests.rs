@@ -1,7 +1,7 @@
 use std::path::PathBuf;
 
 use super::*;
-use eyerac::schema::{FrameRef, Image};
+use eyerac::schema::{BoundingBox, FrameRef, Image};
 use eyerac_sim::scene::truth::{GazeTruth, PictogramTruth};
 
 fn su(name: &str) -> Scenario {

@@ -15,13 +15,13 @@ pub struct BoundingBox {
 }
 
 impl BoundingBox {
-    /// `[x, y, width, height]`, as [`iou_xywh`] takes boxes.
-    pub fn xywh(&self) -> [f64; 4] {
-        [self.x, self.y, self.width, self.height].map(f64::from)
+    /// `[x, y, width, height]`, the order [`iou_xywh`] and the evaluation's records take.
+    pub fn xywh(&self) -> [f32; 4] {
+        [self.x, self.y, self.width, self.height]
     }
 
     pub fn iou(&self, other: &BoundingBox) -> f32 {
-        iou_xywh(self.xywh(), other.xywh()) as f32
+        iou_xywh(self.xywh().map(f64::from), other.xywh().map(f64::from)) as f32
     }
 }
 

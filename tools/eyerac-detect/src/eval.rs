@@ -183,7 +183,7 @@ pub fn crowd(s: &EvalSetup, det: &mut Detector, counts: &[usize], repeats: usize
             let dets = det.detect(&img).map_err(|e| eyre!(e))?;
             ms.push(t0.elapsed().as_secs_f64() * 1e3);
             placed += truth.len() as u64;
-            found += truth.iter().filter(|(c, b)| dets.iter().any(|(d, dc)| dc == c && eyerac::schema::iou_xywh(d.xywh(), *b) >= 0.5)).count() as u64;
+            found += truth.iter().filter(|(c, b)| dets.iter().any(|(d, dc)| dc == c && eyerac::schema::iou_xywh(d.xywh().map(f64::from), *b) >= 0.5)).count() as u64;
         }
         ms.sort_by(f64::total_cmp);
         out.push((n, ms[ms.len() / 2], ms[((ms.len() - 1) as f64 * 0.95) as usize], found as f64 / placed.max(1) as f64));
