@@ -217,7 +217,8 @@ fn random_scenes_smoke(name: &str, extra: &[&str]) -> serde_json::Value {
         .expect("eyerac-eval runs");
     assert!(st.success());
     let s: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(out.join("summary.json")).unwrap()).unwrap();
-    for k in ["scenes", "selections", "sent_pct_p10", "sent_pct_median", "success_pct", "false_sends", "robot_sees_card_pct", "sent_pct_of_seen_median", "matcher_ms_p50", "detector"] {
+    for k in ["scenes", "selections", "sent_pct_p10", "sent_pct_median", "success_pct", "false_sends", "wrong_matches", "robot_sees_card_pct", "sent_pct_of_seen_median", "matcher_ms_p50", "detector"]
+    {
         assert!(s.get(k).is_some(), "summary has {k}: {s}");
     }
     assert_eq!((s["scenes"].as_u64(), s["other_table_scenes"].as_u64()), (Some(1), Some(1)), "{s}");

@@ -709,7 +709,7 @@ fn a_card_on_a_box_the_task_does_not_take_needs_its_object_to_agree_where_one_it
     // The gate itself: the cup's card decision moved to the bottle's box
     // is refused, the bottle's own features being no cup's.
     let view = RobotView::of(&robot.frames[0]).unwrap();
-    let chosen = Decision { object: Ok(bottle), method: Some(MatchMethod::InTheWild), good_matches: 5, inliers: 0, score: 0.95, card: None };
+    let chosen = Decision { object: Ok(bottle), method: Some(MatchMethod::InTheWild), good_matches: 5, inliers: 0, score: 0.95, card: None, surround_texture: None };
     let why = object_confirms(&cfg, &c, &view, &robot.detections, bottle, chosen).unwrap().object.unwrap_err();
     assert!(why.contains("which the task does not take") && why.contains("bottle"), "{why}");
     // Wired in: the cup detected as a book (drink does not take books).
@@ -899,11 +899,15 @@ fn two_cards_alike_on_twin_lamps_are_told_apart_by_the_lamps_own_features() {
     // by the robot about as large; their surrounds are within the card
     // margin (scenarios/regressions/two-cards-alike-on-twin-lamps.yml).
     let (robot, looks) = su_case("scenarios/regressions/two-cards-alike-on-twin-lamps.yml", 12);
-    let never_apart = MatcherConfig { card_alike_seen_ratio: 0.0, ..MatcherConfig::default() };
+    // Its own rule alone: the surround's texture (below) decides some of these too.
+    let by_features = MatcherConfig { card_texture_min: 0.0, ..MatcherConfig::default() };
+    let never_apart = MatcherConfig { card_alike_seen_ratio: 0.0, ..by_features.clone() };
     let (mut sent, mut sent_without) = (0, 0);
     for look in looks.iter().filter(|l| l.object_id == "o0" || l.object_id == "o4") {
         for frame in 0..robot.frames.len() {
             let (chosen, d) = decide(&MatcherConfig::default(), look, &robot, frame);
+            assert!(chosen.is_none() || chosen.as_deref() == Some(look.object_id.as_str()), "a look at {} sent to {chosen:?}: {d:?}", look.object_id);
+            let (chosen, d) = decide(&by_features, look, &robot, frame);
             assert!(chosen.is_none() || chosen.as_deref() == Some(look.object_id.as_str()), "a look at {} sent to {chosen:?}: {d:?}", look.object_id);
             sent += usize::from(chosen.is_some());
             let (without, d) = decide(&never_apart, look, &robot, frame);
@@ -913,4 +917,29 @@ fn two_cards_alike_on_twin_lamps_are_told_apart_by_the_lamps_own_features() {
     }
     // The rule is what sends them: without it two cards alike send nothing.
     assert!(sent > sent_without, "{sent} sent with the rule, {sent_without} without");
+}
+
+#[test]
+fn two_cards_alike_on_twin_mugs_are_told_apart_by_the_texture_around_each_card() {
+    // Two identical white mugs (o0, o2), a drink card on each, both seen by
+    // the robot; their surrounds' colours lie within the card margin
+    // (scenarios/regressions/two-cards-alike-on-twin-mugs.yml).
+    let (robot, looks) = su_case("scenarios/regressions/two-cards-alike-on-twin-mugs.yml", 10);
+    let without = MatcherConfig { card_texture_min: 0.0, ..MatcherConfig::default() };
+    let (mut sent, mut by_texture, mut sent_without, mut looked) = (0, 0, 0, 0);
+    for look in looks.iter().filter(|l| l.object_id == "o0" || l.object_id == "o2") {
+        looked += 1;
+        for frame in 0..robot.frames.len() {
+            let (chosen, d) = decide(&MatcherConfig::default(), look, &robot, frame);
+            assert!(chosen.is_none() || chosen.as_deref() == Some(look.object_id.as_str()), "a look at {} sent to {chosen:?}: {d:?}", look.object_id);
+            sent += usize::from(chosen.is_some());
+            by_texture += usize::from(d.surround_texture.is_some());
+            let (old, d) = decide(&without, look, &robot, frame);
+            assert!(old.is_none() || old.as_deref() == Some(look.object_id.as_str()), "{d:?}");
+            sent_without += usize::from(old.is_some());
+        }
+    }
+    assert!(looked >= 4, "{looked} looks at the mugs");
+    // The rule is what sends them: without it two cards alike send (nearly) nothing.
+    assert!(by_texture > 0 && sent > sent_without, "{sent} sent with the rule ({by_texture} by the texture), {sent_without} without");
 }

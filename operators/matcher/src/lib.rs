@@ -19,6 +19,9 @@
 //! as its owner does is on neither; 0: off), `MATCH_CARD_ALIKE_SEEN_RATIO`
 //! (0.8: two cards alike told apart by their objects' own features where
 //! the one matched far worse is seen at least this large; 0: off),
+//! `MATCH_CARD_TEXTURE_MIN` / `MATCH_CARD_TEXTURE_FINE_MIN` /
+//! `MATCH_CARD_TEXTURE_MARGIN` (0.45 / 0.1 / 0.15: a card whose surround,
+//! rectified by its frame, lines up with the cutout's decides; 0: off),
 //! `MATCH_IN_THE_WILD` (true), `MATCH_MAX_FRAME_AGE_S` (1.0),
 //! `MATCH_CONFIRM_K` / `MATCH_CONFIRM_N` / `MATCH_CONFIRM_IOU` (k-of-n
 //! robot-frame confirmation; 1 / 1 / 0.5: off).

@@ -39,6 +39,10 @@ pub struct SceneResult {
     pub sent: usize,
     pub correct: usize,
     pub false_sends: usize,
+    /// Selections the matcher matched to another object than the one
+    /// looked at, sent or not: its own errors, also where the localizer's
+    /// refusal then kept them from the arm.
+    pub wrong_matches: usize,
     /// Selections whose card the robot's camera sees (in view, ≥ 90 %
     /// unoccluded, by the scene's truth): the rest no matcher could send.
     pub robot_sees_card: usize,
@@ -63,6 +67,11 @@ impl SceneResult {
 /// hidden (any size: the robot's cards are 20–40 px).
 fn robot_sees(t: &eyerac_sim::scene::truth::PictogramTruth) -> bool {
     t.fully_in_view && t.visible_fraction >= 0.9
+}
+
+/// The matcher chose an object other than the one looked at.
+fn wrong_match(o: &Outcome) -> bool {
+    o.matched.is_some() && o.matched != o.intended
 }
 
 /// The send is for the object meant, with its task, at its place.
@@ -206,6 +215,7 @@ pub fn run_all(p: &Plan) -> eyre::Result<()> {
             sent: outcomes.iter().filter(|o| o.sent).count(),
             correct: outcomes.iter().filter(|o| correct(o)).count(),
             false_sends: outcomes.iter().filter(|o| o.sent && !correct(o)).count(),
+            wrong_matches: outcomes.iter().filter(|o| wrong_match(o)).count(),
             robot_sees_card: outcomes.iter().filter(seen_by_robot).count(),
             sent_of_seen: outcomes.iter().filter(seen_by_robot).filter(|o| o.sent).count(),
             rejections,
@@ -227,11 +237,11 @@ pub fn run_all(p: &Plan) -> eyre::Result<()> {
     let mut summary = summarise(&results, &matcher_ms, p, started.elapsed().as_secs_f64(), &commit);
     summary.skipped_seeds = skipped;
     std::fs::write(p.out.join("summary.json"), serde_json::to_string_pretty(&summary)? + "\n")?;
-    let mut csv = String::from("seed,other_table,objects,cards,selections,sent,correct,false_sends,robot_sees_card,sent_of_seen,top_rejection\n");
+    let mut csv = String::from("seed,other_table,objects,cards,selections,sent,correct,false_sends,wrong_matches,robot_sees_card,sent_of_seen,top_rejection\n");
     for r in &results {
         let top = r.rejections.iter().max_by_key(|(_, n)| **n).map(|(k, n)| format!("{n}x {k}")).unwrap_or_default();
         csv += &format!(
-            "{},{},{},{},{},{},{},{},{},{},\"{}\"\n",
+            "{},{},{},{},{},{},{},{},{},{},{},\"{}\"\n",
             r.seed,
             r.other_table,
             r.objects,
@@ -240,6 +250,7 @@ pub fn run_all(p: &Plan) -> eyre::Result<()> {
             r.sent,
             r.correct,
             r.false_sends,
+            r.wrong_matches,
             r.robot_sees_card,
             r.sent_of_seen,
             top.replace('"', "'")
@@ -261,6 +272,8 @@ pub struct Summary {
     /// Correct sends over all sends, %.
     pub success_pct: f64,
     pub false_sends: usize,
+    /// Matches to another object than the one looked at, sent or not.
+    pub wrong_matches: usize,
     /// Selections whose card the robot's camera sees, % of all: the rest
     /// no matcher could send (hidden behind another object, out of view).
     pub robot_sees_card_pct: f64,
@@ -305,6 +318,7 @@ fn summarise(results: &[SceneResult], matcher_ms: &[f64], p: &Plan, seconds: f64
         sent_pct_median: spread.p50,
         success_pct: if sent > 0 { 100.0 * correct as f64 / sent as f64 } else { 0.0 },
         false_sends: results.iter().map(|r| r.false_sends).sum(),
+        wrong_matches: results.iter().map(|r| r.wrong_matches).sum(),
         robot_sees_card_pct: if selections > 0 { 100.0 * seen as f64 / selections as f64 } else { 0.0 },
         sent_pct_of_seen_p10: eyerac::stats::percentile(&of_seen, 0.1),
         sent_pct_of_seen_median: Spread::of(&of_seen).p50,
@@ -330,6 +344,7 @@ fn print_summary(s: &Summary, results: &[SceneResult]) {
         "{} scenes ({}), {} selections: sent p10 {:.0} %, median {:.0} %; success {:.1} % of sent; {} false sends ({} with the robot at another table over {} such scenes); matcher ms p50 {:.1}, p95 {:.1}",
         s.scenes, s.seeds, s.selections, s.sent_pct_p10, s.sent_pct_median, s.success_pct, s.false_sends, s.other_table_sends, s.other_table_scenes, s.matcher_ms_p50, s.matcher_ms_p95
     );
+    println!("{} matches to another object than the one looked at (sent or not)", s.wrong_matches);
     println!("the robot sees the card of {:.0} % of the selections; of those, sent per scene p10 {:.0} %, median {:.0} %", s.robot_sees_card_pct, s.sent_pct_of_seen_p10, s.sent_pct_of_seen_median);
     let mut worst: Vec<&SceneResult> = results.iter().filter(|r| !r.other_table).collect();
     worst.sort_by(|a, b| a.sent_pct().total_cmp(&b.sent_pct()));

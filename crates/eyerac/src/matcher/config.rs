@@ -104,6 +104,15 @@ pub struct MatcherConfig {
     /// not the one looked at. A rival seen smaller may be the one looked at,
     /// matched badly for being small. 0: off (two cards alike never decide).
     pub card_alike_seen_ratio: f32,
+    /// A card found by its frame is the one looked at where its surround,
+    /// rectified by its frame in both views, correlates with the cutout's
+    /// at least this (`surround_texture`, the whole ring), its fine texture
+    /// at least `card_texture_fine_min`, and every other card alike in view
+    /// at least `card_texture_margin` less (whole). 0: off (the other rules
+    /// decide alone).
+    pub card_texture_min: f64,
+    pub card_texture_fine_min: f64,
+    pub card_texture_margin: f64,
     pub in_the_wild: bool,
     /// In-the-wild: matches against the whole image needed to try at all,
     /// and the share of them the chosen box must hold.
@@ -163,6 +172,14 @@ impl Default for MatcherConfig {
             twin_min_margin: 0.0,
             card_contest_share: 0.5,
             card_alike_seen_ratio: 0.8,
+            // Two tune ranges (docs/matcher.md): the card looked at lines up
+            // at 0.44–0.48 median (whole), every other card found at most
+            // 0.50 — twins, whose fine texture (−0.09…0.27) parts the
+            // lamps; twins with the print alike under the card are left to
+            // the twin and rival rules.
+            card_texture_min: 0.45,
+            card_texture_fine_min: 0.1,
+            card_texture_margin: 0.15,
             in_the_wild: true,
             wild_min_matches: 12,
             wild_min_share: 0.5,

@@ -18,6 +18,8 @@ pub(super) struct FramedCard {
     quad: card::Quad,
     face: f64,
     surround: Result<f64, String>,
+    /// Its surround texture against the cutout's (`surround_texture`).
+    texture: Option<SurroundTexture>,
 }
 
 pub(super) use card::{centre_of, side_of};
@@ -168,7 +170,8 @@ pub(super) fn framed_cards(cfg: &MatcherConfig, cutout: &Cutout, robot: &RobotVi
                 continue;
             }
             if let Some((face, quad, h)) = best_turn(cutout, robot, &cq, &q)? {
-                cards.push(FramedCard { object: i, quad, face, surround: surround_distance(cfg, cutout, bgr, &h)? });
+                let texture = if cfg.card_texture_min > 0.0 { surround_texture(cutout, &robot.gray, &h)? } else { None };
+                cards.push(FramedCard { object: i, quad, face, surround: surround_distance(cfg, cutout, bgr, &h)?, texture });
             }
         }
         out.extend(cards.iter().cloned());
@@ -186,12 +189,15 @@ pub(super) fn by_card(cfg: &MatcherConfig, cutout: &Cutout, robot: &RobotView, d
         return Ok(None);
     }
     let framed = framed_cards(cfg, cutout, robot, dets, of)?;
+    if let Some(d) = by_texture(cfg, cutout, robot, dets, &framed, method)? {
+        return Ok(Some(d));
+    }
     // Unmeasured surrounds sort last: never chosen, never hiding a rival.
     let key = |c: &FramedCard| c.surround.as_ref().map_or(f64::INFINITY, |d| *d);
     // The card of nearest surround from `min_face`, other than those `not`.
     let nearest = |min_face: f64, not: &[&FramedCard]| framed.iter().filter(|c| c.face >= min_face && !not.iter().any(|n| std::ptr::eq(*c, *n))).min_by(|a, b| key(a).total_cmp(&key(b)));
     let Some(best) = nearest(cfg.card_min_face, &[]) else { return Ok(None) };
-    let reject = |why: String| Decision { object: Err(why), method, good_matches: 0, inliers: 0, score: best.face, card: None };
+    let reject = |why: String| Decision { object: Err(why), method, good_matches: 0, inliers: 0, score: best.face, card: None, surround_texture: None };
     let d = match &best.surround {
         Err(e) => return Ok(Some(reject(format!("the card found by its frame: surround not checked: {e}")))),
         Ok(d) => *d,
@@ -228,10 +234,69 @@ pub(super) fn by_card(cfg: &MatcherConfig, cutout: &Cutout, robot: &RobotView, d
         }
     };
     let d = key(best);
-    // A twin: another box of the same class whose card the robot does not
-    // see (a box holding this card is this object's own second box). Two mugs alike on one table differ in nothing the card's
-    // surround shows; the one looked at may be the twin whose card is
-    // hidden from the robot.
+    if let Some(why) = a_twin(cfg, cutout, robot, dets, best)? {
+        return Ok(Some(reject(why)));
+    }
+    // Not only the boxes searched: a card alike anywhere in the view.
+    if let Some(((x, y), r)) = nearest_rival(cfg, cutout, robot, &best.quad, ruled_out.map(|c| &c.quad))?.filter(|(_, r)| r - d < cfg.card_margin) {
+        return Ok(Some(reject(format!("two cards alike: surround {d:.2} on box {} and {r:.2} on a card at ({x:.0}, {y:.0}) (need {:.2} apart)", best.object, cfg.card_margin))));
+    }
+    Ok(Some(Decision { object: Ok(best.object), method, good_matches: 0, inliers: 0, score: best.face, card: Some(best.quad.map(|p| [p.0, p.1])), surround_texture: None }))
+}
+
+/// The decision by the surround's texture (`card_texture_min`; 0: off):
+/// the card of boxes `of` that shows the cutout's pictogram, its surround's
+/// colours near enough, and whose surround, rectified by its frame, lines
+/// up with the cutout's at least `card_texture_min` (its fine texture
+/// `card_texture_fine_min`) — while every other card that may show the
+/// pictogram, on a box or anywhere in the view, lines up at least
+/// `card_texture_margin` less (one not measured counts as alike). The
+/// object around the card, seen as the user saw it, names the card: two
+/// cards alike on two objects, few matches on a small object, a card the
+/// finder missed elsewhere do not stop it; a card two boxes cover alike
+/// and a twin whose card the robot does not see still do (what the boxes
+/// say is not the texture's to overrule). None where it does not decide:
+/// the other card rules decide then, as before.
+fn by_texture(cfg: &MatcherConfig, cutout: &Cutout, robot: &RobotView, dets: &Detections, framed: &[FramedCard], method: Option<MatchMethod>) -> Result<Option<Decision>, MatchError> {
+    if cfg.card_texture_min <= 0.0 {
+        return Ok(None);
+    }
+    let Some(cq) = cutout.card_quad else { return Ok(None) };
+    let chosen = framed
+        .iter()
+        .filter(|c| c.face >= cfg.card_min_face && c.surround.as_ref().is_ok_and(|d| *d <= cfg.card_max_surround))
+        .filter_map(|c| c.texture.map(|t| (c, t)))
+        .max_by(|a, b| a.1.whole.total_cmp(&b.1.whole));
+    let Some((best, t)) = chosen.filter(|(_, t)| t.whole >= cfg.card_texture_min && t.fine >= cfg.card_texture_fine_min) else { return Ok(None) };
+    let alike = |texture: Option<SurroundTexture>| texture.is_none_or(|r| r.whole > t.whole - cfg.card_texture_margin);
+    if framed.iter().any(|c| !std::ptr::eq(c, best) && c.face >= cfg.card_rival_face && alike(c.texture)) {
+        return Ok(None);
+    }
+    // Cards anywhere in the view, not only on the boxes searched.
+    for q in robot.all_cards()?.iter().filter(|q| !same_place(&best.quad, q) && !framed.iter().any(|c| same_place(&c.quad, q))) {
+        let Some((face, _, h)) = best_turn(cutout, robot, &cq, q)? else { continue };
+        if face >= cfg.card_rival_face && alike(surround_texture(cutout, &robot.gray, &h)?) {
+            return Ok(None);
+        }
+    }
+    // Which object carries the card is the boxes' to say, not its texture's.
+    if contested(cfg, dets, &best.quad, best.object).is_some() {
+        return Ok(None);
+    }
+    let decision = |object| Decision { object, method, good_matches: 0, inliers: 0, score: best.face, card: None, surround_texture: Some(t.whole) };
+    if let Some(why) = a_twin(cfg, cutout, robot, dets, best)? {
+        return Ok(Some(decision(Err(why))));
+    }
+    Ok(Some(Decision { card: Some(best.quad.map(|p| [p.0, p.1])), ..decision(Ok(best.object)) }))
+}
+
+/// A twin of the chosen card's object: another box of its class whose card
+/// the robot does not see (a box holding this card is this object's own
+/// second box). Two mugs alike on one table differ in nothing the card's
+/// surround shows; the one looked at may be the twin whose card is hidden
+/// from the robot — and twins' surrounds line up by chance, texture and
+/// all (two juice bottles, their cards alike placed: 0.50). Why, where one is.
+fn a_twin(cfg: &MatcherConfig, cutout: &Cutout, robot: &RobotView, dets: &Detections, best: &FramedCard) -> Result<Option<String>, MatchError> {
     let class = dets.class_ids.get(best.object).copied();
     for j in (0..dets.boxes.len()).filter(|&j| j != best.object && dets.class_ids.get(j).copied() == class && !holds_card(&dets.boxes[j], &best.quad)) {
         if framed_cards(cfg, cutout, robot, dets, &[j])?.is_empty() {
@@ -251,14 +316,10 @@ pub(super) fn by_card(cfg: &MatcherConfig, cutout: &Cutout, robot: &RobotView, d
                 Some((u, m)) => format!(" and is not told apart by its look (unlike {}, need {:.2}; margin {}, need {:.2})", shown(u), cfg.twin_min_unlikeness, shown(m), cfg.twin_min_margin),
                 None => String::new(),
             };
-            return Ok(Some(reject(format!("another {} in view (box {j}) shows no card the robot can see{alike}: the one looked at may be that one", dets.boxes[j].label))));
+            return Ok(Some(format!("another {} in view (box {j}) shows no card the robot can see{alike}: the one looked at may be that one", dets.boxes[j].label)));
         }
     }
-    // Not only the boxes searched: a card alike anywhere in the view.
-    if let Some(((x, y), r)) = nearest_rival(cfg, cutout, robot, &best.quad, ruled_out.map(|c| &c.quad))?.filter(|(_, r)| r - d < cfg.card_margin) {
-        return Ok(Some(reject(format!("two cards alike: surround {d:.2} on box {} and {r:.2} on a card at ({x:.0}, {y:.0}) (need {:.2} apart)", best.object, cfg.card_margin))));
-    }
-    Ok(Some(Decision { object: Ok(best.object), method, good_matches: 0, inliers: 0, score: best.face, card: Some(best.quad.map(|p| [p.0, p.1])) }))
+    Ok(None)
 }
 
 /// Of two cards alike on two boxes, the one whose object's own features

@@ -44,7 +44,7 @@ use cutout::*;
 pub use cutout::{Cutout, bgr, card_in_cutout, cutout_features, cutout_of_image, describe_cutout, gray};
 use framed::*;
 use surround::*;
-pub use surround::{icon_correlation, surround_distance, surround_ok};
+pub use surround::{SurroundTexture, icon_correlation, surround_distance, surround_ok, surround_texture};
 use verify::*;
 pub use verify::{fundamental_inliers, homography, homography_inliers};
 use view::*;
@@ -64,11 +64,14 @@ pub struct Decision {
     /// The pictogram card in the robot image (TL, TR, BR, BL), where it was
     /// found by its frame or an accepted box's homography places it.
     pub card: Option<[[f32; 2]; 4]>,
+    /// Where the surround's texture chose the card (`by_texture`): how well
+    /// it lined up with the cutout's.
+    pub surround_texture: Option<f64>,
 }
 
 impl Decision {
     fn reject(reason: String, method: Option<MatchMethod>) -> Self {
-        Self { object: Err(reason), method, good_matches: 0, inliers: 0, score: 0.0, card: None }
+        Self { object: Err(reason), method, good_matches: 0, inliers: 0, score: 0.0, card: None, surround_texture: None }
     }
 }
 
@@ -248,7 +251,7 @@ fn comparative(cfg: &MatcherConfig, cutout: &Cutout, robot: &RobotView, dets: &D
     // similarity is close enough to compare the surround's colours, not to
     // cut the card's depth points out (it was ~12 px off on SU1's cup).
     let card = object.as_ref().ok().and_then(|_| card_in_robot(cutout, h.as_ref()));
-    Ok(Decision { object, method, good_matches: good as u32, inliers: inliers as u32, score: s, card })
+    Ok(Decision { object, method, good_matches: good as u32, inliers: inliers as u32, score: s, card, surround_texture: None })
 }
 
 /// The homography must place the cutout's card, and on the chosen box (of
@@ -289,6 +292,10 @@ fn with_matches(cfg: &MatcherConfig, cutout: &Cutout, robot: &RobotView, dets: &
         Some((f, _, _)) => ratio_matches(cfg.matcher, cfg.detector, &cutout.features, f, cfg.ratio)?.len(),
         None => 0,
     };
+    // The object around the card named it: its matches are recorded, not asked.
+    if d.surround_texture.is_some() {
+        return Ok(Decision { good_matches: good as u32, ..d });
+    }
     if good < cfg.card_min_matches {
         return Ok(Decision { object: Err(format!("the card found by its frame is on a box with {good} matches (need {})", cfg.card_min_matches)), good_matches: good as u32, card: None, ..d });
     }

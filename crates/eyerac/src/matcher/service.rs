@@ -144,6 +144,9 @@ impl MatcherService {
                 d.card_alike_seen_ratio,
                 "two cards alike told apart by their objects' features where the other is seen this large (0: off)",
             )?,
+            card_texture_min: s.number("MATCH_CARD_TEXTURE_MIN", d.card_texture_min, "a card whose surround, rectified by its frame, correlates this with the cutout's decides (0: off)")?,
+            card_texture_fine_min: s.number("MATCH_CARD_TEXTURE_FINE_MIN", d.card_texture_fine_min, "and its fine texture (shading and outline taken out) this")?,
+            card_texture_margin: s.number("MATCH_CARD_TEXTURE_MARGIN", d.card_texture_margin, "and every other card alike in view correlates this much less")?,
             in_the_wild: s.flag("MATCH_IN_THE_WILD", d.in_the_wild, "a match with no card in view (the robot sees the object, not its card)")?,
             cutout_short_px: s.number("MATCH_CUTOUT_SHORT_PX", d.cutout_short_px, "the cutout described at most this short side (0: as it comes)")?,
             ..d

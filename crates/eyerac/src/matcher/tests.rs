@@ -449,3 +449,47 @@ fn a_twin_is_told_apart_by_its_look_only_when_it_looks_unlike_the_users_object()
     assert!(u_alike < 0.1, "a red twin: {u_alike}");
     assert_eq!(twin_unlikeness(&unlike, &tiny, 0, &card, 1).unwrap(), None);
 }
+
+/// `img` warped by the homography `h` (row-major, source → destination).
+fn warped(img: &Mat, h: &[f64; 9], w: i32, hh: i32) -> Mat {
+    let m = Mat::from_slice_2d(&[&h[0..3], &h[3..6], &h[6..9]]).unwrap();
+    let mut out = Mat::default();
+    opencv::imgproc::warp_perspective(img, &mut out, &m, opencv::core::Size::new(w, hh), opencv::imgproc::INTER_AREA, opencv::core::BORDER_CONSTANT, opencv::core::Scalar::all(0.0)).unwrap();
+    out
+}
+
+#[test]
+fn the_surround_texture_names_the_card_on_the_object_the_user_saw() {
+    // The user's view: a card stuck on a printed surface (a photograph).
+    let photo = opencv::imgcodecs::imread(format!("{DATA}/graf1.png"), opencv::imgcodecs::IMREAD_COLOR).unwrap();
+    assert!(!photo.empty(), "graf1.png: install opencv-doc (scripts/setup)");
+    let user = Mat::roi(&photo, opencv::core::Rect::new(200, 150, 240, 240)).unwrap().try_clone().unwrap();
+    let card_quad: card::Quad = [(90.0, 90.0), (150.0, 90.0), (150.0, 150.0), (90.0, 150.0)];
+    let cutout = Cutout { features: Features::empty(), card: Some(bbox("card", 90.0, 90.0, 60.0, 60.0)), colour: Some(user.try_clone().unwrap()), card_quad: Some(card_quad) };
+    // The robot sees the same surface from elsewhere: smaller, turned, slanted, darker.
+    let h = [0.45, -0.12, 60.0, 0.10, 0.40, 40.0, 0.0004, 0.0002, 1.0];
+    let mut robot_bgr = warped(&user, &h, 320, 240);
+    let mut dim = Mat::default();
+    robot_bgr.convert_to(&mut dim, -1, 0.6, 10.0).unwrap();
+    robot_bgr = dim;
+    let mut robot = Mat::default();
+    opencv::imgproc::cvt_color_def(&robot_bgr, &mut robot, opencv::imgproc::COLOR_BGR2GRAY).unwrap();
+    let same = surround_texture(&cutout, &robot, &h).unwrap().expect("a printed surround is measured");
+    assert!(same.whole > 0.8 && same.fine > 0.6, "the same surround, seen from elsewhere in other light: {same:?}");
+    // The same card placed elsewhere on the print: another object's surround.
+    let elsewhere = [0.45, -0.12, 60.0 - 40.0, 0.10, 0.40, 40.0 - 30.0, 0.0004, 0.0002, 1.0];
+    let shifted = warped(&user, &elsewhere, 320, 240);
+    let mut other = Mat::default();
+    opencv::imgproc::cvt_color_def(&shifted, &mut other, opencv::imgproc::COLOR_BGR2GRAY).unwrap();
+    let moved = surround_texture(&cutout, &other, &h).unwrap().expect("measured");
+    assert!(moved.whole < 0.45 && moved.fine < 0.3, "another place on the same print: {moved:?}");
+    // A plain surface has no texture to tell by, and a card at the image's
+    // edge too little surround: neither decides.
+    let plain = Mat::new_rows_cols_with_default(240, 320, opencv::core::CV_8UC1, opencv::core::Scalar::all(128.0)).unwrap();
+    assert_eq!(surround_texture(&cutout, &plain, &h).unwrap(), None);
+    let off = [0.45, -0.12, 290.0, 0.10, 0.40, 40.0, 0.0004, 0.0002, 1.0];
+    assert_eq!(surround_texture(&cutout, &robot, &off).unwrap(), None);
+    // No card quad in the cutout (its frame not found): not measured.
+    let unframed = Cutout { card_quad: None, ..cutout };
+    assert_eq!(surround_texture(&unframed, &robot, &h).unwrap(), None);
+}

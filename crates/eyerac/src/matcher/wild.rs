@@ -67,5 +67,5 @@ pub(super) fn in_the_wild(cfg: &MatcherConfig, cutout: &Cutout, allowed: &[Strin
     } else {
         surround_ok(cfg, cutout, robot, h.as_ref(), &a, &bb)?.and_then(|()| card_owned_alone_by(cfg, cutout, h.as_ref(), dets, i)).map(|()| i)
     };
-    Ok(Decision { object, method, good_matches: inside.len() as u32, inliers: inliers as u32, score: s, card: None })
+    Ok(Decision { object, method, good_matches: inside.len() as u32, inliers: inliers as u32, score: s, card: None, surround_texture: None })
 }
