@@ -184,14 +184,33 @@ pub(super) fn framed_cards(cfg: &MatcherConfig, cutout: &Cutout, robot: &RobotVi
 /// cutout's pictogram: the one whose surround is nearest, when near enough
 /// and clearly nearer than the next (another object with the same card).
 /// None where no card there shows it: the matches decide.
+///
+/// The surround's texture (`by_texture`) then has its say: where the
+/// colours chose a card it names too, that decision stands without the
+/// match count; where they chose another, neither is sent; where they
+/// refused, the texture's decision (a send, or its own refusal) is the
+/// answer. So the texture turns refusals into sends, never one object into
+/// another.
 pub(super) fn by_card(cfg: &MatcherConfig, cutout: &Cutout, robot: &RobotView, dets: &Detections, of: &[usize], method: Option<MatchMethod>) -> Result<Option<Decision>, MatchError> {
+    let by_colour = by_colours(cfg, cutout, robot, dets, of, method)?;
+    if by_colour.is_none() {
+        return Ok(None);
+    }
+    let framed = framed_cards(cfg, cutout, robot, dets, of)?;
+    let Some(textured) = by_texture(cfg, cutout, robot, dets, &framed, method)? else { return Ok(by_colour) };
+    Ok(Some(match (by_colour.map(|d| (d.object.clone(), d)), &textured.object) {
+        (Some((Ok(i), d)), Ok(j)) if i == *j => Decision { surround_texture: textured.surround_texture, ..d },
+        (Some((Ok(i), d)), Ok(j)) => Decision { object: Err(format!("the card's surround colours choose box {i}, its texture box {j}")), card: None, ..d },
+        _ => textured,
+    }))
+}
+
+/// The decision by framed cards' faces and surround colours alone.
+fn by_colours(cfg: &MatcherConfig, cutout: &Cutout, robot: &RobotView, dets: &Detections, of: &[usize], method: Option<MatchMethod>) -> Result<Option<Decision>, MatchError> {
     if cfg.card_min_face <= 0.0 || !checks_surround(cfg, cutout) {
         return Ok(None);
     }
     let framed = framed_cards(cfg, cutout, robot, dets, of)?;
-    if let Some(d) = by_texture(cfg, cutout, robot, dets, &framed, method)? {
-        return Ok(Some(d));
-    }
     // Unmeasured surrounds sort last: never chosen, never hiding a rival.
     let key = |c: &FramedCard| c.surround.as_ref().map_or(f64::INFINITY, |d| *d);
     // The card of nearest surround from `min_face`, other than those `not`.
@@ -250,7 +269,8 @@ pub(super) fn by_card(cfg: &MatcherConfig, cutout: &Cutout, robot: &RobotView, d
 /// up with the cutout's at least `card_texture_min` (its fine texture
 /// `card_texture_fine_min`) — while every other card that may show the
 /// pictogram, on a box or anywhere in the view, lines up at least
-/// `card_texture_margin` less (one not measured counts as alike). The
+/// `card_texture_margin` less (one not measured counts as alike) and none
+/// has a surround clearly nearer in colour (`card_margin`). The
 /// object around the card, seen as the user saw it, names the card: two
 /// cards alike on two objects, few matches on a small object, a card the
 /// finder missed elsewhere do not stop it; a card two boxes cover alike
@@ -269,13 +289,20 @@ fn by_texture(cfg: &MatcherConfig, cutout: &Cutout, robot: &RobotView, dets: &De
         .max_by(|a, b| a.1.whole.total_cmp(&b.1.whole));
     let Some((best, t)) = chosen.filter(|(_, t)| t.whole >= cfg.card_texture_min && t.fine >= cfg.card_texture_fine_min) else { return Ok(None) };
     let alike = |texture: Option<SurroundTexture>| texture.is_none_or(|r| r.whole > t.whole - cfg.card_texture_margin);
-    if framed.iter().any(|c| !std::ptr::eq(c, best) && c.face >= cfg.card_rival_face && alike(c.texture)) {
+    // The colours must not say otherwise: a rival whose surround is clearly
+    // nearer (by `card_margin`) keeps the decision from the texture (a look
+    // at SU's red cup went to the fork beside it, whose card lined up
+    // better while the cup's surround was clearly the nearer).
+    let best_d = best.surround.as_ref().map_or(f64::INFINITY, |d| *d);
+    let nearer = |surround: &Result<f64, String>| surround.as_ref().is_ok_and(|d| *d < best_d - cfg.card_margin);
+    if framed.iter().any(|c| !std::ptr::eq(c, best) && c.face >= cfg.card_rival_face && (alike(c.texture) || nearer(&c.surround))) {
         return Ok(None);
     }
     // Cards anywhere in the view, not only on the boxes searched.
+    let Some(bgr) = robot.colour else { return Ok(None) };
     for q in robot.all_cards()?.iter().filter(|q| !same_place(&best.quad, q) && !framed.iter().any(|c| same_place(&c.quad, q))) {
         let Some((face, _, h)) = best_turn(cutout, robot, &cq, q)? else { continue };
-        if face >= cfg.card_rival_face && alike(surround_texture(cutout, &robot.gray, &h)?) {
+        if face >= cfg.card_rival_face && (alike(surround_texture(cutout, &robot.gray, &h)?) || nearer(&surround_distance(cfg, cutout, bgr, &h)?)) {
             return Ok(None);
         }
     }
