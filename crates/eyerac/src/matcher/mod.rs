@@ -28,6 +28,7 @@ pub mod features;
 mod framed;
 pub mod service;
 mod surround;
+mod texture;
 mod verify;
 mod view;
 mod wild;
@@ -44,7 +45,8 @@ use cutout::*;
 pub use cutout::{Cutout, bgr, card_in_cutout, cutout_features, cutout_of_image, describe_cutout, gray};
 use framed::*;
 use surround::*;
-pub use surround::{SurroundTexture, icon_correlation, surround_distance, surround_ok, surround_texture};
+pub use surround::{icon_correlation, surround_distance, surround_ok};
+pub use texture::{SurroundTexture, surround_texture};
 use verify::*;
 pub use verify::{fundamental_inliers, homography, homography_inliers};
 use view::*;
@@ -64,8 +66,7 @@ pub struct Decision {
     /// The pictogram card in the robot image (TL, TR, BR, BL), where it was
     /// found by its frame or an accepted box's homography places it.
     pub card: Option<[[f32; 2]; 4]>,
-    /// Where the surround's texture chose the card (`by_texture`): how well
-    /// it lined up with the cutout's.
+    /// How well the surround's texture lined up, where it named the card.
     pub surround_texture: Option<f64>,
 }
 
@@ -292,14 +293,12 @@ fn with_matches(cfg: &MatcherConfig, cutout: &Cutout, robot: &RobotView, dets: &
         Some((f, _, _)) => ratio_matches(cfg.matcher, cfg.detector, &cutout.features, f, cfg.ratio)?.len(),
         None => 0,
     };
-    // The object around the card named it: its matches are recorded, not asked.
-    if d.surround_texture.is_some() {
-        return Ok(Decision { good_matches: good as u32, ..d });
-    }
-    if good < cfg.card_min_matches {
+    // Where the object around the card named it, its matches are recorded, not asked.
+    let asked = d.surround_texture.is_none();
+    if asked && good < cfg.card_min_matches {
         return Ok(Decision { object: Err(format!("the card found by its frame is on a box with {good} matches (need {})", cfg.card_min_matches)), good_matches: good as u32, card: None, ..d });
     }
-    if let Some(why) = card_placed_elsewhere(cfg, cutout, robot, dets, i, d.card.as_ref(), of)? {
+    if asked && let Some(why) = card_placed_elsewhere(cfg, cutout, robot, dets, i, d.card.as_ref(), of)? {
         return Ok(Decision { object: Err(format!("the card found by its frame is on box {i}, but {why}")), good_matches: good as u32, card: None, ..d });
     }
     Ok(Decision { good_matches: good as u32, ..d })
