@@ -35,6 +35,14 @@ pub(super) fn holds_card(b: &BoundingBox, q: &card::Quad) -> bool {
 /// The card's best turn against the cutout's card: (face correlation,
 /// turned quad, cutout → robot homography).
 pub(super) fn best_turn(cutout: &Cutout, robot: &RobotView, cq: &card::Quad, q: &card::Quad) -> Result<Option<(f64, card::Quad, [f64; 9])>, MatchError> {
+    // Both cards' corners: a view serves one cutout, but the key says so.
+    let key: [u32; 16] = std::array::from_fn(|k| {
+        let p = if k < 8 { cq[k / 2] } else { q[(k - 8) / 2] };
+        if k % 2 == 0 { p.0 } else { p.1 }.to_bits()
+    });
+    if let Some(t) = robot.turns.borrow().get(&key) {
+        return Ok(*t);
+    }
     let mut best: Option<(f64, card::Quad, [f64; 9])> = None;
     for turn in 0..4 {
         let rq = card::turned(q, turn);
@@ -45,6 +53,7 @@ pub(super) fn best_turn(cutout: &Cutout, robot: &RobotView, cq: &card::Quad, q: 
             best = Some((face, rq, h));
         }
     }
+    robot.turns.borrow_mut().insert(key, best);
     Ok(best)
 }
 
@@ -192,15 +201,12 @@ pub(super) fn framed_cards(cfg: &MatcherConfig, cutout: &Cutout, robot: &RobotVi
 /// answer. So the texture turns refusals into sends, never one object into
 /// another.
 pub(super) fn by_card(cfg: &MatcherConfig, cutout: &Cutout, robot: &RobotView, dets: &Detections, of: &[usize], method: Option<MatchMethod>) -> Result<Option<Decision>, MatchError> {
-    let by_colour = by_colours(cfg, cutout, robot, dets, of, method)?;
-    if by_colour.is_none() {
-        return Ok(None);
-    }
+    let Some(by_colour) = by_colours(cfg, cutout, robot, dets, of, method)? else { return Ok(None) };
     let framed = framed_cards(cfg, cutout, robot, dets, of)?;
-    let Some(textured) = by_texture(cfg, cutout, robot, dets, &framed, method)? else { return Ok(by_colour) };
-    Ok(Some(match (by_colour.map(|d| (d.object.clone(), d)), &textured.object) {
-        (Some((Ok(i), d)), Ok(j)) if i == *j => Decision { surround_texture: textured.surround_texture, ..d },
-        (Some((Ok(i), d)), Ok(j)) => Decision { object: Err(format!("the card's surround colours choose box {i}, its texture box {j}")), card: None, ..d },
+    let Some(textured) = by_texture(cfg, cutout, robot, dets, &framed, method)? else { return Ok(Some(by_colour)) };
+    Ok(Some(match (by_colour.object.as_ref().ok().copied(), textured.object.as_ref().ok().copied()) {
+        (Some(i), Some(j)) if i == j => Decision { surround_texture: textured.surround_texture, ..by_colour },
+        (Some(i), Some(j)) => Decision { object: Err(format!("the card's surround colours choose box {i}, its texture box {j}")), card: None, ..by_colour },
         _ => textured,
     }))
 }

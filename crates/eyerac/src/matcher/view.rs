@@ -38,6 +38,9 @@ pub struct RobotView<'a> {
     /// Every card found by its frame anywhere in the image, once a
     /// decision needs them (the rivals of a card that decides).
     pub(super) all_cards: RefCell<Option<Rc<Vec<card::Quad>>>>,
+    /// Each card's best turn against the cutout's card (`best_turn`), by
+    /// its corners' bits: the rivals of a decision are turned once.
+    pub(super) turns: RefCell<HashMap<[u32; 16], Option<(f64, card::Quad, [f64; 9])>>>,
     /// Features of robot crops, by region (its bits).
     pub(super) crops: RefCell<HashMap<[u32; 4], Rc<Option<(Features, f32, f32)>>>>,
 }
@@ -51,7 +54,7 @@ impl<'a> RobotView<'a> {
             opencv::imgproc::cvt_color_def(robot, &mut g, opencv::imgproc::COLOR_BGR2GRAY)?;
             (std::borrow::Cow::Owned(g), Some(robot))
         };
-        Ok(Self { gray, colour, framed: RefCell::default(), all_cards: RefCell::default(), crops: RefCell::default() })
+        Ok(Self { gray, colour, framed: RefCell::default(), all_cards: RefCell::default(), turns: RefCell::default(), crops: RefCell::default() })
     }
 
     /// The cards of the whole image, found tile by tile (a card's frame is
