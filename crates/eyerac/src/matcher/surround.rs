@@ -301,20 +301,9 @@ pub fn icon_correlation(cutout: &Cutout, robot_gray: &Mat, h: &[f64; 9]) -> Resu
         Ok(out.data_bytes()?.iter().map(|&v| v as f64).collect())
     };
     let (a, b) = (small(&cut_sq)?, small(&robot_sq)?);
-    let mean = |v: &[f64]| v.iter().sum::<f64>() / v.len() as f64;
-    let (ma, mb) = (mean(&a), mean(&b));
-    let (mut ab, mut aa, mut bb) = (0.0, 0.0, 0.0);
-    for (x, y) in a.iter().zip(&b) {
-        ab += (x - ma) * (y - mb);
-        aa += (x - ma).powi(2);
-        bb += (y - mb).powi(2);
-    }
+    let all: Vec<usize> = (0..a.len()).collect();
     // A flat square: nothing to compare (the card washed out, or off the image).
-    let n = a.len() as f64;
-    if aa / n < 25.0 || bb / n < 25.0 {
-        return Ok(Err("no pictogram to compare (a flat card)".into()));
-    }
-    Ok(Ok(ab / (aa * bb).sqrt()))
+    Ok(super::texture::correlation(&a, &b, &all, 25.0).ok_or_else(|| "no pictogram to compare (a flat card)".into()))
 }
 
 /// `a` after `b` (3×3, row-major).

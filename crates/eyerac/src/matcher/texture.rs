@@ -92,7 +92,7 @@ fn fine_of(v: &[f64], n: usize) -> Vec<f64> {
 
 /// Normalized cross-correlation of `a` and `b` over the cells `at`; None
 /// where either varies less than `min_variance`.
-fn correlation(a: &[f64], b: &[f64], at: &[usize], min_variance: f64) -> Option<f64> {
+pub(super) fn correlation(a: &[f64], b: &[f64], at: &[usize], min_variance: f64) -> Option<f64> {
     let m = at.len() as f64;
     let mean = |v: &[f64]| at.iter().map(|&c| v[c]).sum::<f64>() / m;
     let (ma, mb) = (mean(a), mean(b));
