@@ -346,6 +346,35 @@ fn a_small_card_in_a_large_region_is_found_tile_by_tile() {
 }
 
 #[test]
+fn a_card_whose_frame_thresholds_broken_is_found_in_the_ink_closed() {
+    // A frame's stroke blurred thin at one place (a world frame rendered at
+    // half scale, dim light): thresholded, it has a gap and the hole inside
+    // the frame leaks out. The cutout's card is sought again in the ink
+    // closed; the robot's around a box likewise.
+    let side = 120;
+    let mut card = Mat::default();
+    opencv::imgproc::cvt_color_def(&card_mat("drink", side), &mut card, opencv::imgproc::COLOR_BGR2GRAY).unwrap();
+    let white = *card.at_2d::<u8>(side / 2, side / 7).unwrap() as f64;
+    // Across the top stroke (1.5–8.5 % of the side), 2 px wide, in the card's white.
+    let stroke_end = ((eyerac::card::FRAME_INSET + eyerac::card::FRAME_STROKE) / 100.0 * side as f64).ceil() as i32 + 1;
+    opencv::imgproc::rectangle(&mut card, opencv::core::Rect::new(side / 3, 0, 2, stroke_end), opencv::core::Scalar::all(white), -1, opencv::imgproc::LINE_8, 0).unwrap();
+    let at = (40, 30);
+    // On a surface as light as the card's white: the leak reaches it.
+    let mut user = Mat::new_rows_cols_with_default(200, 200, opencv::core::CV_8UC1, opencv::core::Scalar::all(white)).unwrap();
+    card.copy_to(&mut Mat::roi_mut(&mut user, opencv::core::Rect::new(at.0, at.1, side, side)).unwrap()).unwrap();
+    let pictogram = bbox("drink", at.0 as f32, at.1 as f32, side as f32, side as f32);
+    let region = opencv::core::Rect::new(20, 10, 160, 160);
+    let as_thresholded = card::find_cards(&user, region).unwrap();
+    assert!(as_thresholded.is_empty(), "the gap leaks the frame's hole as thresholded: {as_thresholded:?} (white {white})");
+    let truth = square(at, side);
+    let found = card_in_cutout(&user, &pictogram).unwrap().expect("found in the ink closed");
+    assert!(corner_error(&found, &truth) < 0.05 * side as f64, "{found:?}");
+    let near = cards_near_box(&user, &pictogram).unwrap();
+    assert_eq!(near.len(), 1, "{near:?}");
+    assert!(corner_error(&near[0], &truth) < 0.05 * side as f64, "{near:?}");
+}
+
+#[test]
 fn cards_the_robot_sees_on_generated_tables_are_found_by_their_frame() {
     // The first 30 tables of the tune range (config/seeds.yml), as the
     // random-scene benchmark generates them; `eyerac-eval card-finder`
@@ -354,7 +383,9 @@ fn cards_the_robot_sees_on_generated_tables_are_found_by_their_frame() {
     // 7 spurious quads, the user 88.2 % (as `card_in_cutout` finds it; 84.7
     // when it wanted a quad of half the pictogram's box) —
     // before the convex hull, the stroke sampled across its width and large
-    // boxes searched in tiles: 82.7 %, 81.3 % and 1 quad.
+    // boxes searched in tiles: 82.7 %, 81.3 % and 1 quad. Searched again
+    // in the ink closed where none was found: around the boxes 88.0 %, the
+    // user 90.6 % (the rest as before).
     use eyerac_evaluation::card_finder::{cards_of_case, found_pct};
     use eyerac_sim::scene::random_case::random_case;
     use eyerac_sim::scene::scenario::Scenario;
@@ -382,9 +413,9 @@ fn cards_the_robot_sees_on_generated_tables_are_found_by_their_frame() {
     std::fs::remove_dir_all(&dir).ok();
     let pct = |v| found_pct(&cards, v).unwrap();
     assert!(cards.iter().filter(|c| c.view == "robot-box").count() >= 60, "{} cards", cards.len());
-    assert!(pct("robot-box") >= 85.0, "around their boxes: {:.1} %", pct("robot-box"));
+    assert!(pct("robot-box") >= 87.5, "around their boxes: {:.1} %", pct("robot-box"));
     assert!(pct("robot-image") >= 90.0, "in the whole image: {:.1} %", pct("robot-image"));
-    assert!(pct("user") >= 86.0, "the user's: {:.1} %", pct("user"));
+    assert!(pct("user") >= 90.0, "the user's: {:.1} %", pct("user"));
     assert!(spurious <= 10, "{spurious} quads where no card is");
     // Found cards are placed: corners within a tenth of the card's side
     // for all but a few (a slanted card's quad is now and then fitted off:
@@ -402,6 +433,8 @@ fn no_card_is_found_where_there_is_none() {
     assert!(truth.pictograms.iter().all(|p| p.bbox.is_none()));
     let all = opencv::core::Rect::new(0, 0, gray.cols(), gray.rows());
     assert_eq!(card::find_cards(&gray, all).unwrap(), Vec::<card::Quad>::new());
+    // Nor where the ink is closed (gaps in a frame's stroke filled).
+    assert_eq!(card::find_cards_tiled_by(&gray, all, card::Ink::Closed).unwrap(), Vec::<card::Quad>::new());
     let flat = Mat::new_rows_cols_with_default(480, 640, opencv::core::CV_8UC1, opencv::core::Scalar::all(128.0)).unwrap();
     assert!(card::find_cards(&flat, all).unwrap().is_empty());
 }

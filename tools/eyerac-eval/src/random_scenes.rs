@@ -232,6 +232,10 @@ pub fn run_all(p: &Plan) -> eyre::Result<()> {
             started.elapsed().as_secs_f64()
         );
         crate::write_outcomes(&dir.join("outcomes.csv"), &outcomes)?;
+        // Which looks the robot could have sent, for reading the outcomes.
+        let mut robot_seen: Vec<&String> = robot_seen.iter().collect();
+        robot_seen.sort();
+        std::fs::write(dir.join("robot_sees_card.txt"), robot_seen.iter().map(|id| format!("{id}\n")).collect::<String>())?;
         results.push(r);
     }
     let mut summary = summarise(&results, &matcher_ms, p, started.elapsed().as_secs_f64(), &commit);

@@ -39,6 +39,26 @@ const WORK_PX: f32 = 240.0;
 /// extrapolated from its frame's inner edge. Empty where there is none (a
 /// card too small, washed out, cut by the region's border, a stop card).
 pub fn find_cards(gray: &Mat, roi: Rect) -> Result<Vec<Quad>, MatchError> {
+    find_cards_by(gray, roi, Ink::AsThresholded)
+}
+
+/// The thresholded ink as found, or closed: gaps in a frame's stroke
+/// filled. A frame's rounded corner, blurred (a world frame rendered at
+/// half scale and scaled up, dim light), thresholds thin and broken, and
+/// the hole inside the frame leaks out through the gap.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Ink {
+    AsThresholded,
+    Closed,
+}
+
+/// The closing's kernel, in work pixels: a gap of up to 3 % of the region's
+/// short side (`WORK_PX`), far narrower than the white between a frame and
+/// its pictogram.
+const CLOSE_PX: i32 = 7;
+
+/// [`find_cards`] with the ink as `ink` says.
+pub fn find_cards_by(gray: &Mat, roi: Rect, ink_as: Ink) -> Result<Vec<Quad>, MatchError> {
     let r = roi & Rect::new(0, 0, gray.cols(), gray.rows());
     if (r.width as f32) < MIN_INNER_PX || (r.height as f32) < MIN_INNER_PX {
         return Ok(Vec::new());
@@ -52,6 +72,11 @@ pub fn find_cards(gray: &Mat, roi: Rect) -> Result<Vec<Quad>, MatchError> {
     let block = ((big.cols().min(big.rows()) / 8) | 1).max(11);
     let mut ink = Mat::default();
     imgproc::adaptive_threshold(&big, &mut ink, 255.0, imgproc::ADAPTIVE_THRESH_MEAN_C, imgproc::THRESH_BINARY_INV, block, 7.0)?;
+    if ink_as == Ink::Closed {
+        let kernel = imgproc::get_structuring_element_def(imgproc::MORPH_RECT, Size::new(CLOSE_PX, CLOSE_PX))?;
+        let thresholded = ink.try_clone()?;
+        imgproc::morphology_ex_def(&thresholded, &mut ink, imgproc::MORPH_CLOSE, &kernel)?;
+    }
     let mut contours = Vector::<Vector<Point>>::new();
     let mut hierarchy = Vector::<opencv::core::Vec4i>::new();
     imgproc::find_contours_with_hierarchy(&ink, &mut contours, &mut hierarchy, imgproc::RETR_TREE, imgproc::CHAIN_APPROX_SIMPLE, Point::new(0, 0))?;
@@ -101,6 +126,11 @@ pub fn find_cards_in_image(gray: &Mat) -> Result<Vec<Quad>, MatchError> {
 /// The cards in `roi`, each once: in the whole region (a card larger than
 /// half a tile) and, where the region is larger than a tile, tile by tile.
 pub fn find_cards_tiled(gray: &Mat, roi: Rect) -> Result<Vec<Quad>, MatchError> {
+    find_cards_tiled_by(gray, roi, Ink::AsThresholded)
+}
+
+/// [`find_cards_tiled`] with the ink as `ink_as` says.
+pub fn find_cards_tiled_by(gray: &Mat, roi: Rect, ink_as: Ink) -> Result<Vec<Quad>, MatchError> {
     let r = roi & Rect::new(0, 0, gray.cols(), gray.rows());
     let starts = |from: i32, len: i32| {
         let mut v: Vec<i32> = (0..).map(|k| from + k * TILE_STRIDE_PX).take_while(|&x| x + TILE_PX < from + len).collect();
@@ -117,7 +147,7 @@ pub fn find_cards_tiled(gray: &Mat, roi: Rect) -> Result<Vec<Quad>, MatchError> 
     }
     let mut found: Vec<Quad> = Vec::new();
     for region in regions {
-        for q in find_cards(gray, region)? {
+        for q in find_cards_by(gray, region, ink_as)? {
             let (cx, cy) = centre_of(&q);
             let side = side_of(&q);
             if !found.iter().any(|f| {

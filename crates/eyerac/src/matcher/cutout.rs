@@ -117,17 +117,27 @@ impl Cutout {
 /// The card found by its frame inside the pictogram's box (grown a little:
 /// the box may be tight), the one covering most of the box; None where no
 /// frame is found or none covers a third of the box (a card turned in its
-/// plane covers half its upright box, less seen slanted).
+/// plane covers half its upright box, less seen slanted). Where the ink as
+/// thresholded holds none, it is sought again in the ink closed.
 pub fn card_in_cutout(cutout: &Mat, p: &BoundingBox) -> Result<Option<card::Quad>, MatchError> {
     let area = card::signed_area;
     let box_area = p.width * p.height;
-    Ok(card::find_cards(cutout, grown(p, 0.15))?
-        .into_iter()
-        .filter(|q| {
-            let a = area(q);
-            a >= 0.3 * box_area && a <= 1.5 * box_area
-        })
-        .max_by(|a, b| area(a).total_cmp(&area(b))))
+    let largest = |ink| -> Result<Option<card::Quad>, MatchError> {
+        Ok(card::find_cards_by(cutout, grown(p, 0.15), ink)?
+            .into_iter()
+            .filter(|q| {
+                let a = area(q);
+                a >= 0.3 * box_area && a <= 1.5 * box_area
+            })
+            .max_by(|a, b| area(a).total_cmp(&area(b))))
+    };
+    // The ink closed only where it found none: the card is known to be in
+    // the box, and closing can join a pictogram that nearly touches its
+    // frame to it.
+    match largest(card::Ink::AsThresholded)? {
+        Some(q) => Ok(Some(q)),
+        None => largest(card::Ink::Closed),
+    }
 }
 
 /// The cutout of a selection: features of its gray copy, and its colour

@@ -150,7 +150,11 @@ pub(super) fn grown(b: &BoundingBox, g: f32) -> Rect {
 /// The cards found by their frame around robot box `b` (the search of
 /// every box the task takes).
 pub fn cards_near_box(gray: &opencv::core::Mat, b: &BoundingBox) -> Result<Vec<card::Quad>, MatchError> {
-    card::find_cards_tiled(gray, grown(b, CARD_SEARCH_GROWTH))
+    let found = card::find_cards_tiled(gray, grown(b, CARD_SEARCH_GROWTH))?;
+    if !found.is_empty() {
+        return Ok(found);
+    }
+    card::find_cards_tiled_by(gray, grown(b, CARD_SEARCH_GROWTH), card::Ink::Closed)
 }
 
 /// Overlap of a quad's bounds with a box, px².
@@ -228,7 +232,8 @@ fn by_colours(cfg: &MatcherConfig, cutout: &Cutout, robot: &RobotView, dets: &De
         Ok(d) => *d,
     };
     if d > cfg.card_max_surround {
-        return Ok(Some(reject(format!("the card found by its frame: its surround differs (distance {d:.2}, max {:.2})", cfg.card_max_surround))));
+        let texture = best.texture.map_or_else(String::new, |t| format!("; texture {:.2}, fine {:.2}", t.whole, t.fine));
+        return Ok(Some(reject(format!("the card found by its frame: its surround differs (distance {d:.2}, max {:.2}{texture})", cfg.card_max_surround))));
     }
     if let Some(why) = contested(cfg, dets, &best.quad, best.object) {
         return Ok(Some(reject(format!("the card found by its frame: {why}"))));
