@@ -162,9 +162,9 @@ fn in_process_with_the_trained_object_model_says_so_and_sends_nothing_wrong() {
 
 /// Two tea boxes alike, "pick" on one, "place" on the other
 /// (scenarios/regressions/a-twin-with-another-tasks-card.yml): a look at
-/// "pick" whose cutout does not show its card's frame is decided by the
-/// matches, which verify on the twin as well and place the card on its
-/// "place" card. Through the chain in process (the frames and cutouts of
+/// "pick" whose cutout showed no card's frame (the finder missed it until
+/// it searched the ink closed) was decided by the matches, which verify
+/// on the twin as well and place the card on its "place" card. Through the chain in process (the frames and cutouts of
 /// the random-scene run that sent it there, before the card found by its
 /// frame at the placement refused it): nothing sent to the twin.
 #[test]
@@ -183,7 +183,17 @@ fn a_look_at_one_of_two_twins_is_never_sent_to_the_twin_carrying_another_task() 
     let s: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(out.join("a-twin-with-another-tasks-card.in-process.json")).unwrap()).unwrap();
     assert_eq!(s["summary"]["false_sends"].as_u64(), Some(0), "{csv}");
     assert!(s["summary"]["sent"].as_u64().unwrap() >= 3, "{csv}");
-    assert!(csv.contains("that shows another pictogram (face"), "the refusal that keeps the twin out: {csv}");
+    // No look at the "pick" twin (o2) is matched to the "place" one (o1).
+    // (Its cutout's card, missed before the finder searched the ink closed,
+    // is found now: the pictogram's features are masked and the twin is
+    // refused on its matches, before the placement's "shows another
+    // pictogram (face …)" rule is reached.)
+    for row in csv.lines().skip(1) {
+        let cols: Vec<&str> = row.split(',').collect();
+        if cols[3] == "o2" {
+            assert_ne!(cols[5], "o1", "a look at o2 matched to its twin: {row}");
+        }
+    }
     let _ = std::fs::remove_dir_all(&out);
 }
 
