@@ -57,7 +57,7 @@ pub enum Ink {
 /// its pictogram.
 const CLOSE_PX: i32 = 7;
 
-/// [`find_cards`] with the ink as `ink` says.
+/// [`find_cards`] with the ink as `ink_as` says.
 pub fn find_cards_by(gray: &Mat, roi: Rect, ink_as: Ink) -> Result<Vec<Quad>, MatchError> {
     let r = roi & Rect::new(0, 0, gray.cols(), gray.rows());
     if (r.width as f32) < MIN_INNER_PX || (r.height as f32) < MIN_INNER_PX {
