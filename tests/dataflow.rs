@@ -122,7 +122,7 @@ fn the_looks_became_the_right_goals_and_the_user_heard_them(run: &eyerac_system_
             (task, [v[0], v[1], v[2]])
         })
         .collect();
-    assert!(!goals.is_empty(), "no goal in 30 s:\n{}", run.output);
+    assert!(!goals.is_empty(), "no goal in the run; {}\n\nthe whole output:\n{}", run.decisions(), run.output);
     for (task, at) in &goals {
         let owner = &truth.pictograms.iter().find(|p| &p.task == task).unwrap_or_else(|| panic!("SU1 has no {task} card")).object_id;
         let object = truth.objects.iter().find(|o| &o.id == owner).unwrap();

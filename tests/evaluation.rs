@@ -380,22 +380,26 @@ fn trained_detectors_through_the_dataflow_select_and_send_nothing_wrong() {
     let _ = std::fs::remove_dir_all(&out);
 }
 
-/// The latency benchmark's smoke run: the trained detectors at 30 fps, the
+/// The latency benchmark's smoke run: the trained detectors at 15 fps, the
 /// simulators serving frames cast ahead; it must print the breakdown and
 /// write every figure its summary promises (the timings are not judged
-/// here: a shared CI host says nothing about them).
+/// here: a shared CI host says nothing about them). 15 fps, not the
+/// report's 30: the machines CI draws differ 2.5× in speed, and on the
+/// slow kind 30 fps fills both cores, so the object detector's boxes come
+/// too late for the matcher and nothing is sent (docs/latency.md). Five
+/// looks: SU1's third (the bottle) is refused with these models.
 #[test]
 fn the_latency_benchmark_breaks_decision_to_goal_down_and_writes_its_summary() {
     let _dataflow = one_dataflow_at_a_time();
     embedded_chain_binaries();
-    let (summary, text) = eval_summary(&["latency", "scenarios/su1.yml", "--selections", "3", "--passes", "1"], "latency-smoke");
+    let (summary, text) = eval_summary(&["latency", "scenarios/su1.yml", "--selections", "5", "--passes", "1", "--fps", "15"], "latency-smoke");
     assert!(text.contains("decision → goal") && text.contains("selection → match"), "the breakdown is printed:\n{text}");
     assert!(summary["decision_to_goal_ms"]["n"].as_u64().unwrap() >= 1, "a sent selection was timed: {summary}\n{text}");
     for key in ["p50", "p95", "p99"] {
         assert!(summary["decision_to_goal_ms"][key].as_f64().is_some_and(|v| v > 0.0), "{key}: {summary}");
     }
     assert_eq!(summary["false_sends"], 0, "{summary}\n{text}");
-    assert_eq!(summary["fps"], 30.0);
+    assert_eq!(summary["fps"], 15.0);
     assert!(summary["detector"].as_str().unwrap().contains("models/objects.onnx"), "{summary}");
     assert!(summary["cpu_cores_used"].as_f64().unwrap() > 0.0 && summary["rss_mb_total"].as_f64().unwrap() > 0.0, "{summary}");
     assert!(summary["dropped_needed_frames"].is_u64() && summary["robot_frame_age_ms"]["n"].as_u64().unwrap() >= 1, "{summary}");

@@ -70,6 +70,17 @@ impl DataflowRun {
         self.output.lines().filter_map(|l| l.split(tag).nth(1)).collect()
     }
 
+    /// The run's decisions, for a failure's message: the gaze cursor's cues
+    /// and drops, the matcher's verdicts, the localizer's goals and
+    /// refusals (a CI log keeps only the head of a long output, which is
+    /// the nodes starting).
+    pub fn decisions(&self) -> String {
+        const SAID: [&str; 5] = ["gaze-cursor: cue ", "gaze-cursor] dropped", "matcher: selection ", "localizer: goal", "localizer] dropped"];
+        let lines: Vec<&str> = self.output.lines().filter(|l| SAID.iter().any(|s| l.contains(s))).collect();
+        let skipped = lines.len().saturating_sub(80);
+        format!("{} decision lines{}:\n{}", lines.len(), if skipped > 0 { format!(" (the first {skipped} left out)") } else { String::new() }, lines[skipped..].join("\n"))
+    }
+
     /// The host start time of each load of `operator`, from its
     /// `<operator>: loaded … started <t>` line (one per hot swap, plus the first).
     pub fn loads(&self, operator: &str) -> Vec<f64> {

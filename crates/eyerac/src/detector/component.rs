@@ -8,7 +8,7 @@
 
 use arrow_array::Array;
 
-use super::{Detector, DetectorConfig, GazeRegion, OnDemand, check_names};
+use super::{Detector, DetectorConfig, FreshFrames, GazeRegion, OnDemand, check_names};
 use crate::component::{Component, Dropped, Reaction};
 use crate::schema::{Detections, Fixation, Image, Message};
 use crate::settings::{Declared, SettingError, Settings};
@@ -17,6 +17,7 @@ struct Loaded {
     detector: Detector,
     region: Option<GazeRegion>,
     on_demand: Option<OnDemand>,
+    fresh: Option<FreshFrames>,
 }
 
 pub struct DetectorComponent {
@@ -32,8 +33,9 @@ impl DetectorComponent {
     pub fn from_settings(get: impl Fn(&str) -> Option<String>) -> (Self, String) {
         match load(&get) {
             Ok((l, nice)) => {
-                let (d, region, on_demand) = (&l.detector, &l.region, &l.on_demand);
-                let line = format!("{} — {} classes, input {}x{}, {:?}, region {region:?}, on demand {on_demand:?}", d.model_name, d.names.len(), d.input_w, d.input_h, d.config());
+                let (d, region, on_demand, fresh) = (&l.detector, &l.region, &l.on_demand, &l.fresh);
+                let line =
+                    format!("{} — {} classes, input {}x{}, {:?}, region {region:?}, on demand {on_demand:?}, fresh frames {fresh:?}", d.model_name, d.names.len(), d.input_w, d.input_h, d.config());
                 (Self { loaded: Ok(l), nice: (nice != 0).then_some(nice) }, line)
             }
             Err(e) => (Self { loaded: Err(e.clone()), nice: None }, format!("cannot start: {e}")),
@@ -56,12 +58,17 @@ impl DetectorComponent {
     }
 
     fn detect(l: &mut Loaded, data: &dyn Array, now: f64, r: &mut Reaction) -> Result<(), Dropped> {
+        let image = Image::from_arrow(data).map_err(|e| Dropped::bad_input("image", e))?;
+        if l.fresh.as_mut().is_some_and(|f| !f.wants(image.frame.host_timestamp, now)) {
+            // It waited behind the last run; a newer frame waits behind it.
+            r.event("frame-stale");
+            return Ok(());
+        }
         if l.on_demand.as_mut().is_some_and(|d| !d.wants(now)) {
             // Nobody is about to decide: this frame is not needed.
             r.event("frame-not-needed");
             return Ok(());
         }
-        let image = Image::from_arrow(data).map_err(|e| Dropped::bad_input("image", e))?;
         let model = l.detector.model_name.clone();
         let answer = |found: Vec<_>| {
             let (boxes, class_ids) = found.into_iter().unzip();
@@ -95,6 +102,7 @@ struct Asked {
     roi_max_age_s: f64,
     hold_s: f64,
     idle_period_s: f64,
+    max_frame_age_s: f64,
     nice: i32,
 }
 
@@ -122,6 +130,11 @@ fn read(s: &Settings) -> Result<Asked, SettingError> {
             "0: every frame; else every frame for this long after each `trigger`, one every `YOLO_IDLE_PERIOD_S` otherwise (skipped frames counted `frame-not-needed`, never answered with an empty list)",
         )?,
         idle_period_s: s.number("YOLO_IDLE_PERIOD_S", 0.25, "between triggers; under the gaze cursor's fault timeout, so it still hears the detector")?,
+        max_frame_age_s: s.number(
+            "YOLO_MAX_FRAME_AGE_S",
+            0.0,
+            "0: every frame run; else a frame this old at its turn is passed over (counted `frame-stale`, at most two in a row): it waited behind the last run, a newer one waits behind it",
+        )?,
         nice: s.integer("YOLO_NICE", 0, "the thread that runs the model at this nice value (`dataflow.yml`: 10 for the object detector; never the pictogram detector, which carries the stop)")?,
     })
 }
@@ -135,7 +148,8 @@ fn load(get: &impl Fn(&str) -> Option<String>) -> Result<(Loaded, i32), String> 
     }
     let region = (a.roi_px > 0).then(|| GazeRegion::new(a.roi_px, a.roi_max_age_s));
     let on_demand = if a.hold_s != 0.0 { Some(OnDemand::new(a.hold_s, a.idle_period_s).map_err(|e| e.to_string())?) } else { None };
-    Ok((Loaded { detector, region, on_demand }, a.nice))
+    let fresh = if a.max_frame_age_s != 0.0 { Some(FreshFrames::new(a.max_frame_age_s).map_err(|e| e.to_string())?) } else { None };
+    Ok((Loaded { detector, region, on_demand, fresh }, a.nice))
 }
 
 /// Inputs `image` (detected), `fixation` and `trigger` (optional); output

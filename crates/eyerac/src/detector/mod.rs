@@ -18,7 +18,7 @@ mod roi;
 
 pub use decode::{Candidate, decode, nms, parse_class_confidence};
 pub use letterbox::{Letterbox, preprocess};
-pub use roi::{GazeRegion, OnDemand, crop_image, roi_window};
+pub use roi::{FreshFrames, GazeRegion, OnDemand, crop_image, roi_window};
 
 /// Why a model could not be loaded or a frame not detected on.
 #[derive(Debug, thiserror::Error)]

@@ -1,5 +1,6 @@
-//! The region of interest around the gaze the pictogram detector runs on:
-//! a native-resolution square of the world frame, its boxes mapped back.
+//! The region of interest around the gaze the pictogram detector runs on
+//! (a native-resolution square of the world frame, its boxes mapped back),
+//! and which frames a detector runs on: on demand, and only fresh ones.
 
 use super::*;
 
@@ -84,6 +85,44 @@ impl OnDemand {
             self.last_run = Some(now);
         }
         run
+    }
+}
+
+/// Frames that waited behind the model's last run are passed over: the
+/// newest frame dora kept is behind them, and boxes of an old frame only
+/// age the decision (a slow machine then detected every frame twice as old
+/// as its run: the matcher found no fresh frame with boxes). At most
+/// `MAX_IN_ROW` are passed over in a row, so a camera whose every frame
+/// comes late is still detected, one frame in three.
+#[derive(Debug, Clone, PartialEq)]
+pub struct FreshFrames {
+    /// Older than this at its turn (host clock): passed over.
+    pub max_age_s: f64,
+    passed_in_row: u32,
+}
+
+impl FreshFrames {
+    pub const MAX_IN_ROW: u32 = 2;
+
+    /// Refuses an age limit that is not a positive finite time (the setting
+    /// it comes from: `YOLO_MAX_FRAME_AGE_S`).
+    pub fn new(max_age_s: f64) -> Result<Self, SettingError> {
+        if !(max_age_s > 0.0 && max_age_s.is_finite()) {
+            return Err(SettingError::new("YOLO_MAX_FRAME_AGE_S", max_age_s, "a positive time, seconds"));
+        }
+        Ok(Self { max_age_s, passed_in_row: 0 })
+    }
+
+    /// Whether the frame taken at `taken_s` is run on at `now` (both host
+    /// clock); false: pass it over. A time that cannot be compared runs.
+    pub fn wants(&mut self, taken_s: f64, now: f64) -> bool {
+        let stale = now - taken_s > self.max_age_s;
+        if stale && self.passed_in_row < Self::MAX_IN_ROW {
+            self.passed_in_row += 1;
+            return false;
+        }
+        self.passed_in_row = 0;
+        true
     }
 }
 

@@ -211,6 +211,43 @@ fn on_demand_runs_every_frame_while_triggered_and_a_few_a_second_otherwise() {
 }
 
 #[test]
+fn a_frame_that_waited_behind_the_last_run_is_passed_over_but_never_more_than_two_in_a_row() {
+    use super::FreshFrames;
+    for bad in [0.0, -0.1, f64::NAN, f64::INFINITY] {
+        assert_eq!(FreshFrames::new(bad).err().map(|e| e.key), Some("YOLO_MAX_FRAME_AGE_S".into()), "{bad}");
+    }
+    let mut f = FreshFrames::new(0.1).unwrap();
+    // Fresh frames run, each one.
+    assert!((0..5).all(|i| f.wants(i as f64 / 30.0, i as f64 / 30.0 + 0.01)));
+    // After a 0.3 s run: the frame that waited is passed over, the newest runs.
+    assert!(!f.wants(0.2, 0.5) && f.wants(0.49, 0.5));
+    // Every frame late (a lagging camera): one in three still runs.
+    let runs = (0..30).filter(|i| f.wants(*i as f64 / 30.0, *i as f64 / 30.0 + 0.5)).count();
+    assert_eq!(runs, 10);
+    // A time that cannot be compared runs (the schema refuses it upstream).
+    assert!(f.wants(f64::NAN, 1.0));
+    // In the component: the stale frame counted, not answered; the next answered.
+    use crate::component::Component;
+    use crate::schema::Message;
+    let model = fixture("yolo-known-output.onnx").to_string_lossy().into_owned();
+    let settings = move |k: &str| match k {
+        "YOLO_MODEL" => Some(model.clone()),
+        "YOLO_MAX_FRAME_AGE_S" => Some("0.1".into()),
+        _ => None,
+    };
+    let (mut c, line) = component::DetectorComponent::from_settings(settings);
+    assert!(c.is_loaded() && line.contains("max_age_s: 0.1"), "{line}");
+    let taken_at = |t: f64| {
+        let mut i = image(96, 64);
+        i.frame.host_timestamp = t;
+        i.to_arrow()
+    };
+    let r = c.on_input("image", taken_at(1.0).as_ref(), 1.4).unwrap();
+    assert!(r.sent.is_empty() && r.events.iter().any(|e| e.0 == "frame-stale"), "{:?}", r.events);
+    assert_eq!(c.on_input("image", taken_at(1.39).as_ref(), 1.4).unwrap().sent.len(), 1);
+}
+
+#[test]
 fn the_detector_component_answers_each_image_and_without_a_model_counts_every_frame() {
     use crate::component::Component;
     use crate::schema::{Detections, Message};
