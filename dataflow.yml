@@ -77,9 +77,6 @@ nodes:
       # One thread: two detectors and the chain share two cores. Not niced:
       # it carries the stop pictogram.
       YOLO_THREADS: "1"
-      # A frame that waited behind the last run is passed over: the newest
-      # one is behind it (a slow machine otherwise detects old frames).
-      YOLO_MAX_FRAME_AGE_S: "0.1"
     operators:
       - id: yolo
         build: cargo build --release --workspace --locked
@@ -111,9 +108,12 @@ nodes:
       # a second otherwise (the gaze cursor's fault watch hears it).
       YOLO_TRIGGER_HOLD_S: "1.5"
       YOLO_IDLE_PERIOD_S: "0.25"
-      # As the pictogram detector: boxes of the newest frame, not of one
-      # that waited a whole run (the matcher wants frames under 1 s old).
-      YOLO_MAX_FRAME_AGE_S: "0.1"
+      # A frame that waited behind the last run (0.1 s longer on its way
+      # than the quickest of late) is passed over: the newest one is behind
+      # it (a slow machine otherwise gave the matcher boxes 1.2 s old; the
+      # matcher wants them under 1 s). Not on the pictogram detector: it
+      # carries the stop and keeps every frame.
+      YOLO_MAX_FRAME_WAIT_S: "0.1"
     operators:
       - id: yolo
         build: cargo build --release --workspace --locked

@@ -102,7 +102,7 @@ struct Asked {
     roi_max_age_s: f64,
     hold_s: f64,
     idle_period_s: f64,
-    max_frame_age_s: f64,
+    max_frame_wait_s: f64,
     nice: i32,
 }
 
@@ -130,10 +130,10 @@ fn read(s: &Settings) -> Result<Asked, SettingError> {
             "0: every frame; else every frame for this long after each `trigger`, one every `YOLO_IDLE_PERIOD_S` otherwise (skipped frames counted `frame-not-needed`, never answered with an empty list)",
         )?,
         idle_period_s: s.number("YOLO_IDLE_PERIOD_S", 0.25, "between triggers; under the gaze cursor's fault timeout, so it still hears the detector")?,
-        max_frame_age_s: s.number(
-            "YOLO_MAX_FRAME_AGE_S",
+        max_frame_wait_s: s.number(
+            "YOLO_MAX_FRAME_WAIT_S",
             0.0,
-            "0: every frame run; else a frame this old at its turn is passed over (counted `frame-stale`, at most two in a row): it waited behind the last run, a newer one waits behind it",
+            "0: every frame run; else a frame whose age at its turn is this much over the least of the last 30 frames' is passed over (counted `frame-stale`, at most two in a row): it waited behind the last run, a newer one waits behind it",
         )?,
         nice: s.integer("YOLO_NICE", 0, "the thread that runs the model at this nice value (`dataflow.yml`: 10 for the object detector; never the pictogram detector, which carries the stop)")?,
     })
@@ -148,7 +148,7 @@ fn load(get: &impl Fn(&str) -> Option<String>) -> Result<(Loaded, i32), String> 
     }
     let region = (a.roi_px > 0).then(|| GazeRegion::new(a.roi_px, a.roi_max_age_s));
     let on_demand = if a.hold_s != 0.0 { Some(OnDemand::new(a.hold_s, a.idle_period_s).map_err(|e| e.to_string())?) } else { None };
-    let fresh = if a.max_frame_age_s != 0.0 { Some(FreshFrames::new(a.max_frame_age_s).map_err(|e| e.to_string())?) } else { None };
+    let fresh = if a.max_frame_wait_s != 0.0 { Some(FreshFrames::new(a.max_frame_wait_s).map_err(|e| e.to_string())?) } else { None };
     Ok((Loaded { detector, region, on_demand, fresh }, a.nice))
 }
 

@@ -91,33 +91,47 @@ impl OnDemand {
 /// Frames that waited behind the model's last run are passed over: the
 /// newest frame dora kept is behind them, and boxes of an old frame only
 /// age the decision (a slow machine then detected every frame twice as old
-/// as its run: the matcher found no fresh frame with boxes). At most
-/// `MAX_IN_ROW` are passed over in a row, so a camera whose every frame
-/// comes late is still detected, one frame in three.
+/// as its run: the matcher found no fresh frame with boxes). A frame waited
+/// where its age at its turn exceeds the least age of the last `WINDOW`
+/// frames (the way from the camera, whatever it is: Capture's own
+/// pipeline, another machine's clock) by more than `max_wait_s`. At most
+/// `MAX_IN_ROW` are passed over in a row, so a camera whose frames come
+/// late in bursts is still detected, one frame in three.
 #[derive(Debug, Clone, PartialEq)]
 pub struct FreshFrames {
-    /// Older than this at its turn (host clock): passed over.
-    pub max_age_s: f64,
+    /// Waited longer than this beyond the recent least age: passed over.
+    pub max_wait_s: f64,
+    ages: std::collections::VecDeque<f64>,
     passed_in_row: u32,
 }
 
 impl FreshFrames {
     pub const MAX_IN_ROW: u32 = 2;
+    /// Frames the least age is taken over (a second at 30 fps).
+    pub const WINDOW: usize = 30;
 
-    /// Refuses an age limit that is not a positive finite time (the setting
-    /// it comes from: `YOLO_MAX_FRAME_AGE_S`).
-    pub fn new(max_age_s: f64) -> Result<Self, SettingError> {
-        if !(max_age_s > 0.0 && max_age_s.is_finite()) {
-            return Err(SettingError::new("YOLO_MAX_FRAME_AGE_S", max_age_s, "a positive time, seconds"));
+    /// Refuses a wait that is not a positive finite time (the setting it
+    /// comes from: `YOLO_MAX_FRAME_WAIT_S`).
+    pub fn new(max_wait_s: f64) -> Result<Self, SettingError> {
+        if !(max_wait_s > 0.0 && max_wait_s.is_finite()) {
+            return Err(SettingError::new("YOLO_MAX_FRAME_WAIT_S", max_wait_s, "a positive time, seconds"));
         }
-        Ok(Self { max_age_s, passed_in_row: 0 })
+        Ok(Self { max_wait_s, ages: std::collections::VecDeque::with_capacity(Self::WINDOW), passed_in_row: 0 })
     }
 
     /// Whether the frame taken at `taken_s` is run on at `now` (both host
     /// clock); false: pass it over. A time that cannot be compared runs.
     pub fn wants(&mut self, taken_s: f64, now: f64) -> bool {
-        let stale = now - taken_s > self.max_age_s;
-        if stale && self.passed_in_row < Self::MAX_IN_ROW {
+        let age = now - taken_s;
+        if !age.is_finite() {
+            return true;
+        }
+        if self.ages.len() == Self::WINDOW {
+            self.ages.pop_front();
+        }
+        self.ages.push_back(age);
+        let least = self.ages.iter().copied().fold(f64::INFINITY, f64::min);
+        if age - least > self.max_wait_s && self.passed_in_row < Self::MAX_IN_ROW {
             self.passed_in_row += 1;
             return false;
         }

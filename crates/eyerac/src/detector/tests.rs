@@ -214,34 +214,42 @@ fn on_demand_runs_every_frame_while_triggered_and_a_few_a_second_otherwise() {
 fn a_frame_that_waited_behind_the_last_run_is_passed_over_but_never_more_than_two_in_a_row() {
     use super::FreshFrames;
     for bad in [0.0, -0.1, f64::NAN, f64::INFINITY] {
-        assert_eq!(FreshFrames::new(bad).err().map(|e| e.key), Some("YOLO_MAX_FRAME_AGE_S".into()), "{bad}");
+        assert_eq!(FreshFrames::new(bad).err().map(|e| e.key), Some("YOLO_MAX_FRAME_WAIT_S".into()), "{bad}");
     }
     let mut f = FreshFrames::new(0.1).unwrap();
-    // Fresh frames run, each one.
-    assert!((0..5).all(|i| f.wants(i as f64 / 30.0, i as f64 / 30.0 + 0.01)));
+    // Frames that come 80 ms after they were taken (Capture's own way, or
+    // another machine's clock): each one runs.
+    let frame = |i: u32| i as f64 / 30.0;
+    assert!((0..10).all(|i| f.wants(frame(i), frame(i) + 0.08)));
     // After a 0.3 s run: the frame that waited is passed over, the newest runs.
-    assert!(!f.wants(0.2, 0.5) && f.wants(0.49, 0.5));
-    // Every frame late (a lagging camera): one in three still runs.
-    let runs = (0..30).filter(|i| f.wants(*i as f64 / 30.0, *i as f64 / 30.0 + 0.5)).count();
-    assert_eq!(runs, 10);
+    assert!(!f.wants(frame(10), frame(10) + 0.38) && f.wants(frame(19), frame(19) + 0.09));
+    // Two in a row at most: a third late frame runs.
+    assert!(!f.wants(frame(20), frame(20) + 0.5) && !f.wants(frame(21), frame(21) + 0.5) && f.wants(frame(22), frame(22) + 0.5));
+    // A camera whose frames all come late from now on: one in three runs
+    // while the quick frames are among the last 30 (8 of 26 frames), then every
+    // one (34): its way is now the least.
+    let runs = (23..83).filter(|i| f.wants(frame(*i), frame(*i) + 0.5)).count();
+    assert_eq!(runs, 8 + 34);
+    assert!((83..113).all(|i| f.wants(frame(i), frame(i) + 0.5)));
     // A time that cannot be compared runs (the schema refuses it upstream).
     assert!(f.wants(f64::NAN, 1.0));
-    // In the component: the stale frame counted, not answered; the next answered.
+    // In the component: the frame that waited counted, not answered; the next answered.
     use crate::component::Component;
     use crate::schema::Message;
     let model = fixture("yolo-known-output.onnx").to_string_lossy().into_owned();
     let settings = move |k: &str| match k {
         "YOLO_MODEL" => Some(model.clone()),
-        "YOLO_MAX_FRAME_AGE_S" => Some("0.1".into()),
+        "YOLO_MAX_FRAME_WAIT_S" => Some("0.1".into()),
         _ => None,
     };
     let (mut c, line) = component::DetectorComponent::from_settings(settings);
-    assert!(c.is_loaded() && line.contains("max_age_s: 0.1"), "{line}");
+    assert!(c.is_loaded() && line.contains("max_wait_s: 0.1"), "{line}");
     let taken_at = |t: f64| {
         let mut i = image(96, 64);
         i.frame.host_timestamp = t;
         i.to_arrow()
     };
+    assert_eq!(c.on_input("image", taken_at(0.99).as_ref(), 1.0).unwrap().sent.len(), 1);
     let r = c.on_input("image", taken_at(1.0).as_ref(), 1.4).unwrap();
     assert!(r.sent.is_empty() && r.events.iter().any(|e| e.0 == "frame-stale"), "{:?}", r.events);
     assert_eq!(c.on_input("image", taken_at(1.39).as_ref(), 1.4).unwrap().sent.len(), 1);
