@@ -148,7 +148,7 @@ fn the_looks_became_the_right_goals_and_the_user_heard_them(run: &eyerac_system_
         match rest {
             ["selected", "sent", "robot-done", tail @ ..] | ["selected", "rejected", tail @ ..] => rest = tail,
             ["selected", "sent"] | ["selected"] => break, // the run stopped mid-selection
-            _ => panic!("cue order {cues:?}"),
+            _ => panic!("cue order {cues:?}; {}", run.decisions()),
         }
     }
     // One sent cue per goal; where the run stopped mid-selection, that
