@@ -150,11 +150,12 @@ pub(super) fn grown(b: &BoundingBox, g: f32) -> Rect {
 /// The cards found by their frame around robot box `b` (the search of
 /// every box the task takes).
 pub fn cards_near_box(gray: &opencv::core::Mat, b: &BoundingBox) -> Result<Vec<card::Quad>, MatchError> {
-    let found = card::find_cards_tiled(gray, grown(b, CARD_SEARCH_GROWTH))?;
+    let around = grown(b, CARD_SEARCH_GROWTH);
+    let found = card::find_cards_tiled(gray, around)?;
     if !found.is_empty() {
         return Ok(found);
     }
-    card::find_cards_tiled_by(gray, grown(b, CARD_SEARCH_GROWTH), card::Ink::Closed)
+    card::find_cards_tiled_by(gray, around, card::Ink::Closed)
 }
 
 /// Overlap of a quad's bounds with a box, px².
