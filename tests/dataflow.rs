@@ -55,14 +55,20 @@ fn embedded_default_moves_data_across_every_edge() {
             assert!(s["sent"][output].as_u64().unwrap_or(0) > 0, "{src} never sent {output}");
         }
     }
-    // What crossed is valid: scene frames at (close to) the 10 Hz asked
-    // for, decodable, fresh; robot colour and depth alongside.
+    // What crossed is valid: scene frames at (close to) the rate the
+    // simulated camera made them, decodable, fresh; robot colour and depth
+    // alongside. The camera asks for 10 Hz, but its ray casting shares two
+    // cores with the chain: on a slow machine it makes fewer (it says how
+    // many it passed over), and what the chain must do is carry those.
     let r: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(&report).unwrap()).unwrap();
     let _ = std::fs::remove_file(&report);
     let world = &r["world_image"];
     assert_eq!(world["invalid"], 0, "{r}");
-    assert!(world["count"].as_u64().unwrap() > 60, "{r}");
-    assert!(world["rate_hz"].as_f64().unwrap() > 7.0, "{r}");
+    let (made, passed_over) = capture_sim_frames(&run.output);
+    let made_hz = 10.0 * made as f64 / (made + passed_over).max(1) as f64;
+    assert!(made_hz >= 3.0, "the simulated world camera made {made} frames and passed over {passed_over}: too slow a machine to say anything");
+    assert!(world["rate_hz"].as_f64().unwrap() > 0.8 * made_hz, "the camera made {made_hz:.1} Hz: {r}");
+    assert!(world["count"].as_u64().unwrap() as f64 > 6.0 * made_hz, "the camera made {made_hz:.1} Hz: {r}");
     // Age from the capture instant: includes ray casting and encoding.
     assert!(world["age_ms_p50"].as_f64().unwrap() < 250.0, "{r}");
     assert!(r["fixation"]["count"].as_u64().unwrap() > 30, "{r}");
@@ -101,6 +107,14 @@ fn embedded_default_moves_data_across_every_edge() {
     assert_eq!(source["dropped"], serde_json::json!({}), "no message lost: {source}");
     assert!(source["events"]["connected"].as_u64().unwrap_or(0) >= 1, "{source}");
     the_looks_became_the_right_goals_and_the_user_heard_them(&run, &wav);
+}
+
+/// World frames the Pupil Capture simulator sent and passed over (behind
+/// their time), from the counters it prints when it stops.
+fn capture_sim_frames(output: &str) -> (u64, u64) {
+    let stats = output.lines().find_map(|l| l.split("pupil-capture-sim: stopped after ").nth(1)).unwrap_or_else(|| panic!("the Capture simulator printed no counters:\n{output}"));
+    let counter = |name: &str| stats.split(&format!(" {name}: ")).nth(1).and_then(|r| r.split([',', ' ']).next()).and_then(|n| n.parse().ok()).unwrap_or_else(|| panic!("no {name} in {stats}"));
+    (counter("frames"), counter("frames_dropped"))
 }
 
 /// The chain's decisions in the run: every goal is for the object whose

@@ -98,8 +98,11 @@ fn embedded_chain_binaries() {
     }
 }
 
+/// `eyerac-eval <args> --out <out>`, which must succeed, over N selections
+/// unless `args` says how many.
 fn eval(args: &[&str], out: &std::path::Path) -> String {
-    let o = Command::new(binary("eyerac-eval")).args(args).arg("--selections").arg(N.to_string()).arg("--out").arg(out).current_dir(repo_root()).output().unwrap();
+    let n = if args.contains(&"--selections") { vec![] } else { vec!["--selections".to_string(), N.to_string()] };
+    let o = Command::new(binary("eyerac-eval")).args(args).args(n).arg("--out").arg(out).current_dir(repo_root()).output().unwrap();
     let text = format!("{}{}", String::from_utf8_lossy(&o.stdout), String::from_utf8_lossy(&o.stderr));
     assert!(o.status.success(), "eyerac-eval {args:?} failed:\n{text}");
     text
@@ -113,14 +116,17 @@ fn the_dataflow_and_the_library_in_process_take_the_same_decisions() {
     let _ = std::fs::remove_dir_all(&out);
     for (scenario, slug) in [("scenarios/su1.yml", "su1"), ("scenarios/su3-2.yml", "su3-2")] {
         let log = eval(&["run", scenario], &out);
-        eval(&["in-process", scenario, "--sweep", "0.4"], &out);
+        // In process over twice the looks: the dataflow may miss the first
+        // looks while its nodes start (three on a slow machine), and its N
+        // selections are then later looks of the same script.
+        let n_in_process = (2 * N).to_string();
+        eval(&["in-process", scenario, "--sweep", "0.4", "--selections", &n_in_process], &out);
         let dataflow = outcomes(&out.join(format!("{slug}.outcomes.csv")));
         let library = outcomes(&out.join(format!("{slug}.in-process.outcomes.csv")));
         assert_eq!(dataflow.len(), N, "{scenario}: the dataflow made {} of {N} selections\n{log}", dataflow.len());
-        // Which scripted look each selection belongs to: the dataflow may
-        // miss the first look while the Pupil source connects.
+        // Which scripted look each selection belongs to.
         let path = repo_root().join(scenario);
-        let looks = look_times(&Scenario::load(&path, &repo_root_of(&path)).unwrap(), 2 * N);
+        let looks = look_times(&Scenario::load(&path, &repo_root_of(&path)).unwrap(), 3 * N);
         let look_of = |t: f64| looks.iter().position(|&m| (m - t).abs() < 1.5);
         let by_look = |rows: &[Row]| rows.iter().filter_map(|r| Some((look_of(r.0)?, r.clone()))).collect::<std::collections::BTreeMap<_, _>>();
         let (d, l) = (by_look(&dataflow), by_look(&library));
