@@ -203,6 +203,40 @@ fn a_look_at_one_of_two_twins_is_never_sent_to_the_twin_carrying_another_task() 
     let _ = std::fs::remove_dir_all(&out);
 }
 
+/// A "place" card on a hairbrush (o7) and on a book (o3), the hairbrush's
+/// seen too poorly by the robot to be the book's card's rival
+/// (scenarios/regressions/a-card-alike-seen-too-poorly.yml): the sixth look,
+/// at the hairbrush, was chosen by the book's card and stopped only by the
+/// localizer. Through the chain in process: no look matched to another
+/// object than the one looked at (the cutout's matches, verified on the
+/// hairbrush more than on the book, refuse the book's card), and the
+/// twelfth look, chosen right, still sent.
+#[test]
+fn a_card_alike_on_another_object_is_not_chosen_where_the_matches_verify_on_the_one_looked_at() {
+    let _cores = one_dataflow_at_a_time();
+    let out = std::env::temp_dir().join(format!("eyerac-alike-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&out);
+    let o = Command::new(binary("eyerac-eval"))
+        .current_dir(repo_root())
+        .args(["in-process", "scenarios/regressions/a-card-alike-seen-too-poorly.yml", "--selections", "12", "--out"])
+        .arg(&out)
+        .output()
+        .unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let csv = std::fs::read_to_string(out.join("a-card-alike-seen-too-poorly.in-process.outcomes.csv")).unwrap();
+    let mut lines = csv.lines();
+    let header: Vec<&str> = lines.next().unwrap().split(',').collect();
+    let col = |name: &str| header.iter().position(|h| *h == name).unwrap();
+    let (intended, matched, sent) = (col("intended"), col("matched"), col("sent"));
+    let rows: Vec<Vec<&str>> = lines.map(|l| l.split(',').collect()).collect();
+    assert_eq!(rows.len(), 12, "{csv}");
+    for row in &rows {
+        assert!(row[matched].is_empty() || row[matched] == row[intended], "a look at {} matched to {}:\n{csv}", row[intended], row[matched]);
+    }
+    assert!(rows.iter().any(|r| r[intended] == "o7" && r[sent] == "true"), "no look at the hairbrush sent:\n{csv}");
+    let _ = std::fs::remove_dir_all(&out);
+}
+
 /// The random-scene benchmark's smoke version (the full one is a command
 /// of tens of minutes): one generated table of the tune range and one
 /// where the robot sees another table, a few selections each. Whatever it

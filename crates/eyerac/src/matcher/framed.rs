@@ -24,6 +24,12 @@ pub(super) struct FramedCard {
 
 pub(super) use card::{centre_of, side_of};
 
+impl FramedCard {
+    pub(super) fn quad(&self) -> card::Quad {
+        self.quad
+    }
+}
+
 /// Whether box `b` holds the card `q` (its centre): a second box on the
 /// card's object (a trained detector's duplicate of another class, or a
 /// box around it) rather than another object.
@@ -58,7 +64,7 @@ pub(super) fn best_turn(cutout: &Cutout, robot: &RobotView, cq: &card::Quad, q: 
 }
 
 /// Whether two quads are one card: centres within half the larger side.
-fn same_place(a: &card::Quad, b: &card::Quad) -> bool {
+pub(super) fn same_place(a: &card::Quad, b: &card::Quad) -> bool {
     let ((ax, ay), (bx, by)) = (centre_of(a), centre_of(b));
     (ax - bx).hypot(ay - by) < 0.5 * side_of(a).max(side_of(b))
 }
@@ -85,33 +91,6 @@ pub(super) fn nearest_rival(cfg: &MatcherConfig, cutout: &Cutout, robot: &RobotV
         }
     }
     Ok(nearest)
-}
-
-/// Why not, where the matches place the cutout's card (homography
-/// `placed`) on a card found by its frame that does not show the cutout's
-/// pictogram (face under `card_other_face`): placed exactly by its own frame,
-/// that card's face says more than the 8×8 check at the matches' placement,
-/// which takes pictograms of a similar shape for the same one. A twin
-/// carrying another task's card is matched as well as the one looked at
-/// (a false send on a generated table: two tea boxes alike, "pick" on one,
-/// "place" on the other; the matches chose the other box). Where the
-/// cutout's own card frame was not found, its pictogram box stands in for
-/// it, less exactly: a face under `card_rival_face` then.
-pub(super) fn other_card_where_placed(cfg: &MatcherConfig, cutout: &Cutout, robot: &RobotView, placed: &[f64; 9]) -> Result<Option<String>, MatchError> {
-    let (Some(cq), Some(p)) = (card_corners(cutout), card_in_robot(cutout, Some(placed))) else { return Ok(None) };
-    if cfg.card_min_face <= 0.0 {
-        return Ok(None);
-    }
-    let min_face = if cutout.card_quad.is_some() { cfg.card_other_face } else { cfg.card_rival_face };
-    let p = p.map(|c| (c[0], c[1]));
-    for q in robot.all_cards()?.iter().filter(|q| same_place(&p, q)) {
-        let (qx, qy) = centre_of(q);
-        let face = best_turn(cutout, robot, &cq, q)?.map_or(f64::NEG_INFINITY, |b| b.0);
-        if face < min_face {
-            return Ok(Some(format!("the matches place the card on a card found by its frame at ({qx:.0}, {qy:.0}) that shows another pictogram (face {face:.2}, need {min_face:.2})")));
-        }
-    }
-    Ok(None)
 }
 
 /// The box a card belongs to: of all boxes, the one it overlaps most (ties

@@ -32,6 +32,7 @@ mod texture;
 mod verify;
 mod view;
 mod wild;
+mod witness;
 
 use opencv::core::Mat;
 
@@ -52,6 +53,7 @@ pub use verify::{fundamental_inliers, homography, homography_inliers};
 use view::*;
 pub use view::{RobotView, crop_features, frame_features};
 use wild::*;
+use witness::*;
 
 /// The matcher's verdict on one object: a robot box index, or why not.
 #[derive(Debug, Clone, PartialEq)]
@@ -286,7 +288,8 @@ fn card_owned_alone_by(cfg: &MatcherConfig, cutout: &Cutout, h: Option<&[f64; 9]
 /// (the cutout holds the card and its object; a fork's card stands half
 /// out of the fork's box). And the cutout's matches must not point to
 /// another box of `of` whose card the frame finder missed
-/// ([`card_placed_elsewhere`]).
+/// ([`card_placed_elsewhere`]), nor verify on another box and place it on
+/// a card found there ([`matches_place_card_elsewhere`]).
 fn with_matches(cfg: &MatcherConfig, cutout: &Cutout, robot: &RobotView, dets: &Detections, d: Decision, of: &[usize]) -> Result<Decision, MatchError> {
     let Ok(i) = d.object else { return Ok(d) };
     let good = match robot.crop(cfg, &card_region(&dets.boxes[i], d.card.as_ref()))?.as_ref() {
@@ -301,56 +304,10 @@ fn with_matches(cfg: &MatcherConfig, cutout: &Cutout, robot: &RobotView, dets: &
     if asked && let Some(why) = card_placed_elsewhere(cfg, cutout, robot, dets, i, d.card.as_ref(), of)? {
         return Ok(Decision { object: Err(format!("the card found by its frame is on box {i}, but {why}")), good_matches: good as u32, card: None, ..d });
     }
+    if let Some(why) = matches_place_card_elsewhere(cfg, cutout, robot, dets, i, d.card.as_ref())? {
+        return Ok(Decision { object: Err(format!("the card found by its frame is on box {i}, but {why}")), good_matches: good as u32, card: None, ..d });
+    }
     Ok(Decision { good_matches: good as u32, ..d })
-}
-
-/// A box of `of` other than `chosen` and not holding its `card`, with no card found by its frame,
-/// where the cutout's matches say the card looked at may be: the frame
-/// finder missed a card there (a fork's, low at its foot), and the one
-/// looked at may be that one. Why, where one is.
-///
-/// Either the matches verify there (≥ `min_inliers`) and place a card
-/// showing the cutout's pictogram; or they verify there at all (≥
-/// `surround_min_inliers`) while on the chosen box none lies off its card
-/// (< `min_object_inliers`): the card matches, its object does not.
-fn card_placed_elsewhere(cfg: &MatcherConfig, cutout: &Cutout, robot: &RobotView, dets: &Detections, chosen: usize, card: Option<&[[f32; 2]; 4]>, of: &[usize]) -> Result<Option<String>, MatchError> {
-    if cutout.card.is_none() || cfg.verification == Verification::None {
-        return Ok(None);
-    }
-    // A box that holds the deciding card is a second box on the chosen
-    // object, not one where the frame finder missed a card: the cutout's
-    // matches on it are that card's and its object's.
-    let holds = |j: usize| card.is_some_and(|q| holds_card(&dets.boxes[j], &q.map(|p| (p[0], p[1]))));
-    let mut chosen_on_object = None;
-    for &j in of.iter().filter(|&&j| j != chosen && !holds(j)) {
-        // A card found in the box, whichever box it was read for (a
-        // trained detector's second box on an object, of another class,
-        // shares its card with the first).
-        if !framed_cards(cfg, cutout, robot, dets, &[j])?.is_empty() || robot.all_cards()?.iter().any(|q| holds_card(&dets.boxes[j], q)) {
-            // Its card was found and read: a rival (weighed by its
-            // surround) or another pictogram, whose frame alone gives the
-            // cutout's matches a placement of their own.
-            continue;
-        }
-        let Some(OnBox { inliers, h, .. }) = matches_on(cfg, cutout, robot, dets, j)?.filter(|m| m.inliers >= cfg.surround_min_inliers.min(cfg.min_inliers)) else { continue };
-        if let Some(h) = h.filter(|h| inliers >= cfg.min_inliers && card_owned_by(cutout, Some(h), dets, j).is_ok())
-            // Every card's frame gives the matches a placement: the placed
-            // card must also show the cutout's pictogram (the face rule's
-            // threshold; a flat square there is no card showing it).
-            && let Ok(face) = icon_correlation(cutout, &robot.gray, &h)?
-            && face >= cfg.icon_min_correlation
-        {
-            return Ok(Some(format!("the cutout's matches place its card on box {j} ({inliers} inliers, face {face:.2}), where no card was found by its frame")));
-        }
-        let on_object = match chosen_on_object {
-            Some(n) => n,
-            None => *chosen_on_object.insert(matches_on(cfg, cutout, robot, dets, chosen)?.map_or(0, |m| m.on_object)),
-        };
-        if on_object < cfg.min_object_inliers {
-            return Ok(Some(format!("the cutout's matches verify on box {j} ({inliers} inliers), where no card was found by its frame, and none lies off the card on box {chosen} ({on_object})")));
-        }
-    }
-    Ok(None)
 }
 
 /// A card decision for a box whose class the task does not take, held to

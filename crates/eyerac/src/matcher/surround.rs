@@ -249,7 +249,7 @@ pub fn surround_ok(cfg: &MatcherConfig, cutout: &Cutout, robot: &RobotView, h: O
         Ok(c) => return Ok(Err(format!("the card shows another pictogram (correlation {c:.2}, min {:.2})", cfg.icon_min_correlation))),
         Err(e) => return Ok(Err(format!("pictogram not compared: {e}"))),
     }
-    Ok(match super::framed::other_card_where_placed(cfg, cutout, robot, &placed)? {
+    Ok(match super::witness::other_card_where_placed(cfg, cutout, robot, &placed)? {
         Some(why) => Err(why),
         None => Ok(()),
     })

@@ -1,0 +1,139 @@
+//! Two witnesses of where the card looked at is: the card found by its
+//! frame (its face and surround chose it) and the cutout's own matches,
+//! verified on a box and placing the cutout's card there. Where they name
+//! two cards on two objects, one of them is wrong, and which is not known.
+
+use super::*;
+
+/// Box `j` other than `chosen` (and not a second box holding its `card`)
+/// where the cutout's matches pass the paper's test whole, verified and
+/// some off the card (every card has the same frame: matches on the frame
+/// alone verify on any card), with at least as many inliers as on the
+/// chosen box, and place
+/// the cutout's card on a card found there by its frame, whatever that
+/// card's face: the card chosen by its frame may be another object's card
+/// alike, the one looked at seen too poorly in the robot's view to be its
+/// rival (a false match on random-scenes-report 9800004: a look at a
+/// hairbrush's "place" card chosen on a book's "place" card, the
+/// hairbrush's own at a face of 0.17–0.35, while the matches placed the
+/// card on it with 33 inliers against the book's 7; a right choice there
+/// had 34 against another box's 11). Why, where one is.
+pub(super) fn matches_place_card_elsewhere(
+    cfg: &MatcherConfig,
+    cutout: &Cutout,
+    robot: &RobotView,
+    dets: &Detections,
+    chosen: usize,
+    card: Option<&[[f32; 2]; 4]>,
+) -> Result<Option<String>, MatchError> {
+    if cutout.card.is_none() || cfg.verification == Verification::None {
+        return Ok(None);
+    }
+    let chosen_quad = card.map(|q| q.map(|p| (p[0], p[1])));
+    let holds = |j: usize| chosen_quad.is_some_and(|q| holds_card(&dets.boxes[j], &q));
+    let mut own_inliers = None;
+    for j in (0..dets.boxes.len()).filter(|&j| j != chosen && !holds(j)) {
+        let Some(OnBox { inliers, on_object, h: Some(h), .. }) = matches_on(cfg, cutout, robot, dets, j)?.filter(|m| passes(cfg, cutout, m.good, m.inliers, m.on_object)) else { continue };
+        let own = match own_inliers {
+            Some(n) => n,
+            None => *own_inliers.insert(matches_on(cfg, cutout, robot, dets, chosen)?.map_or(0, |m| m.inliers)),
+        };
+        if inliers < own {
+            continue; // the matches too say the chosen box, more strongly
+        }
+        let Some(placed) = card_in_robot(cutout, Some(&h)).map(|p| p.map(|c| (c[0], c[1]))) else { continue };
+        let framed: Vec<card::Quad> = framed_cards(cfg, cutout, robot, dets, &[j])?.iter().map(FramedCard::quad).collect();
+        let found = framed.iter().chain(robot.all_cards()?.iter()).find(|q| same_place(&placed, q) && owner(dets, q) == Some(j) && chosen_quad.is_none_or(|c| !same_place(&c, q))).copied();
+        if let Some(q) = found {
+            let (x, y) = centre_of(&q);
+            return Ok(Some(format!(
+                "the cutout's matches verify on box {j} ({inliers} inliers, {on_object} off the card; {own} on box {chosen}) and place its card on the card found there by its frame at ({x:.0}, {y:.0})"
+            )));
+        }
+    }
+    Ok(None)
+}
+
+/// A box of `of` other than `chosen` and not holding its `card`, with no card found by its frame,
+/// where the cutout's matches say the card looked at may be: the frame
+/// finder missed a card there (a fork's, low at its foot), and the one
+/// looked at may be that one. Why, where one is.
+///
+/// Either the matches verify there (≥ `min_inliers`) and place a card
+/// showing the cutout's pictogram; or they verify there at all (≥
+/// `surround_min_inliers`) while on the chosen box none lies off its card
+/// (< `min_object_inliers`): the card matches, its object does not.
+pub(super) fn card_placed_elsewhere(
+    cfg: &MatcherConfig,
+    cutout: &Cutout,
+    robot: &RobotView,
+    dets: &Detections,
+    chosen: usize,
+    card: Option<&[[f32; 2]; 4]>,
+    of: &[usize],
+) -> Result<Option<String>, MatchError> {
+    if cutout.card.is_none() || cfg.verification == Verification::None {
+        return Ok(None);
+    }
+    // A box that holds the deciding card is a second box on the chosen
+    // object, not one where the frame finder missed a card: the cutout's
+    // matches on it are that card's and its object's.
+    let holds = |j: usize| card.is_some_and(|q| holds_card(&dets.boxes[j], &q.map(|p| (p[0], p[1]))));
+    let mut chosen_on_object = None;
+    for &j in of.iter().filter(|&&j| j != chosen && !holds(j)) {
+        // A card found in the box, whichever box it was read for (a
+        // trained detector's second box on an object, of another class,
+        // shares its card with the first).
+        if !framed_cards(cfg, cutout, robot, dets, &[j])?.is_empty() || robot.all_cards()?.iter().any(|q| holds_card(&dets.boxes[j], q)) {
+            // Its card was found and read: a rival (weighed by its
+            // surround) or another pictogram, whose frame alone gives the
+            // cutout's matches a placement of their own.
+            continue;
+        }
+        let Some(OnBox { inliers, h, .. }) = matches_on(cfg, cutout, robot, dets, j)?.filter(|m| m.inliers >= cfg.surround_min_inliers.min(cfg.min_inliers)) else { continue };
+        if let Some(h) = h.filter(|h| inliers >= cfg.min_inliers && card_owned_by(cutout, Some(h), dets, j).is_ok())
+            // Every card's frame gives the matches a placement: the placed
+            // card must also show the cutout's pictogram (the face rule's
+            // threshold; a flat square there is no card showing it).
+            && let Ok(face) = icon_correlation(cutout, &robot.gray, &h)?
+            && face >= cfg.icon_min_correlation
+        {
+            return Ok(Some(format!("the cutout's matches place its card on box {j} ({inliers} inliers, face {face:.2}), where no card was found by its frame")));
+        }
+        let on_object = match chosen_on_object {
+            Some(n) => n,
+            None => *chosen_on_object.insert(matches_on(cfg, cutout, robot, dets, chosen)?.map_or(0, |m| m.on_object)),
+        };
+        if on_object < cfg.min_object_inliers {
+            return Ok(Some(format!("the cutout's matches verify on box {j} ({inliers} inliers), where no card was found by its frame, and none lies off the card on box {chosen} ({on_object})")));
+        }
+    }
+    Ok(None)
+}
+
+/// Why not, where the matches place the cutout's card (homography
+/// `placed`) on a card found by its frame that does not show the cutout's
+/// pictogram (face under `card_other_face`): placed exactly by its own frame,
+/// that card's face says more than the 8×8 check at the matches' placement,
+/// which takes pictograms of a similar shape for the same one. A twin
+/// carrying another task's card is matched as well as the one looked at
+/// (a false send on a generated table: two tea boxes alike, "pick" on one,
+/// "place" on the other; the matches chose the other box). Where the
+/// cutout's own card frame was not found, its pictogram box stands in for
+/// it, less exactly: a face under `card_rival_face` then.
+pub(super) fn other_card_where_placed(cfg: &MatcherConfig, cutout: &Cutout, robot: &RobotView, placed: &[f64; 9]) -> Result<Option<String>, MatchError> {
+    let (Some(cq), Some(p)) = (card_corners(cutout), card_in_robot(cutout, Some(placed))) else { return Ok(None) };
+    if cfg.card_min_face <= 0.0 {
+        return Ok(None);
+    }
+    let min_face = if cutout.card_quad.is_some() { cfg.card_other_face } else { cfg.card_rival_face };
+    let p = p.map(|c| (c[0], c[1]));
+    for q in robot.all_cards()?.iter().filter(|q| same_place(&p, q)) {
+        let (qx, qy) = centre_of(q);
+        let face = best_turn(cutout, robot, &cq, q)?.map_or(f64::NEG_INFINITY, |b| b.0);
+        if face < min_face {
+            return Ok(Some(format!("the matches place the card on a card found by its frame at ({qx:.0}, {qy:.0}) that shows another pictogram (face {face:.2}, need {min_face:.2})")));
+        }
+    }
+    Ok(None)
+}
