@@ -17,7 +17,7 @@ ranges:
   random-scenes-tune:     { first: 3000000, last: 3009999, use: tune }
   natural-viewing-tune:   { first: 4000000, last: 4009999, use: tune }
   detector-test:          { first: 9000000, last: 9099999, use: report }
-  random-scenes-report:   { first: 9800000, last: 9809999, use: report }
+  random-scenes-report:   { first: 9900000, last: 9909999, use: report }
   # The first random-scenes report ranges: their false sends were looked at
   # to find matcher faults (2026-12-18: two; then the card on an object its
   # task does not take), so they report nothing any more.
@@ -37,6 +37,11 @@ ranges:
   # its false sends were read: the wrong-object ones (9700023, 9700024)
   # and the localizer's (a lamp, a water bottle, a plate over 2 cm off).
   random-scenes-seen-6:   { first: 9700000, last: 9709999, use: tune }
+  # Reported from until 2026-12-25 (reports/random-scenes at 575877e); then
+  # its wrong matches were read (9800004: a card alike chosen while the
+  # matches placed the card on the one looked at,
+  # scenarios/regressions/a-card-alike-seen-too-poorly.yml).
+  random-scenes-seen-7:   { first: 9800000, last: 9809999, use: tune }
   natural-viewing-report: { first: 9200000, last: 9209999, use: report }
 
 # Real photographs for tables, walls and posters of generated scenes

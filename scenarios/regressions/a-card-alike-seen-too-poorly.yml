@@ -1,4 +1,4 @@
-# From the random-scene report range (seed 9800004, random-scenes-report),
+# From the random-scene report range as it was (seed 9800004, now random-scenes-seen-7),
 # 2026-12-24: a hairbrush (o7) and a book (o3) both carry a "place" card.
 # A look at the hairbrush's card was chosen by the book's card, found by its
 # frame with the cutout's pictogram and a passing surround, while the

@@ -9,15 +9,20 @@ use super::*;
 /// where the cutout's matches pass the paper's test whole, verified and
 /// some off the card (every card has the same frame: matches on the frame
 /// alone verify on any card), with at least as many inliers as on the
-/// chosen box, and place
-/// the cutout's card on a card found there by its frame, whatever that
-/// card's face: the card chosen by its frame may be another object's card
-/// alike, the one looked at seen too poorly in the robot's view to be its
-/// rival (a false match on random-scenes-report 9800004: a look at a
-/// hairbrush's "place" card chosen on a book's "place" card, the
-/// hairbrush's own at a face of 0.17–0.35, while the matches placed the
-/// card on it with 33 inliers against the book's 7; a right choice there
-/// had 34 against another box's 11). Why, where one is.
+/// chosen box, and place the cutout's card on a card found there by its
+/// frame, whatever that card's face — unless the chosen card's own
+/// surround says clearly it is the one: `card_margin` inside
+/// `card_max_surround`, and `card_margin` nearer than that card's. The
+/// card chosen by its frame may be another object's card alike, the one
+/// looked at seen too poorly by the robot to be its rival (a false match
+/// on 9800004, then of the report range (now random-scenes-seen-7): a look at a hairbrush's "place" card
+/// chosen on a book's, surround 0.40; the hairbrush's own card at a face
+/// of 0.20 and a surround of 0.14, the matches placing the card on it with
+/// 33 inliers against the book's 7; a false send on random-scenes-tune
+/// 9700020, its card's surround 0.37). The matches alone are a poor
+/// witness at the robot's 35 px cards: right choices with surrounds of
+/// 0.06–0.24 were outnumbered 8–16 inliers to 4–12 (SU1, the tune range).
+/// Why, where one is.
 pub(super) fn matches_place_card_elsewhere(
     cfg: &MatcherConfig,
     cutout: &Cutout,
@@ -44,14 +49,31 @@ pub(super) fn matches_place_card_elsewhere(
         let Some(placed) = card_in_robot(cutout, Some(&h)).map(|p| p.map(|c| (c[0], c[1]))) else { continue };
         let framed: Vec<card::Quad> = framed_cards(cfg, cutout, robot, dets, &[j])?.iter().map(FramedCard::quad).collect();
         let found = framed.iter().chain(robot.all_cards()?.iter()).find(|q| same_place(&placed, q) && owner(dets, q) == Some(j) && chosen_quad.is_none_or(|c| !same_place(&c, q))).copied();
-        if let Some(q) = found {
-            let (x, y) = centre_of(&q);
-            return Ok(Some(format!(
-                "the cutout's matches verify on box {j} ({inliers} inliers, {on_object} off the card; {own} on box {chosen}) and place its card on the card found there by its frame at ({x:.0}, {y:.0})"
-            )));
+        let Some(q) = found else { continue };
+        // The chosen card stands where its own surround says so clearly:
+        // well inside the limit, and clearly nearer the cutout's than the
+        // matches' card (one not measured counts as alike).
+        let (chosen_d, placed_d) = (chosen_quad.map_or(Ok(None), |c| surround_by_frame(cfg, cutout, robot, &c))?, surround_by_frame(cfg, cutout, robot, &q)?.unwrap_or(0.0));
+        if chosen_d.is_some_and(|d| d <= cfg.card_max_surround - cfg.card_margin && placed_d - d >= cfg.card_margin) {
+            continue;
         }
+        let (x, y) = centre_of(&q);
+        let chosen_d = chosen_d.map_or_else(|| "not measured".to_string(), |d| format!("{d:.2}"));
+        return Ok(Some(format!(
+            "the cutout's matches verify on box {j} ({inliers} inliers, {on_object} off the card; {own} on box {chosen}) and place its card on the card found there by its frame at ({x:.0}, {y:.0}), its surround {placed_d:.2} against the chosen card's {chosen_d} (need the chosen ≤ {:.2} and {:.2} nearer)",
+            cfg.card_max_surround - cfg.card_margin,
+            cfg.card_margin
+        )));
     }
     Ok(None)
+}
+
+/// The surround distance of a card found by its frame, placed at its best
+/// turn against the cutout's card; None where it is not measured.
+fn surround_by_frame(cfg: &MatcherConfig, cutout: &Cutout, robot: &RobotView, q: &card::Quad) -> Result<Option<f64>, MatchError> {
+    let (Some(cq), Some(bgr)) = (cutout.card_quad, robot.colour) else { return Ok(None) };
+    let Some((_, _, h)) = best_turn(cutout, robot, &cq, q)? else { return Ok(None) };
+    Ok(surround_distance(cfg, cutout, bgr, &h)?.ok())
 }
 
 /// A box of `of` other than `chosen` and not holding its `card`, with no card found by its frame,
