@@ -141,7 +141,8 @@ fn all_boxes(dets: &Detections, exclude: Option<usize>) -> Vec<usize> {
 
 /// The part of `decide` that needs only the cutout's card, not its
 /// features, run into `robot`'s caches: the card rule on the allowed boxes
-/// (then, in the wild, on all) and the crop its box is matched on.
+/// (then, in the wild, on all) and the crops its box and every other box
+/// are matched on.
 fn card_side(cfg: &MatcherConfig, cutout: &Cutout, robot: &RobotView, dets: &Detections, allowed: &[String], exclude: Option<usize>) -> Result<(), MatchError> {
     let mut sets = vec![candidates(dets, allowed, exclude)];
     if cfg.in_the_wild {
@@ -150,6 +151,11 @@ fn card_side(cfg: &MatcherConfig, cutout: &Cutout, robot: &RobotView, dets: &Det
     for of in sets.iter().filter(|of| !of.is_empty()) {
         if let Some(Decision { object: Ok(i), card, .. }) = by_card(cfg, cutout, robot, dets, of, None)? {
             robot.crop(cfg, &card_region(&dets.boxes[i], card.as_ref()))?;
+            // The other boxes too: the cutout's matches on each are the
+            // decision's second witness (`matches_place_card_elsewhere`).
+            for b in &dets.boxes {
+                robot.crop(cfg, b)?;
+            }
             return Ok(());
         }
     }

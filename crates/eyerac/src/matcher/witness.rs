@@ -16,11 +16,11 @@ use super::*;
 /// card chosen by its frame may be another object's card alike, the one
 /// looked at seen too poorly by the robot to be its rival (a false match
 /// on 9800004, then of the report range, now random-scenes-seen-7: a look
-/// at a hairbrush's "place" card
-/// chosen on a book's, surround 0.40; the hairbrush's own card at a face
-/// of 0.20 and a surround of 0.14, the matches placing the card on it with
-/// 33 inliers against the book's 7; a false send on random-scenes-seen-6
-/// 9700020, its card's surround 0.37). The matches alone are a poor
+/// at a hairbrush's "place" card chosen on a book's, surround 0.40; the
+/// hairbrush's own card at a face of 0.20 and a surround of 0.14, the
+/// matches placing the card on it with 33 inliers against the book's 7; a
+/// false send on random-scenes-seen-6 9700020, its card's surround 0.37).
+/// The matches alone are a poor
 /// witness at the robot's 35 px cards: right choices with surrounds of
 /// 0.06–0.24 were outnumbered 8–16 inliers to 4–12 (SU1, the tune range).
 /// Why, where one is.
