@@ -152,7 +152,7 @@ fn card_side(cfg: &MatcherConfig, cutout: &Cutout, robot: &RobotView, dets: &Det
         if let Some(Decision { object: Ok(i), card, .. }) = by_card(cfg, cutout, robot, dets, of, None)? {
             robot.crop(cfg, &card_region(&dets.boxes[i], card.as_ref()))?;
             // The other boxes too: the cutout's matches on each are the
-            // decision's second witness (`matches_place_card_elsewhere`).
+            // decision's second witness (`matches_point_elsewhere`).
             for b in &dets.boxes {
                 robot.crop(cfg, b)?;
             }
@@ -293,9 +293,9 @@ fn card_owned_alone_by(cfg: &MatcherConfig, cutout: &Cutout, h: Option<&[f64; 9]
 /// matches between the cutout and the chosen box, grown to hold its card
 /// (the cutout holds the card and its object; a fork's card stands half
 /// out of the fork's box). And the cutout's matches must not point to
-/// another box of `of` whose card the frame finder missed
-/// ([`card_placed_elsewhere`]), nor verify on another box and place it on
-/// a card found there ([`matches_place_card_elsewhere`]).
+/// another box of `of` whose card the frame finder missed, nor verify on
+/// another box and place it on a card found there
+/// ([`matches_point_elsewhere`]).
 fn with_matches(cfg: &MatcherConfig, cutout: &Cutout, robot: &RobotView, dets: &Detections, d: Decision, of: &[usize]) -> Result<Decision, MatchError> {
     let Ok(i) = d.object else { return Ok(d) };
     let good = match robot.crop(cfg, &card_region(&dets.boxes[i], d.card.as_ref()))?.as_ref() {
@@ -307,10 +307,9 @@ fn with_matches(cfg: &MatcherConfig, cutout: &Cutout, robot: &RobotView, dets: &
     if asked && good < cfg.card_min_matches {
         return Ok(Decision { object: Err(format!("the card found by its frame is on a box with {good} matches (need {})", cfg.card_min_matches)), good_matches: good as u32, card: None, ..d });
     }
-    if asked && let Some(why) = card_placed_elsewhere(cfg, cutout, robot, dets, i, d.card.as_ref(), of)? {
-        return Ok(Decision { object: Err(format!("the card found by its frame is on box {i}, but {why}")), good_matches: good as u32, card: None, ..d });
-    }
-    if let Some(why) = matches_place_card_elsewhere(cfg, cutout, robot, dets, i, d.card.as_ref())? {
+    // A card missed elsewhere is sought only where the matches were asked.
+    let missed_of = if asked { of } else { &[] };
+    if let Some(why) = matches_point_elsewhere(cfg, cutout, robot, dets, i, d.card.as_ref(), missed_of)? {
         return Ok(Decision { object: Err(format!("the card found by its frame is on box {i}, but {why}")), good_matches: good as u32, card: None, ..d });
     }
     Ok(Decision { good_matches: good as u32, ..d })

@@ -5,6 +5,28 @@
 
 use super::*;
 
+/// Why the card chosen by its frame on box `chosen` is not sent, where the
+/// cutout's matches point to another box: to one of `of` whose card the
+/// frame finder missed, or to another card found by its frame. None where
+/// the cutout has no card or nothing is verified.
+pub(super) fn matches_point_elsewhere(
+    cfg: &MatcherConfig,
+    cutout: &Cutout,
+    robot: &RobotView,
+    dets: &Detections,
+    chosen: usize,
+    card: Option<&[[f32; 2]; 4]>,
+    of: &[usize],
+) -> Result<Option<String>, MatchError> {
+    if cutout.card.is_none() || cfg.verification == Verification::None {
+        return Ok(None);
+    }
+    if let Some(why) = card_placed_elsewhere(cfg, cutout, robot, dets, chosen, card, of)? {
+        return Ok(Some(why));
+    }
+    matches_place_card_elsewhere(cfg, cutout, robot, dets, chosen, card)
+}
+
 /// Box `j` other than `chosen` (and not a second box holding its `card`)
 /// where the cutout's matches pass the paper's test whole, verified and
 /// some off the card (every card has the same frame: matches on the frame
@@ -24,17 +46,7 @@ use super::*;
 /// witness at the robot's 35 px cards: right choices with surrounds of
 /// 0.06–0.24 were outnumbered 8–16 inliers to 4–12 (SU1, the tune range).
 /// Why, where one is.
-pub(super) fn matches_place_card_elsewhere(
-    cfg: &MatcherConfig,
-    cutout: &Cutout,
-    robot: &RobotView,
-    dets: &Detections,
-    chosen: usize,
-    card: Option<&[[f32; 2]; 4]>,
-) -> Result<Option<String>, MatchError> {
-    if cutout.card.is_none() || cfg.verification == Verification::None {
-        return Ok(None);
-    }
+fn matches_place_card_elsewhere(cfg: &MatcherConfig, cutout: &Cutout, robot: &RobotView, dets: &Detections, chosen: usize, card: Option<&[[f32; 2]; 4]>) -> Result<Option<String>, MatchError> {
     let chosen_quad = card.map(|q| q.map(|p| (p[0], p[1])));
     let holds = |j: usize| chosen_quad.is_some_and(|q| holds_card(&dets.boxes[j], &q));
     let mut own_inliers = None;
@@ -86,18 +98,7 @@ fn surround_by_frame(cfg: &MatcherConfig, cutout: &Cutout, robot: &RobotView, q:
 /// showing the cutout's pictogram; or they verify there at all (≥
 /// `surround_min_inliers`) while on the chosen box none lies off its card
 /// (< `min_object_inliers`): the card matches, its object does not.
-pub(super) fn card_placed_elsewhere(
-    cfg: &MatcherConfig,
-    cutout: &Cutout,
-    robot: &RobotView,
-    dets: &Detections,
-    chosen: usize,
-    card: Option<&[[f32; 2]; 4]>,
-    of: &[usize],
-) -> Result<Option<String>, MatchError> {
-    if cutout.card.is_none() || cfg.verification == Verification::None {
-        return Ok(None);
-    }
+fn card_placed_elsewhere(cfg: &MatcherConfig, cutout: &Cutout, robot: &RobotView, dets: &Detections, chosen: usize, card: Option<&[[f32; 2]; 4]>, of: &[usize]) -> Result<Option<String>, MatchError> {
     // A box that holds the deciding card is a second box on the chosen
     // object, not one where the frame finder missed a card: the cutout's
     // matches on it are that card's and its object's.
