@@ -178,13 +178,7 @@ fn a_look_at_one_of_two_twins_is_never_sent_to_the_twin_carrying_another_task() 
     let _cores = one_dataflow_at_a_time();
     let out = std::env::temp_dir().join(format!("eyerac-twin-{}", std::process::id()));
     let _ = std::fs::remove_dir_all(&out);
-    let o = Command::new(binary("eyerac-eval"))
-        .current_dir(repo_root())
-        .args(["in-process", "scenarios/regressions/a-twin-with-another-tasks-card.yml", "--selections", "20", "--sweep", "0.4", "--out"])
-        .arg(&out)
-        .output()
-        .unwrap();
-    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    eval(&["in-process", "scenarios/regressions/a-twin-with-another-tasks-card.yml", "--selections", "20", "--sweep", "0.4"], &out);
     let csv = std::fs::read_to_string(out.join("a-twin-with-another-tasks-card.in-process.outcomes.csv")).unwrap();
     let s: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(out.join("a-twin-with-another-tasks-card.in-process.json")).unwrap()).unwrap();
     assert_eq!(s["summary"]["false_sends"].as_u64(), Some(0), "{csv}");
@@ -216,13 +210,7 @@ fn a_card_alike_on_another_object_is_not_chosen_where_the_matches_verify_on_the_
     let _cores = one_dataflow_at_a_time();
     let out = std::env::temp_dir().join(format!("eyerac-alike-{}", std::process::id()));
     let _ = std::fs::remove_dir_all(&out);
-    let o = Command::new(binary("eyerac-eval"))
-        .current_dir(repo_root())
-        .args(["in-process", "scenarios/regressions/a-card-alike-seen-too-poorly.yml", "--selections", "12", "--out"])
-        .arg(&out)
-        .output()
-        .unwrap();
-    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    eval(&["in-process", "scenarios/regressions/a-card-alike-seen-too-poorly.yml", "--selections", "12"], &out);
     let csv = std::fs::read_to_string(out.join("a-card-alike-seen-too-poorly.in-process.outcomes.csv")).unwrap();
     let mut lines = csv.lines();
     let header: Vec<&str> = lines.next().unwrap().split(',').collect();
