@@ -64,13 +64,19 @@ fn embedded_default_moves_data_across_every_edge() {
     let _ = std::fs::remove_file(&report);
     let world = &r["world_image"];
     assert_eq!(world["invalid"], 0, "{r}");
-    let (made, passed_over) = capture_sim_frames(&run.output);
+    let capture = capture_sim_counters(&run.output);
+    let (made, passed_over) = (capture("frames"), capture("frames_dropped"));
     let made_hz = 10.0 * made as f64 / (made + passed_over).max(1) as f64;
     assert!(made_hz >= 3.0, "the simulated world camera made {made} frames and passed over {passed_over}: too slow a machine to say anything");
     assert!(world["rate_hz"].as_f64().unwrap() > 0.8 * made_hz, "the camera made {made_hz:.1} Hz: {r}");
     assert!(world["count"].as_u64().unwrap() as f64 > 6.0 * made_hz, "the camera made {made_hz:.1} Hz: {r}");
-    // Age from the capture instant: includes ray casting and encoding.
-    assert!(world["age_ms_p50"].as_f64().unwrap() < 250.0, "{r}");
+    // Age from the capture instant includes the simulator's ray casting and
+    // encoding (it says how long those took); the chain's own share of it,
+    // source to monitor, is what must stay small.
+    let render_ms = capture("send_delay_ms_total") as f64 / made.max(1) as f64;
+    let carried_ms = world["age_ms_p50"].as_f64().unwrap() - render_ms;
+    eprintln!("world frames: made at {made_hz:.1} Hz in {render_ms:.0} ms each, {carried_ms:.0} ms older at the monitor (p50)");
+    assert!(carried_ms < 150.0, "world frames {carried_ms:.0} ms old beyond the {render_ms:.0} ms the simulator took to make them: {r}");
     assert!(r["fixation"]["count"].as_u64().unwrap() > 30, "{r}");
     for robot in ["robot_color", "robot_depth"] {
         assert_eq!(r[robot]["invalid"], 0, "{r}");
@@ -109,12 +115,11 @@ fn embedded_default_moves_data_across_every_edge() {
     the_looks_became_the_right_goals_and_the_user_heard_them(&run, &wav);
 }
 
-/// World frames the Pupil Capture simulator sent and passed over (behind
-/// their time), from the counters it prints when it stops.
-fn capture_sim_frames(output: &str) -> (u64, u64) {
+/// The Pupil Capture simulator's counters, from the summary it prints when
+/// it stops (world frames sent, passed over, the time it took to make them).
+fn capture_sim_counters(output: &str) -> impl Fn(&str) -> u64 + '_ {
     let stats = output.lines().find_map(|l| l.split("pupil-capture-sim: stopped after ").nth(1)).unwrap_or_else(|| panic!("the Capture simulator printed no counters:\n{output}"));
-    let counter = |name: &str| stats.split(&format!(" {name}: ")).nth(1).and_then(|r| r.split([',', ' ']).next()).and_then(|n| n.parse().ok()).unwrap_or_else(|| panic!("no {name} in {stats}"));
-    (counter("frames"), counter("frames_dropped"))
+    move |name: &str| stats.split(&format!(" {name}: ")).nth(1).and_then(|r| r.split([',', ' ']).next()).and_then(|n| n.parse().ok()).unwrap_or_else(|| panic!("no {name} in {stats}"))
 }
 
 /// The chain's decisions in the run: every goal is for the object whose

@@ -536,6 +536,10 @@ pub struct SimStats {
     /// World frames never sent because the simulator was behind their time
     /// (`FrameClock`): the frame index skips them.
     pub frames_dropped: u64,
+    /// Sum over the world frames sent of the time from their capture stamp
+    /// to their sending (rendering and encoding): what a frame's age owes to
+    /// the simulator, not to the chain that carries it.
+    pub send_delay_ms_total: u64,
 }
 
 /// A running simulator: bound sockets and the backbone proxy thread.
@@ -813,6 +817,7 @@ impl SimServer {
             let header = FrameHeader { topic: "frame.world".into(), width: *w, height: *h, index, timestamp: captured, format: fmt.as_str().into() };
             self.publish(&[b"frame.world", &encode_named(&header), blob]);
             self.stats.frames += 1;
+            self.stats.send_delay_ms_total += ((self.pupil_now() - captured).max(0.0) * 1e3).round() as u64;
             if let (Some(tx), Some(truth)) = (&self.cfg.truth, truth)
                 && tx.try_send(WorldTruth { index, timestamp: captured, truth }).is_err()
             {
