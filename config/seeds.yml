@@ -17,7 +17,7 @@ ranges:
   random-scenes-tune:     { first: 3000000, last: 3009999, use: tune }
   natural-viewing-tune:   { first: 4000000, last: 4009999, use: tune }
   detector-test:          { first: 9000000, last: 9099999, use: report }
-  random-scenes-report:   { first: 9900000, last: 9909999, use: report }
+  random-scenes-report:   { first: 9910000, last: 9919999, use: report }
   # The first random-scenes report ranges: their false sends were looked at
   # to find matcher faults (2026-12-18: two; then the card on an object its
   # task does not take), so they report nothing any more.
@@ -42,6 +42,11 @@ ranges:
   # matches placed the card on the one looked at,
   # scenarios/regressions/a-card-alike-seen-too-poorly.yml).
   random-scenes-seen-7:   { first: 9800000, last: 9809999, use: tune }
+  # Reported from at ac979d3 (reports/random-scenes, 2026-12-25: 22 false
+  # sends); then its false sends were read (9900004, 9900029: a card alike
+  # in doubt while the one looked at is hidden,
+  # scenarios/regressions/a-card-alike-in-doubt-where-the-one-looked-at-is-hidden.yml).
+  random-scenes-seen-8:   { first: 9900000, last: 9909999, use: tune }
   natural-viewing-report: { first: 9200000, last: 9209999, use: report }
 
 # Real photographs for tables, walls and posters of generated scenes

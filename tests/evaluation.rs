@@ -207,22 +207,48 @@ fn a_look_at_one_of_two_twins_is_never_sent_to_the_twin_carrying_another_task() 
 /// twelfth look, chosen right, still sent.
 #[test]
 fn a_card_alike_on_another_object_is_not_chosen_where_the_matches_verify_on_the_one_looked_at() {
+    let rows = looks_in_process("a-card-alike-seen-too-poorly", 12);
+    no_look_matched_elsewhere(&rows);
+    assert!(rows.iter().any(|r| r["intended"] == "o7" && r["sent"] == "true"), "no look at the hairbrush sent:\n{rows:?}");
+}
+
+/// A "place" card on a plate (o0) and on a spoon (o1), the spoon's hidden
+/// from the robot
+/// (scenarios/regressions/a-card-alike-in-doubt-where-the-one-looked-at-is-hidden.yml):
+/// four of five looks at the spoon were sent to the plate, its card's
+/// surround 0.36–0.39 (limit 0.40), its box holding 2 of the cutout's
+/// matches. Through the chain in process: no look matched to another
+/// object than the one looked at (a card in doubt needs its object's
+/// matches), and the looks at the plate still sent.
+#[test]
+fn a_card_alike_in_doubt_is_not_chosen_where_its_object_does_not_match() {
+    let rows = looks_in_process("a-card-alike-in-doubt-where-the-one-looked-at-is-hidden", 10);
+    no_look_matched_elsewhere(&rows);
+    assert!(rows.iter().filter(|r| r["intended"] == "o0").all(|r| r["sent"] == "true"), "a look at the plate not sent:\n{rows:?}");
+}
+
+/// The outcomes of `selections` looks at the regression scenario `name`,
+/// through the chain in process, each row by its column names.
+fn looks_in_process(name: &str, selections: usize) -> Vec<std::collections::HashMap<String, String>> {
     let _cores = one_dataflow_at_a_time();
-    let out = std::env::temp_dir().join(format!("eyerac-alike-{}", std::process::id()));
+    let out = std::env::temp_dir().join(format!("eyerac-{name}-{}", std::process::id()));
     let _ = std::fs::remove_dir_all(&out);
-    eval(&["in-process", "scenarios/regressions/a-card-alike-seen-too-poorly.yml", "--selections", "12"], &out);
-    let csv = std::fs::read_to_string(out.join("a-card-alike-seen-too-poorly.in-process.outcomes.csv")).unwrap();
+    eval(&["in-process", &format!("scenarios/regressions/{name}.yml"), "--selections", &selections.to_string()], &out);
+    let csv = std::fs::read_to_string(out.join(format!("{name}.in-process.outcomes.csv"))).unwrap();
+    let _ = std::fs::remove_dir_all(&out);
     let mut lines = csv.lines();
     let header: Vec<&str> = lines.next().unwrap().split(',').collect();
-    let col = |name: &str| header.iter().position(|h| *h == name).unwrap();
-    let (intended, matched, sent) = (col("intended"), col("matched"), col("sent"));
-    let rows: Vec<Vec<&str>> = lines.map(|l| l.split(',').collect()).collect();
-    assert_eq!(rows.len(), 12, "{csv}");
-    for row in &rows {
-        assert!(row[matched].is_empty() || row[matched] == row[intended], "a look at {} matched to {}:\n{csv}", row[intended], row[matched]);
+    // The columns read here come before the free-text rejection.
+    let rows: Vec<_> = lines.map(|l| header.iter().zip(l.split(',')).map(|(h, v)| (h.to_string(), v.to_string())).collect()).collect();
+    assert_eq!(rows.len(), selections, "{csv}");
+    rows
+}
+
+/// No look was matched to another object than the one looked at.
+fn no_look_matched_elsewhere(rows: &[std::collections::HashMap<String, String>]) {
+    for row in rows {
+        assert!(row["matched"].is_empty() || row["matched"] == row["intended"], "a look at {} matched to {}:\n{rows:?}", row["intended"], row["matched"]);
     }
-    assert!(rows.iter().any(|r| r[intended] == "o7" && r[sent] == "true"), "no look at the hairbrush sent:\n{csv}");
-    let _ = std::fs::remove_dir_all(&out);
 }
 
 /// The random-scene benchmark's smoke version (the full one is a command

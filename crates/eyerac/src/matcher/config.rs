@@ -75,6 +75,11 @@ pub struct MatcherConfig {
     /// allowed box) must be in surround distance: the same card on two
     /// objects of one table differs only in its surround.
     pub card_margin: f64,
+    /// A card chosen by its frame with a surround distance over this (and
+    /// within `card_max_surround`) is in doubt: sent only where the
+    /// cutout's matches pass the paper's test on its box too
+    /// (`matcher::witness::doubtful_card_unconfirmed`).
+    pub card_sure_surround: f64,
     /// Ratio-test matches the box of a card decided by its frame needs
     /// (the paper's rule, `min_matches`, kept as the object's own say).
     pub card_min_matches: usize,
@@ -165,6 +170,9 @@ impl Default for MatcherConfig {
             card_other_face: 0.85,
             card_max_surround: 0.4,
             card_margin: 0.1,
+            // `card_max_surround − card_margin`, the bound where a card's
+            // surround settles it against the matches (docs/matcher.md).
+            card_sure_surround: 0.3,
             card_min_matches: 5,
             // Tune ranges (docs/matcher.md): identical twins 0.07–0.47 (thin
             // objects: mostly the table), unlike ones 0.73–1.0.

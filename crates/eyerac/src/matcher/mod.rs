@@ -149,14 +149,13 @@ fn card_side(cfg: &MatcherConfig, cutout: &Cutout, robot: &RobotView, dets: &Det
         sets.push(all_boxes(dets, exclude));
     }
     for of in sets.iter().filter(|of| !of.is_empty()) {
-        if let Some(Decision { object: Ok(i), card, .. }) = by_card(cfg, cutout, robot, dets, of, None)? {
+        if let Some(Decision { object: Ok(i), card, surround_texture, .. }) = by_card(cfg, cutout, robot, dets, of, None)? {
             robot.crop(cfg, &card_region(&dets.boxes[i], card.as_ref()))?;
-            // The other boxes too: the cutout's matches on each are the
-            // decision's second witness (`matches_point_elsewhere`).
-            for b in &dets.boxes {
-                robot.crop(cfg, b)?;
-            }
-            return Ok(());
+            // The cutout's matches on other boxes are the decision's
+            // second witness (`matches_point_elsewhere`; a card missed is
+            // sought where the matches are asked, as in `with_matches`).
+            let missed_of = if surround_texture.is_none() { of.as_slice() } else { &[] };
+            return describe_witness_crops(cfg, cutout, robot, dets, i, card.as_ref(), missed_of);
         }
     }
     Ok(())
@@ -306,6 +305,9 @@ fn with_matches(cfg: &MatcherConfig, cutout: &Cutout, robot: &RobotView, dets: &
     let asked = d.surround_texture.is_none();
     if asked && good < cfg.card_min_matches {
         return Ok(Decision { object: Err(format!("the card found by its frame is on a box with {good} matches (need {})", cfg.card_min_matches)), good_matches: good as u32, card: None, ..d });
+    }
+    if asked && let Some(why) = doubtful_card_unconfirmed(cfg, cutout, robot, dets, i, d.card.as_ref())? {
+        return Ok(Decision { object: Err(format!("the card found by its frame is on box {i}, but {why}")), good_matches: good as u32, card: None, ..d });
     }
     // A card missed elsewhere is sought only where the matches were asked.
     let missed_of = if asked { of } else { &[] };

@@ -135,6 +135,11 @@ impl MatcherService {
             card_other_face: s.number("MATCH_CARD_OTHER_FACE", d.card_other_face, "a card correlating under this shows another pictogram")?,
             card_max_surround: s.number("MATCH_CARD_MAX_SURROUND", d.card_max_surround, "the largest surround distance of the card chosen by its frame")?,
             card_margin: s.number("MATCH_CARD_MARGIN", d.card_margin, "the next card alike must be this much farther in surround distance")?,
+            card_sure_surround: s.number(
+                "MATCH_CARD_SURE_SURROUND",
+                d.card_sure_surround,
+                "a card chosen by its frame with a surround over this is sent only where the cutout's matches pass on its box",
+            )?,
             card_min_matches: s.integer("MATCH_CARD_MIN_MATCHES", d.card_min_matches, "ratio-test matches the box of a card decided by its frame needs")?,
             twin_min_unlikeness: s.number("MATCH_TWIN_MIN_UNLIKENESS", d.twin_min_unlikeness, "a twin box is ruled out only looking at least this unlike the chosen (0: never)")?,
             twin_min_margin: s.number("MATCH_TWIN_MIN_MARGIN", d.twin_min_margin, "and the cutout's surround this much nearer the chosen box than the twin's")?,

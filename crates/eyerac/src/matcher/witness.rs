@@ -51,6 +51,14 @@ fn matches_place_card_elsewhere(cfg: &MatcherConfig, cutout: &Cutout, robot: &Ro
     let holds = |j: usize| chosen_quad.is_some_and(|q| holds_card(&dets.boxes[j], &q));
     let mut own_inliers = None;
     for j in (0..dets.boxes.len()).filter(|&j| j != chosen && !holds(j)) {
+        // The cards found on box j by their frame, the chosen one aside:
+        // where there is none, the matches have nowhere there to place the
+        // card, and box j's crop is never described (AKAZE on each box is
+        // the rule's cost).
+        let on_j = other_cards_on(cfg, cutout, robot, dets, j, chosen_quad.as_ref())?;
+        if on_j.is_empty() {
+            continue;
+        }
         let Some(OnBox { inliers, on_object, h: Some(h), .. }) = matches_on(cfg, cutout, robot, dets, j)?.filter(|m| passes(cfg, cutout, m.good, m.inliers, m.on_object)) else { continue };
         let own = match own_inliers {
             Some(n) => n,
@@ -60,9 +68,7 @@ fn matches_place_card_elsewhere(cfg: &MatcherConfig, cutout: &Cutout, robot: &Ro
             continue; // the matches too say the chosen box, more strongly
         }
         let Some(placed) = card_in_robot(cutout, Some(&h)).map(|p| p.map(|c| (c[0], c[1]))) else { continue };
-        let framed: Vec<card::Quad> = framed_cards(cfg, cutout, robot, dets, &[j])?.iter().map(FramedCard::quad).collect();
-        let found = framed.iter().chain(robot.all_cards()?.iter()).find(|q| same_place(&placed, q) && owner(dets, q) == Some(j) && chosen_quad.is_none_or(|c| !same_place(&c, q))).copied();
-        let Some(q) = found else { continue };
+        let Some(q) = on_j.iter().find(|q| same_place(&placed, q)).copied() else { continue };
         // The chosen card stands where its own surround says so clearly:
         // well inside the limit, and clearly nearer the cutout's than the
         // matches' card (one not measured counts as alike).
@@ -79,6 +85,62 @@ fn matches_place_card_elsewhere(cfg: &MatcherConfig, cutout: &Cutout, robot: &Ro
         )));
     }
     Ok(None)
+}
+
+/// Why the card chosen by its frame on box `chosen` is not sent where its
+/// surround is in doubt — over `card_sure_surround`, though within
+/// `card_max_surround` — and its object does not confirm it: the cutout's
+/// matches fail the paper's test on its box. The card looked at may be
+/// hidden from the robot, and this one another object's card alike (14 of
+/// 16 wrong objects on the report range 9900000–, now
+/// random-scenes-seen-8: a tea box's "place" card hidden behind a lamp,
+/// the water bottle's chosen at 0.30–0.36 with at most 4 inliers on the
+/// bottle; a spoon's card unseen, a plate's chosen at 0.36–0.39 with 2
+/// matches on the plate). None where the surround settles it or the
+/// object agrees.
+pub(super) fn doubtful_card_unconfirmed(cfg: &MatcherConfig, cutout: &Cutout, robot: &RobotView, dets: &Detections, chosen: usize, card: Option<&[[f32; 2]; 4]>) -> Result<Option<String>, MatchError> {
+    if cutout.card.is_none() || cfg.verification == Verification::None {
+        return Ok(None);
+    }
+    let chosen_d = card.map_or(Ok(None), |c| surround_by_frame(cfg, cutout, robot, &c.map(|p| (p[0], p[1]))))?;
+    if chosen_d.is_some_and(|d| d <= cfg.card_sure_surround) {
+        return Ok(None);
+    }
+    let (good, inliers, on_object) = matches_on(cfg, cutout, robot, dets, chosen)?.map_or((0, 0, 0), |m| (m.good, m.inliers, m.on_object));
+    if passes(cfg, cutout, good, inliers, on_object) {
+        return Ok(None);
+    }
+    let d = chosen_d.map_or_else(|| "not measured".to_string(), |d| format!("{d:.2}"));
+    Ok(Some(format!(
+        "its surround {d} is in doubt (over {:.2}) and its object does not confirm it: {good} matches, {inliers} inliers, {on_object} off the card on its box (need {}, {}, {})",
+        cfg.card_sure_surround,
+        cfg.min_matches,
+        min_inliers(cfg, cutout),
+        cfg.min_object_inliers
+    )))
+}
+
+/// The cards found by their frame on box `j` (near it, or anywhere in the
+/// image, and of all boxes its own), but the one at `chosen`'s place.
+fn other_cards_on(cfg: &MatcherConfig, cutout: &Cutout, robot: &RobotView, dets: &Detections, j: usize, chosen: Option<&card::Quad>) -> Result<Vec<card::Quad>, MatchError> {
+    let framed: Vec<card::Quad> = framed_cards(cfg, cutout, robot, dets, &[j])?.iter().map(FramedCard::quad).collect();
+    Ok(framed.iter().chain(robot.all_cards()?.iter()).filter(|q| owner(dets, q) == Some(j) && chosen.is_none_or(|c| !same_place(c, q))).copied().collect())
+}
+
+/// Describes, into `robot`'s caches, the crops [`matches_point_elsewhere`]
+/// may match the cutout on where box `chosen` (its card at `card`)
+/// decides: the chosen box, the boxes of `of` (where a card missed is
+/// sought) and every other box carrying a card of its own. Run beside the
+/// cutout's features, while they are detected.
+pub(super) fn describe_witness_crops(cfg: &MatcherConfig, cutout: &Cutout, robot: &RobotView, dets: &Detections, chosen: usize, card: Option<&[[f32; 2]; 4]>, of: &[usize]) -> Result<(), MatchError> {
+    let chosen_quad = card.map(|q| q.map(|p| (p[0], p[1])));
+    robot.crop(cfg, &dets.boxes[chosen])?;
+    for j in (0..dets.boxes.len()).filter(|&j| j != chosen && chosen_quad.is_none_or(|q| !holds_card(&dets.boxes[j], &q))) {
+        if of.contains(&j) || !other_cards_on(cfg, cutout, robot, dets, j, chosen_quad.as_ref())?.is_empty() {
+            robot.crop(cfg, &dets.boxes[j])?;
+        }
+    }
+    Ok(())
 }
 
 /// The surround distance of a card found by its frame, placed at its best
