@@ -5,6 +5,7 @@
 //! built, the setting read somewhere in the code, a dataflow or a script.
 //! And each package a shipped dataflow runs has a README whose tables name
 //! every input, output and setting the dataflows give it.
+//! No doc cites a tracker's issue number: its readers have no such tracker.
 
 use std::path::Path;
 
@@ -76,6 +77,28 @@ fn every_path_program_and_setting_the_docs_name_exists() {
         }
     }
     assert!(stale.is_empty(), "the docs name what does not exist:\n{}", stale.join("\n"));
+}
+
+/// Where `text` names a tracker's issue ("issue 25", "issues 24, 29",
+/// "issue #5"): a reader of the docs has no such tracker.
+fn issue_references(text: &str) -> Vec<String> {
+    let lower = text.to_lowercase();
+    let mut found = Vec::new();
+    for (at, _) in lower.match_indices("issue") {
+        let rest = lower[at + "issue".len()..].trim_start_matches('s').trim_start_matches([' ', '#']);
+        if at + "issue".len() < lower.len() && rest.starts_with(|c: char| c.is_ascii_digit()) && !lower[..at].ends_with(|c: char| c.is_alphanumeric()) {
+            found.push(lower[at..].chars().take(12).collect());
+        }
+    }
+    found
+}
+
+#[test]
+fn no_doc_refers_to_an_issue_number() {
+    assert_eq!(issue_references("as issue 24 asks; issues 25, 29 and Issue #5"), ["issue 24 ask", "issues 25, 2", "issue #5"]);
+    assert!(issue_references("an issue in the tissue, issue-free, 2 issues").is_empty());
+    let cited: Vec<String> = docs(&repo_root()).into_iter().flat_map(|(file, text)| issue_references(&text).into_iter().map(move |r| format!("{file}: {r}…"))).collect();
+    assert!(cited.is_empty(), "the docs cite issue numbers (say what the work is instead):\n{}", cited.join("\n"));
 }
 
 /// The package folder of a dataflow node or operator of this repository

@@ -227,6 +227,22 @@ fn a_card_alike_in_doubt_is_not_chosen_where_its_object_does_not_match() {
     assert!(rows.iter().filter(|r| r["intended"] == "o0").all(|r| r["sent"] == "true"), "a look at the plate not sent:\n{rows:?}");
 }
 
+/// A "place" card on a tea box (o3) hidden from the robot behind a lamp,
+/// and one alike on the water bottle, which the robot sees
+/// (scenarios/regressions/a-card-alike-beside-the-hidden-one-looked-at.yml):
+/// 5 of 10 looks at the tea box were sent to the bottle, its card's
+/// surround 0.29 (under the bound of doubt, then 0.30) or 0.35–0.36 with
+/// 6–7 inliers on the bottle. The bound at 0.20 refuses the two at 0.29;
+/// the three the bottle's chance matches "confirm" are still sent: nothing
+/// in the robot's frame tells them apart yet (docs/matcher.md, "A card in
+/// doubt"), so this states the open case, run with `--ignored`.
+#[test]
+#[ignore = "open: a card alike confirmed by chance matches while the card looked at is hidden (3 of 10 looks sent to the bottle)"]
+fn a_card_alike_where_the_one_looked_at_is_hidden_is_never_sent() {
+    let rows = looks_in_process("a-card-alike-beside-the-hidden-one-looked-at", 10);
+    no_look_matched_elsewhere(&rows);
+}
+
 /// The outcomes of `selections` looks at the regression scenario `name`,
 /// through the chain in process, each row by its column names.
 fn looks_in_process(name: &str, selections: usize) -> Vec<std::collections::HashMap<String, String>> {

@@ -170,9 +170,10 @@ impl Default for MatcherConfig {
             card_other_face: 0.85,
             card_max_surround: 0.4,
             card_margin: 0.1,
-            // `card_max_surround − card_margin`, the bound where a card's
-            // surround settles it against the matches (docs/matcher.md).
-            card_sure_surround: 0.3,
+            // Tune ranges (docs/matcher.md, "A card in doubt"): the right
+            // cards their objects did not confirm 0.08–0.22 (one 0.31), the
+            // wrong ones alike, the card looked at hidden, 0.26–0.40.
+            card_sure_surround: 0.2,
             card_min_matches: 5,
             // Tune ranges (docs/matcher.md): identical twins 0.07–0.47 (thin
             // objects: mostly the table), unlike ones 0.73–1.0.
