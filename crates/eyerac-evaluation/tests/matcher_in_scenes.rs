@@ -448,17 +448,23 @@ fn a_card_found_by_its_frame_decides_and_is_placed_exactly() {
     // card handed to the localizer is the true one within 2 px.
     let (robot, looks) = su_case("scenarios/su1.yml", 9);
     let no_frames = MatcherConfig { card_min_face: 0.0, ..cfg.clone() };
-    let (mut cups, mut by_matches) = (0, 0);
+    let (mut cups, mut by_matches, mut doubted) = (0, 0, 0);
     for look in looks.iter().filter(|l| l.object_id == "cup-1") {
         by_matches += decide(&no_frames, look, &robot, 0).0.is_some() as usize;
         let (got, d) = decide(&cfg, look, &robot, 0);
+        // A card in doubt (its surround over `card_sure_surround`) that the
+        // cup's matches do not confirm sends nothing: one look, at 0.22.
+        if got.is_none() && d.object.as_ref().is_err_and(|why| why.contains("is in doubt")) {
+            doubted += 1;
+            continue;
+        }
         assert_eq!(got.as_deref(), Some("cup-1"), "{d:?}");
         let t = truth.pictograms.iter().find(|p| p.object_id == "cup-1").unwrap().corners_px.unwrap();
         let q = d.card.unwrap().map(|p| (p[0], p[1]));
         assert!(corner_error(&q, &t) < 2.0, "card {q:?}, true {t:?}");
         cups += 1;
     }
-    assert!(cups >= 3 && by_matches < cups, "{cups} cup looks, {by_matches} sent by matches alone");
+    assert!(cups >= 2 && cups + doubted >= 3 && by_matches < cups && doubted <= 1, "{cups} cup looks sent, {doubted} in doubt, {by_matches} sent by matches alone");
     // The fork's card stands at its foot, half out of the fork's box: the
     // paper's ≥ 5 matches are counted on the box grown to hold its card
     // (the white fork alone gives 1–4).
@@ -845,7 +851,7 @@ fn a_neighbours_second_box_that_holds_its_card_does_not_refuse_the_chosen_card()
         0,
     )
     .unwrap();
-    let (mut sent, mut refused_hidden) = (0, 0);
+    let (mut sent, mut doubted, mut refused_hidden) = (0, 0, 0);
     let cup_looks: Vec<_> = looks.iter().filter(|l| l.object_id == "cup-1").collect();
     for look in &cup_looks {
         let c = cutout_of_image(&cfg, &look.cutout, Some(&look.card)).unwrap();
@@ -854,13 +860,18 @@ fn a_neighbours_second_box_that_holds_its_card_does_not_refuse_the_chosen_card()
         if d.object == Ok(cup) {
             sent += 1;
         }
-        if h.object.as_ref().is_err_and(|why| why.contains(&format!("verify on box {second}"))) {
+        doubted += d.object.as_ref().is_err_and(|why| why.contains("is in doubt")) as usize;
+        // Refused because the matches verify on the bottle, or, earlier,
+        // because the cup's card is in doubt and its box does not confirm it.
+        if h.object.as_ref().is_err_and(|why| why.contains(&format!("verify on box {second}")) || why.contains("is in doubt")) {
             refused_hidden += 1;
         }
     }
-    // Every look sent with the bottle's card in view; hidden, the look
-    // whose tight cup box holds no inlier off its card is refused.
-    assert_eq!(sent, cup_looks.len(), "{sent} of {} cup looks sent", cup_looks.len());
+    // Every look sent with the bottle's card in view but one at most whose
+    // card is in doubt (SU1's cup at 0.22, its box 4 inliers); hidden, the
+    // look whose tight cup box holds no inlier off its card is refused.
+    assert_eq!(sent + doubted, cup_looks.len(), "{sent} of {} cup looks sent, {doubted} in doubt", cup_looks.len());
+    assert!(doubted <= 1, "{doubted} cup looks in doubt");
     assert!(cup_looks.len() >= 3 && refused_hidden >= 1, "{refused_hidden} refused with the bottle's card hidden");
 }
 
