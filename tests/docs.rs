@@ -86,7 +86,7 @@ fn issue_references(text: &str) -> Vec<String> {
     let mut found = Vec::new();
     for (at, _) in lower.match_indices("issue") {
         let rest = lower[at + "issue".len()..].trim_start_matches('s').trim_start_matches([' ', '#']);
-        if at + "issue".len() < lower.len() && rest.starts_with(|c: char| c.is_ascii_digit()) && !lower[..at].ends_with(|c: char| c.is_alphanumeric()) {
+        if rest.starts_with(|c: char| c.is_ascii_digit()) && !lower[..at].ends_with(|c: char| c.is_alphanumeric()) {
             found.push(lower[at..].chars().take(12).collect());
         }
     }

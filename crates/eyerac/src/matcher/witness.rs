@@ -95,7 +95,7 @@ fn matches_place_card_elsewhere(cfg: &MatcherConfig, cutout: &Cutout, robot: &Ro
 /// 16 wrong objects on the report range 9900000–, now
 /// random-scenes-seen-8: a tea box's "place" card hidden behind a lamp,
 /// the water bottle's chosen at 0.30–0.36 with at most 4 inliers on the
-/// bottle; a spoon's card unseen, a plate's chosen at 0.36–0.39 with 2
+/// bottle; a spoon's card unseen, a plate's chosen at 0.26–0.39 with 2–8
 /// matches on the plate). None where the surround settles it or the
 /// object agrees.
 pub(super) fn doubtful_card_unconfirmed(cfg: &MatcherConfig, cutout: &Cutout, robot: &RobotView, dets: &Detections, chosen: usize, card: Option<&[[f32; 2]; 4]>) -> Result<Option<String>, MatchError> {
