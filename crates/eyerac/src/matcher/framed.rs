@@ -30,6 +30,14 @@ impl FramedCard {
     }
 }
 
+/// The surround distance `framed_cards` measured for the card at `quad`
+/// (as a decision carries it), where it measured one: a decision's card
+/// is not measured twice.
+pub(super) fn measured_surround(robot: &RobotView, quad: &[[f32; 2]; 4]) -> Option<f64> {
+    let q = quad.map(|p| (p[0], p[1]));
+    robot.framed.borrow().values().flatten().find(|c| c.quad == q).and_then(|c| c.surround.as_ref().ok().copied())
+}
+
 /// Whether box `b` holds the card `q` (its centre): a second box on the
 /// card's object (a trained detector's duplicate of another class, or a
 /// box around it) rather than another object.

@@ -102,7 +102,10 @@ pub(super) fn doubtful_card_unconfirmed(cfg: &MatcherConfig, cutout: &Cutout, ro
     if cutout.card.is_none() || cfg.verification == Verification::None {
         return Ok(None);
     }
-    let chosen_d = card.map_or(Ok(None), |c| surround_by_frame(cfg, cutout, robot, &c.map(|p| (p[0], p[1]))))?;
+    let chosen_d = match card {
+        Some(c) => measured_surround(robot, c).map_or_else(|| surround_by_frame(cfg, cutout, robot, &c.map(|p| (p[0], p[1]))), |d| Ok(Some(d)))?,
+        None => None,
+    };
     if chosen_d.is_some_and(|d| d <= cfg.card_sure_surround) {
         return Ok(None);
     }
