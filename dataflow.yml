@@ -97,7 +97,7 @@ nodes:
     env:
       YOLO_MODEL: models/objects.onnx
       # models/objects.json: threshold.confidence
-      YOLO_CONFIDENCE: "0.25"
+      YOLO_CONFIDENCE: "0.20"
       # Two detectors and the chain share two cores: one thread each, and
       # this one yields to the decision's nodes (the matcher waits on none
       # of its backlog, only on its newest frame).
