@@ -224,7 +224,7 @@ fn matches_on(cfg: &MatcherConfig, cutout: &Cutout, robot: &RobotView, dets: &De
     let Some((f, x0, y0)) = crop.as_ref() else { return Ok(None) };
     let good = ratio_matches(cfg.matcher, cfg.detector, &cutout.features, f, cfg.ratio)?;
     let (a, b) = pairs(&cutout.features, f, &good, *x0, *y0)?;
-    let (inliers, on_object, h) = verify(cfg, cutout, &a, &b)?;
+    let (inliers, on_object, h) = verify(cfg, cutout, robot, &a, &b)?;
     Ok(Some(OnBox { good: good.len(), pairs: (a, b), inliers, on_object, h }))
 }
 

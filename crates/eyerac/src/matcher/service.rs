@@ -125,6 +125,11 @@ impl MatcherService {
             min_matches: s.integer("MATCH_MIN_MATCHES", d.min_matches, "ratio-test matches a box needs (the paper's 5)")?,
             min_inliers: s.integer("MATCH_MIN_INLIERS", d.min_inliers, "homography inliers a verified match needs (without the surround check)")?,
             min_object_inliers: s.integer("MATCH_MIN_OBJECT_INLIERS", d.min_object_inliers, "verified matches that must lie off the card, on the object (0: no such rule)")?,
+            robot_card_margin: s.number(
+                "MATCH_ROBOT_CARD_MARGIN",
+                d.robot_card_margin,
+                "matches on a card the robot sees, its bounds grown by this share of its side, are not on the object (negative: off)",
+            )?,
             ransac_px: s.number("MATCH_RANSAC_PX", d.ransac_px, "the homography's RANSAC reprojection threshold")?,
             mask_pictogram: s.flag("MATCH_MASK_PICTOGRAM", d.mask_pictogram, "leave the pictogram's own pixels out of the cutout's features")?,
             surround_max_distance: s.number("MATCH_SURROUND_MAX", d.surround_max_distance, "surround check (0: off): the colour distance allowed around the placed card")?,

@@ -493,3 +493,29 @@ fn the_surround_texture_names_the_card_on_the_object_the_user_saw() {
     let unframed = Cutout { card_quad: None, ..cutout };
     assert_eq!(surround_texture(&unframed, &robot, &h).unwrap(), None);
 }
+
+#[test]
+fn matches_on_a_card_the_robot_sees_are_not_the_objects_own() {
+    // The cutout may also show the card of the object beside the one
+    // looked at; its matches on that object's card in the robot view lie
+    // off the cutout's card and once "confirmed" the wrong object. Here the
+    // Bastoncini box's matches all lie off the cutout's (absent) card: on
+    // the object. A card the robot sees over the box's print takes the
+    // matches there off the object's count, not off the inliers.
+    let cfg = MatcherConfig::default();
+    let cutout = cutout_features(&cfg, &read_gray("box.png"), None).unwrap();
+    let gray = read_gray("box_in_scene.png");
+    let dets = scene_boxes(["box"; 4]);
+    let open = RobotView::of(&gray).unwrap();
+    *open.all_cards.borrow_mut() = Some(std::rc::Rc::new(Vec::new()));
+    let seen = matches_on(&cfg, &cutout, &open, &dets, 0).unwrap().expect("the box is large enough");
+    assert!(seen.on_object >= 15 && seen.on_object == seen.inliers, "{} of {}", seen.on_object, seen.inliers);
+    let b = &dets.boxes[0];
+    let over_the_box = [(b.x, b.y), (b.x + b.width, b.y), (b.x + b.width, b.y + b.height), (b.x, b.y + b.height)];
+    let carded = RobotView::of(&gray).unwrap();
+    *carded.all_cards.borrow_mut() = Some(std::rc::Rc::new(vec![over_the_box]));
+    let on_card = matches_on(&cfg, &cutout, &carded, &dets, 0).unwrap().expect("the box is large enough");
+    assert_eq!(on_card.inliers, seen.inliers);
+    assert_eq!(on_card.on_object, 0);
+    assert!(!passes(&cfg, &cutout, on_card.good, on_card.inliers, on_card.on_object));
+}

@@ -21,9 +21,16 @@ pub fn fundamental_inliers(src: &[(f32, f32)], dst: &[(f32, f32)], ransac_px: f6
     Ok(Some(mask.data_bytes()?.iter().map(|&b| b != 0).collect()))
 }
 
-/// Verified matches of a candidate: all inliers, inliers off the card, and
-/// the homography (cutout → robot pixels) where one was fitted.
-pub(super) fn verify(cfg: &MatcherConfig, cutout: &Cutout, src: &[(f32, f32)], dst: &[(f32, f32)]) -> Result<(usize, usize, Option<[f64; 9]>), MatchError> {
+/// Verified matches of a candidate: all inliers, inliers on the object
+/// (off the cutout's card, and off every card the robot sees), and the
+/// homography (cutout → robot pixels) where one was fitted.
+///
+/// A card's print is no object's own: where the cutout also shows the card
+/// of the object beside (the one looked at hidden from the robot, the one
+/// beside carrying a card alike), its matches on that object's card are
+/// off the cutout's card and would "confirm" the wrong object (a tea box
+/// looked at, the bottle beside it sent).
+pub(super) fn verify(cfg: &MatcherConfig, cutout: &Cutout, robot: &RobotView, src: &[(f32, f32)], dst: &[(f32, f32)]) -> Result<(usize, usize, Option<[f64; 9]>), MatchError> {
     let (mask, h) = match cfg.verification {
         Verification::None => return Ok((0, 0, None)),
         Verification::Homography => match homography(src, dst, cfg.ransac_px)? {
@@ -34,8 +41,22 @@ pub(super) fn verify(cfg: &MatcherConfig, cutout: &Cutout, src: &[(f32, f32)], d
     };
     let Some(mask) = mask else { return Ok((0, 0, None)) };
     let all = mask.iter().filter(|&&b| b).count();
-    let off_card = mask.iter().zip(src).filter(|(b, p)| **b && !cutout.on_card(p.0, p.1)).count();
-    Ok((all, off_card, h))
+    let off_card: Vec<(f32, f32)> = mask.iter().zip(src.iter().zip(dst)).filter(|(b, (p, _))| **b && !cutout.on_card(p.0, p.1)).map(|(_, (_, q))| *q).collect();
+    let on_object = if off_card.is_empty() || cfg.robot_card_margin < 0.0 {
+        off_card.len()
+    } else {
+        let cards = robot.all_cards()?;
+        off_card.iter().filter(|q| !cards.iter().any(|c| near_card(c, **q, cfg.robot_card_margin as f32))).count()
+    };
+    Ok((all, on_object, h))
+}
+
+/// Whether `p` lies on card `q`: its bounds grown by `margin` of its
+/// larger side.
+pub(super) fn near_card(q: &card::Quad, p: (f32, f32), margin: f32) -> bool {
+    let (x0, y0, x1, y1) = card::bounds(q);
+    let m = margin * (x1 - x0).max(y1 - y0);
+    p.0 >= x0 - m && p.0 < x1 + m && p.1 >= y0 - m && p.1 < y1 + m
 }
 
 /// RANSAC homography of matched point pairs: the 3×3 matrix (row-major)

@@ -58,7 +58,7 @@ pub(super) fn in_the_wild(cfg: &MatcherConfig, cutout: &Cutout, allowed: &[Strin
     let inside: Vec<usize> = (0..dst.len()).filter(|&j| dst[j].0 >= b.x && dst[j].0 < b.x + b.width && dst[j].1 >= b.y && dst[j].1 < b.y + b.height).collect();
     let share = inside.len() as f64 / dst.len() as f64;
     let (a, bb): (Vec<_>, Vec<_>) = inside.iter().map(|&j| (src[j], dst[j])).unzip();
-    let (inliers, on_object, h) = verify(cfg, cutout, &a, &bb)?;
+    let (inliers, on_object, h) = verify(cfg, cutout, robot, &a, &bb)?;
     let s = score(cfg, inside.len(), inliers);
     let object = if share < cfg.wild_min_share {
         Err(format!("the box nearest the largest cluster ({n_big} matches) holds {:.0} % of {} matches (need {:.0} %)", share * 100.0, dst.len(), cfg.wild_min_share * 100.0))
