@@ -233,13 +233,13 @@ fn a_card_alike_in_doubt_is_not_chosen_where_its_object_does_not_match() {
 /// 5 of 10 looks at the tea box were sent to the bottle, its card's
 /// surround 0.29 (under the bound of doubt, then 0.30) or 0.35–0.36 with
 /// 6–7 inliers on the bottle. The bound at 0.20 refuses the two at 0.29;
-/// matches on the bottle's card (its frame) no longer count as the
-/// bottle's own (`MATCH_ROBOT_CARD_MARGIN`), which refuses two more. One
-/// look is still sent: the bottle's own print "confirms" it by chance
-/// (docs/matcher.md, "A card in doubt"), so this states the open case, run
-/// with `--ignored`.
+/// the three others are "confirmed" by matches on the bottle's card's
+/// frame: not counting those (`MATCH_ROBOT_CARD_MARGIN`, off by default)
+/// refuses two more, and one is still sent by chance matches on the bottle
+/// itself (docs/matcher.md, "A card's frame is no object's own"), so this
+/// states the open case, run with `--ignored`.
 #[test]
-#[ignore = "open: a card alike confirmed by chance matches on its object while the card looked at is hidden (1 of 10 looks sent to the bottle)"]
+#[ignore = "open: a card alike confirmed by matches on its card's frame while the card looked at is hidden (3 of 10 looks sent to the bottle)"]
 fn a_card_alike_where_the_one_looked_at_is_hidden_is_never_sent() {
     let rows = looks_in_process("a-card-alike-beside-the-hidden-one-looked-at", 10);
     no_look_matched_elsewhere(&rows);

@@ -8,8 +8,8 @@
 //! `MATCH_MIN_INLIERS` (8), `MATCH_RANSAC_PX` (6), `MATCH_MASK_PICTOGRAM`
 //! (false), `MATCH_SURROUND_MAX` (0.5; 0: off), `MATCH_SURROUND_MIN_INLIERS`
 //! (6), `MATCH_ICON_MIN_CORRELATION` (0.3; 0: off), `MATCH_MIN_OBJECT_INLIERS`
-//! (2), `MATCH_ROBOT_CARD_MARGIN` (0.15; negative: matches on the robot's
-//! cards count as the object's), `MATCH_CARD_MIN_FACE` (0.9; 0: cards found by their frame not used),
+//! (2), `MATCH_ROBOT_CARD_MARGIN` (-1: off; 0.15: matches on the
+//! robot's cards do not count as the object's), `MATCH_CARD_MIN_FACE` (0.9; 0: cards found by their frame not used),
 //! `MATCH_CARD_RIVAL_FACE` (0.6: a card from this face stops a decision as
 //! a card alike), `MATCH_CARD_OTHER_FACE` (0.85: a card under this where
 //! the matches place the cutout's shows another pictogram),

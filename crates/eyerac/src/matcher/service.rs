@@ -128,7 +128,7 @@ impl MatcherService {
             robot_card_margin: s.number(
                 "MATCH_ROBOT_CARD_MARGIN",
                 d.robot_card_margin,
-                "matches on a card the robot sees, its bounds grown by this share of its side, are not on the object (negative: off)",
+                "matches on a card the robot sees, its bounds grown by this share of its side, are not on the object (negative: off; 0.15 measured)",
             )?,
             ransac_px: s.number("MATCH_RANSAC_PX", d.ransac_px, "the homography's RANSAC reprojection threshold")?,
             mask_pictogram: s.flag("MATCH_MASK_PICTOGRAM", d.mask_pictogram, "leave the pictogram's own pixels out of the cutout's features")?,

@@ -496,13 +496,14 @@ fn the_surround_texture_names_the_card_on_the_object_the_user_saw() {
 
 #[test]
 fn matches_on_a_card_the_robot_sees_are_not_the_objects_own() {
-    // The cutout may also show the card of the object beside the one
-    // looked at; its matches on that object's card in the robot view lie
-    // off the cutout's card and once "confirmed" the wrong object. Here the
-    // Bastoncini box's matches all lie off the cutout's (absent) card: on
-    // the object. A card the robot sees over the box's print takes the
-    // matches there off the object's count, not off the inliers.
-    let cfg = MatcherConfig::default();
+    // A card's frame in the robot's view matches corners and edges of any
+    // print: with the card looked at hidden, matches from the cutout's
+    // object onto the frame of a card alike beside it once "confirmed"
+    // the object beside. Here the Bastoncini box's matches all lie off the
+    // cutout's (absent) card: on the object. A card the robot sees over
+    // the box's print takes the matches there off the object's count, not
+    // off the inliers, where the rule is on.
+    let cfg = MatcherConfig { robot_card_margin: 0.15, ..MatcherConfig::default() };
     let cutout = cutout_features(&cfg, &read_gray("box.png"), None).unwrap();
     let gray = read_gray("box_in_scene.png");
     let dets = scene_boxes(["box"; 4]);

@@ -22,13 +22,13 @@ pub fn fundamental_inliers(src: &[(f32, f32)], dst: &[(f32, f32)], ransac_px: f6
 }
 
 /// Verified matches of a candidate: all inliers, inliers on the object
-/// (off the cutout's card, and off every card the robot sees), and the
-/// homography (cutout → robot pixels) where one was fitted.
+/// (off the cutout's card, and, with `robot_card_margin` on, off every
+/// card the robot sees), and the homography (cutout → robot pixels) where
+/// one was fitted.
 ///
-/// A card's print is no object's own: where the cutout also shows the card
-/// of the object beside (the one looked at hidden from the robot, the one
-/// beside carrying a card alike), its matches on that object's card are
-/// off the cutout's card and would "confirm" the wrong object (a tea box
+/// A card's frame and print are no object's own: with the card looked at
+/// hidden from the robot, matches from the cutout's object onto the frame
+/// of a card alike on the object beside "confirm" that object (a tea box
 /// looked at, the bottle beside it sent).
 pub(super) fn verify(cfg: &MatcherConfig, cutout: &Cutout, robot: &RobotView, src: &[(f32, f32)], dst: &[(f32, f32)]) -> Result<(usize, usize, Option<[f64; 9]>), MatchError> {
     let (mask, h) = match cfg.verification {
