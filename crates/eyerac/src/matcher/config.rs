@@ -33,10 +33,10 @@ pub struct MatcherConfig {
     pub min_object_inliers: usize,
     /// Matches whose robot point lies on a card the robot sees (its bounds
     /// grown by this share of its larger side) are not on the object: a
-    /// card's frame and print are no object's own. Negative: off (the
-    /// default: on, SU1's cup, its card in doubt, has only its card's
-    /// frame to confirm it; docs/matcher.md, "A card's frame is no
-    /// object's own").
+    /// card's frame and print are no object's own. Negative: off, the
+    /// default — with it on, SU1's cup, its card in doubt, has nothing
+    /// but its card's frame to confirm it (docs/matcher.md, "A card's
+    /// frame is no object's own").
     pub robot_card_margin: f64,
     /// Surround check (0: off): the Bhattacharyya distance (0 same … 1
     /// disjoint) allowed between the colours around the card in the cutout

@@ -53,7 +53,7 @@ pub(super) fn verify(cfg: &MatcherConfig, cutout: &Cutout, robot: &RobotView, sr
 
 /// Whether `p` lies on card `q`: its bounds grown by `margin` of its
 /// larger side.
-pub(super) fn near_card(q: &card::Quad, p: (f32, f32), margin: f32) -> bool {
+fn near_card(q: &card::Quad, p: (f32, f32), margin: f32) -> bool {
     let (x0, y0, x1, y1) = card::bounds(q);
     let m = margin * (x1 - x0).max(y1 - y0);
     p.0 >= x0 - m && p.0 < x1 + m && p.1 >= y0 - m && p.1 < y1 + m
