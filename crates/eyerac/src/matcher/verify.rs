@@ -41,12 +41,13 @@ pub(super) fn verify(cfg: &MatcherConfig, cutout: &Cutout, robot: &RobotView, sr
     };
     let Some(mask) = mask else { return Ok((0, 0, None)) };
     let all = mask.iter().filter(|&&b| b).count();
-    let off_card: Vec<(f32, f32)> = mask.iter().zip(src.iter().zip(dst)).filter(|(b, (p, _))| **b && !cutout.on_card(p.0, p.1)).map(|(_, (_, q))| *q).collect();
-    let on_object = if off_card.is_empty() || cfg.robot_card_margin < 0.0 {
-        off_card.len()
+    // The robot points of the inliers off the cutout's card.
+    let mut off_card = mask.iter().zip(src.iter().zip(dst)).filter(|(b, (p, _))| **b && !cutout.on_card(p.0, p.1)).map(|(_, (_, q))| *q).peekable();
+    let on_object = if cfg.robot_card_margin < 0.0 || off_card.peek().is_none() {
+        off_card.count()
     } else {
         let cards = robot.all_cards()?;
-        off_card.iter().filter(|q| !cards.iter().any(|c| near_card(c, **q, cfg.robot_card_margin as f32))).count()
+        off_card.filter(|q| !cards.iter().any(|c| near_card(c, *q, cfg.robot_card_margin as f32))).count()
     };
     Ok((all, on_object, h))
 }
